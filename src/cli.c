@@ -1,0 +1,197 @@
+/* cli.c: one getopt_long parser for every command; each command states the
+ * option groups it accepts, so an option means the same everywhere. */
+#include "cli.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+enum {
+    O_SET = 256,
+    O_FORMAT,
+    O_FMIN,
+    O_FMAX,
+    O_DF,
+    O_POINTS,
+    O_LOG,
+    O_THIRD,
+    O_METHOD,
+    O_DAMPED,
+    O_HELP
+};
+
+static const struct {
+    struct option opt;
+    unsigned group;
+} options[] = {
+    {{"set", required_argument, NULL, O_SET}, WC_OPT_SET},
+    {{"format", required_argument, NULL, O_FORMAT}, WC_OPT_FORMAT},
+    {{"output", required_argument, NULL, 'o'}, WC_OPT_OUTPUT},
+    {{"fmin", required_argument, NULL, O_FMIN}, WC_OPT_RANGE},
+    {{"fmax", required_argument, NULL, O_FMAX}, WC_OPT_RANGE},
+    {{"df", required_argument, NULL, O_DF}, WC_OPT_RANGE},
+    {{"points", required_argument, NULL, O_POINTS}, WC_OPT_POINTS},
+    {{"log", no_argument, NULL, O_LOG}, WC_OPT_POINTS},
+    {{"third-octave", no_argument, NULL, O_THIRD}, WC_OPT_POINTS},
+    {{"method", required_argument, NULL, O_METHOD}, WC_OPT_METHOD},
+    {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED},
+    {{"help", no_argument, NULL, O_HELP}, 0},
+};
+#define N_OPTIONS (sizeof options / sizeof options[0])
+
+static int number_arg(const char *opt, const char *arg, double *v)
+{
+    if (wc_parse_double(arg, v))
+        return wc_error(WC_EINPUT, "%s: '%.64s' is not a finite number", opt,
+                        arg);
+    return WC_OK;
+}
+
+int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
+                 wc_format_t default_format)
+{
+    struct option longopts[N_OPTIONS + 1];
+    size_t nl = 0;
+    int c, status = WC_OK;
+    memset(cli, 0, sizeof *cli);
+    cli->format = default_format;
+    cli->fmin = 0.5;
+    cli->fmax = 15.0;
+    cli->method = wc_frf_direct;
+    for (size_t i = 0; i < N_OPTIONS; i++)
+        if (options[i].group == 0 || (options[i].group & accept))
+            longopts[nl++] = options[i].opt;
+    memset(&longopts[nl], 0, sizeof longopts[nl]);
+    cli->sets = calloc((size_t) argc + 1, sizeof *cli->sets);
+    cli->pos = calloc((size_t) argc + 1, sizeof *cli->pos);
+    if (!cli->sets || !cli->pos)
+        return wc_error(WC_EFAIL, "out of memory");
+    opterr = 0;
+    optind = 0; /* glibc: full re-initialisation */
+    const char *shortopts = (accept & WC_OPT_OUTPUT) ? "+:o:" : "+:";
+    /* '+' stops at the first positional; we loop to allow options after. */
+    while (optind < argc && !status) {
+        c = getopt_long(argc, argv, shortopts, longopts, NULL);
+        if (c == -1) {
+            cli->pos[cli->npos++] = argv[optind++];
+            continue;
+        }
+        const char *opt = argv[optind - 1];
+        switch (c) {
+        case O_SET:
+            cli->sets[cli->nsets++] = optarg;
+            break;
+        case O_FORMAT:
+            if (wc_format_parse(optarg, &cli->format))
+                status = wc_error(WC_EINPUT,
+                                  "--format: unknown format '%.64s' (expected "
+                                  "csv or table)",
+                                  optarg);
+            cli->format_given = 1;
+            break;
+        case 'o':
+            cli->output = optarg;
+            break;
+        case O_FMIN:
+            status = number_arg("--fmin", optarg, &cli->fmin);
+            break;
+        case O_FMAX:
+            status = number_arg("--fmax", optarg, &cli->fmax);
+            break;
+        case O_DF:
+            status = number_arg("--df", optarg, &cli->df);
+            cli->have_df = 1;
+            break;
+        case O_POINTS: {
+            char *end;
+            errno = 0;
+            long v = strtol(optarg, &end, 10);
+            if (*optarg == '\0' || *end != '\0' || errno || v < 1)
+                status = wc_error(WC_EINPUT,
+                                  "--points: '%.64s' is not a positive integer",
+                                  optarg);
+            cli->points = (size_t) v;
+            cli->have_points = 1;
+            break;
+        }
+        case O_LOG:
+            cli->logspace = 1;
+            break;
+        case O_THIRD:
+            cli->third_octave = 1;
+            break;
+        case O_METHOD:
+            cli->method = wc_frf_lookup(optarg);
+            if (!cli->method)
+                status = wc_error(WC_EINPUT,
+                                  "--method: unknown method '%.64s' (expected "
+                                  "direct or modal)",
+                                  optarg);
+            break;
+        case O_DAMPED:
+            cli->damped = 1;
+            break;
+        case O_HELP:
+            cli->help = 1;
+            break;
+        case ':':
+            status = wc_error(WC_EINPUT, "option '%s' needs a value", opt);
+            break;
+        default:
+            if (optopt && optopt < 256)
+                status = wc_error(WC_EINPUT, "unknown option '-%c'", optopt);
+            else
+                status = wc_error(WC_EINPUT, "unknown option '%s'", opt);
+            break;
+        }
+    }
+    if (status)
+        return status;
+    if (cli->have_df && cli->have_points)
+        return wc_error(WC_EINPUT, "--df and --points cannot both be given");
+    if (cli->third_octave && (cli->have_df || cli->have_points))
+        return wc_error(WC_EINPUT,
+                        "--third-octave cannot be combined with --df or "
+                        "--points");
+    if (cli->logspace && !cli->have_points)
+        return wc_error(WC_EINPUT, "--log needs --points");
+    return WC_OK;
+}
+
+void wc_cli_free(wc_cli_t *cli)
+{
+    free(cli->sets);
+    free(cli->pos);
+    cli->sets = cli->pos = NULL;
+}
+
+int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
+{
+    int status;
+    *out = NULL;
+    if (cli->npos < 1)
+        return wc_error(WC_EINPUT, "missing MODEL file");
+    if ((status = wc_model_load(cli->pos[0], out)))
+        return status;
+    for (size_t i = 0; i < cli->nsets; i++)
+        if ((status = wc_model_assign(*out, cli->sets[i]))) {
+            wc_model_free(*out);
+            *out = NULL;
+            return status;
+        }
+    return WC_OK;
+}
+
+int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df)
+{
+    if (cli->third_octave)
+        return wc_grid_third_octave(grid, cli->fmin, cli->fmax);
+    if (cli->have_points)
+        return wc_grid_points(grid, cli->fmin, cli->fmax, cli->points,
+                              cli->logspace);
+    return wc_grid_step(grid, cli->fmin, cli->fmax,
+                        cli->have_df ? cli->df : default_df);
+}

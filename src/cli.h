@@ -1,0 +1,56 @@
+/* cli.h: argument handling shared by the wcfit commands. */
+#ifndef WC_CLI_H
+#define WC_CLI_H
+
+#include <stddef.h>
+
+#include "csv.h"
+#include "frf.h"
+#include "grid.h"
+#include "model.h"
+
+/* Option groups a command accepts (bit mask for wc_cli_parse). */
+enum {
+    WC_OPT_SET = 1 << 0,    /* --set PATH=VALUE (repeatable) */
+    WC_OPT_FORMAT = 1 << 1, /* --format csv|table */
+    WC_OPT_OUTPUT = 1 << 2, /* -o, --output FILE */
+    WC_OPT_RANGE = 1 << 3,  /* --fmin F --fmax F --df F */
+    WC_OPT_POINTS = 1 << 4, /* --points N --log --third-octave */
+    WC_OPT_METHOD = 1 << 5, /* --method direct|modal */
+    WC_OPT_DAMPED = 1 << 6  /* --damped */
+};
+
+typedef struct {
+    char **pos;          /* positional arguments (borrowed from argv) */
+    size_t npos;
+    char **sets;         /* --set arguments, in order (borrowed) */
+    size_t nsets;
+    wc_format_t format;
+    int format_given;
+    const char *output;  /* NULL: standard output */
+    double fmin, fmax;   /* Hz */
+    double df;           /* Hz, valid when have_df */
+    size_t points;       /* valid when have_points */
+    int have_df, have_points, logspace, third_octave;
+    const wc_frf_type *method;
+    int damped;
+    int help;            /* --help was given */
+} wc_cli_t;
+
+/* Parses argv[1..argc-1] of command cmd (argv[0] is the command name),
+ * accepting the option groups in accept.  Defaults: 0.5-15 Hz, format as
+ * given in default_format, method direct.  Returns WC_OK or WC_EINPUT
+ * (message says which option is wrong).  Free with wc_cli_free. */
+int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
+                 wc_format_t default_format);
+
+void wc_cli_free(wc_cli_t *cli);
+
+/* Loads the model named by the first positional argument and applies the
+ * --set assignments in order. Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_cli_model(const wc_cli_t *cli, wc_model_t **out);
+
+/* Builds the frequency grid the options ask for (default step default_df). */
+int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df);
+
+#endif

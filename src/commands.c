@@ -1,0 +1,331 @@
+/* commands.c: modes, frf and peaks: argument handling and reports.  The
+ * computing is done by the modules; this file only wires and prints. */
+#include "commands.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "assemble.h"
+#include "cli.h"
+#include "csv.h"
+#include "error.h"
+#include "frf.h"
+#include "grid.h"
+#include "modes.h"
+#include "output.h"
+#include "peaks.h"
+
+static const char usage_main[] =
+    "Usage: wcfit COMMAND MODEL [OPTION]...\n"
+    "Vibration transmissibility of lumped wheelchair-occupant models.\n"
+    "\n"
+    "Commands:\n"
+    "  modes MODEL   undamped natural frequencies, mode shapes, damped modes\n"
+    "  frf MODEL     transmissibility (magnitude, phase) of every mass and\n"
+    "                observable over a frequency range\n"
+    "  peaks MODEL   peak transmissibility and its frequency, refined\n"
+    "\n"
+    "Options for every command:\n"
+    "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
+    "                     ground.amplitude); repeatable\n"
+    "  --format csv|table output format\n"
+    "  -o, --output FILE  write to FILE (atomically) instead of stdout\n"
+    "  --help             help for a command: wcfit COMMAND --help\n"
+    "  --version          print the version\n"
+    "\n"
+    "Exit status: 0 success, 1 numerical failure, 2 usage or input error.\n"
+    "See wcfit(1).\n";
+
+static const char usage_modes[] =
+    "Usage: wcfit modes MODEL [--damped] [--format table|csv] [--set P=V]...\n"
+    "Undamped natural frequencies (Hz) and mass-normalised mode shapes\n"
+    "(kg^-1/2) from K u = w^2 M u; damped complex modes from the 2n\n"
+    "state-space eigenproblem (natural frequency, damping ratio, under- or\n"
+    "over-damped).  The table shows both; CSV shows the undamped modes, or\n"
+    "the damped ones with --damped.\n";
+
+static const char usage_frf[] =
+    "Usage: wcfit frf MODEL [--fmin F] [--fmax F] [--df F | --points N [--log]\n"
+    "                 | --third-octave] [--method direct|modal]\n"
+    "                 [--format csv|table] [--set P=V]... [-o FILE]\n"
+    "Steady-state displacement transmissibility Y/y0 of every mass and every\n"
+    "observable: magnitude and phase (degrees, in (-180, 180]).\n"
+    "Defaults: 0.5-15 Hz in steps of 0.01 Hz, method direct, CSV.\n";
+
+static const char usage_peaks[] =
+    "Usage: wcfit peaks MODEL [--fmin F] [--fmax F] [--df F] [--method M]\n"
+    "                   [--format table|csv] [--set P=V]... [-o FILE]\n"
+    "Peak transmissibility of every mass and observable and its frequency,\n"
+    "refined between grid points (default grid 0.5-15 Hz, step 0.01 Hz).\n"
+    "edge = 1 marks a maximum at an end of the range.\n";
+
+const char *wc_cmd_usage(const char *cmd)
+{
+    if (!cmd)
+        return usage_main;
+    if (strcmp(cmd, "modes") == 0)
+        return usage_modes;
+    if (strcmp(cmd, "frf") == 0)
+        return usage_frf;
+    if (strcmp(cmd, "peaks") == 0)
+        return usage_peaks;
+    return NULL;
+}
+
+/* Everything a command needs: parsed options, model, system, output. */
+typedef struct {
+    wc_cli_t cli;
+    wc_model_t *model;
+    wc_system_t *sys;
+    wc_output_t out;
+    int out_open;
+} session_t;
+
+/* Parses options, loads the model and opens the output. A status of -1
+ * means --help was printed. */
+static int session_open(session_t *s, int argc, char **argv, unsigned accept,
+                        wc_format_t default_format, const char *usage)
+{
+    int status;
+    memset(s, 0, sizeof *s);
+    if ((status = wc_cli_parse(&s->cli, argc, argv, accept, default_format)))
+        return status;
+    if (s->cli.help) {
+        fputs(usage, stdout);
+        return -1;
+    }
+    if (s->cli.npos != 1)
+        return wc_error(WC_EINPUT, "%s: expected one MODEL file, got %zu "
+                        "arguments (see wcfit %s --help)",
+                        argv[0], s->cli.npos, argv[0]);
+    if ((status = wc_cli_model(&s->cli, &s->model)) ||
+        (status = wc_system_alloc(s->model, &s->sys)))
+        return status;
+    if ((status = wc_output_open(&s->out, s->cli.output)))
+        return status;
+    s->out_open = 1;
+    return WC_OK;
+}
+
+static int session_close(session_t *s, int status)
+{
+    if (status == -1)
+        status = WC_OK;
+    if (s->out_open) {
+        int st = wc_output_close(&s->out, status == WC_OK);
+        if (!status)
+            status = st;
+    }
+    wc_system_free(s->sys);
+    wc_model_free(s->model);
+    wc_cli_free(&s->cli);
+    return status;
+}
+
+int wc_cmd_modes(int argc, char **argv)
+{
+    session_t s;
+    wc_modes_t *modes = NULL;
+    wc_damped_mode_t *dm = NULL;
+    const char **hdr = NULL;
+    int status = session_open(&s, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
+                                  WC_OPT_DAMPED,
+                              WC_FORMAT_TABLE, usage_modes);
+    if (status)
+        goto cleanup;
+    size_t n = s.sys->n;
+    FILE *fp = s.out.fp;
+    int table = s.cli.format == WC_FORMAT_TABLE;
+    if ((status = wc_modes_alloc(n, &modes)))
+        goto cleanup;
+    if (!s.cli.damped || table) {
+        wc_csv_t w;
+        if ((status = wc_modes_undamped(modes, s.sys)))
+            goto cleanup;
+        hdr = malloc((n + 2) * sizeof *hdr);
+        if (!hdr) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        hdr[0] = "mode";
+        hdr[1] = "freq_hz";
+        for (size_t i = 0; i < n; i++)
+            hdr[i + 2] = s.model->mass[i].name;
+        if (table)
+            fputs("# undamped modes: natural frequency (Hz) and "
+                  "mass-normalised shape (kg^-1/2)\n",
+                  fp);
+        wc_csv_begin(&w, fp, s.cli.format, n + 2, hdr);
+        for (size_t j = 0; j < n; j++) {
+            wc_csv_int(&w, (long) j + 1);
+            wc_csv_num(&w, gsl_vector_get(modes->freq_hz, j));
+            for (size_t i = 0; i < n; i++)
+                wc_csv_num(&w, gsl_matrix_get(modes->U, i, j));
+            wc_csv_end_row(&w);
+        }
+    }
+    if (s.cli.damped || table) {
+        static const char *const dh[] = {"mode",      "kind",
+                                         "natural_hz", "damping_ratio",
+                                         "damped_hz", "real_per_s",
+                                         "imag_per_s"};
+        wc_csv_t w;
+        size_t count;
+        if ((status = wc_modes_damped(modes, s.sys)))
+            goto cleanup;
+        dm = malloc(2 * n * sizeof *dm);
+        if (!dm) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        wc_modes_damped_summary(modes, dm, &count);
+        if (table)
+            fputs("\n# damped modes (state space): under = complex pair, "
+                  "over = real pole\n",
+                  fp);
+        wc_csv_begin(&w, fp, s.cli.format, 7, dh);
+        for (size_t j = 0; j < count; j++) {
+            wc_csv_int(&w, (long) j + 1);
+            wc_csv_str(&w, dm[j].underdamped ? "under" : "over");
+            wc_csv_num(&w, dm[j].natural_hz);
+            wc_csv_num(&w, dm[j].zeta);
+            wc_csv_num(&w, dm[j].damped_hz);
+            wc_csv_num(&w, dm[j].re);
+            wc_csv_num(&w, dm[j].im);
+            wc_csv_end_row(&w);
+        }
+    }
+cleanup:
+    free(hdr);
+    free(dm);
+    wc_modes_free(modes);
+    return session_close(&s, status);
+}
+
+/* Column names "<name>_mag", "<name>_phase_deg" per series, after freq_hz. */
+static int series_headers(const wc_model_t *model, char ***out, size_t *ncol)
+{
+    size_t ns = wc_peaks_count(model), nc = 1 + 2 * ns;
+    char **h = calloc(nc, sizeof *h);
+    if (!h)
+        return wc_error(WC_EFAIL, "out of memory");
+    h[0] = strdup("freq_hz");
+    for (size_t s = 0; s < ns; s++) {
+        const char *name = s < model->n_mass ? model->mass[s].name
+                                             : model->obs[s - model->n_mass].name;
+        size_t len = strlen(name) + 16;
+        h[1 + 2 * s] = malloc(len);
+        h[2 + 2 * s] = malloc(len);
+        if (h[1 + 2 * s])
+            snprintf(h[1 + 2 * s], len, "%s_mag", name);
+        if (h[2 + 2 * s])
+            snprintf(h[2 + 2 * s], len, "%s_phase_deg", name);
+    }
+    for (size_t i = 0; i < nc; i++)
+        if (!h[i]) {
+            for (size_t j = 0; j < nc; j++)
+                free(h[j]);
+            free(h);
+            return wc_error(WC_EFAIL, "out of memory");
+        }
+    *out = h;
+    *ncol = nc;
+    return WC_OK;
+}
+
+int wc_cmd_frf(int argc, char **argv)
+{
+    session_t s;
+    wc_grid_t grid = {0, NULL};
+    wc_frf_t *frf = NULL;
+    gsl_vector_complex *Y = NULL;
+    char **hdr = NULL;
+    size_t ncol = 0;
+    int status = session_open(&s, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
+                                  WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_METHOD,
+                              WC_FORMAT_CSV, usage_frf);
+    if (status)
+        goto cleanup;
+    if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
+        (status = wc_frf_alloc(s.cli.method, s.sys, &frf)) ||
+        (status = series_headers(s.model, &hdr, &ncol)))
+        goto cleanup;
+    Y = gsl_vector_complex_alloc(s.sys->n);
+    if (!Y) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    wc_csv_t w;
+    size_t ns = wc_peaks_count(s.model);
+    wc_csv_begin(&w, s.out.fp, s.cli.format, ncol, (const char *const *) hdr);
+    for (size_t k = 0; k < grid.n; k++) {
+        if ((status = wc_frf_eval(frf, grid.f[k], Y)))
+            goto cleanup;
+        wc_csv_num(&w, grid.f[k]);
+        for (size_t j = 0; j < ns; j++) {
+            double ph, mag = wc_series_value(s.model, j, Y, &ph);
+            wc_csv_num(&w, mag);
+            wc_csv_num(&w, ph);
+        }
+        wc_csv_end_row(&w);
+    }
+cleanup:
+    for (size_t i = 0; hdr && i < ncol; i++)
+        free(hdr[i]);
+    free(hdr);
+    gsl_vector_complex_free(Y);
+    wc_frf_free(frf);
+    wc_grid_free(&grid);
+    return session_close(&s, status);
+}
+
+int wc_cmd_peaks(int argc, char **argv)
+{
+    static const char *const hdr[] = {"name", "peak", "freq_hz", "phase_deg",
+                                      "edge"};
+    session_t s;
+    wc_grid_t grid = {0, NULL};
+    wc_frf_t *frf = NULL;
+    wc_peak_t *pk = NULL;
+    int status = session_open(&s, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
+                                  WC_OPT_RANGE | WC_OPT_METHOD,
+                              WC_FORMAT_TABLE, usage_peaks);
+    if (status)
+        goto cleanup;
+    size_t ns = wc_peaks_count(s.model);
+    if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
+        (status = wc_frf_alloc(s.cli.method, s.sys, &frf)))
+        goto cleanup;
+    if (grid.n < 3) {
+        status = wc_error(WC_EINPUT, "peak search needs at least 3 "
+                          "frequencies; widen --fmin/--fmax or lower --df");
+        goto cleanup;
+    }
+    pk = malloc(ns * sizeof *pk);
+    if (!pk) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    if ((status = wc_peaks_find(frf, s.model, &grid, pk)))
+        goto cleanup;
+    wc_csv_t w;
+    wc_csv_begin(&w, s.out.fp, s.cli.format, 5, hdr);
+    for (size_t j = 0; j < ns; j++) {
+        wc_csv_str(&w, j < s.model->n_mass ? s.model->mass[j].name
+                                           : s.model->obs[j - s.model->n_mass].name);
+        wc_csv_num(&w, pk[j].peak);
+        wc_csv_num(&w, pk[j].freq_hz);
+        wc_csv_num(&w, pk[j].phase_deg);
+        wc_csv_int(&w, pk[j].edge);
+        wc_csv_end_row(&w);
+    }
+cleanup:
+    free(pk);
+    wc_frf_free(frf);
+    wc_grid_free(&grid);
+    return session_close(&s, status);
+}

@@ -1,0 +1,88 @@
+/* csv.c: CSV (RFC 4180 quoting) and fixed-width table rows. */
+#include "csv.h"
+
+#include <string.h>
+
+int wc_format_parse(const char *name, wc_format_t *format)
+{
+    if (strcmp(name, "csv") == 0)
+        *format = WC_FORMAT_CSV;
+    else if (strcmp(name, "table") == 0)
+        *format = WC_FORMAT_TABLE;
+    else
+        return -1;
+    return 0;
+}
+
+static int col_width(const wc_csv_t *w)
+{
+    return w->col < 64 ? w->width[w->col] : 12;
+}
+
+static void sep(wc_csv_t *w)
+{
+    if (w->col > 0)
+        fputs(w->format == WC_FORMAT_CSV ? "," : "  ", w->fp);
+}
+
+static void cell(wc_csv_t *w, const char *text, int right)
+{
+    sep(w);
+    if (w->format == WC_FORMAT_CSV) {
+        if (strpbrk(text, ",\"\n\r")) {
+            fputc('"', w->fp);
+            for (const char *p = text; *p; p++) {
+                if (*p == '"')
+                    fputc('"', w->fp);
+                fputc(*p, w->fp);
+            }
+            fputc('"', w->fp);
+        } else {
+            fputs(text, w->fp);
+        }
+    } else {
+        fprintf(w->fp, right ? "%*s" : "%-*s", col_width(w), text);
+    }
+    w->col++;
+}
+
+void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
+                  const char *const *headers)
+{
+    w->fp = fp;
+    w->format = format;
+    w->ncol = ncol;
+    w->col = 0;
+    for (size_t i = 0; i < ncol && i < 64; i++) {
+        size_t len = strlen(headers[i]);
+        w->width[i] = len > 12 ? (int) len : 12;
+    }
+    for (size_t i = 0; i < ncol; i++)
+        cell(w, headers[i], i > 0);
+    wc_csv_end_row(w);
+}
+
+void wc_csv_num(wc_csv_t *w, double v)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, w->format == WC_FORMAT_CSV ? "%.12g" : "%.6g", v);
+    cell(w, buf, 1);
+}
+
+void wc_csv_int(wc_csv_t *w, long v)
+{
+    char buf[32];
+    snprintf(buf, sizeof buf, "%ld", v);
+    cell(w, buf, 1);
+}
+
+void wc_csv_str(wc_csv_t *w, const char *s)
+{
+    cell(w, s, w->col > 0);
+}
+
+void wc_csv_end_row(wc_csv_t *w)
+{
+    fputc('\n', w->fp);
+    w->col = 0;
+}

@@ -1,0 +1,36 @@
+/* csv.h: row writer for CSV and aligned text tables.
+ *
+ * CSV numbers use %.12g (12 significant digits); tables use %.6g in columns
+ * at least as wide as their headers.  Strings in CSV are quoted when they
+ * contain a comma, quote or newline. */
+#ifndef WC_CSV_H
+#define WC_CSV_H
+
+#include <stdio.h>
+
+typedef enum { WC_FORMAT_CSV, WC_FORMAT_TABLE } wc_format_t;
+
+typedef struct {
+    FILE *fp;
+    wc_format_t format;
+    size_t ncol;
+    size_t col;       /* next column in the current row */
+    int width[64];    /* table column widths (first 64 columns) */
+} wc_csv_t;
+
+/* Parses "csv" or "table". Returns 0, or -1 if name is neither. */
+int wc_format_parse(const char *name, wc_format_t *format);
+
+/* Starts a table on fp with ncol columns and writes the header row. */
+void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
+                  const char *const *headers);
+
+/* Writes one cell of the current row. */
+void wc_csv_num(wc_csv_t *w, double v);
+void wc_csv_int(wc_csv_t *w, long v);
+void wc_csv_str(wc_csv_t *w, const char *s);
+
+/* Ends the current row. */
+void wc_csv_end_row(wc_csv_t *w);
+
+#endif

@@ -1,0 +1,46 @@
+/* error.h: wcfit status codes and the last error message.
+ *
+ * Every library function returns an int status.  A failing function records
+ * a message with wc_error() (or wc_error_at() when an input position is
+ * known) and returns the status, which the caller propagates unchanged.  The
+ * message is kept per thread, so worker threads do not clobber each other.
+ * Status values are the process exit codes of the wcfit command. */
+#ifndef WC_ERROR_H
+#define WC_ERROR_H
+
+#include <stdarg.h>
+
+enum {
+    WC_OK = 0,      /* success */
+    WC_EFAIL = 1,   /* numerical failure, out of memory, I/O error */
+    WC_EINPUT = 2   /* bad usage or bad input file */
+};
+
+/* A position in an input file: 1-based line and column; file is borrowed. */
+typedef struct {
+    const char *file;   /* file name as given by the user (not owned) */
+    unsigned long line; /* 1-based line, 0 if unknown */
+    unsigned long col;  /* 1-based column, 0 if unknown */
+} wc_pos_t;
+
+/* Records "fmt ..." as the current message and returns status. */
+int wc_error(int status, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Records "FILE:LINE:COL: fmt ..." (or "FILE: ..." when pos->line is 0) and
+ * returns status. */
+int wc_error_at(int status, const wc_pos_t *pos, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Prefixes the current message with "prefix: " (for context such as
+ * "--set cushion.k=x"). Returns status. */
+int wc_error_prefix(int status, const char *prefix);
+
+/* The current thread's last message ("" if none); valid until the next
+ * wc_error* call on this thread. */
+const char *wc_error_message(void);
+
+/* Clears the current thread's message. */
+void wc_error_clear(void);
+
+#endif

@@ -1,0 +1,263 @@
+/* frf.c: frequency response of a lumped model, by direct solution or by
+ * complex-mode superposition.
+ *
+ * Modal method: for symmetric M, C, K with 2n simple eigenpairs (l_j, x_j)
+ * of Q(l) = l^2 M + l C + K, the right and left eigenvectors coincide and
+ *   Z(w)^-1 = Q(iw)^-1 = sum_j x_j x_j^T / (a_j (iw - l_j)),
+ *   a_j = x_j^T (2 l_j M + C) x_j
+ * (Foss, J. Appl. Mech. 25, 1958; Tisseur & Meerbergen, SIAM Review 43(2),
+ * 2001, eq. 3.13), so Y/y0 = sum_j x_j (p_j + iw q_j) / (iw - l_j) with
+ * p_j = x_j^T kg / a_j, q_j = x_j^T cg / a_j: O(n) per mode and frequency.
+ * This keeps the full (non-proportional) damping; truncating U^T C U to its
+ * diagonal would halve this model's peaks. */
+#include "frf.h"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_permutation.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "modes.h"
+
+/* ---- direct ---------------------------------------------------------- */
+
+typedef struct {
+    gsl_matrix_complex *Z;
+    gsl_vector_complex *F;
+    gsl_permutation *perm;
+} direct_state_t;
+
+static int direct_alloc(void *vs, size_t n)
+{
+    direct_state_t *s = vs;
+    s->Z = gsl_matrix_complex_alloc(n, n);
+    s->F = gsl_vector_complex_alloc(n);
+    s->perm = gsl_permutation_alloc(n);
+    return (s->Z && s->F && s->perm) ? WC_OK
+                                     : wc_error(WC_EFAIL, "out of memory");
+}
+
+static void direct_free(void *vs)
+{
+    direct_state_t *s = vs;
+    gsl_matrix_complex_free(s->Z);
+    gsl_vector_complex_free(s->F);
+    gsl_permutation_free(s->perm);
+}
+
+static int direct_init(void *vs, const wc_system_t *sys)
+{
+    (void) vs;
+    (void) sys;
+    return WC_OK;
+}
+
+static int direct_eval(void *vs, const wc_system_t *sys, double omega,
+                       gsl_vector_complex *Y)
+{
+    direct_state_t *s = vs;
+    size_t n = sys->n;
+    int signum, status;
+    double w2 = omega * omega;
+    for (size_t i = 0; i < n; i++) {
+        for (size_t j = 0; j < n; j++) {
+            double re = gsl_matrix_get(sys->K, i, j) -
+                        w2 * gsl_matrix_get(sys->M, i, j);
+            double im = omega * gsl_matrix_get(sys->C, i, j);
+            gsl_matrix_complex_set(s->Z, i, j, gsl_complex_rect(re, im));
+        }
+        gsl_vector_complex_set(
+            s->F, i,
+            gsl_complex_rect(gsl_vector_get(sys->kg, i),
+                             omega * gsl_vector_get(sys->cg, i)));
+    }
+    status = gsl_linalg_complex_LU_decomp(s->Z, s->perm, &signum);
+    if (!status)
+        status = gsl_linalg_complex_LU_solve(s->Z, s->perm, s->F, Y);
+    if (status)
+        return wc_error(WC_EFAIL, "impedance matrix singular at %g Hz: %s",
+                        omega / (2 * M_PI), gsl_strerror(status));
+    return WC_OK;
+}
+
+static const wc_frf_type direct_type = {"direct", sizeof(direct_state_t),
+                                        direct_alloc, direct_init,
+                                        direct_eval, direct_free};
+
+/* ---- modal (complex modes) ------------------------------------------- */
+
+typedef struct {
+    wc_modes_t *modes;
+    gsl_vector_complex *p, *q; /* 2n: x_j^T kg / a_j, x_j^T cg / a_j */
+} modal_state_t;
+
+static int modal_alloc(void *vs, size_t n)
+{
+    modal_state_t *s = vs;
+    int status = wc_modes_alloc(n, &s->modes);
+    if (status)
+        return status;
+    s->p = gsl_vector_complex_alloc(2 * n);
+    s->q = gsl_vector_complex_alloc(2 * n);
+    return (s->p && s->q) ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+}
+
+static void modal_free(void *vs)
+{
+    modal_state_t *s = vs;
+    wc_modes_free(s->modes);
+    gsl_vector_complex_free(s->p);
+    gsl_vector_complex_free(s->q);
+}
+
+static int modal_init(void *vs, const wc_system_t *sys)
+{
+    modal_state_t *s = vs;
+    size_t n = sys->n;
+    double mmax = 0, cmax = 0;
+    int status = wc_modes_damped(s->modes, sys);
+    if (status)
+        return status;
+    for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < n; k++) {
+            mmax = GSL_MAX(mmax, fabs(gsl_matrix_get(sys->M, i, k)));
+            cmax = GSL_MAX(cmax, fabs(gsl_matrix_get(sys->C, i, k)));
+        }
+    for (size_t j = 0; j < 2 * n; j++) {
+        gsl_complex l = gsl_vector_complex_get(s->modes->lambda, j);
+        gsl_complex a = GSL_COMPLEX_ZERO, b1 = GSL_COMPLEX_ZERO,
+                    b2 = GSL_COMPLEX_ZERO;
+        double xx = 0;
+        for (size_t i = 0; i < n; i++) {
+            gsl_complex xi = gsl_matrix_complex_get(s->modes->V, i, j);
+            gsl_complex row = GSL_COMPLEX_ZERO; /* ((2 l M + C) x)_i */
+            for (size_t k = 0; k < n; k++)
+                row = gsl_complex_add(
+                    row,
+                    gsl_complex_mul(
+                        gsl_complex_add_real(
+                            gsl_complex_mul_real(l, 2 * gsl_matrix_get(sys->M, i, k)),
+                            gsl_matrix_get(sys->C, i, k)),
+                        gsl_matrix_complex_get(s->modes->V, k, j)));
+            a = gsl_complex_add(a, gsl_complex_mul(xi, row));
+            b1 = gsl_complex_add(b1, gsl_complex_mul_real(xi, gsl_vector_get(sys->kg, i)));
+            b2 = gsl_complex_add(b2, gsl_complex_mul_real(xi, gsl_vector_get(sys->cg, i)));
+            xx += gsl_complex_abs2(xi);
+        }
+        /* a_j = x^T Q'(l) x vanishes for a defective (repeated) eigenvalue */
+        if (!(gsl_complex_abs(a) > 1e-10 * xx * (2 * gsl_complex_abs(l) * mmax + cmax)))
+            return wc_error(WC_EFAIL,
+                            "complex mode %zu is defective (repeated "
+                            "eigenvalue %g%+gi): use --method direct",
+                            j + 1, GSL_REAL(l), GSL_IMAG(l));
+        gsl_vector_complex_set(s->p, j, gsl_complex_div(b1, a));
+        gsl_vector_complex_set(s->q, j, gsl_complex_div(b2, a));
+    }
+    return WC_OK;
+}
+
+static int modal_eval(void *vs, const wc_system_t *sys, double omega,
+                      gsl_vector_complex *Y)
+{
+    modal_state_t *s = vs;
+    size_t n = sys->n, m = 2 * n;
+    const gsl_matrix_complex *V = s->modes->V;
+    gsl_complex iw = gsl_complex_rect(0, omega);
+    gsl_vector_complex_set_zero(Y);
+    for (size_t j = 0; j < m; j++) {
+        gsl_complex lj = gsl_vector_complex_get(s->modes->lambda, j);
+        gsl_complex num = gsl_complex_add(
+            gsl_vector_complex_get(s->p, j),
+            gsl_complex_mul(iw, gsl_vector_complex_get(s->q, j)));
+        gsl_complex coef = gsl_complex_div(num, gsl_complex_sub(iw, lj));
+        for (size_t i = 0; i < n; i++) {
+            gsl_complex *y = gsl_vector_complex_ptr(Y, i);
+            *y = gsl_complex_add(
+                *y, gsl_complex_mul(gsl_matrix_complex_get(V, i, j), coef));
+        }
+    }
+    return WC_OK;
+}
+
+static const wc_frf_type modal_type = {"modal", sizeof(modal_state_t),
+                                       modal_alloc, modal_init, modal_eval,
+                                       modal_free};
+
+/* ---- common ---------------------------------------------------------- */
+
+const wc_frf_type *wc_frf_direct = &direct_type;
+const wc_frf_type *wc_frf_modal = &modal_type;
+const wc_frf_type *const wc_frf_types[] = {&direct_type, &modal_type, NULL};
+
+const wc_frf_type *wc_frf_lookup(const char *name)
+{
+    for (size_t i = 0; wc_frf_types[i]; i++)
+        if (strcmp(wc_frf_types[i]->name, name) == 0)
+            return wc_frf_types[i];
+    return NULL;
+}
+
+int wc_frf_alloc(const wc_frf_type *type, const wc_system_t *sys,
+                 wc_frf_t **out)
+{
+    wc_frf_t *f = calloc(1, sizeof *f);
+    int status;
+    *out = NULL;
+    if (!f || !(f->state = calloc(1, type->size))) {
+        free(f);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    f->type = type;
+    f->sys = sys;
+    status = type->alloc(f->state, sys->n);
+    if (!status)
+        status = type->init(f->state, sys);
+    if (status) {
+        wc_frf_free(f);
+        return status;
+    }
+    *out = f;
+    return WC_OK;
+}
+
+int wc_frf_update(wc_frf_t *frf)
+{
+    return frf->type->init(frf->state, frf->sys);
+}
+
+int wc_frf_eval(wc_frf_t *frf, double freq_hz, gsl_vector_complex *Y)
+{
+    if (!(freq_hz > 0) || !gsl_finite(freq_hz))
+        return wc_error(WC_EINPUT, "frequency must be > 0, got %g", freq_hz);
+    return frf->type->eval(frf->state, frf->sys, 2 * M_PI * freq_hz, Y);
+}
+
+void wc_frf_free(wc_frf_t *frf)
+{
+    if (!frf)
+        return;
+    if (frf->state)
+        frf->type->free(frf->state);
+    free(frf->state);
+    free(frf);
+}
+
+gsl_complex wc_frf_observable(const wc_observable_t *obs,
+                              const gsl_vector_complex *Y)
+{
+    gsl_complex num = gsl_vector_complex_get(Y, obs->num);
+    if (obs->den == WC_GROUND)
+        return num;
+    return gsl_complex_div(num, gsl_vector_complex_get(Y, obs->den));
+}
+
+double wc_phase_deg(gsl_complex z)
+{
+    double deg = gsl_complex_arg(z) * (180.0 / M_PI);
+    return deg <= -180.0 ? deg + 360.0 : deg;
+}

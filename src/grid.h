@@ -1,0 +1,30 @@
+/* grid.h: frequency grids for responses and peak searches. */
+#ifndef WC_GRID_H
+#define WC_GRID_H
+
+#include <stddef.h>
+
+#define WC_GRID_MAX_POINTS 10000000 /* more points than this: input error */
+
+typedef struct {
+    size_t n;     /* number of frequencies */
+    double *f;    /* frequencies, Hz, ascending, owned */
+} wc_grid_t;
+
+/* fmin, fmin + df, ... up to fmax (included when within 1e-9 df).
+ * Requires 0 < fmin <= fmax, df > 0.  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_grid_step(wc_grid_t *g, double fmin, double fmax, double df);
+
+/* n points from fmin to fmax inclusive, equally spaced in f, or in log f
+ * when logspace is nonzero (n >= 2, or n == 1 with fmin == fmax). */
+int wc_grid_points(wc_grid_t *g, double fmin, double fmax, size_t n,
+                   int logspace);
+
+/* Exact base-ten one-third-octave band centres 10^(k/10) Hz (IEC 61260-1)
+ * within [fmin, fmax]; nominal 2 Hz is 1.9953 Hz. */
+int wc_grid_third_octave(wc_grid_t *g, double fmin, double fmax);
+
+/* Frees g->f (g itself is caller-owned); safe on a zeroed grid. */
+void wc_grid_free(wc_grid_t *g);
+
+#endif

@@ -1,0 +1,52 @@
+/* main.c: the wcfit command: dispatch to a subcommand and report errors as
+ * "wcfit: message" with the status as exit code (0 ok, 1 numerical failure,
+ * 2 usage or input error). */
+#include <gsl/gsl_errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "error.h"
+
+#ifndef PACKAGE_VERSION
+#define PACKAGE_VERSION "unknown"
+#endif
+
+static const struct {
+    const char *name;
+    int (*run)(int, char **);
+} commands[] = {
+    {"modes", wc_cmd_modes},
+    {"frf", wc_cmd_frf},
+    {"peaks", wc_cmd_peaks},
+};
+
+int main(int argc, char **argv)
+{
+    int status;
+    gsl_set_error_handler_off();
+    if (argc < 2) {
+        fputs(wc_cmd_usage(NULL), stderr);
+        return WC_EINPUT;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        fputs(wc_cmd_usage(NULL), stdout);
+        return WC_OK;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("wcfit %s\n", PACKAGE_VERSION);
+        return WC_OK;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(argv[1], commands[i].name) == 0) {
+            status = commands[i].run(argc - 1, argv + 1);
+            if (status)
+                fprintf(stderr, "wcfit: %s\n", wc_error_message());
+            return status;
+        }
+    fprintf(stderr,
+            "wcfit: unknown command '%s' (expected modes, frf or peaks; see "
+            "wcfit --help)\n",
+            argv[1]);
+    return WC_EINPUT;
+}

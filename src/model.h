@@ -1,0 +1,98 @@
+/* model.h: lumped-parameter vibration model (masses, links, ground input,
+ * observables) and its loading from YAML files.
+ *
+ * model.c is the only file that sees libyaml.  A model file may include
+ * others ("include: [a.yaml, ...]", paths relative to the including file);
+ * masses and links are taken in include order, then the file's own.  Every
+ * numeric value has a path ("NAME.m", "NAME.k", "NAME.c",
+ * "ground.amplitude") that wc_model_set() overrides. */
+#ifndef WC_MODEL_H
+#define WC_MODEL_H
+
+#include <stddef.h>
+
+#include "error.h"
+
+#define WC_GROUND ((size_t) -1) /* link end / observable denominator: ground */
+#define WC_NONE ((size_t) -2)   /* lookup failed */
+
+#define WC_MODEL_MAX_MASSES 1000    /* more masses than this: input error */
+#define WC_MODEL_MAX_LINKS 10000    /* more links than this: input error */
+#define WC_MODEL_MAX_BYTES (1 << 22)  /* largest model file read (4 MiB) */
+#define WC_MODEL_MAX_INCLUDE 16     /* deepest include nesting */
+
+typedef struct {
+    char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */
+    double m;     /* mass, kg (> 0) */
+    wc_pos_t pos; /* where it was defined */
+} wc_mass_t;
+
+typedef struct {
+    char *name;   /* unique among links */
+    size_t a;     /* first end: mass index */
+    size_t b;     /* second end: mass index or WC_GROUND */
+    double k;     /* stiffness, N/m (>= 0) */
+    double c;     /* viscous damping, N s/m (>= 0) */
+    wc_pos_t pos; /* where it was defined */
+} wc_link_t;
+
+typedef struct {
+    char *name;   /* unique among observables and masses */
+    size_t num;   /* numerator: mass index */
+    size_t den;   /* denominator: mass index or WC_GROUND */
+    wc_pos_t pos;
+} wc_observable_t;
+
+typedef struct {
+    size_t n_mass, n_link, n_obs;
+    wc_mass_t *mass;        /* n_mass masses, in model order */
+    wc_link_t *link;        /* n_link links */
+    wc_observable_t *obs;   /* n_obs observables (complex ratios num/den) */
+    double y0;              /* ground displacement amplitude, m (default 1) */
+    char **files;           /* every file read, owned; wc_pos_t.file points here */
+    size_t n_files;
+} wc_model_t;
+
+/* Loads the model in file path (and its includes) into a new model *out.
+ * Validates names, values, references and that every mass has a stiffness
+ * path to ground.  Returns WC_OK, WC_EINPUT (message "FILE:LINE:COL: ...")
+ * or WC_EFAIL (out of memory).  On failure *out is NULL. */
+int wc_model_load(const char *path, wc_model_t **out);
+
+/* As wc_model_load, from an in-memory YAML text; name is used in messages
+ * and includes are resolved relative to its directory. */
+int wc_model_load_string(const char *name, const char *text, size_t len,
+                         wc_model_t **out);
+
+/* Frees a model; NULL is a no-op. */
+void wc_model_free(wc_model_t *model);
+
+/* Looks up the value at path ("head.m", "cushion.k", "ground.amplitude").
+ * On success *value points into the model.  Returns WC_OK or WC_EINPUT
+ * ("unknown path"). */
+int wc_model_param(wc_model_t *model, const char *path, double **value);
+
+/* Sets path to value after checking it (m > 0, k, c >= 0, amplitude != 0,
+ * all finite).  Does not re-check connectivity: call wc_model_check().
+ * Returns WC_OK or WC_EINPUT. */
+int wc_model_set(wc_model_t *model, const char *path, double value);
+
+/* Applies an assignment "PATH=VALUE" (as given to --set) and re-checks the
+ * model.  Returns WC_OK or WC_EINPUT (message names the assignment). */
+int wc_model_assign(wc_model_t *model, const char *assignment);
+
+/* Checks that every mass reaches ground through links with k > 0 (else K is
+ * singular).  Returns WC_OK or WC_EINPUT naming the first such mass. */
+int wc_model_check(const wc_model_t *model);
+
+/* Index of the mass called name, or WC_GROUND for "ground", or WC_NONE. */
+size_t wc_model_find_mass(const wc_model_t *model, const char *name);
+
+/* Index of the observable called name, or WC_NONE. */
+size_t wc_model_find_observable(const wc_model_t *model, const char *name);
+
+/* Parses a whole string as a finite double. Returns 0 on success, -1 if
+ * text is empty, has trailing characters, overflows or is NaN/Inf. */
+int wc_parse_double(const char *text, double *value);
+
+#endif

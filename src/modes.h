@@ -1,0 +1,66 @@
+/* modes.h: undamped normal modes and damped complex modes of a system.
+ *
+ * Undamped: K u = w^2 M u (gsl_eigen_gensymmv), frequencies ascending, shapes
+ * mass-normalised (u^T M u = 1) with their largest component positive.
+ * Damped: eigenvalues lambda of the 2n state matrix
+ *   A = [0 I; -M^-1 K  -M^-1 C]   (gsl_eigen_nonsymmv)
+ * sorted by |lambda|, each pair then refined by Newton's method on the
+ * quadratic eigenproblem (l^2 M + l C + K) x = 0 to machine precision; for
+ * each, natural frequency |lambda|/2pi, damping ratio -Re(lambda)/|lambda|;
+ * a real lambda is an over-damped pole. */
+#ifndef WC_MODES_H
+#define WC_MODES_H
+
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_permutation.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_vector.h>
+
+#include "assemble.h"
+
+typedef struct {
+    size_t n;                   /* degrees of freedom */
+    gsl_vector *freq_hz;        /* n undamped natural frequencies, Hz */
+    gsl_matrix *U;              /* n x n mode shapes (columns), kg^-1/2 */
+    gsl_vector_complex *lambda; /* 2n state-space eigenvalues, 1/s */
+    gsl_matrix_complex *V;      /* 2n x 2n eigenvectors (columns): [x; l x] */
+    /* workspace */
+    gsl_matrix *A, *B, *S;
+    gsl_matrix_complex *J;      /* (n+1)^2 Newton matrix */
+    gsl_vector_complex *r, *d;  /* n+1 */
+    gsl_permutation *perm;      /* n+1 */
+    gsl_eigen_gensymmv_workspace *gw;
+    gsl_eigen_nonsymmv_workspace *nw;
+} wc_modes_t;
+
+/* One damped mode as reported: a conjugate pair counts once. */
+typedef struct {
+    double natural_hz; /* |lambda| / 2 pi, Hz */
+    double zeta;       /* damping ratio -Re(lambda)/|lambda| (1 for real poles) */
+    double damped_hz;  /* |Im(lambda)| / 2 pi, Hz (0 for real poles) */
+    double re, im;     /* lambda, 1/s (im >= 0) */
+    int underdamped;   /* 1: complex pair, 0: real (over-damped) pole */
+} wc_damped_mode_t;
+
+/* Allocates mode storage and workspaces for n degrees of freedom. Returns
+ * WC_OK or WC_EFAIL; on failure *out is NULL. */
+int wc_modes_alloc(size_t n, wc_modes_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_modes_free(wc_modes_t *w);
+
+/* Computes freq_hz and U for sys. Returns WC_OK or WC_EFAIL (eigensolver
+ * failure, or a non-positive eigenvalue: K not positive definite). */
+int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys);
+
+/* Computes lambda and V for sys (refined; see above). M must be diagonal.
+ * Returns WC_OK or WC_EFAIL. */
+int wc_modes_damped(wc_modes_t *w, const wc_system_t *sys);
+
+/* Summarises w->lambda (after wc_modes_damped) into out[], which must have
+ * room for 2n entries; *count receives the number written (real poles plus
+ * one per conjugate pair), in order of natural frequency. */
+void wc_modes_damped_summary(const wc_modes_t *w, wc_damped_mode_t *out,
+                             size_t *count);
+
+#endif

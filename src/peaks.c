@@ -1,0 +1,125 @@
+/* peaks.c: peak search.  A grid scan finds the largest |T| of each series;
+ * Brent's parabolic/golden-section minimiser (Brent, Algorithms for
+ * Minimization without Derivatives, 1973, ch. 5; gsl_min) refines it in the
+ * interval between the neighbouring grid points. */
+#include "peaks.h"
+
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+#include <stdlib.h>
+
+#include "error.h"
+
+size_t wc_peaks_count(const wc_model_t *model)
+{
+    return model->n_mass + model->n_obs;
+}
+
+double wc_series_value(const wc_model_t *model, size_t s,
+                       const gsl_vector_complex *Y, double *phase_deg)
+{
+    gsl_complex z = s < model->n_mass
+                        ? gsl_vector_complex_get(Y, s)
+                        : wc_frf_observable(&model->obs[s - model->n_mass], Y);
+    if (phase_deg)
+        *phase_deg = wc_phase_deg(z);
+    return gsl_complex_abs(z);
+}
+
+typedef struct {
+    wc_frf_t *frf;
+    const wc_model_t *model;
+    size_t series;
+    gsl_vector_complex *Y;
+    int status;
+} objective_t;
+
+static double neg_mag(double f, void *params)
+{
+    objective_t *o = params;
+    int status = wc_frf_eval(o->frf, f, o->Y);
+    if (status) {
+        o->status = status;
+        return GSL_NAN;
+    }
+    return -wc_series_value(o->model, o->series, o->Y, NULL);
+}
+
+/* Refines the maximum of series s near grid index i (interior). */
+static int refine(objective_t *o, gsl_min_fminimizer *mz, const wc_grid_t *g,
+                  size_t i, const double *mag, wc_peak_t *pk)
+{
+    gsl_function F = {neg_mag, o};
+    double a = g->f[i - 1], b = g->f[i + 1], x = g->f[i];
+    int status;
+    if (!(mag[i] > mag[i - 1] && mag[i] > mag[i + 1]))
+        return WC_OK; /* flat top: keep the grid point */
+    status = gsl_min_fminimizer_set_with_values(mz, &F, x, -mag[i], a,
+                                                -mag[i - 1], b, -mag[i + 1]);
+    if (status)
+        return wc_error(WC_EFAIL, "peak refinement failed: %s",
+                        gsl_strerror(status));
+    for (int iter = 0; iter < 200; iter++) {
+        status = gsl_min_fminimizer_iterate(mz);
+        if (o->status)
+            return o->status;
+        if (status)
+            return wc_error(WC_EFAIL, "peak refinement failed: %s",
+                            gsl_strerror(status));
+        a = gsl_min_fminimizer_x_lower(mz);
+        b = gsl_min_fminimizer_x_upper(mz);
+        if (gsl_min_test_interval(a, b, 0.0, 1e-10) == GSL_SUCCESS)
+            break;
+    }
+    x = gsl_min_fminimizer_x_minimum(mz);
+    double best = -gsl_min_fminimizer_f_minimum(mz);
+    if (best > pk->peak) {
+        pk->peak = best;
+        pk->freq_hz = x;
+    }
+    return WC_OK;
+}
+
+int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
+                  const wc_grid_t *grid, wc_peak_t *out)
+{
+    size_t ns = wc_peaks_count(model), n = grid->n;
+    double *mag = malloc(ns * n * sizeof *mag);
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(model->n_mass);
+    gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    objective_t o = {frf, model, 0, Y, WC_OK};
+    int status = WC_OK;
+    if (!mag || !Y || !mz) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t k = 0; k < n; k++) {
+        if ((status = wc_frf_eval(frf, grid->f[k], Y)))
+            goto cleanup;
+        for (size_t s = 0; s < ns; s++)
+            mag[s * n + k] = wc_series_value(model, s, Y, NULL);
+    }
+    for (size_t s = 0; s < ns; s++) {
+        const double *m = mag + s * n;
+        size_t best = 0;
+        for (size_t k = 1; k < n; k++)
+            if (m[k] > m[best])
+                best = k;
+        out[s].peak = m[best];
+        out[s].freq_hz = grid->f[best];
+        out[s].edge = (best == 0 || best == n - 1);
+        o.series = s;
+        if (!out[s].edge && (status = refine(&o, mz, grid, best, m, &out[s])))
+            goto cleanup;
+        if ((status = wc_frf_eval(frf, out[s].freq_hz, Y)))
+            goto cleanup;
+        out[s].peak = wc_series_value(model, s, Y, &out[s].phase_deg);
+    }
+cleanup:
+    free(mag);
+    gsl_vector_complex_free(Y);
+    if (mz)
+        gsl_min_fminimizer_free(mz);
+    return status;
+}

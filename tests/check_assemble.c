@@ -1,0 +1,88 @@
+/* check_assemble.c: M, C, K and ground forcing from a model. */
+#include <check.h>
+
+#include "assemble.h"
+#include "suites.h"
+#include "testutil.h"
+
+START_TEST(test_two_mass_chain)
+{
+    wc_model_t *m = tu_model("masses: [{name: a, m: 2}, {name: b, m: 3}]\n"
+                             "links:\n"
+                             "  - {name: g, between: [a, ground], k: 100, c: 4}\n"
+                             "  - {name: ab, between: [b, a], k: 30, c: 5}\n");
+    wc_system_t *s = tu_system(m);
+    const double K[2][2] = {{130, -30}, {-30, 30}};
+    const double C[2][2] = {{9, -5}, {-5, 5}};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            ck_assert_double_eq(gsl_matrix_get(s->K, i, j), K[i][j]);
+            ck_assert_double_eq(gsl_matrix_get(s->C, i, j), C[i][j]);
+            ck_assert_double_eq(gsl_matrix_get(s->M, i, j),
+                                i == j ? (i ? 3 : 2) : 0);
+        }
+    ck_assert_double_eq(gsl_vector_get(s->kg, 0), 100);
+    ck_assert_double_eq(gsl_vector_get(s->kg, 1), 0);
+    ck_assert_double_eq(gsl_vector_get(s->cg, 0), 4);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+/* A rigid translation stretches only the links to ground: K 1 = kg and
+ * C 1 = cg; K and C are symmetric. */
+START_TEST(test_foam_invariants)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_system_t *s = tu_system(m);
+    double total = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        double krow = 0, crow = 0;
+        for (size_t j = 0; j < s->n; j++) {
+            krow += gsl_matrix_get(s->K, i, j);
+            crow += gsl_matrix_get(s->C, i, j);
+            ck_assert_double_eq(gsl_matrix_get(s->K, i, j),
+                                gsl_matrix_get(s->K, j, i));
+            ck_assert_double_eq(gsl_matrix_get(s->C, i, j),
+                                gsl_matrix_get(s->C, j, i));
+            if (i != j)
+                ck_assert_double_eq(gsl_matrix_get(s->M, i, j), 0);
+        }
+        ck_assert_double_eq_tol(krow, gsl_vector_get(s->kg, i), 1e-9);
+        ck_assert_double_eq_tol(crow, gsl_vector_get(s->cg, i), 1e-9);
+        total += gsl_matrix_get(s->M, i, i);
+    }
+    ck_assert_double_eq_tol(total, 100.43, 1e-12);
+    size_t ft = wc_model_find_mass(m, "front_tire");
+    size_t rt = wc_model_find_mass(m, "rear_tire");
+    ck_assert_double_eq(gsl_vector_get(s->kg, ft), 60000);
+    ck_assert_double_eq(gsl_vector_get(s->kg, rt), 6000);
+    ck_assert_double_eq(gsl_vector_get(s->cg, ft), 500);
+    /* refill after a change, without reallocating */
+    ck_assert_int_eq(wc_model_assign(m, "cushion.k=1000"), WC_OK);
+    wc_system_fill(s, m);
+    size_t seat = wc_model_find_mass(m, "seat");
+    size_t frame = wc_model_find_mass(m, "frame");
+    ck_assert_double_eq(gsl_matrix_get(s->K, seat, frame), -1000);
+    ck_assert_double_eq(gsl_matrix_get(s->K, seat, seat), 25500 + 1000);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_free_null)
+{
+    wc_system_free(NULL);
+}
+END_TEST
+
+Suite *assemble_suite(void)
+{
+    Suite *s = suite_create("assemble");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, test_two_mass_chain);
+    tcase_add_test(tc, test_foam_invariants);
+    tcase_add_test(tc, test_free_null);
+    suite_add_tcase(s, tc);
+    return s;
+}

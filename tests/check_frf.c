@@ -1,0 +1,199 @@
+/* check_frf.c: transmissibility against closed forms; modal = direct. */
+#include <check.h>
+#include <complex.h>
+#include <gsl/gsl_complex_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "frf.h"
+#include "suites.h"
+#include "testutil.h"
+
+static const double freqs[] = {0.01, 0.5, 1.0, 3.1830988618379, 3.3, 7.5,
+                               15, 40, 250};
+#define NF (sizeof freqs / sizeof freqs[0])
+
+static gsl_complex gz(double complex z)
+{
+    return gsl_complex_rect(creal(z), cimag(z));
+}
+
+static double phase_deg_c(double complex z)
+{
+    double d = carg(z) * 180 / M_PI;
+    return d <= -180 ? d + 360 : d;
+}
+
+/* One mass on a spring and damper to ground:
+ * T = (k + i w c) / (k - m w^2 + i w c). */
+START_TEST(test_one_mass_closed_form)
+{
+    const double mass = 2, k = 800, c = 16;
+    wc_model_t *m = tu_model("masses: [{name: a, m: 2}]\n"
+                             "links: [{name: s, between: [a, ground], k: 800, c: 16}]\n");
+    wc_system_t *s = tu_system(m);
+    const wc_frf_type *types[] = {wc_frf_direct, wc_frf_modal};
+    const double tol[] = {1e-12, 1e-12};
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(1);
+    for (int t = 0; t < 2; t++) {
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(types[t], s, &f), WC_OK);
+        for (size_t i = 0; i < NF; i++) {
+            double w = 2 * M_PI * freqs[i];
+            double complex T = (k + I * w * c) / (k - mass * w * w + I * w * c);
+            ck_assert_int_eq(wc_frf_eval(f, freqs[i], Y), WC_OK);
+            gsl_complex y = gsl_vector_complex_get(Y, 0);
+            ck_assert_msg(tu_crel(y, gz(T)) < tol[t], "%s at %g Hz: rel %g",
+                          types[t]->name, freqs[i], tu_crel(y, gz(T)));
+            ck_assert_double_eq_tol(gsl_complex_abs(y), cabs(T),
+                                    tol[t] * cabs(T));
+            ck_assert_double_eq_tol(wc_phase_deg(y), phase_deg_c(T), 1e-9);
+        }
+        wc_frf_free(f);
+    }
+    gsl_vector_complex_free(Y);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+/* ground -(k1, c1)- a -(k2, c2)- b, by Cramer's rule:
+ * Y1 = z1 (z2 - m2 w^2) / D, Y2 = z1 z2 / D,
+ * D = (z1 + z2 - m1 w^2)(z2 - m2 w^2) - z2^2, z = k + i w c. */
+START_TEST(test_two_mass_closed_form)
+{
+    const double m1 = 3, m2 = 1.5, k1 = 2000, c1 = 30, k2 = 500, c2 = 5;
+    wc_model_t *m = tu_model("masses: [{name: a, m: 3}, {name: b, m: 1.5}]\n"
+                             "links:\n"
+                             "  - {name: g, between: [a, ground], k: 2000, c: 30}\n"
+                             "  - {name: ab, between: [a, b], k: 500, c: 5}\n"
+                             "observables: {ba: {num: b, den: a}}\n");
+    wc_system_t *s = tu_system(m);
+    const wc_frf_type *types[] = {wc_frf_direct, wc_frf_modal};
+    /* modal: Y2 ~ w^-4 at 250 Hz is a sum of terms ~ w^-1 that cancel */
+    const double tol[] = {1e-12, 1e-11};
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(2);
+    for (int t = 0; t < 2; t++) {
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(types[t], s, &f), WC_OK);
+        for (size_t i = 0; i < NF; i++) {
+            double w = 2 * M_PI * freqs[i];
+            double complex z1 = k1 + I * w * c1, z2 = k2 + I * w * c2;
+            double complex D =
+                (z1 + z2 - m1 * w * w) * (z2 - m2 * w * w) - z2 * z2;
+            double complex T1 = z1 * (z2 - m2 * w * w) / D, T2 = z1 * z2 / D;
+            ck_assert_int_eq(wc_frf_eval(f, freqs[i], Y), WC_OK);
+            gsl_complex y1 = gsl_vector_complex_get(Y, 0);
+            gsl_complex y2 = gsl_vector_complex_get(Y, 1);
+            ck_assert_msg(tu_crel(y1, gz(T1)) < tol[t], "%s Y1 at %g Hz: %g",
+                          types[t]->name, freqs[i], tu_crel(y1, gz(T1)));
+            ck_assert_msg(tu_crel(y2, gz(T2)) < tol[t], "%s Y2 at %g Hz: %g",
+                          types[t]->name, freqs[i], tu_crel(y2, gz(T2)));
+            ck_assert_double_eq_tol(wc_phase_deg(y2), phase_deg_c(T2), 1e-9);
+            gsl_complex ba = wc_frf_observable(&m->obs[0], Y);
+            ck_assert(tu_crel(ba, gz(z2 / (z2 - m2 * w * w))) < tol[t]);
+        }
+        wc_frf_free(f);
+    }
+    gsl_vector_complex_free(Y);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Modal superposition over the complex modes equals the direct solve to
+ * 1e-9 relative for every mass and observable of the 11-DOF model, over
+ * the paper's range and far outside it, and after a parameter change. */
+START_TEST(test_foam_modal_equals_direct)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *d = NULL, *mo = NULL;
+    gsl_vector_complex *Yd = gsl_vector_complex_alloc(s->n);
+    gsl_vector_complex *Ym = gsl_vector_complex_alloc(s->n);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &d), WC_OK);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_modal, s, &mo), WC_OK);
+    for (int pass = 0; pass < 2; pass++) {
+        double worst = 0;
+        for (int i = 0; i <= 3000; i++) {
+            double f = 0.01 * pow(10.0, 4.0 * i / 3000.0); /* 0.01-100 Hz */
+            ck_assert_int_eq(wc_frf_eval(d, f, Yd), WC_OK);
+            ck_assert_int_eq(wc_frf_eval(mo, f, Ym), WC_OK);
+            for (size_t k = 0; k < s->n; k++) {
+                double r = tu_crel(gsl_vector_complex_get(Ym, k),
+                                   gsl_vector_complex_get(Yd, k));
+                worst = r > worst ? r : worst;
+            }
+            double r = tu_crel(wc_frf_observable(&m->obs[0], Ym),
+                               wc_frf_observable(&m->obs[0], Yd));
+            worst = r > worst ? r : worst;
+        }
+        ck_assert_msg(worst < 1e-9, "pass %d: worst relative difference %g",
+                      pass, worst);
+        fprintf(stderr, "frf: modal vs direct, pass %d: worst %.3g\n", pass,
+                worst);
+        /* change the cushion and the occupant, refill, re-initialise */
+        ck_assert_int_eq(wc_model_assign(m, "cushion.k=2e4"), WC_OK);
+        ck_assert_int_eq(wc_model_assign(m, "cushion.c=5000"), WC_OK);
+        ck_assert_int_eq(wc_model_assign(m, "pelvis.m=40"), WC_OK);
+        wc_system_fill(s, m);
+        ck_assert_int_eq(wc_frf_update(d), WC_OK);
+        ck_assert_int_eq(wc_frf_update(mo), WC_OK);
+    }
+    gsl_vector_complex_free(Yd);
+    gsl_vector_complex_free(Ym);
+    wc_frf_free(d);
+    wc_frf_free(mo);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Far below every resonance the whole model follows the ground. */
+START_TEST(test_static_limit)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *d = NULL;
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(s->n);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &d), WC_OK);
+    ck_assert_int_eq(wc_frf_eval(d, 1e-6, Y), WC_OK);
+    for (size_t k = 0; k < s->n; k++)
+        ck_assert(tu_crel(gsl_vector_complex_get(Y, k), GSL_COMPLEX_ONE) < 1e-9);
+    ck_assert_int_eq(wc_frf_eval(d, 0, Y), WC_EINPUT);
+    ck_assert_int_eq(wc_frf_eval(d, -1, Y), WC_EINPUT);
+    gsl_vector_complex_free(Y);
+    wc_frf_free(d);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_lookup_and_phase)
+{
+    ck_assert_ptr_eq(wc_frf_lookup("direct"), wc_frf_direct);
+    ck_assert_ptr_eq(wc_frf_lookup("modal"), wc_frf_modal);
+    ck_assert_ptr_null(wc_frf_lookup("Direct"));
+    ck_assert_str_eq(wc_frf_types[0]->name, "direct");
+    ck_assert_ptr_null(wc_frf_types[2]);
+    /* phase is in (-180, 180]: -180 maps to +180 */
+    ck_assert_double_eq(wc_phase_deg(gsl_complex_rect(-1, -0.0)), 180);
+    ck_assert_double_eq(wc_phase_deg(gsl_complex_rect(-1, 0.0)), 180);
+    ck_assert_double_eq_tol(wc_phase_deg(gsl_complex_rect(0, -1)), -90, 1e-12);
+    wc_frf_free(NULL);
+}
+END_TEST
+
+Suite *frf_suite(void)
+{
+    Suite *s = suite_create("frf");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, test_one_mass_closed_form);
+    tcase_add_test(tc, test_two_mass_closed_form);
+    tcase_add_test(tc, test_foam_modal_equals_direct);
+    tcase_add_test(tc, test_static_limit);
+    tcase_add_test(tc, test_lookup_and_phase);
+    suite_add_tcase(s, tc);
+    return s;
+}

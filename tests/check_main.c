@@ -1,0 +1,22 @@
+/* check_main.c: the one runner for every module's Check suite. */
+#include <gsl/gsl_errno.h>
+#include <stdlib.h>
+
+#include "suites.h"
+
+int main(void)
+{
+    int failed;
+    gsl_set_error_handler_off();
+    SRunner *sr = srunner_create(model_suite());
+    srunner_add_suite(sr, assemble_suite());
+    srunner_add_suite(sr, modes_suite());
+    srunner_add_suite(sr, frf_suite());
+    srunner_add_suite(sr, peaks_suite());
+    srunner_add_suite(sr, grid_suite());
+    srunner_add_suite(sr, paper_suite());
+    srunner_run_all(sr, CK_NORMAL);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,237 @@
+/* check_model.c: YAML loading, composition, paths and input errors. */
+#include <check.h>
+#include <math.h>
+#include <string.h>
+
+#include "error.h"
+#include "model.h"
+#include "suites.h"
+#include "testutil.h"
+
+static const char *const foam_masses[] = {
+    "head",   "back", "torso", "thorax",     "diaphragm", "abdomen",
+    "pelvis", "seat", "frame", "front_tire", "rear_tire"};
+static const double foam_m[] = {5.5,  6.94, 33.33, 1.38, 0.46, 6.02,
+                                27.7, 1.5,  15,    1.0,  1.6};
+
+START_TEST(test_foam_composes)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    ck_assert_uint_eq(m->n_mass, 11);
+    ck_assert_uint_eq(m->n_link, 13);
+    for (size_t i = 0; i < 11; i++) {
+        ck_assert_str_eq(m->mass[i].name, foam_masses[i]);
+        ck_assert_double_eq(m->mass[i].m, foam_m[i]);
+    }
+    ck_assert_uint_eq(m->n_obs, 1);
+    ck_assert_str_eq(m->obs[0].name, "seat_transmissibility");
+    ck_assert_uint_eq(m->obs[0].num, wc_model_find_mass(m, "seat"));
+    ck_assert_uint_eq(m->obs[0].den, wc_model_find_mass(m, "frame"));
+    ck_assert_double_eq(m->y0, 0.005);
+    /* positions point into the included files */
+    ck_assert_ptr_nonnull(strstr(m->mass[0].pos.file, "occupant/patil.yaml"));
+    ck_assert_ptr_nonnull(strstr(m->mass[7].pos.file, "wheelchair/manual.yaml"));
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_paths)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    double *v;
+    ck_assert_int_eq(wc_model_param(m, "cushion.k", &v), WC_OK);
+    ck_assert_double_eq(*v, 183200);
+    ck_assert_int_eq(wc_model_param(m, "cushion.c", &v), WC_OK);
+    ck_assert_double_eq(*v, 1689);
+    ck_assert_int_eq(wc_model_param(m, "pelvis.m", &v), WC_OK);
+    ck_assert_double_eq(*v, 27.7);
+    ck_assert_int_eq(wc_model_param(m, "pelvis_seat.k", &v), WC_OK);
+    ck_assert_double_eq(*v, 25500);
+    ck_assert_int_eq(wc_model_param(m, "ground.amplitude", &v), WC_OK);
+    ck_assert_double_eq(*v, 0.005);
+    ck_assert_int_eq(wc_model_param(m, "cushion.m", &v), WC_EINPUT);
+    ck_assert_int_eq(wc_model_param(m, "pelvis.k", &v), WC_EINPUT);
+    ck_assert_int_eq(wc_model_param(m, "nothing.k", &v), WC_EINPUT);
+    ck_assert_int_eq(wc_model_param(m, "cushion", &v), WC_EINPUT);
+    ck_assert_int_eq(wc_model_param(m, ".k", &v), WC_EINPUT);
+
+    ck_assert_int_eq(wc_model_assign(m, "cushion.k=2e5"), WC_OK);
+    ck_assert_int_eq(wc_model_param(m, "cushion.k", &v), WC_OK);
+    ck_assert_double_eq(*v, 2e5);
+    ck_assert_int_eq(wc_model_assign(m, "head.m=6"), WC_OK);
+    ck_assert_double_eq(m->mass[0].m, 6);
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_assign_errors)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    struct {
+        const char *arg, *msg;
+    } cases[] = {
+        {"foo.k=1", "--set foo.k=1: unknown path 'foo.k'"},
+        {"cushion.k=abc", "--set cushion.k=abc: value 'abc' is not a finite"},
+        {"cushion.k=", "--set cushion.k=: value '' is not a finite"},
+        {"cushion.k=nan", "not a finite number"},
+        {"cushion.k=1e999", "not a finite number"},
+        {"cushion.k=-1", "--set cushion.k=-1: cushion.k must be >= 0, got -1"},
+        {"cushion.c=-0.5", "cushion.c must be >= 0"},
+        {"head.m=0", "--set head.m=0: head.m must be > 0, got 0"},
+        {"ground.amplitude=0", "must not be 0"},
+        {"cushion.k", "--set cushion.k: expected PATH=VALUE"},
+        {"=5", "expected PATH=VALUE"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        ck_assert_int_eq(wc_model_assign(m, cases[i].arg), WC_EINPUT);
+        ck_assert_msg(strstr(wc_error_message(), cases[i].msg),
+                      "for %s: got '%s'", cases[i].arg, wc_error_message());
+    }
+    /* values are unchanged by failed assignments */
+    double *v;
+    ck_assert_int_eq(wc_model_param(m, "cushion.k", &v), WC_OK);
+    ck_assert_double_eq(*v, 183200);
+    /* cutting every stiffness path to ground makes K singular */
+    ck_assert_int_eq(wc_model_assign(m, "front_tire_ground.k=0"), WC_OK);
+    ck_assert_int_eq(wc_model_assign(m, "rear_tire_ground.k=0"), WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "has no path of links with k > 0 "
+                                             "to ground"),
+                  "got '%s'", wc_error_message());
+    wc_model_free(m);
+}
+END_TEST
+
+/* Each bad model: the start of the expected message after "bad.yaml:". */
+static const struct {
+    const char *yaml, *msg;
+} bad[] = {
+    {"masses: [{name: a, m: 1}\n", "bad.yaml:2:1: did not find expected"},
+    {"", "bad.yaml: empty model file"},
+    {"- 1\n", "bad.yaml:1:1: a model must be a mapping, got a list"},
+    {"masses: [{name: a, m: 1}]\nlinkz: []\n",
+     "bad.yaml:2:1: unknown key 'linkz' in model"},
+    {"masses: [{name: a, m: 1, q: 2}]\n",
+     "bad.yaml:1:26: unknown key 'q' in mass"},
+    {"masses: [{m: 1}]\n", "bad.yaml:1:10: mass has no 'name'"},
+    {"masses: [{name: a}]\n", "bad.yaml:1:10: mass has no 'm'"},
+    {"masses: [{name: a, m: 1}, {name: a, m: 2}]\n",
+     "bad.yaml:1:34: duplicate mass name 'a' (first defined at bad.yaml:1:10)"},
+    {"masses: [{name: a, m: 0}]\n", "bad.yaml:1:23: m must be > 0, got 0"},
+    {"masses: [{name: a, m: -3}]\n", "bad.yaml:1:23: m must be > 0, got -3"},
+    {"masses: [{name: a, m: .nan}]\n",
+     "bad.yaml:1:23: m must be a finite number, got '.nan'"},
+    {"masses: [{name: a, m: nan}]\n", "m must be a finite number, got 'nan'"},
+    {"masses: [{name: a, m: 1e999}]\n", "m must be a finite number, got '1e999'"},
+    {"masses: [{name: a, m: heavy}]\n", "m must be a finite number, got 'heavy'"},
+    {"masses: [{name: a, m: [1]}]\n", "bad.yaml:1:23: m must be a scalar, got a list"},
+    {"masses: [{name: 'a.b', m: 1}]\n", "bad.yaml:1:17: invalid mass name 'a.b'"},
+    {"masses: [{name: ground, m: 1}]\n", "'ground' is reserved"},
+    {"masses: {a: 1}\n", "bad.yaml:1:9: masses must be a list, got a mapping"},
+    {"masses: [{name: a, m: 1, m: 2}]\n", "bad.yaml:1:26: duplicate key 'm' in mass"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, b], k: 1}]\n",
+     "bad.yaml:2:32: link 'l' joins unknown mass 'b'"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: -1}]\n",
+     "bad.yaml:2:44: k must be >= 0, got -1"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: 1, c: -2}]\n",
+     "bad.yaml:2:50: c must be >= 0, got -2"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: .inf}]\n",
+     "k must be a finite number, got '.inf'"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a], k: 1}]\n",
+     "bad.yaml:2:28: between must list exactly two ends"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, a], k: 1}]\n",
+     "joins 'a' to itself"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground]}]\n",
+     "bad.yaml:2:9: link has neither 'k' nor 'c'"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: 1},"
+     " {name: l, between: [a, ground], k: 2}]\n",
+     "bad.yaml:2:55: duplicate link name 'l'"},
+    {"masses: [{name: a, m: 1}, {name: b, m: 1}]\n"
+     "links: [{name: l, between: [a, ground], k: 1}, {name: l2, between: [b, ground], c: 1}]\n",
+     "bad.yaml:1:27: mass 'b' has no path of links with k > 0 to ground"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: 1}]\n"
+     "observables: {t: {num: z}}\n",
+     "bad.yaml:3:24: observable 't' refers to unknown mass 'z'"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: 1}]\n"
+     "observables: {a: {num: a}}\n",
+     "bad.yaml:3:15: observable 'a' has the name of a mass"},
+    {"masses: [{name: a, m: 1}]\nlinks: [{name: l, between: [a, ground], k: 1}]\n"
+     "observables: {t: {den: a}}\n",
+     "bad.yaml:3:15: observable has no 'num'"},
+    {"masses: []\n", "bad.yaml: model has no masses"},
+    {"include: nothere.yaml\n", "bad.yaml:1:10: include: nothere.yaml: cannot open"},
+    {"ground: {amplitude: 0}\n", "bad.yaml:1:21: amplitude must not be 0"},
+    {"masses: [{name: a, m: 1}]\n---\nmasses: []\n",
+     "bad.yaml:3:1: more than one YAML document"},
+    {"a: &x [1]\nb: *y\n", "bad.yaml:2:4: found undefined alias"},
+};
+
+START_TEST(test_bad_models)
+{
+    char msg[1024];
+    int status = tu_model_error(bad[_i].yaml, msg, sizeof msg);
+    ck_assert_int_eq(status, WC_EINPUT);
+    ck_assert_msg(strncmp(msg, bad[_i].msg, strlen(bad[_i].msg)) == 0 ||
+                      (strncmp(bad[_i].msg, "bad.yaml", 8) != 0 &&
+                       strstr(msg, bad[_i].msg)),
+                  "case %d: expected '%s', got '%s'", _i, bad[_i].msg, msg);
+}
+END_TEST
+
+START_TEST(test_missing_file)
+{
+    wc_model_t *m = NULL;
+    ck_assert_int_eq(wc_model_load("/nonexistent/x.yaml", &m), WC_EINPUT);
+    ck_assert_ptr_null(m);
+    ck_assert_str_eq(wc_error_message(),
+                     "/nonexistent/x.yaml: cannot open: No such file or directory");
+    ck_assert_int_eq(wc_model_load(tu_path("params"), &m), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "params: is a directory"));
+}
+END_TEST
+
+START_TEST(test_defaults)
+{
+    wc_model_t *m = tu_model("masses: [{name: a, m: 2}]\n"
+                             "links: [{name: s, between: [ground, a], k: 10}]\n"
+                             "observables: {t: {num: a}}\n");
+    ck_assert_double_eq(m->y0, 1.0);
+    ck_assert_uint_eq(m->link[0].a, 0); /* ground is stored as the second end */
+    ck_assert_uint_eq(m->link[0].b, WC_GROUND);
+    ck_assert_double_eq(m->link[0].c, 0);
+    ck_assert_uint_eq(m->obs[0].den, WC_GROUND);
+    ck_assert_uint_eq(wc_model_find_observable(m, "t"), 0);
+    ck_assert_uint_eq(wc_model_find_observable(m, "u"), WC_NONE);
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_parse_double)
+{
+    double v;
+    ck_assert_int_eq(wc_parse_double("1.5e3", &v), 0);
+    ck_assert_double_eq(v, 1500);
+    ck_assert_int_eq(wc_parse_double(" 2 ", &v), 0);
+    ck_assert_int_eq(wc_parse_double("", &v), -1);
+    ck_assert_int_eq(wc_parse_double("1x", &v), -1);
+    ck_assert_int_eq(wc_parse_double("inf", &v), -1);
+    ck_assert_int_eq(wc_parse_double("-nan", &v), -1);
+    ck_assert_int_eq(wc_parse_double("1e999", &v), -1);
+    ck_assert_int_eq(wc_parse_double("1e-400", &v), 0); /* underflow is 0 */
+    ck_assert_double_eq(v, 0);
+}
+END_TEST
+
+Suite *model_suite(void)
+{
+    Suite *s = suite_create("model");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, test_foam_composes);
+    tcase_add_test(tc, test_paths);
+    tcase_add_test(tc, test_assign_errors);
+    tcase_add_loop_test(tc, test_bad_models, 0, sizeof bad / sizeof bad[0]);
+    tcase_add_test(tc, test_missing_file);
+    tcase_add_test(tc, test_defaults);
+    tcase_add_test(tc, test_parse_double);
+    suite_add_tcase(s, tc);
+    return s;
+}

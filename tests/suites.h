@@ -1,0 +1,15 @@
+/* suites.h: one Check suite per module, run by check_main.c. */
+#ifndef WC_SUITES_H
+#define WC_SUITES_H
+
+#include <check.h>
+
+Suite *model_suite(void);
+Suite *assemble_suite(void);
+Suite *modes_suite(void);
+Suite *frf_suite(void);
+Suite *peaks_suite(void);
+Suite *grid_suite(void);
+Suite *paper_suite(void);
+
+#endif

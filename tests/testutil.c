@@ -1,0 +1,89 @@
+/* testutil.c: helpers shared by the unit tests. */
+#include "testutil.h"
+
+#include <check.h>
+#include <gsl/gsl_complex_math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "error.h"
+
+wc_model_t *tu_model(const char *yaml)
+{
+    wc_model_t *m = NULL;
+    int status = wc_model_load_string("test.yaml", yaml, strlen(yaml), &m);
+    ck_assert_msg(status == WC_OK, "model did not load: %s",
+                  wc_error_message());
+    return m;
+}
+
+wc_model_t *tu_model_file(const char *relpath)
+{
+    wc_model_t *m = NULL;
+    int status = wc_model_load(tu_path(relpath), &m);
+    ck_assert_msg(status == WC_OK, "%s did not load: %s", relpath,
+                  wc_error_message());
+    return m;
+}
+
+int tu_model_error(const char *yaml, char *msg, size_t n)
+{
+    wc_model_t *m = NULL;
+    int status = wc_model_load_string("bad.yaml", yaml, strlen(yaml), &m);
+    ck_assert_ptr_null(m);
+    snprintf(msg, n, "%s", wc_error_message());
+    return status;
+}
+
+const char *tu_path(const char *relpath)
+{
+    static char buf[4096];
+    snprintf(buf, sizeof buf, "%s/%s", TOP_SRCDIR, relpath);
+    return buf;
+}
+
+double tu_crel(gsl_complex a, gsl_complex b)
+{
+    double d = gsl_complex_abs(gsl_complex_sub(a, b));
+    double s = gsl_complex_abs(b);
+    return s > 0 ? d / s : d;
+}
+
+wc_system_t *tu_system(const wc_model_t *model)
+{
+    wc_system_t *s = NULL;
+    ck_assert_int_eq(wc_system_alloc(model, &s), WC_OK);
+    return s;
+}
+
+size_t tu_csv_rows(const char *relpath,
+                   void (*row)(char **fields, size_t nfields, void *ctx),
+                   void *ctx)
+{
+    char line[4096];
+    size_t count = 0;
+    int header = 1;
+    FILE *fp = fopen(tu_path(relpath), "r");
+    ck_assert_msg(fp != NULL, "cannot open %s", relpath);
+    while (fgets(line, sizeof line, fp)) {
+        char *fields[32];
+        size_t n = 0;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (line[0] == '#' || line[0] == '\0')
+            continue;
+        if (header) {
+            header = 0;
+            continue;
+        }
+        char *p = line;
+        fields[n++] = p;
+        while ((p = strchr(p, ',')) && n < 32) {
+            *p++ = '\0';
+            fields[n++] = p;
+        }
+        row(fields, n, ctx);
+        count++;
+    }
+    fclose(fp);
+    return count;
+}
