@@ -2,6 +2,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 $(WC_CFLAGS) $(GSL_CFLAGS) $(YAML_CFLAGS)
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I$(top_srcdir)/src
 
+ARFLAGS = cr
 noinst_LIBRARIES = src/libwcfit.a
 src_libwcfit_a_SOURCES = \
 	src/error.c src/error.h \
@@ -46,7 +47,7 @@ AM_TESTS_ENVIRONMENT = \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/cli.sh tests/bad_input.sh tests/bad tests/models \
-	params data experiments scripts README.md .ci/run
+	params experiments scripts README.md .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 

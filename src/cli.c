@@ -73,9 +73,11 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     optind = 0; /* glibc: full re-initialisation */
     const char *shortopts = (accept & WC_OPT_OUTPUT) ? "+:o:" : "+:";
     /* '+' stops at the first positional; we loop to allow options after. */
-    while (optind < argc && !status) {
+    while (!status) {
         c = getopt_long(argc, argv, shortopts, longopts, NULL);
         if (c == -1) {
+            if (optind >= argc)
+                break;
             cli->pos[cli->npos++] = argv[optind++];
             continue;
         }

@@ -94,6 +94,7 @@ static const wc_frf_type direct_type = {"direct", sizeof(direct_state_t),
 typedef struct {
     wc_modes_t *modes;
     gsl_vector_complex *p, *q; /* 2n: x_j^T kg / a_j, x_j^T cg / a_j */
+    gsl_vector_complex *Ywork; /* n, for modal_verify */
 } modal_state_t;
 
 static int modal_alloc(void *vs, size_t n)
@@ -104,7 +105,9 @@ static int modal_alloc(void *vs, size_t n)
         return status;
     s->p = gsl_vector_complex_alloc(2 * n);
     s->q = gsl_vector_complex_alloc(2 * n);
-    return (s->p && s->q) ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+    s->Ywork = gsl_vector_complex_alloc(n);
+    return (s->p && s->q && s->Ywork) ? WC_OK
+                                      : wc_error(WC_EFAIL, "out of memory");
 }
 
 static void modal_free(void *vs)
@@ -113,6 +116,53 @@ static void modal_free(void *vs)
     wc_modes_free(s->modes);
     gsl_vector_complex_free(s->p);
     gsl_vector_complex_free(s->q);
+    gsl_vector_complex_free(s->Ywork);
+}
+
+static int modal_eval(void *vs, const wc_system_t *sys, double omega,
+                      gsl_vector_complex *Y);
+
+/* A posteriori check of the expansion: at each |l_j| the modal Y must solve
+ * Z Y = F with a backward error |Z Y - F| / (|Z| |Y| + |F|) (max norms)
+ * below 1e-10.  Nearly repeated (defective) eigenvalues, for which the
+ * expansion is ill-conditioned, fail here. */
+static int modal_verify(modal_state_t *s, const wc_system_t *sys)
+{
+    size_t n = sys->n;
+    gsl_vector_complex *Y = s->Ywork;
+    for (size_t j = 0; j < 2 * n; j++) {
+        double omega = gsl_complex_abs(gsl_vector_complex_get(s->modes->lambda, j));
+        double znorm = 0, ynorm = 0, fnorm = 0, rnorm = 0;
+        if (!(omega > 0))
+            continue;
+        modal_eval(s, sys, omega, Y);
+        for (size_t i = 0; i < n; i++) {
+            gsl_complex r = gsl_complex_rect(-gsl_vector_get(sys->kg, i),
+                                             -omega * gsl_vector_get(sys->cg, i));
+            double zrow = 0;
+            fnorm = GSL_MAX(fnorm, gsl_complex_abs(r));
+            ynorm = GSL_MAX(ynorm, gsl_complex_abs(gsl_vector_complex_get(Y, i)));
+            for (size_t k = 0; k < n; k++) {
+                gsl_complex z = gsl_complex_rect(
+                    gsl_matrix_get(sys->K, i, k) -
+                        omega * omega * gsl_matrix_get(sys->M, i, k),
+                    omega * gsl_matrix_get(sys->C, i, k));
+                zrow += gsl_complex_abs(z);
+                r = gsl_complex_add(
+                    r, gsl_complex_mul(z, gsl_vector_complex_get(Y, k)));
+            }
+            znorm = GSL_MAX(znorm, zrow);
+            rnorm = GSL_MAX(rnorm, gsl_complex_abs(r));
+        }
+        double eta = rnorm / (znorm * ynorm + fnorm);
+        if (!(eta < 1e-10))
+            return wc_error(WC_EFAIL,
+                            "modal superposition is inaccurate (backward "
+                            "error %.2g at %g Hz): nearly repeated complex "
+                            "modes; use --method direct",
+                            eta, omega / (2 * M_PI));
+    }
+    return WC_OK;
 }
 
 static int modal_init(void *vs, const wc_system_t *sys)
@@ -158,7 +208,7 @@ static int modal_init(void *vs, const wc_system_t *sys)
         gsl_vector_complex_set(s->p, j, gsl_complex_div(b1, a));
         gsl_vector_complex_set(s->q, j, gsl_complex_div(b2, a));
     }
-    return WC_OK;
+    return modal_verify(s, sys);
 }
 
 static int modal_eval(void *vs, const wc_system_t *sys, double omega,

@@ -1,2 +1,72 @@
 #!/bin/sh
-exit 0
+# bad_input.sh: every malformed model in tests/bad/ and every bad command
+# line ends with exit status 2 and a message "wcfit: FILE:LINE:COL: ..." (or
+# "wcfit: ..." where no position exists), never a crash.
+# Each tests/bad/*.yaml starts with "# expect: [LINE:COL: ]MESSAGE-START".
+set -u
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+
+# check NAME EXPECTED-STDERR-PREFIX COMMAND...: exit 2, stderr starts so
+check() {
+    name=$1 want=$2
+    shift 2
+    n=$((n + 1))
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    got=$(head -n 1 "$tmp/err")
+    case "$got" in
+    "$want"*) prefix_ok=1 ;;
+    *) prefix_ok=0 ;;
+    esac
+    if [ "$rc" -ne 2 ] || [ "$prefix_ok" -ne 1 ]; then
+        echo "FAIL: $name: exit $rc, stderr: $got"
+        echo "      expected exit 2, stderr starting: $want"
+        fail=$((fail + 1))
+    fi
+}
+
+cd "$top_srcdir/tests/bad" || exit 1
+for f in *.yaml; do
+    expect=$(sed -n '1s/^# expect: //p' "$f")
+    [ -n "$expect" ] || { echo "FAIL: $f has no '# expect:' line"; fail=$((fail + 1)); continue; }
+    case "$expect" in
+    [0-9]*:[0-9]*:*) want="wcfit: $f:$expect" ;;
+    *) want="wcfit: $f: $expect" ;;
+    esac
+    for cmd in peaks modes frf; do
+        check "$f ($cmd)" "$want" "$WCFIT" "$cmd" "$f"
+    done
+done
+
+model="$top_srcdir/params/foam.yaml"
+check "missing file" "wcfit: nothere.yaml: cannot open: No such file or directory" "$WCFIT" peaks nothere.yaml
+check "directory" "wcfit: $top_srcdir/params: is a directory" "$WCFIT" peaks "$top_srcdir/params"
+check "no model" "wcfit: peaks: expected one MODEL file, got 0" "$WCFIT" peaks
+check "two models" "wcfit: frf: expected one MODEL file, got 2" "$WCFIT" frf "$model" "$model"
+check "unknown --set path" "wcfit: --set nothing.k=1: unknown path 'nothing.k'" "$WCFIT" peaks "$model" --set nothing.k=1
+check "non-numeric --set" "wcfit: --set cushion.k=soft: value 'soft' is not a finite number" "$WCFIT" peaks "$model" --set cushion.k=soft
+check "negative --set" "wcfit: --set cushion.c=-3: cushion.c must be >= 0, got -3" "$WCFIT" frf "$model" --set cushion.c=-3
+check "--set without =" "wcfit: --set cushion.k: expected PATH=VALUE" "$WCFIT" modes "$model" --set cushion.k
+check "--set disconnects" "wcfit: --set rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
+check "unknown command" "wcfit: unknown command 'fly'" "$WCFIT" fly "$model"
+check "unknown option" "wcfit: unknown option '--frobnicate'" "$WCFIT" frf "$model" --frobnicate
+check "option of another command" "wcfit: unknown option '--damped'" "$WCFIT" frf "$model" --damped
+check "missing value" "wcfit: option '--fmin' needs a value" "$WCFIT" frf "$model" --fmin
+check "bad number" "wcfit: --fmax: 'ten' is not a finite number" "$WCFIT" frf "$model" --fmax ten
+check "fmin 0" "wcfit: --fmin must be > 0, got 0" "$WCFIT" frf "$model" --fmin 0
+check "reversed range" "wcfit: empty frequency range: --fmax 1 is below --fmin 5" "$WCFIT" frf "$model" --fmin 5 --fmax 1
+check "df 0" "wcfit: --df must be > 0, got 0" "$WCFIT" frf "$model" --df 0
+check "df and points" "wcfit: --df and --points cannot both be given" "$WCFIT" frf "$model" --df 0.1 --points 10
+check "log without points" "wcfit: --log needs --points" "$WCFIT" frf "$model" --log
+check "points 0" "wcfit: --points: '0' is not a positive integer" "$WCFIT" frf "$model" --points 0
+check "third octave and df" "wcfit: --third-octave cannot be combined" "$WCFIT" frf "$model" --third-octave --df 1
+check "unknown method" "wcfit: --method: unknown method 'fem'" "$WCFIT" frf "$model" --method fem
+check "unknown format" "wcfit: --format: unknown format 'xml'" "$WCFIT" peaks "$model" --format xml
+check "peaks range too small" "wcfit: peak search needs at least 3" "$WCFIT" peaks "$model" --fmin 2 --fmax 2.01 --df 0.01
+check "huge grid" "wcfit: frequency grid of more than" "$WCFIT" frf "$model" --df 1e-9
+
+echo "$((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -170,6 +170,22 @@ START_TEST(test_static_limit)
 }
 END_TEST
 
+/* Critical damping: a defective double eigenvalue; the modal method must
+ * refuse rather than return garbage, the direct method still works. */
+START_TEST(test_defective_modal_refuses)
+{
+    wc_model_t *m = tu_model_file("tests/models/critical.yaml");
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *f = NULL;
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_modal, s, &f), WC_EFAIL);
+    ck_assert_ptr_null(f);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
+    wc_frf_free(f);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
 START_TEST(test_lookup_and_phase)
 {
     ck_assert_ptr_eq(wc_frf_lookup("direct"), wc_frf_direct);
@@ -193,6 +209,7 @@ Suite *frf_suite(void)
     tcase_add_test(tc, test_two_mass_closed_form);
     tcase_add_test(tc, test_foam_modal_equals_direct);
     tcase_add_test(tc, test_static_limit);
+    tcase_add_test(tc, test_defective_modal_refuses);
     tcase_add_test(tc, test_lookup_and_phase);
     suite_add_tcase(s, tc);
     return s;

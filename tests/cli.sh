@@ -1,2 +1,109 @@
 #!/bin/sh
-exit 0
+# cli.sh: whole-command tests of wcfit modes, frf and peaks on the paper's
+# model (params/foam.yaml): formats, options, --set, atomic -o output.
+set -u
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+model="$top_srcdir/params/foam.yaml"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
+# expect NAME STATUS COMMAND...: runs, stdout in $tmp/out
+expect() {
+    name=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 2 "$tmp/err")"; fi
+}
+# near FILE ROW-KEY COLUMN VALUE TOL: CSV field in the row whose first field is KEY
+near() {
+    awk -F, -v key="$2" -v col="$3" -v want="$4" -v tol="$5" '
+        $1 == key { found = 1; d = $col - want; if (d < 0) d = -d;
+                    if (d > tol) { print "got " $col; exit 1 } }
+        END { if (!found) { print "no row " key; exit 1 } }' "$1"
+}
+
+expect "--version" 0 "$WCFIT" --version
+grep -q '^wcfit [0-9]' "$tmp/out" && ok || bad "--version output: $(cat "$tmp/out")"
+expect "--help" 0 "$WCFIT" --help
+grep -q 'Usage: wcfit COMMAND' "$tmp/out" && ok || bad "--help output"
+expect "frf --help" 0 "$WCFIT" frf --help
+grep -q -- '--third-octave' "$tmp/out" && ok || bad "frf --help output"
+expect "no arguments" 2 "$WCFIT"
+
+# peaks: the README's main job until the fit exists
+expect "peaks table" 0 "$WCFIT" peaks "$model"
+grep -q '^torso ' "$tmp/out" && ok || bad "peaks table has no torso row"
+expect "peaks csv" 0 "$WCFIT" peaks "$model" --format csv
+[ "$(head -n 1 "$tmp/out")" = "name,peak,freq_hz,phase_deg,edge" ] && ok || bad "peaks header: $(head -n 1 "$tmp/out")"
+[ "$(wc -l <"$tmp/out")" -eq 13 ] && ok || bad "peaks rows"
+near "$tmp/out" torso 2 2.918 0.0005 && ok || bad "torso peak"
+near "$tmp/out" torso 3 1.583 0.0005 && ok || bad "torso peak frequency"
+near "$tmp/out" seat_transmissibility 2 1.171 0.0005 && ok || bad "seat/frame peak"
+cp "$tmp/out" "$tmp/peaks_direct"
+expect "peaks modal" 0 "$WCFIT" peaks "$model" --format csv --method modal
+awk -F, 'NR == FNR { p[$1] = $2; f[$1] = $3; next }
+         FNR > 1 { dp = ($2 - p[$1]) / p[$1]; df = ($3 - f[$1]) / f[$1];
+                   if (dp < 0) dp = -dp; if (df < 0) df = -df;
+                   if (dp > 1e-9 || df > 1e-6) { print $1; exit 1 } }' \
+    "$tmp/peaks_direct" "$tmp/out" && ok || bad "peaks modal != direct"
+
+# --set changes the model: a softer cushion lowers the seat/frame peak frequency
+expect "peaks --set" 0 "$WCFIT" peaks "$model" --format csv --set cushion.k=2e4 --set cushion.c=500
+awk -F, '$1 == "seat_transmissibility" { exit !($3 < 2.0) }' "$tmp/out" && ok || bad "--set cushion.k had no effect"
+
+# frf: header, default grid 0.5-15 Hz step 0.01 (1451 rows), modal = direct
+expect "frf csv" 0 "$WCFIT" frf "$model"
+hdr=$(head -n 1 "$tmp/out")
+case "$hdr" in
+freq_hz,head_mag,head_phase_deg,back_mag,back_phase_deg,*,rear_tire_mag,rear_tire_phase_deg,seat_transmissibility_mag,seat_transmissibility_phase_deg) ok ;;
+*) bad "frf header: $hdr" ;;
+esac
+[ "$(echo "$hdr" | awk -F, '{ print NF }')" -eq 25 ] && ok || bad "frf column count"
+[ "$(wc -l <"$tmp/out")" -eq 1452 ] && ok || bad "frf rows: $(wc -l <"$tmp/out")"
+awk -F, 'NR == 2 { exit !($1 == 0.5) } ' "$tmp/out" && ok || bad "frf first frequency"
+awk -F, 'END { exit !($1 > 14.9999999 && $1 < 15.0000001) }' "$tmp/out" && ok || bad "frf last frequency"
+awk -F, 'NR > 1 { for (i = 3; i <= NF; i += 2) if (!($i > -180 && $i <= 180)) { print $i; exit 1 } }' "$tmp/out" && ok || bad "phase outside (-180, 180]"
+cp "$tmp/out" "$tmp/frf_direct"
+expect "frf modal" 0 "$WCFIT" frf "$model" --method modal
+awk -F, 'NR == FNR { for (i = 2; i <= NF; i += 2) v[FNR, i] = $i; next }
+         FNR > 1 { for (i = 2; i <= NF; i += 2) { d = ($i - v[FNR, i]) / v[FNR, i];
+                   if (d < 0) d = -d; if (d > 1e-9) { print FNR, i, d; exit 1 } } }' \
+    "$tmp/frf_direct" "$tmp/out" && ok || bad "frf modal magnitudes != direct"
+
+expect "frf third octave" 0 "$WCFIT" frf "$model" --third-octave
+[ "$(wc -l <"$tmp/out")" -eq 16 ] && ok || bad "third-octave rows"
+# the seat/frame maximum over the centres is 1.14 at 2 Hz (paper sec. 4.2)
+awk -F, 'NR > 1 && $24 > m { m = $24; f = $1 } END { exit !(f > 1.99 && f < 2.0 && m > 1.12 && m < 1.16) }' "$tmp/out" && ok || bad "third-octave peak"
+expect "frf log points" 0 "$WCFIT" frf "$model" --points 3 --log --fmin 1 --fmax 100 --format table
+[ "$(wc -l <"$tmp/out")" -eq 4 ] && ok || bad "log points rows"
+awk 'NR == 3 { exit !($1 == 10) }' "$tmp/out" && ok || bad "log midpoint"
+
+# modes
+expect "modes csv" 0 "$WCFIT" modes "$model" --format csv
+head -n 1 "$tmp/out" | grep -q '^mode,freq_hz,head,back,' && ok || bad "modes header"
+[ "$(wc -l <"$tmp/out")" -eq 12 ] && ok || bad "modes rows"
+awk -F, 'NR > 2 && !($2 > prev) { exit 1 } NR > 1 { prev = $2 }' "$tmp/out" && ok || bad "modes not ascending"
+expect "modes damped" 0 "$WCFIT" modes "$model" --damped --format csv
+[ "$(grep -c ',under,' "$tmp/out")" -eq 3 ] && ok || bad "three under-damped pairs"
+expect "modes table" 0 "$WCFIT" modes "$model"
+grep -q '^# damped modes' "$tmp/out" && ok || bad "modes table has both parts"
+
+# -o writes atomically; a failing run leaves an existing output untouched
+expect "-o" 0 "$WCFIT" peaks "$model" --format csv -o "$tmp/peaks.csv"
+cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "-o content differs from stdout"
+[ ! -s "$tmp/out" ] && ok || bad "-o also wrote stdout"
+critical="$top_srcdir/tests/models/critical.yaml"
+expect "-o failing" 1 "$WCFIT" peaks "$critical" --format csv -o "$tmp/peaks.csv" --method modal
+grep -q 'nearly repeated complex modes; use --method direct' "$tmp/err" && ok || bad "defective modal message: $(cat "$tmp/err")"
+cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "failed run changed the existing output"
+[ "$(ls "$tmp" | grep -c '\.tmp\.')" -eq 0 ] && ok || bad "temporary file left behind"
+expect "critical direct" 0 "$WCFIT" frf "$critical" --points 3
+expect "-o into missing directory" 1 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
+grep -q 'cannot create output' "$tmp/err" && ok || bad "-o error message"
+
+echo "$((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,2 @@
+# expect: 2:10: includes nested deeper than 16 (a cycle?)
+include: include_cycle.yaml
