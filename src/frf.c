@@ -91,9 +91,13 @@ static const wc_frf_type direct_type = {"direct", sizeof(direct_state_t),
 
 /* ---- modal (complex modes) ------------------------------------------- */
 
+/* Per mode j, pack[j * (6 + 2n) + ...] holds Re, Im of l_j, p_j, q_j, then
+ * of x_j (n entries): the evaluation loop reads one contiguous block. */
+#define PACK_STRIDE(n) (6 + 2 * (n))
+
 typedef struct {
     wc_modes_t *modes;
-    gsl_vector_complex *p, *q; /* 2n: x_j^T kg / a_j, x_j^T cg / a_j */
+    double *pack;              /* 2n * PACK_STRIDE(n) */
     gsl_vector_complex *Ywork; /* n, for modal_verify */
 } modal_state_t;
 
@@ -103,19 +107,16 @@ static int modal_alloc(void *vs, size_t n)
     int status = wc_modes_alloc(n, &s->modes);
     if (status)
         return status;
-    s->p = gsl_vector_complex_alloc(2 * n);
-    s->q = gsl_vector_complex_alloc(2 * n);
+    s->pack = malloc(2 * n * PACK_STRIDE(n) * sizeof *s->pack);
     s->Ywork = gsl_vector_complex_alloc(n);
-    return (s->p && s->q && s->Ywork) ? WC_OK
-                                      : wc_error(WC_EFAIL, "out of memory");
+    return (s->pack && s->Ywork) ? WC_OK : wc_error(WC_EFAIL, "out of memory");
 }
 
 static void modal_free(void *vs)
 {
     modal_state_t *s = vs;
     wc_modes_free(s->modes);
-    gsl_vector_complex_free(s->p);
-    gsl_vector_complex_free(s->q);
+    free(s->pack);
     gsl_vector_complex_free(s->Ywork);
 }
 
@@ -205,8 +206,19 @@ static int modal_init(void *vs, const wc_system_t *sys)
                             "complex mode %zu is defective (repeated "
                             "eigenvalue %g%+gi): use --method direct",
                             j + 1, GSL_REAL(l), GSL_IMAG(l));
-        gsl_vector_complex_set(s->p, j, gsl_complex_div(b1, a));
-        gsl_vector_complex_set(s->q, j, gsl_complex_div(b2, a));
+        double *pk = s->pack + j * PACK_STRIDE(n);
+        gsl_complex p = gsl_complex_div(b1, a), q = gsl_complex_div(b2, a);
+        pk[0] = GSL_REAL(l);
+        pk[1] = GSL_IMAG(l);
+        pk[2] = GSL_REAL(p);
+        pk[3] = GSL_IMAG(p);
+        pk[4] = GSL_REAL(q);
+        pk[5] = GSL_IMAG(q);
+        for (size_t i = 0; i < n; i++) {
+            gsl_complex xi = gsl_matrix_complex_get(s->modes->V, i, j);
+            pk[6 + 2 * i] = GSL_REAL(xi);
+            pk[7 + 2 * i] = GSL_IMAG(xi);
+        }
     }
     return modal_verify(s, sys);
 }
@@ -215,20 +227,19 @@ static int modal_eval(void *vs, const wc_system_t *sys, double omega,
                       gsl_vector_complex *Y)
 {
     modal_state_t *s = vs;
-    size_t n = sys->n, m = 2 * n;
-    const gsl_matrix_complex *V = s->modes->V;
-    gsl_complex iw = gsl_complex_rect(0, omega);
-    gsl_vector_complex_set_zero(Y);
+    size_t n = sys->n, m = 2 * n, ys = 2 * Y->stride;
+    double *y = Y->data;
+    for (size_t i = 0; i < n; i++)
+        y[i * ys] = y[i * ys + 1] = 0.0;
     for (size_t j = 0; j < m; j++) {
-        gsl_complex lj = gsl_vector_complex_get(s->modes->lambda, j);
-        gsl_complex num = gsl_complex_add(
-            gsl_vector_complex_get(s->p, j),
-            gsl_complex_mul(iw, gsl_vector_complex_get(s->q, j)));
-        gsl_complex coef = gsl_complex_div(num, gsl_complex_sub(iw, lj));
+        const double *pk = s->pack + j * PACK_STRIDE(n), *x = pk + 6;
+        /* coef = (p + i w q) / (i w - l), in real arithmetic */
+        double nr = pk[2] - omega * pk[5], ni = pk[3] + omega * pk[4];
+        double dr = -pk[0], di = omega - pk[1], d2 = dr * dr + di * di;
+        double cr = (nr * dr + ni * di) / d2, ci = (ni * dr - nr * di) / d2;
         for (size_t i = 0; i < n; i++) {
-            gsl_complex *y = gsl_vector_complex_ptr(Y, i);
-            *y = gsl_complex_add(
-                *y, gsl_complex_mul(gsl_matrix_complex_get(V, i, j), coef));
+            y[i * ys] += x[2 * i] * cr - x[2 * i + 1] * ci;
+            y[i * ys + 1] += x[2 * i] * ci + x[2 * i + 1] * cr;
         }
     }
     return WC_OK;
