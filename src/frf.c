@@ -24,30 +24,90 @@
 #include "error.h"
 #include "modes.h"
 
+/* ---- impedance ------------------------------------------------------- */
+
+int wc_impedance_alloc(size_t n, wc_impedance_t **out)
+{
+    wc_impedance_t *w = calloc(1, sizeof *w);
+    *out = NULL;
+    if (!w)
+        return wc_error(WC_EFAIL, "out of memory");
+    w->n = n;
+    w->LU = gsl_matrix_complex_alloc(n, n);
+    w->perm = gsl_permutation_alloc(n);
+    w->F = gsl_vector_complex_alloc(n);
+    if (!w->LU || !w->perm || !w->F) {
+        wc_impedance_free(w);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    *out = w;
+    return WC_OK;
+}
+
+void wc_impedance_free(wc_impedance_t *w)
+{
+    if (!w)
+        return;
+    gsl_matrix_complex_free(w->LU);
+    gsl_permutation_free(w->perm);
+    gsl_vector_complex_free(w->F);
+    free(w);
+}
+
+int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
+                        double omega)
+{
+    size_t n = sys->n;
+    int signum, status;
+    double w2 = omega * omega;
+    for (size_t i = 0; i < n; i++) {
+        const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
+        const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
+        const double *C = gsl_matrix_const_ptr(sys->C, i, 0);
+        double *z = (double *) gsl_matrix_complex_ptr(w->LU, i, 0);
+        for (size_t j = 0; j < n; j++) {
+            z[2 * j] = K[j] - w2 * M[j];
+            z[2 * j + 1] = omega * C[j];
+        }
+        gsl_vector_complex_set(
+            w->F, i,
+            gsl_complex_rect(gsl_vector_get(sys->kg, i),
+                             omega * gsl_vector_get(sys->cg, i)));
+    }
+    w->omega = omega;
+    status = gsl_linalg_complex_LU_decomp(w->LU, w->perm, &signum);
+    if (status)
+        return wc_error(WC_EFAIL, "LU factorisation failed at %g Hz: %s",
+                        omega / (2 * M_PI), gsl_strerror(status));
+    return WC_OK;
+}
+
+int wc_impedance_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
+                       gsl_vector_complex *x)
+{
+    int status = gsl_linalg_complex_LU_solve(w->LU, w->perm, b, x);
+    if (status)
+        return wc_error(WC_EFAIL, "impedance matrix singular at %g Hz: %s",
+                        w->omega / (2 * M_PI), gsl_strerror(status));
+    return WC_OK;
+}
+
 /* ---- direct ---------------------------------------------------------- */
 
 typedef struct {
-    gsl_matrix_complex *Z;
-    gsl_vector_complex *F;
-    gsl_permutation *perm;
+    wc_impedance_t *imp;
 } direct_state_t;
 
 static int direct_alloc(void *vs, size_t n)
 {
     direct_state_t *s = vs;
-    s->Z = gsl_matrix_complex_alloc(n, n);
-    s->F = gsl_vector_complex_alloc(n);
-    s->perm = gsl_permutation_alloc(n);
-    return (s->Z && s->F && s->perm) ? WC_OK
-                                     : wc_error(WC_EFAIL, "out of memory");
+    return wc_impedance_alloc(n, &s->imp);
 }
 
 static void direct_free(void *vs)
 {
     direct_state_t *s = vs;
-    gsl_matrix_complex_free(s->Z);
-    gsl_vector_complex_free(s->F);
-    gsl_permutation_free(s->perm);
+    wc_impedance_free(s->imp);
 }
 
 static int direct_init(void *vs, const wc_system_t *sys)
@@ -61,28 +121,10 @@ static int direct_eval(void *vs, const wc_system_t *sys, double omega,
                        gsl_vector_complex *Y)
 {
     direct_state_t *s = vs;
-    size_t n = sys->n;
-    int signum, status;
-    double w2 = omega * omega;
-    for (size_t i = 0; i < n; i++) {
-        for (size_t j = 0; j < n; j++) {
-            double re = gsl_matrix_get(sys->K, i, j) -
-                        w2 * gsl_matrix_get(sys->M, i, j);
-            double im = omega * gsl_matrix_get(sys->C, i, j);
-            gsl_matrix_complex_set(s->Z, i, j, gsl_complex_rect(re, im));
-        }
-        gsl_vector_complex_set(
-            s->F, i,
-            gsl_complex_rect(gsl_vector_get(sys->kg, i),
-                             omega * gsl_vector_get(sys->cg, i)));
-    }
-    status = gsl_linalg_complex_LU_decomp(s->Z, s->perm, &signum);
+    int status = wc_impedance_factor(s->imp, sys, omega);
     if (!status)
-        status = gsl_linalg_complex_LU_solve(s->Z, s->perm, s->F, Y);
-    if (status)
-        return wc_error(WC_EFAIL, "impedance matrix singular at %g Hz: %s",
-                        omega / (2 * M_PI), gsl_strerror(status));
-    return WC_OK;
+        status = wc_impedance_solve(s->imp, s->imp->F, Y);
+    return status;
 }
 
 static const wc_frf_type direct_type = {"direct", sizeof(direct_state_t),

@@ -11,10 +11,37 @@
 #define WC_FRF_H
 
 #include <gsl/gsl_complex.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_permutation.h>
 #include <gsl/gsl_vector.h>
 
 #include "assemble.h"
 #include "model.h"
+
+/* Z(w) factorised by complex LU, with F(w), at one frequency. */
+typedef struct {
+    size_t n;
+    double omega;           /* rad/s of the current factorisation */
+    gsl_matrix_complex *LU; /* LU factors of Z(omega) */
+    gsl_permutation *perm;
+    gsl_vector_complex *F;  /* F(omega) = kg + i omega cg */
+} wc_impedance_t;
+
+/* Allocates an n-DOF impedance workspace. Returns WC_OK or WC_EFAIL. */
+int wc_impedance_alloc(size_t n, wc_impedance_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_impedance_free(wc_impedance_t *w);
+
+/* Builds Z(omega) and F(omega) from sys and factorises Z. Allocates
+ * nothing. Returns WC_OK or WC_EFAIL. */
+int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
+                        double omega);
+
+/* x = Z^-1 b with the current factors (b and x may not alias). Returns
+ * WC_OK or WC_EFAIL (singular Z). */
+int wc_impedance_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
+                       gsl_vector_complex *x);
 
 typedef struct {
     const char *name;
