@@ -13,7 +13,9 @@ src_libwcfit_a_SOURCES = \
 	src/grid.c src/grid.h \
 	src/peaks.c src/peaks.h \
 	src/csv.c src/csv.h \
-	src/output.c src/output.h \
+	src/file.c src/file.h \
+	src/data.c src/data.h \
+	src/gof.c src/gof.h \
 	src/cli.c src/cli.h \
 	src/commands.c src/commands.h
 

@@ -13,7 +13,7 @@
 #include "frf.h"
 #include "grid.h"
 #include "modes.h"
-#include "output.h"
+#include "file.h"
 #include "peaks.h"
 
 static const char usage_main[] =

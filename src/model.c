@@ -14,16 +14,13 @@
  * Positions come from the nodes' start_mark (0-based, printed +1). */
 #include "model.h"
 
+#include "file.h"
+
 #include <ctype.h>
-#include <errno.h>
-#include <fcntl.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <yaml.h>
 
 /* The two ends of a link or observable as written, until resolved. */
@@ -464,52 +461,6 @@ static char *join_relative(const char *base, const char *rel)
     return out;
 }
 
-static int read_file(const char *path, char **buf, size_t *len)
-{
-    wc_pos_t pos = {path, 0, 0};
-    struct stat st;
-    int fd = open(path, O_RDONLY);
-    if (fd < 0)
-        return wc_error_at(WC_EINPUT, &pos, "cannot open: %s",
-                           strerror(errno));
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        int dir = S_ISDIR(st.st_mode);
-        close(fd);
-        return wc_error_at(WC_EINPUT, &pos, "%s",
-                           dir ? "is a directory" : "not a regular file");
-    }
-    if (st.st_size > WC_MODEL_MAX_BYTES) {
-        close(fd);
-        return wc_error_at(WC_EINPUT, &pos, "larger than %d bytes",
-                           WC_MODEL_MAX_BYTES);
-    }
-    char *b = malloc((size_t) st.st_size + 1);
-    size_t n = 0;
-    if (!b) {
-        close(fd);
-        return wc_error(WC_EFAIL, "out of memory");
-    }
-    for (;;) {
-        ssize_t r = read(fd, b + n, (size_t) st.st_size - n);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r < 0) {
-            int e = errno;
-            free(b);
-            close(fd);
-            return wc_error_at(WC_EINPUT, &pos, "cannot read: %s",
-                               strerror(e));
-        }
-        if (r == 0 || (n += (size_t) r) == (size_t) st.st_size)
-            break;
-    }
-    close(fd);
-    b[n] = '\0';
-    *buf = b;
-    *len = n;
-    return WC_OK;
-}
-
 static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
 {
     const yaml_node_item_t *it, *end;
@@ -539,7 +490,7 @@ static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
         path = join_relative(d->file, scalar(fn));
         if (!path)
             return wc_error(WC_EFAIL, "out of memory");
-        status = read_file(path, &buf, &len);
+        status = wc_file_read(path, WC_MODEL_MAX_BYTES, &buf, &len);
         if (status) {
             char where[512];
             snprintf(where, sizeof where, "%s:%lu:%lu: include", fp.file,
@@ -755,7 +706,7 @@ int wc_model_load(const char *path, wc_model_t **out)
     size_t len = 0;
     int status;
     *out = NULL;
-    if ((status = read_file(path, &buf, &len)))
+    if ((status = wc_file_read(path, WC_MODEL_MAX_BYTES, &buf, &len)))
         return status;
     status = load(path, buf, len, out);
     free(buf);
@@ -799,7 +750,8 @@ size_t wc_model_find_observable(const wc_model_t *model, const char *name)
     return WC_NONE;
 }
 
-int wc_model_param(wc_model_t *model, const char *path, double **value)
+int wc_model_param_ref(wc_model_t *model, const char *path,
+                       wc_param_ref_t *ref)
 {
     const char *dot = strrchr(path, '.');
     if (dot && dot != path) {
@@ -807,22 +759,28 @@ int wc_model_param(wc_model_t *model, const char *path, double **value)
         const char *field = dot + 1;
         if (nl == 6 && strncmp(path, "ground", 6) == 0 &&
             strcmp(field, "amplitude") == 0) {
-            *value = &model->y0;
+            ref->kind = WC_PARAM_AMPLITUDE;
+            ref->index = 0;
+            ref->value = &model->y0;
             return WC_OK;
         }
         if (strcmp(field, "m") == 0)
             for (size_t i = 0; i < model->n_mass; i++)
                 if (strlen(model->mass[i].name) == nl &&
                     strncmp(model->mass[i].name, path, nl) == 0) {
-                    *value = &model->mass[i].m;
+                    ref->kind = WC_PARAM_MASS;
+                    ref->index = i;
+                    ref->value = &model->mass[i].m;
                     return WC_OK;
                 }
         if (strcmp(field, "k") == 0 || strcmp(field, "c") == 0)
             for (size_t i = 0; i < model->n_link; i++)
                 if (strlen(model->link[i].name) == nl &&
                     strncmp(model->link[i].name, path, nl) == 0) {
-                    *value = field[0] == 'k' ? &model->link[i].k
-                                             : &model->link[i].c;
+                    int k = field[0] == 'k';
+                    ref->kind = k ? WC_PARAM_K : WC_PARAM_C;
+                    ref->index = i;
+                    ref->value = k ? &model->link[i].k : &model->link[i].c;
                     return WC_OK;
                 }
     }
@@ -830,6 +788,15 @@ int wc_model_param(wc_model_t *model, const char *path, double **value)
                     "unknown path '%.80s' (expected MASS.m, LINK.k, LINK.c "
                     "or ground.amplitude)",
                     path);
+}
+
+int wc_model_param(wc_model_t *model, const char *path, double **value)
+{
+    wc_param_ref_t ref;
+    int status = wc_model_param_ref(model, path, &ref);
+    if (!status)
+        *value = ref.value;
+    return status;
 }
 
 int wc_model_set(wc_model_t *model, const char *path, double value)

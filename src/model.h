@@ -67,6 +67,25 @@ int wc_model_load_string(const char *name, const char *text, size_t len,
 /* Frees a model; NULL is a no-op. */
 void wc_model_free(wc_model_t *model);
 
+/* What a parameter path refers to. */
+typedef enum {
+    WC_PARAM_MASS,      /* mass[index].m */
+    WC_PARAM_K,         /* link[index].k */
+    WC_PARAM_C,         /* link[index].c */
+    WC_PARAM_AMPLITUDE  /* y0 */
+} wc_param_kind_t;
+
+typedef struct {
+    wc_param_kind_t kind;
+    size_t index;   /* mass or link index (0 for the amplitude) */
+    double *value;  /* points into the model */
+} wc_param_ref_t;
+
+/* Resolves path to what it refers to. Returns WC_OK or WC_EINPUT
+ * ("unknown path ..."). */
+int wc_model_param_ref(wc_model_t *model, const char *path,
+                       wc_param_ref_t *ref);
+
 /* Looks up the value at path ("head.m", "cushion.k", "ground.amplitude").
  * On success *value points into the model.  Returns WC_OK or WC_EINPUT
  * ("unknown path"). */

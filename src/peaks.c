@@ -81,27 +81,56 @@ static int refine(objective_t *o, gsl_min_fminimizer *mz, const wc_grid_t *g,
     return WC_OK;
 }
 
-int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
-                  const wc_grid_t *grid, wc_peak_t *out)
+int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
+                             wc_peaks_workspace_t **out)
 {
-    size_t ns = wc_peaks_count(model), n = grid->n;
-    double *mag = malloc(ns * n * sizeof *mag);
-    gsl_vector_complex *Y = gsl_vector_complex_alloc(model->n_mass);
-    gsl_min_fminimizer *mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
-    objective_t o = {frf, model, 0, Y, WC_OK};
-    int status = WC_OK;
-    if (!mag || !Y || !mz) {
-        status = wc_error(WC_EFAIL, "out of memory");
-        goto cleanup;
+    wc_peaks_workspace_t *w = calloc(1, sizeof *w);
+    *out = NULL;
+    if (!w)
+        return wc_error(WC_EFAIL, "out of memory");
+    w->nseries = wc_peaks_count(model);
+    w->ngrid = ngrid;
+    size_t cells = w->nseries * ngrid;
+    w->mag = malloc((cells > 0 ? cells : 1) * sizeof *w->mag);
+    w->Y = gsl_vector_complex_alloc(model->n_mass);
+    w->mz = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    if (!w->mag || !w->Y || !w->mz) {
+        wc_peaks_workspace_free(w);
+        return wc_error(WC_EFAIL, "out of memory");
     }
+    *out = w;
+    return WC_OK;
+}
+
+void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
+{
+    if (!w)
+        return;
+    free(w->mag);
+    gsl_vector_complex_free(w->Y);
+    if (w->mz)
+        gsl_min_fminimizer_free(w->mz);
+    free(w);
+}
+
+int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
+                     const wc_grid_t *grid, wc_peaks_workspace_t *w,
+                     size_t first, size_t count, wc_peak_t *out)
+{
+    size_t n = grid->n;
+    gsl_vector_complex *Y = w->Y;
+    objective_t o = {frf, model, 0, Y, WC_OK};
+    int status;
+    if (n > w->ngrid || first + count > w->nseries)
+        return wc_error(WC_EFAIL, "peak workspace too small");
     for (size_t k = 0; k < n; k++) {
         if ((status = wc_frf_eval(frf, grid->f[k], Y)))
-            goto cleanup;
-        for (size_t s = 0; s < ns; s++)
-            mag[s * n + k] = wc_series_value(model, s, Y, NULL);
+            return status;
+        for (size_t s = 0; s < count; s++)
+            w->mag[s * n + k] = wc_series_value(model, first + s, Y, NULL);
     }
-    for (size_t s = 0; s < ns; s++) {
-        const double *m = mag + s * n;
+    for (size_t s = 0; s < count; s++) {
+        const double *m = w->mag + s * n;
         size_t best = 0;
         for (size_t k = 1; k < n; k++)
             if (m[k] > m[best])
@@ -109,17 +138,24 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
         out[s].peak = m[best];
         out[s].freq_hz = grid->f[best];
         out[s].edge = (best == 0 || best == n - 1);
-        o.series = s;
-        if (!out[s].edge && (status = refine(&o, mz, grid, best, m, &out[s])))
-            goto cleanup;
+        o.series = first + s;
+        if (!out[s].edge &&
+            (status = refine(&o, w->mz, grid, best, m, &out[s])))
+            return status;
         if ((status = wc_frf_eval(frf, out[s].freq_hz, Y)))
-            goto cleanup;
-        out[s].peak = wc_series_value(model, s, Y, &out[s].phase_deg);
+            return status;
+        out[s].peak = wc_series_value(model, first + s, Y, &out[s].phase_deg);
     }
-cleanup:
-    free(mag);
-    gsl_vector_complex_free(Y);
-    if (mz)
-        gsl_min_fminimizer_free(mz);
+    return WC_OK;
+}
+
+int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
+                  const wc_grid_t *grid, wc_peak_t *out)
+{
+    wc_peaks_workspace_t *w = NULL;
+    int status = wc_peaks_workspace_alloc(model, grid->n, &w);
+    if (!status)
+        status = wc_peaks_find_ws(frf, model, grid, w, 0, w->nseries, out);
+    wc_peaks_workspace_free(w);
     return status;
 }

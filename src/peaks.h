@@ -3,6 +3,8 @@
 #ifndef WC_PEAKS_H
 #define WC_PEAKS_H
 
+#include <gsl/gsl_min.h>
+
 #include "frf.h"
 #include "grid.h"
 #include "model.h"
@@ -23,6 +25,28 @@ size_t wc_peaks_count(const wc_model_t *model);
  * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
+
+/* Workspace for repeated peak searches on grids of up to ngrid points. */
+typedef struct {
+    size_t nseries, ngrid;
+    double *mag;            /* nseries * ngrid magnitudes */
+    gsl_vector_complex *Y;  /* n_mass */
+    gsl_min_fminimizer *mz; /* Brent */
+} wc_peaks_workspace_t;
+
+/* Allocates a workspace for model's series and grids up to ngrid points.
+ * Returns WC_OK or WC_EFAIL; on failure *out is NULL. */
+int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
+                             wc_peaks_workspace_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_peaks_workspace_free(wc_peaks_workspace_t *w);
+
+/* As wc_peaks_find for series first .. first + count - 1 only (out has
+ * count entries), allocating nothing. */
+int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
+                     const wc_grid_t *grid, wc_peaks_workspace_t *w,
+                     size_t first, size_t count, wc_peak_t *out);
 
 /* |T| of series s (mass index, or n_mass + observable index) given the
  * mass responses Y; phase in degrees stored in *phase_deg if not NULL. */

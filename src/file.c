@@ -1,12 +1,60 @@
 /* output.c: write-to-temporary-then-rename outputs (see output.h). */
-#include "output.h"
+#include "file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "error.h"
+
+int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
+{
+    wc_pos_t pos = {path, 0, 0};
+    struct stat st;
+    size_t n = 0;
+    int fd = open(path, O_RDONLY);
+    *buf = NULL;
+    *len = 0;
+    if (fd < 0)
+        return wc_error_at(WC_EINPUT, &pos, "cannot open: %s", strerror(errno));
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        int dir = S_ISDIR(st.st_mode);
+        close(fd);
+        return wc_error_at(WC_EINPUT, &pos, "%s",
+                           dir ? "is a directory" : "not a regular file");
+    }
+    if ((unsigned long long) st.st_size > max_bytes) {
+        close(fd);
+        return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
+    }
+    char *b = malloc((size_t) st.st_size + 1);
+    if (!b) {
+        close(fd);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    while (n < (size_t) st.st_size) {
+        ssize_t r = read(fd, b + n, (size_t) st.st_size - n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r < 0) {
+            int e = errno;
+            free(b);
+            close(fd);
+            return wc_error_at(WC_EINPUT, &pos, "cannot read: %s", strerror(e));
+        }
+        if (r == 0)
+            break; /* the file shrank while being read */
+        n += (size_t) r;
+    }
+    close(fd);
+    b[n] = '\0';
+    *buf = b;
+    *len = n;
+    return WC_OK;
+}
 
 int wc_output_open(wc_output_t *out, const char *path)
 {

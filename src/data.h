@@ -1,0 +1,47 @@
+/* data.h: measured transmissibility files.
+ *
+ * CSV rows "freq_hz,transmissibility[,sd]" (',' ';' or tab between fields),
+ * an optional header naming those columns, and '#' comment lines.  Comment
+ * lines of the form "# key: value" carry metadata: observable (the model
+ * observable the data measures), source (free text), kind ("curve", the
+ * default, or "peak": one row giving a published resonance frequency and
+ * peak magnitude).  WebPlotDigitizer's plain two-column export (no header)
+ * is accepted as is. */
+#ifndef WC_DATA_H
+#define WC_DATA_H
+
+#include <stddef.h>
+
+#include "error.h"
+
+#define WC_DATA_MAX_LINE 4096      /* longest line, characters */
+#define WC_DATA_MAX_ROWS 1000000   /* most data rows */
+#define WC_DATA_MAX_BYTES (1 << 26) /* largest file read (64 MiB) */
+
+typedef enum { WC_DATA_CURVE, WC_DATA_PEAK } wc_data_kind_t;
+
+typedef struct {
+    size_t n;               /* number of rows */
+    double *freq_hz;        /* frequencies, Hz (> 0, distinct) */
+    double *value;          /* measured |transmissibility| (>= 0) */
+    double *sd;             /* standard deviations (> 0), NULL if no column */
+    unsigned long *line;    /* 1-based line of each row */
+    wc_data_kind_t kind;
+    char *observable;       /* "# observable:" value, or NULL */
+    wc_pos_t observable_pos; /* where it was given */
+    char *source;           /* "# source:" value, or NULL */
+    char *file;             /* file name, owned; positions point here */
+} wc_data_t;
+
+/* Reads path. Returns WC_OK, WC_EINPUT ("FILE:LINE:COL: message") or
+ * WC_EFAIL (no memory); on failure *out is NULL. */
+int wc_data_load(const char *path, wc_data_t **out);
+
+/* As wc_data_load, from memory (name is used in messages). */
+int wc_data_parse(const char *name, const char *text, size_t len,
+                  wc_data_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_data_free(wc_data_t *data);
+
+#endif
