@@ -16,8 +16,10 @@ src_libwcfit_a_SOURCES = \
 	src/file.c src/file.h \
 	src/data.c src/data.h \
 	src/gof.c src/gof.h \
+	src/fit.c src/fit.h \
 	src/cli.c src/cli.h \
-	src/commands.c src/commands.h
+	src/commands.c src/commands.h \
+	src/cmd_fit.c
 
 WC_LIBS = src/libwcfit.a $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
 

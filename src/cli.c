@@ -20,6 +20,11 @@ enum {
     O_THIRD,
     O_METHOD,
     O_DAMPED,
+    O_PARAM,
+    O_BOUND,
+    O_OBSERVABLE,
+    O_WRITE_MODEL,
+    O_NO_SCREEN,
     O_HELP
 };
 
@@ -38,6 +43,11 @@ static const struct {
     {{"third-octave", no_argument, NULL, O_THIRD}, WC_OPT_POINTS},
     {{"method", required_argument, NULL, O_METHOD}, WC_OPT_METHOD},
     {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED},
+    {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT},
+    {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT},
+    {{"observable", required_argument, NULL, O_OBSERVABLE}, WC_OPT_FIT},
+    {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT},
+    {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
     {{"help", no_argument, NULL, O_HELP}, 0},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -61,13 +71,16 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->fmin = 0.5;
     cli->fmax = 15.0;
     cli->method = wc_frf_direct;
+    cli->fit_method = &wc_fit_methods[0];
     for (size_t i = 0; i < N_OPTIONS; i++)
         if (options[i].group == 0 || (options[i].group & accept))
             longopts[nl++] = options[i].opt;
     memset(&longopts[nl], 0, sizeof longopts[nl]);
     cli->sets = calloc((size_t) argc + 1, sizeof *cli->sets);
     cli->pos = calloc((size_t) argc + 1, sizeof *cli->pos);
-    if (!cli->sets || !cli->pos)
+    cli->params = calloc((size_t) argc + 1, sizeof *cli->params);
+    cli->bounds = calloc((size_t) argc + 1, sizeof *cli->bounds);
+    if (!cli->sets || !cli->pos || !cli->params || !cli->bounds)
         return wc_error(WC_EFAIL, "out of memory");
     opterr = 0;
     optind = 0; /* glibc: full re-initialisation */
@@ -87,11 +100,12 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             cli->sets[cli->nsets++] = optarg;
             break;
         case O_FORMAT:
-            if (wc_format_parse(optarg, &cli->format))
+            if (wc_format_parse(optarg, &cli->format) ||
+                (cli->format == WC_FORMAT_JSON && !(accept & WC_OPT_FIT)))
                 status = wc_error(WC_EINPUT,
                                   "--format: unknown format '%.64s' (expected "
-                                  "csv or table)",
-                                  optarg);
+                                  "csv or table%s)",
+                                  optarg, accept & WC_OPT_FIT ? " or json" : "");
             cli->format_given = 1;
             break;
         case 'o':
@@ -126,12 +140,36 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             cli->third_octave = 1;
             break;
         case O_METHOD:
-            cli->method = wc_frf_lookup(optarg);
-            if (!cli->method)
-                status = wc_error(WC_EINPUT,
-                                  "--method: unknown method '%.64s' (expected "
-                                  "direct or modal)",
-                                  optarg);
+            if (accept & WC_OPT_FIT) {
+                cli->fit_method = wc_fit_method_lookup(optarg);
+                if (!cli->fit_method)
+                    status = wc_error(WC_EINPUT,
+                                      "--method: unknown method '%.64s' "
+                                      "(expected lm, lmaccel or dogleg)",
+                                      optarg);
+            } else {
+                cli->method = wc_frf_lookup(optarg);
+                if (!cli->method)
+                    status = wc_error(WC_EINPUT,
+                                      "--method: unknown method '%.64s' "
+                                      "(expected direct or modal)",
+                                      optarg);
+            }
+            break;
+        case O_PARAM:
+            cli->params[cli->nparams++] = optarg;
+            break;
+        case O_BOUND:
+            cli->bounds[cli->nbounds++] = optarg;
+            break;
+        case O_OBSERVABLE:
+            cli->observable = optarg;
+            break;
+        case O_WRITE_MODEL:
+            cli->write_model = optarg;
+            break;
+        case O_NO_SCREEN:
+            cli->no_screen = 1;
             break;
         case O_DAMPED:
             cli->damped = 1;
@@ -167,7 +205,9 @@ void wc_cli_free(wc_cli_t *cli)
 {
     free(cli->sets);
     free(cli->pos);
-    cli->sets = cli->pos = NULL;
+    free(cli->params);
+    free(cli->bounds);
+    cli->sets = cli->pos = cli->params = cli->bounds = NULL;
 }
 
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)

@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "csv.h"
+#include "fit.h"
 #include "frf.h"
 #include "grid.h"
 #include "model.h"
@@ -17,7 +18,10 @@ enum {
     WC_OPT_RANGE = 1 << 3,  /* --fmin F --fmax F --df F */
     WC_OPT_POINTS = 1 << 4, /* --points N --log --third-octave */
     WC_OPT_METHOD = 1 << 5, /* --method direct|modal */
-    WC_OPT_DAMPED = 1 << 6  /* --damped */
+    WC_OPT_DAMPED = 1 << 6, /* --damped */
+    WC_OPT_FIT = 1 << 7     /* --param --bound --observable --write-model
+                               --no-screen, --format json; --method names a
+                               fit method (lm|lmaccel|dogleg) */
 };
 
 typedef struct {
@@ -32,8 +36,16 @@ typedef struct {
     double df;           /* Hz, valid when have_df */
     size_t points;       /* valid when have_points */
     int have_df, have_points, logspace, third_octave;
-    const wc_frf_type *method;
+    const wc_frf_type *method;        /* frf method */
+    const wc_fit_method_t *fit_method; /* with WC_OPT_FIT */
     int damped;
+    char **params;       /* --param PATHs (borrowed) */
+    size_t nparams;
+    char **bounds;       /* --bound PATH=LO:HI (borrowed) */
+    size_t nbounds;
+    const char *observable;  /* --observable NAME */
+    const char *write_model; /* --write-model FILE */
+    int no_screen;       /* --no-screen */
     int help;            /* --help was given */
 } wc_cli_t;
 

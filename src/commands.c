@@ -18,9 +18,12 @@
 
 static const char usage_main[] =
     "Usage: wcfit COMMAND MODEL [OPTION]...\n"
+    "       wcfit MODEL DATA [OPTION]...   (same as wcfit fit MODEL DATA)\n"
     "Vibration transmissibility of lumped wheelchair-occupant models.\n"
     "\n"
     "Commands:\n"
+    "  fit MODEL DATA  fit cushion k and c (or --param PATHs) to measured\n"
+    "                transmissibility; goodness of fit epsilon (eq. 36)\n"
     "  modes MODEL   undamped natural frequencies, mode shapes, damped modes\n"
     "  frf MODEL     transmissibility (magnitude, phase) of every mass and\n"
     "                observable over a frequency range\n"
@@ -60,6 +63,24 @@ static const char usage_peaks[] =
     "refined between grid points (default grid 0.5-15 Hz, step 0.01 Hz).\n"
     "edge = 1 marks a maximum at an end of the range.\n";
 
+static const char usage_fit[] =
+    "Usage: wcfit fit MODEL DATA [--param PATH]... [--bound PATH=LO:HI]...\n"
+    "                 [--observable NAME] [--method lm|lmaccel|dogleg]\n"
+    "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
+    "                 [--fmin F --fmax F --df F] [--no-screen]\n"
+    "                 [--set P=V]... [-o FILE]\n"
+    "   or: wcfit MODEL DATA [OPTION]...\n"
+    "Fits parameters (default cushion.k and cushion.c, in log space, within\n"
+    "default bounds 1e3..1e7 N/m and 1e1..1e5 N s/m) to the measured\n"
+    "transmissibility in DATA (CSV freq_hz,transmissibility[,sd]; '#\n"
+    "observable: NAME', '# kind: peak' for a published peak frequency and\n"
+    "magnitude).  Reports start and fitted values with standard errors,\n"
+    "correlations, epsilon (eq. 36), RMSE, MAE, R2, reduced chi2, AIC, BIC\n"
+    "before and after the fit.  For peak data out of reach it names the other\n"
+    "parameters that could reach it (skip with --no-screen); --fmin/--fmax/\n"
+    "--df set the peak search grid (default 0.5-15 Hz by 0.05 Hz).\n"
+    "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
+
 const char *wc_cmd_usage(const char *cmd)
 {
     if (!cmd)
@@ -70,6 +91,8 @@ const char *wc_cmd_usage(const char *cmd)
         return usage_frf;
     if (strcmp(cmd, "peaks") == 0)
         return usage_peaks;
+    if (strcmp(cmd, "fit") == 0)
+        return usage_fit;
     return NULL;
 }
 

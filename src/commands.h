@@ -8,8 +8,10 @@
 int wc_cmd_modes(int argc, char **argv);
 int wc_cmd_frf(int argc, char **argv);
 int wc_cmd_peaks(int argc, char **argv);
+int wc_cmd_fit(int argc, char **argv);
 
-/* Usage text of a command ("modes", "frf", "peaks") or of wcfit (NULL). */
+/* Usage text of a command ("modes", "frf", "peaks", "fit") or of wcfit
+ * (NULL). */
 const char *wc_cmd_usage(const char *cmd);
 
 #endif

@@ -9,6 +9,8 @@ int wc_format_parse(const char *name, wc_format_t *format)
         *format = WC_FORMAT_CSV;
     else if (strcmp(name, "table") == 0)
         *format = WC_FORMAT_TABLE;
+    else if (strcmp(name, "json") == 0)
+        *format = WC_FORMAT_JSON;
     else
         return -1;
     return 0;

@@ -8,7 +8,7 @@
 
 #include <stdio.h>
 
-typedef enum { WC_FORMAT_CSV, WC_FORMAT_TABLE } wc_format_t;
+typedef enum { WC_FORMAT_CSV, WC_FORMAT_TABLE, WC_FORMAT_JSON } wc_format_t;
 
 typedef struct {
     FILE *fp;
@@ -18,7 +18,8 @@ typedef struct {
     int width[64];    /* table column widths (first 64 columns) */
 } wc_csv_t;
 
-/* Parses "csv" or "table". Returns 0, or -1 if name is neither. */
+/* Parses "csv", "table" or "json". Returns 0, or -1 if name is none of
+ * them. (The row writer itself writes CSV and tables only.) */
 int wc_format_parse(const char *name, wc_format_t *format);
 
 /* Starts a table on fp with ncol columns and writes the header row. */

@@ -19,6 +19,7 @@ static const struct {
     {"modes", wc_cmd_modes},
     {"frf", wc_cmd_frf},
     {"peaks", wc_cmd_peaks},
+    {"fit", wc_cmd_fit},
 };
 
 int main(int argc, char **argv)
@@ -44,9 +45,17 @@ int main(int argc, char **argv)
                 fprintf(stderr, "wcfit: %s\n", wc_error_message());
             return status;
         }
+    if (argv[1][0] != '-' && strchr(argv[1], '.')) {
+        /* "wcfit MODEL DATA ...": the main job, a fit */
+        argv[0] = (char *) "fit";
+        status = wc_cmd_fit(argc, argv);
+        if (status)
+            fprintf(stderr, "wcfit: %s\n", wc_error_message());
+        return status;
+    }
     fprintf(stderr,
-            "wcfit: unknown command '%s' (expected modes, frf or peaks; see "
-            "wcfit --help)\n",
+            "wcfit: unknown command '%s' (expected modes, frf, peaks or fit; "
+            "see wcfit --help)\n",
             argv[1]);
     return WC_EINPUT;
 }

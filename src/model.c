@@ -891,3 +891,88 @@ cleanup:
     free(stack);
     return status;
 }
+
+int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
+{
+    if (comment)
+        for (const char *p = comment; *p;) {
+            const char *nl = strchr(p, '\n');
+            size_t len = nl ? (size_t) (nl - p) : strlen(p);
+            fprintf(fp, "# %.*s\n", (int) len, p);
+            p += len + (nl ? 1 : 0);
+        }
+    fprintf(fp, "ground: {amplitude: %.17g}\nmasses:\n", model->y0);
+    for (size_t i = 0; i < model->n_mass; i++)
+        fprintf(fp, "  - {name: %s, m: %.17g}\n", model->mass[i].name,
+                model->mass[i].m);
+    fprintf(fp, "links:\n");
+    for (size_t j = 0; j < model->n_link; j++) {
+        const wc_link_t *l = &model->link[j];
+        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g}\n",
+                l->name, model->mass[l->a].name,
+                l->b == WC_GROUND ? "ground" : model->mass[l->b].name, l->k,
+                l->c);
+    }
+    if (model->n_obs) {
+        fprintf(fp, "observables:\n");
+        for (size_t j = 0; j < model->n_obs; j++) {
+            const wc_observable_t *o = &model->obs[j];
+            fprintf(fp, "  %s: {num: %s, den: %s}\n", o->name,
+                    model->mass[o->num].name,
+                    o->den == WC_GROUND ? "ground" : model->mass[o->den].name);
+        }
+    }
+    return ferror(fp) ? wc_error(WC_EFAIL, "write error") : WC_OK;
+}
+
+int wc_model_copy(const wc_model_t *model, wc_model_t **out)
+{
+    wc_model_t *c = calloc(1, sizeof *c);
+    *out = NULL;
+    if (!c)
+        return wc_error(WC_EFAIL, "out of memory");
+    c->y0 = model->y0;
+    c->files = calloc(model->n_files ? model->n_files : 1, sizeof *c->files);
+    c->mass = calloc(model->n_mass ? model->n_mass : 1, sizeof *c->mass);
+    c->link = calloc(model->n_link ? model->n_link : 1, sizeof *c->link);
+    c->obs = calloc(model->n_obs ? model->n_obs : 1, sizeof *c->obs);
+    if (!c->files || !c->mass || !c->link || !c->obs)
+        goto fail;
+    for (; c->n_files < model->n_files; c->n_files++)
+        if (!(c->files[c->n_files] = strdup(model->files[c->n_files])))
+            goto fail;
+#define REMAP(pos)                                                             \
+    do {                                                                       \
+        for (size_t f_ = 0; f_ < model->n_files; f_++)                         \
+            if ((pos).file == model->files[f_])                                \
+                (pos).file = c->files[f_];                                     \
+    } while (0)
+    for (; c->n_mass < model->n_mass; c->n_mass++) {
+        wc_mass_t *m = &c->mass[c->n_mass];
+        *m = model->mass[c->n_mass];
+        REMAP(m->pos);
+        if (!(m->name = strdup(m->name)))
+            goto fail;
+    }
+    for (; c->n_link < model->n_link; c->n_link++) {
+        wc_link_t *l = &c->link[c->n_link];
+        *l = model->link[c->n_link];
+        REMAP(l->pos);
+        if (!(l->name = strdup(l->name)))
+            goto fail;
+    }
+    for (; c->n_obs < model->n_obs; c->n_obs++) {
+        wc_observable_t *o = &c->obs[c->n_obs];
+        *o = model->obs[c->n_obs];
+        REMAP(o->pos);
+        if (!(o->name = strdup(o->name)))
+            goto fail;
+    }
+#undef REMAP
+    *out = c;
+    return WC_OK;
+fail:
+    /* entries counted so far own their names; the one that failed does not */
+    wc_model_free(c);
+    return wc_error(WC_EFAIL, "out of memory");
+}

@@ -10,6 +10,7 @@
 #define WC_MODEL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "error.h"
 
@@ -109,6 +110,15 @@ size_t wc_model_find_mass(const wc_model_t *model, const char *name);
 
 /* Index of the observable called name, or WC_NONE. */
 size_t wc_model_find_observable(const wc_model_t *model, const char *name);
+
+/* Deep copy of model into a new *out (positions point into the copy's own
+ * file names). Returns WC_OK or WC_EFAIL. */
+int wc_model_copy(const wc_model_t *model, wc_model_t **out);
+
+/* Writes model as one self-contained YAML file (no includes) that
+ * wc_model_load reads back to the same values (%.17g); comment lines, if
+ * given, head it as "# ..." lines.  Returns WC_OK or WC_EFAIL. */
+int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment);
 
 /* Parses a whole string as a finite double. Returns 0 on success, -1 if
  * text is empty, has trailing characters, overflows or is NaN/Inf. */

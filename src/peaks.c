@@ -6,6 +6,7 @@
 
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 #include <gsl/gsl_min.h>
 #include <stdlib.h>
 
@@ -158,4 +159,52 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
         status = wc_peaks_find_ws(frf, model, grid, w, 0, w->nseries, out);
     wc_peaks_workspace_free(w);
     return status;
+}
+
+int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
+                   wc_peaks_workspace_t *w, size_t s, double f0, double fmin,
+                   double fmax, wc_peak_t *out)
+{
+    objective_t o = {frf, model, s, w->Y, WC_OK};
+    double f[3], m[3], step = 0.01;
+    int status;
+    wc_grid_t g = {3, f};
+    f[1] = GSL_MIN(GSL_MAX(f0, fmin), fmax);
+    for (int k = 0; k < 3; k++) {
+        if (k != 1)
+            f[k] = GSL_MIN(GSL_MAX(f[1] * (k ? 1 + step : 1 - step), fmin), fmax);
+        if ((status = wc_frf_eval(frf, f[k], w->Y)))
+            return status;
+        m[k] = wc_series_value(model, s, w->Y, NULL);
+    }
+    /* walk uphill, doubling the step, until the middle point is highest */
+    for (int it = 0; it < 200 && !(m[1] >= m[0] && m[1] >= m[2]); it++) {
+        int up = m[2] > m[0];
+        if ((up && f[2] >= fmax) || (!up && f[0] <= fmin))
+            break;
+        step *= 1.5;
+        if (up) {
+            f[0] = f[1], m[0] = m[1], f[1] = f[2], m[1] = m[2];
+            f[2] = GSL_MIN(f[1] * (1 + step), fmax);
+            if ((status = wc_frf_eval(frf, f[2], w->Y)))
+                return status;
+            m[2] = wc_series_value(model, s, w->Y, NULL);
+        } else {
+            f[2] = f[1], m[2] = m[1], f[1] = f[0], m[1] = m[0];
+            f[0] = GSL_MAX(f[1] * (1 - step), fmin);
+            if ((status = wc_frf_eval(frf, f[0], w->Y)))
+                return status;
+            m[0] = wc_series_value(model, s, w->Y, NULL);
+        }
+    }
+    int best = m[0] > m[1] ? (m[0] > m[2] ? 0 : 2) : (m[1] >= m[2] ? 1 : 2);
+    out->peak = m[best];
+    out->freq_hz = f[best];
+    out->edge = best != 1;
+    if (!out->edge && (status = refine(&o, w->mz, &g, 1, m, out)))
+        return status;
+    if ((status = wc_frf_eval(frf, out->freq_hz, w->Y)))
+        return status;
+    out->peak = wc_series_value(model, s, w->Y, &out->phase_deg);
+    return WC_OK;
 }

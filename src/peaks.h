@@ -48,6 +48,15 @@ int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
                      const wc_grid_t *grid, wc_peaks_workspace_t *w,
                      size_t first, size_t count, wc_peak_t *out);
 
+/* The local maximum of series s nearest f0 (Hz) within [fmin, fmax]: walks
+ * uphill from f0 in growing steps until bracketed, then refines as
+ * wc_peaks_find.  For small parameter changes (finite differences), where
+ * a grid scan would be wasted work; not a global search.  Allocates
+ * nothing. */
+int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
+                   wc_peaks_workspace_t *w, size_t s, double f0, double fmin,
+                   double fmax, wc_peak_t *out);
+
 /* |T| of series s (mass index, or n_mass + observable index) given the
  * mass responses Y; phase in degrees stored in *phase_deg if not NULL. */
 double wc_series_value(const wc_model_t *model, size_t s,

@@ -1,0 +1,506 @@
+/* cmd_fit.c: "wcfit fit MODEL DATA" (also "wcfit MODEL DATA"): fit model
+ * parameters to measured transmissibility and report lmfit-style. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "data.h"
+#include "error.h"
+#include "file.h"
+#include "fit.h"
+#include "gof.h"
+#include "model.h"
+#include "peaks.h"
+
+static const char *const default_params[] = {"cushion.k", "cushion.c"};
+
+/* Series the data measure: --observable, else "# observable:", else the
+ * model's first observable. Names may also be masses (Y/y0). */
+static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
+                       const wc_data_t *data, size_t *series,
+                       const char **name)
+{
+    const char *want = cli->observable ? cli->observable : data->observable;
+    if (!want) {
+        if (model->n_obs == 0)
+            return wc_error(WC_EINPUT,
+                            "%s defines no observable and %s names none "
+                            "(add '# observable: NAME' or --observable)",
+                            cli->pos[0], data->file);
+        *series = model->n_mass;
+        *name = model->obs[0].name;
+        return WC_OK;
+    }
+    size_t i = wc_model_find_observable(model, want);
+    if (i != WC_NONE) {
+        *series = model->n_mass + i;
+        *name = model->obs[i].name;
+        return WC_OK;
+    }
+    i = wc_model_find_mass(model, want);
+    if (i < model->n_mass) {
+        *series = i;
+        *name = model->mass[i].name;
+        return WC_OK;
+    }
+    char known[512] = "";
+    for (size_t j = 0; j < model->n_obs; j++) {
+        if (j)
+            strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
+    }
+    if (cli->observable)
+        return wc_error(WC_EINPUT,
+                        "--observable: unknown observable '%.64s' (model "
+                        "has: %s; or name a mass)",
+                        want, known[0] ? known : "none");
+    return wc_error_at(WC_EINPUT, &data->observable_pos,
+                       "unknown observable '%.64s' (model has: %s; or name a "
+                       "mass)",
+                       want, known[0] ? known : "none");
+}
+
+static void json_num(FILE *fp, double v)
+{
+    if (isfinite(v))
+        fprintf(fp, "%.12g", v);
+    else
+        fputs("null", fp);
+}
+
+static void json_str(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char) *s;
+        if (c == '"' || c == '\\')
+            fprintf(fp, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(fp, "\\u%04x", c);
+        else
+            fputc(c, fp);
+    }
+    fputc('"', fp);
+}
+
+typedef struct {
+    const wc_cli_t *cli;
+    const wc_data_t *data;
+    const char *series_name;
+    const wc_fit_result_t *res;
+    const wc_fit_reach_t *reach; /* peak data, unmatched: screen results */
+    size_t nreach;
+    int screened;
+} report_t;
+
+static const char *verdict(const report_t *R, char *buf, size_t size)
+{
+    const wc_fit_result_t *res = R->res;
+    if (R->data->kind != WC_DATA_PEAK) {
+        if (!res->converged)
+            snprintf(buf, size, "the fit did not converge (%s)", res->stop);
+        else
+            snprintf(buf, size, "fitted; epsilon %.1f %% (before %.1f %%)",
+                     100 * res->gof_after.epsilon,
+                     100 * res->gof_before.epsilon);
+        return buf;
+    }
+    if (res->peak_matched)
+        snprintf(buf, size,
+                 "the measured peak (%g at %g Hz) is reached: model peak "
+                 "%.4g at %.4g Hz",
+                 R->data->value[0], R->data->freq_hz[0], res->peak_after,
+                 res->peak_f_after);
+    else
+        snprintf(buf, size,
+                 "the measured peak (%g at %g Hz) is out of reach of the "
+                 "fitted parameters within their bounds; the closest the "
+                 "model gets is %.4g at %.4g Hz",
+                 R->data->value[0], R->data->freq_hz[0], res->peak_after,
+                 res->peak_f_after);
+    return buf;
+}
+
+static void report_table(FILE *fp, const report_t *R)
+{
+    const wc_fit_result_t *res = R->res;
+    const wc_data_t *d = R->data;
+    char vb[512];
+    fprintf(fp, "wcfit fit: %s against %s\n", R->cli->pos[0], d->file);
+    if (d->kind == WC_DATA_PEAK)
+        fprintf(fp, "data:    peak of %s: %g at %g Hz\n", R->series_name,
+                d->value[0], d->freq_hz[0]);
+    else
+        fprintf(fp, "data:    %zu points of %s%s\n", d->n, R->series_name,
+                d->sd ? ", weighted by 1/sd" : "");
+    if (d->source)
+        fprintf(fp, "source:  %s\n", d->source);
+    fprintf(fp, "method:  %s (%s), parameters fitted in log space\n",
+            R->cli->fit_method->name, R->cli->fit_method->description);
+    for (size_t j = 0; j < res->np; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        if (q->bounded)
+            fprintf(fp, "bounds:  %s %g .. %g%s\n", q->path, q->lo, q->hi,
+                    q->default_bounds ? " (default)" : "");
+    }
+    fprintf(fp, "\n%-22s %14s %14s %14s %9s\n", "parameter", "start", "value",
+            "stderr", "stderr_%");
+    for (size_t j = 0; j < res->np; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        fprintf(fp, "%-22s %14.6g %14.6g ", q->path, q->start, q->value);
+        if (isfinite(q->stderr_))
+            fprintf(fp, "%14.4g %8.2f%%\n", q->stderr_,
+                    100 * q->stderr_ / q->value);
+        else
+            fprintf(fp, "%14s %9s\n", "n/a", "n/a");
+    }
+    if (res->have_covar && res->np > 1) {
+        fprintf(fp, "\n%-22s", "correlation");
+        for (size_t j = 0; j < res->np; j++)
+            fprintf(fp, " %14s", res->param[j].path);
+        fputc('\n', fp);
+        for (size_t i = 0; i < res->np; i++) {
+            fprintf(fp, "%-22s", res->param[i].path);
+            for (size_t j = 0; j < res->np; j++)
+                if (isfinite(res->corr[i * res->np + j]))
+                    fprintf(fp, " %14.4f", res->corr[i * res->np + j]);
+                else
+                    fprintf(fp, " %14s", "n/a");
+            fputc('\n', fp);
+        }
+    }
+    if (d->kind == WC_DATA_PEAK) {
+        fprintf(fp, "\n%-22s %14s %14s %14s\n", "quantity", "measured",
+                "before", "after");
+        fprintf(fp, "%-22s %14.6g %14.6g %14.6g\n", "peak_freq_hz",
+                d->freq_hz[0], res->peak_f_before, res->peak_f_after);
+        fprintf(fp, "%-22s %14.6g %14.6g %14.6g\n", "peak", d->value[0],
+                res->peak_before, res->peak_after);
+    } else {
+        const wc_gof_t *b = &res->gof_before, *a = &res->gof_after;
+        fprintf(fp, "\n%-22s %14s %14s\n", "statistic", "before", "after");
+        const struct {
+            const char *name;
+            double before, after;
+        } rows[] = {
+            {"epsilon (eq. 36)", b->epsilon, a->epsilon},
+            {"rmse", b->rmse, a->rmse},
+            {"mae", b->mae, a->mae},
+            {"r2", b->r2, a->r2},
+            {"chi2", b->chi2, a->chi2},
+            {"chi2_red", b->chi2_red, a->chi2_red},
+            {"aic", b->aic, a->aic},
+            {"bic", b->bic, a->bic},
+        };
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+            fprintf(fp, "%-22s %14.6g %14.6g\n", rows[i].name, rows[i].before,
+                    rows[i].after);
+    }
+    fprintf(fp, "\niterations %zu, function evaluations %zu, Jacobian "
+                "evaluations %zu; stopped: %s\n",
+            res->iterations, res->nfev, res->njev, res->stop);
+    for (size_t j = 0; j < res->np; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        if (q->at_bound)
+            fprintf(fp, "warning: %s is at its %s bound %g\n", q->path,
+                    q->value > sqrt(q->lo * q->hi) ? "upper" : "lower",
+                    q->value > sqrt(q->lo * q->hi) ? q->hi : q->lo);
+        if (res->have_covar && !q->identifiable)
+            fprintf(fp, "warning: %s is not identifiable from these data "
+                        "(singular covariance)\n",
+                    q->path);
+    }
+    if (!res->converged)
+        fprintf(fp, "warning: the fit did not converge (%s)\n", res->stop);
+    fprintf(fp, "verdict: %s\n", verdict(R, vb, sizeof vb));
+    if (R->screened) {
+        size_t hits = 0;
+        for (size_t i = 0; i < R->nreach; i++)
+            hits += R->reach[i].matched;
+        if (hits) {
+            fprintf(fp, "parameters that reach it, each added to the fitted "
+                        "ones within 1/10..10x its value:\n");
+            for (size_t i = 0; i < R->nreach; i++)
+                if (R->reach[i].matched)
+                    fprintf(fp, "  %-22s %.6g (model: %.6g), peak %.4g at %.4g Hz\n",
+                            R->reach[i].path, R->reach[i].value,
+                            R->reach[i].start, R->reach[i].peak,
+                            R->reach[i].peak_f);
+        } else {
+            fprintf(fp, "no other single parameter, added within 1/10..10x "
+                        "its value, reaches it (%zu tried)\n",
+                    R->nreach);
+        }
+    }
+}
+
+static void report_csv(FILE *fp, const report_t *R)
+{
+    const wc_fit_result_t *res = R->res;
+    wc_csv_t w;
+    static const char *const hdr[] = {"quantity", "value", "stderr"};
+    wc_csv_begin(&w, fp, WC_FORMAT_CSV, 3, hdr);
+    for (size_t j = 0; j < res->np; j++) {
+        wc_csv_str(&w, res->param[j].path);
+        wc_csv_num(&w, res->param[j].value);
+        wc_csv_num(&w, res->param[j].stderr_);
+        wc_csv_end_row(&w);
+    }
+    const wc_gof_t *a = &res->gof_after;
+    int peak = R->data->kind == WC_DATA_PEAK;
+    const struct {
+        const char *name;
+        double v;
+    } rows[] = {
+        {"epsilon", peak ? NAN : a->epsilon},
+        {"rmse", peak ? NAN : a->rmse},
+        {"mae", peak ? NAN : a->mae},
+        {"r2", peak ? NAN : a->r2},
+        {"chi2_red", peak ? NAN : a->chi2_red},
+        {"iterations", (double) res->iterations},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        wc_csv_str(&w, rows[i].name);
+        wc_csv_num(&w, rows[i].v);
+        wc_csv_str(&w, "");
+        wc_csv_end_row(&w);
+    }
+    if (peak) {
+        const struct {
+            const char *name;
+            double v;
+        } prow[] = {
+            {"peak_freq_hz", res->peak_f_after},
+            {"peak", res->peak_after},
+            {"reached", res->peak_matched},
+        };
+        for (size_t i = 0; i < 3; i++) {
+            wc_csv_str(&w, prow[i].name);
+            wc_csv_num(&w, prow[i].v);
+            wc_csv_str(&w, "");
+            wc_csv_end_row(&w);
+        }
+    }
+}
+
+static void json_gof(FILE *fp, const wc_gof_t *g)
+{
+    fprintf(fp, "{\"epsilon\": ");
+    json_num(fp, g->epsilon);
+    fprintf(fp, ", \"rmse\": ");
+    json_num(fp, g->rmse);
+    fprintf(fp, ", \"mae\": ");
+    json_num(fp, g->mae);
+    fprintf(fp, ", \"r2\": ");
+    json_num(fp, g->r2);
+    fprintf(fp, ", \"chi2\": ");
+    json_num(fp, g->chi2);
+    fprintf(fp, ", \"chi2_red\": ");
+    json_num(fp, g->chi2_red);
+    fprintf(fp, ", \"aic\": ");
+    json_num(fp, g->aic);
+    fprintf(fp, ", \"bic\": ");
+    json_num(fp, g->bic);
+    fprintf(fp, "}");
+}
+
+static void report_json(FILE *fp, const report_t *R)
+{
+    const wc_fit_result_t *res = R->res;
+    char vb[512];
+    fprintf(fp, "{\n  \"model\": ");
+    json_str(fp, R->cli->pos[0]);
+    fprintf(fp, ",\n  \"data\": ");
+    json_str(fp, R->data->file);
+    fprintf(fp, ",\n  \"observable\": ");
+    json_str(fp, R->series_name);
+    fprintf(fp, ",\n  \"kind\": \"%s\",\n  \"method\": \"%s\",\n  \"parameters\": [",
+            R->data->kind == WC_DATA_PEAK ? "peak" : "curve",
+            R->cli->fit_method->name);
+    for (size_t j = 0; j < res->np; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        fprintf(fp, "%s\n    {\"path\": ", j ? "," : "");
+        json_str(fp, q->path);
+        fprintf(fp, ", \"start\": ");
+        json_num(fp, q->start);
+        fprintf(fp, ", \"value\": ");
+        json_num(fp, q->value);
+        fprintf(fp, ", \"stderr\": ");
+        json_num(fp, q->stderr_);
+        fprintf(fp, ", \"lower\": ");
+        json_num(fp, q->bounded ? q->lo : NAN);
+        fprintf(fp, ", \"upper\": ");
+        json_num(fp, q->bounded ? q->hi : NAN);
+        fprintf(fp, ", \"at_bound\": %s, \"identifiable\": %s}",
+                q->at_bound ? "true" : "false",
+                q->identifiable ? "true" : "false");
+    }
+    fprintf(fp, "\n  ],\n  \"correlation\": [");
+    for (size_t i = 0; i < res->np; i++) {
+        fprintf(fp, "%s[", i ? ", " : "");
+        for (size_t j = 0; j < res->np; j++) {
+            if (j)
+                fprintf(fp, ", ");
+            json_num(fp, res->corr[i * res->np + j]);
+        }
+        fprintf(fp, "]");
+    }
+    fprintf(fp, "],\n");
+    if (R->data->kind == WC_DATA_PEAK) {
+        fprintf(fp, "  \"peak\": {\"measured_freq_hz\": ");
+        json_num(fp, R->data->freq_hz[0]);
+        fprintf(fp, ", \"measured\": ");
+        json_num(fp, R->data->value[0]);
+        fprintf(fp, ", \"before_freq_hz\": ");
+        json_num(fp, res->peak_f_before);
+        fprintf(fp, ", \"before\": ");
+        json_num(fp, res->peak_before);
+        fprintf(fp, ", \"after_freq_hz\": ");
+        json_num(fp, res->peak_f_after);
+        fprintf(fp, ", \"after\": ");
+        json_num(fp, res->peak_after);
+        fprintf(fp, ", \"reached\": %s},\n", res->peak_matched ? "true" : "false");
+        if (R->screened) {
+            fprintf(fp, "  \"reached_by\": [");
+            int first = 1;
+            for (size_t i = 0; i < R->nreach; i++)
+                if (R->reach[i].matched) {
+                    fprintf(fp, "%s{\"path\": ", first ? "" : ", ");
+                    json_str(fp, R->reach[i].path);
+                    fprintf(fp, ", \"value\": ");
+                    json_num(fp, R->reach[i].value);
+                    fprintf(fp, "}");
+                    first = 0;
+                }
+            fprintf(fp, "],\n");
+        }
+    } else {
+        fprintf(fp, "  \"before\": ");
+        json_gof(fp, &res->gof_before);
+        fprintf(fp, ",\n  \"after\": ");
+        json_gof(fp, &res->gof_after);
+        fprintf(fp, ",\n");
+    }
+    fprintf(fp, "  \"iterations\": %zu, \"nfev\": %zu, \"njev\": %zu,\n",
+            res->iterations, res->nfev, res->njev);
+    fprintf(fp, "  \"converged\": %s, \"stop\": ", res->converged ? "true" : "false");
+    json_str(fp, res->stop);
+    fprintf(fp, ",\n  \"verdict\": ");
+    json_str(fp, verdict(R, vb, sizeof vb));
+    fprintf(fp, "\n}\n");
+}
+
+static int write_model(const wc_cli_t *cli, const wc_model_t *model,
+                       const wc_fit_result_t *res)
+{
+    wc_output_t out;
+    char comment[1024];
+    int n = snprintf(comment, sizeof comment,
+                     "written by wcfit fit from %s and %s\nfitted:",
+                     cli->pos[0], cli->pos[1]);
+    for (size_t j = 0; j < res->np && n > 0 && (size_t) n < sizeof comment; j++)
+        n += snprintf(comment + n, sizeof comment - (size_t) n, " %s = %.10g",
+                      res->param[j].path, res->param[j].value);
+    int status = wc_output_open(&out, cli->write_model);
+    if (status)
+        return status;
+    status = wc_model_write(model, out.fp, comment);
+    int st = wc_output_close(&out, status == WC_OK);
+    return status ? status : st;
+}
+
+int wc_cmd_fit(int argc, char **argv)
+{
+    wc_cli_t cli;
+    wc_model_t *model = NULL;
+    wc_data_t *data = NULL;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_fit_reach_t *reach = NULL;
+    size_t nreach = 0, series = 0;
+    const char *series_name = NULL;
+    wc_output_t out;
+    int out_open = 0, have_res = 0, screened = 0;
+    memset(&res, 0, sizeof res);
+    int status = wc_cli_parse(&cli, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
+                                  WC_OPT_RANGE | WC_OPT_METHOD | WC_OPT_FIT,
+                              WC_FORMAT_TABLE);
+    if (status)
+        goto cleanup;
+    if (cli.help) {
+        fputs(wc_cmd_usage("fit"), stdout);
+        goto cleanup;
+    }
+    if (cli.npos != 2) {
+        status = wc_error(WC_EINPUT,
+                          "fit: expected MODEL and DATA files, got %zu "
+                          "arguments (see wcfit fit --help)",
+                          cli.npos);
+        goto cleanup;
+    }
+    if ((status = wc_cli_model(&cli, &model)) ||
+        (status = wc_data_load(cli.pos[1], &data)) ||
+        (status = pick_series(&cli, model, data, &series, &series_name)))
+        goto cleanup;
+    wc_fit_options_t opt;
+    wc_fit_options_default(&opt);
+    opt.method = cli.fit_method;
+    opt.fmin = cli.fmin;
+    opt.fmax = cli.fmax;
+    if (cli.have_df)
+        opt.df = cli.df;
+    else if (data->kind == WC_DATA_PEAK)
+        opt.df = 0.05; /* the peak is refined between grid points */
+    char *const *paths = cli.nparams ? cli.params : (char *const *) default_params;
+    size_t np = cli.nparams ? cli.nparams : 2;
+    if ((status = wc_fit_alloc(model, data, series, paths, np, cli.bounds,
+                               cli.nbounds, &opt, &fit)) ||
+        (status = wc_fit_run(fit, &res)))
+        goto cleanup;
+    have_res = 1;
+    if (data->kind == WC_DATA_PEAK && !res.peak_matched && !cli.no_screen) {
+        /* the screen starts from the model as given, not the fitted one */
+        for (size_t j = 0; j < res.np; j++)
+            wc_model_set(model, res.param[j].path, res.param[j].start);
+        if ((status = wc_fit_screen(model, data, series, paths, np, cli.bounds,
+                                    cli.nbounds, &opt, &reach, &nreach)))
+            goto cleanup;
+        for (size_t j = 0; j < res.np; j++)
+            wc_model_set(model, res.param[j].path, res.param[j].value);
+        screened = 1;
+    }
+    if ((status = wc_output_open(&out, cli.output)))
+        goto cleanup;
+    out_open = 1;
+    report_t R = {&cli, data, series_name, &res, reach, nreach, screened};
+    if (cli.format == WC_FORMAT_CSV)
+        report_csv(out.fp, &R);
+    else if (cli.format == WC_FORMAT_JSON)
+        report_json(out.fp, &R);
+    else
+        report_table(out.fp, &R);
+    if (cli.write_model && (status = write_model(&cli, model, &res)))
+        goto cleanup;
+    /* A peak the parameters cannot reach is a finding (exit 0); a curve fit
+     * that did not converge is a numerical failure (exit 1). */
+    if (!res.converged && data->kind != WC_DATA_PEAK)
+        status = wc_error(WC_EFAIL, "the fit did not converge (%s)", res.stop);
+cleanup:
+    if (out_open) {
+        int st = wc_output_close(&out, status == WC_OK ||
+                                           (have_res && status == WC_EFAIL));
+        if (!status)
+            status = st;
+    }
+    free(reach);
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    wc_data_free(data);
+    wc_model_free(model);
+    wc_cli_free(&cli);
+    return status;
+}

@@ -1,0 +1,137 @@
+/* fit.h: fit model parameters (cushion k and c by default) to measured
+ * transmissibility with GSL's nonlinear least-squares trust-region solvers.
+ *
+ * Parameters are fitted in log space (p = exp(u)), so they stay positive;
+ * a bounded parameter LO <= p <= HI uses ln p = ln LO + (ln HI - ln LO)
+ * (1 + sin u) / 2 (the MINUIT transform, as in lmfit).  Curve data give
+ * residuals (|T(f_i)| - tm_i) / sd_i with an analytic Jacobian,
+ *   dY/dp = Z^-1 (dF/dp - (dZ/dp) Y),
+ * one extra back-substitution per parameter with Z's LU factors (F depends
+ * on p too when p belongs to a link to ground).  Peak data give two
+ * relative residuals, model peak frequency and magnitude against the
+ * measured ones, with a central-difference Jacobian. */
+#ifndef WC_FIT_H
+#define WC_FIT_H
+
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include "data.h"
+#include "gof.h"
+#include "model.h"
+
+typedef struct {
+    const char *name;                            /* "lm", "lmaccel", "dogleg" */
+    const gsl_multifit_nlinear_trs *const *trs;  /* GSL's method */
+    const char *description;
+} wc_fit_method_t;
+
+/* Methods, ended by an entry with name NULL; the first is the default. */
+extern const wc_fit_method_t wc_fit_methods[];
+
+/* The method called name, or NULL. */
+const wc_fit_method_t *wc_fit_method_lookup(const char *name);
+
+typedef struct {
+    const wc_fit_method_t *method;
+    double fmin, fmax;      /* Hz: peak search range for peak data */
+    double df;              /* Hz: linear grid step, or 0: log grid */
+    size_t points;          /* log grid points when df is 0 */
+    size_t max_iter;        /* iterations at most (default 200) */
+    double peak_tol;        /* peak data: stop when both relative residuals
+                               are below this (default 1e-7) */
+    double xtol, gtol, ftol;
+} wc_fit_options_t;
+
+/* lm, 0.5-15 Hz on a 200-point log grid, 200 iterations, xtol 1e-10,
+ * gtol 1e-10, ftol 0, peak_tol 1e-7. */
+void wc_fit_options_default(wc_fit_options_t *opt);
+
+typedef struct {
+    char *path;            /* owned */
+    wc_param_ref_t ref;
+    int bounded;           /* lo, hi are in force */
+    int default_bounds;    /* they are wcfit's defaults for this path */
+    double lo, hi;         /* bounds, same unit as the parameter */
+    double start;          /* value before the fit */
+    double value;          /* value after the fit */
+    double stderr_;        /* standard error; NaN when not available */
+    int at_bound;          /* the value is at a bound */
+    int identifiable;      /* 0: its Jacobian column is dependent */
+} wc_fit_param_t;
+
+typedef struct {
+    size_t np;
+    wc_fit_param_t *param;   /* np entries */
+    double *corr;            /* np x np correlations (row-major), NaN if none */
+    int have_covar;          /* standard errors and correlations computed */
+    int covar_singular;      /* some parameter is not identifiable */
+    int converged;
+    const char *stop;        /* why it stopped (static text) */
+    size_t iterations, nfev, njev;
+    /* curve data */
+    size_t n;                /* data points */
+    double *before, *after;  /* model |T| at the data frequencies */
+    wc_gof_t gof_before, gof_after;
+    /* peak data: model peak of the series within fmin..fmax */
+    double peak_f_before, peak_before, peak_f_after, peak_after;
+    int peak_matched;        /* after: both within 0.5 % of the data */
+} wc_fit_result_t;
+
+typedef struct wc_fit wc_fit_t;
+
+/* Default bounds of a path (cushion.k: 1e3..1e7 N/m, cushion.c: 1e1..1e5
+ * N s/m); returns 0 when the path has none. */
+int wc_fit_default_bounds(const char *path, double *lo, double *hi);
+
+/* Sets up a fit of the paths[np] of model (borrowed; its values are changed
+ * by the fit and left at the fitted values) to data (borrowed), on series
+ * (a mass index, or n_mass + observable index: wc_peaks_count order).
+ * bounds[nb] are "PATH=LO:HI" strings overriding the defaults.  Returns
+ * WC_OK, WC_EINPUT (bad path, bound, too few points) or WC_EFAIL. */
+int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
+                 char *const *paths, size_t np, char *const *bounds,
+                 size_t nb, const wc_fit_options_t *opt, wc_fit_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_fit_free(wc_fit_t *fit);
+
+/* Runs the fit and fills res (free with wc_fit_result_free).  Returns
+ * WC_OK (even when it did not converge: see res->converged) or WC_EFAIL. */
+int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res);
+
+void wc_fit_result_free(wc_fit_result_t *res);
+
+#define WC_FIT_SCREEN_THREADS 16
+
+/* One candidate of the reachability screen. */
+typedef struct {
+    char path[160];  /* the parameter added to the fitted ones */
+    double start;    /* its value in the model */
+    double value;    /* its value at the end of the fit */
+    double peak_f;   /* Hz: model peak at the end */
+    double peak;
+    int matched;     /* the measured peak was reached (0.5 %) */
+} wc_fit_reach_t;
+
+/* Peak data: which other parameters, each added in turn to paths (bounded
+ * to 1/10..10 times its model value), let the fit reach the measured peak.
+ * *out gets *count entries (free() it), one per candidate fitted: every
+ * mass m and link k and c (> 0) not already fitted, in model order, run
+ * on up to WC_FIT_SCREEN_THREADS threads (one per core), each with opt's
+ * method and range but looser tolerances (xtol, gtol 1e-6, peak_tol 1e-4,
+ * 60 iterations): the question is only whether the peak is reached.  model
+ * is not changed.  Returns WC_OK or WC_EFAIL. */
+int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
+                  char *const *paths, size_t np, char *const *bounds,
+                  size_t nb, const wc_fit_options_t *opt,
+                  wc_fit_reach_t **out, size_t *count);
+
+/* Residuals r[n] and Jacobian J[n x np] (row-major, dr_i/dp_j with respect
+ * to the parameters themselves, not log space) at parameter values p[np];
+ * J may be NULL.  For tests of the analytic Jacobian. */
+int wc_fit_eval(wc_fit_t *fit, const double *p, double *r, double *J);
+
+/* Number of residuals of the fit. */
+size_t wc_fit_nresiduals(const wc_fit_t *fit);
+
+#endif
