@@ -208,6 +208,11 @@ static void report_table(FILE *fp, const report_t *R)
             fprintf(fp, "warning: %s is at its %s bound %g\n", q->path,
                     q->value > sqrt(q->lo * q->hi) ? "upper" : "lower",
                     q->value > sqrt(q->lo * q->hi) ? q->hi : q->lo);
+        if (res->have_covar && q->identifiable && q->stderr_ > 0.1 * q->value)
+            fprintf(fp, "warning: %s is poorly determined (stderr %.0f %%): its "
+                        "standard error, a linear approximation, is likely "
+                        "optimistic\n",
+                    q->path, 100 * q->stderr_ / q->value);
         if (res->have_covar && !q->identifiable)
             fprintf(fp, "warning: %s is not identifiable from these data "
                         "(singular covariance)\n",

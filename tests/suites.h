@@ -10,6 +10,9 @@ Suite *modes_suite(void);
 Suite *frf_suite(void);
 Suite *peaks_suite(void);
 Suite *grid_suite(void);
+Suite *data_suite(void);
+Suite *gof_suite(void);
+Suite *fit_suite(void);
 Suite *paper_suite(void);
 
 #endif

@@ -1,0 +1,468 @@
+/* check_fit.c: the fit: analytic Jacobian vs finite differences, recovery of
+ * known parameters from synthetic data, peak data, model write-back. */
+#include <check.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "assemble.h"
+#include "data.h"
+#include "error.h"
+#include "fit.h"
+#include "frf.h"
+#include "grid.h"
+#include "peaks.h"
+#include "suites.h"
+#include "testutil.h"
+
+static char *const cushion[] = {"cushion.k", "cushion.c"};
+
+/* CSV of the model's series at n log-spaced frequencies 0.5-15 Hz, with
+ * Gaussian noise of standard deviation sd (0: none) from rng, and an sd
+ * column when sd > 0. */
+static char *synthetic_csv(wc_model_t *m, size_t series, size_t n, double sd,
+                           gsl_rng *rng)
+{
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *f = NULL;
+    wc_grid_t g;
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(m->n_mass);
+    size_t cap = 64 * (n + 2), len = 0;
+    char *buf = malloc(cap);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
+    ck_assert_int_eq(wc_grid_points(&g, 0.5, 15, n, 1), WC_OK);
+    len += (size_t) snprintf(buf + len, cap - len, "freq_hz,transmissibility%s\n",
+                             sd > 0 ? ",sd" : "");
+    for (size_t i = 0; i < n; i++) {
+        ck_assert_int_eq(wc_frf_eval(f, g.f[i], Y), WC_OK);
+        double v = wc_series_value(m, series, Y, NULL);
+        if (sd > 0)
+            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g,%.17g\n",
+                                     g.f[i], v + gsl_ran_gaussian(rng, sd), sd);
+        else
+            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g\n", g.f[i], v);
+    }
+    wc_grid_free(&g);
+    gsl_vector_complex_free(Y);
+    wc_frf_free(f);
+    wc_system_free(s);
+    return buf;
+}
+
+static wc_data_t *data_of(const char *csv)
+{
+    wc_data_t *d = NULL;
+    ck_assert_int_eq(wc_data_parse("synthetic.csv", csv, strlen(csv), &d), WC_OK);
+    return d;
+}
+
+static size_t obs_series(const wc_model_t *m)
+{
+    return m->n_mass + wc_model_find_observable(m, "seat_transmissibility");
+}
+
+/* The analytic Jacobian dY/dp = Z^-1 (dF/dp - dZ/dp Y) against central
+ * differences, for masses, links between masses, links to ground (dF/dp is
+ * not zero there), and for a ratio observable and a plain mass series. */
+START_TEST(test_jacobian_vs_finite_differences)
+{
+    char *paths[] = {"cushion.k",        "cushion.c",       "pelvis.m",
+                     "rear_tire_ground.k", "rear_tire_ground.c", "head_back.c",
+                     "seat.m"};
+    const size_t np = sizeof paths / sizeof paths[0];
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    size_t series[2] = {obs_series(m), wc_model_find_mass(m, "head")};
+    for (int si = 0; si < 2; si++) {
+        char *csv = synthetic_csv(m, series[si], 25, 0, NULL);
+        wc_data_t *d = data_of(csv);
+        wc_fit_options_t opt;
+        wc_fit_t *fit = NULL;
+        wc_fit_options_default(&opt);
+        ck_assert_int_eq(wc_fit_alloc(m, d, series[si], paths, np, NULL, 0, &opt, &fit),
+                         WC_OK);
+        size_t n = wc_fit_nresiduals(fit);
+        double p[7], q[7], *r = malloc(n * sizeof *r), *r1 = malloc(n * sizeof *r1),
+                       *r2 = malloc(n * sizeof *r2), *J = malloc(n * np * sizeof *J);
+        for (size_t j = 0; j < np; j++) {
+            double *v;
+            ck_assert_int_eq(wc_model_param(m, paths[j], &v), WC_OK);
+            p[j] = *v * (1.3 + 0.1 * (double) j); /* away from the data's values */
+        }
+        ck_assert_int_eq(wc_fit_eval(fit, p, r, J), WC_OK);
+        double worst = 0;
+        for (size_t j = 0; j < np; j++) {
+            double h = 1e-6 * p[j];
+            memcpy(q, p, sizeof q);
+            q[j] = p[j] + h;
+            ck_assert_int_eq(wc_fit_eval(fit, q, r1, NULL), WC_OK);
+            q[j] = p[j] - h;
+            ck_assert_int_eq(wc_fit_eval(fit, q, r2, NULL), WC_OK);
+            /* relative to the column (in d r / d ln p), plus the rounding
+             * noise of the differences, about 1e-16 |r| / 1e-6; columns
+             * that are zero stay within that: below the frame, the tires do
+             * not change seat/frame at all */
+            double scale = 0, rmax = 1;
+            for (size_t i = 0; i < n; i++) {
+                scale = fmax(scale, fabs(J[i * np + j]) * p[j]);
+                rmax = fmax(rmax, fabs(r[i]));
+            }
+            for (size_t i = 0; i < n; i++) {
+                double fd = (r1[i] - r2[i]) / (2 * h);
+                double e = fabs(fd - J[i * np + j]) * p[j] / (scale + 1e-2 * rmax);
+                worst = fmax(worst, e);
+                ck_assert_msg(e < 1e-6, "%s, point %zu: analytic %g, fd %g",
+                              paths[j], i, J[i * np + j], fd);
+            }
+        }
+        fprintf(stderr, "fit: Jacobian vs central differences (series %zu): worst %.2g\n",
+                series[si], worst);
+        free(r);
+        free(r1);
+        free(r2);
+        free(J);
+        wc_fit_free(fit);
+        wc_data_free(d);
+        free(csv);
+    }
+    wc_model_free(m);
+}
+END_TEST
+
+static void set2(wc_model_t *m, double k, double c)
+{
+    ck_assert_int_eq(wc_model_set(m, "cushion.k", k), WC_OK);
+    ck_assert_int_eq(wc_model_set(m, "cushion.c", c), WC_OK);
+}
+
+/* Data made by the model with known (k, c) plus seeded noise: the fit from
+ * a start a factor 2 away recovers them within 3 standard errors. */
+static const double truth[][2] = {
+    {1e4, 1e2}, {1e4, 1e4}, {1e5, 1e3}, {2e5, 2e3}, {1e6, 1e2}, {1e6, 1e4}, {3e4, 5e3},
+};
+
+START_TEST(test_synthetic_recovery)
+{
+    const double k = truth[_i][0], c = truth[_i][1], sd = 0.005;
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 20261213 + (unsigned long) _i);
+    set2(m, k, c);
+    char *csv = synthetic_csv(m, obs_series(m), 30, sd, rng);
+    wc_data_t *d = data_of(csv);
+    set2(m, 2 * k, c / 2);
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_fit_options_default(&opt);
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+                     WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_msg(res.converged, "(%g, %g): %s", k, c, res.stop);
+    /* the fit's chi2 is no worse than the truth's (a real minimum) */
+    double dchi2;
+    {
+        wc_fit_t *f2 = NULL;
+        double p[2] = {k, c}, *r = malloc(d->n * sizeof *r), chi2 = 0;
+        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &f2),
+                         WC_OK);
+        ck_assert_int_eq(wc_fit_eval(f2, p, r, NULL), WC_OK);
+        for (size_t i = 0; i < d->n; i++)
+            chi2 += r[i] * r[i];
+        ck_assert_msg(res.gof_after.chi2 <= chi2 * (1 + 1e-9),
+                      "(%g, %g): fitted chi2 %g > chi2 at the truth %g (fit: %g, %g)",
+                      k, c, res.gof_after.chi2, chi2, res.param[0].value,
+                      res.param[1].value);
+        dchi2 = chi2 - res.gof_after.chi2;
+        free(r);
+        wc_fit_free(f2);
+        set2(m, res.param[0].value, res.param[1].value);
+    }
+    ck_assert_int_eq(res.have_covar, 1);
+    for (int j = 0; j < 2; j++) {
+        const wc_fit_param_t *q = &res.param[j];
+        double want = j ? c : k;
+        ck_assert_double_eq(q->start, j ? c / 2 : 2 * k);
+        ck_assert_msg(isfinite(q->stderr_) && q->stderr_ > 0, "%s stderr %g", q->path,
+                      q->stderr_);
+        /* Within 3 standard errors; for a poorly determined parameter
+         * (stderr > 10 %, flagged in the report), whose linearised error is
+         * optimistic, the likelihood-ratio form of the same bound: chi2 at
+         * the truth within 11.83 (3 sigma, 2 parameters) of the minimum. */
+        int poor = q->stderr_ > 0.1 * q->value;
+        ck_assert_msg(fabs(q->value - want) <= 3 * q->stderr_ || (poor && dchi2 < 11.83),
+                      "(%g, %g): %s = %g +- %g, truth %g (chi2 at truth - min = %g)",
+                      k, c, q->path, q->value, q->stderr_, want, dchi2);
+    }
+    /* the model is left at the fitted values */
+    double *v;
+    wc_model_param(m, "cushion.k", &v);
+    ck_assert_double_eq(*v, res.param[0].value);
+    ck_assert(res.gof_after.chi2 < res.gof_before.chi2);
+    /* with sd = noise level, reduced chi2 is about 1 */
+    ck_assert_msg(res.gof_after.chi2_red > 0.3 && res.gof_after.chi2_red < 2.5,
+                  "chi2_red %g", res.gof_after.chi2_red);
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    wc_data_free(d);
+    free(csv);
+    gsl_rng_free(rng);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Zero noise: the fit lands on the truth and epsilon = 1 within 1e-9, for
+ * every trust-region method. */
+START_TEST(test_zero_noise)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    set2(m, 6e4, 900);
+    char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
+    wc_data_t *d = data_of(csv);
+    for (size_t t = 0; wc_fit_methods[t].name; t++) {
+        wc_fit_options_t opt;
+        wc_fit_t *fit = NULL;
+        wc_fit_result_t res;
+        wc_fit_options_default(&opt);
+        opt.method = &wc_fit_methods[t];
+        set2(m, 1.2e5, 450);
+        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+                         WC_OK);
+        ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+        ck_assert_msg(fabs(res.gof_after.epsilon - 1) < 1e-9, "%s: epsilon %.12g",
+                      opt.method->name, res.gof_after.epsilon);
+        ck_assert(res.gof_before.epsilon < 0.99);
+        ck_assert_double_eq_tol(res.param[0].value, 6e4, 6e4 * 1e-6);
+        ck_assert_double_eq_tol(res.param[1].value, 900, 900 * 1e-6);
+        wc_fit_result_free(&res);
+        wc_fit_free(fit);
+    }
+    ck_assert_ptr_eq(wc_fit_method_lookup("dogleg"), &wc_fit_methods[2]);
+    ck_assert_ptr_null(wc_fit_method_lookup("simplex"));
+    wc_data_free(d);
+    free(csv);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Bounds: a fit pushed against a bound stops there and says so; a bad or
+ * inconsistent bound is an input error. */
+START_TEST(test_bounds)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    set2(m, 6e4, 900);
+    char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
+    wc_data_t *d = data_of(csv);
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    char *b[] = {"cushion.k=1e5:1e6"};
+    wc_fit_options_default(&opt);
+    set2(m, 2e5, 900);
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, b, 1, &opt, &fit), WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_int_eq(res.param[0].bounded, 1);
+    ck_assert_int_eq(res.param[0].default_bounds, 0);
+    ck_assert_int_eq(res.param[0].at_bound, 1);
+    ck_assert_double_eq_tol(res.param[0].value, 1e5, 1e5 * 1e-3);
+    ck_assert_int_eq(res.param[1].default_bounds, 1);
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    const struct {
+        char *bound, *msg;
+    } bad[] = {
+        {"cushion.k=5:1", "need 0 < LO < HI"},
+        {"cushion.k=0:10", "need 0 < LO < HI"},
+        {"cushion.k=1:x", "expected PATH=LO:HI"},
+        {"cushion.k", "expected PATH=LO:HI"},
+        {"pelvis.m=1:2", "'pelvis.m' is not a fitted parameter"},
+        {"cushion.k=1:10", "cushion.k starts at 100000, outside its bounds 1:10"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, &bad[i].bound, 1,
+                                      &opt, &fit),
+                         WC_EINPUT);
+        ck_assert_msg(strstr(wc_error_message(), bad[i].msg), "%s: %s", bad[i].bound,
+                      wc_error_message());
+    }
+    char *dup[] = {"cushion.k", "cushion.k"}, *unknown[] = {"cushion.q"};
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), dup, 2, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), unknown, 1, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
+    wc_data_free(d);
+    free(csv);
+    /* too few points for the parameters, and for epsilon */
+    d = data_of("1,1\n2,1.1\n");
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "2 data points cannot fit 2 parameters"),
+                  "%s", wc_error_message());
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 1, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "needs N > 2"), "%s", wc_error_message());
+    wc_data_free(d);
+    wc_model_free(m);
+}
+END_TEST
+
+/* An unidentifiable parameter (the ground amplitude does not change Y/y0)
+ * is flagged by a singular covariance. */
+START_TEST(test_not_identifiable)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    char *csv = synthetic_csv(m, obs_series(m), 20, 0, NULL);
+    wc_data_t *d = data_of(csv);
+    char *paths[] = {"cushion.k", "ground.amplitude"};
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_fit_options_default(&opt);
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), paths, 2, NULL, 0, &opt, &fit),
+                     WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_int_eq(res.covar_singular, 1);
+    ck_assert_int_eq(res.param[1].identifiable, 0);
+    ck_assert(isnan(res.param[1].stderr_));
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    wc_data_free(d);
+    free(csv);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Peak data: a peak the model makes with other cushion values is reached;
+ * the published 1.18 at 3.16 Hz is not, by the cushion alone (the model
+ * notes: the cushion moves the seat/frame peak only up to about 2.3 Hz),
+ * and the screen names the pelvis-seat tissue stiffness k7 as reaching it. */
+START_TEST(test_peak_data)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    size_t s = obs_series(m);
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_fit_options_default(&opt);
+    /* the peak the model has with k = 6e4, c = 700 */
+    set2(m, 6e4, 700);
+    wc_system_t *sys = tu_system(m);
+    wc_frf_t *f = NULL;
+    wc_grid_t g;
+    wc_peak_t pk[12];
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sys, &f), WC_OK);
+    ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.01), WC_OK);
+    ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
+    char csv[256];
+    snprintf(csv, sizeof csv, "# kind: peak\n%.17g,%.17g\n", pk[s].freq_hz, pk[s].peak);
+    wc_grid_free(&g);
+    wc_frf_free(f);
+    wc_system_free(sys);
+    wc_data_t *d = data_of(csv);
+    set2(m, 183200, 1689);
+    ck_assert_int_eq(wc_fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_msg(res.peak_matched, "peak %g at %g, wanted %g at %g", res.peak_after,
+                  res.peak_f_after, pk[s].peak, pk[s].freq_hz);
+    ck_assert_double_eq_tol(res.param[0].value, 6e4, 6e4 * 1e-3);
+    ck_assert_double_eq_tol(res.param[1].value, 700, 700 * 1e-3);
+    ck_assert_double_eq_tol(res.peak_f_before, 2.198, 0.001);
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    wc_data_free(d);
+
+    d = NULL;
+    ck_assert_int_eq(wc_data_load(tu_path("data/garcia_mendez.csv"), &d), WC_OK);
+    set2(m, 183200, 1689);
+    ck_assert_int_eq(wc_fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_int_eq(res.peak_matched, 0);
+    ck_assert_msg(res.peak_f_after > 2.0 && res.peak_f_after < 2.4, "closest at %g Hz",
+                  res.peak_f_after);
+    for (int j = 0; j < 2; j++)
+        wc_model_set(m, cushion[j], res.param[j].start);
+    wc_fit_result_free(&res);
+    wc_fit_free(fit);
+    wc_fit_reach_t *reach = NULL;
+    size_t n = 0, hits = 0;
+    ck_assert_int_eq(wc_fit_screen(m, d, s, cushion, 2, NULL, 0, &opt, &reach, &n), WC_OK);
+    ck_assert_uint_eq(n, 11 + 2 * 13 - 2); /* every m, k, c but the cushion's */
+    for (size_t i = 0; i < n; i++)
+        if (reach[i].matched) {
+            hits++;
+            ck_assert(fabs(reach[i].peak_f / 3.16 - 1) <= 0.005);
+        }
+    int k7 = 0;
+    for (size_t i = 0; i < n; i++)
+        k7 |= strcmp(reach[i].path, "pelvis_seat.k") == 0 && reach[i].matched;
+    ck_assert_msg(k7, "pelvis_seat.k does not reach the measured peak");
+    ck_assert_uint_ge(hits, 1);
+    double *v;
+    wc_model_param(m, "pelvis_seat.k", &v);
+    ck_assert_double_eq(*v, 25500); /* the screen leaves the model as it was */
+    free(reach);
+    wc_data_free(d);
+    wc_model_free(m);
+}
+END_TEST
+
+/* --write-model: the written YAML reads back to the same numbers. */
+START_TEST(test_write_model_round_trip)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml"), *back = NULL;
+    char path[] = "/tmp/wcfit-check-XXXXXX";
+    int fd = mkstemp(path);
+    ck_assert_int_ge(fd, 0);
+    FILE *fp = fdopen(fd, "w");
+    ck_assert_int_eq(wc_model_set(m, "cushion.k", 123456.78901234567), WC_OK);
+    ck_assert_int_eq(wc_model_set(m, "cushion.c", 0.1 + 0.2), WC_OK);
+    ck_assert_int_eq(wc_model_write(m, fp, "round trip\nsecond line"), WC_OK);
+    fclose(fp);
+    ck_assert_int_eq(wc_model_load(path, &back), WC_OK);
+    unlink(path);
+    ck_assert_uint_eq(back->n_mass, m->n_mass);
+    ck_assert_uint_eq(back->n_link, m->n_link);
+    ck_assert_uint_eq(back->n_obs, m->n_obs);
+    ck_assert_double_eq(back->y0, m->y0);
+    for (size_t i = 0; i < m->n_mass; i++) {
+        ck_assert_str_eq(back->mass[i].name, m->mass[i].name);
+        ck_assert_double_eq(back->mass[i].m, m->mass[i].m);
+    }
+    for (size_t j = 0; j < m->n_link; j++) {
+        ck_assert_str_eq(back->link[j].name, m->link[j].name);
+        ck_assert_uint_eq(back->link[j].a, m->link[j].a);
+        ck_assert_uint_eq(back->link[j].b, m->link[j].b);
+        ck_assert_double_eq(back->link[j].k, m->link[j].k);
+        ck_assert_double_eq(back->link[j].c, m->link[j].c);
+    }
+    ck_assert_uint_eq(back->obs[0].num, m->obs[0].num);
+    ck_assert_uint_eq(back->obs[0].den, m->obs[0].den);
+    wc_model_t *copy = NULL;
+    ck_assert_int_eq(wc_model_copy(m, &copy), WC_OK);
+    ck_assert_double_eq(copy->link[8].k, m->link[8].k);
+    ck_assert_str_eq(copy->mass[3].pos.file, m->mass[3].pos.file);
+    ck_assert_ptr_ne(copy->mass[3].pos.file, m->mass[3].pos.file);
+    wc_model_free(copy);
+    wc_model_free(back);
+    wc_model_free(m);
+}
+END_TEST
+
+Suite *fit_suite(void)
+{
+    Suite *s = suite_create("fit");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_jacobian_vs_finite_differences);
+    tcase_add_loop_test(tc, test_synthetic_recovery, 0, sizeof truth / sizeof truth[0]);
+    tcase_add_test(tc, test_zero_noise);
+    tcase_add_test(tc, test_bounds);
+    tcase_add_test(tc, test_not_identifiable);
+    tcase_add_test(tc, test_peak_data);
+    tcase_add_test(tc, test_write_model_round_trip);
+    suite_add_tcase(s, tc);
+    return s;
+}
