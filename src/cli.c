@@ -25,6 +25,7 @@ enum {
     O_OBSERVABLE,
     O_WRITE_MODEL,
     O_NO_SCREEN,
+    O_MAX_ITER,
     O_HELP
 };
 
@@ -48,6 +49,7 @@ static const struct {
     {{"observable", required_argument, NULL, O_OBSERVABLE}, WC_OPT_FIT},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
+    {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT},
     {{"help", no_argument, NULL, O_HELP}, 0},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -121,16 +123,22 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             status = number_arg("--df", optarg, &cli->df);
             cli->have_df = 1;
             break;
-        case O_POINTS: {
+        case O_POINTS:
+        case O_MAX_ITER: {
             char *end;
             errno = 0;
             long v = strtol(optarg, &end, 10);
             if (*optarg == '\0' || *end != '\0' || errno || v < 1)
                 status = wc_error(WC_EINPUT,
-                                  "--points: '%.64s' is not a positive integer",
+                                  "%s: '%.64s' is not a positive integer",
+                                  c == O_POINTS ? "--points" : "--max-iter",
                                   optarg);
-            cli->points = (size_t) v;
-            cli->have_points = 1;
+            else if (c == O_POINTS) {
+                cli->points = (size_t) v;
+                cli->have_points = 1;
+            } else {
+                cli->max_iter = (size_t) v;
+            }
             break;
         }
         case O_LOG:

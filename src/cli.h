@@ -20,8 +20,8 @@ enum {
     WC_OPT_METHOD = 1 << 5, /* --method direct|modal */
     WC_OPT_DAMPED = 1 << 6, /* --damped */
     WC_OPT_FIT = 1 << 7     /* --param --bound --observable --write-model
-                               --no-screen, --format json; --method names a
-                               fit method (lm|lmaccel|dogleg) */
+                               --no-screen --max-iter, --format json;
+                               --method names a fit method */
 };
 
 typedef struct {
@@ -46,6 +46,7 @@ typedef struct {
     const char *observable;  /* --observable NAME */
     const char *write_model; /* --write-model FILE */
     int no_screen;       /* --no-screen */
+    size_t max_iter;     /* --max-iter N (0: default) */
     int help;            /* --help was given */
 } wc_cli_t;
 

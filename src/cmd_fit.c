@@ -454,6 +454,8 @@ int wc_cmd_fit(int argc, char **argv)
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
     opt.method = cli.fit_method;
+    if (cli.max_iter)
+        opt.max_iter = cli.max_iter;
     opt.fmin = cli.fmin;
     opt.fmax = cli.fmax;
     if (cli.have_df)

@@ -67,7 +67,7 @@ static const char usage_fit[] =
     "Usage: wcfit fit MODEL DATA [--param PATH]... [--bound PATH=LO:HI]...\n"
     "                 [--observable NAME] [--method lm|lmaccel|dogleg]\n"
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
-    "                 [--fmin F --fmax F --df F] [--no-screen]\n"
+    "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
     "                 [--set P=V]... [-o FILE]\n"
     "   or: wcfit MODEL DATA [OPTION]...\n"
     "Fits parameters (default cushion.k and cushion.c, in log space, within\n"

@@ -42,6 +42,32 @@ for f in *.yaml; do
 done
 
 model="$top_srcdir/params/foam.yaml"
+
+# bad data files for the fit; "# args:" adds arguments
+cd "$top_srcdir/tests/bad/data" || exit 1
+for f in *.csv; do
+    expect=$(sed -n 's/^# expect: //p' "$f" | head -n 1)
+    args=$(sed -n 's/^# args: //p' "$f" | head -n 1)
+    case "$expect" in
+    [0-9]*:[0-9]*:*) want="wcfit: $f:$expect" ;;
+    *) want="wcfit: $f: $expect" ;;
+    esac
+    # shellcheck disable=SC2086
+    check "$f" "$want" "$WCFIT" fit "$model" "$f" $args
+done
+: >"$tmp/empty.csv"
+check "empty data file" "wcfit: $tmp/empty.csv: no data rows" "$WCFIT" "$model" "$tmp/empty.csv"
+check "data is a directory" "wcfit: $top_srcdir/data: is a directory" "$WCFIT" fit "$model" "$top_srcdir/data"
+check "missing data file" "wcfit: nothere.csv: cannot open" "$WCFIT" fit "$model" nothere.csv
+check "fit without data" "wcfit: fit: expected MODEL and DATA files, got 1" "$WCFIT" fit "$model"
+check "fit unknown --param" "wcfit: unknown path 'cushion.q'" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --param cushion.q
+check "fit unknown --observable" "wcfit: --observable: unknown observable 'x'" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --observable x
+check "fit bad --bound" "wcfit: --bound cushion.k=9:1: need 0 < LO < HI" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound cushion.k=9:1
+check "fit --bound of unfitted" "wcfit: --bound head.m=1:9: 'head.m' is not a fitted parameter" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound head.m=1:9
+check "fit unknown method" "wcfit: --method: unknown method 'simplex' (expected lm, lmaccel or dogleg)" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --method simplex
+check "fit --max-iter 0" "wcfit: --max-iter: '0' is not a positive integer" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --max-iter 0
+check "json outside fit" "wcfit: --format: unknown format 'json' (expected csv or table)" "$WCFIT" peaks "$model" --format json
+cd "$top_srcdir" || exit 1
 check "missing file" "wcfit: nothere.yaml: cannot open: No such file or directory" "$WCFIT" peaks nothere.yaml
 check "directory" "wcfit: $top_srcdir/params: is a directory" "$WCFIT" peaks "$top_srcdir/params"
 check "no model" "wcfit: peaks: expected one MODEL file, got 0" "$WCFIT" peaks
@@ -52,6 +78,7 @@ check "negative --set" "wcfit: --set cushion.c=-3: cushion.c must be >= 0, got -
 check "--set without =" "wcfit: --set cushion.k: expected PATH=VALUE" "$WCFIT" modes "$model" --set cushion.k
 check "--set disconnects" "wcfit: --set rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
 check "unknown command" "wcfit: unknown command 'fly'" "$WCFIT" fly "$model"
+check "shorthand, bad model" "wcfit: nothere.yaml: cannot open" "$WCFIT" nothere.yaml data.csv
 check "unknown option" "wcfit: unknown option '--frobnicate'" "$WCFIT" frf "$model" --frobnicate
 check "option of another command" "wcfit: unknown option '--damped'" "$WCFIT" frf "$model" --damped
 check "missing value" "wcfit: option '--fmin' needs a value" "$WCFIT" frf "$model" --fmin
