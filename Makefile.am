@@ -59,3 +59,8 @@ DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 bench: src/wcfit-bench
 	$(abs_top_srcdir)/scripts/bench --no-build
 .PHONY: bench
+
+# the paper's numbers beside wcfit's (scripts/reproduce)
+reproduce: src/wcfit
+	$(abs_top_srcdir)/scripts/reproduce $(abs_top_builddir)/src/wcfit
+.PHONY: reproduce

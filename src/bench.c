@@ -7,15 +7,81 @@
 #include <time.h>
 
 #include "assemble.h"
+#include "data.h"
 #include "error.h"
+#include "fit.h"
 #include "frf.h"
+#include "grid.h"
 #include "model.h"
+#include "peaks.h"
 
 static double now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double) ts.tv_sec + 1e-9 * (double) ts.tv_nsec;
+}
+
+/* A 2-parameter fit (cushion k, c) to 30 log-spaced points of the
+ * seat/frame transmissibility the model makes with k = 6e4, c = 900, from
+ * the model's own values: the time of one whole fit. */
+static int bench_fit(wc_model_t *model, wc_system_t *sys,
+                     gsl_vector_complex *Y, double min_seconds)
+{
+    char csv[4096], *paths[] = {"cushion.k", "cushion.c"};
+    size_t len = 0, series = model->n_mass;
+    double k0, c0, *v;
+    wc_grid_t g;
+    wc_frf_t *frf = NULL;
+    wc_data_t *data = NULL;
+    wc_fit_options_t opt;
+    int status;
+    wc_model_param(model, "cushion.k", &v);
+    k0 = *v;
+    wc_model_param(model, "cushion.c", &v);
+    c0 = *v;
+    wc_model_set(model, "cushion.k", 6e4);
+    wc_model_set(model, "cushion.c", 900);
+    wc_system_fill(sys, model);
+    if ((status = wc_grid_points(&g, 0.5, 15, 30, 1)) ||
+        (status = wc_frf_alloc(wc_frf_direct, sys, &frf)))
+        return status;
+    for (size_t i = 0; i < g.n && !status; i++) {
+        status = wc_frf_eval(frf, g.f[i], Y);
+        len += (size_t) snprintf(csv + len, sizeof csv - len, "%.17g,%.17g\n",
+                                 g.f[i], wc_series_value(model, series, Y, NULL));
+    }
+    wc_frf_free(frf);
+    wc_grid_free(&g);
+    if (status || (status = wc_data_parse("bench.csv", csv, len, &data)))
+        return status;
+    wc_fit_options_default(&opt);
+    long fits = 0;
+    size_t iters = 0;
+    double t0 = now();
+    while (!status && (fits < 20 || now() - t0 < min_seconds)) {
+        wc_fit_t *fit = NULL;
+        wc_fit_result_t res;
+        wc_model_set(model, "cushion.k", k0);
+        wc_model_set(model, "cushion.c", c0);
+        if (!(status = wc_fit_alloc(model, data, series, paths, 2, NULL, 0, &opt, &fit)) &&
+            !(status = wc_fit_run(fit, &res))) {
+            iters = res.iterations;
+            wc_fit_result_free(&res);
+        }
+        wc_fit_free(fit);
+        fits++;
+    }
+    double dt = now() - t0;
+    wc_data_free(data);
+    if (status) {
+        fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+        return status;
+    }
+    printf("\n# fit: cushion.k, cushion.c to 30 points (goal: under 5 ms)\n");
+    printf("%-8s %14s %14s\n", "fit", "ms_per_fit", "iterations");
+    printf("%-8s %14.3f %14zu\n", "lm", dt / fits * 1e3, iters);
+    return WC_OK;
 }
 
 int main(int argc, char **argv)
@@ -66,6 +132,8 @@ int main(int argc, char **argv)
             printf("#\n"); /* keep the loop from being optimised away */
         wc_frf_free(frf);
     }
+    if (!status)
+        status = bench_fit(model, sys, Y, min_seconds);
     gsl_vector_complex_free(Y);
     wc_system_free(sys);
     wc_model_free(model);

@@ -266,6 +266,8 @@ static void report_csv(FILE *fp, const report_t *R)
         {"r2", peak ? NAN : a->r2},
         {"chi2_red", peak ? NAN : a->chi2_red},
         {"iterations", (double) res->iterations},
+        {"epsilon_before", peak ? NAN : res->gof_before.epsilon},
+        {"rmse_before", peak ? NAN : res->gof_before.rmse},
     };
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         wc_csv_str(&w, rows[i].name);
@@ -459,9 +461,7 @@ int wc_cmd_fit(int argc, char **argv)
     opt.fmin = cli.fmin;
     opt.fmax = cli.fmax;
     if (cli.have_df)
-        opt.df = cli.df;
-    else if (data->kind == WC_DATA_PEAK)
-        opt.df = 0.05; /* the peak is refined between grid points */
+        opt.df = cli.df; /* else a log grid; the peak is refined anyway */
     char *const *paths = cli.nparams ? cli.params : (char *const *) default_params;
     size_t np = cli.nparams ? cli.nparams : 2;
     if ((status = wc_fit_alloc(model, data, series, paths, np, cli.bounds,

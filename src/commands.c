@@ -78,7 +78,8 @@ static const char usage_fit[] =
     "correlations, epsilon (eq. 36), RMSE, MAE, R2, reduced chi2, AIC, BIC\n"
     "before and after the fit.  For peak data out of reach it names the other\n"
     "parameters that could reach it (skip with --no-screen); --fmin/--fmax/\n"
-    "--df set the peak search grid (default 0.5-15 Hz by 0.05 Hz).\n"
+    "--df set the peak search grid (default 0.5-15 Hz, 200 log-spaced\n"
+    "points).\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 const char *wc_cmd_usage(const char *cmd)

@@ -31,7 +31,7 @@ grep -q '^  pelvis_seat.k ' "$tmp/out" && ok || bad "main job does not name pelv
 grep -q '^bounds:  cushion.k 1000 .. 1e+07 (default)' "$tmp/out" && ok || bad "default bounds not stated"
 grep -q 'warning: cushion.c is at its lower bound' "$tmp/out" && ok || bad "bound warning missing"
 expect "main job csv" 0 "$WCFIT" fit "$model" "$gm" --format csv --no-screen
-[ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "quantity cushion.k cushion.c epsilon rmse mae r2 chi2_red iterations peak_freq_hz peak reached " ] && ok || bad "fit csv rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
+[ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "quantity cushion.k cushion.c epsilon rmse mae r2 chi2_red iterations epsilon_before rmse_before peak_freq_hz peak reached " ] && ok || bad "fit csv rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
 [ "$(value "$tmp/out" reached)" = 0 ] && ok || bad "reached should be 0"
 awk -F, '$1 == "peak_freq_hz" { exit !($2 > 2.0 && $2 < 2.4) }' "$tmp/out" && ok || bad "closest peak frequency"
 # reaching it with k7 added, as the screen says
@@ -82,6 +82,11 @@ grep -q '^warning: the fit did not converge (iteration limit reached)' "$tmp/rep
     awk -F, 'BEGIN { print "freq_hz,transmissibility,sd" } NR > 1 { print $1 "," $16 ",0.01" }' >"$tmp/seat.csv"
 expect "weighted, mass series" 0 "$WCFIT" fit "$model" "$tmp/seat.csv" --observable seat --param cushion.k --format csv
 close "$(value "$tmp/out" cushion.k)" 6e4 1e-6 && ok || bad "seat fit cushion.k: $(value "$tmp/out" cushion.k)"
+
+# scripts/reproduce prints the paper's numbers beside wcfit's
+expect "reproduce" 0 sh "$top_srcdir/scripts/reproduce" "$WCFIT"
+grep -q '^torso peak  *2.92  *2.918 ' "$tmp/out" && ok || bad "reproduce torso row: $(grep '^torso peak ' "$tmp/out")"
+grep -q '^goodness of fit epsilon (eq. 36)  *84 %  *n/a ' "$tmp/out" && ok || bad "reproduce epsilon row"
 
 echo "$((n - fail)) passed, $fail failed"
 [ "$fail" -eq 0 ]
