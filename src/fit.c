@@ -825,7 +825,8 @@ static void *screen_worker(void *arg)
         goto done;
     }
     memcpy(p2, S->paths, S->np * sizeof *p2);
-    memcpy(b2, S->bounds, S->nb * sizeof *b2);
+    if (S->nb)
+        memcpy(b2, S->bounds, S->nb * sizeof *b2);
     for (;;) {
         pthread_mutex_lock(&S->lock);
         size_t c = S->next++;
