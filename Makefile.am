@@ -17,9 +17,11 @@ src_libwcfit_a_SOURCES = \
 	src/data.c src/data.h \
 	src/gof.c src/gof.h \
 	src/fit.c src/fit.h \
+	src/sweep.c src/sweep.h \
 	src/cli.c src/cli.h \
 	src/commands.c src/commands.h \
-	src/cmd_fit.c
+	src/cmd_fit.c \
+	src/cmd_sweep.c
 
 WC_LIBS = src/libwcfit.a $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
 

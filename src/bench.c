@@ -2,6 +2,7 @@
  * check).  Evaluates the 11-DOF model's response at frequency points spread
  * over 0.5-15 Hz with each method and prints points per second. */
 #include <gsl/gsl_errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -14,6 +15,7 @@
 #include "grid.h"
 #include "model.h"
 #include "peaks.h"
+#include "sweep.h"
 
 static double now(void)
 {
@@ -84,6 +86,78 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
     return WC_OK;
 }
 
+/* The sweep reference workload: cushion k 1e4..1e6 (50, log) x c 1e2..1e4
+ * (50, log), 0.5-15 Hz by 0.05 Hz (291 frequencies), single thread, by the
+ * fast (Sherman-Morrison) and the direct path; both must agree. */
+static int bench_sweep(wc_model_t *model, double min_seconds)
+{
+    static const char *const vary[] = {"cushion.k=1e4:1e6:50:log",
+                                       "cushion.c=1e2:1e4:50:log"};
+    double secs[2] = {0, 0}, *out[2] = {NULL, NULL};
+    unsigned long fallbacks = 0;
+    size_t np = 0, nv = 0;
+    int status = WC_OK;
+    wc_grid_t g;
+    if ((status = wc_grid_step(&g, 0.5, 15, 0.05)))
+        return status;
+    for (int m = 0; m < 2 && !status; m++) {
+        wc_sweep_axis_t axes[2];
+        wc_sweep_t *sw = NULL;
+        size_t series = model->n_mass; /* seat_transmissibility */
+        for (int a = 0; a < 2 && !status; a++)
+            status = wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
+        if (status || (status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
+                                               &series, 1, &g, &sw)))
+            break;
+        np = wc_sweep_npoints(sw);
+        nv = wc_sweep_nvalues(sw);
+        out[m] = malloc(np * nv * sizeof *out[m]);
+        if (!out[m]) {
+            wc_sweep_free(sw);
+            status = wc_error(WC_EFAIL, "out of memory");
+            break;
+        }
+        int reps = 0;
+        double t0 = now();
+        do { /* the fast path's precomputation counts in every run */
+            wc_sweep_free(sw);
+            sw = NULL;
+            for (int a = 0; a < 2; a++)
+                wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
+            if ((status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
+                                         &series, 1, &g, &sw)) ||
+                (status = wc_sweep_run(sw, m ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 1,
+                                       0, 1, out[m], NULL, m ? NULL : &fallbacks,
+                                       NULL)))
+                break;
+            reps++;
+        } while (now() - t0 < (m ? 0.0 : min_seconds));
+        secs[m] = (now() - t0) / reps;
+        wc_sweep_free(sw);
+    }
+    wc_grid_free(&g);
+    if (!status) {
+        double worst = 0;
+        for (size_t i = 0; i < np * nv; i++) {
+            double d = fabs(out[0][i] - out[1][i]) / fabs(out[1][i]);
+            worst = d > worst ? d : worst;
+        }
+        printf("\n# sweep reference workload: cushion.k 1e4..1e6 x cushion.c 1e2..1e4, "
+               "50 x 50 log, 291 frequencies, 1 thread\n");
+        printf("%-8s %12s %16s\n", "path", "seconds", "points_x_freq_per_s");
+        printf("%-8s %12.5f %16.0f\n", "fast", secs[0], np * 291 / secs[0]);
+        printf("%-8s %12.5f %16.0f\n", "direct", secs[1], np * 291 / secs[1]);
+        printf("speed-up %.0fx, largest relative difference %.2g, fallbacks %lu "
+               "(goal: >= 100x, 1e-9)\n",
+               secs[1] / secs[0], worst, fallbacks);
+    }
+    free(out[0]);
+    free(out[1]);
+    if (status)
+        fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "params/foam.yaml";
@@ -134,6 +208,8 @@ int main(int argc, char **argv)
     }
     if (!status)
         status = bench_fit(model, sys, Y, min_seconds);
+    if (!status)
+        status = bench_sweep(model, min_seconds);
     gsl_vector_complex_free(Y);
     wc_system_free(sys);
     wc_model_free(model);

@@ -26,6 +26,13 @@ enum {
     O_WRITE_MODEL,
     O_NO_SCREEN,
     O_MAX_ITER,
+    O_VARY,
+    O_LHS,
+    O_RANDOM,
+    O_SEED,
+    O_THREADS,
+    O_SHARD,
+    O_QUIET,
     O_HELP
 };
 
@@ -46,10 +53,18 @@ static const struct {
     {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED},
     {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT},
     {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT},
-    {{"observable", required_argument, NULL, O_OBSERVABLE}, WC_OPT_FIT},
+    {{"observable", required_argument, NULL, O_OBSERVABLE},
+     WC_OPT_FIT | WC_OPT_SWEEP},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
     {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT},
+    {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP},
+    {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP},
+    {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP},
+    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP},
+    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP},
+    {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
+    {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
     {{"help", no_argument, NULL, O_HELP}, 0},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -74,6 +89,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->fmax = 15.0;
     cli->method = wc_frf_direct;
     cli->fit_method = &wc_fit_methods[0];
+    cli->seed = 1;
+    cli->shard_n = 1;
     for (size_t i = 0; i < N_OPTIONS; i++)
         if (options[i].group == 0 || (options[i].group & accept))
             longopts[nl++] = options[i].opt;
@@ -82,7 +99,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->pos = calloc((size_t) argc + 1, sizeof *cli->pos);
     cli->params = calloc((size_t) argc + 1, sizeof *cli->params);
     cli->bounds = calloc((size_t) argc + 1, sizeof *cli->bounds);
-    if (!cli->sets || !cli->pos || !cli->params || !cli->bounds)
+    cli->vary = calloc((size_t) argc + 1, sizeof *cli->vary);
+    if (!cli->sets || !cli->pos || !cli->params || !cli->bounds || !cli->vary)
         return wc_error(WC_EFAIL, "out of memory");
     opterr = 0;
     optind = 0; /* glibc: full re-initialisation */
@@ -124,23 +142,57 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             cli->have_df = 1;
             break;
         case O_POINTS:
-        case O_MAX_ITER: {
+        case O_MAX_ITER:
+        case O_LHS:
+        case O_RANDOM:
+        case O_THREADS:
+        case O_SEED: {
             char *end;
             errno = 0;
-            long v = strtol(optarg, &end, 10);
-            if (*optarg == '\0' || *end != '\0' || errno || v < 1)
+            long long v = strtoll(optarg, &end, 10);
+            if (*optarg == '\0' || *end != '\0' || errno ||
+                v < (c == O_SEED ? 0 : 1))
                 status = wc_error(WC_EINPUT,
-                                  "%s: '%.64s' is not a positive integer",
-                                  c == O_POINTS ? "--points" : "--max-iter",
-                                  optarg);
+                                  "%s: '%.64s' is not a %s integer", opt,
+                                  optarg, c == O_SEED ? "non-negative" : "positive");
             else if (c == O_POINTS) {
                 cli->points = (size_t) v;
                 cli->have_points = 1;
-            } else {
+            } else if (c == O_MAX_ITER) {
                 cli->max_iter = (size_t) v;
+            } else if (c == O_LHS) {
+                cli->lhs = (size_t) v;
+            } else if (c == O_RANDOM) {
+                cli->random = (size_t) v;
+            } else if (c == O_THREADS) {
+                cli->threads = (size_t) v;
+            } else {
+                cli->seed = (unsigned long) v;
             }
             break;
         }
+        case O_VARY:
+            cli->vary[cli->nvary++] = optarg;
+            break;
+        case O_SHARD: {
+            char *end = NULL, *slash;
+            errno = 0;
+            unsigned long i = strtoul(optarg, &slash, 10), nn = 0;
+            if (slash != optarg && *slash == '/')
+                nn = strtoul(slash + 1, &end, 10);
+            if (slash == optarg || *slash != '/' || *end != '\0' || errno ||
+                nn < 1 || i >= nn || optarg[0] == '-')
+                status = wc_error(WC_EINPUT,
+                                  "--shard: expected I/N with 0 <= I < N, got "
+                                  "'%.64s'",
+                                  optarg);
+            cli->shard_i = i;
+            cli->shard_n = nn;
+            break;
+        }
+        case O_QUIET:
+            cli->quiet = 1;
+            break;
         case O_LOG:
             cli->logspace = 1;
             break;
@@ -148,7 +200,15 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             cli->third_octave = 1;
             break;
         case O_METHOD:
-            if (accept & WC_OPT_FIT) {
+            if (accept & WC_OPT_SWEEP) {
+                if (strcmp(optarg, "direct") == 0)
+                    cli->sweep_direct = 1;
+                else if (strcmp(optarg, "fast") != 0)
+                    status = wc_error(WC_EINPUT,
+                                      "--method: unknown method '%.64s' "
+                                      "(expected fast or direct)",
+                                      optarg);
+            } else if (accept & WC_OPT_FIT) {
                 cli->fit_method = wc_fit_method_lookup(optarg);
                 if (!cli->fit_method)
                     status = wc_error(WC_EINPUT,
@@ -206,6 +266,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
                         "--points");
     if (cli->logspace && !cli->have_points)
         return wc_error(WC_EINPUT, "--log needs --points");
+    if (cli->lhs && cli->random)
+        return wc_error(WC_EINPUT, "--lhs and --random cannot both be given");
     return WC_OK;
 }
 
@@ -215,7 +277,8 @@ void wc_cli_free(wc_cli_t *cli)
     free(cli->pos);
     free(cli->params);
     free(cli->bounds);
-    cli->sets = cli->pos = cli->params = cli->bounds = NULL;
+    free(cli->vary);
+    cli->sets = cli->pos = cli->params = cli->bounds = cli->vary = NULL;
 }
 
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)

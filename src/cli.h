@@ -19,9 +19,12 @@ enum {
     WC_OPT_POINTS = 1 << 4, /* --points N --log --third-octave */
     WC_OPT_METHOD = 1 << 5, /* --method direct|modal */
     WC_OPT_DAMPED = 1 << 6, /* --damped */
-    WC_OPT_FIT = 1 << 7     /* --param --bound --observable --write-model
+    WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
                                --no-screen --max-iter, --format json;
                                --method names a fit method */
+    WC_OPT_SWEEP = 1 << 8   /* --vary --lhs --random --seed --threads
+                               --shard --observable --quiet; --method
+                               fast|direct */
 };
 
 typedef struct {
@@ -47,6 +50,14 @@ typedef struct {
     const char *write_model; /* --write-model FILE */
     int no_screen;       /* --no-screen */
     size_t max_iter;     /* --max-iter N (0: default) */
+    char **vary;         /* --vary specs (borrowed) */
+    size_t nvary;
+    size_t lhs, random;  /* --lhs N, --random N (0: grid) */
+    unsigned long seed;  /* --seed S (default 1) */
+    size_t threads;      /* --threads T (0: one per core) */
+    size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
+    int sweep_direct;    /* --method direct (sweep) */
+    int quiet;           /* --quiet: no progress bar */
     int help;            /* --help was given */
 } wc_cli_t;
 

@@ -28,6 +28,9 @@ static const char usage_main[] =
     "  frf MODEL     transmissibility (magnitude, phase) of every mass and\n"
     "                observable over a frequency range\n"
     "  peaks MODEL   peak transmissibility and its frequency, refined\n"
+    "  sweep MODEL   parameter study: peaks and lowest natural frequency over\n"
+    "                a grid or a sample of parameter values (shardable)\n"
+    "  merge FILE... join sweep shard files\n"
     "\n"
     "Options for every command:\n"
     "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
@@ -82,6 +85,29 @@ static const char usage_fit[] =
     "points).\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
+static const char usage_sweep[] =
+    "Usage: wcfit sweep MODEL --vary PATH=LO:HI:N[:log]... [--lhs N | --random N]\n"
+    "                   [--seed S] [--observable NAME] [--fmin F --fmax F --df F]\n"
+    "                   [--threads T] [--shard I/N] [--method fast|direct]\n"
+    "                   [--set P=V]... [-o FILE] [--quiet]\n"
+    "Peak |T| and its frequency (the maximum on the grid, default 0.5-15 Hz by\n"
+    "0.05 Hz) of each observable (or --observable NAME, an observable or a\n"
+    "mass), and the lowest undamped natural frequency f1_hz, at every point of\n"
+    "the Cartesian grid of the --vary axes (first axis slowest), or at N Latin\n"
+    "hypercube (--lhs) or uniform (--random) samples of their ranges (log-\n"
+    "uniform on :log axes; N per axis is then not needed), reproducible from\n"
+    "--seed (default 1).  CSV: point, one column per PATH, <obs>_peak,\n"
+    "<obs>_freq_hz, f1_hz.  --shard I/N computes the points with index = I\n"
+    "mod N (0 <= I < N); wcfit merge joins the shards into the unsharded\n"
+    "output.  The fast path (default) updates a factorised base impedance by\n"
+    "Sherman-Morrison-Woodbury; --method direct solves every point in full.\n";
+
+static const char usage_merge[] =
+    "Usage: wcfit merge SHARD.csv... [-o FILE]\n"
+    "Joins the files of wcfit sweep --shard I/N runs into the output of the\n"
+    "unsharded sweep (rows by point index), checking that every point is\n"
+    "there exactly once.\n";
+
 const char *wc_cmd_usage(const char *cmd)
 {
     if (!cmd)
@@ -94,6 +120,10 @@ const char *wc_cmd_usage(const char *cmd)
         return usage_peaks;
     if (strcmp(cmd, "fit") == 0)
         return usage_fit;
+    if (strcmp(cmd, "sweep") == 0)
+        return usage_sweep;
+    if (strcmp(cmd, "merge") == 0)
+        return usage_merge;
     return NULL;
 }
 

@@ -9,6 +9,8 @@ int wc_cmd_modes(int argc, char **argv);
 int wc_cmd_frf(int argc, char **argv);
 int wc_cmd_peaks(int argc, char **argv);
 int wc_cmd_fit(int argc, char **argv);
+int wc_cmd_sweep(int argc, char **argv);
+int wc_cmd_merge(int argc, char **argv);
 
 /* Usage text of a command ("modes", "frf", "peaks", "fit") or of wcfit
  * (NULL). */

@@ -20,6 +20,8 @@ static const struct {
     {"frf", wc_cmd_frf},
     {"peaks", wc_cmd_peaks},
     {"fit", wc_cmd_fit},
+    {"sweep", wc_cmd_sweep},
+    {"merge", wc_cmd_merge},
 };
 
 int main(int argc, char **argv)
@@ -54,8 +56,8 @@ int main(int argc, char **argv)
         return status;
     }
     fprintf(stderr,
-            "wcfit: unknown command '%s' (expected modes, frf, peaks or fit; "
-            "see wcfit --help)\n",
+            "wcfit: unknown command '%s' (expected modes, frf, peaks, fit, "
+            "sweep or merge; see wcfit --help)\n",
             argv[1]);
     return WC_EINPUT;
 }

@@ -1,0 +1,929 @@
+/* sweep.c: parameter studies with a low-rank (Woodbury) fast path over a
+ * factorised base impedance (see sweep.h; Hager, "Updating the inverse of
+ * a matrix", SIAM Review 31(2):221-239, 1989), a direct path, threads over
+ * points, Latin hypercube sampling (McKay, Beckman & Conover,
+ * Technometrics 21(2), 1979). */
+/* gsl_complex stays the struct of GSL's other modules (same layout as
+ * double complex); this file computes in C99 complex arithmetic. */
+#define GSL_COMPLEX_LEGACY 1
+#include "sweep.h"
+
+#include <complex.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "assemble.h"
+#include "error.h"
+#include "frf.h"
+#include "modes.h"
+#include "peaks.h"
+
+#define COND_TOL 1e-6   /* r x r pivots below this (relative): direct */
+#define CANCEL_TOL 1e-6 /* |Y| below this of its terms: direct */
+#define BLOCK 64        /* points a thread takes at a time */
+
+typedef double complex cplx;
+
+typedef struct {
+    int mass;         /* 1: a mass, 0: a link */
+    size_t index;     /* mass or link index */
+    size_t a, b;      /* e = e_a - e_b (b = WC_GROUND: e = e_a) */
+    int ground;       /* a link to ground: F changes too (g = 1) */
+    int axis_k, axis_c, axis_m; /* axis varying k, c or m, or -1 */
+    double k0, c0, m0; /* base values */
+} element_t;
+
+struct wc_sweep {
+    wc_model_t *model;     /* private copy, base values */
+    size_t naxes;
+    wc_sweep_axis_t *axis;
+    size_t npoints;
+    double *values;        /* npoints x naxes */
+    size_t nseries;
+    size_t *series;
+    wc_grid_t grid;
+    size_t nel;
+    element_t el[WC_SWEEP_MAX_ELEMENTS];
+    int fast;              /* the fast path applies */
+    size_t nrows;          /* masses the series need */
+    size_t row_mass[2 * 64];
+    size_t *snum, *sden;   /* per series: row of num, row of den or -1 */
+    int km_axis[WC_SWEEP_MAX_AXES]; /* axis changes K or M */
+    /* per frequency, fast path */
+    cplx *Y0;              /* nf x nrows */
+    cplx *U;               /* nf x nrows x nel */
+    cplx *S;               /* nf x nel x nel */
+    cplx *W;               /* nf x nel */
+    double *r1;            /* nf x R1_STRIDE: rank 1, one series (see below) */
+    int precomputed;
+};
+
+/* Rank 1, one series: per frequency omega, omega^2, s, w, Y0 and u of the
+ * numerator and denominator rows, |Y0|^2 of both, packed for one pass. */
+enum { R1_OM, R1_OM2, R1_SR, R1_SI, R1_WR, R1_WI, R1_NR, R1_NI, R1_UNR, R1_UNI,
+       R1_DR, R1_DI, R1_UDR, R1_UDI, R1_N2, R1_D2, R1_STRIDE };
+
+/* ---- set-up ------------------------------------------------------------ */
+
+int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
+                        wc_sweep_axis_t *axis)
+{
+    const char *eq = strchr(spec, '=');
+    char path[256], rest[256], *tok[4], *save = NULL;
+    int nt = 0, status;
+    memset(axis, 0, sizeof *axis);
+    if (!eq || eq == spec || (size_t) (eq - spec) >= sizeof path ||
+        strlen(eq + 1) >= sizeof rest)
+        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]",
+                        spec, need_n ? ":N" : "[:N]");
+    memcpy(path, spec, (size_t) (eq - spec));
+    path[eq - spec] = '\0';
+    strcpy(rest, eq + 1);
+    for (char *t = strtok_r(rest, ":", &save); t && nt < 4;
+         t = strtok_r(NULL, ":", &save))
+        tok[nt++] = t;
+    if ((status = wc_model_param_ref(model, path, &axis->ref)))
+        return wc_error_prefix(status, "--vary");
+    if (nt >= 1 && strcmp(tok[nt - 1], "log") == 0) {
+        axis->logscale = 1;
+        nt--;
+    }
+    axis->n = 1;
+    if (nt < 2 || nt > 3 || wc_parse_double(tok[0], &axis->lo) ||
+        wc_parse_double(tok[1], &axis->hi) || (need_n && nt != 3))
+        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]",
+                        spec, need_n ? ":N" : "[:N]");
+    if (nt == 3) {
+        char *end;
+        long n = strtol(tok[2], &end, 10);
+        if (*end || n < 1)
+            return wc_error(WC_EINPUT,
+                            "--vary %.200s: N must be a positive integer", spec);
+        axis->n = (size_t) n;
+    }
+    if (axis->hi < axis->lo)
+        return wc_error(WC_EINPUT, "--vary %.200s: HI is below LO", spec);
+    if (axis->logscale && !(axis->lo > 0))
+        return wc_error(WC_EINPUT, "--vary %.200s: a log axis needs LO > 0", spec);
+    if (axis->ref.kind == WC_PARAM_MASS && !(axis->lo > 0))
+        return wc_error(WC_EINPUT, "--vary %.200s: masses must be > 0", spec);
+    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
+        axis->lo < 0)
+        return wc_error(WC_EINPUT, "--vary %.200s: k and c must be >= 0", spec);
+    if (axis->ref.kind == WC_PARAM_AMPLITUDE && axis->lo <= 0 && axis->hi >= 0)
+        return wc_error(WC_EINPUT, "--vary %.200s: the amplitude must not be 0",
+                        spec);
+    if (!(axis->path = strdup(path)))
+        return wc_error(WC_EFAIL, "out of memory");
+    return WC_OK;
+}
+
+void wc_sweep_free(wc_sweep_t *sw)
+{
+    if (!sw)
+        return;
+    for (size_t a = 0; a < sw->naxes; a++)
+        free(sw->axis[a].path);
+    free(sw->axis);
+    free(sw->values);
+    free(sw->series);
+    free(sw->snum);
+    free(sw->sden);
+    wc_grid_free(&sw->grid);
+    free(sw->Y0);
+    free(sw->U);
+    free(sw->S);
+    free(sw->W);
+    free(sw->r1);
+    wc_model_free(sw->model);
+    free(sw);
+}
+
+size_t wc_sweep_npoints(const wc_sweep_t *sw)
+{
+    return sw->npoints;
+}
+
+double wc_sweep_value(const wc_sweep_t *sw, size_t p, size_t a)
+{
+    return sw->values[p * sw->naxes + a];
+}
+
+size_t wc_sweep_nvalues(const wc_sweep_t *sw)
+{
+    return 2 * sw->nseries + 1;
+}
+
+static double axis_value(const wc_sweep_axis_t *ax, double u)
+{
+    if (ax->logscale)
+        return exp(log(ax->lo) + u * (log(ax->hi) - log(ax->lo)));
+    return ax->lo + u * (ax->hi - ax->lo);
+}
+
+static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
+                       unsigned long seed)
+{
+    size_t na = sw->naxes;
+    if (sample == WC_SAMPLE_GRID) {
+        double total = 1;
+        for (size_t a = 0; a < na; a++)
+            total *= (double) sw->axis[a].n;
+        if (total > (double) WC_SWEEP_MAX_POINTS)
+            return wc_error(WC_EINPUT, "sweep of %.0f points (limit %lu)", total,
+                            WC_SWEEP_MAX_POINTS);
+        sw->npoints = (size_t) total;
+    } else {
+        if (nsamples < 1 || nsamples > WC_SWEEP_MAX_POINTS)
+            return wc_error(WC_EINPUT, "sample size must be 1 to %lu",
+                            WC_SWEEP_MAX_POINTS);
+        sw->npoints = nsamples;
+    }
+    sw->values = malloc(sw->npoints * (na ? na : 1) * sizeof *sw->values);
+    if (!sw->values)
+        return wc_error(WC_EFAIL, "out of memory for %zu points", sw->npoints);
+    if (sample == WC_SAMPLE_GRID) {
+        for (size_t p = 0; p < sw->npoints; p++) {
+            size_t rem = p;
+            for (size_t a = na; a-- > 0;) { /* last axis fastest */
+                const wc_sweep_axis_t *ax = &sw->axis[a];
+                size_t i = rem % ax->n;
+                rem /= ax->n;
+                double u = ax->n > 1 ? (double) i / (double) (ax->n - 1) : 0.0;
+                sw->values[p * na + a] = i + 1 == ax->n && ax->n > 1
+                                             ? ax->hi
+                                             : axis_value(ax, u);
+            }
+        }
+        return WC_OK;
+    }
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    size_t *perm = malloc(sw->npoints * sizeof *perm);
+    if (!rng || !perm) {
+        if (rng)
+            gsl_rng_free(rng);
+        free(perm);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    gsl_rng_set(rng, seed);
+    for (size_t a = 0; a < na; a++) { /* one axis after another: fixed order */
+        for (size_t i = 0; i < sw->npoints; i++)
+            perm[i] = i;
+        if (sample == WC_SAMPLE_LHS)
+            gsl_ran_shuffle(rng, perm, sw->npoints, sizeof *perm);
+        for (size_t p = 0; p < sw->npoints; p++) {
+            double u = sample == WC_SAMPLE_LHS
+                           ? ((double) perm[p] + gsl_rng_uniform(rng)) /
+                                 (double) sw->npoints
+                           : gsl_rng_uniform(rng);
+            sw->values[p * na + a] = axis_value(&sw->axis[a], u);
+        }
+    }
+    gsl_rng_free(rng);
+    free(perm);
+    return WC_OK;
+}
+
+static int add_row(wc_sweep_t *sw, size_t mass)
+{
+    for (size_t r = 0; r < sw->nrows; r++)
+        if (sw->row_mass[r] == mass)
+            return (int) r;
+    sw->row_mass[sw->nrows] = mass;
+    return (int) sw->nrows++;
+}
+
+/* Elements (links, masses) varied by the axes; fast path if few enough. */
+static int make_elements(wc_sweep_t *sw)
+{
+    const wc_model_t *m = sw->model;
+    sw->fast = 1;
+    for (size_t a = 0; a < sw->naxes; a++) {
+        const wc_param_ref_t *r = &sw->axis[a].ref;
+        sw->km_axis[a] = r->kind == WC_PARAM_MASS || r->kind == WC_PARAM_K;
+        if (r->kind == WC_PARAM_AMPLITUDE)
+            continue; /* Y/y0 does not depend on it */
+        int is_mass = r->kind == WC_PARAM_MASS;
+        size_t j;
+        for (j = 0; j < sw->nel; j++)
+            if (sw->el[j].mass == is_mass && sw->el[j].index == r->index)
+                break;
+        if (j == sw->nel) {
+            if (sw->nel == WC_SWEEP_MAX_ELEMENTS) {
+                sw->fast = 0;
+                continue;
+            }
+            element_t *e = &sw->el[sw->nel++];
+            memset(e, 0, sizeof *e);
+            e->mass = is_mass;
+            e->index = r->index;
+            e->axis_k = e->axis_c = e->axis_m = -1;
+            if (is_mass) {
+                e->a = r->index;
+                e->b = WC_GROUND;
+                e->m0 = m->mass[r->index].m;
+            } else {
+                const wc_link_t *l = &m->link[r->index];
+                e->a = l->a;
+                e->b = l->b;
+                e->ground = l->b == WC_GROUND;
+                e->k0 = l->k;
+                e->c0 = l->c;
+            }
+        }
+        element_t *e = &sw->el[j];
+        if (r->kind == WC_PARAM_K)
+            e->axis_k = (int) a;
+        else if (r->kind == WC_PARAM_C)
+            e->axis_c = (int) a;
+        else
+            e->axis_m = (int) a;
+    }
+    return WC_OK;
+}
+
+int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
+                   wc_sample_t sample, size_t nsamples, unsigned long seed,
+                   const size_t *series, size_t nseries, const wc_grid_t *grid,
+                   wc_sweep_t **out)
+{
+    wc_sweep_t *sw = calloc(1, sizeof *sw);
+    int status;
+    *out = NULL;
+    if (!sw) {
+        for (size_t a = 0; a < naxes; a++)
+            free(axes[a].path);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    sw->axis = calloc(naxes ? naxes : 1, sizeof *sw->axis);
+    if (sw->axis) {
+        memcpy(sw->axis, axes, naxes * sizeof *axes);
+        sw->naxes = naxes;
+    } else {
+        for (size_t a = 0; a < naxes; a++)
+            free(axes[a].path);
+    }
+    if (!sw->axis || (status = wc_model_copy(model, &sw->model)))
+        goto nomem;
+    if (naxes == 0 || naxes > WC_SWEEP_MAX_AXES) {
+        status = wc_error(WC_EINPUT, "give 1 to %d --vary axes",
+                          WC_SWEEP_MAX_AXES);
+        goto fail;
+    }
+    if (nseries == 0 || nseries > 64) {
+        status = wc_error(WC_EINPUT, "a sweep needs 1 to 64 observables");
+        goto fail;
+    }
+    for (size_t a = 0; a < naxes; a++) {
+        if ((status = wc_model_param_ref(sw->model, sw->axis[a].path,
+                                         &sw->axis[a].ref)))
+            goto fail;
+        for (size_t b = 0; b < a; b++)
+            if (strcmp(sw->axis[a].path, sw->axis[b].path) == 0) {
+                status = wc_error(WC_EINPUT, "--vary %s given twice",
+                                  sw->axis[a].path);
+                goto fail;
+            }
+    }
+    /* stiffness axes reaching 0 must keep a path to ground */
+    for (size_t a = 0; a < naxes; a++)
+        if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0)
+            *sw->axis[a].ref.value = 0;
+    status = wc_model_check(sw->model);
+    for (size_t a = 0; a < naxes; a++)
+        if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0) {
+            double *v0;
+            wc_model_param(model, sw->axis[a].path, &v0);
+            *sw->axis[a].ref.value = *v0;
+        }
+    if (status) {
+        status = wc_error_prefix(status, "--vary with k = 0");
+        goto fail;
+    }
+    sw->series = malloc(nseries * sizeof *sw->series);
+    sw->snum = malloc(nseries * sizeof *sw->snum);
+    sw->sden = malloc(nseries * sizeof *sw->sden);
+    if (!sw->series || !sw->snum || !sw->sden)
+        goto nomem;
+    memcpy(sw->series, series, nseries * sizeof *series);
+    sw->nseries = nseries;
+    for (size_t s = 0; s < nseries; s++) {
+        size_t q = series[s];
+        if (q < model->n_mass) {
+            sw->snum[s] = (size_t) add_row(sw, q);
+            sw->sden[s] = (size_t) -1;
+        } else {
+            const wc_observable_t *o = &model->obs[q - model->n_mass];
+            sw->snum[s] = (size_t) add_row(sw, o->num);
+            sw->sden[s] = o->den == WC_GROUND ? (size_t) -1
+                                              : (size_t) add_row(sw, o->den);
+        }
+    }
+    sw->grid.n = grid->n;
+    sw->grid.f = malloc(grid->n * sizeof *sw->grid.f);
+    if (!sw->grid.f)
+        goto nomem;
+    memcpy(sw->grid.f, grid->f, grid->n * sizeof *grid->f);
+    if ((status = make_points(sw, sample, nsamples, seed)) ||
+        (status = make_elements(sw)))
+        goto fail;
+    *out = sw;
+    return WC_OK;
+nomem:
+    status = wc_error(WC_EFAIL, "out of memory");
+fail:
+    wc_sweep_free(sw);
+    return status;
+}
+
+/* ---- per-frequency precomputation (fast path) --------------------------- */
+
+static int precompute(wc_sweep_t *sw)
+{
+    size_t n = sw->model->n_mass, nf = sw->grid.n, r = sw->nel, nr = sw->nrows;
+    wc_system_t *sys = NULL;
+    wc_impedance_t *imp = NULL;
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(n);
+    gsl_vector_complex *e = gsl_vector_complex_alloc(n);
+    gsl_vector_complex *u = gsl_vector_complex_alloc(n);
+    int status;
+    sw->Y0 = malloc(nf * nr * sizeof *sw->Y0);
+    sw->U = malloc(nf * nr * (r ? r : 1) * sizeof *sw->U);
+    sw->S = malloc(nf * (r ? r * r : 1) * sizeof *sw->S);
+    sw->W = malloc(nf * (r ? r : 1) * sizeof *sw->W);
+    if (!Y || !e || !u || !sw->Y0 || !sw->U || !sw->S || !sw->W) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    if ((status = wc_system_alloc(sw->model, &sys)) ||
+        (status = wc_impedance_alloc(n, &imp)))
+        goto cleanup;
+    for (size_t k = 0; k < nf; k++) {
+        double omega = 2 * M_PI * sw->grid.f[k];
+        if ((status = wc_impedance_factor(imp, sys, omega)) ||
+            (status = wc_impedance_solve(imp, imp->F, Y)))
+            goto cleanup;
+        for (size_t q = 0; q < nr; q++) {
+            gsl_complex y = gsl_vector_complex_get(Y, sw->row_mass[q]);
+            sw->Y0[k * nr + q] = GSL_REAL(y) + I * GSL_IMAG(y);
+        }
+        for (size_t j = 0; j < r; j++) {
+            const element_t *el = &sw->el[j];
+            gsl_complex ya = gsl_vector_complex_get(Y, el->a);
+            cplx w = GSL_REAL(ya) + I * GSL_IMAG(ya);
+            if (el->b != WC_GROUND) {
+                gsl_complex yb = gsl_vector_complex_get(Y, el->b);
+                w -= GSL_REAL(yb) + I * GSL_IMAG(yb);
+            }
+            sw->W[k * r + j] = w;
+            gsl_vector_complex_set_zero(e);
+            gsl_vector_complex_set(e, el->a, GSL_COMPLEX_ONE);
+            if (el->b != WC_GROUND)
+                gsl_vector_complex_set(e, el->b, gsl_complex_rect(-1, 0));
+            if ((status = wc_impedance_solve(imp, e, u)))
+                goto cleanup;
+            for (size_t q = 0; q < nr; q++) {
+                gsl_complex x = gsl_vector_complex_get(u, sw->row_mass[q]);
+                sw->U[(k * nr + q) * r + j] = GSL_REAL(x) + I * GSL_IMAG(x);
+            }
+            for (size_t i = 0; i < r; i++) { /* S[i][j] = e_i^T u_j */
+                const element_t *ei = &sw->el[i];
+                gsl_complex xa = gsl_vector_complex_get(u, ei->a);
+                cplx s = GSL_REAL(xa) + I * GSL_IMAG(xa);
+                if (ei->b != WC_GROUND) {
+                    gsl_complex xb = gsl_vector_complex_get(u, ei->b);
+                    s -= GSL_REAL(xb) + I * GSL_IMAG(xb);
+                }
+                sw->S[(k * r + i) * r + j] = s;
+            }
+        }
+    }
+    if (r == 1 && sw->nseries == 1) {
+        sw->r1 = malloc(nf * R1_STRIDE * sizeof *sw->r1);
+        if (!sw->r1) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        size_t qn = sw->snum[0], qd = sw->sden[0];
+        for (size_t k = 0; k < nf; k++) {
+            double *p = sw->r1 + k * R1_STRIDE;
+            cplx yn = sw->Y0[k * nr + qn], un = sw->U[k * nr + qn];
+            cplx yd = qd == (size_t) -1 ? 1 : sw->Y0[k * nr + qd];
+            cplx ud = qd == (size_t) -1 ? 0 : sw->U[k * nr + qd];
+            p[R1_OM] = 2 * M_PI * sw->grid.f[k];
+            p[R1_OM2] = p[R1_OM] * p[R1_OM];
+            p[R1_SR] = creal(sw->S[k]);
+            p[R1_SI] = cimag(sw->S[k]);
+            p[R1_WR] = creal(sw->W[k]);
+            p[R1_WI] = cimag(sw->W[k]);
+            p[R1_NR] = creal(yn);
+            p[R1_NI] = cimag(yn);
+            p[R1_UNR] = creal(un);
+            p[R1_UNI] = cimag(un);
+            p[R1_DR] = creal(yd);
+            p[R1_DI] = cimag(yd);
+            p[R1_UDR] = creal(ud);
+            p[R1_UDI] = cimag(ud);
+            p[R1_N2] = creal(yn) * creal(yn) + cimag(yn) * cimag(yn);
+            p[R1_D2] = creal(yd) * creal(yd) + cimag(yd) * cimag(yd);
+        }
+    }
+    sw->precomputed = 1;
+cleanup:
+    gsl_vector_complex_free(Y);
+    gsl_vector_complex_free(e);
+    gsl_vector_complex_free(u);
+    wc_system_free(sys);
+    wc_impedance_free(imp);
+    return status;
+}
+
+/* ---- per-thread work ---------------------------------------------------- */
+
+typedef struct {
+    wc_model_t *model;      /* private copy */
+    wc_system_t *sys;
+    wc_impedance_t *imp;
+    wc_modes_t *modes;
+    gsl_vector_complex *Y;
+    double *km_prev;        /* K/M axis values of the last f1 computed */
+    int km_valid;
+    double f1_prev;
+    int sys_point;          /* sys holds this point's values */
+    unsigned long fallbacks;
+} worker_t;
+
+static void worker_free(worker_t *w)
+{
+    wc_model_free(w->model);
+    wc_system_free(w->sys);
+    wc_impedance_free(w->imp);
+    wc_modes_free(w->modes);
+    gsl_vector_complex_free(w->Y);
+    free(w->km_prev);
+}
+
+static int worker_init(worker_t *w, const wc_sweep_t *sw)
+{
+    memset(w, 0, sizeof *w);
+    size_t n = sw->model->n_mass;
+    int status;
+    if ((status = wc_model_copy(sw->model, &w->model)) ||
+        (status = wc_system_alloc(w->model, &w->sys)) ||
+        (status = wc_impedance_alloc(n, &w->imp)) ||
+        (status = wc_modes_alloc(n, &w->modes)))
+        return status;
+    w->Y = gsl_vector_complex_alloc(n);
+    w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
+    if (!w->Y || !w->km_prev)
+        return wc_error(WC_EFAIL, "out of memory");
+    return WC_OK;
+}
+
+/* Puts point p's values into the worker's model and system. */
+static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
+{
+    for (size_t a = 0; a < sw->naxes; a++) {
+        double *v;
+        wc_model_param(w->model, sw->axis[a].path, &v);
+        *v = sw->values[p * sw->naxes + a];
+    }
+    wc_system_fill(w->sys, w->model);
+    w->sys_point = 1;
+}
+
+/* |T|^2 of each series from the worker's full solution Y. */
+static void series_from_full(const wc_sweep_t *sw, const worker_t *w,
+                             double *mag2)
+{
+    for (size_t s = 0; s < sw->nseries; s++) {
+        double v = wc_series_value(w->model, sw->series[s], w->Y, NULL);
+        mag2[s] = v * v;
+    }
+}
+
+static int direct_at(worker_t *w, const wc_sweep_t *sw, size_t p, double omega,
+                     double *mag2)
+{
+    int status;
+    if (!w->sys_point)
+        load_point(w, sw, p);
+    if ((status = wc_impedance_factor(w->imp, w->sys, omega)) ||
+        (status = wc_impedance_solve(w->imp, w->imp->F, w->Y)))
+        return status;
+    series_from_full(sw, w, mag2);
+    return WC_OK;
+}
+
+/* Solves the r x r system A x = b in place (partial pivoting); returns 0, or
+ * -1 when a pivot is below COND_TOL of the largest entry. */
+static int small_solve(size_t r, cplx *A, cplx *b)
+{
+    double big = 0;
+    for (size_t i = 0; i < r * r; i++)
+        big = fmax(big, cabs(A[i]));
+    for (size_t c = 0; c < r; c++) {
+        size_t piv = c;
+        for (size_t i = c + 1; i < r; i++)
+            if (cabs(A[i * r + c]) > cabs(A[piv * r + c]))
+                piv = i;
+        if (!(cabs(A[piv * r + c]) > COND_TOL * big))
+            return -1;
+        if (piv != c) {
+            for (size_t j = 0; j < r; j++) {
+                cplx t = A[c * r + j];
+                A[c * r + j] = A[piv * r + j];
+                A[piv * r + j] = t;
+            }
+            cplx t = b[c];
+            b[c] = b[piv];
+            b[piv] = t;
+        }
+        cplx inv = 1.0 / A[c * r + c];
+        for (size_t i = c + 1; i < r; i++) {
+            cplx f = A[i * r + c] * inv;
+            for (size_t j = c; j < r; j++)
+                A[i * r + j] -= f * A[c * r + j];
+            b[i] -= f * b[c];
+        }
+    }
+    for (size_t c = r; c-- > 0;) {
+        cplx s = b[c];
+        for (size_t j = c + 1; j < r; j++)
+            s -= A[c * r + j] * b[j];
+        b[c] = s / A[c * r + c];
+    }
+    return 0;
+}
+
+/* Complex products in plain real arithmetic: C99's operator* guards
+ * against NaN/Inf operands (a libgcc call on that path), which this hot
+ * loop does not need. */
+#define MUL(zr, zi, ar, ai, br, bi)                                           \
+    do {                                                                       \
+        double ar_ = (ar), ai_ = (ai), br_ = (br), bi_ = (bi);                 \
+        (zr) = ar_ * br_ - ai_ * bi_;                                          \
+        (zi) = ar_ * bi_ + ai_ * br_;                                          \
+    } while (0)
+
+/* Fast path at frequency k for one point (element changes dk, dc, dm):
+ * |T|^2 per series into mag2.  Returns 1 when the update is unreliable
+ * (the caller then solves directly). */
+static int fast_at(const wc_sweep_t *sw, size_t k, const double *dk,
+                   const double *dc, const double *dm, double *mag2)
+{
+    size_t r = sw->nel, nr = sw->nrows;
+    double omega = 2 * M_PI * sw->grid.f[k];
+    double cr[WC_SWEEP_MAX_ELEMENTS], ci[WC_SWEEP_MAX_ELEMENTS];
+    double yr[2 * 64], yi[2 * 64];
+    const cplx *Y0 = sw->Y0 + k * nr, *U = sw->U + k * nr * r;
+    const cplx *S = sw->S + k * r * r, *W = sw->W + k * r;
+    if (r == 1) { /* Sherman-Morrison */
+        double dr = dk[0] - omega * omega * dm[0], di = omega * dc[0];
+        double sr = creal(S[0]), si = cimag(S[0]), dsr, dsi;
+        MUL(dsr, dsi, dr, di, sr, si);
+        double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
+        double scale = 1 + dsr * dsr + dsi * dsi; /* >= (1 + |ds|)^2 / 2 */
+        if (a2 < 2 * COND_TOL * COND_TOL * scale)
+            return 1;
+        double gr = sw->el[0].ground ? dr : 0, gi = sw->el[0].ground ? di : 0;
+        double tr, ti, nr_, ni_;
+        MUL(tr, ti, sr, si, gr, gi);
+        tr += creal(W[0]);
+        ti += cimag(W[0]);
+        MUL(nr_, ni_, dr, di, tr, ti); /* d (w + s d g) */
+        double xr = (nr_ * er + ni_ * ei) / a2, xi = (ni_ * er - nr_ * ei) / a2;
+        cr[0] = gr - xr;
+        ci[0] = gi - xi;
+    } else if (r > 1) { /* Woodbury: an r x r solve */
+        cplx d[WC_SWEEP_MAX_ELEMENTS], dg[WC_SWEEP_MAX_ELEMENTS];
+        cplx A[WC_SWEEP_MAX_ELEMENTS * WC_SWEEP_MAX_ELEMENTS];
+        cplx b[WC_SWEEP_MAX_ELEMENTS];
+        for (size_t j = 0; j < r; j++) {
+            d[j] = dk[j] - omega * omega * dm[j] + I * omega * dc[j];
+            dg[j] = sw->el[j].ground ? d[j] : 0;
+        }
+        for (size_t i = 0; i < r; i++) {
+            cplx sdg = 0;
+            for (size_t j = 0; j < r; j++) {
+                A[i * r + j] = (i == j) + d[i] * S[i * r + j];
+                sdg += S[i * r + j] * dg[j];
+            }
+            b[i] = d[i] * (W[i] + sdg);
+        }
+        if (small_solve(r, A, b))
+            return 1;
+        for (size_t j = 0; j < r; j++) {
+            cr[j] = creal(dg[j] - b[j]);
+            ci[j] = cimag(dg[j] - b[j]);
+        }
+    }
+    for (size_t q = 0; q < nr; q++) {
+        double ur = 0, ui = 0;
+        for (size_t j = 0; j < r; j++) {
+            double pr, pi;
+            MUL(pr, pi, creal(U[q * r + j]), cimag(U[q * r + j]), cr[j], ci[j]);
+            ur += pr;
+            ui += pi;
+        }
+        double y0r = creal(Y0[q]), y0i = cimag(Y0[q]);
+        yr[q] = y0r + ur;
+        yi[q] = y0i + ui;
+        /* cancellation: |Y| tiny against its two terms */
+        double big2 = 2 * (y0r * y0r + y0i * y0i + ur * ur + ui * ui);
+        if (yr[q] * yr[q] + yi[q] * yi[q] < CANCEL_TOL * CANCEL_TOL * big2)
+            return 1;
+    }
+    for (size_t s = 0; s < sw->nseries; s++) {
+        size_t a = sw->snum[s], b = sw->sden[s];
+        double n2 = yr[a] * yr[a] + yi[a] * yi[a];
+        mag2[s] = b == (size_t) -1 ? n2 : n2 / (yr[b] * yr[b] + yi[b] * yi[b]);
+    }
+    return 0;
+}
+
+/* Lowest undamped natural frequency at point p, reusing the last one when
+ * no axis that changes K or M moved. */
+static int f1_at(worker_t *w, const wc_sweep_t *sw, size_t p, double *f1)
+{
+    int same = w->km_valid;
+    for (size_t a = 0; a < sw->naxes && same; a++)
+        if (sw->km_axis[a] && sw->values[p * sw->naxes + a] != w->km_prev[a])
+            same = 0;
+    if (!same) {
+        int status;
+        if (!w->sys_point)
+            load_point(w, sw, p);
+        if ((status = wc_modes_undamped(w->modes, w->sys)))
+            return status;
+        w->f1_prev = gsl_vector_get(w->modes->freq_hz, 0);
+        for (size_t a = 0; a < sw->naxes; a++)
+            w->km_prev[a] = sw->values[p * sw->naxes + a];
+        w->km_valid = 1;
+    }
+    *f1 = w->f1_prev;
+    return WC_OK;
+}
+
+static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
+                 size_t p, double *out)
+{
+    size_t ns = sw->nseries, nf = sw->grid.n;
+    double mag2[64], best[64], dk[WC_SWEEP_MAX_ELEMENTS] = {0},
+                                   dc[WC_SWEEP_MAX_ELEMENTS] = {0},
+                                   dm[WC_SWEEP_MAX_ELEMENTS] = {0};
+    size_t at[64];
+    int fast = method == WC_SWEEP_FAST && sw->fast && sw->precomputed, status;
+    w->sys_point = 0;
+    for (size_t j = 0; fast && j < sw->nel; j++) {
+        const element_t *e = &sw->el[j];
+        const double *v = sw->values + p * sw->naxes;
+        if (e->axis_k >= 0)
+            dk[j] = v[e->axis_k] - e->k0;
+        if (e->axis_c >= 0)
+            dc[j] = v[e->axis_c] - e->c0;
+        if (e->axis_m >= 0)
+            dm[j] = v[e->axis_m] - e->m0;
+    }
+    for (size_t s = 0; s < ns; s++) {
+        best[s] = -1;
+        at[s] = 0;
+    }
+    if (fast && sw->r1) { /* rank 1, one series: the reference case */
+        const double tol2 = 2 * COND_TOL * COND_TOL;
+        const double can2 = 2 * CANCEL_TOL * CANCEL_TOL;
+        int ground = sw->el[0].ground;
+        for (size_t k = 0; k < nf; k++) {
+            const double *q = sw->r1 + k * R1_STRIDE;
+            double dr = dk[0] - q[R1_OM2] * dm[0], di = q[R1_OM] * dc[0];
+            double sr = q[R1_SR], si = q[R1_SI];
+            double dsr = dr * sr - di * si, dsi = dr * si + di * sr;
+            double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
+            double gr = ground ? dr : 0, gi = ground ? di : 0;
+            double tr = sr * gr - si * gi + q[R1_WR];
+            double ti = sr * gi + si * gr + q[R1_WI];
+            double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr, inv = 1 / a2;
+            double cr = gr - (nr_ * er + ni_ * ei) * inv;
+            double ci = gi - (ni_ * er - nr_ * ei) * inv;
+            double upr = q[R1_UNR] * cr - q[R1_UNI] * ci;
+            double upi = q[R1_UNR] * ci + q[R1_UNI] * cr;
+            double ynr = q[R1_NR] + upr, yni = q[R1_NI] + upi;
+            double vpr = q[R1_UDR] * cr - q[R1_UDI] * ci;
+            double vpi = q[R1_UDR] * ci + q[R1_UDI] * cr;
+            double ydr = q[R1_DR] + vpr, ydi = q[R1_DI] + vpi;
+            double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi;
+            if (a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
+                n2 < can2 * (q[R1_N2] + upr * upr + upi * upi) ||
+                d2 < can2 * (q[R1_D2] + vpr * vpr + vpi * vpi)) {
+                w->fallbacks++;
+                if ((status = direct_at(w, sw, p, q[R1_OM], mag2)))
+                    return status;
+            } else {
+                mag2[0] = n2 / d2;
+            }
+            if (mag2[0] > best[0]) {
+                best[0] = mag2[0];
+                at[0] = k;
+            }
+        }
+        nf = 0; /* done */
+    }
+    for (size_t k = 0; k < nf; k++) {
+        if (!fast || fast_at(sw, k, dk, dc, dm, mag2)) {
+            if (fast)
+                w->fallbacks++;
+            if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2)))
+                return status;
+        }
+        for (size_t s = 0; s < ns; s++)
+            if (mag2[s] > best[s]) {
+                best[s] = mag2[s];
+                at[s] = k;
+            }
+    }
+    for (size_t s = 0; s < ns; s++) {
+        out[2 * s] = sqrt(best[s]);
+        out[2 * s + 1] = sw->grid.f[at[s]];
+    }
+    return f1_at(w, sw, p, &out[2 * ns]);
+}
+
+/* ---- threads ------------------------------------------------------------ */
+
+typedef struct {
+    wc_sweep_t *sw;
+    wc_sweep_method_t method;
+    size_t shard_i, shard_n, ntodo;
+    double *out;
+    unsigned char *ok;      /* per shard point: computed */
+    pthread_mutex_t lock;
+    size_t next;            /* next shard point to hand out */
+    size_t ndone;
+    int stop;
+    int status;
+    char msg[1024];
+    unsigned long fallbacks;
+} run_t;
+
+static void *run_worker(void *arg)
+{
+    run_t *R = arg;
+    worker_t w;
+    int status = worker_init(&w, R->sw);
+    size_t nv = wc_sweep_nvalues(R->sw);
+    while (!status) {
+        pthread_mutex_lock(&R->lock);
+        size_t k0 = R->stop ? R->ntodo : R->next;
+        R->next = GSL_MIN(R->ntodo, k0 + BLOCK);
+        pthread_mutex_unlock(&R->lock);
+        if (k0 >= R->ntodo)
+            break;
+        size_t k1 = GSL_MIN(R->ntodo, k0 + BLOCK), k;
+        for (k = k0; k < k1 && !status; k++) {
+            size_t p = R->shard_i + k * R->shard_n;
+            status = point(&w, R->sw, R->method, p, R->out + k * nv);
+            if (status) {
+                char where[64];
+                snprintf(where, sizeof where, "sweep point %zu", p);
+                wc_error_prefix(status, where);
+            } else {
+                R->ok[k] = 1;
+            }
+        }
+        pthread_mutex_lock(&R->lock);
+        R->ndone += k - k0;
+        pthread_mutex_unlock(&R->lock);
+    }
+    pthread_mutex_lock(&R->lock);
+    R->fallbacks += w.fallbacks;
+    if (status && !R->status) {
+        R->status = status;
+        snprintf(R->msg, sizeof R->msg, "%s", wc_error_message());
+    }
+    if (status)
+        R->stop = 1;
+    pthread_mutex_unlock(&R->lock);
+    worker_free(&w);
+    return NULL;
+}
+
+int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
+                 size_t shard_i, size_t shard_n, double *out, size_t *done,
+                 unsigned long *fallbacks,
+                 void (*progress)(size_t done, size_t total))
+{
+    run_t R;
+    pthread_t tid[256];
+    size_t nt = 0;
+    int status;
+    if (done)
+        *done = 0;
+    if (fallbacks)
+        *fallbacks = 0;
+    if (shard_n == 0 || shard_i >= shard_n)
+        return wc_error(WC_EINPUT, "--shard I/N needs 0 <= I < N");
+    memset(&R, 0, sizeof R);
+    R.sw = sw;
+    R.method = method;
+    R.shard_i = shard_i;
+    R.shard_n = shard_n;
+    R.ntodo = sw->npoints > shard_i ? (sw->npoints - shard_i - 1) / shard_n + 1 : 0;
+    R.out = out;
+    if (R.ntodo == 0)
+        return WC_OK;
+    if (method == WC_SWEEP_FAST && sw->fast && !sw->precomputed &&
+        (status = precompute(sw)))
+        return status;
+    R.ok = calloc(R.ntodo, 1);
+    if (!R.ok)
+        return wc_error(WC_EFAIL, "out of memory");
+    if (threads == 0) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cores > 0 ? (size_t) cores : 1;
+    }
+    threads = GSL_MIN(GSL_MIN(threads, 256), (R.ntodo + BLOCK - 1) / BLOCK);
+    pthread_mutex_init(&R.lock, NULL);
+    /* With progress, this thread only watches; otherwise it works too. */
+    for (size_t t = progress ? 0 : 1; t < threads; t++)
+        if (pthread_create(&tid[nt], NULL, run_worker, &R) == 0)
+            nt++;
+    if (!progress || nt == 0) {
+        run_worker(&R);
+    } else {
+        for (;;) {
+            pthread_mutex_lock(&R.lock);
+            size_t d = R.ndone;
+            int stop = R.stop;
+            pthread_mutex_unlock(&R.lock);
+            progress(d, R.ntodo);
+            if (d >= R.ntodo || stop)
+                break;
+            struct timespec ts = {0, 100000000};
+            nanosleep(&ts, NULL);
+        }
+    }
+    for (size_t t = 0; t < nt; t++)
+        pthread_join(tid[t], NULL);
+    pthread_mutex_destroy(&R.lock);
+    size_t lead = 0;
+    while (lead < R.ntodo && R.ok[lead])
+        lead++;
+    free(R.ok);
+    if (done)
+        *done = lead;
+    if (fallbacks)
+        *fallbacks = R.fallbacks;
+    if (R.status)
+        return wc_error(R.status, "%s", R.msg);
+    return WC_OK;
+}

@@ -1,0 +1,82 @@
+/* sweep.h: parameter studies: peak transmissibility and its frequency, and
+ * the lowest undamped natural frequency, at many parameter points.
+ *
+ * Points are a Cartesian grid over the varied axes (first axis slowest) or
+ * N samples of their ranges (Latin hypercube or uniform; log-uniform on
+ * log axes) drawn from a seeded generator, so every point and its index are
+ * fixed before any is computed: rows do not depend on threads or shards.
+ *
+ * Fast path: varying a few links or masses changes Z(w) by a low-rank term,
+ *   Z = Z0 + E D(w) E^T,  F = F0 + E D(w) g,
+ * one column of E per varied element (e_a - e_b for a link, e_a for a link
+ * to ground, with g_j = 1, e_i for a mass), D = diag(dk + i w dc - w^2 dm).
+ * With U = Z0^-1 E, S = E^T U, w0 = E^T Y0 computed once per frequency, the
+ * Woodbury identity gives
+ *   Y = Y0 + U (D g - x),  (I + D S) x = D (w0 + S D g),
+ * an r x r solve per point and frequency (Hager, SIAM Review 31(2), 1989).
+ * A point falls back to the direct solve where that r x r system is
+ * ill-conditioned or the update cancels. */
+#ifndef WC_SWEEP_H
+#define WC_SWEEP_H
+
+#include <stddef.h>
+
+#include "grid.h"
+#include "model.h"
+
+#define WC_SWEEP_MAX_AXES 16
+#define WC_SWEEP_MAX_ELEMENTS 8   /* more varied elements: direct path */
+#define WC_SWEEP_MAX_POINTS 100000000UL
+
+typedef struct {
+    char *path;          /* owned */
+    wc_param_ref_t ref;  /* into the sweep's model */
+    double lo, hi;       /* range, same unit as the parameter */
+    size_t n;            /* grid points on this axis (1 when sampling) */
+    int logscale;        /* log spacing / log-uniform sampling */
+} wc_sweep_axis_t;
+
+typedef enum { WC_SAMPLE_GRID, WC_SAMPLE_LHS, WC_SAMPLE_RANDOM } wc_sample_t;
+
+typedef enum { WC_SWEEP_FAST, WC_SWEEP_DIRECT } wc_sweep_method_t;
+
+typedef struct wc_sweep wc_sweep_t;
+
+/* Parses "PATH=LO:HI[:N][:log]" (N required when need_n) into axis, with
+ * path resolved in model. Returns WC_OK or WC_EINPUT. */
+int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
+                        wc_sweep_axis_t *axis);
+
+/* Sets up a sweep of model (borrowed, not changed) over axes[naxes] (taken
+ * over: the sweep frees their paths), with points from sample (nsamples
+ * points and seed for LHS and random), on series[nseries] (wc_peaks_count
+ * order) over grid (copied).  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
+                   wc_sample_t sample, size_t nsamples, unsigned long seed,
+                   const size_t *series, size_t nseries, const wc_grid_t *grid,
+                   wc_sweep_t **out);
+
+void wc_sweep_free(wc_sweep_t *sweep);
+
+/* Number of points, and the value of axis a at point p. */
+size_t wc_sweep_npoints(const wc_sweep_t *sweep);
+double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
+
+/* Values per point: 2 per series (peak |T| over the grid, its frequency in
+ * Hz: the grid maximum), then the lowest undamped natural frequency (Hz). */
+size_t wc_sweep_nvalues(const wc_sweep_t *sweep);
+
+/* Computes the points p with p % shard_n == shard_i, in order, into
+ * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per
+ * core).  progress, if not NULL, is called now and then from the calling
+ * thread with (points done, points in total).  *fallbacks, if not NULL,
+ * counts (point, frequency) pairs the fast path left to the direct solve.
+ * Returns WC_OK or WC_EFAIL (the message names the point); values of points
+ * computed before a failure are kept in out, and *done (if not NULL) says
+ * how many leading shard points are complete. */
+int wc_sweep_run(wc_sweep_t *sweep, wc_sweep_method_t method, size_t threads,
+                 size_t shard_i, size_t shard_n, double *out, size_t *done,
+                 unsigned long *fallbacks,
+                 void (*progress)(size_t done, size_t total));
+
+#endif
