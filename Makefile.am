@@ -42,18 +42,19 @@ tests_check_wcfit_SOURCES = \
 	tests/check_main.c tests/suites.h tests/testutil.c tests/testutil.h \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
 	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
-	tests/check_data.c tests/check_gof.c tests/check_fit.c \
+	tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_sweep.c \
 	tests/check_paper.c
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'
 tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS)
 
-TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh
+TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
-EXTRA_DIST = tests/cli.sh tests/bad_input.sh tests/fit.sh tests/bad tests/models \
+EXTRA_DIST = tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
+	tests/bad tests/models \
 	params data experiments scripts README.md .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror

@@ -200,9 +200,9 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
                 size_t i = rem % ax->n;
                 rem /= ax->n;
                 double u = ax->n > 1 ? (double) i / (double) (ax->n - 1) : 0.0;
-                sw->values[p * na + a] = i + 1 == ax->n && ax->n > 1
-                                             ? ax->hi
-                                             : axis_value(ax, u);
+                sw->values[p * na + a] = i == 0                         ? ax->lo
+                                         : i + 1 == ax->n && ax->n > 1 ? ax->hi
+                                                                       : axis_value(ax, u);
             }
         }
         return WC_OK;

@@ -13,6 +13,7 @@ Suite *grid_suite(void);
 Suite *data_suite(void);
 Suite *gof_suite(void);
 Suite *fit_suite(void);
+Suite *sweep_suite(void);
 Suite *paper_suite(void);
 
 #endif

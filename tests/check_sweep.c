@@ -1,0 +1,297 @@
+/* check_sweep.c: sweeps: the low-rank fast path equals the direct path,
+ * sampling, determinism across threads and shards. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "grid.h"
+#include "modes.h"
+#include "peaks.h"
+#include "suites.h"
+#include "sweep.h"
+#include "testutil.h"
+
+static wc_sweep_t *make(wc_model_t *m, const char *const *vary, size_t nv,
+                        wc_sample_t sample, size_t nsamples, const size_t *series,
+                        size_t ns, double fmin, double fmax, double df)
+{
+    wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
+    wc_grid_t g;
+    wc_sweep_t *sw = NULL;
+    for (size_t a = 0; a < nv; a++)
+        ck_assert_msg(wc_sweep_parse_axis(m, vary[a], sample == WC_SAMPLE_GRID,
+                                          &axes[a]) == WC_OK,
+                      "%s: %s", vary[a], wc_error_message());
+    ck_assert_int_eq(wc_grid_step(&g, fmin, fmax, df), WC_OK);
+    ck_assert_msg(wc_sweep_alloc(m, axes, nv, sample, nsamples, 7, series, ns, &g,
+                                 &sw) == WC_OK,
+                  "%s", wc_error_message());
+    wc_grid_free(&g);
+    return sw;
+}
+
+static double *run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
+                   unsigned long *fallbacks)
+{
+    size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw), done = 0;
+    double *out = malloc(n * sizeof *out);
+    ck_assert_int_eq(wc_sweep_run(sw, method, threads, 0, 1, out, &done, fallbacks,
+                                  NULL),
+                     WC_OK);
+    ck_assert_uint_eq(done, wc_sweep_npoints(sw));
+    return out;
+}
+
+static double worst_rel(const double *a, const double *b, size_t n)
+{
+    double w = 0;
+    for (size_t i = 0; i < n; i++)
+        w = fmax(w, fabs(a[i] - b[i]) / fmax(fabs(b[i]), 1e-300));
+    return w;
+}
+
+/* Fast (Sherman-Morrison / Woodbury) = direct to 1e-9 relative, for one
+ * element (the cushion's k and c), several elements (links between masses,
+ * links to ground, masses) and every observable and mass series. */
+START_TEST(test_fast_equals_direct)
+{
+    static const char *const one[] = {"cushion.k=1e4:1e6:12:log",
+                                      "cushion.c=1e2:1e4:9:log"};
+    static const char *const many[] = {"cushion.k=2e4:8e5:4:log",
+                                       "pelvis_seat.k=1e4:1e5:3:log",
+                                       "rear_tire_ground.k=2e3:6e4:3:log",
+                                       "front_tire_ground.c=100:2000:2",
+                                       "pelvis.m=20:40:3", "head_back.c=1000:8000:2"};
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    size_t all[12];
+    for (size_t i = 0; i < 12; i++)
+        all[i] = i;
+    struct {
+        const char *const *vary;
+        size_t nv;
+        size_t ns;
+    } cases[] = {{one, 2, 1}, {one, 2, 12}, {many, 6, 12}, {many, 2, 1}};
+    const size_t series1[] = {11};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        wc_sweep_t *sw = make(m, cases[c].vary, cases[c].nv, WC_SAMPLE_GRID, 0,
+                              cases[c].ns == 1 ? series1 : all, cases[c].ns, 0.5, 15,
+                              0.1);
+        unsigned long fb = 0;
+        double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+        size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
+        double w = worst_rel(f, d, n);
+        fprintf(stderr, "sweep: case %zu, %zu points: fast vs direct worst %.2g, "
+                        "fallbacks %lu\n",
+                c, wc_sweep_npoints(sw), w, fb);
+        ck_assert_msg(w < 1e-9, "case %zu: worst relative difference %g", c, w);
+        free(f);
+        free(d);
+        wc_sweep_free(sw);
+    }
+    wc_model_free(m);
+}
+END_TEST
+
+/* Near-singular updates: a lightly damped two-mass model whose resonance
+ * the stiffness sweep moves across the grid frequencies, so Z(w) is nearly
+ * singular at some (point, frequency) pairs.  The fast path must still
+ * equal the direct one (falling back where the update is unreliable). */
+START_TEST(test_near_singular)
+{
+    wc_model_t *m = tu_model("masses: [{name: a, m: 1}, {name: b, m: 0.5}]\n"
+                             "links:\n"
+                             "  - {name: g, between: [a, ground], k: 4000, c: 0.01}\n"
+                             "  - {name: ab, between: [a, b], k: 2000, c: 0.002}\n"
+                             "observables: {ba: {num: b, den: a}}\n");
+    static const char *const vary[] = {"ab.k=100:20000:400:log", "ab.c=0:0.002:2"};
+    const size_t series[] = {0, 1, 2};
+    wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.05);
+    unsigned long fb = 0;
+    double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+    size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
+    double w = worst_rel(f, d, n), big = 0;
+    for (size_t i = 0; i < n; i++)
+        big = fmax(big, d[i]);
+    fprintf(stderr, "sweep: near-singular: worst %.2g, fallbacks %lu, largest |T| %.3g\n",
+            w, fb, big);
+    ck_assert_msg(big > 1e3, "the sweep should cross sharp resonances (max %g)", big);
+    ck_assert_msg(w < 1e-9, "worst relative difference %g", w);
+    free(f);
+    free(d);
+    wc_sweep_free(sw);
+    /* An undamped absorber tuned exactly to a grid frequency (10 Hz):
+     * k_ab = m_b w^2 makes Y_a vanish there, the update cancels, and those
+     * (point, frequency) pairs must go to the direct solve. */
+    char spec[128];
+    double w10 = 2 * M_PI * 10;
+    snprintf(spec, sizeof spec, "ab.k=%.17g:3000:2", 0.5 * w10 * w10);
+    const char *const tuned[] = {spec, "ab.c=0:0.002:2"};
+    sw = make(m, tuned, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.5);
+    fb = 0;
+    f = run(sw, WC_SWEEP_FAST, 1, &fb);
+    d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+    n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
+    w = worst_rel(f, d, n);
+    fprintf(stderr, "sweep: tuned absorber: worst %.2g, fallbacks %lu\n", w, fb);
+    ck_assert_msg(fb > 0, "no fallback to the direct solve happened");
+    ck_assert_msg(w < 1e-9, "worst relative difference %g", w);
+    free(f);
+    free(d);
+    wc_sweep_free(sw);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Grid points: the first axis is slowest, ends are exact, log spacing. */
+START_TEST(test_grid_order)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    static const char *const vary[] = {"cushion.k=1e4:1e6:3:log", "cushion.c=100:300:3"};
+    const size_t series[] = {11};
+    wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.5);
+    ck_assert_uint_eq(wc_sweep_npoints(sw), 9);
+    ck_assert_uint_eq(wc_sweep_nvalues(sw), 3);
+    ck_assert_double_eq(wc_sweep_value(sw, 0, 0), 1e4);
+    ck_assert_double_eq_tol(wc_sweep_value(sw, 3, 0), 1e5, 1e-6);
+    ck_assert_double_eq(wc_sweep_value(sw, 8, 0), 1e6);
+    ck_assert_double_eq(wc_sweep_value(sw, 1, 1), 200);
+    ck_assert_double_eq(wc_sweep_value(sw, 5, 1), 300);
+    /* f1 matches a direct eigen solve at that point */
+    double *out = run(sw, WC_SWEEP_FAST, 2, NULL);
+    ck_assert_int_eq(wc_model_set(m, "cushion.k", 1e6), WC_OK);
+    wc_system_t *s = tu_system(m);
+    wc_modes_t *md = NULL;
+    ck_assert_int_eq(wc_modes_alloc(s->n, &md), WC_OK);
+    ck_assert_int_eq(wc_modes_undamped(md, s), WC_OK);
+    ck_assert_double_eq_tol(out[8 * 3 + 2], gsl_vector_get(md->freq_hz, 0), 1e-12);
+    wc_modes_free(md);
+    wc_system_free(s);
+    free(out);
+    wc_sweep_free(sw);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Latin hypercube: each axis has exactly one sample in each of the N
+ * equal-probability strata; reproducible from the seed. */
+START_TEST(test_lhs)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    static const char *const vary[] = {"cushion.k=1e4:1e6:log", "cushion.c=100:1000"};
+    const size_t series[] = {11}, N = 50;
+    wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_LHS, N, series, 1, 0.5, 15, 0.5);
+    wc_sweep_t *sw2 = make(m, vary, 2, WC_SAMPLE_LHS, N, series, 1, 0.5, 15, 0.5);
+    ck_assert_uint_eq(wc_sweep_npoints(sw), N);
+    int seen[2][50] = {{0}};
+    for (size_t p = 0; p < N; p++) {
+        double k = wc_sweep_value(sw, p, 0), c = wc_sweep_value(sw, p, 1);
+        ck_assert_double_eq(k, wc_sweep_value(sw2, p, 0));
+        ck_assert_double_eq(c, wc_sweep_value(sw2, p, 1));
+        size_t sk = (size_t) (N * log(k / 1e4) / log(100.0));
+        size_t sc = (size_t) (N * (c - 100) / 900);
+        ck_assert_uint_lt(sk, N);
+        ck_assert_uint_lt(sc, N);
+        seen[0][sk]++;
+        seen[1][sc]++;
+    }
+    for (size_t i = 0; i < N; i++) {
+        ck_assert_int_eq(seen[0][i], 1);
+        ck_assert_int_eq(seen[1][i], 1);
+    }
+    wc_sweep_free(sw2);
+    wc_sweep_free(sw);
+    sw = make(m, vary, 2, WC_SAMPLE_RANDOM, 20, series, 1, 0.5, 15, 0.5);
+    for (size_t p = 0; p < 20; p++) {
+        double k = wc_sweep_value(sw, p, 0);
+        ck_assert(k >= 1e4 && k <= 1e6);
+    }
+    wc_sweep_free(sw);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Rows do not depend on threads; shards are the points p = I mod N. */
+START_TEST(test_threads_and_shards)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    static const char *const vary[] = {"cushion.k=1e4:1e6:20:log", "cushion.c=1e2:1e4:13:log"};
+    const size_t series[] = {11};
+    wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.05);
+    size_t np = wc_sweep_npoints(sw), nv = wc_sweep_nvalues(sw);
+    double *a = run(sw, WC_SWEEP_FAST, 1, NULL), *b = run(sw, WC_SWEEP_FAST, 3, NULL);
+    ck_assert_int_eq(memcmp(a, b, np * nv * sizeof *a), 0);
+    double *sh = malloc(np * nv * sizeof *sh);
+    for (size_t i = 0; i < 4; i++) {
+        size_t done = 0;
+        ck_assert_int_eq(wc_sweep_run(sw, WC_SWEEP_FAST, 2, i, 4, sh, &done, NULL, NULL),
+                         WC_OK);
+        for (size_t k = 0; k < done; k++)
+            ck_assert_int_eq(memcmp(sh + k * nv, a + (i + 4 * k) * nv, nv * sizeof *a), 0);
+        ck_assert_uint_eq(done, (np - i + 3) / 4);
+    }
+    ck_assert_int_eq(wc_sweep_run(sw, WC_SWEEP_FAST, 1, 4, 4, sh, NULL, NULL, NULL),
+                     WC_EINPUT);
+    free(sh);
+    free(a);
+    free(b);
+    wc_sweep_free(sw);
+    wc_model_free(m);
+}
+END_TEST
+
+START_TEST(test_bad_axes)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_sweep_axis_t ax;
+    const struct {
+        const char *spec, *msg;
+    } bad[] = {
+        {"cushion.k", "expected PATH=LO:HI:N[:log]"},
+        {"cushion.k=1:2", "expected PATH=LO:HI:N[:log]"},
+        {"cushion.k=1:x:3", "expected PATH=LO:HI:N[:log]"},
+        {"cushion.k=5:1:3", "HI is below LO"},
+        {"cushion.k=0:1:3:log", "a log axis needs LO > 0"},
+        {"cushion.k=-1:1:3", "k and c must be >= 0"},
+        {"head.m=0:1:3", "masses must be > 0"},
+        {"cushion.k=1:2:0", "N must be a positive integer"},
+        {"nothing.k=1:2:3", "unknown path 'nothing.k'"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        ck_assert_int_eq(wc_sweep_parse_axis(m, bad[i].spec, 1, &ax), WC_EINPUT);
+        ck_assert_msg(strstr(wc_error_message(), bad[i].msg), "%s: %s", bad[i].spec,
+                      wc_error_message());
+    }
+    /* taking both tire stiffnesses to 0 leaves no path to ground */
+    wc_sweep_axis_t axes[2];
+    wc_grid_t g;
+    wc_sweep_t *sw = NULL;
+    size_t series[] = {11};
+    ck_assert_int_eq(wc_sweep_parse_axis(m, "front_tire_ground.k=0:1e4:2", 1, &axes[0]), WC_OK);
+    ck_assert_int_eq(wc_sweep_parse_axis(m, "rear_tire_ground.k=0:1e4:2", 1, &axes[1]), WC_OK);
+    ck_assert_int_eq(wc_grid_step(&g, 1, 2, 0.5), WC_OK);
+    ck_assert_int_eq(wc_sweep_alloc(m, axes, 2, WC_SAMPLE_GRID, 0, 1, series, 1, &g, &sw),
+                     WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "no path of links with k > 0"), "%s",
+                  wc_error_message());
+    wc_grid_free(&g);
+    wc_model_free(m);
+}
+END_TEST
+
+Suite *sweep_suite(void)
+{
+    Suite *s = suite_create("sweep");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_fast_equals_direct);
+    tcase_add_test(tc, test_near_singular);
+    tcase_add_test(tc, test_grid_order);
+    tcase_add_test(tc, test_lhs);
+    tcase_add_test(tc, test_threads_and_shards);
+    tcase_add_test(tc, test_bad_axes);
+    suite_add_tcase(s, tc);
+    return s;
+}

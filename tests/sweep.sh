@@ -1,0 +1,110 @@
+#!/bin/sh
+# sweep.sh: whole-command tests of wcfit sweep and merge: shards merge to
+# the unsharded output byte for byte, threads do not change rows, samples
+# are reproducible, sweep-parallel resumes, bad arguments exit 2.
+set -u
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+model="$top_srcdir/params/foam.yaml"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
+expect() {
+    name=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
+}
+kc="--vary cushion.k=1e4:1e6:17:log --vary cushion.c=1e2:1e4:11:log"
+
+# shellcheck disable=SC2086
+expect "sweep" 0 "$WCFIT" sweep "$model" $kc -o "$tmp/all.csv"
+[ "$(head -n 1 "$tmp/all.csv")" = "point,cushion.k,cushion.c,seat_transmissibility_peak,seat_transmissibility_freq_hz,f1_hz" ] && ok || bad "header: $(head -n 1 "$tmp/all.csv")"
+[ "$(wc -l <"$tmp/all.csv")" -eq $((17 * 11 + 1)) ] && ok || bad "rows: $(wc -l <"$tmp/all.csv")"
+[ ! -s "$tmp/err" ] && ok || bad "stderr not silent without a terminal: $(cat "$tmp/err")"
+awk -F, 'NR == 2 { exit !($2 == 10000 && $3 == 100) } ' "$tmp/all.csv" && ok || bad "first point"
+awk -F, 'END { exit !($2 == 1000000 && $3 == 10000 && $1 == 186) }' "$tmp/all.csv" && ok || bad "last point"
+
+# threads do not change a byte
+# shellcheck disable=SC2086
+expect "one thread" 0 "$WCFIT" sweep "$model" $kc --threads 1
+cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--threads 1 differs"
+# shellcheck disable=SC2086
+expect "three threads" 0 "$WCFIT" sweep "$model" $kc --threads 3
+cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--threads 3 differs"
+# the direct path gives the same numbers to the printed 12 digits
+# shellcheck disable=SC2086
+expect "direct" 0 "$WCFIT" sweep "$model" $kc --method direct
+cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--method direct differs"
+
+# shards, merged, equal the unsharded output byte for byte
+for i in 0 1 2 3; do
+    # shellcheck disable=SC2086
+    expect "shard $i" 0 "$WCFIT" sweep "$model" $kc --shard "$i/4" -o "$tmp/shard$i.csv"
+done
+expect "merge" 0 "$WCFIT" merge "$tmp/shard2.csv" "$tmp/shard0.csv" "$tmp/shard3.csv" "$tmp/shard1.csv" -o "$tmp/merged.csv"
+cmp -s "$tmp/merged.csv" "$tmp/all.csv" && ok || bad "merged shards differ from the unsharded sweep"
+expect "merge, a shard missing" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/shard1.csv" "$tmp/shard3.csv"
+grep -q 'point 2 is missing' "$tmp/err" && ok || bad "missing-shard message: $(cat "$tmp/err")"
+expect "merge, a shard twice" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/shard0.csv"
+grep -q 'point 0 is in' "$tmp/err" && ok || bad "duplicate message: $(cat "$tmp/err")"
+expect "sweep other axes" 0 "$WCFIT" sweep "$model" --vary pelvis.m=20:30:3 -o "$tmp/other.csv"
+expect "merge, headers differ" 2 "$WCFIT" merge "$tmp/all.csv" "$tmp/other.csv"
+expect "merge, not a sweep" 2 "$WCFIT" merge "$model"
+
+# samples are fixed by the seed
+expect "lhs" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 5
+cp "$tmp/out" "$tmp/lhs5.csv"
+[ "$(wc -l <"$tmp/lhs5.csv")" -eq 41 ] && ok || bad "lhs rows"
+expect "lhs again" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 5 --threads 2
+cmp -s "$tmp/out" "$tmp/lhs5.csv" && ok || bad "same seed, different sample"
+expect "lhs other seed" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 6
+cmp -s "$tmp/out" "$tmp/lhs5.csv" && bad "other seed, same sample" || ok
+expect "random" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --random 10 --observable seat
+head -n 1 "$tmp/out" | grep -q '^point,cushion.k,seat_peak,seat_freq_hz,f1_hz$' && ok || bad "--observable mass header"
+
+# scripts/sweep-parallel: shards in parallel, resumable, merged
+sp="$top_srcdir/scripts/sweep-parallel"
+# shellcheck disable=SC2086
+expect "sweep-parallel" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" $kc
+cmp -s "$tmp/sp/sweep.csv" "$tmp/all.csv" && ok || bad "sweep-parallel output differs"
+rm "$tmp/sp/shard-1-of-3.csv"
+touch -d '2001-01-01' "$tmp/sp/shard-0-of-3.csv"
+rm -f "$tmp/sp/joblog"
+# shellcheck disable=SC2086
+expect "sweep-parallel resume" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" $kc
+[ -f "$tmp/sp/shard-1-of-3.csv" ] && ok || bad "missing shard not redone"
+[ "$(date -r "$tmp/sp/shard-0-of-3.csv" +%Y)" = 2001 ] && ok || bad "finished shard was redone"
+cmp -s "$tmp/sp/sweep.csv" "$tmp/all.csv" && ok || bad "resumed output differs"
+# the Slurm example, one array task by hand
+# shellcheck disable=SC2086
+expect "sweep-slurm task" 0 env WCFIT="$WCFIT" SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=4 bash "$top_srcdir/scripts/sweep-slurm" "$tmp/sl" "$model" $kc
+cmp -s "$tmp/sl/shard-2-of-4.csv" "$tmp/shard2.csv" && ok || bad "slurm shard differs"
+
+# a ready study: CSV, and PNG heat maps when gnuplot is there
+expect "experiment" 0 env WCFIT="$WCFIT" sh "$top_srcdir/experiments/cushion_kc_map.sh" "$tmp/exp"
+[ "$(wc -l <"$tmp/exp/kc.csv")" -eq 3601 ] && ok || bad "experiment CSV rows"
+if command -v gnuplot >/dev/null 2>&1; then
+    for f in kc_peak kc_freq; do
+        [ "$(head -c 4 "$tmp/exp/$f.png" | od -An -c | tr -d ' ')" = '211PNG' ] && ok || bad "$f.png is not a PNG"
+    done
+fi
+
+# bad arguments
+expect "no --vary" 2 "$WCFIT" sweep "$model"
+grep -q 'give 1 to 16 --vary' "$tmp/err" && ok || bad "no --vary message"
+expect "no N" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6
+expect "bad shard" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard 4/4
+grep -q -- '--shard: expected I/N with 0 <= I < N' "$tmp/err" && ok || bad "shard message: $(cat "$tmp/err")"
+expect "bad shard text" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard x
+expect "lhs and random" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6 --lhs 3 --random 3
+expect "vary twice" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --vary cushion.k=1:3:2
+expect "unknown observable" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --observable moon
+expect "table format" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --format table
+expect "bad method" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --method modal
+
+echo "$((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]
