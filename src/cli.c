@@ -107,7 +107,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     const char *shortopts = (accept & WC_OPT_OUTPUT) ? "+:o:" : "+:";
     /* '+' stops at the first positional; we loop to allow options after. */
     while (!status) {
-        c = getopt_long(argc, argv, shortopts, longopts, NULL);
+        int li = -1;
+        c = getopt_long(argc, argv, shortopts, longopts, &li);
         if (c == -1) {
             if (optind >= argc)
                 break;
@@ -153,8 +154,9 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             if (*optarg == '\0' || *end != '\0' || errno ||
                 v < (c == O_SEED ? 0 : 1))
                 status = wc_error(WC_EINPUT,
-                                  "%s: '%.64s' is not a %s integer", opt,
-                                  optarg, c == O_SEED ? "non-negative" : "positive");
+                                  "--%s: '%.64s' is not a %s integer",
+                                  li >= 0 ? longopts[li].name : "?", optarg,
+                                  c == O_SEED ? "non-negative" : "positive");
             else if (c == O_POINTS) {
                 cli->points = (size_t) v;
                 cli->have_points = 1;
