@@ -2,6 +2,7 @@
 #include "file.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +57,37 @@ int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
     return WC_OK;
 }
 
+/* The temporary file being written, removed if SIGINT, SIGTERM or SIGHUP
+ * ends the process (Ctrl-C, scancel, parallel --halt): a killed run leaves
+ * neither a partial target nor a stray temporary file.  SIGKILL cannot be
+ * caught; its temporary file is named TARGET.tmp.XXXXXX. */
+static char *volatile pending_tmp;
+
+static void on_signal(int sig)
+{
+    char *t = pending_tmp;
+    if (t)
+        unlink(t);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void watch(char *tmp)
+{
+    static int installed;
+    pending_tmp = tmp;
+    if (!installed) {
+        const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+            sigaction(sigs[i], &sa, NULL);
+        installed = 1;
+    }
+}
+
 int wc_output_open(wc_output_t *out, const char *path)
 {
     int fd;
@@ -86,6 +118,7 @@ int wc_output_open(wc_output_t *out, const char *path)
         return wc_error(WC_EFAIL, "%s: cannot create output: %s", path,
                         strerror(e));
     }
+    watch(out->tmp);
     return WC_OK;
 }
 
@@ -110,6 +143,7 @@ int wc_output_close(wc_output_t *out, int ok)
                           strerror(errno));
     if (!ok || status)
         unlink(out->tmp);
+    pending_tmp = NULL;
     free(out->path);
     free(out->tmp);
     out->fp = NULL;

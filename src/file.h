@@ -23,7 +23,9 @@ typedef struct {
  * or WC_EFAIL (no memory). */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 
-/* Opens an output for path. Returns WC_OK or WC_EFAIL (message names path). */
+/* Opens an output for path (one at a time per process: a SIGINT, SIGTERM
+ * or SIGHUP while it is open removes its temporary file before the process
+ * dies). Returns WC_OK or WC_EFAIL (message names path). */
 int wc_output_open(wc_output_t *out, const char *path);
 
 /* Finishes the output: when ok, flushes and renames the temporary file over

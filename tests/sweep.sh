@@ -84,6 +84,22 @@ cmp -s "$tmp/sp/sweep.csv" "$tmp/all.csv" && ok || bad "resumed output differs"
 expect "sweep-slurm task" 0 env WCFIT="$WCFIT" SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=4 bash "$top_srcdir/scripts/sweep-slurm" "$tmp/sl" "$model" $kc
 cmp -s "$tmp/sl/shard-2-of-4.csv" "$tmp/shard2.csv" && ok || bad "slurm shard differs"
 
+# killed midway: no partial output and no temporary file; a re-run completes
+big="--vary cushion.k=1e4:1e6:400:log --vary cushion.c=1e2:1e4:400:log --method direct --threads 1 --quiet"
+# shellcheck disable=SC2086
+"$WCFIT" sweep "$model" $big -o "$tmp/killed.csv" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -ne 0 ] && ok || bad "the killed sweep exited 0"
+[ ! -e "$tmp/killed.csv" ] && ok || bad "a killed sweep left its output"
+[ -z "$(ls "$tmp" | grep 'killed.csv.tmp')" ] && ok || bad "a killed sweep left a temporary file"
+# shellcheck disable=SC2086
+expect "re-run after kill" 0 "$WCFIT" sweep "$model" $kc -o "$tmp/killed.csv"
+cmp -s "$tmp/killed.csv" "$tmp/all.csv" && ok || bad "re-run output differs"
+
 # a ready study: CSV, and PNG heat maps when gnuplot is there
 expect "experiment" 0 env WCFIT="$WCFIT" sh "$top_srcdir/experiments/cushion_kc_map.sh" "$tmp/exp"
 [ "$(wc -l <"$tmp/exp/kc.csv")" -eq 3601 ] && ok || bad "experiment CSV rows"
