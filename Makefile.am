@@ -18,10 +18,13 @@ src_libwcfit_a_SOURCES = \
 	src/gof.c src/gof.h \
 	src/fit.c src/fit.h \
 	src/sweep.c src/sweep.h \
+	src/ride.c src/ride.h \
 	src/cli.c src/cli.h \
 	src/commands.c src/commands.h \
 	src/cmd_fit.c \
-	src/cmd_sweep.c
+	src/cmd_sweep.c \
+	src/cmd_ride.c \
+	src/transient.c src/transient.h
 
 WC_LIBS = src/libwcfit.a $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
 

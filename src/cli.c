@@ -33,6 +33,16 @@ enum {
     O_THREADS,
     O_SHARD,
     O_QUIET,
+    O_FREQ,
+    O_ROAD,
+    O_SPEED,
+    O_PSD,
+    O_WHEELBASE,
+    O_DURATION,
+    O_WEIGHTING,
+    O_INPUT,
+    O_DT,
+    O_SUMMARY,
     O_HELP
 };
 
@@ -54,7 +64,7 @@ static const struct {
     {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT},
     {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT},
     {{"observable", required_argument, NULL, O_OBSERVABLE},
-     WC_OPT_FIT | WC_OPT_SWEEP},
+     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
     {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT},
@@ -65,6 +75,16 @@ static const struct {
     {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
+    {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE},
+    {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE},
+    {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE},
+    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE},
+    {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE},
+    {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE},
+    {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE},
+    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE},
+    {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE},
+    {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE},
     {{"help", no_argument, NULL, O_HELP}, 0},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
@@ -134,9 +154,11 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             break;
         case O_FMIN:
             status = number_arg("--fmin", optarg, &cli->fmin);
+            cli->have_fmin = 1;
             break;
         case O_FMAX:
             status = number_arg("--fmax", optarg, &cli->fmax);
+            cli->have_fmax = 1;
             break;
         case O_DF:
             status = number_arg("--df", optarg, &cli->df);
@@ -194,6 +216,54 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         }
         case O_QUIET:
             cli->quiet = 1;
+            break;
+        case O_FREQ:
+            cli->freq_list = optarg;
+            break;
+        case O_ROAD:
+            if (strlen(optarg) != 1 || !strchr("ABCDEFGHabcdefgh", optarg[0]))
+                status = wc_error(WC_EINPUT,
+                                  "--road: expected an ISO 8608 class A to H, "
+                                  "got '%.64s'",
+                                  optarg);
+            cli->road = optarg[0];
+            break;
+        case O_SPEED:
+        case O_WHEELBASE:
+        case O_DURATION:
+        case O_DT: {
+            double v;
+            const char *nm = c == O_SPEED       ? "--speed"
+                             : c == O_WHEELBASE ? "--wheelbase"
+                             : c == O_DURATION  ? "--duration"
+                                                : "--dt";
+            if ((status = number_arg(nm, optarg, &v)))
+                break;
+            if (!(v > 0) && !(c == O_WHEELBASE && v == 0)) {
+                status = wc_error(WC_EINPUT, "%s must be > 0, got %g", nm, v);
+                break;
+            }
+            if (c == O_SPEED)
+                cli->speed = v;
+            else if (c == O_WHEELBASE)
+                cli->wheelbase = v;
+            else if (c == O_DURATION)
+                cli->duration = v;
+            else
+                cli->dt = v;
+            break;
+        }
+        case O_PSD:
+            cli->psd = optarg;
+            break;
+        case O_WEIGHTING:
+            cli->weighting = optarg;
+            break;
+        case O_INPUT:
+            cli->input = optarg;
+            break;
+        case O_SUMMARY:
+            cli->summary = 1;
             break;
         case O_LOG:
             cli->logspace = 1;

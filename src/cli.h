@@ -22,9 +22,12 @@ enum {
     WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
                                --no-screen --max-iter, --format json;
                                --method names a fit method */
-    WC_OPT_SWEEP = 1 << 8   /* --vary --lhs --random --seed --threads
+    WC_OPT_SWEEP = 1 << 8,  /* --vary --lhs --random --seed --threads
                                --shard --observable --quiet; --method
                                fast|direct */
+    WC_OPT_RIDE = 1 << 9    /* --freq --road --speed --psd --wheelbase
+                               --duration --weighting --input --dt
+                               --summary --observable */
 };
 
 typedef struct {
@@ -36,6 +39,7 @@ typedef struct {
     int format_given;
     const char *output;  /* NULL: standard output */
     double fmin, fmax;   /* Hz */
+    int have_fmin, have_fmax; /* given on the command line */
     double df;           /* Hz, valid when have_df */
     size_t points;       /* valid when have_points */
     int have_df, have_points, logspace, third_octave;
@@ -58,6 +62,16 @@ typedef struct {
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct (sweep) */
     int quiet;           /* --quiet: no progress bar */
+    const char *freq_list;   /* --freq F1,F2,... */
+    char road;           /* --road A..H (0: none) */
+    double speed;        /* --speed m/s (0: not given) */
+    const char *psd;     /* --psd FILE */
+    double wheelbase;    /* --wheelbase m */
+    double duration;     /* --duration s (0: not given) */
+    const char *weighting;   /* --weighting NAME|none (NULL: default) */
+    const char *input;   /* --input SPEC */
+    double dt;           /* --dt s (0: default) */
+    int summary;         /* --summary */
     int help;            /* --help was given */
 } wc_cli_t;
 

@@ -31,6 +31,9 @@ static const char usage_main[] =
     "  sweep MODEL   parameter study: peaks and lowest natural frequency over\n"
     "                a grid or a sample of parameter values (shardable)\n"
     "  merge FILE... join sweep shard files\n"
+    "  weighting W   ISO 2631-1 frequency weighting W (Wk, Wd, ...) at --freq\n"
+    "  seat MODEL    SEAT %, weighted r.m.s. and VDV on an ISO 8608 road\n"
+    "  transient MODEL  time response to a bump, a kerb drop or a profile\n"
     "\n"
     "Options for every command:\n"
     "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
@@ -108,6 +111,38 @@ static const char usage_merge[] =
     "unsharded sweep (rows by point index), checking that every point is\n"
     "there exactly once.\n";
 
+static const char usage_weighting[] =
+    "Usage: wcfit weighting Wk|Wd|Wf|Wc|We|Wj --freq F1,F2,... [--format csv|table]\n"
+    "ISO 2631-1:1997 Annex A frequency weighting |W(f)| (band limiting,\n"
+    "acceleration-velocity transition, upward step); CSV freq_hz,weight.\n";
+
+static const char usage_seat[] =
+    "Usage: wcfit seat MODEL (--road A..H --speed V | --psd FILE)\n"
+    "                  [--fmin 0.5 --fmax 80] [--points N] [--weighting Wk|...|none]\n"
+    "                  [--wheelbase L] [--duration T] [--observable NAME]\n"
+    "                  [--format csv|table] [--set P=V]... [-o FILE]\n"
+    "Predicts what the rider feels: the ground input is an ISO 8608 road class\n"
+    "(Gd(n0) A 16e-6 ... H 262144e-6 m^3 at n0 = 0.1 cycles/m, slope -2,\n"
+    "temporal Gd(f) = Gd(f/V)/V) or a measured PSD (CSV freq_hz,psd with\n"
+    "'# quantity: acceleration' (m/s^2)^2/Hz or 'displacement' m^2/Hz).\n"
+    "Reports SEAT % = 100 sqrt(int G_seat W^2 / int G_frame W^2) with seat and\n"
+    "frame the masses of the model's first observable (seat/frame), weighted\n"
+    "r.m.s. acceleration (default Wk) at the seat and every mass, and VDV for\n"
+    "--duration T s (default 3600): (3 a_w^4 T)^1/4 for a Gaussian response,\n"
+    "and ISO's estimate 1.4 a_w T^1/4.  --wheelbase L delays the input of the\n"
+    "links marked 'input: rear' by L/V.  CSV rows quantity,value.\n";
+
+static const char usage_transient[] =
+    "Usage: wcfit transient MODEL --input halfsine:HEIGHT_M:DURATION_S | step:HEIGHT_M\n"
+    "                       | file:CSV --duration T [--dt DT] [--wheelbase L --speed V]\n"
+    "                       [--summary] [--format csv|table] [--set P=V]... [-o FILE]\n"
+    "Time response to a ground displacement at the links to ground (a bump,\n"
+    "a kerb drop, a recorded profile time_s,displacement_m), from rest,\n"
+    "discretised exactly (matrix exponential, first-order hold).  CSV\n"
+    "time_s, then <mass>_disp_m,<mass>_acc_ms2 per mass; --summary prints\n"
+    "the peak acceleration and displacement of each mass instead.\n"
+    "Default --dt 0.001 s.\n";
+
 const char *wc_cmd_usage(const char *cmd)
 {
     if (!cmd)
@@ -124,6 +159,12 @@ const char *wc_cmd_usage(const char *cmd)
         return usage_sweep;
     if (strcmp(cmd, "merge") == 0)
         return usage_merge;
+    if (strcmp(cmd, "weighting") == 0)
+        return usage_weighting;
+    if (strcmp(cmd, "seat") == 0)
+        return usage_seat;
+    if (strcmp(cmd, "transient") == 0)
+        return usage_transient;
     return NULL;
 }
 

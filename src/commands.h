@@ -11,6 +11,9 @@ int wc_cmd_peaks(int argc, char **argv);
 int wc_cmd_fit(int argc, char **argv);
 int wc_cmd_sweep(int argc, char **argv);
 int wc_cmd_merge(int argc, char **argv);
+int wc_cmd_weighting(int argc, char **argv);
+int wc_cmd_seat(int argc, char **argv);
+int wc_cmd_transient(int argc, char **argv);
 
 /* Usage text of a command ("modes", "frf", "peaks", "fit") or of wcfit
  * (NULL). */

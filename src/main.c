@@ -22,6 +22,9 @@ static const struct {
     {"fit", wc_cmd_fit},
     {"sweep", wc_cmd_sweep},
     {"merge", wc_cmd_merge},
+    {"weighting", wc_cmd_weighting},
+    {"seat", wc_cmd_seat},
+    {"transient", wc_cmd_transient},
 };
 
 int main(int argc, char **argv)
@@ -56,8 +59,8 @@ int main(int argc, char **argv)
         return status;
     }
     fprintf(stderr,
-            "wcfit: unknown command '%s' (expected modes, frf, peaks, fit, "
-            "sweep or merge; see wcfit --help)\n",
+            "wcfit: unknown command '%s' (expected fit, modes, frf, peaks, "
+            "sweep, merge, weighting, seat or transient; see wcfit --help)\n",
             argv[1]);
     return WC_EINPUT;
 }

@@ -5,9 +5,12 @@
  *   include:     FILE or [FILE, ...]      relative to this file's directory
  *   ground:      {amplitude: METRES}      ground displacement amplitude y0
  *   masses:      [{name: N, m: KG}, ...]  name and m required
- *   links:       [{name: N, between: [A, B], k: N/m, c: N*s/m}, ...]
+ *   links:       [{name: N, between: [A, B], k: N/m, c: N*s/m,
+ *                  input: front|rear}, ...]
  *                B may be "ground"; name and between required, k and c
- *                default to 0 but one of them must be given
+ *                default to 0 but one of them must be given; input (links
+ *                to ground only, default front) marks the rear wheels, whose
+ *                input can be delayed by wheelbase / speed
  *   observables: {NAME: {num: A, den: B}} ratio Y_A / Y_B, den defaults to
  *                ground
  *   description: free text
@@ -289,7 +292,8 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 
 static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 {
-    static const char *const keys[] = {"name", "between", "k", "c", NULL};
+    static const char *const keys[] = {"name", "between", "k", "c", "input",
+                                       NULL};
     wc_model_t *M = L->model;
     yaml_node_item_t *it;
     int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "links");
@@ -363,6 +367,18 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
             if ((status = node_number(d, cn, "c", &l->c)) ||
                 (status = check_nonneg_value(&cp, "c", l->c)))
                 return status;
+        }
+        yaml_node_t *in = get(d, node, "input");
+        if (in) {
+            wc_pos_t ip = node_pos(d, in);
+            if ((status = expect_type(d, in, YAML_SCALAR_NODE, "input")))
+                return status;
+            if (strcmp(scalar(in), "rear") == 0)
+                l->rear = 1;
+            else if (strcmp(scalar(in), "front") != 0)
+                return wc_error_at(WC_EINPUT, &ip,
+                                   "input must be front or rear, got '%.64s'",
+                                   scalar(in));
         }
     }
     return WC_OK;
@@ -630,6 +646,10 @@ static int resolve(loader_t *L)
             ends[0] = ends[1];
             ends[1] = WC_GROUND;
         }
+        if (M->link[j].rear && ends[1] != WC_GROUND)
+            return wc_error_at(WC_EINPUT, &M->link[j].pos,
+                               "link '%s': input: rear is for links to ground",
+                               M->link[j].name);
         M->link[j].a = ends[0];
         M->link[j].b = ends[1];
     }
@@ -908,10 +928,10 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
     fprintf(fp, "links:\n");
     for (size_t j = 0; j < model->n_link; j++) {
         const wc_link_t *l = &model->link[j];
-        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g}\n",
+        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g%s}\n",
                 l->name, model->mass[l->a].name,
                 l->b == WC_GROUND ? "ground" : model->mass[l->b].name, l->k,
-                l->c);
+                l->c, l->rear ? ", input: rear" : "");
     }
     if (model->n_obs) {
         fprintf(fp, "observables:\n");

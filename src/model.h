@@ -34,6 +34,8 @@ typedef struct {
     size_t b;     /* second end: mass index or WC_GROUND */
     double k;     /* stiffness, N/m (>= 0) */
     double c;     /* viscous damping, N s/m (>= 0) */
+    int rear;     /* link to ground carrying the rear input ("input: rear"),
+                     delayed by wheelbase / speed where a command asks */
     wc_pos_t pos; /* where it was defined */
 } wc_link_t;
 

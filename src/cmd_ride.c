@@ -1,0 +1,320 @@
+/* cmd_ride.c: "wcfit weighting", "wcfit seat", "wcfit transient": what a
+ * rider feels, from ISO 2631-1 weightings and the model's response. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "assemble.h"
+#include "cli.h"
+#include "commands.h"
+#include "csv.h"
+#include "error.h"
+#include "file.h"
+#include "model.h"
+#include "ride.h"
+#include "transient.h"
+
+static int pick_weighting(const char *name, const wc_weighting_t **w)
+{
+    *w = NULL;
+    if (!name || strcmp(name, "none") == 0)
+        return WC_OK;
+    *w = wc_weighting_lookup(name);
+    if (!*w)
+        return wc_error(WC_EINPUT, "unknown weighting '%.64s' (expected Wk, Wd, "
+                        "Wf, Wc, We, Wj or none)",
+                        name);
+    return WC_OK;
+}
+
+int wc_cmd_weighting(int argc, char **argv)
+{
+    wc_cli_t cli;
+    wc_output_t o;
+    int out_open = 0;
+    const wc_weighting_t *w = NULL;
+    int status = wc_cli_parse(&cli, argc, argv,
+                              WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
+                              WC_FORMAT_CSV);
+    if (status)
+        goto cleanup;
+    if (cli.help) {
+        fputs(wc_cmd_usage("weighting"), stdout);
+        goto cleanup;
+    }
+    if (cli.npos != 1) {
+        status = wc_error(WC_EINPUT, "weighting: expected one weighting name "
+                          "(Wk, Wd, Wf, Wc, We, Wj)");
+        goto cleanup;
+    }
+    if ((status = pick_weighting(cli.pos[0], &w)))
+        goto cleanup;
+    if (!w) {
+        status = wc_error(WC_EINPUT, "weighting: expected a weighting name");
+        goto cleanup;
+    }
+    if (!cli.freq_list) {
+        status = wc_error(WC_EINPUT, "weighting: give --freq F1,F2,...");
+        goto cleanup;
+    }
+    if ((status = wc_output_open(&o, cli.output)))
+        goto cleanup;
+    out_open = 1;
+    static const char *const hdr[] = {"freq_hz", "weight"};
+    wc_csv_t t;
+    wc_csv_begin(&t, o.fp, cli.format, 2, hdr);
+    char *list = strdup(cli.freq_list), *save = NULL;
+    if (!list) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        double f;
+        if (wc_parse_double(tok, &f) || !(f > 0)) {
+            status = wc_error(WC_EINPUT, "--freq: '%.64s' is not a frequency > 0", tok);
+            break;
+        }
+        wc_csv_num(&t, f);
+        wc_csv_num(&t, wc_weighting_eval(w, f));
+        wc_csv_end_row(&t);
+    }
+    free(list);
+cleanup:
+    if (out_open) {
+        int st = wc_output_close(&o, status == WC_OK);
+        if (!status)
+            status = st;
+    }
+    wc_cli_free(&cli);
+    return status;
+}
+
+/* Seat (cushion top) and frame (cushion base): the masses of --observable,
+ * else of the model's first observable. */
+static int seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat,
+                      size_t *frame)
+{
+    size_t i = cli->observable ? wc_model_find_observable(m, cli->observable) : 0;
+    if (cli->observable && i == WC_NONE)
+        return wc_error(WC_EINPUT, "--observable: unknown observable '%.64s'",
+                        cli->observable);
+    if (m->n_obs == 0)
+        return wc_error(WC_EINPUT, "the model defines no observable seat/frame "
+                        "(e.g. seat_transmissibility: {num: seat, den: frame})");
+    *seat = m->obs[i].num;
+    *frame = m->obs[i].den;
+    return WC_OK;
+}
+
+int wc_cmd_seat(int argc, char **argv)
+{
+    wc_cli_t cli;
+    wc_model_t *model = NULL;
+    wc_system_t *sys = NULL;
+    wc_spectrum_t spec = {0, NULL, NULL};
+    wc_ride_t ride;
+    wc_output_t o;
+    int out_open = 0, have_ride = 0;
+    const wc_weighting_t *w = NULL;
+    size_t seat = 0, frame = 0;
+    memset(&ride, 0, sizeof ride);
+    int status = wc_cli_parse(&cli, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
+                                  WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_RIDE,
+                              WC_FORMAT_CSV);
+    if (status)
+        goto cleanup;
+    if (cli.help) {
+        fputs(wc_cmd_usage("seat"), stdout);
+        goto cleanup;
+    }
+    if (cli.npos != 1) {
+        status = wc_error(WC_EINPUT, "seat: expected one MODEL file (see wcfit "
+                          "seat --help)");
+        goto cleanup;
+    }
+    if (!cli.road == !cli.psd) {
+        status = wc_error(WC_EINPUT, "seat: give --road A..H (with --speed) or "
+                          "--psd FILE");
+        goto cleanup;
+    }
+    if (cli.road && !(cli.speed > 0)) {
+        status = wc_error(WC_EINPUT, "seat: --road needs --speed V (m/s)");
+        goto cleanup;
+    }
+    if (cli.wheelbase > 0 && !(cli.speed > 0)) {
+        status = wc_error(WC_EINPUT, "seat: --wheelbase needs --speed V (m/s)");
+        goto cleanup;
+    }
+    double fmin = cli.have_fmin ? cli.fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
+    double fmax = cli.have_fmax ? cli.fmax : 80;
+    size_t npts = cli.have_points ? cli.points : 4000;
+    double duration = cli.duration > 0 ? cli.duration : 3600;
+    if ((status = pick_weighting(cli.weighting ? cli.weighting : "Wk", &w)) ||
+        (status = wc_cli_model(&cli, &model)) ||
+        (status = seat_frame(&cli, model, &seat, &frame)) ||
+        (status = wc_system_alloc(model, &sys)))
+        goto cleanup;
+    if (cli.road) {
+        double gd;
+        wc_road_class(cli.road, &gd);
+        status = wc_spectrum_road(&spec, gd, cli.speed, fmin, fmax, npts);
+    } else {
+        status = wc_spectrum_load(&spec, cli.psd, fmin, fmax, npts);
+    }
+    if (status ||
+        (status = wc_ride_compute(model, sys, &spec, w, seat, frame, cli.wheelbase,
+                                  cli.speed, duration, &ride)))
+        goto cleanup;
+    have_ride = 1;
+    if ((status = wc_output_open(&o, cli.output)))
+        goto cleanup;
+    out_open = 1;
+    static const char *const hdr[] = {"quantity", "value"};
+    wc_csv_t t;
+    wc_csv_begin(&t, o.fp, cli.format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
+                 2, hdr);
+    char name[128];
+#define ROW(label, v)                                                          \
+    do {                                                                       \
+        wc_csv_str(&t, label);                                                 \
+        wc_csv_num(&t, v);                                                     \
+        wc_csv_end_row(&t);                                                    \
+    } while (0)
+    ROW("seat_percent", ride.seat_percent);
+    ROW("seat_wrms_ms2", ride.wrms[seat]);
+    ROW(frame == WC_GROUND ? "ground_wrms_ms2" : "frame_wrms_ms2",
+        frame == WC_GROUND ? ride.input_wrms : ride.wrms[frame]);
+    ROW("seat_vdv_ms175", ride.vdv[seat]);
+    ROW("seat_evdv_ms175", ride.evdv[seat]);
+    ROW("input_wrms_ms2", ride.input_wrms);
+    ROW("input_rms_ms2", ride.input_rms);
+    ROW("duration_s", duration);
+    ROW("fmin_hz", spec.f[0]);
+    ROW("fmax_hz", spec.f[spec.n - 1]);
+    for (size_t i = 0; i < model->n_mass; i++) {
+        snprintf(name, sizeof name, "%s_wrms_ms2", model->mass[i].name);
+        ROW(name, ride.wrms[i]);
+    }
+    for (size_t i = 0; i < model->n_mass; i++) {
+        snprintf(name, sizeof name, "%s_vdv_ms175", model->mass[i].name);
+        ROW(name, ride.vdv[i]);
+    }
+#undef ROW
+cleanup:
+    if (out_open) {
+        int st = wc_output_close(&o, status == WC_OK);
+        if (!status)
+            status = st;
+    }
+    if (have_ride)
+        wc_ride_free(&ride);
+    wc_spectrum_free(&spec);
+    wc_system_free(sys);
+    wc_model_free(model);
+    wc_cli_free(&cli);
+    return status;
+}
+
+int wc_cmd_transient(int argc, char **argv)
+{
+    wc_cli_t cli;
+    wc_model_t *model = NULL;
+    wc_system_t *sys = NULL;
+    wc_input_t in;
+    double *disp = NULL, *acc = NULL;
+    wc_output_t o;
+    int out_open = 0, have_in = 0;
+    memset(&in, 0, sizeof in);
+    int status = wc_cli_parse(&cli, argc, argv,
+                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
+                              WC_FORMAT_CSV);
+    if (status)
+        goto cleanup;
+    if (cli.help) {
+        fputs(wc_cmd_usage("transient"), stdout);
+        goto cleanup;
+    }
+    if (cli.npos != 1 || !cli.input || !(cli.duration > 0)) {
+        status = wc_error(WC_EINPUT, "transient: expected MODEL --input SPEC "
+                          "--duration T (see wcfit transient --help)");
+        goto cleanup;
+    }
+    if (cli.wheelbase > 0 && !(cli.speed > 0)) {
+        status = wc_error(WC_EINPUT, "transient: --wheelbase needs --speed V (m/s)");
+        goto cleanup;
+    }
+    if ((status = wc_input_parse(cli.input, &in)))
+        goto cleanup;
+    have_in = 1;
+    if ((status = wc_cli_model(&cli, &model)) ||
+        (status = wc_system_alloc(model, &sys)))
+        goto cleanup;
+    double dt = cli.dt > 0 ? cli.dt : 1e-3;
+    size_t nt = wc_transient_points(cli.duration, dt), n = model->n_mass;
+    if (nt == 0) {
+        status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "
+                          "too many (over 1e8) time steps");
+        goto cleanup;
+    }
+    disp = malloc(nt * n * sizeof *disp);
+    acc = malloc(nt * n * sizeof *acc);
+    if (!disp || !acc) {
+        status = wc_error(WC_EFAIL, "out of memory for %zu time steps", nt);
+        goto cleanup;
+    }
+    double delay = cli.wheelbase > 0 ? cli.wheelbase / cli.speed : 0;
+    if ((status = wc_transient_run(model, sys, &in, delay, cli.duration, dt, disp, acc)))
+        goto cleanup;
+    if ((status = wc_output_open(&o, cli.output)))
+        goto cleanup;
+    out_open = 1;
+    if (cli.summary) {
+        static const char *const hdr[] = {"mass", "peak_acc_ms2", "at_s",
+                                          "peak_disp_m", "disp_at_s"};
+        wc_csv_t t;
+        wc_csv_begin(&t, o.fp, cli.format, 5, hdr);
+        for (size_t i = 0; i < n; i++) {
+            size_t ka = 0, kd = 0;
+            for (size_t k = 1; k < nt; k++) {
+                if (fabs(acc[k * n + i]) > fabs(acc[ka * n + i]))
+                    ka = k;
+                if (fabs(disp[k * n + i]) > fabs(disp[kd * n + i]))
+                    kd = k;
+            }
+            wc_csv_str(&t, model->mass[i].name);
+            wc_csv_num(&t, acc[ka * n + i]);
+            wc_csv_num(&t, (double) ka * dt);
+            wc_csv_num(&t, disp[kd * n + i]);
+            wc_csv_num(&t, (double) kd * dt);
+            wc_csv_end_row(&t);
+        }
+    } else {
+        fputs("time_s", o.fp);
+        for (size_t i = 0; i < n; i++)
+            fprintf(o.fp, ",%s_disp_m,%s_acc_ms2", model->mass[i].name,
+                    model->mass[i].name);
+        fputc('\n', o.fp);
+        for (size_t k = 0; k < nt; k++) {
+            fprintf(o.fp, "%.12g", (double) k * dt);
+            for (size_t i = 0; i < n; i++)
+                fprintf(o.fp, ",%.12g,%.12g", disp[k * n + i], acc[k * n + i]);
+            fputc('\n', o.fp);
+        }
+    }
+cleanup:
+    if (out_open) {
+        int st = wc_output_close(&o, status == WC_OK);
+        if (!status)
+            status = st;
+    }
+    free(disp);
+    free(acc);
+    if (have_in)
+        wc_input_free(&in);
+    wc_system_free(sys);
+    wc_model_free(model);
+    wc_cli_free(&cli);
+    return status;
+}

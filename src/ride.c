@@ -1,0 +1,323 @@
+/* ride.c: ISO 2631-1:1997 Annex A frequency weightings (eqs. A.1-A.5),
+ * ISO 8608:1995 road displacement spectra, and the spectral prediction of
+ * seat and body vibration: for a stationary input of acceleration PSD G0,
+ * a mass responds with G = |Y/y0|^2 G0, its weighted r.m.s. is
+ * sqrt(int W^2 G df), SEAT = 100 sqrt(int W^2 G_seat / int W^2 G_frame)
+ * (Griffin, Handbook of Human Vibration, 1990, sec. 10.3), and for a
+ * Gaussian process E[a^4] = 3 sigma^4, so VDV = (3 sigma^4 T)^1/4. */
+#include "ride.h"
+
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "data.h"
+#include "error.h"
+#include "file.h"
+#include "frf.h"
+
+/* ISO 2631-1:1997 Table A.2 (0: infinite). */
+const wc_weighting_t wc_weightings[] = {
+    {"Wk", 0.4, 100, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91,
+     "z-axis, seat surface (health, comfort, perception)"},
+    {"Wd", 0.4, 100, 2.0, 2.0, 0.63, 0, 0, 0, 0,
+     "x- and y-axis, seat surface; backrest y, z"},
+    {"Wf", 0.08, 0.63, 0, 0.25, 0.86, 0.0625, 0.80, 0.1, 0.80,
+     "z-axis, motion sickness"},
+    {"Wc", 0.4, 100, 8.0, 8.0, 0.63, 0, 0, 0, 0, "x-axis, backrest"},
+    {"We", 0.4, 100, 1.0, 1.0, 0.63, 0, 0, 0, 0, "rotational, seat surface"},
+    {"Wj", 0.4, 100, 0, 0, 0, 3.75, 0.91, 5.32, 0.91,
+     "x-axis, head (recumbent)"},
+    {NULL, 0, 0, 0, 0, 0, 0, 0, 0, 0, NULL},
+};
+
+const wc_weighting_t *wc_weighting_lookup(const char *name)
+{
+    for (size_t i = 0; wc_weightings[i].name; i++)
+        if (strcmp(wc_weightings[i].name, name) == 0)
+            return &wc_weightings[i];
+    return NULL;
+}
+
+double wc_weighting_eval(const wc_weighting_t *w, double f)
+{
+    if (!w)
+        return 1.0;
+    gsl_complex p = gsl_complex_rect(0, 2 * M_PI * f), one = GSL_COMPLEX_ONE;
+    double w1 = 2 * M_PI * w->f1, w2 = 2 * M_PI * w->f2;
+    /* A.1, A.2: band limiting (second-order Butterworth high- and low-pass) */
+    gsl_complex r1 = gsl_complex_div(gsl_complex_rect(w1, 0), p); /* w1 / p */
+    gsl_complex hh = gsl_complex_inverse(gsl_complex_add(
+        gsl_complex_add(one, gsl_complex_mul_real(r1, M_SQRT2)),
+        gsl_complex_mul(r1, r1)));
+    gsl_complex r2 = gsl_complex_div_real(p, w2); /* p / w2 */
+    gsl_complex hl = gsl_complex_inverse(gsl_complex_add(
+        gsl_complex_add(one, gsl_complex_mul_real(r2, M_SQRT2)),
+        gsl_complex_mul(r2, r2)));
+    gsl_complex h = gsl_complex_mul(hh, hl);
+    if (w->f4 > 0) { /* A.3: acceleration-velocity transition */
+        double w4 = 2 * M_PI * w->f4;
+        gsl_complex num = w->f3 > 0
+                              ? gsl_complex_add(one, gsl_complex_div_real(
+                                                         p, 2 * M_PI * w->f3))
+                              : one;
+        gsl_complex r4 = gsl_complex_div_real(p, w4);
+        gsl_complex den = gsl_complex_add(
+            gsl_complex_add(one, gsl_complex_div_real(r4, w->q4)),
+            gsl_complex_mul(r4, r4));
+        h = gsl_complex_mul(h, gsl_complex_div(num, den));
+    }
+    if (w->f5 > 0) { /* A.4: upward step */
+        double w5 = 2 * M_PI * w->f5, w6 = 2 * M_PI * w->f6;
+        gsl_complex r5 = gsl_complex_div_real(p, w5);
+        gsl_complex r6 = gsl_complex_div_real(p, w6);
+        gsl_complex num = gsl_complex_add(
+            gsl_complex_add(one, gsl_complex_div_real(r5, w->q5)),
+            gsl_complex_mul(r5, r5));
+        gsl_complex den = gsl_complex_add(
+            gsl_complex_add(one, gsl_complex_div_real(r6, w->q6)),
+            gsl_complex_mul(r6, r6));
+        h = gsl_complex_mul(
+            h, gsl_complex_mul_real(gsl_complex_div(num, den), (w5 / w6) * (w5 / w6)));
+    }
+    return gsl_complex_abs(h);
+}
+
+int wc_road_class(char c, double *gd_n0)
+{
+    if (c >= 'a' && c <= 'h')
+        c = (char) (c - 'a' + 'A');
+    if (c < 'A' || c > 'H')
+        return -1;
+    *gd_n0 = 16e-6 * pow(4.0, c - 'A');
+    return 0;
+}
+
+double wc_road_psd(double gd_n0, double speed, double f)
+{
+    const double n0 = 0.1;
+    double n = f / speed;
+    return gd_n0 * (n0 / n) * (n0 / n) / speed;
+}
+
+static int alloc_spectrum(wc_spectrum_t *s, size_t n)
+{
+    s->n = 0;
+    s->f = malloc(n * sizeof *s->f);
+    s->psd = malloc(n * sizeof *s->psd);
+    if (!s->f || !s->psd) {
+        wc_spectrum_free(s);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    s->n = n;
+    return WC_OK;
+}
+
+void wc_spectrum_free(wc_spectrum_t *s)
+{
+    free(s->f);
+    free(s->psd);
+    s->f = s->psd = NULL;
+    s->n = 0;
+}
+
+static int log_grid(wc_spectrum_t *s, double fmin, double fmax, size_t n)
+{
+    if (!(fmin > 0) || !(fmax > fmin))
+        return wc_error(WC_EINPUT, "need 0 < --fmin < --fmax, got %g and %g",
+                        fmin, fmax);
+    if (n < 2)
+        return wc_error(WC_EINPUT, "need at least 2 integration points");
+    int status = alloc_spectrum(s, n);
+    if (status)
+        return status;
+    for (size_t i = 0; i < n; i++)
+        s->f[i] = exp(log(fmin) + (log(fmax) - log(fmin)) * (double) i / (double) (n - 1));
+    s->f[0] = fmin;
+    s->f[n - 1] = fmax;
+    return WC_OK;
+}
+
+int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
+                     double fmax, size_t n)
+{
+    if (!(speed > 0))
+        return wc_error(WC_EINPUT, "--speed must be > 0, got %g", speed);
+    int status = log_grid(s, fmin, fmax, n);
+    if (status)
+        return status;
+    for (size_t i = 0; i < n; i++) {
+        double w = 2 * M_PI * s->f[i];
+        s->psd[i] = w * w * w * w * wc_road_psd(gd_n0, speed, s->f[i]);
+    }
+    return WC_OK;
+}
+
+int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
+                     double fmax, size_t n)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    wc_data_t *d = NULL;
+    int displacement = 0, status;
+    memset(s, 0, sizeof *s);
+    /* the data reader does the CSV; the quantity comment is ours */
+    if ((status = wc_file_read(path, WC_DATA_MAX_BYTES, &buf, &len)))
+        return status;
+    if (strstr(buf, "# quantity: displacement"))
+        displacement = 1;
+    else if (strstr(buf, "# quantity:") && !strstr(buf, "# quantity: acceleration")) {
+        wc_pos_t pos = {path, 0, 0};
+        free(buf);
+        return wc_error_at(WC_EINPUT, &pos, "# quantity: must be acceleration or "
+                                            "displacement");
+    }
+    status = wc_data_parse(path, buf, len, &d);
+    free(buf);
+    if (status)
+        return status;
+    /* ascending, at least two points */
+    for (size_t i = 1; i < d->n; i++)
+        if (!(d->freq_hz[i] > d->freq_hz[i - 1])) {
+            wc_pos_t pos = {path, d->line[i], 1};
+            wc_data_free(d);
+            return wc_error_at(WC_EINPUT, &pos,
+                               "PSD frequencies must increase");
+        }
+    if (d->n < 2) {
+        wc_pos_t pos = {path, 0, 0};
+        wc_data_free(d);
+        return wc_error_at(WC_EINPUT, &pos, "a PSD needs at least 2 points");
+    }
+    double lo = fmax > d->freq_hz[0] ? GSL_MAX_DBL(fmin, d->freq_hz[0]) : fmin;
+    double hi = GSL_MIN_DBL(fmax, d->freq_hz[d->n - 1]);
+    if (!(hi > lo)) {
+        wc_pos_t pos = {path, 0, 0};
+        wc_data_free(d);
+        return wc_error_at(WC_EINPUT, &pos,
+                           "the PSD does not overlap %g..%g Hz", fmin, fmax);
+    }
+    if ((status = log_grid(s, lo, hi, n))) {
+        wc_data_free(d);
+        return status;
+    }
+    size_t j = 0;
+    for (size_t i = 0; i < n; i++) {
+        double f = s->f[i];
+        while (j + 2 < d->n && d->freq_hz[j + 1] < f)
+            j++;
+        double f0 = d->freq_hz[j], f1 = d->freq_hz[j + 1];
+        double p0 = d->value[j], p1 = d->value[j + 1], v;
+        if (p0 > 0 && p1 > 0) /* log-log interpolation */
+            v = exp(log(p0) + (log(p1) - log(p0)) * log(f / f0) / log(f1 / f0));
+        else
+            v = p0 + (p1 - p0) * (f - f0) / (f1 - f0);
+        double w = 2 * M_PI * f;
+        s->psd[i] = displacement ? v * w * w * w * w : v;
+    }
+    wc_data_free(d);
+    return WC_OK;
+}
+
+void wc_ride_free(wc_ride_t *r)
+{
+    if (!r)
+        return;
+    free(r->wrms);
+    free(r->rms);
+    free(r->vdv);
+    free(r->evdv);
+    memset(r, 0, sizeof *r);
+}
+
+int wc_ride_compute(const wc_model_t *model, const wc_system_t *sys,
+                    const wc_spectrum_t *s, const wc_weighting_t *w,
+                    size_t seat, size_t frame, double wheelbase, double speed,
+                    double duration, wc_ride_t *res)
+{
+    size_t n = model->n_mass;
+    double tau = wheelbase > 0 ? wheelbase / speed : 0;
+    wc_impedance_t *imp = NULL;
+    gsl_vector_complex *F = gsl_vector_complex_alloc(n);
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(n);
+    double *ws = calloc(n, sizeof *ws), *us = calloc(n, sizeof *us);
+    double *prev_w = calloc(n, sizeof *prev_w), *prev_u = calloc(n, sizeof *prev_u);
+    double in_w = 0, in_u = 0, pin_w = 0, pin_u = 0;
+    int status;
+    memset(res, 0, sizeof *res);
+    res->n_mass = n;
+    res->seat = seat;
+    res->frame = frame;
+    res->wrms = calloc(n, sizeof *res->wrms);
+    res->rms = calloc(n, sizeof *res->rms);
+    res->vdv = calloc(n, sizeof *res->vdv);
+    res->evdv = calloc(n, sizeof *res->evdv);
+    if (!F || !Y || !ws || !us || !prev_w || !prev_u || !res->wrms || !res->rms ||
+        !res->vdv || !res->evdv) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    if ((status = wc_impedance_alloc(n, &imp)))
+        goto cleanup;
+    for (size_t i = 0; i < s->n; i++) {
+        double f = s->f[i], omega = 2 * M_PI * f;
+        double W2 = wc_weighting_eval(w, f);
+        W2 *= W2;
+        if ((status = wc_impedance_factor(imp, sys, omega)))
+            goto cleanup;
+        /* F = sum over links to ground of (k + i w c) e_a, the rear ones
+         * delayed: times exp(-i w tau) */
+        gsl_vector_complex_set_zero(F);
+        for (size_t j = 0; j < model->n_link; j++) {
+            const wc_link_t *l = &model->link[j];
+            if (l->b != WC_GROUND)
+                continue;
+            gsl_complex z = gsl_complex_rect(l->k, omega * l->c);
+            if (l->rear && tau > 0)
+                z = gsl_complex_mul(z, gsl_complex_polar(1.0, -omega * tau));
+            gsl_complex *fa = gsl_vector_complex_ptr(F, l->a);
+            *fa = gsl_complex_add(*fa, z);
+        }
+        if ((status = wc_impedance_solve(imp, F, Y)))
+            goto cleanup;
+        double dfw = i > 0 ? (f - s->f[i - 1]) / 2 : 0; /* trapezoid */
+        for (size_t k = 0; k < n; k++) {
+            double g = gsl_complex_abs2(gsl_vector_complex_get(Y, k)) * s->psd[i];
+            if (i > 0) {
+                ws[k] += dfw * (prev_w[k] + g * W2);
+                us[k] += dfw * (prev_u[k] + g);
+            }
+            prev_w[k] = g * W2;
+            prev_u[k] = g;
+        }
+        if (i > 0) {
+            in_w += dfw * (pin_w + s->psd[i] * W2);
+            in_u += dfw * (pin_u + s->psd[i]);
+        }
+        pin_w = s->psd[i] * W2;
+        pin_u = s->psd[i];
+    }
+    for (size_t k = 0; k < n; k++) {
+        res->wrms[k] = sqrt(ws[k]);
+        res->rms[k] = sqrt(us[k]);
+        res->vdv[k] = pow(3 * ws[k] * ws[k] * duration, 0.25);
+        res->evdv[k] = 1.4 * res->wrms[k] * pow(duration, 0.25);
+    }
+    res->input_wrms = sqrt(in_w);
+    res->input_rms = sqrt(in_u);
+    res->seat_percent =
+        frame == WC_GROUND ? 100 * sqrt(ws[seat] / in_w) : 100 * sqrt(ws[seat] / ws[frame]);
+cleanup:
+    wc_impedance_free(imp);
+    gsl_vector_complex_free(F);
+    gsl_vector_complex_free(Y);
+    free(ws);
+    free(us);
+    free(prev_w);
+    free(prev_u);
+    if (status)
+        wc_ride_free(res);
+    return status;
+}

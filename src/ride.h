@@ -1,0 +1,87 @@
+/* ride.h: what a rider feels: ISO 2631-1 frequency weightings, ISO 8608
+ * road profiles, and the seat's and body's weighted vibration predicted by
+ * the model (SEAT, weighted r.m.s., VDV) from an input spectrum. */
+#ifndef WC_RIDE_H
+#define WC_RIDE_H
+
+#include <stddef.h>
+
+#include "assemble.h"
+#include "model.h"
+
+/* ISO 2631-1:1997 Annex A weighting: band limiting (f1, f2), acceleration-
+ * velocity transition (f3, f4, Q4) and upward step (f5, Q5, f6, Q6);
+ * 0 stands for infinity (the term is absent). */
+typedef struct {
+    const char *name;  /* "Wk", "Wd", ... */
+    double f1, f2;     /* Hz */
+    double f3, f4, q4; /* Hz, Hz, - */
+    double f5, q5, f6, q6;
+    const char *use;   /* what the standard applies it to */
+} wc_weighting_t;
+
+/* Wk, Wd, Wf, Wc, We, Wj; ended by an entry with name NULL. */
+extern const wc_weighting_t wc_weightings[];
+
+/* The weighting called name, or NULL. */
+const wc_weighting_t *wc_weighting_lookup(const char *name);
+
+/* |W(f)| at f Hz (> 0); w NULL means no weighting (1). */
+double wc_weighting_eval(const wc_weighting_t *w, double f);
+
+/* ISO 8608:1995 road class 'A'..'H': geometric mean displacement PSD
+ * Gd(n0) at n0 = 0.1 cycles/m, m^3 (A 16e-6, each class 4 times the last).
+ * Returns 0, or -1 for another letter. */
+int wc_road_class(char c, double *gd_n0);
+
+/* Temporal ground displacement PSD, m^2/Hz, at f Hz for a road of Gd(n0)
+ * driven at speed m/s: Gd(n = f/V) / V with Gd(n) = Gd(n0) (n/n0)^-2. */
+double wc_road_psd(double gd_n0, double speed, double f);
+
+/* An input spectrum: ground acceleration PSD, (m/s^2)^2/Hz, at n points. */
+typedef struct {
+    size_t n;
+    double *f;   /* Hz, ascending */
+    double *psd; /* (m/s^2)^2/Hz */
+} wc_spectrum_t;
+
+/* Ground acceleration PSD of an ISO 8608 road at speed V on the integration
+ * grid of n log-spaced points from fmin to fmax: (2 pi f)^4 Gd(f). */
+int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
+                     double fmax, size_t n);
+
+/* Reads a measured input PSD: CSV freq_hz,psd with '# quantity:
+ * acceleration' ((m/s^2)^2/Hz, the default) or 'displacement' (m^2/Hz),
+ * and resamples it (log-log linear) onto n log-spaced points of its range
+ * within [fmin, fmax]. Returns WC_OK or WC_EINPUT ("FILE:LINE: ..."). */
+int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
+                     double fmax, size_t n);
+
+void wc_spectrum_free(wc_spectrum_t *s);
+
+typedef struct {
+    size_t n_mass;
+    double seat_percent;  /* 100 sqrt(int G_seat W^2 / int G_frame W^2) */
+    double *wrms;         /* per mass: weighted r.m.s. acceleration, m/s^2 */
+    double *rms;          /* per mass: unweighted r.m.s., m/s^2 */
+    double *vdv;          /* per mass: (3 wrms^4 T)^1/4, m/s^1.75 (Gaussian) */
+    double *evdv;         /* per mass: 1.4 wrms T^1/4 (ISO 2631-1 eq. 11) */
+    double input_wrms;    /* ground, weighted, m/s^2 */
+    double input_rms;
+    size_t seat, frame;   /* mass indices used for SEAT */
+} wc_ride_t;
+
+/* Response of every mass to the input spectrum s applied at the ground
+ * (links marked "input: rear" see it delayed by wheelbase / speed; give
+ * wheelbase 0 for in-phase inputs), weighted by w (NULL: none), SEAT with
+ * seat over frame, VDV for duration seconds.  Integrals are trapezoidal
+ * over s's points.  res is filled (free with wc_ride_free).  Returns WC_OK
+ * or WC_EFAIL. */
+int wc_ride_compute(const wc_model_t *model, const wc_system_t *sys,
+                    const wc_spectrum_t *s, const wc_weighting_t *w,
+                    size_t seat, size_t frame, double wheelbase, double speed,
+                    double duration, wc_ride_t *res);
+
+void wc_ride_free(wc_ride_t *res);
+
+#endif

@@ -1,0 +1,298 @@
+/* transient.c: exact-discretisation time response (see transient.h). */
+#include "transient.h"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "file.h"
+
+#define MAX_STEPS 50000000UL /* internal steps at most */
+
+static int load_profile(wc_input_t *in, const char *path)
+{
+    char *buf = NULL, *save = NULL;
+    size_t len = 0, cap = 0;
+    unsigned long line = 0;
+    int status = wc_file_read(path, 1 << 26, &buf, &len);
+    if (status)
+        return status;
+    for (char *s = strtok_r(buf, "\n", &save); s; s = strtok_r(NULL, "\n", &save)) {
+        double t, y;
+        char extra;
+        line++;
+        while (*s == ' ' || *s == '\t')
+            s++;
+        if (*s == '#' || *s == '\0' || *s == '\r' || strncmp(s, "time_s", 6) == 0)
+            continue;
+        wc_pos_t pos = {path, line, 1};
+        if (sscanf(s, "%lf , %lf %c", &t, &y, &extra) != 2 || !isfinite(t) ||
+            !isfinite(y)) {
+            status = wc_error_at(WC_EINPUT, &pos,
+                                 "expected time_s,displacement_m (finite numbers)");
+            break;
+        }
+        if (in->n && !(t > in->t[in->n - 1])) {
+            status = wc_error_at(WC_EINPUT, &pos, "times must increase");
+            break;
+        }
+        if (in->n == cap) {
+            cap = cap ? 2 * cap : 256;
+            double *nt = realloc(in->t, cap * sizeof *nt);
+            if (nt)
+                in->t = nt;
+            double *ny = realloc(in->y, cap * sizeof *ny);
+            if (ny)
+                in->y = ny;
+            if (!nt || !ny) {
+                status = wc_error(WC_EFAIL, "out of memory");
+                break;
+            }
+        }
+        in->t[in->n] = t;
+        in->y[in->n] = y;
+        in->n++;
+    }
+    free(buf);
+    if (!status && in->n < 2) {
+        wc_pos_t pos = {path, 0, 0};
+        status = wc_error_at(WC_EINPUT, &pos, "a profile needs at least 2 samples");
+    }
+    return status;
+}
+
+int wc_input_parse(const char *spec, wc_input_t *in)
+{
+    memset(in, 0, sizeof *in);
+    if (strncmp(spec, "file:", 5) == 0) {
+        in->kind = WC_INPUT_FILE;
+        return load_profile(in, spec + 5);
+    }
+    char kind[16];
+    double a = 0, b = 0;
+    int n = sscanf(spec, "%15[a-z]:%lf:%lf", kind, &a, &b);
+    char tail[2];
+    if (n >= 2 && strcmp(kind, "step") == 0 &&
+        sscanf(spec, "step:%*f%1s", tail) < 1 && isfinite(a)) {
+        in->kind = WC_INPUT_STEP;
+        in->height = a;
+        return WC_OK;
+    }
+    if (n == 3 && strcmp(kind, "halfsine") == 0 &&
+        sscanf(spec, "halfsine:%*f:%*f%1s", tail) < 1 && isfinite(a) && b > 0 &&
+        isfinite(b)) {
+        in->kind = WC_INPUT_HALFSINE;
+        in->height = a;
+        in->duration = b;
+        return WC_OK;
+    }
+    return wc_error(WC_EINPUT,
+                    "--input: expected halfsine:HEIGHT_M:DURATION_S, step:HEIGHT_M "
+                    "or file:CSV, got '%.64s'",
+                    spec);
+}
+
+void wc_input_free(wc_input_t *in)
+{
+    free(in->t);
+    free(in->y);
+    in->t = in->y = NULL;
+    in->n = 0;
+}
+
+double wc_input_value(const wc_input_t *in, double t)
+{
+    if (t < 0)
+        return 0;
+    switch (in->kind) {
+    case WC_INPUT_STEP:
+        return in->height;
+    case WC_INPUT_HALFSINE:
+        return t < in->duration ? in->height * sin(M_PI * t / in->duration) : 0;
+    default:
+        break;
+    }
+    if (t <= in->t[0])
+        return t < in->t[0] ? 0 : in->y[0];
+    if (t >= in->t[in->n - 1])
+        return in->y[in->n - 1];
+    size_t lo = 0, hi = in->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (in->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return in->y[lo] + (in->y[hi] - in->y[lo]) * (t - in->t[lo]) / (in->t[hi] - in->t[lo]);
+}
+
+double wc_input_slope(const wc_input_t *in, double t)
+{
+    if (t < 0)
+        return 0;
+    switch (in->kind) {
+    case WC_INPUT_STEP:
+        return 0;
+    case WC_INPUT_HALFSINE:
+        return t < in->duration ? in->height * M_PI / in->duration *
+                                      cos(M_PI * t / in->duration)
+                                : 0;
+    default:
+        break;
+    }
+    if (t < in->t[0] || t >= in->t[in->n - 1])
+        return 0;
+    size_t lo = 0, hi = in->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (in->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return (in->y[hi] - in->y[lo]) / (in->t[hi] - in->t[lo]);
+}
+
+size_t wc_transient_points(double duration, double dt)
+{
+    if (!(duration > 0) || !(dt > 0) || !isfinite(duration) || !isfinite(dt) ||
+        duration / dt > 1e8)
+        return 0;
+    return (size_t) floor(duration / dt + 1e-9) + 1;
+}
+
+int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
+                     const wc_input_t *in, double delay, double duration,
+                     double dt, double *disp, double *acc)
+{
+    size_t n = sys->n, N = 2 * n, m = 2, E = N + 2 * m;
+    size_t nt = wc_transient_points(duration, dt);
+    double hmax = dt;
+    if (nt == 0)
+        return wc_error(WC_EINPUT, "need --duration > 0 and --dt > 0 (at most "
+                        "1e8 steps), got %g and %g",
+                        duration, dt);
+    if (in->kind == WC_INPUT_HALFSINE)
+        hmax = GSL_MIN(hmax, in->duration / 400);
+    if (in->kind == WC_INPUT_FILE)
+        for (size_t i = 1; i < in->n; i++)
+            hmax = GSL_MIN(hmax, (in->t[i] - in->t[i - 1]));
+    if (delay > 0)
+        hmax = GSL_MIN(hmax, delay / 8);
+    size_t nsub = (size_t) ceil(dt / hmax - 1e-9);
+    if (nsub < 1)
+        nsub = 1;
+    if ((double) nsub * (double) nt > (double) MAX_STEPS)
+        return wc_error(WC_EINPUT,
+                        "%zu x %zu internal steps: too many (limit %lu); "
+                        "raise --dt or shorten --duration",
+                        nt, nsub, MAX_STEPS);
+    double h = dt / (double) nsub;
+    gsl_matrix *Ea = gsl_matrix_calloc(E, E), *eE = gsl_matrix_alloc(E, E);
+    gsl_matrix *R = gsl_matrix_calloc(n, N + m); /* y'' = R [y; q; u] + ... */
+    gsl_vector *s = gsl_vector_calloc(N), *s2 = gsl_vector_alloc(N);
+    double *Minv_cg = calloc(2 * n, sizeof *Minv_cg); /* per track */
+    int status = WC_OK;
+    if (!Ea || !eE || !R || !s || !s2 || !Minv_cg) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    /* per-track ground stiffness and damping */
+    double *kgt = calloc(2 * n, sizeof *kgt), *cgt = calloc(2 * n, sizeof *cgt);
+    if (!kgt || !cgt) {
+        free(kgt);
+        free(cgt);
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t j = 0; j < model->n_link; j++) {
+        const wc_link_t *l = &model->link[j];
+        if (l->b != WC_GROUND)
+            continue;
+        kgt[(l->rear ? n : 0) + l->a] += l->k;
+        cgt[(l->rear ? n : 0) + l->a] += l->c;
+    }
+    for (size_t tr = 0; tr < 2; tr++)
+        for (size_t i = 0; i < n; i++)
+            Minv_cg[tr * n + i] = cgt[tr * n + i] / gsl_matrix_get(sys->M, i, i);
+    /* A h and B h into the augmented matrix; R for the acceleration */
+    for (size_t i = 0; i < n; i++) {
+        double mi = gsl_matrix_get(sys->M, i, i);
+        gsl_matrix_set(Ea, i, n + i, h); /* y' = q + ... */
+        for (size_t j = 0; j < n; j++) {
+            gsl_matrix_set(Ea, n + i, j, -gsl_matrix_get(sys->K, i, j) / mi * h);
+            gsl_matrix_set(Ea, n + i, n + j, -gsl_matrix_get(sys->C, i, j) / mi * h);
+            gsl_matrix_set(R, i, j, -gsl_matrix_get(sys->K, i, j) / mi);
+            gsl_matrix_set(R, i, n + j, -gsl_matrix_get(sys->C, i, j) / mi);
+        }
+        for (size_t tr = 0; tr < m; tr++) {
+            double cm = 0; /* (C M^-1 cg)_i */
+            for (size_t j = 0; j < n; j++)
+                cm += gsl_matrix_get(sys->C, i, j) * Minv_cg[tr * n + j];
+            double bq = (kgt[tr * n + i] - cm) / mi;
+            gsl_matrix_set(Ea, i, N + tr, Minv_cg[tr * n + i] * h);
+            gsl_matrix_set(Ea, n + i, N + tr, bq * h);
+            gsl_matrix_set(R, i, N + tr, bq);
+        }
+    }
+    free(kgt);
+    free(cgt);
+    for (size_t tr = 0; tr < m; tr++)
+        gsl_matrix_set(Ea, N + tr, N + m + tr, 1.0);
+    if ((status = gsl_linalg_exponential_ss(Ea, eE, GSL_PREC_DOUBLE))) {
+        status = wc_error(WC_EFAIL, "matrix exponential failed: %s",
+                          gsl_strerror(status));
+        goto cleanup;
+    }
+    gsl_matrix_view Phi = gsl_matrix_submatrix(eE, 0, 0, N, N);
+    gsl_matrix_view G1 = gsl_matrix_submatrix(eE, 0, N, N, m);
+    gsl_matrix_view G2 = gsl_matrix_submatrix(eE, 0, N + m, N, m);
+    double u[2], du[2], un[2];
+    for (size_t k = 0;; k++) {
+        double t = (double) k * dt;
+        /* output at t */
+        u[0] = wc_input_value(in, t);
+        u[1] = wc_input_value(in, t - delay);
+        du[0] = wc_input_slope(in, t);
+        du[1] = wc_input_slope(in, t - delay);
+        for (size_t i = 0; i < n; i++) {
+            double a = 0;
+            for (size_t j = 0; j < N; j++)
+                a += gsl_matrix_get(R, i, j) * gsl_vector_get(s, j);
+            for (size_t tr = 0; tr < m; tr++)
+                a += gsl_matrix_get(R, i, N + tr) * u[tr] + Minv_cg[tr * n + i] * du[tr];
+            disp[k * n + i] = gsl_vector_get(s, i);
+            acc[k * n + i] = a;
+        }
+        if (k + 1 == nt)
+            break;
+        for (size_t sub = 0; sub < nsub; sub++) {
+            double t0 = t + (double) sub * h, t1 = t0 + h;
+            u[0] = wc_input_value(in, t0);
+            u[1] = wc_input_value(in, t0 - delay);
+            un[0] = wc_input_value(in, t1) - u[0];
+            un[1] = wc_input_value(in, t1 - delay) - u[1];
+            gsl_vector_view uv = gsl_vector_view_array(u, m);
+            gsl_vector_view dv = gsl_vector_view_array(un, m);
+            gsl_blas_dgemv(CblasNoTrans, 1.0, &Phi.matrix, s, 0.0, s2);
+            gsl_blas_dgemv(CblasNoTrans, 1.0, &G1.matrix, &uv.vector, 1.0, s2);
+            gsl_blas_dgemv(CblasNoTrans, 1.0, &G2.matrix, &dv.vector, 1.0, s2);
+            gsl_vector_memcpy(s, s2);
+        }
+    }
+cleanup:
+    gsl_matrix_free(Ea);
+    gsl_matrix_free(eE);
+    gsl_matrix_free(R);
+    gsl_vector_free(s);
+    gsl_vector_free(s2);
+    free(Minv_cg);
+    return status;
+}

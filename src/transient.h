@@ -1,0 +1,53 @@
+/* transient.h: time response of a model to a ground displacement y0(t) at
+ * its links to ground (a bump, a kerb drop, a recorded profile).
+ *
+ * State s = [y; q] with q = y' - M^-1 cg y0 removes the input's derivative
+ * (a displacement step through a damper is an impulse):
+ *   y' = q + M^-1 cg u,  q' = -M^-1 K y - M^-1 C q + M^-1 (kg - C M^-1 cg) u,
+ * one input u per track (front, and rear: "input: rear" links, delayed by
+ * wheelbase / speed).  Discretised exactly for inputs linear between steps
+ * (first-order hold, from the exponential of the augmented matrix; Franklin,
+ * Powell & Workman, Digital Control of Dynamic Systems, 3rd ed., sec. 6.3):
+ * steps and recorded profiles are exact, a half-sine is followed to
+ * O(h^2) with internal steps h <= D / 400. */
+#ifndef WC_TRANSIENT_H
+#define WC_TRANSIENT_H
+
+#include <stddef.h>
+
+#include "assemble.h"
+#include "model.h"
+
+typedef enum { WC_INPUT_HALFSINE, WC_INPUT_STEP, WC_INPUT_FILE } wc_input_kind_t;
+
+typedef struct {
+    wc_input_kind_t kind;
+    double height;    /* m: half-sine height or step height */
+    double duration;  /* s: half-sine length */
+    size_t n;         /* file: samples */
+    double *t, *y;    /* file: time (s, ascending), displacement (m) */
+} wc_input_t;
+
+/* Parses "halfsine:HEIGHT_M:DURATION_S", "step:HEIGHT_M" or "file:CSV"
+ * (CSV time_s,displacement_m). Returns WC_OK or WC_EINPUT. */
+int wc_input_parse(const char *spec, wc_input_t *in);
+
+void wc_input_free(wc_input_t *in);
+
+/* y0(t) and its slope dy0/dt (0 before t = 0; a file's input holds its
+ * last value after its end). */
+double wc_input_value(const wc_input_t *in, double t);
+double wc_input_slope(const wc_input_t *in, double t);
+
+/* Response at times 0, dt, 2 dt, ... up to duration (nt points, see
+ * wc_transient_points): disp[k * n + i] (m) and acc[k * n + i] (m/s^2) of
+ * mass i.  Rear links see the input delayed by delay seconds.  Returns
+ * WC_OK, WC_EINPUT (bad times) or WC_EFAIL. */
+int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
+                     const wc_input_t *in, double delay, double duration,
+                     double dt, double *disp, double *acc);
+
+/* Number of output times for duration and dt (0 if they are invalid). */
+size_t wc_transient_points(double duration, double dt);
+
+#endif
