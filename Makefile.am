@@ -46,6 +46,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
 	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
 	tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_sweep.c \
+	tests/check_ride.c tests/check_transient.c \
 	tests/check_paper.c
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'

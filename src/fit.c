@@ -145,17 +145,35 @@ static double to_internal(const wc_fit_param_t *q, double p)
 static void set_params(wc_fit_t *fit, const double *p)
 {
     for (size_t j = 0; j < fit->np; j++)
-        *fit->param[j].ref.value = p[j];
+        wc_model_param_put(fit->model, &fit->param[j].ref, p[j]);
     wc_system_fill(fit->sys, fit->model);
 }
 
 /* ---- curve residuals and analytic Jacobian --------------------------- */
+
+/* rhs += w (dF/dq - (dZ/dq) Y) for the k (or, with dc, the c) of link l. */
+static void add_link(const wc_link_t *l, gsl_complex w, const gsl_vector_complex *Y,
+                     gsl_vector_complex *rhs)
+{
+    gsl_complex ya = gsl_vector_complex_get(Y, l->a);
+    gsl_complex *ra = gsl_vector_complex_ptr(rhs, l->a);
+    if (l->b == WC_GROUND) {
+        *ra = gsl_complex_add(*ra, gsl_complex_mul(w, gsl_complex_sub(GSL_COMPLEX_ONE, ya)));
+    } else {
+        gsl_complex d =
+            gsl_complex_mul(w, gsl_complex_sub(ya, gsl_vector_complex_get(Y, l->b)));
+        gsl_complex *rb = gsl_vector_complex_ptr(rhs, l->b);
+        *ra = gsl_complex_sub(*ra, d);
+        *rb = gsl_complex_add(*rb, d);
+    }
+}
 
 /* rhs = dF/dp - (dZ/dp) Y for parameter ref at omega (y0 = 1). */
 static void dz_rhs(const wc_fit_t *fit, const wc_param_ref_t *ref,
                    double omega, const gsl_vector_complex *Y,
                    gsl_vector_complex *rhs)
 {
+    const wc_model_t *m = fit->model;
     gsl_vector_complex_set_zero(rhs);
     if (ref->kind == WC_PARAM_MASS) {
         size_t i = ref->index;
@@ -163,20 +181,26 @@ static void dz_rhs(const wc_fit_t *fit, const wc_param_ref_t *ref,
             rhs, i, gsl_complex_mul_real(gsl_vector_complex_get(Y, i),
                                          omega * omega));
     } else if (ref->kind == WC_PARAM_K || ref->kind == WC_PARAM_C) {
-        const wc_link_t *l = &fit->model->link[ref->index];
-        gsl_complex s = ref->kind == WC_PARAM_K ? gsl_complex_rect(1, 0)
-                                                : gsl_complex_rect(0, omega);
-        gsl_complex ya = gsl_vector_complex_get(Y, l->a);
-        if (l->b == WC_GROUND) {
-            gsl_vector_complex_set(
-                rhs, l->a,
-                gsl_complex_mul(s, gsl_complex_sub(GSL_COMPLEX_ONE, ya)));
-        } else {
-            gsl_complex d =
-                gsl_complex_mul(s, gsl_complex_sub(ya, gsl_vector_complex_get(Y, l->b)));
-            gsl_vector_complex_set(rhs, l->a, gsl_complex_negative(d));
-            gsl_vector_complex_set(rhs, l->b, d);
-        }
+        add_link(&m->link[ref->index],
+                 ref->kind == WC_PARAM_K ? gsl_complex_rect(1, 0)
+                                         : gsl_complex_rect(0, omega),
+                 Y, rhs);
+    } else if (ref->kind == WC_PARAM_BODY_MASS) {
+        /* every group mass scales as m_i / M (and k, c of its links too) */
+        const wc_group_t *g = &m->groups[ref->index];
+        for (size_t i = 0; i < m->n_mass; i++)
+            if (m->mass[i].group == (int) ref->index)
+                gsl_vector_complex_set(
+                    rhs, i,
+                    gsl_complex_mul_real(gsl_vector_complex_get(Y, i),
+                                         omega * omega * m->mass[i].m / g->body_mass));
+        if (g->scale_tissue != 0)
+            for (size_t j = 0; j < m->n_link; j++)
+                if (m->link[j].group == (int) ref->index)
+                    add_link(&m->link[j],
+                             gsl_complex_rect(m->link[j].k / g->body_mass,
+                                              omega * m->link[j].c / g->body_mass),
+                             Y, rhs);
     } /* the amplitude does not change Y / y0 */
 }
 
@@ -475,6 +499,11 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
             }
         if (!(q->path = strdup(paths[j])))
             goto nomem;
+        if (q->ref.kind == WC_PARAM_SCALE_TISSUE) {
+            status = wc_error(WC_EINPUT, "%s is a switch (0 or 1), not a "
+                              "parameter to fit", q->path);
+            goto fail;
+        }
         q->start = *q->ref.value;
         if (!(q->start > 0)) {
             status = wc_error(WC_EINPUT,
@@ -487,6 +516,23 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
             wc_fit_default_bounds(q->path, &q->lo, &q->hi);
         fit->lnp0[j] = log(q->start);
     }
+    for (size_t j = 0; j < np; j++) /* a body mass and what it scales */
+        for (size_t i = 0; i < np; i++) {
+            const wc_param_ref_t *bj = &fit->param[j].ref, *qi = &fit->param[i].ref;
+            if (bj->kind != WC_PARAM_BODY_MASS)
+                continue;
+            int g = (int) bj->index;
+            int scaled = (qi->kind == WC_PARAM_MASS && model->mass[qi->index].group == g) ||
+                         ((qi->kind == WC_PARAM_K || qi->kind == WC_PARAM_C) &&
+                          model->link[qi->index].group == g &&
+                          model->groups[g].scale_tissue != 0);
+            if (scaled) {
+                status = wc_error(WC_EINPUT, "%s and %s cannot both be fitted "
+                                  "(the body mass scales the other)",
+                                  fit->param[j].path, fit->param[i].path);
+                goto fail;
+            }
+        }
     for (size_t b = 0; b < nb; b++)
         if ((status = parse_bound(fit, bounds[b])))
             goto fail;
@@ -854,10 +900,11 @@ static void *screen_worker(void *arg)
         }
         wc_fit_free(fit);
         for (size_t j = 0; j <= S->np; j++) { /* back to the model as given */
-            double *v, *v0;
-            wc_model_param(model, p2[j], &v);
+            wc_param_ref_t ref;
+            double *v0;
+            wc_model_param_ref(model, p2[j], &ref);
             wc_model_param((wc_model_t *) S->model, p2[j], &v0);
-            *v = *v0;
+            wc_model_param_put(model, &ref, *v0);
         }
     }
 done:

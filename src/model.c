@@ -41,6 +41,7 @@ typedef struct {
     int ground_seen;
     wc_pos_t ground_pos;
     int depth;
+    int group;           /* the current file's group, or -1 */
 } loader_t;
 
 typedef struct {
@@ -237,9 +238,36 @@ static int check_nonneg_value(const wc_pos_t *pos, const char *what, double v)
     return WC_OK;
 }
 
+/* Index of group name (created if new), from node (a scalar). */
+static int group_of(loader_t *L, const doc_t *d, const yaml_node_t *node,
+                    int *out)
+{
+    wc_model_t *M = L->model;
+    char *name = NULL;
+    int status = node_name(d, node, "group name", &name);
+    if (status)
+        return status;
+    for (size_t g = 0; g < M->n_group; g++)
+        if (strcmp(M->groups[g].name, name) == 0) {
+            free(name);
+            *out = (int) g;
+            return WC_OK;
+        }
+    wc_group_t *gr = realloc(M->groups, (M->n_group + 1) * sizeof *gr);
+    if (!gr) {
+        free(name);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    M->groups = gr;
+    memset(&gr[M->n_group], 0, sizeof *gr);
+    gr[M->n_group].name = name;
+    *out = (int) M->n_group++;
+    return WC_OK;
+}
+
 static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 {
-    static const char *const keys[] = {"name", "m", NULL};
+    static const char *const keys[] = {"name", "m", "group", NULL};
     wc_model_t *M = L->model;
     yaml_node_item_t *it;
     int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "masses");
@@ -267,6 +295,10 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         wc_mass_t *m = &M->mass[M->n_mass];
         memset(m, 0, sizeof *m);
         m->pos = pos;
+        m->group = L->group;
+        yaml_node_t *gn = get(d, node, "group");
+        if (gn && (status = group_of(L, d, gn, &m->group)))
+            return status;
         if ((status = node_name(d, nn, "mass name", &m->name)))
             return status;
         M->n_mass++; /* owned by the model from here on */
@@ -293,7 +325,7 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 {
     static const char *const keys[] = {"name", "between", "k", "c", "input",
-                                       NULL};
+                                       "group", NULL};
     wc_model_t *M = L->model;
     yaml_node_item_t *it;
     int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "links");
@@ -328,6 +360,10 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         memset(l, 0, sizeof *l);
         memset(ends, 0, sizeof *ends);
         l->pos = pos;
+        l->group = L->group;
+        yaml_node_t *gn = get(d, node, "group");
+        if (gn && (status = group_of(L, d, gn, &l->group)))
+            return status;
         if ((status = node_name(d, nn, "link name", &l->name)))
             return status;
         M->n_link++;
@@ -529,7 +565,7 @@ static int load_document(loader_t *L, const doc_t *d)
 {
     static const char *const keys[] = {"description", "include", "ground",
                                        "masses",      "links",   "observables",
-                                       NULL};
+                                       "group",       NULL};
     yaml_node_t *root = yaml_document_get_root_node(d->doc);
     yaml_node_t *n;
     int status;
@@ -544,6 +580,9 @@ static int load_document(loader_t *L, const doc_t *d)
         (status = expect_type(d, n, YAML_SCALAR_NODE, "description")))
         return status;
     if ((n = get(d, root, "include")) && (status = load_include(L, d, n)))
+        return status;
+    L->group = -1; /* this file's own group, set after its includes */
+    if ((n = get(d, root, "group")) && (status = group_of(L, d, n, &L->group)))
         return status;
     if ((n = get(d, root, "ground")) && (status = load_ground(L, d, n)))
         return status;
@@ -678,6 +717,15 @@ static int resolve(loader_t *L)
         wc_pos_t pos = {M->files[0], 0, 0};
         return wc_error_at(WC_EINPUT, &pos, "model has no masses");
     }
+    for (size_t i = 0; i < M->n_mass; i++)
+        if (M->mass[i].group >= 0)
+            M->groups[M->mass[i].group].body_mass += M->mass[i].m;
+    for (size_t g = 0; g < M->n_group; g++)
+        if (!(M->groups[g].body_mass > 0)) {
+            wc_pos_t pos = {M->files[0], 0, 0};
+            return wc_error_at(WC_EINPUT, &pos, "group '%s' has no masses",
+                               M->groups[g].name);
+        }
     return wc_model_check(M);
 }
 
@@ -702,6 +750,7 @@ static int load(const char *name, const char *text, size_t len,
     if (!L.model)
         return wc_error(WC_EFAIL, "out of memory");
     L.model->y0 = 1.0;
+    L.group = -1;
     status = load_buffer(&L, name, text, len);
     if (!status)
         status = resolve(&L);
@@ -745,6 +794,9 @@ void wc_model_free(wc_model_t *model)
         free(model->obs[i].name);
     for (size_t i = 0; i < model->n_files; i++)
         free(model->files[i]);
+    for (size_t g = 0; g < model->n_group; g++)
+        free(model->groups[g].name);
+    free(model->groups);
     free(model->mass);
     free(model->link);
     free(model->obs);
@@ -784,6 +836,18 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
             ref->value = &model->y0;
             return WC_OK;
         }
+        for (size_t g = 0; g < model->n_group; g++)
+            if (strlen(model->groups[g].name) == nl &&
+                strncmp(model->groups[g].name, path, nl) == 0 &&
+                (strcmp(field, "body_mass") == 0 ||
+                 strcmp(field, "scale_tissue") == 0)) {
+                int bm = field[0] == 'b';
+                ref->kind = bm ? WC_PARAM_BODY_MASS : WC_PARAM_SCALE_TISSUE;
+                ref->index = g;
+                ref->value = bm ? &model->groups[g].body_mass
+                                : &model->groups[g].scale_tissue;
+                return WC_OK;
+            }
         if (strcmp(field, "m") == 0)
             for (size_t i = 0; i < model->n_mass; i++)
                 if (strlen(model->mass[i].name) == nl &&
@@ -805,8 +869,8 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
                 }
     }
     return wc_error(WC_EINPUT,
-                    "unknown path '%.80s' (expected MASS.m, LINK.k, LINK.c "
-                    "or ground.amplitude)",
+                    "unknown path '%.80s' (expected MASS.m, LINK.k, LINK.c, "
+                    "ground.amplitude, GROUP.body_mass or GROUP.scale_tissue)",
                     path);
 }
 
@@ -819,10 +883,32 @@ int wc_model_param(wc_model_t *model, const char *path, double **value)
     return status;
 }
 
+void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
+                        double value)
+{
+    if (ref->kind == WC_PARAM_MASS && model->mass[ref->index].group >= 0)
+        model->groups[model->mass[ref->index].group].body_mass +=
+            value - *ref->value; /* the group's total follows */
+    if (ref->kind == WC_PARAM_BODY_MASS) {
+        wc_group_t *g = &model->groups[ref->index];
+        double r = value / g->body_mass;
+        for (size_t i = 0; i < model->n_mass; i++)
+            if (model->mass[i].group == (int) ref->index)
+                model->mass[i].m *= r;
+        if (g->scale_tissue != 0)
+            for (size_t j = 0; j < model->n_link; j++)
+                if (model->link[j].group == (int) ref->index) {
+                    model->link[j].k *= r;
+                    model->link[j].c *= r;
+                }
+    }
+    *ref->value = value;
+}
+
 int wc_model_set(wc_model_t *model, const char *path, double value)
 {
-    double *p;
-    int status = wc_model_param(model, path, &p);
+    wc_param_ref_t ref;
+    int status = wc_model_param_ref(model, path, &ref);
     const char *field = strrchr(path, '.') + 1;
     if (status)
         return status;
@@ -834,7 +920,11 @@ int wc_model_set(wc_model_t *model, const char *path, double value)
         return wc_error(WC_EINPUT, "%s must be >= 0, got %g", path, value);
     if (strcmp(field, "amplitude") == 0 && value == 0)
         return wc_error(WC_EINPUT, "%s must not be 0", path);
-    *p = value;
+    if (ref.kind == WC_PARAM_BODY_MASS && !(value > 0))
+        return wc_error(WC_EINPUT, "%s must be > 0, got %g", path, value);
+    if (ref.kind == WC_PARAM_SCALE_TISSUE && value != 0 && value != 1)
+        return wc_error(WC_EINPUT, "%s must be 0 or 1, got %g", path, value);
+    wc_model_param_put(model, &ref, value);
     return WC_OK;
 }
 
@@ -922,16 +1012,23 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
             p += len + (nl ? 1 : 0);
         }
     fprintf(fp, "ground: {amplitude: %.17g}\nmasses:\n", model->y0);
-    for (size_t i = 0; i < model->n_mass; i++)
-        fprintf(fp, "  - {name: %s, m: %.17g}\n", model->mass[i].name,
-                model->mass[i].m);
+    for (size_t i = 0; i < model->n_mass; i++) {
+        const wc_mass_t *m = &model->mass[i];
+        fprintf(fp, "  - {name: %s, m: %.17g", m->name, m->m);
+        if (m->group >= 0)
+            fprintf(fp, ", group: %s", model->groups[m->group].name);
+        fprintf(fp, "}\n");
+    }
     fprintf(fp, "links:\n");
     for (size_t j = 0; j < model->n_link; j++) {
         const wc_link_t *l = &model->link[j];
-        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g%s}\n",
+        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g%s",
                 l->name, model->mass[l->a].name,
                 l->b == WC_GROUND ? "ground" : model->mass[l->b].name, l->k,
                 l->c, l->rear ? ", input: rear" : "");
+        if (l->group >= 0)
+            fprintf(fp, ", group: %s", model->groups[l->group].name);
+        fprintf(fp, "}\n");
     }
     if (model->n_obs) {
         fprintf(fp, "observables:\n");
@@ -956,8 +1053,14 @@ int wc_model_copy(const wc_model_t *model, wc_model_t **out)
     c->mass = calloc(model->n_mass ? model->n_mass : 1, sizeof *c->mass);
     c->link = calloc(model->n_link ? model->n_link : 1, sizeof *c->link);
     c->obs = calloc(model->n_obs ? model->n_obs : 1, sizeof *c->obs);
-    if (!c->files || !c->mass || !c->link || !c->obs)
+    c->groups = calloc(model->n_group ? model->n_group : 1, sizeof *c->groups);
+    if (!c->files || !c->mass || !c->link || !c->obs || !c->groups)
         goto fail;
+    for (; c->n_group < model->n_group; c->n_group++) {
+        c->groups[c->n_group] = model->groups[c->n_group];
+        if (!(c->groups[c->n_group].name = strdup(model->groups[c->n_group].name)))
+            goto fail;
+    }
     for (; c->n_files < model->n_files; c->n_files++)
         if (!(c->files[c->n_files] = strdup(model->files[c->n_files])))
             goto fail;

@@ -25,6 +25,7 @@
 typedef struct {
     char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */
     double m;     /* mass, kg (> 0) */
+    int group;    /* index into the model's groups, or -1 */
     wc_pos_t pos; /* where it was defined */
 } wc_mass_t;
 
@@ -36,6 +37,7 @@ typedef struct {
     double c;     /* viscous damping, N s/m (>= 0) */
     int rear;     /* link to ground carrying the rear input ("input: rear"),
                      delayed by wheelbase / speed where a command asks */
+    int group;    /* index into the model's groups, or -1 */
     wc_pos_t pos; /* where it was defined */
 } wc_link_t;
 
@@ -46,8 +48,19 @@ typedef struct {
     wc_pos_t pos;
 } wc_observable_t;
 
+/* A named set of masses and links ("group: occupant" in a file or on an
+ * item): GROUP.body_mass scales its masses together, and its links' k and c
+ * too when GROUP.scale_tissue is 1 (k, c proportional to mass keep the
+ * group's own natural frequencies and damping ratios). */
 typedef struct {
-    size_t n_mass, n_link, n_obs;
+    char *name;
+    double body_mass;    /* kg: the sum of its masses */
+    double scale_tissue; /* 0 or 1 */
+} wc_group_t;
+
+typedef struct {
+    size_t n_mass, n_link, n_obs, n_group;
+    wc_group_t *groups;     /* n_group groups */
     wc_mass_t *mass;        /* n_mass masses, in model order */
     wc_link_t *link;        /* n_link links */
     wc_observable_t *obs;   /* n_obs observables (complex ratios num/den) */
@@ -75,7 +88,9 @@ typedef enum {
     WC_PARAM_MASS,      /* mass[index].m */
     WC_PARAM_K,         /* link[index].k */
     WC_PARAM_C,         /* link[index].c */
-    WC_PARAM_AMPLITUDE  /* y0 */
+    WC_PARAM_AMPLITUDE, /* y0 */
+    WC_PARAM_BODY_MASS, /* groups[index].body_mass */
+    WC_PARAM_SCALE_TISSUE /* groups[index].scale_tissue */
 } wc_param_kind_t;
 
 typedef struct {
@@ -88,6 +103,11 @@ typedef struct {
  * ("unknown path ..."). */
 int wc_model_param_ref(wc_model_t *model, const char *path,
                        wc_param_ref_t *ref);
+
+/* Writes value at ref (no checks: see wc_model_set), scaling a group's
+ * masses (and links) for a body mass. */
+void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
+                        double value);
 
 /* Looks up the value at path ("head.m", "cushion.k", "ground.amplitude").
  * On success *value points into the model.  Returns WC_OK or WC_EINPUT

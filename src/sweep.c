@@ -250,9 +250,15 @@ static int make_elements(wc_sweep_t *sw)
     sw->fast = 1;
     for (size_t a = 0; a < sw->naxes; a++) {
         const wc_param_ref_t *r = &sw->axis[a].ref;
-        sw->km_axis[a] = r->kind == WC_PARAM_MASS || r->kind == WC_PARAM_K;
+        sw->km_axis[a] = r->kind == WC_PARAM_MASS || r->kind == WC_PARAM_K ||
+                         r->kind == WC_PARAM_BODY_MASS ||
+                         r->kind == WC_PARAM_SCALE_TISSUE;
         if (r->kind == WC_PARAM_AMPLITUDE)
             continue; /* Y/y0 does not depend on it */
+        if (r->kind == WC_PARAM_BODY_MASS || r->kind == WC_PARAM_SCALE_TISSUE) {
+            sw->fast = 0; /* changes many elements at once: direct path */
+            continue;
+        }
         int is_mass = r->kind == WC_PARAM_MASS;
         size_t j;
         for (j = 0; j < sw->nel; j++)
@@ -534,9 +540,9 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
 static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
     for (size_t a = 0; a < sw->naxes; a++) {
-        double *v;
-        wc_model_param(w->model, sw->axis[a].path, &v);
-        *v = sw->values[p * sw->naxes + a];
+        wc_param_ref_t ref;
+        wc_model_param_ref(w->model, sw->axis[a].path, &ref);
+        wc_model_param_put(w->model, &ref, sw->values[p * sw->naxes + a]);
     }
     wc_system_fill(w->sys, w->model);
     w->sys_point = 1;

@@ -70,26 +70,35 @@ static size_t obs_series(const wc_model_t *m)
  * not zero there), and for a ratio observable and a plain mass series. */
 START_TEST(test_jacobian_vs_finite_differences)
 {
-    char *paths[] = {"cushion.k",        "cushion.c",       "pelvis.m",
+    char *paths[] = {"cushion.k",          "cushion.c",          "frame.m",
                      "rear_tire_ground.k", "rear_tire_ground.c", "head_back.c",
-                     "seat.m"};
-    const size_t np = sizeof paths / sizeof paths[0];
+                     "seat.m",             "occupant.body_mass"};
+    /* with the tissue scaled, the body mass scales head_back.c: not both */
+    char *paths2[] = {"cushion.k", "cushion.c",          "frame.m",
+                      "rear_tire_ground.k", "rear_tire_ground.c", "seat.m",
+                      "occupant.body_mass"};
     wc_model_t *m = tu_model_file("params/foam.yaml");
-    size_t series[2] = {obs_series(m), wc_model_find_mass(m, "head")};
-    for (int si = 0; si < 2; si++) {
+    size_t series[3] = {obs_series(m), wc_model_find_mass(m, "head"),
+                        wc_model_find_mass(m, "pelvis")};
+    for (int si = 0; si < 3; si++) {
+        if (si == 2) /* the body mass scaling the tissue too */
+            ck_assert_int_eq(wc_model_set(m, "occupant.scale_tissue", 1), WC_OK);
+        char **P = si == 2 ? paths2 : paths;
+        size_t np = si == 2 ? sizeof paths2 / sizeof paths2[0]
+                            : sizeof paths / sizeof paths[0];
         char *csv = synthetic_csv(m, series[si], 25, 0, NULL);
         wc_data_t *d = data_of(csv);
         wc_fit_options_t opt;
         wc_fit_t *fit = NULL;
         wc_fit_options_default(&opt);
-        ck_assert_int_eq(wc_fit_alloc(m, d, series[si], paths, np, NULL, 0, &opt, &fit),
+        ck_assert_int_eq(wc_fit_alloc(m, d, series[si], P, np, NULL, 0, &opt, &fit),
                          WC_OK);
         size_t n = wc_fit_nresiduals(fit);
-        double p[7], q[7], *r = malloc(n * sizeof *r), *r1 = malloc(n * sizeof *r1),
+        double p[8], q[8], *r = malloc(n * sizeof *r), *r1 = malloc(n * sizeof *r1),
                        *r2 = malloc(n * sizeof *r2), *J = malloc(n * np * sizeof *J);
         for (size_t j = 0; j < np; j++) {
             double *v;
-            ck_assert_int_eq(wc_model_param(m, paths[j], &v), WC_OK);
+            ck_assert_int_eq(wc_model_param(m, P[j], &v), WC_OK);
             p[j] = *v * (1.3 + 0.1 * (double) j); /* away from the data's values */
         }
         ck_assert_int_eq(wc_fit_eval(fit, p, r, J), WC_OK);
@@ -115,7 +124,7 @@ START_TEST(test_jacobian_vs_finite_differences)
                 double e = fabs(fd - J[i * np + j]) * p[j] / (scale + 1e-2 * rmax);
                 worst = fmax(worst, e);
                 ck_assert_msg(e < 1e-6, "%s, point %zu: analytic %g, fd %g",
-                              paths[j], i, J[i * np + j], fd);
+                              P[j], i, J[i * np + j], fd);
             }
         }
         fprintf(stderr, "fit: Jacobian vs central differences (series %zu): worst %.2g\n",
@@ -289,6 +298,11 @@ START_TEST(test_bounds)
                       wc_error_message());
     }
     char *dup[] = {"cushion.k", "cushion.k"}, *unknown[] = {"cushion.q"};
+    char *both[] = {"occupant.body_mass", "pelvis.m"}, *sw[] = {"occupant.scale_tissue"};
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), both, 2, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
+    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), sw, 1, NULL, 0, &opt, &fit),
+                     WC_EINPUT);
     ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), dup, 2, NULL, 0, &opt, &fit),
                      WC_EINPUT);
     ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), unknown, 1, NULL, 0, &opt, &fit),
@@ -444,6 +458,10 @@ START_TEST(test_write_model_round_trip)
     ck_assert_int_eq(wc_model_copy(m, &copy), WC_OK);
     ck_assert_double_eq(copy->link[8].k, m->link[8].k);
     ck_assert_str_eq(copy->mass[3].pos.file, m->mass[3].pos.file);
+    ck_assert_int_eq(back->mass[0].group, 0); /* groups survive the write */
+    ck_assert_str_eq(back->groups[0].name, "occupant");
+    ck_assert_int_eq(back->link[7].group, 0);
+    ck_assert_double_eq_tol(back->groups[0].body_mass, m->groups[0].body_mass, 1e-12);
     ck_assert_ptr_ne(copy->mass[3].pos.file, m->mass[3].pos.file);
     wc_model_free(copy);
     wc_model_free(back);

@@ -18,6 +18,8 @@ int main(void)
     srunner_add_suite(sr, gof_suite());
     srunner_add_suite(sr, fit_suite());
     srunner_add_suite(sr, sweep_suite());
+    srunner_add_suite(sr, ride_suite());
+    srunner_add_suite(sr, transient_suite());
     srunner_add_suite(sr, paper_suite());
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);

@@ -205,6 +205,35 @@ START_TEST(test_defaults)
 }
 END_TEST
 
+/* occupant.body_mass scales the occupant's masses from Table 1's 81.33 kg;
+ * with occupant.scale_tissue 1 its links' k and c scale too. */
+START_TEST(test_body_mass)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    double *v;
+    ck_assert_int_eq(wc_model_param(m, "occupant.body_mass", &v), WC_OK);
+    ck_assert_double_eq_tol(*v, 81.33, 1e-12);
+    double head = m->mass[0].m, seat = m->mass[7].m;
+    double k7 = m->link[7].k, cushion = m->link[8].k;
+    ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=100"), WC_OK);
+    ck_assert_double_eq_tol(m->mass[0].m, head * 100 / 81.33, 1e-12);
+    ck_assert_double_eq(m->mass[7].m, seat); /* the wheelchair is not scaled */
+    ck_assert_double_eq(m->link[7].k, k7);   /* tissue not scaled by default */
+    double total = 0;
+    for (size_t i = 0; i < 7; i++)
+        total += m->mass[i].m;
+    ck_assert_double_eq_tol(total, 100, 1e-12);
+    ck_assert_int_eq(wc_model_assign(m, "occupant.scale_tissue=1"), WC_OK);
+    ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=50"), WC_OK);
+    ck_assert_double_eq_tol(m->link[7].k, k7 * 0.5, 1e-9); /* pelvis_seat */
+    ck_assert_double_eq(m->link[8].k, cushion);            /* not occupant */
+    ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=0"), WC_EINPUT);
+    ck_assert_int_eq(wc_model_assign(m, "occupant.scale_tissue=2"), WC_EINPUT);
+    ck_assert_int_eq(wc_model_assign(m, "wheelchair.body_mass=2"), WC_EINPUT);
+    wc_model_free(m);
+}
+END_TEST
+
 START_TEST(test_parse_double)
 {
     double v;
@@ -231,6 +260,7 @@ Suite *model_suite(void)
     tcase_add_loop_test(tc, test_bad_models, 0, sizeof bad / sizeof bad[0]);
     tcase_add_test(tc, test_missing_file);
     tcase_add_test(tc, test_defaults);
+    tcase_add_test(tc, test_body_mass);
     tcase_add_test(tc, test_parse_double);
     suite_add_tcase(s, tc);
     return s;

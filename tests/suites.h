@@ -14,6 +14,8 @@ Suite *data_suite(void);
 Suite *gof_suite(void);
 Suite *fit_suite(void);
 Suite *sweep_suite(void);
+Suite *ride_suite(void);
+Suite *transient_suite(void);
 Suite *paper_suite(void);
 
 #endif

@@ -4,7 +4,11 @@
 # corrected in shared/notes/model-notes.md (eqs. 4 and 9 typos: k2 joins back
 # and pelvis, k7 joins pelvis and seat).  Table 1's "(N)" for springs is N/m.
 # pelvis_seat refers to the mass 'seat' defined by the wheelchair file.
+# group: occupant gives the paths occupant.body_mass (kg, 81.33 here) and
+# occupant.scale_tissue (0/1): setting the body mass scales these masses
+# together, and with scale_tissue 1 these links' k and c too.
 description: seated occupant, Table 1 of Weerapong et al. 2023
+group: occupant
 masses:
   - {name: head,      m: 5.5}    # m1
   - {name: back,      m: 6.94}   # m2

@@ -1,0 +1,192 @@
+/* check_ride.c: ISO 2631-1 weightings against the standard's table, road
+ * spectra, SEAT and VDV against closed forms. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "ride.h"
+#include "suites.h"
+#include "testutil.h"
+
+typedef struct {
+    size_t rows, checked;
+} table_ctx_t;
+
+/* One unit of the last digit printed in text ("1039" 1, "88.7" 0.1,
+ * "0.64" 0.01). */
+static double last_digit(const char *text)
+{
+    const char *dot = strchr(text, '.');
+    return dot ? pow(10.0, -(double) strlen(dot + 1)) : 1.0;
+}
+
+/* freq_hz,wk_x1000,wd_x1000: every entry to one unit of its last printed
+ * digit, but Wd at 10 Hz (printed 212, the standard's filter gives 201.7;
+ * see experiments/iso2631/weights.csv). */
+static void check_row(char **f, size_t n, void *vctx)
+{
+    table_ctx_t *c = vctx;
+    const wc_weighting_t *w[2] = {wc_weighting_lookup("Wk"), wc_weighting_lookup("Wd")};
+    ck_assert_uint_eq(n, 3);
+    double freq = atof(f[0]);
+    for (int j = 0; j < 2; j++) {
+        double got = 1000 * wc_weighting_eval(w[j], freq), want = atof(f[1 + j]);
+        if (j == 1 && freq == 10) {
+            ck_assert_msg(fabs(got - 201.7) < 0.05, "Wd(10 Hz) = %g", got);
+            fprintf(stderr, "ride: Wd at 10 Hz: table 212, filter %.1f (misprint?)\n", got);
+            continue;
+        }
+        ck_assert_msg(fabs(got - want) <= last_digit(f[1 + j]),
+                      "%s at %s Hz: table %s, computed %.4g", w[j]->name, f[0],
+                      f[1 + j], got);
+        c->checked++;
+    }
+    c->rows++;
+}
+
+START_TEST(test_weighting_table)
+{
+    table_ctx_t c = {0, 0};
+    tu_csv_rows("experiments/iso2631/weights.csv", check_row, &c);
+    ck_assert_uint_eq(c.rows, 37);
+    ck_assert_uint_eq(c.checked, 73);
+}
+END_TEST
+
+/* Closed forms: far inside the pass band Wd -> 1 (below f3 = 2 Hz, above
+ * f1 = 0.4 Hz it is about 1); Wk's upward step has DC gain (w5/w6)^2 times
+ * the ratio of quadratics -> 1 at high frequency; lookups. */
+START_TEST(test_weighting_properties)
+{
+    const wc_weighting_t *wk = wc_weighting_lookup("Wk"), *wf = wc_weighting_lookup("Wf");
+    ck_assert_ptr_nonnull(wk);
+    ck_assert_ptr_null(wc_weighting_lookup("Wz"));
+    ck_assert_double_eq(wc_weighting_eval(NULL, 3.0), 1.0);
+    /* |Hh| at f1 is 1/sqrt(2) for a Butterworth high-pass; with f1 far below
+     * everything else, a one-term check at 0.4 Hz of Wj (no transition) */
+    const wc_weighting_t *wj = wc_weighting_lookup("Wj");
+    double hs = wc_weighting_eval(wj, 1e-3); /* ~ (f/f1)^2 (w5/w6)^2 */
+    ck_assert_double_eq_tol(hs, pow(1e-3 / 0.4, 2) * pow(3.75 / 5.32, 2),
+                            1e-3 * hs);
+    /* every weighting falls off at both ends */
+    for (size_t i = 0; wc_weightings[i].name; i++) {
+        const wc_weighting_t *w = &wc_weightings[i];
+        ck_assert(wc_weighting_eval(w, 1e-3) < 1e-2);
+        ck_assert(wc_weighting_eval(w, 1e4) < 1e-2);
+    }
+    ck_assert(wc_weighting_eval(wf, 0.16) > wc_weighting_eval(wf, 2.0));
+    ck_assert(wc_weighting_eval(wk, 6.3) > wc_weighting_eval(wk, 1.0));
+}
+END_TEST
+
+START_TEST(test_road)
+{
+    double gd;
+    ck_assert_int_eq(wc_road_class('A', &gd), 0);
+    ck_assert_double_eq_tol(gd, 16e-6, 1e-20);
+    ck_assert_int_eq(wc_road_class('c', &gd), 0);
+    ck_assert_double_eq_tol(gd, 256e-6, 1e-18);
+    ck_assert_int_eq(wc_road_class('H', &gd), 0);
+    ck_assert_double_eq_tol(gd, 262144e-6, 1e-15);
+    ck_assert_int_eq(wc_road_class('I', &gd), -1);
+    /* at f = n0 V the temporal PSD is Gd(n0) / V; slope -2 */
+    ck_assert_double_eq_tol(wc_road_psd(64e-6, 2.0, 0.2), 32e-6, 1e-18);
+    ck_assert_double_eq_tol(wc_road_psd(64e-6, 2.0, 0.4), 8e-6, 1e-18);
+}
+END_TEST
+
+/* One mass on a cushion (k, c) on a rigid base, white acceleration input
+ * G0, no weighting: int_0^inf |T|^2 df = (k/c + c/m) / 4 (from the
+ * standard integral int |(b0 + i w b1)/(a0 + i w a1 - w^2 a2)|^2 dw =
+ * pi (b0^2 a2 + a0 b1^2) / (a0 a1 a2) over the whole axis).  The
+ * band's tails are added back in closed form: |T|^2 ~ 1 below, ~ c^2 /
+ * (m^2 w^2) above. */
+START_TEST(test_seat_closed_form)
+{
+    const double m = 1.0, k = 100.0, c = 4.0, G0 = 0.3;
+    const double f1 = 1e-4, f2 = 1e4;
+    wc_model_t *md = tu_model("masses: [{name: seat, m: 1}]\n"
+                              "links: [{name: cushion, between: [seat, ground], k: 100, c: 4}]\n"
+                              "observables: {seat_ground: {num: seat}}\n");
+    wc_system_t *sys = tu_system(md);
+    wc_spectrum_t s;
+    size_t n = 200001;
+    s.n = n;
+    s.f = malloc(n * sizeof *s.f);
+    s.psd = malloc(n * sizeof *s.psd);
+    for (size_t i = 0; i < n; i++) {
+        s.f[i] = exp(log(f1) + (log(f2) - log(f1)) * (double) i / (double) (n - 1));
+        s.psd[i] = G0;
+    }
+    wc_ride_t r;
+    ck_assert_int_eq(wc_ride_compute(md, sys, &s, NULL, 0, WC_GROUND, 0, 1, 60, &r),
+                     WC_OK);
+    double total = (k / c + c / m) / 4;
+    double below = f1, above = c * c / (m * m * 4 * M_PI * M_PI * f2);
+    double want = G0 * (total - below - above);
+    double got = r.rms[0] * r.rms[0];
+    ck_assert_msg(fabs(got / want - 1) < 1e-6, "mean square %.10g, closed form %.10g",
+                  got, want);
+    /* SEAT against the rigid base: sqrt of the ratio to the input's */
+    double seat = 100 * sqrt(want / (G0 * (f2 - f1)));
+    ck_assert_double_eq_tol(r.seat_percent, seat, 1e-6 * seat);
+    /* VDV of a Gaussian response: (3 a^4 T)^1/4 */
+    ck_assert_double_eq_tol(r.vdv[0], pow(3 * got * got * 60, 0.25), 1e-9 * r.vdv[0]);
+    ck_assert_double_eq_tol(r.evdv[0], 1.4 * sqrt(got) * pow(60, 0.25), 1e-9);
+    wc_ride_free(&r);
+    wc_spectrum_free(&s);
+    wc_system_free(sys);
+    wc_model_free(md);
+}
+END_TEST
+
+/* The paper's model on an ISO road: the cushion attenuates (SEAT < 100 %
+ * with Wk, the seat/frame peak sits below the Wk plateau), a rougher road
+ * scales every r.m.s. by 2 per class (PSD x 4) and leaves SEAT alone, and
+ * the wheelbase delay changes the answer. */
+START_TEST(test_seat_model)
+{
+    wc_model_t *md = tu_model_file("params/foam.yaml");
+    wc_system_t *sys = tu_system(md);
+    size_t seat = wc_model_find_mass(md, "seat"), frame = wc_model_find_mass(md, "frame");
+    const wc_weighting_t *wk = wc_weighting_lookup("Wk");
+    wc_spectrum_t a, b;
+    wc_ride_t ra, rb, rc;
+    double gd;
+    wc_road_class('B', &gd);
+    ck_assert_int_eq(wc_spectrum_road(&a, gd, 1.5, 0.5, 80, 3000), WC_OK);
+    wc_road_class('C', &gd);
+    ck_assert_int_eq(wc_spectrum_road(&b, gd, 1.5, 0.5, 80, 3000), WC_OK);
+    ck_assert_int_eq(wc_ride_compute(md, sys, &a, wk, seat, frame, 0, 1.5, 3600, &ra), WC_OK);
+    ck_assert_int_eq(wc_ride_compute(md, sys, &b, wk, seat, frame, 0, 1.5, 3600, &rb), WC_OK);
+    ck_assert_int_eq(wc_ride_compute(md, sys, &b, wk, seat, frame, 0.6, 1.5, 3600, &rc), WC_OK);
+    ck_assert_double_eq_tol(rb.seat_percent, ra.seat_percent, 1e-9 * ra.seat_percent);
+    ck_assert_double_eq_tol(rb.wrms[seat], 2 * ra.wrms[seat], 1e-9 * rb.wrms[seat]);
+    ck_assert(ra.seat_percent > 50 && ra.seat_percent < 100);
+    ck_assert(fabs(rc.wrms[seat] / rb.wrms[seat] - 1) > 1e-3);
+    wc_ride_free(&ra);
+    wc_ride_free(&rb);
+    wc_ride_free(&rc);
+    wc_spectrum_free(&a);
+    wc_spectrum_free(&b);
+    wc_system_free(sys);
+    wc_model_free(md);
+}
+END_TEST
+
+Suite *ride_suite(void)
+{
+    Suite *s = suite_create("ride");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, test_weighting_table);
+    tcase_add_test(tc, test_weighting_properties);
+    tcase_add_test(tc, test_road);
+    tcase_add_test(tc, test_seat_closed_form);
+    tcase_add_test(tc, test_seat_model);
+    suite_add_tcase(s, tc);
+    return s;
+}
