@@ -1,0 +1,35 @@
+#!/bin/sh
+# plot.sh: scripts/plot renders one figure of each kind as a non-empty PNG
+# (and SVG) when gnuplot is installed; skipped (exit 77) otherwise.
+set -u
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot not installed: skipped"; exit 77; }
+model="$top_srcdir/params/foam.yaml"
+plot="$top_srcdir/scripts/plot"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
+png() { # FILE: exists, PNG signature, more than 1 kB
+    [ -s "$1" ] && [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = '211PNG' ] &&
+        [ "$(wc -c <"$1")" -gt 1000 ]
+}
+export WCFIT
+sh "$plot" segments "$model" "$tmp/seg" >/dev/null 2>"$tmp/err" || bad "segments: $(cat "$tmp/err")"
+for f in head-torso back-seat thorax-diaphragm abdomen-pelvis; do
+    png "$tmp/seg/$f.png" && ok || bad "$f.png"
+    [ -s "$tmp/seg/$f.svg" ] && ok || bad "$f.svg"
+done
+# a curve the model makes, with 1 % noise from a fixed seed
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
+    awk -F, 'BEGIN { srand(7); print "# observable: seat_transmissibility" } NR > 1 { print $1 "," $24 * (1 + 0.01 * (rand() - 0.5)) ",0.005" }' >"$tmp/curve.csv"
+sh "$plot" fit "$model" "$tmp/curve.csv" "$tmp/fit" >/dev/null 2>"$tmp/err" || bad "fit: $(cat "$tmp/err")"
+png "$tmp/fit/fit.png" && ok || bad "fit.png"
+"$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:15:log --vary cushion.c=1e2:1e4:15:log -o "$tmp/kc.csv"
+sh "$plot" sweep "$tmp/kc.csv" "$tmp/sw" >/dev/null 2>"$tmp/err" || bad "sweep: $(cat "$tmp/err")"
+png "$tmp/sw/sweep.png" && ok || bad "sweep.png"
+sh "$plot" transient "$model" halfsine:0.02:0.1 2 "$tmp/tr" >/dev/null 2>"$tmp/err" || bad "transient: $(cat "$tmp/err")"
+png "$tmp/tr/transient.png" && ok || bad "transient.png"
+echo "$((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,71 @@
+#!/bin/sh
+# ride.sh: whole-command tests of wcfit weighting, seat and transient.
+set -u
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+model="$top_srcdir/params/foam.yaml"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
+expect() {
+    name=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
+}
+value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
+
+# weighting: ISO 2631-1 Table 3, Wk at 1, 4, 8 Hz: 0.482, 0.967, 1.036
+expect "weighting" 0 "$WCFIT" weighting Wk --freq 1,4,8
+[ "$(head -n 1 "$tmp/out")" = "freq_hz,weight" ] && ok || bad "weighting header"
+near "$(value "$tmp/out" 1)" 0.482 0.001 && ok || bad "Wk(1 Hz): $(value "$tmp/out" 1)"
+near "$(value "$tmp/out" 4)" 0.967 0.001 && ok || bad "Wk(4 Hz)"
+near "$(value "$tmp/out" 8)" 1.036 0.001 && ok || bad "Wk(8 Hz)"
+expect "weighting Wd" 0 "$WCFIT" weighting Wd --freq 1 --format table
+expect "weighting unknown" 2 "$WCFIT" weighting Wq --freq 1
+expect "weighting no freq" 2 "$WCFIT" weighting Wk
+expect "weighting bad freq" 2 "$WCFIT" weighting Wk --freq 1,x
+
+# seat on ISO 8608 roads: SEAT does not depend on the class, r.m.s. doubles
+expect "seat B" 0 "$WCFIT" seat "$model" --road B --speed 1.5
+cp "$tmp/out" "$tmp/b.csv"
+for q in seat_percent seat_wrms_ms2 frame_wrms_ms2 seat_vdv_ms175 head_wrms_ms2 torso_vdv_ms175; do
+    [ -n "$(value "$tmp/b.csv" $q)" ] && ok || bad "seat row $q missing"
+done
+expect "seat C" 0 "$WCFIT" seat "$model" --road C --speed 1.5
+near "$(value "$tmp/out" seat_percent)" "$(value "$tmp/b.csv" seat_percent)" 1e-6 && ok || bad "SEAT depends on the road class"
+awk -v b="$(value "$tmp/b.csv" seat_wrms_ms2)" -v c="$(value "$tmp/out" seat_wrms_ms2)" 'BEGIN { exit !(c / b > 1.9999999 && c / b < 2.0000001) }' && ok || bad "class C r.m.s. is not twice class B's"
+expect "seat wheelbase" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --wheelbase 0.6
+expect "seat unweighted" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --weighting none
+# a measured PSD: class C at 1.5 m/s written as a displacement PSD
+awk 'BEGIN { print "# quantity: displacement"; for (i = 0; i <= 400; i++) { f = 0.4 * exp(i / 400 * log(100 / 0.4)); n = f / 1.5; print f "," 256e-6 * (0.1 / n)^2 / 1.5 } }' >"$tmp/psd.csv"
+expect "seat psd" 0 "$WCFIT" seat "$model" --psd "$tmp/psd.csv"
+near "$(value "$tmp/out" seat_percent)" "$(value "$tmp/b.csv" seat_percent)" 0.05 && ok || bad "PSD-file SEAT differs from the road's: $(value "$tmp/out" seat_percent)"
+expect "seat no input" 2 "$WCFIT" seat "$model"
+expect "seat no speed" 2 "$WCFIT" seat "$model" --road C
+expect "seat bad road" 2 "$WCFIT" seat "$model" --road Z --speed 1
+expect "seat bad psd" 2 "$WCFIT" seat "$model" --psd "$top_srcdir/params/foam.yaml"
+expect "seat body mass" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --set occupant.body_mass=110
+
+# transient: a kerb drop settles at the drop; summary; bump
+expect "transient step" 0 "$WCFIT" transient "$model" --input step:-0.05 --duration 20 --dt 0.01
+head -n 1 "$tmp/out" | grep -q '^time_s,head_disp_m,head_acc_ms2,back_disp_m' && ok || bad "transient header"
+[ "$(wc -l <"$tmp/out")" -eq 2002 ] && ok || bad "transient rows: $(wc -l <"$tmp/out")"
+tail -n 1 "$tmp/out" | awk -F, '{ for (i = 2; i <= NF; i += 2) if ($i < -0.0500001 || $i > -0.0499999) exit 1 }' && ok || bad "did not settle at -0.05"
+expect "transient bump summary" 0 "$WCFIT" transient "$model" --input halfsine:0.02:0.1 --duration 3 --summary --wheelbase 0.5 --speed 1.5
+head -n 1 "$tmp/out" | grep -q '^mass,peak_acc_ms2,at_s,peak_disp_m,disp_at_s$' && ok || bad "summary header"
+[ "$(wc -l <"$tmp/out")" -eq 12 ] && ok || bad "summary rows"
+printf 'time_s,displacement_m\n0,0\n0.05,0.01\n0.1,0\n' >"$tmp/profile.csv"
+expect "transient file" 0 "$WCFIT" transient "$model" --input "file:$tmp/profile.csv" --duration 1
+expect "transient bad input" 2 "$WCFIT" transient "$model" --input bump:1 --duration 1
+expect "transient no duration" 2 "$WCFIT" transient "$model" --input step:0.01
+expect "transient bad dt" 2 "$WCFIT" transient "$model" --input step:0.01 --duration 1 --dt 0
+printf 'time_s,displacement_m\n0,0\n0,0.01\n' >"$tmp/bad_profile.csv"
+expect "transient bad profile" 2 "$WCFIT" transient "$model" --input "file:$tmp/bad_profile.csv" --duration 1
+grep -q 'bad_profile.csv:3:1: times must increase' "$tmp/err" && ok || bad "profile message: $(cat "$tmp/err")"
+
+echo "$((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]
