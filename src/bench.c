@@ -139,7 +139,11 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
     if (!status) {
         double worst = 0;
         for (size_t i = 0; i < np * nv; i++) {
-            double d = fabs(out[0][i] - out[1][i]) / fabs(out[1][i]);
+            double d = fabs(out[0][i] - out[1][i]);
+            if (i % nv == 2) /* the phase, degrees: absolute, 1e-6 deg ~ 1e-9 */
+                d = fmin(d, 360 - d) * 1e-3;
+            else
+                d /= fabs(out[1][i]);
             worst = d > worst ? d : worst;
         }
         printf("\n# sweep reference workload: cushion.k 1e4..1e6 x cushion.c 1e2..1e4, "

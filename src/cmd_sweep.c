@@ -136,7 +136,7 @@ int wc_cmd_sweep(int argc, char **argv)
         const char *name = series[s] < model->n_mass
                                ? model->mass[series[s]].name
                                : model->obs[series[s] - model->n_mass].name;
-        fprintf(o.fp, ",%s_peak,%s_freq_hz", name, name);
+        fprintf(o.fp, ",%s_peak,%s_freq_hz,%s_phase_deg", name, name, name);
     }
     fputs(",f1_hz\n", o.fp);
     for (size_t k = 0; k < mine; k++) {

@@ -161,7 +161,7 @@ double wc_sweep_value(const wc_sweep_t *sw, size_t p, size_t a)
 
 size_t wc_sweep_nvalues(const wc_sweep_t *sw)
 {
-    return 2 * sw->nseries + 1;
+    return 3 * sw->nseries + 1;
 }
 
 static double axis_value(const wc_sweep_axis_t *ax, double u)
@@ -548,18 +548,24 @@ static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
     w->sys_point = 1;
 }
 
-/* |T|^2 of each series from the worker's full solution Y. */
+/* |T|^2 of each series from the worker's full solution Y, and T itself
+ * (re, im: only its phase is used). */
 static void series_from_full(const wc_sweep_t *sw, const worker_t *w,
-                             double *mag2)
+                             double *mag2, double *re, double *im)
 {
+    const wc_model_t *m = w->model;
     for (size_t s = 0; s < sw->nseries; s++) {
-        double v = wc_series_value(w->model, sw->series[s], w->Y, NULL);
-        mag2[s] = v * v;
+        size_t q = sw->series[s];
+        gsl_complex t = q < m->n_mass ? gsl_vector_complex_get(w->Y, q)
+                                      : wc_frf_observable(&m->obs[q - m->n_mass], w->Y);
+        re[s] = GSL_REAL(t);
+        im[s] = GSL_IMAG(t);
+        mag2[s] = re[s] * re[s] + im[s] * im[s];
     }
 }
 
 static int direct_at(worker_t *w, const wc_sweep_t *sw, size_t p, double omega,
-                     double *mag2)
+                     double *mag2, double *re, double *im)
 {
     int status;
     if (!w->sys_point)
@@ -567,7 +573,7 @@ static int direct_at(worker_t *w, const wc_sweep_t *sw, size_t p, double omega,
     if ((status = wc_impedance_factor(w->imp, w->sys, omega)) ||
         (status = wc_impedance_solve(w->imp, w->imp->F, w->Y)))
         return status;
-    series_from_full(sw, w, mag2);
+    series_from_full(sw, w, mag2, re, im);
     return WC_OK;
 }
 
@@ -626,7 +632,8 @@ static int small_solve(size_t r, cplx *A, cplx *b)
  * |T|^2 per series into mag2.  Returns 1 when the update is unreliable
  * (the caller then solves directly). */
 static int fast_at(const wc_sweep_t *sw, size_t k, const double *dk,
-                   const double *dc, const double *dm, double *mag2)
+                   const double *dc, const double *dm, double *mag2, double *re,
+                   double *im)
 {
     size_t r = sw->nel, nr = sw->nrows;
     double omega = 2 * M_PI * sw->grid.f[k];
@@ -693,7 +700,15 @@ static int fast_at(const wc_sweep_t *sw, size_t k, const double *dk,
     for (size_t s = 0; s < sw->nseries; s++) {
         size_t a = sw->snum[s], b = sw->sden[s];
         double n2 = yr[a] * yr[a] + yi[a] * yi[a];
-        mag2[s] = b == (size_t) -1 ? n2 : n2 / (yr[b] * yr[b] + yi[b] * yi[b]);
+        if (b == (size_t) -1) {
+            mag2[s] = n2;
+            re[s] = yr[a];
+            im[s] = yi[a];
+        } else { /* T = y_a / y_b has the phase of y_a conj(y_b) */
+            mag2[s] = n2 / (yr[b] * yr[b] + yi[b] * yi[b]);
+            re[s] = yr[a] * yr[b] + yi[a] * yi[b];
+            im[s] = yi[a] * yr[b] - yr[a] * yi[b];
+        }
     }
     return 0;
 }
@@ -725,7 +740,8 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                  size_t p, double *out)
 {
     size_t ns = sw->nseries, nf = sw->grid.n;
-    double mag2[64], best[64], dk[WC_SWEEP_MAX_ELEMENTS] = {0},
+    double mag2[64], best[64], re[64], im[64], bre[64], bim[64],
+        dk[WC_SWEEP_MAX_ELEMENTS] = {0},
                                    dc[WC_SWEEP_MAX_ELEMENTS] = {0},
                                    dm[WC_SWEEP_MAX_ELEMENTS] = {0};
     size_t at[64];
@@ -772,36 +788,43 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                 n2 < can2 * (q[R1_N2] + upr * upr + upi * upi) ||
                 d2 < can2 * (q[R1_D2] + vpr * vpr + vpi * vpi)) {
                 w->fallbacks++;
-                if ((status = direct_at(w, sw, p, q[R1_OM], mag2)))
+                if ((status = direct_at(w, sw, p, q[R1_OM], mag2, re, im)))
                     return status;
             } else {
                 mag2[0] = n2 / d2;
+                re[0] = ynr * ydr + yni * ydi;
+                im[0] = yni * ydr - ynr * ydi;
             }
             if (mag2[0] > best[0]) {
                 best[0] = mag2[0];
+                bre[0] = re[0];
+                bim[0] = im[0];
                 at[0] = k;
             }
         }
         nf = 0; /* done */
     }
     for (size_t k = 0; k < nf; k++) {
-        if (!fast || fast_at(sw, k, dk, dc, dm, mag2)) {
+        if (!fast || fast_at(sw, k, dk, dc, dm, mag2, re, im)) {
             if (fast)
                 w->fallbacks++;
-            if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2)))
+            if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2, re, im)))
                 return status;
         }
         for (size_t s = 0; s < ns; s++)
             if (mag2[s] > best[s]) {
                 best[s] = mag2[s];
+                bre[s] = re[s];
+                bim[s] = im[s];
                 at[s] = k;
             }
     }
     for (size_t s = 0; s < ns; s++) {
-        out[2 * s] = sqrt(best[s]);
-        out[2 * s + 1] = sw->grid.f[at[s]];
+        out[3 * s] = sqrt(best[s]);
+        out[3 * s + 1] = sw->grid.f[at[s]];
+        out[3 * s + 2] = wc_phase_deg(gsl_complex_rect(bre[s], bim[s]));
     }
-    return f1_at(w, sw, p, &out[2 * ns]);
+    return f1_at(w, sw, p, &out[3 * ns]);
 }
 
 /* ---- threads ------------------------------------------------------------ */

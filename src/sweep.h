@@ -62,8 +62,9 @@ void wc_sweep_free(wc_sweep_t *sweep);
 size_t wc_sweep_npoints(const wc_sweep_t *sweep);
 double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
 
-/* Values per point: 2 per series (peak |T| over the grid, its frequency in
- * Hz: the grid maximum), then the lowest undamped natural frequency (Hz). */
+/* Values per point: 3 per series (peak |T| over the grid, its frequency in
+ * Hz: the grid maximum, the phase of T there in degrees), then the lowest
+ * undamped natural frequency (Hz). */
 size_t wc_sweep_nvalues(const wc_sweep_t *sweep);
 
 /* Computes the points p with p % shard_n == shard_i, in order, into

@@ -45,11 +45,22 @@ static double *run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
     return out;
 }
 
-static double worst_rel(const double *a, const double *b, size_t n)
+/* Largest difference of two sweeps' values: relative, but phases (every
+ * third value of a series) in degrees, absolute, modulo 360. */
+static double worst_rel(const wc_sweep_t *sw, const double *a, const double *b,
+                        size_t n)
 {
+    size_t nv = wc_sweep_nvalues(sw);
     double w = 0;
-    for (size_t i = 0; i < n; i++)
-        w = fmax(w, fabs(a[i] - b[i]) / fmax(fabs(b[i]), 1e-300));
+    for (size_t i = 0; i < n; i++) {
+        size_t v = i % nv;
+        if (v + 1 < nv && v % 3 == 2) {
+            double d = fabs(a[i] - b[i]);
+            w = fmax(w, fmin(d, 360 - d) * 1e-3); /* 1e-6 deg counts as 1e-9 */
+        } else {
+            w = fmax(w, fabs(a[i] - b[i]) / fmax(fabs(b[i]), 1e-300));
+        }
+    }
     return w;
 }
 
@@ -82,7 +93,7 @@ START_TEST(test_fast_equals_direct)
         unsigned long fb = 0;
         double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
         size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
-        double w = worst_rel(f, d, n);
+        double w = worst_rel(sw, f, d, n);
         fprintf(stderr, "sweep: case %zu, %zu points: fast vs direct worst %.2g, "
                         "fallbacks %lu\n",
                 c, wc_sweep_npoints(sw), w, fb);
@@ -112,7 +123,7 @@ START_TEST(test_near_singular)
     unsigned long fb = 0;
     double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
     size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
-    double w = worst_rel(f, d, n), big = 0;
+    double w = worst_rel(sw, f, d, n), big = 0;
     for (size_t i = 0; i < n; i++)
         big = fmax(big, d[i]);
     fprintf(stderr, "sweep: near-singular: worst %.2g, fallbacks %lu, largest |T| %.3g\n",
@@ -134,7 +145,7 @@ START_TEST(test_near_singular)
     f = run(sw, WC_SWEEP_FAST, 1, &fb);
     d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
     n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
-    w = worst_rel(f, d, n);
+    w = worst_rel(sw, f, d, n);
     fprintf(stderr, "sweep: tuned absorber: worst %.2g, fallbacks %lu\n", w, fb);
     ck_assert_msg(fb > 0, "no fallback to the direct solve happened");
     ck_assert_msg(w < 1e-9, "worst relative difference %g", w);
@@ -153,7 +164,7 @@ START_TEST(test_grid_order)
     const size_t series[] = {11};
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.5);
     ck_assert_uint_eq(wc_sweep_npoints(sw), 9);
-    ck_assert_uint_eq(wc_sweep_nvalues(sw), 3);
+    ck_assert_uint_eq(wc_sweep_nvalues(sw), 4);
     ck_assert_double_eq(wc_sweep_value(sw, 0, 0), 1e4);
     ck_assert_double_eq_tol(wc_sweep_value(sw, 3, 0), 1e5, 1e-6);
     ck_assert_double_eq(wc_sweep_value(sw, 8, 0), 1e6);
@@ -166,7 +177,7 @@ START_TEST(test_grid_order)
     wc_modes_t *md = NULL;
     ck_assert_int_eq(wc_modes_alloc(s->n, &md), WC_OK);
     ck_assert_int_eq(wc_modes_undamped(md, s), WC_OK);
-    ck_assert_double_eq_tol(out[8 * 3 + 2], gsl_vector_get(md->freq_hz, 0), 1e-12);
+    ck_assert_double_eq_tol(out[8 * 4 + 3], gsl_vector_get(md->freq_hz, 0), 1e-12);
     wc_modes_free(md);
     wc_system_free(s);
     free(out);

@@ -22,7 +22,7 @@ kc="--vary cushion.k=1e4:1e6:17:log --vary cushion.c=1e2:1e4:11:log"
 
 # shellcheck disable=SC2086
 expect "sweep" 0 "$WCFIT" sweep "$model" $kc -o "$tmp/all.csv"
-[ "$(head -n 1 "$tmp/all.csv")" = "point,cushion.k,cushion.c,seat_transmissibility_peak,seat_transmissibility_freq_hz,f1_hz" ] && ok || bad "header: $(head -n 1 "$tmp/all.csv")"
+[ "$(head -n 1 "$tmp/all.csv")" = "point,cushion.k,cushion.c,seat_transmissibility_peak,seat_transmissibility_freq_hz,seat_transmissibility_phase_deg,f1_hz" ] && ok || bad "header: $(head -n 1 "$tmp/all.csv")"
 [ "$(wc -l <"$tmp/all.csv")" -eq $((17 * 11 + 1)) ] && ok || bad "rows: $(wc -l <"$tmp/all.csv")"
 [ ! -s "$tmp/err" ] && ok || bad "stderr not silent without a terminal: $(cat "$tmp/err")"
 awk -F, 'NR == 2 { exit !($2 == 10000 && $3 == 100) } ' "$tmp/all.csv" && ok || bad "first point"
@@ -64,7 +64,7 @@ cmp -s "$tmp/out" "$tmp/lhs5.csv" && ok || bad "same seed, different sample"
 expect "lhs other seed" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 6
 cmp -s "$tmp/out" "$tmp/lhs5.csv" && bad "other seed, same sample" || ok
 expect "random" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --random 10 --observable seat
-head -n 1 "$tmp/out" | grep -q '^point,cushion.k,seat_peak,seat_freq_hz,f1_hz$' && ok || bad "--observable mass header"
+head -n 1 "$tmp/out" | grep -q '^point,cushion.k,seat_peak,seat_freq_hz,seat_phase_deg,f1_hz$' && ok || bad "--observable mass header"
 
 # scripts/sweep-parallel: shards in parallel, resumable, merged
 sp="$top_srcdir/scripts/sweep-parallel"
