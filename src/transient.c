@@ -72,7 +72,10 @@ int wc_input_parse(const char *spec, wc_input_t *in)
     memset(in, 0, sizeof *in);
     if (strncmp(spec, "file:", 5) == 0) {
         in->kind = WC_INPUT_FILE;
-        return load_profile(in, spec + 5);
+        int status = load_profile(in, spec + 5);
+        if (status)
+            wc_input_free(in); /* nothing is left to free on failure */
+        return status;
     }
     char kind[16];
     double a = 0, b = 0;

@@ -29,7 +29,8 @@ typedef struct {
 } wc_input_t;
 
 /* Parses "halfsine:HEIGHT_M:DURATION_S", "step:HEIGHT_M" or "file:CSV"
- * (CSV time_s,displacement_m). Returns WC_OK or WC_EINPUT. */
+ * (CSV time_s,displacement_m). Returns WC_OK or WC_EINPUT; on failure
+ * nothing is left to free. */
 int wc_input_parse(const char *spec, wc_input_t *in);
 
 void wc_input_free(wc_input_t *in);
