@@ -33,6 +33,7 @@ enum {
     O_THREADS,
     O_SHARD,
     O_QUIET,
+    O_MAX_POINTS,
     O_FREQ,
     O_ROAD,
     O_SPEED,
@@ -75,6 +76,7 @@ static const struct {
     {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
+    {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP},
     {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE},
     {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE},
     {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE},
@@ -169,6 +171,7 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         case O_LHS:
         case O_RANDOM:
         case O_THREADS:
+        case O_MAX_POINTS:
         case O_SEED: {
             char *end;
             errno = 0;
@@ -190,6 +193,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
                 cli->random = (size_t) v;
             } else if (c == O_THREADS) {
                 cli->threads = (size_t) v;
+            } else if (c == O_MAX_POINTS) {
+                cli->max_points = (size_t) v;
             } else {
                 cli->seed = (unsigned long) v;
             }

@@ -62,6 +62,7 @@ typedef struct {
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct (sweep) */
     int quiet;           /* --quiet: no progress bar */
+    size_t max_points;   /* --max-points N (0: default) */
     const char *freq_list;   /* --freq F1,F2,... */
     char road;           /* --road A..H (0: none) */
     double speed;        /* --speed m/s (0: not given) */

@@ -64,7 +64,7 @@ int wc_cmd_sweep(int argc, char **argv)
     double *out = NULL;
     size_t series[64], ns = 0, naxes = 0;
     wc_output_t o;
-    int out_open = 0;
+    int out_open = 0, failed = 0;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
                                   WC_OPT_RANGE | WC_OPT_METHOD | WC_OPT_SWEEP,
@@ -100,6 +100,16 @@ int wc_cmd_sweep(int argc, char **argv)
             goto cleanup;
     if ((status = wc_cli_grid(&cli, &grid, 0.05)))
         goto cleanup;
+    double want = sampling ? (double) (cli.lhs ? cli.lhs : cli.random) : 1;
+    for (size_t a = 0; a < naxes && !sampling; a++)
+        want *= (double) axes[a].n;
+    size_t limit = cli.max_points ? cli.max_points : WC_SWEEP_DEFAULT_POINTS;
+    if (want > (double) limit) {
+        status = wc_error(WC_EINPUT, "sweep of %.0f points is over the limit of "
+                          "%zu (raise it with --max-points, up to %lu)",
+                          want, limit, WC_SWEEP_MAX_POINTS);
+        goto cleanup;
+    }
     status = wc_sweep_alloc(model, axes, naxes,
                             cli.lhs      ? WC_SAMPLE_LHS
                             : cli.random ? WC_SAMPLE_RANDOM
@@ -121,10 +131,26 @@ int wc_cmd_sweep(int argc, char **argv)
     status = wc_sweep_run(sw, cli.sweep_direct ? WC_SWEEP_DIRECT : WC_SWEEP_FAST,
                           cli.threads, cli.shard_i, cli.shard_n, out, &done, NULL,
                           bar ? progress_bar : NULL);
-    if (status)
+    failed = status;
+    char partial[4096] = "";
+    if (failed && done == 0)
         goto cleanup;
-    if ((status = wc_output_open(&o, cli.output)))
+    if (failed) { /* keep what was computed: the points before the failure */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        if (cli.output)
+            snprintf(partial, sizeof partial, "%s.partial", cli.output);
+        int st = wc_output_open(&o, cli.output ? partial : NULL);
+        if (st) {
+            status = st;
+            goto cleanup;
+        }
+        wc_error(failed, "%s; the %zu points before it are in %s", msg, done,
+                 cli.output ? partial : "the output");
+        mine = done;
+    } else if ((status = wc_output_open(&o, cli.output))) {
         goto cleanup;
+    }
     out_open = 1;
     /* header */
     fputs("point", o.fp);
@@ -150,7 +176,8 @@ int wc_cmd_sweep(int argc, char **argv)
     }
 cleanup:
     if (out_open) {
-        int st = wc_output_close(&o, status == WC_OK);
+        /* a failed sweep still commits the rows it kept (to FILE.partial) */
+        int st = wc_output_close(&o, status == WC_OK || failed);
         if (!status)
             status = st;
     }

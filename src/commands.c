@@ -92,7 +92,7 @@ static const char usage_sweep[] =
     "Usage: wcfit sweep MODEL --vary PATH=LO:HI:N[:log]... [--lhs N | --random N]\n"
     "                   [--seed S] [--observable NAME] [--fmin F --fmax F --df F]\n"
     "                   [--threads T] [--shard I/N] [--method fast|direct]\n"
-    "                   [--set P=V]... [-o FILE] [--quiet]\n"
+    "                   [--set P=V]... [-o FILE] [--quiet] [--max-points N]\n"
     "Peak |T| and its frequency (the maximum on the grid, default 0.5-15 Hz by\n"
     "0.05 Hz) of each observable (or --observable NAME, an observable or a\n"
     "mass), and the lowest undamped natural frequency f1_hz, at every point of\n"
@@ -103,7 +103,9 @@ static const char usage_sweep[] =
     "<obs>_freq_hz, f1_hz.  --shard I/N computes the points with index = I\n"
     "mod N (0 <= I < N); wcfit merge joins the shards into the unsharded\n"
     "output.  The fast path (default) updates a factorised base impedance by\n"
-    "Sherman-Morrison-Woodbury; --method direct solves every point in full.\n";
+    "Sherman-Morrison-Woodbury; --method direct solves every point in full.\n"
+    "At most 1e7 points unless --max-points says more.  If a point fails,\n"
+    "the points before it are kept in FILE.partial (exit 1).\n";
 
 static const char usage_merge[] =
     "Usage: wcfit merge SHARD.csv... [-o FILE]\n"

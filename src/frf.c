@@ -59,16 +59,18 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
 {
     size_t n = sys->n;
     int signum, status;
-    double w2 = omega * omega;
+    double w2 = omega * omega, scale = 0;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
         const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
         const double *C = gsl_matrix_const_ptr(sys->C, i, 0);
-        double *z = (double *) gsl_matrix_complex_ptr(w->LU, i, 0);
+        double *z = (double *) gsl_matrix_complex_ptr(w->LU, i, 0), row = 0;
         for (size_t j = 0; j < n; j++) {
             z[2 * j] = K[j] - w2 * M[j];
             z[2 * j + 1] = omega * C[j];
+            row += fabs(K[j]) + w2 * fabs(M[j]) + omega * fabs(C[j]);
         }
+        scale = GSL_MAX(scale, row);
         gsl_vector_complex_set(
             w->F, i,
             gsl_complex_rect(gsl_vector_get(sys->kg, i),
@@ -79,6 +81,16 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
     if (status)
         return wc_error(WC_EFAIL, "LU factorisation failed at %g Hz: %s",
                         omega / (2 * M_PI), gsl_strerror(status));
+    /* The smallest pivot against the scale of the terms that make Z: at an
+     * undamped resonance K - w^2 M cancels and Z is singular. */
+    double pmin = GSL_POSINF;
+    for (size_t i = 0; i < n; i++)
+        pmin = GSL_MIN(pmin, gsl_complex_abs(gsl_matrix_complex_get(w->LU, i, i)));
+    if (!(pmin > WC_IMPEDANCE_RCOND * scale))
+        return wc_error(WC_EFAIL,
+                        "impedance matrix singular at %.10g Hz (condition "
+                        "estimate %.2g): an undamped mode at that frequency?",
+                        omega / (2 * M_PI), pmin > 0 ? scale / pmin : GSL_POSINF);
     return WC_OK;
 }
 

@@ -33,8 +33,13 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out);
 /* Frees; NULL is a no-op. */
 void wc_impedance_free(wc_impedance_t *w);
 
+/* Smallest LU pivot relative to the scale of Z's terms below which Z(w)
+ * counts as singular (a condition estimate above 1e13). */
+#define WC_IMPEDANCE_RCOND 1e-13
+
 /* Builds Z(omega) and F(omega) from sys and factorises Z. Allocates
- * nothing. Returns WC_OK or WC_EFAIL. */
+ * nothing. Returns WC_OK or WC_EFAIL ("impedance matrix singular at F Hz
+ * (condition estimate ...)"). */
 int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
                         double omega);
 

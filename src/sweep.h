@@ -26,7 +26,8 @@
 
 #define WC_SWEEP_MAX_AXES 16
 #define WC_SWEEP_MAX_ELEMENTS 8   /* more varied elements: direct path */
-#define WC_SWEEP_MAX_POINTS 100000000UL
+#define WC_SWEEP_MAX_POINTS 100000000UL   /* hard limit */
+#define WC_SWEEP_DEFAULT_POINTS 10000000UL /* wcfit sweep's, --max-points */
 
 typedef struct {
     char *path;          /* owned */

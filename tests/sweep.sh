@@ -109,6 +109,18 @@ if command -v gnuplot >/dev/null 2>&1; then
     done
 fi
 
+# a point that fails (an undamped resonance exactly on the grid) keeps the
+# points before it in FILE.partial and leaves FILE alone
+und="$top_srcdir/tests/models/undamped.yaml"
+echo "old" >"$tmp/u.csv"
+expect "failing point" 1 "$WCFIT" sweep "$und" --vary g.k=10:39.47841760435743:3 --fmin 0.5 --fmax 1.5 --df 0.25 -o "$tmp/u.csv"
+grep -q 'sweep point 2: impedance matrix singular at 1 Hz (condition estimate' "$tmp/err" && ok || bad "failing point message: $(cat "$tmp/err")"
+[ "$(cat "$tmp/u.csv")" = old ] && ok || bad "a failing sweep changed its output file"
+[ "$(wc -l <"$tmp/u.csv.partial")" -eq 3 ] && ok || bad "partial rows: $(cat "$tmp/u.csv.partial")"
+expect "too many points" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5000 --vary cushion.c=1:2:5000
+grep -q 'over the limit of 10000000 (raise it with --max-points' "$tmp/err" && ok || bad "limit message: $(cat "$tmp/err")"
+expect "max-points lowered" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5 --max-points 4
+
 # bad arguments
 expect "no --vary" 2 "$WCFIT" sweep "$model"
 grep -q 'give 1 to 16 --vary' "$tmp/err" && ok || bad "no --vary message"
