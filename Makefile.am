@@ -61,7 +61,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
 	tests/ride.sh tests/plot.sh \
 	tests/bad tests/models \
-	params data experiments scripts README.md .ci/run
+	tests/fuzz params data experiments scripts README.md .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 

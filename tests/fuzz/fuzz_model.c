@@ -1,0 +1,51 @@
+/* fuzz_model.c: libFuzzer harness for the YAML model loader (and what a
+ * loaded model feeds: assembly, undamped modes, one frequency response,
+ * the YAML writer).  Inputs naming an include are skipped: the harness
+ * reads no files.  Run by scripts/fuzz. */
+#include <gsl/gsl_errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "assemble.h"
+#include "frf.h"
+#include "model.h"
+#include "modes.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static int init;
+    wc_model_t *m = NULL;
+    if (!init) {
+        gsl_set_error_handler_off();
+        init = 1;
+    }
+    if (memmem(data, size, "include", 7))
+        return 0;
+    if (wc_model_load_string("fuzz.yaml", (const char *) data, size, &m))
+        return 0;
+    wc_system_t *s = NULL;
+    if (m->n_mass <= 64 && wc_system_alloc(m, &s) == 0) {
+        wc_modes_t *md = NULL;
+        if (wc_modes_alloc(s->n, &md) == 0)
+            wc_modes_undamped(md, s);
+        wc_modes_free(md);
+        wc_frf_t *f = NULL;
+        gsl_vector_complex *Y = gsl_vector_complex_alloc(s->n);
+        if (Y && wc_frf_alloc(wc_frf_direct, s, &f) == 0)
+            wc_frf_eval(f, 1.5, Y);
+        wc_frf_free(f);
+        gsl_vector_complex_free(Y);
+    }
+    wc_system_free(s);
+    FILE *null = fopen("/dev/null", "w");
+    if (null) {
+        wc_model_write(m, null, "fuzz");
+        fclose(null);
+    }
+    wc_model_assign(m, "a.k=1");
+    wc_model_free(m);
+    return 0;
+}
