@@ -1,5 +1,7 @@
 /* check_data.c: reading measured transmissibility files. */
 #include <check.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "data.h"
@@ -130,6 +132,20 @@ START_TEST(test_long_line)
 }
 END_TEST
 
+/* More rows than WC_DATA_MAX_ROWS is an input error naming the line. */
+START_TEST(test_row_limit)
+{
+    size_t n = WC_DATA_MAX_ROWS + 1, cap = 32 * n, len = 0;
+    char *t = malloc(cap);
+    wc_data_t *d = NULL;
+    for (size_t i = 1; i <= n; i++)
+        len += (size_t) snprintf(t + len, cap - len, "%zu,1\n", i);
+    ck_assert_int_eq(wc_data_parse("big.csv", t, len, &d), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "big.csv:1000001:1: more than 1000000 data rows");
+    free(t);
+}
+END_TEST
+
 Suite *data_suite(void)
 {
     Suite *s = suite_create("data");
@@ -139,6 +155,7 @@ Suite *data_suite(void)
     tcase_add_test(tc, test_peak_kind);
     tcase_add_loop_test(tc, test_bad, 0, sizeof bad / sizeof bad[0]);
     tcase_add_test(tc, test_long_line);
+    tcase_add_test(tc, test_row_limit);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -234,6 +234,20 @@ START_TEST(test_body_mass)
 }
 END_TEST
 
+/* Limits: more masses than WC_MODEL_MAX_MASSES is an input error. */
+START_TEST(test_limits)
+{
+    size_t n = WC_MODEL_MAX_MASSES + 1, cap = 64 * n + 64, len = 0;
+    char *y = malloc(cap), msg[1024];
+    len += (size_t) snprintf(y + len, cap - len, "masses:\n");
+    for (size_t i = 0; i < n; i++)
+        len += (size_t) snprintf(y + len, cap - len, "  - {name: m%zu, m: 1}\n", i);
+    ck_assert_int_eq(tu_model_error(y, msg, sizeof msg), WC_EINPUT);
+    ck_assert_msg(strstr(msg, "more than 1000 masses"), "%s", msg);
+    free(y);
+}
+END_TEST
+
 START_TEST(test_parse_double)
 {
     double v;
@@ -261,6 +275,7 @@ Suite *model_suite(void)
     tcase_add_test(tc, test_missing_file);
     tcase_add_test(tc, test_defaults);
     tcase_add_test(tc, test_body_mass);
+    tcase_add_test(tc, test_limits);
     tcase_add_test(tc, test_parse_double);
     suite_add_tcase(s, tc);
     return s;
