@@ -58,7 +58,7 @@ AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
-EXTRA_DIST = tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
+EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
 	tests/ride.sh tests/plot.sh \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md .ci/run

@@ -109,6 +109,20 @@ void wc_input_free(wc_input_t *in)
     in->n = 0;
 }
 
+/* The sample interval [lo, lo + 1] of a profile holding t (t[0] < t < end). */
+static size_t interval(const wc_input_t *in, double t)
+{
+    size_t lo = 0, hi = in->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (in->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 double wc_input_value(const wc_input_t *in, double t)
 {
     if (t < 0)
@@ -125,14 +139,7 @@ double wc_input_value(const wc_input_t *in, double t)
         return t < in->t[0] ? 0 : in->y[0];
     if (t >= in->t[in->n - 1])
         return in->y[in->n - 1];
-    size_t lo = 0, hi = in->n - 1;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (in->t[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    size_t lo = interval(in, t), hi = lo + 1;
     return in->y[lo] + (in->y[hi] - in->y[lo]) * (t - in->t[lo]) / (in->t[hi] - in->t[lo]);
 }
 
@@ -152,14 +159,7 @@ double wc_input_slope(const wc_input_t *in, double t)
     }
     if (t < in->t[0] || t >= in->t[in->n - 1])
         return 0;
-    size_t lo = 0, hi = in->n - 1;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (in->t[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    size_t lo = interval(in, t), hi = lo + 1;
     return (in->y[hi] - in->y[lo]) / (in->t[hi] - in->t[lo]);
 }
 

@@ -4,10 +4,7 @@
 # "wcfit: ..." where no position exists), never a crash.
 # Each tests/bad/*.yaml starts with "# expect: [LINE:COL: ]MESSAGE-START".
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
+. "${top_srcdir:?}/tests/lib.sh"
 
 # check NAME EXPECTED-STDERR-PREFIX COMMAND...: exit 2, stderr starts so
 check() {
@@ -95,5 +92,4 @@ check "unknown format" "wcfit: --format: unknown format 'xml'" "$WCFIT" peaks "$
 check "peaks range too small" "wcfit: peak search needs at least 3" "$WCFIT" peaks "$model" --fmin 2 --fmax 2.01 --df 0.01
 check "huge grid" "wcfit: frequency grid of more than" "$WCFIT" frf "$model" --df 1e-9
 
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

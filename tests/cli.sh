@@ -2,24 +2,12 @@
 # cli.sh: whole-command tests of wcfit modes, frf and peaks on the paper's
 # model (params/foam.yaml): formats, options, --set, atomic -o output.
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+. "${top_srcdir:?}/tests/lib.sh"
 model="$top_srcdir/params/foam.yaml"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
 
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
 # expect NAME STATUS COMMAND...: runs, stdout in $tmp/out
-expect() {
-    name=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 2 "$tmp/err")"; fi
-}
-# near FILE ROW-KEY COLUMN VALUE TOL: CSV field in the row whose first field is KEY
-near() {
+# row_near FILE ROW-KEY COLUMN VALUE TOL: CSV field in the row whose first field is KEY
+row_near() {
     awk -F, -v key="$2" -v col="$3" -v want="$4" -v tol="$5" '
         $1 == key { found = 1; d = $col - want; if (d < 0) d = -d;
                     if (d > tol) { print "got " $col; exit 1 } }
@@ -40,9 +28,9 @@ grep -q '^torso ' "$tmp/out" && ok || bad "peaks table has no torso row"
 expect "peaks csv" 0 "$WCFIT" peaks "$model" --format csv
 [ "$(head -n 1 "$tmp/out")" = "name,peak,freq_hz,phase_deg,edge" ] && ok || bad "peaks header: $(head -n 1 "$tmp/out")"
 [ "$(wc -l <"$tmp/out")" -eq 13 ] && ok || bad "peaks rows"
-near "$tmp/out" torso 2 2.918 0.0005 && ok || bad "torso peak"
-near "$tmp/out" torso 3 1.583 0.0005 && ok || bad "torso peak frequency"
-near "$tmp/out" seat_transmissibility 2 1.171 0.0005 && ok || bad "seat/frame peak"
+row_near "$tmp/out" torso 2 2.918 0.0005 && ok || bad "torso peak"
+row_near "$tmp/out" torso 3 1.583 0.0005 && ok || bad "torso peak frequency"
+row_near "$tmp/out" seat_transmissibility 2 1.171 0.0005 && ok || bad "seat/frame peak"
 cp "$tmp/out" "$tmp/peaks_direct"
 expect "peaks modal" 0 "$WCFIT" peaks "$model" --format csv --method modal
 awk -F, 'NR == FNR { p[$1] = $2; f[$1] = $3; next }
@@ -107,5 +95,4 @@ expect "critical direct" 0 "$WCFIT" frf "$critical" --points 3
 expect "-o into missing directory" 1 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
 grep -q 'cannot create output' "$tmp/err" && ok || bad "-o error message"
 
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

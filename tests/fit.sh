@@ -2,26 +2,12 @@
 # fit.sh: whole-command tests of wcfit fit: the README's main job, curve
 # fits to data the model made, formats, --write-model, non-convergence.
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+. "${top_srcdir:?}/tests/lib.sh"
 model="$top_srcdir/params/foam.yaml"
 gm="$top_srcdir/data/garcia_mendez.csv"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
 
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
-expect() {
-    name=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
-}
 # value FILE QUANTITY: the value column of a fit CSV row
-value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
 # close A B REL: |A - B| <= REL |B|
-close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(a != "" && d <= r * m) }'; }
 
 # The main job: the published peak (1.18 at 3.16 Hz) is out of the
 # cushion's reach; a finding, exit 0, naming the parameters that reach it.
@@ -88,5 +74,4 @@ expect "reproduce" 0 sh "$top_srcdir/scripts/reproduce" "$WCFIT"
 grep -q '^torso peak  *2.92  *2.918 ' "$tmp/out" && ok || bad "reproduce torso row: $(grep '^torso peak ' "$tmp/out")"
 grep -q '^goodness of fit epsilon (eq. 36)  *84 %  *n/a ' "$tmp/out" && ok || bad "reproduce epsilon row"
 
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -2,15 +2,10 @@
 # plot.sh: scripts/plot renders one figure of each kind as a non-empty PNG
 # (and SVG) when gnuplot is installed; skipped (exit 77) otherwise.
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+. "${top_srcdir:?}/tests/lib.sh"
 command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot not installed: skipped"; exit 77; }
 model="$top_srcdir/params/foam.yaml"
 plot="$top_srcdir/scripts/plot"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
 png() { # FILE: exists, PNG signature, more than 1 kB
     [ -s "$1" ] && [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = '211PNG' ] &&
         [ "$(wc -c <"$1")" -gt 1000 ]
@@ -31,5 +26,4 @@ sh "$plot" sweep "$tmp/kc.csv" "$tmp/sw" >/dev/null 2>"$tmp/err" || bad "sweep: 
 png "$tmp/sw/sweep.png" && ok || bad "sweep.png"
 sh "$plot" transient "$model" halfsine:0.02:0.1 2 "$tmp/tr" >/dev/null 2>"$tmp/err" || bad "transient: $(cat "$tmp/err")"
 png "$tmp/tr/transient.png" && ok || bad "transient.png"
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

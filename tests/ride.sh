@@ -1,22 +1,8 @@
 #!/bin/sh
 # ride.sh: whole-command tests of wcfit weighting, seat and transient.
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+. "${top_srcdir:?}/tests/lib.sh"
 model="$top_srcdir/params/foam.yaml"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
-expect() {
-    name=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
-}
-value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
 
 # weighting: ISO 2631-1 Table 3, Wk at 1, 4, 8 Hz: 0.482, 0.967, 1.036
 expect "weighting" 0 "$WCFIT" weighting Wk --freq 1,4,8
@@ -67,5 +53,4 @@ printf 'time_s,displacement_m\n0,0\n0,0.01\n' >"$tmp/bad_profile.csv"
 expect "transient bad profile" 2 "$WCFIT" transient "$model" --input "file:$tmp/bad_profile.csv" --duration 1
 grep -q 'bad_profile.csv:3:1: times must increase' "$tmp/err" && ok || bad "profile message: $(cat "$tmp/err")"
 
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

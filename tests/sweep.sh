@@ -3,21 +3,9 @@
 # the unsharded output byte for byte, threads do not change rows, samples
 # are reproducible, sweep-parallel resumes, bad arguments exit 2.
 set -u
-: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+. "${top_srcdir:?}/tests/lib.sh"
 model="$top_srcdir/params/foam.yaml"
-fail=0 n=0
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
 
-ok() { n=$((n + 1)); }
-bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
-expect() {
-    name=$1 want=$2
-    shift 2
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    rc=$?
-    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
-}
 kc="--vary cushion.k=1e4:1e6:17:log --vary cushion.c=1e2:1e4:11:log"
 
 # shellcheck disable=SC2086
@@ -134,5 +122,4 @@ expect "unknown observable" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --o
 expect "table format" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --format table
 expect "bad method" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --method modal
 
-echo "$((n - fail)) passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -1,0 +1,29 @@
+# tests/lib.sh: shared by the shell tests (sourced).  Sets tmp (removed at
+# exit), counts checks in n and failures in fail.
+#   ok / bad MESSAGE      count a passed / failed check
+#   expect NAME STATUS COMMAND...   run COMMAND (stdout in $tmp/out, stderr
+#                         in $tmp/err), check its exit status
+#   value FILE KEY        the second CSV field of the row whose first is KEY
+#   near A B TOL          |A - B| <= TOL;  close A B REL: |A - B| <= REL |B|
+#   finish                print "N passed, N failed" and exit accordingly
+: "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
+fail=0 n=0
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+ok() { n=$((n + 1)); }
+bad() { n=$((n + 1)); fail=$((fail + 1)); echo "FAIL: $*"; }
+expect() {
+    name=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then ok; else bad "$name: exit $rc, want $want: $(head -n 3 "$tmp/err")"; fi
+}
+value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
+close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(a != "" && d <= r * m) }'; }
+finish() {
+    echo "$((n - fail)) passed, $fail failed"
+    [ "$fail" -eq 0 ]
+    exit $?
+}
