@@ -394,6 +394,18 @@ fail:
 
 /* ---- per-frequency precomputation (fast path) --------------------------- */
 
+/* e^T v for an element's e = e_a - e_b (e_a for ground or a mass). */
+static cplx e_dot(const element_t *el, const gsl_vector_complex *v)
+{
+    gsl_complex va = gsl_vector_complex_get(v, el->a);
+    cplx s = GSL_REAL(va) + I * GSL_IMAG(va);
+    if (el->b != WC_GROUND) {
+        gsl_complex vb = gsl_vector_complex_get(v, el->b);
+        s -= GSL_REAL(vb) + I * GSL_IMAG(vb);
+    }
+    return s;
+}
+
 static int precompute(wc_sweep_t *sw)
 {
     size_t n = sw->model->n_mass, nf = sw->grid.n, r = sw->nel, nr = sw->nrows;
@@ -425,13 +437,7 @@ static int precompute(wc_sweep_t *sw)
         }
         for (size_t j = 0; j < r; j++) {
             const element_t *el = &sw->el[j];
-            gsl_complex ya = gsl_vector_complex_get(Y, el->a);
-            cplx w = GSL_REAL(ya) + I * GSL_IMAG(ya);
-            if (el->b != WC_GROUND) {
-                gsl_complex yb = gsl_vector_complex_get(Y, el->b);
-                w -= GSL_REAL(yb) + I * GSL_IMAG(yb);
-            }
-            sw->W[k * r + j] = w;
+            sw->W[k * r + j] = e_dot(el, Y);
             gsl_vector_complex_set_zero(e);
             gsl_vector_complex_set(e, el->a, GSL_COMPLEX_ONE);
             if (el->b != WC_GROUND)
@@ -442,16 +448,8 @@ static int precompute(wc_sweep_t *sw)
                 gsl_complex x = gsl_vector_complex_get(u, sw->row_mass[q]);
                 sw->U[(k * nr + q) * r + j] = GSL_REAL(x) + I * GSL_IMAG(x);
             }
-            for (size_t i = 0; i < r; i++) { /* S[i][j] = e_i^T u_j */
-                const element_t *ei = &sw->el[i];
-                gsl_complex xa = gsl_vector_complex_get(u, ei->a);
-                cplx s = GSL_REAL(xa) + I * GSL_IMAG(xa);
-                if (ei->b != WC_GROUND) {
-                    gsl_complex xb = gsl_vector_complex_get(u, ei->b);
-                    s -= GSL_REAL(xb) + I * GSL_IMAG(xb);
-                }
-                sw->S[(k * r + i) * r + j] = s;
-            }
+            for (size_t i = 0; i < r; i++) /* S[i][j] = e_i^T u_j */
+                sw->S[(k * r + i) * r + j] = e_dot(&sw->el[i], u);
         }
     }
     if (r == 1 && sw->nseries == 1) {
