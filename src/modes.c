@@ -74,8 +74,10 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
 {
     size_t n = w->n;
     int status;
-    gsl_matrix_memcpy(w->A, sys->K);
-    gsl_matrix_memcpy(w->B, sys->M);
+    if ((status = gsl_matrix_memcpy(w->A, sys->K)) ||
+        (status = gsl_matrix_memcpy(w->B, sys->M)))
+        return wc_error(WC_EFAIL, "mode workspace does not fit the system: %s",
+                        gsl_strerror(status));
     status = gsl_eigen_gensymmv(w->A, w->B, w->freq_hz, w->U, w->gw);
     if (status)
         return wc_error(WC_EFAIL, "undamped eigenproblem failed: %s",
@@ -153,11 +155,12 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
     gsl_complex xk = gsl_vector_complex_get(&top.vector, k);
     if (gsl_complex_abs(xk) == 0)
         return wc_error(WC_EFAIL, "complex mode %zu has a zero shape", j + 1);
-    gsl_vector_complex_memcpy(&x.vector, &top.vector);
-    gsl_vector_complex_scale(&x.vector, gsl_complex_inverse(xk));
+    if ((status = gsl_vector_complex_memcpy(&x.vector, &top.vector)) ||
+        (status = gsl_vector_complex_scale(&x.vector, gsl_complex_inverse(xk))) ||
+        (status = gsl_vector_complex_memcpy(&top.vector, &x.vector))) /* best so far */
+        return wc_error(WC_EFAIL, "complex mode refinement: %s", gsl_strerror(status));
     double best = qep_residual(w, sys, l, 0);
     best_l = l;
-    gsl_vector_complex_memcpy(&top.vector, &x.vector); /* best so far */
     for (int it = 0; it < 4 && best > 0; it++) {
         qep_residual(w, sys, l, 1);
         for (size_t r = 0; r < n; r++) { /* column n: Q'(l) x = (2 l M + C) x */
@@ -193,7 +196,9 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
             break;
         best = res;
         best_l = l;
-        gsl_vector_complex_memcpy(&top.vector, &x.vector);
+        if ((status = gsl_vector_complex_memcpy(&top.vector, &x.vector)))
+            return wc_error(WC_EFAIL, "complex mode refinement: %s",
+                            gsl_strerror(status));
     }
     gsl_vector_complex_set(w->lambda, j, best_l);
     for (size_t i = 0; i < n; i++)

@@ -284,10 +284,15 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
             un[1] = wc_input_value(in, t1 - delay) - u[1];
             gsl_vector_view uv = gsl_vector_view_array(u, m);
             gsl_vector_view dv = gsl_vector_view_array(un, m);
-            gsl_blas_dgemv(CblasNoTrans, 1.0, &Phi.matrix, s, 0.0, s2);
-            gsl_blas_dgemv(CblasNoTrans, 1.0, &G1.matrix, &uv.vector, 1.0, s2);
-            gsl_blas_dgemv(CblasNoTrans, 1.0, &G2.matrix, &dv.vector, 1.0, s2);
-            gsl_vector_memcpy(s, s2);
+            if ((status = gsl_blas_dgemv(CblasNoTrans, 1.0, &Phi.matrix, s, 0.0, s2)) ||
+                (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G1.matrix, &uv.vector,
+                                         1.0, s2)) ||
+                (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G2.matrix, &dv.vector,
+                                         1.0, s2)) ||
+                (status = gsl_vector_memcpy(s, s2))) {
+                status = wc_error(WC_EFAIL, "time step failed: %s", gsl_strerror(status));
+                goto cleanup;
+            }
         }
     }
 cleanup:
