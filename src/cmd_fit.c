@@ -228,12 +228,18 @@ static void report_table(FILE *fp, const report_t *R)
         if (hits) {
             fprintf(fp, "parameters that reach it, each added to the fitted "
                         "ones within 1/10..10x its value:\n");
-            for (size_t i = 0; i < R->nreach; i++)
-                if (R->reach[i].matched)
-                    fprintf(fp, "  %-22s %.6g (model: %.6g), peak %.4g at %.4g Hz\n",
-                            R->reach[i].path, R->reach[i].value,
-                            R->reach[i].start, R->reach[i].peak,
-                            R->reach[i].peak_f);
+            for (size_t i = 0; i < R->nreach; i++) {
+                if (!R->reach[i].matched)
+                    continue;
+                fprintf(fp, "  %-22s %.6g (model: %.6g), peak %.4g at %.4g Hz\n",
+                        R->reach[i].path, R->reach[i].value, R->reach[i].start,
+                        R->reach[i].peak, R->reach[i].peak_f);
+                fprintf(fp, "  %-22s with", "");
+                for (size_t j = 0; j < res->np && j < WC_FIT_REACH_WITH; j++)
+                    fprintf(fp, "%s %s = %.6g", j ? "," : "", res->param[j].path,
+                            R->reach[i].with[j]);
+                fprintf(fp, " (one solution of several)\n");
+            }
         } else {
             fprintf(fp, "no other single parameter, added within 1/10..10x "
                         "its value, reaches it (%zu tried)\n",
@@ -379,7 +385,14 @@ static void report_json(FILE *fp, const report_t *R)
                     json_str(fp, R->reach[i].path);
                     fprintf(fp, ", \"value\": ");
                     json_num(fp, R->reach[i].value);
-                    fprintf(fp, "}");
+                    fprintf(fp, ", \"with\": {");
+                    for (size_t j = 0; j < res->np && j < WC_FIT_REACH_WITH; j++) {
+                        fprintf(fp, "%s", j ? ", " : "");
+                        json_str(fp, res->param[j].path);
+                        fprintf(fp, ": ");
+                        json_num(fp, R->reach[i].with[j]);
+                    }
+                    fprintf(fp, "}}");
                     first = 0;
                 }
             fprintf(fp, "],\n");

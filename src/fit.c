@@ -892,6 +892,8 @@ static void *screen_worker(void *arg)
             st = wc_fit_run(fit, &res);
         if (!st) {
             r->value = res.param[S->np].value;
+            for (size_t j = 0; j < S->np && j < WC_FIT_REACH_WITH; j++)
+                r->with[j] = res.param[j].value;
             r->peak_f = res.peak_f_after;
             r->peak = res.peak_after;
             r->matched = res.peak_matched;

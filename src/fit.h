@@ -104,10 +104,14 @@ void wc_fit_result_free(wc_fit_result_t *res);
 #define WC_FIT_SCREEN_THREADS 16
 
 /* One candidate of the reachability screen. */
+#define WC_FIT_REACH_WITH 8 /* fitted values reported with a candidate */
+
 typedef struct {
     char path[160];  /* the parameter added to the fitted ones */
     double start;    /* its value in the model */
     double value;    /* its value at the end of the fit */
+    double with[WC_FIT_REACH_WITH]; /* the fitted parameters' values then
+                                       (the first WC_FIT_REACH_WITH) */
     double peak_f;   /* Hz: model peak at the end */
     double peak;
     int matched;     /* the measured peak was reached (0.5 %) */
