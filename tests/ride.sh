@@ -34,6 +34,12 @@ expect "seat no input" 2 "$WCFIT" seat "$model"
 expect "seat no speed" 2 "$WCFIT" seat "$model" --road C
 expect "seat bad road" 2 "$WCFIT" seat "$model" --road Z --speed 1
 expect "seat bad psd" 2 "$WCFIT" seat "$model" --psd "$top_srcdir/params/foam.yaml"
+expect "seat wheelbase without speed" 2 "$WCFIT" seat "$model" --psd "$tmp/psd.csv" --wheelbase 0.5
+grep -q -- '--wheelbase needs --speed' "$tmp/err" && ok || bad "wheelbase message: $(cat "$tmp/err")"
+sed 's/# quantity: displacement/# quantity: velocity/' "$tmp/psd.csv" >"$tmp/psd_bad.csv"
+expect "seat bad quantity" 2 "$WCFIT" seat "$model" --psd "$tmp/psd_bad.csv"
+grep -q '# quantity: must be acceleration or displacement' "$tmp/err" && ok || bad "quantity message: $(cat "$tmp/err")"
+expect "seat unknown weighting" 2 "$WCFIT" seat "$model" --road C --speed 1 --weighting Wz
 expect "seat body mass" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --set occupant.body_mass=110
 
 # transient: a kerb drop settles at the drop; summary; bump
@@ -46,6 +52,7 @@ head -n 1 "$tmp/out" | grep -q '^mass,peak_acc_ms2,at_s,peak_disp_m,disp_at_s$' 
 [ "$(wc -l <"$tmp/out")" -eq 12 ] && ok || bad "summary rows"
 printf 'time_s,displacement_m\n0,0\n0.05,0.01\n0.1,0\n' >"$tmp/profile.csv"
 expect "transient file" 0 "$WCFIT" transient "$model" --input "file:$tmp/profile.csv" --duration 1
+expect "transient wheelbase without speed" 2 "$WCFIT" transient "$model" --input step:0.01 --duration 1 --wheelbase 0.5
 expect "transient bad input" 2 "$WCFIT" transient "$model" --input bump:1 --duration 1
 expect "transient no duration" 2 "$WCFIT" transient "$model" --input step:0.01
 expect "transient bad dt" 2 "$WCFIT" transient "$model" --input step:0.01 --duration 1 --dt 0
