@@ -34,16 +34,10 @@ static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
         *name = model->obs[0].name;
         return WC_OK;
     }
-    size_t i = wc_model_find_observable(model, want);
+    size_t i = wc_model_find_series(model, want);
     if (i != WC_NONE) {
-        *series = model->n_mass + i;
-        *name = model->obs[i].name;
-        return WC_OK;
-    }
-    i = wc_model_find_mass(model, want);
-    if (i < model->n_mass) {
         *series = i;
-        *name = model->mass[i].name;
+        *name = wc_model_series_name(model, i);
         return WC_OK;
     }
     char known[512] = "";

@@ -32,16 +32,11 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
                         size_t *series, size_t *ns)
 {
     if (cli->observable) {
-        size_t i = wc_model_find_observable(m, cli->observable);
-        if (i != WC_NONE) {
-            series[0] = m->n_mass + i;
-        } else if ((i = wc_model_find_mass(m, cli->observable)) < m->n_mass) {
-            series[0] = i;
-        } else {
+        series[0] = wc_model_find_series(m, cli->observable);
+        if (series[0] == WC_NONE)
             return wc_error(WC_EINPUT,
                             "--observable: unknown observable or mass '%.64s'",
                             cli->observable);
-        }
         *ns = 1;
         return WC_OK;
     }
@@ -159,9 +154,7 @@ int wc_cmd_sweep(int argc, char **argv)
         fprintf(o.fp, ",%.*s", (int) (eq - cli.vary[a]), cli.vary[a]);
     }
     for (size_t s = 0; s < ns; s++) {
-        const char *name = series[s] < model->n_mass
-                               ? model->mass[series[s]].name
-                               : model->obs[series[s] - model->n_mass].name;
+        const char *name = wc_model_series_name(model, series[s]);
         fprintf(o.fp, ",%s_peak,%s_freq_hz,%s_phase_deg", name, name, name);
     }
     fputs(",f1_hz\n", o.fp);

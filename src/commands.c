@@ -311,8 +311,7 @@ static int series_headers(const wc_model_t *model, char ***out, size_t *ncol)
         return wc_error(WC_EFAIL, "out of memory");
     h[0] = strdup("freq_hz");
     for (size_t s = 0; s < ns; s++) {
-        const char *name = s < model->n_mass ? model->mass[s].name
-                                             : model->obs[s - model->n_mass].name;
+        const char *name = wc_model_series_name(model, s);
         size_t len = strlen(name) + 16;
         h[1 + 2 * s] = malloc(len);
         h[2 + 2 * s] = malloc(len);
@@ -413,8 +412,7 @@ int wc_cmd_peaks(int argc, char **argv)
     wc_csv_t w;
     wc_csv_begin(&w, s.out.fp, s.cli.format, 5, hdr);
     for (size_t j = 0; j < ns; j++) {
-        wc_csv_str(&w, j < s.model->n_mass ? s.model->mass[j].name
-                                           : s.model->obs[j - s.model->n_mass].name);
+        wc_csv_str(&w, wc_model_series_name(s.model, j));
         wc_csv_num(&w, pk[j].peak);
         wc_csv_num(&w, pk[j].freq_hz);
         wc_csv_num(&w, pk[j].phase_deg);

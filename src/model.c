@@ -822,6 +822,21 @@ size_t wc_model_find_observable(const wc_model_t *model, const char *name)
     return WC_NONE;
 }
 
+size_t wc_model_find_series(const wc_model_t *model, const char *name)
+{
+    size_t i = wc_model_find_observable(model, name);
+    if (i != WC_NONE)
+        return model->n_mass + i;
+    i = wc_model_find_mass(model, name);
+    return i < model->n_mass ? i : WC_NONE;
+}
+
+const char *wc_model_series_name(const wc_model_t *model, size_t s)
+{
+    return s < model->n_mass ? model->mass[s].name
+                             : model->obs[s - model->n_mass].name;
+}
+
 int wc_model_param_ref(wc_model_t *model, const char *path,
                        wc_param_ref_t *ref)
 {

@@ -21,12 +21,9 @@ typedef struct {
 
 static size_t series_index(const wc_model_t *m, const char *name)
 {
-    size_t i = wc_model_find_mass(m, name);
-    if (i < m->n_mass)
-        return i;
-    i = wc_model_find_observable(m, name);
+    size_t i = wc_model_find_series(m, name);
     ck_assert_msg(i != WC_NONE, "unknown series '%s'", name);
-    return m->n_mass + i;
+    return i;
 }
 
 /* series,peak,peak_tol,freq_hz,freq_tol,where (peak may be empty) */
