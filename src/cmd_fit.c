@@ -436,8 +436,8 @@ int wc_cmd_fit(int argc, char **argv)
     wc_fit_reach_t *reach = NULL;
     size_t nreach = 0, series = 0;
     const char *series_name = NULL;
-    wc_output_t out;
-    int out_open = 0, have_res = 0, screened = 0;
+    wc_output_t out = {NULL, NULL, NULL};
+    int have_res = 0, screened = 0;
     memset(&res, 0, sizeof res);
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
@@ -489,7 +489,6 @@ int wc_cmd_fit(int argc, char **argv)
     }
     if ((status = wc_output_open(&out, cli.output)))
         goto cleanup;
-    out_open = 1;
     report_t R = {&cli, data, series_name, &res, reach, nreach, screened};
     if (cli.format == WC_FORMAT_CSV)
         report_csv(out.fp, &R);
@@ -504,12 +503,8 @@ int wc_cmd_fit(int argc, char **argv)
     if (!res.converged && data->kind != WC_DATA_PEAK)
         status = wc_error(WC_EFAIL, "the fit did not converge (%s)", res.stop);
 cleanup:
-    if (out_open) {
-        int st = wc_output_close(&out, status == WC_OK ||
-                                           (have_res && status == WC_EFAIL));
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&out, status,
+                           status == WC_OK || (have_res && status == WC_EFAIL));
     free(reach);
     wc_fit_result_free(&res);
     wc_fit_free(fit);

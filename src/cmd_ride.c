@@ -31,8 +31,7 @@ static int pick_weighting(const char *name, const wc_weighting_t **w)
 int wc_cmd_weighting(int argc, char **argv)
 {
     wc_cli_t cli;
-    wc_output_t o;
-    int out_open = 0;
+    wc_output_t o = {NULL, NULL, NULL};
     const wc_weighting_t *w = NULL;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
@@ -60,7 +59,6 @@ int wc_cmd_weighting(int argc, char **argv)
     }
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
-    out_open = 1;
     static const char *const hdr[] = {"freq_hz", "weight"};
     wc_csv_t t;
     wc_csv_begin(&t, o.fp, cli.format, 2, hdr);
@@ -81,11 +79,7 @@ int wc_cmd_weighting(int argc, char **argv)
     }
     free(list);
 cleanup:
-    if (out_open) {
-        int st = wc_output_close(&o, status == WC_OK);
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&o, status, status == WC_OK);
     wc_cli_free(&cli);
     return status;
 }
@@ -114,8 +108,8 @@ int wc_cmd_seat(int argc, char **argv)
     wc_system_t *sys = NULL;
     wc_spectrum_t spec = {0, NULL, NULL};
     wc_ride_t ride;
-    wc_output_t o;
-    int out_open = 0, have_ride = 0;
+    wc_output_t o = {NULL, NULL, NULL};
+    int have_ride = 0;
     const wc_weighting_t *w = NULL;
     size_t seat = 0, frame = 0;
     memset(&ride, 0, sizeof ride);
@@ -170,7 +164,6 @@ int wc_cmd_seat(int argc, char **argv)
     have_ride = 1;
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
-    out_open = 1;
     static const char *const hdr[] = {"quantity", "value"};
     wc_csv_t t;
     wc_csv_begin(&t, o.fp, cli.format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
@@ -203,11 +196,7 @@ int wc_cmd_seat(int argc, char **argv)
     }
 #undef ROW
 cleanup:
-    if (out_open) {
-        int st = wc_output_close(&o, status == WC_OK);
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&o, status, status == WC_OK);
     if (have_ride)
         wc_ride_free(&ride);
     wc_spectrum_free(&spec);
@@ -224,8 +213,8 @@ int wc_cmd_transient(int argc, char **argv)
     wc_system_t *sys = NULL;
     wc_input_t in;
     double *disp = NULL, *acc = NULL;
-    wc_output_t o;
-    int out_open = 0, have_in = 0;
+    wc_output_t o = {NULL, NULL, NULL};
+    int have_in = 0;
     memset(&in, 0, sizeof in);
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
@@ -269,7 +258,6 @@ int wc_cmd_transient(int argc, char **argv)
         goto cleanup;
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
-    out_open = 1;
     if (cli.summary) {
         static const char *const hdr[] = {"mass", "peak_acc_ms2", "at_s",
                                           "peak_disp_m", "disp_at_s"};
@@ -304,11 +292,7 @@ int wc_cmd_transient(int argc, char **argv)
         }
     }
 cleanup:
-    if (out_open) {
-        int st = wc_output_close(&o, status == WC_OK);
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&o, status, status == WC_OK);
     free(disp);
     free(acc);
     if (have_in)

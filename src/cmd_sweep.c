@@ -58,8 +58,8 @@ int wc_cmd_sweep(int argc, char **argv)
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
     size_t series[64], ns = 0, naxes = 0;
-    wc_output_t o;
-    int out_open = 0, failed = 0;
+    wc_output_t o = {NULL, NULL, NULL};
+    int failed = 0;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
                                   WC_OPT_RANGE | WC_OPT_METHOD | WC_OPT_SWEEP,
@@ -146,7 +146,6 @@ int wc_cmd_sweep(int argc, char **argv)
     } else if ((status = wc_output_open(&o, cli.output))) {
         goto cleanup;
     }
-    out_open = 1;
     /* header */
     fputs("point", o.fp);
     for (size_t a = 0; a < cli.nvary; a++) {
@@ -168,12 +167,8 @@ int wc_cmd_sweep(int argc, char **argv)
         fputc('\n', o.fp);
     }
 cleanup:
-    if (out_open) {
-        /* a failed sweep still commits the rows it kept (to FILE.partial) */
-        int st = wc_output_close(&o, status == WC_OK || failed);
-        if (!status)
-            status = st;
-    }
+    /* a failed sweep still commits the rows it kept (to FILE.partial) */
+    status = wc_output_end(&o, status, status == WC_OK || failed);
     for (size_t a = 0; a < naxes; a++)
         free(axes[a].path);
     free(out);
@@ -204,8 +199,7 @@ int wc_cmd_merge(int argc, char **argv)
     char **bufs = NULL, *header = NULL;
     row_t *rows = NULL;
     size_t nrows = 0, cap = 0;
-    wc_output_t o;
-    int out_open = 0;
+    wc_output_t o = {NULL, NULL, NULL};
     int status = wc_cli_parse(&cli, argc, argv, WC_OPT_OUTPUT, WC_FORMAT_CSV);
     if (status)
         goto cleanup;
@@ -283,16 +277,11 @@ int wc_cmd_merge(int argc, char **argv)
     }
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
-    out_open = 1;
     fprintf(o.fp, "%s\n", header);
     for (size_t i = 0; i < nrows; i++)
         fprintf(o.fp, "%s\n", rows[i].line);
 cleanup:
-    if (out_open) {
-        int st = wc_output_close(&o, status == WC_OK);
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&o, status, status == WC_OK);
     for (size_t f = 0; bufs && f < cli.npos; f++)
         free(bufs[f]);
     free(bufs);

@@ -177,7 +177,6 @@ typedef struct {
     wc_model_t *model;
     wc_system_t *sys;
     wc_output_t out;
-    int out_open;
 } session_t;
 
 /* Parses options, loads the model and opens the output. A status of -1
@@ -202,7 +201,6 @@ static int session_open(session_t *s, int argc, char **argv, unsigned accept,
         return status;
     if ((status = wc_output_open(&s->out, s->cli.output)))
         return status;
-    s->out_open = 1;
     return WC_OK;
 }
 
@@ -210,11 +208,7 @@ static int session_close(session_t *s, int status)
 {
     if (status == -1)
         status = WC_OK;
-    if (s->out_open) {
-        int st = wc_output_close(&s->out, status == WC_OK);
-        if (!status)
-            status = st;
-    }
+    status = wc_output_end(&s->out, status, status == WC_OK);
     wc_system_free(s->sys);
     wc_model_free(s->model);
     wc_cli_free(&s->cli);

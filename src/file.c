@@ -101,6 +101,7 @@ int wc_output_open(wc_output_t *out, const char *path)
         free(out->path);
         free(out->tmp);
         out->path = out->tmp = NULL;
+        out->fp = NULL;
         return wc_error(WC_EFAIL, "out of memory");
     }
     sprintf(out->tmp, "%s.tmp.XXXXXX", path);
@@ -129,6 +130,7 @@ int wc_output_close(wc_output_t *out, int ok)
         if (fflush(stdout) != 0 || ferror(stdout))
             status = wc_error(WC_EFAIL, "write error on standard output: %s",
                               strerror(errno));
+        out->fp = NULL;
         return status;
     }
     if (ok && (fflush(out->fp) != 0 || ferror(out->fp) ||
@@ -149,4 +151,12 @@ int wc_output_close(wc_output_t *out, int ok)
     out->fp = NULL;
     out->path = out->tmp = NULL;
     return status;
+}
+
+int wc_output_end(wc_output_t *out, int status, int commit)
+{
+    if (!out->fp)
+        return status;
+    int st = wc_output_close(out, commit);
+    return status ? status : st;
 }

@@ -23,7 +23,7 @@ typedef struct {
  * or WC_EFAIL (no memory). */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 
-/* Opens an output for path (one at a time per process: a SIGINT, SIGTERM
+/* Opens an output for path (on failure out->fp is NULL; one at a time per process: a SIGINT, SIGTERM
  * or SIGHUP while it is open removes its temporary file before the process
  * dies). Returns WC_OK or WC_EFAIL (message names path). */
 int wc_output_open(wc_output_t *out, const char *path);
@@ -32,5 +32,10 @@ int wc_output_open(wc_output_t *out, const char *path);
  * the target; otherwise removes it.  Returns WC_OK or WC_EFAIL (write or
  * rename failed; the target is then untouched). */
 int wc_output_close(wc_output_t *out, int ok);
+
+/* Closes out if it is open (fp not NULL; a zeroed wc_output_t is not),
+ * committing it when commit is set, and returns status, or the close's
+ * status when status is WC_OK. For a command's clean-up. */
+int wc_output_end(wc_output_t *out, int status, int commit);
 
 #endif
