@@ -345,6 +345,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         return wc_error(WC_EINPUT, "--log needs --points");
     if (cli->lhs && cli->random)
         return wc_error(WC_EINPUT, "--lhs and --random cannot both be given");
+    if (cli->wheelbase > 0 && !(cli->speed > 0))
+        return wc_error(WC_EINPUT, "--wheelbase needs --speed V (m/s)");
     return WC_OK;
 }
 

@@ -137,10 +137,6 @@ int wc_cmd_seat(int argc, char **argv)
         status = wc_error(WC_EINPUT, "seat: --road needs --speed V (m/s)");
         goto cleanup;
     }
-    if (cli.wheelbase > 0 && !(cli.speed > 0)) {
-        status = wc_error(WC_EINPUT, "seat: --wheelbase needs --speed V (m/s)");
-        goto cleanup;
-    }
     double fmin = cli.have_fmin ? cli.fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
     double fmax = cli.have_fmax ? cli.fmax : 80;
     size_t npts = cli.have_points ? cli.points : 4000;
@@ -228,10 +224,6 @@ int wc_cmd_transient(int argc, char **argv)
     if (cli.npos != 1 || !cli.input || !(cli.duration > 0)) {
         status = wc_error(WC_EINPUT, "transient: expected MODEL --input SPEC "
                           "--duration T (see wcfit transient --help)");
-        goto cleanup;
-    }
-    if (cli.wheelbase > 0 && !(cli.speed > 0)) {
-        status = wc_error(WC_EINPUT, "transient: --wheelbase needs --speed V (m/s)");
         goto cleanup;
     }
     if ((status = wc_input_parse(cli.input, &in)))
