@@ -407,10 +407,10 @@ static void report_json(FILE *fp, const report_t *R)
     fprintf(fp, "\n}\n");
 }
 
+/* Writes the fitted model to out (opened before the fit) and closes it. */
 static int write_model(const wc_cli_t *cli, const wc_model_t *model,
-                       const wc_fit_result_t *res)
+                       const wc_fit_result_t *res, wc_output_t *out)
 {
-    wc_output_t out;
     char comment[1024];
     int n = snprintf(comment, sizeof comment,
                      "written by wcfit fit from %s and %s\nfitted:",
@@ -418,11 +418,8 @@ static int write_model(const wc_cli_t *cli, const wc_model_t *model,
     for (size_t j = 0; j < res->np && n > 0 && (size_t) n < sizeof comment; j++)
         n += snprintf(comment + n, sizeof comment - (size_t) n, " %s = %.10g",
                       res->param[j].path, res->param[j].value);
-    int status = wc_output_open(&out, cli->write_model);
-    if (status)
-        return status;
-    status = wc_model_write(model, out.fp, comment);
-    int st = wc_output_close(&out, status == WC_OK);
+    int status = wc_model_write(model, out->fp, comment);
+    int st = wc_output_close(out, status == WC_OK);
     return status ? status : st;
 }
 
@@ -436,7 +433,8 @@ int wc_cmd_fit(int argc, char **argv)
     wc_fit_reach_t *reach = NULL;
     size_t nreach = 0, series = 0;
     const char *series_name = NULL;
-    wc_output_t out = {NULL, NULL, NULL};
+    wc_output_t out = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
     memset(&res, 0, sizeof res);
     int status = wc_cli_parse(&cli, argc, argv,
@@ -459,6 +457,10 @@ int wc_cmd_fit(int argc, char **argv)
     if ((status = wc_cli_model(&cli, &model)) ||
         (status = wc_data_load(cli.pos[1], &data)) ||
         (status = pick_series(&cli, model, data, &series, &series_name)))
+        goto cleanup;
+    /* outputs are checked and created before the fit runs */
+    if ((status = wc_output_open(&out, cli.output)) ||
+        (cli.write_model && (status = wc_output_open(&mout, cli.write_model))))
         goto cleanup;
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
@@ -487,8 +489,6 @@ int wc_cmd_fit(int argc, char **argv)
             wc_model_set(model, res.param[j].path, res.param[j].value);
         screened = 1;
     }
-    if ((status = wc_output_open(&out, cli.output)))
-        goto cleanup;
     report_t R = {&cli, data, series_name, &res, reach, nreach, screened};
     if (cli.format == WC_FORMAT_CSV)
         report_csv(out.fp, &R);
@@ -496,13 +496,14 @@ int wc_cmd_fit(int argc, char **argv)
         report_json(out.fp, &R);
     else
         report_table(out.fp, &R);
-    if (cli.write_model && (status = write_model(&cli, model, &res)))
+    if (cli.write_model && (status = write_model(&cli, model, &res, &mout)))
         goto cleanup;
     /* A peak the parameters cannot reach is a finding (exit 0); a curve fit
      * that did not converge is a numerical failure (exit 1). */
     if (!res.converged && data->kind != WC_DATA_PEAK)
         status = wc_error(WC_EFAIL, "the fit did not converge (%s)", res.stop);
 cleanup:
+    status = wc_output_end(&mout, status, 0); /* open only if not written */
     status = wc_output_end(&out, status,
                            status == WC_OK || (have_res && status == WC_EFAIL));
     free(reach);

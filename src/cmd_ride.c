@@ -31,7 +31,7 @@ static int pick_weighting(const char *name, const wc_weighting_t **w)
 int wc_cmd_weighting(int argc, char **argv)
 {
     wc_cli_t cli;
-    wc_output_t o = {NULL, NULL, NULL};
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     const wc_weighting_t *w = NULL;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
@@ -108,7 +108,7 @@ int wc_cmd_seat(int argc, char **argv)
     wc_system_t *sys = NULL;
     wc_spectrum_t spec = {0, NULL, NULL};
     wc_ride_t ride;
-    wc_output_t o = {NULL, NULL, NULL};
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int have_ride = 0;
     const wc_weighting_t *w = NULL;
     size_t seat = 0, frame = 0;
@@ -209,7 +209,7 @@ int wc_cmd_transient(int argc, char **argv)
     wc_system_t *sys = NULL;
     wc_input_t in;
     double *disp = NULL, *acc = NULL;
-    wc_output_t o = {NULL, NULL, NULL};
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int have_in = 0;
     memset(&in, 0, sizeof in);
     int status = wc_cli_parse(&cli, argc, argv,

@@ -58,7 +58,7 @@ int wc_cmd_sweep(int argc, char **argv)
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
     size_t series[64], ns = 0, naxes = 0;
-    wc_output_t o = {NULL, NULL, NULL};
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int failed = 0;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
@@ -121,6 +121,9 @@ int wc_cmd_sweep(int argc, char **argv)
         status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
         goto cleanup;
     }
+    /* the output is checked and created before the sweep runs */
+    if ((status = wc_output_open(&o, cli.output)))
+        goto cleanup;
     size_t done = 0;
     int bar = !cli.quiet && isatty(STDERR_FILENO);
     status = wc_sweep_run(sw, cli.sweep_direct ? WC_SWEEP_DIRECT : WC_SWEEP_FAST,
@@ -133,18 +136,18 @@ int wc_cmd_sweep(int argc, char **argv)
     if (failed) { /* keep what was computed: the points before the failure */
         char msg[1024];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
-        if (cli.output)
+        if (cli.output) { /* FILE stays as it was; FILE.partial gets them */
+            wc_output_close(&o, 0);
             snprintf(partial, sizeof partial, "%s.partial", cli.output);
-        int st = wc_output_open(&o, cli.output ? partial : NULL);
-        if (st) {
-            status = st;
-            goto cleanup;
+            int st = wc_output_open(&o, partial);
+            if (st) {
+                status = st;
+                goto cleanup;
+            }
         }
         wc_error(failed, "%s; the %zu points before it are in %s", msg, done,
                  cli.output ? partial : "the output");
         mine = done;
-    } else if ((status = wc_output_open(&o, cli.output))) {
-        goto cleanup;
     }
     /* header */
     fputs("point", o.fp);
@@ -199,7 +202,7 @@ int wc_cmd_merge(int argc, char **argv)
     char **bufs = NULL, *header = NULL;
     row_t *rows = NULL;
     size_t nrows = 0, cap = 0;
-    wc_output_t o = {NULL, NULL, NULL};
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int status = wc_cli_parse(&cli, argc, argv, WC_OPT_OUTPUT, WC_FORMAT_CSV);
     if (status)
         goto cleanup;

@@ -1,9 +1,13 @@
-/* output.c: write-to-temporary-then-rename outputs (see output.h). */
+/* file.c: whole-file input and safe outputs (see file.h): temporary file
+ * then rename(2) for regular targets, direct writes for devices and FIFOs,
+ * and a table of the files read and written so that no output replaces an
+ * input. */
 #include "file.h"
 
 #include <errno.h>
-#include <signal.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -11,12 +15,88 @@
 
 #include "error.h"
 
+/* ---- the files this process has read and is writing -------------------- */
+
+typedef struct {
+    wc_file_id_t id;   /* of the file, or of its directory when absent */
+    char *name;        /* as given; for an absent output, the base name too */
+    char *base;        /* absent output: its base name (else NULL) */
+    int used;
+} entry_t;
+
+static entry_t *inputs, *outputs;
+static size_t n_inputs, n_outputs, cap_inputs, cap_outputs;
+
+static wc_file_id_t id_of(const struct stat *st)
+{
+    wc_file_id_t id = {(unsigned long long) st->st_dev,
+                       (unsigned long long) st->st_ino};
+    return id;
+}
+
+static int same_id(wc_file_id_t a, wc_file_id_t b)
+{
+    return a.dev == b.dev && a.ino == b.ino;
+}
+
+/* Adds an entry to *tab; returns its index or -1 (no memory). */
+static int add_entry(entry_t **tab, size_t *n, size_t *cap, wc_file_id_t id,
+                     const char *name, const char *base)
+{
+    size_t i;
+    for (i = 0; i < *n; i++)
+        if (!(*tab)[i].used)
+            break;
+    if (i == *n) {
+        if (*n == *cap) {
+            size_t nc = *cap ? 2 * *cap : 16;
+            entry_t *t = realloc(*tab, nc * sizeof *t);
+            if (!t)
+                return -1;
+            *tab = t;
+            *cap = nc;
+        }
+        (*n)++;
+    }
+    entry_t *e = &(*tab)[i];
+    e->id = id;
+    e->name = strdup(name);
+    e->base = base ? strdup(base) : NULL;
+    e->used = 1;
+    if (!e->name || (base && !e->base)) {
+        free(e->name);
+        free(e->base);
+        e->used = 0;
+        return -1;
+    }
+    return (int) i;
+}
+
+static void drop_output(int slot)
+{
+    if (slot < 0 || (size_t) slot >= n_outputs)
+        return;
+    free(outputs[slot].name);
+    free(outputs[slot].base);
+    outputs[slot].name = outputs[slot].base = NULL;
+    outputs[slot].used = 0;
+}
+
+/* ---- input --------------------------------------------------------------- */
+
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
+{
+    return wc_file_read_id(path, max_bytes, buf, len, NULL);
+}
+
+int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
+                    size_t *len, wc_file_id_t *id)
 {
     wc_pos_t pos = {path, 0, 0};
     struct stat st;
     size_t n = 0;
-    int fd = open(path, O_RDONLY);
+    /* O_NONBLOCK: opening a FIFO must not wait for a writer */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
     *buf = NULL;
     *len = 0;
     if (fd < 0)
@@ -27,18 +107,27 @@ int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
         return wc_error_at(WC_EINPUT, &pos, "%s",
                            dir ? "is a directory" : "not a regular file");
     }
+    for (size_t i = 0; i < n_outputs; i++)
+        if (outputs[i].used && !outputs[i].base &&
+            same_id(outputs[i].id, id_of(&st))) {
+            close(fd);
+            return wc_error_at(WC_EINPUT, &pos, "is also the output %s",
+                               outputs[i].name);
+        }
     if ((unsigned long long) st.st_size > max_bytes) {
         close(fd);
         return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
     }
     char *b = malloc((size_t) st.st_size + 1);
-    if (!b) {
+    if (!b || add_entry(&inputs, &n_inputs, &cap_inputs, id_of(&st), path,
+                        NULL) < 0) {
+        free(b);
         close(fd);
         return wc_error(WC_EFAIL, "out of memory");
     }
     while (n < (size_t) st.st_size) {
         ssize_t r = read(fd, b + n, (size_t) st.st_size - n);
-        if (r < 0 && errno == EINTR)
+        if (r < 0 && (errno == EINTR || errno == EAGAIN))
             continue;
         if (r < 0) {
             int e = errno;
@@ -54,8 +143,12 @@ int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
     b[n] = '\0';
     *buf = b;
     *len = n;
+    if (id)
+        *id = id_of(&st);
     return WC_OK;
 }
+
+/* ---- output -------------------------------------------------------------- */
 
 /* The temporary file being written, removed if SIGINT, SIGTERM or SIGHUP
  * ends the process (Ctrl-C, scancel, parallel --halt): a killed run leaves
@@ -88,39 +181,186 @@ static void watch(char *tmp)
     }
 }
 
+/* dir of path joined with rel (rel itself when absolute), new string. */
+static char *join_dir(const char *path, const char *rel)
+{
+    const char *slash = strrchr(path, '/');
+    size_t dl = (rel[0] == '/' || !slash) ? 0 : (size_t) (slash - path) + 1;
+    char *out = malloc(dl + strlen(rel) + 1);
+    if (out) {
+        memcpy(out, path, dl);
+        strcpy(out + dl, rel);
+    }
+    return out;
+}
+
+/* Follows the symbolic links of a path whose final target does not exist
+ * (a dangling link, or no file at all), giving the name to create. */
+static char *final_name(const char *path)
+{
+    char *cur = strdup(path);
+    for (int hops = 0; cur && hops < 40; hops++) {
+        struct stat st;
+        char link[PATH_MAX];
+        if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode))
+            return cur;
+        ssize_t r = readlink(cur, link, sizeof link - 1);
+        if (r < 0)
+            return cur;
+        link[r] = '\0';
+        char *next = join_dir(cur, link);
+        free(cur);
+        cur = next;
+    }
+    return cur;
+}
+
+/* Identity of the directory holding name, and name's last component. */
+static int dir_id(const char *name, wc_file_id_t *id, const char **base)
+{
+    const char *slash = strrchr(name, '/');
+    struct stat st;
+    int r;
+    *base = slash ? slash + 1 : name;
+    if (!slash) {
+        r = stat(".", &st);
+    } else if (slash == name) {
+        r = stat("/", &st);
+    } else {
+        char *d = strndup(name, (size_t) (slash - name));
+        if (!d)
+            return -1;
+        r = stat(d, &st);
+        free(d);
+    }
+    if (r != 0)
+        return -1;
+    *id = id_of(&st);
+    return 0;
+}
+
+/* A path the user got wrong (no such directory, no permission) is an input
+ * error; anything else (no space, I/O) a failure. */
+static int create_status(int e)
+{
+    return (e == ENOENT || e == ENOTDIR || e == EACCES || e == EISDIR ||
+            e == EROFS || e == ENAMETOOLONG || e == ELOOP)
+               ? WC_EINPUT
+               : WC_EFAIL;
+}
+
+static void output_reset(wc_output_t *out)
+{
+    free(out->path);
+    free(out->target);
+    free(out->tmp);
+    out->path = out->target = out->tmp = NULL;
+    out->fp = NULL;
+    drop_output(out->slot);
+    out->slot = -1;
+}
+
+/* Checks the target against the inputs and the open outputs and records
+ * it. exists: st describes the target; else it is new in its directory. */
+static int claim(wc_output_t *out, int exists, const struct stat *st)
+{
+    wc_file_id_t id;
+    const char *base = NULL;
+    if (exists) {
+        id = id_of(st);
+        for (size_t i = 0; i < n_inputs; i++)
+            if (inputs[i].used && same_id(inputs[i].id, id))
+                return wc_error(WC_EINPUT,
+                                "%s: output would overwrite the input %s",
+                                out->path, inputs[i].name);
+    } else if (dir_id(out->target, &id, &base) != 0) {
+        return wc_error(create_status(errno), "%s: cannot create output: %s",
+                        out->path, strerror(errno));
+    }
+    for (size_t i = 0; i < n_outputs; i++) {
+        const entry_t *e = &outputs[i];
+        if (e->used && same_id(e->id, id) && !e->base == !base &&
+            (!base || strcmp(e->base, base) == 0))
+            return wc_error(WC_EINPUT, "%s: already an output (as %s)",
+                            out->path, e->name);
+    }
+    out->slot = add_entry(&outputs, &n_outputs, &cap_outputs, id, out->path, base);
+    if (out->slot < 0)
+        return wc_error(WC_EFAIL, "out of memory");
+    return WC_OK;
+}
+
 int wc_output_open(wc_output_t *out, const char *path)
 {
-    int fd;
+    struct stat st;
+    int status, fd = -1, exists;
+    memset(out, 0, sizeof *out);
+    out->slot = -1;
     out->fp = stdout;
-    out->path = out->tmp = NULL;
     if (!path || strcmp(path, "-") == 0)
         return WC_OK;
-    out->path = strdup(path);
-    out->tmp = malloc(strlen(path) + 16);
-    if (!out->path || !out->tmp) {
-        free(out->path);
-        free(out->tmp);
-        out->path = out->tmp = NULL;
-        out->fp = NULL;
+    out->fp = NULL;
+    exists = stat(path, &st) == 0;
+    int direct = (exists && !S_ISREG(st.st_mode)) ||
+                 strncmp(path, "/dev/", 5) == 0 || strncmp(path, "/proc/", 6) == 0;
+    if (exists && S_ISDIR(st.st_mode))
+        return wc_error(WC_EINPUT, "%s: is a directory", path);
+    if (!(out->path = strdup(path)))
         return wc_error(WC_EFAIL, "out of memory");
+    if (direct || exists)
+        out->target = direct ? strdup(path) : realpath(path, NULL);
+    else
+        out->target = final_name(path);
+    if (!out->target) {
+        status = wc_error(create_status(errno), "%s: cannot create output: %s", path,
+                          strerror(errno));
+        goto fail;
     }
-    sprintf(out->tmp, "%s.tmp.XXXXXX", path);
+    if ((status = claim(out, exists, &st)))
+        goto fail;
+    if (direct) {
+        fd = open(out->target, O_WRONLY | O_NOCTTY | (exists ? 0 : O_CREAT),
+                  0666);
+        if (fd < 0 || !(out->fp = fdopen(fd, "w"))) {
+            status = wc_error(create_status(errno),
+                              "%s: cannot open output: %s", path,
+                              strerror(errno));
+            if (fd >= 0)
+                close(fd);
+            goto fail;
+        }
+        return WC_OK;
+    }
+    out->tmp = malloc(strlen(out->target) + 16);
+    if (!out->tmp) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto fail;
+    }
+    sprintf(out->tmp, "%s.tmp.XXXXXX", out->target);
+    mode_t mode;
+    if (exists) {
+        mode = st.st_mode & 07777; /* a replaced file keeps its mode */
+    } else {
+        mode_t mask = umask(0);
+        umask(mask);
+        mode = 0666 & ~mask;
+    }
     fd = mkstemp(out->tmp);
-    if (fd < 0 || !(out->fp = fdopen(fd, "w"))) {
+    if (fd < 0 || fchmod(fd, mode) != 0 || !(out->fp = fdopen(fd, "w"))) {
         int e = errno;
         if (fd >= 0) {
             close(fd);
             unlink(out->tmp);
         }
-        free(out->path);
-        free(out->tmp);
-        out->path = out->tmp = NULL;
-        out->fp = NULL;
-        return wc_error(WC_EFAIL, "%s: cannot create output: %s", path,
-                        strerror(e));
+        status = wc_error(create_status(e), "%s: cannot create output: %s",
+                          path, strerror(e));
+        goto fail;
     }
     watch(out->tmp);
     return WC_OK;
+fail:
+    output_reset(out);
+    return status;
 }
 
 int wc_output_close(wc_output_t *out, int ok)
@@ -133,6 +373,17 @@ int wc_output_close(wc_output_t *out, int ok)
         out->fp = NULL;
         return status;
     }
+    if (!out->tmp) { /* written directly */
+        if (fflush(out->fp) != 0 || ferror(out->fp))
+            status = wc_error(WC_EFAIL, "%s: write failed: %s", out->path,
+                              strerror(errno));
+        if (fclose(out->fp) != 0 && !status)
+            status = wc_error(WC_EFAIL, "%s: write failed: %s", out->path,
+                              strerror(errno));
+        out->fp = NULL;
+        output_reset(out);
+        return status;
+    }
     if (ok && (fflush(out->fp) != 0 || ferror(out->fp) ||
                fsync(fileno(out->fp)) != 0))
         status = wc_error(WC_EFAIL, "%s: write failed: %s", out->path,
@@ -140,16 +391,14 @@ int wc_output_close(wc_output_t *out, int ok)
     if (fclose(out->fp) != 0 && ok && !status)
         status = wc_error(WC_EFAIL, "%s: write failed: %s", out->path,
                           strerror(errno));
-    if (ok && !status && rename(out->tmp, out->path) != 0)
+    if (ok && !status && rename(out->tmp, out->target) != 0)
         status = wc_error(WC_EFAIL, "%s: cannot rename output: %s", out->path,
                           strerror(errno));
     if (!ok || status)
         unlink(out->tmp);
     pending_tmp = NULL;
-    free(out->path);
-    free(out->tmp);
     out->fp = NULL;
-    out->path = out->tmp = NULL;
+    output_reset(out);
     return status;
 }
 

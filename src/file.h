@@ -1,36 +1,59 @@
-/* file.h: whole-file input and atomic output files.
+/* file.h: whole-file input and safe output files.
  *
- * Input: wc_file_read reads a regular file whole, refusing directories and
- * files over a size limit.  Output:  An output is written to a temporary file
- * in the target's directory and renamed over the target only on success, so
- * a failing or killed run never leaves a partial file or truncates an
- * existing one.  "-" or NULL means standard output. */
+ * Input: wc_file_read reads a regular file whole, without blocking on a
+ * FIFO or device ("not a regular file"), refusing directories and files
+ * over a size limit.  Every file read is remembered by device and inode.
+ *
+ * Output: a regular target (or a new one) is written to a temporary file
+ * beside it (beside the file a symbolic link points to: the link is kept)
+ * and renamed over it only on success, so a failing or killed run never
+ * leaves a partial file or truncates an existing one.  A replaced file keeps
+ * its permission bits; a new one gets 0666 & ~umask.  A non-regular target
+ * (a device, a FIFO, anything under /dev or /proc such as /dev/stdout) is
+ * written directly.  An output that is one of the inputs read so far (same
+ * device and inode, whatever the name), or that another open output already
+ * names, is refused before anything is written; so is an input read while
+ * it is an open output.  "-" or NULL means standard output. */
 #ifndef WC_FILE_H
 #define WC_FILE_H
 
 #include <stddef.h>
 #include <stdio.h>
 
+/* A file's identity: device and inode. */
+typedef struct {
+    unsigned long long dev, ino;
+} wc_file_id_t;
+
 typedef struct {
     FILE *fp;     /* where to write */
-    char *path;   /* target, owned (NULL for stdout) */
-    char *tmp;    /* temporary file, owned (NULL for stdout) */
+    char *path;   /* target as given, owned (NULL for stdout) */
+    char *target; /* file renamed over (symbolic links followed), owned */
+    char *tmp;    /* temporary file, owned (NULL when written directly) */
+    int slot;     /* entry in the open-output table, or -1 */
 } wc_output_t;
 
-/* Reads the regular file path (opened read-only) into a new NUL-terminated
- * buffer *buf of *len bytes (the caller frees it).  Returns WC_OK,
- * WC_EINPUT ("PATH: cannot open: ...", "is a directory", "larger than")
- * or WC_EFAIL (no memory). */
+/* Reads the regular file path (opened read-only, never blocking) into a
+ * new NUL-terminated buffer *buf of *len bytes (the caller frees it); id,
+ * if not NULL, gets its identity.  Returns WC_OK, WC_EINPUT ("PATH: cannot
+ * open: ...", "is a directory", "not a regular file", "larger than", "is
+ * also an output") or WC_EFAIL (no memory). */
+int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
+                    size_t *len, wc_file_id_t *id);
+
+/* wc_file_read_id without the identity. */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 
-/* Opens an output for path (on failure out->fp is NULL; one at a time per process: a SIGINT, SIGTERM
- * or SIGHUP while it is open removes its temporary file before the process
- * dies). Returns WC_OK or WC_EFAIL (message names path). */
+/* Opens an output for path (on failure out->fp is NULL).  One temporary
+ * file at a time per process is removed by SIGINT, SIGTERM or SIGHUP before
+ * the process dies.  Returns WC_OK, WC_EINPUT (path is an input or already
+ * an output: message names both) or WC_EFAIL (cannot create: message names
+ * path). */
 int wc_output_open(wc_output_t *out, const char *path);
 
 /* Finishes the output: when ok, flushes and renames the temporary file over
  * the target; otherwise removes it.  Returns WC_OK or WC_EFAIL (write or
- * rename failed; the target is then untouched). */
+ * rename failed, e.g. ENOSPC; a replaced target is then untouched). */
 int wc_output_close(wc_output_t *out, int ok);
 
 /* Closes out if it is open (fp not NULL; a zeroed wc_output_t is not),

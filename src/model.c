@@ -42,6 +42,15 @@ typedef struct {
     wc_pos_t ground_pos;
     int depth;
     int group;           /* the current file's group, or -1 */
+    /* every file loaded (by device and inode), where it was included
+       (line 0: the top file), and the chain of files being loaded */
+    struct {
+        wc_file_id_t id;
+        wc_pos_t where;
+    } loaded[WC_MODEL_MAX_FILES];
+    size_t n_loaded;
+    size_t chain[WC_MODEL_MAX_INCLUDE + 2]; /* indices into loaded */
+    size_t n_chain;
 } loader_t;
 
 typedef struct {
@@ -51,6 +60,7 @@ typedef struct {
 
 static int load_buffer(loader_t *L, const char *name, const char *text,
                        size_t len);
+static int parse_buffer(loader_t *L, doc_t *d, const char *text, size_t len);
 
 static wc_pos_t node_pos(const doc_t *d, const yaml_node_t *node)
 {
@@ -513,6 +523,46 @@ static char *join_relative(const char *base, const char *rel)
     return out;
 }
 
+/* Records file id (included at where) as loaded; a file on the chain is a
+ * cycle, a file loaded before is included twice: both are input errors. */
+static int enter_file(loader_t *L, wc_file_id_t id, const wc_pos_t *where,
+                      const char *name)
+{
+    for (size_t i = 0; i < L->n_loaded; i++) {
+        if (L->loaded[i].id.dev != id.dev || L->loaded[i].id.ino != id.ino)
+            continue;
+        for (size_t c = 0; c < L->n_chain; c++)
+            if (L->chain[c] == i) { /* a cycle: name its chain */
+                char chain[768] = "";
+                size_t len = 0;
+                for (size_t k = c; k < L->n_chain && len < sizeof chain; k++)
+                    len += (size_t) snprintf(chain + len, sizeof chain - len,
+                                             "%s -> ",
+                                             L->model->files[L->chain[k]]);
+                if (len < sizeof chain)
+                    snprintf(chain + len, sizeof chain - len, "%s", name);
+                return wc_error_at(WC_EINPUT, where, "include cycle: %s", chain);
+            }
+        const wc_pos_t *w = &L->loaded[i].where;
+        if (w->line == 0)
+            return wc_error_at(WC_EINPUT, where,
+                               "'%s' is the model file itself (a file is "
+                               "included once)",
+                               name);
+        return wc_error_at(WC_EINPUT, where,
+                           "'%s' is already included at %s:%lu:%lu (a file is "
+                           "included once)",
+                           name, w->file, w->line, w->col);
+    }
+    if (L->n_loaded == WC_MODEL_MAX_FILES)
+        return wc_error_at(WC_EINPUT, where, "more than %d model files",
+                           WC_MODEL_MAX_FILES);
+    L->loaded[L->n_loaded].id = id;
+    L->loaded[L->n_loaded].where = *where;
+    L->n_loaded++;
+    return WC_OK;
+}
+
 static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
 {
     const yaml_node_item_t *it, *end;
@@ -533,16 +583,16 @@ static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
         wc_pos_t fp = node_pos(d, fn);
         char *buf = NULL, *path;
         size_t len = 0;
+        wc_file_id_t id;
         if ((status = expect_type(d, fn, YAML_SCALAR_NODE, "an include")))
             return status;
         if (L->depth >= WC_MODEL_MAX_INCLUDE)
-            return wc_error_at(WC_EINPUT, &fp,
-                               "includes nested deeper than %d (a cycle?)",
+            return wc_error_at(WC_EINPUT, &fp, "includes nested deeper than %d",
                                WC_MODEL_MAX_INCLUDE);
         path = join_relative(d->file, scalar(fn));
         if (!path)
             return wc_error(WC_EFAIL, "out of memory");
-        status = wc_file_read(path, WC_MODEL_MAX_BYTES, &buf, &len);
+        status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id);
         if (status) {
             char where[512];
             snprintf(where, sizeof where, "%s:%lu:%lu: include", fp.file,
@@ -550,9 +600,11 @@ static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
             free(path);
             return wc_error_prefix(status, where);
         }
-        L->depth++;
-        status = load_buffer(L, path, buf, len);
-        L->depth--;
+        if (!(status = enter_file(L, id, &fp, path))) {
+            L->depth++;
+            status = load_buffer(L, path, buf, len);
+            L->depth--;
+        }
         free(path);
         free(buf);
         if (status)
@@ -612,13 +664,51 @@ static const char *intern_file(wc_model_t *M, const char *name)
 static int load_buffer(loader_t *L, const char *name, const char *text,
                        size_t len)
 {
-    yaml_parser_t parser;
-    yaml_document_t doc, extra;
     doc_t d;
     int status;
     d.file = intern_file(L->model, name);
     if (!d.file)
         return wc_error(WC_EFAIL, "out of memory");
+    /* the file just entered (the last loaded) is on the chain while its
+       includes load; a string without an identity has none */
+    size_t saved_chain = L->n_chain;
+    if (L->n_loaded > 0 && L->n_chain < sizeof L->chain / sizeof L->chain[0])
+        L->chain[L->n_chain++] = L->n_loaded - 1;
+    status = parse_buffer(L, &d, text, len);
+    L->n_chain = saved_chain;
+    return status;
+}
+
+/* Where the parser failed: libyaml's reader errors (bad UTF-8, control
+ * characters) give a byte offset, not a mark: count lines and characters
+ * up to it. */
+static wc_pos_t parser_pos(const yaml_parser_t *parser, const char *file,
+                           const char *text, size_t len)
+{
+    wc_pos_t pos = {file, (unsigned long) parser->problem_mark.line + 1,
+                    (unsigned long) parser->problem_mark.column + 1};
+    if (parser->error == YAML_READER_ERROR) {
+        size_t off = parser->problem_offset < len ? parser->problem_offset : len;
+        pos.line = pos.col = 1;
+        for (size_t i = 0; i < off; i++) {
+            unsigned char ch = (unsigned char) text[i];
+            if (ch == '\n') {
+                pos.line++;
+                pos.col = 1;
+            } else if ((ch & 0xC0) != 0x80) { /* not a continuation byte */
+                pos.col++;
+            }
+        }
+    }
+    return pos;
+}
+
+static int parse_buffer(loader_t *L, doc_t *dp, const char *text, size_t len)
+{
+    yaml_parser_t parser;
+    yaml_document_t doc, extra;
+    doc_t d = *dp;
+    int status;
     if (memchr(text, '\0', len)) {
         wc_pos_t pos = {d.file, 0, 0};
         return wc_error_at(WC_EINPUT, &pos, "binary data (NUL byte) in file");
@@ -627,8 +717,7 @@ static int load_buffer(loader_t *L, const char *name, const char *text,
         return wc_error(WC_EFAIL, "out of memory");
     yaml_parser_set_input_string(&parser, (const unsigned char *) text, len);
     if (!yaml_parser_load(&parser, &doc)) {
-        wc_pos_t pos = {d.file, (unsigned long) parser.problem_mark.line + 1,
-                        (unsigned long) parser.problem_mark.column + 1};
+        wc_pos_t pos = parser_pos(&parser, d.file, text, len);
         if (parser.context)
             status = wc_error_at(WC_EINPUT, &pos, "%s %s",
                                  parser.problem ? parser.problem : "syntax error",
@@ -644,8 +733,7 @@ static int load_buffer(loader_t *L, const char *name, const char *text,
     if (!status) {
         /* A second document in the stream is a mistake, not ignored. */
         if (!yaml_parser_load(&parser, &extra)) {
-            wc_pos_t pos = {d.file, (unsigned long) parser.problem_mark.line + 1,
-                            (unsigned long) parser.problem_mark.column + 1};
+            wc_pos_t pos = parser_pos(&parser, d.file, text, len);
             status = wc_error_at(WC_EINPUT, &pos, "%s",
                                  parser.problem ? parser.problem : "syntax error");
         } else {
@@ -739,45 +827,52 @@ static void loader_free(loader_t *L)
     free(L->obs_ends);
 }
 
+/* Loads text (the file name, with identity id when it is a file). */
 static int load(const char *name, const char *text, size_t len,
-                wc_model_t **out)
+                const wc_file_id_t *id, wc_model_t **out)
 {
-    loader_t L;
+    loader_t *L = calloc(1, sizeof *L);
     int status;
     *out = NULL;
-    memset(&L, 0, sizeof L);
-    L.model = calloc(1, sizeof *L.model);
-    if (!L.model)
+    if (!L || !(L->model = calloc(1, sizeof *L->model))) {
+        free(L);
         return wc_error(WC_EFAIL, "out of memory");
-    L.model->y0 = 1.0;
-    L.group = -1;
-    status = load_buffer(&L, name, text, len);
+    }
+    L->model->y0 = 1.0;
+    L->group = -1;
+    wc_pos_t top = {name, 0, 0};
+    status = id ? enter_file(L, *id, &top, name) : WC_OK;
     if (!status)
-        status = resolve(&L);
-    loader_free(&L);
+        status = load_buffer(L, name, text, len);
+    if (!status)
+        status = resolve(L);
+    loader_free(L);
     if (status) {
-        wc_model_free(L.model);
+        wc_model_free(L->model);
+        free(L);
         return status;
     }
-    *out = L.model;
+    *out = L->model;
+    free(L);
     return WC_OK;
 }
 
 int wc_model_load_string(const char *name, const char *text, size_t len,
                          wc_model_t **out)
 {
-    return load(name, text, len, out);
+    return load(name, text, len, NULL, out);
 }
 
 int wc_model_load(const char *path, wc_model_t **out)
 {
     char *buf = NULL;
     size_t len = 0;
+    wc_file_id_t id;
     int status;
     *out = NULL;
-    if ((status = wc_file_read(path, WC_MODEL_MAX_BYTES, &buf, &len)))
+    if ((status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id)))
         return status;
-    status = load(path, buf, len, out);
+    status = load(path, buf, len, &id, out);
     free(buf);
     return status;
 }

@@ -3,7 +3,10 @@
  *
  * model.c is the only file that sees libyaml.  A model file may include
  * others ("include: [a.yaml, ...]", paths relative to the including file);
- * masses and links are taken in include order, then the file's own.  Every
+ * masses and links are taken in include order, then the file's own.  A file
+ * (by device and inode, whatever its name) is loaded once: including it a
+ * second time is an error naming both places, an include cycle an error
+ * naming the chain; includes nest at most WC_MODEL_MAX_INCLUDE deep.  Every
  * numeric value has a path ("NAME.m", "NAME.k", "NAME.c",
  * "ground.amplitude") that wc_model_set() overrides. */
 #ifndef WC_MODEL_H
@@ -21,6 +24,7 @@
 #define WC_MODEL_MAX_LINKS 10000    /* more links than this: input error */
 #define WC_MODEL_MAX_BYTES (1 << 22)  /* largest model file read (4 MiB) */
 #define WC_MODEL_MAX_INCLUDE 16     /* deepest include nesting */
+#define WC_MODEL_MAX_FILES 256      /* most files in one model */
 
 typedef struct {
     char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */

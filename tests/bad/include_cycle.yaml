@@ -1,2 +1,2 @@
-# expect: 2:10: includes nested deeper than 16 (a cycle?)
+# expect: 2:10: include cycle: include_cycle.yaml -> include_cycle.yaml
 include: include_cycle.yaml
