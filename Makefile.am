@@ -52,13 +52,13 @@ tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'
 tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS)
 
-TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
+TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
-EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh \
+EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md .ci/run

@@ -368,12 +368,11 @@ int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
         return wc_error(WC_EINPUT, "missing MODEL file");
     if ((status = wc_model_load(cli->pos[0], out)))
         return status;
-    for (size_t i = 0; i < cli->nsets; i++)
-        if ((status = wc_model_assign(*out, cli->sets[i]))) {
-            wc_model_free(*out);
-            *out = NULL;
-            return status;
-        }
+    if ((status = wc_model_assign_all(*out, cli->sets, cli->nsets))) {
+        wc_model_free(*out);
+        *out = NULL;
+        return status;
+    }
     return WC_OK;
 }
 

@@ -15,8 +15,14 @@ typedef struct {
     unsigned long line;
     int header_seen, data_seen;
     int ncol;          /* columns per row, fixed by the header or first row */
-    int kind_seen, source_seen;
+    int kind_seen, source_seen, quantity_seen;
+    wc_data_format_t fmt;
 } parser_t;
+
+static const char *value_name(const parser_t *P)
+{
+    return P->fmt == WC_DATA_PSD ? "psd" : "transmissibility";
+}
 
 /* Input error at column col of the current line. */
 #define AT(P, col, ...)                                                        \
@@ -37,14 +43,22 @@ static char *trim(char *s)
 /* "# key: value" metadata; other comments are ignored. */
 static int comment(parser_t *P, char *text)
 {
-    static const char *const keys[] = {"observable", "source", "kind"};
+    static const char *const keys[] = {"observable", "source", "kind",
+                                       "quantity"};
     char *s = trim(text + 1);
-    for (size_t k = 0; k < 3; k++) {
+    for (size_t k = 0; k < 4; k++) {
         size_t kl = strlen(keys[k]);
         if (strncmp(s, keys[k], kl) != 0 || s[kl] != ':')
             continue;
         char *v = trim(s + kl + 1);
         size_t col = (size_t) (v - text) + 1;
+        int psd = P->fmt == WC_DATA_PSD;
+        if ((k == 0 || k == 2) && psd)
+            return AT(P, 1, "'# %s:' is for transmissibility data, not a PSD",
+                      keys[k]);
+        if (k == 3 && !psd)
+            return AT(P, 1, "'# quantity:' is for PSD files, not "
+                            "transmissibility data");
         if (k == 0) {
             if (P->d->observable)
                 return AT(P, 1, "# observable: given twice");
@@ -60,7 +74,7 @@ static int comment(parser_t *P, char *text)
             P->d->source = strdup(v);
             if (!P->d->source)
                 return wc_error(WC_EFAIL, "out of memory");
-        } else {
+        } else if (k == 2) {
             if (P->kind_seen++)
                 return AT(P, 1, "# kind: given twice");
             if (strcmp(v, "curve") == 0)
@@ -69,6 +83,15 @@ static int comment(parser_t *P, char *text)
                 P->d->kind = WC_DATA_PEAK;
             else
                 return AT(P, col, "unknown kind '%.64s' (expected curve or peak)",
+                          v);
+        } else {
+            if (P->quantity_seen++)
+                return AT(P, 1, "# quantity: given twice");
+            if (strcmp(v, "displacement") == 0)
+                P->d->displacement = 1;
+            else if (strcmp(v, "acceleration") != 0)
+                return AT(P, col, "unknown quantity '%.64s' (expected "
+                                  "acceleration or displacement)",
                           v);
         }
         return WC_OK;
@@ -101,12 +124,13 @@ static int split(char *line, char **field, size_t *col)
 
 static int header(parser_t *P, char **field, size_t *col, int nf)
 {
-    static const char *const names[] = {"freq_hz", "transmissibility", "sd"};
+    const char *const names[] = {"freq_hz", value_name(P), "sd"};
+    int maxc = P->fmt == WC_DATA_PSD ? 2 : 3;
     wc_pos_t pos = {P->d->file, P->line, 1};
-    if (nf < 2 || nf > 3)
+    if (nf < 2 || nf > maxc)
         return wc_error_at(WC_EINPUT, &pos,
-                           "expected header freq_hz,transmissibility[,sd], "
-                           "got %d%s columns",
+                           "expected header freq_hz,%s%s, got %d%s columns",
+                           value_name(P), maxc == 3 ? "[,sd]" : "",
                            nf > 4 ? 4 : nf, nf > 4 ? " or more" : "");
     for (int i = 0; i < nf; i++)
         if (strcmp(field[i], names[i]) != 0) {
@@ -126,12 +150,14 @@ static int row(parser_t *P, char **field, size_t *col, int nf)
     wc_data_t *d = P->d;
     double v[3];
     if (P->ncol == 0) {
-        if (nf < 2 || nf > 3) {
+        int maxc = P->fmt == WC_DATA_PSD ? 2 : 3;
+        if (nf < 2 || nf > maxc) {
             wc_pos_t pos = {d->file, P->line, 1};
             return wc_error_at(WC_EINPUT, &pos,
-                               "expected 2 or 3 columns "
-                               "(freq_hz,transmissibility[,sd]), got %d%s",
-                               nf > 4 ? 4 : nf, nf > 4 ? " or more" : "");
+                               "expected %s columns (freq_hz,%s%s), got %d%s",
+                               maxc == 3 ? "2 or 3" : "2", value_name(P),
+                               maxc == 3 ? "[,sd]" : "", nf > 4 ? 4 : nf,
+                               nf > 4 ? " or more" : "");
         }
         P->ncol = nf;
     }
@@ -150,7 +176,7 @@ static int row(parser_t *P, char **field, size_t *col, int nf)
     if (!(v[0] > 0))
         return AT(P, col[0], "frequency must be > 0, got '%.64s'", field[0]);
     if (!(v[1] >= 0))
-        return AT(P, col[1], "transmissibility must be >= 0, got '%.64s'",
+        return AT(P, col[1], "%s must be >= 0, got '%.64s'", value_name(P),
                   field[1]);
     if (nf == 3 && !(v[2] > 0))
         return AT(P, col[2], "sd must be > 0, got '%.64s'", field[2]);
@@ -222,12 +248,19 @@ static int check_duplicates(const wc_data_t *d)
 int wc_data_parse(const char *name, const char *text, size_t len,
                   wc_data_t **out)
 {
+    return wc_data_parse_as(name, text, len, WC_DATA_TRANSMISSIBILITY, out);
+}
+
+int wc_data_parse_as(const char *name, const char *text, size_t len,
+                     wc_data_format_t fmt, wc_data_t **out)
+{
     parser_t P;
     char buf[WC_DATA_MAX_LINE + 2];
     int status = WC_OK;
     size_t pos = 0;
     *out = NULL;
     memset(&P, 0, sizeof P);
+    P.fmt = fmt;
     P.d = calloc(1, sizeof *P.d);
     if (!P.d || !(P.d->file = strdup(name))) {
         free(P.d);
@@ -279,6 +312,13 @@ int wc_data_parse(const char *name, const char *text, size_t len,
         status = wc_error_at(WC_EINPUT, &p, "no data rows%s",
                              P.header_seen ? " (header only)" : "");
     }
+    if (!status && fmt == WC_DATA_PSD && !P.quantity_seen) {
+        wc_pos_t p = {P.d->file, 0, 0};
+        status = wc_error_at(WC_EINPUT, &p,
+                             "a PSD file must say what it is: '# quantity: "
+                             "acceleration' ((m/s^2)^2/Hz) or '# quantity: "
+                             "displacement' (m^2/Hz)");
+    }
     if (!status)
         status = check_duplicates(P.d);
     if (!status && P.ncol == 2) {
@@ -296,13 +336,18 @@ done:
 
 int wc_data_load(const char *path, wc_data_t **out)
 {
+    return wc_data_load_as(path, WC_DATA_TRANSMISSIBILITY, out);
+}
+
+int wc_data_load_as(const char *path, wc_data_format_t fmt, wc_data_t **out)
+{
     char *buf;
     size_t n;
     int status = wc_file_read(path, WC_DATA_MAX_BYTES, &buf, &n);
     *out = NULL;
     if (status)
         return status;
-    status = wc_data_parse(path, buf, n, out);
+    status = wc_data_parse_as(path, buf, n, fmt, out);
     free(buf);
     return status;
 }

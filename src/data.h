@@ -20,6 +20,12 @@
 
 typedef enum { WC_DATA_CURVE, WC_DATA_PEAK } wc_data_kind_t;
 
+/* What a file holds: measured transmissibility (freq_hz,transmissibility
+ * [,sd]; metadata observable, source, kind) or an input PSD (freq_hz,psd;
+ * metadata source and the required quantity: acceleration, (m/s^2)^2/Hz,
+ * or displacement, m^2/Hz).  Metadata of the other format is an error. */
+typedef enum { WC_DATA_TRANSMISSIBILITY, WC_DATA_PSD } wc_data_format_t;
+
 typedef struct {
     size_t n;               /* number of rows */
     double *freq_hz;        /* frequencies, Hz (> 0, distinct) */
@@ -30,6 +36,7 @@ typedef struct {
     char *observable;       /* "# observable:" value, or NULL */
     wc_pos_t observable_pos; /* where it was given */
     char *source;           /* "# source:" value, or NULL */
+    int displacement;       /* PSD: 1 for '# quantity: displacement' */
     char *file;             /* file name, owned; positions point here */
 } wc_data_t;
 
@@ -40,6 +47,11 @@ int wc_data_load(const char *path, wc_data_t **out);
 /* As wc_data_load, from memory (name is used in messages). */
 int wc_data_parse(const char *name, const char *text, size_t len,
                   wc_data_t **out);
+
+/* As wc_data_load and wc_data_parse for a file of format fmt. */
+int wc_data_load_as(const char *path, wc_data_format_t fmt, wc_data_t **out);
+int wc_data_parse_as(const char *name, const char *text, size_t len,
+                     wc_data_format_t fmt, wc_data_t **out);
 
 /* Frees; NULL is a no-op. */
 void wc_data_free(wc_data_t *data);

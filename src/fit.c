@@ -175,15 +175,38 @@ static void dz_rhs(const wc_fit_t *fit, const wc_param_ref_t *ref,
 {
     const wc_model_t *m = fit->model;
     gsl_vector_complex_set_zero(rhs);
-    if (ref->kind == WC_PARAM_MASS) {
+    int coupled;
+    double r = wc_model_param_scale(m, ref, &coupled);
+    if (ref->kind == WC_PARAM_MASS && coupled) {
+        /* m_q = M s_q / S over the group, S the sum of its path masses s:
+           dm_q/ds_i = r [q = i] - m_q / S; scaled links k = r k_path:
+           dk/ds_i = -k / S */
+        size_t i = ref->index;
+        const wc_group_t *g = &m->groups[m->mass[i].group];
+        double S = g->path_mass;
+        for (size_t q = 0; q < m->n_mass; q++)
+            if (m->mass[q].group == m->mass[i].group)
+                gsl_vector_complex_set(
+                    rhs, q,
+                    gsl_complex_mul_real(gsl_vector_complex_get(Y, q),
+                                         omega * omega *
+                                             ((q == i ? r : 0) - m->mass[q].m / S)));
+        if (g->scale_tissue != 0)
+            for (size_t j = 0; j < m->n_link; j++)
+                if (m->link[j].group == m->mass[i].group)
+                    add_link(&m->link[j],
+                             gsl_complex_rect(-m->link[j].k / S,
+                                              -omega * m->link[j].c / S),
+                             Y, rhs);
+    } else if (ref->kind == WC_PARAM_MASS) {
         size_t i = ref->index;
         gsl_vector_complex_set(
             rhs, i, gsl_complex_mul_real(gsl_vector_complex_get(Y, i),
                                          omega * omega));
     } else if (ref->kind == WC_PARAM_K || ref->kind == WC_PARAM_C) {
         add_link(&m->link[ref->index],
-                 ref->kind == WC_PARAM_K ? gsl_complex_rect(1, 0)
-                                         : gsl_complex_rect(0, omega),
+                 ref->kind == WC_PARAM_K ? gsl_complex_rect(r, 0)
+                                         : gsl_complex_rect(0, omega * r),
                  Y, rhs);
     } else if (ref->kind == WC_PARAM_BODY_MASS) {
         /* every group mass scales as m_i / M (and k, c of its links too) */

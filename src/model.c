@@ -328,6 +328,7 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         wc_pos_t mp = node_pos(d, mn);
         if ((status = check_mass_value(&mp, "m", m->m)))
             return status;
+        m->m_path = m->m;
     }
     return WC_OK;
 }
@@ -805,9 +806,11 @@ static int resolve(loader_t *L)
         wc_pos_t pos = {M->files[0], 0, 0};
         return wc_error_at(WC_EINPUT, &pos, "model has no masses");
     }
-    for (size_t i = 0; i < M->n_mass; i++)
-        if (M->mass[i].group >= 0)
-            M->groups[M->mass[i].group].body_mass += M->mass[i].m;
+    for (size_t j = 0; j < M->n_link; j++) {
+        M->link[j].k_path = M->link[j].k;
+        M->link[j].c_path = M->link[j].c;
+    }
+    wc_model_derive(M);
     for (size_t g = 0; g < M->n_group; g++)
         if (!(M->groups[g].body_mass > 0)) {
             wc_pos_t pos = {M->files[0], 0, 0};
@@ -964,7 +967,7 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
                     strncmp(model->mass[i].name, path, nl) == 0) {
                     ref->kind = WC_PARAM_MASS;
                     ref->index = i;
-                    ref->value = &model->mass[i].m;
+                    ref->value = &model->mass[i].m_path;
                     return WC_OK;
                 }
         if (strcmp(field, "k") == 0 || strcmp(field, "c") == 0)
@@ -974,7 +977,8 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
                     int k = field[0] == 'k';
                     ref->kind = k ? WC_PARAM_K : WC_PARAM_C;
                     ref->index = i;
-                    ref->value = k ? &model->link[i].k : &model->link[i].c;
+                    ref->value = k ? &model->link[i].k_path
+                                   : &model->link[i].c_path;
                     return WC_OK;
                 }
     }
@@ -996,23 +1000,62 @@ int wc_model_param(wc_model_t *model, const char *path, double **value)
 void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
                         double value)
 {
-    if (ref->kind == WC_PARAM_MASS && model->mass[ref->index].group >= 0)
-        model->groups[model->mass[ref->index].group].body_mass +=
-            value - *ref->value; /* the group's total follows */
-    if (ref->kind == WC_PARAM_BODY_MASS) {
-        wc_group_t *g = &model->groups[ref->index];
-        double r = value / g->body_mass;
-        for (size_t i = 0; i < model->n_mass; i++)
-            if (model->mass[i].group == (int) ref->index)
-                model->mass[i].m *= r;
-        if (g->scale_tissue != 0)
-            for (size_t j = 0; j < model->n_link; j++)
-                if (model->link[j].group == (int) ref->index) {
-                    model->link[j].k *= r;
-                    model->link[j].c *= r;
-                }
-    }
     *ref->value = value;
+    if (ref->kind == WC_PARAM_BODY_MASS)
+        model->groups[ref->index].body_mass_set = 1;
+    if (ref->kind != WC_PARAM_AMPLITUDE)
+        wc_model_derive(model);
+}
+
+void wc_model_derive(wc_model_t *model)
+{
+    for (size_t g = 0; g < model->n_group; g++)
+        model->groups[g].path_mass = 0;
+    for (size_t i = 0; i < model->n_mass; i++)
+        if (model->mass[i].group >= 0)
+            model->groups[model->mass[i].group].path_mass += model->mass[i].m_path;
+    for (size_t g = 0; g < model->n_group; g++) {
+        wc_group_t *G = &model->groups[g];
+        if (!G->body_mass_set)
+            G->body_mass = G->path_mass;
+    }
+    for (size_t i = 0; i < model->n_mass; i++) {
+        wc_mass_t *m = &model->mass[i];
+        const wc_group_t *G = m->group >= 0 ? &model->groups[m->group] : NULL;
+        m->m = G && G->body_mass_set ? m->m_path * (G->body_mass / G->path_mass)
+                                     : m->m_path;
+    }
+    for (size_t j = 0; j < model->n_link; j++) {
+        wc_link_t *l = &model->link[j];
+        const wc_group_t *G = l->group >= 0 ? &model->groups[l->group] : NULL;
+        double r = G && G->body_mass_set && G->scale_tissue != 0
+                       ? G->body_mass / G->path_mass
+                       : 1.0;
+        l->k = r == 1.0 ? l->k_path : l->k_path * r;
+        l->c = r == 1.0 ? l->c_path : l->c_path * r;
+    }
+}
+
+double wc_model_param_scale(const wc_model_t *model, const wc_param_ref_t *ref,
+                            int *coupled)
+{
+    int g = -1;
+    *coupled = 0;
+    if (ref->kind == WC_PARAM_MASS)
+        g = model->mass[ref->index].group;
+    else if (ref->kind == WC_PARAM_K || ref->kind == WC_PARAM_C)
+        g = model->link[ref->index].group;
+    if (g < 0 || !model->groups[g].body_mass_set)
+        return 1.0;
+    const wc_group_t *G = &model->groups[g];
+    if (ref->kind == WC_PARAM_MASS) {
+        *coupled = 1; /* the ratio body_mass / path_mass moves with it */
+        return G->body_mass / G->path_mass;
+    }
+    if (G->scale_tissue == 0)
+        return 1.0;
+    *coupled = 1;
+    return G->body_mass / G->path_mass;
 }
 
 int wc_model_set(wc_model_t *model, const char *path, double value)
@@ -1038,26 +1081,65 @@ int wc_model_set(wc_model_t *model, const char *path, double value)
     return WC_OK;
 }
 
-int wc_model_assign(wc_model_t *model, const char *assignment)
+/* Parses "PATH=VALUE" into path (size n) and value; where gets
+ * "--set ASSIGNMENT" for messages. */
+static int parse_assignment(const char *assignment, char *path, size_t n,
+                            double *value, char *where, size_t wn)
 {
     const char *eq = strchr(assignment, '=');
-    char path[256], where[320];
-    double value;
-    int status;
-    snprintf(where, sizeof where, "--set %.300s", assignment);
-    if (!eq || eq == assignment || (size_t) (eq - assignment) >= sizeof path)
+    snprintf(where, wn, "--set %.300s", assignment);
+    if (!eq || eq == assignment || (size_t) (eq - assignment) >= n)
         return wc_error_prefix(wc_error(WC_EINPUT, "expected PATH=VALUE"),
                                where);
     memcpy(path, assignment, (size_t) (eq - assignment));
     path[eq - assignment] = '\0';
-    if (wc_parse_double(eq + 1, &value))
+    if (wc_parse_double(eq + 1, value))
         return wc_error_prefix(wc_error(WC_EINPUT,
                                         "value '%.64s' is not a finite number",
                                         eq + 1),
                                where);
-    if ((status = wc_model_set(model, path, value)) ||
-        (status = wc_model_check(model)))
-        return wc_error_prefix(status, where);
+    return WC_OK;
+}
+
+int wc_model_assign(wc_model_t *model, const char *assignment)
+{
+    char *one = (char *) assignment;
+    return wc_model_assign_all(model, &one, 1);
+}
+
+int wc_model_assign_all(wc_model_t *model, char *const *assignments, size_t n)
+{
+    char path[256], where[320];
+    double value;
+    int status;
+    for (size_t i = 0; i < n; i++) {
+        wc_param_ref_t ref, other;
+        if ((status = parse_assignment(assignments[i], path, sizeof path, &value,
+                                       where, sizeof where)))
+            return status;
+        if ((status = wc_model_param_ref(model, path, &ref)))
+            return wc_error_prefix(status, where);
+        for (size_t j = 0; j < i; j++) {
+            char p2[256], w2[320];
+            double v2;
+            if (parse_assignment(assignments[j], p2, sizeof p2, &v2, w2,
+                                 sizeof w2) == WC_OK &&
+                wc_model_param_ref(model, p2, &other) == WC_OK &&
+                other.value == ref.value)
+                return wc_error(WC_EINPUT, "%s: %s is set twice (also by %s)",
+                                where, path, w2);
+        }
+        if ((status = wc_model_set(model, path, value)))
+            return wc_error_prefix(status, where);
+    }
+    if (n > 0 && (status = wc_model_check(model))) {
+        char all[512];
+        size_t len = 0;
+        for (size_t i = 0; i < n && len < sizeof all; i++)
+            len += (size_t) snprintf(all + len, sizeof all - len, "%s--set %s",
+                                     i ? " " : "", assignments[i]);
+        return wc_error_prefix(status, all);
+    }
     return WC_OK;
 }
 

@@ -28,7 +28,8 @@
 
 typedef struct {
     char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */
-    double m;     /* mass, kg (> 0) */
+    double m;     /* mass used, kg (> 0): m_path scaled by its group */
+    double m_path; /* kg: the value of path NAME.m (as loaded or set) */
     int group;    /* index into the model's groups, or -1 */
     wc_pos_t pos; /* where it was defined */
 } wc_mass_t;
@@ -37,8 +38,10 @@ typedef struct {
     char *name;   /* unique among links */
     size_t a;     /* first end: mass index */
     size_t b;     /* second end: mass index or WC_GROUND */
-    double k;     /* stiffness, N/m (>= 0) */
-    double c;     /* viscous damping, N s/m (>= 0) */
+    double k;     /* stiffness used, N/m (>= 0): k_path, scaled by its
+                     group when the group scales its tissue */
+    double c;     /* viscous damping used, N s/m (>= 0), likewise */
+    double k_path, c_path; /* N/m, N s/m: the values of LINK.k, LINK.c */
     int rear;     /* link to ground carrying the rear input ("input: rear"),
                      delayed by wheelbase / speed where a command asks */
     int group;    /* index into the model's groups, or -1 */
@@ -58,9 +61,20 @@ typedef struct {
  * group's own natural frequencies and damping ratios). */
 typedef struct {
     char *name;
-    double body_mass;    /* kg: the sum of its masses */
+    double body_mass;    /* kg: GROUP.body_mass; the sum of its path masses
+                            until it is set */
     double scale_tissue; /* 0 or 1 */
+    int body_mass_set;   /* GROUP.body_mass was set: it stays as set */
+    double path_mass;    /* kg: the sum of its masses' m_path */
 } wc_group_t;
+
+/* Path values and the values used.  Every path (NAME.m, LINK.k, LINK.c,
+ * GROUP.body_mass, GROUP.scale_tissue, ground.amplitude) holds what was
+ * loaded or last set; the values the solvers use (wc_mass_t.m,
+ * wc_link_t.k, .c) are derived from all of them at once by
+ * wc_model_derive, so the order in which paths are set never matters:
+ * with r = body_mass / path_mass of a mass's group, m = r m_path, and a
+ * group's links have k = r k_path, c = r c_path when scale_tissue is 1. */
 
 typedef struct {
     size_t n_mass, n_link, n_obs, n_group;
@@ -108,10 +122,20 @@ typedef struct {
 int wc_model_param_ref(wc_model_t *model, const char *path,
                        wc_param_ref_t *ref);
 
-/* Writes value at ref (no checks: see wc_model_set), scaling a group's
- * masses (and links) for a body mass. */
+/* Writes value at ref (no checks: see wc_model_set) and derives the
+ * values used (wc_model_derive). */
 void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
                         double value);
+
+/* Computes the masses, stiffnesses and dampings used from the path values
+ * (see wc_group_t). O(masses + links). */
+void wc_model_derive(wc_model_t *model);
+
+/* The factor by which the value used differs from the path value at ref,
+ * and whether it depends on other paths (1: a mass of a group whose
+ * body_mass is set, or a link of a group that scales its tissue). */
+double wc_model_param_scale(const wc_model_t *model, const wc_param_ref_t *ref,
+                            int *coupled);
 
 /* Looks up the value at path ("head.m", "cushion.k", "ground.amplitude").
  * On success *value points into the model.  Returns WC_OK or WC_EINPUT
@@ -126,6 +150,11 @@ int wc_model_set(wc_model_t *model, const char *path, double value);
 /* Applies an assignment "PATH=VALUE" (as given to --set) and re-checks the
  * model.  Returns WC_OK or WC_EINPUT (message names the assignment). */
 int wc_model_assign(wc_model_t *model, const char *assignment);
+
+/* Applies the assignments "PATH=VALUE" together, whatever their order,
+ * then checks the model once.  The same path twice is an error.  Returns
+ * WC_OK or WC_EINPUT (message names the assignment). */
+int wc_model_assign_all(wc_model_t *model, char *const *assignments, size_t n);
 
 /* Checks that every mass reaches ground through links with k > 0 (else K is
  * singular).  Returns WC_OK or WC_EINPUT naming the first such mass. */

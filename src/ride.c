@@ -158,26 +158,12 @@ int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
 int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
                      double fmax, size_t n)
 {
-    char *buf = NULL;
-    size_t len = 0;
     wc_data_t *d = NULL;
-    int displacement = 0, status;
+    int status;
     memset(s, 0, sizeof *s);
-    /* the data reader does the CSV; the quantity comment is ours */
-    if ((status = wc_file_read(path, WC_DATA_MAX_BYTES, &buf, &len)))
+    if ((status = wc_data_load_as(path, WC_DATA_PSD, &d)))
         return status;
-    if (strstr(buf, "# quantity: displacement"))
-        displacement = 1;
-    else if (strstr(buf, "# quantity:") && !strstr(buf, "# quantity: acceleration")) {
-        wc_pos_t pos = {path, 0, 0};
-        free(buf);
-        return wc_error_at(WC_EINPUT, &pos, "# quantity: must be acceleration or "
-                                            "displacement");
-    }
-    status = wc_data_parse(path, buf, len, &d);
-    free(buf);
-    if (status)
-        return status;
+    int displacement = d->displacement;
     /* ascending, at least two points */
     for (size_t i = 1; i < d->n; i++)
         if (!(d->freq_hz[i] > d->freq_hz[i - 1])) {
@@ -191,13 +177,17 @@ int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
         wc_data_free(d);
         return wc_error_at(WC_EINPUT, &pos, "a PSD needs at least 2 points");
     }
-    double lo = fmax > d->freq_hz[0] ? GSL_MAX_DBL(fmin, d->freq_hz[0]) : fmin;
-    double hi = GSL_MIN_DBL(fmax, d->freq_hz[d->n - 1]);
-    if (!(hi > lo)) {
+    /* the PSD must cover the whole band: outside it nothing is known, and
+       integrating over less would silently understate every result */
+    double lo = fmin, hi = fmax, tol = 1e-9;
+    if (d->freq_hz[0] > fmin * (1 + tol) || d->freq_hz[d->n - 1] < fmax * (1 - tol)) {
         wc_pos_t pos = {path, 0, 0};
+        status = wc_error_at(WC_EINPUT, &pos,
+                             "the PSD covers %g..%g Hz, not the whole band "
+                             "%g..%g Hz (set --fmin and --fmax within it)",
+                             d->freq_hz[0], d->freq_hz[d->n - 1], fmin, fmax);
         wc_data_free(d);
-        return wc_error_at(WC_EINPUT, &pos,
-                           "the PSD does not overlap %g..%g Hz", fmin, fmax);
+        return status;
     }
     if ((status = log_grid(s, lo, hi, n))) {
         wc_data_free(d);

@@ -255,7 +255,10 @@ static int make_elements(wc_sweep_t *sw)
                          r->kind == WC_PARAM_SCALE_TISSUE;
         if (r->kind == WC_PARAM_AMPLITUDE)
             continue; /* Y/y0 does not depend on it */
-        if (r->kind == WC_PARAM_BODY_MASS || r->kind == WC_PARAM_SCALE_TISSUE) {
+        int coupled;
+        wc_model_param_scale(m, r, &coupled);
+        if (r->kind == WC_PARAM_BODY_MASS || r->kind == WC_PARAM_SCALE_TISSUE ||
+            coupled) {
             sw->fast = 0; /* changes many elements at once: direct path */
             continue;
         }
@@ -344,13 +347,13 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
     /* stiffness axes reaching 0 must keep a path to ground */
     for (size_t a = 0; a < naxes; a++)
         if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0)
-            *sw->axis[a].ref.value = 0;
+            wc_model_param_put(sw->model, &sw->axis[a].ref, 0);
     status = wc_model_check(sw->model);
     for (size_t a = 0; a < naxes; a++)
         if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0) {
             double *v0;
             wc_model_param(model, sw->axis[a].path, &v0);
-            *sw->axis[a].ref.value = *v0;
+            wc_model_param_put(sw->model, &sw->axis[a].ref, *v0);
         }
     if (status) {
         status = wc_error_prefix(status, "--vary with k = 0");

@@ -73,7 +73,7 @@ check "unknown --set path" "wcfit: --set nothing.k=1: unknown path 'nothing.k'" 
 check "non-numeric --set" "wcfit: --set cushion.k=soft: value 'soft' is not a finite number" "$WCFIT" peaks "$model" --set cushion.k=soft
 check "negative --set" "wcfit: --set cushion.c=-3: cushion.c must be >= 0, got -3" "$WCFIT" frf "$model" --set cushion.c=-3
 check "--set without =" "wcfit: --set cushion.k: expected PATH=VALUE" "$WCFIT" modes "$model" --set cushion.k
-check "--set disconnects" "wcfit: --set rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
+check "--set disconnects" "wcfit: --set front_tire_ground.k=0 --set rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
 check "unknown command" "wcfit: unknown command 'fly'" "$WCFIT" fly "$model"
 check "shorthand, bad model" "wcfit: nothere.yaml: cannot open" "$WCFIT" nothere.yaml data.csv
 check "unknown option" "wcfit: unknown option '--frobnicate'" "$WCFIT" frf "$model" --frobnicate

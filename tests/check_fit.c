@@ -77,15 +77,22 @@ START_TEST(test_jacobian_vs_finite_differences)
     char *paths2[] = {"cushion.k", "cushion.c",          "frame.m",
                       "rear_tire_ground.k", "rear_tire_ground.c", "seat.m",
                       "occupant.body_mass"};
+    /* with the body mass set and the tissue scaled, a segment mass moves
+       every mass and tissue link of the occupant, a tissue k is scaled */
+    char *paths3[] = {"pelvis.m", "head.m", "pelvis_seat.k", "head_back.c",
+                      "cushion.k", "seat.m"};
     wc_model_t *m = tu_model_file("params/foam.yaml");
-    size_t series[3] = {obs_series(m), wc_model_find_mass(m, "head"),
-                        wc_model_find_mass(m, "pelvis")};
-    for (int si = 0; si < 3; si++) {
+    size_t series[4] = {obs_series(m), wc_model_find_mass(m, "head"),
+                        wc_model_find_mass(m, "pelvis"), obs_series(m)};
+    for (int si = 0; si < 4; si++) {
         if (si == 2) /* the body mass scaling the tissue too */
             ck_assert_int_eq(wc_model_set(m, "occupant.scale_tissue", 1), WC_OK);
-        char **P = si == 2 ? paths2 : paths;
-        size_t np = si == 2 ? sizeof paths2 / sizeof paths2[0]
-                            : sizeof paths / sizeof paths[0];
+        if (si == 3)
+            ck_assert_int_eq(wc_model_set(m, "occupant.body_mass", 70), WC_OK);
+        char **P = si == 3 ? paths3 : si == 2 ? paths2 : paths;
+        size_t np = si == 3   ? sizeof paths3 / sizeof paths3[0]
+                    : si == 2 ? sizeof paths2 / sizeof paths2[0]
+                              : sizeof paths / sizeof paths[0];
         char *csv = synthetic_csv(m, series[si], 25, 0, NULL);
         wc_data_t *d = data_of(csv);
         wc_fit_options_t opt;

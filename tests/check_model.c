@@ -225,7 +225,8 @@ START_TEST(test_body_mass)
     ck_assert_double_eq_tol(total, 100, 1e-12);
     ck_assert_int_eq(wc_model_assign(m, "occupant.scale_tissue=1"), WC_OK);
     ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=50"), WC_OK);
-    ck_assert_double_eq_tol(m->link[7].k, k7 * 0.5, 1e-9); /* pelvis_seat */
+    /* scaled from the path values, whatever was set before */
+    ck_assert_double_eq_tol(m->link[7].k, k7 * 50 / 81.33, 1e-9); /* pelvis_seat */
     ck_assert_double_eq(m->link[8].k, cushion);            /* not occupant */
     ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=0"), WC_EINPUT);
     ck_assert_int_eq(wc_model_assign(m, "occupant.scale_tissue=2"), WC_EINPUT);

@@ -92,7 +92,7 @@ cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "failed run changed the
 expect "singular impedance" 1 "$WCFIT" frf "$top_srcdir/tests/models/undamped.yaml" --set g.k=39.47841760435743 --fmin 1 --fmax 1 --points 1
 grep -q 'impedance matrix singular at 1 Hz (condition estimate' "$tmp/err" && ok || bad "singular message: $(cat "$tmp/err")"
 expect "critical direct" 0 "$WCFIT" frf "$critical" --points 3
-expect "-o into missing directory" 1 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
+expect "-o into missing directory" 2 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
 grep -q 'cannot create output' "$tmp/err" && ok || bad "-o error message"
 
 finish

@@ -38,7 +38,7 @@ expect "seat wheelbase without speed" 2 "$WCFIT" seat "$model" --psd "$tmp/psd.c
 grep -q -- '--wheelbase needs --speed' "$tmp/err" && ok || bad "wheelbase message: $(cat "$tmp/err")"
 sed 's/# quantity: displacement/# quantity: velocity/' "$tmp/psd.csv" >"$tmp/psd_bad.csv"
 expect "seat bad quantity" 2 "$WCFIT" seat "$model" --psd "$tmp/psd_bad.csv"
-grep -q '# quantity: must be acceleration or displacement' "$tmp/err" && ok || bad "quantity message: $(cat "$tmp/err")"
+grep -q "unknown quantity 'velocity' (expected acceleration or displacement)" "$tmp/err" && ok || bad "quantity message: $(cat "$tmp/err")"
 expect "seat unknown weighting" 2 "$WCFIT" seat "$model" --road C --speed 1 --weighting Wz
 expect "seat body mass" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --set occupant.body_mass=110
 
