@@ -118,9 +118,12 @@ int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
         close(fd);
         return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
     }
+    int known = 0; /* a file read again is remembered once */
+    for (size_t i = 0; i < n_inputs && !known; i++)
+        known = inputs[i].used && same_id(inputs[i].id, id_of(&st));
     char *b = malloc((size_t) st.st_size + 1);
-    if (!b || add_entry(&inputs, &n_inputs, &cap_inputs, id_of(&st), path,
-                        NULL) < 0) {
+    if (!b || (!known && add_entry(&inputs, &n_inputs, &cap_inputs, id_of(&st),
+                                   path, NULL) < 0)) {
         free(b);
         close(fd);
         return wc_error(WC_EFAIL, "out of memory");

@@ -1,7 +1,8 @@
 /* fuzz_model.c: libFuzzer harness for the YAML model loader (and what a
  * loaded model feeds: assembly, undamped modes, one frequency response,
- * the YAML writer).  Inputs naming an include are skipped: the harness
- * reads no files.  Run by scripts/fuzz. */
+ * the YAML writer).  Includes are followed: scripts/fuzz runs it in a
+ * folder of small model files (inc/) that include each other, twice and in
+ * cycles, so that includes are fuzzed too.  Run by scripts/fuzz. */
 #include <gsl/gsl_errno.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -22,8 +23,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         gsl_set_error_handler_off();
         init = 1;
     }
-    if (memmem(data, size, "include", 7))
-        return 0;
     if (wc_model_load_string("fuzz.yaml", (const char *) data, size, &m))
         return 0;
     wc_system_t *s = NULL;
