@@ -18,6 +18,8 @@ src_libwcfit_a_SOURCES = \
 	src/gof.c src/gof.h \
 	src/fit.c src/fit.h \
 	src/sweep.c src/sweep.h \
+	src/sweepfile.c src/sweepfile.h \
+	src/sha256.c src/sha256.h \
 	src/ride.c src/ride.h \
 	src/cli.c src/cli.h \
 	src/commands.c src/commands.h \

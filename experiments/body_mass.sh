@@ -12,6 +12,8 @@ set -eu
     --vary occupant.body_mass=45:130:35 --df 0.01 -o "$out/body_mass_tissue.csv"
 echo "wrote $out/body_mass.csv $out/body_mass_tissue.csv"
 [ "$plot" = 1 ] || exit 0
+rows "$out/body_mass.csv" "$out/body_mass.dat"
+rows "$out/body_mass_tissue.csv" "$out/body_mass_tissue.dat"
 gnuplot <<GP
 set terminal pngcairo noenhanced size 900,600 font ",11"
 set output "$out/body_mass.png"
@@ -24,9 +26,9 @@ set ytics nomirror
 set grid
 set key top right
 set title "params/foam.yaml: seat/frame peak against body mass (Table 1: 81.33 kg)"
-plot "$out/body_mass.csv" skip 1 using 2:4 with lines lw 2 title "frequency, tissue as Table 1", \
-     "$out/body_mass_tissue.csv" skip 1 using 2:4 with lines lw 2 dt 2 title "frequency, tissue scaled with mass", \
-     "$out/body_mass.csv" skip 1 using 2:3 axes x1y2 with lines lw 2 title "peak, tissue as Table 1", \
-     "$out/body_mass_tissue.csv" skip 1 using 2:3 axes x1y2 with lines lw 2 dt 2 title "peak, tissue scaled"
+plot "$out/body_mass.dat" using 2:4 with lines lw 2 title "frequency, tissue as Table 1", \
+     "$out/body_mass_tissue.dat" using 2:4 with lines lw 2 dt 2 title "frequency, tissue scaled with mass", \
+     "$out/body_mass.dat" using 2:3 axes x1y2 with lines lw 2 title "peak, tissue as Table 1", \
+     "$out/body_mass_tissue.dat" using 2:3 axes x1y2 with lines lw 2 dt 2 title "peak, tissue scaled"
 GP
 echo "wrote $out/body_mass.png"

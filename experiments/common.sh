@@ -11,8 +11,15 @@ mkdir -p "$out"
 plot=0
 command -v gnuplot >/dev/null 2>&1 && plot=1
 
-# scans CSV DAT: the sweep CSV as gnuplot grid data: header dropped, a blank
-# line whenever the first varied column (the slowest axis) changes.
+# scans CSV DAT: the sweep CSV as gnuplot grid data: identity comments and
+# header dropped, a blank line whenever the first varied column (the
+# slowest axis) changes.
 scans() {
-    awk -F, 'NR > 1 { if (NR > 2 && $2 != prev) print ""; prev = $2; print }' "$1" >"$2"
+    awk -F, '/^#/ { next } !h { h = 1; next } { if (n++ && $2 != prev) print ""; prev = $2; print }' "$1" >"$2"
+}
+
+# rows CSV DAT: the sweep CSV's rows only (identity comments and header
+# dropped), for gnuplot.
+rows() {
+    awk '/^#/ { next } !h { h = 1; next } { print }' "$1" >"$2"
 }

@@ -9,6 +9,7 @@ set -eu
     --df 0.01 -o "$out/pelvis_seat.csv"
 echo "wrote $out/pelvis_seat.csv"
 [ "$plot" = 1 ] || exit 0
+rows "$out/pelvis_seat.csv" "$out/pelvis_seat.dat"
 gnuplot <<GP
 set terminal pngcairo size 900,600 font ",11"
 set output "$out/pelvis_seat.png"
@@ -23,7 +24,7 @@ set y2tics
 set ytics nomirror
 set grid
 set title "params/foam.yaml: seat/frame peak against k7 (Table 1: 25500 N/m)"
-plot "$out/pelvis_seat.csv" skip 1 using 2:4 with lines lw 2 title "peak frequency", \
+plot "$out/pelvis_seat.dat" using 2:4 with lines lw 2 title "peak frequency", \
      "" skip 1 using 2:6 with lines lw 2 title "lowest natural frequency", \
      "" skip 1 using 2:3 axes x1y2 with lines lw 2 dt 2 title "peak (right axis)", \
      3.16 with lines lc rgb "black" lw 1.5 dt 3 title "measured peak, 3.16 Hz"

@@ -34,6 +34,9 @@ enum {
     O_SHARD,
     O_QUIET,
     O_MAX_POINTS,
+    O_RESUME,
+    O_FRESH,
+    O_IDENTITY,
     O_FREQ,
     O_ROAD,
     O_SPEED,
@@ -77,6 +80,9 @@ static const struct {
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP},
+    {{"resume", no_argument, NULL, O_RESUME}, WC_OPT_SWEEP},
+    {{"fresh", no_argument, NULL, O_FRESH}, WC_OPT_SWEEP},
+    {{"identity", no_argument, NULL, O_IDENTITY}, WC_OPT_SWEEP},
     {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE},
     {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE},
     {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE},
@@ -221,6 +227,15 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         }
         case O_QUIET:
             cli->quiet = 1;
+            break;
+        case O_RESUME:
+            cli->resume = 1;
+            break;
+        case O_FRESH:
+            cli->fresh = 1;
+            break;
+        case O_IDENTITY:
+            cli->identity = 1;
             break;
         case O_FREQ:
             cli->freq_list = optarg;

@@ -23,8 +23,8 @@ enum {
                                --no-screen --max-iter, --format json;
                                --method names a fit method */
     WC_OPT_SWEEP = 1 << 8,  /* --vary --lhs --random --seed --threads
-                               --shard --observable --quiet; --method
-                               fast|direct */
+                               --shard --observable --quiet --resume
+                               --fresh --identity; --method fast|direct */
     WC_OPT_RIDE = 1 << 9    /* --freq --road --speed --psd --wheelbase
                                --duration --weighting --input --dt
                                --summary --observable */
@@ -63,6 +63,9 @@ typedef struct {
     int sweep_direct;    /* --method direct (sweep) */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */
+    int resume;          /* --resume: keep a complete shard of this sweep */
+    int fresh;           /* --fresh: replace -o FILE whatever it holds */
+    int identity;        /* --identity: print the sweep's identity only */
     const char *freq_list;   /* --freq F1,F2,... */
     char road;           /* --road A..H (0: none) */
     double speed;        /* --speed m/s (0: not given) */

@@ -13,7 +13,13 @@
 #include "grid.h"
 #include "model.h"
 #include "peaks.h"
+#include "sha256.h"
 #include "sweep.h"
+#include "sweepfile.h"
+
+#ifndef PACKAGE_VERSION
+#define PACKAGE_VERSION "unknown"
+#endif
 
 static void progress_bar(size_t done, size_t total)
 {
@@ -49,6 +55,110 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
     return WC_OK;
 }
 
+/* The shortest decimal that reads back as v exactly ("0.05", not
+ * "0.050000000000000003"), in buf. */
+static const char *exact(char buf[32], double v)
+{
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    return buf;
+}
+
+/* The identity lines of this sweep (see sweepfile.h) in a new *out. */
+static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
+                          const wc_sweep_axis_t *axes, size_t naxes,
+                          const size_t *series, size_t ns,
+                          unsigned long long points, char **out)
+{
+    char *mtext = NULL, *id = NULL, hex[65];
+    size_t mlen = 0, ilen = 0;
+    FILE *fp = open_memstream(&mtext, &mlen);
+    int status = WC_OK;
+    *out = NULL;
+    if (!fp)
+        return wc_error(WC_EFAIL, "out of memory");
+    status = wc_model_write(model, fp, NULL);
+    if (fclose(fp) != 0 && !status)
+        status = wc_error(WC_EFAIL, "out of memory");
+    if (status) {
+        free(mtext);
+        return status;
+    }
+    wc_sha256_t h;
+    wc_sha256_init(&h);
+    wc_sha256_update(&h, mtext, mlen);
+    wc_sha256_hex(&h, hex);
+    free(mtext);
+    if (!(fp = open_memstream(&id, &ilen)))
+        return wc_error(WC_EFAIL, "out of memory");
+    int sampling = cli->lhs || cli->random;
+    fprintf(fp, "# wcfit sweep\n# version: %s\n# model: sha256:%s\n# axes:",
+            PACKAGE_VERSION, hex);
+    char b1[32], b2[32], b3[32];
+    for (size_t a = 0; a < naxes; a++) {
+        fprintf(fp, " %s=%s:%s", axes[a].path, exact(b1, axes[a].lo),
+                exact(b2, axes[a].hi));
+        if (!sampling)
+            fprintf(fp, ":%zu", axes[a].n);
+        if (axes[a].logscale)
+            fputs(":log", fp);
+    }
+    if (sampling)
+        fprintf(fp, "\n# design: %s %zu seed %lu", cli->lhs ? "lhs" : "random",
+                cli->lhs ? cli->lhs : cli->random, cli->seed);
+    else
+        fputs("\n# design: grid", fp);
+    fprintf(fp, "\n# grid: %s:%s:%s Hz\n# series:", exact(b1, cli->fmin),
+            exact(b2, cli->fmax), exact(b3, cli->have_df ? cli->df : 0.05));
+    for (size_t k = 0; k < ns; k++)
+        fprintf(fp, " %s", wc_model_series_name(model, series[k]));
+    fprintf(fp, "\n# points: %llu\n", points);
+    if (fclose(fp) != 0) {
+        free(id);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    *out = id;
+    return WC_OK;
+}
+
+/* --resume: *done = 1 when -o FILE already is this shard of this sweep,
+ * complete.  A file of another sweep (or not a sweep file) is an input
+ * error unless --fresh; an incomplete shard of this sweep is redone. */
+static int resume_check(const wc_cli_t *cli, const char *identity, int *done)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    wc_sweepfile_t f;
+    int status;
+    *done = 0;
+    if (access(cli->output, F_OK) != 0)
+        return WC_OK;
+    if ((status = wc_file_read_previous(cli->output, (size_t) 1 << 34, &buf, &len)))
+        return status;
+    status = wc_sweepfile_parse(cli->output, buf, len, &f);
+    free(buf);
+    if (!status && (status = wc_sweepfile_same("this one", identity,
+                                               cli->output, f.identity)) == 0 &&
+        (f.shard_i != cli->shard_i || f.shard_n != cli->shard_n))
+        status = wc_error(WC_EINPUT, "%s is shard %lu/%lu, not %zu/%zu",
+                          cli->output, f.shard_i, f.shard_n, cli->shard_i,
+                          cli->shard_n);
+    if (status) {
+        wc_sweepfile_clear(&f);
+        if (cli->fresh)
+            return WC_OK;
+        char msg[1100];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "--resume: %s (--fresh replaces it)", msg);
+    }
+    *done = f.complete;
+    wc_sweepfile_clear(&f);
+    return WC_OK;
+}
+
 int wc_cmd_sweep(int argc, char **argv)
 {
     wc_cli_t cli;
@@ -57,6 +167,7 @@ int wc_cmd_sweep(int argc, char **argv)
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
+    char *identity = NULL;
     size_t series[64], ns = 0, naxes = 0;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int failed = 0;
@@ -105,6 +216,22 @@ int wc_cmd_sweep(int argc, char **argv)
                           want, limit, WC_SWEEP_MAX_POINTS);
         goto cleanup;
     }
+    if ((status = sweep_identity(&cli, model, axes, naxes, series, ns,
+                                 (unsigned long long) want, &identity)))
+        goto cleanup;
+    if (cli.identity) { /* what --resume and merge compare, nothing run */
+        fputs(identity, stdout);
+        goto cleanup;
+    }
+    if (cli.resume && !cli.output) {
+        status = wc_error(WC_EINPUT, "--resume needs -o FILE");
+        goto cleanup;
+    }
+    if (cli.resume) {
+        int complete;
+        if ((status = resume_check(&cli, identity, &complete)) || complete)
+            goto cleanup;
+    }
     status = wc_sweep_alloc(model, axes, naxes,
                             cli.lhs      ? WC_SAMPLE_LHS
                             : cli.random ? WC_SAMPLE_RANDOM
@@ -149,7 +276,10 @@ int wc_cmd_sweep(int argc, char **argv)
                  cli.output ? partial : "the output");
         mine = done;
     }
-    /* header */
+    /* identity, shard, header */
+    fputs(identity, o.fp);
+    wc_sweepfile_write_shard(o.fp, (unsigned long) cli.shard_i,
+                             (unsigned long) cli.shard_n, (unsigned long long) np);
     fputs("point", o.fp);
     for (size_t a = 0; a < cli.nvary; a++) {
         const char *eq = strchr(cli.vary[a], '=');
@@ -175,6 +305,7 @@ cleanup:
     for (size_t a = 0; a < naxes; a++)
         free(axes[a].path);
     free(out);
+    free(identity);
     wc_grid_free(&grid);
     wc_sweep_free(sw);
     wc_model_free(model);
@@ -184,24 +315,11 @@ cleanup:
 
 /* ---- merge -------------------------------------------------------------- */
 
-typedef struct {
-    unsigned long long point;
-    char *line;          /* without the newline, owned by the file buffer */
-    const char *file;
-} row_t;
-
-static int cmp_row(const void *a, const void *b)
-{
-    unsigned long long x = ((const row_t *) a)->point, y = ((const row_t *) b)->point;
-    return (x > y) - (x < y);
-}
-
 int wc_cmd_merge(int argc, char **argv)
 {
     wc_cli_t cli;
-    char **bufs = NULL, *header = NULL;
-    row_t *rows = NULL;
-    size_t nrows = 0, cap = 0;
+    wc_sweepfile_t *f = NULL, **by = NULL;
+    size_t nf = 0;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int status = wc_cli_parse(&cli, argc, argv, WC_OPT_OUTPUT, WC_FORMAT_CSV);
     if (status)
@@ -215,80 +333,82 @@ int wc_cmd_merge(int argc, char **argv)
                           "merge --help)");
         goto cleanup;
     }
-    bufs = calloc(cli.npos, sizeof *bufs);
-    if (!bufs) {
+    f = calloc(cli.npos, sizeof *f);
+    if (!f) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
-    for (size_t f = 0; f < cli.npos; f++) {
+    for (; nf < cli.npos; nf++) {
+        char *buf = NULL;
         size_t len;
-        const char *name = cli.pos[f];
-        if ((status = wc_file_read(name, (size_t) 1 << 34, &bufs[f], &len)))
+        const char *name = cli.pos[nf];
+        if ((status = wc_file_read(name, (size_t) 1 << 34, &buf, &len)))
             goto cleanup;
-        char *save = NULL, *line = strtok_r(bufs[f], "\n", &save);
-        unsigned long lineno = 1;
-        if (!line || strncmp(line, "point,", 6) != 0) {
-            status = wc_error(WC_EINPUT, "%s:1: not a wcfit sweep file (its "
-                              "header must start with 'point,')",
-                              name);
+        status = wc_sweepfile_parse(name, buf, len, &f[nf]);
+        free(buf);
+        if (status)
             goto cleanup;
-        }
-        if (!header)
-            header = line;
-        else if (strcmp(header, line) != 0) {
-            status = wc_error(WC_EINPUT, "%s:1: header differs from %s's",
-                              name, cli.pos[0]);
+        const wc_sweepfile_t *a = &f[0], *b = &f[nf];
+        if (!b->complete) {
+            status = wc_error(WC_EINPUT, "%s: shard %lu/%lu is incomplete (%s)",
+                              name, b->shard_i, b->shard_n, b->why);
+            nf++;
             goto cleanup;
         }
-        while ((line = strtok_r(NULL, "\n", &save))) {
-            char *end;
-            lineno++;
-            unsigned long long p = strtoull(line, &end, 10);
-            if (end == line || *end != ',') {
-                status = wc_error(WC_EINPUT, "%s:%lu: expected a point index",
-                                  name, lineno);
-                goto cleanup;
-            }
-            if (nrows == cap) {
-                cap = cap ? 2 * cap : 1024;
-                row_t *r = realloc(rows, cap * sizeof *rows);
-                if (!r) {
-                    status = wc_error(WC_EFAIL, "out of memory");
-                    goto cleanup;
-                }
-                rows = r;
-            }
-            rows[nrows].point = p;
-            rows[nrows].line = line;
-            rows[nrows].file = name;
-            nrows++;
-        }
-    }
-    qsort(rows, nrows, sizeof *rows, cmp_row);
-    for (size_t i = 0; i < nrows; i++) {
-        if (i > 0 && rows[i].point == rows[i - 1].point) {
-            status = wc_error(WC_EINPUT, "point %llu is in %s and in %s",
-                              rows[i].point, rows[i - 1].file, rows[i].file);
+        if (nf == 0)
+            continue;
+        if ((status = wc_sweepfile_same(a->name, a->identity, name, b->identity))) {
+            nf++;
             goto cleanup;
         }
-        if (rows[i].point != i) {
-            status = wc_error(WC_EINPUT, "point %zu is missing (a shard not "
-                              "finished?)",
-                              i);
+        if (b->shard_n != a->shard_n) {
+            status = wc_error(WC_EINPUT, "%s is shard %lu/%lu, %s is %lu/%lu: "
+                              "shards of one split are merged",
+                              name, b->shard_i, b->shard_n, a->name, a->shard_i,
+                              a->shard_n);
+            nf++;
+            goto cleanup;
+        }
+        if (strcmp(a->header, b->header) != 0) {
+            status = wc_error(WC_EINPUT, "%s: header differs from %s's", name,
+                              a->name);
+            nf++;
             goto cleanup;
         }
     }
+    unsigned long n = f[0].shard_n;
+    by = calloc(n, sizeof *by);
+    if (!by) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t k = 0; k < nf; k++) {
+        unsigned long i = f[k].shard_i;
+        if (by[i]) {
+            status = wc_error(WC_EINPUT, "%s and %s are both shard %lu/%lu",
+                              by[i]->name, f[k].name, i, n);
+            goto cleanup;
+        }
+        by[i] = &f[k];
+    }
+    for (unsigned long i = 0; i < n; i++)
+        if (!by[i]) {
+            status = wc_error(WC_EINPUT, "shard %lu/%lu is missing", i, n);
+            goto cleanup;
+        }
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
-    fprintf(o.fp, "%s\n", header);
-    for (size_t i = 0; i < nrows; i++)
-        fprintf(o.fp, "%s\n", rows[i].line);
+    fputs(f[0].identity, o.fp);
+    wc_sweepfile_write_shard(o.fp, 0, 1, f[0].points);
+    fprintf(o.fp, "%s\n", f[0].header);
+    for (unsigned long long p = 0; p < f[0].points; p++)
+        fprintf(o.fp, "%s\n", by[p % n]->rows[p / n]);
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
-    for (size_t f = 0; bufs && f < cli.npos; f++)
-        free(bufs[f]);
-    free(bufs);
-    free(rows);
+    for (size_t k = 0; f && k < nf; k++)
+        wc_sweepfile_clear(&f[k]);
+    free(f);
+    free(by);
     wc_cli_free(&cli);
     return status;
 }

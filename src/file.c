@@ -89,8 +89,23 @@ int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)
     return wc_file_read_id(path, max_bytes, buf, len, NULL);
 }
 
+static int read_file(const char *path, size_t max_bytes, char **buf,
+                     size_t *len, wc_file_id_t *id, int track);
+
 int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
                     size_t *len, wc_file_id_t *id)
+{
+    return read_file(path, max_bytes, buf, len, id, 1);
+}
+
+int wc_file_read_previous(const char *path, size_t max_bytes, char **buf,
+                          size_t *len)
+{
+    return read_file(path, max_bytes, buf, len, NULL, 0);
+}
+
+static int read_file(const char *path, size_t max_bytes, char **buf,
+                     size_t *len, wc_file_id_t *id, int track)
 {
     wc_pos_t pos = {path, 0, 0};
     struct stat st;
@@ -118,7 +133,7 @@ int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
         close(fd);
         return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
     }
-    int known = 0; /* a file read again is remembered once */
+    int known = !track; /* a file read again is remembered once */
     for (size_t i = 0; i < n_inputs && !known; i++)
         known = inputs[i].used && same_id(inputs[i].id, id_of(&st));
     char *b = malloc((size_t) st.st_size + 1);

@@ -41,6 +41,11 @@ typedef struct {
 int wc_file_read_id(const char *path, size_t max_bytes, char **buf,
                     size_t *len, wc_file_id_t *id);
 
+/* As wc_file_read, for a previous output that this process may replace
+ * (a sweep shard being resumed): not remembered as an input. */
+int wc_file_read_previous(const char *path, size_t max_bytes, char **buf,
+                          size_t *len);
+
 /* wc_file_read_id without the identity. */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 

@@ -5,6 +5,8 @@
 #                         in $tmp/err), check its exit status
 #   value FILE KEY        the second CSV field of the row whose first is KEY
 #   near A B TOL          |A - B| <= TOL;  close A B REL: |A - B| <= REL |B|
+#   hdr FILE / nrows FILE the CSV header / the number of rows of a file
+#                         with '#' comment lines (a sweep file)
 #   finish                print "N passed, N failed" and exit accordingly
 : "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
 fail=0 n=0
@@ -22,6 +24,8 @@ expect() {
 value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
 close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(a != "" && d <= r * m) }'; }
+hdr() { grep -v '^#' "$1" | head -n 1; }
+nrows() { grep -v '^#' "$1" | awk 'NR > 1' | wc -l; }
 finish() {
     echo "$((n - fail)) passed, $fail failed"
     [ "$fail" -eq 0 ]

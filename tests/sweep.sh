@@ -10,10 +10,10 @@ kc="--vary cushion.k=1e4:1e6:17:log --vary cushion.c=1e2:1e4:11:log"
 
 # shellcheck disable=SC2086
 expect "sweep" 0 "$WCFIT" sweep "$model" $kc -o "$tmp/all.csv"
-[ "$(head -n 1 "$tmp/all.csv")" = "point,cushion.k,cushion.c,seat_transmissibility_peak,seat_transmissibility_freq_hz,seat_transmissibility_phase_deg,f1_hz" ] && ok || bad "header: $(head -n 1 "$tmp/all.csv")"
-[ "$(wc -l <"$tmp/all.csv")" -eq $((17 * 11 + 1)) ] && ok || bad "rows: $(wc -l <"$tmp/all.csv")"
+[ "$(hdr "$tmp/all.csv")" = "point,cushion.k,cushion.c,seat_transmissibility_peak,seat_transmissibility_freq_hz,seat_transmissibility_phase_deg,f1_hz" ] && ok || bad "header: $(hdr "$tmp/all.csv")"
+[ "$(nrows "$tmp/all.csv")" -eq $((17 * 11)) ] && ok || bad "rows: $(nrows "$tmp/all.csv")"
 [ ! -s "$tmp/err" ] && ok || bad "stderr not silent without a terminal: $(cat "$tmp/err")"
-awk -F, 'NR == 2 { exit !($2 == 10000 && $3 == 100) } ' "$tmp/all.csv" && ok || bad "first point"
+grep -v '^#' "$tmp/all.csv" | awk -F, 'NR == 2 { exit !($2 == 10000 && $3 == 100) } '  && ok || bad "first point"
 awk -F, 'END { exit !($2 == 1000000 && $3 == 10000 && $1 == 186) }' "$tmp/all.csv" && ok || bad "last point"
 
 # threads do not change a byte
@@ -36,9 +36,9 @@ done
 expect "merge" 0 "$WCFIT" merge "$tmp/shard2.csv" "$tmp/shard0.csv" "$tmp/shard3.csv" "$tmp/shard1.csv" -o "$tmp/merged.csv"
 cmp -s "$tmp/merged.csv" "$tmp/all.csv" && ok || bad "merged shards differ from the unsharded sweep"
 expect "merge, a shard missing" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/shard1.csv" "$tmp/shard3.csv"
-grep -q 'point 2 is missing' "$tmp/err" && ok || bad "missing-shard message: $(cat "$tmp/err")"
+grep -q 'shard 2/4 is missing' "$tmp/err" && ok || bad "missing-shard message: $(cat "$tmp/err")"
 expect "merge, a shard twice" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/shard0.csv"
-grep -q 'point 0 is in' "$tmp/err" && ok || bad "duplicate message: $(cat "$tmp/err")"
+grep -q 'are both shard 0/4' "$tmp/err" && ok || bad "duplicate message: $(cat "$tmp/err")"
 expect "sweep other axes" 0 "$WCFIT" sweep "$model" --vary pelvis.m=20:30:3 -o "$tmp/other.csv"
 expect "merge, headers differ" 2 "$WCFIT" merge "$tmp/all.csv" "$tmp/other.csv"
 expect "merge, not a sweep" 2 "$WCFIT" merge "$model"
@@ -46,13 +46,13 @@ expect "merge, not a sweep" 2 "$WCFIT" merge "$model"
 # samples are fixed by the seed
 expect "lhs" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 5
 cp "$tmp/out" "$tmp/lhs5.csv"
-[ "$(wc -l <"$tmp/lhs5.csv")" -eq 41 ] && ok || bad "lhs rows"
+[ "$(nrows "$tmp/lhs5.csv")" -eq 40 ] && ok || bad "lhs rows"
 expect "lhs again" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 5 --threads 2
 cmp -s "$tmp/out" "$tmp/lhs5.csv" && ok || bad "same seed, different sample"
 expect "lhs other seed" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --vary cushion.c=100:1000 --lhs 40 --seed 6
 cmp -s "$tmp/out" "$tmp/lhs5.csv" && bad "other seed, same sample" || ok
 expect "random" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:log --random 10 --observable seat
-head -n 1 "$tmp/out" | grep -q '^point,cushion.k,seat_peak,seat_freq_hz,seat_phase_deg,f1_hz$' && ok || bad "--observable mass header"
+hdr "$tmp/out" | grep -q '^point,cushion.k,seat_peak,seat_freq_hz,seat_phase_deg,f1_hz$' && ok || bad "--observable mass header"
 
 # scripts/sweep-parallel: shards in parallel, resumable, merged
 sp="$top_srcdir/scripts/sweep-parallel"
@@ -90,7 +90,7 @@ cmp -s "$tmp/killed.csv" "$tmp/all.csv" && ok || bad "re-run output differs"
 
 # a ready study: CSV, and PNG heat maps when gnuplot is there
 expect "experiment" 0 env WCFIT="$WCFIT" sh "$top_srcdir/experiments/cushion_kc_map.sh" "$tmp/exp"
-[ "$(wc -l <"$tmp/exp/kc.csv")" -eq 3601 ] && ok || bad "experiment CSV rows"
+[ "$(nrows "$tmp/exp/kc.csv")" -eq 3600 ] && ok || bad "experiment CSV rows"
 if command -v gnuplot >/dev/null 2>&1; then
     for f in kc_peak kc_freq; do
         [ "$(head -c 4 "$tmp/exp/$f.png" | od -An -c | tr -d ' ')" = '211PNG' ] && ok || bad "$f.png is not a PNG"
@@ -104,7 +104,7 @@ echo "old" >"$tmp/u.csv"
 expect "failing point" 1 "$WCFIT" sweep "$und" --vary g.k=10:39.47841760435743:3 --fmin 0.5 --fmax 1.5 --df 0.25 -o "$tmp/u.csv"
 grep -q 'sweep point 2: impedance matrix singular at 1 Hz (condition estimate' "$tmp/err" && ok || bad "failing point message: $(cat "$tmp/err")"
 [ "$(cat "$tmp/u.csv")" = old ] && ok || bad "a failing sweep changed its output file"
-[ "$(wc -l <"$tmp/u.csv.partial")" -eq 3 ] && ok || bad "partial rows: $(cat "$tmp/u.csv.partial")"
+[ "$(nrows "$tmp/u.csv.partial")" -eq 2 ] && ok || bad "partial rows: $(cat "$tmp/u.csv.partial")"
 expect "too many points" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5000 --vary cushion.c=1:2:5000
 grep -q 'over the limit of 10000000 (raise it with --max-points' "$tmp/err" && ok || bad "limit message: $(cat "$tmp/err")"
 expect "max-points lowered" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5 --max-points 4

@@ -170,12 +170,12 @@ expect "--set order-free pair, reversed" 0 "$WCFIT" peaks "$m" --set front_tire_
 "$WCFIT" sweep "$m" --set occupant.scale_tissue=1 --vary occupant.body_mass=50:90:3 --vary pelvis.m=20:30:2 >"$tmp/sw1.csv"
 "$WCFIT" sweep "$m" --set occupant.scale_tissue=1 --vary pelvis.m=20:30:2 --vary occupant.body_mass=50:90:3 >"$tmp/sw2.csv"
 # the same (body_mass, pelvis.m) pairs give the same peaks in both orders
-awk -F, 'NR > 1 { print $2 "," $3 "," $4 "," $5 }' "$tmp/sw1.csv" | sort >"$tmp/sw1.k"
-awk -F, 'NR > 1 { print $3 "," $2 "," $4 "," $5 }' "$tmp/sw2.csv" | sort >"$tmp/sw2.k"
+grep -v '^#' "$tmp/sw1.csv" | awk -F, 'NR > 1 { print $2 "," $3 "," $4 "," $5 }' | sort >"$tmp/sw1.k"
+grep -v '^#' "$tmp/sw2.csv" | awk -F, 'NR > 1 { print $3 "," $2 "," $4 "," $5 }' | sort >"$tmp/sw2.k"
 cmp -s "$tmp/sw1.k" "$tmp/sw2.k" && ok || bad "sweep axis order changes the rows"
 "$WCFIT" sweep "$m" --set occupant.scale_tissue=1 --set occupant.body_mass=70 --set pelvis.m=30 --vary cushion.c=1689:1689:1 >"$tmp/one.csv"
-a=$(awk -F, 'NR > 1 && $2 == 70 && $3 == 30 { print $4 "," $5 "," $7 }' "$tmp/sw1.csv")
-b=$(awk -F, 'NR > 1 { print $3 "," $4 "," $6 }' "$tmp/one.csv")
+a=$(grep -v '^#' "$tmp/sw1.csv" | awk -F, 'NR > 1 && $2 == 70 && $3 == 30 { print $4 "," $5 "," $7 }')
+b=$(grep -v '^#' "$tmp/one.csv" | awk -F, 'NR > 1 { print $3 "," $4 "," $6 }')
 [ -n "$a" ] && [ "$a" = "$b" ] && ok || bad "sweep point (70, 30) '$a' differs from --set '$b'"
 
 finish
