@@ -67,10 +67,99 @@ expect "sweep-parallel resume" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/s
 [ -f "$tmp/sp/shard-1-of-3.csv" ] && ok || bad "missing shard not redone"
 [ "$(date -r "$tmp/sp/shard-0-of-3.csv" +%Y)" = 2001 ] && ok || bad "finished shard was redone"
 cmp -s "$tmp/sp/sweep.csv" "$tmp/all.csv" && ok || bad "resumed output differs"
-# the Slurm example, one array task by hand
+# an OUTDIR of another sweep is refused, with what differs; --fresh redoes it
+# shellcheck disable=SC2086
+expect "sweep-parallel, other ranges" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+grep -q "holds another sweep" "$tmp/err" && grep -q "now: # axes: cushion.k=1e+04:1e+06:5:log" "$tmp/err" && ok || bad "other-sweep message: $(cat "$tmp/err")"
+cmp -s "$tmp/sp/sweep.csv" "$tmp/all.csv" && ok || bad "a refused re-run changed sweep.csv"
+[ "$(sed -n 3p "$tmp/sp/args")" = "cushion.k=1e4:1e6:17:log" ] && ok || bad "a refused re-run rewrote OUTDIR/args"
+expect "sweep-parallel, other --set" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" $kc --set cushion.k=1e5
+grep -q "now: # model: sha256:" "$tmp/err" && ok || bad "model message: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+expect "sweep-parallel --fresh" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 --fresh "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+# shellcheck disable=SC2086
+"$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log >"$tmp/five.csv"
+cmp -s "$tmp/sp/sweep.csv" "$tmp/five.csv" && ok || bad "--fresh output differs"
+# a shard file of another sweep (identity file gone) is refused by wcfit
+rm "$tmp/sp/identity"
+cp "$tmp/shard1.csv" "$tmp/sp/shard-1-of-3.csv"
+# shellcheck disable=SC2086
+expect "sweep-parallel, foreign shard" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+grep -q "shard-1-of-3.csv is another sweep than this one" "$tmp/err" && ok || bad "foreign shard message: $(cat "$tmp/err")"
+# a truncated shard is redone
+rm "$tmp/sp/shard-1-of-3.csv"
+expect "sweep-parallel after removal" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+head -c 700 "$tmp/sp/shard-2-of-3.csv" >"$tmp/cut" && mv "$tmp/cut" "$tmp/sp/shard-2-of-3.csv"
+expect "sweep-parallel, truncated shard" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+cmp -s "$tmp/sp/sweep.csv" "$tmp/five.csv" && ok || bad "truncated shard not redone"
+expect "sweep-parallel, bad arguments" 2 env WCFIT="$WCFIT" bash "$sp" -n 3 "$tmp/sp2" "$model" --vary cushion.q=1:2:3
+[ ! -e "$tmp/sp2/args" ] && ok || bad "bad arguments wrote OUTDIR"
+
+# the Slurm tasks, by hand: 0- and 1-based arrays give the same shard
 # shellcheck disable=SC2086
 expect "sweep-slurm task" 0 env WCFIT="$WCFIT" SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=4 bash "$top_srcdir/scripts/sweep-slurm" "$tmp/sl" "$model" $kc
 cmp -s "$tmp/sl/shard-2-of-4.csv" "$tmp/shard2.csv" && ok || bad "slurm shard differs"
+rm "$tmp/sl/shard-2-of-4.csv"
+# shellcheck disable=SC2086
+expect "sweep-slurm task, 1-based" 0 env WCFIT="$WCFIT" SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=4 SLURM_ARRAY_TASK_COUNT=4 bash "$top_srcdir/scripts/sweep-slurm" "$tmp/sl" "$model" $kc
+cmp -s "$tmp/sl/shard-2-of-4.csv" "$tmp/shard2.csv" && ok || bad "1-based slurm shard differs"
+# shellcheck disable=SC2086
+expect "sweep-slurm task, ids with a step" 2 env WCFIT="$WCFIT" SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=6 SLURM_ARRAY_TASK_STEP=2 SLURM_ARRAY_TASK_COUNT=4 bash "$top_srcdir/scripts/sweep-slurm" "$tmp/sl" "$model" $kc
+for i in 0 1 3; do cp "$tmp/shard$i.csv" "$tmp/sl/shard-$i-of-4.csv"; done
+expect "sweep-slurm merge" 0 env WCFIT="$WCFIT" bash "$top_srcdir/scripts/sweep-slurm" merge "$tmp/sl" 4
+cmp -s "$tmp/sl/sweep.csv" "$tmp/all.csv" && ok || bad "slurm merge differs"
+
+# merge refuses what is not one whole sweep
+# shellcheck disable=SC2086
+"$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:17:log --vary cushion.c=1e2:1e4:12:log --shard 1/4 -o "$tmp/other1.csv"
+expect "merge, shards of two sweeps" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/other1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "other1.csv is another sweep than .*shard0.csv: '# axes: .*:12:log' differs" "$tmp/err" && ok || bad "two-sweeps message: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+"$WCFIT" sweep "$model" $kc --set cushion.k=2e5 --shard 1/4 -o "$tmp/set1.csv"
+expect "merge, shards of two models" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/set1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "'# model: sha256:" "$tmp/err" && ok || bad "two-models message: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+"$WCFIT" sweep "$model" $kc --shard 1/3 -o "$tmp/third1.csv"
+expect "merge, two splits" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/third1.csv"
+grep -q "shards of one split" "$tmp/err" && ok || bad "split message: $(cat "$tmp/err")"
+head -c 1500 "$tmp/shard1.csv" >"$tmp/cut1.csv"
+expect "merge, a shard cut mid-row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/cut1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "cut1.csv: shard 1/4 is incomplete" "$tmp/err" && ok || bad "truncated message: $(cat "$tmp/err")"
+head -n 20 "$tmp/shard1.csv" >"$tmp/rows1.csv"
+expect "merge, a shard cut at a row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/rows1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "rows1.csv: shard 1/4 is incomplete (10 of its 47 rows)" "$tmp/err" && ok || bad "short message: $(cat "$tmp/err")"
+sed '15s/,[^,]*$/,x/' "$tmp/shard1.csv" >"$tmp/badval.csv"
+expect "merge, a bad value" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/badval.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "badval.csv:15: field 7 'x' is not a finite number" "$tmp/err" && ok || bad "bad value message: $(cat "$tmp/err")"
+sed '15s/,[^,]*$//' "$tmp/shard1.csv" >"$tmp/short.csv"
+expect "merge, a short row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/short.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
+grep -q "short.csv:15: 6 fields where the header has 7" "$tmp/err" && ok || bad "short row message: $(cat "$tmp/err")"
+grep -v '^# shard' "$tmp/shard1.csv" | grep -v '^# wcfit sweep' >"$tmp/old.csv"
+expect "merge, not a wcfit sweep file" 2 "$WCFIT" merge "$tmp/old.csv"
+# a shard with no points is valid, and merges
+expect "empty shard" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard 5/10 -o "$tmp/e5.csv"
+[ "$(nrows "$tmp/e5.csv")" -eq 0 ] && grep -q '^# shard: 5/10 (0 points)$' "$tmp/e5.csv" && ok || bad "empty shard file"
+for i in 0 1 2 3 4 6 7 8 9; do "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard "$i/10" -o "$tmp/e$i.csv"; done
+"$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 -o "$tmp/e.csv"
+expect "merge with empty shards" 0 "$WCFIT" merge "$tmp"/e[0-9].csv -o "$tmp/em.csv"
+cmp -s "$tmp/em.csv" "$tmp/e.csv" && ok || bad "merge with empty shards differs"
+# --resume: a complete shard is kept, another sweep's file refused
+touch -d '2001-01-01' "$tmp/e5.csv" "$tmp/e1.csv"
+expect "resume, complete" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard 1/10 --resume -o "$tmp/e1.csv"
+[ "$(date -r "$tmp/e1.csv" +%Y)" = 2001 ] && ok || bad "a complete shard was redone"
+expect "resume, another sweep" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:4 --shard 1/10 --resume -o "$tmp/e1.csv"
+grep -q -- "--resume: .*e1.csv is another sweep than this one: '# axes: cushion.k=1e+04:1e+06:3' differs from '# axes: cushion.k=1e+04:1e+06:4'.*(--fresh replaces it)" "$tmp/err" && ok || bad "resume message: $(cat "$tmp/err")"
+expect "resume, another shard" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard 2/10 --resume -o "$tmp/e1.csv"
+expect "resume --fresh" 0 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:4 --shard 1/10 --resume --fresh -o "$tmp/e1.csv"
+grep -q "cushion.k=1e+04:1e+06:4" "$tmp/e1.csv" && ok || bad "--fresh did not replace"
+expect "resume, not a sweep file" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --resume -o "$tmp/old.csv"
+expect "resume without -o" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --resume
+# the model's identity is of the resolved model: same values, same sha
+"$WCFIT" sweep "$model" --vary cushion.c=1:2:2 --identity >"$tmp/id1"
+"$WCFIT" sweep "$model" --vary cushion.c=1:2:2 --set cushion.k=183200 --identity >"$tmp/id2"
+"$WCFIT" sweep "$model" --vary cushion.c=1:2:2 --set cushion.k=183201 --identity >"$tmp/id3"
+cmp -s "$tmp/id1" "$tmp/id2" && ok || bad "same values, other sha"
+cmp -s "$tmp/id1" "$tmp/id3" && bad "other values, same sha" || ok
 
 # killed midway: no partial output and no temporary file; a re-run completes
 big="--vary cushion.k=1e4:1e6:400:log --vary cushion.c=1e2:1e4:400:log --method direct --threads 1 --quiet"
