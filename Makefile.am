@@ -61,7 +61,7 @@ AM_TESTS_ENVIRONMENT = \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
-	tests/ride.sh tests/plot.sh \
+	tests/ride.sh tests/plot.sh tests/slurm.sh \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md .ci/run
 
