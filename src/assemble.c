@@ -4,6 +4,8 @@
  * to K[a][a] and to kg[a]). */
 #include "assemble.h"
 
+#include <math.h>
+
 #include <stdlib.h>
 
 #include "error.h"
@@ -53,6 +55,17 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out)
     if (!s->M || !s->C || !s->K || !s->kg || !s->cg)
         goto fail;
     wc_system_fill(s, model);
+    /* finite values can still add up to an infinity (two links of 1e308) */
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(gsl_matrix_get(s->K, i, i)) ||
+            !isfinite(gsl_matrix_get(s->C, i, i))) {
+            int kfin = isfinite(gsl_matrix_get(s->K, i, i));
+            wc_system_free(s);
+            return wc_error_at(WC_EINPUT, &model->mass[i].pos,
+                               "mass '%s': the %s of its links add up to more "
+                               "than a double holds",
+                               model->mass[i].name, kfin ? "dampings" : "stiffnesses");
+        }
     *out = s;
     return WC_OK;
 fail:

@@ -33,6 +33,7 @@ int wc_cmd_weighting(int argc, char **argv)
     wc_cli_t cli;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     const wc_weighting_t *w = NULL;
+    double *freqs = NULL;
     int status = wc_cli_parse(&cli, argc, argv,
                               WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
                               WC_FORMAT_CSV);
@@ -57,29 +58,49 @@ int wc_cmd_weighting(int argc, char **argv)
         status = wc_error(WC_EINPUT, "weighting: give --freq F1,F2,...");
         goto cleanup;
     }
+    /* the whole list is checked before anything is printed */
+    size_t nf = 1;
+    for (const char *c = cli.freq_list; *c; c++)
+        nf += *c == ',';
+    freqs = malloc(nf * sizeof *freqs);
+    if (!freqs) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    const char *tok = cli.freq_list;
+    for (size_t k = 0; k < nf; k++) {
+        const char *comma = strchr(tok, ',');
+        size_t len = comma ? (size_t) (comma - tok) : strlen(tok);
+        char buf[64];
+        if (len == 0 || len >= sizeof buf) {
+            status = wc_error(WC_EINPUT, "--freq: value %zu is %s", k + 1,
+                              len ? "too long" : "empty");
+            goto cleanup;
+        }
+        memcpy(buf, tok, len);
+        buf[len] = '\0';
+        if (wc_parse_double(buf, &freqs[k]) || !(freqs[k] >= WC_WEIGHTING_FMIN) ||
+            !(freqs[k] <= WC_WEIGHTING_FMAX)) {
+            status = wc_error(WC_EINPUT, "--freq: '%.64s' is not a frequency in "
+                              "%g..%g Hz", buf, WC_WEIGHTING_FMIN, WC_WEIGHTING_FMAX);
+            goto cleanup;
+        }
+        tok += len + 1;
+    }
     if ((status = wc_output_open(&o, cli.output)))
         goto cleanup;
     static const char *const hdr[] = {"freq_hz", "weight"};
     wc_csv_t t;
     wc_csv_begin(&t, o.fp, cli.format, 2, hdr);
-    char *list = strdup(cli.freq_list), *save = NULL;
-    if (!list) {
-        status = wc_error(WC_EFAIL, "out of memory");
-        goto cleanup;
-    }
-    for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-        double f;
-        if (wc_parse_double(tok, &f) || !(f > 0)) {
-            status = wc_error(WC_EINPUT, "--freq: '%.64s' is not a frequency > 0", tok);
-            break;
-        }
-        wc_csv_num(&t, f);
-        wc_csv_num(&t, wc_weighting_eval(w, f));
+    for (size_t k = 0; k < nf; k++) {
+        wc_csv_num(&t, freqs[k]);
+        wc_csv_num(&t, wc_weighting_eval(w, freqs[k]));
         wc_csv_end_row(&t);
     }
-    free(list);
+    status = wc_csv_status(&t);
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
+    free(freqs);
     wc_cli_free(&cli);
     return status;
 }
@@ -139,12 +160,26 @@ int wc_cmd_seat(int argc, char **argv)
     }
     double fmin = cli.have_fmin ? cli.fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
     double fmax = cli.have_fmax ? cli.fmax : 80;
+    if (!(fmin >= WC_WEIGHTING_FMIN) || !(fmax <= WC_WEIGHTING_FMAX) ||
+        !(fmax > fmin)) {
+        status = wc_error(WC_EINPUT, "seat: the band --fmin %g .. --fmax %g Hz "
+                          "must be increasing and within %g..%g Hz",
+                          fmin, fmax, WC_WEIGHTING_FMIN, WC_WEIGHTING_FMAX);
+        goto cleanup;
+    }
+    if (cli.speed > WC_RIDE_MAX_SPEED) {
+        status = wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli.speed,
+                          WC_RIDE_MAX_SPEED);
+        goto cleanup;
+    }
     size_t npts = cli.have_points ? cli.points : 4000;
     double duration = cli.duration > 0 ? cli.duration : 3600;
     if ((status = pick_weighting(cli.weighting ? cli.weighting : "Wk", &w)) ||
         (status = wc_cli_model(&cli, &model)) ||
         (status = seat_frame(&cli, model, &seat, &frame)) ||
         (status = wc_system_alloc(model, &sys)))
+        goto cleanup;
+    if (!cli.psd && (status = wc_output_open(&o, cli.output)))
         goto cleanup;
     if (cli.road) {
         double gd;
@@ -158,8 +193,8 @@ int wc_cmd_seat(int argc, char **argv)
                                   cli.speed, duration, &ride)))
         goto cleanup;
     have_ride = 1;
-    if ((status = wc_output_open(&o, cli.output)))
-        goto cleanup;
+    if (cli.psd && (status = wc_output_open(&o, cli.output)))
+        goto cleanup; /* after the PSD was read: it may not be the output */
     static const char *const hdr[] = {"quantity", "value"};
     wc_csv_t t;
     wc_csv_begin(&t, o.fp, cli.format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
@@ -191,6 +226,7 @@ int wc_cmd_seat(int argc, char **argv)
         ROW(name, ride.vdv[i]);
     }
 #undef ROW
+    status = wc_csv_status(&t);
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
     if (have_ride)
@@ -246,10 +282,19 @@ int wc_cmd_transient(int argc, char **argv)
         goto cleanup;
     }
     double delay = cli.wheelbase > 0 ? cli.wheelbase / cli.speed : 0;
-    if ((status = wc_transient_run(model, sys, &in, delay, cli.duration, dt, disp, acc)))
+    if ((status = wc_output_open(&o, cli.output)) ||
+        (status = wc_transient_run(model, sys, &in, delay, cli.duration, dt, disp, acc)))
         goto cleanup;
-    if ((status = wc_output_open(&o, cli.output)))
-        goto cleanup;
+    for (size_t k = 0; k < nt; k++) /* every number is checked before printing */
+        for (size_t i = 0; i < n; i++)
+            if (!isfinite(disp[k * n + i]) || !isfinite(acc[k * n + i])) {
+                status = wc_error(WC_EFAIL, "non-finite result: %s_%s at t = %g s "
+                                  "(overflow: are the inputs within reason?)",
+                                  model->mass[i].name,
+                                  isfinite(disp[k * n + i]) ? "acc_ms2" : "disp_m",
+                                  (double) k * dt);
+                goto cleanup;
+            }
     if (cli.summary) {
         static const char *const hdr[] = {"mass", "peak_acc_ms2", "at_s",
                                           "peak_disp_m", "disp_at_s"};
@@ -270,6 +315,7 @@ int wc_cmd_transient(int argc, char **argv)
             wc_csv_num(&t, (double) kd * dt);
             wc_csv_end_row(&t);
         }
+        status = wc_csv_status(&t);
     } else {
         fputs("time_s", o.fp);
         for (size_t i = 0; i < n; i++)

@@ -1,5 +1,6 @@
 /* cmd_sweep.c: "wcfit sweep" (parameter studies, sharded) and "wcfit
  * merge" (joins shard files into the unsharded output, byte for byte). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -276,6 +277,12 @@ int wc_cmd_sweep(int argc, char **argv)
                  cli.output ? partial : "the output");
         mine = done;
     }
+    for (size_t k = 0; k < mine * nv; k++) /* every number, before printing */
+        if (!isfinite(out[k])) {
+            status = wc_error(WC_EFAIL, "sweep point %zu: a non-finite result",
+                              cli.shard_i + (k / nv) * cli.shard_n);
+            goto cleanup;
+        }
     /* identity, shard, header */
     fputs(identity, o.fp);
     wc_sweepfile_write_shard(o.fp, (unsigned long) cli.shard_i,

@@ -257,6 +257,8 @@ int wc_cmd_modes(int argc, char **argv)
                 wc_csv_num(&w, gsl_matrix_get(modes->U, i, j));
             wc_csv_end_row(&w);
         }
+        if ((status = wc_csv_status(&w)))
+            goto cleanup;
     }
     if (s.cli.damped || table) {
         static const char *const dh[] = {"mode",      "kind",
@@ -288,6 +290,8 @@ int wc_cmd_modes(int argc, char **argv)
             wc_csv_num(&w, dm[j].im);
             wc_csv_end_row(&w);
         }
+        if ((status = wc_csv_status(&w)))
+            goto cleanup;
     }
 cleanup:
     free(hdr);
@@ -363,6 +367,7 @@ int wc_cmd_frf(int argc, char **argv)
         }
         wc_csv_end_row(&w);
     }
+    status = wc_csv_status(&w);
 cleanup:
     for (size_t i = 0; hdr && i < ncol; i++)
         free(hdr[i]);
@@ -403,16 +408,34 @@ int wc_cmd_peaks(int argc, char **argv)
     }
     if ((status = wc_peaks_find(frf, s.model, &grid, pk)))
         goto cleanup;
+    size_t hit;
+    double first;
+    for (size_t j = 0; j < ns; j++)
+        pk[j].undamped = 0;
+    if ((status = wc_peaks_undamped(s.model, s.sys, grid.f[0], grid.f[grid.n - 1],
+                                    pk, &hit, &first)))
+        goto cleanup;
+    if (hit) /* a finding, not a failure: said, and printed as inf */
+        fprintf(stderr, "wcfit: warning: %zu undamped resonance%s in range (the "
+                "first at %.10g Hz): |T| is infinite there\n",
+                hit, hit > 1 ? "s" : "", first);
     wc_csv_t w;
     wc_csv_begin(&w, s.out.fp, s.cli.format, 5, hdr);
     for (size_t j = 0; j < ns; j++) {
         wc_csv_str(&w, wc_model_series_name(s.model, j));
-        wc_csv_num(&w, pk[j].peak);
+        if (pk[j].undamped)
+            wc_csv_str(&w, "inf");
+        else
+            wc_csv_num(&w, pk[j].peak);
         wc_csv_num(&w, pk[j].freq_hz);
-        wc_csv_num(&w, pk[j].phase_deg);
+        if (pk[j].undamped)
+            wc_csv_str(&w, "");
+        else
+            wc_csv_num(&w, pk[j].phase_deg);
         wc_csv_int(&w, pk[j].edge);
         wc_csv_end_row(&w);
     }
+    status = wc_csv_status(&w);
 cleanup:
     free(pk);
     wc_frf_free(frf);

@@ -1,7 +1,11 @@
 /* csv.c: CSV (RFC 4180 quoting) and fixed-width table rows. */
 #include "csv.h"
 
+#include <math.h>
+
 #include <string.h>
+
+#include "error.h"
 
 int wc_format_parse(const char *name, wc_format_t *format)
 {
@@ -55,6 +59,9 @@ void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
     w->format = format;
     w->ncol = ncol;
     w->col = 0;
+    w->headers = headers;
+    w->row = 0;
+    w->nonfinite = 0;
     for (size_t i = 0; i < ncol && i < 64; i++) {
         size_t len = strlen(headers[i]);
         w->width[i] = len > 12 ? (int) len : 12;
@@ -67,6 +74,11 @@ void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
 void wc_csv_num(wc_csv_t *w, double v)
 {
     char buf[64];
+    if (!isfinite(v) && !w->nonfinite) {
+        w->nonfinite = 1;
+        w->bad_row = w->row;
+        w->bad_col = w->col;
+    }
     snprintf(buf, sizeof buf, w->format == WC_FORMAT_CSV ? "%.12g" : "%.6g", v);
     cell(w, buf, 1);
 }
@@ -87,4 +99,15 @@ void wc_csv_end_row(wc_csv_t *w)
 {
     fputc('\n', w->fp);
     w->col = 0;
+    w->row++;
+}
+
+int wc_csv_status(const wc_csv_t *w)
+{
+    if (!w->nonfinite)
+        return WC_OK;
+    return wc_error(WC_EFAIL, "non-finite result: %s in row %zu is not a number "
+                    "(overflow: are the inputs within reason?)",
+                    w->bad_col < w->ncol ? w->headers[w->bad_col] : "a value",
+                    w->bad_row);
 }

@@ -16,6 +16,10 @@ typedef struct {
     size_t ncol;
     size_t col;       /* next column in the current row */
     int width[64];    /* table column widths (first 64 columns) */
+    const char *const *headers; /* column names (borrowed) */
+    size_t row;       /* rows written after the header */
+    int nonfinite;    /* a NaN or infinity was written ... */
+    size_t bad_row, bad_col; /* ... first at this row and column */
 } wc_csv_t;
 
 /* Parses "csv", "table" or "json". Returns 0, or -1 if name is none of
@@ -33,5 +37,10 @@ void wc_csv_str(wc_csv_t *w, const char *s);
 
 /* Ends the current row. */
 void wc_csv_end_row(wc_csv_t *w);
+
+/* WC_OK, or WC_EFAIL ("non-finite result: COLUMN is nan in row N") when a
+ * NaN or an infinity went through wc_csv_num: every command checks the
+ * numbers it prints (an intended infinity is written with wc_csv_str). */
+int wc_csv_status(const wc_csv_t *w);
 
 #endif

@@ -81,16 +81,40 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
     if (status)
         return wc_error(WC_EFAIL, "LU factorisation failed at %g Hz: %s",
                         omega / (2 * M_PI), gsl_strerror(status));
-    /* The smallest pivot against the scale of the terms that make Z: at an
-     * undamped resonance K - w^2 M cancels and Z is singular. */
+    /* The smallest pivot of the equilibrated D Z D, D = diag(1/sqrt(s_i))
+     * with s_i the scale of the terms that make row i (|K| + w^2 |M| +
+     * w |C|): from P Z = L U, P (D Z D) = (D_p L D_p^-1)(D_p U D) with
+     * D_p = P D P^T, so its pivots are U_ii d_p(i) d_i.  At an undamped
+     * resonance K - w^2 M cancels and a pivot vanishes; a model whose
+     * stiffnesses span many decades (1e15 and 1e-3 N/m) is not singular. */
+    (void) scale;
     double pmin = GSL_POSINF;
-    for (size_t i = 0; i < n; i++)
-        pmin = GSL_MIN(pmin, gsl_complex_abs(gsl_matrix_complex_get(w->LU, i, i)));
-    if (!(pmin > WC_IMPEDANCE_RCOND * scale))
+    for (size_t i = 0; i < n; i++) {
+        size_t pi = gsl_permutation_get(w->perm, i);
+        double si = 0, sp = 0;
+        for (size_t j = 0; j < n; j++) {
+            si += fabs(gsl_matrix_get(sys->K, i, j)) +
+                  w2 * fabs(gsl_matrix_get(sys->M, i, j)) +
+                  omega * fabs(gsl_matrix_get(sys->C, i, j));
+            sp += fabs(gsl_matrix_get(sys->K, pi, j)) +
+                  w2 * fabs(gsl_matrix_get(sys->M, pi, j)) +
+                  omega * fabs(gsl_matrix_get(sys->C, pi, j));
+        }
+        double p = gsl_complex_abs(gsl_matrix_complex_get(w->LU, i, i)) /
+                   sqrt(si * sp);
+        pmin = GSL_MIN(pmin, p);
+    }
+    if (!(pmin > WC_IMPEDANCE_RCOND)) {
+        char cond[32];
+        if (pmin > 0)
+            snprintf(cond, sizeof cond, "%.2g", 1 / pmin);
+        else
+            snprintf(cond, sizeof cond, "infinite");
         return wc_error(WC_EFAIL,
                         "impedance matrix singular at %.10g Hz (condition "
-                        "estimate %.2g): an undamped mode at that frequency?",
-                        omega / (2 * M_PI), pmin > 0 ? scale / pmin : GSL_POSINF);
+                        "estimate %s): an undamped mode at that frequency?",
+                        omega / (2 * M_PI), cond);
+    }
     return WC_OK;
 }
 
@@ -153,6 +177,11 @@ typedef struct {
     wc_modes_t *modes;
     double *pack;              /* 2n * PACK_STRIDE(n) */
     gsl_vector_complex *Ywork; /* n, for modal_verify */
+    gsl_vector_complex *Yref;  /* n: the direct solution, for modal_verify */
+    wc_impedance_t *imp;       /* the direct solver: verify, fall back */
+    double *inva;              /* 2n complex 1/a_j, a_j = x^T (2 l M + C) x */
+    double *res, *cor;         /* 2n doubles each: residual, correction */
+    size_t fallbacks;          /* evaluations solved directly */
 } modal_state_t;
 
 static int modal_alloc(void *vs, size_t n)
@@ -161,9 +190,17 @@ static int modal_alloc(void *vs, size_t n)
     int status = wc_modes_alloc(n, &s->modes);
     if (status)
         return status;
+    if ((status = wc_impedance_alloc(n, &s->imp)))
+        return status;
     s->pack = malloc(2 * n * PACK_STRIDE(n) * sizeof *s->pack);
     s->Ywork = gsl_vector_complex_alloc(n);
-    return (s->pack && s->Ywork) ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+    s->Yref = gsl_vector_complex_alloc(n);
+    s->inva = malloc(4 * n * sizeof *s->inva);
+    s->res = malloc(2 * n * sizeof *s->res);
+    s->cor = malloc(2 * n * sizeof *s->cor);
+    return (s->pack && s->Ywork && s->Yref && s->inva && s->res && s->cor)
+               ? WC_OK
+               : wc_error(WC_EFAIL, "out of memory");
 }
 
 static void modal_free(void *vs)
@@ -172,50 +209,100 @@ static void modal_free(void *vs)
     wc_modes_free(s->modes);
     free(s->pack);
     gsl_vector_complex_free(s->Ywork);
+    gsl_vector_complex_free(s->Yref);
+    wc_impedance_free(s->imp);
+    free(s->inva);
+    free(s->res);
+    free(s->cor);
 }
 
 static int modal_eval(void *vs, const wc_system_t *sys, double omega,
                       gsl_vector_complex *Y);
 
-/* A posteriori check of the expansion: at each |l_j| the modal Y must solve
- * Z Y = F with a backward error |Z Y - F| / (|Z| |Y| + |F|) (max norms)
- * below 1e-10.  Nearly repeated (defective) eigenvalues, for which the
- * expansion is ill-conditioned, fail here. */
+/* The smallest relative gap |l_j - l_k| / |l_j| between the complex
+ * eigenvalues (k != j, not its conjugate pair). */
+static double min_gap(const wc_modes_t *m, size_t n)
+{
+    double gap = GSL_POSINF;
+    for (size_t j = 0; j < 2 * n; j++) {
+        gsl_complex a = gsl_vector_complex_get(m->lambda, j);
+        for (size_t k = j + 1; k < 2 * n; k++) {
+            gsl_complex b = gsl_vector_complex_get(m->lambda, k);
+            double d = gsl_complex_abs(gsl_complex_sub(a, b)),
+                   r = GSL_MAX(gsl_complex_abs(a), gsl_complex_abs(b));
+            if (r > 0)
+                gap = GSL_MIN(gap, d / r);
+        }
+    }
+    return gap;
+}
+
+/* What makes the expansion fail: nearly repeated modes when their gap is
+ * small, else cancellation among the modal terms. */
+static const char *modal_cause(const modal_state_t *s, size_t n, char *buf,
+                               size_t len)
+{
+    double gap = min_gap(s->modes, n);
+    if (gap < 1e-6)
+        snprintf(buf, len, "nearly repeated complex modes (relative gap %.2g)",
+                 gap);
+    else
+        snprintf(buf, len, "its modal terms cancel (the modes are %.2g apart, "
+                 "not repeated)", gap);
+    return buf;
+}
+
+/* A posteriori check of the expansion at each resonance |l_j|, component by
+ * component: the refined modal Y must agree with the direct solution of
+ * Z Y = F to 1e-9 relative in every mass (an absolute floor of 1e-13 of
+ * the largest), so a small component that lost its digits to
+ * cancellation is noticed, not just a small backward error overall. */
 static int modal_verify(modal_state_t *s, const wc_system_t *sys)
 {
     size_t n = sys->n;
-    gsl_vector_complex *Y = s->Ywork;
+    gsl_vector_complex *Y = s->Ywork, *R = s->Yref;
+    char cause[160];
+    int status;
     for (size_t j = 0; j < 2 * n; j++) {
-        double omega = gsl_complex_abs(gsl_vector_complex_get(s->modes->lambda, j));
-        double znorm = 0, ynorm = 0, fnorm = 0, rnorm = 0;
-        if (!(omega > 0))
-            continue;
-        modal_eval(s, sys, omega, Y);
+        gsl_complex l = gsl_vector_complex_get(s->modes->lambda, j);
+        double omega = gsl_complex_abs(l);
+        if (!(omega > 0) || GSL_IMAG(l) == 0)
+            continue; /* the resonances: complex pairs */
+        if ((status = modal_eval(s, sys, omega, Y)))
+            return status;
+        status = wc_impedance_factor(s->imp, sys, omega);
+        if (status == WC_OK)
+            status = wc_impedance_solve(s->imp, s->imp->F, R);
+        if (status)
+            return status;
+        double ymax = 0, worst = 0;
+        size_t at = 0;
+        for (size_t i = 0; i < n; i++)
+            ymax = GSL_MAX(ymax, gsl_complex_abs(gsl_vector_complex_get(R, i)));
         for (size_t i = 0; i < n; i++) {
-            gsl_complex r = gsl_complex_rect(-gsl_vector_get(sys->kg, i),
-                                             -omega * gsl_vector_get(sys->cg, i));
-            double zrow = 0;
-            fnorm = GSL_MAX(fnorm, gsl_complex_abs(r));
-            ynorm = GSL_MAX(ynorm, gsl_complex_abs(gsl_vector_complex_get(Y, i)));
-            for (size_t k = 0; k < n; k++) {
-                gsl_complex z = gsl_complex_rect(
-                    gsl_matrix_get(sys->K, i, k) -
-                        omega * omega * gsl_matrix_get(sys->M, i, k),
-                    omega * gsl_matrix_get(sys->C, i, k));
-                zrow += gsl_complex_abs(z);
-                r = gsl_complex_add(
-                    r, gsl_complex_mul(z, gsl_vector_complex_get(Y, k)));
+            gsl_complex y = gsl_vector_complex_get(Y, i), r = gsl_vector_complex_get(R, i);
+            double e = gsl_complex_abs(gsl_complex_sub(y, r)) /
+                       GSL_MAX(gsl_complex_abs(r), 1e-13 * ymax);
+            if (!isfinite(gsl_complex_abs(y)))
+                e = GSL_POSINF;
+            if (!(e <= worst)) {
+                worst = e;
+                at = i;
             }
-            znorm = GSL_MAX(znorm, zrow);
-            rnorm = GSL_MAX(rnorm, gsl_complex_abs(r));
         }
-        double eta = rnorm / (znorm * ynorm + fnorm);
-        if (!(eta < 1e-10))
+        if (!(worst < 1e-9)) {
+            char err[32];
+            if (isfinite(worst))
+                snprintf(err, sizeof err, "%.2g", worst);
+            else
+                snprintf(err, sizeof err, "infinitely");
             return wc_error(WC_EFAIL,
-                            "modal superposition is inaccurate (backward "
-                            "error %.2g at %g Hz): nearly repeated complex "
-                            "modes; use --method direct",
-                            eta, omega / (2 * M_PI));
+                            "modal superposition is inaccurate at %.6g Hz: mass "
+                            "%zu is off the direct solution by %s relative, "
+                            "because %s: use --method direct",
+                            omega / (2 * M_PI), at + 1, err,
+                            modal_cause(s, n, cause, sizeof cause));
+        }
     }
     return WC_OK;
 }
@@ -224,44 +311,58 @@ static int modal_init(void *vs, const wc_system_t *sys)
 {
     modal_state_t *s = vs;
     size_t n = sys->n;
-    double mmax = 0, cmax = 0;
     int status = wc_modes_damped(s->modes, sys);
     if (status)
         return status;
-    for (size_t i = 0; i < n; i++)
-        for (size_t k = 0; k < n; k++) {
-            mmax = GSL_MAX(mmax, fabs(gsl_matrix_get(sys->M, i, k)));
-            cmax = GSL_MAX(cmax, fabs(gsl_matrix_get(sys->C, i, k)));
-        }
+    /* nearly repeated eigenvalues: the expansion's terms grow as 1/gap and
+     * cancel; refuse rather than lean on the fallback at every frequency */
+    double gap = min_gap(s->modes, n);
+    if (gap < 1e-6)
+        return wc_error(WC_EFAIL,
+                        "modal superposition needs distinct complex modes; "
+                        "these are nearly repeated (relative gap %.2g, e.g. "
+                        "critical damping): use --method direct",
+                        gap);
     for (size_t j = 0; j < 2 * n; j++) {
         gsl_complex l = gsl_vector_complex_get(s->modes->lambda, j);
         gsl_complex a = GSL_COMPLEX_ZERO, b1 = GSL_COMPLEX_ZERO,
                     b2 = GSL_COMPLEX_ZERO;
-        double xx = 0;
+        double xx = 0; /* sum |x_i| |((2 l M + C) x)_i|-scale: the size of a */
         for (size_t i = 0; i < n; i++) {
             gsl_complex xi = gsl_matrix_complex_get(s->modes->V, i, j);
             gsl_complex row = GSL_COMPLEX_ZERO; /* ((2 l M + C) x)_i */
-            for (size_t k = 0; k < n; k++)
-                row = gsl_complex_add(
-                    row,
-                    gsl_complex_mul(
-                        gsl_complex_add_real(
-                            gsl_complex_mul_real(l, 2 * gsl_matrix_get(sys->M, i, k)),
-                            gsl_matrix_get(sys->C, i, k)),
-                        gsl_matrix_complex_get(s->modes->V, k, j)));
+            double rowabs = 0;
+            for (size_t k = 0; k < n; k++) {
+                gsl_complex q = gsl_complex_add_real(
+                    gsl_complex_mul_real(l, 2 * gsl_matrix_get(sys->M, i, k)),
+                    gsl_matrix_get(sys->C, i, k));
+                gsl_complex xk = gsl_matrix_complex_get(s->modes->V, k, j);
+                row = gsl_complex_add(row, gsl_complex_mul(q, xk));
+                rowabs += gsl_complex_abs(q) * gsl_complex_abs(xk);
+            }
             a = gsl_complex_add(a, gsl_complex_mul(xi, row));
+            xx += gsl_complex_abs(xi) * rowabs;
             b1 = gsl_complex_add(b1, gsl_complex_mul_real(xi, gsl_vector_get(sys->kg, i)));
             b2 = gsl_complex_add(b2, gsl_complex_mul_real(xi, gsl_vector_get(sys->cg, i)));
-            xx += gsl_complex_abs2(xi);
         }
-        /* a_j = x^T Q'(l) x vanishes for a defective (repeated) eigenvalue */
-        if (!(gsl_complex_abs(a) > 1e-10 * xx * (2 * gsl_complex_abs(l) * mmax + cmax)))
+        /* a_j = x^T Q'(l) x vanishes for a defective (repeated) eigenvalue;
+         * measured against the sum of the sizes of its terms, which does not
+         * depend on how the masses and stiffnesses are scaled */
+        if (!(gsl_complex_abs(a) > 1e-10 * xx)) { /* the gap was checked */
+            char cause[160];
             return wc_error(WC_EFAIL,
-                            "complex mode %zu is defective (repeated "
-                            "eigenvalue %g%+gi): use --method direct",
-                            j + 1, GSL_REAL(l), GSL_IMAG(l));
+                            "complex mode %zu (eigenvalue %g%+gi) cannot be "
+                            "normalised (x^T (2 l M + C) x is %.2g of its "
+                            "terms): %s; use --method direct",
+                            j + 1, GSL_REAL(l), GSL_IMAG(l),
+                            xx > 0 ? gsl_complex_abs(a) / xx : 0.0,
+                            modal_cause(s, n, cause, sizeof cause));
+        }
         double *pk = s->pack + j * PACK_STRIDE(n);
         gsl_complex p = gsl_complex_div(b1, a), q = gsl_complex_div(b2, a);
+        gsl_complex ia = gsl_complex_inverse(a);
+        s->inva[2 * j] = GSL_REAL(ia);
+        s->inva[2 * j + 1] = GSL_IMAG(ia);
         pk[0] = GSL_REAL(l);
         pk[1] = GSL_IMAG(l);
         pk[2] = GSL_REAL(p);
@@ -277,11 +378,12 @@ static int modal_init(void *vs, const wc_system_t *sys)
     return modal_verify(s, sys);
 }
 
-static int modal_eval(void *vs, const wc_system_t *sys, double omega,
-                      gsl_vector_complex *Y)
+/* Y = sum_j x_j (p_j + i w q_j) / (i w - l_j): the expansion for the ground
+ * forcing F = kg + i w cg. */
+static void modal_expand(const modal_state_t *s, size_t n, double omega,
+                         gsl_vector_complex *Y)
 {
-    modal_state_t *s = vs;
-    size_t n = sys->n, m = 2 * n, ys = 2 * Y->stride;
+    size_t m = 2 * n, ys = 2 * Y->stride;
     double *y = Y->data;
     for (size_t i = 0; i < n; i++)
         y[i * ys] = y[i * ys + 1] = 0.0;
@@ -295,6 +397,76 @@ static int modal_eval(void *vs, const wc_system_t *sys, double omega,
             y[i * ys] += x[2 * i] * cr - x[2 * i + 1] * ci;
             y[i * ys + 1] += x[2 * i] * ci + x[2 * i + 1] * cr;
         }
+    }
+}
+
+/* The expansion applied to any forcing r (n complex, interleaved): out =
+ * sum_j x_j (x_j^T r) / (a_j (i w - l_j)). */
+static void modal_apply(const modal_state_t *s, size_t n, double omega,
+                        const double *r, double *out)
+{
+    for (size_t i = 0; i < 2 * n; i++)
+        out[i] = 0.0;
+    for (size_t j = 0; j < 2 * n; j++) {
+        const double *pk = s->pack + j * PACK_STRIDE(n), *x = pk + 6;
+        double tr = 0, ti = 0; /* x^T r */
+        for (size_t i = 0; i < n; i++) {
+            tr += x[2 * i] * r[2 * i] - x[2 * i + 1] * r[2 * i + 1];
+            ti += x[2 * i] * r[2 * i + 1] + x[2 * i + 1] * r[2 * i];
+        }
+        double ar = s->inva[2 * j], ai = s->inva[2 * j + 1];
+        double nr = tr * ar - ti * ai, ni = tr * ai + ti * ar;
+        double dr = -pk[0], di = omega - pk[1], d2 = dr * dr + di * di;
+        double cr = (nr * dr + ni * di) / d2, ci = (ni * dr - nr * di) / d2;
+        for (size_t i = 0; i < n; i++) {
+            out[2 * i] += x[2 * i] * cr - x[2 * i + 1] * ci;
+            out[2 * i + 1] += x[2 * i] * ci + x[2 * i + 1] * cr;
+        }
+    }
+}
+
+/* The expansion, then one step of iterative refinement with the expansion
+ * as the approximate inverse (Wilkinson; Higham, Accuracy and Stability of
+ * Numerical Algorithms, 2nd ed., ch. 12): r = F - Z Y, Y += H r.  The
+ * correction measures each component's error: a small component that lost
+ * its digits to cancellation among the modal terms gets them back, and
+ * where the correction is over 1e-3 of a component the frequency is solved
+ * directly instead (counted in fallbacks). */
+static int modal_eval(void *vs, const wc_system_t *sys, double omega,
+                      gsl_vector_complex *Y)
+{
+    modal_state_t *s = vs;
+    size_t n = sys->n, ys = 2 * Y->stride;
+    double *y = Y->data, w2 = omega * omega, ymax = 0, est = 0;
+    modal_expand(s, n, omega, Y);
+    for (size_t i = 0; i < n; i++) {
+        const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
+        const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
+        const double *C = gsl_matrix_const_ptr(sys->C, i, 0);
+        double rr = gsl_vector_get(sys->kg, i), ri = omega * gsl_vector_get(sys->cg, i);
+        for (size_t k = 0; k < n; k++) {
+            double zr = K[k] - w2 * M[k], zi = omega * C[k];
+            double yr = y[k * ys], yi = y[k * ys + 1];
+            rr -= zr * yr - zi * yi;
+            ri -= zr * yi + zi * yr;
+        }
+        s->res[2 * i] = rr;
+        s->res[2 * i + 1] = ri;
+        ymax = GSL_MAX(ymax, hypot(y[i * ys], y[i * ys + 1]));
+    }
+    modal_apply(s, n, omega, s->res, s->cor);
+    for (size_t i = 0; i < n; i++) {
+        double d = hypot(s->cor[2 * i], s->cor[2 * i + 1]);
+        est = GSL_MAX(est, d / GSL_MAX(hypot(y[i * ys], y[i * ys + 1]), 1e-13 * ymax));
+        y[i * ys] += s->cor[2 * i];
+        y[i * ys + 1] += s->cor[2 * i + 1];
+    }
+    if (!(est <= 1e-3)) {
+        int status = wc_impedance_factor(s->imp, sys, omega);
+        if (!status)
+            status = wc_impedance_solve(s->imp, s->imp->F, Y);
+        s->fallbacks++;
+        return status;
     }
     return WC_OK;
 }
@@ -374,5 +546,6 @@ gsl_complex wc_frf_observable(const wc_observable_t *obs,
 double wc_phase_deg(gsl_complex z)
 {
     double deg = gsl_complex_arg(z) * (180.0 / M_PI);
-    return deg <= -180.0 ? deg + 360.0 : deg;
+    /* (-180, 180]: a phase within 1e-9 degree of -180 would print as -180 */
+    return deg <= -180.0 + 1e-9 ? 180.0 : deg;
 }

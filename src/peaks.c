@@ -8,9 +8,11 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_min.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "error.h"
+#include "modes.h"
 
 size_t wc_peaks_count(const wc_model_t *model)
 {
@@ -207,4 +209,55 @@ int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
         return status;
     out->peak = wc_series_value(model, s, w->Y, &out->phase_deg);
     return WC_OK;
+}
+
+int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
+                      double fmin, double fmax, wc_peak_t *out,
+                      size_t *modes_hit, double *first_hz)
+{
+    size_t n = sys->n, ns = wc_peaks_count(model);
+    wc_modes_t *md = NULL;
+    int status = wc_modes_alloc(n, &md);
+    *modes_hit = 0;
+    *first_hz = 0;
+    if (status || (status = wc_modes_undamped(md, sys)))
+        goto cleanup;
+    for (size_t j = 0; j < n; j++) {
+        double f = gsl_vector_get(md->freq_hz, j), w = 2 * M_PI * f;
+        if (!(f >= fmin && f <= fmax) || !(w > 0))
+            continue;
+        double utcu = 0, force = 0, fscale = 0, umax = 0;
+        for (size_t a = 0; a < n; a++) {
+            double ua = gsl_matrix_get(md->U, a, j);
+            for (size_t b = 0; b < n; b++)
+                utcu += ua * gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(md->U, b, j);
+            force += gsl_vector_get(sys->kg, a) * ua;
+            fscale += fabs(gsl_vector_get(sys->kg, a) * ua);
+            umax = GSL_MAX(umax, fabs(ua));
+        }
+        if (!(utcu / (2 * w) <= 1e-12) || !(fabs(force) > 1e-9 * fscale))
+            continue; /* damped, or not excited from the ground */
+        if ((*modes_hit)++ == 0)
+            *first_hz = f;
+        for (size_t s = 0; s < ns; s++) {
+            size_t num = s, den = WC_GROUND;
+            if (s >= model->n_mass) {
+                num = model->obs[s - model->n_mass].num;
+                den = model->obs[s - model->n_mass].den;
+            }
+            int seen = fabs(gsl_matrix_get(md->U, num, j)) > 1e-9 * umax &&
+                       (den == WC_GROUND ||
+                        !(fabs(gsl_matrix_get(md->U, den, j)) > 1e-9 * umax));
+            if (seen && !out[s].undamped) {
+                out[s].peak = INFINITY;
+                out[s].freq_hz = f;
+                out[s].phase_deg = NAN;
+                out[s].edge = 0;
+                out[s].undamped = 1;
+            }
+        }
+    }
+cleanup:
+    wc_modes_free(md);
+    return status;
 }

@@ -5,6 +5,7 @@
 
 #include <gsl/gsl_min.h>
 
+#include "assemble.h"
 #include "frf.h"
 #include "grid.h"
 #include "model.h"
@@ -14,6 +15,8 @@ typedef struct {
     double freq_hz; /* where, Hz */
     double phase_deg; /* phase of T there, degrees in (-180, 180] */
     int edge;       /* 1: the maximum is at an end of the range */
+    int undamped;   /* 1: an undamped resonance: peak is infinite at
+                       freq_hz and phase_deg undefined (NaN) */
 } wc_peak_t;
 
 /* Number of series: one per mass, then one per observable. */
@@ -25,6 +28,17 @@ size_t wc_peaks_count(const wc_model_t *model);
  * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
+
+/* Marks the series that an undamped resonance in [fmin, fmax] makes
+ * infinite: an undamped mode u (K u = w^2 M u, mass-normalised) with
+ * u^T C u = 0 (damping ratio below 1e-12; C is semi-definite, so C u = 0)
+ * that the ground excites (kg^T u != 0) and the series sees (u of its mass
+ * != 0; for a ratio to another mass, that mass's u = 0).  Such a series
+ * gets peak = INFINITY at the lowest such mode, undamped = 1.  *modes_hit
+ * gets the number of such modes in range.  Returns WC_OK or WC_EFAIL. */
+int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
+                      double fmin, double fmax, wc_peak_t *out,
+                      size_t *modes_hit, double *first_hz);
 
 /* Workspace for repeated peak searches on grids of up to ngrid points. */
 typedef struct {

@@ -26,6 +26,13 @@ extern const wc_weighting_t wc_weightings[];
 /* The weighting called name, or NULL. */
 const wc_weighting_t *wc_weighting_lookup(const char *name);
 
+/* The frequencies the weightings are evaluated at, Hz (ISO 2631-1 defines
+ * them over 0.1-400 Hz; outside 1e-6..1e6 Hz they are an input error). */
+#define WC_WEIGHTING_FMIN 1e-6
+#define WC_WEIGHTING_FMAX 1e6
+/* The fastest travel speed over a road profile, m/s. */
+#define WC_RIDE_MAX_SPEED 1e3
+
 /* |W(f)| at f Hz (> 0); w NULL means no weighting (1). */
 double wc_weighting_eval(const wc_weighting_t *w, double f);
 

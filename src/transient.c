@@ -38,6 +38,11 @@ static int load_profile(wc_input_t *in, const char *path)
                                  "expected time_s,displacement_m (finite numbers)");
             break;
         }
+        if (fabs(y) > WC_INPUT_MAX_HEIGHT) {
+            status = wc_error_at(WC_EINPUT, &pos, "displacement %g m is beyond %g m",
+                                 y, WC_INPUT_MAX_HEIGHT);
+            break;
+        }
         if (in->n && !(t > in->t[in->n - 1])) {
             status = wc_error_at(WC_EINPUT, &pos, "times must increase");
             break;
@@ -81,6 +86,10 @@ int wc_input_parse(const char *spec, wc_input_t *in)
     double a = 0, b = 0;
     int n = sscanf(spec, "%15[a-z]:%lf:%lf", kind, &a, &b);
     char tail[2];
+    if (n >= 2 && (strcmp(kind, "step") == 0 || strcmp(kind, "halfsine") == 0) &&
+        isfinite(a) && fabs(a) > WC_INPUT_MAX_HEIGHT)
+        return wc_error(WC_EINPUT, "--input %.64s: the height %g m is beyond "
+                        "%g m", spec, a, WC_INPUT_MAX_HEIGHT);
     if (n >= 2 && strcmp(kind, "step") == 0 &&
         sscanf(spec, "step:%*f%1s", tail) < 1 && isfinite(a)) {
         in->kind = WC_INPUT_STEP;

@@ -18,6 +18,10 @@
 #include "assemble.h"
 #include "model.h"
 
+/* The largest ground displacement of an input, m: beyond it a result
+ * could overflow, and no road has such bumps. */
+#define WC_INPUT_MAX_HEIGHT 1e3
+
 typedef enum { WC_INPUT_HALFSINE, WC_INPUT_STEP, WC_INPUT_FILE } wc_input_kind_t;
 
 typedef struct {

@@ -150,6 +150,88 @@ START_TEST(test_foam_modal_equals_direct)
 }
 END_TEST
 
+/* Components far smaller than the largest (a chain of soft links above its
+ * resonances: the far mass moves 1e-15 of the first) keep their digits in
+ * the modal method too: every component and the ratio observable against
+ * the direct solve to 1e-9 relative, not just the largest. */
+START_TEST(test_modal_small_components)
+{
+    wc_model_t *m = tu_model(
+        "masses: [{name: a, m: 1}, {name: b, m: 1}, {name: c, m: 1}, "
+        "{name: d, m: 1}, {name: e, m: 2}]\n"
+        "links:\n"
+        "  - {name: ga, between: [a, ground], k: 1e5, c: 10}\n"
+        "  - {name: ab, between: [a, b], k: 100, c: 0.1}\n"
+        "  - {name: bc, between: [b, c], k: 100, c: 0.1}\n"
+        "  - {name: cd, between: [c, d], k: 100, c: 0.1}\n"
+        "  - {name: de, between: [d, e], k: 300, c: 0.2}\n"
+        "observables: {ea: {num: e, den: a}}\n");
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *d = NULL, *mo = NULL;
+    gsl_vector_complex *Yd = gsl_vector_complex_alloc(s->n);
+    gsl_vector_complex *Ym = gsl_vector_complex_alloc(s->n);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &d), WC_OK);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_modal, s, &mo), WC_OK);
+    double worst = 0, smallest = 1;
+    for (int i = 0; i <= 400; i++) {
+        double f = 0.1 * pow(10.0, 3.5 * i / 400.0); /* 0.1-316 Hz */
+        ck_assert_int_eq(wc_frf_eval(d, f, Yd), WC_OK);
+        ck_assert_int_eq(wc_frf_eval(mo, f, Ym), WC_OK);
+        for (size_t k = 0; k < s->n; k++)
+            worst = fmax(worst, tu_crel(gsl_vector_complex_get(Ym, k),
+                                        gsl_vector_complex_get(Yd, k)));
+        gsl_complex rd = wc_frf_observable(&m->obs[0], Yd);
+        worst = fmax(worst, tu_crel(wc_frf_observable(&m->obs[0], Ym), rd));
+        smallest = fmin(smallest, gsl_complex_abs(rd));
+    }
+    ck_assert_msg(smallest < 1e-14, "the test needs tiny components (%g)", smallest);
+    ck_assert_msg(worst < 1e-9, "worst relative difference %g", worst);
+    fprintf(stderr, "frf: modal small components (down to %.2g): worst %.3g\n",
+            smallest, worst);
+    gsl_vector_complex_free(Yd);
+    gsl_vector_complex_free(Ym);
+    wc_frf_free(d);
+    wc_frf_free(mo);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
+/* Stiffnesses over 18 decades are badly scaled, not singular: the direct
+ * solver's singularity test is made on the equilibrated matrix, and both
+ * methods give the closed form of the soft mass on a near-rigid one. */
+START_TEST(test_badly_scaled_not_singular)
+{
+    wc_model_t *m = tu_model(
+        "masses: [{name: a, m: 1}, {name: b, m: 1}]\n"
+        "links:\n"
+        "  - {name: g, between: [a, ground], k: 1e15, c: 1}\n"
+        "  - {name: ab, between: [a, b], k: 1e-3, c: 1e-4}\n");
+    wc_system_t *s = tu_system(m);
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(s->n);
+    for (int method = 0; method < 2; method++) {
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(method ? wc_frf_modal : wc_frf_direct, s, &f),
+                         WC_OK);
+        for (int i = 1; i <= 20; i++) {
+            double hz = 0.0005 * i, w = 2 * M_PI * hz;
+            ck_assert_int_eq(wc_frf_eval(f, hz, Y), WC_OK);
+            /* b over a is a one-mass system on a moving base */
+            gsl_complex num = gsl_complex_rect(1e-3, w * 1e-4);
+            gsl_complex t = gsl_complex_div(num, gsl_complex_rect(1e-3 - w * w, w * 1e-4));
+            gsl_complex r = gsl_complex_div(gsl_vector_complex_get(Y, 1),
+                                            gsl_vector_complex_get(Y, 0));
+            ck_assert_msg(tu_crel(r, t) < 1e-9, "method %d, %g Hz: %g", method,
+                          hz, tu_crel(r, t));
+        }
+        wc_frf_free(f);
+    }
+    gsl_vector_complex_free(Y);
+    wc_system_free(s);
+    wc_model_free(m);
+}
+END_TEST
+
 /* Far below every resonance the whole model follows the ground. */
 START_TEST(test_static_limit)
 {
@@ -210,6 +292,8 @@ Suite *frf_suite(void)
     tcase_add_test(tc, test_foam_modal_equals_direct);
     tcase_add_test(tc, test_static_limit);
     tcase_add_test(tc, test_defective_modal_refuses);
+    tcase_add_test(tc, test_modal_small_components);
+    tcase_add_test(tc, test_badly_scaled_not_singular);
     tcase_add_test(tc, test_lookup_and_phase);
     suite_add_tcase(s, tc);
     return s;
