@@ -180,6 +180,66 @@ size_t wc_transient_points(double duration, double dt)
     return (size_t) floor(duration / dt + 1e-9) + 1;
 }
 
+/* eE = exp([A h, B h, 0; 0, 0, I; 0, 0, 0]) for the augmented first-order
+ * hold matrix: Phi, G1 and G2 of a step of length h.  A is N x N, B N x m. */
+static int discretise(const gsl_matrix *A, const gsl_matrix *B, double h,
+                      gsl_matrix *Ea, gsl_matrix *eE)
+{
+    size_t N = A->size1, m = B->size2;
+    gsl_matrix_set_zero(Ea);
+    for (size_t i = 0; i < N; i++) {
+        for (size_t j = 0; j < N; j++)
+            gsl_matrix_set(Ea, i, j, gsl_matrix_get(A, i, j) * h);
+        for (size_t tr = 0; tr < m; tr++)
+            gsl_matrix_set(Ea, i, N + tr, gsl_matrix_get(B, i, tr) * h);
+    }
+    for (size_t tr = 0; tr < m; tr++)
+        gsl_matrix_set(Ea, N + tr, N + m + tr, 1.0);
+    int status = gsl_linalg_exponential_ss(Ea, eE, GSL_PREC_DOUBLE);
+    if (status)
+        return wc_error(WC_EFAIL, "matrix exponential failed: %s",
+                        gsl_strerror(status));
+    return WC_OK;
+}
+
+/* s <- Phi s + G1 u + G2 du for the step whose exponential is eE. */
+static int advance(const gsl_matrix *eE, size_t N, size_t m, gsl_vector *s,
+                   gsl_vector *s2, double *u, double *du)
+{
+    gsl_matrix_const_view Phi = gsl_matrix_const_submatrix(eE, 0, 0, N, N);
+    gsl_matrix_const_view G1 = gsl_matrix_const_submatrix(eE, 0, N, N, m);
+    gsl_matrix_const_view G2 = gsl_matrix_const_submatrix(eE, 0, N + m, N, m);
+    gsl_vector_view uv = gsl_vector_view_array(u, m);
+    gsl_vector_view dv = gsl_vector_view_array(du, m);
+    int status;
+    if ((status = gsl_blas_dgemv(CblasNoTrans, 1.0, &Phi.matrix, s, 0.0, s2)) ||
+        (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G1.matrix, &uv.vector, 1.0, s2)) ||
+        (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G2.matrix, &dv.vector, 1.0, s2)) ||
+        (status = gsl_vector_memcpy(s, s2)))
+        return wc_error(WC_EFAIL, "time step failed: %s", gsl_strerror(status));
+    return WC_OK;
+}
+
+/* Track inputs over [t0, t1): values at t0 and the changes to t1 (first-
+ * order hold).  A step is constant on each piece: the front track is H from
+ * t = 0, the rear one from t = delay (to within tol, so that rounding in t0
+ * never turns the jump into a ramp); the caller splits a piece that holds
+ * the rear jump. */
+static void piece(const wc_input_t *in, double delay, double t0, double t1,
+                  double tol, double *u, double *du)
+{
+    if (in->kind == WC_INPUT_STEP) {
+        u[0] = t0 >= -tol ? in->height : 0;
+        u[1] = t0 >= delay - tol ? in->height : 0;
+        du[0] = du[1] = 0;
+        return;
+    }
+    u[0] = wc_input_value(in, t0);
+    u[1] = wc_input_value(in, t0 - delay);
+    du[0] = wc_input_value(in, t1) - u[0];
+    du[1] = wc_input_value(in, t1 - delay) - u[1];
+}
+
 int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
                      const wc_input_t *in, double delay, double duration,
                      double dt, double *disp, double *acc)
@@ -208,11 +268,13 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
                         nt, nsub, MAX_STEPS);
     double h = dt / (double) nsub;
     gsl_matrix *Ea = gsl_matrix_calloc(E, E), *eE = gsl_matrix_alloc(E, E);
+    gsl_matrix *eE1 = gsl_matrix_alloc(E, E), *eE2 = gsl_matrix_alloc(E, E);
+    gsl_matrix *A = gsl_matrix_calloc(N, N), *B = gsl_matrix_calloc(N, m);
     gsl_matrix *R = gsl_matrix_calloc(n, N + m); /* y'' = R [y; q; u] + ... */
     gsl_vector *s = gsl_vector_calloc(N), *s2 = gsl_vector_alloc(N);
     double *Minv_cg = calloc(2 * n, sizeof *Minv_cg); /* per track */
     int status = WC_OK;
-    if (!Ea || !eE || !R || !s || !s2 || !Minv_cg) {
+    if (!Ea || !eE || !eE1 || !eE2 || !A || !B || !R || !s || !s2 || !Minv_cg) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
@@ -234,13 +296,13 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
     for (size_t tr = 0; tr < 2; tr++)
         for (size_t i = 0; i < n; i++)
             Minv_cg[tr * n + i] = cgt[tr * n + i] / gsl_matrix_get(sys->M, i, i);
-    /* A h and B h into the augmented matrix; R for the acceleration */
+    /* A and B; R for the acceleration */
     for (size_t i = 0; i < n; i++) {
         double mi = gsl_matrix_get(sys->M, i, i);
-        gsl_matrix_set(Ea, i, n + i, h); /* y' = q + ... */
+        gsl_matrix_set(A, i, n + i, 1.0); /* y' = q + ... */
         for (size_t j = 0; j < n; j++) {
-            gsl_matrix_set(Ea, n + i, j, -gsl_matrix_get(sys->K, i, j) / mi * h);
-            gsl_matrix_set(Ea, n + i, n + j, -gsl_matrix_get(sys->C, i, j) / mi * h);
+            gsl_matrix_set(A, n + i, j, -gsl_matrix_get(sys->K, i, j) / mi);
+            gsl_matrix_set(A, n + i, n + j, -gsl_matrix_get(sys->C, i, j) / mi);
             gsl_matrix_set(R, i, j, -gsl_matrix_get(sys->K, i, j) / mi);
             gsl_matrix_set(R, i, n + j, -gsl_matrix_get(sys->C, i, j) / mi);
         }
@@ -249,29 +311,25 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
             for (size_t j = 0; j < n; j++)
                 cm += gsl_matrix_get(sys->C, i, j) * Minv_cg[tr * n + j];
             double bq = (kgt[tr * n + i] - cm) / mi;
-            gsl_matrix_set(Ea, i, N + tr, Minv_cg[tr * n + i] * h);
-            gsl_matrix_set(Ea, n + i, N + tr, bq * h);
+            gsl_matrix_set(B, i, tr, Minv_cg[tr * n + i]);
+            gsl_matrix_set(B, n + i, tr, bq);
             gsl_matrix_set(R, i, N + tr, bq);
         }
     }
     free(kgt);
     free(cgt);
-    for (size_t tr = 0; tr < m; tr++)
-        gsl_matrix_set(Ea, N + tr, N + m + tr, 1.0);
-    if ((status = gsl_linalg_exponential_ss(Ea, eE, GSL_PREC_DOUBLE))) {
-        status = wc_error(WC_EFAIL, "matrix exponential failed: %s",
-                          gsl_strerror(status));
+    if ((status = discretise(A, B, h, Ea, eE)))
         goto cleanup;
-    }
-    gsl_matrix_view Phi = gsl_matrix_submatrix(eE, 0, 0, N, N);
-    gsl_matrix_view G1 = gsl_matrix_submatrix(eE, 0, N, N, m);
-    gsl_matrix_view G2 = gsl_matrix_submatrix(eE, 0, N + m, N, m);
+    /* a delayed step jumps at t = delay: the internal step holding it is
+       split there, so the rear jump is applied as the front one is (a
+       velocity jump through the ground dampers), not as a ramp */
+    double jump = in->kind == WC_INPUT_STEP && delay > 0 ? delay : -1;
+    double tol = 1e-9 * h;
     double u[2], du[2], un[2];
     for (size_t k = 0;; k++) {
         double t = (double) k * dt;
         /* output at t */
-        u[0] = wc_input_value(in, t);
-        u[1] = wc_input_value(in, t - delay);
+        piece(in, delay, t, t, tol, u, du); /* values (a step's right limit) */
         du[0] = wc_input_slope(in, t);
         du[1] = wc_input_slope(in, t - delay);
         for (size_t i = 0; i < n; i++) {
@@ -287,26 +345,31 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
             break;
         for (size_t sub = 0; sub < nsub; sub++) {
             double t0 = t + (double) sub * h, t1 = t0 + h;
-            u[0] = wc_input_value(in, t0);
-            u[1] = wc_input_value(in, t0 - delay);
-            un[0] = wc_input_value(in, t1) - u[0];
-            un[1] = wc_input_value(in, t1 - delay) - u[1];
-            gsl_vector_view uv = gsl_vector_view_array(u, m);
-            gsl_vector_view dv = gsl_vector_view_array(un, m);
-            if ((status = gsl_blas_dgemv(CblasNoTrans, 1.0, &Phi.matrix, s, 0.0, s2)) ||
-                (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G1.matrix, &uv.vector,
-                                         1.0, s2)) ||
-                (status = gsl_blas_dgemv(CblasNoTrans, 1.0, &G2.matrix, &dv.vector,
-                                         1.0, s2)) ||
-                (status = gsl_vector_memcpy(s, s2))) {
-                status = wc_error(WC_EFAIL, "time step failed: %s", gsl_strerror(status));
-                goto cleanup;
+            if (jump > t0 + tol && jump < t1 - tol) {
+                double h1 = jump - t0;
+                if ((status = discretise(A, B, h1, Ea, eE1)) ||
+                    (status = discretise(A, B, h - h1, Ea, eE2)))
+                    goto cleanup;
+                piece(in, delay, t0, jump, tol, u, un);
+                if ((status = advance(eE1, N, m, s, s2, u, un)))
+                    goto cleanup;
+                piece(in, delay, jump, t1, tol, u, un);
+                if ((status = advance(eE2, N, m, s, s2, u, un)))
+                    goto cleanup;
+                continue;
             }
+            piece(in, delay, t0, t1, tol, u, un);
+            if ((status = advance(eE, N, m, s, s2, u, un)))
+                goto cleanup;
         }
     }
 cleanup:
     gsl_matrix_free(Ea);
     gsl_matrix_free(eE);
+    gsl_matrix_free(eE1);
+    gsl_matrix_free(eE2);
+    gsl_matrix_free(A);
+    gsl_matrix_free(B);
     gsl_matrix_free(R);
     gsl_vector_free(s);
     gsl_vector_free(s2);

@@ -3,7 +3,9 @@
  * for a smooth bump. */
 #include <check.h>
 #include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_fft_complex.h>
+#include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,6 +47,125 @@ START_TEST(test_step_one_mass)
     fprintf(stderr, "transient: step vs analytic, worst %.2g of H\n", worst);
     free(y);
     free(a);
+    wc_input_free(&in);
+    wc_system_free(sys);
+    wc_model_free(md);
+}
+END_TEST
+
+/* Step response of one track (ground links tr) from the 2n state x = [y; v]
+ * (independent of the solver's own form): v jumps by M^-1 cg H at t = 0,
+ * then x(t) = e^{At} x0 + A^-1 (e^{At} - I) b with b = [0; M^-1 kg H]. */
+static void track_step(const wc_model_t *md, const wc_system_t *sys, int rear,
+                       double H, double t, double *y, double *acc)
+{
+    size_t n = sys->n, N = 2 * n;
+    gsl_matrix *A = gsl_matrix_calloc(N, N), *eA = gsl_matrix_alloc(N, N),
+               *LU = gsl_matrix_alloc(N, N);
+    gsl_permutation *p = gsl_permutation_alloc(N);
+    gsl_vector *x0 = gsl_vector_calloc(N), *b = gsl_vector_calloc(N),
+               *x = gsl_vector_alloc(N), *w = gsl_vector_alloc(N), *z = gsl_vector_alloc(N);
+    double *kg = calloc(n, sizeof *kg), *cg = calloc(n, sizeof *cg);
+    for (size_t j = 0; j < md->n_link; j++)
+        if (md->link[j].b == WC_GROUND && md->link[j].rear == rear) {
+            kg[md->link[j].a] += md->link[j].k;
+            cg[md->link[j].a] += md->link[j].c;
+        }
+    for (size_t i = 0; i < n; i++) {
+        double mi = gsl_matrix_get(sys->M, i, i);
+        gsl_matrix_set(A, i, n + i, 1);
+        for (size_t j = 0; j < n; j++) {
+            gsl_matrix_set(A, n + i, j, -gsl_matrix_get(sys->K, i, j) / mi);
+            gsl_matrix_set(A, n + i, n + j, -gsl_matrix_get(sys->C, i, j) / mi);
+        }
+        gsl_vector_set(x0, n + i, cg[i] * H / mi);
+        gsl_vector_set(b, n + i, kg[i] * H / mi);
+    }
+    int sg;
+    gsl_matrix *At = gsl_matrix_alloc(N, N);
+    gsl_matrix_memcpy(At, A);
+    gsl_matrix_scale(At, t);
+    ck_assert_int_eq(gsl_linalg_exponential_ss(At, eA, GSL_PREC_DOUBLE), 0);
+    gsl_matrix_memcpy(LU, A);
+    gsl_linalg_LU_decomp(LU, p, &sg);
+    /* w = e^{At} b - b; z = A^-1 w; x = e^{At} x0 + z */
+    gsl_blas_dgemv(CblasNoTrans, 1, eA, b, 0, w);
+    gsl_vector_sub(w, b);
+    gsl_linalg_LU_solve(LU, p, w, z);
+    gsl_blas_dgemv(CblasNoTrans, 1, eA, x0, 0, x);
+    gsl_vector_add(x, z);
+    for (size_t i = 0; i < n; i++) {
+        double mi = gsl_matrix_get(sys->M, i, i), a = kg[i] * H;
+        for (size_t j = 0; j < n; j++)
+            a -= gsl_matrix_get(sys->K, i, j) * gsl_vector_get(x, j) +
+                 gsl_matrix_get(sys->C, i, j) * gsl_vector_get(x, n + j);
+        y[i] = gsl_vector_get(x, i);
+        acc[i] = a / mi;
+    }
+    free(kg);
+    free(cg);
+    gsl_matrix_free(A);
+    gsl_matrix_free(At);
+    gsl_matrix_free(eA);
+    gsl_matrix_free(LU);
+    gsl_permutation_free(p);
+    gsl_vector_free(x0);
+    gsl_vector_free(b);
+    gsl_vector_free(x);
+    gsl_vector_free(w);
+    gsl_vector_free(z);
+}
+
+/* A kerb drop under front and rear wheels (rear delayed by tau): the rear
+ * jump is applied as the front one is, exactly, with tau on a sample and
+ * between samples, at several --dt: the superposition of the two tracks'
+ * exact step responses, to 1e-9 of the peaks. */
+START_TEST(test_delayed_step)
+{
+    wc_model_t *md = tu_model(
+        "masses: [{name: f, m: 3}, {name: r, m: 2}, {name: s, m: 20}]\n"
+        "links:\n"
+        "  - {name: fg, between: [f, ground], k: 2e5, c: 300}\n"
+        "  - {name: rg, between: [r, ground], k: 1e5, c: 500, input: rear}\n"
+        "  - {name: fs, between: [f, s], k: 3e4, c: 200}\n"
+        "  - {name: rs, between: [r, s], k: 5e4, c: 400}\n");
+    wc_system_t *sys = tu_system(md);
+    wc_input_t in;
+    const double H = -0.05;
+    ck_assert_int_eq(wc_input_parse("step:-0.05", &in), WC_OK);
+    const double dts[] = {1e-3, 4e-4, 2.5e-4}, offs[] = {5.0, 5.37, 12.0, 0.6};
+    double worst_y = 0, worst_a = 0;
+    for (size_t id = 0; id < 3; id++)
+        for (size_t io = 0; io < 4; io++) {
+            double dt = dts[id], tau = offs[io] * dt, T = 40 * dt;
+            size_t nt = wc_transient_points(T, dt), n = sys->n;
+            double *y = malloc(nt * n * sizeof *y), *a = malloc(nt * n * sizeof *a);
+            ck_assert_int_eq(wc_transient_run(md, sys, &in, tau, T, dt, y, a), WC_OK);
+            double ymax = 0, amax = 0, ey = 0, ea = 0;
+            for (size_t k = 0; k < nt; k++) {
+                double t = (double) k * dt, yf[3], af[3], yr[3] = {0}, ar[3] = {0};
+                track_step(md, sys, 0, H, t, yf, af);
+                if (t >= tau - 1e-12 * dt)
+                    track_step(md, sys, 1, H, fmax(t - tau, 0), yr, ar);
+                for (size_t i = 0; i < n; i++) {
+                    double ye = yf[i] + yr[i], ae = af[i] + ar[i];
+                    ymax = fmax(ymax, fabs(ye));
+                    amax = fmax(amax, fabs(ae));
+                    ey = fmax(ey, fabs(y[k * n + i] - ye));
+                    ea = fmax(ea, fabs(a[k * n + i] - ae));
+                }
+            }
+            ck_assert_msg(ey < 1e-9 * ymax && ea < 1e-9 * amax,
+                          "dt %g, tau %g dt: displacement off by %.2g, "
+                          "acceleration by %.2g of their peaks",
+                          dt, offs[io], ey / ymax, ea / amax);
+            worst_y = fmax(worst_y, ey / ymax);
+            worst_a = fmax(worst_a, ea / amax);
+            free(y);
+            free(a);
+        }
+    fprintf(stderr, "transient: delayed step vs exact, worst %.2g (disp), %.2g (acc)\n",
+            worst_y, worst_a);
     wc_input_free(&in);
     wc_system_free(sys);
     wc_model_free(md);
@@ -175,6 +296,7 @@ Suite *transient_suite(void)
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_step_one_mass);
+    tcase_add_test(tc, test_delayed_step);
     tcase_add_test(tc, test_static_limit);
     tcase_add_test(tc, test_vs_fft);
     tcase_add_test(tc, test_inputs);
