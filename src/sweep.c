@@ -9,6 +9,7 @@
 #include "sweep.h"
 
 #include <complex.h>
+#include <errno.h>
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
@@ -89,15 +90,34 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
     memcpy(path, spec, (size_t) (eq - spec));
     path[eq - spec] = '\0';
     strcpy(rest, eq + 1);
-    for (char *t = strtok_r(rest, ":", &save); t && nt < 4;
-         t = strtok_r(NULL, ":", &save))
+    /* every ':' separates a field: none may be empty, none is dropped */
+    for (char *t = rest;;) {
+        char *colon = strchr(t, ':');
+        if (nt == 4)
+            return wc_error(WC_EINPUT, "--vary %.200s: too many fields (expected "
+                            "PATH=LO:HI%s[:log])", spec, need_n ? ":N" : "[:N]");
         tok[nt++] = t;
+        if (colon)
+            *colon = '\0';
+        if (*t == '\0')
+            return wc_error(WC_EINPUT, "--vary %.200s: field %d is empty "
+                            "(expected PATH=LO:HI%s[:log])",
+                            spec, nt, need_n ? ":N" : "[:N]");
+        if (!colon)
+            break;
+        t = colon + 1;
+    }
+    (void) save;
     if ((status = wc_model_param_ref(model, path, &axis->ref)))
         return wc_error_prefix(status, "--vary");
-    if (nt >= 1 && strcmp(tok[nt - 1], "log") == 0) {
+    if (nt >= 3 && strcmp(tok[nt - 1], "log") == 0) {
         axis->logscale = 1;
         nt--;
     }
+    for (int i = 0; i < nt; i++)
+        if (strcmp(tok[i], "log") == 0)
+            return wc_error(WC_EINPUT, "--vary %.200s: 'log' comes last "
+                            "(PATH=LO:HI%s:log)", spec, need_n ? ":N" : "[:N]");
     axis->n = 1;
     if (nt < 2 || nt > 3 || wc_parse_double(tok[0], &axis->lo) ||
         wc_parse_double(tok[1], &axis->hi) || (need_n && nt != 3))
@@ -105,8 +125,9 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
                         spec, need_n ? ":N" : "[:N]");
     if (nt == 3) {
         char *end;
+        errno = 0;
         long n = strtol(tok[2], &end, 10);
-        if (*end || n < 1)
+        if (*end || n < 1 || errno)
             return wc_error(WC_EINPUT,
                             "--vary %.200s: N must be a positive integer", spec);
         axis->n = (size_t) n;
@@ -115,14 +136,22 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
         return wc_error(WC_EINPUT, "--vary %.200s: HI is below LO", spec);
     if (axis->logscale && !(axis->lo > 0))
         return wc_error(WC_EINPUT, "--vary %.200s: a log axis needs LO > 0", spec);
-    if (axis->ref.kind == WC_PARAM_MASS && !(axis->lo > 0))
-        return wc_error(WC_EINPUT, "--vary %.200s: masses must be > 0", spec);
+    /* the same domains as --set */
+    if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
+        !(axis->lo > 0))
+        return wc_error(WC_EINPUT, "--vary %.200s: %s must be > 0, got %g", spec,
+                        path, axis->lo);
     if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
         axis->lo < 0)
-        return wc_error(WC_EINPUT, "--vary %.200s: k and c must be >= 0", spec);
+        return wc_error(WC_EINPUT, "--vary %.200s: %s must be >= 0, got %g", spec,
+                        path, axis->lo);
     if (axis->ref.kind == WC_PARAM_AMPLITUDE && axis->lo <= 0 && axis->hi >= 0)
         return wc_error(WC_EINPUT, "--vary %.200s: the amplitude must not be 0",
                         spec);
+    if (axis->ref.kind == WC_PARAM_SCALE_TISSUE &&
+        !(need_n && axis->lo == 0 && axis->hi == 1 && axis->n <= 2 && !axis->logscale))
+        return wc_error(WC_EINPUT, "--vary %.200s: %s is a switch: vary it as "
+                        "%s=0:1:2 on a grid", spec, path, path);
     if (!(axis->path = strdup(path)))
         return wc_error(WC_EFAIL, "out of memory");
     return WC_OK;

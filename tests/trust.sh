@@ -178,4 +178,60 @@ a=$(grep -v '^#' "$tmp/sw1.csv" | awk -F, 'NR > 1 && $2 == 70 && $3 == 30 { prin
 b=$(grep -v '^#' "$tmp/one.csv" | awk -F, 'NR > 1 { print $3 "," $4 "," $6 }')
 [ -n "$a" ] && [ "$a" = "$b" ] && ok || bad "sweep point (70, 30) '$a' differs from --set '$b'"
 
+# ---- E. never a NaN or infinity with exit 0 ------------------------------
+expect "seat --speed 1e300" 2 "$WCFIT" seat "$m" --road C --speed 1e300
+[ ! -s "$tmp/out" ] && ok || bad "seat printed before the error"
+expect "transient step 1e303" 2 "$WCFIT" transient "$m" --input step:1e303 --duration 0.01
+expect "transient step 1e303 --summary" 2 "$WCFIT" transient "$m" --input step:1e303 --duration 0.01 --summary
+expect "transient halfsine 1e303" 2 "$WCFIT" transient "$m" --input halfsine:1e303:0.1 --duration 0.01
+printf 'time_s,displacement_m\n0,0\n0.1,1e300\n' >"$tmp/huge.csv"
+expect "transient profile 1e300" 2 "$WCFIT" transient "$m" --input "file:$tmp/huge.csv" --duration 0.2
+expect "weighting 1e-200" 2 "$WCFIT" weighting Wk --freq 1e-200
+[ ! -s "$tmp/out" ] && ok || bad "weighting printed a header before the error"
+expect "weighting 1,,2" 2 "$WCFIT" weighting Wk --freq 1,,2
+[ ! -s "$tmp/out" ] && ok || bad "weighting printed before the error"
+expect "weighting trailing comma" 2 "$WCFIT" weighting Wk --freq 1,2,
+expect "weighting in range" 0 "$WCFIT" weighting Wk --freq 1e-6,1e6
+! grep -qi nan "$tmp/out" && ok || bad "weighting printed nan: $(cat "$tmp/out")"
+expect "seat band out of range" 2 "$WCFIT" seat "$m" --road C --speed 2 --fmin 1e-200
+# sums of finite values that overflow are an input error, never NaN
+printf 'masses: [{name: a, m: 1}]\nlinks:\n  - {name: g1, between: [a, ground], k: 1.7e308}\n  - {name: g2, between: [a, ground], k: 1.7e308, c: 1}\n' >"$tmp/ovf.yaml"
+for cmd in frf peaks modes; do
+    expect "overflowing stiffness ($cmd)" 2 "$WCFIT" $cmd "$tmp/ovf.yaml"
+    grep -q "ovf.yaml:1:10: mass 'a': the stiffnesses of its links add up to more than a double holds" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+done
+# an undamped resonance is infinite at its frequency, said so, exit 0
+printf 'masses: [{name: a, m: 2}]\nlinks: [{name: g, between: [a, ground], k: 800}]\nobservables: {t: {num: a}}\n' >"$tmp/undamped.yaml"
+expect "peaks of an undamped model" 0 "$WCFIT" peaks "$tmp/undamped.yaml" --fmin 1 --fmax 5 --format csv
+[ "$(awk -F, '$1 == "a" { print $2 }' "$tmp/out")" = inf ] && ok || bad "undamped peak: $(cat "$tmp/out")"
+close "$(awk -F, '$1 == "t" { print $3 }' "$tmp/out")" 3.18309886184 1e-10 && ok || bad "undamped frequency (sqrt(400)/2pi): $(cat "$tmp/out")"
+grep -q "warning: 1 undamped resonance in range (the first at 3.183098862 Hz)" "$tmp/err" && ok || bad "undamped warning: $(cat "$tmp/err")"
+! grep -qi nan "$tmp/out" && ok || bad "nan printed: $(cat "$tmp/out")"
+# ... and a damped model's peaks are finite
+expect "peaks of the foam model" 0 "$WCFIT" peaks "$m" --format csv
+! grep -q 'inf\|nan' "$tmp/out" && ok || bad "foam peaks: $(cat "$tmp/out")"
+
+# ---- F. physics edges ----------------------------------------------------
+# a badly scaled, well-posed model is solved by both methods
+printf 'masses: [{name: a, m: 1}, {name: b, m: 1}]\nlinks:\n  - {name: g, between: [a, ground], k: 1e15, c: 1}\n  - {name: ab, between: [a, b], k: 1e-3, c: 1e-4}\nobservables: {t: {num: b, den: a}}\n' >"$tmp/scaled.yaml"
+expect "badly scaled, direct" 0 "$WCFIT" peaks "$tmp/scaled.yaml" --fmin 0.001 --fmax 0.01 --df 0.0001 --format csv
+cp "$tmp/out" "$tmp/scaled_direct.csv"
+# one mass on a moving base: peak sqrt(1 + (2z)^2) / (2 z sqrt(1 - z^2)) nearly
+close "$(awk -F, '$1 == "t" { print $3 }' "$tmp/out")" 0.00503292121 1e-4 && ok || bad "badly scaled peak frequency: $(cat "$tmp/out")"
+expect "badly scaled, modal" 0 "$WCFIT" peaks "$tmp/scaled.yaml" --fmin 0.001 --fmax 0.01 --df 0.0001 --format csv --method modal
+close "$(awk -F, '$1 == "t" { print $2 }' "$tmp/out")" "$(awk -F, '$1 == "t" { print $2 }' "$tmp/scaled_direct.csv")" 1e-9 && ok || bad "modal and direct differ"
+! grep -qi nan "$tmp/err" && ok || bad "nan in a message: $(cat "$tmp/err")"
+# phases are in (-180, 180]: never printed as -180
+"$WCFIT" frf "$m" --points 2000 --log --fmin 0.01 --fmax 1000 >"$tmp/ph.csv"
+awk -F, 'NR > 1 { for (i = 3; i <= NF; i += 2) if ($i <= -180 || $i > 180) { print; exit 1 } }' "$tmp/ph.csv" && ok || bad "a phase out of (-180, 180]"
+"$WCFIT" frf "$tmp/scaled.yaml" --points 500 --log --fmin 1e-4 --fmax 10 >"$tmp/ph2.csv"
+awk -F, 'NR > 1 { for (i = 3; i <= NF; i += 2) if ($i <= -180 || $i > 180) { print; exit 1 } }' "$tmp/ph2.csv" && ok || bad "a phase out of (-180, 180]: scaled model"
+# --vary: every field is checked, domains as --set
+for v in cushion.k=1e4:1e6:3:log:x cushion.k=1e4:1e6:log:1:2:3 cushion.k=1e4:1e6:3: cushion.k=1e4:1e6::3 cushion.k=1e4:1e6:log:3 cushion.k=:1e6:3; do
+    expect "--vary $v" 2 "$WCFIT" sweep "$m" --vary "$v"
+done
+expect "--vary body mass 0" 2 "$WCFIT" sweep "$m" --vary occupant.body_mass=0:100:3
+grep -q "occupant.body_mass must be > 0, got 0" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+expect "--vary scale_tissue sampled" 2 "$WCFIT" sweep "$m" --vary occupant.scale_tissue=0:1 --lhs 4
+
 finish
