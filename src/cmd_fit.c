@@ -1,6 +1,7 @@
 /* cmd_fit.c: "wcfit fit MODEL DATA" (also "wcfit MODEL DATA"): fit model
  * parameters to measured transmissibility and report lmfit-style. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,6 +81,8 @@ static void json_str(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+#define MAX_WARNINGS 64
+
 typedef struct {
     const wc_cli_t *cli;
     const wc_data_t *data;
@@ -88,11 +91,68 @@ typedef struct {
     const wc_fit_reach_t *reach; /* peak data, unmatched: screen results */
     size_t nreach;
     int screened;
+    size_t nmeasured;            /* independent measured numbers */
+    int determined;              /* -1 under-, 0 exactly, 1 over-determined */
+    char warning[MAX_WARNINGS][320]; /* what every format reports */
+    size_t nwarning;
 } report_t;
+
+static void warn(report_t *R, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+static void warn(report_t *R, const char *fmt, ...)
+{
+    va_list ap;
+    if (R->nwarning == MAX_WARNINGS)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(R->warning[R->nwarning++], sizeof R->warning[0], fmt, ap);
+    va_end(ap);
+}
+
+/* The warnings of a fit, in the order the table prints them. */
+static void collect_warnings(report_t *R)
+{
+    const wc_fit_result_t *res = R->res;
+    R->nwarning = 0;
+    if (R->determined < 0)
+        warn(R, "underdetermined: %zu free parameters for %zu measured numbers: "
+                "the values are one solution of many, not a fit",
+             res->np, R->nmeasured);
+    else if (R->determined == 0)
+        warn(R, "exactly determined: %zu free parameters for %zu measured "
+                "numbers leave no degree of freedom to test the fit: the values "
+                "are a solution, perhaps one of several, and their standard "
+                "errors mean nothing",
+             res->np, R->nmeasured);
+    for (size_t j = 0; j < res->np; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        if (q->at_bound)
+            warn(R, "%s is at its %s bound %g", q->path,
+                 q->value > sqrt(q->lo * q->hi) ? "upper" : "lower",
+                 q->value > sqrt(q->lo * q->hi) ? q->hi : q->lo);
+        if (res->have_covar && q->identifiable && q->stderr_ > 0.1 * q->value)
+            warn(R, "%s is poorly determined (stderr %.0f %%): its standard "
+                    "error, a linear approximation, is likely optimistic",
+                 q->path, 100 * q->stderr_ / q->value);
+        if (res->have_covar && !q->identifiable)
+            warn(R, "%s is not identifiable from these data (singular "
+                    "covariance)", q->path);
+    }
+    if (!res->converged)
+        warn(R, "the fit did not converge (%s)", res->stop);
+}
 
 static const char *verdict(const report_t *R, char *buf, size_t size)
 {
     const wc_fit_result_t *res = R->res;
+    if (R->determined < 0 && (R->data->kind != WC_DATA_PEAK || res->peak_matched)) {
+        snprintf(buf, size, "underdetermined (%zu parameters, %zu measured "
+                 "numbers): one solution of many reproduces the data; fix some "
+                 "parameters or add data",
+                 res->np, R->nmeasured);
+        return buf;
+    }
     if (R->data->kind != WC_DATA_PEAK) {
         if (!res->converged)
             snprintf(buf, size, "the fit did not converge (%s)", res->stop);
@@ -139,6 +199,9 @@ static void report_table(FILE *fp, const report_t *R)
         if (q->bounded)
             fprintf(fp, "bounds:  %s %g .. %g%s\n", q->path, q->lo, q->hi,
                     q->default_bounds ? " (default)" : "");
+        else
+            fprintf(fp, "bounds:  %s none (0 .. inf: fitted in log space)\n",
+                    q->path);
     }
     fprintf(fp, "\n%-22s %14s %14s %14s %9s\n", "parameter", "start", "value",
             "stderr", "stderr_%");
@@ -175,7 +238,8 @@ static void report_table(FILE *fp, const report_t *R)
                 res->peak_before, res->peak_after);
     } else {
         const wc_gof_t *b = &res->gof_before, *a = &res->gof_after;
-        fprintf(fp, "\n%-22s %14s %14s\n", "statistic", "before", "after");
+        fprintf(fp, "\n%-22s %14s %14s   (%zu parameters in both)\n", "statistic",
+                "before", "after", res->np);
         const struct {
             const char *name;
             double before, after;
@@ -196,24 +260,8 @@ static void report_table(FILE *fp, const report_t *R)
     fprintf(fp, "\niterations %zu, function evaluations %zu, Jacobian "
                 "evaluations %zu; stopped: %s\n",
             res->iterations, res->nfev, res->njev, res->stop);
-    for (size_t j = 0; j < res->np; j++) {
-        const wc_fit_param_t *q = &res->param[j];
-        if (q->at_bound)
-            fprintf(fp, "warning: %s is at its %s bound %g\n", q->path,
-                    q->value > sqrt(q->lo * q->hi) ? "upper" : "lower",
-                    q->value > sqrt(q->lo * q->hi) ? q->hi : q->lo);
-        if (res->have_covar && q->identifiable && q->stderr_ > 0.1 * q->value)
-            fprintf(fp, "warning: %s is poorly determined (stderr %.0f %%): its "
-                        "standard error, a linear approximation, is likely "
-                        "optimistic\n",
-                    q->path, 100 * q->stderr_ / q->value);
-        if (res->have_covar && !q->identifiable)
-            fprintf(fp, "warning: %s is not identifiable from these data "
-                        "(singular covariance)\n",
-                    q->path);
-    }
-    if (!res->converged)
-        fprintf(fp, "warning: the fit did not converge (%s)\n", res->stop);
+    for (size_t i = 0; i < R->nwarning; i++)
+        fprintf(fp, "warning: %s\n", R->warning[i]);
     fprintf(fp, "verdict: %s\n", verdict(R, vb, sizeof vb));
     if (R->screened) {
         size_t hits = 0;
@@ -242,53 +290,109 @@ static void report_table(FILE *fp, const report_t *R)
     }
 }
 
+/* CSV rows quantity,value,stderr: everything the table says. */
+static void csv_row(wc_csv_t *w, const char *name, double v, double se)
+{
+    wc_csv_str(w, name);
+    if (isfinite(v))
+        wc_csv_num(w, v);
+    else
+        wc_csv_str(w, "");
+    if (isfinite(se))
+        wc_csv_num(w, se);
+    else
+        wc_csv_str(w, "");
+    wc_csv_end_row(w);
+}
+
+static void csv_text(wc_csv_t *w, const char *name, const char *text)
+{
+    wc_csv_str(w, name);
+    wc_csv_str(w, text);
+    wc_csv_str(w, "");
+    wc_csv_end_row(w);
+}
+
 static void report_csv(FILE *fp, const report_t *R)
 {
     const wc_fit_result_t *res = R->res;
+    const wc_data_t *d = R->data;
     wc_csv_t w;
+    char name[400], vb[512];
     static const char *const hdr[] = {"quantity", "value", "stderr"};
     wc_csv_begin(&w, fp, WC_FORMAT_CSV, 3, hdr);
+    csv_text(&w, "model", R->cli->pos[0]);
+    csv_text(&w, "data", d->file);
+    csv_text(&w, "observable", R->series_name);
+    csv_text(&w, "kind", d->kind == WC_DATA_PEAK ? "peak" : "curve");
+    csv_text(&w, "method", R->cli->fit_method->name);
+    csv_row(&w, "measured_numbers", (double) R->nmeasured, NAN);
+    csv_row(&w, "free_parameters", (double) res->np, NAN);
     for (size_t j = 0; j < res->np; j++) {
-        wc_csv_str(&w, res->param[j].path);
-        wc_csv_num(&w, res->param[j].value);
-        wc_csv_num(&w, res->param[j].stderr_);
-        wc_csv_end_row(&w);
+        const wc_fit_param_t *q = &res->param[j];
+        csv_row(&w, q->path, q->value, q->stderr_);
+        snprintf(name, sizeof name, "%s.start", q->path);
+        csv_row(&w, name, q->start, NAN);
+        snprintf(name, sizeof name, "%s.lower", q->path);
+        csv_row(&w, name, q->bounded ? q->lo : 0, NAN);
+        snprintf(name, sizeof name, "%s.upper", q->path);
+        if (q->bounded)
+            csv_row(&w, name, q->hi, NAN);
+        else
+            csv_text(&w, name, "inf");
+        snprintf(name, sizeof name, "%s.at_bound", q->path);
+        csv_row(&w, name, q->at_bound, NAN);
+        snprintf(name, sizeof name, "%s.identifiable", q->path);
+        csv_row(&w, name, q->identifiable, NAN);
     }
-    const wc_gof_t *a = &res->gof_after;
-    int peak = R->data->kind == WC_DATA_PEAK;
-    const struct {
-        const char *name;
-        double v;
-    } rows[] = {
-        {"epsilon", peak ? NAN : a->epsilon},
-        {"rmse", peak ? NAN : a->rmse},
-        {"mae", peak ? NAN : a->mae},
-        {"r2", peak ? NAN : a->r2},
-        {"chi2_red", peak ? NAN : a->chi2_red},
-        {"iterations", (double) res->iterations},
-        {"epsilon_before", peak ? NAN : res->gof_before.epsilon},
-        {"rmse_before", peak ? NAN : res->gof_before.rmse},
-    };
-    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-        wc_csv_str(&w, rows[i].name);
-        wc_csv_num(&w, rows[i].v);
-        wc_csv_str(&w, "");
-        wc_csv_end_row(&w);
-    }
-    if (peak) {
+    for (size_t i = 0; res->have_covar && i < res->np; i++)
+        for (size_t j = i + 1; j < res->np; j++) {
+            snprintf(name, sizeof name, "correlation:%s:%s", res->param[i].path,
+                     res->param[j].path);
+            csv_row(&w, name, res->corr[i * res->np + j], NAN);
+        }
+    if (d->kind == WC_DATA_PEAK) {
+        csv_row(&w, "measured_peak_freq_hz", d->freq_hz[0], NAN);
+        csv_row(&w, "measured_peak", d->value[0], NAN);
+        csv_row(&w, "peak_freq_hz_before", res->peak_f_before, NAN);
+        csv_row(&w, "peak_before", res->peak_before, NAN);
+        csv_row(&w, "peak_freq_hz", res->peak_f_after, NAN);
+        csv_row(&w, "peak", res->peak_after, NAN);
+        csv_row(&w, "reached", res->peak_matched, NAN);
+    } else {
+        const wc_gof_t *b = &res->gof_before, *a = &res->gof_after;
         const struct {
             const char *name;
-            double v;
-        } prow[] = {
-            {"peak_freq_hz", res->peak_f_after},
-            {"peak", res->peak_after},
-            {"reached", res->peak_matched},
+            double before, after;
+        } rows[] = {
+            {"epsilon", b->epsilon, a->epsilon}, {"rmse", b->rmse, a->rmse},
+            {"mae", b->mae, a->mae},             {"r2", b->r2, a->r2},
+            {"chi2", b->chi2, a->chi2},          {"chi2_red", b->chi2_red, a->chi2_red},
+            {"aic", b->aic, a->aic},             {"bic", b->bic, a->bic},
         };
-        for (size_t i = 0; i < 3; i++) {
-            wc_csv_str(&w, prow[i].name);
-            wc_csv_num(&w, prow[i].v);
-            wc_csv_str(&w, "");
-            wc_csv_end_row(&w);
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+            csv_row(&w, rows[i].name, rows[i].after, NAN);
+            snprintf(name, sizeof name, "%s_before", rows[i].name);
+            csv_row(&w, name, rows[i].before, NAN);
+        }
+    }
+    csv_row(&w, "iterations", (double) res->iterations, NAN);
+    csv_row(&w, "function_evaluations", (double) res->nfev, NAN);
+    csv_row(&w, "jacobian_evaluations", (double) res->njev, NAN);
+    csv_row(&w, "converged", res->converged, NAN);
+    csv_text(&w, "stopped", res->stop);
+    for (size_t i = 0; i < R->nwarning; i++)
+        csv_text(&w, "warning", R->warning[i]);
+    csv_text(&w, "verdict", verdict(R, vb, sizeof vb));
+    for (size_t i = 0; R->screened && i < R->nreach; i++) {
+        if (!R->reach[i].matched)
+            continue;
+        snprintf(name, sizeof name, "reached_by:%s", R->reach[i].path);
+        csv_row(&w, name, R->reach[i].value, NAN);
+        for (size_t j = 0; j < res->np && j < WC_FIT_REACH_WITH; j++) {
+            snprintf(name, sizeof name, "reached_by:%s:with:%s", R->reach[i].path,
+                     res->param[j].path);
+            csv_row(&w, name, R->reach[i].with[j], NAN);
         }
     }
 }
@@ -402,7 +506,14 @@ static void report_json(FILE *fp, const report_t *R)
             res->iterations, res->nfev, res->njev);
     fprintf(fp, "  \"converged\": %s, \"stop\": ", res->converged ? "true" : "false");
     json_str(fp, res->stop);
-    fprintf(fp, ",\n  \"verdict\": ");
+    fprintf(fp, ",\n  \"measured_numbers\": %zu, \"free_parameters\": %zu,\n",
+            R->nmeasured, res->np);
+    fprintf(fp, "  \"warnings\": [");
+    for (size_t i = 0; i < R->nwarning; i++) {
+        fprintf(fp, "%s", i ? ", " : "");
+        json_str(fp, R->warning[i]);
+    }
+    fprintf(fp, "],\n  \"verdict\": ");
     json_str(fp, verdict(R, vb, sizeof vb));
     fprintf(fp, "\n}\n");
 }
@@ -489,7 +600,19 @@ int wc_cmd_fit(int argc, char **argv)
             wc_model_set(model, res.param[j].path, res.param[j].value);
         screened = 1;
     }
-    report_t R = {&cli, data, series_name, &res, reach, nreach, screened};
+    report_t R;
+    memset(&R, 0, sizeof R);
+    R.cli = &cli;
+    R.data = data;
+    R.series_name = series_name;
+    R.res = &res;
+    R.reach = reach;
+    R.nreach = nreach;
+    R.screened = screened;
+    /* a peak is two numbers (its frequency and height), a curve n points */
+    R.nmeasured = data->kind == WC_DATA_PEAK ? 2 : data->n;
+    R.determined = res.np > R.nmeasured ? -1 : res.np == R.nmeasured ? 0 : 1;
+    collect_warnings(&R);
     if (cli.format == WC_FORMAT_CSV)
         report_csv(out.fp, &R);
     else if (cli.format == WC_FORMAT_JSON)

@@ -763,8 +763,10 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
             goto nomem;
         if ((status = curve_values(fit, res->before)))
             goto cleanup;
+        /* like for like: the same model with the same np parameters, at
+           their start values */
         wc_gof_compute(fit->data->value, res->before, fit->data->sd,
-                       fit->data->n, 0, &res->gof_before);
+                       fit->data->n, fit->np, &res->gof_before);
     }
     /* fit */
     fdf.f = cb_f;

@@ -17,7 +17,7 @@ grep -q '^  pelvis_seat.k ' "$tmp/out" && ok || bad "main job does not name pelv
 grep -q '^bounds:  cushion.k 1000 .. 1e+07 (default)' "$tmp/out" && ok || bad "default bounds not stated"
 grep -q 'warning: cushion.c is at its lower bound' "$tmp/out" && ok || bad "bound warning missing"
 expect "main job csv" 0 "$WCFIT" fit "$model" "$gm" --format csv --no-screen
-[ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "quantity cushion.k cushion.c epsilon rmse mae r2 chi2_red iterations epsilon_before rmse_before peak_freq_hz peak reached " ] && ok || bad "fit csv rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
+[ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "quantity model data observable kind method measured_numbers free_parameters cushion.k cushion.k.start cushion.k.lower cushion.k.upper cushion.k.at_bound cushion.k.identifiable cushion.c cushion.c.start cushion.c.lower cushion.c.upper cushion.c.at_bound cushion.c.identifiable measured_peak_freq_hz measured_peak peak_freq_hz_before peak_before peak_freq_hz peak reached iterations function_evaluations jacobian_evaluations converged stopped warning warning verdict " ] && ok || bad "fit csv rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
 [ "$(value "$tmp/out" reached)" = 0 ] && ok || bad "reached should be 0"
 awk -F, '$1 == "peak_freq_hz" { exit !($2 > 2.0 && $2 < 2.4) }' "$tmp/out" && ok || bad "closest peak frequency"
 # reaching it with k7 added, as the screen says

@@ -234,4 +234,47 @@ expect "--vary body mass 0" 2 "$WCFIT" sweep "$m" --vary occupant.body_mass=0:10
 grep -q "occupant.body_mass must be > 0, got 0" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 expect "--vary scale_tissue sampled" 2 "$WCFIT" sweep "$m" --vary occupant.scale_tissue=0:1 --lhs 4
 
+# ---- G. a fit says what the data can support ---------------------------
+expect "3 parameters to a peak" 0 "$WCFIT" fit "$m" "$data" --param cushion.k --param cushion.c --param pelvis_seat.k --no-screen
+grep -q "^warning: underdetermined: 3 free parameters for 2 measured numbers" "$tmp/out" && ok || bad "no underdetermined warning: $(grep -E 'warning|verdict' "$tmp/out")"
+grep -q "^verdict: underdetermined (3 parameters, 2 measured numbers): one solution of many" "$tmp/out" && ok || bad "verdict: $(grep verdict "$tmp/out")"
+! grep -q "^verdict: the measured peak .* is reached" "$tmp/out" && ok || bad "called reached"
+for p in cushion.k cushion.c pelvis_seat.k; do
+    grep -q "^bounds:  $p " "$tmp/out" && ok || bad "no bounds printed for $p"
+done
+expect "3 parameters to a peak, csv" 0 "$WCFIT" fit "$m" "$data" --param cushion.k --param cushion.c --param pelvis_seat.k --no-screen --format csv
+grep -q '^warning,"underdetermined: 3 free parameters' "$tmp/out" && ok || bad "csv lacks the warning"
+grep -q '^verdict,"underdetermined' "$tmp/out" && ok || bad "csv lacks the verdict: $(grep verdict "$tmp/out")"
+[ "$(value "$tmp/out" pelvis_seat.k.upper)" = inf ] && ok || bad "csv lacks unbounded bounds"
+expect "3 parameters to a peak, json" 0 "$WCFIT" fit "$m" "$data" --param cushion.k --param cushion.c --param pelvis_seat.k --no-screen --format json
+grep -q '"warnings": \["underdetermined' "$tmp/out" && ok || bad "json lacks the warning"
+# a curve of 3 points cannot be fitted with 3 parameters at all
+"$WCFIT" frf "$m" --set cushion.k=6e4 --set cushion.c=900 --points 3 --log | awk -F, 'NR > 1 { print $1 "," $24 }' >"$tmp/c3.csv"
+expect "3 parameters to 3 points" 2 "$WCFIT" fit "$m" "$tmp/c3.csv" --param cushion.k --param cushion.c --param pelvis_seat.k
+grep -q "3 data points cannot fit 3 parameters (need at least 4)" "$tmp/err" && ok || bad "3 for 3: $(cat "$tmp/err")"
+# two parameters to a peak: exactly determined, said so
+expect "2 parameters to a peak" 0 "$WCFIT" fit "$m" "$data" --no-screen
+grep -q "^warning: exactly determined: 2 free parameters for 2 measured numbers" "$tmp/out" && ok || bad "2 for 2: $(grep warning "$tmp/out")"
+# before and after are like for like: the same parameter count in both
+"$WCFIT" frf "$m" --set cushion.k=6e4 --set cushion.c=900 --points 30 --log | awk -F, 'NR > 1 { print $1 "," $24 * (1 + 0.01 * sin(NR)) }' >"$tmp/c30.csv"
+expect "curve fit csv" 0 "$WCFIT" fit "$m" "$tmp/c30.csv" --format csv
+for q in aic bic chi2 chi2_red epsilon rmse mae r2; do
+    [ -n "$(value "$tmp/out" $q)" ] && [ -n "$(value "$tmp/out" ${q}_before)" ] && ok || bad "csv lacks $q or ${q}_before"
+done
+# aic - bic = 2 p - p ln n, before as after (p = 2, n = 30)
+d_after=$(awk -F, '$1 == "aic" { a = $2 } $1 == "bic" { b = $2 } END { print a - b }' "$tmp/out")
+d_before=$(awk -F, '$1 == "aic_before" { a = $2 } $1 == "bic_before" { b = $2 } END { print a - b }' "$tmp/out")
+near "$d_before" "$(awk 'BEGIN { print 4 - 2 * log(30) }')" 1e-6 && ok || bad "before: aic - bic = $d_before"
+near "$d_after" "$d_before" 1e-6 && ok || bad "after: aic - bic = $d_after"
+grep -q '^correlation:cushion.k:cushion.c,' "$tmp/out" && ok || bad "csv lacks the correlation"
+grep -q '^verdict,fitted; epsilon' "$tmp/out" && ok || bad "csv lacks the verdict"
+# the plot does not call a bound-limited result fitted, nor draws its band
+if command -v gnuplot >/dev/null 2>&1; then
+    expect "plot fit at a bound" 0 env WCFIT="$WCFIT" sh "$top_srcdir/scripts/plot" fit "$m" "$data" "$tmp/pf"
+    grep -q 'title "model at the values found (not a fit: cushion.c at a bound' "$tmp/pf/fit.gp" && ok || bad "plot label: $(grep '^plot' "$tmp/pf/fit.gp")"
+    ! grep -q 'filledcurves' "$tmp/pf/fit.gp" && ok || bad "plot draws a band"
+    expect "plot fit of a curve" 0 env WCFIT="$WCFIT" sh "$top_srcdir/scripts/plot" fit "$m" "$tmp/c30.csv" "$tmp/pf2"
+    grep -q 'title "fitted"' "$tmp/pf2/fit.gp" && ok || bad "a real fit is not labelled fitted: $(grep '^plot' "$tmp/pf2/fit.gp")"
+fi
+
 finish
