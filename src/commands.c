@@ -94,6 +94,7 @@ static const char usage_sweep[] =
     "                   [--seed S] [--observable NAME] [--fmin F --fmax F --df F]\n"
     "                   [--threads T] [--shard I/N] [--method fast|direct]\n"
     "                   [--set P=V]... [-o FILE] [--quiet] [--max-points N]\n"
+    "                   [--resume [--fresh]] [--identity]\n"
     "Peak |T| and its frequency (the maximum on the grid, default 0.5-15 Hz by\n"
     "0.05 Hz) of each observable (or --observable NAME, an observable or a\n"
     "mass), and the lowest undamped natural frequency f1_hz, at every point of\n"
@@ -106,18 +107,25 @@ static const char usage_sweep[] =
     "output.  The fast path (default) updates a factorised base impedance by\n"
     "Sherman-Morrison-Woodbury; --method direct solves every point in full.\n"
     "At most 1e7 points unless --max-points says more.  If a point fails,\n"
-    "the points before it are kept in FILE.partial (exit 1).\n";
+    "the points before it are kept in FILE.partial (exit 1).\n"
+    "The file starts with '#' lines identifying the sweep (version, sha256 of\n"
+    "the resolved model, axes, design, grid, series, points; --identity\n"
+    "prints them and stops) and '# shard: I/N (M points)'.  --resume -o FILE\n"
+    "keeps FILE if it is this complete shard of this sweep, redoes it if\n"
+    "incomplete, and refuses a file of another sweep unless --fresh.\n";
 
 static const char usage_merge[] =
     "Usage: wcfit merge SHARD.csv... [-o FILE]\n"
     "Joins the files of wcfit sweep --shard I/N runs into the output of the\n"
-    "unsharded sweep (rows by point index), checking that every point is\n"
-    "there exactly once.\n";
+    "unsharded sweep (rows by point index), checking that they carry one\n"
+    "sweep's identity, are the shards of one split, each once and complete,\n"
+    "and that every row is whole (exit 2 naming the file otherwise).\n";
 
 static const char usage_weighting[] =
     "Usage: wcfit weighting Wk|Wd|Wf|Wc|We|Wj --freq F1,F2,... [--format csv|table]\n"
     "ISO 2631-1:1997 Annex A frequency weighting |W(f)| (band limiting,\n"
-    "acceleration-velocity transition, upward step); CSV freq_hz,weight.\n";
+    "acceleration-velocity transition, upward step); CSV freq_hz,weight.\n"
+    "Frequencies within 1e-6..1e6 Hz.\n";
 
 static const char usage_seat[] =
     "Usage: wcfit seat MODEL (--road A..H --speed V | --psd FILE)\n"
@@ -126,8 +134,9 @@ static const char usage_seat[] =
     "                  [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Predicts what the rider feels: the ground input is an ISO 8608 road class\n"
     "(Gd(n0) A 16e-6 ... H 262144e-6 m^3 at n0 = 0.1 cycles/m, slope -2,\n"
-    "temporal Gd(f) = Gd(f/V)/V) or a measured PSD (CSV freq_hz,psd with\n"
-    "'# quantity: acceleration' (m/s^2)^2/Hz or 'displacement' m^2/Hz).\n"
+    "temporal Gd(f) = Gd(f/V)/V; V up to 1000 m/s) or a measured PSD (CSV\n"
+    "freq_hz,psd with '# quantity: acceleration' (m/s^2)^2/Hz or\n"
+    "'# quantity: displacement' m^2/Hz, required, covering the band).\n"
     "Reports SEAT % = 100 sqrt(int G_seat W^2 / int G_frame W^2) with seat and\n"
     "frame the masses of the model's first observable (seat/frame), weighted\n"
     "r.m.s. acceleration (default Wk) at the seat and every mass, and VDV for\n"
