@@ -253,9 +253,17 @@ static void report_table(FILE *fp, const report_t *R)
             {"aic", b->aic, a->aic},
             {"bic", b->bic, a->bic},
         };
-        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
-            fprintf(fp, "%-22s %14.6g %14.6g\n", rows[i].name, rows[i].before,
-                    rows[i].after);
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+            fprintf(fp, "%-22s", rows[i].name); /* n/a, never nan */
+            for (int k = 0; k < 2; k++) {
+                double v = k ? rows[i].after : rows[i].before;
+                if (isfinite(v))
+                    fprintf(fp, " %14.6g", v);
+                else
+                    fprintf(fp, " %14s", "n/a");
+            }
+            fputc('\n', fp);
+        }
     }
     fprintf(fp, "\niterations %zu, function evaluations %zu, Jacobian "
                 "evaluations %zu; stopped: %s\n",
