@@ -103,7 +103,7 @@ int wc_sweepfile_parse(const char *name, const char *text, size_t len,
     f->name = name;
     if (memchr(text, '\0', len))
         return bad(name, 0, "binary data (NUL byte) in file");
-    f->identity = malloc(len + 1);
+    f->identity = malloc(len + 2); /* a last line without its newline gets one */
     if (!f->identity)
         return wc_error(WC_EFAIL, "out of memory");
     f->identity[0] = '\0';

@@ -17,5 +17,7 @@ Suite *sweep_suite(void);
 Suite *ride_suite(void);
 Suite *transient_suite(void);
 Suite *paper_suite(void);
+Suite *sha256_suite(void);
+Suite *sweepfile_suite(void);
 
 #endif

@@ -1,0 +1,108 @@
+/* check_sweepfile.c: the sweep file format: a complete shard parses, a cut
+ * one parses as incomplete, malformed ones are positioned errors, and
+ * identities compare line by line. */
+#include <check.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "error.h"
+#include "suites.h"
+#include "sweepfile.h"
+
+#define ID "# wcfit sweep\n# version: 0.1.0\n# model: sha256:00\n# points: 5\n"
+
+static int parse(const char *text, wc_sweepfile_t *f)
+{
+    return wc_sweepfile_parse("s.csv", text, strlen(text), f);
+}
+
+START_TEST(test_complete_and_cut)
+{
+    wc_sweepfile_t f;
+    const char *ok = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n3,4,5e-3\n";
+    ck_assert_int_eq(parse(ok, &f), WC_OK);
+    ck_assert(f.complete);
+    ck_assert_uint_eq(f.nrows, 2);
+    ck_assert_uint_eq(f.points, 5);
+    ck_assert_str_eq(f.identity, ID);
+    ck_assert_str_eq(f.rows[1], "3,4,5e-3");
+    wc_sweepfile_clear(&f);
+    /* cut mid-row, and at a row boundary */
+    const char *cut = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n3,4,5";
+    ck_assert_int_eq(parse(cut, &f), WC_OK);
+    ck_assert(!f.complete);
+    ck_assert_str_eq(f.why, "line 8 is cut short");
+    wc_sweepfile_clear(&f);
+    const char *rows = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n";
+    ck_assert_int_eq(parse(rows, &f), WC_OK);
+    ck_assert(!f.complete);
+    ck_assert_str_eq(f.why, "1 of its 2 rows");
+    wc_sweepfile_clear(&f);
+    /* a shard with no points is complete */
+    const char *none = "# wcfit sweep\n# points: 3\n# shard: 5/10 (0 points)\npoint,k\n";
+    ck_assert_int_eq(parse(none, &f), WC_OK);
+    ck_assert(f.complete);
+    wc_sweepfile_clear(&f);
+    ck_assert_uint_eq(wc_sweepfile_count(5, 1, 2), 2);
+    ck_assert_uint_eq(wc_sweepfile_count(3, 5, 10), 0);
+    ck_assert_uint_eq(wc_sweepfile_count(187, 0, 4), 47);
+}
+END_TEST
+
+START_TEST(test_malformed)
+{
+    static const struct {
+        const char *text, *msg;
+    } bad[] = {
+        {"point,k\n0,1\n", "s.csv:1: not a wcfit sweep file"},
+        {ID "point,k\n", "s.csv:5: expected '# shard: I/N (M points)' before"},
+        {ID "# shard: 2/2 (1 points)\npoint,k\n", "s.csv:5: bad shard line"},
+        {ID "# shard: 0/2 (2 points)\npoint,k\n", "shard point count does not match"},
+        {"# wcfit sweep\n# shard: 0/1 (0 points)\npoint,k\n", "no '# points:' line"},
+        {ID "# shard: 0/2 (3 points)\nk,point\n", "s.csv:6: expected the header"},
+        {ID "# shard: 0/2 (3 points)\npoint,k\n0,1\n4,1\n", "s.csv:8: point 4 where point 2 belongs"},
+        {ID "# shard: 0/2 (3 points)\npoint,k\n0,1,2\n", "s.csv:7: 3 fields where the header has 2"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,j\n0,1\n", "s.csv:7: 2 fields where the header has 3"},
+        {ID "# shard: 0/2 (3 points)\npoint,k\n0,nan\n", "field 2 'nan' is not a finite number"},
+        {ID "# shard: 0/2 (3 points)\npoint,k\n0,\n", "field 2 is empty"},
+        {ID "# shard: 0/2 (3 points)\npoint,k\nx,1\n", "expected a point index"},
+        {ID "# shard: 0/1 (5 points)\npoint,k\n0,1\n1,1\n2,1\n3,1\n4,1\n5,1\n",
+         "more rows than the shard's points"},
+        {ID "# shard: 0/1 (5 points)", "s.csv:5: no header line"},
+        /* found by fuzz_sweep: a last identity line without its newline */
+        {"# wcfit sweep\n# version: unknown\n# mode", "s.csv:3: no '# shard:' line"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        wc_sweepfile_t f;
+        ck_assert_int_eq(parse(bad[i].text, &f), WC_EINPUT);
+        ck_assert_msg(strstr(wc_error_message(), bad[i].msg), "case %zu: %s", i,
+                      wc_error_message());
+    }
+}
+END_TEST
+
+START_TEST(test_same)
+{
+    ck_assert_int_eq(wc_sweepfile_same("a", "# x: 1\n# y: 2\n", "b", "# x: 1\n# y: 2\n"),
+                     WC_OK);
+    ck_assert_int_eq(wc_sweepfile_same("a", "# x: 1\n# y: 2\n", "b", "# x: 1\n# y: 3\n"),
+                     WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(),
+                     "b is another sweep than a: '# y: 3' differs from '# y: 2'");
+    ck_assert_int_eq(wc_sweepfile_same("a", "# x: 1\n", "b", "# x: 1\n# y: 3\n"),
+                     WC_EINPUT);
+    ck_assert_int_eq(wc_sweepfile_same("a", "# x: 1\n# y: 3\n", "b", "# x: 1\n"),
+                     WC_EINPUT);
+}
+END_TEST
+
+Suite *sweepfile_suite(void)
+{
+    Suite *s = suite_create("sweepfile");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, test_complete_and_cut);
+    tcase_add_test(tc, test_malformed);
+    tcase_add_test(tc, test_same);
+    suite_add_tcase(s, tc);
+    return s;
+}
