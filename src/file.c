@@ -82,6 +82,18 @@ static void drop_output(int slot)
     outputs[slot].used = 0;
 }
 
+void wc_file_forget(void)
+{
+    for (size_t i = 0; i < n_inputs; i++)
+        free(inputs[i].name), free(inputs[i].base);
+    for (size_t i = 0; i < n_outputs; i++)
+        free(outputs[i].name), free(outputs[i].base);
+    free(inputs);
+    free(outputs);
+    inputs = outputs = NULL;
+    n_inputs = n_outputs = cap_inputs = cap_outputs = 0;
+}
+
 /* ---- input --------------------------------------------------------------- */
 
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len)

@@ -49,6 +49,11 @@ int wc_file_read_previous(const char *path, size_t max_bytes, char **buf,
 /* wc_file_read_id without the identity. */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 
+/* Forgets every file read and frees the table of them (no output may be
+ * open).  For the end of a process, or between unrelated jobs of a
+ * long-running host. */
+void wc_file_forget(void);
+
 /* Opens an output for path (on failure out->fp is NULL).  One temporary
  * file at a time per process is removed by SIGINT, SIGTERM or SIGHUP before
  * the process dies.  Returns WC_OK, WC_EINPUT (path is an input or already

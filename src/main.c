@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "error.h"
+#include "file.h"
 
 #ifndef PACKAGE_VERSION
 #define PACKAGE_VERSION "unknown"
@@ -48,6 +49,7 @@ int main(int argc, char **argv)
             status = commands[i].run(argc - 1, argv + 1);
             if (status)
                 fprintf(stderr, "wcfit: %s\n", wc_error_message());
+            wc_file_forget();
             return status;
         }
     if (argv[1][0] != '-' && strchr(argv[1], '.')) {
@@ -56,6 +58,7 @@ int main(int argc, char **argv)
         status = wc_cmd_fit(argc, argv);
         if (status)
             fprintf(stderr, "wcfit: %s\n", wc_error_message());
+        wc_file_forget();
         return status;
     }
     fprintf(stderr,
