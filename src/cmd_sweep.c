@@ -116,7 +116,10 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
             exact(b2, cli->fmax), exact(b3, cli->have_df ? cli->df : 0.05));
     for (size_t k = 0; k < ns; k++)
         fprintf(fp, " %s", wc_model_series_name(model, series[k]));
-    fprintf(fp, "\n# points: %llu\n", points);
+    /* the fast and direct paths agree to about 1e-11, not always to the
+       last printed digit: shards of one sweep use one of them */
+    fprintf(fp, "\n# method: %s\n# points: %llu\n",
+            cli->sweep_direct ? "direct" : "fast", points);
     if (fclose(fp) != 0) {
         free(id);
         return wc_error(WC_EFAIL, "out of memory");

@@ -10,6 +10,7 @@
  *   # design: grid | lhs N seed S | random N seed S
  *   # grid: FMIN:FMAX:DF Hz
  *   # series: NAME ...
+ *   # method: fast | direct
  *   # points: P
  *   # shard: I/N (M points)
  *   point,...

@@ -26,7 +26,10 @@ cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--threads 3 differs"
 # the direct path gives the same numbers to the printed 12 digits
 # shellcheck disable=SC2086
 expect "direct" 0 "$WCFIT" sweep "$model" $kc --method direct
-cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--method direct differs"
+grep -v '^#' "$tmp/out" >"$tmp/direct.rows"
+grep -v '^#' "$tmp/all.csv" >"$tmp/all.rows"
+cmp -s "$tmp/direct.rows" "$tmp/all.rows" && ok || bad "--method direct differs"
+grep -q '^# method: direct$' "$tmp/out" && ok || bad "the method is not in the identity"
 
 # shards, merged, equal the unsharded output byte for byte
 for i in 0 1 2 3; do
@@ -125,15 +128,15 @@ grep -q "shards of one split" "$tmp/err" && ok || bad "split message: $(cat "$tm
 head -c 1500 "$tmp/shard1.csv" >"$tmp/cut1.csv"
 expect "merge, a shard cut mid-row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/cut1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
 grep -q "cut1.csv: shard 1/4 is incomplete" "$tmp/err" && ok || bad "truncated message: $(cat "$tmp/err")"
-head -n 20 "$tmp/shard1.csv" >"$tmp/rows1.csv"
+head -n 21 "$tmp/shard1.csv" >"$tmp/rows1.csv"
 expect "merge, a shard cut at a row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/rows1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
 grep -q "rows1.csv: shard 1/4 is incomplete (10 of its 47 rows)" "$tmp/err" && ok || bad "short message: $(cat "$tmp/err")"
-sed '15s/,[^,]*$/,x/' "$tmp/shard1.csv" >"$tmp/badval.csv"
+sed '16s/,[^,]*$/,x/' "$tmp/shard1.csv" >"$tmp/badval.csv"
 expect "merge, a bad value" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/badval.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
-grep -q "badval.csv:15: field 7 'x' is not a finite number" "$tmp/err" && ok || bad "bad value message: $(cat "$tmp/err")"
-sed '15s/,[^,]*$//' "$tmp/shard1.csv" >"$tmp/short.csv"
+grep -q "badval.csv:16: field 7 'x' is not a finite number" "$tmp/err" && ok || bad "bad value message: $(cat "$tmp/err")"
+sed '16s/,[^,]*$//' "$tmp/shard1.csv" >"$tmp/short.csv"
 expect "merge, a short row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/short.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
-grep -q "short.csv:15: 6 fields where the header has 7" "$tmp/err" && ok || bad "short row message: $(cat "$tmp/err")"
+grep -q "short.csv:16: 6 fields where the header has 7" "$tmp/err" && ok || bad "short row message: $(cat "$tmp/err")"
 grep -v '^# shard' "$tmp/shard1.csv" | grep -v '^# wcfit sweep' >"$tmp/old.csv"
 expect "merge, not a wcfit sweep file" 2 "$WCFIT" merge "$tmp/old.csv"
 # a shard with no points is valid, and merges
