@@ -36,7 +36,8 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out)
     w->LU = gsl_matrix_complex_alloc(n, n);
     w->perm = gsl_permutation_alloc(n);
     w->F = gsl_vector_complex_alloc(n);
-    if (!w->LU || !w->perm || !w->F) {
+    w->rowscale = malloc((n ? n : 1) * sizeof *w->rowscale);
+    if (!w->LU || !w->perm || !w->F || !w->rowscale) {
         wc_impedance_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -51,6 +52,7 @@ void wc_impedance_free(wc_impedance_t *w)
     gsl_matrix_complex_free(w->LU);
     gsl_permutation_free(w->perm);
     gsl_vector_complex_free(w->F);
+    free(w->rowscale);
     free(w);
 }
 
@@ -71,6 +73,7 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
             row += fabs(K[j]) + w2 * fabs(M[j]) + omega * fabs(C[j]);
         }
         scale = GSL_MAX(scale, row);
+        w->rowscale[i] = row;
         gsl_vector_complex_set(
             w->F, i,
             gsl_complex_rect(gsl_vector_get(sys->kg, i),
@@ -91,17 +94,8 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
     double pmin = GSL_POSINF;
     for (size_t i = 0; i < n; i++) {
         size_t pi = gsl_permutation_get(w->perm, i);
-        double si = 0, sp = 0;
-        for (size_t j = 0; j < n; j++) {
-            si += fabs(gsl_matrix_get(sys->K, i, j)) +
-                  w2 * fabs(gsl_matrix_get(sys->M, i, j)) +
-                  omega * fabs(gsl_matrix_get(sys->C, i, j));
-            sp += fabs(gsl_matrix_get(sys->K, pi, j)) +
-                  w2 * fabs(gsl_matrix_get(sys->M, pi, j)) +
-                  omega * fabs(gsl_matrix_get(sys->C, pi, j));
-        }
         double p = gsl_complex_abs(gsl_matrix_complex_get(w->LU, i, i)) /
-                   sqrt(si * sp);
+                   sqrt(w->rowscale[i] * w->rowscale[pi]);
         pmin = GSL_MIN(pmin, p);
     }
     if (!(pmin > WC_IMPEDANCE_RCOND)) {
@@ -181,6 +175,8 @@ typedef struct {
     wc_impedance_t *imp;       /* the direct solver: verify, fall back */
     double *inva;              /* 2n complex 1/a_j, a_j = x^T (2 l M + C) x */
     double *res, *cor;         /* 2n doubles each: residual, correction */
+    double *xabs;              /* 2n x n: |x_ij|, mode j's block */
+    double *terms;             /* n: sum over modes of |term|, per mass */
     size_t fallbacks;          /* evaluations solved directly */
 } modal_state_t;
 
@@ -198,7 +194,10 @@ static int modal_alloc(void *vs, size_t n)
     s->inva = malloc(4 * n * sizeof *s->inva);
     s->res = malloc(2 * n * sizeof *s->res);
     s->cor = malloc(2 * n * sizeof *s->cor);
-    return (s->pack && s->Ywork && s->Yref && s->inva && s->res && s->cor)
+    s->xabs = malloc(2 * n * n * sizeof *s->xabs);
+    s->terms = malloc(n * sizeof *s->terms);
+    return (s->pack && s->Ywork && s->Yref && s->inva && s->res && s->cor &&
+            s->xabs && s->terms)
                ? WC_OK
                : wc_error(WC_EFAIL, "out of memory");
 }
@@ -214,6 +213,8 @@ static void modal_free(void *vs)
     free(s->inva);
     free(s->res);
     free(s->cor);
+    free(s->xabs);
+    free(s->terms);
 }
 
 static int modal_eval(void *vs, const wc_system_t *sys, double omega,
@@ -373,29 +374,36 @@ static int modal_init(void *vs, const wc_system_t *sys)
             gsl_complex xi = gsl_matrix_complex_get(s->modes->V, i, j);
             pk[6 + 2 * i] = GSL_REAL(xi);
             pk[7 + 2 * i] = GSL_IMAG(xi);
+            s->xabs[j * n + i] = gsl_complex_abs(xi);
         }
     }
     return modal_verify(s, sys);
 }
 
 /* Y = sum_j x_j (p_j + i w q_j) / (i w - l_j): the expansion for the ground
- * forcing F = kg + i w cg. */
-static void modal_expand(const modal_state_t *s, size_t n, double omega,
+ * forcing F = kg + i w cg; terms[i] gets the sum of the terms' sizes,
+ * which bounds the rounding error of Y_i (a few eps times it). */
+static void modal_expand(modal_state_t *s, size_t n, double omega,
                          gsl_vector_complex *Y)
 {
     size_t m = 2 * n, ys = 2 * Y->stride;
-    double *y = Y->data;
-    for (size_t i = 0; i < n; i++)
+    double *y = Y->data, *terms = s->terms;
+    for (size_t i = 0; i < n; i++) {
         y[i * ys] = y[i * ys + 1] = 0.0;
+        terms[i] = 0.0;
+    }
     for (size_t j = 0; j < m; j++) {
         const double *pk = s->pack + j * PACK_STRIDE(n), *x = pk + 6;
         /* coef = (p + i w q) / (i w - l), in real arithmetic */
         double nr = pk[2] - omega * pk[5], ni = pk[3] + omega * pk[4];
         double dr = -pk[0], di = omega - pk[1], d2 = dr * dr + di * di;
         double cr = (nr * dr + ni * di) / d2, ci = (ni * dr - nr * di) / d2;
+        double ca = fabs(cr) + fabs(ci);
+        const double *xa = s->xabs + j * n;
         for (size_t i = 0; i < n; i++) {
             y[i * ys] += x[2 * i] * cr - x[2 * i + 1] * ci;
             y[i * ys + 1] += x[2 * i] * ci + x[2 * i + 1] * cr;
+            terms[i] += xa[i] * ca;
         }
     }
 }
@@ -425,20 +433,30 @@ static void modal_apply(const modal_state_t *s, size_t n, double omega,
     }
 }
 
-/* The expansion, then one step of iterative refinement with the expansion
- * as the approximate inverse (Wilkinson; Higham, Accuracy and Stability of
- * Numerical Algorithms, 2nd ed., ch. 12): r = F - Z Y, Y += H r.  The
- * correction measures each component's error: a small component that lost
- * its digits to cancellation among the modal terms gets them back, and
- * where the correction is over 1e-3 of a component the frequency is solved
- * directly instead (counted in fallbacks). */
+/* The expansion; where its terms cancel (their sizes sum to over 1e4 times
+ * a component: the component may have lost more than about 1e-9 of its
+ * value to the rounding of the terms and of the modes), one step of iterative
+ * refinement with the expansion as the approximate inverse (Wilkinson;
+ * Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., ch. 12):
+ * r = F - Z Y, Y += H r.  The correction measures each component's error:
+ * a small component that lost its digits gets them back, and where the
+ * correction is over 1e-3 of a component the frequency is solved directly
+ * instead (counted in fallbacks). */
 static int modal_eval(void *vs, const wc_system_t *sys, double omega,
                       gsl_vector_complex *Y)
 {
     modal_state_t *s = vs;
     size_t n = sys->n, ys = 2 * Y->stride;
     double *y = Y->data, w2 = omega * omega, ymax = 0, est = 0;
+    int cancel = 0;
     modal_expand(s, n, omega, Y);
+    for (size_t i = 0; i < n; i++)
+        ymax = GSL_MAX(ymax, fabs(y[i * ys]) + fabs(y[i * ys + 1]));
+    for (size_t i = 0; i < n && !cancel; i++)
+        cancel = !(s->terms[i] <= 1e4 * GSL_MAX(fabs(y[i * ys]) + fabs(y[i * ys + 1]),
+                                                1e-13 * ymax));
+    if (!cancel)
+        return WC_OK;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
         const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
@@ -452,8 +470,10 @@ static int modal_eval(void *vs, const wc_system_t *sys, double omega,
         }
         s->res[2 * i] = rr;
         s->res[2 * i + 1] = ri;
-        ymax = GSL_MAX(ymax, hypot(y[i * ys], y[i * ys + 1]));
     }
+    ymax = 0;
+    for (size_t i = 0; i < n; i++)
+        ymax = GSL_MAX(ymax, hypot(y[i * ys], y[i * ys + 1]));
     modal_apply(s, n, omega, s->res, s->cor);
     for (size_t i = 0; i < n; i++) {
         double d = hypot(s->cor[2 * i], s->cor[2 * i + 1]);

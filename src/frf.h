@@ -25,6 +25,7 @@ typedef struct {
     gsl_matrix_complex *LU; /* LU factors of Z(omega) */
     gsl_permutation *perm;
     gsl_vector_complex *F;  /* F(omega) = kg + i omega cg */
+    double *rowscale;       /* n: sum over the row of |K| + w^2 |M| + w |C| */
 } wc_impedance_t;
 
 /* Allocates an n-DOF impedance workspace. Returns WC_OK or WC_EFAIL. */
