@@ -178,6 +178,7 @@ typedef struct {
     double *xabs;              /* 2n x n: |x_ij|, mode j's block */
     double *terms;             /* n: sum over modes of |term|, per mass */
     size_t fallbacks;          /* evaluations solved directly */
+    int always_refine;         /* the plain expansion failed its check */
 } modal_state_t;
 
 static int modal_alloc(void *vs, size_t n)
@@ -377,6 +378,13 @@ static int modal_init(void *vs, const wc_system_t *sys)
             s->xabs[j * n + i] = gsl_complex_abs(xi);
         }
     }
+    /* a well-conditioned model keeps the plain expansion where its terms do
+       not cancel; one whose plain expansion misses at a resonance (badly
+       scaled modes) is refined at every frequency, and checked again */
+    s->always_refine = 0;
+    if (modal_verify(s, sys) == WC_OK)
+        return WC_OK;
+    s->always_refine = 1;
     return modal_verify(s, sys);
 }
 
@@ -433,8 +441,8 @@ static void modal_apply(const modal_state_t *s, size_t n, double omega,
     }
 }
 
-/* The expansion; where its terms cancel (their sizes sum to over 1e4 times
- * a component: the component may have lost more than about 1e-9 of its
+/* The expansion; where its terms cancel (their sizes sum to over 1e3 times
+ * a component: the component may have lost more than about 1e-10 of its
  * value to the rounding of the terms and of the modes), one step of iterative
  * refinement with the expansion as the approximate inverse (Wilkinson;
  * Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., ch. 12):
@@ -453,9 +461,9 @@ static int modal_eval(void *vs, const wc_system_t *sys, double omega,
     for (size_t i = 0; i < n; i++)
         ymax = GSL_MAX(ymax, fabs(y[i * ys]) + fabs(y[i * ys + 1]));
     for (size_t i = 0; i < n && !cancel; i++)
-        cancel = !(s->terms[i] <= 1e4 * GSL_MAX(fabs(y[i * ys]) + fabs(y[i * ys + 1]),
+        cancel = !(s->terms[i] <= 1e3 * GSL_MAX(fabs(y[i * ys]) + fabs(y[i * ys + 1]),
                                                 1e-13 * ymax));
-    if (!cancel)
+    if (!cancel && !s->always_refine)
         return WC_OK;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
