@@ -84,6 +84,87 @@ static int refine(objective_t *o, gsl_min_fminimizer *mz, const wc_grid_t *g,
     return WC_OK;
 }
 
+/* Refines the maximum of |T| bracketed by a < x < b (magnitudes ma < mx >
+ * mb) with Brent's method until both ends of the bracket are within rtol
+ * of the best value found: |T| is smooth and unimodal there, so the true
+ * maximum is then within about rtol of it, however narrow the peak (the
+ * stopping test is on |T|, not on a frequency tolerance). */
+static int refine_bracket(objective_t *o, gsl_min_fminimizer *mz, double a,
+                          double ma, double x, double mx, double b, double mb,
+                          wc_peak_t *pk)
+{
+    gsl_function F = {neg_mag, o};
+    int status = gsl_min_fminimizer_set_with_values(mz, &F, x, -mx, a, -ma, b, -mb);
+    if (status)
+        return wc_error(WC_EFAIL, "peak refinement failed: %s", gsl_strerror(status));
+    for (int iter = 0; iter < 500; iter++) {
+        status = gsl_min_fminimizer_iterate(mz);
+        if (o->status)
+            return o->status;
+        if (status)
+            return wc_error(WC_EFAIL, "peak refinement failed: %s",
+                            gsl_strerror(status));
+        double best = -gsl_min_fminimizer_f_minimum(mz);
+        double lo = GSL_MIN(-gsl_min_fminimizer_f_lower(mz), -gsl_min_fminimizer_f_upper(mz));
+        a = gsl_min_fminimizer_x_lower(mz);
+        b = gsl_min_fminimizer_x_upper(mz);
+        if (best - lo <= WC_PEAKS_RTOL * best ||
+            b - a <= 8 * GSL_DBL_EPSILON * gsl_min_fminimizer_x_minimum(mz))
+            break;
+    }
+    double best = -gsl_min_fminimizer_f_minimum(mz);
+    if (best > pk->peak) {
+        pk->peak = best;
+        pk->freq_hz = gsl_min_fminimizer_x_minimum(mz);
+        pk->edge = 0;
+    }
+    return WC_OK;
+}
+
+/* Climbs |T| of o's series from f0 (a damped natural frequency) in steps
+ * growing from step0 (relative) until a maximum is bracketed within
+ * [fmin, fmax], then refines it into pk if it beats pk.  A climb that
+ * reaches an end of the range offers that end. */
+static int climb(objective_t *o, gsl_min_fminimizer *mz, double f0, double step0,
+                 double fmin, double fmax, wc_peak_t *pk)
+{
+    double f[3], m[3], step = step0;
+    f[1] = f0;
+    f[0] = GSL_MAX(f0 * (1 - step), fmin);
+    f[2] = GSL_MIN(f0 * (1 + step), fmax);
+    for (int k = 0; k < 3; k++) {
+        m[k] = -neg_mag(f[k], o);
+        if (o->status)
+            return o->status;
+    }
+    for (int it = 0; it < 2000 && !(m[1] > m[0] && m[1] > m[2]); it++) {
+        int up = m[2] > m[0];
+        if ((up && f[2] >= fmax) || (!up && f[0] <= fmin))
+            break;
+        step = GSL_MIN(step * 1.5, 0.5);
+        if (up) {
+            f[0] = f[1], m[0] = m[1], f[1] = f[2], m[1] = m[2];
+            f[2] = GSL_MIN(f[1] * (1 + step), fmax);
+            m[2] = -neg_mag(f[2], o);
+        } else {
+            f[2] = f[1], m[2] = m[1], f[1] = f[0], m[1] = m[0];
+            f[0] = GSL_MAX(f[1] * (1 - step), fmin);
+            m[0] = -neg_mag(f[0], o);
+        }
+        if (o->status)
+            return o->status;
+    }
+    if (m[1] > m[0] && m[1] > m[2])
+        return refine_bracket(o, mz, f[0], m[0], f[1], m[1], f[2], m[2], pk);
+    int e = m[0] > m[2] ? 0 : 2; /* an end of the range */
+    if (m[e] > pk->peak) {
+        pk->peak = m[e];
+        pk->freq_hz = f[e];
+        pk->edge = 1;
+    }
+    return WC_OK;
+}
+
 int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
                              wc_peaks_workspace_t **out)
 {
@@ -156,9 +237,64 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out)
 {
     wc_peaks_workspace_t *w = NULL;
-    int status = wc_peaks_workspace_alloc(model, grid->n, &w);
-    if (!status)
-        status = wc_peaks_find_ws(frf, model, grid, w, 0, w->nseries, out);
+    wc_modes_t *md = NULL;
+    wc_damped_mode_t *dm = NULL;
+    size_t ndm = 0, n = grid->n;
+    int status = wc_peaks_workspace_alloc(model, n, &w);
+    if (status)
+        goto cleanup;
+    /* the resonances: under-damped complex modes (undamped ones are
+       infinite: wc_peaks_undamped); a model whose complex modes cannot be
+       computed is searched from its grid maxima */
+    const wc_system_t *sys = frf->sys;
+    if (wc_modes_alloc(sys->n, &md) == WC_OK &&
+        (dm = malloc(2 * sys->n * sizeof *dm)) != NULL &&
+        wc_modes_damped(md, sys) == WC_OK)
+        wc_modes_damped_summary(md, dm, &ndm);
+    wc_error_clear();
+    objective_t o = {frf, model, 0, w->Y, WC_OK};
+    for (size_t k = 0; k < n; k++) {
+        if ((status = wc_frf_eval(frf, grid->f[k], w->Y)))
+            goto cleanup;
+        for (size_t s = 0; s < w->nseries; s++)
+            w->mag[s * n + k] = wc_series_value(model, s, w->Y, NULL);
+    }
+    double fmin = grid->f[0], fmax = grid->f[n - 1];
+    for (size_t s = 0; s < w->nseries; s++) {
+        const double *m = w->mag + s * n;
+        size_t best = 0;
+        for (size_t k = 1; k < n; k++)
+            if (m[k] > m[best])
+                best = k;
+        out[s].peak = m[best];
+        out[s].freq_hz = grid->f[best];
+        out[s].edge = best == 0 || best == n - 1;
+        out[s].undamped = 0;
+        o.series = s;
+        /* every interior grid maximum ... */
+        for (size_t k = 1; k + 1 < n; k++)
+            if (m[k] > m[k - 1] && m[k] > m[k + 1] &&
+                (status = refine_bracket(&o, w->mz, grid->f[k - 1], m[k - 1],
+                                         grid->f[k], m[k], grid->f[k + 1],
+                                         m[k + 1], &out[s])))
+                goto cleanup;
+        /* ... and every resonance, however narrow against the grid */
+        for (size_t j = 0; j < ndm; j++) {
+            double fd = dm[j].damped_hz;
+            if (!dm[j].underdamped || !(dm[j].zeta >= 1e-12) || !(fd > fmin) ||
+                !(fd < fmax))
+                continue;
+            if ((status = climb(&o, w->mz, fd, GSL_MAX(0.1 * dm[j].zeta, 1e-13),
+                                fmin, fmax, &out[s])))
+                goto cleanup;
+        }
+        if ((status = wc_frf_eval(frf, out[s].freq_hz, w->Y)))
+            goto cleanup;
+        out[s].peak = wc_series_value(model, s, w->Y, &out[s].phase_deg);
+    }
+cleanup:
+    free(dm);
+    wc_modes_free(md);
     wc_peaks_workspace_free(w);
     return status;
 }

@@ -22,10 +22,18 @@ typedef struct {
 /* Number of series: one per mass, then one per observable. */
 size_t wc_peaks_count(const wc_model_t *model);
 
-/* For each series, the grid maximum of |T| over grid, refined by Brent's
- * method (gsl_min_fminimizer_brent) on the bracketing grid interval to a
- * relative frequency tolerance of 1e-10.  out has wc_peaks_count() entries.
- * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
+/* Relative tolerance on |T| of a refined peak. */
+#define WC_PEAKS_RTOL 1e-10
+
+/* For each series, the largest |T| in [first, last grid frequency],
+ * whatever the grid: every interior grid maximum is refined on its
+ * bracketing interval, and from the damped natural frequency of every
+ * under-damped complex mode in range the series' local maximum is climbed
+ * to and refined, so a resonance narrower than the grid step is found.
+ * Refinement (Brent's method, gsl_min_fminimizer_brent) stops when the
+ * bracket's ends are within WC_PEAKS_RTOL of the best |T| (a tolerance on
+ * |T|, not on the frequency).  out has wc_peaks_count() entries.  Returns
+ * WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
 

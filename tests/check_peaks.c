@@ -1,7 +1,9 @@
 /* check_peaks.c: refined peaks against the closed-form peak of a
  * base-excited one-mass oscillator. */
 #include <check.h>
+#include <complex.h>
 #include <math.h>
+#include <stdio.h>
 
 #include "grid.h"
 #include "peaks.h"
@@ -66,11 +68,139 @@ START_TEST(test_edge)
 }
 END_TEST
 
+/* A resonance narrower than the grid step, between grid points, with a
+ * damping ratio from 1e-2 down to 1e-6, on grids of 0.01 to 1 Hz: found
+ * (seeded from the complex modes), its peak to 1e-8 of the closed form
+ * T^2 = (1 + 4 z^2 r^2) / ((1 - r^2)^2 + 4 z^2 r^2) at r^2 = 2 / (s + 1),
+ * s = sqrt(1 + 8 z^2) (so 1 - r^2 = 8 z^2 / (s + 1)^2, without
+ * cancellation). */
+START_TEST(test_narrow_one_mass)
+{
+    const double fn = 8.4256, wn = 2 * M_PI * fn, zetas[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
+    const double dfs[] = {0.01, 0.1, 0.37, 1.0};
+    double worst = 0;
+    for (size_t iz = 0; iz < 5; iz++) {
+        double z = zetas[iz], k = wn * wn, c = 2 * z * wn;
+        char yaml[256];
+        snprintf(yaml, sizeof yaml,
+                 "masses: [{name: a, m: 1}]\n"
+                 "links: [{name: s, between: [a, ground], k: %.17g, c: %.17g}]\n", k, c);
+        wc_model_t *m = tu_model(yaml);
+        wc_system_t *sy = tu_system(m);
+        double sq = sqrt(1 + 8 * z * z), r2 = 2 / (sq + 1), d = 8 * z * z / ((sq + 1) * (sq + 1));
+        double T = sqrt((1 + 4 * z * z * r2) / (d * d + 4 * z * z * r2));
+        double fpk = fn * sqrt(r2);
+        for (int t = 0; t < 2; t++) {
+            wc_frf_t *f = NULL;
+            ck_assert_int_eq(wc_frf_alloc(t ? wc_frf_modal : wc_frf_direct, sy, &f), WC_OK);
+            for (size_t id = 0; id < 4; id++) {
+                wc_grid_t g;
+                wc_peak_t pk;
+                ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, dfs[id]), WC_OK);
+                ck_assert_int_eq(wc_peaks_find(f, m, &g, &pk), WC_OK);
+                double e = fabs(pk.peak - T) / T;
+                worst = fmax(worst, e);
+                ck_assert_msg(e < 1e-8, "zeta %g, df %g, %s: peak %.15g, closed form %.15g",
+                              z, dfs[id], t ? "modal" : "direct", pk.peak, T);
+                ck_assert_msg(fabs(pk.freq_hz - fpk) < 1e-4 * z * fpk,
+                              "zeta %g, df %g: at %.15g Hz, closed form %.15g Hz", z,
+                              dfs[id], pk.freq_hz, fpk);
+                ck_assert_int_eq(pk.edge, 0);
+                wc_grid_free(&g);
+            }
+            wc_frf_free(f);
+        }
+        wc_system_free(sy);
+        wc_model_free(m);
+    }
+    fprintf(stderr, "peaks: narrow one-mass resonances, worst %.2g of the closed form\n",
+            worst);
+}
+END_TEST
+
+/* |Y2/y0| of two masses in a chain, exactly: (k1 + i w c1)(k2 + i w c2) /
+ * ((k1 + k2 - w^2 m1 + i w (c1 + c2))(k2 - w^2 m2 + i w c2) - (k2 + i w c2)^2),
+ * in long double. */
+static long double two_mass(long double w, const double *p)
+{
+    long double complex s = I * w;
+    long double complex z1 = p[0] + p[2] * s, z2 = p[1] + p[3] * s;
+    long double complex d = (z1 + z2 + p[4] * s * s) * (z2 + p[5] * s * s) - z2 * z2;
+    return cabsl(z1 * z2 / d);
+}
+
+/* Its largest value on [a, b]: a scan, then golden sections, in long
+ * double; independent of the solver and of the peak search. */
+static long double two_mass_peak(const double *p, long double a, long double b,
+                                 long double *at)
+{
+    const int N = 400000;
+    long double best = 0, h = (b - a) / N, x0 = a;
+    for (int i = 0; i <= N; i++) {
+        long double v = two_mass(a + i * h, p);
+        if (v > best)
+            best = v, x0 = a + i * h;
+    }
+    long double lo = x0 - h, hi = x0 + h, g = (sqrtl(5.0L) - 1) / 2;
+    for (int it = 0; it < 200; it++) {
+        long double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        if (two_mass(x1, p) > two_mass(x2, p))
+            hi = x2;
+        else
+            lo = x1;
+    }
+    *at = (lo + hi) / 2;
+    return two_mass(*at, p);
+}
+
+START_TEST(test_narrow_two_mass)
+{
+    const double zetas[] = {1e-2, 1e-4, 1e-6}, dfs[] = {0.01, 0.25, 1.0};
+    double worst = 0;
+    for (size_t iz = 0; iz < 3; iz++) {
+        /* k1 k2 c1 c2 m1 m2: the upper mass's link barely damped */
+        double p[6] = {4e4, 2e3, 20, 0, 1, 0.5};
+        p[3] = 2 * zetas[iz] * sqrt(p[1] * p[5]);
+        char yaml[320];
+        snprintf(yaml, sizeof yaml,
+                 "masses: [{name: a, m: %.17g}, {name: b, m: %.17g}]\n"
+                 "links:\n  - {name: ga, between: [a, ground], k: %.17g, c: %.17g}\n"
+                 "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
+                 p[4], p[5], p[0], p[2], p[1], p[3]);
+        wc_model_t *m = tu_model(yaml);
+        wc_system_t *sy = tu_system(m);
+        long double at;
+        long double T = two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sy, &f), WC_OK);
+        for (size_t id = 0; id < 3; id++) {
+            wc_grid_t g;
+            wc_peak_t pk[2];
+            ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, dfs[id]), WC_OK);
+            ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
+            double e = fabs(pk[1].peak - (double) T) / (double) T;
+            worst = fmax(worst, e);
+            ck_assert_msg(e < 1e-8, "zeta %g, df %g: peak %.15g at %.12g Hz, exact %.15Lg at %.12Lg Hz",
+                          zetas[iz], dfs[id], pk[1].peak, pk[1].freq_hz, T,
+                          at / (2 * M_PI));
+            wc_grid_free(&g);
+        }
+        wc_frf_free(f);
+        wc_system_free(sy);
+        wc_model_free(m);
+    }
+    fprintf(stderr, "peaks: narrow two-mass resonances, worst %.2g of the exact peak\n",
+            worst);
+}
+END_TEST
+
 Suite *peaks_suite(void)
 {
     Suite *s = suite_create("peaks");
     TCase *tc = tcase_create("core");
     tcase_add_test(tc, test_one_mass_peak);
+    tcase_add_test(tc, test_narrow_one_mass);
+    tcase_add_test(tc, test_narrow_two_mass);
     tcase_add_test(tc, test_edge);
     suite_add_tcase(s, tc);
     return s;
