@@ -111,35 +111,55 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
 }
 
 /* |Q(l) x| for Q(l) = l^2 M + l C + K, with x in w->d[0..n-1]; also fills
- * w->J's top-left block with Q(l) when fill is set. */
+ * w->J's top-left block with Q(l) and w->r with -Q(l) x when fill is set.
+ * With be not NULL, *be gets the componentwise backward error of (l, x):
+ * the largest over rows r of |(Q(l) x)_r| / sum_c (|l|^2 |M_rc| + |l|
+ * |C_rc| + |K_rc|) |x_c| (after Tisseur, Linear Algebra Appl. 309, 2000;
+ * row by row, so that a badly scaled model's soft modes are judged on
+ * their own rows).  Plain arithmetic on real and imaginary parts: this is
+ * the O(n^2) inner loop of every mode. */
 static double qep_residual(wc_modes_t *w, const wc_system_t *sys,
-                           gsl_complex l, int fill)
+                           gsl_complex l, int fill, double *be)
 {
     size_t n = w->n;
-    gsl_complex l2 = gsl_complex_mul(l, l);
-    double res = 0;
+    double lr = GSL_REAL(l), li = GSL_IMAG(l);
+    double l2r = lr * lr - li * li, l2i = 2 * lr * li, al = hypot(lr, li);
+    const double *x = w->d->data; /* stride 1: allocated as a vector */
+    double res = 0, worst = 0;
     for (size_t r = 0; r < n; r++) {
-        gsl_complex sum = GSL_COMPLEX_ZERO;
+        const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
+        const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
+        const double *K = gsl_matrix_const_ptr(sys->K, r, 0);
+        double *J = fill ? (double *) gsl_matrix_complex_ptr(w->J, r, 0) : NULL;
+        double sr = 0, si = 0, scale = 0;
         for (size_t c = 0; c < n; c++) {
-            gsl_complex q = gsl_complex_add_real(
-                gsl_complex_add(
-                    gsl_complex_mul_real(l2, gsl_matrix_get(sys->M, r, c)),
-                    gsl_complex_mul_real(l, gsl_matrix_get(sys->C, r, c))),
-                gsl_matrix_get(sys->K, r, c));
-            if (fill)
-                gsl_matrix_complex_set(w->J, r, c, q);
-            sum = gsl_complex_add(
-                sum, gsl_complex_mul(q, gsl_vector_complex_get(w->d, c)));
+            double qr = l2r * M[c] + lr * C[c] + K[c], qi = l2i * M[c] + li * C[c];
+            double xr = x[2 * c], xi = x[2 * c + 1];
+            sr += qr * xr - qi * xi;
+            si += qr * xi + qi * xr;
+            if (J) {
+                J[2 * c] = qr;
+                J[2 * c + 1] = qi;
+            }
+            if (be)
+                scale += (al * al * fabs(M[c]) + al * fabs(C[c]) + fabs(K[c])) *
+                         hypot(xr, xi);
         }
         if (fill)
-            gsl_vector_complex_set(w->r, r, gsl_complex_negative(sum));
-        res += gsl_complex_abs2(sum);
+            gsl_vector_complex_set(w->r, r, gsl_complex_rect(-sr, -si));
+        res += sr * sr + si * si;
+        if (be && scale > 0)
+            worst = GSL_MAX(worst, hypot(sr, si) / scale);
     }
+    if (be)
+        *be = worst;
     return sqrt(res);
 }
 
 /* Newton's method on (Q(l) x = 0, x_k = 1) for eigenpair j of w; keeps the
- * better of the GSL pair and the refined one. */
+ * better of the GSL pair and the refined one.  A pair whose componentwise
+ * backward error is already below 16 eps is kept as it is: the O(n^3)
+ * Newton step is spent only where the eigensolver's pair asks for it. */
 static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
 {
     size_t n = w->n, k = 0;
@@ -159,20 +179,28 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
         (status = gsl_vector_complex_scale(&x.vector, gsl_complex_inverse(xk))) ||
         (status = gsl_vector_complex_memcpy(&top.vector, &x.vector))) /* best so far */
         return wc_error(WC_EFAIL, "complex mode refinement: %s", gsl_strerror(status));
-    double best = qep_residual(w, sys, l, 0);
+    double be;
+    double best = qep_residual(w, sys, l, 0, &be);
     best_l = l;
+    if (be <= 16 * GSL_DBL_EPSILON) {
+        for (size_t i = 0; i < n; i++) /* the lower half: l x */
+            gsl_matrix_complex_set(w->V, n + i, j,
+                                   gsl_complex_mul(l, gsl_matrix_complex_get(w->V, i, j)));
+        return WC_OK;
+    }
     for (int it = 0; it < 4 && best > 0; it++) {
-        qep_residual(w, sys, l, 1);
+        qep_residual(w, sys, l, 1, NULL);
+        const double *xd = w->d->data;
         for (size_t r = 0; r < n; r++) { /* column n: Q'(l) x = (2 l M + C) x */
-            gsl_complex sum = GSL_COMPLEX_ZERO;
+            const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
+            const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
+            double sr = 0, si = 0;
             for (size_t c = 0; c < n; c++) {
-                gsl_complex q = gsl_complex_add_real(
-                    gsl_complex_mul_real(l, 2 * gsl_matrix_get(sys->M, r, c)),
-                    gsl_matrix_get(sys->C, r, c));
-                sum = gsl_complex_add(
-                    sum, gsl_complex_mul(q, gsl_vector_complex_get(w->d, c)));
+                double qr = 2 * GSL_REAL(l) * M[c] + C[c], qi = 2 * GSL_IMAG(l) * M[c];
+                sr += qr * xd[2 * c] - qi * xd[2 * c + 1];
+                si += qr * xd[2 * c + 1] + qi * xd[2 * c];
             }
-            gsl_matrix_complex_set(w->J, r, n, sum);
+            gsl_matrix_complex_set(w->J, r, n, gsl_complex_rect(sr, si));
         }
         for (size_t c = 0; c <= n; c++)
             gsl_matrix_complex_set(w->J, n, c,
@@ -191,7 +219,7 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
         l = gsl_complex_add(l, gsl_vector_complex_get(w->r, n));
         if (real) /* a real pole stays real */
             l = gsl_complex_rect(GSL_REAL(l), 0.0);
-        double res = qep_residual(w, sys, l, 0);
+        double res = qep_residual(w, sys, l, 0, NULL);
         if (!(res < best))
             break;
         best = res;
