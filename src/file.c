@@ -348,6 +348,10 @@ int wc_output_open(wc_output_t *out, const char *path)
     }
     if ((status = claim(out, exists, &st)))
         goto fail;
+    if (exists && access(out->target, W_OK) != 0) { /* read-only: not ours */
+        status = wc_error(WC_EINPUT, "%s: cannot write: %s", path, strerror(errno));
+        goto fail;
+    }
     if (direct) {
         fd = open(out->target, O_WRONLY | O_NOCTTY | (exists ? 0 : O_CREAT),
                   0666);

@@ -71,6 +71,13 @@ cmp -s "$tmp/stdout.txt" "$tmp/plain.txt" && ok || bad "-o /dev/stdout"
 chmod 640 "$tmp/mode.csv"
 (umask 077 && "$WCFIT" peaks "$m" -o "$tmp/mode.csv")
 [ "$(stat -c %a "$tmp/mode.csv")" = 640 ] && ok || bad "replaced file mode $(stat -c %a "$tmp/mode.csv"), want 640"
+# a read-only file is not replaced (as the system says: root may write it)
+echo keep >"$tmp/ro.csv"
+chmod 444 "$tmp/ro.csv"
+if [ "$(id -u)" -ne 0 ]; then
+    expect "-o a read-only file" 2 "$WCFIT" peaks "$m" -o "$tmp/ro.csv"
+    [ "$(cat "$tmp/ro.csv")" = keep ] && ok || bad "a read-only file was replaced"
+fi
 # outputs are created before computing: a bad directory fails at once
 expect "sweep into a missing directory" 2 "$WCFIT" sweep "$m" --vary cushion.k=1e4:1e6:4000 -o "$tmp/no/dir/s.csv"
 expect "write-model into a missing directory" 2 "$WCFIT" fit "$m" "$data" --write-model "$tmp/no/dir/m.yaml"
