@@ -41,6 +41,8 @@ typedef struct {
     size_t a, b;      /* e = e_a - e_b (b = WC_GROUND: e = e_a) */
     int ground;       /* a link to ground: F changes too (g = 1) */
     int axis_k, axis_c, axis_m; /* axis varying k, c or m, or -1 */
+    int axis_bm;      /* GROUP.body_mass axis moving this mass, or -1 ... */
+    double coef;      /* ... which makes it coef * body_mass, kg/kg */
     double k0, c0, m0; /* base values */
 } element_t;
 
@@ -155,6 +157,11 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
     if (!(axis->path = strdup(path)))
         return wc_error(WC_EFAIL, "out of memory");
     return WC_OK;
+}
+
+int wc_sweep_fast(const wc_sweep_t *sw)
+{
+    return sw->fast;
 }
 
 void wc_sweep_free(wc_sweep_t *sw)
@@ -286,8 +293,9 @@ static int make_elements(wc_sweep_t *sw)
             continue; /* Y/y0 does not depend on it */
         int coupled;
         wc_model_param_scale(m, r, &coupled);
-        if (r->kind == WC_PARAM_BODY_MASS || r->kind == WC_PARAM_SCALE_TISSUE ||
-            coupled) {
+        if (r->kind == WC_PARAM_BODY_MASS)
+            continue; /* below, once the other axes are known */
+        if (r->kind == WC_PARAM_SCALE_TISSUE || coupled) {
             sw->fast = 0; /* changes many elements at once: direct path */
             continue;
         }
@@ -305,7 +313,7 @@ static int make_elements(wc_sweep_t *sw)
             memset(e, 0, sizeof *e);
             e->mass = is_mass;
             e->index = r->index;
-            e->axis_k = e->axis_c = e->axis_m = -1;
+            e->axis_k = e->axis_c = e->axis_m = e->axis_bm = -1;
             if (is_mass) {
                 e->a = r->index;
                 e->b = WC_GROUND;
@@ -326,6 +334,45 @@ static int make_elements(wc_sweep_t *sw)
             e->axis_c = (int) a;
         else
             e->axis_m = (int) a;
+    }
+    /* A body mass scales its group's masses, m_i = (m_path_i / path_mass)
+     * times it: one mass element each (a diagonal low-rank change of M),
+     * unless the group scales its tissue too, or another axis moves one of
+     * its masses (the ratio would then move as well): direct path. */
+    for (size_t a = 0; a < sw->naxes; a++) {
+        const wc_param_ref_t *r = &sw->axis[a].ref;
+        if (r->kind != WC_PARAM_BODY_MASS)
+            continue;
+        int g = (int) r->index;
+        const wc_group_t *G = &m->groups[g];
+        size_t count = 0;
+        for (size_t i = 0; i < m->n_mass; i++)
+            count += m->mass[i].group == g;
+        int ok = G->scale_tissue == 0 && sw->nel + count <= WC_SWEEP_MAX_ELEMENTS;
+        for (size_t b = 0; b < sw->naxes && ok; b++) {
+            const wc_param_ref_t *q = &sw->axis[b].ref;
+            if ((q->kind == WC_PARAM_MASS && m->mass[q->index].group == g) ||
+                (q->kind == WC_PARAM_SCALE_TISSUE && (int) q->index == g))
+                ok = 0;
+        }
+        if (!ok) {
+            sw->fast = 0;
+            continue;
+        }
+        for (size_t i = 0; i < m->n_mass; i++) {
+            if (m->mass[i].group != g)
+                continue;
+            element_t *e = &sw->el[sw->nel++];
+            memset(e, 0, sizeof *e);
+            e->mass = 1;
+            e->index = i;
+            e->axis_k = e->axis_c = e->axis_m = -1;
+            e->axis_bm = (int) a;
+            e->coef = m->mass[i].m_path / G->path_mass;
+            e->a = i;
+            e->b = WC_GROUND;
+            e->m0 = m->mass[i].m;
+        }
     }
     return WC_OK;
 }
@@ -786,6 +833,8 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
             dc[j] = v[e->axis_c] - e->c0;
         if (e->axis_m >= 0)
             dm[j] = v[e->axis_m] - e->m0;
+        if (e->axis_bm >= 0)
+            dm[j] = e->coef * v[e->axis_bm] - e->m0;
     }
     for (size_t s = 0; s < ns; s++) {
         best[s] = -1;

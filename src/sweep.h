@@ -68,6 +68,12 @@ double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
  * undamped natural frequency (Hz). */
 size_t wc_sweep_nvalues(const wc_sweep_t *sweep);
 
+/* 1 when the fast (low-rank update) path applies to every point: at most
+ * WC_SWEEP_MAX_ELEMENTS masses and links vary (a GROUP.body_mass axis
+ * varies each of its group's masses; with the group's tissue scaled, or
+ * with one of its masses varied too, it takes the direct path). */
+int wc_sweep_fast(const wc_sweep_t *sweep);
+
 /* Computes the points p with p % shard_n == shard_i, in order, into
  * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per
  * core).  progress, if not NULL, is called now and then from the calling

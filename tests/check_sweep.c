@@ -106,6 +106,38 @@ START_TEST(test_fast_equals_direct)
 }
 END_TEST
 
+/* A body mass is a low-rank change of M too (each of the occupant's seven
+ * masses scales with it): fast = direct to 1e-9, with the cushion varied
+ * as well; with the tissue scaled, or a segment mass varied too, the
+ * sweep takes the direct path (and still agrees). */
+START_TEST(test_body_mass_fast)
+{
+    static const char *const bm[] = {"occupant.body_mass=45:130:9",
+                                     "cushion.k=2e4:8e5:3:log"};
+    static const char *const bm_seg[] = {"occupant.body_mass=45:130:4",
+                                         "pelvis.m=20:30:2"};
+    const size_t series1[] = {11}, all[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+    for (int c = 0; c < 4; c++) {
+        wc_model_t *m = tu_model_file("params/foam.yaml");
+        if (c == 2)
+            ck_assert_int_eq(wc_model_set(m, "occupant.scale_tissue", 1), WC_OK);
+        wc_sweep_t *sw = make(m, c == 3 ? bm_seg : bm, 2, WC_SAMPLE_GRID, 0,
+                              c == 1 ? all : series1, c == 1 ? 12 : 1, 0.5, 15, 0.1);
+        ck_assert_int_eq(wc_sweep_fast(sw), c < 2);
+        unsigned long fb = 0;
+        double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+        double w = worst_rel(sw, f, d, wc_sweep_npoints(sw) * wc_sweep_nvalues(sw));
+        fprintf(stderr, "sweep: body mass case %d: fast %d, vs direct worst %.2g\n", c,
+                wc_sweep_fast(sw), w);
+        ck_assert_msg(w < 1e-9, "case %d: worst relative difference %g", c, w);
+        free(f);
+        free(d);
+        wc_sweep_free(sw);
+        wc_model_free(m);
+    }
+}
+END_TEST
+
 /* Near-singular updates: a lightly damped two-mass model whose resonance
  * the stiffness sweep moves across the grid frequencies, so Z(w) is nearly
  * singular at some (point, frequency) pairs.  The fast path must still
@@ -304,6 +336,7 @@ Suite *sweep_suite(void)
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 60);
     tcase_add_test(tc, test_fast_equals_direct);
+    tcase_add_test(tc, test_body_mass_fast);
     tcase_add_test(tc, test_near_singular);
     tcase_add_test(tc, test_grid_order);
     tcase_add_test(tc, test_lhs);
