@@ -162,6 +162,59 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
     return status;
 }
 
+/* One axis of each kind of parameter (400 points, the reference grid of
+ * 291 frequencies, single thread): seconds by the fast and the direct path,
+ * and whether the fast path applies. */
+static int bench_kinds(wc_model_t *model)
+{
+    static const char *const kinds[][2] = {
+        {"link k", "cushion.k=1e4:1e6:400:log"},
+        {"link c", "cushion.c=1e2:1e4:400:log"},
+        {"ground link k", "rear_tire_ground.k=2e3:6e4:400:log"},
+        {"mass", "pelvis.m=15:45:400"},
+        {"body mass", "occupant.body_mass=45:130:400"},
+    };
+    wc_grid_t g;
+    int status = wc_grid_step(&g, 0.5, 15, 0.05);
+    if (status)
+        return status;
+    size_t series = model->n_mass;
+    printf("\n# fast path per kind of parameter: one axis of 400 points, 291 "
+           "frequencies, 1 thread (f1_hz included)\n");
+    printf("%-14s %-34s %5s %10s %10s %8s\n", "kind", "axis", "fast", "fast_s",
+           "direct_s", "speed-up");
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0] && !status; k++) {
+        double secs[2];
+        int fast = 0;
+        for (int m = 0; m < 2 && !status; m++) {
+            wc_sweep_axis_t ax;
+            wc_sweep_t *sw = NULL;
+            double t0 = now();
+            if ((status = wc_sweep_parse_axis(model, kinds[k][1], 1, &ax)) ||
+                (status = wc_sweep_alloc(model, &ax, 1, WC_SAMPLE_GRID, 0, 1, &series,
+                                         1, &g, &sw)))
+                break;
+            double *out = malloc(wc_sweep_npoints(sw) * wc_sweep_nvalues(sw) * sizeof *out);
+            if (!out)
+                status = wc_error(WC_EFAIL, "out of memory");
+            else
+                status = wc_sweep_run(sw, m ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 1, 0, 1,
+                                      out, NULL, NULL, NULL);
+            secs[m] = now() - t0;
+            fast = m ? fast : wc_sweep_fast(sw);
+            free(out);
+            wc_sweep_free(sw);
+        }
+        if (!status)
+            printf("%-14s %-34s %5s %10.4f %10.4f %7.1fx\n", kinds[k][0], kinds[k][1],
+                   fast ? "yes" : "no", secs[0], secs[1], secs[1] / secs[0]);
+    }
+    wc_grid_free(&g);
+    if (status)
+        fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "params/foam.yaml";
@@ -214,6 +267,8 @@ int main(int argc, char **argv)
         status = bench_fit(model, sys, Y, min_seconds);
     if (!status)
         status = bench_sweep(model, min_seconds);
+    if (!status)
+        status = bench_kinds(model);
     gsl_vector_complex_free(Y);
     wc_system_free(sys);
     wc_model_free(model);
