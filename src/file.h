@@ -13,7 +13,8 @@
  * written directly.  An output that is one of the inputs read so far (same
  * device and inode, whatever the name), or that another open output already
  * names, is refused before anything is written; so is an input read while
- * it is an open output.  "-" or NULL means standard output. */
+ * it is an open output.  "-" or NULL means standard output.  The table of
+ * files is process state: read and open files from one thread. */
 #ifndef WC_FILE_H
 #define WC_FILE_H
 
