@@ -15,6 +15,9 @@ static int check_range(double fmin, double fmax)
         return wc_error(WC_EINPUT,
                         "empty frequency range: --fmax %g is below --fmin %g",
                         fmax, fmin);
+    if (fmin < WC_GRID_FMIN || fmax > WC_GRID_FMAX)
+        return wc_error(WC_EINPUT, "frequencies must be within %g..%g Hz, got "
+                        "%g..%g", WC_GRID_FMIN, WC_GRID_FMAX, fmin, fmax);
     return WC_OK;
 }
 

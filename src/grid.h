@@ -6,6 +6,12 @@
 
 #define WC_GRID_MAX_POINTS 10000000 /* more points than this: input error */
 
+/* The frequencies any grid may hold, Hz: beyond them w^2 m and w c leave
+ * the range where the impedance of a body model means anything (and, far
+ * beyond, overflow). */
+#define WC_GRID_FMIN 1e-6
+#define WC_GRID_FMAX 1e6
+
 typedef struct {
     size_t n;     /* number of frequencies */
     double *f;    /* frequencies, Hz, ascending, owned */

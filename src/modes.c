@@ -88,11 +88,25 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
                         gsl_strerror(status));
     for (size_t j = 0; j < n; j++) {
         double w2 = gsl_vector_get(w->freq_hz, j), mu = 0, big = 0;
-        if (!(w2 > 0) || !gsl_finite(w2))
+        if (!(w2 > 0) || !gsl_finite(w2)) {
+            double kmin = GSL_POSINF, kmax = 0;
+            for (size_t r = 0; r < n; r++) {
+                double k = gsl_matrix_get(sys->K, r, r);
+                kmin = GSL_MIN(kmin, k);
+                kmax = GSL_MAX(kmax, k);
+            }
+            if (kmax > 1e15 * kmin)
+                return wc_error(WC_EFAIL,
+                                "undamped eigenvalue %zu is %g: the stiffnesses "
+                                "span %g to %g N/m, more than double precision "
+                                "resolves (the stiffness matrix is not "
+                                "numerically positive definite)",
+                                j + 1, w2, kmin, kmax);
             return wc_error(WC_EFAIL,
                             "undamped eigenvalue %zu is %g: stiffness matrix "
                             "is not positive definite",
                             j + 1, w2);
+        }
         gsl_vector_set(w->freq_hz, j, sqrt(w2) / (2 * M_PI));
         for (size_t r = 0; r < n; r++)
             for (size_t c = 0; c < n; c++)

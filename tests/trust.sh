@@ -201,6 +201,18 @@ expect "weighting trailing comma" 2 "$WCFIT" weighting Wk --freq 1,2,
 expect "weighting in range" 0 "$WCFIT" weighting Wk --freq 1e-6,1e6
 ! grep -qi nan "$tmp/out" && ok || bad "weighting printed nan: $(cat "$tmp/out")"
 expect "seat band out of range" 2 "$WCFIT" seat "$m" --road C --speed 2 --fmin 1e-200
+# frequencies far out of any body's range are an input error, not a
+# "singular" impedance after w^2 m overflowed
+for cmd in frf peaks sweep; do
+    extra=""
+    [ $cmd = sweep ] && extra="--vary cushion.k=1e4:1e5:2"
+    # shellcheck disable=SC2086
+    expect "$cmd at 1e200 Hz" 2 "$WCFIT" $cmd "$m" --fmin 1e200 --fmax 1e201 --df 1e200 $extra
+    grep -q "frequencies must be within 1e-06..1e+06 Hz" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+done
+# stiffnesses beyond double precision: a numerical failure that says so
+expect "k = 1e300" 1 "$WCFIT" modes "$m" --set cushion.k=1e300
+grep -q "more than double precision resolves" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 # sums of finite values that overflow are an input error, never NaN
 printf 'masses: [{name: a, m: 1}]\nlinks:\n  - {name: g1, between: [a, ground], k: 1.7e308}\n  - {name: g2, between: [a, ground], k: 1.7e308, c: 1}\n' >"$tmp/ovf.yaml"
 for cmd in frf peaks modes; do
