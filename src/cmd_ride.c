@@ -174,6 +174,11 @@ int wc_cmd_seat(int argc, char **argv)
     }
     size_t npts = cli.have_points ? cli.points : 4000;
     double duration = cli.duration > 0 ? cli.duration : 3600;
+    if (duration > WC_RIDE_MAX_DURATION) {
+        status = wc_error(WC_EINPUT, "--duration %g s is beyond %g s", duration,
+                          WC_RIDE_MAX_DURATION);
+        goto cleanup;
+    }
     if ((status = pick_weighting(cli.weighting ? cli.weighting : "Wk", &w)) ||
         (status = wc_cli_model(&cli, &model)) ||
         (status = seat_frame(&cli, model, &seat, &frame)) ||

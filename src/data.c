@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "file.h"
+#include "grid.h"
 #include "model.h"
 
 typedef struct {
@@ -175,6 +176,9 @@ static int row(parser_t *P, char **field, size_t *col, int nf)
     }
     if (!(v[0] > 0))
         return AT(P, col[0], "frequency must be > 0, got '%.64s'", field[0]);
+    if (v[0] < WC_GRID_FMIN || v[0] > WC_GRID_FMAX)
+        return AT(P, col[0], "frequency must be within %g..%g Hz, got '%.64s'",
+                  WC_GRID_FMIN, WC_GRID_FMAX, field[0]);
     if (!(v[1] >= 0))
         return AT(P, col[1], "%s must be >= 0, got '%.64s'", value_name(P),
                   field[1]);

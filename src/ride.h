@@ -30,8 +30,10 @@ const wc_weighting_t *wc_weighting_lookup(const char *name);
  * them over 0.1-400 Hz; outside 1e-6..1e6 Hz they are an input error). */
 #define WC_WEIGHTING_FMIN 1e-6
 #define WC_WEIGHTING_FMAX 1e6
-/* The fastest travel speed over a road profile, m/s. */
+/* The fastest travel speed over a road profile, m/s, and the longest
+ * exposure for VDV, s (about 30 years). */
 #define WC_RIDE_MAX_SPEED 1e3
+#define WC_RIDE_MAX_DURATION 1e9
 
 /* |W(f)| at f Hz (> 0); w NULL means no weighting (1). */
 double wc_weighting_eval(const wc_weighting_t *w, double f);

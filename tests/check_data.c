@@ -139,7 +139,7 @@ START_TEST(test_row_limit)
     char *t = malloc(cap);
     wc_data_t *d = NULL;
     for (size_t i = 1; i <= n; i++)
-        len += (size_t) snprintf(t + len, cap - len, "%zu,1\n", i);
+        len += (size_t) snprintf(t + len, cap - len, "%zue-3,1\n", i); /* mHz */
     ck_assert_int_eq(wc_data_parse("big.csv", t, len, &d), WC_EINPUT);
     ck_assert_str_eq(wc_error_message(), "big.csv:1000001:1: more than 1000000 data rows");
     free(t);

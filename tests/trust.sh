@@ -210,6 +210,10 @@ for cmd in frf peaks sweep; do
     expect "$cmd at 1e200 Hz" 2 "$WCFIT" $cmd "$m" --fmin 1e200 --fmax 1e201 --df 1e200 $extra
     grep -q "frequencies must be within 1e-06..1e+06 Hz" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 done
+expect "seat --duration 1e308" 2 "$WCFIT" seat "$m" --road H --speed 999 --duration 1e308
+printf 'freq_hz,transmissibility\n1e300,1\n2e300,1.1\n3e300,1.2\n4e300,1\n' >"$tmp/far.csv"
+expect "data at 1e300 Hz" 2 "$WCFIT" fit "$m" "$tmp/far.csv"
+grep -q "far.csv:2:1: frequency must be within 1e-06..1e+06 Hz" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 # stiffnesses beyond double precision: a numerical failure that says so
 expect "k = 1e300" 1 "$WCFIT" modes "$m" --set cushion.k=1e300
 grep -q "more than double precision resolves" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
