@@ -238,6 +238,9 @@ static int check_mass_value(const wc_pos_t *pos, const char *what, double m)
 {
     if (!(m > 0))
         return wc_error_at(WC_EINPUT, pos, "%s must be > 0, got %g", what, m);
+    if (m < WC_MODEL_MIN_MASS || m > WC_MODEL_MAX_MASS)
+        return wc_error_at(WC_EINPUT, pos, "%s must be within %g..%g kg, got %g",
+                           what, WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS, m);
     return WC_OK;
 }
 
@@ -245,6 +248,9 @@ static int check_nonneg_value(const wc_pos_t *pos, const char *what, double v)
 {
     if (!(v >= 0))
         return wc_error_at(WC_EINPUT, pos, "%s must be >= 0, got %g", what, v);
+    if (v > WC_MODEL_MAX_KC)
+        return wc_error_at(WC_EINPUT, pos, "%s must be at most %g, got %g", what,
+                           WC_MODEL_MAX_KC, v);
     return WC_OK;
 }
 
@@ -1067,10 +1073,12 @@ int wc_model_set(wc_model_t *model, const char *path, double value)
         return status;
     if (!isfinite(value))
         return wc_error(WC_EINPUT, "%s must be finite", path);
-    if (strcmp(field, "m") == 0 && !(value > 0))
-        return wc_error(WC_EINPUT, "%s must be > 0, got %g", path, value);
-    if ((strcmp(field, "k") == 0 || strcmp(field, "c") == 0) && !(value >= 0))
-        return wc_error(WC_EINPUT, "%s must be >= 0, got %g", path, value);
+    if (ref.kind == WC_PARAM_MASS || ref.kind == WC_PARAM_BODY_MASS)
+        if ((status = check_mass_value(NULL, path, value)))
+            return status;
+    if ((ref.kind == WC_PARAM_K || ref.kind == WC_PARAM_C) &&
+        (status = check_nonneg_value(NULL, path, value)))
+        return status;
     if (strcmp(field, "amplitude") == 0 && value == 0)
         return wc_error(WC_EINPUT, "%s must not be 0", path);
     if (ref.kind == WC_PARAM_BODY_MASS && !(value > 0))

@@ -25,6 +25,9 @@
 #define WC_MODEL_MAX_BYTES (1 << 22)  /* largest model file read (4 MiB) */
 #define WC_MODEL_MAX_INCLUDE 16     /* deepest include nesting */
 #define WC_MODEL_MAX_FILES 256      /* most files in one model */
+#define WC_MODEL_MIN_MASS 1e-9      /* kg: masses within these ... */
+#define WC_MODEL_MAX_MASS 1e12      /* ... and no link's k (N/m) or c */
+#define WC_MODEL_MAX_KC 1e20        /* (N s/m) above this: input error */
 
 typedef struct {
     char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */

@@ -214,14 +214,18 @@ expect "seat --duration 1e308" 2 "$WCFIT" seat "$m" --road H --speed 999 --durat
 printf 'freq_hz,transmissibility\n1e300,1\n2e300,1.1\n3e300,1.2\n4e300,1\n' >"$tmp/far.csv"
 expect "data at 1e300 Hz" 2 "$WCFIT" fit "$m" "$tmp/far.csv"
 grep -q "far.csv:2:1: frequency must be within 1e-06..1e+06 Hz" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
-# stiffnesses beyond double precision: a numerical failure that says so
-expect "k = 1e300" 1 "$WCFIT" modes "$m" --set cushion.k=1e300
-grep -q "more than double precision resolves" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
-# sums of finite values that overflow are an input error, never NaN
+# values beyond any body or wheelchair are input errors, before they overflow
+expect "k = 1e300" 2 "$WCFIT" modes "$m" --set cushion.k=1e300
+grep -q "cushion.k must be at most 1e+20, got 1e+300" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+expect "c = 1e308" 2 "$WCFIT" frf "$m" --set cushion.c=1e308
+expect "m = 1e-300" 2 "$WCFIT" frf "$m" --set head.m=1e-300
+grep -q "head.m must be within 1e-09..1e+12 kg" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+expect "body mass 1e300" 2 "$WCFIT" frf "$m" --set occupant.body_mass=1e300
+# values that would overflow are an input error at their position, never NaN
 printf 'masses: [{name: a, m: 1}]\nlinks:\n  - {name: g1, between: [a, ground], k: 1.7e308}\n  - {name: g2, between: [a, ground], k: 1.7e308, c: 1}\n' >"$tmp/ovf.yaml"
 for cmd in frf peaks modes; do
     expect "overflowing stiffness ($cmd)" 2 "$WCFIT" $cmd "$tmp/ovf.yaml"
-    grep -q "ovf.yaml:1:10: mass 'a': the stiffnesses of its links add up to more than a double holds" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
+    grep -q "ovf.yaml:3:41: k must be at most 1e+20, got 1.7e+308" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 done
 # an undamped resonance is infinite at its frequency, said so, exit 0
 printf 'masses: [{name: a, m: 2}]\nlinks: [{name: g, between: [a, ground], k: 800}]\nobservables: {t: {num: a}}\n' >"$tmp/undamped.yaml"
