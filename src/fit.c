@@ -451,6 +451,13 @@ static int parse_bound(wc_fit_t *fit, const char *spec)
                             "--bound %.200s: need 0 < LO < HI (parameters "
                             "are fitted in log space)",
                             spec);
+        int mass = q->ref.kind == WC_PARAM_MASS || q->ref.kind == WC_PARAM_BODY_MASS;
+        if ((mass && (lo < WC_MODEL_MIN_MASS || hi > WC_MODEL_MAX_MASS)) ||
+            ((q->ref.kind == WC_PARAM_K || q->ref.kind == WC_PARAM_C) &&
+             hi > WC_MODEL_MAX_KC))
+            return wc_error(WC_EINPUT, "--bound %.200s: beyond the domain of %s "
+                            "(%s)", spec, path,
+                            mass ? "1e-9..1e12 kg" : "at most 1e20");
         q->bounded = 1;
         q->default_bounds = 0;
         q->lo = lo;

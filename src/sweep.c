@@ -147,6 +147,14 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
         axis->lo < 0)
         return wc_error(WC_EINPUT, "--vary %.200s: %s must be >= 0, got %g", spec,
                         path, axis->lo);
+    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
+        axis->hi > WC_MODEL_MAX_KC)
+        return wc_error(WC_EINPUT, "--vary %.200s: %s must be at most %g, got %g",
+                        spec, path, WC_MODEL_MAX_KC, axis->hi);
+    if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
+        (axis->lo < WC_MODEL_MIN_MASS || axis->hi > WC_MODEL_MAX_MASS))
+        return wc_error(WC_EINPUT, "--vary %.200s: %s must be within %g..%g kg",
+                        spec, path, WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS);
     if (axis->ref.kind == WC_PARAM_AMPLITUDE && axis->lo <= 0 && axis->hi >= 0)
         return wc_error(WC_EINPUT, "--vary %.200s: the amplitude must not be 0",
                         spec);

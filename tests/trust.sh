@@ -257,6 +257,9 @@ awk -F, 'NR > 1 { for (i = 3; i <= NF; i += 2) if ($i <= -180 || $i > 180) { pri
 for v in cushion.k=1e4:1e6:3:log:x cushion.k=1e4:1e6:log:1:2:3 cushion.k=1e4:1e6:3: cushion.k=1e4:1e6::3 cushion.k=1e4:1e6:log:3 cushion.k=:1e6:3; do
     expect "--vary $v" 2 "$WCFIT" sweep "$m" --vary "$v"
 done
+expect "--vary k beyond its domain" 2 "$WCFIT" sweep "$m" --vary cushion.k=1e4:1e25:3
+expect "--vary m beyond its domain" 2 "$WCFIT" sweep "$m" --vary head.m=1:1e13:3
+expect "--bound beyond the domain" 2 "$WCFIT" fit "$m" "$data" --bound cushion.k=1:1e30
 expect "--vary body mass 0" 2 "$WCFIT" sweep "$m" --vary occupant.body_mass=0:100:3
 grep -q "occupant.body_mass must be > 0, got 0" "$tmp/err" && ok || bad "message: $(cat "$tmp/err")"
 expect "--vary scale_tissue sampled" 2 "$WCFIT" sweep "$m" --vary occupant.scale_tissue=0:1 --lhs 4
