@@ -89,7 +89,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
 void wc_cli_free(wc_cli_t *cli);
 
 /* Loads the model named by the first positional argument and applies the
- * --set assignments in order. Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+ * --set assignments together (wc_model_assign_all: their order does not
+ * matter). Returns WC_OK, WC_EINPUT or WC_EFAIL. */
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out);
 
 /* Builds the frequency grid the options ask for (default step default_df). */
