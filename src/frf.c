@@ -56,12 +56,27 @@ void wc_impedance_free(wc_impedance_t *w)
     free(w);
 }
 
+/* The message of a singular impedance (out of the hot path: its buffer
+ * would cost every factorisation a stack guard). */
+static __attribute__((noinline, cold)) int singular(double hz, double pmin)
+{
+    char cond[32];
+    if (pmin > 0)
+        snprintf(cond, sizeof cond, "%.2g", 1 / pmin);
+    else
+        snprintf(cond, sizeof cond, "infinite");
+    return wc_error(WC_EFAIL,
+                    "impedance matrix singular at %.10g Hz (condition "
+                    "estimate %s): an undamped mode at that frequency?",
+                    hz, cond);
+}
+
 int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
                         double omega)
 {
     size_t n = sys->n;
     int signum, status;
-    double w2 = omega * omega, scale = 0;
+    double w2 = omega * omega, scale = 0, *restrict rs = w->rowscale;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
         const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
@@ -73,7 +88,7 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
             row += fabs(K[j]) + w2 * fabs(M[j]) + omega * fabs(C[j]);
         }
         scale = GSL_MAX(scale, row);
-        w->rowscale[i] = row;
+        rs[i] = row;
         gsl_vector_complex_set(
             w->F, i,
             gsl_complex_rect(gsl_vector_get(sys->kg, i),
@@ -98,17 +113,8 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
                    sqrt(w->rowscale[i] * w->rowscale[pi]);
         pmin = GSL_MIN(pmin, p);
     }
-    if (!(pmin > WC_IMPEDANCE_RCOND)) {
-        char cond[32];
-        if (pmin > 0)
-            snprintf(cond, sizeof cond, "%.2g", 1 / pmin);
-        else
-            snprintf(cond, sizeof cond, "infinite");
-        return wc_error(WC_EFAIL,
-                        "impedance matrix singular at %.10g Hz (condition "
-                        "estimate %s): an undamped mode at that frequency?",
-                        omega / (2 * M_PI), cond);
-    }
+    if (!(pmin > WC_IMPEDANCE_RCOND))
+        return singular(omega / (2 * M_PI), pmin);
     return WC_OK;
 }
 
