@@ -79,10 +79,10 @@ int wc_cmd_weighting(int argc, char **argv)
         }
         memcpy(buf, tok, len);
         buf[len] = '\0';
-        if (wc_parse_double(buf, &freqs[k]) || !(freqs[k] >= WC_WEIGHTING_FMIN) ||
-            !(freqs[k] <= WC_WEIGHTING_FMAX)) {
+        if (wc_parse_double(buf, &freqs[k]) || !(freqs[k] >= WC_GRID_FMIN) ||
+            !(freqs[k] <= WC_GRID_FMAX)) {
             status = wc_error(WC_EINPUT, "--freq: '%.64s' is not a frequency in "
-                              "%g..%g Hz", buf, WC_WEIGHTING_FMIN, WC_WEIGHTING_FMAX);
+                              "%g..%g Hz", buf, WC_GRID_FMIN, WC_GRID_FMAX);
             goto cleanup;
         }
         tok += len + 1;
@@ -160,11 +160,11 @@ int wc_cmd_seat(int argc, char **argv)
     }
     double fmin = cli.have_fmin ? cli.fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
     double fmax = cli.have_fmax ? cli.fmax : 80;
-    if (!(fmin >= WC_WEIGHTING_FMIN) || !(fmax <= WC_WEIGHTING_FMAX) ||
+    if (!(fmin >= WC_GRID_FMIN) || !(fmax <= WC_GRID_FMAX) ||
         !(fmax > fmin)) {
         status = wc_error(WC_EINPUT, "seat: the band --fmin %g .. --fmax %g Hz "
                           "must be increasing and within %g..%g Hz",
-                          fmin, fmax, WC_WEIGHTING_FMIN, WC_WEIGHTING_FMAX);
+                          fmin, fmax, WC_GRID_FMIN, WC_GRID_FMAX);
         goto cleanup;
     }
     if (cli.speed > WC_RIDE_MAX_SPEED) {
@@ -184,8 +184,8 @@ int wc_cmd_seat(int argc, char **argv)
         (status = seat_frame(&cli, model, &seat, &frame)) ||
         (status = wc_system_alloc(model, &sys)))
         goto cleanup;
-    if (!cli.psd && (status = wc_output_open(&o, cli.output)))
-        goto cleanup;
+    if ((status = wc_output_open(&o, cli.output)))
+        goto cleanup; /* a PSD that is the output is refused as it is read */
     if (cli.road) {
         double gd;
         wc_road_class(cli.road, &gd);
@@ -198,8 +198,6 @@ int wc_cmd_seat(int argc, char **argv)
                                   cli.speed, duration, &ride)))
         goto cleanup;
     have_ride = 1;
-    if (cli.psd && (status = wc_output_open(&o, cli.output)))
-        goto cleanup; /* after the PSD was read: it may not be the output */
     static const char *const hdr[] = {"quantity", "value"};
     wc_csv_t t;
     wc_csv_begin(&t, o.fp, cli.format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,

@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "assemble.h"
+#include "grid.h"
 #include "model.h"
 
 /* ISO 2631-1:1997 Annex A weighting: band limiting (f1, f2), acceleration-
@@ -26,10 +27,8 @@ extern const wc_weighting_t wc_weightings[];
 /* The weighting called name, or NULL. */
 const wc_weighting_t *wc_weighting_lookup(const char *name);
 
-/* The frequencies the weightings are evaluated at, Hz (ISO 2631-1 defines
- * them over 0.1-400 Hz; outside 1e-6..1e6 Hz they are an input error). */
-#define WC_WEIGHTING_FMIN 1e-6
-#define WC_WEIGHTING_FMAX 1e6
+/* The weightings are evaluated within the frequencies of any grid,
+ * WC_GRID_FMIN..WC_GRID_FMAX (ISO 2631-1 defines them over 0.1-400 Hz). */
 /* The fastest travel speed over a road profile, m/s, and the longest
  * exposure for VDV, s (about 30 years). */
 #define WC_RIDE_MAX_SPEED 1e3
