@@ -211,8 +211,7 @@ static void watch(char *tmp)
     }
 }
 
-/* dir of path joined with rel (rel itself when absolute), new string. */
-static char *join_dir(const char *path, const char *rel)
+char *wc_file_join(const char *path, const char *rel)
 {
     const char *slash = strrchr(path, '/');
     size_t dl = (rel[0] == '/' || !slash) ? 0 : (size_t) (slash - path) + 1;
@@ -238,7 +237,7 @@ static char *final_name(const char *path)
         if (r < 0)
             return cur;
         link[r] = '\0';
-        char *next = join_dir(cur, link);
+        char *next = wc_file_join(cur, link);
         free(cur);
         cur = next;
     }

@@ -50,6 +50,11 @@ int wc_file_read_previous(const char *path, size_t max_bytes, char **buf,
 /* wc_file_read_id without the identity. */
 int wc_file_read(const char *path, size_t max_bytes, char **buf, size_t *len);
 
+/* rel relative to the directory of path (rel itself when absolute), as a
+ * new string the caller frees; NULL when out of memory.  For includes and
+ * symbolic links. */
+char *wc_file_join(const char *path, const char *rel);
+
 /* Forgets every file read and frees the table of them (no output may be
  * open).  For the end of a process, or between unrelated jobs of a
  * long-running host. */

@@ -517,19 +517,6 @@ static int load_ground(loader_t *L, const doc_t *d, const yaml_node_t *map)
     return WC_OK;
 }
 
-/* Joins the directory of base with rel (unless rel is absolute). */
-static char *join_relative(const char *base, const char *rel)
-{
-    const char *slash = strrchr(base, '/');
-    size_t dl = (rel[0] == '/' || !slash) ? 0 : (size_t) (slash - base) + 1;
-    char *out = malloc(dl + strlen(rel) + 1);
-    if (!out)
-        return NULL;
-    memcpy(out, base, dl);
-    strcpy(out + dl, rel);
-    return out;
-}
-
 /* Records file id (included at where) as loaded; a file on the chain is a
  * cycle, a file loaded before is included twice: both are input errors. */
 static int enter_file(loader_t *L, wc_file_id_t id, const wc_pos_t *where,
@@ -596,7 +583,7 @@ static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
         if (L->depth >= WC_MODEL_MAX_INCLUDE)
             return wc_error_at(WC_EINPUT, &fp, "includes nested deeper than %d",
                                WC_MODEL_MAX_INCLUDE);
-        path = join_relative(d->file, scalar(fn));
+        path = wc_file_join(d->file, scalar(fn));
         if (!path)
             return wc_error(WC_EFAIL, "out of memory");
         status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id);
