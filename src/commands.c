@@ -419,8 +419,6 @@ int wc_cmd_peaks(int argc, char **argv)
         goto cleanup;
     size_t hit;
     double first;
-    for (size_t j = 0; j < ns; j++)
-        pk[j].undamped = 0;
     if ((status = wc_peaks_undamped(s.model, s.sys, grid.f[0], grid.f[grid.n - 1],
                                     pk, &hit, &first)))
         goto cleanup;

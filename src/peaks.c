@@ -197,6 +197,32 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     free(w);
 }
 
+/* |T| of series first .. first + count - 1 at every grid frequency, into
+ * w->mag (series s at w->mag + s * grid->n), one solve per frequency. */
+static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
+                wc_peaks_workspace_t *w, size_t first, size_t count)
+{
+    size_t n = grid->n;
+    for (size_t k = 0; k < n; k++) {
+        int status = wc_frf_eval(frf, grid->f[k], w->Y);
+        if (status)
+            return status;
+        for (size_t s = 0; s < count; s++)
+            w->mag[s * n + k] = wc_series_value(model, first + s, w->Y, NULL);
+    }
+    return WC_OK;
+}
+
+/* Index of the largest of m[0..n-1] (the first of equals). */
+static size_t grid_best(const double *m, size_t n)
+{
+    size_t best = 0;
+    for (size_t k = 1; k < n; k++)
+        if (m[k] > m[best])
+            best = k;
+    return best;
+}
+
 int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
                      const wc_grid_t *grid, wc_peaks_workspace_t *w,
                      size_t first, size_t count, wc_peak_t *out)
@@ -207,18 +233,11 @@ int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
     int status;
     if (n > w->ngrid || first + count > w->nseries)
         return wc_error(WC_EFAIL, "peak workspace too small");
-    for (size_t k = 0; k < n; k++) {
-        if ((status = wc_frf_eval(frf, grid->f[k], Y)))
-            return status;
-        for (size_t s = 0; s < count; s++)
-            w->mag[s * n + k] = wc_series_value(model, first + s, Y, NULL);
-    }
+    if ((status = scan(frf, model, grid, w, first, count)))
+        return status;
     for (size_t s = 0; s < count; s++) {
         const double *m = w->mag + s * n;
-        size_t best = 0;
-        for (size_t k = 1; k < n; k++)
-            if (m[k] > m[best])
-                best = k;
+        size_t best = grid_best(m, n);
         out[s].peak = m[best];
         out[s].freq_hz = grid->f[best];
         out[s].edge = (best == 0 || best == n - 1);
@@ -253,19 +272,12 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
         wc_modes_damped_summary(md, dm, &ndm);
     wc_error_clear();
     objective_t o = {frf, model, 0, w->Y, WC_OK};
-    for (size_t k = 0; k < n; k++) {
-        if ((status = wc_frf_eval(frf, grid->f[k], w->Y)))
-            goto cleanup;
-        for (size_t s = 0; s < w->nseries; s++)
-            w->mag[s * n + k] = wc_series_value(model, s, w->Y, NULL);
-    }
+    if ((status = scan(frf, model, grid, w, 0, w->nseries)))
+        goto cleanup;
     double fmin = grid->f[0], fmax = grid->f[n - 1];
     for (size_t s = 0; s < w->nseries; s++) {
         const double *m = w->mag + s * n;
-        size_t best = 0;
-        for (size_t k = 1; k < n; k++)
-            if (m[k] > m[best])
-                best = k;
+        size_t best = grid_best(m, n);
         out[s].peak = m[best];
         out[s].freq_hz = grid->f[best];
         out[s].edge = best == 0 || best == n - 1;
