@@ -63,7 +63,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh \
 	tests/bad tests/models \
-	tests/fuzz params data experiments scripts README.md .ci/run
+	tests/fuzz params data experiments scripts README.md doc/model.md .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 

@@ -1,7 +1,7 @@
 # Seated occupant, 7 masses (head ... pelvis) and their tissue links.
 # Source: Weerapong et al. 2023, IJICIC 19(6):1933-1950, Table 1 (values of
 # Liang & Chiang's occupant model, their ref. [16]); link topology as
-# corrected in shared/notes/model-notes.md (eqs. 4 and 9 typos: k2 joins back
+# corrected in doc/model.md (eqs. 4 and 9 typos: k2 joins back
 # and pelvis, k7 joins pelvis and seat).  Table 1's "(N)" for springs is N/m.
 # pelvis_seat refers to the mass 'seat' defined by the wheelchair file.
 # group: occupant gives the paths occupant.body_mass (kg, 81.33 here) and
