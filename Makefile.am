@@ -26,7 +26,8 @@ src_libwcfit_a_SOURCES = \
 	src/cmd_fit.c \
 	src/cmd_sweep.c \
 	src/cmd_ride.c \
-	src/transient.c src/transient.h
+	src/transient.c src/transient.h \
+	src/genmodel.c src/genmodel.h
 
 WC_LIBS = src/libwcfit.a $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
 

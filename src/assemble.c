@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "error.h"
 
@@ -37,6 +38,123 @@ void wc_system_fill(wc_system_t *sys, const wc_model_t *model)
             *gsl_matrix_ptr(sys->C, b, a) -= l->c;
         }
     }
+    if (sys->rowabs) {
+        size_t n = sys->n;
+        for (size_t i = 0; i < n; i++) {
+            double k = 0, m = 0, c = 0;
+            for (size_t j = 0; j < n; j++) {
+                k += fabs(gsl_matrix_get(sys->K, i, j));
+                m += fabs(gsl_matrix_get(sys->M, i, j));
+                c += fabs(gsl_matrix_get(sys->C, i, j));
+            }
+            sys->rowabs[3 * i] = k;
+            sys->rowabs[3 * i + 1] = m;
+            sys->rowabs[3 * i + 2] = c;
+        }
+    }
+}
+
+void wc_elim_free(wc_elim_t *e)
+{
+    if (!e)
+        return;
+    free(e->perm);
+    free(e->colptr);
+    free(e->rowind);
+    free(e);
+}
+
+static int cmp_size(const void *a, const void *b)
+{
+    size_t x = *(const size_t *) a, y = *(const size_t *) b;
+    return (x > y) - (x < y);
+}
+
+/* The elimination game on the link graph with minimum degree (ties: the
+ * lowest index), on an n x n adjacency matrix: O(n^2 + fill). */
+int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out)
+{
+    size_t n = model->n_mass, nnz = 0, cap = 4 * n + 16;
+    unsigned char *adj = calloc(n * n, 1), *done = calloc(n, 1);
+    size_t *deg = calloc(n, sizeof *deg), *nb = malloc(n * sizeof *nb);
+    size_t *iperm = malloc(n * sizeof *iperm), *orig = malloc(cap * sizeof *orig);
+    wc_elim_t *e = calloc(1, sizeof *e);
+    int status = WC_OK;
+    *out = NULL;
+    if (e) {
+        e->n = n;
+        e->perm = malloc(n * sizeof *e->perm);
+        e->colptr = malloc((n + 1) * sizeof *e->colptr);
+    }
+    if (!adj || !done || !deg || !nb || !iperm || !orig || !e || !e->perm ||
+        !e->colptr) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t j = 0; j < model->n_link; j++) {
+        size_t a = model->link[j].a, b = model->link[j].b;
+        if (b == WC_GROUND || a == b || adj[a * n + b])
+            continue;
+        adj[a * n + b] = adj[b * n + a] = 1;
+        deg[a]++;
+        deg[b]++;
+    }
+    e->flops = 0;
+    for (size_t k = 0; k < n; k++) {
+        size_t v = n, m = 0;
+        for (size_t i = 0; i < n; i++)
+            if (!done[i] && (v == n || deg[i] < deg[v]))
+                v = i;
+        done[v] = 1;
+        e->perm[k] = v;
+        iperm[v] = k;
+        for (size_t u = 0; u < n; u++)
+            if (!done[u] && adj[v * n + u])
+                nb[m++] = u;
+        for (size_t a = 0; a < m; a++) {
+            deg[nb[a]]--; /* loses v */
+            for (size_t b = a + 1; b < m; b++)
+                if (!adj[nb[a] * n + nb[b]]) {
+                    adj[nb[a] * n + nb[b]] = adj[nb[b] * n + nb[a]] = 1;
+                    deg[nb[a]]++;
+                    deg[nb[b]]++;
+                }
+        }
+        if (nnz + m > cap) {
+            size_t *t = realloc(orig, (cap = 2 * (nnz + m)) * sizeof *t);
+            if (!t) {
+                status = wc_error(WC_EFAIL, "out of memory");
+                goto cleanup;
+            }
+            orig = t;
+        }
+        e->colptr[k] = nnz;
+        memcpy(orig + nnz, nb, m * sizeof *nb);
+        nnz += m;
+        e->flops += (double) m * (m + 3) / 2 + 1;
+    }
+    e->colptr[n] = nnz;
+    e->rowind = malloc((nnz ? nnz : 1) * sizeof *e->rowind);
+    if (!e->rowind) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t t = 0; t < nnz; t++)
+        e->rowind[t] = iperm[orig[t]];
+    for (size_t k = 0; k < n; k++)
+        qsort(e->rowind + e->colptr[k], e->colptr[k + 1] - e->colptr[k],
+              sizeof *e->rowind, cmp_size);
+    *out = e;
+    e = NULL;
+cleanup:
+    wc_elim_free(e);
+    free(adj);
+    free(done);
+    free(deg);
+    free(nb);
+    free(iperm);
+    free(orig);
+    return status;
 }
 
 int wc_system_alloc(const wc_model_t *model, wc_system_t **out)
@@ -52,9 +170,18 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out)
     s->K = gsl_matrix_alloc(n, n);
     s->kg = gsl_vector_alloc(n);
     s->cg = gsl_vector_alloc(n);
-    if (!s->M || !s->C || !s->K || !s->kg || !s->cg)
+    s->rowabs = malloc(3 * n * sizeof *s->rowabs);
+    if (!s->M || !s->C || !s->K || !s->kg || !s->cg || !s->rowabs)
         goto fail;
     wc_system_fill(s, model);
+    wc_elim_t *e = NULL;
+    if (wc_elim_alloc(model, &e))
+        goto fail;
+    /* sparse where it saves work over a dense LU (about n^3 / 3) */
+    if (e->flops < (double) n * n * n / 12)
+        s->elim = e;
+    else
+        wc_elim_free(e);
     /* finite values can still add up to an infinity (two links of 1e308) */
     for (size_t i = 0; i < n; i++)
         if (!isfinite(gsl_matrix_get(s->K, i, i)) ||
@@ -82,5 +209,7 @@ void wc_system_free(wc_system_t *sys)
     gsl_matrix_free(sys->K);
     gsl_vector_free(sys->kg);
     gsl_vector_free(sys->cg);
+    wc_elim_free(sys->elim);
+    free(sys->rowabs);
     free(sys);
 }

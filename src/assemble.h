@@ -13,6 +13,19 @@
 
 #include "model.h"
 
+/* An elimination order of Z's graph (masses, links between them) with the
+ * fill it makes: Z = P L D L^T P^T needs column k of L only at rows
+ * rowind[colptr[k] .. colptr[k+1]-1] (positions in the order, ascending,
+ * all > k).  Minimum degree (Tinney & Walker, Proc. IEEE 55(11), 1967):
+ * leaves first, so a chain or tree has no fill and solves in O(n). */
+typedef struct {
+    size_t n;
+    size_t *perm;   /* n: the mass eliminated k-th */
+    size_t *colptr; /* n + 1 */
+    size_t *rowind; /* colptr[n] entries */
+    double flops;   /* complex multiply-adds of one factorisation */
+} wc_elim_t;
+
 typedef struct {
     size_t n;       /* number of masses (degrees of freedom) */
     gsl_matrix *M;  /* mass matrix, kg (diagonal) */
@@ -20,6 +33,9 @@ typedef struct {
     gsl_matrix *K;  /* stiffness matrix, N/m (symmetric) */
     gsl_vector *kg; /* stiffness of links to ground, per mass, N/m */
     gsl_vector *cg; /* damping of links to ground, per mass, N s/m */
+    /* set by wc_system_alloc (NULL for a system built by hand: dense) */
+    wc_elim_t *elim; /* sparse elimination of Z, NULL where dense is cheaper */
+    double *rowabs;  /* 3n: per row, sum of |K|, N/m; of |M|, kg; of |C|, N s/m */
 } wc_system_t;
 
 /* Allocates a system for model and fills it (wc_system_fill).  Returns
@@ -29,6 +45,13 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out);
 /* Refills sys from model's current values without allocating; model must
  * have as many masses as sys was allocated for. */
 void wc_system_fill(wc_system_t *sys, const wc_model_t *model);
+
+/* The minimum-degree elimination order of model's link graph and its fill
+ * (wc_elim_t).  Returns WC_OK or WC_EFAIL; on failure *out is NULL. */
+int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_elim_free(wc_elim_t *e);
 
 /* Frees a system; NULL is a no-op. */
 void wc_system_free(wc_system_t *sys);

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "assemble.h"
@@ -215,9 +216,37 @@ static int bench_kinds(wc_model_t *model)
     return status;
 }
 
+/* For scripts/bench-numpy: the model's matrices (n, then rows of M, K, C,
+ * then kg and cg), the cushion link's masses and values, and the seat/frame
+ * observable, as plain numbers. */
+static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
+{
+    size_t n = sys->n, l, o;
+    const gsl_matrix *mat[3] = {sys->M, sys->K, sys->C};
+    for (l = 0; l < model->n_link && strcmp(model->link[l].name, "cushion"); l++)
+        ;
+    for (o = 0; o < model->n_obs && strcmp(model->obs[o].name, "seat_transmissibility"); o++)
+        ;
+    if (l == model->n_link || o == model->n_obs)
+        return wc_error(WC_EINPUT, "no cushion link or seat_transmissibility");
+    printf("%zu\n", n);
+    for (int m = 0; m < 3; m++)
+        for (size_t i = 0; i < n; i++)
+            for (size_t j = 0; j < n; j++)
+                printf("%.17g%c", gsl_matrix_get(mat[m], i, j), j + 1 < n ? ' ' : '\n');
+    for (size_t i = 0; i < n; i++)
+        printf("%.17g%c", gsl_vector_get(sys->kg, i), i + 1 < n ? ' ' : '\n');
+    for (size_t i = 0; i < n; i++)
+        printf("%.17g%c", gsl_vector_get(sys->cg, i), i + 1 < n ? ' ' : '\n');
+    printf("%zu %zu %.17g %.17g\n%zu %zu\n", model->link[l].a, model->link[l].b,
+           model->link[l].k, model->link[l].c, model->obs[o].num, model->obs[o].den);
+    return WC_OK;
+}
+
 int main(int argc, char **argv)
 {
-    const char *path = argc > 1 ? argv[1] : "params/foam.yaml";
+    int matrices = argc > 1 && strcmp(argv[1], "--matrices") == 0;
+    const char *path = argc > 1 + matrices ? argv[1 + matrices] : "params/foam.yaml";
     double min_seconds = argc > 2 ? atof(argv[2]) : 1.0;
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
@@ -226,6 +255,14 @@ int main(int argc, char **argv)
     if ((status = wc_model_load(path, &model)) ||
         (status = wc_system_alloc(model, &sys))) {
         fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+        return status;
+    }
+    if (matrices) {
+        status = dump_matrices(model, sys);
+        if (status)
+            fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+        wc_system_free(sys);
+        wc_model_free(model);
         return status;
     }
     gsl_vector_complex *Y = gsl_vector_complex_alloc(sys->n);

@@ -37,7 +37,8 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out)
     w->perm = gsl_permutation_alloc(n);
     w->F = gsl_vector_complex_alloc(n);
     w->rowscale = malloc((n ? n : 1) * sizeof *w->rowscale);
-    if (!w->LU || !w->perm || !w->F || !w->rowscale) {
+    w->growth = malloc((n ? n : 1) * sizeof *w->growth);
+    if (!w->LU || !w->perm || !w->F || !w->rowscale || !w->growth) {
         wc_impedance_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -53,6 +54,7 @@ void wc_impedance_free(wc_impedance_t *w)
     gsl_permutation_free(w->perm);
     gsl_vector_complex_free(w->F);
     free(w->rowscale);
+    free(w->growth);
     free(w);
 }
 
@@ -71,10 +73,124 @@ static __attribute__((noinline, cold)) int singular(double hz, double pmin)
                     hz, cond);
 }
 
+/* The sparse L D L^T of Z(omega) along sys->elim, in w->LU (position
+ * (r, k) of the elimination order at LU[r][k]), with F and the row scales.
+ * Returns 0, or 1 when a pivot or the growth says to factorise densely. */
+static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double omega)
+{
+    const wc_elim_t *e = sys->elim;
+    const size_t n = sys->n, *perm = e->perm, *cp = e->colptr, *ri = e->rowind;
+    const double w2 = omega * omega;
+    double *W = (double *) w->LU->data, *rs = w->rowscale, *g = w->growth;
+    const size_t td = w->LU->tda, kt = sys->K->tda, ct = sys->C->tda;
+    const double *K = sys->K->data, *C = sys->C->data, *M = sys->M->data;
+    for (size_t i = 0; i < n; i++) {
+        const double *ra = sys->rowabs + 3 * i;
+        rs[i] = ra[0] + w2 * ra[1] + omega * ra[2];
+        gsl_vector_complex_set(
+            w->F, i,
+            gsl_complex_rect(gsl_vector_get(sys->kg, i),
+                             omega * gsl_vector_get(sys->cg, i)));
+    }
+    for (size_t k = 0; k < n; k++) { /* Z at the pattern (fill reads 0) */
+        size_t pk = perm[k];
+        double *z = W + 2 * (k * td + k);
+        z[0] = K[pk * kt + pk] - w2 * M[pk * sys->M->tda + pk];
+        z[1] = omega * C[pk * ct + pk];
+        g[k] = 0;
+        for (size_t t = cp[k]; t < cp[k + 1]; t++) {
+            size_t pr = perm[ri[t]];
+            z = W + 2 * (ri[t] * td + k);
+            z[0] = K[pr * kt + pk] - w2 * M[pr * sys->M->tda + pk];
+            z[1] = omega * C[pr * ct + pk];
+        }
+    }
+    for (size_t k = 0; k < n; k++) {
+        const double *z = W + 2 * (k * td + k);
+        double dr = z[0], di = z[1], d2 = dr * dr + di * di, dabs = sqrt(d2);
+        double s = rs[perm[k]];
+        if (!(dabs > WC_IMPEDANCE_SPARSE_PIVOT * s))
+            return 1;
+        g[k] += dabs;
+        if (!(g[k] <= WC_IMPEDANCE_SPARSE_GROWTH * s))
+            return 1;
+        double ir = dr / d2, ii = -di / d2; /* 1 / d */
+        for (size_t t = cp[k]; t < cp[k + 1]; t++) {
+            double *l = W + 2 * (ri[t] * td + k), lr = l[0], li = l[1];
+            l[0] = lr * ir - li * ii;
+            l[1] = lr * ii + li * ir;
+        }
+        for (size_t t = cp[k]; t < cp[k + 1]; t++) {
+            size_t r = ri[t];
+            const double *l = W + 2 * (r * td + k);
+            /* l_r d */
+            double ar = l[0] * dr - l[1] * di, ai = l[0] * di + l[1] * dr;
+            g[r] += (l[0] * l[0] + l[1] * l[1]) * dabs;
+            for (size_t u = cp[k]; u <= t; u++) { /* Z[r][q] -= l_r d l_q */
+                size_t q = ri[u];
+                const double *lq = W + 2 * (q * td + k);
+                double *zq = W + 2 * (r * td + q);
+                zq[0] -= ar * lq[0] - ai * lq[1];
+                zq[1] -= ar * lq[1] + ai * lq[0];
+            }
+        }
+    }
+    w->sparse = e;
+    return 0;
+}
+
+/* x = Z^-1 b with the sparse factors: L z = P^T b, D, L^T, x = P y. */
+static void sparse_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
+                         gsl_vector_complex *x)
+{
+    const wc_elim_t *e = w->sparse;
+    const size_t n = w->n, *perm = e->perm, *cp = e->colptr, *ri = e->rowind;
+    const size_t td = w->LU->tda, xs = 2 * x->stride;
+    const double *W = w->LU->data;
+    double *X = x->data;
+    gsl_vector_complex_memcpy(x, b);
+    for (size_t k = 0; k < n; k++) {
+        const double *xk = X + perm[k] * xs;
+        double zr = xk[0], zi = xk[1];
+        for (size_t t = cp[k]; t < cp[k + 1]; t++) {
+            const double *l = W + 2 * (ri[t] * td + k);
+            double *xr = X + perm[ri[t]] * xs;
+            xr[0] -= l[0] * zr - l[1] * zi;
+            xr[1] -= l[0] * zi + l[1] * zr;
+        }
+    }
+    for (size_t k = 0; k < n; k++) { /* D^-1 */
+        const double *d = W + 2 * (k * td + k);
+        double *xk = X + perm[k] * xs, d2 = d[0] * d[0] + d[1] * d[1];
+        double zr = xk[0], zi = xk[1];
+        xk[0] = (zr * d[0] + zi * d[1]) / d2;
+        xk[1] = (zi * d[0] - zr * d[1]) / d2;
+    }
+    for (size_t k = n; k-- > 0;) {
+        double *xk = X + perm[k] * xs;
+        double zr = xk[0], zi = xk[1];
+        for (size_t t = cp[k]; t < cp[k + 1]; t++) {
+            const double *l = W + 2 * (ri[t] * td + k);
+            const double *xr = X + perm[ri[t]] * xs;
+            zr -= l[0] * xr[0] - l[1] * xr[1];
+            zi -= l[0] * xr[1] + l[1] * xr[0];
+        }
+        xk[0] = zr;
+        xk[1] = zi;
+    }
+}
+
 int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
                         double omega)
 {
     size_t n = sys->n;
+    w->sparse = NULL;
+    if (sys->elim && sys->rowabs && !w->dense_only && n == w->n &&
+        sparse_factor(w, sys, omega) == 0) {
+        w->omega = omega;
+        return WC_OK;
+    }
+    w->sparse = NULL;
     int signum, status;
     double w2 = omega * omega, scale = 0, *restrict rs = w->rowscale;
     for (size_t i = 0; i < n; i++) {
@@ -121,6 +237,10 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
 int wc_impedance_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
                        gsl_vector_complex *x)
 {
+    if (w->sparse) {
+        sparse_solve(w, b, x);
+        return WC_OK;
+    }
     int status = gsl_linalg_complex_LU_solve(w->LU, w->perm, b, x);
     if (status)
         return wc_error(WC_EFAIL, "impedance matrix singular at %g Hz: %s",

@@ -18,15 +18,30 @@
 #include "assemble.h"
 #include "model.h"
 
-/* Z(w) factorised by complex LU, with F(w), at one frequency. */
+/* Z(w) factorised, with F(w), at one frequency: by sparse complex
+ * symmetric L D L^T along the system's elimination order (sys->elim: no
+ * pivoting, O(n) for a chain or tree), accepted when every pivot is above
+ * WC_IMPEDANCE_SPARSE_PIVOT of its row's scale and the factors' growth
+ * max_i (|L| |D| |L^T|)_ii / s_i stays below WC_IMPEDANCE_SPARSE_GROWTH (so
+ * the backward error stays within a few hundred eps of |Z|: Higham,
+ * Accuracy and Stability of Numerical Algorithms, 2nd ed., sec. 9.3);
+ * otherwise, or with dense_only, by complex LU with partial pivoting. */
 typedef struct {
     size_t n;
     double omega;           /* rad/s of the current factorisation */
-    gsl_matrix_complex *LU; /* LU factors of Z(omega) */
+    gsl_matrix_complex *LU; /* LU factors of Z(omega); or, sparse, L below
+                               the diagonal and D on it, in elimination order */
     gsl_permutation *perm;
     gsl_vector_complex *F;  /* F(omega) = kg + i omega cg */
     double *rowscale;       /* n: sum over the row of |K| + w^2 |M| + w |C| */
+    double *growth;         /* n: (|L| |D| |L^T|)_ii, sparse factorisation */
+    const wc_elim_t *sparse; /* the order of the current sparse factors, or
+                               NULL: the factors are dense LU */
+    int dense_only;         /* 1: never sparse (tests, benchmarks) */
 } wc_impedance_t;
+
+#define WC_IMPEDANCE_SPARSE_PIVOT 1e-6
+#define WC_IMPEDANCE_SPARSE_GROWTH 1e3
 
 /* Allocates an n-DOF impedance workspace. Returns WC_OK or WC_EFAIL. */
 int wc_impedance_alloc(size_t n, wc_impedance_t **out);

@@ -3,12 +3,11 @@
 #ifndef WC_PEAKS_H
 #define WC_PEAKS_H
 
-#include <gsl/gsl_min.h>
-
 #include "assemble.h"
 #include "frf.h"
 #include "grid.h"
 #include "model.h"
+#include "modes.h"
 
 typedef struct {
     double peak;    /* largest |T| found, dimensionless */
@@ -22,18 +21,46 @@ typedef struct {
 /* Number of series: one per mass, then one per observable. */
 size_t wc_peaks_count(const wc_model_t *model);
 
-/* Relative tolerance on |T| of a refined peak. */
+/* Relative tolerance on |T| of a refined peak: refinement runs until the
+ * frequency step is below WC_PEAKS_FTOL relative, which puts |T| within
+ * rounding of its maximum; WC_PEAKS_RTOL is what is promised. */
 #define WC_PEAKS_RTOL 1e-10
+#define WC_PEAKS_FTOL 1e-13
+
+/* A grid maximum is refined when it is at least this fraction of its
+ * series' best (a smaller one cannot win: the grid resolves every peak it
+ * sees to a few per cent, and narrower ones are seeded from the modes). */
+#define WC_PEAKS_CANDIDATE 0.5
+
+/* The modes whose resonances are seeded: a mode is seeded when its
+ * half-power width (2 zeta f) is under WC_PEAKS_SEED_WIDTH grid steps;
+ * complex modes are computed for seeding up to WC_PEAKS_COMPLEX_MAX
+ * masses (above, undamped modes and their modal damping u^T C u). */
+#define WC_PEAKS_SEED_WIDTH 8.0
+#define WC_PEAKS_COMPLEX_MAX 200
+
+/* A series: |T| of mass num, over mass den (WC_GROUND: over the ground). */
+typedef struct {
+    size_t num, den;
+} wc_series_t;
+
+/* A resonance to search from: frequency (Hz) and the relative half-width
+ * it is expected to have (the first step of the climb). */
+typedef struct {
+    double hz, width;
+} wc_peak_seed_t;
 
 /* For each series, the largest |T| in [first, last grid frequency],
- * whatever the grid: every interior grid maximum is refined on its
- * bracketing interval, and from the damped natural frequency of every
- * under-damped complex mode in range the series' local maximum is climbed
- * to and refined, so a resonance narrower than the grid step is found.
- * Refinement (Brent's method, gsl_min_fminimizer_brent) stops when the
- * bracket's ends are within WC_PEAKS_RTOL of the best |T| (a tolerance on
- * |T|, not on the frequency).  out has wc_peaks_count() entries.  Returns
- * WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
+ * whatever the grid.  Candidates: every interior grid maximum of at least
+ * WC_PEAKS_CANDIDATE of the series' best, and every resonance whose width
+ * the grid might not resolve (wc_peaks_seeds), where one solve gives every
+ * series and a series climbs to its local maximum if its value there is
+ * at least WC_PEAKS_CANDIDATE of its best.  Each is refined by Newton's
+ * method on 1/|T|^2 (exact in one step for an isolated resonance, whose
+ * |T|^2 is Lorentzian) safeguarded by bisection of the bracket, with
+ * frequency derivatives of Y from Z Y' = F' - Z' Y, Z Y'' = -2 Z' Y' - Z'' Y
+ * (one factorisation, three solves).  out has wc_peaks_count() entries.
+ * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
 
@@ -50,10 +77,16 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
 
 /* Workspace for repeated peak searches on grids of up to ngrid points. */
 typedef struct {
-    size_t nseries, ngrid;
-    double *mag;            /* nseries * ngrid magnitudes */
-    gsl_vector_complex *Y;  /* n_mass */
-    gsl_min_fminimizer *mz; /* Brent */
+    size_t n, nseries, ngrid;
+    double *mag;              /* nseries * ngrid magnitudes */
+    wc_series_t *series;      /* nseries: the model's, wc_peaks_count order */
+    gsl_vector_complex *Y, *dY, *d2Y, *rhs; /* n: response, derivatives */
+    wc_impedance_t *imp;      /* refinement solves */
+    wc_modes_t *modes;        /* seeds */
+    wc_damped_mode_t *dm;     /* 2n */
+    wc_peak_seed_t *seed;     /* 2n */
+    size_t nseed;
+    double *cu;               /* n: C u */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.
@@ -69,6 +102,23 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w);
 int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
                      const wc_grid_t *grid, wc_peaks_workspace_t *w,
                      size_t first, size_t count, wc_peak_t *out);
+
+/* The seeds of sys over [fmin, fmax] into w->seed, w->nseed: the damped
+ * frequency of every under-damped complex mode whose width is under
+ * WC_PEAKS_SEED_WIDTH local grid steps (use_complex = 1 and n <=
+ * WC_PEAKS_COMPLEX_MAX), or else of every undamped mode (modes: already
+ * computed for sys in w->modes when have_undamped, else computed) whose
+ * width by modal damping, zeta = u^T C u / (2 w), is.  Returns WC_OK or
+ * WC_EFAIL. */
+int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
+                   const wc_grid_t *grid, int use_complex, int have_undamped);
+
+/* The search of wc_peaks_find given the grid magnitudes: mag[s * grid->n +
+ * k] is |T| of series ser[s] at grid->f[k]; the seeds are w->seed; sys is
+ * the system the magnitudes come from.  out[count]. */
+int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
+                    const wc_series_t *ser, size_t count, const wc_grid_t *grid,
+                    const double *mag, wc_peak_t *out);
 
 /* The local maximum of series s nearest f0 (Hz) within [fmin, fmax]: walks
  * uphill from f0 in growing steps until bracketed, then refines as

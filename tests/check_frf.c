@@ -4,9 +4,12 @@
 #include <gsl/gsl_complex_math.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "frf.h"
+#include "genmodel.h"
+#include "modes.h"
 #include "suites.h"
 #include "testutil.h"
 
@@ -232,6 +235,65 @@ START_TEST(test_badly_scaled_not_singular)
 }
 END_TEST
 
+/* The sparse L D L^T along the elimination order equals the dense pivoted
+ * LU to 1e-9 in every component (floor 1e-13 of the largest) on chains,
+ * random trees and trees with loops of 200 masses, at 150 frequencies over
+ * the model's range and at each undamped natural frequency; the trees have
+ * no fill, the loops some. */
+START_TEST(test_sparse_equals_dense)
+{
+    static const wc_gen_kind_t kinds[] = {WC_GEN_CHAIN, WC_GEN_TREE, WC_GEN_LOOPS};
+    for (size_t kk = 0; kk < 3; kk++) {
+        char *yaml = NULL;
+        ck_assert_int_eq(wc_gen_model(kinds[kk], 200, 7 + kk, 0.01, &yaml), WC_OK);
+        wc_model_t *m = tu_model(yaml);
+        free(yaml);
+        wc_system_t *s = tu_system(m);
+        ck_assert_ptr_nonnull(s->elim);
+        if (kinds[kk] != WC_GEN_LOOPS) /* a tree: no fill */
+            ck_assert_uint_eq(s->elim->colptr[s->n], s->n - 1);
+        wc_impedance_t *sp = NULL, *de = NULL;
+        wc_modes_t *md = NULL;
+        ck_assert_int_eq(wc_impedance_alloc(s->n, &sp), WC_OK);
+        ck_assert_int_eq(wc_impedance_alloc(s->n, &de), WC_OK);
+        ck_assert_int_eq(wc_modes_alloc(s->n, &md), WC_OK);
+        ck_assert_int_eq(wc_modes_undamped(md, s), WC_OK);
+        de->dense_only = 1;
+        gsl_vector_complex *a = gsl_vector_complex_alloc(s->n);
+        gsl_vector_complex *b = gsl_vector_complex_alloc(s->n);
+        size_t nsparse = 0;
+        double ftop = 1.5 * gsl_vector_get(md->freq_hz, s->n - 1);
+        for (size_t i = 0; i < 150 + s->n; i++) {
+            double hz = i < 150 ? ftop * (i + 0.5) / 150
+                                : gsl_vector_get(md->freq_hz, i - 150);
+            ck_assert_int_eq(wc_impedance_factor(sp, s, 2 * M_PI * hz), WC_OK);
+            ck_assert_int_eq(wc_impedance_factor(de, s, 2 * M_PI * hz), WC_OK);
+            ck_assert_ptr_null(de->sparse);
+            nsparse += sp->sparse != NULL;
+            ck_assert_int_eq(wc_impedance_solve(sp, sp->F, a), WC_OK);
+            ck_assert_int_eq(wc_impedance_solve(de, de->F, b), WC_OK);
+            double big = 0;
+            for (size_t j = 0; j < s->n; j++)
+                big = fmax(big, gsl_complex_abs(gsl_vector_complex_get(b, j)));
+            for (size_t j = 0; j < s->n; j++) {
+                gsl_complex x = gsl_vector_complex_get(a, j), y = gsl_vector_complex_get(b, j);
+                double e = gsl_complex_abs(gsl_complex_sub(x, y)) /
+                           fmax(gsl_complex_abs(y), 1e-13 * big);
+                ck_assert_msg(e < 1e-9, "kind %zu, %g Hz, mass %zu: %g", kk, hz, j, e);
+            }
+        }
+        ck_assert_msg(nsparse > 300, "kind %zu: only %zu sparse", kk, nsparse);
+        gsl_vector_complex_free(a);
+        gsl_vector_complex_free(b);
+        wc_modes_free(md);
+        wc_impedance_free(sp);
+        wc_impedance_free(de);
+        wc_system_free(s);
+        wc_model_free(m);
+    }
+}
+END_TEST
+
 /* Far below every resonance the whole model follows the ground. */
 START_TEST(test_static_limit)
 {
@@ -296,5 +358,9 @@ Suite *frf_suite(void)
     tcase_add_test(tc, test_badly_scaled_not_singular);
     tcase_add_test(tc, test_lookup_and_phase);
     suite_add_tcase(s, tc);
+    TCase *big = tcase_create("200 masses");
+    tcase_add_test(big, test_sparse_equals_dense);
+    tcase_set_timeout(big, 120);
+    suite_add_tcase(s, big);
     return s;
 }

@@ -25,6 +25,26 @@ value() { awk -F, -v q="$2" '$1 == q { print $2 }' "$1"; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
 close() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(a != "" && d <= r * m) }'; }
 hdr() { grep -v '^#' "$1" | head -n 1; }
+# same_rows A B REL: two CSV files of the same shape (after their '#'
+# lines) with equal text fields and numbers within REL relative (phases:
+# columns named *phase_deg*, within REL * 1e3 degrees, modulo 360)
+same_rows() {
+    awk -F, -v r="$3" '
+        FNR == 1 { f++ }
+        /^#/ { next }
+        f == 1 { a[++na] = $0; next }
+        { nb++; if (nb > na) { bad = 1; exit }
+          nf = split(a[nb], x, ","); if (nf != NF) { bad = 1; exit }
+          if (nb == 1) { for (i = 1; i <= NF; i++) ph[i] = ($i ~ /phase_deg/); if (a[nb] != $0) bad = 1; next }
+          for (i = 1; i <= NF; i++) {
+              if (x[i] == $i) continue
+              if (x[i] !~ /^[-+0-9.eE]+$/ || $i !~ /^[-+0-9.eE]+$/) { bad = 1; exit }
+              d = x[i] - $i; if (d < 0) d = -d
+              if (ph[i]) { if (d > 180) d = 360 - d; if (d > r * 1e3) bad = 1 }
+              else { m = $i < 0 ? -$i : $i; if (d > r * m) bad = 1 }
+          } }
+        END { exit !(bad == 0 && nb == na) }' "$1" "$2"
+}
 nrows() { grep -v '^#' "$1" | awk 'NR > 1' | wc -l; }
 finish() {
     echo "$((n - fail)) passed, $fail failed"

@@ -23,12 +23,13 @@ cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--threads 1 differs"
 # shellcheck disable=SC2086
 expect "three threads" 0 "$WCFIT" sweep "$model" $kc --threads 3
 cmp -s "$tmp/out" "$tmp/all.csv" && ok || bad "--threads 3 differs"
-# the direct path gives the same numbers to the printed 12 digits
+# the direct path gives the same numbers (to 1e-10: the printed 12 digits
+# may differ in the last by rounding)
 # shellcheck disable=SC2086
 expect "direct" 0 "$WCFIT" sweep "$model" $kc --method direct
 grep -v '^#' "$tmp/out" >"$tmp/direct.rows"
 grep -v '^#' "$tmp/all.csv" >"$tmp/all.rows"
-cmp -s "$tmp/direct.rows" "$tmp/all.rows" && ok || bad "--method direct differs"
+same_rows "$tmp/direct.rows" "$tmp/all.rows" 1e-10 && ok || bad "--method direct differs"
 grep -q '^# method: direct$' "$tmp/out" && ok || bad "the method is not in the identity"
 
 # shards, merged, equal the unsharded output byte for byte
