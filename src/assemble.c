@@ -38,18 +38,21 @@ void wc_system_fill(wc_system_t *sys, const wc_model_t *model)
             *gsl_matrix_ptr(sys->C, b, a) -= l->c;
         }
     }
-    if (sys->rowabs) {
-        size_t n = sys->n;
-        for (size_t i = 0; i < n; i++) {
-            double k = 0, m = 0, c = 0;
-            for (size_t j = 0; j < n; j++) {
-                k += fabs(gsl_matrix_get(sys->K, i, j));
-                m += fabs(gsl_matrix_get(sys->M, i, j));
-                c += fabs(gsl_matrix_get(sys->C, i, j));
+    if (sys->rowabs) { /* k, c >= 0: the sums of |entries| per row */
+        double *ra = sys->rowabs;
+        for (size_t i = 0; i < model->n_mass; i++) {
+            ra[3 * i] = ra[3 * i + 2] = 0;
+            ra[3 * i + 1] = model->mass[i].m;
+        }
+        for (size_t j = 0; j < model->n_link; j++) {
+            const wc_link_t *l = &model->link[j];
+            int twice = l->b != WC_GROUND && l->b != l->a;
+            ra[3 * l->a] += (1 + twice) * l->k;
+            ra[3 * l->a + 2] += (1 + twice) * l->c;
+            if (twice) {
+                ra[3 * l->b] += 2 * l->k;
+                ra[3 * l->b + 2] += 2 * l->c;
             }
-            sys->rowabs[3 * i] = k;
-            sys->rowabs[3 * i + 1] = m;
-            sys->rowabs[3 * i + 2] = c;
         }
     }
 }

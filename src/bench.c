@@ -88,76 +88,83 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
 }
 
 /* The sweep reference workload: cushion k 1e4..1e6 (50, log) x c 1e2..1e4
- * (50, log), 0.5-15 Hz by 0.05 Hz (291 frequencies), single thread, by the
- * fast (Sherman-Morrison) and the direct path; both must agree. */
+ * (50, log), 0.5-15 Hz by 0.05 Hz (291 frequencies), single thread: the
+ * fast (Sherman-Morrison) path with refined peaks (the default), with the
+ * raw grid maximum (--peak grid), and the direct path with refined peaks;
+ * fast and direct must agree.  With WCFIT_BENCH_NUMPY set (seconds of
+ * scripts/bench-numpy, which computes grid maxima only), the ratio. */
 static int bench_sweep(wc_model_t *model, double min_seconds)
 {
     static const char *const vary[] = {"cushion.k=1e4:1e6:50:log",
                                        "cushion.c=1e2:1e4:50:log"};
-    double secs[2] = {0, 0}, *out[2] = {NULL, NULL};
+    static const char *const label[] = {"fast", "fast-grid", "direct"};
+    double secs[3] = {0, 0, 0}, *out[3] = {NULL, NULL, NULL};
     unsigned long fallbacks = 0;
     size_t np = 0, nv = 0;
     int status = WC_OK;
     wc_grid_t g;
     if ((status = wc_grid_step(&g, 0.5, 15, 0.05)))
         return status;
-    for (int m = 0; m < 2 && !status; m++) {
+    for (int m = 0; m < 3 && !status; m++) {
         wc_sweep_axis_t axes[2];
         wc_sweep_t *sw = NULL;
         size_t series = model->n_mass; /* seat_transmissibility */
-        for (int a = 0; a < 2 && !status; a++)
-            status = wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
-        if (status || (status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
-                                               &series, 1, &g, &sw)))
-            break;
-        np = wc_sweep_npoints(sw);
-        nv = wc_sweep_nvalues(sw);
-        out[m] = malloc(np * nv * sizeof *out[m]);
-        if (!out[m]) {
-            wc_sweep_free(sw);
-            status = wc_error(WC_EFAIL, "out of memory");
-            break;
-        }
         int reps = 0;
         double t0 = now();
         do { /* the fast path's precomputation counts in every run */
+            for (int a = 0; a < 2 && !status; a++)
+                status = wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
+            if (status || (status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
+                                                   &series, 1, &g, &sw)))
+                break;
+            wc_sweep_set_peak_grid(sw, m == 1);
+            np = wc_sweep_npoints(sw);
+            nv = wc_sweep_nvalues(sw);
+            if (!out[m] && !(out[m] = malloc(np * nv * sizeof *out[m]))) {
+                wc_sweep_free(sw);
+                status = wc_error(WC_EFAIL, "out of memory");
+                break;
+            }
+            status = wc_sweep_run(sw, m == 2 ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 1, 0, 1,
+                                  out[m], NULL, m == 0 ? &fallbacks : NULL, NULL);
             wc_sweep_free(sw);
             sw = NULL;
-            for (int a = 0; a < 2; a++)
-                wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
-            if ((status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
-                                         &series, 1, &g, &sw)) ||
-                (status = wc_sweep_run(sw, m ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 1,
-                                       0, 1, out[m], NULL, m ? NULL : &fallbacks,
-                                       NULL)))
-                break;
             reps++;
-        } while (now() - t0 < (m ? 0.0 : min_seconds));
-        secs[m] = (now() - t0) / reps;
-        wc_sweep_free(sw);
+        } while (!status && now() - t0 < (m == 2 ? 0.0 : min_seconds));
+        secs[m] = (now() - t0) / (reps ? reps : 1);
     }
     wc_grid_free(&g);
     if (!status) {
-        double worst = 0;
+        double worst = 0, gain = 0;
         for (size_t i = 0; i < np * nv; i++) {
-            double d = fabs(out[0][i] - out[1][i]);
+            double d = fabs(out[0][i] - out[2][i]);
             if (i % nv == 2) /* the phase, degrees: absolute, 1e-6 deg ~ 1e-9 */
                 d = fmin(d, 360 - d) * 1e-3;
             else
-                d /= fabs(out[1][i]);
+                d /= fabs(out[2][i]);
             worst = d > worst ? d : worst;
+            if (i % nv == 0) /* refined over grid peak */
+                gain = fmax(gain, out[0][i] / out[1][i] - 1);
         }
         printf("\n# sweep reference workload: cushion.k 1e4..1e6 x cushion.c 1e2..1e4, "
                "50 x 50 log, 291 frequencies, 1 thread\n");
-        printf("%-8s %12s %16s\n", "path", "seconds", "points_x_freq_per_s");
-        printf("%-8s %12.5f %16.0f\n", "fast", secs[0], np * 291 / secs[0]);
-        printf("%-8s %12.5f %16.0f\n", "direct", secs[1], np * 291 / secs[1]);
-        printf("speed-up %.0fx, largest relative difference %.2g, fallbacks %lu "
-               "(goal: >= 100x, 1e-9)\n",
-               secs[1] / secs[0], worst, fallbacks);
+        printf("%-10s %12s %16s\n", "path", "seconds", "points_x_freq_per_s");
+        for (int m = 0; m < 3; m++)
+            printf("%-10s %12.5f %16.0f\n", label[m], secs[m], np * 291 / secs[m]);
+        printf("fast vs direct (both refined): speed-up %.0fx, largest relative "
+               "difference %.2g, fallbacks %lu\n",
+               secs[2] / secs[0], worst, fallbacks);
+        printf("refining the peaks costs %.1fx the grid-only sweep; the refined peak is up "
+               "to %.2g %% above the grid maximum\n",
+               secs[0] / secs[1], 100 * gain);
+        const char *np_s = getenv("WCFIT_BENCH_NUMPY");
+        if (np_s && *np_s)
+            printf("numpy (grid maxima only, 1 thread) %s s: wcfit with refined peaks is "
+                   "%.0fx faster (goal: >= 100x)\n",
+                   np_s, atof(np_s) / secs[0]);
     }
-    free(out[0]);
-    free(out[1]);
+    for (int m = 0; m < 3; m++)
+        free(out[m]);
     if (status)
         fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
     return status;

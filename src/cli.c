@@ -47,6 +47,7 @@ enum {
     O_INPUT,
     O_DT,
     O_SUMMARY,
+    O_PEAK,
     O_HELP
 };
 
@@ -73,6 +74,7 @@ static const struct {
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
     {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT},
     {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP},
+    {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP},
     {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP},
     {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP},
     {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP},
@@ -284,6 +286,17 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             break;
         case O_SUMMARY:
             cli->summary = 1;
+            break;
+        case O_PEAK:
+            if (strcmp(optarg, "grid") == 0)
+                cli->peak_grid = 1;
+            else if (strcmp(optarg, "refined") == 0)
+                cli->peak_grid = 0;
+            else
+                status = wc_error(WC_EINPUT,
+                                  "--peak: unknown peak '%.64s' (expected "
+                                  "refined or grid)",
+                                  optarg);
             break;
         case O_LOG:
             cli->logspace = 1;

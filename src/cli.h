@@ -61,6 +61,7 @@ typedef struct {
     size_t threads;      /* --threads T (0: one per core) */
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct (sweep) */
+    int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */
     int resume;          /* --resume: keep a complete shard of this sweep */

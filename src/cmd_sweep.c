@@ -118,8 +118,9 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
         fprintf(fp, " %s", wc_model_series_name(model, series[k]));
     /* the fast and direct paths agree to about 1e-11, not always to the
        last printed digit: shards of one sweep use one of them */
-    fprintf(fp, "\n# method: %s\n# points: %llu\n",
-            cli->sweep_direct ? "direct" : "fast", points);
+    fprintf(fp, "\n# method: %s\n# peak: %s\n# points: %llu\n",
+            cli->sweep_direct ? "direct" : "fast",
+            cli->peak_grid ? "grid" : "refined", points);
     if (fclose(fp) != 0) {
         free(id);
         return wc_error(WC_EFAIL, "out of memory");
@@ -245,6 +246,7 @@ int wc_cmd_sweep(int argc, char **argv)
     naxes = 0; /* the sweep owns the axes now */
     if (status)
         goto cleanup;
+    wc_sweep_set_peak_grid(sw, cli.peak_grid);
     size_t np = wc_sweep_npoints(sw), nv = wc_sweep_nvalues(sw);
     size_t mine = np > cli.shard_i ? (np - cli.shard_i - 1) / cli.shard_n + 1 : 0;
     out = malloc((mine ? mine : 1) * nv * sizeof *out);

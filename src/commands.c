@@ -426,6 +426,14 @@ int wc_cmd_peaks(int argc, char **argv)
         fprintf(stderr, "wcfit: warning: %zu undamped resonance%s in range (the "
                 "first at %.10g Hz): |T| is infinite there\n",
                 hit, hit > 1 ? "s" : "", first);
+    size_t unb = 0;
+    for (size_t j = 0; j < ns; j++)
+        if (pk[j].undamped && (unb++ == 0 || pk[j].freq_hz < first))
+            first = pk[j].freq_hz;
+    if (!hit && unb) /* found by the search (a ratio whose denominator vanishes) */
+        fprintf(stderr, "wcfit: warning: %zu series unbounded (the first at %.10g "
+                "Hz): |T| is beyond %g there, an undamped resonance\n",
+                unb, first, WC_PEAKS_UNBOUNDED);
     wc_csv_t w;
     wc_csv_begin(&w, s.out.fp, s.cli.format, 5, hdr);
     for (size_t j = 0; j < ns; j++) {

@@ -51,38 +51,39 @@ static double complex cget(const gsl_vector_complex *v, size_t i)
     return GSL_REAL(z) + I * GSL_IMAG(z);
 }
 
-static void cset(gsl_vector_complex *v, size_t i, double complex z)
+/* out = C v (n complex, interleaved; v's stride vs): over the elimination
+ * pattern (which holds every link) when sys has one, else dense. */
+static void c_apply(const wc_system_t *sys, const double *v, size_t vs,
+                    double *out)
 {
-    gsl_vector_complex_set(v, i, gsl_complex_rect(creal(z), cimag(z)));
-}
-
-/* out = C v: over the elimination pattern (which holds every link) when
- * sys has one, else dense. */
-static void c_apply(const wc_system_t *sys, const gsl_vector_complex *v,
-                    gsl_vector_complex *out)
-{
-    size_t n = sys->n;
+    size_t n = sys->n, ct = sys->C->tda;
+    const double *C = sys->C->data;
     const wc_elim_t *e = sys->elim;
     if (!e) {
         for (size_t i = 0; i < n; i++) {
-            double complex a = 0;
-            for (size_t j = 0; j < n; j++)
-                a += gsl_matrix_get(sys->C, i, j) * cget(v, j);
-            cset(out, i, a);
+            double ar = 0, ai = 0;
+            for (size_t j = 0; j < n; j++) {
+                ar += C[i * ct + j] * v[j * vs];
+                ai += C[i * ct + j] * v[j * vs + 1];
+            }
+            out[2 * i] = ar;
+            out[2 * i + 1] = ai;
         }
         return;
     }
-    for (size_t i = 0; i < n; i++)
-        cset(out, i, gsl_matrix_get(sys->C, i, i) * cget(v, i));
+    for (size_t i = 0; i < n; i++) {
+        out[2 * i] = C[i * ct + i] * v[i * vs];
+        out[2 * i + 1] = C[i * ct + i] * v[i * vs + 1];
+    }
     for (size_t k = 0; k < n; k++) {
         size_t pk = e->perm[k];
         for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
             size_t pr = e->perm[e->rowind[t]];
-            double c = gsl_matrix_get(sys->C, pr, pk);
-            if (c != 0) {
-                cset(out, pr, cget(out, pr) + c * cget(v, pk));
-                cset(out, pk, cget(out, pk) + c * cget(v, pr));
-            }
+            double c = C[pr * ct + pk];
+            out[2 * pr] += c * v[pk * vs];
+            out[2 * pr + 1] += c * v[pk * vs + 1];
+            out[2 * pk] += c * v[pr * vs];
+            out[2 * pk + 1] += c * v[pr * vs + 1];
         }
     }
 }
@@ -94,37 +95,41 @@ static void c_apply(const wc_system_t *sys, const gsl_vector_complex *v,
 static int solve_at(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     double omega, int deriv)
 {
-    size_t n = sys->n;
+    size_t n = sys->n, mt = sys->M->tda + 1;
     int status = wc_impedance_factor(w->imp, sys, omega);
     if (status || (status = wc_impedance_solve(w->imp, w->imp->F, w->Y)))
         return status;
     if (!deriv)
         return WC_OK;
+    const double *M = sys->M->data, *cg = sys->cg->data;
+    const size_t cs = sys->cg->stride, ys = 2 * w->Y->stride, ds = 2 * w->dY->stride;
+    const double *y = w->Y->data, *dy = w->dY->data;
+    double *r = w->rhs->data, *cv = w->cu; /* cu: 2n doubles of scratch */
+    const size_t rs = 2 * w->rhs->stride;
     /* rhs = i cg - (-2 omega M Y + i C Y) */
-    c_apply(sys, w->Y, w->rhs);
+    c_apply(sys, y, ys, cv);
     for (size_t i = 0; i < n; i++) {
-        double m = gsl_matrix_get(sys->M, i, i);
-        double complex r = I * gsl_vector_get(sys->cg, i) + 2 * omega * m * cget(w->Y, i) -
-                           I * cget(w->rhs, i);
-        cset(w->rhs, i, r);
+        double m2 = 2 * omega * M[i * mt];
+        r[i * rs] = m2 * y[i * ys] + cv[2 * i + 1];
+        r[i * rs + 1] = cg[i * cs] + m2 * y[i * ys + 1] - cv[2 * i];
     }
     if ((status = wc_impedance_solve(w->imp, w->rhs, w->dY)))
         return status;
     /* rhs = -2 (-2 omega M Y' + i C Y') + 2 M Y */
-    c_apply(sys, w->dY, w->rhs);
+    c_apply(sys, dy, ds, cv);
     for (size_t i = 0; i < n; i++) {
-        double m = gsl_matrix_get(sys->M, i, i);
-        double complex r = 4 * omega * m * cget(w->dY, i) - 2 * I * cget(w->rhs, i) +
-                           2 * m * cget(w->Y, i);
-        cset(w->rhs, i, r);
+        double m = M[i * mt], m4 = 4 * omega * m;
+        r[i * rs] = m4 * dy[i * ds] + 2 * cv[2 * i + 1] + 2 * m * y[i * ys];
+        r[i * rs + 1] = m4 * dy[i * ds + 1] - 2 * cv[2 * i] + 2 * m * y[i * ys + 1];
     }
     return wc_impedance_solve(w->imp, w->rhs, w->d2Y);
 }
 
-/* T of series q from the last solve; with deriv, g = |T|^2 and its first
- * two derivatives in g[0..2] (else g[0] only). */
-static double complex series_at(const wc_peaks_workspace_t *w, wc_series_t q,
-                                int deriv, double *g)
+/* T of series q from the last solve into Td[0]; with deriv also T' and
+ * T'' into Td[1], Td[2], and g = |T|^2 and its first two derivatives in
+ * g[0..2] (else g[0] only). */
+static void series_at(const wc_peaks_workspace_t *w, wc_series_t q, int deriv,
+                      double *g, double complex *Td)
 {
     double complex a = cget(w->Y, q.num), T, T1 = 0, T2 = 0;
     if (q.den == WC_GROUND) {
@@ -143,30 +148,32 @@ static double complex series_at(const wc_peaks_workspace_t *w, wc_series_t q,
         }
     }
     g[0] = creal(T) * creal(T) + cimag(T) * cimag(T);
+    Td[0] = T;
     if (deriv) {
         g[1] = 2 * creal(T1 * conj(T));
         g[2] = 2 * creal(T2 * conj(T)) + 2 * (creal(T1) * creal(T1) + cimag(T1) * cimag(T1));
+        Td[1] = T1;
+        Td[2] = T2;
     }
-    return T;
 }
 
 static int eval_g(wc_peaks_workspace_t *w, const wc_system_t *sys,
                   wc_series_t q, double omega, int deriv, double *g,
-                  double complex *T)
+                  double complex *Td)
 {
     int status = solve_at(w, sys, omega, deriv);
     if (status)
         return status;
-    double complex t = series_at(w, q, deriv, g);
-    if (T)
-        *T = t;
+    series_at(w, q, deriv, g, Td);
     return WC_OK;
 }
 
-/* Offers (|T|, f, T) to pk. */
+/* Offers (|T|^2 = g, f, T) to pk. */
 static void offer(wc_peak_t *pk, double g, double hz, double complex T, int edge)
 {
     double v = sqrt(g);
+    if (pk->undamped)
+        return;
     if (v > pk->peak || !(pk->peak >= 0)) {
         pk->peak = v;
         pk->freq_hz = hz;
@@ -175,26 +182,74 @@ static void offer(wc_peak_t *pk, double g, double hz, double complex T, int edge
     }
 }
 
-/* Refines the local maximum of |T| of series q in (lo, hi) Hz from x, where
- * |T(x)| is above |T| at both ends (or its slope points inwards).  Newton's
- * method on h = 1/|T|^2 (step g' g / (2 g'^2 - g g''), exact for a
- * Lorentzian g), kept inside the bracket, which shrinks to the side that g'
- * at the best point points to; a step that leaves it, or where h is not
- * convex, bisects instead.  Stops when the Newton step is below
- * WC_PEAKS_FTOL of the frequency or the bracket is at rounding. */
+/* Marks pk unbounded at hz: an undamped resonance. */
+static void unbounded(wc_peak_t *pk, double hz)
+{
+    if (pk->undamped)
+        return;
+    pk->peak = INFINITY;
+    pk->freq_hz = hz;
+    pk->phase_deg = GSL_NAN;
+    pk->edge = 0;
+    pk->undamped = 1;
+}
+
+/* The vertex of the parabola through (a, ha), (b, hb), (c, hc), a < b < c,
+ * or b when it has none in (a, c). */
+static double vertex(double a, double ha, double b, double hb, double c, double hc)
+{
+    double p = (b - a) * (hb - hc), q = (b - c) * (hb - ha);
+    double den = 2 * (p - q), num = (b - a) * p - (b - c) * q;
+    double t = den != 0 ? b - num / den : b;
+    return t > a && t < c && isfinite(t) ? t : b;
+}
+
+/* Refines the local maximum of |T| of series q in (lo, hi) Hz from x, with
+ * |T|^2 = ml, mx, mh there (mx above both ends).  The first trial is the
+ * vertex of the parabola through 1/|T|^2 at the three points; then
+ * Newton's method on h = 1/|T|^2 (step g' g / (2 g'^2 - g g''), exact for
+ * a Lorentzian g = |T|^2), kept inside the bracket, which shrinks to the
+ * side that g' at the best point points to; a step that leaves it, or
+ * where h is not convex, bisects instead.  Stops when the error after the
+ * Newton step (step^2 / width, quadratic convergence) is below
+ * WC_PEAKS_FTOL of the frequency (the maximum is then at the step's end,
+ * to rounding), or when a short step does not climb (the derivatives
+ * are at their rounding: |T| is flat to rounding there), or at rounding of
+ * the bracket.  Offers the maximum's frequency and |T| to pk. */
 static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
-                  wc_series_t q, double lo_hz, double x_hz, double hi_hz,
-                  wc_peak_t *pk)
+                  wc_series_t q, double lo_hz, double ml, double x_hz, double mx,
+                  double hi_hz, double mh, wc_peak_t *pk)
 {
     double lo = 2 * M_PI * lo_hz, x = 2 * M_PI * x_hz, hi = 2 * M_PI * hi_hz;
-    double g[3], gt[3];
-    double complex T, Tt;
-    int status;
-    if (eval_g(w, sys, q, x, 1, g, &T)) {
+    double g[3], gt[3], at;
+    double complex T[3], Tt[3];
+    double t = vertex(lo, 1 / ml, x, 1 / mx, hi, 1 / mh);
+    int have = 0;
+    if (t != x) { /* the parabola's vertex first */
+        if (eval_g(w, sys, q, t, 1, gt, Tt)) {
+            wc_error_clear(); /* singular: see below */
+            unbounded(pk, t / (2 * M_PI));
+            return WC_OK;
+        }
+        if (gt[0] >= mx) {
+            x = t;
+            memcpy(T, Tt, sizeof T);
+            memcpy(g, gt, sizeof g);
+            have = 1;
+        } else if (t > x) {
+            hi = t;
+        } else {
+            lo = t;
+        }
+    }
+    if (!have && eval_g(w, sys, q, x, 1, g, T)) {
         wc_error_clear(); /* singular: see below */
+        unbounded(pk, x / (2 * M_PI));
         return WC_OK;
     }
+    at = x;
     for (int it = 0; it < 300; it++) {
+        at = x;
         if (g[1] > 0)
             lo = x;
         else if (g[1] < 0)
@@ -203,31 +258,49 @@ static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
             break;
         double den = 2 * g[1] * g[1] - g[0] * g[2];
         double step = den > 0 ? g[1] * g[0] / den : GSL_NAN;
-        double t = x + step;
+        t = x + step;
         int newton = isfinite(t) && t > lo && t < hi;
-        if (newton && fabs(step) <= WC_PEAKS_FTOL * x)
+        /* Newton converges quadratically: the error after this step is
+           about step^2 / width, width = sqrt(2 h / h'') = g sqrt(2 / den);
+           and T at its end is its Taylor expansion to (step / width)^3 */
+        double width = g[0] * sqrt(2 / den);
+        if (newton && (fabs(step) <= WC_PEAKS_FTOL * x ||
+                       (step * step <= WC_PEAKS_FTOL * x * width &&
+                        fabs(step) <= 1e-4 * width))) {
+            at = t;
             break;
+        }
         if (!newton)
             t = 0.5 * (lo + hi);
         if (!(t > lo && t < hi) || hi - lo <= 4 * GSL_DBL_EPSILON * x)
             break;
-        if ((status = eval_g(w, sys, q, t, 1, gt, &Tt))) {
-            /* Z singular at t: an undamped resonance, which
-               wc_peaks_undamped reports; keep the best point found */
+        if (eval_g(w, sys, q, t, 1, gt, Tt)) {
+            /* Z singular at t to working precision: the peak is beyond
+               what a double resolves, an undamped resonance */
             wc_error_clear();
-            break;
+            unbounded(pk, t / (2 * M_PI));
+            return WC_OK;
         }
         if (gt[0] >= g[0]) {
             x = t;
-            T = Tt;
+            memcpy(T, Tt, sizeof T);
             memcpy(g, gt, sizeof g);
-        } else if (t > x) {
-            hi = t;
-        } else {
-            lo = t;
+            continue;
         }
+        if (t > x)
+            hi = t;
+        else
+            lo = t;
+        /* a short Newton step that does not climb: the derivatives are at
+           their rounding (|T| is flat there to rounding) */
+        if (newton && fabs(step) <= 1e-6 * x)
+            break;
     }
-    offer(pk, g[0], x / (2 * M_PI), T, 0);
+    /* T at the last Newton step's end from its Taylor expansion at x (an
+       error of order step^3: rounding), instead of another solve */
+    double d = at - x;
+    double complex Ta = T[0] + d * (T[1] + 0.5 * d * T[2]);
+    offer(pk, creal(Ta) * creal(Ta) + cimag(Ta) * cimag(Ta), at / (2 * M_PI), Ta, 0);
     return WC_OK;
 }
 
@@ -246,6 +319,7 @@ static int climb(wc_peaks_workspace_t *w, const wc_system_t *sys, wc_series_t q,
     for (int k = 0; k < 3; k++)
         if (eval_g(w, sys, q, 2 * M_PI * f[k], 0, &m[k], &T[k])) {
             wc_error_clear(); /* singular: see refine */
+            unbounded(pk, f[k]);
             return WC_OK;
         }
     for (int it = 0; it < 2000 && !(m[1] > m[0] && m[1] > m[2]); it++) {
@@ -263,11 +337,12 @@ static int climb(wc_peaks_workspace_t *w, const wc_system_t *sys, wc_series_t q,
         }
         if (eval_g(w, sys, q, 2 * M_PI * f[k], 0, &m[k], &T[k])) {
             wc_error_clear(); /* singular: see refine */
+            unbounded(pk, f[k]);
             return WC_OK;
         }
     }
     if (m[1] > m[0] && m[1] > m[2])
-        return refine(w, sys, q, f[0], f[1], f[2], pk);
+        return refine(w, sys, q, f[0], m[0], f[1], m[1], f[2], m[2], pk);
     int e = m[0] > m[2] ? 0 : 2; /* an end of the range */
     offer(pk, m[e], f[e], T[e], 1);
     return WC_OK;
@@ -293,7 +368,7 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->rhs = gsl_vector_complex_alloc(n);
     w->dm = malloc(2 * n * sizeof *w->dm);
     w->seed = malloc(4 * n * sizeof *w->seed);
-    w->cu = malloc(n * sizeof *w->cu);
+    w->cu = malloc(2 * n * sizeof *w->cu);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->rhs ||
         !w->dm || !w->seed || !w->cu || wc_impedance_alloc(n, &w->imp) ||
         wc_modes_alloc(n, &w->modes)) {
@@ -324,7 +399,7 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     free(w);
 }
 
-/* |T| of series first .. first + count - 1 at every grid frequency, into
+/* |T|^2 of series first .. first + count - 1 at every grid frequency, into
  * w->mag (series s at w->mag + s * grid->n), one solve per frequency. */
 static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
                 wc_peaks_workspace_t *w, size_t first, size_t count)
@@ -335,7 +410,10 @@ static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
         if (status)
             return status;
         for (size_t s = 0; s < count; s++)
-            w->mag[s * n + k] = wc_series_value(model, first + s, w->Y, NULL);
+        {
+            double v = wc_series_value(model, first + s, w->Y, NULL);
+            w->mag[s * n + k] = v * v;
+        }
     }
     return WC_OK;
 }
@@ -367,8 +445,36 @@ static void add_seed(wc_peaks_workspace_t *w, const wc_grid_t *grid, double hz,
     w->nseed++;
 }
 
+/* u^T C u for column j of U: over the links when sys has its pattern. */
+static double modal_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j)
+{
+    size_t n = sys->n;
+    const wc_elim_t *e = sys->elim;
+    double d = 0;
+    for (size_t i = 0; i < n; i++) {
+        double ui = gsl_matrix_get(U, i, j);
+        d += gsl_matrix_get(sys->C, i, i) * ui * ui;
+    }
+    if (e) {
+        for (size_t k = 0; k < n; k++)
+            for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
+                size_t a = e->perm[k], b = e->perm[e->rowind[t]];
+                d += 2 * gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(U, a, j) *
+                     gsl_matrix_get(U, b, j);
+            }
+    } else {
+        for (size_t a = 0; a < n; a++)
+            for (size_t b = 0; b < n; b++)
+                if (a != b)
+                    d += gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(U, a, j) *
+                         gsl_matrix_get(U, b, j);
+    }
+    return d;
+}
+
 int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
-                   const wc_grid_t *grid, int use_complex, int have_undamped)
+                   const wc_grid_t *grid, int use_complex,
+                   const wc_modes_t *undamped)
 {
     size_t n = sys->n;
     w->nseed = 0;
@@ -383,37 +489,17 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     add_seed(w, grid, w->dm[j].damped_hz, w->dm[j].zeta);
         }
         wc_error_clear();
-        have_undamped = 0; /* wc_modes_damped reuses the undamped storage */
     }
-    if (!have_undamped && wc_modes_undamped(w->modes, sys)) {
+    const wc_modes_t *md = undamped ? undamped : w->modes;
+    if (!undamped && wc_modes_undamped(w->modes, sys)) {
         wc_error_clear(); /* no undamped modes (K singular): grid only */
         return WC_OK;
     }
-    const wc_elim_t *e = sys->elim;
     for (size_t j = 0; j < n; j++) {
-        double f = gsl_vector_get(w->modes->freq_hz, j), omega = 2 * M_PI * f, d = 0;
+        double f = gsl_vector_get(md->freq_hz, j), omega = 2 * M_PI * f, d;
         if (!(f > grid->f[0] && f < grid->f[grid->n - 1]))
             continue;
-        /* u^T C u: over the links when the pattern is known */
-        for (size_t i = 0; i < n; i++) {
-            double ui = gsl_matrix_get(w->modes->U, i, j);
-            d += gsl_matrix_get(sys->C, i, i) * ui * ui;
-        }
-        if (e) {
-            for (size_t k = 0; k < n; k++)
-                for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
-                    size_t a = e->perm[k], b = e->perm[e->rowind[t]];
-                    d += 2 * gsl_matrix_get(sys->C, a, b) *
-                         gsl_matrix_get(w->modes->U, a, j) * gsl_matrix_get(w->modes->U, b, j);
-                }
-        } else {
-            for (size_t a = 0; a < n; a++)
-                for (size_t b = 0; b < n; b++)
-                    if (a != b)
-                        d += gsl_matrix_get(sys->C, a, b) *
-                             gsl_matrix_get(w->modes->U, a, j) *
-                             gsl_matrix_get(w->modes->U, b, j);
-        }
+        d = modal_damping(sys, md->U, j);
         double zeta = d / (2 * omega);
         add_seed(w, grid, f * sqrt(GSL_MAX(1 - zeta * zeta, 0.0)), zeta);
     }
@@ -422,28 +508,28 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
 
 int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     const wc_series_t *ser, size_t count, const wc_grid_t *grid,
-                    const double *mag, wc_peak_t *out)
+                    const double *mag2, wc_peak_t *out)
 {
     size_t n = grid->n;
     double fmin = grid->f[0], fmax = grid->f[n - 1], g;
     double complex T;
     int status;
     for (size_t s = 0; s < count; s++) {
-        const double *m = mag + s * n;
+        const double *m = mag2 + s * n;
         size_t best = 0;
         for (size_t k = 1; k < n; k++)
             if (m[k] > m[best])
                 best = k;
-        out[s].peak = m[best];
+        out[s].peak = sqrt(m[best]);
         out[s].freq_hz = grid->f[best];
         out[s].phase_deg = GSL_NAN;
         out[s].edge = best == 0 || best == n - 1;
         out[s].undamped = 0;
-        double floor = WC_PEAKS_CANDIDATE * m[best];
+        double floor = WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
         for (size_t k = 1; k + 1 < n; k++)
             if (m[k] > m[k - 1] && m[k] > m[k + 1] && m[k] >= floor &&
-                (status = refine(w, sys, ser[s], grid->f[k - 1], grid->f[k],
-                                 grid->f[k + 1], &out[s])))
+                (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
+                                 m[k], grid->f[k + 1], m[k + 1], &out[s])))
                 return status;
     }
     /* every resonance the grid may not resolve: one solve gives every
@@ -453,8 +539,8 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
         if ((status = solve_at(w, sys, 2 * M_PI * sd->hz, 0)))
             return status;
         for (size_t s = 0; s < count; s++) {
-            series_at(w, ser[s], 0, &g);
-            if (sqrt(g) >= WC_PEAKS_CANDIDATE * out[s].peak &&
+            series_at(w, ser[s], 0, &g, &T);
+            if (!out[s].undamped && sqrt(g) >= WC_PEAKS_CANDIDATE * out[s].peak &&
                 (status = climb(w, sys, ser[s], sd->hz, GSL_MAX(0.1 * sd->width, 1e-13),
                                 fmin, fmax, &out[s])))
                 return status;
@@ -462,8 +548,17 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
                 return status; /* the climb moved the solution */
         }
     }
-    /* every reported value from the same solver, with its phase */
+    /* the grid maxima kept as they are: their value and phase from the
+       refinement solver (the scan's method may differ) */
     for (size_t s = 0; s < count; s++) {
+        if (out[s].undamped)
+            continue;
+        if (out[s].peak > WC_PEAKS_UNBOUNDED) {
+            unbounded(&out[s], out[s].freq_hz);
+            continue;
+        }
+        if (!isnan(out[s].phase_deg))
+            continue;
         if ((status = eval_g(w, sys, ser[s], 2 * M_PI * out[s].freq_hz, 0, &g, &T)))
             return status;
         out[s].peak = sqrt(g);
@@ -480,7 +575,7 @@ int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
     if (grid->n > w->ngrid || first + count > w->nseries || grid->n < 1)
         return wc_error(WC_EFAIL, "peak workspace too small");
     if ((status = scan(frf, model, grid, w, first, count)) ||
-        (status = wc_peaks_seeds(w, frf->sys, grid, 0, 0)))
+        (status = wc_peaks_seeds(w, frf->sys, grid, 0, NULL)))
         return status;
     return wc_peaks_search(w, frf->sys, w->series + first, count, grid, w->mag, out);
 }
@@ -493,7 +588,7 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
     if (status)
         return status;
     if (!(status = scan(frf, model, grid, w, 0, w->nseries)) &&
-        !(status = wc_peaks_seeds(w, frf->sys, grid, 1, 0)))
+        !(status = wc_peaks_seeds(w, frf->sys, grid, 1, NULL)))
         status = wc_peaks_search(w, frf->sys, w->series, w->nseries, grid, w->mag, out);
     wc_peaks_workspace_free(w);
     return status;
@@ -517,26 +612,23 @@ int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
     return WC_OK;
 }
 
-int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
-                      double fmin, double fmax, wc_peak_t *out,
-                      size_t *modes_hit, double *first_hz)
+int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
+                           const wc_series_t *ser, size_t count, double fmin,
+                           double fmax, wc_peak_t *out, size_t *modes_hit,
+                           double *first_hz)
 {
-    size_t n = sys->n, ns = wc_peaks_count(model);
-    wc_modes_t *md = NULL;
-    int status = wc_modes_alloc(n, &md);
+    size_t n = sys->n;
     *modes_hit = 0;
     *first_hz = 0;
-    if (status || (status = wc_modes_undamped(md, sys)))
-        goto cleanup;
     for (size_t j = 0; j < n; j++) {
         double f = gsl_vector_get(md->freq_hz, j), w = 2 * M_PI * f;
         if (!(f >= fmin && f <= fmax) || !(w > 0))
             continue;
-        double utcu = 0, force = 0, fscale = 0, umax = 0;
+        double utcu = modal_damping(sys, md->U, j), force = 0, fscale = 0, umax = 0;
+        if (!(utcu / (2 * w) <= 1e-12))
+            continue; /* damped */
         for (size_t a = 0; a < n; a++) {
             double ua = gsl_matrix_get(md->U, a, j);
-            for (size_t b = 0; b < n; b++)
-                utcu += ua * gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(md->U, b, j);
             force += gsl_vector_get(sys->kg, a) * ua;
             fscale += fabs(gsl_vector_get(sys->kg, a) * ua);
             umax = GSL_MAX(umax, fabs(ua));
@@ -545,12 +637,8 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
             continue; /* damped, or not excited from the ground */
         if ((*modes_hit)++ == 0)
             *first_hz = f;
-        for (size_t s = 0; s < ns; s++) {
-            size_t num = s, den = WC_GROUND;
-            if (s >= model->n_mass) {
-                num = model->obs[s - model->n_mass].num;
-                den = model->obs[s - model->n_mass].den;
-            }
+        for (size_t s = 0; s < count; s++) {
+            size_t num = ser[s].num, den = ser[s].den;
             int seen = fabs(gsl_matrix_get(md->U, num, j)) > 1e-9 * umax &&
                        (den == WC_GROUND ||
                         !(fabs(gsl_matrix_get(md->U, den, j)) > 1e-9 * umax));
@@ -563,7 +651,27 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
             }
         }
     }
+    return WC_OK;
+}
+
+int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
+                      double fmin, double fmax, wc_peak_t *out,
+                      size_t *modes_hit, double *first_hz)
+{
+    size_t ns = wc_peaks_count(model);
+    wc_modes_t *md = NULL;
+    wc_series_t *ser = malloc(ns * sizeof *ser);
+    int status = ser ? wc_modes_alloc(sys->n, &md) : wc_error(WC_EFAIL, "out of memory");
+    *modes_hit = 0;
+    *first_hz = 0;
+    if (status || (status = wc_modes_undamped(md, sys)))
+        goto cleanup;
+    for (size_t s = 0; s < ns; s++)
+        ser[s] = series_of(model, s);
+    status = wc_peaks_mark_undamped(md, sys, ser, ns, fmin, fmax, out, modes_hit,
+                                    first_hz);
 cleanup:
+    free(ser);
     wc_modes_free(md);
     return status;
 }

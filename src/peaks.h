@@ -22,10 +22,17 @@ typedef struct {
 size_t wc_peaks_count(const wc_model_t *model);
 
 /* Relative tolerance on |T| of a refined peak: refinement runs until the
- * frequency step is below WC_PEAKS_FTOL relative, which puts |T| within
- * rounding of its maximum; WC_PEAKS_RTOL is what is promised. */
+ * Newton step is below WC_PEAKS_FTOL of the frequency (the frequency is
+ * then good to about its square, and |T| to rounding), or until |T| is
+ * flat to rounding; WC_PEAKS_RTOL is what is promised. */
 #define WC_PEAKS_RTOL 1e-10
-#define WC_PEAKS_FTOL 1e-13
+#define WC_PEAKS_FTOL 1e-10
+
+/* A refined |T| above this is reported as unbounded (undamped = 1, peak
+ * INFINITY): the peak of a resonance damped to zeta = 1e-12, below which a
+ * mode counts as undamped (wc_peaks_undamped), and near what a double
+ * resolves near a pole. */
+#define WC_PEAKS_UNBOUNDED 5e11
 
 /* A grid maximum is refined when it is at least this fraction of its
  * series' best (a smaller one cannot win: the grid resolves every peak it
@@ -75,10 +82,17 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
                       double fmin, double fmax, wc_peak_t *out,
                       size_t *modes_hit, double *first_hz);
 
+/* As wc_peaks_undamped for the series ser[count] with sys's undamped
+ * modes md (borrowed). */
+int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
+                           const wc_series_t *ser, size_t count, double fmin,
+                           double fmax, wc_peak_t *out, size_t *modes_hit,
+                           double *first_hz);
+
 /* Workspace for repeated peak searches on grids of up to ngrid points. */
 typedef struct {
     size_t n, nseries, ngrid;
-    double *mag;              /* nseries * ngrid magnitudes */
+    double *mag;              /* nseries * ngrid squared magnitudes |T|^2 */
     wc_series_t *series;      /* nseries: the model's, wc_peaks_count order */
     gsl_vector_complex *Y, *dY, *d2Y, *rhs; /* n: response, derivatives */
     wc_impedance_t *imp;      /* refinement solves */
@@ -86,7 +100,7 @@ typedef struct {
     wc_damped_mode_t *dm;     /* 2n */
     wc_peak_seed_t *seed;     /* 2n */
     size_t nseed;
-    double *cu;               /* n: C u */
+    double *cu;               /* 2n: scratch (C v) */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.
@@ -103,22 +117,23 @@ int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
                      const wc_grid_t *grid, wc_peaks_workspace_t *w,
                      size_t first, size_t count, wc_peak_t *out);
 
-/* The seeds of sys over [fmin, fmax] into w->seed, w->nseed: the damped
- * frequency of every under-damped complex mode whose width is under
- * WC_PEAKS_SEED_WIDTH local grid steps (use_complex = 1 and n <=
- * WC_PEAKS_COMPLEX_MAX), or else of every undamped mode (modes: already
- * computed for sys in w->modes when have_undamped, else computed) whose
- * width by modal damping, zeta = u^T C u / (2 w), is.  Returns WC_OK or
- * WC_EFAIL. */
+/* The seeds of sys over the grid's range into w->seed, w->nseed: the
+ * damped frequency of every under-damped complex mode whose width is under
+ * WC_PEAKS_SEED_WIDTH local grid steps (with use_complex, up to
+ * WC_PEAKS_COMPLEX_MAX masses), and of every undamped mode whose width by
+ * modal damping, zeta = u^T C u / (2 w), is.  undamped: sys's undamped
+ * modes (borrowed; C may have changed since), or NULL to compute them.  A
+ * model without modes (K singular) gets no seeds.  Returns WC_OK. */
 int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
-                   const wc_grid_t *grid, int use_complex, int have_undamped);
+                   const wc_grid_t *grid, int use_complex,
+                   const wc_modes_t *undamped);
 
-/* The search of wc_peaks_find given the grid magnitudes: mag[s * grid->n +
- * k] is |T| of series ser[s] at grid->f[k]; the seeds are w->seed; sys is
- * the system the magnitudes come from.  out[count]. */
+/* The search of wc_peaks_find given the grid magnitudes: mag2[s * grid->n
+ * + k] is |T|^2 of series ser[s] at grid->f[k]; the seeds are w->seed; sys
+ * is the system the magnitudes come from.  out[count]. */
 int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     const wc_series_t *ser, size_t count, const wc_grid_t *grid,
-                    const double *mag, wc_peak_t *out);
+                    const double *mag2, wc_peak_t *out);
 
 /* The local maximum of series s nearest f0 (Hz) within [fmin, fmax]: walks
  * uphill from f0 in growing steps until bracketed, then refines as

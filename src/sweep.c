@@ -69,6 +69,7 @@ struct wc_sweep {
     cplx *W;               /* nf x nel */
     double *r1;            /* nf x R1_STRIDE: rank 1, one series (see below) */
     int precomputed;
+    int peak_grid;         /* 1: rows carry the raw grid maximum */
 };
 
 /* Rank 1, one series: per frequency omega, omega^2, s, w, Y0 and u of the
@@ -165,6 +166,11 @@ int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
     if (!(axis->path = strdup(path)))
         return wc_error(WC_EFAIL, "out of memory");
     return WC_OK;
+}
+
+void wc_sweep_set_peak_grid(wc_sweep_t *sw, int grid_only)
+{
+    sw->peak_grid = grid_only != 0;
 }
 
 int wc_sweep_fast(const wc_sweep_t *sw)
@@ -592,6 +598,10 @@ typedef struct {
     double f1_prev;
     int sys_point;          /* sys holds this point's values */
     unsigned long fallbacks;
+    wc_peaks_workspace_t *pw; /* refined peaks */
+    wc_series_t *ser;       /* nseries: the series as masses */
+    double *mag;            /* nseries x nf: |T|^2 on the grid */
+    wc_param_ref_t *ref;    /* naxes: the axes in the private model */
 } worker_t;
 
 static void worker_free(worker_t *w)
@@ -602,6 +612,10 @@ static void worker_free(worker_t *w)
     wc_modes_free(w->modes);
     gsl_vector_complex_free(w->Y);
     free(w->km_prev);
+    wc_peaks_workspace_free(w->pw);
+    free(w->ser);
+    free(w->mag);
+    free(w->ref);
 }
 
 static int worker_init(worker_t *w, const wc_sweep_t *sw)
@@ -616,19 +630,34 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
         return status;
     w->Y = gsl_vector_complex_alloc(n);
     w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
-    if (!w->Y || !w->km_prev)
+    w->ser = malloc(sw->nseries * sizeof *w->ser);
+    w->mag = malloc(sw->nseries * sw->grid.n * sizeof *w->mag);
+    w->ref = malloc(sw->naxes * sizeof *w->ref);
+    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref)
         return wc_error(WC_EFAIL, "out of memory");
+    for (size_t a = 0; a < sw->naxes; a++)
+        if ((status = wc_model_param_ref(w->model, sw->axis[a].path, &w->ref[a])))
+            return status;
+    if (!sw->peak_grid &&
+        (status = wc_peaks_workspace_alloc(w->model, sw->grid.n, &w->pw)))
+        return status;
+    for (size_t s = 0; s < sw->nseries; s++) {
+        size_t q = sw->series[s];
+        w->ser[s].num = q;
+        w->ser[s].den = WC_GROUND;
+        if (q >= sw->model->n_mass) {
+            w->ser[s].num = sw->model->obs[q - sw->model->n_mass].num;
+            w->ser[s].den = sw->model->obs[q - sw->model->n_mass].den;
+        }
+    }
     return WC_OK;
 }
 
 /* Puts point p's values into the worker's model and system. */
 static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
-    for (size_t a = 0; a < sw->naxes; a++) {
-        wc_param_ref_t ref;
-        wc_model_param_ref(w->model, sw->axis[a].path, &ref);
-        wc_model_param_put(w->model, &ref, sw->values[p * sw->naxes + a]);
-    }
+    for (size_t a = 0; a < sw->naxes; a++)
+        wc_model_param_put(w->model, &w->ref[a], sw->values[p * sw->naxes + a]);
     wc_system_fill(w->sys, w->model);
     w->sys_point = 1;
 }
@@ -882,6 +911,7 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                 re[0] = ynr * ydr + yni * ydi;
                 im[0] = yni * ydr - ynr * ydi;
             }
+            w->mag[k] = mag2[0];
             if (mag2[0] > best[0]) {
                 best[0] = mag2[0];
                 bre[0] = re[0];
@@ -898,20 +928,54 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
             if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2, re, im)))
                 return status;
         }
-        for (size_t s = 0; s < ns; s++)
+        for (size_t s = 0; s < ns; s++) {
+            w->mag[s * sw->grid.n + k] = mag2[s];
             if (mag2[s] > best[s]) {
                 best[s] = mag2[s];
                 bre[s] = re[s];
                 bim[s] = im[s];
                 at[s] = k;
             }
+        }
     }
     for (size_t s = 0; s < ns; s++) {
         out[3 * s] = sqrt(best[s]);
         out[3 * s + 1] = sw->grid.f[at[s]];
         out[3 * s + 2] = wc_phase_deg(gsl_complex_rect(bre[s], bim[s]));
     }
-    return f1_at(w, sw, p, &out[3 * ns]);
+    if ((status = f1_at(w, sw, p, &out[3 * ns])))
+        return status;
+    wc_peak_t pk[64];
+    if (!w->sys_point)
+        load_point(w, sw, p);
+    if (!sw->peak_grid) {
+        /* refined peaks: wc_peaks_find's search on this point's system,
+           from its grid magnitudes and the seeds of its undamped modes */
+        if ((status = wc_peaks_seeds(w->pw, w->sys, &sw->grid, 0, w->modes)) ||
+            (status = wc_peaks_search(w->pw, w->sys, w->ser, ns, &sw->grid, w->mag, pk)))
+            return status;
+        for (size_t s = 0; s < ns; s++) {
+            out[3 * s] = pk[s].peak;
+            out[3 * s + 1] = pk[s].freq_hz;
+            out[3 * s + 2] = pk[s].phase_deg;
+        }
+    } else {
+        for (size_t s = 0; s < ns; s++)
+            pk[s].undamped = 0;
+    }
+    /* an undamped resonance in range: no finite number is its peak */
+    size_t hit;
+    double first;
+    wc_peaks_mark_undamped(w->modes, w->sys, w->ser, ns, sw->grid.f[0],
+                           sw->grid.f[sw->grid.n - 1], pk, &hit, &first);
+    for (size_t s = 0; s < ns; s++)
+        if (pk[s].undamped)
+            return wc_error(WC_EFAIL,
+                            "%s is unbounded at %.10g Hz (an undamped resonance: "
+                            "no damping reaches it); give that mode some damping",
+                            wc_model_series_name(sw->model, sw->series[s]),
+                            pk[s].freq_hz);
+    return WC_OK;
 }
 
 /* ---- threads ------------------------------------------------------------ */

@@ -59,13 +59,20 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
 
 void wc_sweep_free(wc_sweep_t *sweep);
 
+/* grid_only = 1: rows carry the raw grid maximum and its grid frequency
+ * (faster, up to a few per cent low), not the refined peak (default). */
+void wc_sweep_set_peak_grid(wc_sweep_t *sweep, int grid_only);
+
 /* Number of points, and the value of axis a at point p. */
 size_t wc_sweep_npoints(const wc_sweep_t *sweep);
 double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
 
-/* Values per point: 3 per series (peak |T| over the grid, its frequency in
- * Hz: the grid maximum, the phase of T there in degrees), then the lowest
- * undamped natural frequency (Hz). */
+/* Values per point: 3 per series (peak |T| over the grid's range, its
+ * frequency in Hz, the phase of T there in degrees), then the lowest
+ * undamped natural frequency (Hz).  Peaks are refined as wc_peaks_find
+ * refines them (from the point's grid magnitudes and the seeds of its
+ * undamped modes, on its own system), unless wc_sweep_set_peak_grid asks
+ * for the raw grid maximum. */
 size_t wc_sweep_nvalues(const wc_sweep_t *sweep);
 
 /* 1 when the fast (low-rank update) path applies to every point: at most

@@ -11,6 +11,7 @@
  *   # grid: FMIN:FMAX:DF Hz
  *   # series: NAME ...
  *   # method: fast | direct
+ *   # peak: refined | grid
  *   # points: P
  *   # shard: I/N (M points)
  *   point,...

@@ -70,7 +70,8 @@ END_TEST
 
 /* A resonance narrower than the grid step, between grid points, with a
  * damping ratio from 1e-2 down to 1e-6, on grids of 0.01 to 1 Hz: found
- * (seeded from the complex modes), its peak to 1e-8 of the closed form
+ * (seeded from the complex modes, and, as fits search, from the undamped
+ * modes), its peak to 1e-8 of the closed form
  * T^2 = (1 + 4 z^2 r^2) / ((1 - r^2)^2 + 4 z^2 r^2) at r^2 = 2 / (s + 1),
  * s = sqrt(1 + 8 z^2) (so 1 - r^2 = 8 z^2 / (s + 1)^2, without
  * cancellation). */
@@ -98,6 +99,15 @@ START_TEST(test_narrow_one_mass)
                 wc_peak_t pk;
                 ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, dfs[id]), WC_OK);
                 ck_assert_int_eq(wc_peaks_find(f, m, &g, &pk), WC_OK);
+                /* the fit's search: seeds from the undamped modes only */
+                wc_peaks_workspace_t *ws = NULL;
+                wc_peak_t pu;
+                ck_assert_int_eq(wc_peaks_workspace_alloc(m, g.n, &ws), WC_OK);
+                ck_assert_int_eq(wc_peaks_find_ws(f, m, &g, ws, 0, 1, &pu), WC_OK);
+                wc_peaks_workspace_free(ws);
+                ck_assert_msg(fabs(pu.peak - T) < 1e-8 * T,
+                              "zeta %g, df %g, undamped seeds: peak %.15g, closed form %.15g",
+                              z, dfs[id], pu.peak, T);
                 double e = fabs(pk.peak - T) / T;
                 worst = fmax(worst, e);
                 ck_assert_msg(e < 1e-8, "zeta %g, df %g, %s: peak %.15g, closed form %.15g",
@@ -178,6 +188,14 @@ START_TEST(test_narrow_two_mass)
             wc_peak_t pk[2];
             ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, dfs[id]), WC_OK);
             ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
+            wc_peaks_workspace_t *ws = NULL;
+            wc_peak_t pu;
+            ck_assert_int_eq(wc_peaks_workspace_alloc(m, g.n, &ws), WC_OK);
+            ck_assert_int_eq(wc_peaks_find_ws(f, m, &g, ws, 1, 1, &pu), WC_OK);
+            wc_peaks_workspace_free(ws);
+            ck_assert_msg(fabs(pu.peak - (double) T) < 1e-8 * (double) T,
+                          "zeta %g, df %g, undamped seeds: peak %.15g, exact %.15Lg",
+                          zetas[iz], dfs[id], pu.peak, T);
             double e = fabs(pk[1].peak - (double) T) / (double) T;
             worst = fmax(worst, e);
             ck_assert_msg(e < 1e-8, "zeta %g, df %g: peak %.15g at %.12g Hz, exact %.15Lg at %.12Lg Hz",
@@ -194,6 +212,60 @@ START_TEST(test_narrow_two_mass)
 }
 END_TEST
 
+/* A narrow resonance hidden from the grid: a 3 Hz resonance (zeta 0.02,
+ * |T| about 25) dominates the grid, and a light mass tuned to 12.2 Hz with
+ * zeta 1e-4 to 1e-6 rides on it: its peak (300 to 30000) lies between grid
+ * points whose values are far below 25, so no grid maximum leads to it;
+ * the seeds from the modes (complex: wc_peaks_find; undamped: the fit's
+ * wc_peaks_find_ws) find it, to 1e-8 of the exact peak. */
+START_TEST(test_masked_narrow)
+{
+    const double zetas[] = {1e-4, 1e-5, 1e-6}, dfs[] = {0.1, 0.5, 1.0};
+    double worst = 0;
+    for (size_t iz = 0; iz < 3; iz++) {
+        double w1 = 2 * M_PI * 3, w2 = 2 * M_PI * 12.2;
+        double p[6] = {w1 * w1, 0.01 * w2 * w2, 2 * 0.02 * w1, 0, 1, 0.01};
+        p[3] = 2 * zetas[iz] * sqrt(p[1] * p[5]);
+        char yaml[320];
+        snprintf(yaml, sizeof yaml,
+                 "masses: [{name: a, m: %.17g}, {name: b, m: %.17g}]\n"
+                 "links:\n  - {name: ga, between: [a, ground], k: %.17g, c: %.17g}\n"
+                 "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
+                 p[4], p[5], p[0], p[2], p[1], p[3]);
+        wc_model_t *m = tu_model(yaml);
+        wc_system_t *sy = tu_system(m);
+        long double at;
+        long double T = two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
+        ck_assert_msg(fabs((double) at / (2 * M_PI) - 12.2) < 0.2 && T > 100,
+                      "the narrow peak should win: %Lg at %Lg Hz", T, at / (2 * M_PI));
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sy, &f), WC_OK);
+        for (size_t id = 0; id < 3; id++) {
+            wc_grid_t g;
+            wc_peak_t pk[2], pu;
+            wc_peaks_workspace_t *ws = NULL;
+            ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, dfs[id]), WC_OK);
+            ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
+            ck_assert_int_eq(wc_peaks_workspace_alloc(m, g.n, &ws), WC_OK);
+            ck_assert_int_eq(wc_peaks_find_ws(f, m, &g, ws, 1, 1, &pu), WC_OK);
+            wc_peaks_workspace_free(ws);
+            double e = fabs(pk[1].peak - (double) T) / (double) T;
+            double eu = fabs(pu.peak - (double) T) / (double) T;
+            worst = fmax(worst, fmax(e, eu));
+            ck_assert_msg(e < 1e-8 && eu < 1e-8,
+                          "zeta %g, df %g: peak %.15g (undamped seeds %.15g), exact %.15Lg",
+                          zetas[iz], dfs[id], pk[1].peak, pu.peak, T);
+            wc_grid_free(&g);
+        }
+        wc_frf_free(f);
+        wc_system_free(sy);
+        wc_model_free(m);
+    }
+    fprintf(stderr, "peaks: masked narrow resonances, worst %.2g of the exact peak\n",
+            worst);
+}
+END_TEST
+
 Suite *peaks_suite(void)
 {
     Suite *s = suite_create("peaks");
@@ -201,6 +273,7 @@ Suite *peaks_suite(void)
     tcase_add_test(tc, test_one_mass_peak);
     tcase_add_test(tc, test_narrow_one_mass);
     tcase_add_test(tc, test_narrow_two_mass);
+    tcase_add_test(tc, test_masked_narrow);
     tcase_add_test(tc, test_edge);
     suite_add_tcase(s, tc);
     return s;

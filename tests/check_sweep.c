@@ -1,12 +1,14 @@
 /* check_sweep.c: sweeps: the low-rank fast path equals the direct path,
  * sampling, determinism across threads and shards. */
 #include <check.h>
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
+#include "frf.h"
 #include "grid.h"
 #include "modes.h"
 #include "peaks.h"
@@ -149,7 +151,7 @@ START_TEST(test_near_singular)
                              "  - {name: g, between: [a, ground], k: 4000, c: 0.01}\n"
                              "  - {name: ab, between: [a, b], k: 2000, c: 0.002}\n"
                              "observables: {ba: {num: b, den: a}}\n");
-    static const char *const vary[] = {"ab.k=100:20000:400:log", "ab.c=0:0.002:2"};
+    static const char *const vary[] = {"ab.k=100:20000:400:log", "ab.c=2e-5:0.002:2"};
     const size_t series[] = {0, 1, 2};
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.05);
     unsigned long fb = 0;
@@ -165,13 +167,14 @@ START_TEST(test_near_singular)
     free(f);
     free(d);
     wc_sweep_free(sw);
-    /* An undamped absorber tuned exactly to a grid frequency (10 Hz):
-     * k_ab = m_b w^2 makes Y_a vanish there, the update cancels, and those
-     * (point, frequency) pairs must go to the direct solve. */
+    /* A nearly undamped absorber (zeta 1.6e-10) tuned exactly to a grid
+     * frequency (10 Hz): k_ab = m_b w^2 makes Y_a nearly vanish there, the
+     * update cancels, and those (point, frequency) pairs must go to the
+     * direct solve. */
     char spec[128];
     double w10 = 2 * M_PI * 10;
     snprintf(spec, sizeof spec, "ab.k=%.17g:3000:2", 0.5 * w10 * w10);
-    const char *const tuned[] = {spec, "ab.c=0:0.002:2"};
+    const char *const tuned[] = {spec, "ab.c=1e-8:0.002:2"};
     sw = make(m, tuned, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.5);
     fb = 0;
     f = run(sw, WC_SWEEP_FAST, 1, &fb);
@@ -330,6 +333,137 @@ START_TEST(test_bad_axes)
 }
 END_TEST
 
+/* Sweep rows carry the peak wc_peaks_find gives for that point's model:
+ * |T| to 1e-10, its frequency to 1e-7 (a flat peak is located only to
+ * about sqrt(eps) of its width), for every series of the shipped model
+ * over a cushion k x c grid and a Latin hypercube of four kinds of
+ * parameter, fast and direct. */
+START_TEST(test_refined_equals_peaks)
+{
+    static const char *const kc[] = {"cushion.k=1e4:1e6:5:log", "cushion.c=1e2:1e4:4:log"};
+    static const char *const mix[] = {"cushion.k=2e4:8e5:log", "pelvis.m=15:45",
+                                      "rear_tire_ground.k=2e3:6e4:log",
+                                      "abdomen_pelvis.c=50:800"};
+    size_t all[12];
+    for (size_t s = 0; s < 12; s++)
+        all[s] = s;
+    double worst_p = 0, worst_f = 0;
+    for (int c = 0; c < 2; c++) {
+        wc_model_t *m = tu_model_file("params/foam.yaml");
+        wc_sweep_t *sw = c ? make(m, mix, 4, WC_SAMPLE_LHS, 6, all, 12, 0.5, 15, 0.05)
+                           : make(m, kc, 2, WC_SAMPLE_GRID, 0, all, 12, 0.5, 15, 0.05);
+        size_t np = wc_sweep_npoints(sw), nv = wc_sweep_nvalues(sw), na = c ? 4 : 2;
+        for (int method = 0; method < 2; method++) {
+            double *out = run(sw, method ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 2, NULL);
+            wc_grid_t g;
+            ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.05), WC_OK);
+            for (size_t p = 0; p < np; p++) {
+                wc_model_t *q = NULL;
+                ck_assert_int_eq(wc_model_copy(m, &q), WC_OK);
+                for (size_t a = 0; a < na; a++) {
+                    const char *spec = c ? mix[a] : kc[a];
+                    char path[64];
+                    snprintf(path, sizeof path, "%.*s", (int) (strchr(spec, '=') - spec), spec);
+                    ck_assert_int_eq(wc_model_set(q, path, wc_sweep_value(sw, p, a)), WC_OK);
+                }
+                wc_system_t *sy = tu_system(q);
+                wc_frf_t *f = NULL;
+                wc_peak_t pk[12];
+                ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sy, &f), WC_OK);
+                ck_assert_int_eq(wc_peaks_find(f, q, &g, pk), WC_OK);
+                for (size_t s = 0; s < 12; s++) {
+                    const double *v = out + p * nv + 3 * s;
+                    double ep = fabs(v[0] - pk[s].peak) / pk[s].peak;
+                    double ef = fabs(v[1] - pk[s].freq_hz) / pk[s].freq_hz;
+                    worst_p = fmax(worst_p, ep);
+                    worst_f = fmax(worst_f, ef);
+                    ck_assert_msg(ep < 1e-10 && ef < 1e-7,
+                                  "case %d method %d point %zu series %zu: sweep %.15g at "
+                                  "%.12g Hz, peaks %.15g at %.12g Hz", c, method, p, s,
+                                  v[0], v[1], pk[s].peak, pk[s].freq_hz);
+                }
+                wc_frf_free(f);
+                wc_system_free(sy);
+                wc_model_free(q);
+            }
+            wc_grid_free(&g);
+            free(out);
+        }
+        wc_sweep_free(sw);
+        wc_model_free(m);
+    }
+    fprintf(stderr, "sweep: refined = peaks: worst %.2g (peak), %.2g (frequency)\n",
+            worst_p, worst_f);
+}
+END_TEST
+
+/* A resonance far narrower than the grid step and hidden from it: a 3 Hz
+ * resonance (zeta 0.02, |T| about 25) dominates the grid, and a light
+ * mass (1/100) on it, damped to zeta about 1e-5, is tuned by a sweep of
+ * its stiffness across 10-13 Hz, where its peak (thousands) lies between
+ * the points of a 0.5 Hz grid.  Every row has the exact peak (to 1e-8;
+ * long double scan and golden sections of the closed form), where the grid
+ * maximum is far low. */
+static long double two_mass_abs(long double w, const double *p)
+{
+    long double complex s = I * w;
+    long double complex z1 = p[0] + p[2] * s, z2 = p[1] + p[3] * s;
+    long double complex d = (z1 + z2 + p[4] * s * s) * (z2 + p[5] * s * s) - z2 * z2;
+    return cabsl(z1 * z2 / d);
+}
+
+START_TEST(test_narrow_in_sweep)
+{
+    char yaml[320];
+    double k1 = 4 * M_PI * M_PI * 9, c1 = 2 * 0.02 * 2 * M_PI * 3, c2 = 1.5e-5;
+    snprintf(yaml, sizeof yaml,
+             "masses: [{name: a, m: 1}, {name: b, m: 0.01}]\n"
+             "links:\n"
+             "  - {name: g, between: [a, ground], k: %.17g, c: %.17g}\n"
+             "  - {name: ab, between: [a, b], k: 58, c: %.17g}\n", k1, c1, c2);
+    wc_model_t *m = tu_model(yaml);
+    static const char *const vary[] = {"ab.k=40:70:7"};
+    const size_t series[] = {1};
+    wc_sweep_t *sw = make(m, vary, 1, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.5);
+    double *fast = run(sw, WC_SWEEP_FAST, 1, NULL);
+    wc_sweep_set_peak_grid(sw, 1);
+    double *grid = run(sw, WC_SWEEP_FAST, 1, NULL);
+    size_t nv = wc_sweep_nvalues(sw);
+    double worst = 0, low = 1;
+    for (size_t p = 0; p < wc_sweep_npoints(sw); p++) {
+        double par[6] = {k1, wc_sweep_value(sw, p, 0), c1, c2, 1, 0.01};
+        /* the exact peak: a fine scan then golden sections, long double */
+        const int N = 200000;
+        long double a = 2 * M_PI * 0.5L, b = 2 * M_PI * 15.0L, h = (b - a) / N, best = 0, x0 = a;
+        for (int i = 0; i <= N; i++) {
+            long double v = two_mass_abs(a + i * h, par);
+            if (v > best)
+                best = v, x0 = a + i * h;
+        }
+        long double lo = x0 - h, hi = x0 + h, gr = (sqrtl(5.0L) - 1) / 2;
+        for (int it = 0; it < 200; it++) {
+            long double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+            if (two_mass_abs(x1, par) > two_mass_abs(x2, par))
+                hi = x2;
+            else
+                lo = x1;
+        }
+        double T = (double) two_mass_abs((lo + hi) / 2, par);
+        double e = fabs(fast[p * nv] - T) / T;
+        worst = fmax(worst, e);
+        low = fmin(low, grid[p * nv] / T);
+        ck_assert_msg(e < 1e-8, "point %zu: sweep %.15g, exact %.15g", p, fast[p * nv], T);
+    }
+    fprintf(stderr, "sweep: narrow resonance: worst %.2g of the exact peak; the grid "
+            "maximum was as low as %.2g of it\n", worst, low);
+    ck_assert_msg(low < 0.1, "the grid should miss these peaks (%g)", low);
+    free(fast);
+    free(grid);
+    wc_sweep_free(sw);
+    wc_model_free(m);
+}
+END_TEST
+
 Suite *sweep_suite(void)
 {
     Suite *s = suite_create("sweep");
@@ -342,6 +476,8 @@ Suite *sweep_suite(void)
     tcase_add_test(tc, test_lhs);
     tcase_add_test(tc, test_threads_and_shards);
     tcase_add_test(tc, test_bad_axes);
+    tcase_add_test(tc, test_refined_equals_peaks);
+    tcase_add_test(tc, test_narrow_in_sweep);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -131,7 +131,8 @@ expect "merge, a shard cut mid-row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/cut
 grep -q "cut1.csv: shard 1/4 is incomplete" "$tmp/err" && ok || bad "truncated message: $(cat "$tmp/err")"
 head -n 21 "$tmp/shard1.csv" >"$tmp/rows1.csv"
 expect "merge, a shard cut at a row" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/rows1.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
-grep -q "rows1.csv: shard 1/4 is incomplete (10 of its 47 rows)" "$tmp/err" && ok || bad "short message: $(cat "$tmp/err")"
+kept=$(grep -v '^#' "$tmp/rows1.csv" | awk 'NR > 1' | wc -l)
+grep -q "rows1.csv: shard 1/4 is incomplete ($kept of its 47 rows)" "$tmp/err" && ok || bad "short message: $(cat "$tmp/err")"
 sed '16s/,[^,]*$/,x/' "$tmp/shard1.csv" >"$tmp/badval.csv"
 expect "merge, a bad value" 2 "$WCFIT" merge "$tmp/shard0.csv" "$tmp/badval.csv" "$tmp/shard2.csv" "$tmp/shard3.csv"
 grep -q "badval.csv:16: field 7 'x' is not a finite number" "$tmp/err" && ok || bad "bad value message: $(cat "$tmp/err")"
@@ -190,14 +191,25 @@ if command -v gnuplot >/dev/null 2>&1; then
     done
 fi
 
-# a point that fails (an undamped resonance exactly on the grid) keeps the
-# points before it in FILE.partial and leaves FILE alone
-und="$top_srcdir/tests/models/undamped.yaml"
+# a point that fails keeps the points before it in FILE.partial and leaves
+# FILE alone: an undamped absorber (b on a, ab.c = 0) whose frequency
+# sqrt(k / m) reaches the grid at point 2 (1 Hz), where b over a is
+# unbounded, a clear error rather than a number
+printf 'masses: [{name: a, m: 1}, {name: b, m: 1}]\nlinks:\n  - {name: g, between: [a, ground], k: 100, c: 1}\n  - {name: ab, between: [a, b], k: 1, c: 0}\nobservables: {ba: {num: b, den: a}}\n' >"$tmp/absorber.yaml"
 echo "old" >"$tmp/u.csv"
-expect "failing point" 1 "$WCFIT" sweep "$und" --vary g.k=10:39.47841760435743:3 --fmin 0.5 --fmax 1.5 --df 0.25 -o "$tmp/u.csv"
-grep -q 'sweep point 2: impedance matrix singular at 1 Hz (condition estimate' "$tmp/err" && ok || bad "failing point message: $(cat "$tmp/err")"
+expect "failing point" 1 "$WCFIT" sweep "$tmp/absorber.yaml" --observable ba --vary ab.k=1:39.47841760435743:3:log --fmin 0.5 --fmax 1.5 --df 0.25 -o "$tmp/u.csv"
+grep -q 'sweep point 2: ba is unbounded at 1 Hz (an undamped resonance' "$tmp/err" && ok || bad "failing point message: $(cat "$tmp/err")"
 [ "$(cat "$tmp/u.csv")" = old ] && ok || bad "a failing sweep changed its output file"
 [ "$(nrows "$tmp/u.csv.partial")" -eq 2 ] && ok || bad "partial rows: $(cat "$tmp/u.csv.partial")"
+# an undamped mode between the grid points: unbounded, by refined and by
+# grid peaks alike (the grid maximum would be a finite wrong number)
+und="$top_srcdir/tests/models/undamped.yaml"
+for pk in refined grid; do
+    expect "undamped between grid points ($pk)" 1 "$WCFIT" sweep "$und" --vary g.k=100:1000:3 --peak $pk
+    grep -q 'sweep point 0: t is unbounded at 1.591549431 Hz (an undamped resonance' "$tmp/err" && ok || bad "undamped message ($pk): $(cat "$tmp/err")"
+done
+expect "bad --peak" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --peak top
+grep -q -- "--peak: unknown peak 'top' (expected refined or grid)" "$tmp/err" && ok || bad "--peak message: $(cat "$tmp/err")"
 expect "too many points" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5000 --vary cushion.c=1:2:5000
 grep -q 'over the limit of 10000000 (raise it with --max-points' "$tmp/err" && ok || bad "limit message: $(cat "$tmp/err")"
 expect "max-points lowered" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5 --max-points 4
