@@ -13,6 +13,7 @@
 #include "error.h"
 #include "fit.h"
 #include "frf.h"
+#include "genmodel.h"
 #include "grid.h"
 #include "model.h"
 #include "peaks.h"
@@ -252,6 +253,22 @@ static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
 
 int main(int argc, char **argv)
 {
+    if (argc > 2 && strcmp(argv[1], "--model") == 0) { /* scripts/bench --scale */
+        wc_gen_kind_t kind = strcmp(argv[2], "chain") == 0  ? WC_GEN_CHAIN
+                             : strcmp(argv[2], "loops") == 0 ? WC_GEN_LOOPS
+                                                             : WC_GEN_TREE;
+        char *yaml = NULL;
+        int st = wc_gen_model(kind, argc > 3 ? strtoul(argv[3], NULL, 10) : 100,
+                              argc > 4 ? strtoul(argv[4], NULL, 10) : 1,
+                              argc > 5 ? atof(argv[5]) : 0.02, &yaml);
+        if (st) {
+            fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+            return st;
+        }
+        fputs(yaml, stdout);
+        free(yaml);
+        return 0;
+    }
     int matrices = argc > 1 && strcmp(argv[1], "--matrices") == 0;
     const char *path = argc > 1 + matrices ? argv[1 + matrices] : "params/foam.yaml";
     double min_seconds = argc > 2 ? atof(argv[2]) : 1.0;

@@ -52,7 +52,8 @@ static const char usage_modes[] =
     "Undamped natural frequencies (Hz) and mass-normalised mode shapes\n"
     "(kg^-1/2) from K u = w^2 M u; damped complex modes from the 2n\n"
     "state-space eigenproblem (natural frequency, damping ratio, under- or\n"
-    "over-damped).  The table shows both; CSV shows the undamped modes, or\n"
+    "over-damped).  The table shows both (the damped modes only up to 200\n"
+    "masses unless --damped); CSV shows the undamped modes, or\n"
     "the damped ones with --damped.\n";
 
 static const char usage_frf[] =
@@ -269,7 +270,12 @@ int wc_cmd_modes(int argc, char **argv)
         if ((status = wc_csv_status(&w)))
             goto cleanup;
     }
-    if (s.cli.damped || table) {
+    if (table && !s.cli.damped && n > WC_MODES_TABLE_DAMPED_MAX) {
+        /* the 2n state matrix's eigenproblem costs about 170 s at n = 1000:
+           asked for, not implied */
+        fprintf(fp, "\n# damped modes: not computed for %zu masses (more than %d); "
+                "--damped computes them\n", n, WC_MODES_TABLE_DAMPED_MAX);
+    } else if (s.cli.damped || table) {
         static const char *const dh[] = {"mode",      "kind",
                                          "natural_hz", "damping_ratio",
                                          "damped_hz", "real_per_s",

@@ -73,46 +73,48 @@ static __attribute__((noinline, cold)) int singular(double hz, double pmin)
                     hz, cond);
 }
 
-/* The sparse L D L^T of Z(omega) along sys->elim, in w->LU (position
- * (r, k) of the elimination order at LU[r][k]), with F and the row scales.
- * Returns 0, or 1 when a pivot or the growth says to factorise densely. */
-static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double omega)
+/* The sparse L D L^T of Q = K + a M + b C (a, b complex: Z(omega) is a =
+ * -omega^2, b = i omega) along sys->elim, in w->LU (position (r, k) of
+ * the elimination order at LU[r][k]), with the row scales |K| + |a| |M| +
+ * |b| |C|.  Returns 0, or 1 when a pivot or the growth says to factorise
+ * densely. */
+static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double ar,
+                         double ai, double br, double bi, int strict)
 {
     const wc_elim_t *e = sys->elim;
     const size_t n = sys->n, *perm = e->perm, *cp = e->colptr, *ri = e->rowind;
-    const double w2 = omega * omega;
+    const double aa = hypot(ar, ai), ba = hypot(br, bi);
     double *W = (double *) w->LU->data, *rs = w->rowscale, *g = w->growth;
-    const size_t td = w->LU->tda, kt = sys->K->tda, ct = sys->C->tda;
+    const size_t td = w->LU->tda, kt = sys->K->tda, ct = sys->C->tda, mt = sys->M->tda;
     const double *K = sys->K->data, *C = sys->C->data, *M = sys->M->data;
     for (size_t i = 0; i < n; i++) {
         const double *ra = sys->rowabs + 3 * i;
-        rs[i] = ra[0] + w2 * ra[1] + omega * ra[2];
-        gsl_vector_complex_set(
-            w->F, i,
-            gsl_complex_rect(gsl_vector_get(sys->kg, i),
-                             omega * gsl_vector_get(sys->cg, i)));
+        rs[i] = ra[0] + aa * ra[1] + ba * ra[2];
     }
-    for (size_t k = 0; k < n; k++) { /* Z at the pattern (fill reads 0) */
+    for (size_t k = 0; k < n; k++) { /* Q at the pattern (fill reads 0) */
         size_t pk = perm[k];
         double *z = W + 2 * (k * td + k);
-        z[0] = K[pk * kt + pk] - w2 * M[pk * sys->M->tda + pk];
-        z[1] = omega * C[pk * ct + pk];
+        double m = M[pk * mt + pk], c = C[pk * ct + pk];
+        z[0] = K[pk * kt + pk] + ar * m + br * c;
+        z[1] = ai * m + bi * c;
         g[k] = 0;
         for (size_t t = cp[k]; t < cp[k + 1]; t++) {
             size_t pr = perm[ri[t]];
             z = W + 2 * (ri[t] * td + k);
-            z[0] = K[pr * kt + pk] - w2 * M[pr * sys->M->tda + pk];
-            z[1] = omega * C[pr * ct + pk];
+            m = M[pr * mt + pk];
+            c = C[pr * ct + pk];
+            z[0] = K[pr * kt + pk] + ar * m + br * c;
+            z[1] = ai * m + bi * c;
         }
     }
     for (size_t k = 0; k < n; k++) {
         const double *z = W + 2 * (k * td + k);
         double dr = z[0], di = z[1], d2 = dr * dr + di * di, dabs = sqrt(d2);
         double s = rs[perm[k]];
-        if (!(dabs > WC_IMPEDANCE_SPARSE_PIVOT * s))
+        if (!(dabs > (strict ? WC_IMPEDANCE_SPARSE_PIVOT * s : 0)) || !isfinite(dabs))
             return 1;
         g[k] += dabs;
-        if (!(g[k] <= WC_IMPEDANCE_SPARSE_GROWTH * s))
+        if (strict && !(g[k] <= WC_IMPEDANCE_SPARSE_GROWTH * s))
             return 1;
         double ir = dr / d2, ii = -di / d2; /* 1 / d */
         for (size_t t = cp[k]; t < cp[k + 1]; t++) {
@@ -124,14 +126,14 @@ static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double omega
             size_t r = ri[t];
             const double *l = W + 2 * (r * td + k);
             /* l_r d */
-            double ar = l[0] * dr - l[1] * di, ai = l[0] * di + l[1] * dr;
+            double xr = l[0] * dr - l[1] * di, xi = l[0] * di + l[1] * dr;
             g[r] += (l[0] * l[0] + l[1] * l[1]) * dabs;
-            for (size_t u = cp[k]; u <= t; u++) { /* Z[r][q] -= l_r d l_q */
+            for (size_t u = cp[k]; u <= t; u++) { /* Q[r][q] -= l_r d l_q */
                 size_t q = ri[u];
                 const double *lq = W + 2 * (q * td + k);
                 double *zq = W + 2 * (r * td + q);
-                zq[0] -= ar * lq[0] - ai * lq[1];
-                zq[1] -= ar * lq[1] + ai * lq[0];
+                zq[0] -= xr * lq[0] - xi * lq[1];
+                zq[1] -= xr * lq[1] + xi * lq[0];
             }
         }
     }
@@ -180,57 +182,83 @@ static void sparse_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
     }
 }
 
-int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
-                        double omega)
+enum { FACTOR_STRICT, FACTOR_LOOSE, FACTOR_DENSE };
+
+/* Factorises Q = K + a M + b C, sparse where it can (FACTOR_STRICT: with
+ * the pivot and growth tests; FACTOR_LOOSE: any nonzero pivot, for inverse
+ * iteration, whose result the caller checks), else by pivoted LU;
+ * returns WC_OK, or WC_EFAIL with *pmin (the smallest equilibrated pivot)
+ * when Q is singular to working precision (the caller says so). */
+static int factor_q(wc_impedance_t *w, const wc_system_t *sys, double ar,
+                    double ai, double br, double bi, int mode, double *pmin)
 {
     size_t n = sys->n;
+    *pmin = GSL_POSINF;
     w->sparse = NULL;
-    if (sys->elim && sys->rowabs && !w->dense_only && n == w->n &&
-        sparse_factor(w, sys, omega) == 0) {
-        w->omega = omega;
+    if (mode != FACTOR_DENSE && sys->elim && sys->rowabs && !w->dense_only &&
+        n == w->n && sparse_factor(w, sys, ar, ai, br, bi, mode == FACTOR_STRICT) == 0)
         return WC_OK;
-    }
     w->sparse = NULL;
     int signum, status;
-    double w2 = omega * omega, scale = 0, *restrict rs = w->rowscale;
+    double aa = hypot(ar, ai), ba = hypot(br, bi), *restrict rs = w->rowscale;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
         const double *M = gsl_matrix_const_ptr(sys->M, i, 0);
         const double *C = gsl_matrix_const_ptr(sys->C, i, 0);
         double *z = (double *) gsl_matrix_complex_ptr(w->LU, i, 0), row = 0;
         for (size_t j = 0; j < n; j++) {
-            z[2 * j] = K[j] - w2 * M[j];
-            z[2 * j + 1] = omega * C[j];
-            row += fabs(K[j]) + w2 * fabs(M[j]) + omega * fabs(C[j]);
+            z[2 * j] = K[j] + ar * M[j] + br * C[j];
+            z[2 * j + 1] = ai * M[j] + bi * C[j];
+            row += fabs(K[j]) + aa * fabs(M[j]) + ba * fabs(C[j]);
         }
-        scale = GSL_MAX(scale, row);
         rs[i] = row;
-        gsl_vector_complex_set(
-            w->F, i,
-            gsl_complex_rect(gsl_vector_get(sys->kg, i),
-                             omega * gsl_vector_get(sys->cg, i)));
     }
-    w->omega = omega;
     status = gsl_linalg_complex_LU_decomp(w->LU, w->perm, &signum);
     if (status)
-        return wc_error(WC_EFAIL, "LU factorisation failed at %g Hz: %s",
-                        omega / (2 * M_PI), gsl_strerror(status));
-    /* The smallest pivot of the equilibrated D Z D, D = diag(1/sqrt(s_i))
-     * with s_i the scale of the terms that make row i (|K| + w^2 |M| +
-     * w |C|): from P Z = L U, P (D Z D) = (D_p L D_p^-1)(D_p U D) with
+        return wc_error(WC_EFAIL, "LU factorisation failed: %s", gsl_strerror(status));
+    /* The smallest pivot of the equilibrated D Q D, D = diag(1/sqrt(s_i))
+     * with s_i the scale of the terms that make row i (|K| + |a| |M| +
+     * |b| |C|): from P Q = L U, P (D Q D) = (D_p L D_p^-1)(D_p U D) with
      * D_p = P D P^T, so its pivots are U_ii d_p(i) d_i.  At an undamped
      * resonance K - w^2 M cancels and a pivot vanishes; a model whose
      * stiffnesses span many decades (1e15 and 1e-3 N/m) is not singular. */
-    (void) scale;
-    double pmin = GSL_POSINF;
     for (size_t i = 0; i < n; i++) {
         size_t pi = gsl_permutation_get(w->perm, i);
         double p = gsl_complex_abs(gsl_matrix_complex_get(w->LU, i, i)) /
                    sqrt(w->rowscale[i] * w->rowscale[pi]);
-        pmin = GSL_MIN(pmin, p);
+        *pmin = GSL_MIN(*pmin, p);
     }
-    if (!(pmin > WC_IMPEDANCE_RCOND))
+    return *pmin > WC_IMPEDANCE_RCOND ? WC_OK : WC_EFAIL;
+}
+
+int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
+                        double omega)
+{
+    size_t n = sys->n;
+    double pmin;
+    for (size_t i = 0; i < n; i++)
+        gsl_vector_complex_set(
+            w->F, i,
+            gsl_complex_rect(gsl_vector_get(sys->kg, i),
+                             omega * gsl_vector_get(sys->cg, i)));
+    w->omega = omega;
+    int status = factor_q(w, sys, -omega * omega, 0, 0, omega, FACTOR_STRICT, &pmin);
+    if (status && pmin <= WC_IMPEDANCE_RCOND)
         return singular(omega / (2 * M_PI), pmin);
+    return status;
+}
+
+int wc_impedance_factor_qep(wc_impedance_t *w, const wc_system_t *sys,
+                            gsl_complex lambda, int dense)
+{
+    double lr = GSL_REAL(lambda), li = GSL_IMAG(lambda), pmin;
+    w->omega = GSL_NAN;
+    int status = factor_q(w, sys, lr * lr - li * li, 2 * lr * li, lr, li,
+                          dense ? FACTOR_DENSE : FACTOR_LOOSE, &pmin);
+    if (status && pmin > 0 && isfinite(pmin))
+        return WC_OK; /* nearly singular: what inverse iteration wants */
+    if (status)
+        return wc_error(WC_EFAIL, "Q(lambda) singular at lambda = %g%+gi", lr, li);
     return WC_OK;
 }
 

@@ -59,6 +59,15 @@ void wc_impedance_free(wc_impedance_t *w);
 int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
                         double omega);
 
+/* Factorises Q(lambda) = lambda^2 M + lambda C + K (the quadratic
+ * eigenproblem's matrix; Z(w) = Q(i w)) for inverse iteration near an
+ * eigenvalue: sparse (no pivoting) accepting any nonzero pivot, or with
+ * dense = 1 by pivoted LU accepting any nonzero pivot; the caller judges
+ * the result by its residual.  F is not touched.  Returns WC_OK or
+ * WC_EFAIL (a zero pivot). */
+int wc_impedance_factor_qep(wc_impedance_t *w, const wc_system_t *sys,
+                            gsl_complex lambda, int dense);
+
 /* x = Z^-1 b with the current factors (b and x may not alias). Returns
  * WC_OK or WC_EFAIL (singular Z). */
 int wc_impedance_solve(const wc_impedance_t *w, const gsl_vector_complex *b,

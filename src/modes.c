@@ -1,8 +1,8 @@
 /* modes.c: undamped and damped (complex) modes.
  *
- * Undamped modes solve the symmetric-definite pencil (K, M) with GSL's
- * gensymmv (Cholesky reduction to a standard symmetric problem, Golub & Van
- * Loan, Matrix Computations, 4th ed., sec. 8.7).  Damped modes are the
+ * Undamped modes solve the symmetric-definite pencil (K, M), M diagonal,
+ * as the standard symmetric problem M^-1/2 K M^-1/2 (Golub & Van Loan,
+ * Matrix Computations, 4th ed., sec. 8.7) with GSL's symmv.  Damped modes are the
  * eigenpairs of the first-order state matrix (Meirovitch, Principles and
  * Techniques of Vibrations, 1997, sec. 4.11), from GSL's nonsymmv (Francis
  * QR on the Hessenberg form), each refined by Newton's method on the
@@ -30,16 +30,16 @@ int wc_modes_alloc(size_t n, wc_modes_t **out)
     w->lambda = gsl_vector_complex_alloc(2 * n);
     w->V = gsl_matrix_complex_alloc(2 * n, 2 * n);
     w->A = gsl_matrix_alloc(n, n);
-    w->B = gsl_matrix_alloc(n, n);
     w->S = gsl_matrix_alloc(2 * n, 2 * n);
-    w->gw = gsl_eigen_gensymmv_alloc(n);
+    w->sw = gsl_eigen_symmv_alloc(n);
     w->nw = gsl_eigen_nonsymmv_alloc(2 * n);
-    w->J = gsl_matrix_complex_alloc(n + 1, n + 1);
-    w->r = gsl_vector_complex_alloc(n + 1);
-    w->d = gsl_vector_complex_alloc(n + 1);
-    w->perm = gsl_permutation_alloc(n + 1);
-    if (!w->freq_hz || !w->U || !w->lambda || !w->V || !w->A || !w->B ||
-        !w->S || !w->gw || !w->nw || !w->J || !w->r || !w->d || !w->perm)
+    w->q = gsl_vector_complex_alloc(n);
+    w->y = gsl_vector_complex_alloc(n);
+    w->d = gsl_vector_complex_alloc(n);
+    w->xabs = malloc(n * sizeof *w->xabs);
+    if (!w->xabs || !w->freq_hz || !w->U || !w->lambda || !w->V || !w->A ||
+        !w->S || !w->sw || !w->nw || !w->q || !w->y || !w->d ||
+        wc_impedance_alloc(n, &w->imp))
         goto fail;
     *out = w;
     return WC_OK;
@@ -57,16 +57,16 @@ void wc_modes_free(wc_modes_t *w)
     gsl_vector_complex_free(w->lambda);
     gsl_matrix_complex_free(w->V);
     gsl_matrix_free(w->A);
-    gsl_matrix_free(w->B);
     gsl_matrix_free(w->S);
-    if (w->gw)
-        gsl_eigen_gensymmv_free(w->gw);
+    if (w->sw)
+        gsl_eigen_symmv_free(w->sw);
     if (w->nw)
         gsl_eigen_nonsymmv_free(w->nw);
-    gsl_matrix_complex_free(w->J);
-    gsl_vector_complex_free(w->r);
+    gsl_vector_complex_free(w->q);
+    gsl_vector_complex_free(w->y);
     gsl_vector_complex_free(w->d);
-    gsl_permutation_free(w->perm);
+    wc_impedance_free(w->imp);
+    free(w->xabs);
     free(w);
 }
 
@@ -74,15 +74,29 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
 {
     size_t n = w->n;
     int status;
-    if ((status = gsl_matrix_memcpy(w->A, sys->K)) ||
-        (status = gsl_matrix_memcpy(w->B, sys->M)))
-        return wc_error(WC_EFAIL, "mode workspace does not fit the system: %s",
-                        gsl_strerror(status));
-    status = gsl_eigen_gensymmv(w->A, w->B, w->freq_hz, w->U, w->gw);
+    if (sys->M->size1 != n || sys->K->size1 != n)
+        return wc_error(WC_EFAIL, "mode workspace does not fit the system");
+    /* M is diagonal: the standard form M^-1/2 K M^-1/2 v = w^2 v takes
+       O(n^2) (gensymmv's Cholesky reduction would take O(n^3)), u =
+       M^-1/2 v */
+    double *s = w->xabs;
+    for (size_t i = 0; i < n; i++) {
+        double m = gsl_matrix_get(sys->M, i, i);
+        if (!(m > 0))
+            return wc_error(WC_EFAIL, "mass %zu is not positive", i + 1);
+        s[i] = 1 / sqrt(m);
+    }
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++)
+            gsl_matrix_set(w->A, i, j, s[i] * gsl_matrix_get(sys->K, i, j) * s[j]);
+    status = gsl_eigen_symmv(w->A, w->freq_hz, w->U, w->sw);
     if (status)
         return wc_error(WC_EFAIL, "undamped eigenproblem failed: %s",
                         gsl_strerror(status));
-    status = gsl_eigen_gensymmv_sort(w->freq_hz, w->U, GSL_EIGEN_SORT_VAL_ASC);
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++)
+            gsl_matrix_set(w->U, i, j, s[i] * gsl_matrix_get(w->U, i, j));
+    status = gsl_eigen_symmv_sort(w->freq_hz, w->U, GSL_EIGEN_SORT_VAL_ASC);
     if (status)
         return wc_error(WC_EFAIL, "sorting modes failed: %s",
                         gsl_strerror(status));
@@ -108,10 +122,10 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
                             j + 1, w2);
         }
         gsl_vector_set(w->freq_hz, j, sqrt(w2) / (2 * M_PI));
-        for (size_t r = 0; r < n; r++)
-            for (size_t c = 0; c < n; c++)
-                mu += gsl_matrix_get(w->U, r, j) * gsl_matrix_get(sys->M, r, c) *
-                      gsl_matrix_get(w->U, c, j);
+        for (size_t r = 0; r < n; r++) { /* M is diagonal */
+            double u = gsl_matrix_get(w->U, r, j);
+            mu += u * gsl_matrix_get(sys->M, r, r) * u;
+        }
         for (size_t r = 0; r < n; r++) {
             double u = gsl_matrix_get(w->U, r, j);
             if (fabs(u) > fabs(big))
@@ -124,62 +138,63 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
     return WC_OK;
 }
 
-/* |Q(l) x| for Q(l) = l^2 M + l C + K, with x in w->d[0..n-1]; also fills
- * w->J's top-left block with Q(l) and w->r with -Q(l) x when fill is set.
- * With be not NULL, *be gets the componentwise backward error of (l, x):
- * the largest over rows r of |(Q(l) x)_r| / sum_c (|l|^2 |M_rc| + |l|
- * |C_rc| + |K_rc|) |x_c| (after Tisseur, Linear Algebra Appl. 309, 2000;
- * row by row, so that a badly scaled model's soft modes are judged on
- * their own rows).  Plain arithmetic on real and imaginary parts: this is
- * the O(n^2) inner loop of every mode. */
+/* |Q(l) x| for Q(l) = l^2 M + l C + K, with x in w->d[0..n-1].  With be
+ * not NULL, *be gets the componentwise backward error of (l, x): the
+ * largest over rows r of |(Q(l) x)_r| / sum_c (|l|^2 |M_rc| + |l| |C_rc| +
+ * |K_rc|) |x_c| (after Tisseur, Linear Algebra Appl. 309, 2000; row by
+ * row, so that a badly scaled model's soft modes are judged on their own
+ * rows); with eta not NULL, *eta gets the normwise one, max_r |(Q(l)
+ * x)_r| over the largest row sum.  Plain arithmetic: O(n^2). */
 static double qep_residual(wc_modes_t *w, const wc_system_t *sys,
-                           gsl_complex l, int fill, double *be)
+                           gsl_complex l, double *be, double *eta)
 {
     size_t n = w->n;
     double lr = GSL_REAL(l), li = GSL_IMAG(l);
     double l2r = lr * lr - li * li, l2i = 2 * lr * li, al = hypot(lr, li);
     const double *x = w->d->data; /* stride 1: allocated as a vector */
-    double res = 0, worst = 0;
+    double res = 0, worst = 0, *xa = w->xabs, rmax = 0, smax = 0;
+    if (be)
+        for (size_t c = 0; c < n; c++)
+            xa[c] = hypot(x[2 * c], x[2 * c + 1]);
     for (size_t r = 0; r < n; r++) {
         const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
         const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
         const double *K = gsl_matrix_const_ptr(sys->K, r, 0);
-        double *J = fill ? (double *) gsl_matrix_complex_ptr(w->J, r, 0) : NULL;
         double sr = 0, si = 0, scale = 0;
         for (size_t c = 0; c < n; c++) {
             double qr = l2r * M[c] + lr * C[c] + K[c], qi = l2i * M[c] + li * C[c];
             double xr = x[2 * c], xi = x[2 * c + 1];
             sr += qr * xr - qi * xi;
             si += qr * xi + qi * xr;
-            if (J) {
-                J[2 * c] = qr;
-                J[2 * c + 1] = qi;
-            }
             if (be)
-                scale += (al * al * fabs(M[c]) + al * fabs(C[c]) + fabs(K[c])) *
-                         hypot(xr, xi);
+                scale += (al * al * fabs(M[c]) + al * fabs(C[c]) + fabs(K[c])) * xa[c];
         }
-        if (fill)
-            gsl_vector_complex_set(w->r, r, gsl_complex_rect(-sr, -si));
         res += sr * sr + si * si;
         if (be && scale > 0)
             worst = GSL_MAX(worst, hypot(sr, si) / scale);
+        rmax = GSL_MAX(rmax, hypot(sr, si));
+        smax = GSL_MAX(smax, scale);
     }
     if (be)
         *be = worst;
+    if (eta)
+        *eta = smax > 0 ? rmax / smax : rmax;
     return sqrt(res);
 }
 
-/* Newton's method on (Q(l) x = 0, x_k = 1) for eigenpair j of w; keeps the
- * better of the GSL pair and the refined one.  A pair whose componentwise
- * backward error is already below 16 eps is kept as it is: the O(n^3)
- * Newton step is spent only where the eigensolver's pair asks for it. */
+/* Newton's method on (Q(l) x = 0, x_k = 1) for eigenpair j of w, by block
+ * elimination of its bordered system: with y = Q(l)^-1 Q'(l) x (one
+ * factorisation of Q(l), sparse along the system's elimination order where
+ * it can be: O(n) for a chain or tree), the step is l <- l - 1 / y_k,
+ * x <- y / y_k (Rayleigh-shifted inverse iteration; Tisseur & Meerbergen,
+ * sec. 6).  Keeps the better of the GSL pair and the refined one.  A pair
+ * whose componentwise backward error is already below 16 eps is kept as it
+ * is. */
 static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
 {
     size_t n = w->n, k = 0;
     gsl_complex l = gsl_vector_complex_get(w->lambda, j), best_l;
-    int real = GSL_IMAG(l) == 0.0, signum, status;
-    gsl_vector_complex_view x = gsl_vector_complex_subvector(w->d, 0, n);
+    int real = GSL_IMAG(l) == 0.0, status;
     gsl_vector_complex_view col = gsl_matrix_complex_column(w->V, j);
     gsl_vector_complex_view top = gsl_vector_complex_subvector(&col.vector, 0, n);
     for (size_t i = 1; i < n; i++)
@@ -189,56 +204,72 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
     gsl_complex xk = gsl_vector_complex_get(&top.vector, k);
     if (gsl_complex_abs(xk) == 0)
         return wc_error(WC_EFAIL, "complex mode %zu has a zero shape", j + 1);
-    if ((status = gsl_vector_complex_memcpy(&x.vector, &top.vector)) ||
-        (status = gsl_vector_complex_scale(&x.vector, gsl_complex_inverse(xk))) ||
-        (status = gsl_vector_complex_memcpy(&top.vector, &x.vector))) /* best so far */
+    if ((status = gsl_vector_complex_memcpy(w->d, &top.vector)) ||
+        (status = gsl_vector_complex_scale(w->d, gsl_complex_inverse(xk))) ||
+        (status = gsl_vector_complex_memcpy(&top.vector, w->d))) /* best so far */
         return wc_error(WC_EFAIL, "complex mode refinement: %s", gsl_strerror(status));
-    double be;
-    double best = qep_residual(w, sys, l, 0, &be);
+    double be, eta;
+    double best = qep_residual(w, sys, l, &be, &eta);
     best_l = l;
-    if (be <= 16 * GSL_DBL_EPSILON) {
-        for (size_t i = 0; i < n; i++) /* the lower half: l x */
-            gsl_matrix_complex_set(w->V, n + i, j,
-                                   gsl_complex_mul(l, gsl_matrix_complex_get(w->V, i, j)));
-        return WC_OK;
-    }
-    for (int it = 0; it < 4 && best > 0; it++) {
-        qep_residual(w, sys, l, 1, NULL);
-        const double *xd = w->d->data;
-        for (size_t r = 0; r < n; r++) { /* column n: Q'(l) x = (2 l M + C) x */
+    /* sparse inverse iteration first; a step that does not lower the
+       residual is tried again with pivoted LU, and then stops */
+    for (int it = 0, dense = 0;
+         it < 6 && best > 0 && !(be <= 16 * GSL_DBL_EPSILON) && !(eta <= GSL_DBL_EPSILON);
+         it++) {
+        if (wc_impedance_factor_qep(w->imp, sys, l, dense)) {
+            wc_error_clear(); /* Q(l) exactly singular: converged */
+            break;
+        }
+        /* q = Q'(l) x = (2 l M + C) x, x the best pair */
+        const double *xd = top.vector.data;
+        size_t xs = 2 * top.vector.stride;
+        for (size_t r = 0; r < n; r++) {
             const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
             const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
             double sr = 0, si = 0;
             for (size_t c = 0; c < n; c++) {
                 double qr = 2 * GSL_REAL(l) * M[c] + C[c], qi = 2 * GSL_IMAG(l) * M[c];
-                sr += qr * xd[2 * c] - qi * xd[2 * c + 1];
-                si += qr * xd[2 * c + 1] + qi * xd[2 * c];
+                sr += qr * xd[c * xs] - qi * xd[c * xs + 1];
+                si += qr * xd[c * xs + 1] + qi * xd[c * xs];
             }
-            gsl_matrix_complex_set(w->J, r, n, gsl_complex_rect(sr, si));
+            gsl_vector_complex_set(w->q, r, gsl_complex_rect(sr, si));
         }
-        for (size_t c = 0; c <= n; c++)
-            gsl_matrix_complex_set(w->J, n, c,
-                                   c == k ? GSL_COMPLEX_ONE : GSL_COMPLEX_ZERO);
-        gsl_vector_complex_set(w->r, n, GSL_COMPLEX_ZERO);
-        status = gsl_linalg_complex_LU_decomp(w->J, w->perm, &signum);
-        if (!status)
-            status = gsl_linalg_complex_LU_svx(w->J, w->perm, w->r);
-        if (status)
-            break; /* singular Newton matrix: keep the best pair */
-        for (size_t i = 0; i < n; i++)
-            gsl_vector_complex_set(
-                w->d, i,
-                gsl_complex_add(gsl_vector_complex_get(w->d, i),
-                                gsl_vector_complex_get(w->r, i)));
-        l = gsl_complex_add(l, gsl_vector_complex_get(w->r, n));
-        if (real) /* a real pole stays real */
-            l = gsl_complex_rect(GSL_REAL(l), 0.0);
-        double res = qep_residual(w, sys, l, 0, NULL);
-        if (!(res < best))
+        gsl_complex yk;
+        if (wc_impedance_solve(w->imp, w->q, w->y) ||
+            !((yk = gsl_vector_complex_get(w->y, k)), gsl_complex_abs(yk) > 0)) {
+            wc_error_clear();
             break;
+        }
+        gsl_complex step = gsl_complex_inverse(yk);
+        gsl_complex lt = gsl_complex_sub(l, step);
+        if (real) /* a real pole stays real */
+            lt = gsl_complex_rect(GSL_REAL(lt), 0.0);
+        if ((status = gsl_vector_complex_memcpy(w->d, w->y)) ||
+            (status = gsl_vector_complex_scale(w->d, step)))
+            return wc_error(WC_EFAIL, "complex mode refinement: %s", gsl_strerror(status));
+        if (real)
+            for (size_t i = 0; i < n; i++)
+                gsl_vector_complex_set(
+                    w->d, i, gsl_complex_rect(GSL_REAL(gsl_vector_complex_get(w->d, i)), 0));
+        double bt, et, res = qep_residual(w, sys, lt, &bt, &et);
+        /* judged by the componentwise backward error (the 2-norm of the
+           residual is the stiff rows' alone in a badly scaled model), or,
+           where that stays large because the mode is localised (its tiny
+           components carry absolute rounding), by the normwise one */
+        if (!(bt < be || (bt <= 2 * be && et < eta))) {
+            /* at rounding already (about as good), or a pivoted step was
+               tried: stop; far worse: the sparse factors lost it */
+            if (dense || ((bt < 8 * be || et < 8 * eta) &&
+                          GSL_MIN(be, eta) <= 1e3 * GSL_DBL_EPSILON))
+                break;
+            dense = 1; /* the same step by pivoted LU */
+            continue;
+        }
+        l = best_l = lt;
         best = res;
-        best_l = l;
-        if ((status = gsl_vector_complex_memcpy(&top.vector, &x.vector)))
+        be = bt;
+        eta = et;
+        if ((status = gsl_vector_complex_memcpy(&top.vector, w->d)))
             return wc_error(WC_EFAIL, "complex mode refinement: %s",
                             gsl_strerror(status));
     }

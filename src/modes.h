@@ -1,6 +1,7 @@
 /* modes.h: undamped normal modes and damped complex modes of a system.
  *
- * Undamped: K u = w^2 M u (gsl_eigen_gensymmv), frequencies ascending, shapes
+ * Undamped: K u = w^2 M u (M diagonal: gsl_eigen_symmv of M^-1/2 K M^-1/2),
+ * frequencies ascending, shapes
  * mass-normalised (u^T M u = 1) with their largest component positive.
  * Damped: eigenvalues lambda of the 2n state matrix
  *   A = [0 I; -M^-1 K  -M^-1 C]   (gsl_eigen_nonsymmv)
@@ -17,6 +18,7 @@
 #include <gsl/gsl_vector.h>
 
 #include "assemble.h"
+#include "frf.h"
 
 typedef struct {
     size_t n;                   /* degrees of freedom */
@@ -25,13 +27,17 @@ typedef struct {
     gsl_vector_complex *lambda; /* 2n state-space eigenvalues, 1/s */
     gsl_matrix_complex *V;      /* 2n x 2n eigenvectors (columns): [x; l x] */
     /* workspace */
-    gsl_matrix *A, *B, *S;
-    gsl_matrix_complex *J;      /* (n+1)^2 Newton matrix */
-    gsl_vector_complex *r, *d;  /* n+1 */
-    gsl_permutation *perm;      /* n+1 */
-    gsl_eigen_gensymmv_workspace *gw;
+    gsl_matrix *A, *S;
+    gsl_vector_complex *q, *y, *d; /* n: Newton vectors */
+    wc_impedance_t *imp;        /* Q(lambda) factorised */
+    double *xabs;               /* n: |x|, backward errors */
+    gsl_eigen_symmv_workspace *sw;
     gsl_eigen_nonsymmv_workspace *nw;
 } wc_modes_t;
+
+/* Above this many masses `wcfit modes` shows damped modes only when asked
+ * (--damped): their eigenproblem is O((2n)^3), minutes at n = 1000. */
+#define WC_MODES_TABLE_DAMPED_MAX 200
 
 /* One damped mode as reported: a conjugate pair counts once. */
 typedef struct {

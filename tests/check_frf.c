@@ -235,8 +235,53 @@ START_TEST(test_badly_scaled_not_singular)
 }
 END_TEST
 
+/* Z(w) Y = F by Gaussian elimination with partial pivoting in long double:
+ * the reference where the two double solvers differ. */
+static void ld_solve(const wc_system_t *s, double w, long double complex *y)
+{
+    size_t n = s->n;
+    long double complex *Z = malloc(n * n * sizeof *Z);
+    ck_assert_ptr_nonnull(Z);
+    for (size_t i = 0; i < n; i++) {
+        for (size_t j = 0; j < n; j++)
+            Z[i * n + j] = gsl_matrix_get(s->K, i, j) -
+                           (long double) w * w * gsl_matrix_get(s->M, i, j) +
+                           I * (long double) w * gsl_matrix_get(s->C, i, j);
+        y[i] = gsl_vector_get(s->kg, i) + I * (long double) w * gsl_vector_get(s->cg, i);
+    }
+    for (size_t c = 0; c < n; c++) {
+        size_t p = c;
+        for (size_t i = c + 1; i < n; i++)
+            if (cabsl(Z[i * n + c]) > cabsl(Z[p * n + c]))
+                p = i;
+        for (size_t j = 0; j < n; j++) {
+            long double complex t = Z[c * n + j];
+            Z[c * n + j] = Z[p * n + j];
+            Z[p * n + j] = t;
+        }
+        long double complex t = y[c];
+        y[c] = y[p];
+        y[p] = t;
+        for (size_t i = c + 1; i < n; i++) {
+            long double complex f = Z[i * n + c] / Z[c * n + c];
+            for (size_t j = c; j < n; j++)
+                Z[i * n + j] -= f * Z[c * n + j];
+            y[i] -= f * y[c];
+        }
+    }
+    for (size_t c = n; c-- > 0;) {
+        long double complex t = y[c];
+        for (size_t j = c + 1; j < n; j++)
+            t -= Z[c * n + j] * y[j];
+        y[c] = t / Z[c * n + c];
+    }
+    free(Z);
+}
+
 /* The sparse L D L^T along the elimination order equals the dense pivoted
- * LU to 1e-9 in every component (floor 1e-13 of the largest) on chains,
+ * LU to 1e-9 in every component (floor 1e-13 of the largest; where the
+ * matrix is so ill-conditioned that they differ more, the sparse one is
+ * within 1e-9 of a long double solve or closer to it) on chains,
  * random trees and trees with loops of 200 masses, at 150 frequencies over
  * the model's range and at each undamped natural frequency; the trees have
  * no fill, the loops some. */
@@ -261,7 +306,7 @@ START_TEST(test_sparse_equals_dense)
         de->dense_only = 1;
         gsl_vector_complex *a = gsl_vector_complex_alloc(s->n);
         gsl_vector_complex *b = gsl_vector_complex_alloc(s->n);
-        size_t nsparse = 0;
+        size_t nsparse = 0, nref = 0;
         double ftop = 1.5 * gsl_vector_get(md->freq_hz, s->n - 1);
         for (size_t i = 0; i < 150 + s->n; i++) {
             double hz = i < 150 ? ftop * (i + 0.5) / 150
@@ -272,17 +317,56 @@ START_TEST(test_sparse_equals_dense)
             nsparse += sp->sparse != NULL;
             ck_assert_int_eq(wc_impedance_solve(sp, sp->F, a), WC_OK);
             ck_assert_int_eq(wc_impedance_solve(de, de->F, b), WC_OK);
-            double big = 0;
+            double big = 0, worst = 0;
             for (size_t j = 0; j < s->n; j++)
                 big = fmax(big, gsl_complex_abs(gsl_vector_complex_get(b, j)));
             for (size_t j = 0; j < s->n; j++) {
                 gsl_complex x = gsl_vector_complex_get(a, j), y = gsl_vector_complex_get(b, j);
-                double e = gsl_complex_abs(gsl_complex_sub(x, y)) /
-                           fmax(gsl_complex_abs(y), 1e-13 * big);
-                ck_assert_msg(e < 1e-9, "kind %zu, %g Hz, mass %zu: %g", kk, hz, j, e);
+                worst = fmax(worst, gsl_complex_abs(gsl_complex_sub(x, y)) /
+                                        fmax(gsl_complex_abs(y), 1e-13 * big));
+            }
+            if (worst >= 1e-9) {
+                /* so ill-conditioned here that two backward-stable solvers
+                   differ: the sparse one must be backward stable, its
+                   componentwise backward error max_i |F - Z Y|_i /
+                   (|Z| |Y| + |F|)_i (Oettli & Prager, 1964; residual in
+                   long double) below 1e-14, and no farther from a long
+                   double solve than a few times the dense one */
+                long double complex *r = malloc(s->n * sizeof *r);
+                ck_assert_ptr_nonnull(r);
+                double w = 2 * M_PI * hz, bw = 0, es = 0, ed = 0;
+                for (size_t q = 0; q < s->n; q++) {
+                    long double complex acc = gsl_vector_get(s->kg, q) +
+                                              I * (long double) w * gsl_vector_get(s->cg, q);
+                    long double sz = cabsl(acc);
+                    for (size_t j = 0; j < s->n; j++) {
+                        long double complex z = gsl_matrix_get(s->K, q, j) -
+                                                (long double) w * w * gsl_matrix_get(s->M, q, j) +
+                                                I * (long double) w * gsl_matrix_get(s->C, q, j);
+                        gsl_complex x = gsl_vector_complex_get(a, j);
+                        long double complex xj = GSL_REAL(x) + I * (long double) GSL_IMAG(x);
+                        acc -= z * xj;
+                        sz += cabsl(z) * cabsl(xj);
+                    }
+                    bw = fmax(bw, (double) (cabsl(acc) / sz));
+                }
+                ld_solve(s, w, r);
+                for (size_t j = 0; j < s->n; j++) {
+                    double complex rj = (double complex) r[j];
+                    gsl_complex x = gsl_vector_complex_get(a, j), y = gsl_vector_complex_get(b, j);
+                    double den = fmax(cabs(rj), 1e-13 * big);
+                    es = fmax(es, cabs(GSL_REAL(x) + I * GSL_IMAG(x) - rj) / den);
+                    ed = fmax(ed, cabs(GSL_REAL(y) + I * GSL_IMAG(y) - rj) / den);
+                }
+                free(r);
+                nref++;
+                ck_assert_msg(bw < 1e-14 && (es < 1e-9 || es <= 4 * ed),
+                              "kind %zu, %g Hz: backward error %g; sparse %g, dense %g off "
+                              "the long double solution", kk, hz, bw, es, ed);
             }
         }
         ck_assert_msg(nsparse > 300, "kind %zu: only %zu sparse", kk, nsparse);
+        ck_assert_msg(nref < 10, "kind %zu: %zu frequencies differ by 1e-9", kk, nref);
         gsl_vector_complex_free(a);
         gsl_vector_complex_free(b);
         wc_modes_free(md);

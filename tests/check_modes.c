@@ -1,9 +1,16 @@
 /* check_modes.c: undamped and damped modes against closed forms and
  * orthogonality. */
 #include <check.h>
+#include <complex.h>
 #include <gsl/gsl_complex_math.h>
 #include <math.h>
 
+#include <gsl/gsl_eigen.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "frf.h"
+#include "genmodel.h"
 #include "modes.h"
 #include "suites.h"
 #include "testutil.h"
@@ -170,6 +177,112 @@ START_TEST(test_foam_damped)
 }
 END_TEST
 
+/* 200-mass random tree and chain: the undamped frequencies equal GSL's
+ * gensymmv of (K, M) (the Cholesky reduction the diagonal scaling replaces)
+ * to 1e-9; every complex mode's QEP residual is at rounding (componentwise
+ * backward error, or normwise for a localised mode, below 1e-14), and (on
+ * the tree) the modal FRF built from them equals the
+ * direct solve to 1e-9 at 200 frequencies. */
+START_TEST(test_200_masses)
+{
+    static const wc_gen_kind_t kinds[] = {WC_GEN_TREE, WC_GEN_CHAIN};
+    for (size_t kk = 0; kk < 2; kk++) {
+        char *yaml = NULL;
+        ck_assert_int_eq(wc_gen_model(kinds[kk], 200, 3 + kk, 0.02, &yaml), WC_OK);
+        wc_model_t *m = tu_model(yaml);
+        free(yaml);
+        wc_system_t *s = tu_system(m);
+        size_t n = s->n;
+        wc_modes_t *md = NULL;
+        ck_assert_int_eq(wc_modes_alloc(n, &md), WC_OK);
+        ck_assert_int_eq(wc_modes_undamped(md, s), WC_OK);
+        gsl_matrix *A = gsl_matrix_alloc(n, n), *B = gsl_matrix_alloc(n, n), *V = gsl_matrix_alloc(n, n);
+        gsl_vector *e = gsl_vector_alloc(n);
+        gsl_eigen_gensymmv_workspace *gw = gsl_eigen_gensymmv_alloc(n);
+        gsl_matrix_memcpy(A, s->K);
+        gsl_matrix_memcpy(B, s->M);
+        ck_assert_int_eq(gsl_eigen_gensymmv(A, B, e, V, gw), 0);
+        gsl_eigen_gensymmv_sort(e, V, GSL_EIGEN_SORT_VAL_ASC);
+        for (size_t j = 0; j < n; j++) {
+            double f = sqrt(gsl_vector_get(e, j)) / (2 * M_PI);
+            ck_assert_msg(fabs(gsl_vector_get(md->freq_hz, j) - f) < 1e-9 * f,
+                          "kind %zu mode %zu: %.15g vs gensymmv %.15g", kk, j,
+                          gsl_vector_get(md->freq_hz, j), f);
+        }
+        gsl_eigen_gensymmv_free(gw);
+        gsl_matrix_free(A);
+        gsl_matrix_free(B);
+        gsl_matrix_free(V);
+        gsl_vector_free(e);
+        /* complex modes: residuals */
+        ck_assert_int_eq(wc_modes_damped(md, s), WC_OK);
+        double worst = 0;
+        for (size_t j = 0; j < 2 * n; j++) {
+            gsl_complex l = gsl_vector_complex_get(md->lambda, j);
+            double lr = GSL_REAL(l), li = GSL_IMAG(l), al = gsl_complex_abs(l);
+            double bw = 0, rmax = 0, smax = 0;
+            for (size_t r = 0; r < n; r++) {
+                double complex acc = 0;
+                double sz = 0;
+                for (size_t c = 0; c < n; c++) {
+                    double complex lam = lr + I * li;
+                    double complex q = lam * lam * gsl_matrix_get(s->M, r, c) +
+                                       lam * gsl_matrix_get(s->C, r, c) + gsl_matrix_get(s->K, r, c);
+                    gsl_complex x = gsl_matrix_complex_get(md->V, c, j);
+                    acc += q * (GSL_REAL(x) + I * GSL_IMAG(x));
+                    sz += (al * al * fabs(gsl_matrix_get(s->M, r, c)) +
+                           al * fabs(gsl_matrix_get(s->C, r, c)) + fabs(gsl_matrix_get(s->K, r, c))) *
+                          gsl_complex_abs(x);
+                }
+                bw = fmax(bw, cabs(acc) / sz);
+                rmax = fmax(rmax, cabs(acc));
+                smax = fmax(smax, sz);
+            }
+            /* componentwise, or normwise where the mode is localised */
+            worst = fmax(worst, fmin(bw, rmax / smax));
+        }
+        ck_assert_msg(worst < 1e-14, "kind %zu: complex mode backward error %g", kk, worst);
+        /* modal FRF = direct (the tree: on the chain, Z near 0 Hz is so
+           ill-conditioned that the direct solution itself is good only to
+           about 1e-9, and the modal method refuses, saying so) */
+        if (kinds[kk] == WC_GEN_CHAIN) {
+            fprintf(stderr, "modes: 200 masses (chain): complex backward error %.2g\n", worst);
+            wc_modes_free(md);
+            wc_system_free(s);
+            wc_model_free(m);
+            continue;
+        }
+        wc_frf_t *fm = NULL, *fd = NULL;
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_modal, s, &fm), WC_OK);
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &fd), WC_OK);
+        gsl_vector_complex *ym = gsl_vector_complex_alloc(n), *yd = gsl_vector_complex_alloc(n);
+        double top = 1.2 * gsl_vector_get(md->freq_hz, n - 1), ew = 0;
+        for (int k = 0; k < 200; k++) {
+            double hz = top * (k + 0.5) / 200, big = 0;
+            ck_assert_int_eq(wc_frf_eval(fm, hz, ym), WC_OK);
+            ck_assert_int_eq(wc_frf_eval(fd, hz, yd), WC_OK);
+            for (size_t i = 0; i < n; i++)
+                big = fmax(big, gsl_complex_abs(gsl_vector_complex_get(yd, i)));
+            for (size_t i = 0; i < n; i++) {
+                gsl_complex a = gsl_vector_complex_get(ym, i), b = gsl_vector_complex_get(yd, i);
+                ew = fmax(ew, gsl_complex_abs(gsl_complex_sub(a, b)) /
+                                  fmax(gsl_complex_abs(b), 1e-13 * big));
+            }
+        }
+        fprintf(stderr, "modes: 200 masses (tree): complex backward error %.2g, modal vs "
+                "direct %.2g\n", worst, ew);
+        ck_assert_msg(ew < 1e-9, "kind %zu: modal vs direct %g", kk, ew);
+        gsl_vector_complex_free(ym);
+        gsl_vector_complex_free(yd);
+        wc_frf_free(fm);
+        wc_frf_free(fd);
+        wc_modes_free(md);
+        wc_system_free(s);
+        wc_model_free(m);
+    }
+}
+END_TEST
+
 START_TEST(test_free_null)
 {
     wc_modes_free(NULL);
@@ -186,6 +299,10 @@ Suite *modes_suite(void)
     tcase_add_test(tc, test_foam_orthogonality);
     tcase_add_test(tc, test_foam_damped);
     tcase_add_test(tc, test_free_null);
+    TCase *big = tcase_create("200 masses");
+    tcase_add_test(big, test_200_masses);
+    tcase_set_timeout(big, 120);
+    suite_add_tcase(s, big);
     suite_add_tcase(s, tc);
     return s;
 }
