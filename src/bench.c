@@ -1,6 +1,7 @@
 /* bench.c: FRF throughput benchmark (run by scripts/bench, not by make
  * check).  Evaluates the 11-DOF model's response at frequency points spread
  * over 0.5-15 Hz with each method and prints points per second. */
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -253,6 +254,42 @@ static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
 
 int main(int argc, char **argv)
 {
+    if (argc > 2 && strcmp(argv[1], "--nonsymmv") == 0) { /* the reference of --damped */
+        wc_model_t *m = NULL;
+        wc_system_t *sy = NULL;
+        int st = wc_model_load(argv[2], &m);
+        if (!st)
+            st = wc_system_alloc(m, &sy);
+        if (st) {
+            fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+            return st;
+        }
+        size_t n = sy->n;
+        gsl_matrix *S = gsl_matrix_calloc(2 * n, 2 * n);
+        gsl_matrix_complex *V = gsl_matrix_complex_alloc(2 * n, 2 * n);
+        gsl_vector_complex *ev = gsl_vector_complex_alloc(2 * n);
+        gsl_eigen_nonsymmv_workspace *nw = gsl_eigen_nonsymmv_alloc(2 * n);
+        if (!S || !V || !ev || !nw)
+            return 1;
+        for (size_t i = 0; i < n; i++) { /* as wc_modes_damped builds it */
+            double mi = gsl_matrix_get(sy->M, i, i);
+            gsl_matrix_set(S, i, n + i, 1.0);
+            for (size_t j = 0; j < n; j++) {
+                gsl_matrix_set(S, n + i, j, -gsl_matrix_get(sy->K, i, j) / mi);
+                gsl_matrix_set(S, n + i, n + j, -gsl_matrix_get(sy->C, i, j) / mi);
+            }
+        }
+        double t0 = now();
+        st = gsl_eigen_nonsymmv(S, ev, V, nw);
+        printf("seconds %.3f\n", now() - t0);
+        gsl_eigen_nonsymmv_free(nw);
+        gsl_vector_complex_free(ev);
+        gsl_matrix_complex_free(V);
+        gsl_matrix_free(S);
+        wc_system_free(sy);
+        wc_model_free(m);
+        return st ? 1 : 0;
+    }
     if (argc > 2 && strcmp(argv[1], "--model") == 0) { /* scripts/bench --scale */
         wc_gen_kind_t kind = strcmp(argv[2], "chain") == 0  ? WC_GEN_CHAIN
                              : strcmp(argv[2], "loops") == 0 ? WC_GEN_LOOPS
