@@ -33,7 +33,25 @@ typedef struct {
     double *xabs;               /* n: |x|, backward errors */
     gsl_eigen_symmv_workspace *sw;
     gsl_eigen_nonsymmv_workspace *nw;
+    /* sparse undamped modes (sized for the last system's pattern) */
+    const wc_elim_t *sp_elim;   /* the pattern the arrays below are for */
+    size_t sp_nnz, sp_npair;
+    double *sp_ad, *sp_ao;      /* n, nnz: M^-1/2 K M^-1/2 on the pattern */
+    double *sp_a2;              /* nnz: sp_ao squared */
+    double *sp_d, *sp_o;        /* n, nnz: factors of A - sigma I */
+    size_t *sp_tgt;             /* npair: where each fill update lands */
+    double *sp_x, *sp_b;        /* n: inverse iteration */
+    double *sp_ss;              /* sp_ncap: Sturm count shifts ... */
+    size_t *sp_sc, sp_ncap;     /* ... and counts */
+    int sparse_off;             /* 1: always symmv (tests) */
 } wc_modes_t;
+
+/* Masses from which wc_modes_undamped takes the sparse path (a system
+ * with an elimination order): eigenvalues by bisection on Sturm counts
+ * (the inertia of the L D L^T of A - sigma I, Sylvester), vectors by
+ * inverse iteration, O(n^2) for a tree; dense symmv below, or where the
+ * sparse result fails its residual check. */
+#define WC_MODES_SPARSE_MIN 40
 
 /* Above this many masses `wcfit modes` shows damped modes only when asked
  * (--damped): their eigenproblem is O((2n)^3), minutes at n = 1000. */
@@ -55,8 +73,9 @@ int wc_modes_alloc(size_t n, wc_modes_t **out);
 /* Frees; NULL is a no-op. */
 void wc_modes_free(wc_modes_t *w);
 
-/* Computes freq_hz and U for sys. Returns WC_OK or WC_EFAIL (eigensolver
- * failure, or a non-positive eigenvalue: K not positive definite). */
+/* Computes freq_hz and U for sys (sparse from WC_MODES_SPARSE_MIN masses,
+ * see above). Returns WC_OK or WC_EFAIL (eigensolver failure, or a
+ * non-positive eigenvalue: K not positive definite). */
 int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys);
 
 /* Computes lambda and V for sys (refined; see above). M must be diagonal.

@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include <gsl/gsl_eigen.h>
+#include <gsl/gsl_math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -283,6 +284,77 @@ START_TEST(test_200_masses)
 }
 END_TEST
 
+/* The sparse undamped modes (Sturm bisection, Rayleigh quotient and
+ * inverse iteration along the elimination order) equal the dense symmv
+ * ones: frequencies to 1e-9, shapes orthonormal in M to 1e-9 and, for
+ * modes 1e-3 apart or more, equal to the dense ones to 1e-6 (up to sign);
+ * on a tree with loops (fill), a chain, and a star of identical leaves,
+ * whose frequency is repeated 59 times (the cluster path). */
+START_TEST(test_sparse_modes)
+{
+    for (int c = 0; c < 3; c++) {
+        char *yaml = NULL;
+        if (c < 2) {
+            ck_assert_int_eq(wc_gen_model(c ? WC_GEN_CHAIN : WC_GEN_LOOPS, 150, 11, 0.02, &yaml),
+                             WC_OK);
+        } else { /* a hub on ground, 59 identical leaves */
+            size_t len = 0, cap = 8192;
+            yaml = malloc(cap);
+            ck_assert_ptr_nonnull(yaml);
+            len += (size_t) snprintf(yaml + len, cap - len, "masses:\n  - {name: hub, m: 20}\n");
+            for (int l = 0; l < 59; l++)
+                len += (size_t) snprintf(yaml + len, cap - len, "  - {name: l%d, m: 2}\n", l);
+            len += (size_t) snprintf(yaml + len, cap - len,
+                                     "links:\n  - {name: g, between: [hub, ground], k: 5e4, c: 30}\n");
+            for (int l = 0; l < 59; l++)
+                len += (size_t) snprintf(yaml + len, cap - len,
+                                         "  - {name: k%d, between: [hub, l%d], k: 3000, c: 4}\n", l, l);
+        }
+        wc_model_t *m = tu_model(yaml);
+        free(yaml);
+        wc_system_t *s = tu_system(m);
+        size_t n = s->n;
+        ck_assert_ptr_nonnull(s->elim);
+        ck_assert_uint_ge(n, WC_MODES_SPARSE_MIN);
+        wc_modes_t *sp = NULL, *de = NULL;
+        ck_assert_int_eq(wc_modes_alloc(n, &sp), WC_OK);
+        ck_assert_int_eq(wc_modes_alloc(n, &de), WC_OK);
+        de->sparse_off = 1;
+        ck_assert_int_eq(wc_modes_undamped(sp, s), WC_OK);
+        ck_assert_int_eq(wc_modes_undamped(de, s), WC_OK);
+        ck_assert_ptr_nonnull(sp->sp_elim); /* the sparse path ran */
+        double ef = 0, eo = 0, eu = 0;
+        for (size_t j = 0; j < n; j++) {
+            double fs = gsl_vector_get(sp->freq_hz, j), fd = gsl_vector_get(de->freq_hz, j);
+            ef = fmax(ef, fabs(fs - fd) / fd);
+            for (size_t i = 0; i <= j; i++) { /* U^T M U = I */
+                double d = 0;
+                for (size_t k = 0; k < n; k++)
+                    d += gsl_matrix_get(sp->U, k, i) * gsl_matrix_get(s->M, k, k) *
+                         gsl_matrix_get(sp->U, k, j);
+                eo = fmax(eo, fabs(d - (i == j)));
+            }
+            double gap = GSL_POSINF;
+            if (j > 0)
+                gap = fmin(gap, fd - gsl_vector_get(de->freq_hz, j - 1));
+            if (j + 1 < n)
+                gap = fmin(gap, gsl_vector_get(de->freq_hz, j + 1) - fd);
+            if (gap >= 1e-3 * fd)
+                for (size_t k = 0; k < n; k++)
+                    eu = fmax(eu, fabs(gsl_matrix_get(sp->U, k, j) - gsl_matrix_get(de->U, k, j)) *
+                                      sqrt(gsl_matrix_get(s->M, k, k)));
+        }
+        fprintf(stderr, "modes: sparse vs dense (%s): frequencies %.2g, orthonormality %.2g, "
+                "shapes %.2g\n", c == 0 ? "loops" : c == 1 ? "chain" : "star", ef, eo, eu);
+        ck_assert_msg(ef < 1e-9 && eo < 1e-9 && eu < 1e-6, "case %d: %g %g %g", c, ef, eo, eu);
+        wc_modes_free(sp);
+        wc_modes_free(de);
+        wc_system_free(s);
+        wc_model_free(m);
+    }
+}
+END_TEST
+
 START_TEST(test_free_null)
 {
     wc_modes_free(NULL);
@@ -301,6 +373,7 @@ Suite *modes_suite(void)
     tcase_add_test(tc, test_free_null);
     TCase *big = tcase_create("200 masses");
     tcase_add_test(big, test_200_masses);
+    tcase_add_test(big, test_sparse_modes);
     tcase_set_timeout(big, 120);
     suite_add_tcase(s, big);
     suite_add_tcase(s, tc);
