@@ -173,51 +173,69 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
 }
 
 /* One axis of each kind of parameter (400 points, the reference grid of
- * 291 frequencies, single thread): seconds by the fast and the direct path,
- * and whether the fast path applies. */
+ * 291 frequencies, single thread, refined peaks): the low-rank update's
+ * rank, its time and the direct path's, and what the default method
+ * takes (the update where it costs less than the sparse direct solve). */
 static int bench_kinds(wc_model_t *model)
 {
-    static const char *const kinds[][2] = {
-        {"link k", "cushion.k=1e4:1e6:400:log"},
-        {"link c", "cushion.c=1e2:1e4:400:log"},
-        {"ground link k", "rear_tire_ground.k=2e3:6e4:400:log"},
-        {"mass", "pelvis.m=15:45:400"},
-        {"body mass", "occupant.body_mass=45:130:400"},
+    static const char *const kinds[][3] = {
+        {"link k", "cushion.k=1e4:1e6:400:log", NULL},
+        {"link c", "cushion.c=1e2:1e4:400:log", NULL},
+        {"ground link k", "rear_tire_ground.k=2e3:6e4:400:log", NULL},
+        {"mass", "pelvis.m=15:45:400", NULL},
+        {"body mass", "occupant.body_mass=45:130:400", NULL},
+        {"segment mass", "pelvis.m=15:45:400", "occupant.body_mass=95"},
+        {"scale tissue", "occupant.scale_tissue=0:1:2", "occupant.body_mass=95"},
     };
     wc_grid_t g;
     int status = wc_grid_step(&g, 0.5, 15, 0.05);
     if (status)
         return status;
     size_t series = model->n_mass;
-    printf("\n# fast path per kind of parameter: one axis of 400 points, 291 "
-           "frequencies, 1 thread (f1_hz included)\n");
-    printf("%-14s %-34s %5s %10s %10s %8s\n", "kind", "axis", "fast", "fast_s",
-           "direct_s", "speed-up");
+    printf("\n# low-rank update per kind of parameter: one axis (400 points; the tissue "
+           "switch 2), 291 frequencies, 1 thread, refined peaks\n");
+    printf("%-14s %-36s %5s %9s %10s %10s %8s\n", "kind", "axis", "rank", "default",
+           "lowrank_s", "direct_s", "speed-up");
     for (size_t k = 0; k < sizeof kinds / sizeof kinds[0] && !status; k++) {
-        double secs[2];
-        int fast = 0;
-        for (int m = 0; m < 2 && !status; m++) {
+        double secs[2] = {0, 0};
+        size_t rank = 0;
+        int low = 0, fast = 0;
+        wc_model_t *m = NULL;
+        if ((status = wc_model_copy(model, &m)) ||
+            (kinds[k][2] && (status = wc_model_assign(m, kinds[k][2]))))
+            break;
+        for (int meth = 0; meth < 2 && !status; meth++) {
             wc_sweep_axis_t ax;
             wc_sweep_t *sw = NULL;
             double t0 = now();
-            if ((status = wc_sweep_parse_axis(model, kinds[k][1], 1, &ax)) ||
-                (status = wc_sweep_alloc(model, &ax, 1, WC_SAMPLE_GRID, 0, 1, &series,
-                                         1, &g, &sw)))
+            if ((status = wc_sweep_parse_axis(m, kinds[k][1], 1, &ax)) ||
+                (status = wc_sweep_alloc(m, &ax, 1, WC_SAMPLE_GRID, 0, 1, &series, 1, &g,
+                                         &sw)))
                 break;
+            low = meth ? low : wc_sweep_lowrank(sw, &rank);
+            fast = meth ? fast : wc_sweep_fast(sw);
             double *out = malloc(wc_sweep_npoints(sw) * wc_sweep_nvalues(sw) * sizeof *out);
             if (!out)
                 status = wc_error(WC_EFAIL, "out of memory");
+            else if (meth == 0 && !low)
+                status = WC_OK; /* no low-rank time */
             else
-                status = wc_sweep_run(sw, m ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, 1, 0, 1,
+                status = wc_sweep_run(sw, meth ? WC_SWEEP_DIRECT : WC_SWEEP_LOWRANK, 1, 0, 1,
                                       out, NULL, NULL, NULL);
-            secs[m] = now() - t0;
-            fast = m ? fast : wc_sweep_fast(sw);
+            secs[meth] = now() - t0;
             free(out);
             wc_sweep_free(sw);
         }
-        if (!status)
-            printf("%-14s %-34s %5s %10.4f %10.4f %7.1fx\n", kinds[k][0], kinds[k][1],
-                   fast ? "yes" : "no", secs[0], secs[1], secs[1] / secs[0]);
+        wc_model_free(m);
+        if (!status) {
+            if (low)
+                printf("%-14s %-36s %5zu %9s %10.4f %10.4f %7.1fx\n", kinds[k][0],
+                       kinds[k][1], rank, fast ? "low-rank" : "direct", secs[0], secs[1],
+                       secs[1] / secs[0]);
+            else
+                printf("%-14s %-36s %5s %9s %10s %10.4f %8s\n", kinds[k][0], kinds[k][1],
+                       ">8", "direct", "-", secs[1], "-");
+        }
     }
     wc_grid_free(&g);
     if (status)

@@ -40,9 +40,6 @@ typedef struct {
     size_t index;     /* mass or link index */
     size_t a, b;      /* e = e_a - e_b (b = WC_GROUND: e = e_a) */
     int ground;       /* a link to ground: F changes too (g = 1) */
-    int axis_k, axis_c, axis_m; /* axis varying k, c or m, or -1 */
-    int axis_bm;      /* GROUP.body_mass axis moving this mass, or -1 ... */
-    double coef;      /* ... which makes it coef * body_mass, kg/kg */
     double k0, c0, m0; /* base values */
 } element_t;
 
@@ -57,7 +54,8 @@ struct wc_sweep {
     wc_grid_t grid;
     size_t nel;
     element_t el[WC_SWEEP_MAX_ELEMENTS];
-    int fast;              /* the fast path applies */
+    int fast_ok;           /* the low-rank update applies (few elements) */
+    int fast;              /* ... and is cheaper than the direct solve */
     size_t nrows;          /* masses the series need */
     size_t row_mass[2 * 64];
     size_t *snum, *sden;   /* per series: row of num, row of den or -1 */
@@ -178,6 +176,13 @@ int wc_sweep_fast(const wc_sweep_t *sw)
     return sw->fast;
 }
 
+int wc_sweep_lowrank(const wc_sweep_t *sw, size_t *rank)
+{
+    if (rank)
+        *rank = sw->nel;
+    return sw->fast_ok;
+}
+
 void wc_sweep_free(wc_sweep_t *sw)
 {
     if (!sw)
@@ -293,100 +298,101 @@ static int add_row(wc_sweep_t *sw, size_t mass)
     return (int) sw->nrows++;
 }
 
-/* Elements (links, masses) varied by the axes; fast path if few enough. */
+/* Adds mass (is_mass) or link index to the elements unless there; 0, or
+ * -1 when there are already WC_SWEEP_MAX_ELEMENTS. */
+static int add_element(wc_sweep_t *sw, int is_mass, size_t index)
+{
+    const wc_model_t *m = sw->model;
+    for (size_t j = 0; j < sw->nel; j++)
+        if (sw->el[j].mass == is_mass && sw->el[j].index == index)
+            return 0;
+    if (sw->nel == WC_SWEEP_MAX_ELEMENTS)
+        return -1;
+    element_t *e = &sw->el[sw->nel++];
+    memset(e, 0, sizeof *e);
+    e->mass = is_mass;
+    e->index = index;
+    if (is_mass) {
+        e->a = index;
+        e->b = WC_GROUND;
+        e->m0 = m->mass[index].m;
+    } else {
+        const wc_link_t *l = &m->link[index];
+        e->a = l->a;
+        e->b = l->b;
+        e->ground = l->b == WC_GROUND;
+        e->k0 = l->k;
+        e->c0 = l->c;
+    }
+    return 0;
+}
+
+/* The masses and links whose values the axes move (their changes are read
+ * from the point's model, so every kind is covered: a mass of a group
+ * with a body mass moves the group's masses, whose ratio follows the
+ * group's path mass; GROUP.body_mass moves the group's masses, and its
+ * tissue links when it scales them; GROUP.scale_tissue those links).  The
+ * low-rank update applies to up to WC_SWEEP_MAX_ELEMENTS of them, and is
+ * taken where it costs less per frequency than the sparse direct solve
+ * (in complex multiply-adds: r^3/3 + 2 r^2 + r (rows + 1) against the
+ * factorisation and one solve along the elimination order). */
 static int make_elements(wc_sweep_t *sw)
 {
     const wc_model_t *m = sw->model;
-    sw->fast = 1;
+    int over = 0;
+    sw->nel = 0;
     for (size_t a = 0; a < sw->naxes; a++) {
         const wc_param_ref_t *r = &sw->axis[a].ref;
         sw->km_axis[a] = r->kind == WC_PARAM_MASS || r->kind == WC_PARAM_K ||
                          r->kind == WC_PARAM_BODY_MASS ||
                          r->kind == WC_PARAM_SCALE_TISSUE;
-        if (r->kind == WC_PARAM_AMPLITUDE)
-            continue; /* Y/y0 does not depend on it */
-        int coupled;
-        wc_model_param_scale(m, r, &coupled);
-        if (r->kind == WC_PARAM_BODY_MASS)
-            continue; /* below, once the other axes are known */
-        if (r->kind == WC_PARAM_SCALE_TISSUE || coupled) {
-            sw->fast = 0; /* changes many elements at once: direct path */
-            continue;
-        }
-        int is_mass = r->kind == WC_PARAM_MASS;
-        size_t j;
-        for (j = 0; j < sw->nel; j++)
-            if (sw->el[j].mass == is_mass && sw->el[j].index == r->index)
-                break;
-        if (j == sw->nel) {
-            if (sw->nel == WC_SWEEP_MAX_ELEMENTS) {
-                sw->fast = 0;
-                continue;
+        int g = -1, masses = 0, links = 0;
+        switch (r->kind) {
+        case WC_PARAM_AMPLITUDE:
+            break; /* Y/y0 does not depend on it */
+        case WC_PARAM_K:
+        case WC_PARAM_C:
+            over |= add_element(sw, 0, r->index);
+            break;
+        case WC_PARAM_MASS:
+            over |= add_element(sw, 1, r->index);
+            g = m->mass[r->index].group;
+            if (g >= 0 && m->groups[g].body_mass_set) {
+                masses = 1; /* the path mass moves the ratio */
+                links = m->groups[g].scale_tissue != 0;
             }
-            element_t *e = &sw->el[sw->nel++];
-            memset(e, 0, sizeof *e);
-            e->mass = is_mass;
-            e->index = r->index;
-            e->axis_k = e->axis_c = e->axis_m = e->axis_bm = -1;
-            if (is_mass) {
-                e->a = r->index;
-                e->b = WC_GROUND;
-                e->m0 = m->mass[r->index].m;
-            } else {
-                const wc_link_t *l = &m->link[r->index];
-                e->a = l->a;
-                e->b = l->b;
-                e->ground = l->b == WC_GROUND;
-                e->k0 = l->k;
-                e->c0 = l->c;
-            }
+            break;
+        case WC_PARAM_BODY_MASS:
+            g = (int) r->index;
+            masses = 1;
+            links = m->groups[g].scale_tissue != 0;
+            break;
+        case WC_PARAM_SCALE_TISSUE:
+            g = (int) r->index;
+            links = 1;
+            break;
         }
-        element_t *e = &sw->el[j];
-        if (r->kind == WC_PARAM_K)
-            e->axis_k = (int) a;
-        else if (r->kind == WC_PARAM_C)
-            e->axis_c = (int) a;
-        else
-            e->axis_m = (int) a;
+        for (size_t i = 0; masses && i < m->n_mass; i++)
+            if (m->mass[i].group == g)
+                over |= add_element(sw, 1, i);
+        for (size_t j = 0; links && j < m->n_link; j++)
+            if (m->link[j].group == g)
+                over |= add_element(sw, 0, j);
     }
-    /* A body mass scales its group's masses, m_i = (m_path_i / path_mass)
-     * times it: one mass element each (a diagonal low-rank change of M),
-     * unless the group scales its tissue too, or another axis moves one of
-     * its masses (the ratio would then move as well): direct path. */
-    for (size_t a = 0; a < sw->naxes; a++) {
-        const wc_param_ref_t *r = &sw->axis[a].ref;
-        if (r->kind != WC_PARAM_BODY_MASS)
-            continue;
-        int g = (int) r->index;
-        const wc_group_t *G = &m->groups[g];
-        size_t count = 0;
-        for (size_t i = 0; i < m->n_mass; i++)
-            count += m->mass[i].group == g;
-        int ok = G->scale_tissue == 0 && sw->nel + count <= WC_SWEEP_MAX_ELEMENTS;
-        for (size_t b = 0; b < sw->naxes && ok; b++) {
-            const wc_param_ref_t *q = &sw->axis[b].ref;
-            if ((q->kind == WC_PARAM_MASS && m->mass[q->index].group == g) ||
-                (q->kind == WC_PARAM_SCALE_TISSUE && (int) q->index == g))
-                ok = 0;
-        }
-        if (!ok) {
-            sw->fast = 0;
-            continue;
-        }
-        for (size_t i = 0; i < m->n_mass; i++) {
-            if (m->mass[i].group != g)
-                continue;
-            element_t *e = &sw->el[sw->nel++];
-            memset(e, 0, sizeof *e);
-            e->mass = 1;
-            e->index = i;
-            e->axis_k = e->axis_c = e->axis_m = -1;
-            e->axis_bm = (int) a;
-            e->coef = m->mass[i].m_path / G->path_mass;
-            e->a = i;
-            e->b = WC_GROUND;
-            e->m0 = m->mass[i].m;
-        }
+    sw->fast_ok = !over;
+    sw->fast = 0;
+    if (sw->fast_ok) {
+        double r = (double) sw->nel, nr = (double) sw->nrows;
+        double cost_fast = r * r * r / 3 + 2 * r * r + r * (nr + 1);
+        wc_system_t *sys = NULL;
+        int status = wc_system_alloc(m, &sys);
+        if (status)
+            return status;
+        double n = (double) sys->n;
+        double cost_direct = sys->elim ? sys->elim->flops + 2.0 * (double) sys->elim->colptr[sys->n] + 2 * n
+                                       : n * n * n / 3 + n * n;
+        wc_system_free(sys);
+        sw->fast = cost_fast < cost_direct;
     }
     return WC_OK;
 }
@@ -653,13 +659,27 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     return WC_OK;
 }
 
-/* Puts point p's values into the worker's model and system. */
-static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
+/* Puts point p's values into the worker's model. */
+static void set_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
     for (size_t a = 0; a < sw->naxes; a++)
         wc_model_param_put(w->model, &w->ref[a], sw->values[p * sw->naxes + a]);
+}
+
+/* ... and into its system. */
+static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
+{
+    set_point(w, sw, p);
     wc_system_fill(w->sys, w->model);
     w->sys_point = 1;
+}
+
+/* The low-rank update serves method: WC_SWEEP_FAST where it is cheaper,
+ * WC_SWEEP_LOWRANK wherever it applies. */
+static int uses_lowrank(const wc_sweep_t *sw, wc_sweep_method_t method)
+{
+    return (method == WC_SWEEP_FAST && sw->fast) ||
+           (method == WC_SWEEP_LOWRANK && sw->fast_ok);
 }
 
 /* |T|^2 of each series from the worker's full solution Y, and T itself
@@ -859,19 +879,19 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                                    dc[WC_SWEEP_MAX_ELEMENTS] = {0},
                                    dm[WC_SWEEP_MAX_ELEMENTS] = {0};
     size_t at[64];
-    int fast = method == WC_SWEEP_FAST && sw->fast && sw->precomputed, status;
+    int fast = uses_lowrank(sw, method) && sw->precomputed, status;
     w->sys_point = 0;
-    for (size_t j = 0; fast && j < sw->nel; j++) {
-        const element_t *e = &sw->el[j];
-        const double *v = sw->values + p * sw->naxes;
-        if (e->axis_k >= 0)
-            dk[j] = v[e->axis_k] - e->k0;
-        if (e->axis_c >= 0)
-            dc[j] = v[e->axis_c] - e->c0;
-        if (e->axis_m >= 0)
-            dm[j] = v[e->axis_m] - e->m0;
-        if (e->axis_bm >= 0)
-            dm[j] = e->coef * v[e->axis_bm] - e->m0;
+    if (fast) { /* the elements' changes, from the point's model */
+        set_point(w, sw, p);
+        for (size_t j = 0; j < sw->nel; j++) {
+            const element_t *e = &sw->el[j];
+            if (e->mass) {
+                dm[j] = w->model->mass[e->index].m - e->m0;
+            } else {
+                dk[j] = w->model->link[e->index].k - e->k0;
+                dc[j] = w->model->link[e->index].c - e->c0;
+            }
+        }
     }
     for (size_t s = 0; s < ns; s++) {
         best[s] = -1;
@@ -1061,7 +1081,7 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
     R.out = out;
     if (R.ntodo == 0)
         return WC_OK;
-    if (method == WC_SWEEP_FAST && sw->fast && !sw->precomputed &&
+    if (uses_lowrank(sw, method) && !sw->precomputed &&
         (status = precompute(sw)))
         return status;
     R.ok = calloc(R.ntodo, 1);

@@ -39,7 +39,10 @@ typedef struct {
 
 typedef enum { WC_SAMPLE_GRID, WC_SAMPLE_LHS, WC_SAMPLE_RANDOM } wc_sample_t;
 
-typedef enum { WC_SWEEP_FAST, WC_SWEEP_DIRECT } wc_sweep_method_t;
+/* FAST: the low-rank update where it applies and costs less than the
+ * sparse direct solve; DIRECT: every point solved in full; LOWRANK: the
+ * update wherever it applies (tests, benchmarks). */
+typedef enum { WC_SWEEP_FAST, WC_SWEEP_DIRECT, WC_SWEEP_LOWRANK } wc_sweep_method_t;
 
 typedef struct wc_sweep wc_sweep_t;
 
@@ -75,11 +78,15 @@ double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
  * for the raw grid maximum. */
 size_t wc_sweep_nvalues(const wc_sweep_t *sweep);
 
-/* 1 when the fast (low-rank update) path applies to every point: at most
- * WC_SWEEP_MAX_ELEMENTS masses and links vary (a GROUP.body_mass axis
- * varies each of its group's masses; with the group's tissue scaled, or
- * with one of its masses varied too, it takes the direct path). */
+/* 1 when WC_SWEEP_FAST takes the low-rank update: at most
+ * WC_SWEEP_MAX_ELEMENTS masses and links move (every kind of parameter:
+ * see make_elements in sweep.c), and the update costs less per frequency
+ * than the sparse direct solve. */
 int wc_sweep_fast(const wc_sweep_t *sweep);
+
+/* 1 when the low-rank update applies at all (WC_SWEEP_LOWRANK); *rank, if
+ * not NULL, gets the number of masses and links that move. */
+int wc_sweep_lowrank(const wc_sweep_t *sweep, size_t *rank);
 
 /* Computes the points p with p % shard_n == shard_i, in order, into
  * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per

@@ -66,9 +66,11 @@ static double worst_rel(const wc_sweep_t *sw, const double *a, const double *b,
     return w;
 }
 
-/* Fast (Sherman-Morrison / Woodbury) = direct to 1e-9 relative, for one
- * element (the cushion's k and c), several elements (links between masses,
- * links to ground, masses) and every observable and mass series. */
+/* The low-rank update (Sherman-Morrison / Woodbury) = direct to 1e-9
+ * relative, for one element (the cushion's k and c), several elements
+ * (links between masses, links to ground, masses) and every observable
+ * and mass series; and the default method (which takes the update where
+ * it is cheaper) = direct. */
 START_TEST(test_fast_equals_direct)
 {
     static const char *const one[] = {"cushion.k=1e4:1e6:12:log",
@@ -93,46 +95,63 @@ START_TEST(test_fast_equals_direct)
                               cases[c].ns == 1 ? series1 : all, cases[c].ns, 0.5, 15,
                               0.1);
         unsigned long fb = 0;
-        double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+        ck_assert(wc_sweep_lowrank(sw, NULL));
+        double *f = run(sw, WC_SWEEP_LOWRANK, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+        double *q = run(sw, WC_SWEEP_FAST, 1, NULL);
         size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
-        double w = worst_rel(sw, f, d, n);
-        fprintf(stderr, "sweep: case %zu, %zu points: fast vs direct worst %.2g, "
-                        "fallbacks %lu\n",
-                c, wc_sweep_npoints(sw), w, fb);
-        ck_assert_msg(w < 1e-9, "case %zu: worst relative difference %g", c, w);
+        double w = worst_rel(sw, f, d, n), wq = worst_rel(sw, q, d, n);
+        fprintf(stderr, "sweep: case %zu, %zu points: low-rank vs direct worst %.2g, "
+                        "fallbacks %lu; default (%s) %.2g\n",
+                c, wc_sweep_npoints(sw), w, fb, wc_sweep_fast(sw) ? "low-rank" : "direct", wq);
+        ck_assert_msg(w < 1e-9 && wq < 1e-9, "case %zu: worst relative difference %g, %g", c,
+                      w, wq);
         free(f);
         free(d);
+        free(q);
         wc_sweep_free(sw);
     }
     wc_model_free(m);
 }
 END_TEST
 
-/* A body mass is a low-rank change of M too (each of the occupant's seven
- * masses scales with it): fast = direct to 1e-9, with the cushion varied
- * as well; with the tissue scaled, or a segment mass varied too, the
- * sweep takes the direct path (and still agrees). */
+/* Every kind of parameter is a low-rank change: a body mass (the group's
+ * seven masses scale with it) with the cushion, a segment mass of a group
+ * whose body mass is set (the ratio moves the other six), the tissue
+ * switch (the group's eight links scale); low-rank = direct to 1e-9, and
+ * so does the default method, which takes the direct path where the
+ * update is dearer (on this 11-mass model, seven elements are).  With the
+ * tissue scaled too a body mass moves 15 elements: direct only. */
 START_TEST(test_body_mass_fast)
 {
     static const char *const bm[] = {"occupant.body_mass=45:130:9",
                                      "cushion.k=2e4:8e5:3:log"};
-    static const char *const bm_seg[] = {"occupant.body_mass=45:130:4",
-                                         "pelvis.m=20:30:2"};
+    static const char *const seg[] = {"pelvis.m=20:30:4"};
+    static const char *const st[] = {"occupant.scale_tissue=0:1:2"};
     const size_t series1[] = {11}, all[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
-    for (int c = 0; c < 4; c++) {
+    for (int c = 0; c < 5; c++) {
         wc_model_t *m = tu_model_file("params/foam.yaml");
-        if (c == 2)
+        if (c == 2 || c == 3)
+            ck_assert_int_eq(wc_model_set(m, "occupant.body_mass", 95), WC_OK);
+        if (c == 4)
             ck_assert_int_eq(wc_model_set(m, "occupant.scale_tissue", 1), WC_OK);
-        wc_sweep_t *sw = make(m, c == 3 ? bm_seg : bm, 2, WC_SAMPLE_GRID, 0,
-                              c == 1 ? all : series1, c == 1 ? 12 : 1, 0.5, 15, 0.1);
-        ck_assert_int_eq(wc_sweep_fast(sw), c < 2);
+        const char *const *vary = c == 2 ? seg : c == 3 ? st : bm;
+        size_t nv = c == 2 || c == 3 ? 1 : 2, rank = 0;
+        wc_sweep_t *sw = make(m, vary, nv, WC_SAMPLE_GRID, 0, c == 1 ? all : series1,
+                              c == 1 ? 12 : 1, 0.5, 15, 0.1);
+        int low = wc_sweep_lowrank(sw, &rank);
+        ck_assert_int_eq(low, c < 4);
         unsigned long fb = 0;
-        double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
-        double w = worst_rel(sw, f, d, wc_sweep_npoints(sw) * wc_sweep_nvalues(sw));
-        fprintf(stderr, "sweep: body mass case %d: fast %d, vs direct worst %.2g\n", c,
-                wc_sweep_fast(sw), w);
-        ck_assert_msg(w < 1e-9, "case %d: worst relative difference %g", c, w);
+        double *f = run(sw, low ? WC_SWEEP_LOWRANK : WC_SWEEP_FAST, 1, &fb);
+        double *q = run(sw, WC_SWEEP_FAST, 1, NULL), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+        size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
+        double w = worst_rel(sw, f, d, n), wq = worst_rel(sw, q, d, n);
+        fprintf(stderr, "sweep: kind case %d: low-rank %d (rank %zu), default %s; vs direct "
+                "worst %.2g, %.2g\n", c, low, rank, wc_sweep_fast(sw) ? "low-rank" : "direct",
+                w, wq);
+        ck_assert_msg(w < 1e-9 && wq < 1e-9, "case %d: worst relative difference %g, %g", c,
+                      w, wq);
         free(f);
+        free(q);
         free(d);
         wc_sweep_free(sw);
         wc_model_free(m);
@@ -155,7 +174,7 @@ START_TEST(test_near_singular)
     const size_t series[] = {0, 1, 2};
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.05);
     unsigned long fb = 0;
-    double *f = run(sw, WC_SWEEP_FAST, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+    double *f = run(sw, WC_SWEEP_LOWRANK, 1, &fb), *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
     size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
     double w = worst_rel(sw, f, d, n), big = 0;
     for (size_t i = 0; i < n; i++)
@@ -177,7 +196,7 @@ START_TEST(test_near_singular)
     const char *const tuned[] = {spec, "ab.c=1e-8:0.002:2"};
     sw = make(m, tuned, 2, WC_SAMPLE_GRID, 0, series, 3, 1, 40, 0.5);
     fb = 0;
-    f = run(sw, WC_SWEEP_FAST, 1, &fb);
+    f = run(sw, WC_SWEEP_LOWRANK, 1, &fb);
     d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
     n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw);
     w = worst_rel(sw, f, d, n);
