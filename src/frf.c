@@ -83,7 +83,7 @@ static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double ar,
 {
     const wc_elim_t *e = sys->elim;
     const size_t n = sys->n, *perm = e->perm, *cp = e->colptr, *ri = e->rowind;
-    const double aa = hypot(ar, ai), ba = hypot(br, bi);
+    const double aa = ai == 0 ? fabs(ar) : hypot(ar, ai), ba = br == 0 ? fabs(bi) : hypot(br, bi);
     double *W = (double *) w->LU->data, *rs = w->rowscale, *g = w->growth;
     const size_t td = w->LU->tda, kt = sys->K->tda, ct = sys->C->tda, mt = sys->M->tda;
     const double *K = sys->K->data, *C = sys->C->data, *M = sys->M->data;
@@ -200,7 +200,8 @@ static int factor_q(wc_impedance_t *w, const wc_system_t *sys, double ar,
         return WC_OK;
     w->sparse = NULL;
     int signum, status;
-    double aa = hypot(ar, ai), ba = hypot(br, bi), *restrict rs = w->rowscale;
+    double aa = ai == 0 ? fabs(ar) : hypot(ar, ai), ba = br == 0 ? fabs(bi) : hypot(br, bi);
+    double *restrict rs = w->rowscale;
     for (size_t i = 0; i < n; i++) {
         const double *K = gsl_matrix_const_ptr(sys->K, i, 0);
         const double *M = gsl_matrix_const_ptr(sys->M, i, 0);

@@ -19,6 +19,21 @@
 
 #include "error.h"
 
+/* Frees the sparse undamped modes' arrays (NULL after). */
+static void sparse_free(wc_modes_t *w)
+{
+    double **d[] = {&w->sp_ad, &w->sp_ao, &w->sp_a2, &w->sp_d, &w->sp_o,
+                    &w->sp_x, &w->sp_b, &w->sp_ss};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++) {
+        free(*d[i]);
+        *d[i] = NULL;
+    }
+    free(w->sp_tgt);
+    free(w->sp_sc);
+    w->sp_tgt = w->sp_sc = NULL;
+    w->sp_elim = NULL;
+}
+
 int wc_modes_alloc(size_t n, wc_modes_t **out)
 {
     wc_modes_t *w = calloc(1, sizeof *w);
@@ -63,16 +78,7 @@ void wc_modes_free(wc_modes_t *w)
         gsl_eigen_symmv_free(w->sw);
     if (w->nw)
         gsl_eigen_nonsymmv_free(w->nw);
-    free(w->sp_ad);
-    free(w->sp_ao);
-    free(w->sp_d);
-    free(w->sp_o);
-    free(w->sp_tgt);
-    free(w->sp_x);
-    free(w->sp_b);
-    free(w->sp_ss);
-    free(w->sp_sc);
-    free(w->sp_a2);
+    sparse_free(w);
     gsl_vector_complex_free(w->q);
     gsl_vector_complex_free(w->y);
     gsl_vector_complex_free(w->d);
@@ -96,24 +102,15 @@ static int sparse_setup(wc_modes_t *w, const wc_system_t *sys)
         size_t c = e->colptr[k + 1] - e->colptr[k];
         npair += c * (c - 1) / 2;
     }
-    free(w->sp_ad);
-    free(w->sp_ao);
-    free(w->sp_d);
-    free(w->sp_o);
-    free(w->sp_tgt);
-    free(w->sp_x);
-    free(w->sp_b);
+    sparse_free(w);
     w->sp_ad = malloc(n * sizeof *w->sp_ad);
     w->sp_ao = malloc((nnz + 1) * sizeof *w->sp_ao);
     w->sp_d = malloc(n * sizeof *w->sp_d);
     w->sp_o = malloc((nnz + 1) * sizeof *w->sp_o);
-    free(w->sp_a2);
     w->sp_a2 = malloc((nnz + 1) * sizeof *w->sp_a2);
     w->sp_tgt = malloc((npair + 1) * sizeof *w->sp_tgt);
     w->sp_x = malloc(n * sizeof *w->sp_x);
     w->sp_b = malloc(n * sizeof *w->sp_b);
-    free(w->sp_ss);
-    free(w->sp_sc);
     w->sp_ncap = 64 * n + 64;
     w->sp_ss = malloc(w->sp_ncap * sizeof *w->sp_ss);
     w->sp_sc = malloc(w->sp_ncap * sizeof *w->sp_sc);

@@ -128,41 +128,6 @@ START_TEST(test_narrow_one_mass)
 }
 END_TEST
 
-/* |Y2/y0| of two masses in a chain, exactly: (k1 + i w c1)(k2 + i w c2) /
- * ((k1 + k2 - w^2 m1 + i w (c1 + c2))(k2 - w^2 m2 + i w c2) - (k2 + i w c2)^2),
- * in long double. */
-static long double two_mass(long double w, const double *p)
-{
-    long double complex s = I * w;
-    long double complex z1 = p[0] + p[2] * s, z2 = p[1] + p[3] * s;
-    long double complex d = (z1 + z2 + p[4] * s * s) * (z2 + p[5] * s * s) - z2 * z2;
-    return cabsl(z1 * z2 / d);
-}
-
-/* Its largest value on [a, b]: a scan, then golden sections, in long
- * double; independent of the solver and of the peak search. */
-static long double two_mass_peak(const double *p, long double a, long double b,
-                                 long double *at)
-{
-    const int N = 400000;
-    long double best = 0, h = (b - a) / N, x0 = a;
-    for (int i = 0; i <= N; i++) {
-        long double v = two_mass(a + i * h, p);
-        if (v > best)
-            best = v, x0 = a + i * h;
-    }
-    long double lo = x0 - h, hi = x0 + h, g = (sqrtl(5.0L) - 1) / 2;
-    for (int it = 0; it < 200; it++) {
-        long double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-        if (two_mass(x1, p) > two_mass(x2, p))
-            hi = x2;
-        else
-            lo = x1;
-    }
-    *at = (lo + hi) / 2;
-    return two_mass(*at, p);
-}
-
 START_TEST(test_narrow_two_mass)
 {
     const double zetas[] = {1e-2, 1e-4, 1e-6}, dfs[] = {0.01, 0.25, 1.0};
@@ -171,16 +136,10 @@ START_TEST(test_narrow_two_mass)
         /* k1 k2 c1 c2 m1 m2: the upper mass's link barely damped */
         double p[6] = {4e4, 2e3, 20, 0, 1, 0.5};
         p[3] = 2 * zetas[iz] * sqrt(p[1] * p[5]);
-        char yaml[320];
-        snprintf(yaml, sizeof yaml,
-                 "masses: [{name: a, m: %.17g}, {name: b, m: %.17g}]\n"
-                 "links:\n  - {name: ga, between: [a, ground], k: %.17g, c: %.17g}\n"
-                 "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
-                 p[4], p[5], p[0], p[2], p[1], p[3]);
-        wc_model_t *m = tu_model(yaml);
+        wc_model_t *m = tu_two_mass_model(p);
         wc_system_t *sy = tu_system(m);
         long double at;
-        long double T = two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
+        long double T = tu_two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
         wc_frf_t *f = NULL;
         ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sy, &f), WC_OK);
         for (size_t id = 0; id < 3; id++) {
@@ -226,16 +185,10 @@ START_TEST(test_masked_narrow)
         double w1 = 2 * M_PI * 3, w2 = 2 * M_PI * 12.2;
         double p[6] = {w1 * w1, 0.01 * w2 * w2, 2 * 0.02 * w1, 0, 1, 0.01};
         p[3] = 2 * zetas[iz] * sqrt(p[1] * p[5]);
-        char yaml[320];
-        snprintf(yaml, sizeof yaml,
-                 "masses: [{name: a, m: %.17g}, {name: b, m: %.17g}]\n"
-                 "links:\n  - {name: ga, between: [a, ground], k: %.17g, c: %.17g}\n"
-                 "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
-                 p[4], p[5], p[0], p[2], p[1], p[3]);
-        wc_model_t *m = tu_model(yaml);
+        wc_model_t *m = tu_two_mass_model(p);
         wc_system_t *sy = tu_system(m);
         long double at;
-        long double T = two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
+        long double T = tu_two_mass_peak(p, 2 * M_PI * 0.5, 2 * M_PI * 15, &at);
         ck_assert_msg(fabs((double) at / (2 * M_PI) - 12.2) < 0.2 && T > 100,
                       "the narrow peak should win: %Lg at %Lg Hz", T, at / (2 * M_PI));
         wc_frf_t *f = NULL;

@@ -423,14 +423,6 @@ END_TEST
  * the points of a 0.5 Hz grid.  Every row has the exact peak (to 1e-8;
  * long double scan and golden sections of the closed form), where the grid
  * maximum is far low. */
-static long double two_mass_abs(long double w, const double *p)
-{
-    long double complex s = I * w;
-    long double complex z1 = p[0] + p[2] * s, z2 = p[1] + p[3] * s;
-    long double complex d = (z1 + z2 + p[4] * s * s) * (z2 + p[5] * s * s) - z2 * z2;
-    return cabsl(z1 * z2 / d);
-}
-
 START_TEST(test_narrow_in_sweep)
 {
     char yaml[320];
@@ -451,23 +443,8 @@ START_TEST(test_narrow_in_sweep)
     double worst = 0, low = 1;
     for (size_t p = 0; p < wc_sweep_npoints(sw); p++) {
         double par[6] = {k1, wc_sweep_value(sw, p, 0), c1, c2, 1, 0.01};
-        /* the exact peak: a fine scan then golden sections, long double */
-        const int N = 200000;
-        long double a = 2 * M_PI * 0.5L, b = 2 * M_PI * 15.0L, h = (b - a) / N, best = 0, x0 = a;
-        for (int i = 0; i <= N; i++) {
-            long double v = two_mass_abs(a + i * h, par);
-            if (v > best)
-                best = v, x0 = a + i * h;
-        }
-        long double lo = x0 - h, hi = x0 + h, gr = (sqrtl(5.0L) - 1) / 2;
-        for (int it = 0; it < 200; it++) {
-            long double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
-            if (two_mass_abs(x1, par) > two_mass_abs(x2, par))
-                hi = x2;
-            else
-                lo = x1;
-        }
-        double T = (double) two_mass_abs((lo + hi) / 2, par);
+        long double at;
+        double T = (double) tu_two_mass_peak(par, 2 * M_PI * 0.5L, 2 * M_PI * 15.0L, &at);
         double e = fabs(fast[p * nv] - T) / T;
         worst = fmax(worst, e);
         low = fmin(low, grid[p * nv] / T);

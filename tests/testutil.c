@@ -2,6 +2,8 @@
 #include "testutil.h"
 
 #include <check.h>
+#include <complex.h>
+#include <math.h>
 #include <gsl/gsl_complex_math.h>
 #include <stdio.h>
 #include <string.h>
@@ -86,4 +88,45 @@ size_t tu_csv_rows(const char *relpath,
     }
     fclose(fp);
     return count;
+}
+
+long double tu_two_mass(long double w, const double *p)
+{
+    long double complex s = I * w;
+    long double complex z1 = p[0] + p[2] * s, z2 = p[1] + p[3] * s;
+    long double complex d = (z1 + z2 + p[4] * s * s) * (z2 + p[5] * s * s) - z2 * z2;
+    return cabsl(z1 * z2 / d);
+}
+
+long double tu_two_mass_peak(const double *p, long double a, long double b,
+                             long double *at)
+{
+    const int N = 400000;
+    long double best = 0, h = (b - a) / N, x0 = a;
+    for (int i = 0; i <= N; i++) {
+        long double v = tu_two_mass(a + i * h, p);
+        if (v > best)
+            best = v, x0 = a + i * h;
+    }
+    long double lo = x0 - h, hi = x0 + h, g = (sqrtl(5.0L) - 1) / 2;
+    for (int it = 0; it < 200; it++) {
+        long double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        if (tu_two_mass(x1, p) > tu_two_mass(x2, p))
+            hi = x2;
+        else
+            lo = x1;
+    }
+    *at = (lo + hi) / 2;
+    return tu_two_mass(*at, p);
+}
+
+wc_model_t *tu_two_mass_model(const double *p)
+{
+    char yaml[400];
+    snprintf(yaml, sizeof yaml,
+             "masses: [{name: a, m: %.17g}, {name: b, m: %.17g}]\n"
+             "links:\n  - {name: ga, between: [a, ground], k: %.17g, c: %.17g}\n"
+             "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
+             p[4], p[5], p[0], p[2], p[1], p[3]);
+    return tu_model(yaml);
 }

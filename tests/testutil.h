@@ -29,6 +29,20 @@ wc_system_t *tu_system(const wc_model_t *model);
 
 
 
+/* Two masses in a chain on the ground, p = {k1, k2, c1, c2, m1, m2} (N/m,
+ * N s/m, kg): |Y2/y0| at w (rad/s), exactly, in long double:
+ * (k1 + i w c1)(k2 + i w c2) / ((k1 + k2 - w^2 m1 + i w (c1 + c2))
+ * (k2 - w^2 m2 + i w c2) - (k2 + i w c2)^2). */
+long double tu_two_mass(long double w, const double *p);
+
+/* Its largest value on [a, b] rad/s (at *at): a scan of 400000 points,
+ * then golden sections, in long double; independent of any solver. */
+long double tu_two_mass_peak(const double *p, long double a, long double b,
+                             long double *at);
+
+/* The two-mass model of p as wcfit YAML (masses a, b; links ga, ab). */
+wc_model_t *tu_two_mass_model(const double *p);
+
 /* Reads a CSV file of the source tree (TOP_SRCDIR/relpath) skipping '#'
  * lines and the header; calls row(fields, nfields, ctx) per data row.
  * Fields are split on commas (no quoting); returns the number of rows. */
