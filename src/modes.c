@@ -53,7 +53,8 @@ int wc_modes_alloc(size_t n, wc_modes_t **out)
     w->y = gsl_vector_complex_alloc(n);
     w->d = gsl_vector_complex_alloc(n);
     w->xabs = malloc(n * sizeof *w->xabs);
-    if (!w->xabs || !w->freq_hz || !w->U || !w->lambda || !w->V || !w->A ||
+    w->acc = malloc(n * sizeof *w->acc);
+    if (!w->xabs || !w->acc || !w->freq_hz || !w->U || !w->lambda || !w->V || !w->A ||
         !w->S || !w->sw || !w->nw || !w->q || !w->y || !w->d ||
         wc_impedance_alloc(n, &w->imp))
         goto fail;
@@ -84,6 +85,7 @@ void wc_modes_free(wc_modes_t *w)
     gsl_vector_complex_free(w->d);
     wc_impedance_free(w->imp);
     free(w->xabs);
+    free(w->acc);
     free(w);
 }
 
@@ -503,7 +505,8 @@ int wc_modes_undamped(wc_modes_t *w, const wc_system_t *sys)
  * |K_rc|) |x_c| (after Tisseur, Linear Algebra Appl. 309, 2000; row by
  * row, so that a badly scaled model's soft modes are judged on their own
  * rows); with eta not NULL, *eta gets the normwise one, max_r |(Q(l)
- * x)_r| over the largest row sum.  Plain arithmetic: O(n^2). */
+ * x)_r| over the largest row sum.  Over the links when sys has its
+ * pattern (O(n + links)), else dense; uses w->q and w->acc. */
 static double qep_residual(wc_modes_t *w, const wc_system_t *sys,
                            gsl_complex l, double *be, double *eta)
 {
@@ -512,33 +515,102 @@ static double qep_residual(wc_modes_t *w, const wc_system_t *sys,
     double l2r = lr * lr - li * li, l2i = 2 * lr * li, al = hypot(lr, li);
     const double *x = w->d->data; /* stride 1: allocated as a vector */
     double res = 0, worst = 0, *xa = w->xabs, rmax = 0, smax = 0;
-    if (be)
-        for (size_t c = 0; c < n; c++)
-            xa[c] = hypot(x[2 * c], x[2 * c + 1]);
-    for (size_t r = 0; r < n; r++) {
-        const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
-        const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
-        const double *K = gsl_matrix_const_ptr(sys->K, r, 0);
-        double sr = 0, si = 0, scale = 0;
-        for (size_t c = 0; c < n; c++) {
-            double qr = l2r * M[c] + lr * C[c] + K[c], qi = l2i * M[c] + li * C[c];
-            double xr = x[2 * c], xi = x[2 * c + 1];
-            sr += qr * xr - qi * xi;
-            si += qr * xi + qi * xr;
-            if (be)
-                scale += (al * al * fabs(M[c]) + al * fabs(C[c]) + fabs(K[c])) * xa[c];
+    double *acc = w->q->data, *sc = w->acc; /* (Q x)_r and its scale */
+    const wc_elim_t *e = sys->elim;
+    for (size_t c = 0; c < n; c++)
+        xa[c] = hypot(x[2 * c], x[2 * c + 1]);
+    if (e) { /* M diagonal, K and C on the links: O(n + links) */
+        for (size_t r = 0; r < n; r++) {
+            double m = gsl_matrix_get(sys->M, r, r), c = gsl_matrix_get(sys->C, r, r);
+            double k = gsl_matrix_get(sys->K, r, r);
+            double qr = l2r * m + lr * c + k, qi = l2i * m + li * c;
+            acc[2 * r] = qr * x[2 * r] - qi * x[2 * r + 1];
+            acc[2 * r + 1] = qr * x[2 * r + 1] + qi * x[2 * r];
+            sc[r] = (al * al * fabs(m) + al * fabs(c) + fabs(k)) * xa[r];
         }
+        for (size_t kk = 0; kk < n; kk++)
+            for (size_t t = e->colptr[kk]; t < e->colptr[kk + 1]; t++) {
+                size_t a = e->perm[kk], b = e->perm[e->rowind[t]];
+                double c = gsl_matrix_get(sys->C, a, b), k = gsl_matrix_get(sys->K, a, b);
+                double qr = lr * c + k, qi = li * c, q = al * fabs(c) + fabs(k);
+                acc[2 * a] += qr * x[2 * b] - qi * x[2 * b + 1];
+                acc[2 * a + 1] += qr * x[2 * b + 1] + qi * x[2 * b];
+                acc[2 * b] += qr * x[2 * a] - qi * x[2 * a + 1];
+                acc[2 * b + 1] += qr * x[2 * a + 1] + qi * x[2 * a];
+                sc[a] += q * xa[b];
+                sc[b] += q * xa[a];
+            }
+    } else {
+        for (size_t r = 0; r < n; r++) {
+            const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
+            const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
+            const double *K = gsl_matrix_const_ptr(sys->K, r, 0);
+            double sr = 0, si = 0, scale = 0;
+            for (size_t c = 0; c < n; c++) {
+                double qr = l2r * M[c] + lr * C[c] + K[c], qi = l2i * M[c] + li * C[c];
+                double xr = x[2 * c], xi = x[2 * c + 1];
+                sr += qr * xr - qi * xi;
+                si += qr * xi + qi * xr;
+                scale += (al * al * fabs(M[c]) + al * fabs(C[c]) + fabs(K[c])) * xa[c];
+            }
+            acc[2 * r] = sr;
+            acc[2 * r + 1] = si;
+            sc[r] = scale;
+        }
+    }
+    for (size_t r = 0; r < n; r++) {
+        double sr = acc[2 * r], si = acc[2 * r + 1], a = hypot(sr, si);
         res += sr * sr + si * si;
-        if (be && scale > 0)
-            worst = GSL_MAX(worst, hypot(sr, si) / scale);
-        rmax = GSL_MAX(rmax, hypot(sr, si));
-        smax = GSL_MAX(smax, scale);
+        if (sc[r] > 0)
+            worst = GSL_MAX(worst, a / sc[r]);
+        rmax = GSL_MAX(rmax, a);
+        smax = GSL_MAX(smax, sc[r]);
     }
     if (be)
         *be = worst;
     if (eta)
         *eta = smax > 0 ? rmax / smax : rmax;
     return sqrt(res);
+}
+
+/* q = Q'(l) x = (2 l M + C) x for x of stride xs (complex entries),
+ * over the links when sys has its pattern. */
+static void qep_derivative(const wc_system_t *sys, gsl_complex l, const double *x,
+                           size_t xs, gsl_vector_complex *q)
+{
+    size_t n = sys->n;
+    double lr = GSL_REAL(l), li = GSL_IMAG(l), *o = q->data;
+    const wc_elim_t *e = sys->elim;
+    if (!e) {
+        for (size_t r = 0; r < n; r++) {
+            const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
+            const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
+            double sr = 0, si = 0;
+            for (size_t c = 0; c < n; c++) {
+                double qr = 2 * lr * M[c] + C[c], qi = 2 * li * M[c];
+                sr += qr * x[c * xs] - qi * x[c * xs + 1];
+                si += qr * x[c * xs + 1] + qi * x[c * xs];
+            }
+            o[2 * r] = sr;
+            o[2 * r + 1] = si;
+        }
+        return;
+    }
+    for (size_t r = 0; r < n; r++) {
+        double m = gsl_matrix_get(sys->M, r, r), c = gsl_matrix_get(sys->C, r, r);
+        double qr = 2 * lr * m + c, qi = 2 * li * m;
+        o[2 * r] = qr * x[r * xs] - qi * x[r * xs + 1];
+        o[2 * r + 1] = qr * x[r * xs + 1] + qi * x[r * xs];
+    }
+    for (size_t k = 0; k < n; k++)
+        for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
+            size_t a = e->perm[k], b = e->perm[e->rowind[t]];
+            double c = gsl_matrix_get(sys->C, a, b);
+            o[2 * a] += c * x[b * xs];
+            o[2 * a + 1] += c * x[b * xs + 1];
+            o[2 * b] += c * x[a * xs];
+            o[2 * b + 1] += c * x[a * xs + 1];
+        }
 }
 
 /* Newton's method on (Q(l) x = 0, x_k = 1) for eigenpair j of w, by block
@@ -580,19 +652,7 @@ static int refine_pair(wc_modes_t *w, const wc_system_t *sys, size_t j)
             break;
         }
         /* q = Q'(l) x = (2 l M + C) x, x the best pair */
-        const double *xd = top.vector.data;
-        size_t xs = 2 * top.vector.stride;
-        for (size_t r = 0; r < n; r++) {
-            const double *M = gsl_matrix_const_ptr(sys->M, r, 0);
-            const double *C = gsl_matrix_const_ptr(sys->C, r, 0);
-            double sr = 0, si = 0;
-            for (size_t c = 0; c < n; c++) {
-                double qr = 2 * GSL_REAL(l) * M[c] + C[c], qi = 2 * GSL_IMAG(l) * M[c];
-                sr += qr * xd[c * xs] - qi * xd[c * xs + 1];
-                si += qr * xd[c * xs + 1] + qi * xd[c * xs];
-            }
-            gsl_vector_complex_set(w->q, r, gsl_complex_rect(sr, si));
-        }
+        qep_derivative(sys, l, top.vector.data, 2 * top.vector.stride, w->q);
         gsl_complex yk;
         if (wc_impedance_solve(w->imp, w->q, w->y) ||
             !((yk = gsl_vector_complex_get(w->y, k)), gsl_complex_abs(yk) > 0)) {

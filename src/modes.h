@@ -31,6 +31,7 @@ typedef struct {
     gsl_vector_complex *q, *y, *d; /* n: Newton vectors */
     wc_impedance_t *imp;        /* Q(lambda) factorised */
     double *xabs;               /* n: |x|, backward errors */
+    double *acc;                /* n: row scales, backward errors */
     gsl_eigen_symmv_workspace *sw;
     gsl_eigen_nonsymmv_workspace *nw;
     /* sparse undamped modes (sized for the last system's pattern) */
