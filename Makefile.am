@@ -1,43 +1,47 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 $(WC_CFLAGS) $(GSL_CFLAGS) $(YAML_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -I$(top_srcdir)/src
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE \
+	-I$(top_srcdir)/src/lib/wcfit -I$(top_srcdir)/src/cli
 
-ARFLAGS = cr
-noinst_LIBRARIES = src/libwcfit.a
-src_libwcfit_a_SOURCES = \
-	src/error.c src/error.h \
-	src/model.c src/model.h \
-	src/assemble.c src/assemble.h \
-	src/modes.c src/modes.h \
-	src/frf.c src/frf.h \
-	src/grid.c src/grid.h \
-	src/peaks.c src/peaks.h \
-	src/csv.c src/csv.h \
-	src/file.c src/file.h \
-	src/data.c src/data.h \
-	src/gof.c src/gof.h \
-	src/fit.c src/fit.h \
-	src/sweep.c src/sweep.h \
-	src/sweepfile.c src/sweepfile.h \
-	src/sha256.c src/sha256.h \
-	src/ride.c src/ride.h \
-	src/cli.c src/cli.h \
-	src/commands.c src/commands.h \
-	src/cmd_fit.c \
-	src/cmd_sweep.c \
-	src/cmd_ride.c \
-	src/transient.c src/transient.h \
-	src/genmodel.c src/genmodel.h
+# ---- the library: src/lib, public headers in src/lib/wcfit -------------
+lib_LTLIBRARIES = src/lib/libwcfit.la
+src_lib_libwcfit_la_SOURCES = \
+	src/lib/error.c src/lib/model.c src/lib/assemble.c src/lib/modes.c \
+	src/lib/frf.c src/lib/grid.c src/lib/peaks.c src/lib/csv.c src/lib/file.c \
+	src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/sweep.c \
+	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
+	src/lib/genmodel.c
+# libtool's current:revision:age; only the wc_ names are exported
+src_lib_libwcfit_la_LDFLAGS = -version-info 0:0:0 -export-symbols-regex '^wc_' \
+	-no-undefined
+src_lib_libwcfit_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
+wcfitincludedir = $(includedir)/wcfit
+wcfitinclude_HEADERS = \
+	src/lib/wcfit/wcfit.h src/lib/wcfit/error.h src/lib/wcfit/model.h \
+	src/lib/wcfit/assemble.h src/lib/wcfit/modes.h src/lib/wcfit/frf.h \
+	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/csv.h \
+	src/lib/wcfit/file.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
+	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
+	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h \
+	src/lib/wcfit/genmodel.h
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = wcfit.pc
 
-WC_LIBS = src/libwcfit.a $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
-
+# ---- the command line: src/cli, a client of the library ---------------
+# (linked with the static library: src/wcfit is the program itself, not a
+# libtool wrapper, for valgrind, Slurm and copying)
+WC_LIBS = src/lib/libwcfit.la
 bin_PROGRAMS = src/wcfit
-src_wcfit_SOURCES = src/main.c
+src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli.h \
+	src/cli/commands.c src/cli/commands.h src/cli/cmd_fit.c src/cli/cmd_sweep.c \
+	src/cli/cmd_ride.c
 src_wcfit_LDADD = $(WC_LIBS)
+src_wcfit_LDFLAGS = -static
 
 EXTRA_PROGRAMS = src/wcfit-bench
-src_wcfit_bench_SOURCES = src/bench.c
+src_wcfit_bench_SOURCES = src/cli/bench.c
 src_wcfit_bench_LDADD = $(WC_LIBS)
+src_wcfit_bench_LDFLAGS = -static
 CLEANFILES = src/wcfit-bench
 
 dist_man_MANS = doc/wcfit.1
@@ -54,6 +58,7 @@ tests_check_wcfit_SOURCES = \
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'
 tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS)
+tests_check_wcfit_LDFLAGS = -static
 
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh
@@ -62,11 +67,18 @@ AM_TESTS_ENVIRONMENT = \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
-	tests/ride.sh tests/plot.sh tests/slurm.sh \
+	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh \
 	tests/bad tests/models \
-	tests/fuzz params data experiments scripts README.md doc/model.md .ci/run
+	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md \
+	wcfit.pc.in .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
+
+# the program of doc/library.md, against the installed library
+installcheck-local:
+	top_srcdir='$(abs_top_srcdir)' PREFIX='$(DESTDIR)$(prefix)' \
+	LIBDIR='$(DESTDIR)$(libdir)' BINDIR='$(DESTDIR)$(bindir)' CC='$(CC)' \
+	$(SHELL) $(abs_top_srcdir)/tests/installcheck.sh
 
 bench: src/wcfit-bench
 	$(abs_top_srcdir)/scripts/bench --no-build

@@ -1,13 +1,13 @@
 AC_PREREQ([2.69])
 AC_INIT([wcfit], [0.1.0], [], [wcfit])
-AC_CONFIG_SRCDIR([src/model.c])
+AC_CONFIG_SRCDIR([src/lib/model.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_SILENT_RULES([yes])
 AC_PROG_CC
 AM_PROG_AR
-AC_PROG_RANLIB
+LT_INIT
 
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5])
@@ -24,5 +24,5 @@ AS_IF([test "x$enable_werror" = xyes], [WC_CFLAGS="$WC_CFLAGS -Werror"])
 AC_SUBST([WC_CFLAGS])
 
 AC_CHECK_PROG([GNUPLOT], [gnuplot], [gnuplot], [])
-AC_CONFIG_FILES([Makefile])
+AC_CONFIG_FILES([Makefile wcfit.pc])
 AC_OUTPUT

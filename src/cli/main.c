@@ -31,7 +31,7 @@ static const struct {
 int main(int argc, char **argv)
 {
     int status;
-    gsl_set_error_handler_off();
+    wc_init();
     if (argc < 2) {
         fputs(wc_cmd_usage(NULL), stderr);
         return WC_EINPUT;

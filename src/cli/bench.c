@@ -330,7 +330,7 @@ int main(int argc, char **argv)
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
     int status;
-    gsl_set_error_handler_off();
+    wc_init();
     if ((status = wc_model_load(path, &model)) ||
         (status = wc_system_alloc(model, &sys))) {
         fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());

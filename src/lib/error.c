@@ -1,6 +1,8 @@
 /* error.c: per-thread last error message for wcfit (see error.h). */
 #include "error.h"
 
+#include <gsl/gsl_errno.h>
+
 #include <stdio.h>
 #include <string.h>
 
@@ -52,4 +54,10 @@ const char *wc_error_message(void)
 void wc_error_clear(void)
 {
     errmsg[0] = '\0';
+}
+
+int wc_init(void)
+{
+    gsl_set_error_handler_off();
+    return WC_OK;
 }

@@ -23,6 +23,12 @@ typedef struct {
     unsigned long col;  /* 1-based column, 0 if unknown */
 } wc_pos_t;
 
+/* Call once before any other wc_ function: turns off GSL's default error
+ * handler (which aborts the process), since every GSL status is checked
+ * and returned as a wc_ status instead.  A host that installs its own GSL
+ * handler afterwards gets its calls too.  Returns WC_OK. */
+int wc_init(void);
+
 /* Records "fmt ..." as the current message and returns status. */
 int wc_error(int status, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));

@@ -1,0 +1,36 @@
+/* wcfit.h: the wcfit library, one include: lumped-parameter models of a
+ * wheelchair occupant (masses, springs, dampers) from YAML, their modes,
+ * transmissibility, peaks, fits to measured data, parameter sweeps and
+ * ride comfort (ISO 2631-1).  Link with `pkg-config --libs wcfit`; see
+ * doc/library.md.
+ *
+ * Conventions: functions return an int status (WC_OK, WC_EFAIL for a
+ * numerical failure, WC_EINPUT for bad input) and leave a message for
+ * wc_error_message(); what _alloc makes, _free frees (NULL is a no-op).
+ * The library calls GSL with GSL's error handler off for the calls it
+ * makes: call wc_init() once before anything else (it turns GSL's
+ * aborting default handler off, which the library's status returns
+ * replace). */
+#ifndef WCFIT_H
+#define WCFIT_H
+
+#include "error.h"
+#include "model.h"
+#include "assemble.h"
+#include "grid.h"
+#include "frf.h"
+#include "modes.h"
+#include "peaks.h"
+#include "csv.h"
+#include "file.h"
+#include "data.h"
+#include "gof.h"
+#include "fit.h"
+#include "sweep.h"
+#include "sweepfile.h"
+#include "sha256.h"
+#include "ride.h"
+#include "transient.h"
+#include "genmodel.h"
+
+#endif
