@@ -57,6 +57,12 @@ grep -q '^# fitted: cushion.k = ' "$tmp/fitted.yaml" && ok || bad "fitted model 
 expect "fitted model scores epsilon 1" 0 "$WCFIT" fit "$tmp/fitted.yaml" "$tmp/curve.csv" --format csv --max-iter 5
 close "$(value "$tmp/out" cushion.k)" "$k_fit" 1e-9 && ok || bad "refit from written model moved: $(value "$tmp/out" cushion.k) vs $k_fit"
 expect "fitted model peaks" 0 "$WCFIT" peaks "$tmp/fitted.yaml" --format csv
+# numbers as the shortest decimals that read back exactly (6.94, not
+# 6.9400000000000004), and the fitted k to its last digit
+grep -q '{name: back, m: 6.94, group: occupant}' "$tmp/fitted.yaml" && ok || bad "shortest numbers: $(grep back "$tmp/fitted.yaml")"
+grep -q '^ground: {amplitude: 0.005}' "$tmp/fitted.yaml" && ok || bad "amplitude: $(grep ground "$tmp/fitted.yaml")"
+kw=$(awk -F'k: ' '/name: cushion,/ { split($2, a, ","); print a[1] }' "$tmp/fitted.yaml")
+awk -v a="$kw" -v b="$k_fit" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= 1e-11 * b) }' && ok || bad "written cushion.k $kw vs $k_fit"
 
 # it did not converge: report printed, exit 1; -o still written
 expect "no convergence" 1 "$WCFIT" fit "$model" "$tmp/curve.csv" --max-iter 1 -o "$tmp/report.txt"

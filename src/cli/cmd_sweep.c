@@ -56,18 +56,6 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
     return WC_OK;
 }
 
-/* The shortest decimal that reads back as v exactly ("0.05", not
- * "0.050000000000000003"), in buf. */
-static const char *exact(char buf[32], double v)
-{
-    for (int prec = 1; prec <= 17; prec++) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            break;
-    }
-    return buf;
-}
-
 /* The identity lines of this sweep (see sweepfile.h) in a new *out. */
 static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
                           const wc_sweep_axis_t *axes, size_t naxes,
@@ -100,8 +88,8 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
             PACKAGE_VERSION, hex);
     char b1[32], b2[32], b3[32];
     for (size_t a = 0; a < naxes; a++) {
-        fprintf(fp, " %s=%s:%s", axes[a].path, exact(b1, axes[a].lo),
-                exact(b2, axes[a].hi));
+        fprintf(fp, " %s=%s:%s", axes[a].path, wc_shortest(b1, axes[a].lo),
+                wc_shortest(b2, axes[a].hi));
         if (!sampling)
             fprintf(fp, ":%zu", axes[a].n);
         if (axes[a].logscale)
@@ -112,8 +100,8 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
                 cli->lhs ? cli->lhs : cli->random, cli->seed);
     else
         fputs("\n# design: grid", fp);
-    fprintf(fp, "\n# grid: %s:%s:%s Hz\n# series:", exact(b1, cli->fmin),
-            exact(b2, cli->fmax), exact(b3, cli->have_df ? cli->df : 0.05));
+    fprintf(fp, "\n# grid: %s:%s:%s Hz\n# series:", wc_shortest(b1, cli->fmin),
+            wc_shortest(b2, cli->fmax), wc_shortest(b3, cli->have_df ? cli->df : 0.05));
     for (size_t k = 0; k < ns; k++)
         fprintf(fp, " %s", wc_model_series_name(model, series[k]));
     /* the fast and direct paths agree to about 1e-11, not always to the

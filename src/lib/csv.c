@@ -2,7 +2,7 @@
 #include "csv.h"
 
 #include <math.h>
-
+#include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
@@ -110,4 +110,14 @@ int wc_csv_status(const wc_csv_t *w)
                     "(overflow: are the inputs within reason?)",
                     w->bad_col < w->ncol ? w->headers[w->bad_col] : "a value",
                     w->bad_row);
+}
+
+const char *wc_shortest(char buf[32], double v)
+{
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    return buf;
 }

@@ -17,6 +17,8 @@
  * Positions come from the nodes' start_mark (0-based, printed +1). */
 #include "model.h"
 
+#include "csv.h"
+
 #include "file.h"
 
 #include <ctype.h>
@@ -1198,10 +1200,11 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
             fprintf(fp, "# %.*s\n", (int) len, p);
             p += len + (nl ? 1 : 0);
         }
-    fprintf(fp, "ground: {amplitude: %.17g}\nmasses:\n", model->y0);
+    char b1[32], b2[32];
+    fprintf(fp, "ground: {amplitude: %s}\nmasses:\n", wc_shortest(b1, model->y0));
     for (size_t i = 0; i < model->n_mass; i++) {
         const wc_mass_t *m = &model->mass[i];
-        fprintf(fp, "  - {name: %s, m: %.17g", m->name, m->m);
+        fprintf(fp, "  - {name: %s, m: %s", m->name, wc_shortest(b1, m->m));
         if (m->group >= 0)
             fprintf(fp, ", group: %s", model->groups[m->group].name);
         fprintf(fp, "}\n");
@@ -1209,10 +1212,11 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
     fprintf(fp, "links:\n");
     for (size_t j = 0; j < model->n_link; j++) {
         const wc_link_t *l = &model->link[j];
-        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %.17g, c: %.17g%s",
+        fprintf(fp, "  - {name: %s, between: [%s, %s], k: %s, c: %s%s",
                 l->name, model->mass[l->a].name,
-                l->b == WC_GROUND ? "ground" : model->mass[l->b].name, l->k,
-                l->c, l->rear ? ", input: rear" : "");
+                l->b == WC_GROUND ? "ground" : model->mass[l->b].name,
+                wc_shortest(b1, l->k), wc_shortest(b2, l->c),
+                l->rear ? ", input: rear" : "");
         if (l->group >= 0)
             fprintf(fp, ", group: %s", model->groups[l->group].name);
         fprintf(fp, "}\n");

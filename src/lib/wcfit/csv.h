@@ -32,6 +32,11 @@ void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
 
 /* Writes one cell of the current row. */
 void wc_csv_num(wc_csv_t *w, double v);
+
+/* The shortest decimal that reads back as v exactly ("6.94", not
+ * "6.9400000000000004"; at most 17 digits), written into buf; returns
+ * buf. */
+const char *wc_shortest(char buf[32], double v);
 void wc_csv_int(wc_csv_t *w, long v);
 void wc_csv_str(wc_csv_t *w, const char *s);
 
