@@ -2,6 +2,7 @@
 #include <check.h>
 
 #include "assemble.h"
+#include "error.h"
 #include "suites.h"
 #include "testutil.h"
 
@@ -70,9 +71,23 @@ START_TEST(test_foam_invariants)
 }
 END_TEST
 
+/* The lifecycle contract: _free(NULL) is a no-op that leaves the last
+ * message as it was; a system built from a model has its elimination
+ * order: the 11-mass model's 11 links between masses close one loop of six
+ * (back, torso, thorax, diaphragm, abdomen, pelvis), whose elimination
+ * fills 6 - 3 = 3 entries. */
 START_TEST(test_free_null)
 {
+    wc_error(WC_EINPUT, "kept");
     wc_system_free(NULL);
+    wc_elim_free(NULL);
+    ck_assert_str_eq(wc_error_message(), "kept");
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_system_t *s = tu_system(m);
+    ck_assert_ptr_nonnull(s->elim);
+    ck_assert_uint_eq(s->elim->colptr[s->n], 11 + 3);
+    wc_system_free(s);
+    wc_model_free(m);
 }
 END_TEST
 

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "error.h"
 #include "frf.h"
 #include "genmodel.h"
 #include "modes.h"
@@ -355,9 +356,16 @@ START_TEST(test_sparse_modes)
 }
 END_TEST
 
+/* The lifecycle contract: a failed alloc leaves *out NULL and says why;
+ * _free(NULL) is a no-op that leaves the last message as it was. */
 START_TEST(test_free_null)
 {
+    wc_modes_t *m = (wc_modes_t *) 1;
+    ck_assert_int_eq(wc_modes_alloc(0, &m), WC_EFAIL);
+    ck_assert_ptr_null(m);
+    wc_error(WC_EINPUT, "kept");
     wc_modes_free(NULL);
+    ck_assert_str_eq(wc_error_message(), "kept");
 }
 END_TEST
 

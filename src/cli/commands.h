@@ -15,8 +15,9 @@ int wc_cmd_weighting(int argc, char **argv);
 int wc_cmd_seat(int argc, char **argv);
 int wc_cmd_transient(int argc, char **argv);
 
-/* Usage text of a command ("modes", "frf", "peaks", "fit") or of wcfit
- * (NULL). */
+/* Usage text of a command (any of the above by name: "modes", "frf",
+ * "peaks", "fit", "sweep", "merge", "weighting", "seat", "transient") or of
+ * wcfit (NULL). */
 const char *wc_cmd_usage(const char *cmd);
 
 #endif

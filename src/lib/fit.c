@@ -351,8 +351,8 @@ static int cb_f(const gsl_vector *x, void *params, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-/* J[n x np] with respect to u: analytic for curves, central differences
- * (forward) for peak data. */
+/* J[n x np] with respect to u: analytic for curves, forward differences
+ * for peak data. */
 static int jacobian_u(wc_fit_t *fit, const double *u, double *J)
 {
     size_t n = fit->n, np = fit->np;

@@ -9,7 +9,9 @@
  * one extra back-substitution per parameter with Z's LU factors (F depends
  * on p too when p belongs to a link to ground).  Peak data give two
  * relative residuals, model peak frequency and magnitude against the
- * measured ones, with a central-difference Jacobian. */
+ * measured ones, with a forward-difference Jacobian (step 1e-5 in the
+ * internal parameters; the perturbed peaks by a local search from the last
+ * peak). */
 #ifndef WC_FIT_H
 #define WC_FIT_H
 
