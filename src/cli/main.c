@@ -2,6 +2,7 @@
  * "wcfit: message" with the status as exit code (0 ok, 1 numerical failure,
  * 2 usage or input error). */
 #include <gsl/gsl_errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -28,9 +29,26 @@ static const struct {
     {"transient", wc_cmd_transient},
 };
 
+/* Ctrl-C, scancel, parallel --halt: the output being written leaves no
+ * temporary file behind, and the process dies of the signal as it would
+ * have. */
+static void on_signal(int sig)
+{
+    wc_output_abandon();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
 int main(int argc, char **argv)
 {
     int status;
+    const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
     wc_init();
     if (argc < 2) {
         fputs(wc_cmd_usage(NULL), stderr);

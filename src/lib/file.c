@@ -7,7 +7,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -180,35 +179,23 @@ static int read_file(const char *path, size_t max_bytes, char **buf,
 
 /* ---- output -------------------------------------------------------------- */
 
-/* The temporary file being written, removed if SIGINT, SIGTERM or SIGHUP
- * ends the process (Ctrl-C, scancel, parallel --halt): a killed run leaves
- * neither a partial target nor a stray temporary file.  SIGKILL cannot be
- * caught; its temporary file is named TARGET.tmp.XXXXXX. */
+/* The temporary file being written, for wc_output_abandon: a host's
+ * signal handler removes it, so that a killed run leaves neither a partial
+ * target nor a stray temporary file (SIGKILL cannot be caught; its
+ * temporary file is named TARGET.tmp.XXXXXX).  The library installs no
+ * handler itself. */
 static char *volatile pending_tmp;
 
-static void on_signal(int sig)
+void wc_output_abandon(void)
 {
     char *t = pending_tmp;
     if (t)
         unlink(t);
-    signal(sig, SIG_DFL);
-    raise(sig);
 }
 
 static void watch(char *tmp)
 {
-    static int installed;
     pending_tmp = tmp;
-    if (!installed) {
-        const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
-        struct sigaction sa;
-        memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_signal;
-        sigemptyset(&sa.sa_mask);
-        for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
-            sigaction(sigs[i], &sa, NULL);
-        installed = 1;
-    }
 }
 
 char *wc_file_join(const char *path, const char *rel)

@@ -60,12 +60,15 @@ char *wc_file_join(const char *path, const char *rel);
  * long-running host. */
 void wc_file_forget(void);
 
-/* Opens an output for path (on failure out->fp is NULL).  One temporary
- * file at a time per process is removed by SIGINT, SIGTERM or SIGHUP before
- * the process dies.  Returns WC_OK, WC_EINPUT (path is an input or already
- * an output: message names both) or WC_EFAIL (cannot create: message names
- * path). */
+/* Opens an output for path (on failure out->fp is NULL).  Returns WC_OK,
+ * WC_EINPUT (path is an input or already an output: message names both)
+ * or WC_EFAIL (cannot create: message names path). */
 int wc_output_open(wc_output_t *out, const char *path);
+
+/* Removes the temporary file of the output last opened and not yet
+ * closed, if any.  Async-signal-safe: for the host's handler of SIGINT,
+ * SIGTERM or SIGHUP (the library installs none; wcfit's main does). */
+void wc_output_abandon(void);
 
 /* Finishes the output: when ok, flushes and renames the temporary file over
  * the target; otherwise removes it.  Returns WC_OK or WC_EFAIL (write or
