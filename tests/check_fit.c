@@ -409,7 +409,7 @@ START_TEST(test_peak_data)
     wc_fit_free(fit);
     wc_fit_reach_t *reach = NULL;
     size_t n = 0, hits = 0;
-    ck_assert_int_eq(wc_fit_screen(m, d, s, cushion, 2, NULL, 0, &opt, &reach, &n), WC_OK);
+    ck_assert_int_eq(wc_fit_screen(m, d, s, cushion, 2, NULL, 0, &opt, 0, &reach, &n), WC_OK);
     ck_assert_uint_eq(n, 11 + 2 * 13 - 2); /* every m, k, c but the cushion's */
     for (size_t i = 0; i < n; i++)
         if (reach[i].matched) {

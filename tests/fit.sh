@@ -16,6 +16,11 @@ grep -q '^verdict: the measured peak (1.18 at 3.16 Hz) is out of reach' "$tmp/ou
 grep -q '^  pelvis_seat.k ' "$tmp/out" && ok || bad "main job does not name pelvis_seat.k"
 grep -q '^bounds:  cushion.k 1000 .. 1e+07 (default)' "$tmp/out" && ok || bad "default bounds not stated"
 grep -q 'warning: cushion.c is at its lower bound' "$tmp/out" && ok || bad "bound warning missing"
+# the reach screen gives the same report on one thread as on the default
+expect "main job, one thread" 0 "$WCFIT" "$model" "$gm" --threads 1
+cp "$tmp/out" "$tmp/one.txt"
+expect "main job, three threads" 0 "$WCFIT" "$model" "$gm" --threads 3
+cmp -s "$tmp/out" "$tmp/one.txt" && ok || bad "--threads changed the main job's report"
 expect "main job csv" 0 "$WCFIT" fit "$model" "$gm" --format csv --no-screen
 [ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "quantity model data observable kind method measured_numbers free_parameters cushion.k cushion.k.start cushion.k.lower cushion.k.upper cushion.k.at_bound cushion.k.identifiable cushion.c cushion.c.start cushion.c.lower cushion.c.upper cushion.c.at_bound cushion.c.identifiable measured_peak_freq_hz measured_peak peak_freq_hz_before peak_before peak_freq_hz peak reached iterations function_evaluations jacobian_evaluations converged stopped warning warning verdict " ] && ok || bad "fit csv rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
 [ "$(value "$tmp/out" reached)" = 0 ] && ok || bad "reached should be 0"

@@ -78,7 +78,7 @@ static const struct {
     {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP},
     {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP},
     {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP},
-    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP},
+    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP | WC_OPT_FIT},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP},

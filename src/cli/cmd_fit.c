@@ -602,7 +602,7 @@ int wc_cmd_fit(int argc, char **argv)
         for (size_t j = 0; j < res.np; j++)
             wc_model_set(model, res.param[j].path, res.param[j].start);
         if ((status = wc_fit_screen(model, data, series, paths, np, cli.bounds,
-                                    cli.nbounds, &opt, &reach, &nreach)))
+                                    cli.nbounds, &opt, cli.threads, &reach, &nreach)))
             goto cleanup;
         for (size_t j = 0; j < res.np; j++)
             wc_model_set(model, res.param[j].path, res.param[j].value);

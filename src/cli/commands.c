@@ -79,7 +79,7 @@ static const char usage_fit[] =
     "                 [--observable NAME] [--method lm|lmaccel|dogleg]\n"
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
     "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
-    "                 [--set P=V]... [-o FILE]\n"
+    "                 [--threads T] [--set P=V]... [-o FILE]\n"
     "   or: wcfit MODEL DATA [OPTION]...\n"
     "Fits parameters (default cushion.k and cushion.c, in log space, within\n"
     "default bounds 1e3..1e7 N/m and 1e1..1e5 N s/m) to the measured\n"
@@ -88,9 +88,10 @@ static const char usage_fit[] =
     "magnitude).  Reports start and fitted values with standard errors,\n"
     "correlations, epsilon (eq. 36), RMSE, MAE, R2, reduced chi2, AIC, BIC\n"
     "before and after the fit.  For peak data out of reach it names the other\n"
-    "parameters that could reach it (skip with --no-screen); --fmin/--fmax/\n"
-    "--df set the peak search grid (default 0.5-15 Hz, 200 log-spaced\n"
-    "points).\n"
+    "parameters that could reach it (skip with --no-screen; on --threads T\n"
+    "threads, default one per core, up to 16, with the same result);\n"
+    "--fmin/--fmax/--df set the peak search grid (default 0.5-15 Hz, 200\n"
+    "log-spaced points).\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =

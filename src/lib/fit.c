@@ -950,7 +950,7 @@ done:
 
 int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
                   char *const *paths, size_t np, char *const *bounds,
-                  size_t nb, const wc_fit_options_t *opt,
+                  size_t nb, const wc_fit_options_t *opt, size_t threads,
                   wc_fit_reach_t **out, size_t *count)
 {
     size_t nmax = 2 * model->n_link + model->n_mass, k = 0;
@@ -997,8 +997,11 @@ int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
         S.ncand++;
     }
     pthread_mutex_init(&S.lock, NULL);
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    size_t want = cores > 1 ? (size_t) cores : 1;
+    size_t want = threads;
+    if (want == 0) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        want = cores > 1 ? (size_t) cores : 1;
+    }
     want = GSL_MIN(want, WC_FIT_SCREEN_THREADS);
     for (size_t t = 1; t < want; t++)
         if (pthread_create(&tid[nthreads], NULL, screen_worker, &S) == 0)

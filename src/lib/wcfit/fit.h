@@ -123,13 +123,14 @@ typedef struct {
  * to 1/10..10 times its model value), let the fit reach the measured peak.
  * *out gets *count entries (free() it), one per candidate fitted: every
  * mass m and link k and c (> 0) not already fitted, in model order, run
- * on up to WC_FIT_SCREEN_THREADS threads (one per core), each with opt's
+ * on threads threads (0: one per core; at most WC_FIT_SCREEN_THREADS; the
+ * entries do not depend on it), each with opt's
  * method and range but looser tolerances (xtol, gtol 1e-6, peak_tol 1e-4,
  * 60 iterations): the question is only whether the peak is reached.  model
  * is not changed.  Returns WC_OK or WC_EFAIL. */
 int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
                   char *const *paths, size_t np, char *const *bounds,
-                  size_t nb, const wc_fit_options_t *opt,
+                  size_t nb, const wc_fit_options_t *opt, size_t threads,
                   wc_fit_reach_t **out, size_t *count);
 
 /* Residuals r[n] and Jacobian J[n x np] (row-major, dr_i/dp_j with respect
