@@ -70,6 +70,8 @@ check "directory" "wcfit: $top_srcdir/params: is a directory" "$WCFIT" peaks "$t
 check "no model" "wcfit: peaks: expected one MODEL file, got 0" "$WCFIT" peaks
 check "two models" "wcfit: frf: expected one MODEL file, got 2" "$WCFIT" frf "$model" "$model"
 check "unknown --set path" "wcfit: --set nothing.k=1: unknown path 'nothing.k'" "$WCFIT" peaks "$model" --set nothing.k=1
+check "misspelt --set path" "wcfit: --set cushon.k=1: unknown path 'cushon.k'; did you mean cushion.k or cushion.c? (expected" "$WCFIT" peaks "$model" --set cushon.k=1
+check "misspelt group field" "wcfit: --set occupant.bodymass=80: unknown path 'occupant.bodymass'; did you mean occupant.body_mass? (expected" "$WCFIT" peaks "$model" --set occupant.bodymass=80
 check "non-numeric --set" "wcfit: --set cushion.k=soft: value 'soft' is not a finite number" "$WCFIT" peaks "$model" --set cushion.k=soft
 check "negative --set" "wcfit: --set cushion.c=-3: cushion.c must be >= 0, got -3" "$WCFIT" frf "$model" --set cushion.c=-3
 check "--set without =" "wcfit: --set cushion.k: expected PATH=VALUE" "$WCFIT" modes "$model" --set cushion.k

@@ -930,6 +930,83 @@ const char *wc_model_series_name(const wc_model_t *model, size_t s)
                              : model->obs[s - model->n_mass].name;
 }
 
+/* Edit distance of a and b (insertions, deletions, substitutions and
+ * swaps of neighbours: Damerau, CACM 7(3), 1964), for paths of up to 95
+ * characters; larger otherwise. */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 95 || lb > 95)
+        return (size_t) -1;
+    size_t d[97][97];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            size_t c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            if (d[i - 1][j] + 1 < c)
+                c = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < c)
+                c = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < c)
+                c = d[i - 2][j - 2] + 1;
+            d[i][j] = c;
+        }
+    return d[la][lb];
+}
+
+/* "; did you mean A, B or C?": the model's paths nearest to path (at most
+ * three, nearest first, within max(2, a third of its length) edits), or
+ * "". */
+static void nearest_paths(const wc_model_t *model, const char *path, char *out,
+                          size_t len)
+{
+    char cand[3][100], buf[100];
+    size_t dist[3] = {(size_t) -1, (size_t) -1, (size_t) -1};
+    size_t limit = strlen(path) / 3 > 2 ? strlen(path) / 3 : 2;
+    size_t total = 1 + model->n_mass + 2 * model->n_link + 2 * model->n_group;
+    out[0] = '\0';
+    for (size_t t = 0; t < total; t++) {
+        if (t == 0)
+            snprintf(buf, sizeof buf, "ground.amplitude");
+        else if (t <= model->n_mass)
+            snprintf(buf, sizeof buf, "%.90s.m", model->mass[t - 1].name);
+        else if (t <= model->n_mass + 2 * model->n_link) {
+            size_t l = t - 1 - model->n_mass;
+            snprintf(buf, sizeof buf, "%.90s.%s", model->link[l / 2].name, l % 2 ? "c" : "k");
+        } else {
+            size_t g = t - 1 - model->n_mass - 2 * model->n_link;
+            snprintf(buf, sizeof buf, "%.80s.%s", model->groups[g / 2].name,
+                     g % 2 ? "scale_tissue" : "body_mass");
+        }
+        size_t d = edit_distance(path, buf);
+        if (d > limit)
+            continue;
+        for (int k = 0; k < 3; k++) /* keep the three nearest, in order */
+            if (d < dist[k]) {
+                for (int m = 2; m > k; m--) {
+                    dist[m] = dist[m - 1];
+                    memcpy(cand[m], cand[m - 1], sizeof cand[m]);
+                }
+                dist[k] = d;
+                memcpy(cand[k], buf, sizeof buf);
+                break;
+            }
+    }
+    if (dist[0] == (size_t) -1)
+        return;
+    int many = dist[1] != (size_t) -1 ? (dist[2] != (size_t) -1 ? 3 : 2) : 1;
+    size_t n = (size_t) snprintf(out, len, "; did you mean %s", cand[0]);
+    for (int k = 1; k < many && n < len; k++)
+        n += (size_t) snprintf(out + n, len - n, "%s%s", k + 1 == many ? " or " : ", ",
+                               cand[k]);
+    if (n < len)
+        snprintf(out + n, len - n, "?");
+}
+
 int wc_model_param_ref(wc_model_t *model, const char *path,
                        wc_param_ref_t *ref)
 {
@@ -977,10 +1054,12 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
                     return WC_OK;
                 }
     }
+    char near[200];
+    nearest_paths(model, path, near, sizeof near);
     return wc_error(WC_EINPUT,
-                    "unknown path '%.80s' (expected MASS.m, LINK.k, LINK.c, "
+                    "unknown path '%.80s'%s (expected MASS.m, LINK.k, LINK.c, "
                     "ground.amplitude, GROUP.body_mass or GROUP.scale_tissue)",
-                    path);
+                    path, near);
 }
 
 int wc_model_param(wc_model_t *model, const char *path, double **value)
