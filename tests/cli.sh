@@ -92,6 +92,9 @@ cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "failed run changed the
 expect "singular impedance" 1 "$WCFIT" frf "$top_srcdir/tests/models/undamped.yaml" --set g.k=39.47841760435743 --fmin 1 --fmax 1 --points 1
 grep -q 'impedance matrix singular at 1 Hz (condition estimate' "$tmp/err" && ok || bad "singular message: $(cat "$tmp/err")"
 expect "critical direct" 0 "$WCFIT" frf "$critical" --points 3
+# |T| = |k + i w c| / |k - w^2 m + i w c|, m 1 kg, k 100 N/m, c 20 N s/m
+awk -F, 'NR > 1 { w = 2 * 3.14159265358979324 * $1; t = sqrt((1e4 + 400 * w * w) / ((100 - w * w)^2 + 400 * w * w));
+    d = $2 / t - 1; if (d < 0) d = -d; if (d > 1e-10) bad = 1; n++ } END { exit !(n == 3 && !bad) }' "$tmp/out" && ok || bad "critical direct: $(cat "$tmp/out")"
 expect "-o into missing directory" 2 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
 grep -q 'cannot create output' "$tmp/err" && ok || bad "-o error message"
 

@@ -24,8 +24,17 @@ done
 expect "seat C" 0 "$WCFIT" seat "$model" --road C --speed 1.5
 near "$(value "$tmp/out" seat_percent)" "$(value "$tmp/b.csv" seat_percent)" 1e-6 && ok || bad "SEAT depends on the road class"
 awk -v b="$(value "$tmp/b.csv" seat_wrms_ms2)" -v c="$(value "$tmp/out" seat_wrms_ms2)" 'BEGIN { exit !(c / b > 1.9999999 && c / b < 2.0000001) }' && ok || bad "class C r.m.s. is not twice class B's"
+# two wheels on one track: a vanishing wheelbase is the single input, a
+# real one (the rear wheel 0.4 s later) changes the seat's r.m.s.
+one=$(value "$tmp/out" seat_wrms_ms2) # class C, one input
 expect "seat wheelbase" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --wheelbase 0.6
+wb=$(value "$tmp/out" seat_wrms_ms2)
+expect "seat wheelbase 1e-9" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --wheelbase 1e-9
+close "$(value "$tmp/out" seat_wrms_ms2)" "$one" 1e-6 && ok || bad "a 1e-9 m wheelbase is not the single input: $(value "$tmp/out" seat_wrms_ms2) vs $one"
+awk -v a="$wb" -v b="$one" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; exit !(d > 0.01) }' && ok || bad "the wheelbase changed nothing: $wb vs $one"
+# unweighted: the input's weighted r.m.s. is its plain r.m.s.
 expect "seat unweighted" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --weighting none
+close "$(value "$tmp/out" input_wrms_ms2)" "$(value "$tmp/out" input_rms_ms2)" 1e-12 && ok || bad "unweighted input: $(value "$tmp/out" input_wrms_ms2) vs $(value "$tmp/out" input_rms_ms2)"
 # a measured PSD: class C at 1.5 m/s written as a displacement PSD
 awk 'BEGIN { print "# quantity: displacement"; for (i = 0; i <= 400; i++) { f = 0.4 * exp(i / 400 * log(100 / 0.4)); n = f / 1.5; print f "," 256e-6 * (0.1 / n)^2 / 1.5 } }' >"$tmp/psd.csv"
 expect "seat psd" 0 "$WCFIT" seat "$model" --psd "$tmp/psd.csv"
@@ -40,7 +49,14 @@ sed 's/# quantity: displacement/# quantity: velocity/' "$tmp/psd.csv" >"$tmp/psd
 expect "seat bad quantity" 2 "$WCFIT" seat "$model" --psd "$tmp/psd_bad.csv"
 grep -q "unknown quantity 'velocity' (expected acceleration or displacement)" "$tmp/err" && ok || bad "quantity message: $(cat "$tmp/err")"
 expect "seat unknown weighting" 2 "$WCFIT" seat "$model" --road C --speed 1 --weighting Wz
+# a body mass equal to the occupant's own (81.33 kg, Table 1) changes
+# nothing; 110 kg changes the seat's r.m.s.
 expect "seat body mass" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --set occupant.body_mass=110
+heavy=$(value "$tmp/out" seat_wrms_ms2)
+base=$one
+expect "seat own body mass" 0 "$WCFIT" seat "$model" --road C --speed 1.5 --set occupant.body_mass=81.33
+close "$(value "$tmp/out" seat_wrms_ms2)" "$base" 1e-12 && ok || bad "the occupant's own body mass moved the seat r.m.s."
+awk -v a="$heavy" -v b="$base" 'BEGIN { d = a / b - 1; if (d < 0) d = -d; exit !(d > 0.005) }' && ok || bad "110 kg changed nothing: $heavy vs $base"
 
 # transient: a kerb drop settles at the drop; summary; bump
 expect "transient step" 0 "$WCFIT" transient "$model" --input step:-0.05 --duration 20 --dt 0.01
