@@ -62,7 +62,10 @@ static const char usage_frf[] =
     "                 [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Steady-state displacement transmissibility Y/y0 of every mass and every\n"
     "observable: magnitude and phase (degrees, in (-180, 180]).\n"
-    "Defaults: 0.5-15 Hz in steps of 0.01 Hz, method direct, CSV.\n";
+    "Defaults: 0.5-15 Hz in steps of 0.01 Hz, method direct, CSV.  --df F\n"
+    "gives fmin + k F up to fmax (fmax itself only when the range is a whole\n"
+    "number of steps, to 1e-9 of a step); --points N gives N points from\n"
+    "fmin to fmax inclusive.\n";
 
 static const char usage_peaks[] =
     "Usage: wcfit peaks MODEL [--fmin F] [--fmax F] [--df F] [--method M]\n"
@@ -150,7 +153,9 @@ static const char usage_seat[] =
     "r.m.s. acceleration (default Wk) at the seat and every mass, and VDV for\n"
     "--duration T s (default 3600): (3 a_w^4 T)^1/4 for a Gaussian response,\n"
     "and ISO's estimate 1.4 a_w T^1/4.  --wheelbase L delays the input of the\n"
-    "links marked 'input: rear' by L/V.  CSV rows quantity,value.\n";
+    "links marked 'input: rear' by L/V.  The integrals are by the trapezoid\n"
+    "rule on --points N log-spaced frequencies over --fmin..--fmax (default\n"
+    "4000 over 0.5-80 Hz).  CSV rows quantity,value.\n";
 
 static const char usage_transient[] =
     "Usage: wcfit transient MODEL --input halfsine:HEIGHT_M:DURATION_S | step:HEIGHT_M\n"
@@ -158,10 +163,12 @@ static const char usage_transient[] =
     "                       [--summary] [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Time response to a ground displacement at the links to ground (a bump,\n"
     "a kerb drop, a recorded profile time_s,displacement_m), from rest,\n"
-    "discretised exactly (matrix exponential, first-order hold).  CSV\n"
-    "time_s, then <mass>_disp_m,<mass>_acc_ms2 per mass; --summary prints\n"
-    "the peak acceleration and displacement of each mass instead.\n"
-    "Default --dt 0.001 s.\n";
+    "discretised exactly (matrix exponential, first-order hold): steps and\n"
+    "profiles are exact; internally the step is the output step --dt\n"
+    "(default 0.001 s) divided down to at most a half-sine's duration / 400,\n"
+    "a profile's sample spacing and a wheelbase delay / 8.  CSV time_s, then\n"
+    "<mass>_disp_m,<mass>_acc_ms2 per mass every --dt; --summary prints the\n"
+    "peak acceleration and displacement of each mass instead.\n";
 
 const char *wc_cmd_usage(const char *cmd)
 {
