@@ -82,9 +82,9 @@ check "unknown option" "wcfit: unknown option '--frobnicate'" "$WCFIT" frf "$mod
 check "option of another command" "wcfit: unknown option '--damped'" "$WCFIT" frf "$model" --damped
 check "missing value" "wcfit: option '--fmin' needs a value" "$WCFIT" frf "$model" --fmin
 check "bad number" "wcfit: --fmax: 'ten' is not a finite number" "$WCFIT" frf "$model" --fmax ten
-check "fmin 0" "wcfit: --fmin must be > 0, got 0" "$WCFIT" frf "$model" --fmin 0
-check "reversed range" "wcfit: empty frequency range: --fmax 1 is below --fmin 5" "$WCFIT" frf "$model" --fmin 5 --fmax 1
-check "df 0" "wcfit: --df must be > 0, got 0" "$WCFIT" frf "$model" --df 0
+check "fmin 0" "wcfit: --fmin 0: fmin must be > 0 Hz, got 0" "$WCFIT" frf "$model" --fmin 0
+check "reversed range" "wcfit: --fmin 5 --fmax 1: empty frequency range: fmax 1 Hz is below fmin 5 Hz" "$WCFIT" frf "$model" --fmin 5 --fmax 1
+check "df 0" "wcfit: --df 0: frequency step df must be > 0 Hz, got 0" "$WCFIT" frf "$model" --df 0
 check "df and points" "wcfit: --df and --points cannot both be given" "$WCFIT" frf "$model" --df 0.1 --points 10
 check "log without points" "wcfit: --log needs --points" "$WCFIT" frf "$model" --log
 check "points 0" "wcfit: --points: '0' is not a positive integer" "$WCFIT" frf "$model" --points 0
@@ -92,6 +92,6 @@ check "third octave and df" "wcfit: --third-octave cannot be combined" "$WCFIT" 
 check "unknown method" "wcfit: --method: unknown method 'fem'" "$WCFIT" frf "$model" --method fem
 check "unknown format" "wcfit: --format: unknown format 'xml'" "$WCFIT" peaks "$model" --format xml
 check "peaks range too small" "wcfit: peak search needs at least 3" "$WCFIT" peaks "$model" --fmin 2 --fmax 2.01 --df 0.01
-check "huge grid" "wcfit: frequency grid of more than" "$WCFIT" frf "$model" --df 1e-9
+check "huge grid" "wcfit: --df 1e-09: frequency grid of more than" "$WCFIT" frf "$model" --df 1e-9
 
 finish

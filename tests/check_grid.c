@@ -61,7 +61,7 @@ START_TEST(test_errors)
     ck_assert_int_eq(wc_grid_step(&g, -1, 15, 0.1), WC_EINPUT);
     ck_assert_int_eq(wc_grid_step(&g, 5, 1, 0.1), WC_EINPUT);
     ck_assert_str_eq(wc_error_message(),
-                     "empty frequency range: --fmax 1 is below --fmin 5");
+                     "empty frequency range: fmax 1 Hz is below fmin 5 Hz");
     ck_assert_int_eq(wc_grid_step(&g, 1, 2, 0), WC_EINPUT);
     ck_assert_int_eq(wc_grid_step(&g, 1, 2, NAN), WC_EINPUT);
     ck_assert_int_eq(wc_grid_step(&g, 1e-9, 1e9, 1e-9), WC_EINPUT);

@@ -86,7 +86,7 @@ cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "-o content differs fro
 [ ! -s "$tmp/out" ] && ok || bad "-o also wrote stdout"
 critical="$top_srcdir/tests/models/critical.yaml"
 expect "-o failing" 1 "$WCFIT" peaks "$critical" --format csv -o "$tmp/peaks.csv" --method modal
-grep -q 'these are nearly repeated (relative gap [0-9.e+-]*, e.g. critical damping): use --method direct' "$tmp/err" && ok || bad "defective modal message: $(cat "$tmp/err")"
+grep -q 'wcfit: --method modal: modal superposition needs distinct complex modes; these are nearly repeated (relative gap [0-9.e+-]*, e.g. critical damping): use the direct method' "$tmp/err" && ok || bad "defective modal message: $(cat "$tmp/err")"
 cmp -s "$tmp/peaks.csv" "$tmp/peaks_direct" && ok || bad "failed run changed the existing output"
 [ "$(ls "$tmp" | grep -c '\.tmp\.')" -eq 0 ] && ok || bad "temporary file left behind"
 expect "singular impedance" 1 "$WCFIT" frf "$top_srcdir/tests/models/undamped.yaml" --set g.k=39.47841760435743 --fmin 1 --fmax 1 --points 1

@@ -404,13 +404,34 @@ int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
     return WC_OK;
 }
 
+/* The options that define the frequency range as given ("--fmin 5
+ * --fmax 1"), for the library's messages, which name the quantities. */
+int wc_cli_range_prefix(const wc_cli_t *cli, int status)
+{
+    char buf[160];
+    size_t n = 0;
+    buf[0] = '\0';
+    if (cli->have_fmin)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--fmin %g", n ? " " : "", cli->fmin);
+    if (cli->have_fmax && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--fmax %g", n ? " " : "", cli->fmax);
+    if (cli->have_df && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--df %g", n ? " " : "", cli->df);
+    if (cli->have_points && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--points %zu", n ? " " : "",
+                               cli->points);
+    return n ? wc_error_prefix(status, buf) : status;
+}
+
 int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df)
 {
+    int status;
     if (cli->third_octave)
-        return wc_grid_third_octave(grid, cli->fmin, cli->fmax);
-    if (cli->have_points)
-        return wc_grid_points(grid, cli->fmin, cli->fmax, cli->points,
-                              cli->logspace);
-    return wc_grid_step(grid, cli->fmin, cli->fmax,
-                        cli->have_df ? cli->df : default_df);
+        status = wc_grid_third_octave(grid, cli->fmin, cli->fmax);
+    else if (cli->have_points)
+        status = wc_grid_points(grid, cli->fmin, cli->fmax, cli->points, cli->logspace);
+    else
+        status = wc_grid_step(grid, cli->fmin, cli->fmax,
+                              cli->have_df ? cli->df : default_df);
+    return status == WC_EINPUT ? wc_cli_range_prefix(cli, status) : status;
 }

@@ -94,7 +94,12 @@ void wc_cli_free(wc_cli_t *cli);
  * matter). Returns WC_OK, WC_EINPUT or WC_EFAIL. */
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out);
 
-/* Builds the frequency grid the options ask for (default step default_df). */
+/* Prefixes the current message with the range options given ("--fmin 5
+ * --fmax 1: ..."), if any; returns status. */
+int wc_cli_range_prefix(const wc_cli_t *cli, int status);
+
+/* Builds the frequency grid the options ask for (default step default_df);
+ * an input error names the options. */
 int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df);
 
 #endif

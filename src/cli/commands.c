@@ -359,6 +359,18 @@ static int series_headers(const wc_model_t *model, char ***out, size_t *ncol)
     return WC_OK;
 }
 
+/* The evaluator --method names; a failure says which method it was. */
+static int frf_open(const wc_cli_t *cli, const wc_system_t *sys, wc_frf_t **frf)
+{
+    int status = wc_frf_alloc(cli->method, sys, frf);
+    if (status) {
+        char where[64];
+        snprintf(where, sizeof where, "--method %s", cli->method->name);
+        return wc_error_prefix(status, where);
+    }
+    return WC_OK;
+}
+
 int wc_cmd_frf(int argc, char **argv)
 {
     session_t s;
@@ -374,7 +386,7 @@ int wc_cmd_frf(int argc, char **argv)
     if (status)
         goto cleanup;
     if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
-        (status = wc_frf_alloc(s.cli.method, s.sys, &frf)) ||
+        (status = frf_open(&s.cli, s.sys, &frf)) ||
         (status = series_headers(s.model, &hdr, &ncol)))
         goto cleanup;
     Y = gsl_vector_complex_alloc(s.sys->n);
@@ -423,7 +435,7 @@ int wc_cmd_peaks(int argc, char **argv)
         goto cleanup;
     size_t ns = wc_peaks_count(s.model);
     if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
-        (status = wc_frf_alloc(s.cli.method, s.sys, &frf)))
+        (status = frf_open(&s.cli, s.sys, &frf)))
         goto cleanup;
     if (grid.n < 3) {
         status = wc_error(WC_EINPUT, "peak search needs at least 3 "

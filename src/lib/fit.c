@@ -622,7 +622,7 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
             goto fail;
         if (fit->grid.n < 3) {
             status = wc_error(WC_EINPUT, "peak search needs at least 3 "
-                              "frequencies; widen --fmin/--fmax");
+                              "frequencies; widen the range fmin..fmax");
             goto fail;
         }
     } else {

@@ -456,7 +456,7 @@ static int modal_verify(modal_state_t *s, const wc_system_t *sys)
             return wc_error(WC_EFAIL,
                             "modal superposition is inaccurate at %.6g Hz: mass "
                             "%zu is off the direct solution by %s relative, "
-                            "because %s: use --method direct",
+                            "because %s: use the direct method",
                             omega / (2 * M_PI), at + 1, err,
                             modal_cause(s, n, cause, sizeof cause));
         }
@@ -478,7 +478,7 @@ static int modal_init(void *vs, const wc_system_t *sys)
         return wc_error(WC_EFAIL,
                         "modal superposition needs distinct complex modes; "
                         "these are nearly repeated (relative gap %.2g, e.g. "
-                        "critical damping): use --method direct",
+                        "critical damping): use the direct method",
                         gap);
     for (size_t j = 0; j < 2 * n; j++) {
         gsl_complex l = gsl_vector_complex_get(s->modes->lambda, j);
@@ -510,7 +510,7 @@ static int modal_init(void *vs, const wc_system_t *sys)
             return wc_error(WC_EFAIL,
                             "complex mode %zu (eigenvalue %g%+gi) cannot be "
                             "normalised (x^T (2 l M + C) x is %.2g of its "
-                            "terms): %s; use --method direct",
+                            "terms): %s; use the direct method",
                             j + 1, GSL_REAL(l), GSL_IMAG(l),
                             xx > 0 ? gsl_complex_abs(a) / xx : 0.0,
                             modal_cause(s, n, cause, sizeof cause));

@@ -10,10 +10,10 @@
 static int check_range(double fmin, double fmax)
 {
     if (!isfinite(fmin) || !isfinite(fmax) || !(fmin > 0))
-        return wc_error(WC_EINPUT, "--fmin must be > 0, got %g", fmin);
+        return wc_error(WC_EINPUT, "fmin must be > 0 Hz, got %g", fmin);
     if (!(fmax >= fmin))
         return wc_error(WC_EINPUT,
-                        "empty frequency range: --fmax %g is below --fmin %g",
+                        "empty frequency range: fmax %g Hz is below fmin %g Hz",
                         fmax, fmin);
     if (fmin < WC_GRID_FMIN || fmax > WC_GRID_FMAX)
         return wc_error(WC_EINPUT, "frequencies must be within %g..%g Hz, got "
@@ -41,7 +41,7 @@ int wc_grid_step(wc_grid_t *g, double fmin, double fmax, double df)
     if (status)
         return status;
     if (!(df > 0) || !isfinite(df))
-        return wc_error(WC_EINPUT, "--df must be > 0, got %g", df);
+        return wc_error(WC_EINPUT, "frequency step df must be > 0 Hz, got %g", df);
     double steps = floor((fmax - fmin) / df + 1e-9);
     if (steps >= WC_GRID_MAX_POINTS)
         return wc_error(WC_EINPUT, "frequency grid of more than %d points",
@@ -60,7 +60,7 @@ int wc_grid_points(wc_grid_t *g, double fmin, double fmax, size_t n,
     if (status)
         return status;
     if (n < 2 && !(n == 1 && fmin == fmax))
-        return wc_error(WC_EINPUT, "--points must be >= 2, got %zu", n);
+        return wc_error(WC_EINPUT, "a grid of points needs at least 2, got %zu", n);
     if ((status = alloc_grid(g, n)))
         return status;
     for (size_t i = 0; i < n; i++) {

@@ -126,7 +126,7 @@ void wc_spectrum_free(wc_spectrum_t *s)
 static int log_grid(wc_spectrum_t *s, double fmin, double fmax, size_t n)
 {
     if (!(fmin > 0) || !(fmax > fmin))
-        return wc_error(WC_EINPUT, "need 0 < --fmin < --fmax, got %g and %g",
+        return wc_error(WC_EINPUT, "need 0 < fmin < fmax, got %g and %g Hz",
                         fmin, fmax);
     if (n < 2)
         return wc_error(WC_EINPUT, "need at least 2 integration points");
@@ -144,7 +144,7 @@ int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
                      double fmax, size_t n)
 {
     if (!(speed > 0))
-        return wc_error(WC_EINPUT, "--speed must be > 0, got %g", speed);
+        return wc_error(WC_EINPUT, "the speed must be > 0 m/s, got %g", speed);
     int status = log_grid(s, fmin, fmax, n);
     if (status)
         return status;
@@ -184,7 +184,7 @@ int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
         wc_pos_t pos = {path, 0, 0};
         status = wc_error_at(WC_EINPUT, &pos,
                              "the PSD covers %g..%g Hz, not the whole band "
-                             "%g..%g Hz (set --fmin and --fmax within it)",
+                             "%g..%g Hz (narrow the band, fmin..fmax, to within it)",
                              d->freq_hz[0], d->freq_hz[d->n - 1], fmin, fmax);
         wc_data_free(d);
         return status;

@@ -248,8 +248,8 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
     size_t nt = wc_transient_points(duration, dt);
     double hmax = dt;
     if (nt == 0)
-        return wc_error(WC_EINPUT, "need --duration > 0 and --dt > 0 (at most "
-                        "1e8 steps), got %g and %g",
+        return wc_error(WC_EINPUT, "need a duration > 0 s and a time step > 0 s "
+                        "(at most 1e8 steps), got %g and %g",
                         duration, dt);
     if (in->kind == WC_INPUT_HALFSINE)
         hmax = GSL_MIN(hmax, in->duration / 400);
@@ -264,7 +264,7 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
     if ((double) nsub * (double) nt > (double) MAX_STEPS)
         return wc_error(WC_EINPUT,
                         "%zu x %zu internal steps: too many (limit %lu); "
-                        "raise --dt or shorten --duration",
+                        "a longer time step or a shorter duration",
                         nt, nsub, MAX_STEPS);
     double h = dt / (double) nsub;
     gsl_matrix *Ea = gsl_matrix_calloc(E, E), *eE = gsl_matrix_alloc(E, E);
