@@ -57,7 +57,7 @@ struct wc_sweep {
     int fast_ok;           /* the low-rank update applies (few elements) */
     int fast;              /* ... and is cheaper than the direct solve */
     size_t nrows;          /* masses the series need */
-    size_t row_mass[2 * 64];
+    size_t row_mass[2 * WC_SWEEP_MAX_SERIES];
     size_t *snum, *sden;   /* per series: row of num, row of den or -1 */
     int km_axis[WC_SWEEP_MAX_AXES]; /* axis changes K or M */
     /* per frequency, fast path */
@@ -425,8 +425,9 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
                           WC_SWEEP_MAX_AXES);
         goto fail;
     }
-    if (nseries == 0 || nseries > 64) {
-        status = wc_error(WC_EINPUT, "a sweep needs 1 to 64 observables");
+    if (nseries == 0 || nseries > WC_SWEEP_MAX_SERIES) {
+        status = wc_error(WC_EINPUT, "a sweep needs 1 to %d observables",
+                          WC_SWEEP_MAX_SERIES);
         goto fail;
     }
     for (size_t a = 0; a < naxes; a++) {
@@ -772,7 +773,7 @@ static int fast_at(const wc_sweep_t *sw, size_t k, const double *dk,
     size_t r = sw->nel, nr = sw->nrows;
     double omega = 2 * M_PI * sw->grid.f[k];
     double cr[WC_SWEEP_MAX_ELEMENTS], ci[WC_SWEEP_MAX_ELEMENTS];
-    double yr[2 * 64], yi[2 * 64];
+    double yr[2 * WC_SWEEP_MAX_SERIES], yi[2 * WC_SWEEP_MAX_SERIES];
     const cplx *Y0 = sw->Y0 + k * nr, *U = sw->U + k * nr * r;
     const cplx *S = sw->S + k * r * r, *W = sw->W + k * r;
     if (r == 1) { /* Sherman-Morrison */
@@ -874,11 +875,12 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                  size_t p, double *out)
 {
     size_t ns = sw->nseries, nf = sw->grid.n;
-    double mag2[64], best[64], re[64], im[64], bre[64], bim[64],
+    double mag2[WC_SWEEP_MAX_SERIES], best[WC_SWEEP_MAX_SERIES], re[WC_SWEEP_MAX_SERIES],
+        im[WC_SWEEP_MAX_SERIES], bre[WC_SWEEP_MAX_SERIES], bim[WC_SWEEP_MAX_SERIES],
         dk[WC_SWEEP_MAX_ELEMENTS] = {0},
                                    dc[WC_SWEEP_MAX_ELEMENTS] = {0},
                                    dm[WC_SWEEP_MAX_ELEMENTS] = {0};
-    size_t at[64];
+    size_t at[WC_SWEEP_MAX_SERIES];
     int fast = uses_lowrank(sw, method) && sw->precomputed, status;
     w->sys_point = 0;
     if (fast) { /* the elements' changes, from the point's model */
@@ -965,7 +967,7 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
     }
     if ((status = f1_at(w, sw, p, &out[3 * ns])))
         return status;
-    wc_peak_t pk[64];
+    wc_peak_t pk[WC_SWEEP_MAX_SERIES];
     if (!w->sys_point)
         load_point(w, sw, p);
     if (!sw->peak_grid) {
