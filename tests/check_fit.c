@@ -46,7 +46,7 @@ static char *synthetic_csv(wc_model_t *m, size_t series, size_t n, double sd,
         else
             len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g\n", g.f[i], v);
     }
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     gsl_vector_complex_free(Y);
     wc_frf_free(f);
     wc_system_free(s);
@@ -221,7 +221,7 @@ START_TEST(test_synthetic_recovery)
     /* with sd = noise level, reduced chi2 is about 1 */
     ck_assert_msg(res.gof_after.chi2_red > 0.3 && res.gof_after.chi2_red < 2.5,
                   "chi2_red %g", res.gof_after.chi2_red);
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(d);
     free(csv);
@@ -253,7 +253,7 @@ START_TEST(test_zero_noise)
         ck_assert(res.gof_before.epsilon < 0.99);
         ck_assert_double_eq_tol(res.param[0].value, 6e4, 6e4 * 1e-6);
         ck_assert_double_eq_tol(res.param[1].value, 900, 900 * 1e-6);
-        wc_fit_result_free(&res);
+        wc_fit_result_clear(&res);
         wc_fit_free(fit);
     }
     ck_assert_ptr_eq(wc_fit_method_lookup("dogleg"), &wc_fit_methods[2]);
@@ -285,7 +285,7 @@ START_TEST(test_bounds)
     ck_assert_int_eq(res.param[0].at_bound, 1);
     ck_assert_double_eq_tol(res.param[0].value, 1e5, 1e5 * 1e-3);
     ck_assert_int_eq(res.param[1].default_bounds, 1);
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     const struct {
         char *bound, *msg;
@@ -348,7 +348,7 @@ START_TEST(test_not_identifiable)
     ck_assert_int_eq(res.covar_singular, 1);
     ck_assert_int_eq(res.param[1].identifiable, 0);
     ck_assert(isnan(res.param[1].stderr_));
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(d);
     free(csv);
@@ -379,7 +379,7 @@ START_TEST(test_peak_data)
     ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
     char csv[256];
     snprintf(csv, sizeof csv, "# kind: peak\n%.17g,%.17g\n", pk[s].freq_hz, pk[s].peak);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     wc_frf_free(f);
     wc_system_free(sys);
     wc_data_t *d = data_of(csv);
@@ -391,7 +391,7 @@ START_TEST(test_peak_data)
     ck_assert_double_eq_tol(res.param[0].value, 6e4, 6e4 * 1e-3);
     ck_assert_double_eq_tol(res.param[1].value, 700, 700 * 1e-3);
     ck_assert_double_eq_tol(res.peak_f_before, 2.198, 0.001);
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(d);
 
@@ -405,7 +405,7 @@ START_TEST(test_peak_data)
                   res.peak_f_after);
     for (int j = 0; j < 2; j++)
         wc_model_set(m, cushion[j], res.param[j].start);
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_fit_reach_t *reach = NULL;
     size_t n = 0, hits = 0;

@@ -13,13 +13,13 @@ START_TEST(test_step)
     ck_assert_uint_eq(g.n, 291);
     ck_assert_double_eq(g.f[0], 0.5);
     ck_assert_double_eq_tol(g.f[290], 15, 1e-12);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.01), WC_OK);
     ck_assert_uint_eq(g.n, 1451);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     ck_assert_int_eq(wc_grid_step(&g, 2, 2, 0.1), WC_OK);
     ck_assert_uint_eq(g.n, 1);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
 }
 END_TEST
 
@@ -30,10 +30,10 @@ START_TEST(test_points)
     ck_assert_double_eq(g.f[0], 1);
     ck_assert_double_eq_tol(g.f[1], 10, 1e-12);
     ck_assert_double_eq(g.f[2], 100);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     ck_assert_int_eq(wc_grid_points(&g, 1, 3, 5, 0), WC_OK);
     ck_assert_double_eq(g.f[2], 2);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
 }
 END_TEST
 
@@ -47,10 +47,10 @@ START_TEST(test_third_octave)
     ck_assert_double_eq_tol(g.f[6], 1.9952623149688795, 1e-15);
     ck_assert_double_eq_tol(g.f[8], 3.1622776601683795, 1e-15);
     ck_assert_double_eq_tol(g.f[14], 12.589254117941673, 1e-14);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     ck_assert_int_eq(wc_grid_third_octave(&g, 1, 1), WC_OK);
     ck_assert_uint_eq(g.n, 1);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
 }
 END_TEST
 

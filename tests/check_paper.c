@@ -64,7 +64,7 @@ static void peaks_for(const wc_frf_type *type, const char *csv,
         if (i != torso)
             ck_assert_msg(pk[i].peak < pk[torso].peak, "%s peaks above torso",
                           m->mass[i].name);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     wc_frf_free(f);
     wc_system_free(s);
     wc_model_free(m);
@@ -114,7 +114,7 @@ static void check_third_octave_row(char **f, size_t n, void *vctx)
                   g.f[best], f[1]);
     ck_assert_msg(fabs(bestv - atof(f[2])) <= atof(f[3]),
                   "%s: %.4f at %g Hz, paper %s", f[0], bestv, g.f[best], f[2]);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     gsl_vector_complex_free(Y);
 }
 

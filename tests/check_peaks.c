@@ -34,7 +34,7 @@ START_TEST(test_one_mass_peak)
             ck_assert_double_eq_tol(pk.peak, sqrt(T2), 1e-12 * sqrt(T2));
             ck_assert_double_eq_tol(pk.freq_hz, fpk, 1e-7 * fpk);
             ck_assert_int_eq(pk.edge, 0);
-            wc_grid_free(&g);
+            wc_grid_clear(&g);
         }
         wc_frf_free(f);
     }
@@ -61,7 +61,7 @@ START_TEST(test_edge)
         ck_assert_int_eq(pk[i].edge, 1);
         ck_assert_double_eq(pk[i].freq_hz, 10);
     }
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     wc_frf_free(f);
     wc_system_free(s);
     wc_model_free(m);
@@ -116,7 +116,7 @@ START_TEST(test_narrow_one_mass)
                               "zeta %g, df %g: at %.15g Hz, closed form %.15g Hz", z,
                               dfs[id], pk.freq_hz, fpk);
                 ck_assert_int_eq(pk.edge, 0);
-                wc_grid_free(&g);
+                wc_grid_clear(&g);
             }
             wc_frf_free(f);
         }
@@ -160,7 +160,7 @@ START_TEST(test_narrow_two_mass)
             ck_assert_msg(e < 1e-8, "zeta %g, df %g: peak %.15g at %.12g Hz, exact %.15Lg at %.12Lg Hz",
                           zetas[iz], dfs[id], pk[1].peak, pk[1].freq_hz, T,
                           at / (2 * M_PI));
-            wc_grid_free(&g);
+            wc_grid_clear(&g);
         }
         wc_frf_free(f);
         wc_system_free(sy);
@@ -208,7 +208,7 @@ START_TEST(test_masked_narrow)
             ck_assert_msg(e < 1e-8 && eu < 1e-8,
                           "zeta %g, df %g: peak %.15g (undamped seeds %.15g), exact %.15Lg",
                           zetas[iz], dfs[id], pk[1].peak, pu.peak, T);
-            wc_grid_free(&g);
+            wc_grid_clear(&g);
         }
         wc_frf_free(f);
         wc_system_free(sy);

@@ -136,8 +136,8 @@ START_TEST(test_seat_closed_form)
     /* VDV of a Gaussian response: (3 a^4 T)^1/4 */
     ck_assert_double_eq_tol(r.vdv[0], pow(3 * got * got * 60, 0.25), 1e-9 * r.vdv[0]);
     ck_assert_double_eq_tol(r.evdv[0], 1.4 * sqrt(got) * pow(60, 0.25), 1e-9);
-    wc_ride_free(&r);
-    wc_spectrum_free(&s);
+    wc_ride_clear(&r);
+    wc_spectrum_clear(&s);
     wc_system_free(sys);
     wc_model_free(md);
 }
@@ -167,11 +167,11 @@ START_TEST(test_seat_model)
     ck_assert_double_eq_tol(rb.wrms[seat], 2 * ra.wrms[seat], 1e-9 * rb.wrms[seat]);
     ck_assert(ra.seat_percent > 50 && ra.seat_percent < 100);
     ck_assert(fabs(rc.wrms[seat] / rb.wrms[seat] - 1) > 1e-3);
-    wc_ride_free(&ra);
-    wc_ride_free(&rb);
-    wc_ride_free(&rc);
-    wc_spectrum_free(&a);
-    wc_spectrum_free(&b);
+    wc_ride_clear(&ra);
+    wc_ride_clear(&rb);
+    wc_ride_clear(&rc);
+    wc_spectrum_clear(&a);
+    wc_spectrum_clear(&b);
     wc_system_free(sys);
     wc_model_free(md);
 }

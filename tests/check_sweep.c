@@ -31,7 +31,7 @@ static wc_sweep_t *make(wc_model_t *m, const char *const *vary, size_t nv,
     ck_assert_msg(wc_sweep_alloc(m, axes, nv, sample, nsamples, 7, series, ns, &g,
                                  &sw) == WC_OK,
                   "%s", wc_error_message());
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     return sw;
 }
 
@@ -347,7 +347,7 @@ START_TEST(test_bad_axes)
                      WC_EINPUT);
     ck_assert_msg(strstr(wc_error_message(), "no path of links with k > 0"), "%s",
                   wc_error_message());
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     wc_model_free(m);
 }
 END_TEST
@@ -405,7 +405,7 @@ START_TEST(test_refined_equals_peaks)
                 wc_system_free(sy);
                 wc_model_free(q);
             }
-            wc_grid_free(&g);
+            wc_grid_clear(&g);
             free(out);
         }
         wc_sweep_free(sw);

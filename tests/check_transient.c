@@ -47,7 +47,7 @@ START_TEST(test_step_one_mass)
     fprintf(stderr, "transient: step vs analytic, worst %.2g of H\n", worst);
     free(y);
     free(a);
-    wc_input_free(&in);
+    wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(md);
 }
@@ -166,7 +166,7 @@ START_TEST(test_delayed_step)
         }
     fprintf(stderr, "transient: delayed step vs exact, worst %.2g (disp), %.2g (acc)\n",
             worst_y, worst_a);
-    wc_input_free(&in);
+    wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(md);
 }
@@ -189,7 +189,7 @@ START_TEST(test_static_limit)
     }
     free(y);
     free(a);
-    wc_input_free(&in);
+    wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(md);
 }
@@ -267,7 +267,7 @@ START_TEST(test_vs_fft)
     free(y);
     free(a);
     free(u);
-    wc_input_free(&in);
+    wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(md);
 }

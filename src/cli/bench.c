@@ -57,7 +57,7 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
                                  g.f[i], wc_series_value(model, series, Y, NULL));
     }
     wc_frf_free(frf);
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     if (status || (status = wc_data_parse("bench.csv", csv, len, &data)))
         return status;
     wc_fit_options_default(&opt);
@@ -72,7 +72,7 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
         if (!(status = wc_fit_alloc(model, data, series, paths, 2, NULL, 0, &opt, &fit)) &&
             !(status = wc_fit_run(fit, &res))) {
             iters = res.iterations;
-            wc_fit_result_free(&res);
+            wc_fit_result_clear(&res);
         }
         wc_fit_free(fit);
         fits++;
@@ -135,7 +135,7 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
         } while (!status && now() - t0 < (m == 2 ? 0.0 : min_seconds));
         secs[m] = (now() - t0) / (reps ? reps : 1);
     }
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     if (!status) {
         double worst = 0, gain = 0;
         for (size_t i = 0; i < np * nv; i++) {
@@ -237,7 +237,7 @@ static int bench_kinds(wc_model_t *model)
                        ">8", "direct", "-", secs[1], "-");
         }
     }
-    wc_grid_free(&g);
+    wc_grid_clear(&g);
     if (status)
         fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
     return status;

@@ -638,7 +638,7 @@ cleanup:
     status = wc_output_end(&out, status,
                            status == WC_OK || (have_res && status == WC_EFAIL));
     free(reach);
-    wc_fit_result_free(&res);
+    wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(data);
     wc_model_free(model);

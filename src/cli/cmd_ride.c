@@ -233,8 +233,8 @@ int wc_cmd_seat(int argc, char **argv)
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
     if (have_ride)
-        wc_ride_free(&ride);
-    wc_spectrum_free(&spec);
+        wc_ride_clear(&ride);
+    wc_spectrum_clear(&spec);
     wc_system_free(sys);
     wc_model_free(model);
     wc_cli_free(&cli);
@@ -337,7 +337,7 @@ cleanup:
     free(disp);
     free(acc);
     if (have_in)
-        wc_input_free(&in);
+        wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(model);
     wc_cli_free(&cli);

@@ -306,7 +306,7 @@ cleanup:
         free(axes[a].path);
     free(out);
     free(identity);
-    wc_grid_free(&grid);
+    wc_grid_clear(&grid);
     wc_sweep_free(sw);
     wc_model_free(model);
     wc_cli_free(&cli);

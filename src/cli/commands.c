@@ -415,7 +415,7 @@ cleanup:
     free(hdr);
     gsl_vector_complex_free(Y);
     wc_frf_free(frf);
-    wc_grid_free(&grid);
+    wc_grid_clear(&grid);
     return session_close(&s, status);
 }
 
@@ -486,6 +486,6 @@ int wc_cmd_peaks(int argc, char **argv)
 cleanup:
     free(pk);
     wc_frf_free(frf);
-    wc_grid_free(&grid);
+    wc_grid_clear(&grid);
     return session_close(&s, status);
 }

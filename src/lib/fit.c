@@ -483,7 +483,7 @@ void wc_fit_free(wc_fit_t *fit)
     gsl_vector_complex_free(fit->rhs);
     gsl_vector_complex_free(fit->dY);
     wc_frf_free(fit->frf);
-    wc_grid_free(&fit->grid);
+    wc_grid_clear(&fit->grid);
     wc_peaks_workspace_free(fit->pws);
     free(fit->p);
     free(fit->dpdu);
@@ -705,7 +705,7 @@ cleanup:
     return status;
 }
 
-void wc_fit_result_free(wc_fit_result_t *res)
+void wc_fit_result_clear(wc_fit_result_t *res)
 {
     if (!res)
         return;
@@ -866,7 +866,7 @@ cleanup:
     if (w)
         gsl_multifit_nlinear_free(w);
     if (status)
-        wc_fit_result_free(res);
+        wc_fit_result_clear(res);
     return status;
 }
 
@@ -930,7 +930,7 @@ static void *screen_worker(void *arg)
             r->peak = res.peak_after;
             r->matched = res.peak_matched;
             S->ok[c] = 1;
-            wc_fit_result_free(&res);
+            wc_fit_result_clear(&res);
         }
         wc_fit_free(fit);
         for (size_t j = 0; j <= S->np; j++) { /* back to the model as given */

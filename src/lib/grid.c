@@ -90,8 +90,10 @@ int wc_grid_third_octave(wc_grid_t *g, double fmin, double fmax)
     return WC_OK;
 }
 
-void wc_grid_free(wc_grid_t *g)
+void wc_grid_clear(wc_grid_t *g)
 {
+    if (!g)
+        return;
     free(g->f);
     g->f = NULL;
     g->n = 0;

@@ -108,15 +108,17 @@ static int alloc_spectrum(wc_spectrum_t *s, size_t n)
     s->f = malloc(n * sizeof *s->f);
     s->psd = malloc(n * sizeof *s->psd);
     if (!s->f || !s->psd) {
-        wc_spectrum_free(s);
+        wc_spectrum_clear(s);
         return wc_error(WC_EFAIL, "out of memory");
     }
     s->n = n;
     return WC_OK;
 }
 
-void wc_spectrum_free(wc_spectrum_t *s)
+void wc_spectrum_clear(wc_spectrum_t *s)
 {
+    if (!s)
+        return;
     free(s->f);
     free(s->psd);
     s->f = s->psd = NULL;
@@ -211,7 +213,7 @@ int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
     return WC_OK;
 }
 
-void wc_ride_free(wc_ride_t *r)
+void wc_ride_clear(wc_ride_t *r)
 {
     if (!r)
         return;
@@ -308,6 +310,6 @@ cleanup:
     free(prev_w);
     free(prev_u);
     if (status)
-        wc_ride_free(res);
+        wc_ride_clear(res);
     return status;
 }

@@ -194,7 +194,7 @@ void wc_sweep_free(wc_sweep_t *sw)
     free(sw->series);
     free(sw->snum);
     free(sw->sden);
-    wc_grid_free(&sw->grid);
+    wc_grid_clear(&sw->grid);
     free(sw->Y0);
     free(sw->U);
     free(sw->S);

@@ -79,7 +79,7 @@ int wc_input_parse(const char *spec, wc_input_t *in)
         in->kind = WC_INPUT_FILE;
         int status = load_profile(in, spec + 5);
         if (status)
-            wc_input_free(in); /* nothing is left to free on failure */
+            wc_input_clear(in); /* nothing is left to free on failure */
         return status;
     }
     char kind[16];
@@ -110,8 +110,10 @@ int wc_input_parse(const char *spec, wc_input_t *in)
                     spec);
 }
 
-void wc_input_free(wc_input_t *in)
+void wc_input_clear(wc_input_t *in)
 {
+    if (!in)
+        return;
     free(in->t);
     free(in->y);
     in->t = in->y = NULL;

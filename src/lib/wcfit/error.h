@@ -4,7 +4,12 @@
  * a message with wc_error() (or wc_error_at() when an input position is
  * known) and returns the status, which the caller propagates unchanged.  The
  * message is kept per thread, so worker threads do not clobber each other.
- * Status values are the process exit codes of the wcfit command. */
+ * Status values are the process exit codes of the wcfit command.
+ *
+ * Lifecycles: what wc_X_alloc makes, wc_X_free frees (NULL is a no-op); a
+ * struct the caller owns (on its stack: a grid, a result) is emptied by
+ * wc_X_clear, which frees what it holds and leaves it zeroed (NULL and a
+ * zeroed struct are no-ops). */
 #ifndef WC_ERROR_H
 #define WC_ERROR_H
 

@@ -97,11 +97,12 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
 /* Frees; NULL is a no-op. */
 void wc_fit_free(wc_fit_t *fit);
 
-/* Runs the fit and fills res (free with wc_fit_result_free).  Returns
+/* Runs the fit and fills res (free with wc_fit_result_clear).  Returns
  * WC_OK (even when it did not converge: see res->converged) or WC_EFAIL. */
 int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res);
 
-void wc_fit_result_free(wc_fit_result_t *res);
+/* Frees what res holds and zeroes it (caller-owned); NULL: no-op. */
+void wc_fit_result_clear(wc_fit_result_t *res);
 
 #define WC_FIT_SCREEN_THREADS 16
 

@@ -30,7 +30,7 @@ int wc_grid_points(wc_grid_t *g, double fmin, double fmax, size_t n,
  * within [fmin, fmax]; nominal 2 Hz is 1.9953 Hz. */
 int wc_grid_third_octave(wc_grid_t *g, double fmin, double fmax);
 
-/* Frees g->f (g itself is caller-owned); safe on a zeroed grid. */
-void wc_grid_free(wc_grid_t *g);
+/* Frees g->f and zeroes g (caller-owned); NULL or a zeroed grid: no-op. */
+void wc_grid_clear(wc_grid_t *g);
 
 #endif

@@ -65,7 +65,8 @@ int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
 int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
                      double fmax, size_t n);
 
-void wc_spectrum_free(wc_spectrum_t *s);
+/* Frees what s holds and zeroes it (caller-owned); NULL: no-op. */
+void wc_spectrum_clear(wc_spectrum_t *s);
 
 typedef struct {
     size_t n_mass;
@@ -83,13 +84,14 @@ typedef struct {
  * (links marked "input: rear" see it delayed by wheelbase / speed; give
  * wheelbase 0 for in-phase inputs), weighted by w (NULL: none), SEAT with
  * seat over frame, VDV for duration seconds.  Integrals are trapezoidal
- * over s's points.  res is filled (free with wc_ride_free).  Returns WC_OK
+ * over s's points.  res is filled (free with wc_ride_clear).  Returns WC_OK
  * or WC_EFAIL. */
 int wc_ride_compute(const wc_model_t *model, const wc_system_t *sys,
                     const wc_spectrum_t *s, const wc_weighting_t *w,
                     size_t seat, size_t frame, double wheelbase, double speed,
                     double duration, wc_ride_t *res);
 
-void wc_ride_free(wc_ride_t *res);
+/* Frees what res holds and zeroes it (caller-owned); NULL: no-op. */
+void wc_ride_clear(wc_ride_t *res);
 
 #endif

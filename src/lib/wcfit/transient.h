@@ -37,7 +37,8 @@ typedef struct {
  * nothing is left to free. */
 int wc_input_parse(const char *spec, wc_input_t *in);
 
-void wc_input_free(wc_input_t *in);
+/* Frees what in holds and zeroes it (caller-owned); NULL: no-op. */
+void wc_input_clear(wc_input_t *in);
 
 /* y0(t) and its slope dy0/dt (0 before t = 0; a file's input holds its
  * last value after its end). */
