@@ -3,6 +3,7 @@
  * over 0.5-15 Hz with each method and prints points per second. */
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -94,7 +95,8 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
  * fast (Sherman-Morrison) path with refined peaks (the default), with the
  * raw grid maximum (--peak grid), and the direct path with refined peaks;
  * fast and direct must agree.  With WCFIT_BENCH_NUMPY set (seconds of
- * scripts/bench-numpy, which computes grid maxima only), the ratio. */
+ * scripts/bench-numpy, which computes grid maxima only), the ratio.  Both
+ * report their best of several runs. */
 static int bench_sweep(wc_model_t *model, double min_seconds)
 {
     static const char *const vary[] = {"cushion.k=1e4:1e6:50:log",
@@ -112,8 +114,11 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
         wc_sweep_t *sw = NULL;
         size_t series = model->n_mass; /* seat_transmissibility */
         int reps = 0;
-        double t0 = now();
-        do { /* the fast path's precomputation counts in every run */
+        double t0 = now(), best = GSL_POSINF;
+        do { /* the fast path's precomputation counts in every run; the
+                best run is reported (timeit's rule: the others carry the
+                machine's noise) */
+            double t1 = now();
             for (int a = 0; a < 2 && !status; a++)
                 status = wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
             if (status || (status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
@@ -131,9 +136,10 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
                                   out[m], NULL, m == 0 ? &fallbacks : NULL, NULL);
             wc_sweep_free(sw);
             sw = NULL;
+            best = GSL_MIN(best, now() - t1);
             reps++;
         } while (!status && now() - t0 < (m == 2 ? 0.0 : min_seconds));
-        secs[m] = (now() - t0) / (reps ? reps : 1);
+        secs[m] = best;
     }
     wc_grid_clear(&g);
     if (!status) {

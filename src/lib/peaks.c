@@ -369,8 +369,9 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->dm = malloc(2 * n * sizeof *w->dm);
     w->seed = malloc(4 * n * sizeof *w->seed);
     w->cu = malloc(2 * n * sizeof *w->cu);
+    w->mdamp = malloc(n * sizeof *w->mdamp);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->rhs ||
-        !w->dm || !w->seed || !w->cu || wc_impedance_alloc(n, &w->imp) ||
+        !w->dm || !w->seed || !w->cu || !w->mdamp || wc_impedance_alloc(n, &w->imp) ||
         wc_modes_alloc(n, &w->modes)) {
         wc_peaks_workspace_free(w);
         return wc_error(WC_EFAIL, "out of memory");
@@ -396,6 +397,7 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     free(w->dm);
     free(w->seed);
     free(w->cu);
+    free(w->mdamp);
     free(w);
 }
 
@@ -497,9 +499,10 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
     }
     for (size_t j = 0; j < n; j++) {
         double f = gsl_vector_get(md->freq_hz, j), omega = 2 * M_PI * f, d;
+        w->mdamp[j] = GSL_NAN;
         if (!(f > grid->f[0] && f < grid->f[grid->n - 1]))
             continue;
-        d = modal_damping(sys, md->U, j);
+        d = w->mdamp[j] = modal_damping(sys, md->U, j);
         double zeta = d / (2 * omega);
         add_seed(w, grid, f * sqrt(GSL_MAX(1 - zeta * zeta, 0.0)), zeta);
     }
@@ -613,9 +616,9 @@ int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
 }
 
 int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
-                           const wc_series_t *ser, size_t count, double fmin,
-                           double fmax, wc_peak_t *out, size_t *modes_hit,
-                           double *first_hz)
+                           const double *modal_d, const wc_series_t *ser,
+                           size_t count, double fmin, double fmax, wc_peak_t *out,
+                           size_t *modes_hit, double *first_hz)
 {
     size_t n = sys->n;
     *modes_hit = 0;
@@ -624,7 +627,8 @@ int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
         double f = gsl_vector_get(md->freq_hz, j), w = 2 * M_PI * f;
         if (!(f >= fmin && f <= fmax) || !(w > 0))
             continue;
-        double utcu = modal_damping(sys, md->U, j), force = 0, fscale = 0, umax = 0;
+        double utcu = modal_d && !isnan(modal_d[j]) ? modal_d[j] : modal_damping(sys, md->U, j);
+        double force = 0, fscale = 0, umax = 0;
         if (!(utcu / (2 * w) <= 1e-12))
             continue; /* damped */
         for (size_t a = 0; a < n; a++) {
@@ -668,7 +672,7 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
         goto cleanup;
     for (size_t s = 0; s < ns; s++)
         ser[s] = series_of(model, s);
-    status = wc_peaks_mark_undamped(md, sys, ser, ns, fmin, fmax, out, modes_hit,
+    status = wc_peaks_mark_undamped(md, sys, NULL, ser, ns, fmin, fmax, out, modes_hit,
                                     first_hz);
 cleanup:
     free(ser);

@@ -609,6 +609,7 @@ typedef struct {
     wc_series_t *ser;       /* nseries: the series as masses */
     double *mag;            /* nseries x nf: |T|^2 on the grid */
     wc_param_ref_t *ref;    /* naxes: the axes in the private model */
+    size_t model_point;     /* 1 + the point the model holds, 0: none */
 } worker_t;
 
 static void worker_free(worker_t *w)
@@ -660,11 +661,14 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     return WC_OK;
 }
 
-/* Puts point p's values into the worker's model. */
+/* Puts point p's values into the worker's model (once per point). */
 static void set_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
+    if (w->model_point == p + 1)
+        return;
     for (size_t a = 0; a < sw->naxes; a++)
         wc_model_param_put(w->model, &w->ref[a], sw->values[p * sw->naxes + a]);
+    w->model_point = p + 1;
 }
 
 /* ... and into its system. */
@@ -912,19 +916,22 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
             double gr = ground ? dr : 0, gi = ground ? di : 0;
             double tr = sr * gr - si * gi + q[R1_WR];
             double ti = sr * gi + si * gr + q[R1_WI];
-            double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr, inv = 1 / a2;
-            double cr = gr - (nr_ * er + ni_ * ei) * inv;
-            double ci = gi - (ni_ * er - nr_ * ei) * inv;
+            /* everything times a2 = |1 + d s|^2, which |T|^2 = |Yn / Yd|^2,
+               its phase and the cancellation tests do not see: one
+               division per frequency instead of two */
+            double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
+            double cr = gr * a2 - (nr_ * er + ni_ * ei);
+            double ci = gi * a2 - (ni_ * er - nr_ * ei);
             double upr = q[R1_UNR] * cr - q[R1_UNI] * ci;
             double upi = q[R1_UNR] * ci + q[R1_UNI] * cr;
-            double ynr = q[R1_NR] + upr, yni = q[R1_NI] + upi;
+            double ynr = q[R1_NR] * a2 + upr, yni = q[R1_NI] * a2 + upi;
             double vpr = q[R1_UDR] * cr - q[R1_UDI] * ci;
             double vpi = q[R1_UDR] * ci + q[R1_UDI] * cr;
-            double ydr = q[R1_DR] + vpr, ydi = q[R1_DI] + vpi;
-            double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi;
+            double ydr = q[R1_DR] * a2 + vpr, ydi = q[R1_DI] * a2 + vpi;
+            double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
             if (a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
-                n2 < can2 * (q[R1_N2] + upr * upr + upi * upi) ||
-                d2 < can2 * (q[R1_D2] + vpr * vpr + vpi * vpi)) {
+                n2 < can2 * (q[R1_N2] * a4 + upr * upr + upi * upi) ||
+                d2 < can2 * (q[R1_D2] * a4 + vpr * vpr + vpi * vpi)) {
                 w->fallbacks++;
                 if ((status = direct_at(w, sw, p, q[R1_OM], mag2, re, im)))
                     return status;
@@ -988,8 +995,9 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
     /* an undamped resonance in range: no finite number is its peak */
     size_t hit;
     double first;
-    wc_peaks_mark_undamped(w->modes, w->sys, w->ser, ns, sw->grid.f[0],
-                           sw->grid.f[sw->grid.n - 1], pk, &hit, &first);
+    wc_peaks_mark_undamped(w->modes, w->sys, sw->peak_grid ? NULL : w->pw->mdamp, w->ser,
+                           ns, sw->grid.f[0], sw->grid.f[sw->grid.n - 1], pk, &hit,
+                           &first);
     for (size_t s = 0; s < ns; s++)
         if (pk[s].undamped)
             return wc_error(WC_EFAIL,

@@ -83,11 +83,13 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
                       size_t *modes_hit, double *first_hz);
 
 /* As wc_peaks_undamped for the series ser[count] with sys's undamped
- * modes md (borrowed). */
+ * modes md (borrowed); modal_d, if not NULL, holds u^T C u per mode where
+ * known (NaN elsewhere: computed), as wc_peaks_seeds leaves it in the
+ * workspace's mdamp. */
 int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
-                           const wc_series_t *ser, size_t count, double fmin,
-                           double fmax, wc_peak_t *out, size_t *modes_hit,
-                           double *first_hz);
+                           const double *modal_d, const wc_series_t *ser,
+                           size_t count, double fmin, double fmax, wc_peak_t *out,
+                           size_t *modes_hit, double *first_hz);
 
 /* Workspace for repeated peak searches on grids of up to ngrid points. */
 typedef struct {
@@ -101,6 +103,8 @@ typedef struct {
     wc_peak_seed_t *seed;     /* 2n */
     size_t nseed;
     double *cu;               /* 2n: scratch (C v) */
+    double *mdamp;            /* n: u^T C u of the modes the last seeds saw,
+                                 NaN for the others */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.
