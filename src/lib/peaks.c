@@ -34,8 +34,7 @@ double wc_series_value(const wc_model_t *model, size_t s,
     return gsl_complex_abs(z);
 }
 
-/* The series of index s (wc_peaks_count order). */
-static wc_series_t series_of(const wc_model_t *model, size_t s)
+wc_series_t wc_peaks_series(const wc_model_t *model, size_t s)
 {
     wc_series_t q = {s, WC_GROUND};
     if (s >= model->n_mass) {
@@ -370,14 +369,15 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->seed = malloc(4 * n * sizeof *w->seed);
     w->cu = malloc(2 * n * sizeof *w->cu);
     w->mdamp = malloc(n * sizeof *w->mdamp);
+    w->sval = malloc(w->nseries * sizeof *w->sval);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->rhs ||
-        !w->dm || !w->seed || !w->cu || !w->mdamp || wc_impedance_alloc(n, &w->imp) ||
+        !w->dm || !w->seed || !w->cu || !w->mdamp || !w->sval || wc_impedance_alloc(n, &w->imp) ||
         wc_modes_alloc(n, &w->modes)) {
         wc_peaks_workspace_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
     for (size_t s = 0; s < w->nseries; s++)
-        w->series[s] = series_of(model, s);
+        w->series[s] = wc_peaks_series(model, s);
     *out = w;
     return WC_OK;
 }
@@ -398,6 +398,7 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     free(w->seed);
     free(w->cu);
     free(w->mdamp);
+    free(w->sval);
     free(w);
 }
 
@@ -541,15 +542,15 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
         const wc_peak_seed_t *sd = &w->seed[j];
         if ((status = solve_at(w, sys, 2 * M_PI * sd->hz, 0)))
             return status;
-        for (size_t s = 0; s < count; s++) {
+        for (size_t s = 0; s < count; s++) { /* before any climb moves Y */
             series_at(w, ser[s], 0, &g, &T);
-            if (!out[s].undamped && sqrt(g) >= WC_PEAKS_CANDIDATE * out[s].peak &&
+            w->sval[s] = sqrt(g);
+        }
+        for (size_t s = 0; s < count; s++)
+            if (!out[s].undamped && w->sval[s] >= WC_PEAKS_CANDIDATE * out[s].peak &&
                 (status = climb(w, sys, ser[s], sd->hz, GSL_MAX(0.1 * sd->width, 1e-13),
                                 fmin, fmax, &out[s])))
                 return status;
-            if (s + 1 < count && (status = solve_at(w, sys, 2 * M_PI * sd->hz, 0)))
-                return status; /* the climb moved the solution */
-        }
     }
     /* the grid maxima kept as they are: their value and phase from the
        refinement solver (the scan's method may differ) */
@@ -671,7 +672,7 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
     if (status || (status = wc_modes_undamped(md, sys)))
         goto cleanup;
     for (size_t s = 0; s < ns; s++)
-        ser[s] = series_of(model, s);
+        ser[s] = wc_peaks_series(model, s);
     status = wc_peaks_mark_undamped(md, sys, NULL, ser, ns, fmin, fmax, out, modes_hit,
                                     first_hz);
 cleanup:

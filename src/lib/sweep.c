@@ -649,15 +649,8 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     if (!sw->peak_grid &&
         (status = wc_peaks_workspace_alloc(w->model, sw->grid.n, &w->pw)))
         return status;
-    for (size_t s = 0; s < sw->nseries; s++) {
-        size_t q = sw->series[s];
-        w->ser[s].num = q;
-        w->ser[s].den = WC_GROUND;
-        if (q >= sw->model->n_mass) {
-            w->ser[s].num = sw->model->obs[q - sw->model->n_mass].num;
-            w->ser[s].den = sw->model->obs[q - sw->model->n_mass].den;
-        }
-    }
+    for (size_t s = 0; s < sw->nseries; s++)
+        w->ser[s] = wc_peaks_series(sw->model, sw->series[s]);
     return WC_OK;
 }
 

@@ -51,6 +51,10 @@ typedef struct {
     size_t num, den;
 } wc_series_t;
 
+/* Series s (wc_peaks_count order) as masses: s itself over the ground, or
+ * an observable's num over den. */
+wc_series_t wc_peaks_series(const wc_model_t *model, size_t s);
+
 /* A resonance to search from: frequency (Hz) and the relative half-width
  * it is expected to have (the first step of the climb). */
 typedef struct {
@@ -105,6 +109,7 @@ typedef struct {
     double *cu;               /* 2n: scratch (C v) */
     double *mdamp;            /* n: u^T C u of the modes the last seeds saw,
                                  NaN for the others */
+    double *sval;             /* nseries: |T| at the seed being searched */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.
