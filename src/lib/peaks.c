@@ -87,10 +87,10 @@ static void c_apply(const wc_system_t *sys, const double *v, size_t vs,
     }
 }
 
-/* Solves Z(omega) Y = F into w->Y, and with deriv also Y' and Y'' (d/d
- * omega) into w->dY, w->d2Y:
- *   Z Y' = F' - Z' Y,   Z Y'' = -2 Z' Y' - Z'' Y,
- *   Z' = -2 omega M + i C,  Z'' = -2 M,  F' = i cg. */
+/* Solves Z(omega) Y = F into w->Y, and with deriv also Y', Y'' and Y'''
+ * (d/d omega) into w->dY, w->d2Y, w->d3Y:
+ *   Z Y' = F' - Z' Y,  Z Y'' = -2 Z' Y' - Z'' Y,  Z Y''' = -3 Z' Y'' - 3 Z'' Y',
+ *   Z' = -2 omega M + i C,  Z'' = -2 M,  Z''' = 0,  F' = i cg,  F'' = 0. */
 static int solve_at(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     double omega, int deriv)
 {
@@ -101,8 +101,9 @@ static int solve_at(wc_peaks_workspace_t *w, const wc_system_t *sys,
     if (!deriv)
         return WC_OK;
     const double *M = sys->M->data, *cg = sys->cg->data;
-    const size_t cs = sys->cg->stride, ys = 2 * w->Y->stride, ds = 2 * w->dY->stride;
-    const double *y = w->Y->data, *dy = w->dY->data;
+    const size_t cs = sys->cg->stride, ys = 2 * w->Y->stride, ds = 2 * w->dY->stride,
+                 d2s = 2 * w->d2Y->stride;
+    const double *y = w->Y->data, *dy = w->dY->data, *d2y = w->d2Y->data;
     double *r = w->rhs->data, *cv = w->cu; /* cu: 2n doubles of scratch */
     const size_t rs = 2 * w->rhs->stride;
     /* rhs = i cg - (-2 omega M Y + i C Y) */
@@ -121,29 +122,41 @@ static int solve_at(wc_peaks_workspace_t *w, const wc_system_t *sys,
         r[i * rs] = m4 * dy[i * ds] + 2 * cv[2 * i + 1] + 2 * m * y[i * ys];
         r[i * rs + 1] = m4 * dy[i * ds + 1] - 2 * cv[2 * i] + 2 * m * y[i * ys + 1];
     }
-    return wc_impedance_solve(w->imp, w->rhs, w->d2Y);
+    if ((status = wc_impedance_solve(w->imp, w->rhs, w->d2Y)))
+        return status;
+    /* rhs = -3 (-2 omega M Y'' + i C Y'') + 6 M Y' */
+    c_apply(sys, d2y, d2s, cv);
+    for (size_t i = 0; i < n; i++) {
+        double m = M[i * mt], m6 = 6 * omega * m;
+        r[i * rs] = m6 * d2y[i * d2s] + 3 * cv[2 * i + 1] + 6 * m * dy[i * ds];
+        r[i * rs + 1] = m6 * d2y[i * d2s + 1] - 3 * cv[2 * i] + 6 * m * dy[i * ds + 1];
+    }
+    return wc_impedance_solve(w->imp, w->rhs, w->d3Y);
 }
 
-/* T of series q from the last solve into Td[0]; with deriv also T' and
- * T'' into Td[1], Td[2], and g = |T|^2 and its first two derivatives in
- * g[0..2] (else g[0] only). */
+/* T of series q from the last solve into Td[0]; with deriv also T', T''
+ * and T''' into Td[1..3], and g = |T|^2 and its first three derivatives
+ * in g[0..3] (else g[0] only). */
 static void series_at(const wc_peaks_workspace_t *w, wc_series_t q, int deriv,
                       double *g, double complex *Td)
 {
-    double complex a = cget(w->Y, q.num), T, T1 = 0, T2 = 0;
+    double complex a = cget(w->Y, q.num), T, T1 = 0, T2 = 0, T3 = 0;
     if (q.den == WC_GROUND) {
         T = a;
         if (deriv) {
             T1 = cget(w->dY, q.num);
             T2 = cget(w->d2Y, q.num);
+            T3 = cget(w->d3Y, q.num);
         }
     } else {
         double complex b = cget(w->Y, q.den);
         T = a / b;
-        if (deriv) { /* a = T b, differentiated twice */
-            double complex b1 = cget(w->dY, q.den), b2 = cget(w->d2Y, q.den);
+        if (deriv) { /* a = T b, differentiated three times */
+            double complex b1 = cget(w->dY, q.den), b2 = cget(w->d2Y, q.den),
+                           b3 = cget(w->d3Y, q.den);
             T1 = (cget(w->dY, q.num) - T * b1) / b;
             T2 = (cget(w->d2Y, q.num) - 2 * T1 * b1 - T * b2) / b;
+            T3 = (cget(w->d3Y, q.num) - 3 * T2 * b1 - 3 * T1 * b2 - T * b3) / b;
         }
     }
     g[0] = creal(T) * creal(T) + cimag(T) * cimag(T);
@@ -151,8 +164,10 @@ static void series_at(const wc_peaks_workspace_t *w, wc_series_t q, int deriv,
     if (deriv) {
         g[1] = 2 * creal(T1 * conj(T));
         g[2] = 2 * creal(T2 * conj(T)) + 2 * (creal(T1) * creal(T1) + cimag(T1) * cimag(T1));
+        g[3] = 2 * creal(T3 * conj(T)) + 6 * creal(T2 * conj(T1));
         Td[1] = T1;
         Td[2] = T2;
+        Td[3] = T3;
     }
 }
 
@@ -203,28 +218,78 @@ static double vertex(double a, double ha, double b, double hb, double c, double 
     return t > a && t < c && isfinite(t) ? t : b;
 }
 
+/* The trial start for the grid maximum k of m = |T|^2 (0 < k < n - 1):
+ * the minimum in (f[k-1], f[k+1]) of the polynomial through h = 1/m at
+ * the grid points k-2 .. k+2 that exist (at least four), found by Newton's
+ * method on its derivative from the parabola's vertex.  Its error is of
+ * order step^3 where the parabola's is step^2, which is what lets most
+ * refinements end after one solve.  The parabola's vertex where the
+ * polynomial has no minimum there (an antiresonance in the stencil, say),
+ * 0 where neither has one. */
+static double grid_start(const double *f, const double *m, size_t n, size_t k)
+{
+    double t = vertex(f[k - 1], 1 / m[k - 1], f[k], 1 / m[k], f[k + 1], 1 / m[k + 1]);
+    size_t a = k >= 2 ? k - 2 : k - 1, b = k + 2 < n ? k + 2 : k + 1, np = b - a + 1;
+    if (t == f[k] || np < 4)
+        return t == f[k] ? 0 : t;
+    double x[5], c[5], hs = f[k + 1] - f[k - 1];
+    for (size_t i = 0; i < np; i++) { /* Newton's divided differences */
+        x[i] = (f[a + i] - f[k]) / hs;
+        c[i] = m[k] / m[a + i];
+    }
+    for (size_t j = 1; j < np; j++)
+        for (size_t i = np - 1; i >= j; i--)
+            c[i] = (c[i] - c[i - 1]) / (x[i] - x[i - j]);
+    double lo = x[k - 1 - a], hi = x[k + 1 - a], u = (t - f[k]) / hs;
+    for (int it = 0; it < 20; it++) {
+        double p = c[np - 1], p1 = 0, p2 = 0;
+        for (size_t i = np - 1; i-- > 0;) {
+            p2 = p2 * (u - x[i]) + 2 * p1;
+            p1 = p1 * (u - x[i]) + p;
+            p = p * (u - x[i]) + c[i];
+        }
+        if (!(p2 > 0))
+            return t;
+        double du = p1 / p2;
+        u -= du;
+        if (!(u > lo && u < hi))
+            return t;
+        if (fabs(du) <= 1e-15)
+            return f[k] + u * hs;
+    }
+    return t;
+}
+
 /* Refines the local maximum of |T| of series q in (lo, hi) Hz from x, with
- * |T|^2 = ml, mx, mh there (mx above both ends).  The first trial is the
- * vertex of the parabola through 1/|T|^2 at the three points; then
- * Newton's method on h = 1/|T|^2 (step g' g / (2 g'^2 - g g''), exact for
- * a Lorentzian g = |T|^2), kept inside the bracket, which shrinks to the
- * side that g' at the best point points to; a step that leaves it, or
- * where h is not convex, bisects instead.  Stops when the error after the
- * Newton step (step^2 / width, quadratic convergence) is below
- * WC_PEAKS_FTOL of the frequency (the maximum is then at the step's end,
- * to rounding), or when a short step does not climb (the derivatives
- * are at their rounding: |T| is flat to rounding there), or at rounding of
- * the bracket.  Offers the maximum's frequency and |T| to pk. */
+ * |T|^2 = ml, mx, mh there (mx above both ends).  The first trial is t0
+ * Hz, or where t0 is 0, the vertex of the parabola through 1/|T|^2 at the
+ * three points.  Then steps on h = 1/|T|^2 to the root of the quadratic
+ * Taylor model of h' (Newton's step on h' corrected by h''': cubic
+ * convergence; Newton's alone is exact for a Lorentzian |T|^2), kept
+ * inside the bracket, which shrinks to the side that h' at the best point
+ * points to; a step that leaves it, or where h is not convex, bisects
+ * instead.  Stops when the error after the step, estimated as
+ * step^3 (a^2 + 1 / width^2) with a = h''' / 2 h'' and width = sqrt(2 h /
+ * h''), is below WC_PEAKS_FTOL of the frequency and of the width (so
+ * that the phase there, which turns by a radian over a width, is good to
+ * that too), and the step is under
+ * 1e-3 of the width (T at its end from T's Taylor expansion to third
+ * order is then good to rounding); or when the step is below the
+ * frequency's rounding; or when a short step does not climb
+ * (the derivatives are at their rounding: |T| is flat to rounding there),
+ * or at rounding of the bracket.  Offers the maximum's frequency and |T|
+ * to pk. */
 static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
                   wc_series_t q, double lo_hz, double ml, double x_hz, double mx,
-                  double hi_hz, double mh, wc_peak_t *pk)
+                  double hi_hz, double mh, double t0_hz, wc_peak_t *pk)
 {
     double lo = 2 * M_PI * lo_hz, x = 2 * M_PI * x_hz, hi = 2 * M_PI * hi_hz;
-    double g[3], gt[3], at;
-    double complex T[3], Tt[3];
-    double t = vertex(lo, 1 / ml, x, 1 / mx, hi, 1 / mh);
+    double g[4], gt[4], at;
+    double complex T[4], Tt[4];
+    double t = t0_hz > lo_hz && t0_hz < hi_hz ? 2 * M_PI * t0_hz
+                                               : vertex(lo, 1 / ml, x, 1 / mx, hi, 1 / mh);
     int have = 0;
-    if (t != x) { /* the parabola's vertex first */
+    if (t != x) { /* the trial start first */
         if (eval_g(w, sys, q, t, 1, gt, Tt)) {
             wc_error_clear(); /* singular: see below */
             unbounded(pk, t / (2 * M_PI));
@@ -255,17 +320,19 @@ static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
             hi = x;
         else
             break;
-        double den = 2 * g[1] * g[1] - g[0] * g[2];
-        double step = den > 0 ? g[1] * g[0] / den : GSL_NAN;
+        /* g^3 times h', h'', h''' */
+        double h1 = -g[0] * g[1], h2 = 2 * g[1] * g[1] - g[0] * g[2];
+        double h3 = -(6 * g[1] * g[1] * g[1] - 6 * g[0] * g[1] * g[2] + g[0] * g[0] * g[3]) / g[0];
+        double step = h2 > 0 ? -h1 / h2 : GSL_NAN, disc = h2 * h2 - 2 * h1 * h3;
+        if (h2 > 0 && disc >= 0 && isfinite(h3)) /* the root of h' + h'' s + h''' s^2 / 2 near 0 */
+            step = -2 * h1 / (h2 + sqrt(disc));
         t = x + step;
         int newton = isfinite(t) && t > lo && t < hi;
-        /* Newton converges quadratically: the error after this step is
-           about step^2 / width, width = sqrt(2 h / h'') = g sqrt(2 / den);
-           and T at its end is its Taylor expansion to (step / width)^3 */
-        double width = g[0] * sqrt(2 / den);
-        if (newton && (fabs(step) <= WC_PEAKS_FTOL * x ||
-                       (step * step <= WC_PEAKS_FTOL * x * width &&
-                        fabs(step) <= 1e-4 * width))) {
+        double width = g[0] * sqrt(2 / h2), a = h3 / (2 * h2);
+        double err = fabs(step) * step * step * (a * a + 1 / (width * width));
+        if (fabs(step) <= 4 * GSL_DBL_EPSILON * x)
+            break; /* at the rounding of the frequency */
+        if (newton && err <= WC_PEAKS_FTOL * GSL_MIN(x, width) && fabs(step) <= 1e-3 * width) {
             at = t;
             break;
         }
@@ -290,15 +357,15 @@ static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
             hi = t;
         else
             lo = t;
-        /* a short Newton step that does not climb: the derivatives are at
-           their rounding (|T| is flat there to rounding) */
+        /* a short step that does not climb: the derivatives are at their
+           rounding (|T| is flat there to rounding) */
         if (newton && fabs(step) <= 1e-6 * x)
             break;
     }
-    /* T at the last Newton step's end from its Taylor expansion at x (an
-       error of order step^3: rounding), instead of another solve */
+    /* T at the last step's end from its Taylor expansion at x (an error
+       of order step^4: rounding), instead of another solve */
     double d = at - x;
-    double complex Ta = T[0] + d * (T[1] + 0.5 * d * T[2]);
+    double complex Ta = T[0] + d * (T[1] + 0.5 * d * (T[2] + d / 3 * T[3]));
     offer(pk, creal(Ta) * creal(Ta) + cimag(Ta) * cimag(Ta), at / (2 * M_PI), Ta, 0);
     return WC_OK;
 }
@@ -341,7 +408,7 @@ static int climb(wc_peaks_workspace_t *w, const wc_system_t *sys, wc_series_t q,
         }
     }
     if (m[1] > m[0] && m[1] > m[2])
-        return refine(w, sys, q, f[0], m[0], f[1], m[1], f[2], m[2], pk);
+        return refine(w, sys, q, f[0], m[0], f[1], m[1], f[2], m[2], 0, pk);
     int e = m[0] > m[2] ? 0 : 2; /* an end of the range */
     offer(pk, m[e], f[e], T[e], 1);
     return WC_OK;
@@ -364,13 +431,14 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->Y = gsl_vector_complex_alloc(n);
     w->dY = gsl_vector_complex_alloc(n);
     w->d2Y = gsl_vector_complex_alloc(n);
+    w->d3Y = gsl_vector_complex_alloc(n);
     w->rhs = gsl_vector_complex_alloc(n);
     w->dm = malloc(2 * n * sizeof *w->dm);
     w->seed = malloc(4 * n * sizeof *w->seed);
     w->cu = malloc(2 * n * sizeof *w->cu);
     w->mdamp = malloc(n * sizeof *w->mdamp);
     w->sval = malloc(w->nseries * sizeof *w->sval);
-    if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->rhs ||
+    if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->d3Y || !w->rhs ||
         !w->dm || !w->seed || !w->cu || !w->mdamp || !w->sval || wc_impedance_alloc(n, &w->imp) ||
         wc_modes_alloc(n, &w->modes)) {
         wc_peaks_workspace_free(w);
@@ -391,6 +459,7 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     gsl_vector_complex_free(w->Y);
     gsl_vector_complex_free(w->dY);
     gsl_vector_complex_free(w->d2Y);
+    gsl_vector_complex_free(w->d3Y);
     gsl_vector_complex_free(w->rhs);
     wc_impedance_free(w->imp);
     wc_modes_free(w->modes);
@@ -448,31 +517,39 @@ static void add_seed(wc_peaks_workspace_t *w, const wc_grid_t *grid, double hz,
     w->nseed++;
 }
 
-/* u^T C u for column j of U: over the links when sys has its pattern. */
-static double modal_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j)
+/* d[j - j0] = u^T C u for the columns j0 <= j < j1 of U: over the links
+ * when sys has its pattern (mode-innermost loops, contiguous in U). */
+static void modal_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j0,
+                          size_t j1, double *d)
 {
-    size_t n = sys->n;
+    size_t n = sys->n, ut = U->tda, ct = sys->C->tda, nj = j1 - j0;
+    const double *C = sys->C->data, *u = U->data + j0;
     const wc_elim_t *e = sys->elim;
-    double d = 0;
-    for (size_t i = 0; i < n; i++) {
-        double ui = gsl_matrix_get(U, i, j);
-        d += gsl_matrix_get(sys->C, i, i) * ui * ui;
+    for (size_t j = 0; j < nj; j++)
+        d[j] = 0;
+    for (size_t a = 0; a < n; a++) {
+        const double *ua = u + a * ut;
+        double c = C[a * ct + a];
+        for (size_t j = 0; j < nj; j++)
+            d[j] += c * ua[j] * ua[j];
+        if (!e) /* dense: every pair */
+            for (size_t b = a + 1; b < n; b++) {
+                const double *ub = u + b * ut;
+                double c2 = 2 * C[a * ct + b];
+                if (c2 != 0)
+                    for (size_t j = 0; j < nj; j++)
+                        d[j] += c2 * ua[j] * ub[j];
+            }
     }
-    if (e) {
+    if (e)
         for (size_t k = 0; k < n; k++)
             for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
                 size_t a = e->perm[k], b = e->perm[e->rowind[t]];
-                d += 2 * gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(U, a, j) *
-                     gsl_matrix_get(U, b, j);
+                const double *ua = u + a * ut, *ub = u + b * ut;
+                double c2 = 2 * C[a * ct + b];
+                for (size_t j = 0; j < nj; j++)
+                    d[j] += c2 * ua[j] * ub[j];
             }
-    } else {
-        for (size_t a = 0; a < n; a++)
-            for (size_t b = 0; b < n; b++)
-                if (a != b)
-                    d += gsl_matrix_get(sys->C, a, b) * gsl_matrix_get(U, a, j) *
-                         gsl_matrix_get(U, b, j);
-    }
-    return d;
 }
 
 int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
@@ -481,9 +558,9 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
 {
     size_t n = sys->n;
     w->nseed = 0;
-    if (grid->n < 3)
-        return WC_OK;
-    if (use_complex && n <= WC_PEAKS_COMPLEX_MAX) {
+    for (size_t j = 0; j < n; j++)
+        w->mdamp[j] = GSL_NAN;
+    if (use_complex && n <= WC_PEAKS_COMPLEX_MAX && grid->n >= 3) {
         size_t ndm = 0;
         if (wc_modes_damped(w->modes, sys) == WC_OK) {
             wc_modes_damped_summary(w->modes, w->dm, &ndm);
@@ -498,13 +575,12 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
         wc_error_clear(); /* no undamped modes (K singular): grid only */
         return WC_OK;
     }
-    for (size_t j = 0; j < n; j++) {
-        double f = gsl_vector_get(md->freq_hz, j), omega = 2 * M_PI * f, d;
-        w->mdamp[j] = GSL_NAN;
+    modal_damping(sys, md->U, 0, n, w->mdamp);
+    for (size_t j = 0; j < n && grid->n >= 3; j++) {
+        double f = gsl_vector_get(md->freq_hz, j), omega = 2 * M_PI * f;
         if (!(f > grid->f[0] && f < grid->f[grid->n - 1]))
             continue;
-        d = w->mdamp[j] = modal_damping(sys, md->U, j);
-        double zeta = d / (2 * omega);
+        double zeta = w->mdamp[j] / (2 * omega);
         add_seed(w, grid, f * sqrt(GSL_MAX(1 - zeta * zeta, 0.0)), zeta);
     }
     return WC_OK;
@@ -533,7 +609,8 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
         for (size_t k = 1; k + 1 < n; k++)
             if (m[k] > m[k - 1] && m[k] > m[k + 1] && m[k] >= floor &&
                 (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
-                                 m[k], grid->f[k + 1], m[k + 1], &out[s])))
+                                 m[k], grid->f[k + 1], m[k + 1],
+                                 grid_start(grid->f, m, n, k), &out[s])))
                 return status;
     }
     /* every resonance the grid may not resolve: one solve gives every
@@ -628,7 +705,11 @@ int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
         double f = gsl_vector_get(md->freq_hz, j), w = 2 * M_PI * f;
         if (!(f >= fmin && f <= fmax) || !(w > 0))
             continue;
-        double utcu = modal_d && !isnan(modal_d[j]) ? modal_d[j] : modal_damping(sys, md->U, j);
+        double utcu;
+        if (modal_d && !isnan(modal_d[j]))
+            utcu = modal_d[j];
+        else
+            modal_damping(sys, md->U, j, j + 1, &utcu);
         double force = 0, fscale = 0, umax = 0;
         if (!(utcu / (2 * w) <= 1e-12))
             continue; /* damped */

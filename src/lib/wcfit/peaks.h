@@ -22,9 +22,10 @@ typedef struct {
 size_t wc_peaks_count(const wc_model_t *model);
 
 /* Relative tolerance on |T| of a refined peak: refinement runs until the
- * Newton step is below WC_PEAKS_FTOL of the frequency (the frequency is
- * then good to about its square, and |T| to rounding), or until |T| is
- * flat to rounding; WC_PEAKS_RTOL is what is promised. */
+ * estimated error of the frequency after the last step is below
+ * WC_PEAKS_FTOL of the frequency and of the peak's half-power width (|T|
+ * and the phase are then good to rounding), or until |T| is flat to
+ * rounding; WC_PEAKS_RTOL is what is promised. */
 #define WC_PEAKS_RTOL 1e-10
 #define WC_PEAKS_FTOL 1e-10
 
@@ -68,9 +69,11 @@ typedef struct {
  * series and a series climbs to its local maximum if its value there is
  * at least WC_PEAKS_CANDIDATE of its best.  Each is refined by Newton's
  * method on 1/|T|^2 (exact in one step for an isolated resonance, whose
- * |T|^2 is Lorentzian) safeguarded by bisection of the bracket, with
- * frequency derivatives of Y from Z Y' = F' - Z' Y, Z Y'' = -2 Z' Y' - Z'' Y
- * (one factorisation, three solves).  out has wc_peaks_count() entries.
+ * |T|^2 is Lorentzian) with a third-derivative correction (cubic
+ * convergence), from the minimum of the interpolant of 1/|T|^2 through
+ * five grid points, safeguarded by bisection of the bracket, with
+ * frequency derivatives of Y from Z Y' = F' - Z' Y, Z Y'' = -2 Z' Y' - Z'' Y,
+ * Z Y''' = -3 Z' Y'' - 3 Z'' Y' (one factorisation, four solves).  out has wc_peaks_count() entries.
  * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
@@ -100,15 +103,15 @@ typedef struct {
     size_t n, nseries, ngrid;
     double *mag;              /* nseries * ngrid squared magnitudes |T|^2 */
     wc_series_t *series;      /* nseries: the model's, wc_peaks_count order */
-    gsl_vector_complex *Y, *dY, *d2Y, *rhs; /* n: response, derivatives */
+    gsl_vector_complex *Y, *dY, *d2Y, *d3Y, *rhs; /* n: response, derivatives */
     wc_impedance_t *imp;      /* refinement solves */
     wc_modes_t *modes;        /* seeds */
     wc_damped_mode_t *dm;     /* 2n */
     wc_peak_seed_t *seed;     /* 2n */
     size_t nseed;
     double *cu;               /* 2n: scratch (C v) */
-    double *mdamp;            /* n: u^T C u of the modes the last seeds saw,
-                                 NaN for the others */
+    double *mdamp;            /* n: u^T C u of the last seeds' undamped
+                                 modes, 1/s (NaN: none were computed) */
     double *sval;             /* nseries: |T| at the seed being searched */
 } wc_peaks_workspace_t;
 
