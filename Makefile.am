@@ -34,12 +34,12 @@ WC_LIBS = src/lib/libwcfit.la
 bin_PROGRAMS = src/wcfit
 src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli.h \
 	src/cli/commands.c src/cli/commands.h src/cli/cmd_fit.c src/cli/cmd_sweep.c \
-	src/cli/cmd_ride.c
+	src/cli/cmd_ride.c src/cli/spec.c src/cli/spec.h
 src_wcfit_LDADD = $(WC_LIBS)
 src_wcfit_LDFLAGS = -static
 
 EXTRA_PROGRAMS = src/wcfit-bench
-src_wcfit_bench_SOURCES = src/cli/bench.c
+src_wcfit_bench_SOURCES = src/cli/bench.c src/cli/spec.c src/cli/spec.h
 src_wcfit_bench_LDADD = $(WC_LIBS)
 src_wcfit_bench_LDFLAGS = -static
 CLEANFILES = src/wcfit-bench
@@ -54,7 +54,8 @@ tests_check_wcfit_SOURCES = \
 	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
 	tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
-	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c
+	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c \
+	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'
 tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS)

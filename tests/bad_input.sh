@@ -59,7 +59,7 @@ check "missing data file" "wcfit: nothere.csv: cannot open" "$WCFIT" fit "$model
 check "fit without data" "wcfit: fit: expected MODEL and DATA files, got 1" "$WCFIT" fit "$model"
 check "fit unknown --param" "wcfit: unknown path 'cushion.q'" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --param cushion.q
 check "fit unknown --observable" "wcfit: --observable: unknown observable 'x'" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --observable x
-check "fit bad --bound" "wcfit: --bound cushion.k=9:1: need 0 < LO < HI" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound cushion.k=9:1
+check "fit bad --bound" "wcfit: cushion.k: the bounds 9..1 need 0 < lo < hi (parameters are fitted in log space)" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound cushion.k=9:1
 check "fit --bound of unfitted" "wcfit: --bound head.m=1:9: 'head.m' is not a fitted parameter" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound head.m=1:9
 check "fit unknown method" "wcfit: --method: unknown method 'simplex' (expected lm, lmaccel or dogleg)" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --method simplex
 check "fit --max-iter 0" "wcfit: --max-iter: '0' is not a positive integer" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --max-iter 0
@@ -75,7 +75,7 @@ check "misspelt group field" "wcfit: --set occupant.bodymass=80: unknown path 'o
 check "non-numeric --set" "wcfit: --set cushion.k=soft: value 'soft' is not a finite number" "$WCFIT" peaks "$model" --set cushion.k=soft
 check "negative --set" "wcfit: --set cushion.c=-3: cushion.c must be >= 0, got -3" "$WCFIT" frf "$model" --set cushion.c=-3
 check "--set without =" "wcfit: --set cushion.k: expected PATH=VALUE" "$WCFIT" modes "$model" --set cushion.k
-check "--set disconnects" "wcfit: --set front_tire_ground.k=0 --set rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
+check "--set disconnects" "wcfit: --set front_tire_ground.k=0, rear_tire_ground.k=0: " "$WCFIT" peaks "$model" --set front_tire_ground.k=0 --set rear_tire_ground.k=0
 check "unknown command" "wcfit: unknown command 'fly'" "$WCFIT" fly "$model"
 check "shorthand, bad model" "wcfit: nothere.yaml: cannot open" "$WCFIT" nothere.yaml data.csv
 check "unknown option" "wcfit: unknown option '--frobnicate'" "$WCFIT" frf "$model" --frobnicate

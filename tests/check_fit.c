@@ -16,10 +16,30 @@
 #include "frf.h"
 #include "grid.h"
 #include "peaks.h"
+#include "spec.h"
 #include "suites.h"
 #include "testutil.h"
 
 static char *const cushion[] = {"cushion.k", "cushion.c"};
+
+/* wc_fit_alloc of paths[np] with the bounds the command line gives them
+ * (its defaults for cushion.k and cushion.c, then bounds[nb], "PATH=LO:HI"):
+ * the fits here are the ones "wcfit fit" runs. */
+static int fit_alloc(wc_model_t *m, const wc_data_t *d, size_t series,
+                     char *const *paths, size_t np, char *const *bounds, size_t nb,
+                     const wc_fit_options_t *opt, wc_fit_t **fit)
+{
+    wc_fit_spec_t *spec = NULL;
+    int *def = NULL;
+    size_t n = 0;
+    *fit = NULL;
+    int status = wc_cli_fit_specs(paths, np, bounds, nb, &spec, &n, &def);
+    if (!status)
+        status = wc_fit_alloc(m, d, series, spec, n, opt, fit);
+    free(spec);
+    free(def);
+    return status;
+}
 
 /* CSV of the model's series at n log-spaced frequencies 0.5-15 Hz, with
  * Gaussian noise of standard deviation sd (0: none) from rng, and an sd
@@ -98,7 +118,7 @@ START_TEST(test_jacobian_vs_finite_differences)
         wc_fit_options_t opt;
         wc_fit_t *fit = NULL;
         wc_fit_options_default(&opt);
-        ck_assert_int_eq(wc_fit_alloc(m, d, series[si], P, np, NULL, 0, &opt, &fit),
+        ck_assert_int_eq(fit_alloc(m, d, series[si], P, np, NULL, 0, &opt, &fit),
                          WC_OK);
         size_t n = wc_fit_nresiduals(fit);
         double p[8], q[8], *r = malloc(n * sizeof *r), *r1 = malloc(n * sizeof *r1),
@@ -174,7 +194,7 @@ START_TEST(test_synthetic_recovery)
     wc_fit_t *fit = NULL;
     wc_fit_result_t res;
     wc_fit_options_default(&opt);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
                      WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_msg(res.converged, "(%g, %g): %s", k, c, res.stop);
@@ -183,7 +203,7 @@ START_TEST(test_synthetic_recovery)
     {
         wc_fit_t *f2 = NULL;
         double p[2] = {k, c}, *r = malloc(d->n * sizeof *r), chi2 = 0;
-        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &f2),
+        ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &f2),
                          WC_OK);
         ck_assert_int_eq(wc_fit_eval(f2, p, r, NULL), WC_OK);
         for (size_t i = 0; i < d->n; i++)
@@ -245,7 +265,7 @@ START_TEST(test_zero_noise)
         wc_fit_options_default(&opt);
         opt.method = &wc_fit_methods[t];
         set2(m, 1.2e5, 450);
-        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+        ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
                          WC_OK);
         ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
         ck_assert_msg(fabs(res.gof_after.epsilon - 1) < 1e-9, "%s: epsilon %.12g",
@@ -278,27 +298,28 @@ START_TEST(test_bounds)
     char *b[] = {"cushion.k=1e5:1e6"};
     wc_fit_options_default(&opt);
     set2(m, 2e5, 900);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, b, 1, &opt, &fit), WC_OK);
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, b, 1, &opt, &fit), WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_int_eq(res.param[0].bounded, 1);
-    ck_assert_int_eq(res.param[0].default_bounds, 0);
     ck_assert_int_eq(res.param[0].at_bound, 1);
     ck_assert_double_eq_tol(res.param[0].value, 1e5, 1e5 * 1e-3);
-    ck_assert_int_eq(res.param[1].default_bounds, 1);
+    ck_assert_int_eq(res.param[1].bounded, 1); /* the command's default */
+    ck_assert_double_eq(res.param[1].lo, 1e1);
+    ck_assert_double_eq(res.param[1].hi, 1e5);
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
     const struct {
         char *bound, *msg;
     } bad[] = {
-        {"cushion.k=5:1", "need 0 < LO < HI"},
-        {"cushion.k=0:10", "need 0 < LO < HI"},
+        {"cushion.k=5:1", "cushion.k: the bounds 5..1 need 0 < lo < hi"},
+        {"cushion.k=0:10", "cushion.k: the bounds 0..10 need 0 < lo < hi"},
         {"cushion.k=1:x", "expected PATH=LO:HI"},
         {"cushion.k", "expected PATH=LO:HI"},
         {"pelvis.m=1:2", "'pelvis.m' is not a fitted parameter"},
-        {"cushion.k=1:10", "cushion.k starts at 100000, outside its bounds 1:10"},
+        {"cushion.k=1:10", "cushion.k starts at 100000, outside its bounds 1..10"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, &bad[i].bound, 1,
+        ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, &bad[i].bound, 1,
                                       &opt, &fit),
                          WC_EINPUT);
         ck_assert_msg(strstr(wc_error_message(), bad[i].msg), "%s: %s", bad[i].bound,
@@ -306,23 +327,23 @@ START_TEST(test_bounds)
     }
     char *dup[] = {"cushion.k", "cushion.k"}, *unknown[] = {"cushion.q"};
     char *both[] = {"occupant.body_mass", "pelvis.m"}, *sw[] = {"occupant.scale_tissue"};
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), both, 2, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), both, 2, NULL, 0, &opt, &fit),
                      WC_EINPUT);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), sw, 1, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), sw, 1, NULL, 0, &opt, &fit),
                      WC_EINPUT);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), dup, 2, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), dup, 2, NULL, 0, &opt, &fit),
                      WC_EINPUT);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), unknown, 1, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), unknown, 1, NULL, 0, &opt, &fit),
                      WC_EINPUT);
     wc_data_free(d);
     free(csv);
     /* too few points for the parameters, and for epsilon */
     d = data_of("1,1\n2,1.1\n");
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 2, NULL, 0, &opt, &fit),
                      WC_EINPUT);
     ck_assert_msg(strstr(wc_error_message(), "2 data points cannot fit 2 parameters"),
                   "%s", wc_error_message());
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), cushion, 1, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), cushion, 1, NULL, 0, &opt, &fit),
                      WC_EINPUT);
     ck_assert_msg(strstr(wc_error_message(), "needs N > 2"), "%s", wc_error_message());
     wc_data_free(d);
@@ -342,7 +363,7 @@ START_TEST(test_not_identifiable)
     wc_fit_t *fit = NULL;
     wc_fit_result_t res;
     wc_fit_options_default(&opt);
-    ck_assert_int_eq(wc_fit_alloc(m, d, obs_series(m), paths, 2, NULL, 0, &opt, &fit),
+    ck_assert_int_eq(fit_alloc(m, d, obs_series(m), paths, 2, NULL, 0, &opt, &fit),
                      WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_int_eq(res.covar_singular, 1);
@@ -384,7 +405,7 @@ START_TEST(test_peak_data)
     wc_system_free(sys);
     wc_data_t *d = data_of(csv);
     set2(m, 183200, 1689);
-    ck_assert_int_eq(wc_fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
+    ck_assert_int_eq(fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_msg(res.peak_matched, "peak %g at %g, wanted %g at %g", res.peak_after,
                   res.peak_f_after, pk[s].peak, pk[s].freq_hz);
@@ -398,7 +419,7 @@ START_TEST(test_peak_data)
     d = NULL;
     ck_assert_int_eq(wc_data_load(tu_path("data/garcia_mendez.csv"), &d), WC_OK);
     set2(m, 183200, 1689);
-    ck_assert_int_eq(wc_fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
+    ck_assert_int_eq(fit_alloc(m, d, s, cushion, 2, NULL, 0, &opt, &fit), WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_int_eq(res.peak_matched, 0);
     ck_assert_msg(res.peak_f_after > 2.0 && res.peak_f_after < 2.4, "closest at %g Hz",
@@ -409,7 +430,8 @@ START_TEST(test_peak_data)
     wc_fit_free(fit);
     wc_fit_reach_t *reach = NULL;
     size_t n = 0, hits = 0;
-    ck_assert_int_eq(wc_fit_screen(m, d, s, cushion, 2, NULL, 0, &opt, 0, &reach, &n), WC_OK);
+    wc_fit_spec_t cs[2] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
+    ck_assert_int_eq(wc_fit_screen(m, d, s, cs, 2, &opt, 0, &reach, &n), WC_OK);
     ck_assert_uint_eq(n, 11 + 2 * 13 - 2); /* every m, k, c but the cushion's */
     for (size_t i = 0; i < n; i++)
         if (reach[i].matched) {

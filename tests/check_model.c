@@ -70,16 +70,16 @@ START_TEST(test_assign_errors)
     struct {
         const char *arg, *msg;
     } cases[] = {
-        {"foo.k=1", "--set foo.k=1: unknown path 'foo.k'"},
-        {"cushion.k=abc", "--set cushion.k=abc: value 'abc' is not a finite"},
-        {"cushion.k=", "--set cushion.k=: value '' is not a finite"},
+        {"foo.k=1", "foo.k=1: unknown path 'foo.k'"},
+        {"cushion.k=abc", "cushion.k=abc: value 'abc' is not a finite"},
+        {"cushion.k=", "cushion.k=: value '' is not a finite"},
         {"cushion.k=nan", "not a finite number"},
         {"cushion.k=1e999", "not a finite number"},
-        {"cushion.k=-1", "--set cushion.k=-1: cushion.k must be >= 0, got -1"},
+        {"cushion.k=-1", "cushion.k=-1: cushion.k must be >= 0, got -1"},
         {"cushion.c=-0.5", "cushion.c must be >= 0"},
-        {"head.m=0", "--set head.m=0: head.m must be > 0, got 0"},
+        {"head.m=0", "head.m=0: head.m must be > 0, got 0"},
         {"ground.amplitude=0", "must not be 0"},
-        {"cushion.k", "--set cushion.k: expected PATH=VALUE"},
+        {"cushion.k", "cushion.k: expected PATH=VALUE"},
         {"=5", "expected PATH=VALUE"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {

@@ -13,6 +13,7 @@
 #include "modes.h"
 #include "peaks.h"
 #include "suites.h"
+#include "spec.h"
 #include "sweep.h"
 #include "testutil.h"
 
@@ -24,7 +25,7 @@ static wc_sweep_t *make(wc_model_t *m, const char *const *vary, size_t nv,
     wc_grid_t g;
     wc_sweep_t *sw = NULL;
     for (size_t a = 0; a < nv; a++)
-        ck_assert_msg(wc_sweep_parse_axis(m, vary[a], sample == WC_SAMPLE_GRID,
+        ck_assert_msg(wc_cli_axis(m, vary[a], sample == WC_SAMPLE_GRID,
                                           &axes[a]) == WC_OK,
                       "%s: %s", vary[a], wc_error_message());
     ck_assert_int_eq(wc_grid_step(&g, fmin, fmax, df), WC_OK);
@@ -316,13 +317,12 @@ START_TEST(test_bad_axes)
     } bad[] = {
         {"cushion.k", "expected PATH=LO:HI:N[:log]"},
         {"cushion.k=1:2", "expected PATH=LO:HI:N[:log]"},
-        {"cushion.k=1:x:3", "expected PATH=LO:HI:N[:log]"},
-        {"cushion.k=5:1:3", "HI is below LO"},
-        {"cushion.k=0:1:3:log", "a log axis needs LO > 0"},
+        {"cushion.k=1:x:3", "--vary cushion.k=1:x:3: LO and HI must be finite numbers"},
+        {"cushion.k=5:1:3", "--vary cushion.k=5:1:3: cushion.k: the range's end 1 is below its start 5"},
+        {"cushion.k=0:1:3:log", "cushion.k: a log axis needs a start > 0, got 0"},
         {"cushion.k=-1:1:3", "cushion.k must be >= 0, got -1"},
         {"head.m=0:1:3", "head.m must be > 0, got 0"},
         {"occupant.body_mass=0:100:3", "occupant.body_mass must be > 0, got 0"},
-        {"occupant.scale_tissue=0:1:3", "is a switch"},
         {"cushion.k=1:2:3:log:x", "too many fields"},
         {"cushion.k=1:2:log:1", "'log' comes last"},
         {"cushion.k=1:2:3:", "field 4 is empty"},
@@ -331,17 +331,39 @@ START_TEST(test_bad_axes)
         {"nothing.k=1:2:3", "unknown path 'nothing.k'"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        ck_assert_int_eq(wc_sweep_parse_axis(m, bad[i].spec, 1, &ax), WC_EINPUT);
+        ck_assert_int_eq(wc_cli_axis(m, bad[i].spec, 1, &ax), WC_EINPUT);
         ck_assert_msg(strstr(wc_error_message(), bad[i].msg), "%s: %s", bad[i].spec,
                       wc_error_message());
     }
+    /* the engine's own messages name the quantities */
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.k", 5, 1, 3, 0, &ax), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "cushion.k: the range's end 1 is below its start 5");
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.c", 1, 2, 0, 0, &ax), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "cushion.c: an axis needs at least 1 point");
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.c", 1, INFINITY, 2, 0, &ax), WC_EINPUT);
+    ck_assert_ptr_null(ax.path);
     /* taking both tire stiffnesses to 0 leaves no path to ground */
     wc_sweep_axis_t axes[2];
     wc_grid_t g;
     wc_sweep_t *sw = NULL;
     size_t series[] = {11};
-    ck_assert_int_eq(wc_sweep_parse_axis(m, "front_tire_ground.k=0:1e4:2", 1, &axes[0]), WC_OK);
-    ck_assert_int_eq(wc_sweep_parse_axis(m, "rear_tire_ground.k=0:1e4:2", 1, &axes[1]), WC_OK);
+    /* a switch is varied over 0 and 1 on a grid, nothing else */
+    ck_assert_int_eq(wc_grid_step(&g, 1, 2, 0.5), WC_OK);
+    const char *const sw_bad[] = {"occupant.scale_tissue=0:1:3",
+                                  "occupant.scale_tissue=0:0.5:2"};
+    for (size_t i = 0; i < 2; i++) {
+        ck_assert_int_eq(wc_cli_axis(m, sw_bad[i], 1, &axes[0]), WC_OK);
+        ck_assert_int_eq(wc_sweep_alloc(m, axes, 1, WC_SAMPLE_GRID, 0, 1, series, 1, &g, &sw),
+                         WC_EINPUT);
+        ck_assert_str_eq(wc_error_message(), "occupant.scale_tissue is a switch (0 or 1): "
+                                             "vary it from 0 to 1 on 2 points of a grid");
+    }
+    ck_assert_int_eq(wc_cli_axis(m, "occupant.scale_tissue=0:1", 0, &axes[0]), WC_OK);
+    ck_assert_int_eq(wc_sweep_alloc(m, axes, 1, WC_SAMPLE_LHS, 4, 1, series, 1, &g, &sw),
+                     WC_EINPUT);
+    wc_grid_clear(&g);
+    ck_assert_int_eq(wc_cli_axis(m, "front_tire_ground.k=0:1e4:2", 1, &axes[0]), WC_OK);
+    ck_assert_int_eq(wc_cli_axis(m, "rear_tire_ground.k=0:1e4:2", 1, &axes[1]), WC_OK);
     ck_assert_int_eq(wc_grid_step(&g, 1, 2, 0.5), WC_OK);
     ck_assert_int_eq(wc_sweep_alloc(m, axes, 2, WC_SAMPLE_GRID, 0, 1, series, 1, &g, &sw),
                      WC_EINPUT);

@@ -27,7 +27,7 @@ START_TEST(test_step_one_mass)
                               "links: [{name: s, between: [a, ground], k: 800, c: 16}]\n");
     wc_system_t *sys = tu_system(md);
     wc_input_t in;
-    ck_assert_int_eq(wc_input_parse("step:0.01", &in), WC_OK);
+    ck_assert_int_eq(wc_input_step(0.01, &in), WC_OK);
     double T = 2, dt = 0.01;
     size_t nt = wc_transient_points(T, dt);
     ck_assert_uint_eq(nt, 201);
@@ -132,7 +132,7 @@ START_TEST(test_delayed_step)
     wc_system_t *sys = tu_system(md);
     wc_input_t in;
     const double H = -0.05;
-    ck_assert_int_eq(wc_input_parse("step:-0.05", &in), WC_OK);
+    ck_assert_int_eq(wc_input_step(-0.05, &in), WC_OK);
     const double dts[] = {1e-3, 4e-4, 2.5e-4}, offs[] = {5.0, 5.37, 12.0, 0.6};
     double worst_y = 0, worst_a = 0;
     for (size_t id = 0; id < 3; id++)
@@ -178,7 +178,7 @@ START_TEST(test_static_limit)
     wc_model_t *md = tu_model_file("params/foam.yaml");
     wc_system_t *sys = tu_system(md);
     wc_input_t in;
-    ck_assert_int_eq(wc_input_parse("step:-0.05", &in), WC_OK);
+    ck_assert_int_eq(wc_input_step(-0.05, &in), WC_OK);
     double T = 30, dt = 0.01;
     size_t nt = wc_transient_points(T, dt), n = sys->n;
     double *y = malloc(nt * n * sizeof *y), *a = malloc(nt * n * sizeof *a);
@@ -218,9 +218,7 @@ START_TEST(test_vs_fft)
     }
     fclose(fp);
     wc_input_t in;
-    char spec[64];
-    snprintf(spec, sizeof spec, "file:%s", path);
-    ck_assert_int_eq(wc_input_parse(spec, &in), WC_OK);
+    ck_assert_int_eq(wc_input_load(path, &in), WC_OK);
     unlink(path);
     double T = (double) (N - 1) * dt;
     size_t nt = wc_transient_points(T, dt);
@@ -276,15 +274,21 @@ END_TEST
 START_TEST(test_inputs)
 {
     wc_input_t in;
-    ck_assert_int_eq(wc_input_parse("halfsine:0.02:0.1", &in), WC_OK);
+    ck_assert_int_eq(wc_input_halfsine(0.02, 0.1, &in), WC_OK);
     ck_assert_double_eq_tol(wc_input_value(&in, 0.05), 0.02, 1e-15);
     ck_assert_double_eq(wc_input_value(&in, 0.2), 0);
     ck_assert_double_eq(wc_input_value(&in, -1), 0);
     ck_assert_double_eq_tol(wc_input_slope(&in, 0), 0.02 * M_PI / 0.1, 1e-12);
-    const char *bad[] = {"halfsine:0.02", "halfsine:0.02:0", "step", "step:x",
-                         "bump:1", "halfsine:1:2:3", "file:/nonexistent.csv"};
-    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
-        ck_assert_msg(wc_input_parse(bad[i], &in) == WC_EINPUT, "%s accepted", bad[i]);
+    /* values outside the domain, each with a message naming the quantity */
+    ck_assert_int_eq(wc_input_halfsine(0.02, 0, &in), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "the half-sine's duration must be > 0 s, got 0");
+    ck_assert_int_eq(wc_input_halfsine(0.02, NAN, &in), WC_EINPUT);
+    ck_assert_int_eq(wc_input_halfsine(2e3, 0.1, &in), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "the height 2000 m is beyond 1000 m");
+    ck_assert_int_eq(wc_input_step(INFINITY, &in), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "the height inf m is not finite");
+    ck_assert_int_eq(wc_input_load("/nonexistent.csv", &in), WC_EINPUT);
+    ck_assert_ptr_null(in.t);
     ck_assert_uint_eq(wc_transient_points(1, 0), 0);
     ck_assert_uint_eq(wc_transient_points(-1, 0.1), 0);
 }

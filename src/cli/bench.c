@@ -19,6 +19,7 @@
 #include "grid.h"
 #include "model.h"
 #include "peaks.h"
+#include "spec.h"
 #include "sweep.h"
 
 static double now(void)
@@ -34,7 +35,8 @@ static double now(void)
 static int bench_fit(wc_model_t *model, wc_system_t *sys,
                      gsl_vector_complex *Y, double min_seconds)
 {
-    char csv[4096], *paths[] = {"cushion.k", "cushion.c"};
+    char csv[4096];
+    const wc_fit_spec_t spec[] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
     size_t len = 0, series = model->n_mass;
     double k0, c0, *v;
     wc_grid_t g;
@@ -70,7 +72,7 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
         wc_fit_result_t res;
         wc_model_set(model, "cushion.k", k0);
         wc_model_set(model, "cushion.c", c0);
-        if (!(status = wc_fit_alloc(model, data, series, paths, 2, NULL, 0, &opt, &fit)) &&
+        if (!(status = wc_fit_alloc(model, data, series, spec, 2, &opt, &fit)) &&
             !(status = wc_fit_run(fit, &res))) {
             iters = res.iterations;
             wc_fit_result_clear(&res);
@@ -120,7 +122,7 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
                 machine's noise) */
             double t1 = now();
             for (int a = 0; a < 2 && !status; a++)
-                status = wc_sweep_parse_axis(model, vary[a], 1, &axes[a]);
+                status = wc_cli_axis(model, vary[a], 1, &axes[a]);
             if (status || (status = wc_sweep_alloc(model, axes, 2, WC_SAMPLE_GRID, 0, 1,
                                                    &series, 1, &g, &sw)))
                 break;
@@ -214,7 +216,7 @@ static int bench_kinds(wc_model_t *model)
             wc_sweep_axis_t ax;
             wc_sweep_t *sw = NULL;
             double t0 = now();
-            if ((status = wc_sweep_parse_axis(m, kinds[k][1], 1, &ax)) ||
+            if ((status = wc_cli_axis(m, kinds[k][1], 1, &ax)) ||
                 (status = wc_sweep_alloc(m, &ax, 1, WC_SAMPLE_GRID, 0, 1, &series, 1, &g,
                                          &sw)))
                 break;

@@ -399,7 +399,11 @@ int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
     if ((status = wc_model_assign_all(*out, cli->sets, cli->nsets))) {
         wc_model_free(*out);
         *out = NULL;
-        return status;
+        /* "--set PATH=VALUE: ...": the engine's message starts with the
+           assignment */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "--set %s", msg);
     }
     return WC_OK;
 }

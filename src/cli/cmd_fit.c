@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "spec.h"
 #include "commands.h"
 #include "data.h"
 #include "error.h"
@@ -16,7 +17,6 @@
 #include "model.h"
 #include "peaks.h"
 
-static const char *const default_params[] = {"cushion.k", "cushion.c"};
 
 /* Series the data measure: --observable, else "# observable:", else the
  * model's first observable. Names may also be masses (Y/y0). */
@@ -91,6 +91,7 @@ typedef struct {
     const wc_fit_reach_t *reach; /* peak data, unmatched: screen results */
     size_t nreach;
     int screened;
+    const int *defaulted;        /* per parameter: the command's default bounds */
     size_t nmeasured;            /* independent measured numbers */
     int determined;              /* -1 under-, 0 exactly, 1 over-determined */
     char warning[MAX_WARNINGS][320]; /* what every format reports */
@@ -198,7 +199,7 @@ static void report_table(FILE *fp, const report_t *R)
         const wc_fit_param_t *q = &res->param[j];
         if (q->bounded)
             fprintf(fp, "bounds:  %s %g .. %g%s\n", q->path, q->lo, q->hi,
-                    q->default_bounds ? " (default)" : "");
+                    R->defaulted[j] ? " (default)" : "");
         else
             fprintf(fp, "bounds:  %s none (0 .. inf: fitted in log space)\n",
                     q->path);
@@ -550,8 +551,10 @@ int wc_cmd_fit(int argc, char **argv)
     wc_fit_t *fit = NULL;
     wc_fit_result_t res;
     wc_fit_reach_t *reach = NULL;
-    size_t nreach = 0, series = 0;
+    size_t nreach = 0, series = 0, np = 0;
     const char *series_name = NULL;
+    wc_fit_spec_t *spec = NULL;
+    int *defaulted = NULL;
     wc_output_t out = {NULL, NULL, NULL, NULL, -1};
     wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
@@ -590,10 +593,10 @@ int wc_cmd_fit(int argc, char **argv)
     opt.fmax = cli.fmax;
     if (cli.have_df)
         opt.df = cli.df; /* else a log grid; the peak is refined anyway */
-    char *const *paths = cli.nparams ? cli.params : (char *const *) default_params;
-    size_t np = cli.nparams ? cli.nparams : 2;
-    if ((status = wc_fit_alloc(model, data, series, paths, np, cli.bounds,
-                               cli.nbounds, &opt, &fit)) ||
+    if ((status = wc_cli_fit_specs(cli.params, cli.nparams, cli.bounds, cli.nbounds,
+                                   &spec, &np, &defaulted)))
+        goto cleanup;
+    if ((status = wc_fit_alloc(model, data, series, spec, np, &opt, &fit)) ||
         (status = wc_fit_run(fit, &res)))
         goto cleanup;
     have_res = 1;
@@ -601,8 +604,8 @@ int wc_cmd_fit(int argc, char **argv)
         /* the screen starts from the model as given, not the fitted one */
         for (size_t j = 0; j < res.np; j++)
             wc_model_set(model, res.param[j].path, res.param[j].start);
-        if ((status = wc_fit_screen(model, data, series, paths, np, cli.bounds,
-                                    cli.nbounds, &opt, cli.threads, &reach, &nreach)))
+        if ((status = wc_fit_screen(model, data, series, spec, np, &opt, cli.threads,
+                                    &reach, &nreach)))
             goto cleanup;
         for (size_t j = 0; j < res.np; j++)
             wc_model_set(model, res.param[j].path, res.param[j].value);
@@ -617,6 +620,7 @@ int wc_cmd_fit(int argc, char **argv)
     R.reach = reach;
     R.nreach = nreach;
     R.screened = screened;
+    R.defaulted = defaulted;
     /* a peak is two numbers (its frequency and height), a curve n points */
     R.nmeasured = data->kind == WC_DATA_PEAK ? 2 : data->n;
     R.determined = res.np > R.nmeasured ? -1 : res.np == R.nmeasured ? 0 : 1;
@@ -638,6 +642,8 @@ cleanup:
     status = wc_output_end(&out, status,
                            status == WC_OK || (have_res && status == WC_EFAIL));
     free(reach);
+    free(spec);
+    free(defaulted);
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(data);

@@ -7,6 +7,7 @@
 
 #include "assemble.h"
 #include "cli.h"
+#include "spec.h"
 #include "commands.h"
 #include "csv.h"
 #include "error.h"
@@ -265,7 +266,7 @@ int wc_cmd_transient(int argc, char **argv)
                           "--duration T (see wcfit transient --help)");
         goto cleanup;
     }
-    if ((status = wc_input_parse(cli.input, &in)))
+    if ((status = wc_cli_input(cli.input, &in)))
         goto cleanup;
     have_in = 1;
     if ((status = wc_cli_model(&cli, &model)) ||

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "spec.h"
 #include "commands.h"
 #include "csv.h"
 #include "error.h"
@@ -194,7 +195,7 @@ int wc_cmd_sweep(int argc, char **argv)
         goto cleanup;
     int sampling = cli.lhs || cli.random;
     for (; naxes < cli.nvary; naxes++)
-        if ((status = wc_sweep_parse_axis(model, cli.vary[naxes], !sampling,
+        if ((status = wc_cli_axis(model, cli.vary[naxes], !sampling,
                                           &axes[naxes])))
             goto cleanup;
     if ((status = wc_cli_grid(&cli, &grid, 0.05)))

@@ -59,30 +59,6 @@ void wc_fit_options_default(wc_fit_options_t *opt)
     opt->peak_tol = 1e-7;
 }
 
-/* Static deflection of an 81 kg occupant between 0.08 mm (1e7 N/m) and
- * 0.8 m (1e3 N/m) brackets any seat cushion; the damping range gives
- * damping ratios c / (2 sqrt(k m)) from about 0.001 to 10 on the foam
- * cushion's stiffness. */
-static const struct {
-    const char *path;
-    double lo, hi;
-} default_bounds[] = {
-    {"cushion.k", 1e3, 1e7},
-    {"cushion.c", 1e1, 1e5},
-};
-
-int wc_fit_default_bounds(const char *path, double *lo, double *hi)
-{
-    for (size_t i = 0; i < sizeof default_bounds / sizeof default_bounds[0];
-         i++)
-        if (strcmp(default_bounds[i].path, path) == 0) {
-            *lo = default_bounds[i].lo;
-            *hi = default_bounds[i].hi;
-            return 1;
-        }
-    return 0;
-}
-
 struct wc_fit {
     wc_model_t *model;
     wc_system_t *sys;
@@ -426,47 +402,24 @@ int wc_fit_eval(wc_fit_t *fit, const double *p, double *r, double *J)
 
 /* ---- set-up ----------------------------------------------------------- */
 
-static int parse_bound(wc_fit_t *fit, const char *spec)
+/* Takes spec's bounds into q (a parameter of the fit), checked. */
+static int take_bounds(wc_fit_param_t *q, const wc_fit_spec_t *spec)
 {
-    const char *eq = strchr(spec, '=');
-    char path[256], *colon, *end;
-    if (!eq || (size_t) (eq - spec) >= sizeof path)
-        return wc_error(WC_EINPUT, "--bound %.200s: expected PATH=LO:HI", spec);
-    memcpy(path, spec, (size_t) (eq - spec));
-    path[eq - spec] = '\0';
-    for (size_t j = 0; j < fit->np; j++) {
-        wc_fit_param_t *q = &fit->param[j];
-        if (strcmp(q->path, path) != 0)
-            continue;
-        double lo = strtod(eq + 1, &colon), hi;
-        if (colon == eq + 1 || *colon != ':' || !isfinite(lo))
-            return wc_error(WC_EINPUT, "--bound %.200s: expected PATH=LO:HI",
-                            spec);
-        hi = strtod(colon + 1, &end);
-        if (end == colon + 1 || *end || !isfinite(hi))
-            return wc_error(WC_EINPUT, "--bound %.200s: expected PATH=LO:HI",
-                            spec);
-        if (!(lo > 0 && hi > lo))
-            return wc_error(WC_EINPUT,
-                            "--bound %.200s: need 0 < LO < HI (parameters "
-                            "are fitted in log space)",
-                            spec);
-        int mass = q->ref.kind == WC_PARAM_MASS || q->ref.kind == WC_PARAM_BODY_MASS;
-        if ((mass && (lo < WC_MODEL_MIN_MASS || hi > WC_MODEL_MAX_MASS)) ||
-            ((q->ref.kind == WC_PARAM_K || q->ref.kind == WC_PARAM_C) &&
-             hi > WC_MODEL_MAX_KC))
-            return wc_error(WC_EINPUT, "--bound %.200s: beyond the domain of %s "
-                            "(%s)", spec, path,
-                            mass ? "1e-9..1e12 kg" : "at most 1e20");
-        q->bounded = 1;
-        q->default_bounds = 0;
-        q->lo = lo;
-        q->hi = hi;
+    if (!spec->bounded)
         return WC_OK;
-    }
-    return wc_error(WC_EINPUT, "--bound %.200s: '%.100s' is not a fitted "
-                    "parameter (add --param %.100s)",
-                    spec, path, path);
+    double lo = spec->lo, hi = spec->hi;
+    if (!(lo > 0 && hi > lo && isfinite(hi)))
+        return wc_error(WC_EINPUT, "%s: the bounds %g..%g need 0 < lo < hi "
+                        "(parameters are fitted in log space)", q->path, lo, hi);
+    int mass = q->ref.kind == WC_PARAM_MASS || q->ref.kind == WC_PARAM_BODY_MASS;
+    if ((mass && (lo < WC_MODEL_MIN_MASS || hi > WC_MODEL_MAX_MASS)) ||
+        ((q->ref.kind == WC_PARAM_K || q->ref.kind == WC_PARAM_C) && hi > WC_MODEL_MAX_KC))
+        return wc_error(WC_EINPUT, "%s: the bounds %g..%g are beyond its domain (%s)",
+                        q->path, lo, hi, mass ? "1e-9..1e12 kg" : "at most 1e20");
+    q->bounded = 1;
+    q->lo = lo;
+    q->hi = hi;
+    return WC_OK;
 }
 
 void wc_fit_free(wc_fit_t *fit)
@@ -494,8 +447,8 @@ void wc_fit_free(wc_fit_t *fit)
 }
 
 int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
-                 char *const *paths, size_t np, char *const *bounds,
-                 size_t nb, const wc_fit_options_t *opt, wc_fit_t **out)
+                 const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                 wc_fit_t **out)
 {
     wc_fit_t *fit = calloc(1, sizeof *fit);
     wc_pos_t dpos = {data->file, 0, 0};
@@ -519,15 +472,15 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
         goto nomem;
     for (size_t j = 0; j < np; j++) {
         wc_fit_param_t *q = &fit->param[j];
-        if ((status = wc_model_param_ref(model, paths[j], &q->ref)))
+        const char *path = spec[j].path;
+        if ((status = wc_model_param_ref(model, path, &q->ref)))
             goto fail;
         for (size_t i = 0; i < j; i++)
-            if (strcmp(fit->param[i].path, paths[j]) == 0) {
-                status = wc_error(WC_EINPUT, "--param %.100s given twice",
-                                  paths[j]);
+            if (strcmp(fit->param[i].path, path) == 0) {
+                status = wc_error(WC_EINPUT, "%.100s is fitted twice", path);
                 goto fail;
             }
-        if (!(q->path = strdup(paths[j])))
+        if (!(q->path = strdup(path)))
             goto nomem;
         if (q->ref.kind == WC_PARAM_SCALE_TISSUE) {
             status = wc_error(WC_EINPUT, "%s is a switch (0 or 1), not a "
@@ -542,8 +495,8 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
                               q->path, q->start);
             goto fail;
         }
-        q->bounded = q->default_bounds =
-            wc_fit_default_bounds(q->path, &q->lo, &q->hi);
+        if ((status = take_bounds(q, &spec[j])))
+            goto fail;
         fit->lnp0[j] = log(q->start);
     }
     for (size_t j = 0; j < np; j++) /* a body mass and what it scales */
@@ -563,15 +516,11 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
                 goto fail;
             }
         }
-    for (size_t b = 0; b < nb; b++)
-        if ((status = parse_bound(fit, bounds[b])))
-            goto fail;
     for (size_t j = 0; j < np; j++) {
         wc_fit_param_t *q = &fit->param[j];
         if (q->bounded && (q->start < q->lo || q->start > q->hi)) {
             status = wc_error(WC_EINPUT,
-                              "%s starts at %g, outside its bounds %g:%g "
-                              "(change it with --set or --bound)",
+                              "%s starts at %g, outside its bounds %g..%g",
                               q->path, q->start, q->lo, q->hi);
             goto fail;
         }
@@ -875,9 +824,8 @@ cleanup:
 typedef struct {
     const wc_model_t *model;  /* the model as given (read only) */
     const wc_data_t *data;
-    size_t series, np, nb;
-    char *const *paths;
-    char *const *bounds;
+    size_t series, np;
+    const wc_fit_spec_t *spec;
     wc_fit_options_t opt;
     wc_fit_reach_t *reach;    /* one per candidate */
     int *ok;                  /* 1: the candidate's fit ran */
@@ -893,18 +841,14 @@ static void *screen_worker(void *arg)
 {
     screen_t *S = arg;
     wc_model_t *model = NULL;
-    char **p2 = calloc(S->np + 1, sizeof *p2);
-    char **b2 = calloc(S->nb + 1, sizeof *b2);
-    char bound[256];
-    if (!p2 || !b2 || wc_model_copy(S->model, &model)) {
+    wc_fit_spec_t *s2 = calloc(S->np + 1, sizeof *s2);
+    if (!s2 || wc_model_copy(S->model, &model)) {
         pthread_mutex_lock(&S->lock);
         S->status = WC_EFAIL;
         pthread_mutex_unlock(&S->lock);
         goto done;
     }
-    memcpy(p2, S->paths, S->np * sizeof *p2);
-    if (S->nb)
-        memcpy(b2, S->bounds, S->nb * sizeof *b2);
+    memcpy(s2, S->spec, S->np * sizeof *s2);
     for (;;) {
         pthread_mutex_lock(&S->lock);
         size_t c = S->next++;
@@ -912,14 +856,13 @@ static void *screen_worker(void *arg)
         if (c >= S->ncand)
             break;
         wc_fit_reach_t *r = &S->reach[c];
-        snprintf(bound, sizeof bound, "%s=%.17g:%.17g", r->path, r->start / 10,
-                 r->start * 10);
-        p2[S->np] = r->path;
-        b2[S->nb] = bound;
+        s2[S->np].path = r->path;
+        s2[S->np].bounded = 1;
+        s2[S->np].lo = r->start / 10;
+        s2[S->np].hi = r->start * 10;
         wc_fit_t *fit = NULL;
         wc_fit_result_t res;
-        int st = wc_fit_alloc(model, S->data, S->series, p2, S->np + 1, b2,
-                              S->nb + 1, &S->opt, &fit);
+        int st = wc_fit_alloc(model, S->data, S->series, s2, S->np + 1, &S->opt, &fit);
         if (!st)
             st = wc_fit_run(fit, &res);
         if (!st) {
@@ -936,22 +879,20 @@ static void *screen_worker(void *arg)
         for (size_t j = 0; j <= S->np; j++) { /* back to the model as given */
             wc_param_ref_t ref;
             double *v0;
-            wc_model_param_ref(model, p2[j], &ref);
-            wc_model_param((wc_model_t *) S->model, p2[j], &v0);
+            wc_model_param_ref(model, s2[j].path, &ref);
+            wc_model_param((wc_model_t *) S->model, s2[j].path, &v0);
             wc_model_param_put(model, &ref, *v0);
         }
     }
 done:
     wc_model_free(model);
-    free(p2);
-    free(b2);
+    free(s2);
     return NULL;
 }
 
 int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
-                  char *const *paths, size_t np, char *const *bounds,
-                  size_t nb, const wc_fit_options_t *opt, size_t threads,
-                  wc_fit_reach_t **out, size_t *count)
+                  const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                  size_t threads, wc_fit_reach_t **out, size_t *count)
 {
     size_t nmax = 2 * model->n_link + model->n_mass, k = 0;
     screen_t S;
@@ -964,9 +905,7 @@ int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
     S.data = data;
     S.series = series;
     S.np = np;
-    S.nb = nb;
-    S.paths = paths;
-    S.bounds = bounds;
+    S.spec = spec;
     S.opt = *opt;
     S.opt.xtol = S.opt.gtol = 1e-6;
     S.opt.peak_tol = 1e-4;
@@ -989,7 +928,7 @@ int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
                      (c - model->n_mass) % 2 ? 'c' : 'k');
         int taken = 0;
         for (size_t j = 0; j < np; j++)
-            taken |= strcmp(paths[j], r->path) == 0;
+            taken |= strcmp(spec[j].path, r->path) == 0;
         if (taken || wc_model_param_ref(model, r->path, &ref) ||
             !(*ref.value > 0))
             continue;

@@ -1157,13 +1157,13 @@ int wc_model_set(wc_model_t *model, const char *path, double value)
     return WC_OK;
 }
 
-/* Parses "PATH=VALUE" into path (size n) and value; where gets
- * "--set ASSIGNMENT" for messages. */
+/* Parses "PATH=VALUE" into path (size n) and value; where gets the
+ * assignment itself for messages. */
 static int parse_assignment(const char *assignment, char *path, size_t n,
                             double *value, char *where, size_t wn)
 {
     const char *eq = strchr(assignment, '=');
-    snprintf(where, wn, "--set %.300s", assignment);
+    snprintf(where, wn, "%.300s", assignment);
     if (!eq || eq == assignment || (size_t) (eq - assignment) >= n)
         return wc_error_prefix(wc_error(WC_EINPUT, "expected PATH=VALUE"),
                                where);
@@ -1212,8 +1212,8 @@ int wc_model_assign_all(wc_model_t *model, char *const *assignments, size_t n)
         char all[512];
         size_t len = 0;
         for (size_t i = 0; i < n && len < sizeof all; i++)
-            len += (size_t) snprintf(all + len, sizeof all - len, "%s--set %s",
-                                     i ? " " : "", assignments[i]);
+            len += (size_t) snprintf(all + len, sizeof all - len, "%s%s",
+                                     i ? ", " : "", assignments[i]);
         return wc_error_prefix(status, all);
     }
     return WC_OK;

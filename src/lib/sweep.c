@@ -77,90 +77,42 @@ enum { R1_OM, R1_OM2, R1_SR, R1_SI, R1_WR, R1_WI, R1_NR, R1_NI, R1_UNR, R1_UNI,
 
 /* ---- set-up ------------------------------------------------------------ */
 
-int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
-                        wc_sweep_axis_t *axis)
+int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi,
+                       size_t n, int logscale, wc_sweep_axis_t *axis)
 {
-    const char *eq = strchr(spec, '=');
-    char path[256], rest[256], *tok[4], *save = NULL;
-    int nt = 0, status;
+    int status;
     memset(axis, 0, sizeof *axis);
-    if (!eq || eq == spec || (size_t) (eq - spec) >= sizeof path ||
-        strlen(eq + 1) >= sizeof rest)
-        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]",
-                        spec, need_n ? ":N" : "[:N]");
-    memcpy(path, spec, (size_t) (eq - spec));
-    path[eq - spec] = '\0';
-    strcpy(rest, eq + 1);
-    /* every ':' separates a field: none may be empty, none is dropped */
-    for (char *t = rest;;) {
-        char *colon = strchr(t, ':');
-        if (nt == 4)
-            return wc_error(WC_EINPUT, "--vary %.200s: too many fields (expected "
-                            "PATH=LO:HI%s[:log])", spec, need_n ? ":N" : "[:N]");
-        tok[nt++] = t;
-        if (colon)
-            *colon = '\0';
-        if (*t == '\0')
-            return wc_error(WC_EINPUT, "--vary %.200s: field %d is empty "
-                            "(expected PATH=LO:HI%s[:log])",
-                            spec, nt, need_n ? ":N" : "[:N]");
-        if (!colon)
-            break;
-        t = colon + 1;
-    }
-    (void) save;
     if ((status = wc_model_param_ref(model, path, &axis->ref)))
-        return wc_error_prefix(status, "--vary");
-    if (nt >= 3 && strcmp(tok[nt - 1], "log") == 0) {
-        axis->logscale = 1;
-        nt--;
-    }
-    for (int i = 0; i < nt; i++)
-        if (strcmp(tok[i], "log") == 0)
-            return wc_error(WC_EINPUT, "--vary %.200s: 'log' comes last "
-                            "(PATH=LO:HI%s:log)", spec, need_n ? ":N" : "[:N]");
-    axis->n = 1;
-    if (nt < 2 || nt > 3 || wc_parse_double(tok[0], &axis->lo) ||
-        wc_parse_double(tok[1], &axis->hi) || (need_n && nt != 3))
-        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]",
-                        spec, need_n ? ":N" : "[:N]");
-    if (nt == 3) {
-        char *end;
-        errno = 0;
-        long n = strtol(tok[2], &end, 10);
-        if (*end || n < 1 || errno)
-            return wc_error(WC_EINPUT,
-                            "--vary %.200s: N must be a positive integer", spec);
-        axis->n = (size_t) n;
-    }
-    if (axis->hi < axis->lo)
-        return wc_error(WC_EINPUT, "--vary %.200s: HI is below LO", spec);
-    if (axis->logscale && !(axis->lo > 0))
-        return wc_error(WC_EINPUT, "--vary %.200s: a log axis needs LO > 0", spec);
-    /* the same domains as --set */
+        return status;
+    axis->lo = lo;
+    axis->hi = hi;
+    axis->n = n;
+    axis->logscale = logscale != 0;
+    if (!isfinite(lo) || !isfinite(hi))
+        return wc_error(WC_EINPUT, "%s: the range %g..%g is not finite", path, lo, hi);
+    if (n < 1)
+        return wc_error(WC_EINPUT, "%s: an axis needs at least 1 point", path);
+    if (hi < lo)
+        return wc_error(WC_EINPUT, "%s: the range's end %g is below its start %g", path,
+                        hi, lo);
+    if (logscale && !(lo > 0))
+        return wc_error(WC_EINPUT, "%s: a log axis needs a start > 0, got %g", path, lo);
+    /* the same domains as wc_model_set */
     if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
-        !(axis->lo > 0))
-        return wc_error(WC_EINPUT, "--vary %.200s: %s must be > 0, got %g", spec,
-                        path, axis->lo);
+        !(lo > 0))
+        return wc_error(WC_EINPUT, "%s must be > 0, got %g", path, lo);
+    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) && lo < 0)
+        return wc_error(WC_EINPUT, "%s must be >= 0, got %g", path, lo);
     if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
-        axis->lo < 0)
-        return wc_error(WC_EINPUT, "--vary %.200s: %s must be >= 0, got %g", spec,
-                        path, axis->lo);
-    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
-        axis->hi > WC_MODEL_MAX_KC)
-        return wc_error(WC_EINPUT, "--vary %.200s: %s must be at most %g, got %g",
-                        spec, path, WC_MODEL_MAX_KC, axis->hi);
+        hi > WC_MODEL_MAX_KC)
+        return wc_error(WC_EINPUT, "%s must be at most %g, got %g", path,
+                        WC_MODEL_MAX_KC, hi);
     if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
-        (axis->lo < WC_MODEL_MIN_MASS || axis->hi > WC_MODEL_MAX_MASS))
-        return wc_error(WC_EINPUT, "--vary %.200s: %s must be within %g..%g kg",
-                        spec, path, WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS);
-    if (axis->ref.kind == WC_PARAM_AMPLITUDE && axis->lo <= 0 && axis->hi >= 0)
-        return wc_error(WC_EINPUT, "--vary %.200s: the amplitude must not be 0",
-                        spec);
-    if (axis->ref.kind == WC_PARAM_SCALE_TISSUE &&
-        !(need_n && axis->lo == 0 && axis->hi == 1 && axis->n <= 2 && !axis->logscale))
-        return wc_error(WC_EINPUT, "--vary %.200s: %s is a switch: vary it as "
-                        "%s=0:1:2 on a grid", spec, path, path);
+        (lo < WC_MODEL_MIN_MASS || hi > WC_MODEL_MAX_MASS))
+        return wc_error(WC_EINPUT, "%s must be within %g..%g kg", path,
+                        WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS);
+    if (axis->ref.kind == WC_PARAM_AMPLITUDE && lo <= 0 && hi >= 0)
+        return wc_error(WC_EINPUT, "%s: the amplitude must not be 0", path);
     if (!(axis->path = strdup(path)))
         return wc_error(WC_EFAIL, "out of memory");
     return WC_OK;
@@ -421,8 +373,8 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
     if (!sw->axis || (status = wc_model_copy(model, &sw->model)))
         goto nomem;
     if (naxes == 0 || naxes > WC_SWEEP_MAX_AXES) {
-        status = wc_error(WC_EINPUT, "give 1 to %d --vary axes",
-                          WC_SWEEP_MAX_AXES);
+        status = wc_error(WC_EINPUT, "a sweep needs 1 to %d axes, got %zu",
+                          WC_SWEEP_MAX_AXES, naxes);
         goto fail;
     }
     if (nseries == 0 || nseries > WC_SWEEP_MAX_SERIES) {
@@ -434,9 +386,17 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
         if ((status = wc_model_param_ref(sw->model, sw->axis[a].path,
                                          &sw->axis[a].ref)))
             goto fail;
+        const wc_sweep_axis_t *ax = &sw->axis[a];
+        if (ax->ref.kind == WC_PARAM_SCALE_TISSUE &&
+            !(sample == WC_SAMPLE_GRID && ax->lo == 0 && ax->hi == 1 && ax->n <= 2 &&
+              !ax->logscale)) {
+            status = wc_error(WC_EINPUT, "%s is a switch (0 or 1): vary it from 0 to 1 "
+                              "on 2 points of a grid", ax->path);
+            goto fail;
+        }
         for (size_t b = 0; b < a; b++)
             if (strcmp(sw->axis[a].path, sw->axis[b].path) == 0) {
-                status = wc_error(WC_EINPUT, "--vary %s given twice",
+                status = wc_error(WC_EINPUT, "%s is varied twice",
                                   sw->axis[a].path);
                 goto fail;
             }
@@ -453,7 +413,7 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
             wc_model_param_put(sw->model, &sw->axis[a].ref, *v0);
         }
     if (status) {
-        status = wc_error_prefix(status, "--vary with k = 0");
+        status = wc_error_prefix(status, "a stiffness axis from 0");
         goto fail;
     }
     sw->series = malloc(nseries * sizeof *sw->series);
@@ -1074,7 +1034,8 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
     if (fallbacks)
         *fallbacks = 0;
     if (shard_n == 0 || shard_i >= shard_n)
-        return wc_error(WC_EINPUT, "--shard I/N needs 0 <= I < N");
+        return wc_error(WC_EINPUT, "shard %zu of %zu: need shard < shards", shard_i,
+                        shard_n);
     memset(&R, 0, sizeof R);
     R.sw = sw;
     R.method = method;

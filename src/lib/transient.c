@@ -72,42 +72,50 @@ static int load_profile(wc_input_t *in, const char *path)
     return status;
 }
 
-int wc_input_parse(const char *spec, wc_input_t *in)
+static int check_height(double h)
+{
+    if (!isfinite(h))
+        return wc_error(WC_EINPUT, "the height %g m is not finite", h);
+    if (fabs(h) > WC_INPUT_MAX_HEIGHT)
+        return wc_error(WC_EINPUT, "the height %g m is beyond %g m", h,
+                        WC_INPUT_MAX_HEIGHT);
+    return WC_OK;
+}
+
+int wc_input_step(double height, wc_input_t *in)
 {
     memset(in, 0, sizeof *in);
-    if (strncmp(spec, "file:", 5) == 0) {
-        in->kind = WC_INPUT_FILE;
-        int status = load_profile(in, spec + 5);
-        if (status)
-            wc_input_clear(in); /* nothing is left to free on failure */
+    int status = check_height(height);
+    if (status)
         return status;
-    }
-    char kind[16];
-    double a = 0, b = 0;
-    int n = sscanf(spec, "%15[a-z]:%lf:%lf", kind, &a, &b);
-    char tail[2];
-    if (n >= 2 && (strcmp(kind, "step") == 0 || strcmp(kind, "halfsine") == 0) &&
-        isfinite(a) && fabs(a) > WC_INPUT_MAX_HEIGHT)
-        return wc_error(WC_EINPUT, "--input %.64s: the height %g m is beyond "
-                        "%g m", spec, a, WC_INPUT_MAX_HEIGHT);
-    if (n >= 2 && strcmp(kind, "step") == 0 &&
-        sscanf(spec, "step:%*f%1s", tail) < 1 && isfinite(a)) {
-        in->kind = WC_INPUT_STEP;
-        in->height = a;
-        return WC_OK;
-    }
-    if (n == 3 && strcmp(kind, "halfsine") == 0 &&
-        sscanf(spec, "halfsine:%*f:%*f%1s", tail) < 1 && isfinite(a) && b > 0 &&
-        isfinite(b)) {
-        in->kind = WC_INPUT_HALFSINE;
-        in->height = a;
-        in->duration = b;
-        return WC_OK;
-    }
-    return wc_error(WC_EINPUT,
-                    "--input: expected halfsine:HEIGHT_M:DURATION_S, step:HEIGHT_M "
-                    "or file:CSV, got '%.64s'",
-                    spec);
+    in->kind = WC_INPUT_STEP;
+    in->height = height;
+    return WC_OK;
+}
+
+int wc_input_halfsine(double height, double duration, wc_input_t *in)
+{
+    memset(in, 0, sizeof *in);
+    int status = check_height(height);
+    if (status)
+        return status;
+    if (!(duration > 0 && isfinite(duration)))
+        return wc_error(WC_EINPUT, "the half-sine's duration must be > 0 s, got %g",
+                        duration);
+    in->kind = WC_INPUT_HALFSINE;
+    in->height = height;
+    in->duration = duration;
+    return WC_OK;
+}
+
+int wc_input_load(const char *path, wc_input_t *in)
+{
+    memset(in, 0, sizeof *in);
+    in->kind = WC_INPUT_FILE;
+    int status = load_profile(in, path);
+    if (status)
+        wc_input_clear(in); /* nothing is left to free on failure */
+    return status;
 }
 
 void wc_input_clear(wc_input_t *in)

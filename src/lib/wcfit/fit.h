@@ -1,4 +1,4 @@
-/* fit.h: fit model parameters (cushion k and c by default) to measured
+/* fit.h: fit model parameters (the cushion's k and c, say) to measured
  * transmissibility with GSL's nonlinear least-squares trust-region solvers.
  *
  * Parameters are fitted in log space (p = exp(u)), so they stay positive;
@@ -52,7 +52,6 @@ typedef struct {
     char *path;            /* owned */
     wc_param_ref_t ref;
     int bounded;           /* lo, hi are in force */
-    int default_bounds;    /* they are wcfit's defaults for this path */
     double lo, hi;         /* bounds, same unit as the parameter */
     double start;          /* value before the fit */
     double value;          /* value after the fit */
@@ -81,18 +80,24 @@ typedef struct {
 
 typedef struct wc_fit wc_fit_t;
 
-/* Default bounds of a path (cushion.k: 1e3..1e7 N/m, cushion.c: 1e1..1e5
- * N s/m); returns 0 when the path has none. */
-int wc_fit_default_bounds(const char *path, double *lo, double *hi);
+/* A parameter to fit: a model path (borrowed), and bounds when bounded
+ * (0 < lo < hi, the parameter's unit; unbounded: 0 .. inf, since
+ * parameters are fitted in log space). */
+typedef struct {
+    const char *path;
+    int bounded;
+    double lo, hi;
+} wc_fit_spec_t;
 
-/* Sets up a fit of the paths[np] of model (borrowed; its values are changed
- * by the fit and left at the fitted values) to data (borrowed), on series
- * (a mass index, or n_mass + observable index: wc_peaks_count order).
- * bounds[nb] are "PATH=LO:HI" strings overriding the defaults.  Returns
- * WC_OK, WC_EINPUT (bad path, bound, too few points) or WC_EFAIL. */
+/* Sets up a fit of the parameters spec[np] of model (borrowed; its values
+ * are changed by the fit and left at the fitted values) to data
+ * (borrowed), on series (a mass index, or n_mass + observable index:
+ * wc_peaks_count order).  Each starts from its value in the model, which
+ * must be > 0 and within its bounds.  Returns WC_OK, WC_EINPUT (bad path,
+ * bounds, too few points) or WC_EFAIL. */
 int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
-                 char *const *paths, size_t np, char *const *bounds,
-                 size_t nb, const wc_fit_options_t *opt, wc_fit_t **out);
+                 const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                 wc_fit_t **out);
 
 /* Frees; NULL is a no-op. */
 void wc_fit_free(wc_fit_t *fit);
@@ -120,7 +125,7 @@ typedef struct {
     int matched;     /* the measured peak was reached (0.5 %) */
 } wc_fit_reach_t;
 
-/* Peak data: which other parameters, each added in turn to paths (bounded
+/* Peak data: which other parameters, each added in turn to spec (bounded
  * to 1/10..10 times its model value), let the fit reach the measured peak.
  * *out gets *count entries (free() it), one per candidate fitted: every
  * mass m and link k and c (> 0) not already fitted, in model order, run
@@ -130,9 +135,8 @@ typedef struct {
  * 60 iterations): the question is only whether the peak is reached.  model
  * is not changed.  Returns WC_OK or WC_EFAIL. */
 int wc_fit_screen(wc_model_t *model, const wc_data_t *data, size_t series,
-                  char *const *paths, size_t np, char *const *bounds,
-                  size_t nb, const wc_fit_options_t *opt, size_t threads,
-                  wc_fit_reach_t **out, size_t *count);
+                  const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                  size_t threads, wc_fit_reach_t **out, size_t *count);
 
 /* Residuals r[n] and Jacobian J[n x np] (row-major, dr_i/dp_j with respect
  * to the parameters themselves, not log space) at parameter values p[np];

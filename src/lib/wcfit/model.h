@@ -150,13 +150,14 @@ int wc_model_param(wc_model_t *model, const char *path, double **value);
  * Returns WC_OK or WC_EINPUT. */
 int wc_model_set(wc_model_t *model, const char *path, double value);
 
-/* Applies an assignment "PATH=VALUE" (as given to --set) and re-checks the
- * model.  Returns WC_OK or WC_EINPUT (message names the assignment). */
+/* Applies an assignment "PATH=VALUE" and re-checks the model.  Returns
+ * WC_OK or WC_EINPUT (the message starts with the assignment). */
 int wc_model_assign(wc_model_t *model, const char *assignment);
 
 /* Applies the assignments "PATH=VALUE" together, whatever their order,
  * then checks the model once.  The same path twice is an error.  Returns
- * WC_OK or WC_EINPUT (message names the assignment). */
+ * WC_OK or WC_EINPUT (the message starts with the assignment, or with all
+ * of them, comma-separated, when the model they make fails its check). */
 int wc_model_assign_all(wc_model_t *model, char *const *assignments, size_t n);
 
 /* Checks that every mass reaches ground through links with k > 0 (else K is

@@ -47,10 +47,12 @@ typedef enum { WC_SWEEP_FAST, WC_SWEEP_DIRECT, WC_SWEEP_LOWRANK } wc_sweep_metho
 
 typedef struct wc_sweep wc_sweep_t;
 
-/* Parses "PATH=LO:HI[:N][:log]" (N required when need_n) into axis, with
- * path resolved in model. Returns WC_OK or WC_EINPUT. */
-int wc_sweep_parse_axis(wc_model_t *model, const char *spec, int need_n,
-                        wc_sweep_axis_t *axis);
+/* Sets axis to vary path (resolved in model; copied) from lo to hi on n
+ * points (1 when sampling), log-spaced when logscale, checked against the
+ * parameter's domain (the same as wc_model_set's).  On failure nothing is
+ * left to free.  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi,
+                       size_t n, int logscale, wc_sweep_axis_t *axis);
 
 /* Sets up a sweep of model (borrowed, not changed) over axes[naxes] (taken
  * over: the sweep frees their paths), with points from sample (nsamples

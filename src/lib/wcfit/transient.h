@@ -32,10 +32,14 @@ typedef struct {
     double *t, *y;    /* file: time (s, ascending), displacement (m) */
 } wc_input_t;
 
-/* Parses "halfsine:HEIGHT_M:DURATION_S", "step:HEIGHT_M" or "file:CSV"
- * (CSV time_s,displacement_m). Returns WC_OK or WC_EINPUT; on failure
- * nothing is left to free. */
-int wc_input_parse(const char *spec, wc_input_t *in);
+/* Inputs: a step of height (m) at t = 0; a half-sine bump of height (m)
+ * lasting duration (s); a profile read from the CSV file path (columns
+ * time_s,displacement_m).  |height| is at most WC_INPUT_MAX_HEIGHT.
+ * Return WC_OK, WC_EINPUT or WC_EFAIL; on failure nothing is left to
+ * free. */
+int wc_input_step(double height, wc_input_t *in);
+int wc_input_halfsine(double height, double duration, wc_input_t *in);
+int wc_input_load(const char *path, wc_input_t *in);
 
 /* Frees what in holds and zeroes it (caller-owned); NULL: no-op. */
 void wc_input_clear(wc_input_t *in);

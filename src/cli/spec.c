@@ -1,0 +1,182 @@
+/* spec.c: the command line's spellings of engine inputs (see spec.h). */
+#include "spec.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t *axis)
+{
+    const char *eq = strchr(spec, '='), *nform = need_n ? ":N" : "[:N]";
+    char path[256], rest[256], *tok[4];
+    int nt = 0, logscale = 0, status;
+    double lo, hi;
+    size_t n = 1;
+    memset(axis, 0, sizeof *axis);
+    if (!eq || eq == spec || (size_t) (eq - spec) >= sizeof path ||
+        strlen(eq + 1) >= sizeof rest)
+        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]", spec,
+                        nform);
+    memcpy(path, spec, (size_t) (eq - spec));
+    path[eq - spec] = '\0';
+    strcpy(rest, eq + 1);
+    /* every ':' separates a field: none may be empty, none is dropped */
+    for (char *t = rest;;) {
+        char *colon = strchr(t, ':');
+        if (nt == 4)
+            return wc_error(WC_EINPUT, "--vary %.200s: too many fields (expected "
+                            "PATH=LO:HI%s[:log])", spec, nform);
+        tok[nt++] = t;
+        if (colon)
+            *colon = '\0';
+        if (*t == '\0')
+            return wc_error(WC_EINPUT, "--vary %.200s: field %d is empty "
+                            "(expected PATH=LO:HI%s[:log])", spec, nt, nform);
+        if (!colon)
+            break;
+        t = colon + 1;
+    }
+    if (nt >= 3 && strcmp(tok[nt - 1], "log") == 0) {
+        logscale = 1;
+        nt--;
+    }
+    for (int i = 0; i < nt; i++)
+        if (strcmp(tok[i], "log") == 0)
+            return wc_error(WC_EINPUT, "--vary %.200s: 'log' comes last "
+                            "(PATH=LO:HI%s:log)", spec, nform);
+    if (nt < 2 || nt > 3 || (need_n && nt != 3)) {
+        /* the path first: a misspelt one is the likelier mistake */
+        wc_param_ref_t ref;
+        if ((status = wc_model_param_ref(model, path, &ref)))
+            return wc_error_prefix(status, "--vary");
+        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]", spec,
+                        nform);
+    }
+    if (wc_parse_double(tok[0], &lo) || wc_parse_double(tok[1], &hi)) {
+        wc_param_ref_t ref;
+        if ((status = wc_model_param_ref(model, path, &ref)))
+            return wc_error_prefix(status, "--vary");
+        return wc_error(WC_EINPUT, "--vary %.200s: LO and HI must be finite numbers",
+                        spec);
+    }
+    if (nt == 3) {
+        char *end;
+        errno = 0;
+        long v = strtol(tok[2], &end, 10);
+        if (*end || v < 1 || errno)
+            return wc_error(WC_EINPUT, "--vary %.200s: N must be a positive integer",
+                            spec);
+        n = (size_t) v;
+    }
+    if ((status = wc_sweep_axis_init(model, path, lo, hi, n, logscale, axis))) {
+        char where[240];
+        snprintf(where, sizeof where, "--vary %.200s", spec);
+        return wc_error_prefix(status, where);
+    }
+    return WC_OK;
+}
+
+/* The command's defaults: the paper's pair and its bounds. */
+static char *const default_params[] = {"cushion.k", "cushion.c"};
+static const struct {
+    const char *path;
+    double lo, hi;
+} default_bounds[] = {
+    {"cushion.k", 1e3, 1e7}, /* N/m */
+    {"cushion.c", 1e1, 1e5}, /* N s/m */
+};
+
+int wc_cli_fit_specs(char *const *params, size_t np, char *const *bounds, size_t nb,
+                     wc_fit_spec_t **out, size_t *n, int **defaulted)
+{
+    if (np == 0) {
+        params = default_params;
+        np = sizeof default_params / sizeof default_params[0];
+    }
+    wc_fit_spec_t *sp = calloc(np, sizeof *sp);
+    int *def = calloc(np, sizeof *def);
+    *out = NULL;
+    *defaulted = NULL;
+    *n = 0;
+    if (!sp || !def) {
+        free(sp);
+        free(def);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    for (size_t j = 0; j < np; j++) {
+        sp[j].path = params[j];
+        for (size_t i = 0; i < sizeof default_bounds / sizeof default_bounds[0]; i++)
+            if (strcmp(default_bounds[i].path, params[j]) == 0) {
+                sp[j].bounded = def[j] = 1;
+                sp[j].lo = default_bounds[i].lo;
+                sp[j].hi = default_bounds[i].hi;
+            }
+    }
+    for (size_t b = 0; b < nb; b++) {
+        const char *spec = bounds[b], *eq = strchr(spec, '=');
+        char path[256], *colon, *end;
+        double lo, hi;
+        size_t j;
+        if (!eq || (size_t) (eq - spec) >= sizeof path)
+            goto malformed;
+        memcpy(path, spec, (size_t) (eq - spec));
+        path[eq - spec] = '\0';
+        for (j = 0; j < np && strcmp(sp[j].path, path) != 0; j++)
+            ;
+        if (j == np) {
+            free(sp);
+            free(def);
+            return wc_error(WC_EINPUT, "--bound %.200s: '%.100s' is not a fitted "
+                            "parameter (add --param %.100s)", spec, path, path);
+        }
+        lo = strtod(eq + 1, &colon);
+        if (colon == eq + 1 || *colon != ':' || !isfinite(lo))
+            goto malformed;
+        hi = strtod(colon + 1, &end);
+        if (end == colon + 1 || *end || !isfinite(hi))
+            goto malformed;
+        sp[j].bounded = 1;
+        def[j] = 0;
+        sp[j].lo = lo;
+        sp[j].hi = hi;
+        continue;
+    malformed:
+        free(sp);
+        free(def);
+        return wc_error(WC_EINPUT, "--bound %.200s: expected PATH=LO:HI", spec);
+    }
+    *out = sp;
+    *defaulted = def;
+    *n = np;
+    return WC_OK;
+}
+
+int wc_cli_input(const char *spec, wc_input_t *in)
+{
+    char kind[16], tail[2];
+    double a = 0, b = 0;
+    int n, status;
+    memset(in, 0, sizeof *in);
+    if (strncmp(spec, "file:", 5) == 0)
+        return wc_input_load(spec + 5, in);
+    n = sscanf(spec, "%15[a-z]:%lf:%lf", kind, &a, &b);
+    if (n >= 2 && strcmp(kind, "step") == 0 && sscanf(spec, "step:%*f%1s", tail) < 1)
+        status = wc_input_step(a, in);
+    else if (n == 3 && strcmp(kind, "halfsine") == 0 &&
+             sscanf(spec, "halfsine:%*f:%*f%1s", tail) < 1)
+        status = wc_input_halfsine(a, b, in);
+    else
+        return wc_error(WC_EINPUT,
+                        "--input: expected halfsine:HEIGHT_M:DURATION_S, step:HEIGHT_M "
+                        "or file:CSV, got '%.64s'", spec);
+    if (status) {
+        char where[96];
+        snprintf(where, sizeof where, "--input %.64s", spec);
+        return wc_error_prefix(status, where);
+    }
+    return WC_OK;
+}
