@@ -90,6 +90,24 @@ check "log without points" "wcfit: --log needs --points" "$WCFIT" frf "$model" -
 check "points 0" "wcfit: --points: '0' is not a positive integer" "$WCFIT" frf "$model" --points 0
 check "third octave and df" "wcfit: --third-octave cannot be combined" "$WCFIT" frf "$model" --third-octave --df 1
 check "unknown method" "wcfit: --method: unknown method 'fem'" "$WCFIT" frf "$model" --method fem
+# --method selects what the command's table entry says, and only there
+check "method of modes" "wcfit: unknown option '--method'" "$WCFIT" modes "$model" --method modal
+check "frf method in a sweep" "wcfit: --method: unknown method 'modal' (expected fast or direct)" "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e5:2 --method modal
+check "sweep method in frf" "wcfit: --method: unknown method 'fast' (expected direct or modal)" "$WCFIT" frf "$model" --method fast
+check "fit method in peaks" "wcfit: --method: unknown method 'lm' (expected direct or modal)" "$WCFIT" peaks "$model" --method lm
+# --input's spellings (the engine takes the values)
+for spec in halfsine:0.02 step step:x bump:1 halfsine:1:2:3 halfsine:0.02:0.1x; do
+    check "transient --input $spec" "wcfit: --input: expected halfsine:HEIGHT_M:DURATION_S, step:HEIGHT_M or file:CSV, got '$spec'" "$WCFIT" transient "$model" --input "$spec" --duration 1
+done
+check "transient zero-length bump" "wcfit: --input halfsine:0.02:0: the half-sine's duration must be > 0 s, got 0" "$WCFIT" transient "$model" --input halfsine:0.02:0 --duration 1
+check "transient huge step" "wcfit: --input step:5000: the height 5000 m is beyond 1000 m" "$WCFIT" transient "$model" --input step:5000 --duration 1
+check "transient missing profile" "wcfit: $top_srcdir/nothere.csv: cannot open" "$WCFIT" transient "$model" --input "file:$top_srcdir/nothere.csv" --duration 1
+# --vary's spellings, then the engine's quantities
+check "vary reversed" "wcfit: --vary cushion.k=5:1:3: cushion.k: the range's end 1 is below its start 5" "$WCFIT" sweep "$model" --vary cushion.k=5:1:3
+check "vary switch" "wcfit: occupant.scale_tissue is a switch (0 or 1): vary it from 0 to 1 on 2 points of a grid" "$WCFIT" sweep "$model" --vary occupant.scale_tissue=0:1:3
+check "vary twice" "wcfit: cushion.k is varied twice" "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --vary cushion.k=1:2:2
+check "fit twice" "wcfit: cushion.k is fitted twice" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --param cushion.k --param cushion.k
+check "fit start outside bounds" "wcfit: cushion.k starts at 183200, outside its bounds 1..10" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound cushion.k=1:10
 check "unknown format" "wcfit: --format: unknown format 'xml'" "$WCFIT" peaks "$model" --format xml
 check "peaks range too small" "wcfit: peak search needs at least 3" "$WCFIT" peaks "$model" --fmin 2 --fmax 2.01 --df 0.01
 check "huge grid" "wcfit: --df 1e-09: frequency grid of more than" "$WCFIT" frf "$model" --df 1e-9

@@ -1,5 +1,8 @@
-/* cli.c: one getopt_long parser for every command; each command states the
- * option groups it accepts, so an option means the same everywhere. */
+/* cli.c: one getopt_long parser for every command.  Options come in groups
+ * (cli.h's WC_OPT_*), each group's options taken by its own function; a
+ * command accepts the groups its table entry names (commands.h), so an
+ * option means the same everywhere, and --method selects what the entry
+ * says it selects. */
 #include "cli.h"
 
 #include <errno.h>
@@ -51,51 +54,73 @@ enum {
     O_HELP
 };
 
+/* What a group's function sees besides the option. */
+typedef struct {
+    unsigned accept;
+    wc_cli_method_t method;
+} ctx_t;
+
+/* Takes option c (as typed: name) with its argument (NULL for a flag)
+ * into cli.  Returns WC_OK or WC_EINPUT. */
+typedef int (*take_fn)(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                       const char *arg);
+
+static int take_common(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_range(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_method(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_fit(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_sweep(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_ride(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+
+/* group 0: every command; the method option: where ctx->method says */
+#define ANY 0u
+#define METHOD ~0u
 static const struct {
     struct option opt;
     unsigned group;
+    take_fn take;
 } options[] = {
-    {{"set", required_argument, NULL, O_SET}, WC_OPT_SET},
-    {{"format", required_argument, NULL, O_FORMAT}, WC_OPT_FORMAT},
-    {{"output", required_argument, NULL, 'o'}, WC_OPT_OUTPUT},
-    {{"fmin", required_argument, NULL, O_FMIN}, WC_OPT_RANGE},
-    {{"fmax", required_argument, NULL, O_FMAX}, WC_OPT_RANGE},
-    {{"df", required_argument, NULL, O_DF}, WC_OPT_RANGE},
-    {{"points", required_argument, NULL, O_POINTS}, WC_OPT_POINTS},
-    {{"log", no_argument, NULL, O_LOG}, WC_OPT_POINTS},
-    {{"third-octave", no_argument, NULL, O_THIRD}, WC_OPT_POINTS},
-    {{"method", required_argument, NULL, O_METHOD}, WC_OPT_METHOD},
-    {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED},
-    {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT},
-    {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT},
+    {{"help", no_argument, NULL, O_HELP}, ANY, take_common},
+    {{"set", required_argument, NULL, O_SET}, WC_OPT_SET, take_common},
+    {{"format", required_argument, NULL, O_FORMAT}, WC_OPT_FORMAT, take_common},
+    {{"output", required_argument, NULL, 'o'}, WC_OPT_OUTPUT, take_common},
+    {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED, take_common},
+    {{"method", required_argument, NULL, O_METHOD}, METHOD, take_method},
+    {{"fmin", required_argument, NULL, O_FMIN}, WC_OPT_RANGE, take_range},
+    {{"fmax", required_argument, NULL, O_FMAX}, WC_OPT_RANGE, take_range},
+    {{"df", required_argument, NULL, O_DF}, WC_OPT_RANGE, take_range},
+    {{"points", required_argument, NULL, O_POINTS}, WC_OPT_POINTS, take_range},
+    {{"log", no_argument, NULL, O_LOG}, WC_OPT_POINTS, take_range},
+    {{"third-octave", no_argument, NULL, O_THIRD}, WC_OPT_POINTS, take_range},
+    {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT, take_fit},
+    {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT, take_fit},
     {{"observable", required_argument, NULL, O_OBSERVABLE},
-     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE},
-    {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT},
-    {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT},
-    {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT},
-    {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP},
-    {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP},
-    {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP},
-    {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP},
-    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP},
-    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP | WC_OPT_FIT},
-    {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP},
-    {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP},
-    {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP},
-    {{"resume", no_argument, NULL, O_RESUME}, WC_OPT_SWEEP},
-    {{"fresh", no_argument, NULL, O_FRESH}, WC_OPT_SWEEP},
-    {{"identity", no_argument, NULL, O_IDENTITY}, WC_OPT_SWEEP},
-    {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE},
-    {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE},
-    {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE},
-    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE},
-    {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE},
-    {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE},
-    {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE},
-    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE},
-    {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE},
-    {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE},
-    {{"help", no_argument, NULL, O_HELP}, 0},
+     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE, take_fit},
+    {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT, take_fit},
+    {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT, take_fit},
+    {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT, take_fit},
+    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP | WC_OPT_FIT, take_fit},
+    {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP, take_sweep},
+    {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP, take_sweep},
+    {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP, take_sweep},
+    {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP, take_sweep},
+    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP, take_sweep},
+    {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP, take_sweep},
+    {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP, take_sweep},
+    {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP, take_sweep},
+    {{"resume", no_argument, NULL, O_RESUME}, WC_OPT_SWEEP, take_sweep},
+    {{"fresh", no_argument, NULL, O_FRESH}, WC_OPT_SWEEP, take_sweep},
+    {{"identity", no_argument, NULL, O_IDENTITY}, WC_OPT_SWEEP, take_sweep},
+    {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE, take_ride},
+    {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE, take_ride},
+    {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE, take_ride},
+    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE, take_ride},
+    {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE, take_ride},
+    {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE, take_ride},
+    {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE, take_ride},
+    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE, take_ride},
+    {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE, take_ride},
+    {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, take_ride},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
 
@@ -107,10 +132,233 @@ static int number_arg(const char *opt, const char *arg, double *v)
     return WC_OK;
 }
 
+/* An integer option's value, at least min (0 or 1). */
+static int count_arg(const char *opt, const char *arg, long long min, size_t *v)
+{
+    char *end;
+    errno = 0;
+    long long x = strtoll(arg, &end, 10);
+    if (*arg == '\0' || *end != '\0' || errno || x < min)
+        return wc_error(WC_EINPUT, "%s: '%.64s' is not a %s integer", opt, arg,
+                        min == 0 ? "non-negative" : "positive");
+    *v = (size_t) x;
+    return WC_OK;
+}
+
+/* A length of time or distance or a speed: > 0 (a wheelbase may be 0). */
+static int positive_arg(const char *opt, const char *arg, int zero_ok, double *v)
+{
+    int status = number_arg(opt, arg, v);
+    if (!status && !(*v > 0) && !(zero_ok && *v == 0))
+        status = wc_error(WC_EINPUT, "%s must be > 0, got %g", opt, *v);
+    return status;
+}
+
+static int take_common(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                       const char *arg)
+{
+    (void) name;
+    switch (c) {
+    case O_HELP:
+        cli->help = 1;
+        return WC_OK;
+    case O_SET:
+        cli->sets[cli->nsets++] = (char *) arg;
+        return WC_OK;
+    case O_FORMAT:
+        cli->format_given = 1;
+        if (wc_format_parse(arg, &cli->format) ||
+            (cli->format == WC_FORMAT_JSON && !(ctx->accept & WC_OPT_FIT)))
+            return wc_error(WC_EINPUT, "--format: unknown format '%.64s' (expected "
+                            "csv or table%s)", arg, ctx->accept & WC_OPT_FIT ? " or json" : "");
+        return WC_OK;
+    case 'o':
+        cli->output = arg;
+        return WC_OK;
+    default: /* O_DAMPED */
+        cli->damped = 1;
+        return WC_OK;
+    }
+}
+
+static int take_range(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                      const char *arg)
+{
+    (void) ctx;
+    switch (c) {
+    case O_FMIN:
+        cli->have_fmin = 1;
+        return number_arg(name, arg, &cli->fmin);
+    case O_FMAX:
+        cli->have_fmax = 1;
+        return number_arg(name, arg, &cli->fmax);
+    case O_DF:
+        cli->have_df = 1;
+        return number_arg(name, arg, &cli->df);
+    case O_POINTS:
+        cli->have_points = 1;
+        return count_arg(name, arg, 1, &cli->points);
+    case O_LOG:
+        cli->logspace = 1;
+        return WC_OK;
+    default: /* O_THIRD */
+        cli->third_octave = 1;
+        return WC_OK;
+    }
+}
+
+static int take_method(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                       const char *arg)
+{
+    (void) c;
+    (void) name;
+    switch (ctx->method) {
+    case WC_CLI_METHOD_SWEEP:
+        if (strcmp(arg, "direct") == 0 || strcmp(arg, "fast") == 0) {
+            cli->sweep_direct = strcmp(arg, "direct") == 0;
+            return WC_OK;
+        }
+        return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected fast or "
+                        "direct)", arg);
+    case WC_CLI_METHOD_FIT:
+        if ((cli->fit_method = wc_fit_method_lookup(arg)))
+            return WC_OK;
+        return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected lm, "
+                        "lmaccel or dogleg)", arg);
+    default: /* WC_CLI_METHOD_FRF */
+        if ((cli->method = wc_frf_lookup(arg)))
+            return WC_OK;
+        return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected direct "
+                        "or modal)", arg);
+    }
+}
+
+static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                    const char *arg)
+{
+    (void) ctx;
+    switch (c) {
+    case O_PARAM:
+        cli->params[cli->nparams++] = (char *) arg;
+        return WC_OK;
+    case O_BOUND:
+        cli->bounds[cli->nbounds++] = (char *) arg;
+        return WC_OK;
+    case O_OBSERVABLE:
+        cli->observable = arg;
+        return WC_OK;
+    case O_WRITE_MODEL:
+        cli->write_model = arg;
+        return WC_OK;
+    case O_NO_SCREEN:
+        cli->no_screen = 1;
+        return WC_OK;
+    case O_MAX_ITER:
+        return count_arg(name, arg, 1, &cli->max_iter);
+    default: /* O_THREADS */
+        return count_arg(name, arg, 1, &cli->threads);
+    }
+}
+
+static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                      const char *arg)
+{
+    (void) ctx;
+    switch (c) {
+    case O_VARY:
+        cli->vary[cli->nvary++] = (char *) arg;
+        return WC_OK;
+    case O_PEAK:
+        if (strcmp(arg, "grid") == 0 || strcmp(arg, "refined") == 0) {
+            cli->peak_grid = strcmp(arg, "grid") == 0;
+            return WC_OK;
+        }
+        return wc_error(WC_EINPUT, "--peak: unknown peak '%.64s' (expected refined or "
+                        "grid)", arg);
+    case O_LHS:
+        return count_arg(name, arg, 1, &cli->lhs);
+    case O_RANDOM:
+        return count_arg(name, arg, 1, &cli->random);
+    case O_MAX_POINTS:
+        return count_arg(name, arg, 1, &cli->max_points);
+    case O_SEED: {
+        size_t v;
+        int status = count_arg(name, arg, 0, &v);
+        cli->seed = (unsigned long) v;
+        return status;
+    }
+    case O_SHARD: {
+        char *end = NULL, *slash;
+        errno = 0;
+        unsigned long i = strtoul(arg, &slash, 10), nn = 0;
+        if (slash != arg && *slash == '/')
+            nn = strtoul(slash + 1, &end, 10);
+        if (slash == arg || *slash != '/' || *end != '\0' || errno || nn < 1 || i >= nn ||
+            arg[0] == '-')
+            return wc_error(WC_EINPUT, "--shard: expected I/N with 0 <= I < N, got "
+                            "'%.64s'", arg);
+        cli->shard_i = i;
+        cli->shard_n = nn;
+        return WC_OK;
+    }
+    case O_QUIET:
+        cli->quiet = 1;
+        return WC_OK;
+    case O_RESUME:
+        cli->resume = 1;
+        return WC_OK;
+    case O_FRESH:
+        cli->fresh = 1;
+        return WC_OK;
+    default: /* O_IDENTITY */
+        cli->identity = 1;
+        return WC_OK;
+    }
+}
+
+static int take_ride(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                     const char *arg)
+{
+    (void) ctx;
+    switch (c) {
+    case O_FREQ:
+        cli->freq_list = arg;
+        return WC_OK;
+    case O_ROAD:
+        cli->road = arg[0];
+        if (strlen(arg) != 1 || !strchr("ABCDEFGHabcdefgh", arg[0]))
+            return wc_error(WC_EINPUT, "--road: expected an ISO 8608 class A to H, got "
+                            "'%.64s'", arg);
+        return WC_OK;
+    case O_SPEED:
+        return positive_arg(name, arg, 0, &cli->speed);
+    case O_WHEELBASE:
+        return positive_arg(name, arg, 1, &cli->wheelbase);
+    case O_DURATION:
+        return positive_arg(name, arg, 0, &cli->duration);
+    case O_DT:
+        return positive_arg(name, arg, 0, &cli->dt);
+    case O_PSD:
+        cli->psd = arg;
+        return WC_OK;
+    case O_WEIGHTING:
+        cli->weighting = arg;
+        return WC_OK;
+    case O_INPUT:
+        cli->input = arg;
+        return WC_OK;
+    default: /* O_SUMMARY */
+        cli->summary = 1;
+        return WC_OK;
+    }
+}
+
 int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
-                 wc_format_t default_format)
+                 wc_cli_method_t method, wc_format_t default_format)
 {
     struct option longopts[N_OPTIONS + 1];
+    take_fn takes[N_OPTIONS];
+    const ctx_t ctx = {accept, method};
     size_t nl = 0;
     int c, status = WC_OK;
     memset(cli, 0, sizeof *cli);
@@ -122,8 +370,11 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->seed = 1;
     cli->shard_n = 1;
     for (size_t i = 0; i < N_OPTIONS; i++)
-        if (options[i].group == 0 || (options[i].group & accept))
+        if (options[i].group == METHOD ? method != WC_CLI_METHOD_NONE
+                                       : options[i].group == ANY || (options[i].group & accept)) {
+            takes[nl] = options[i].take;
             longopts[nl++] = options[i].opt;
+        }
     memset(&longopts[nl], 0, sizeof longopts[nl]);
     cli->sets = calloc((size_t) argc + 1, sizeof *cli->sets);
     cli->pos = calloc((size_t) argc + 1, sizeof *cli->pos);
@@ -146,219 +397,19 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             continue;
         }
         const char *opt = argv[optind - 1];
-        switch (c) {
-        case O_SET:
-            cli->sets[cli->nsets++] = optarg;
-            break;
-        case O_FORMAT:
-            if (wc_format_parse(optarg, &cli->format) ||
-                (cli->format == WC_FORMAT_JSON && !(accept & WC_OPT_FIT)))
-                status = wc_error(WC_EINPUT,
-                                  "--format: unknown format '%.64s' (expected "
-                                  "csv or table%s)",
-                                  optarg, accept & WC_OPT_FIT ? " or json" : "");
-            cli->format_given = 1;
-            break;
-        case 'o':
-            cli->output = optarg;
-            break;
-        case O_FMIN:
-            status = number_arg("--fmin", optarg, &cli->fmin);
-            cli->have_fmin = 1;
-            break;
-        case O_FMAX:
-            status = number_arg("--fmax", optarg, &cli->fmax);
-            cli->have_fmax = 1;
-            break;
-        case O_DF:
-            status = number_arg("--df", optarg, &cli->df);
-            cli->have_df = 1;
-            break;
-        case O_POINTS:
-        case O_MAX_ITER:
-        case O_LHS:
-        case O_RANDOM:
-        case O_THREADS:
-        case O_MAX_POINTS:
-        case O_SEED: {
-            char *end;
-            errno = 0;
-            long long v = strtoll(optarg, &end, 10);
-            if (*optarg == '\0' || *end != '\0' || errno ||
-                v < (c == O_SEED ? 0 : 1))
-                status = wc_error(WC_EINPUT,
-                                  "--%s: '%.64s' is not a %s integer",
-                                  li >= 0 ? longopts[li].name : "?", optarg,
-                                  c == O_SEED ? "non-negative" : "positive");
-            else if (c == O_POINTS) {
-                cli->points = (size_t) v;
-                cli->have_points = 1;
-            } else if (c == O_MAX_ITER) {
-                cli->max_iter = (size_t) v;
-            } else if (c == O_LHS) {
-                cli->lhs = (size_t) v;
-            } else if (c == O_RANDOM) {
-                cli->random = (size_t) v;
-            } else if (c == O_THREADS) {
-                cli->threads = (size_t) v;
-            } else if (c == O_MAX_POINTS) {
-                cli->max_points = (size_t) v;
-            } else {
-                cli->seed = (unsigned long) v;
-            }
-            break;
-        }
-        case O_VARY:
-            cli->vary[cli->nvary++] = optarg;
-            break;
-        case O_SHARD: {
-            char *end = NULL, *slash;
-            errno = 0;
-            unsigned long i = strtoul(optarg, &slash, 10), nn = 0;
-            if (slash != optarg && *slash == '/')
-                nn = strtoul(slash + 1, &end, 10);
-            if (slash == optarg || *slash != '/' || *end != '\0' || errno ||
-                nn < 1 || i >= nn || optarg[0] == '-')
-                status = wc_error(WC_EINPUT,
-                                  "--shard: expected I/N with 0 <= I < N, got "
-                                  "'%.64s'",
-                                  optarg);
-            cli->shard_i = i;
-            cli->shard_n = nn;
-            break;
-        }
-        case O_QUIET:
-            cli->quiet = 1;
-            break;
-        case O_RESUME:
-            cli->resume = 1;
-            break;
-        case O_FRESH:
-            cli->fresh = 1;
-            break;
-        case O_IDENTITY:
-            cli->identity = 1;
-            break;
-        case O_FREQ:
-            cli->freq_list = optarg;
-            break;
-        case O_ROAD:
-            if (strlen(optarg) != 1 || !strchr("ABCDEFGHabcdefgh", optarg[0]))
-                status = wc_error(WC_EINPUT,
-                                  "--road: expected an ISO 8608 class A to H, "
-                                  "got '%.64s'",
-                                  optarg);
-            cli->road = optarg[0];
-            break;
-        case O_SPEED:
-        case O_WHEELBASE:
-        case O_DURATION:
-        case O_DT: {
-            double v;
-            const char *nm = c == O_SPEED       ? "--speed"
-                             : c == O_WHEELBASE ? "--wheelbase"
-                             : c == O_DURATION  ? "--duration"
-                                                : "--dt";
-            if ((status = number_arg(nm, optarg, &v)))
-                break;
-            if (!(v > 0) && !(c == O_WHEELBASE && v == 0)) {
-                status = wc_error(WC_EINPUT, "%s must be > 0, got %g", nm, v);
-                break;
-            }
-            if (c == O_SPEED)
-                cli->speed = v;
-            else if (c == O_WHEELBASE)
-                cli->wheelbase = v;
-            else if (c == O_DURATION)
-                cli->duration = v;
-            else
-                cli->dt = v;
-            break;
-        }
-        case O_PSD:
-            cli->psd = optarg;
-            break;
-        case O_WEIGHTING:
-            cli->weighting = optarg;
-            break;
-        case O_INPUT:
-            cli->input = optarg;
-            break;
-        case O_SUMMARY:
-            cli->summary = 1;
-            break;
-        case O_PEAK:
-            if (strcmp(optarg, "grid") == 0)
-                cli->peak_grid = 1;
-            else if (strcmp(optarg, "refined") == 0)
-                cli->peak_grid = 0;
-            else
-                status = wc_error(WC_EINPUT,
-                                  "--peak: unknown peak '%.64s' (expected "
-                                  "refined or grid)",
-                                  optarg);
-            break;
-        case O_LOG:
-            cli->logspace = 1;
-            break;
-        case O_THIRD:
-            cli->third_octave = 1;
-            break;
-        case O_METHOD:
-            if (accept & WC_OPT_SWEEP) {
-                if (strcmp(optarg, "direct") == 0)
-                    cli->sweep_direct = 1;
-                else if (strcmp(optarg, "fast") != 0)
-                    status = wc_error(WC_EINPUT,
-                                      "--method: unknown method '%.64s' "
-                                      "(expected fast or direct)",
-                                      optarg);
-            } else if (accept & WC_OPT_FIT) {
-                cli->fit_method = wc_fit_method_lookup(optarg);
-                if (!cli->fit_method)
-                    status = wc_error(WC_EINPUT,
-                                      "--method: unknown method '%.64s' "
-                                      "(expected lm, lmaccel or dogleg)",
-                                      optarg);
-            } else {
-                cli->method = wc_frf_lookup(optarg);
-                if (!cli->method)
-                    status = wc_error(WC_EINPUT,
-                                      "--method: unknown method '%.64s' "
-                                      "(expected direct or modal)",
-                                      optarg);
-            }
-            break;
-        case O_PARAM:
-            cli->params[cli->nparams++] = optarg;
-            break;
-        case O_BOUND:
-            cli->bounds[cli->nbounds++] = optarg;
-            break;
-        case O_OBSERVABLE:
-            cli->observable = optarg;
-            break;
-        case O_WRITE_MODEL:
-            cli->write_model = optarg;
-            break;
-        case O_NO_SCREEN:
-            cli->no_screen = 1;
-            break;
-        case O_DAMPED:
-            cli->damped = 1;
-            break;
-        case O_HELP:
-            cli->help = 1;
-            break;
-        case ':':
+        if (c == 'o') {
+            status = take_common(cli, &ctx, c, "-o", optarg);
+        } else if (c == ':') {
             status = wc_error(WC_EINPUT, "option '%s' needs a value", opt);
-            break;
-        default:
+        } else if (c == '?' || li < 0) {
             if (optopt && optopt < 256)
                 status = wc_error(WC_EINPUT, "unknown option '-%c'", optopt);
             else
                 status = wc_error(WC_EINPUT, "unknown option '%s'", opt);
-            break;
+        } else {
+            char name[48];
+            snprintf(name, sizeof name, "--%s", longopts[li].name);
+            status = takes[li](cli, &ctx, c, name, optarg);
         }
     }
     if (status)

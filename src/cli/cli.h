@@ -17,18 +17,25 @@ enum {
     WC_OPT_OUTPUT = 1 << 2, /* -o, --output FILE */
     WC_OPT_RANGE = 1 << 3,  /* --fmin F --fmax F --df F */
     WC_OPT_POINTS = 1 << 4, /* --points N --log --third-octave */
-    WC_OPT_METHOD = 1 << 5, /* --method direct|modal */
     WC_OPT_DAMPED = 1 << 6, /* --damped */
     WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
-                               --no-screen --max-iter, --format json;
-                               --method names a fit method */
-    WC_OPT_SWEEP = 1 << 8,  /* --vary --lhs --random --seed --threads
-                               --shard --observable --quiet --resume
-                               --fresh --identity; --method fast|direct */
+                               --no-screen --max-iter --threads, --format
+                               json */
+    WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --seed --threads
+                               --shard --observable --quiet --max-points
+                               --resume --fresh --identity */
     WC_OPT_RIDE = 1 << 9    /* --freq --road --speed --psd --wheelbase
                                --duration --weighting --input --dt
                                --summary --observable */
 };
+
+/* What --method selects, per command (accepted only where not NONE). */
+typedef enum {
+    WC_CLI_METHOD_NONE,
+    WC_CLI_METHOD_FRF,   /* direct|modal: the FRF solver (wc_frf_lookup) */
+    WC_CLI_METHOD_FIT,   /* lm|lmaccel|dogleg (wc_fit_method_lookup) */
+    WC_CLI_METHOD_SWEEP  /* fast|direct: the sweep's path */
+} wc_cli_method_t;
 
 typedef struct {
     char **pos;          /* positional arguments (borrowed from argv) */
@@ -43,8 +50,8 @@ typedef struct {
     double df;           /* Hz, valid when have_df */
     size_t points;       /* valid when have_points */
     int have_df, have_points, logspace, third_octave;
-    const wc_frf_type *method;        /* frf method */
-    const wc_fit_method_t *fit_method; /* with WC_OPT_FIT */
+    const wc_frf_type *method;        /* --method, WC_CLI_METHOD_FRF */
+    const wc_fit_method_t *fit_method; /* --method, WC_CLI_METHOD_FIT */
     int damped;
     char **params;       /* --param PATHs (borrowed) */
     size_t nparams;
@@ -60,7 +67,7 @@ typedef struct {
     unsigned long seed;  /* --seed S (default 1) */
     size_t threads;      /* --threads T (0: one per core) */
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
-    int sweep_direct;    /* --method direct (sweep) */
+    int sweep_direct;    /* --method direct, WC_CLI_METHOD_SWEEP */
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */
@@ -80,12 +87,13 @@ typedef struct {
     int help;            /* --help was given */
 } wc_cli_t;
 
-/* Parses argv[1..argc-1] of command cmd (argv[0] is the command name),
- * accepting the option groups in accept.  Defaults: 0.5-15 Hz, format as
- * given in default_format, method direct.  Returns WC_OK or WC_EINPUT
- * (message says which option is wrong).  Free with wc_cli_free. */
+/* Parses argv[1..argc-1] of a command (argv[0] is its name), accepting
+ * the option groups in accept and --method as method says.  Defaults:
+ * 0.5-15 Hz, format default_format, the first method of each table.
+ * Returns WC_OK or WC_EINPUT (message says which option is wrong).  Free
+ * with wc_cli_free (also after a failure). */
 int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
-                 wc_format_t default_format);
+                 wc_cli_method_t method, wc_format_t default_format);
 
 void wc_cli_free(wc_cli_t *cli);
 

@@ -543,9 +543,8 @@ static int write_model(const wc_cli_t *cli, const wc_model_t *model,
     return status ? status : st;
 }
 
-int wc_cmd_fit(int argc, char **argv)
+int wc_cmd_fit(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_model_t *model = NULL;
     wc_data_t *data = NULL;
     wc_fit_t *fit = NULL;
@@ -559,52 +558,43 @@ int wc_cmd_fit(int argc, char **argv)
     wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
     memset(&res, 0, sizeof res);
-    int status = wc_cli_parse(&cli, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_RANGE | WC_OPT_METHOD | WC_OPT_FIT,
-                              WC_FORMAT_TABLE);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("fit"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos != 2) {
+    int status = WC_OK;
+    if (cli->npos != 2) {
         status = wc_error(WC_EINPUT,
                           "fit: expected MODEL and DATA files, got %zu "
                           "arguments (see wcfit fit --help)",
-                          cli.npos);
+                          cli->npos);
         goto cleanup;
     }
-    if ((status = wc_cli_model(&cli, &model)) ||
-        (status = wc_data_load(cli.pos[1], &data)) ||
-        (status = pick_series(&cli, model, data, &series, &series_name)))
+    if ((status = wc_cli_model(cli, &model)) ||
+        (status = wc_data_load(cli->pos[1], &data)) ||
+        (status = pick_series(cli, model, data, &series, &series_name)))
         goto cleanup;
     /* outputs are checked and created before the fit runs */
-    if ((status = wc_output_open(&out, cli.output)) ||
-        (cli.write_model && (status = wc_output_open(&mout, cli.write_model))))
+    if ((status = wc_output_open(&out, cli->output)) ||
+        (cli->write_model && (status = wc_output_open(&mout, cli->write_model))))
         goto cleanup;
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
-    opt.method = cli.fit_method;
-    if (cli.max_iter)
-        opt.max_iter = cli.max_iter;
-    opt.fmin = cli.fmin;
-    opt.fmax = cli.fmax;
-    if (cli.have_df)
-        opt.df = cli.df; /* else a log grid; the peak is refined anyway */
-    if ((status = wc_cli_fit_specs(cli.params, cli.nparams, cli.bounds, cli.nbounds,
+    opt.method = cli->fit_method;
+    if (cli->max_iter)
+        opt.max_iter = cli->max_iter;
+    opt.fmin = cli->fmin;
+    opt.fmax = cli->fmax;
+    if (cli->have_df)
+        opt.df = cli->df; /* else a log grid; the peak is refined anyway */
+    if ((status = wc_cli_fit_specs(cli->params, cli->nparams, cli->bounds, cli->nbounds,
                                    &spec, &np, &defaulted)))
         goto cleanup;
     if ((status = wc_fit_alloc(model, data, series, spec, np, &opt, &fit)) ||
         (status = wc_fit_run(fit, &res)))
         goto cleanup;
     have_res = 1;
-    if (data->kind == WC_DATA_PEAK && !res.peak_matched && !cli.no_screen) {
+    if (data->kind == WC_DATA_PEAK && !res.peak_matched && !cli->no_screen) {
         /* the screen starts from the model as given, not the fitted one */
         for (size_t j = 0; j < res.np; j++)
             wc_model_set(model, res.param[j].path, res.param[j].start);
-        if ((status = wc_fit_screen(model, data, series, spec, np, &opt, cli.threads,
+        if ((status = wc_fit_screen(model, data, series, spec, np, &opt, cli->threads,
                                     &reach, &nreach)))
             goto cleanup;
         for (size_t j = 0; j < res.np; j++)
@@ -613,7 +603,7 @@ int wc_cmd_fit(int argc, char **argv)
     }
     report_t R;
     memset(&R, 0, sizeof R);
-    R.cli = &cli;
+    R.cli = cli;
     R.data = data;
     R.series_name = series_name;
     R.res = &res;
@@ -625,13 +615,13 @@ int wc_cmd_fit(int argc, char **argv)
     R.nmeasured = data->kind == WC_DATA_PEAK ? 2 : data->n;
     R.determined = res.np > R.nmeasured ? -1 : res.np == R.nmeasured ? 0 : 1;
     collect_warnings(&R);
-    if (cli.format == WC_FORMAT_CSV)
+    if (cli->format == WC_FORMAT_CSV)
         report_csv(out.fp, &R);
-    else if (cli.format == WC_FORMAT_JSON)
+    else if (cli->format == WC_FORMAT_JSON)
         report_json(out.fp, &R);
     else
         report_table(out.fp, &R);
-    if (cli.write_model && (status = write_model(&cli, model, &res, &mout)))
+    if (cli->write_model && (status = write_model(cli, model, &res, &mout)))
         goto cleanup;
     /* A peak the parameters cannot reach is a finding (exit 0); a curve fit
      * that did not converge is a numerical failure (exit 1). */
@@ -648,6 +638,5 @@ cleanup:
     wc_fit_free(fit);
     wc_data_free(data);
     wc_model_free(model);
-    wc_cli_free(&cli);
     return status;
 }

@@ -29,46 +29,37 @@ static int pick_weighting(const char *name, const wc_weighting_t **w)
     return WC_OK;
 }
 
-int wc_cmd_weighting(int argc, char **argv)
+int wc_cmd_weighting(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     const wc_weighting_t *w = NULL;
     double *freqs = NULL;
-    int status = wc_cli_parse(&cli, argc, argv,
-                              WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
-                              WC_FORMAT_CSV);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("weighting"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos != 1) {
+    int status = WC_OK;
+    if (cli->npos != 1) {
         status = wc_error(WC_EINPUT, "weighting: expected one weighting name "
                           "(Wk, Wd, Wf, Wc, We, Wj)");
         goto cleanup;
     }
-    if ((status = pick_weighting(cli.pos[0], &w)))
+    if ((status = pick_weighting(cli->pos[0], &w)))
         goto cleanup;
     if (!w) {
         status = wc_error(WC_EINPUT, "weighting: expected a weighting name");
         goto cleanup;
     }
-    if (!cli.freq_list) {
+    if (!cli->freq_list) {
         status = wc_error(WC_EINPUT, "weighting: give --freq F1,F2,...");
         goto cleanup;
     }
     /* the whole list is checked before anything is printed */
     size_t nf = 1;
-    for (const char *c = cli.freq_list; *c; c++)
+    for (const char *c = cli->freq_list; *c; c++)
         nf += *c == ',';
     freqs = malloc(nf * sizeof *freqs);
     if (!freqs) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
-    const char *tok = cli.freq_list;
+    const char *tok = cli->freq_list;
     for (size_t k = 0; k < nf; k++) {
         const char *comma = strchr(tok, ',');
         size_t len = comma ? (size_t) (comma - tok) : strlen(tok);
@@ -88,11 +79,11 @@ int wc_cmd_weighting(int argc, char **argv)
         }
         tok += len + 1;
     }
-    if ((status = wc_output_open(&o, cli.output)))
+    if ((status = wc_output_open(&o, cli->output)))
         goto cleanup;
     static const char *const hdr[] = {"freq_hz", "weight"};
     wc_csv_t t;
-    wc_csv_begin(&t, o.fp, cli.format, 2, hdr);
+    wc_csv_begin(&t, o.fp, cli->format, 2, hdr);
     for (size_t k = 0; k < nf; k++) {
         wc_csv_num(&t, freqs[k]);
         wc_csv_num(&t, wc_weighting_eval(w, freqs[k]));
@@ -102,7 +93,6 @@ int wc_cmd_weighting(int argc, char **argv)
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
     free(freqs);
-    wc_cli_free(&cli);
     return status;
 }
 
@@ -123,9 +113,8 @@ static int seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat,
     return WC_OK;
 }
 
-int wc_cmd_seat(int argc, char **argv)
+int wc_cmd_seat(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
     wc_spectrum_t spec = {0, NULL, NULL};
@@ -135,32 +124,23 @@ int wc_cmd_seat(int argc, char **argv)
     const wc_weighting_t *w = NULL;
     size_t seat = 0, frame = 0;
     memset(&ride, 0, sizeof ride);
-    int status = wc_cli_parse(&cli, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_RIDE,
-                              WC_FORMAT_CSV);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("seat"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos != 1) {
+    int status = WC_OK;
+    if (cli->npos != 1) {
         status = wc_error(WC_EINPUT, "seat: expected one MODEL file (see wcfit "
                           "seat --help)");
         goto cleanup;
     }
-    if (!cli.road == !cli.psd) {
+    if (!cli->road == !cli->psd) {
         status = wc_error(WC_EINPUT, "seat: give --road A..H (with --speed) or "
                           "--psd FILE");
         goto cleanup;
     }
-    if (cli.road && !(cli.speed > 0)) {
+    if (cli->road && !(cli->speed > 0)) {
         status = wc_error(WC_EINPUT, "seat: --road needs --speed V (m/s)");
         goto cleanup;
     }
-    double fmin = cli.have_fmin ? cli.fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
-    double fmax = cli.have_fmax ? cli.fmax : 80;
+    double fmin = cli->have_fmin ? cli->fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
+    double fmax = cli->have_fmax ? cli->fmax : 80;
     if (!(fmin >= WC_GRID_FMIN) || !(fmax <= WC_GRID_FMAX) ||
         !(fmax > fmin)) {
         status = wc_error(WC_EINPUT, "seat: the band --fmin %g .. --fmax %g Hz "
@@ -168,40 +148,40 @@ int wc_cmd_seat(int argc, char **argv)
                           fmin, fmax, WC_GRID_FMIN, WC_GRID_FMAX);
         goto cleanup;
     }
-    if (cli.speed > WC_RIDE_MAX_SPEED) {
-        status = wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli.speed,
+    if (cli->speed > WC_RIDE_MAX_SPEED) {
+        status = wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli->speed,
                           WC_RIDE_MAX_SPEED);
         goto cleanup;
     }
-    size_t npts = cli.have_points ? cli.points : 4000;
-    double duration = cli.duration > 0 ? cli.duration : 3600;
+    size_t npts = cli->have_points ? cli->points : 4000;
+    double duration = cli->duration > 0 ? cli->duration : 3600;
     if (duration > WC_RIDE_MAX_DURATION) {
         status = wc_error(WC_EINPUT, "--duration %g s is beyond %g s", duration,
                           WC_RIDE_MAX_DURATION);
         goto cleanup;
     }
-    if ((status = pick_weighting(cli.weighting ? cli.weighting : "Wk", &w)) ||
-        (status = wc_cli_model(&cli, &model)) ||
-        (status = seat_frame(&cli, model, &seat, &frame)) ||
+    if ((status = pick_weighting(cli->weighting ? cli->weighting : "Wk", &w)) ||
+        (status = wc_cli_model(cli, &model)) ||
+        (status = seat_frame(cli, model, &seat, &frame)) ||
         (status = wc_system_alloc(model, &sys)))
         goto cleanup;
-    if ((status = wc_output_open(&o, cli.output)))
+    if ((status = wc_output_open(&o, cli->output)))
         goto cleanup; /* a PSD that is the output is refused as it is read */
-    if (cli.road) {
+    if (cli->road) {
         double gd;
-        wc_road_class(cli.road, &gd);
-        status = wc_spectrum_road(&spec, gd, cli.speed, fmin, fmax, npts);
+        wc_road_class(cli->road, &gd);
+        status = wc_spectrum_road(&spec, gd, cli->speed, fmin, fmax, npts);
     } else {
-        status = wc_spectrum_load(&spec, cli.psd, fmin, fmax, npts);
+        status = wc_spectrum_load(&spec, cli->psd, fmin, fmax, npts);
     }
     if (status ||
-        (status = wc_ride_compute(model, sys, &spec, w, seat, frame, cli.wheelbase,
-                                  cli.speed, duration, &ride)))
+        (status = wc_ride_compute(model, sys, &spec, w, seat, frame, cli->wheelbase,
+                                  cli->speed, duration, &ride)))
         goto cleanup;
     have_ride = 1;
     static const char *const hdr[] = {"quantity", "value"};
     wc_csv_t t;
-    wc_csv_begin(&t, o.fp, cli.format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
+    wc_csv_begin(&t, o.fp, cli->format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
                  2, hdr);
     char name[128];
 #define ROW(label, v)                                                          \
@@ -238,13 +218,11 @@ cleanup:
     wc_spectrum_clear(&spec);
     wc_system_free(sys);
     wc_model_free(model);
-    wc_cli_free(&cli);
     return status;
 }
 
-int wc_cmd_transient(int argc, char **argv)
+int wc_cmd_transient(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
     wc_input_t in;
@@ -252,28 +230,20 @@ int wc_cmd_transient(int argc, char **argv)
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int have_in = 0;
     memset(&in, 0, sizeof in);
-    int status = wc_cli_parse(&cli, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
-                              WC_FORMAT_CSV);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("transient"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos != 1 || !cli.input || !(cli.duration > 0)) {
+    int status = WC_OK;
+    if (cli->npos != 1 || !cli->input || !(cli->duration > 0)) {
         status = wc_error(WC_EINPUT, "transient: expected MODEL --input SPEC "
                           "--duration T (see wcfit transient --help)");
         goto cleanup;
     }
-    if ((status = wc_cli_input(cli.input, &in)))
+    if ((status = wc_cli_input(cli->input, &in)))
         goto cleanup;
     have_in = 1;
-    if ((status = wc_cli_model(&cli, &model)) ||
+    if ((status = wc_cli_model(cli, &model)) ||
         (status = wc_system_alloc(model, &sys)))
         goto cleanup;
-    double dt = cli.dt > 0 ? cli.dt : 1e-3;
-    size_t nt = wc_transient_points(cli.duration, dt), n = model->n_mass;
+    double dt = cli->dt > 0 ? cli->dt : 1e-3;
+    size_t nt = wc_transient_points(cli->duration, dt), n = model->n_mass;
     if (nt == 0) {
         status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "
                           "too many (over 1e8) time steps");
@@ -285,9 +255,9 @@ int wc_cmd_transient(int argc, char **argv)
         status = wc_error(WC_EFAIL, "out of memory for %zu time steps", nt);
         goto cleanup;
     }
-    double delay = cli.wheelbase > 0 ? cli.wheelbase / cli.speed : 0;
-    if ((status = wc_output_open(&o, cli.output)) ||
-        (status = wc_transient_run(model, sys, &in, delay, cli.duration, dt, disp, acc)))
+    double delay = cli->wheelbase > 0 ? cli->wheelbase / cli->speed : 0;
+    if ((status = wc_output_open(&o, cli->output)) ||
+        (status = wc_transient_run(model, sys, &in, delay, cli->duration, dt, disp, acc)))
         goto cleanup;
     for (size_t k = 0; k < nt; k++) /* every number is checked before printing */
         for (size_t i = 0; i < n; i++)
@@ -299,11 +269,11 @@ int wc_cmd_transient(int argc, char **argv)
                                   (double) k * dt);
                 goto cleanup;
             }
-    if (cli.summary) {
+    if (cli->summary) {
         static const char *const hdr[] = {"mass", "peak_acc_ms2", "at_s",
                                           "peak_disp_m", "disp_at_s"};
         wc_csv_t t;
-        wc_csv_begin(&t, o.fp, cli.format, 5, hdr);
+        wc_csv_begin(&t, o.fp, cli->format, 5, hdr);
         for (size_t i = 0; i < n; i++) {
             size_t ka = 0, kd = 0;
             for (size_t k = 1; k < nt; k++) {
@@ -341,6 +311,5 @@ cleanup:
         wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(model);
-    wc_cli_free(&cli);
     return status;
 }

@@ -153,9 +153,8 @@ static int resume_check(const wc_cli_t *cli, const char *identity, int *done)
     return WC_OK;
 }
 
-int wc_cmd_sweep(int argc, char **argv)
+int wc_cmd_sweep(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_model_t *model = NULL;
     wc_sweep_t *sw = NULL;
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
@@ -165,91 +164,82 @@ int wc_cmd_sweep(int argc, char **argv)
     size_t series[64], ns = 0, naxes = 0;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int failed = 0;
-    int status = wc_cli_parse(&cli, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_RANGE | WC_OPT_METHOD | WC_OPT_SWEEP,
-                              WC_FORMAT_CSV);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("sweep"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos != 1) {
+    int status = WC_OK;
+    if (cli->npos != 1) {
         status = wc_error(WC_EINPUT, "sweep: expected one MODEL file, got %zu "
                           "arguments (see wcfit sweep --help)",
-                          cli.npos);
+                          cli->npos);
         goto cleanup;
     }
-    if (cli.format != WC_FORMAT_CSV) {
+    if (cli->format != WC_FORMAT_CSV) {
         status = wc_error(WC_EINPUT, "sweep writes CSV only (--format csv)");
         goto cleanup;
     }
-    if (cli.nvary == 0 || cli.nvary > WC_SWEEP_MAX_AXES) {
+    if (cli->nvary == 0 || cli->nvary > WC_SWEEP_MAX_AXES) {
         status = wc_error(WC_EINPUT, "sweep: give 1 to %d --vary PATH=LO:HI:N[:log]",
                           WC_SWEEP_MAX_AXES);
         goto cleanup;
     }
-    if ((status = wc_cli_model(&cli, &model)) ||
-        (status = sweep_series(&cli, model, series, &ns)))
+    if ((status = wc_cli_model(cli, &model)) ||
+        (status = sweep_series(cli, model, series, &ns)))
         goto cleanup;
-    int sampling = cli.lhs || cli.random;
-    for (; naxes < cli.nvary; naxes++)
-        if ((status = wc_cli_axis(model, cli.vary[naxes], !sampling,
+    int sampling = cli->lhs || cli->random;
+    for (; naxes < cli->nvary; naxes++)
+        if ((status = wc_cli_axis(model, cli->vary[naxes], !sampling,
                                           &axes[naxes])))
             goto cleanup;
-    if ((status = wc_cli_grid(&cli, &grid, 0.05)))
+    if ((status = wc_cli_grid(cli, &grid, 0.05)))
         goto cleanup;
-    double want = sampling ? (double) (cli.lhs ? cli.lhs : cli.random) : 1;
+    double want = sampling ? (double) (cli->lhs ? cli->lhs : cli->random) : 1;
     for (size_t a = 0; a < naxes && !sampling; a++)
         want *= (double) axes[a].n;
-    size_t limit = cli.max_points ? cli.max_points : WC_SWEEP_DEFAULT_POINTS;
+    size_t limit = cli->max_points ? cli->max_points : WC_SWEEP_DEFAULT_POINTS;
     if (want > (double) limit) {
         status = wc_error(WC_EINPUT, "sweep of %.0f points is over the limit of "
                           "%zu (raise it with --max-points, up to %lu)",
                           want, limit, WC_SWEEP_MAX_POINTS);
         goto cleanup;
     }
-    if ((status = sweep_identity(&cli, model, axes, naxes, series, ns,
+    if ((status = sweep_identity(cli, model, axes, naxes, series, ns,
                                  (unsigned long long) want, &identity)))
         goto cleanup;
-    if (cli.identity) { /* what --resume and merge compare, nothing run */
+    if (cli->identity) { /* what --resume and merge compare, nothing run */
         fputs(identity, stdout);
         goto cleanup;
     }
-    if (cli.resume && !cli.output) {
+    if (cli->resume && !cli->output) {
         status = wc_error(WC_EINPUT, "--resume needs -o FILE");
         goto cleanup;
     }
-    if (cli.resume) {
+    if (cli->resume) {
         int complete;
-        if ((status = resume_check(&cli, identity, &complete)) || complete)
+        if ((status = resume_check(cli, identity, &complete)) || complete)
             goto cleanup;
     }
     status = wc_sweep_alloc(model, axes, naxes,
-                            cli.lhs      ? WC_SAMPLE_LHS
-                            : cli.random ? WC_SAMPLE_RANDOM
+                            cli->lhs      ? WC_SAMPLE_LHS
+                            : cli->random ? WC_SAMPLE_RANDOM
                                          : WC_SAMPLE_GRID,
-                            cli.lhs ? cli.lhs : cli.random, cli.seed, series, ns,
+                            cli->lhs ? cli->lhs : cli->random, cli->seed, series, ns,
                             &grid, &sw);
     naxes = 0; /* the sweep owns the axes now */
     if (status)
         goto cleanup;
-    wc_sweep_set_peak_grid(sw, cli.peak_grid);
+    wc_sweep_set_peak_grid(sw, cli->peak_grid);
     size_t np = wc_sweep_npoints(sw), nv = wc_sweep_nvalues(sw);
-    size_t mine = np > cli.shard_i ? (np - cli.shard_i - 1) / cli.shard_n + 1 : 0;
+    size_t mine = np > cli->shard_i ? (np - cli->shard_i - 1) / cli->shard_n + 1 : 0;
     out = malloc((mine ? mine : 1) * nv * sizeof *out);
     if (!out) {
         status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
         goto cleanup;
     }
     /* the output is checked and created before the sweep runs */
-    if ((status = wc_output_open(&o, cli.output)))
+    if ((status = wc_output_open(&o, cli->output)))
         goto cleanup;
     size_t done = 0;
-    int bar = !cli.quiet && isatty(STDERR_FILENO);
-    status = wc_sweep_run(sw, cli.sweep_direct ? WC_SWEEP_DIRECT : WC_SWEEP_FAST,
-                          cli.threads, cli.shard_i, cli.shard_n, out, &done, NULL,
+    int bar = !cli->quiet && isatty(STDERR_FILENO);
+    status = wc_sweep_run(sw, cli->sweep_direct ? WC_SWEEP_DIRECT : WC_SWEEP_FAST,
+                          cli->threads, cli->shard_i, cli->shard_n, out, &done, NULL,
                           bar ? progress_bar : NULL);
     failed = status;
     char partial[4096] = "";
@@ -258,9 +248,9 @@ int wc_cmd_sweep(int argc, char **argv)
     if (failed) { /* keep what was computed: the points before the failure */
         char msg[1024];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
-        if (cli.output) { /* FILE stays as it was; FILE.partial gets them */
+        if (cli->output) { /* FILE stays as it was; FILE.partial gets them */
             wc_output_close(&o, 0);
-            snprintf(partial, sizeof partial, "%s.partial", cli.output);
+            snprintf(partial, sizeof partial, "%s.partial", cli->output);
             int st = wc_output_open(&o, partial);
             if (st) {
                 status = st;
@@ -268,23 +258,23 @@ int wc_cmd_sweep(int argc, char **argv)
             }
         }
         wc_error(failed, "%s; the %zu points before it are in %s", msg, done,
-                 cli.output ? partial : "the output");
+                 cli->output ? partial : "the output");
         mine = done;
     }
     for (size_t k = 0; k < mine * nv; k++) /* every number, before printing */
         if (!isfinite(out[k])) {
             status = wc_error(WC_EFAIL, "sweep point %zu: a non-finite result",
-                              cli.shard_i + (k / nv) * cli.shard_n);
+                              cli->shard_i + (k / nv) * cli->shard_n);
             goto cleanup;
         }
     /* identity, shard, header */
     fputs(identity, o.fp);
-    wc_sweepfile_write_shard(o.fp, (unsigned long) cli.shard_i,
-                             (unsigned long) cli.shard_n, (unsigned long long) np);
+    wc_sweepfile_write_shard(o.fp, (unsigned long) cli->shard_i,
+                             (unsigned long) cli->shard_n, (unsigned long long) np);
     fputs("point", o.fp);
-    for (size_t a = 0; a < cli.nvary; a++) {
-        const char *eq = strchr(cli.vary[a], '=');
-        fprintf(o.fp, ",%.*s", (int) (eq - cli.vary[a]), cli.vary[a]);
+    for (size_t a = 0; a < cli->nvary; a++) {
+        const char *eq = strchr(cli->vary[a], '=');
+        fprintf(o.fp, ",%.*s", (int) (eq - cli->vary[a]), cli->vary[a]);
     }
     for (size_t s = 0; s < ns; s++) {
         const char *name = wc_model_series_name(model, series[s]);
@@ -292,9 +282,9 @@ int wc_cmd_sweep(int argc, char **argv)
     }
     fputs(",f1_hz\n", o.fp);
     for (size_t k = 0; k < mine; k++) {
-        size_t p = cli.shard_i + k * cli.shard_n;
+        size_t p = cli->shard_i + k * cli->shard_n;
         fprintf(o.fp, "%zu", p);
-        for (size_t a = 0; a < cli.nvary; a++)
+        for (size_t a = 0; a < cli->nvary; a++)
             fprintf(o.fp, ",%.12g", wc_sweep_value(sw, p, a));
         for (size_t v = 0; v < nv; v++)
             fprintf(o.fp, ",%.12g", out[k * nv + v]);
@@ -310,39 +300,31 @@ cleanup:
     wc_grid_clear(&grid);
     wc_sweep_free(sw);
     wc_model_free(model);
-    wc_cli_free(&cli);
     return status;
 }
 
 /* ---- merge -------------------------------------------------------------- */
 
-int wc_cmd_merge(int argc, char **argv)
+int wc_cmd_merge(wc_cli_t *cli)
 {
-    wc_cli_t cli;
     wc_sweepfile_t *f = NULL, **by = NULL;
     size_t nf = 0;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
-    int status = wc_cli_parse(&cli, argc, argv, WC_OPT_OUTPUT, WC_FORMAT_CSV);
-    if (status)
-        goto cleanup;
-    if (cli.help) {
-        fputs(wc_cmd_usage("merge"), stdout);
-        goto cleanup;
-    }
-    if (cli.npos < 1) {
+    int status = WC_OK;
+    if (cli->npos < 1) {
         status = wc_error(WC_EINPUT, "merge: expected shard files (see wcfit "
                           "merge --help)");
         goto cleanup;
     }
-    f = calloc(cli.npos, sizeof *f);
+    f = calloc(cli->npos, sizeof *f);
     if (!f) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
-    for (; nf < cli.npos; nf++) {
+    for (; nf < cli->npos; nf++) {
         char *buf = NULL;
         size_t len;
-        const char *name = cli.pos[nf];
+        const char *name = cli->pos[nf];
         if ((status = wc_file_read(name, (size_t) 1 << 34, &buf, &len)))
             goto cleanup;
         status = wc_sweepfile_parse(name, buf, len, &f[nf]);
@@ -397,7 +379,7 @@ int wc_cmd_merge(int argc, char **argv)
             status = wc_error(WC_EINPUT, "shard %lu/%lu is missing", i, n);
             goto cleanup;
         }
-    if ((status = wc_output_open(&o, cli.output)))
+    if ((status = wc_output_open(&o, cli->output)))
         goto cleanup;
     fputs(f[0].identity, o.fp);
     wc_sweepfile_write_shard(o.fp, 0, 1, f[0].points);
@@ -410,6 +392,5 @@ cleanup:
         wc_sweepfile_clear(&f[k]);
     free(f);
     free(by);
-    wc_cli_free(&cli);
     return status;
 }

@@ -16,7 +16,7 @@
 #include "file.h"
 #include "peaks.h"
 
-static const char usage_main[] =
+const char wc_usage_main[] =
     "Usage: wcfit COMMAND MODEL [OPTION]...\n"
     "       wcfit MODEL DATA [OPTION]...   (same as wcfit fit MODEL DATA)\n"
     "Vibration transmissibility of lumped wheelchair-occupant models.\n"
@@ -170,93 +170,57 @@ static const char usage_transient[] =
     "<mass>_disp_m,<mass>_acc_ms2 per mass every --dt; --summary prints the\n"
     "peak acceleration and displacement of each mass instead.\n";
 
-const char *wc_cmd_usage(const char *cmd)
-{
-    if (!cmd)
-        return usage_main;
-    if (strcmp(cmd, "modes") == 0)
-        return usage_modes;
-    if (strcmp(cmd, "frf") == 0)
-        return usage_frf;
-    if (strcmp(cmd, "peaks") == 0)
-        return usage_peaks;
-    if (strcmp(cmd, "fit") == 0)
-        return usage_fit;
-    if (strcmp(cmd, "sweep") == 0)
-        return usage_sweep;
-    if (strcmp(cmd, "merge") == 0)
-        return usage_merge;
-    if (strcmp(cmd, "weighting") == 0)
-        return usage_weighting;
-    if (strcmp(cmd, "seat") == 0)
-        return usage_seat;
-    if (strcmp(cmd, "transient") == 0)
-        return usage_transient;
-    return NULL;
-}
 
-/* Everything a command needs: parsed options, model, system, output. */
+/* Everything a model command needs: its options (borrowed), model,
+ * system, output. */
 typedef struct {
-    wc_cli_t cli;
+    const wc_cli_t *cli;
     wc_model_t *model;
     wc_system_t *sys;
     wc_output_t out;
 } session_t;
 
-/* Parses options, loads the model and opens the output. A status of -1
- * means --help was printed. */
-static int session_open(session_t *s, int argc, char **argv, unsigned accept,
-                        wc_format_t default_format, const char *usage)
+/* Loads the model of a one-model command and opens its output. */
+static int session_open(session_t *s, const char *cmd, const wc_cli_t *cli)
 {
     int status;
     memset(s, 0, sizeof *s);
-    if ((status = wc_cli_parse(&s->cli, argc, argv, accept, default_format)))
-        return status;
-    if (s->cli.help) {
-        fputs(usage, stdout);
-        return -1;
-    }
-    if (s->cli.npos != 1)
+    s->cli = cli;
+    if (cli->npos != 1)
         return wc_error(WC_EINPUT, "%s: expected one MODEL file, got %zu "
                         "arguments (see wcfit %s --help)",
-                        argv[0], s->cli.npos, argv[0]);
-    if ((status = wc_cli_model(&s->cli, &s->model)) ||
+                        cmd, cli->npos, cmd);
+    if ((status = wc_cli_model(cli, &s->model)) ||
         (status = wc_system_alloc(s->model, &s->sys)))
         return status;
-    if ((status = wc_output_open(&s->out, s->cli.output)))
+    if ((status = wc_output_open(&s->out, cli->output)))
         return status;
     return WC_OK;
 }
 
 static int session_close(session_t *s, int status)
 {
-    if (status == -1)
-        status = WC_OK;
     status = wc_output_end(&s->out, status, status == WC_OK);
     wc_system_free(s->sys);
     wc_model_free(s->model);
-    wc_cli_free(&s->cli);
     return status;
 }
 
-int wc_cmd_modes(int argc, char **argv)
+int wc_cmd_modes(wc_cli_t *cli)
 {
     session_t s;
     wc_modes_t *modes = NULL;
     wc_damped_mode_t *dm = NULL;
     const char **hdr = NULL;
-    int status = session_open(&s, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_DAMPED,
-                              WC_FORMAT_TABLE, usage_modes);
+    int status = session_open(&s, "modes", cli);
     if (status)
         goto cleanup;
     size_t n = s.sys->n;
     FILE *fp = s.out.fp;
-    int table = s.cli.format == WC_FORMAT_TABLE;
+    int table = s.cli->format == WC_FORMAT_TABLE;
     if ((status = wc_modes_alloc(n, &modes)))
         goto cleanup;
-    if (!s.cli.damped || table) {
+    if (!s.cli->damped || table) {
         wc_csv_t w;
         if ((status = wc_modes_undamped(modes, s.sys)))
             goto cleanup;
@@ -273,7 +237,7 @@ int wc_cmd_modes(int argc, char **argv)
             fputs("# undamped modes: natural frequency (Hz) and "
                   "mass-normalised shape (kg^-1/2)\n",
                   fp);
-        wc_csv_begin(&w, fp, s.cli.format, n + 2, hdr);
+        wc_csv_begin(&w, fp, s.cli->format, n + 2, hdr);
         for (size_t j = 0; j < n; j++) {
             wc_csv_int(&w, (long) j + 1);
             wc_csv_num(&w, gsl_vector_get(modes->freq_hz, j));
@@ -284,12 +248,12 @@ int wc_cmd_modes(int argc, char **argv)
         if ((status = wc_csv_status(&w)))
             goto cleanup;
     }
-    if (table && !s.cli.damped && n > WC_MODES_TABLE_DAMPED_MAX) {
+    if (table && !s.cli->damped && n > WC_MODES_TABLE_DAMPED_MAX) {
         /* the 2n state matrix's eigenproblem costs about 170 s at n = 1000:
            asked for, not implied */
         fprintf(fp, "\n# damped modes: not computed for %zu masses (more than %d); "
                 "--damped computes them\n", n, WC_MODES_TABLE_DAMPED_MAX);
-    } else if (s.cli.damped || table) {
+    } else if (s.cli->damped || table) {
         static const char *const dh[] = {"mode",      "kind",
                                          "natural_hz", "damping_ratio",
                                          "damped_hz", "real_per_s",
@@ -308,7 +272,7 @@ int wc_cmd_modes(int argc, char **argv)
             fputs("\n# damped modes (state space): under = complex pair, "
                   "over = real pole\n",
                   fp);
-        wc_csv_begin(&w, fp, s.cli.format, 7, dh);
+        wc_csv_begin(&w, fp, s.cli->format, 7, dh);
         for (size_t j = 0; j < count; j++) {
             wc_csv_int(&w, (long) j + 1);
             wc_csv_str(&w, dm[j].underdamped ? "under" : "over");
@@ -371,7 +335,7 @@ static int frf_open(const wc_cli_t *cli, const wc_system_t *sys, wc_frf_t **frf)
     return WC_OK;
 }
 
-int wc_cmd_frf(int argc, char **argv)
+int wc_cmd_frf(wc_cli_t *cli)
 {
     session_t s;
     wc_grid_t grid = {0, NULL};
@@ -379,14 +343,11 @@ int wc_cmd_frf(int argc, char **argv)
     gsl_vector_complex *Y = NULL;
     char **hdr = NULL;
     size_t ncol = 0;
-    int status = session_open(&s, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_METHOD,
-                              WC_FORMAT_CSV, usage_frf);
+    int status = session_open(&s, "frf", cli);
     if (status)
         goto cleanup;
-    if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
-        (status = frf_open(&s.cli, s.sys, &frf)) ||
+    if ((status = wc_cli_grid(s.cli, &grid, 0.01)) ||
+        (status = frf_open(s.cli, s.sys, &frf)) ||
         (status = series_headers(s.model, &hdr, &ncol)))
         goto cleanup;
     Y = gsl_vector_complex_alloc(s.sys->n);
@@ -396,7 +357,7 @@ int wc_cmd_frf(int argc, char **argv)
     }
     wc_csv_t w;
     size_t ns = wc_peaks_count(s.model);
-    wc_csv_begin(&w, s.out.fp, s.cli.format, ncol, (const char *const *) hdr);
+    wc_csv_begin(&w, s.out.fp, s.cli->format, ncol, (const char *const *) hdr);
     for (size_t k = 0; k < grid.n; k++) {
         if ((status = wc_frf_eval(frf, grid.f[k], Y)))
             goto cleanup;
@@ -419,7 +380,7 @@ cleanup:
     return session_close(&s, status);
 }
 
-int wc_cmd_peaks(int argc, char **argv)
+int wc_cmd_peaks(wc_cli_t *cli)
 {
     static const char *const hdr[] = {"name", "peak", "freq_hz", "phase_deg",
                                       "edge"};
@@ -427,15 +388,12 @@ int wc_cmd_peaks(int argc, char **argv)
     wc_grid_t grid = {0, NULL};
     wc_frf_t *frf = NULL;
     wc_peak_t *pk = NULL;
-    int status = session_open(&s, argc, argv,
-                              WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT |
-                                  WC_OPT_RANGE | WC_OPT_METHOD,
-                              WC_FORMAT_TABLE, usage_peaks);
+    int status = session_open(&s, "peaks", cli);
     if (status)
         goto cleanup;
     size_t ns = wc_peaks_count(s.model);
-    if ((status = wc_cli_grid(&s.cli, &grid, 0.01)) ||
-        (status = frf_open(&s.cli, s.sys, &frf)))
+    if ((status = wc_cli_grid(s.cli, &grid, 0.01)) ||
+        (status = frf_open(s.cli, s.sys, &frf)))
         goto cleanup;
     if (grid.n < 3) {
         status = wc_error(WC_EINPUT, "peak search needs at least 3 "
@@ -467,7 +425,7 @@ int wc_cmd_peaks(int argc, char **argv)
                 "Hz): |T| is beyond %g there, an undamped resonance\n",
                 unb, first, WC_PEAKS_UNBOUNDED);
     wc_csv_t w;
-    wc_csv_begin(&w, s.out.fp, s.cli.format, 5, hdr);
+    wc_csv_begin(&w, s.out.fp, s.cli->format, 5, hdr);
     for (size_t j = 0; j < ns; j++) {
         wc_csv_str(&w, wc_model_series_name(s.model, j));
         if (pk[j].undamped)
@@ -488,4 +446,49 @@ cleanup:
     wc_frf_free(frf);
     wc_grid_clear(&grid);
     return session_close(&s, status);
+}
+
+/* ---- the command table ------------------------------------------------- */
+
+#define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
+
+const wc_command_t wc_commands[] = {
+    {"fit", usage_fit, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_FIT, WC_CLI_METHOD_FIT,
+     WC_FORMAT_TABLE, wc_cmd_fit},
+    {"modes", usage_modes, MODEL_OPTS | WC_OPT_DAMPED, WC_CLI_METHOD_NONE, WC_FORMAT_TABLE,
+     wc_cmd_modes},
+    {"frf", usage_frf, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS, WC_CLI_METHOD_FRF,
+     WC_FORMAT_CSV, wc_cmd_frf},
+    {"peaks", usage_peaks, MODEL_OPTS | WC_OPT_RANGE, WC_CLI_METHOD_FRF, WC_FORMAT_TABLE,
+     wc_cmd_peaks},
+    {"sweep", usage_sweep, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SWEEP, WC_CLI_METHOD_SWEEP,
+     WC_FORMAT_CSV, wc_cmd_sweep},
+    {"merge", usage_merge, WC_OPT_OUTPUT, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_merge},
+    {"weighting", usage_weighting, WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,
+     WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_weighting},
+    {"seat", usage_seat, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_RIDE,
+     WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_seat},
+    {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE, WC_CLI_METHOD_NONE,
+     WC_FORMAT_CSV, wc_cmd_transient},
+    {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},
+};
+
+const wc_command_t *wc_command_lookup(const char *name)
+{
+    for (const wc_command_t *c = wc_commands; c->name; c++)
+        if (strcmp(c->name, name) == 0)
+            return c;
+    return NULL;
+}
+
+int wc_command_run(const wc_command_t *cmd, int argc, char **argv)
+{
+    wc_cli_t cli;
+    int status = wc_cli_parse(&cli, argc, argv, cmd->accept, cmd->method, cmd->format);
+    if (!status && cli.help)
+        fputs(cmd->usage, stdout);
+    else if (!status)
+        status = cmd->run(&cli);
+    wc_cli_free(&cli);
+    return status;
 }

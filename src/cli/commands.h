@@ -1,23 +1,46 @@
-/* commands.h: the wcfit subcommands.  Each takes the command's own argv
- * (argv[0] is the command name), writes its report and returns a status:
- * WC_OK, WC_EFAIL (numerical failure) or WC_EINPUT (usage or input error),
- * with the message in wc_error_message(). */
+/* commands.h: the wcfit commands, one table: name, usage, the option
+ * groups it accepts, what --method selects, its default format and the
+ * function that runs it on parsed options.  wc_command_run does what
+ * every command shares (parse, --help, free). */
 #ifndef WC_COMMANDS_H
 #define WC_COMMANDS_H
 
-int wc_cmd_modes(int argc, char **argv);
-int wc_cmd_frf(int argc, char **argv);
-int wc_cmd_peaks(int argc, char **argv);
-int wc_cmd_fit(int argc, char **argv);
-int wc_cmd_sweep(int argc, char **argv);
-int wc_cmd_merge(int argc, char **argv);
-int wc_cmd_weighting(int argc, char **argv);
-int wc_cmd_seat(int argc, char **argv);
-int wc_cmd_transient(int argc, char **argv);
+#include "cli.h"
 
-/* Usage text of a command (any of the above by name: "modes", "frf",
- * "peaks", "fit", "sweep", "merge", "weighting", "seat", "transient") or of
- * wcfit (NULL). */
-const char *wc_cmd_usage(const char *cmd);
+typedef struct {
+    const char *name;
+    const char *usage;        /* --help text */
+    unsigned accept;          /* WC_OPT_* groups */
+    wc_cli_method_t method;   /* what --method selects (NONE: no --method) */
+    wc_format_t format;       /* default --format */
+    int (*run)(wc_cli_t *cli); /* on parsed options (borrowed); returns WC_OK,
+                                  WC_EFAIL or WC_EINPUT, with the message in
+                                  wc_error_message() */
+} wc_command_t;
+
+/* The commands, ended by an entry with name NULL. */
+extern const wc_command_t wc_commands[];
+
+/* The command called name, or NULL. */
+const wc_command_t *wc_command_lookup(const char *name);
+
+/* Parses argv[1..argc-1] (argv[0] is the command's name) for cmd, prints
+ * its usage for --help, else runs it.  Returns its status. */
+int wc_command_run(const wc_command_t *cmd, int argc, char **argv);
+
+/* Usage text of wcfit itself. */
+extern const char wc_usage_main[];
+
+/* The commands' run functions (commands.c, cmd_fit.c, cmd_sweep.c,
+ * cmd_ride.c). */
+int wc_cmd_modes(wc_cli_t *cli);
+int wc_cmd_frf(wc_cli_t *cli);
+int wc_cmd_peaks(wc_cli_t *cli);
+int wc_cmd_fit(wc_cli_t *cli);
+int wc_cmd_sweep(wc_cli_t *cli);
+int wc_cmd_merge(wc_cli_t *cli);
+int wc_cmd_weighting(wc_cli_t *cli);
+int wc_cmd_seat(wc_cli_t *cli);
+int wc_cmd_transient(wc_cli_t *cli);
 
 #endif

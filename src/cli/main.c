@@ -1,4 +1,5 @@
-/* main.c: the wcfit command: dispatch to a subcommand and report errors as
+/* main.c: the wcfit command: dispatch to a subcommand (commands.h's table),
+ * install the signal handlers, and report errors as
  * "wcfit: message" with the status as exit code (0 ok, 1 numerical failure,
  * 2 usage or input error). */
 #include <gsl/gsl_errno.h>
@@ -14,20 +15,6 @@
 #define PACKAGE_VERSION "unknown"
 #endif
 
-static const struct {
-    const char *name;
-    int (*run)(int, char **);
-} commands[] = {
-    {"modes", wc_cmd_modes},
-    {"frf", wc_cmd_frf},
-    {"peaks", wc_cmd_peaks},
-    {"fit", wc_cmd_fit},
-    {"sweep", wc_cmd_sweep},
-    {"merge", wc_cmd_merge},
-    {"weighting", wc_cmd_weighting},
-    {"seat", wc_cmd_seat},
-    {"transient", wc_cmd_transient},
-};
 
 /* Ctrl-C, scancel, parallel --halt: the output being written leaves no
  * temporary file behind, and the process dies of the signal as it would
@@ -51,29 +38,27 @@ int main(int argc, char **argv)
         sigaction(sigs[i], &sa, NULL);
     wc_init();
     if (argc < 2) {
-        fputs(wc_cmd_usage(NULL), stderr);
+        fputs(wc_usage_main, stderr);
         return WC_EINPUT;
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-        fputs(wc_cmd_usage(NULL), stdout);
+        fputs(wc_usage_main, stdout);
         return WC_OK;
     }
     if (strcmp(argv[1], "--version") == 0) {
         printf("wcfit %s\n", PACKAGE_VERSION);
         return WC_OK;
     }
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(argv[1], commands[i].name) == 0) {
-            status = commands[i].run(argc - 1, argv + 1);
-            if (status)
-                fprintf(stderr, "wcfit: %s\n", wc_error_message());
-            wc_file_forget();
-            return status;
-        }
-    if (argv[1][0] != '-' && strchr(argv[1], '.')) {
+    const wc_command_t *cmd = wc_command_lookup(argv[1]);
+    int skip = 1; /* the command's argv starts at its name */
+    if (!cmd && argv[1][0] != '-' && strchr(argv[1], '.')) {
         /* "wcfit MODEL DATA ...": the main job, a fit */
+        cmd = wc_command_lookup("fit");
         argv[0] = (char *) "fit";
-        status = wc_cmd_fit(argc, argv);
+        skip = 0;
+    }
+    if (cmd) {
+        status = wc_command_run(cmd, argc - skip, argv + skip);
         if (status)
             fprintf(stderr, "wcfit: %s\n", wc_error_message());
         wc_file_forget();
