@@ -8,7 +8,7 @@ lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
 	src/lib/error.c src/lib/model.c src/lib/assemble.c src/lib/modes.c \
 	src/lib/frf.c src/lib/grid.c src/lib/peaks.c src/lib/csv.c src/lib/file.c \
-	src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/sweep.c \
+	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/sweep.c \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
 	src/lib/genmodel.c
 # libtool's current:revision:age; only the wc_ names are exported
@@ -20,7 +20,7 @@ wcfitinclude_HEADERS = \
 	src/lib/wcfit/wcfit.h src/lib/wcfit/error.h src/lib/wcfit/model.h \
 	src/lib/wcfit/assemble.h src/lib/wcfit/modes.h src/lib/wcfit/frf.h \
 	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/csv.h \
-	src/lib/wcfit/file.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
+	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
 	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h \
 	src/lib/wcfit/genmodel.h
@@ -52,7 +52,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_main.c tests/suites.h tests/testutil.c tests/testutil.h \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
 	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
-	tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_sweep.c \
+	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
 	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c \
 	src/cli/spec.c src/cli/spec.h

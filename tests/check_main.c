@@ -14,6 +14,7 @@ int main(void)
     srunner_add_suite(sr, frf_suite());
     srunner_add_suite(sr, peaks_suite());
     srunner_add_suite(sr, grid_suite());
+    srunner_add_suite(sr, table_suite());
     srunner_add_suite(sr, data_suite());
     srunner_add_suite(sr, gof_suite());
     srunner_add_suite(sr, fit_suite());

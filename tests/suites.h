@@ -10,6 +10,7 @@ Suite *modes_suite(void);
 Suite *frf_suite(void);
 Suite *peaks_suite(void);
 Suite *grid_suite(void);
+Suite *table_suite(void);
 Suite *data_suite(void);
 Suite *gof_suite(void);
 Suite *fit_suite(void);

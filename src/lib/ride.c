@@ -165,20 +165,7 @@ int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
     memset(s, 0, sizeof *s);
     if ((status = wc_data_load_as(path, WC_DATA_PSD, &d)))
         return status;
-    int displacement = d->displacement;
-    /* ascending, at least two points */
-    for (size_t i = 1; i < d->n; i++)
-        if (!(d->freq_hz[i] > d->freq_hz[i - 1])) {
-            wc_pos_t pos = {path, d->line[i], 1};
-            wc_data_free(d);
-            return wc_error_at(WC_EINPUT, &pos,
-                               "PSD frequencies must increase");
-        }
-    if (d->n < 2) {
-        wc_pos_t pos = {path, 0, 0};
-        wc_data_free(d);
-        return wc_error_at(WC_EINPUT, &pos, "a PSD needs at least 2 points");
-    }
+    int displacement = d->displacement; /* ascending, at least two points */
     /* the PSD must cover the whole band: outside it nothing is known, and
        integrating over less would silently understate every result */
     double lo = fmin, hi = fmax, tol = 1e-9;

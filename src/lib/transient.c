@@ -12,63 +12,36 @@
 
 #include "error.h"
 #include "file.h"
+#include "table.h"
 
 #define MAX_STEPS 50000000UL /* internal steps at most */
 
+static const wc_table_column_t profile_cols[] = {
+    {"time_s", "time", " s", WC_TABLE_FINITE, 0, 0},
+    {"displacement_m", "displacement", " m", WC_TABLE_FINITE, -WC_INPUT_MAX_HEIGHT,
+     WC_INPUT_MAX_HEIGHT},
+};
+static const char *const profile_keys[] = {"source", NULL};
+static const wc_table_spec_t profile_spec = {
+    profile_cols, 2, 2, profile_keys, NULL, NULL, WC_TABLE_INCREASING, "times", 2,
+    "a profile"};
+
 static int load_profile(wc_input_t *in, const char *path)
 {
-    char *buf = NULL, *save = NULL;
-    size_t len = 0, cap = 0;
-    unsigned long line = 0;
-    int status = wc_file_read(path, 1 << 26, &buf, &len);
-    if (status)
-        return status;
-    for (char *s = strtok_r(buf, "\n", &save); s; s = strtok_r(NULL, "\n", &save)) {
-        double t, y;
-        char extra;
-        line++;
-        while (*s == ' ' || *s == '\t')
-            s++;
-        if (*s == '#' || *s == '\0' || *s == '\r' || strncmp(s, "time_s", 6) == 0)
-            continue;
-        wc_pos_t pos = {path, line, 1};
-        if (sscanf(s, "%lf , %lf %c", &t, &y, &extra) != 2 || !isfinite(t) ||
-            !isfinite(y)) {
-            status = wc_error_at(WC_EINPUT, &pos,
-                                 "expected time_s,displacement_m (finite numbers)");
-            break;
+    wc_table_t t;
+    int status = wc_table_load(path, &profile_spec, &t);
+    if (!status) {
+        in->n = t.n;
+        in->t = malloc(t.n * sizeof *in->t);
+        in->y = malloc(t.n * sizeof *in->y);
+        if (!in->t || !in->y)
+            status = wc_error(WC_EFAIL, "out of memory");
+        for (size_t i = 0; !status && i < t.n; i++) {
+            in->t[i] = wc_table_get(&t, i, 0);
+            in->y[i] = wc_table_get(&t, i, 1);
         }
-        if (fabs(y) > WC_INPUT_MAX_HEIGHT) {
-            status = wc_error_at(WC_EINPUT, &pos, "displacement %g m is beyond %g m",
-                                 y, WC_INPUT_MAX_HEIGHT);
-            break;
-        }
-        if (in->n && !(t > in->t[in->n - 1])) {
-            status = wc_error_at(WC_EINPUT, &pos, "times must increase");
-            break;
-        }
-        if (in->n == cap) {
-            cap = cap ? 2 * cap : 256;
-            double *nt = realloc(in->t, cap * sizeof *nt);
-            if (nt)
-                in->t = nt;
-            double *ny = realloc(in->y, cap * sizeof *ny);
-            if (ny)
-                in->y = ny;
-            if (!nt || !ny) {
-                status = wc_error(WC_EFAIL, "out of memory");
-                break;
-            }
-        }
-        in->t[in->n] = t;
-        in->y[in->n] = y;
-        in->n++;
     }
-    free(buf);
-    if (!status && in->n < 2) {
-        wc_pos_t pos = {path, 0, 0};
-        status = wc_error_at(WC_EINPUT, &pos, "a profile needs at least 2 samples");
-    }
+    wc_table_clear(&t);
     return status;
 }
 

@@ -13,17 +13,19 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "table.h"
 
-#define WC_DATA_MAX_LINE 4096      /* longest line, characters */
-#define WC_DATA_MAX_ROWS 1000000   /* most data rows */
-#define WC_DATA_MAX_BYTES (1 << 26) /* largest file read (64 MiB) */
+#define WC_DATA_MAX_LINE WC_TABLE_MAX_LINE   /* longest line, characters */
+#define WC_DATA_MAX_ROWS WC_TABLE_MAX_ROWS   /* most data rows */
+#define WC_DATA_MAX_BYTES WC_TABLE_MAX_BYTES /* largest file read */
 
 typedef enum { WC_DATA_CURVE, WC_DATA_PEAK } wc_data_kind_t;
 
 /* What a file holds: measured transmissibility (freq_hz,transmissibility
  * [,sd]; metadata observable, source, kind) or an input PSD (freq_hz,psd;
  * metadata source and the required quantity: acceleration, (m/s^2)^2/Hz,
- * or displacement, m^2/Hz).  Metadata of the other format is an error. */
+ * or displacement, m^2/Hz; frequencies increasing, at least two).
+ * Metadata of the other format is an error. */
 typedef enum { WC_DATA_TRANSMISSIBILITY, WC_DATA_PSD } wc_data_format_t;
 
 typedef struct {

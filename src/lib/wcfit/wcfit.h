@@ -23,6 +23,7 @@
 #include "peaks.h"
 #include "csv.h"
 #include "file.h"
+#include "table.h"
 #include "data.h"
 #include "gof.h"
 #include "fit.h"

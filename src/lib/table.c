@@ -1,0 +1,307 @@
+/* table.c: the reader of tabular files (see table.h). */
+#include "table.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "file.h"
+#include "model.h"
+
+typedef struct {
+    const wc_table_spec_t *spec;
+    wc_table_t *t;
+    size_t cap;
+    unsigned long line;
+    int data_seen;
+} parser_t;
+
+/* Input error at column col of the current line. */
+#define AT(P, col, ...)                                                        \
+    wc_error_at(WC_EINPUT,                                                     \
+                &(wc_pos_t){(P)->t->file, (P)->line, (unsigned long) (col)},   \
+                __VA_ARGS__)
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    char *e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
+        *--e = '\0';
+    return s;
+}
+
+/* The columns' names, "a,b[,c]", for messages. */
+static void names(const wc_table_spec_t *sp, char *buf, size_t size)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (size_t j = 0; j < sp->ncol && n < size; j++)
+        n += (size_t) snprintf(buf + n, size - n, "%s%s%s", j == sp->nrequired ? "[" : "",
+                               j ? "," : "", sp->col[j].name);
+    if (sp->ncol > sp->nrequired && n < size)
+        snprintf(buf + n, size - n, "]");
+}
+
+/* "2 or 3", "2": how many columns a row may have. */
+static void counts(const wc_table_spec_t *sp, char *buf, size_t size)
+{
+    if (sp->ncol == sp->nrequired)
+        snprintf(buf, size, "%zu", sp->ncol);
+    else if (sp->ncol == sp->nrequired + 1)
+        snprintf(buf, size, "%zu or %zu", sp->nrequired, sp->ncol);
+    else
+        snprintf(buf, size, "%zu to %zu", sp->nrequired, sp->ncol);
+}
+
+/* "# key: value" metadata; other comments are ignored. */
+static int comment(parser_t *P, char *text)
+{
+    const wc_table_spec_t *sp = P->spec;
+    char *s = trim(text + 1);
+    for (size_t k = 0; sp->foreign && sp->foreign[k]; k++) {
+        size_t kl = strlen(sp->foreign[k]);
+        if (strncmp(s, sp->foreign[k], kl) == 0 && s[kl] == ':')
+            return AT(P, 1, "'# %s:' is %s", sp->foreign[k], sp->foreign_note);
+    }
+    for (size_t k = 0; sp->keys && sp->keys[k] && k < WC_TABLE_MAX_KEYS; k++) {
+        size_t kl = strlen(sp->keys[k]);
+        if (strncmp(s, sp->keys[k], kl) != 0 || s[kl] != ':')
+            continue;
+        char *v = trim(s + kl + 1);
+        if (P->t->meta[k])
+            return AT(P, 1, "# %s: given twice", sp->keys[k]);
+        if (!(P->t->meta[k] = strdup(v)))
+            return wc_error(WC_EFAIL, "out of memory");
+        P->t->meta_pos[k].file = P->t->file;
+        P->t->meta_pos[k].line = P->line;
+        P->t->meta_pos[k].col = (unsigned long) (v - text) + 1;
+        return WC_OK;
+    }
+    return WC_OK;
+}
+
+/* Splits line into at most WC_TABLE_MAX_COLS fields at ',' ';' or tab;
+ * col[] gets 1-based columns.  Returns the number of fields
+ * (WC_TABLE_MAX_COLS + 1: too many). */
+static int split(char *line, char **field, size_t *col)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        if (n == WC_TABLE_MAX_COLS)
+            return n + 1;
+        char *start = p;
+        while (*p && *p != ',' && *p != ';' && *p != '\t')
+            p++;
+        char end = *p;
+        *p = '\0';
+        field[n] = trim(start);
+        col[n] = (size_t) (field[n] - line) + 1;
+        n++;
+        if (!end)
+            return n;
+        p++;
+    }
+}
+
+/* "3" or "4 or more" (split's count) */
+#define SHOWN(nf) ((nf) > WC_TABLE_MAX_COLS ? WC_TABLE_MAX_COLS : (nf)), \
+                  ((nf) > WC_TABLE_MAX_COLS ? " or more" : "")
+
+static int header(parser_t *P, char **field, size_t *col, int nf)
+{
+    const wc_table_spec_t *sp = P->spec;
+    char all[160];
+    names(sp, all, sizeof all);
+    if (nf < (int) sp->nrequired || nf > (int) sp->ncol)
+        return AT(P, 1, "expected header %s, got %d%s columns", all, SHOWN(nf));
+    for (int i = 0; i < nf; i++)
+        if (strcmp(field[i], sp->col[i].name) != 0)
+            return AT(P, col[i], "expected column '%s' in the header, got '%.64s'",
+                      sp->col[i].name, field[i]);
+    P->t->ncol = (size_t) nf;
+    P->t->header = 1;
+    return WC_OK;
+}
+
+static int row(parser_t *P, char **field, size_t *col, int nf)
+{
+    const wc_table_spec_t *sp = P->spec;
+    wc_table_t *t = P->t;
+    double v[WC_TABLE_MAX_COLS];
+    if (t->ncol == 0) {
+        if (nf < (int) sp->nrequired || nf > (int) sp->ncol) {
+            char all[160], cnt[32];
+            names(sp, all, sizeof all);
+            counts(sp, cnt, sizeof cnt);
+            return AT(P, 1, "expected %s columns (%s), got %d%s", cnt, all, SHOWN(nf));
+        }
+        t->ncol = (size_t) nf;
+    }
+    if (nf != (int) t->ncol)
+        return AT(P, 1, "expected %zu columns, got %d%s", t->ncol, SHOWN(nf));
+    for (int i = 0; i < nf; i++) {
+        const wc_table_column_t *c = &sp->col[i];
+        if (field[i][0] == '\0')
+            return AT(P, col[i], "empty field");
+        if (wc_parse_double(field[i], &v[i]))
+            return AT(P, col[i], "expected a finite number, got '%.64s'", field[i]);
+        if (c->sign == WC_TABLE_POSITIVE && !(v[i] > 0))
+            return AT(P, col[i], "%s must be > 0, got '%.64s'", c->label, field[i]);
+        if (c->sign == WC_TABLE_NONNEG && !(v[i] >= 0))
+            return AT(P, col[i], "%s must be >= 0, got '%.64s'", c->label, field[i]);
+        if (c->lo != c->hi && (v[i] < c->lo || v[i] > c->hi))
+            return AT(P, col[i], "%s must be within %g..%g%s, got '%.64s'", c->label,
+                      c->lo, c->hi, c->unit, field[i]);
+    }
+    if (sp->order == WC_TABLE_INCREASING && t->n > 0 &&
+        !(v[0] > t->v[(t->n - 1) * t->ncol]))
+        return AT(P, col[0], "%s must increase", sp->order_label);
+    if (t->n >= WC_TABLE_MAX_ROWS)
+        return AT(P, 1, "more than %d data rows", WC_TABLE_MAX_ROWS);
+    if (t->n == P->cap) {
+        size_t cap = P->cap ? 2 * P->cap : 64;
+        double *nv = realloc(t->v, cap * t->ncol * sizeof *nv);
+        if (nv)
+            t->v = nv;
+        unsigned long *nl = realloc(t->line, cap * sizeof *nl);
+        if (nl)
+            t->line = nl;
+        if (!nv || !nl)
+            return wc_error(WC_EFAIL, "out of memory");
+        P->cap = cap;
+    }
+    memcpy(t->v + t->n * t->ncol, v, t->ncol * sizeof *v);
+    t->line[t->n++] = P->line;
+    P->data_seen = 1;
+    return WC_OK;
+}
+
+typedef struct {
+    double x;
+    size_t i;
+} keyed_t;
+
+static int cmp_keyed(const void *a, const void *b)
+{
+    double x = ((const keyed_t *) a)->x, y = ((const keyed_t *) b)->x;
+    return (x > y) - (x < y);
+}
+
+/* The first column's values distinct: the later of two equal ones is
+ * the error. */
+static int check_distinct(const wc_table_spec_t *sp, const wc_table_t *t)
+{
+    keyed_t *k = malloc((t->n ? t->n : 1) * sizeof *k);
+    int status = WC_OK;
+    if (!k)
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t i = 0; i < t->n; i++) {
+        k[i].x = t->v[i * t->ncol];
+        k[i].i = i;
+    }
+    qsort(k, t->n, sizeof *k, cmp_keyed);
+    for (size_t i = 1; i < t->n; i++)
+        if (k[i].x == k[i - 1].x) {
+            size_t a = k[i].i > k[i - 1].i ? k[i].i : k[i - 1].i;
+            size_t b = k[i].i > k[i - 1].i ? k[i - 1].i : k[i].i;
+            wc_pos_t pos = {t->file, t->line[a], 1};
+            status = wc_error_at(WC_EINPUT, &pos, "duplicate %s %g%s (also on line %lu)",
+                                 sp->col[0].label, k[i].x, sp->col[0].unit, t->line[b]);
+            break;
+        }
+    free(k);
+    return status;
+}
+
+int wc_table_parse(const char *name, const char *text, size_t len,
+                   const wc_table_spec_t *spec, wc_table_t *t)
+{
+    parser_t P;
+    char buf[WC_TABLE_MAX_LINE + 2];
+    int status = WC_OK;
+    size_t pos = 0;
+    memset(t, 0, sizeof *t);
+    memset(&P, 0, sizeof P);
+    P.spec = spec;
+    P.t = t;
+    if (!(t->file = strdup(name)))
+        return wc_error(WC_EFAIL, "out of memory");
+    if (memchr(text, '\0', len)) {
+        wc_pos_t p = {t->file, 0, 0};
+        return wc_error_at(WC_EINPUT, &p, "binary data (NUL byte) in file");
+    }
+    while (pos < len && !status) {
+        const char *nl = memchr(text + pos, '\n', len - pos);
+        size_t ll = nl ? (size_t) (nl - (text + pos)) : len - pos;
+        P.line++;
+        if (ll > WC_TABLE_MAX_LINE) {
+            wc_pos_t p = {t->file, P.line, WC_TABLE_MAX_LINE + 1};
+            return wc_error_at(WC_EINPUT, &p, "line longer than %d characters",
+                               WC_TABLE_MAX_LINE);
+        }
+        memcpy(buf, text + pos, ll);
+        buf[ll] = '\0';
+        pos += ll + 1;
+        char *s = trim(buf);
+        if (P.line == 1 && (unsigned char) s[0] == 0xEF && (unsigned char) s[1] == 0xBB &&
+            (unsigned char) s[2] == 0xBF)
+            s = trim(s + 3); /* UTF-8 byte order mark, as some tools write */
+        if (*s == '\0')
+            continue;
+        if (*s == '#') {
+            status = comment(&P, s);
+            continue;
+        }
+        char *field[WC_TABLE_MAX_COLS];
+        size_t col[WC_TABLE_MAX_COLS];
+        int nf = split(s, field, col);
+        for (int i = 0; i < nf && i < WC_TABLE_MAX_COLS; i++)
+            col[i] += (size_t) (s - buf);
+        double dummy;
+        if (!t->header && !P.data_seen && wc_parse_double(field[0], &dummy) != 0 &&
+            isalpha((unsigned char) field[0][0]))
+            status = header(&P, field, col, nf);
+        else
+            status = row(&P, field, col, nf);
+    }
+    if (status)
+        return status;
+    wc_pos_t p = {t->file, 0, 0};
+    if (t->n == 0)
+        return wc_error_at(WC_EINPUT, &p, "no data rows%s", t->header ? " (header only)" : "");
+    if (t->n < spec->min_rows)
+        return wc_error_at(WC_EINPUT, &p, "%s needs at least %zu rows, got %zu", spec->what,
+                           spec->min_rows, t->n);
+    if (spec->order == WC_TABLE_DISTINCT)
+        return check_distinct(spec, t);
+    return WC_OK;
+}
+
+int wc_table_load(const char *path, const wc_table_spec_t *spec, wc_table_t *t)
+{
+    char *buf;
+    size_t n;
+    memset(t, 0, sizeof *t);
+    int status = wc_file_read(path, WC_TABLE_MAX_BYTES, &buf, &n);
+    if (status)
+        return status;
+    status = wc_table_parse(path, buf, n, spec, t);
+    free(buf);
+    return status;
+}
+
+void wc_table_clear(wc_table_t *t)
+{
+    if (!t)
+        return;
+    free(t->v);
+    free(t->line);
+    for (size_t k = 0; k < WC_TABLE_MAX_KEYS; k++)
+        free(t->meta[k]);
+    free(t->file);
+    memset(t, 0, sizeof *t);
+}

@@ -1,0 +1,82 @@
+/* table.h: one reader for the project's tabular files (measured
+ * transmissibility, input PSDs, road profiles).
+ *
+ * Rows of numbers separated by ',' ';' or tab; an optional header naming
+ * the columns, as the first line that is not a comment; '#' comment lines,
+ * of which "# key: value" lines carry metadata (the keys a format
+ * accepts); blank lines.  Every error is "FILE:LINE:COL: message". */
+#ifndef WC_TABLE_H
+#define WC_TABLE_H
+
+#include <stddef.h>
+
+#include "error.h"
+
+#define WC_TABLE_MAX_LINE 4096       /* longest line, characters */
+#define WC_TABLE_MAX_ROWS 1000000    /* most rows */
+#define WC_TABLE_MAX_BYTES (1 << 26) /* largest file read (64 MiB) */
+#define WC_TABLE_MAX_COLS 4
+#define WC_TABLE_MAX_KEYS 8
+
+/* What a column's values must be. */
+typedef enum {
+    WC_TABLE_FINITE,   /* any finite number */
+    WC_TABLE_NONNEG,   /* >= 0 */
+    WC_TABLE_POSITIVE  /* > 0 */
+} wc_table_sign_t;
+
+typedef struct {
+    const char *name;     /* in the header: "freq_hz" */
+    const char *label;    /* in messages: "frequency" */
+    const char *unit;     /* in messages, after a value: " Hz" (or "") */
+    wc_table_sign_t sign;
+    double lo, hi;        /* and lo <= value <= hi, unless lo == hi */
+} wc_table_column_t;
+
+/* Order of the first column. */
+typedef enum { WC_TABLE_ANY_ORDER, WC_TABLE_DISTINCT, WC_TABLE_INCREASING } wc_table_order_t;
+
+/* A file format. */
+typedef struct {
+    const wc_table_column_t *col; /* ncol columns, of which the first
+                                     nrequired must be present in every row */
+    size_t ncol, nrequired;
+    const char *const *keys;      /* metadata keys it accepts, NULL-ended */
+    const char *const *foreign;   /* keys of a sibling format, NULL-ended:
+                                     an error saying foreign_note */
+    const char *foreign_note;     /* "'# KEY:' is " this: "for ..., not a PSD" */
+    wc_table_order_t order;
+    const char *order_label;      /* "times", for "times must increase" */
+    size_t min_rows;              /* at least this many rows (>= 1) */
+    const char *what;             /* "a profile", for "a profile needs ..." */
+} wc_table_spec_t;
+
+typedef struct {
+    size_t n, ncol;             /* rows; columns present in every row */
+    double *v;                  /* n x ncol values, row-major */
+    unsigned long *line;        /* n: 1-based line of each row */
+    int header;                 /* 1: the file had a header line */
+    char *meta[WC_TABLE_MAX_KEYS];  /* value of spec->keys[k], or NULL */
+    wc_pos_t meta_pos[WC_TABLE_MAX_KEYS]; /* where (column of the value) */
+    char *file;                 /* name, owned; positions point here */
+} wc_table_t;
+
+/* Parses text[len] (name for messages) as spec into t (caller-owned,
+ * emptied first; free with wc_table_clear, also after a failure).
+ * Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_table_parse(const char *name, const char *text, size_t len,
+                   const wc_table_spec_t *spec, wc_table_t *t);
+
+/* As wc_table_parse, from the file path (at most WC_TABLE_MAX_BYTES). */
+int wc_table_load(const char *path, const wc_table_spec_t *spec, wc_table_t *t);
+
+/* Frees what t holds and zeroes it; NULL: no-op. */
+void wc_table_clear(wc_table_t *t);
+
+/* Value of row i, column j. */
+static inline double wc_table_get(const wc_table_t *t, size_t i, size_t j)
+{
+    return t->v[i * t->ncol + j];
+}
+
+#endif
