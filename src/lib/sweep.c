@@ -98,19 +98,9 @@ int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi
     if (logscale && !(lo > 0))
         return wc_error(WC_EINPUT, "%s: a log axis needs a start > 0, got %g", path, lo);
     /* the same domains as wc_model_set */
-    if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
-        !(lo > 0))
-        return wc_error(WC_EINPUT, "%s must be > 0, got %g", path, lo);
-    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) && lo < 0)
-        return wc_error(WC_EINPUT, "%s must be >= 0, got %g", path, lo);
-    if ((axis->ref.kind == WC_PARAM_K || axis->ref.kind == WC_PARAM_C) &&
-        hi > WC_MODEL_MAX_KC)
-        return wc_error(WC_EINPUT, "%s must be at most %g, got %g", path,
-                        WC_MODEL_MAX_KC, hi);
-    if ((axis->ref.kind == WC_PARAM_MASS || axis->ref.kind == WC_PARAM_BODY_MASS) &&
-        (lo < WC_MODEL_MIN_MASS || hi > WC_MODEL_MAX_MASS))
-        return wc_error(WC_EINPUT, "%s must be within %g..%g kg", path,
-                        WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS);
+    if ((status = wc_model_check_domain(axis->ref.kind, NULL, path, lo)) ||
+        (status = wc_model_check_domain(axis->ref.kind, NULL, path, hi)))
+        return status;
     if (axis->ref.kind == WC_PARAM_AMPLITUDE && lo <= 0 && hi >= 0)
         return wc_error(WC_EINPUT, "%s: the amplitude must not be 0", path);
     if (!(axis->path = strdup(path)))

@@ -120,6 +120,13 @@ typedef struct {
     double *value;  /* points into the model */
 } wc_param_ref_t;
 
+/* Checks value against the domain of a parameter of kind: masses and body
+ * masses within WC_MODEL_MIN_MASS..WC_MODEL_MAX_MASS kg, k and c within
+ * 0..WC_MODEL_MAX_KC (others: no limit here).  The message names what, at
+ * pos (NULL: no position).  Returns WC_OK or WC_EINPUT. */
+int wc_model_check_domain(wc_param_kind_t kind, const wc_pos_t *pos, const char *what,
+                          double value);
+
 /* Resolves path to what it refers to. Returns WC_OK or WC_EINPUT
  * ("unknown path ..."). */
 int wc_model_param_ref(wc_model_t *model, const char *path,

@@ -1,0 +1,839 @@
+/* model_load.c: load wcfit models from YAML (libyaml document API).  This
+ * is the only file that sees libyaml types; model.c edits what it loads.
+ *
+ * Schema (every key optional unless stated):
+ *   include:     FILE or [FILE, ...]      relative to this file's directory
+ *   ground:      {amplitude: METRES}      ground displacement amplitude y0
+ *   masses:      [{name: N, m: KG}, ...]  name and m required
+ *   links:       [{name: N, between: [A, B], k: N/m, c: N*s/m,
+ *                  input: front|rear}, ...]
+ *                B may be "ground"; name and between required, k and c
+ *                default to 0 but one of them must be given; input (links
+ *                to ground only, default front) marks the rear wheels, whose
+ *                input can be delayed by wheelbase / speed
+ *   observables: {NAME: {num: A, den: B}} ratio Y_A / Y_B, den defaults to
+ *                ground
+ *   description: free text
+ * Positions come from the nodes' start_mark (0-based, printed +1). */
+#include "model.h"
+
+#include "csv.h"
+
+#include "file.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+/* The two ends of a link or observable as written, until resolved. */
+typedef struct {
+    char *name[2];   /* owned; an observable's den may be NULL */
+    wc_pos_t pos[2];
+} ends_t;
+
+/* Loader state shared across included files. */
+typedef struct {
+    wc_model_t *model;
+    ends_t *link_ends;   /* one per model link */
+    ends_t *obs_ends;    /* one per model observable */
+    size_t cap_mass, cap_link, cap_link_ends, cap_obs, cap_obs_ends;
+    int ground_seen;
+    wc_pos_t ground_pos;
+    int depth;
+    int group;           /* the current file's group, or -1 */
+    /* every file loaded (by device and inode), where it was included
+       (line 0: the top file), and the chain of files being loaded */
+    struct {
+        wc_file_id_t id;
+        wc_pos_t where;
+    } loaded[WC_MODEL_MAX_FILES];
+    size_t n_loaded;
+    size_t chain[WC_MODEL_MAX_INCLUDE + 2]; /* indices into loaded */
+    size_t n_chain;
+} loader_t;
+
+typedef struct {
+    yaml_document_t *doc;
+    const char *file; /* display name, owned by model->files */
+} doc_t;
+
+static int load_buffer(loader_t *L, const char *name, const char *text,
+                       size_t len);
+static int parse_buffer(loader_t *L, doc_t *d, const char *text, size_t len);
+
+static wc_pos_t node_pos(const doc_t *d, const yaml_node_t *node)
+{
+    wc_pos_t p;
+    p.file = d->file;
+    p.line = (unsigned long) node->start_mark.line + 1;
+    p.col = (unsigned long) node->start_mark.column + 1;
+    return p;
+}
+
+static const char *scalar(const yaml_node_t *node)
+{
+    return (const char *) node->data.scalar.value;
+}
+
+static const char *node_kind(const yaml_node_t *node)
+{
+    switch (node->type) {
+    case YAML_SCALAR_NODE:
+        return "a scalar";
+    case YAML_SEQUENCE_NODE:
+        return "a list";
+    case YAML_MAPPING_NODE:
+        return "a mapping";
+    default:
+        return "nothing";
+    }
+}
+
+static int expect_type(const doc_t *d, const yaml_node_t *node,
+                       yaml_node_type_t type, const char *what)
+{
+    if (node->type == type)
+        return WC_OK;
+    wc_pos_t p = node_pos(d, node);
+    const char *want = type == YAML_SCALAR_NODE     ? "a scalar"
+                       : type == YAML_SEQUENCE_NODE ? "a list"
+                                                    : "a mapping";
+    return wc_error_at(WC_EINPUT, &p, "%s must be %s, got %s", what, want,
+                       node_kind(node));
+}
+
+
+static int node_number(const doc_t *d, const yaml_node_t *node,
+                       const char *what, double *value)
+{
+    int status = expect_type(d, node, YAML_SCALAR_NODE, what);
+    if (status)
+        return status;
+    if (wc_parse_double(scalar(node), value)) {
+        wc_pos_t p = node_pos(d, node);
+        return wc_error_at(WC_EINPUT, &p,
+                           "%s must be a finite number, got '%.64s'", what,
+                           scalar(node));
+    }
+    return WC_OK;
+}
+
+static int valid_name(const char *s)
+{
+    if (!(isalpha((unsigned char) *s) || *s == '_'))
+        return 0;
+    for (s++; *s; s++)
+        if (!(isalnum((unsigned char) *s) || *s == '_' || *s == '-'))
+            return 0;
+    return 1;
+}
+
+static int node_name(const doc_t *d, const yaml_node_t *node,
+                     const char *what, char **out)
+{
+    int status = expect_type(d, node, YAML_SCALAR_NODE, what);
+    if (status)
+        return status;
+    const char *s = scalar(node);
+    if (!valid_name(s) || strlen(s) > 64) {
+        wc_pos_t p = node_pos(d, node);
+        return wc_error_at(WC_EINPUT, &p,
+                           "invalid %s '%.64s' (use up to 64 letters, digits, "
+                           "'_' or '-', starting with a letter or '_')",
+                           what, s);
+    }
+    *out = strdup(s);
+    return *out ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+}
+
+/* Checks a mapping for duplicate and unknown keys; keys[] is NULL-ended. */
+static int check_keys(const doc_t *d, const yaml_node_t *map,
+                      const char *const *keys, const char *what)
+{
+    yaml_node_pair_t *p, *q;
+    for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
+        yaml_node_t *k = yaml_document_get_node(d->doc, p->key);
+        int status = expect_type(d, k, YAML_SCALAR_NODE, "a key");
+        if (status)
+            return status;
+        size_t i;
+        for (i = 0; keys[i]; i++)
+            if (strcmp(keys[i], scalar(k)) == 0)
+                break;
+        if (!keys[i]) {
+            char list[256] = "";
+            for (i = 0; keys[i]; i++) {
+                if (i)
+                    strncat(list, ", ", sizeof list - strlen(list) - 1);
+                strncat(list, keys[i], sizeof list - strlen(list) - 1);
+            }
+            wc_pos_t pos = node_pos(d, k);
+            return wc_error_at(WC_EINPUT, &pos,
+                               "unknown key '%.64s' in %s (expected %s)",
+                               scalar(k), what, list);
+        }
+        for (q = map->data.mapping.pairs.start; q < p; q++) {
+            yaml_node_t *k2 = yaml_document_get_node(d->doc, q->key);
+            if (strcmp(scalar(k2), scalar(k)) == 0) {
+                wc_pos_t pos = node_pos(d, k);
+                return wc_error_at(WC_EINPUT, &pos,
+                                   "duplicate key '%.64s' in %s", scalar(k),
+                                   what);
+            }
+        }
+    }
+    return WC_OK;
+}
+
+/* Value node of key in map, or NULL. */
+static yaml_node_t *get(const doc_t *d, const yaml_node_t *map,
+                        const char *key)
+{
+    yaml_node_pair_t *p;
+    for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
+        yaml_node_t *k = yaml_document_get_node(d->doc, p->key);
+        if (k->type == YAML_SCALAR_NODE && strcmp(scalar(k), key) == 0)
+            return yaml_document_get_node(d->doc, p->value);
+    }
+    return NULL;
+}
+
+static int grow(void **ptr, size_t *cap, size_t need, size_t size)
+{
+    if (need <= *cap)
+        return WC_OK;
+    size_t n = *cap ? *cap : 8;
+    while (n < need)
+        n *= 2;
+    void *p = realloc(*ptr, n * size);
+    if (!p)
+        return wc_error(WC_EFAIL, "out of memory");
+    *ptr = p;
+    *cap = n;
+    return WC_OK;
+}
+
+/* Index of group name (created if new), from node (a scalar). */
+static int group_of(loader_t *L, const doc_t *d, const yaml_node_t *node,
+                    int *out)
+{
+    wc_model_t *M = L->model;
+    char *name = NULL;
+    int status = node_name(d, node, "group name", &name);
+    if (status)
+        return status;
+    for (size_t g = 0; g < M->n_group; g++)
+        if (strcmp(M->groups[g].name, name) == 0) {
+            free(name);
+            *out = (int) g;
+            return WC_OK;
+        }
+    wc_group_t *gr = realloc(M->groups, (M->n_group + 1) * sizeof *gr);
+    if (!gr) {
+        free(name);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    M->groups = gr;
+    memset(&gr[M->n_group], 0, sizeof *gr);
+    gr[M->n_group].name = name;
+    *out = (int) M->n_group++;
+    return WC_OK;
+}
+
+static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
+{
+    static const char *const keys[] = {"name", "m", "group", NULL};
+    wc_model_t *M = L->model;
+    yaml_node_item_t *it;
+    int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "masses");
+    if (status)
+        return status;
+    for (it = seq->data.sequence.items.start;
+         it < seq->data.sequence.items.top; it++) {
+        yaml_node_t *node = yaml_document_get_node(d->doc, *it);
+        wc_pos_t pos = node_pos(d, node);
+        if ((status = expect_type(d, node, YAML_MAPPING_NODE, "a mass")) ||
+            (status = check_keys(d, node, keys, "mass")))
+            return status;
+        yaml_node_t *nn = get(d, node, "name"), *mn = get(d, node, "m");
+        if (!nn)
+            return wc_error_at(WC_EINPUT, &pos, "mass has no 'name'");
+        if (!mn)
+            return wc_error_at(WC_EINPUT, &pos, "mass has no 'm'");
+        if (M->n_mass >= WC_MODEL_MAX_MASSES)
+            return wc_error_at(WC_EINPUT, &pos, "more than %d masses",
+                               WC_MODEL_MAX_MASSES);
+        status = grow((void **) &M->mass, &L->cap_mass, M->n_mass + 1,
+                      sizeof *M->mass);
+        if (status)
+            return status;
+        wc_mass_t *m = &M->mass[M->n_mass];
+        memset(m, 0, sizeof *m);
+        m->pos = pos;
+        m->group = L->group;
+        yaml_node_t *gn = get(d, node, "group");
+        if (gn && (status = group_of(L, d, gn, &m->group)))
+            return status;
+        if ((status = node_name(d, nn, "mass name", &m->name)))
+            return status;
+        M->n_mass++; /* owned by the model from here on */
+        wc_pos_t np = node_pos(d, nn);
+        if (strcmp(m->name, "ground") == 0)
+            return wc_error_at(WC_EINPUT, &np,
+                               "'ground' is reserved and cannot name a mass");
+        for (size_t i = 0; i + 1 < M->n_mass; i++)
+            if (strcmp(M->mass[i].name, m->name) == 0)
+                return wc_error_at(WC_EINPUT, &np,
+                                   "duplicate mass name '%s' (first defined "
+                                   "at %s:%lu:%lu)",
+                                   m->name, M->mass[i].pos.file,
+                                   M->mass[i].pos.line, M->mass[i].pos.col);
+        if ((status = node_number(d, mn, "m", &m->m)))
+            return status;
+        wc_pos_t mp = node_pos(d, mn);
+        if ((status = wc_model_check_domain(WC_PARAM_MASS, &mp, "m", m->m)))
+            return status;
+        m->m_path = m->m;
+    }
+    return WC_OK;
+}
+
+static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
+{
+    static const char *const keys[] = {"name", "between", "k", "c", "input",
+                                       "group", NULL};
+    wc_model_t *M = L->model;
+    yaml_node_item_t *it;
+    int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "links");
+    if (status)
+        return status;
+    for (it = seq->data.sequence.items.start;
+         it < seq->data.sequence.items.top; it++) {
+        yaml_node_t *node = yaml_document_get_node(d->doc, *it);
+        wc_pos_t pos = node_pos(d, node);
+        if ((status = expect_type(d, node, YAML_MAPPING_NODE, "a link")) ||
+            (status = check_keys(d, node, keys, "link")))
+            return status;
+        yaml_node_t *nn = get(d, node, "name"), *bn = get(d, node, "between");
+        yaml_node_t *kn = get(d, node, "k"), *cn = get(d, node, "c");
+        if (!nn)
+            return wc_error_at(WC_EINPUT, &pos, "link has no 'name'");
+        if (!bn)
+            return wc_error_at(WC_EINPUT, &pos, "link has no 'between'");
+        if (!kn && !cn)
+            return wc_error_at(WC_EINPUT, &pos, "link has neither 'k' nor 'c'");
+        if (M->n_link >= WC_MODEL_MAX_LINKS)
+            return wc_error_at(WC_EINPUT, &pos, "more than %d links",
+                               WC_MODEL_MAX_LINKS);
+        if ((status = grow((void **) &M->link, &L->cap_link, M->n_link + 1,
+                           sizeof *M->link)) ||
+            (status = grow((void **) &L->link_ends, &L->cap_link_ends,
+                           M->n_link + 1, sizeof *L->link_ends)))
+            return status;
+        size_t j = M->n_link;
+        wc_link_t *l = &M->link[j];
+        ends_t *ends = &L->link_ends[j];
+        memset(l, 0, sizeof *l);
+        memset(ends, 0, sizeof *ends);
+        l->pos = pos;
+        l->group = L->group;
+        yaml_node_t *gn = get(d, node, "group");
+        if (gn && (status = group_of(L, d, gn, &l->group)))
+            return status;
+        if ((status = node_name(d, nn, "link name", &l->name)))
+            return status;
+        M->n_link++;
+        wc_pos_t np = node_pos(d, nn);
+        for (size_t i = 0; i < j; i++)
+            if (strcmp(M->link[i].name, l->name) == 0)
+                return wc_error_at(WC_EINPUT, &np,
+                                   "duplicate link name '%s' (first defined "
+                                   "at %s:%lu:%lu)",
+                                   l->name, M->link[i].pos.file,
+                                   M->link[i].pos.line, M->link[i].pos.col);
+        if ((status = expect_type(d, bn, YAML_SEQUENCE_NODE, "between")))
+            return status;
+        if (bn->data.sequence.items.top - bn->data.sequence.items.start != 2) {
+            wc_pos_t bp = node_pos(d, bn);
+            return wc_error_at(WC_EINPUT, &bp,
+                               "between must list exactly two ends");
+        }
+        for (int e = 0; e < 2; e++) {
+            yaml_node_t *en =
+                yaml_document_get_node(d->doc, bn->data.sequence.items.start[e]);
+            if ((status = expect_type(d, en, YAML_SCALAR_NODE, "a link end")))
+                return status;
+            ends->name[e] = strdup(scalar(en));
+            if (!ends->name[e])
+                return wc_error(WC_EFAIL, "out of memory");
+            ends->pos[e] = node_pos(d, en);
+        }
+        if (kn) {
+            wc_pos_t kp = node_pos(d, kn);
+            if ((status = node_number(d, kn, "k", &l->k)) ||
+                (status = wc_model_check_domain(WC_PARAM_K, &kp, "k", l->k)))
+                return status;
+        }
+        if (cn) {
+            wc_pos_t cp = node_pos(d, cn);
+            if ((status = node_number(d, cn, "c", &l->c)) ||
+                (status = wc_model_check_domain(WC_PARAM_C, &cp, "c", l->c)))
+                return status;
+        }
+        yaml_node_t *in = get(d, node, "input");
+        if (in) {
+            wc_pos_t ip = node_pos(d, in);
+            if ((status = expect_type(d, in, YAML_SCALAR_NODE, "input")))
+                return status;
+            if (strcmp(scalar(in), "rear") == 0)
+                l->rear = 1;
+            else if (strcmp(scalar(in), "front") != 0)
+                return wc_error_at(WC_EINPUT, &ip,
+                                   "input must be front or rear, got '%.64s'",
+                                   scalar(in));
+        }
+    }
+    return WC_OK;
+}
+
+static int load_observables(loader_t *L, const doc_t *d,
+                            const yaml_node_t *map)
+{
+    static const char *const keys[] = {"num", "den", NULL};
+    wc_model_t *M = L->model;
+    yaml_node_pair_t *p;
+    int status = expect_type(d, map, YAML_MAPPING_NODE, "observables");
+    if (status)
+        return status;
+    for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
+        yaml_node_t *kn = yaml_document_get_node(d->doc, p->key);
+        yaml_node_t *vn = yaml_document_get_node(d->doc, p->value);
+        wc_pos_t pos = node_pos(d, kn);
+        if ((status = expect_type(d, vn, YAML_MAPPING_NODE, "an observable")) ||
+            (status = check_keys(d, vn, keys, "observable")))
+            return status;
+        yaml_node_t *num = get(d, vn, "num"), *den = get(d, vn, "den");
+        if (!num)
+            return wc_error_at(WC_EINPUT, &pos, "observable has no 'num'");
+        if ((status = grow((void **) &M->obs, &L->cap_obs, M->n_obs + 1,
+                           sizeof *M->obs)) ||
+            (status = grow((void **) &L->obs_ends, &L->cap_obs_ends,
+                           M->n_obs + 1, sizeof *L->obs_ends)))
+            return status;
+        size_t j = M->n_obs;
+        wc_observable_t *o = &M->obs[j];
+        ends_t *oe = &L->obs_ends[j];
+        memset(o, 0, sizeof *o);
+        memset(oe, 0, sizeof *oe);
+        o->pos = pos;
+        if ((status = node_name(d, kn, "observable name", &o->name)))
+            return status;
+        M->n_obs++;
+        for (size_t i = 0; i < j; i++)
+            if (strcmp(M->obs[i].name, o->name) == 0)
+                return wc_error_at(WC_EINPUT, &pos,
+                                   "duplicate observable name '%s'", o->name);
+        yaml_node_t *en[2] = {num, den};
+        for (int e = 0; e < 2; e++) {
+            if (!en[e])
+                continue;
+            if ((status = expect_type(d, en[e], YAML_SCALAR_NODE,
+                                      e ? "den" : "num")))
+                return status;
+            oe->name[e] = strdup(scalar(en[e]));
+            if (!oe->name[e])
+                return wc_error(WC_EFAIL, "out of memory");
+            oe->pos[e] = node_pos(d, en[e]);
+        }
+    }
+    return WC_OK;
+}
+
+static int load_ground(loader_t *L, const doc_t *d, const yaml_node_t *map)
+{
+    static const char *const keys[] = {"amplitude", NULL};
+    int status;
+    wc_pos_t pos = node_pos(d, map);
+    if ((status = expect_type(d, map, YAML_MAPPING_NODE, "ground")) ||
+        (status = check_keys(d, map, keys, "ground")))
+        return status;
+    if (L->ground_seen)
+        return wc_error_at(WC_EINPUT, &pos,
+                           "ground defined twice (first at %s:%lu:%lu)",
+                           L->ground_pos.file, L->ground_pos.line,
+                           L->ground_pos.col);
+    L->ground_seen = 1;
+    L->ground_pos = pos;
+    yaml_node_t *an = get(d, map, "amplitude");
+    if (an) {
+        wc_pos_t ap = node_pos(d, an);
+        if ((status = node_number(d, an, "amplitude", &L->model->y0)))
+            return status;
+        if (L->model->y0 == 0)
+            return wc_error_at(WC_EINPUT, &ap, "amplitude must not be 0");
+    }
+    return WC_OK;
+}
+
+/* Records file id (included at where) as loaded; a file on the chain is a
+ * cycle, a file loaded before is included twice: both are input errors. */
+static int enter_file(loader_t *L, wc_file_id_t id, const wc_pos_t *where,
+                      const char *name)
+{
+    for (size_t i = 0; i < L->n_loaded; i++) {
+        if (L->loaded[i].id.dev != id.dev || L->loaded[i].id.ino != id.ino)
+            continue;
+        for (size_t c = 0; c < L->n_chain; c++)
+            if (L->chain[c] == i) { /* a cycle: name its chain */
+                char chain[768] = "";
+                size_t len = 0;
+                for (size_t k = c; k < L->n_chain && len < sizeof chain; k++)
+                    len += (size_t) snprintf(chain + len, sizeof chain - len,
+                                             "%s -> ",
+                                             L->model->files[L->chain[k]]);
+                if (len < sizeof chain)
+                    snprintf(chain + len, sizeof chain - len, "%s", name);
+                return wc_error_at(WC_EINPUT, where, "include cycle: %s", chain);
+            }
+        const wc_pos_t *w = &L->loaded[i].where;
+        if (w->line == 0)
+            return wc_error_at(WC_EINPUT, where,
+                               "'%s' is the model file itself (a file is "
+                               "included once)",
+                               name);
+        return wc_error_at(WC_EINPUT, where,
+                           "'%s' is already included at %s:%lu:%lu (a file is "
+                           "included once)",
+                           name, w->file, w->line, w->col);
+    }
+    if (L->n_loaded == WC_MODEL_MAX_FILES)
+        return wc_error_at(WC_EINPUT, where, "more than %d model files",
+                           WC_MODEL_MAX_FILES);
+    L->loaded[L->n_loaded].id = id;
+    L->loaded[L->n_loaded].where = *where;
+    L->n_loaded++;
+    return WC_OK;
+}
+
+static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
+{
+    const yaml_node_item_t *it, *end;
+    yaml_node_item_t one;
+    int status = WC_OK;
+    if (node->type == YAML_SCALAR_NODE) {
+        one = (yaml_node_item_t) (node - d->doc->nodes.start + 1);
+        it = &one;
+        end = &one + 1;
+    } else if (node->type == YAML_SEQUENCE_NODE) {
+        it = node->data.sequence.items.start;
+        end = node->data.sequence.items.top;
+    } else {
+        return expect_type(d, node, YAML_SEQUENCE_NODE, "include");
+    }
+    for (; it < end; it++) {
+        yaml_node_t *fn = yaml_document_get_node(d->doc, *it);
+        wc_pos_t fp = node_pos(d, fn);
+        char *buf = NULL, *path;
+        size_t len = 0;
+        wc_file_id_t id;
+        if ((status = expect_type(d, fn, YAML_SCALAR_NODE, "an include")))
+            return status;
+        if (L->depth >= WC_MODEL_MAX_INCLUDE)
+            return wc_error_at(WC_EINPUT, &fp, "includes nested deeper than %d",
+                               WC_MODEL_MAX_INCLUDE);
+        path = wc_file_join(d->file, scalar(fn));
+        if (!path)
+            return wc_error(WC_EFAIL, "out of memory");
+        status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id);
+        if (status) {
+            char where[512];
+            snprintf(where, sizeof where, "%s:%lu:%lu: include", fp.file,
+                     fp.line, fp.col);
+            free(path);
+            return wc_error_prefix(status, where);
+        }
+        if (!(status = enter_file(L, id, &fp, path))) {
+            L->depth++;
+            status = load_buffer(L, path, buf, len);
+            L->depth--;
+        }
+        free(path);
+        free(buf);
+        if (status)
+            return status;
+    }
+    return WC_OK;
+}
+
+static int load_document(loader_t *L, const doc_t *d)
+{
+    static const char *const keys[] = {"description", "include", "ground",
+                                       "masses",      "links",   "observables",
+                                       "group",       NULL};
+    yaml_node_t *root = yaml_document_get_root_node(d->doc);
+    yaml_node_t *n;
+    int status;
+    if (!root) {
+        wc_pos_t pos = {d->file, 0, 0};
+        return wc_error_at(WC_EINPUT, &pos, "empty model file");
+    }
+    if ((status = expect_type(d, root, YAML_MAPPING_NODE, "a model")) ||
+        (status = check_keys(d, root, keys, "model")))
+        return status;
+    if ((n = get(d, root, "description")) &&
+        (status = expect_type(d, n, YAML_SCALAR_NODE, "description")))
+        return status;
+    if ((n = get(d, root, "include")) && (status = load_include(L, d, n)))
+        return status;
+    L->group = -1; /* this file's own group, set after its includes */
+    if ((n = get(d, root, "group")) && (status = group_of(L, d, n, &L->group)))
+        return status;
+    if ((n = get(d, root, "ground")) && (status = load_ground(L, d, n)))
+        return status;
+    if ((n = get(d, root, "masses")) && (status = load_masses(L, d, n)))
+        return status;
+    if ((n = get(d, root, "links")) && (status = load_links(L, d, n)))
+        return status;
+    if ((n = get(d, root, "observables")) &&
+        (status = load_observables(L, d, n)))
+        return status;
+    return WC_OK;
+}
+
+/* Adds a copy of name to model->files and returns it (NULL: no memory). */
+static const char *intern_file(wc_model_t *M, const char *name)
+{
+    char **f = realloc(M->files, (M->n_files + 1) * sizeof *f);
+    if (!f)
+        return NULL;
+    M->files = f;
+    f[M->n_files] = strdup(name);
+    if (!f[M->n_files])
+        return NULL;
+    return f[M->n_files++];
+}
+
+static int load_buffer(loader_t *L, const char *name, const char *text,
+                       size_t len)
+{
+    doc_t d;
+    int status;
+    d.file = intern_file(L->model, name);
+    if (!d.file)
+        return wc_error(WC_EFAIL, "out of memory");
+    /* the file just entered (the last loaded) is on the chain while its
+       includes load; a string without an identity has none */
+    size_t saved_chain = L->n_chain;
+    if (L->n_loaded > 0 && L->n_chain < sizeof L->chain / sizeof L->chain[0])
+        L->chain[L->n_chain++] = L->n_loaded - 1;
+    status = parse_buffer(L, &d, text, len);
+    L->n_chain = saved_chain;
+    return status;
+}
+
+/* Where the parser failed: libyaml's reader errors (bad UTF-8, control
+ * characters) give a byte offset, not a mark: count lines and characters
+ * up to it. */
+static wc_pos_t parser_pos(const yaml_parser_t *parser, const char *file,
+                           const char *text, size_t len)
+{
+    wc_pos_t pos = {file, (unsigned long) parser->problem_mark.line + 1,
+                    (unsigned long) parser->problem_mark.column + 1};
+    if (parser->error == YAML_READER_ERROR) {
+        size_t off = parser->problem_offset < len ? parser->problem_offset : len;
+        pos.line = pos.col = 1;
+        for (size_t i = 0; i < off; i++) {
+            unsigned char ch = (unsigned char) text[i];
+            if (ch == '\n') {
+                pos.line++;
+                pos.col = 1;
+            } else if ((ch & 0xC0) != 0x80) { /* not a continuation byte */
+                pos.col++;
+            }
+        }
+    }
+    return pos;
+}
+
+static int parse_buffer(loader_t *L, doc_t *dp, const char *text, size_t len)
+{
+    yaml_parser_t parser;
+    yaml_document_t doc, extra;
+    doc_t d = *dp;
+    int status;
+    if (memchr(text, '\0', len)) {
+        wc_pos_t pos = {d.file, 0, 0};
+        return wc_error_at(WC_EINPUT, &pos, "binary data (NUL byte) in file");
+    }
+    if (!yaml_parser_initialize(&parser))
+        return wc_error(WC_EFAIL, "out of memory");
+    yaml_parser_set_input_string(&parser, (const unsigned char *) text, len);
+    if (!yaml_parser_load(&parser, &doc)) {
+        wc_pos_t pos = parser_pos(&parser, d.file, text, len);
+        if (parser.context)
+            status = wc_error_at(WC_EINPUT, &pos, "%s %s",
+                                 parser.problem ? parser.problem : "syntax error",
+                                 parser.context);
+        else
+            status = wc_error_at(WC_EINPUT, &pos, "%s",
+                                 parser.problem ? parser.problem : "syntax error");
+        yaml_parser_delete(&parser);
+        return status;
+    }
+    d.doc = &doc;
+    status = load_document(L, &d);
+    if (!status) {
+        /* A second document in the stream is a mistake, not ignored. */
+        if (!yaml_parser_load(&parser, &extra)) {
+            wc_pos_t pos = parser_pos(&parser, d.file, text, len);
+            status = wc_error_at(WC_EINPUT, &pos, "%s",
+                                 parser.problem ? parser.problem : "syntax error");
+        } else {
+            yaml_node_t *r = yaml_document_get_root_node(&extra);
+            if (r) {
+                doc_t d2 = {&extra, d.file};
+                wc_pos_t pos = node_pos(&d2, r);
+                status = wc_error_at(WC_EINPUT, &pos,
+                                     "more than one YAML document in file");
+            }
+            yaml_document_delete(&extra);
+        }
+    }
+    yaml_document_delete(&doc);
+    yaml_parser_delete(&parser);
+    return status;
+}
+
+static int resolve(loader_t *L)
+{
+    wc_model_t *M = L->model;
+    for (size_t j = 0; j < M->n_link; j++) {
+        const ends_t *le = &L->link_ends[j];
+        size_t ends[2];
+        for (int e = 0; e < 2; e++) {
+            ends[e] = wc_model_find_mass(M, le->name[e]);
+            if (ends[e] == WC_NONE)
+                return wc_error_at(WC_EINPUT, &le->pos[e],
+                                   "link '%s' joins unknown mass '%.64s'",
+                                   M->link[j].name, le->name[e]);
+        }
+        if (ends[0] == ends[1])
+            return wc_error_at(WC_EINPUT, &le->pos[1],
+                               "link '%s' joins '%s' to itself",
+                               M->link[j].name, le->name[0]);
+        if (ends[0] == WC_GROUND) { /* keep ground as the second end */
+            ends[0] = ends[1];
+            ends[1] = WC_GROUND;
+        }
+        if (M->link[j].rear && ends[1] != WC_GROUND)
+            return wc_error_at(WC_EINPUT, &M->link[j].pos,
+                               "link '%s': input: rear is for links to ground",
+                               M->link[j].name);
+        M->link[j].a = ends[0];
+        M->link[j].b = ends[1];
+    }
+    for (size_t j = 0; j < M->n_obs; j++) {
+        wc_observable_t *o = &M->obs[j];
+        const ends_t *oe = &L->obs_ends[j];
+        for (int e = 0; e < 2; e++) {
+            const char *nm = oe->name[e];
+            size_t idx = nm ? wc_model_find_mass(M, nm) : WC_GROUND;
+            if (idx == WC_NONE || (e == 0 && idx == WC_GROUND))
+                return wc_error_at(WC_EINPUT, &oe->pos[e],
+                                   "observable '%s' refers to unknown mass "
+                                   "'%.64s'",
+                                   o->name, nm);
+            if (e == 0)
+                o->num = idx;
+            else
+                o->den = idx;
+        }
+        if (wc_model_find_mass(M, o->name) != WC_NONE)
+            return wc_error_at(WC_EINPUT, &o->pos,
+                               "observable '%s' has the name of a mass",
+                               o->name);
+    }
+    if (M->n_mass == 0) {
+        wc_pos_t pos = {M->files[0], 0, 0};
+        return wc_error_at(WC_EINPUT, &pos, "model has no masses");
+    }
+    for (size_t j = 0; j < M->n_link; j++) {
+        M->link[j].k_path = M->link[j].k;
+        M->link[j].c_path = M->link[j].c;
+    }
+    wc_model_derive(M);
+    for (size_t g = 0; g < M->n_group; g++)
+        if (!(M->groups[g].body_mass > 0)) {
+            wc_pos_t pos = {M->files[0], 0, 0};
+            return wc_error_at(WC_EINPUT, &pos, "group '%s' has no masses",
+                               M->groups[g].name);
+        }
+    return wc_model_check(M);
+}
+
+static void loader_free(loader_t *L)
+{
+    for (size_t j = 0; L->link_ends && j < L->model->n_link; j++)
+        free(L->link_ends[j].name[0]), free(L->link_ends[j].name[1]);
+    for (size_t j = 0; L->obs_ends && j < L->model->n_obs; j++)
+        free(L->obs_ends[j].name[0]), free(L->obs_ends[j].name[1]);
+    free(L->link_ends);
+    free(L->obs_ends);
+}
+
+/* Loads text (the file name, with identity id when it is a file). */
+static int load(const char *name, const char *text, size_t len,
+                const wc_file_id_t *id, wc_model_t **out)
+{
+    loader_t *L = calloc(1, sizeof *L);
+    int status;
+    *out = NULL;
+    if (!L || !(L->model = calloc(1, sizeof *L->model))) {
+        free(L);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    L->model->y0 = 1.0;
+    L->group = -1;
+    wc_pos_t top = {name, 0, 0};
+    status = id ? enter_file(L, *id, &top, name) : WC_OK;
+    if (!status)
+        status = load_buffer(L, name, text, len);
+    if (!status)
+        status = resolve(L);
+    loader_free(L);
+    if (status) {
+        wc_model_free(L->model);
+        free(L);
+        return status;
+    }
+    *out = L->model;
+    free(L);
+    return WC_OK;
+}
+
+int wc_model_load_string(const char *name, const char *text, size_t len,
+                         wc_model_t **out)
+{
+    return load(name, text, len, NULL, out);
+}
+
+int wc_model_load(const char *path, wc_model_t **out)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    wc_file_id_t id;
+    int status;
+    *out = NULL;
+    if ((status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id)))
+        return status;
+    status = load(path, buf, len, &id, out);
+    free(buf);
+    return status;
+}
+
