@@ -1,0 +1,76 @@
+/* sweep_internal.h: what the sweep's files share (sweep.c: designs and
+ * set-up; sweep_lowrank.c: the Woodbury fast path's precomputation and
+ * update; sweep_run.c: per-point work and threads).  Not installed; the
+ * wci_ names are not exported from the library. */
+#ifndef WC_SWEEP_INTERNAL_H
+#define WC_SWEEP_INTERNAL_H
+
+#include <complex.h>
+
+#include "sweep.h"
+
+#define COND_TOL 1e-6   /* r x r pivots below this (relative): direct */
+#define CANCEL_TOL 1e-6 /* |Y| below this of its terms: direct */
+#define BLOCK 64        /* points a thread takes at a time */
+
+typedef double complex cplx;
+
+typedef struct {
+    int mass;         /* 1: a mass, 0: a link */
+    size_t index;     /* mass or link index */
+    size_t a, b;      /* e = e_a - e_b (b = WC_GROUND: e = e_a) */
+    int ground;       /* a link to ground: F changes too (g = 1) */
+    double k0, c0, m0; /* base values */
+} element_t;
+
+struct wc_sweep {
+    wc_model_t *model;     /* private copy, base values */
+    size_t naxes;
+    wc_sweep_axis_t *axis;
+    size_t npoints;
+    double *values;        /* npoints x naxes */
+    size_t nseries;
+    size_t *series;
+    wc_grid_t grid;
+    size_t nel;
+    element_t el[WC_SWEEP_MAX_ELEMENTS];
+    int fast_ok;           /* the low-rank update applies (few elements) */
+    int fast;              /* ... and is cheaper than the direct solve */
+    size_t nrows;          /* masses the series need */
+    size_t row_mass[2 * WC_SWEEP_MAX_SERIES];
+    size_t *snum, *sden;   /* per series: row of num, row of den or -1 */
+    int km_axis[WC_SWEEP_MAX_AXES]; /* axis changes K or M */
+    /* per frequency, fast path */
+    cplx *Y0;              /* nf x nrows */
+    cplx *U;               /* nf x nrows x nel */
+    cplx *S;               /* nf x nel x nel */
+    cplx *W;               /* nf x nel */
+    double *r1;            /* nf x R1_STRIDE: rank 1, one series (see below) */
+    int precomputed;
+    int peak_grid;         /* 1: rows carry the raw grid maximum */
+};
+
+/* Rank 1, one series: per frequency omega, omega^2, s, w, Y0 and u of the
+ * numerator and denominator rows, |Y0|^2 of both, packed for one pass. */
+enum { R1_OM, R1_OM2, R1_SR, R1_SI, R1_WR, R1_WI, R1_NR, R1_NI, R1_UNR, R1_UNI,
+       R1_DR, R1_DI, R1_UDR, R1_UDI, R1_N2, R1_D2, R1_STRIDE };
+
+/* The low-rank precomputation, once per sweep: Y0, U = Z0^-1 E, S, w per
+ * frequency (and the rank-1 table).  Returns WC_OK or WC_EFAIL. */
+int wci_sweep_precompute(wc_sweep_t *sw);
+
+/* The update at grid frequency k for element changes dk, dc, dm: |T|^2
+ * of each series into mag2, T's real and imaginary parts (its phase) into
+ * re, im.  Returns 1 where the update is unreliable (solve directly). */
+int wci_sweep_fast_at(const wc_sweep_t *sw, size_t k, const double *dk, const double *dc,
+                      const double *dm, double *mag2, double *re, double *im);
+
+/* The low-rank update serves method: WC_SWEEP_FAST where it is cheaper,
+ * WC_SWEEP_LOWRANK wherever it applies. */
+static inline int wci_sweep_uses_lowrank(const wc_sweep_t *sw, wc_sweep_method_t method)
+{
+    return (method == WC_SWEEP_FAST && sw->fast) ||
+           (method == WC_SWEEP_LOWRANK && sw->fast_ok);
+}
+
+#endif

@@ -1,0 +1,425 @@
+/* sweep_run.c: the sweep's per-point work (the low-rank update or the
+ * direct solve per frequency, refined peaks, the lowest natural frequency)
+ * and the threads over points (see sweep.h). */
+/* gsl_complex stays the struct of GSL's other modules (same layout as
+ * double complex); this file computes in C99 complex arithmetic. */
+#define GSL_COMPLEX_LEGACY 1
+#include <complex.h>
+#include <errno.h>
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "assemble.h"
+#include "error.h"
+#include "frf.h"
+#include "modes.h"
+#include "peaks.h"
+#include "sweep_internal.h"
+
+/* ---- per-thread work ---------------------------------------------------- */
+
+typedef struct {
+    wc_model_t *model;      /* private copy */
+    wc_system_t *sys;
+    wc_impedance_t *imp;
+    wc_modes_t *modes;
+    gsl_vector_complex *Y;
+    double *km_prev;        /* K/M axis values of the last f1 computed */
+    int km_valid;
+    double f1_prev;
+    int sys_point;          /* sys holds this point's values */
+    unsigned long fallbacks;
+    wc_peaks_workspace_t *pw; /* refined peaks */
+    wc_series_t *ser;       /* nseries: the series as masses */
+    double *mag;            /* nseries x nf: |T|^2 on the grid */
+    wc_param_ref_t *ref;    /* naxes: the axes in the private model */
+    size_t model_point;     /* 1 + the point the model holds, 0: none */
+} worker_t;
+
+static void worker_free(worker_t *w)
+{
+    wc_model_free(w->model);
+    wc_system_free(w->sys);
+    wc_impedance_free(w->imp);
+    wc_modes_free(w->modes);
+    gsl_vector_complex_free(w->Y);
+    free(w->km_prev);
+    wc_peaks_workspace_free(w->pw);
+    free(w->ser);
+    free(w->mag);
+    free(w->ref);
+}
+
+static int worker_init(worker_t *w, const wc_sweep_t *sw)
+{
+    memset(w, 0, sizeof *w);
+    size_t n = sw->model->n_mass;
+    int status;
+    if ((status = wc_model_copy(sw->model, &w->model)) ||
+        (status = wc_system_alloc(w->model, &w->sys)) ||
+        (status = wc_impedance_alloc(n, &w->imp)) ||
+        (status = wc_modes_alloc(n, &w->modes)))
+        return status;
+    w->Y = gsl_vector_complex_alloc(n);
+    w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
+    w->ser = malloc(sw->nseries * sizeof *w->ser);
+    w->mag = malloc(sw->nseries * sw->grid.n * sizeof *w->mag);
+    w->ref = malloc(sw->naxes * sizeof *w->ref);
+    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref)
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t a = 0; a < sw->naxes; a++)
+        if ((status = wc_model_param_ref(w->model, sw->axis[a].path, &w->ref[a])))
+            return status;
+    if (!sw->peak_grid &&
+        (status = wc_peaks_workspace_alloc(w->model, sw->grid.n, &w->pw)))
+        return status;
+    for (size_t s = 0; s < sw->nseries; s++)
+        w->ser[s] = wc_peaks_series(sw->model, sw->series[s]);
+    return WC_OK;
+}
+
+/* Puts point p's values into the worker's model (once per point). */
+static void set_point(worker_t *w, const wc_sweep_t *sw, size_t p)
+{
+    if (w->model_point == p + 1)
+        return;
+    for (size_t a = 0; a < sw->naxes; a++)
+        wc_model_param_put(w->model, &w->ref[a], sw->values[p * sw->naxes + a]);
+    w->model_point = p + 1;
+}
+
+/* ... and into its system. */
+static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
+{
+    set_point(w, sw, p);
+    wc_system_fill(w->sys, w->model);
+    w->sys_point = 1;
+}
+
+
+/* |T|^2 of each series from the worker's full solution Y, and T itself
+ * (re, im: only its phase is used). */
+static void series_from_full(const wc_sweep_t *sw, const worker_t *w,
+                             double *mag2, double *re, double *im)
+{
+    const wc_model_t *m = w->model;
+    for (size_t s = 0; s < sw->nseries; s++) {
+        size_t q = sw->series[s];
+        gsl_complex t = q < m->n_mass ? gsl_vector_complex_get(w->Y, q)
+                                      : wc_frf_observable(&m->obs[q - m->n_mass], w->Y);
+        re[s] = GSL_REAL(t);
+        im[s] = GSL_IMAG(t);
+        mag2[s] = re[s] * re[s] + im[s] * im[s];
+    }
+}
+
+static int direct_at(worker_t *w, const wc_sweep_t *sw, size_t p, double omega,
+                     double *mag2, double *re, double *im)
+{
+    int status;
+    if (!w->sys_point)
+        load_point(w, sw, p);
+    if ((status = wc_impedance_factor(w->imp, w->sys, omega)) ||
+        (status = wc_impedance_solve(w->imp, w->imp->F, w->Y)))
+        return status;
+    series_from_full(sw, w, mag2, re, im);
+    return WC_OK;
+}
+
+
+/* Lowest undamped natural frequency at point p, reusing the last one when
+ * no axis that changes K or M moved. */
+static int f1_at(worker_t *w, const wc_sweep_t *sw, size_t p, double *f1)
+{
+    int same = w->km_valid;
+    for (size_t a = 0; a < sw->naxes && same; a++)
+        if (sw->km_axis[a] && sw->values[p * sw->naxes + a] != w->km_prev[a])
+            same = 0;
+    if (!same) {
+        int status;
+        if (!w->sys_point)
+            load_point(w, sw, p);
+        if ((status = wc_modes_undamped(w->modes, w->sys)))
+            return status;
+        w->f1_prev = gsl_vector_get(w->modes->freq_hz, 0);
+        for (size_t a = 0; a < sw->naxes; a++)
+            w->km_prev[a] = sw->values[p * sw->naxes + a];
+        w->km_valid = 1;
+    }
+    *f1 = w->f1_prev;
+    return WC_OK;
+}
+
+static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
+                 size_t p, double *out)
+{
+    size_t ns = sw->nseries, nf = sw->grid.n;
+    double mag2[WC_SWEEP_MAX_SERIES], best[WC_SWEEP_MAX_SERIES], re[WC_SWEEP_MAX_SERIES],
+        im[WC_SWEEP_MAX_SERIES], bre[WC_SWEEP_MAX_SERIES], bim[WC_SWEEP_MAX_SERIES],
+        dk[WC_SWEEP_MAX_ELEMENTS] = {0},
+                                   dc[WC_SWEEP_MAX_ELEMENTS] = {0},
+                                   dm[WC_SWEEP_MAX_ELEMENTS] = {0};
+    size_t at[WC_SWEEP_MAX_SERIES];
+    int fast = wci_sweep_uses_lowrank(sw, method) && sw->precomputed, status;
+    w->sys_point = 0;
+    if (fast) { /* the elements' changes, from the point's model */
+        set_point(w, sw, p);
+        for (size_t j = 0; j < sw->nel; j++) {
+            const element_t *e = &sw->el[j];
+            if (e->mass) {
+                dm[j] = w->model->mass[e->index].m - e->m0;
+            } else {
+                dk[j] = w->model->link[e->index].k - e->k0;
+                dc[j] = w->model->link[e->index].c - e->c0;
+            }
+        }
+    }
+    for (size_t s = 0; s < ns; s++) {
+        best[s] = -1;
+        at[s] = 0;
+    }
+    if (fast && sw->r1) { /* rank 1, one series: the reference case */
+        const double tol2 = 2 * COND_TOL * COND_TOL;
+        const double can2 = 2 * CANCEL_TOL * CANCEL_TOL;
+        int ground = sw->el[0].ground;
+        for (size_t k = 0; k < nf; k++) {
+            const double *q = sw->r1 + k * R1_STRIDE;
+            double dr = dk[0] - q[R1_OM2] * dm[0], di = q[R1_OM] * dc[0];
+            double sr = q[R1_SR], si = q[R1_SI];
+            double dsr = dr * sr - di * si, dsi = dr * si + di * sr;
+            double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
+            double gr = ground ? dr : 0, gi = ground ? di : 0;
+            double tr = sr * gr - si * gi + q[R1_WR];
+            double ti = sr * gi + si * gr + q[R1_WI];
+            /* everything times a2 = |1 + d s|^2, which |T|^2 = |Yn / Yd|^2,
+               its phase and the cancellation tests do not see: one
+               division per frequency instead of two */
+            double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
+            double cr = gr * a2 - (nr_ * er + ni_ * ei);
+            double ci = gi * a2 - (ni_ * er - nr_ * ei);
+            double upr = q[R1_UNR] * cr - q[R1_UNI] * ci;
+            double upi = q[R1_UNR] * ci + q[R1_UNI] * cr;
+            double ynr = q[R1_NR] * a2 + upr, yni = q[R1_NI] * a2 + upi;
+            double vpr = q[R1_UDR] * cr - q[R1_UDI] * ci;
+            double vpi = q[R1_UDR] * ci + q[R1_UDI] * cr;
+            double ydr = q[R1_DR] * a2 + vpr, ydi = q[R1_DI] * a2 + vpi;
+            double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
+            if (a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
+                n2 < can2 * (q[R1_N2] * a4 + upr * upr + upi * upi) ||
+                d2 < can2 * (q[R1_D2] * a4 + vpr * vpr + vpi * vpi)) {
+                w->fallbacks++;
+                if ((status = direct_at(w, sw, p, q[R1_OM], mag2, re, im)))
+                    return status;
+            } else {
+                mag2[0] = n2 / d2;
+                re[0] = ynr * ydr + yni * ydi;
+                im[0] = yni * ydr - ynr * ydi;
+            }
+            w->mag[k] = mag2[0];
+            if (mag2[0] > best[0]) {
+                best[0] = mag2[0];
+                bre[0] = re[0];
+                bim[0] = im[0];
+                at[0] = k;
+            }
+        }
+        nf = 0; /* done */
+    }
+    for (size_t k = 0; k < nf; k++) {
+        if (!fast || wci_sweep_fast_at(sw, k, dk, dc, dm, mag2, re, im)) {
+            if (fast)
+                w->fallbacks++;
+            if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2, re, im)))
+                return status;
+        }
+        for (size_t s = 0; s < ns; s++) {
+            w->mag[s * sw->grid.n + k] = mag2[s];
+            if (mag2[s] > best[s]) {
+                best[s] = mag2[s];
+                bre[s] = re[s];
+                bim[s] = im[s];
+                at[s] = k;
+            }
+        }
+    }
+    for (size_t s = 0; s < ns; s++) {
+        out[3 * s] = sqrt(best[s]);
+        out[3 * s + 1] = sw->grid.f[at[s]];
+        out[3 * s + 2] = wc_phase_deg(gsl_complex_rect(bre[s], bim[s]));
+    }
+    if ((status = f1_at(w, sw, p, &out[3 * ns])))
+        return status;
+    wc_peak_t pk[WC_SWEEP_MAX_SERIES];
+    if (!w->sys_point)
+        load_point(w, sw, p);
+    if (!sw->peak_grid) {
+        /* refined peaks: wc_peaks_find's search on this point's system,
+           from its grid magnitudes and the seeds of its undamped modes */
+        if ((status = wc_peaks_seeds(w->pw, w->sys, &sw->grid, 0, w->modes)) ||
+            (status = wc_peaks_search(w->pw, w->sys, w->ser, ns, &sw->grid, w->mag, pk)))
+            return status;
+        for (size_t s = 0; s < ns; s++) {
+            out[3 * s] = pk[s].peak;
+            out[3 * s + 1] = pk[s].freq_hz;
+            out[3 * s + 2] = pk[s].phase_deg;
+        }
+    } else {
+        for (size_t s = 0; s < ns; s++)
+            pk[s].undamped = 0;
+    }
+    /* an undamped resonance in range: no finite number is its peak */
+    size_t hit;
+    double first;
+    wc_peaks_mark_undamped(w->modes, w->sys, sw->peak_grid ? NULL : w->pw->mdamp, w->ser,
+                           ns, sw->grid.f[0], sw->grid.f[sw->grid.n - 1], pk, &hit,
+                           &first);
+    for (size_t s = 0; s < ns; s++)
+        if (pk[s].undamped)
+            return wc_error(WC_EFAIL,
+                            "%s is unbounded at %.10g Hz (an undamped resonance: "
+                            "no damping reaches it); give that mode some damping",
+                            wc_model_series_name(sw->model, sw->series[s]),
+                            pk[s].freq_hz);
+    return WC_OK;
+}
+
+/* ---- threads ------------------------------------------------------------ */
+
+typedef struct {
+    wc_sweep_t *sw;
+    wc_sweep_method_t method;
+    size_t shard_i, shard_n, ntodo;
+    double *out;
+    unsigned char *ok;      /* per shard point: computed */
+    pthread_mutex_t lock;
+    size_t next;            /* next shard point to hand out */
+    size_t ndone;
+    int stop;
+    int status;
+    char msg[1024];
+    unsigned long fallbacks;
+} run_t;
+
+static void *run_worker(void *arg)
+{
+    run_t *R = arg;
+    worker_t w;
+    int status = worker_init(&w, R->sw);
+    size_t nv = wc_sweep_nvalues(R->sw);
+    while (!status) {
+        pthread_mutex_lock(&R->lock);
+        size_t k0 = R->stop ? R->ntodo : R->next;
+        R->next = GSL_MIN(R->ntodo, k0 + BLOCK);
+        pthread_mutex_unlock(&R->lock);
+        if (k0 >= R->ntodo)
+            break;
+        size_t k1 = GSL_MIN(R->ntodo, k0 + BLOCK), k;
+        for (k = k0; k < k1 && !status; k++) {
+            size_t p = R->shard_i + k * R->shard_n;
+            status = point(&w, R->sw, R->method, p, R->out + k * nv);
+            if (status) {
+                char where[64];
+                snprintf(where, sizeof where, "sweep point %zu", p);
+                wc_error_prefix(status, where);
+            } else {
+                R->ok[k] = 1;
+            }
+        }
+        pthread_mutex_lock(&R->lock);
+        R->ndone += k - k0;
+        pthread_mutex_unlock(&R->lock);
+    }
+    pthread_mutex_lock(&R->lock);
+    R->fallbacks += w.fallbacks;
+    if (status && !R->status) {
+        R->status = status;
+        snprintf(R->msg, sizeof R->msg, "%s", wc_error_message());
+    }
+    if (status)
+        R->stop = 1;
+    pthread_mutex_unlock(&R->lock);
+    worker_free(&w);
+    return NULL;
+}
+
+int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
+                 size_t shard_i, size_t shard_n, double *out, size_t *done,
+                 unsigned long *fallbacks,
+                 void (*progress)(size_t done, size_t total))
+{
+    run_t R;
+    pthread_t tid[256];
+    size_t nt = 0;
+    int status;
+    if (done)
+        *done = 0;
+    if (fallbacks)
+        *fallbacks = 0;
+    if (shard_n == 0 || shard_i >= shard_n)
+        return wc_error(WC_EINPUT, "shard %zu of %zu: need shard < shards", shard_i,
+                        shard_n);
+    memset(&R, 0, sizeof R);
+    R.sw = sw;
+    R.method = method;
+    R.shard_i = shard_i;
+    R.shard_n = shard_n;
+    R.ntodo = sw->npoints > shard_i ? (sw->npoints - shard_i - 1) / shard_n + 1 : 0;
+    R.out = out;
+    if (R.ntodo == 0)
+        return WC_OK;
+    if (wci_sweep_uses_lowrank(sw, method) && !sw->precomputed &&
+        (status = wci_sweep_precompute(sw)))
+        return status;
+    R.ok = calloc(R.ntodo, 1);
+    if (!R.ok)
+        return wc_error(WC_EFAIL, "out of memory");
+    if (threads == 0) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cores > 0 ? (size_t) cores : 1;
+    }
+    threads = GSL_MIN(GSL_MIN(threads, 256), (R.ntodo + BLOCK - 1) / BLOCK);
+    pthread_mutex_init(&R.lock, NULL);
+    /* With progress, this thread only watches; otherwise it works too. */
+    for (size_t t = progress ? 0 : 1; t < threads; t++)
+        if (pthread_create(&tid[nt], NULL, run_worker, &R) == 0)
+            nt++;
+    if (!progress || nt == 0) {
+        run_worker(&R);
+    } else {
+        for (;;) {
+            pthread_mutex_lock(&R.lock);
+            size_t d = R.ndone;
+            int stop = R.stop;
+            pthread_mutex_unlock(&R.lock);
+            progress(d, R.ntodo);
+            if (d >= R.ntodo || stop)
+                break;
+            struct timespec ts = {0, 100000000};
+            nanosleep(&ts, NULL);
+        }
+    }
+    for (size_t t = 0; t < nt; t++)
+        pthread_join(tid[t], NULL);
+    pthread_mutex_destroy(&R.lock);
+    size_t lead = 0;
+    while (lead < R.ntodo && R.ok[lead])
+        lead++;
+    free(R.ok);
+    if (done)
+        *done = lead;
+    if (fallbacks)
+        *fallbacks = R.fallbacks;
+    if (R.status)
+        return wc_error(R.status, "%s", R.msg);
+    return WC_OK;
+}
