@@ -21,7 +21,7 @@ typedef struct {
 
 static size_t series_index(const wc_model_t *m, const char *name)
 {
-    size_t i = wc_model_find_series(m, name);
+    size_t i = wc_series_find(m, name);
     ck_assert_msg(i != WC_NONE, "unknown series '%s'", name);
     return i;
 }
@@ -52,7 +52,7 @@ static void peaks_for(const wc_frf_type *type, const char *csv,
     wc_frf_t *f = NULL;
     wc_grid_t g;
     wc_peak_t pk[12];
-    ck_assert_uint_eq(wc_peaks_count(m), 12);
+    ck_assert_uint_eq(wc_series_count(m), 12);
     ck_assert_int_eq(wc_frf_alloc(type, s, &f), WC_OK);
     ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.01), WC_OK);
     ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);

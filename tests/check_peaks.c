@@ -55,7 +55,7 @@ START_TEST(test_edge)
     wc_peak_t pk[2];
     ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
     ck_assert_int_eq(wc_grid_step(&g, 10, 15, 0.1), WC_OK);
-    ck_assert_uint_eq(wc_peaks_count(m), 2);
+    ck_assert_uint_eq(wc_series_count(m), 2);
     ck_assert_int_eq(wc_peaks_find(f, m, &g, pk), WC_OK);
     for (int i = 0; i < 2; i++) {
         ck_assert_int_eq(pk[i].edge, 1);

@@ -35,10 +35,10 @@ static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
         *name = model->obs[0].name;
         return WC_OK;
     }
-    size_t i = wc_model_find_series(model, want);
+    size_t i = wc_series_find(model, want);
     if (i != WC_NONE) {
         *series = i;
-        *name = wc_model_series_name(model, i);
+        *name = wc_series_name(model, i);
         return WC_OK;
     }
     char known[512] = "";

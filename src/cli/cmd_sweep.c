@@ -40,7 +40,7 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
                         size_t *series, size_t *ns)
 {
     if (cli->observable) {
-        series[0] = wc_model_find_series(m, cli->observable);
+        series[0] = wc_series_find(m, cli->observable);
         if (series[0] == WC_NONE)
             return wc_error(WC_EINPUT,
                             "--observable: unknown observable or mass '%.64s'",
@@ -104,7 +104,7 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
     fprintf(fp, "\n# grid: %s:%s:%s Hz\n# series:", wc_shortest(b1, cli->fmin),
             wc_shortest(b2, cli->fmax), wc_shortest(b3, cli->have_df ? cli->df : 0.05));
     for (size_t k = 0; k < ns; k++)
-        fprintf(fp, " %s", wc_model_series_name(model, series[k]));
+        fprintf(fp, " %s", wc_series_name(model, series[k]));
     /* the fast and direct paths agree to about 1e-11, not always to the
        last printed digit: shards of one sweep use one of them */
     fprintf(fp, "\n# method: %s\n# peak: %s\n# points: %llu\n",
@@ -277,7 +277,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
         fprintf(o.fp, ",%.*s", (int) (eq - cli->vary[a]), cli->vary[a]);
     }
     for (size_t s = 0; s < ns; s++) {
-        const char *name = wc_model_series_name(model, series[s]);
+        const char *name = wc_series_name(model, series[s]);
         fprintf(o.fp, ",%s_peak,%s_freq_hz,%s_phase_deg", name, name, name);
     }
     fputs(",f1_hz\n", o.fp);

@@ -296,13 +296,13 @@ cleanup:
 /* Column names "<name>_mag", "<name>_phase_deg" per series, after freq_hz. */
 static int series_headers(const wc_model_t *model, char ***out, size_t *ncol)
 {
-    size_t ns = wc_peaks_count(model), nc = 1 + 2 * ns;
+    size_t ns = wc_series_count(model), nc = 1 + 2 * ns;
     char **h = calloc(nc, sizeof *h);
     if (!h)
         return wc_error(WC_EFAIL, "out of memory");
     h[0] = strdup("freq_hz");
     for (size_t s = 0; s < ns; s++) {
-        const char *name = wc_model_series_name(model, s);
+        const char *name = wc_series_name(model, s);
         size_t len = strlen(name) + 16;
         h[1 + 2 * s] = malloc(len);
         h[2 + 2 * s] = malloc(len);
@@ -356,7 +356,7 @@ int wc_cmd_frf(wc_cli_t *cli)
         goto cleanup;
     }
     wc_csv_t w;
-    size_t ns = wc_peaks_count(s.model);
+    size_t ns = wc_series_count(s.model);
     wc_csv_begin(&w, s.out.fp, s.cli->format, ncol, (const char *const *) hdr);
     for (size_t k = 0; k < grid.n; k++) {
         if ((status = wc_frf_eval(frf, grid.f[k], Y)))
@@ -391,7 +391,7 @@ int wc_cmd_peaks(wc_cli_t *cli)
     int status = session_open(&s, "peaks", cli);
     if (status)
         goto cleanup;
-    size_t ns = wc_peaks_count(s.model);
+    size_t ns = wc_series_count(s.model);
     if ((status = wc_cli_grid(s.cli, &grid, 0.01)) ||
         (status = frf_open(s.cli, s.sys, &frf)))
         goto cleanup;
@@ -427,7 +427,7 @@ int wc_cmd_peaks(wc_cli_t *cli)
     wc_csv_t w;
     wc_csv_begin(&w, s.out.fp, s.cli->format, 5, hdr);
     for (size_t j = 0; j < ns; j++) {
-        wc_csv_str(&w, wc_model_series_name(s.model, j));
+        wc_csv_str(&w, wc_series_name(s.model, j));
         if (pk[j].undamped)
             wc_csv_str(&w, "inf");
         else

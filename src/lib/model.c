@@ -72,21 +72,6 @@ size_t wc_model_find_observable(const wc_model_t *model, const char *name)
     return WC_NONE;
 }
 
-size_t wc_model_find_series(const wc_model_t *model, const char *name)
-{
-    size_t i = wc_model_find_observable(model, name);
-    if (i != WC_NONE)
-        return model->n_mass + i;
-    i = wc_model_find_mass(model, name);
-    return i < model->n_mass ? i : WC_NONE;
-}
-
-const char *wc_model_series_name(const wc_model_t *model, size_t s)
-{
-    return s < model->n_mass ? model->mass[s].name
-                             : model->obs[s - model->n_mass].name;
-}
-
 /* Edit distance of a and b (insertions, deletions, substitutions and
  * swaps of neighbours: Damerau, CACM 7(3), 1964), for paths of up to 95
  * characters; larger otherwise. */

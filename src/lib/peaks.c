@@ -18,32 +18,6 @@
 #include "error.h"
 #include "modes.h"
 
-size_t wc_peaks_count(const wc_model_t *model)
-{
-    return model->n_mass + model->n_obs;
-}
-
-double wc_series_value(const wc_model_t *model, size_t s,
-                       const gsl_vector_complex *Y, double *phase_deg)
-{
-    gsl_complex z = s < model->n_mass
-                        ? gsl_vector_complex_get(Y, s)
-                        : wc_frf_observable(&model->obs[s - model->n_mass], Y);
-    if (phase_deg)
-        *phase_deg = wc_phase_deg(z);
-    return gsl_complex_abs(z);
-}
-
-wc_series_t wc_peaks_series(const wc_model_t *model, size_t s)
-{
-    wc_series_t q = {s, WC_GROUND};
-    if (s >= model->n_mass) {
-        q.num = model->obs[s - model->n_mass].num;
-        q.den = model->obs[s - model->n_mass].den;
-    }
-    return q;
-}
-
 static double complex cget(const gsl_vector_complex *v, size_t i)
 {
     gsl_complex z = gsl_vector_complex_get(v, i);
@@ -423,7 +397,7 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     if (!w)
         return wc_error(WC_EFAIL, "out of memory");
     w->n = n;
-    w->nseries = wc_peaks_count(model);
+    w->nseries = wc_series_count(model);
     w->ngrid = ngrid;
     size_t cells = w->nseries * ngrid;
     w->mag = malloc((cells > 0 ? cells : 1) * sizeof *w->mag);
@@ -445,7 +419,7 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
         return wc_error(WC_EFAIL, "out of memory");
     }
     for (size_t s = 0; s < w->nseries; s++)
-        w->series[s] = wc_peaks_series(model, s);
+        w->series[s] = wc_series_of(model, s);
     *out = w;
     return WC_OK;
 }
@@ -744,7 +718,7 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
                       double fmin, double fmax, wc_peak_t *out,
                       size_t *modes_hit, double *first_hz)
 {
-    size_t ns = wc_peaks_count(model);
+    size_t ns = wc_series_count(model);
     wc_modes_t *md = NULL;
     wc_series_t *ser = malloc(ns * sizeof *ser);
     int status = ser ? wc_modes_alloc(sys->n, &md) : wc_error(WC_EFAIL, "out of memory");
@@ -753,7 +727,7 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
     if (status || (status = wc_modes_undamped(md, sys)))
         goto cleanup;
     for (size_t s = 0; s < ns; s++)
-        ser[s] = wc_peaks_series(model, s);
+        ser[s] = wc_series_of(model, s);
     status = wc_peaks_mark_undamped(md, sys, NULL, ser, ns, fmin, fmax, out, modes_hit,
                                     first_hz);
 cleanup:

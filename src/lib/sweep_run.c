@@ -84,7 +84,7 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
         (status = wc_peaks_workspace_alloc(w->model, sw->grid.n, &w->pw)))
         return status;
     for (size_t s = 0; s < sw->nseries; s++)
-        w->ser[s] = wc_peaks_series(sw->model, sw->series[s]);
+        w->ser[s] = wc_series_of(sw->model, sw->series[s]);
     return WC_OK;
 }
 
@@ -288,7 +288,7 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
             return wc_error(WC_EFAIL,
                             "%s is unbounded at %.10g Hz (an undamped resonance: "
                             "no damping reaches it); give that mode some damping",
-                            wc_model_series_name(sw->model, sw->series[s]),
+                            wc_series_name(sw->model, sw->series[s]),
                             pk[s].freq_hz);
     return WC_OK;
 }

@@ -92,7 +92,7 @@ typedef struct {
 /* Sets up a fit of the parameters spec[np] of model (borrowed; its values
  * are changed by the fit and left at the fitted values) to data
  * (borrowed), on series (a mass index, or n_mass + observable index:
- * wc_peaks_count order).  Each starts from its value in the model, which
+ * series.h order).  Each starts from its value in the model, which
  * must be > 0 and within its bounds.  Returns WC_OK, WC_EINPUT (bad path,
  * bounds, too few points) or WC_EFAIL. */
 int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,

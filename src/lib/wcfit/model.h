@@ -186,16 +186,6 @@ int wc_model_copy(const wc_model_t *model, wc_model_t **out);
  * given, head it as "# ..." lines.  Returns WC_OK or WC_EFAIL. */
 int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment);
 
-/* Series are the masses (index i: Y_i / y0), then the observables (index
- * n_mass + j), the order of every per-series output. */
-
-/* The series called name (an observable or a mass; their names never
- * clash), or WC_NONE. */
-size_t wc_model_find_series(const wc_model_t *model, const char *name);
-
-/* The name of series s. */
-const char *wc_model_series_name(const wc_model_t *model, size_t s);
-
 /* Parses a whole string as a finite double. Returns 0 on success, -1 if
  * text is empty, has trailing characters, overflows or is NaN/Inf. */
 int wc_parse_double(const char *text, double *value);

@@ -8,6 +8,7 @@
 #include "grid.h"
 #include "model.h"
 #include "modes.h"
+#include "series.h"
 
 typedef struct {
     double peak;    /* largest |T| found, dimensionless */
@@ -17,9 +18,6 @@ typedef struct {
     int undamped;   /* 1: an undamped resonance: peak is infinite at
                        freq_hz and phase_deg undefined (NaN) */
 } wc_peak_t;
-
-/* Number of series: one per mass, then one per observable. */
-size_t wc_peaks_count(const wc_model_t *model);
 
 /* Relative tolerance on |T| of a refined peak: refinement runs until the
  * estimated error of the frequency after the last step is below
@@ -47,15 +45,6 @@ size_t wc_peaks_count(const wc_model_t *model);
 #define WC_PEAKS_SEED_WIDTH 8.0
 #define WC_PEAKS_COMPLEX_MAX 200
 
-/* A series: |T| of mass num, over mass den (WC_GROUND: over the ground). */
-typedef struct {
-    size_t num, den;
-} wc_series_t;
-
-/* Series s (wc_peaks_count order) as masses: s itself over the ground, or
- * an observable's num over den. */
-wc_series_t wc_peaks_series(const wc_model_t *model, size_t s);
-
 /* A resonance to search from: frequency (Hz) and the relative half-width
  * it is expected to have (the first step of the climb). */
 typedef struct {
@@ -73,7 +62,7 @@ typedef struct {
  * convergence), from the minimum of the interpolant of 1/|T|^2 through
  * five grid points, safeguarded by bisection of the bracket, with
  * frequency derivatives of Y from Z Y' = F' - Z' Y, Z Y'' = -2 Z' Y' - Z'' Y,
- * Z Y''' = -3 Z' Y'' - 3 Z'' Y' (one factorisation, four solves).  out has wc_peaks_count() entries.
+ * Z Y''' = -3 Z' Y'' - 3 Z'' Y' (one factorisation, four solves).  out has wc_series_count() entries.
  * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
@@ -102,7 +91,7 @@ int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
 typedef struct {
     size_t n, nseries, ngrid;
     double *mag;              /* nseries * ngrid squared magnitudes |T|^2 */
-    wc_series_t *series;      /* nseries: the model's, wc_peaks_count order */
+    wc_series_t *series;      /* nseries: the model's, series.h order */
     gsl_vector_complex *Y, *dY, *d2Y, *d3Y, *rhs; /* n: response, derivatives */
     wc_impedance_t *imp;      /* refinement solves */
     wc_modes_t *modes;        /* seeds */
@@ -155,10 +144,5 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
 int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
                    wc_peaks_workspace_t *w, size_t s, double f0, double fmin,
                    double fmax, wc_peak_t *out);
-
-/* |T| of series s (mass index, or n_mass + observable index) given the
- * mass responses Y; phase in degrees stored in *phase_deg if not NULL. */
-double wc_series_value(const wc_model_t *model, size_t s,
-                       const gsl_vector_complex *Y, double *phase_deg);
 
 #endif

@@ -56,7 +56,7 @@ int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi
 
 /* Sets up a sweep of model (borrowed, not changed) over axes[naxes] (taken
  * over: the sweep frees their paths), with points from sample (nsamples
- * points and seed for LHS and random), on series[nseries] (wc_peaks_count
+ * points and seed for LHS and random), on series[nseries] (wc_series_count
  * order) over grid (copied).  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
 int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
                    wc_sample_t sample, size_t nsamples, unsigned long seed,

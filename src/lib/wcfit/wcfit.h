@@ -16,6 +16,7 @@
 
 #include "error.h"
 #include "model.h"
+#include "series.h"
 #include "assemble.h"
 #include "grid.h"
 #include "frf.h"

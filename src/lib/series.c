@@ -1,0 +1,45 @@
+/* series.c: the series of a model (see series.h). */
+#include "series.h"
+
+#include <gsl/gsl_complex_math.h>
+
+#include "frf.h"
+
+size_t wc_series_count(const wc_model_t *model)
+{
+    return model->n_mass + model->n_obs;
+}
+
+wc_series_t wc_series_of(const wc_model_t *model, size_t s)
+{
+    wc_series_t q = {s, WC_GROUND};
+    if (s >= model->n_mass) {
+        q.num = model->obs[s - model->n_mass].num;
+        q.den = model->obs[s - model->n_mass].den;
+    }
+    return q;
+}
+
+size_t wc_series_find(const wc_model_t *model, const char *name)
+{
+    size_t i = wc_model_find_observable(model, name);
+    if (i != WC_NONE)
+        return model->n_mass + i;
+    i = wc_model_find_mass(model, name);
+    return i < model->n_mass ? i : WC_NONE;
+}
+
+const char *wc_series_name(const wc_model_t *model, size_t s)
+{
+    return s < model->n_mass ? model->mass[s].name : model->obs[s - model->n_mass].name;
+}
+
+double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
+                       double *phase_deg)
+{
+    gsl_complex z = s < model->n_mass ? gsl_vector_complex_get(Y, s)
+                                      : wc_frf_observable(&model->obs[s - model->n_mass], Y);
+    if (phase_deg)
+        *phase_deg = wc_phase_deg(z);
+    return gsl_complex_abs(z);
+}

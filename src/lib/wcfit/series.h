@@ -1,0 +1,39 @@
+/* series.h: the series of a model, what every per-series output is about.
+ *
+ * Series s is |T| of one response: the masses first (s = i: Y_i / y0,
+ * mass i over the ground), then the observables (s = n_mass + j: Y_num /
+ * Y_den of observable j).  frf columns, peaks rows, fit and sweep
+ * observables all use this order. */
+#ifndef WC_SERIES_H
+#define WC_SERIES_H
+
+#include <gsl/gsl_vector_complex_double.h>
+#include <stddef.h>
+
+#include "model.h"
+
+/* A series as masses: |T| of mass num over mass den (WC_GROUND: over the
+ * ground's displacement). */
+typedef struct {
+    size_t num, den;
+} wc_series_t;
+
+/* Number of series of model: n_mass + n_obs. */
+size_t wc_series_count(const wc_model_t *model);
+
+/* Series s as masses. */
+wc_series_t wc_series_of(const wc_model_t *model, size_t s);
+
+/* The series called name (an observable or a mass; their names never
+ * clash), or WC_NONE. */
+size_t wc_series_find(const wc_model_t *model, const char *name);
+
+/* The name of series s (borrowed from model). */
+const char *wc_series_name(const wc_model_t *model, size_t s);
+
+/* |T| of series s given the mass responses Y (n_mass); its phase, in
+ * degrees in (-180, 180], into *phase_deg if not NULL. */
+double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
+                       double *phase_deg);
+
+#endif
