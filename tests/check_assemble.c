@@ -34,7 +34,7 @@ END_TEST
  * C 1 = cg; K and C are symmetric. */
 START_TEST(test_foam_invariants)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     double total = 0;
     for (size_t i = 0; i < s->n; i++) {
@@ -67,7 +67,6 @@ START_TEST(test_foam_invariants)
     ck_assert_double_eq(gsl_matrix_get(s->K, seat, frame), -1000);
     ck_assert_double_eq(gsl_matrix_get(s->K, seat, seat), 25500 + 1000);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -82,22 +81,25 @@ START_TEST(test_free_null)
     wc_system_free(NULL);
     wc_elim_free(NULL);
     ck_assert_str_eq(wc_error_message(), "kept");
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     ck_assert_ptr_nonnull(s->elim);
     ck_assert_uint_eq(s->elim->colptr[s->n], 11 + 3);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
 Suite *assemble_suite(void)
 {
     Suite *s = suite_create("assemble");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_two_mass_chain);
-    tcase_add_test(tc, test_foam_invariants);
-    tcase_add_test(tc, test_free_null);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_two_mass_chain);
+    tcase_add_test(tc0, test_foam_invariants);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_free_null);
+    suite_add_tcase(s, tc1);
     return s;
 }

@@ -149,13 +149,17 @@ END_TEST
 Suite *data_suite(void)
 {
     Suite *s = suite_create("data");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_header_sd_metadata);
-    tcase_add_test(tc, test_webplotdigitizer);
-    tcase_add_test(tc, test_peak_kind);
-    tcase_add_loop_test(tc, test_bad, 0, sizeof bad / sizeof bad[0]);
-    tcase_add_test(tc, test_long_line);
-    tcase_add_test(tc, test_row_limit);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_header_sd_metadata);
+    tcase_add_test(tc0, test_webplotdigitizer);
+    tcase_add_test(tc0, test_peak_kind);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_test(tc1, test_long_line);
+    tcase_add_test(tc1, test_row_limit);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("errors");
+    tcase_add_loop_test(tc2, test_bad, 0, sizeof bad / sizeof bad[0]);
+    suite_add_tcase(s, tc2);
     return s;
 }

@@ -101,7 +101,7 @@ START_TEST(test_jacobian_vs_finite_differences)
        every mass and tissue link of the occupant, a tissue k is scaled */
     char *paths3[] = {"pelvis.m", "head.m", "pelvis_seat.k", "head_back.c",
                       "cushion.k", "seat.m"};
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     size_t series[4] = {obs_series(m), wc_model_find_mass(m, "head"),
                         wc_model_find_mass(m, "pelvis"), obs_series(m)};
     for (int si = 0; si < 4; si++) {
@@ -164,7 +164,6 @@ START_TEST(test_jacobian_vs_finite_differences)
         wc_data_free(d);
         free(csv);
     }
-    wc_model_free(m);
 }
 END_TEST
 
@@ -183,7 +182,7 @@ static const double truth[][2] = {
 START_TEST(test_synthetic_recovery)
 {
     const double k = truth[_i][0], c = truth[_i][1], sd = 0.005;
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 20261213 + (unsigned long) _i);
     set2(m, k, c);
@@ -246,7 +245,6 @@ START_TEST(test_synthetic_recovery)
     wc_data_free(d);
     free(csv);
     gsl_rng_free(rng);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -254,7 +252,7 @@ END_TEST
  * every trust-region method. */
 START_TEST(test_zero_noise)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     set2(m, 6e4, 900);
     char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
     wc_data_t *d = data_of(csv);
@@ -280,7 +278,6 @@ START_TEST(test_zero_noise)
     ck_assert_ptr_null(wc_fit_method_lookup("simplex"));
     wc_data_free(d);
     free(csv);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -288,7 +285,7 @@ END_TEST
  * inconsistent bound is an input error. */
 START_TEST(test_bounds)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     set2(m, 6e4, 900);
     char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
     wc_data_t *d = data_of(csv);
@@ -347,7 +344,6 @@ START_TEST(test_bounds)
                      WC_EINPUT);
     ck_assert_msg(strstr(wc_error_message(), "needs N > 2"), "%s", wc_error_message());
     wc_data_free(d);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -355,7 +351,7 @@ END_TEST
  * is flagged by a singular covariance. */
 START_TEST(test_not_identifiable)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     char *csv = synthetic_csv(m, obs_series(m), 20, 0, NULL);
     wc_data_t *d = data_of(csv);
     char *paths[] = {"cushion.k", "ground.amplitude"};
@@ -373,7 +369,6 @@ START_TEST(test_not_identifiable)
     wc_fit_free(fit);
     wc_data_free(d);
     free(csv);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -383,7 +378,7 @@ END_TEST
  * and the screen names the pelvis-seat tissue stiffness k7 as reaching it. */
 START_TEST(test_peak_data)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     size_t s = obs_series(m);
     wc_fit_options_t opt;
     wc_fit_t *fit = NULL;
@@ -448,7 +443,6 @@ START_TEST(test_peak_data)
     ck_assert_double_eq(*v, 25500); /* the screen leaves the model as it was */
     free(reach);
     wc_data_free(d);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -501,15 +495,20 @@ END_TEST
 Suite *fit_suite(void)
 {
     Suite *s = suite_create("fit");
-    TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, test_jacobian_vs_finite_differences);
-    tcase_add_loop_test(tc, test_synthetic_recovery, 0, sizeof truth / sizeof truth[0]);
-    tcase_add_test(tc, test_zero_noise);
-    tcase_add_test(tc, test_bounds);
-    tcase_add_test(tc, test_not_identifiable);
-    tcase_add_test(tc, test_peak_data);
-    tcase_add_test(tc, test_write_model_round_trip);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_set_timeout(tc0, 60);
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_jacobian_vs_finite_differences);
+    tcase_add_loop_test(tc0, test_synthetic_recovery, 0, sizeof truth / sizeof truth[0]);
+    tcase_add_test(tc0, test_zero_noise);
+    tcase_add_test(tc0, test_bounds);
+    tcase_add_test(tc0, test_peak_data);
+    tcase_add_test(tc0, test_write_model_round_trip);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("errors");
+    tcase_set_timeout(tc1, 60);
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_not_identifiable);
+    suite_add_tcase(s, tc1);
     return s;
 }

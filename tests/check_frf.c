@@ -110,7 +110,7 @@ END_TEST
  * the paper's range and far outside it, and after a parameter change. */
 START_TEST(test_foam_modal_equals_direct)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     wc_frf_t *d = NULL, *mo = NULL;
     gsl_vector_complex *Yd = gsl_vector_complex_alloc(s->n);
@@ -149,7 +149,6 @@ START_TEST(test_foam_modal_equals_direct)
     wc_frf_free(d);
     wc_frf_free(mo);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -381,7 +380,7 @@ END_TEST
 /* Far below every resonance the whole model follows the ground. */
 START_TEST(test_static_limit)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     wc_frf_t *d = NULL;
     gsl_vector_complex *Y = gsl_vector_complex_alloc(s->n);
@@ -394,7 +393,6 @@ START_TEST(test_static_limit)
     gsl_vector_complex_free(Y);
     wc_frf_free(d);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -432,19 +430,27 @@ END_TEST
 Suite *frf_suite(void)
 {
     Suite *s = suite_create("frf");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_one_mass_closed_form);
-    tcase_add_test(tc, test_two_mass_closed_form);
-    tcase_add_test(tc, test_foam_modal_equals_direct);
-    tcase_add_test(tc, test_static_limit);
-    tcase_add_test(tc, test_defective_modal_refuses);
-    tcase_add_test(tc, test_modal_small_components);
-    tcase_add_test(tc, test_badly_scaled_not_singular);
-    tcase_add_test(tc, test_lookup_and_phase);
-    suite_add_tcase(s, tc);
-    TCase *big = tcase_create("200 masses");
-    tcase_add_test(big, test_sparse_equals_dense);
-    tcase_set_timeout(big, 120);
-    suite_add_tcase(s, big);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_one_mass_closed_form);
+    tcase_add_test(tc0, test_two_mass_closed_form);
+    tcase_add_test(tc0, test_foam_modal_equals_direct);
+    tcase_add_test(tc0, test_lookup_and_phase);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_static_limit);
+    tcase_add_test(tc1, test_modal_small_components);
+    tcase_add_test(tc1, test_badly_scaled_not_singular);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("errors");
+    tcase_add_checked_fixture(tc2, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc2, test_defective_modal_refuses);
+    suite_add_tcase(s, tc2);
+    TCase *tc3 = tcase_create("200 masses");
+    tcase_set_timeout(tc3, 120);
+    tcase_add_checked_fixture(tc3, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc3, test_sparse_equals_dense);
+    suite_add_tcase(s, tc3);
     return s;
 }

@@ -48,9 +48,11 @@ END_TEST
 Suite *gof_suite(void)
 {
     Suite *s = suite_create("gof");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_hand_example);
-    tcase_add_test(tc, test_edges);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_hand_example);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_test(tc1, test_edges);
+    suite_add_tcase(s, tc1);
     return s;
 }

@@ -73,11 +73,13 @@ END_TEST
 Suite *grid_suite(void)
 {
     Suite *s = suite_create("grid");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_step);
-    tcase_add_test(tc, test_points);
-    tcase_add_test(tc, test_third_octave);
-    tcase_add_test(tc, test_errors);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_step);
+    tcase_add_test(tc0, test_points);
+    tcase_add_test(tc0, test_third_octave);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("errors");
+    tcase_add_test(tc1, test_errors);
+    suite_add_tcase(s, tc1);
     return s;
 }

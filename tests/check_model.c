@@ -16,7 +16,7 @@ static const double foam_m[] = {5.5,  6.94, 33.33, 1.38, 0.46, 6.02,
 
 START_TEST(test_foam_composes)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     ck_assert_uint_eq(m->n_mass, 11);
     ck_assert_uint_eq(m->n_link, 13);
     for (size_t i = 0; i < 11; i++) {
@@ -31,13 +31,12 @@ START_TEST(test_foam_composes)
     /* positions point into the included files */
     ck_assert_ptr_nonnull(strstr(m->mass[0].pos.file, "occupant/patil.yaml"));
     ck_assert_ptr_nonnull(strstr(m->mass[7].pos.file, "wheelchair/manual.yaml"));
-    wc_model_free(m);
 }
 END_TEST
 
 START_TEST(test_paths)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     double *v;
     ck_assert_int_eq(wc_model_param(m, "cushion.k", &v), WC_OK);
     ck_assert_double_eq(*v, 183200);
@@ -60,13 +59,12 @@ START_TEST(test_paths)
     ck_assert_double_eq(*v, 2e5);
     ck_assert_int_eq(wc_model_assign(m, "head.m=6"), WC_OK);
     ck_assert_double_eq(m->mass[0].m, 6);
-    wc_model_free(m);
 }
 END_TEST
 
 START_TEST(test_assign_errors)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     struct {
         const char *arg, *msg;
     } cases[] = {
@@ -97,7 +95,6 @@ START_TEST(test_assign_errors)
     ck_assert_msg(strstr(wc_error_message(), "has no path of links with k > 0 "
                                              "to ground"),
                   "got '%s'", wc_error_message());
-    wc_model_free(m);
 }
 END_TEST
 
@@ -209,7 +206,7 @@ END_TEST
  * with occupant.scale_tissue 1 its links' k and c scale too. */
 START_TEST(test_body_mass)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     double *v;
     ck_assert_int_eq(wc_model_param(m, "occupant.body_mass", &v), WC_OK);
     ck_assert_double_eq_tol(*v, 81.33, 1e-12);
@@ -231,7 +228,6 @@ START_TEST(test_body_mass)
     ck_assert_int_eq(wc_model_assign(m, "occupant.body_mass=0"), WC_EINPUT);
     ck_assert_int_eq(wc_model_assign(m, "occupant.scale_tissue=2"), WC_EINPUT);
     ck_assert_int_eq(wc_model_assign(m, "wheelchair.body_mass=2"), WC_EINPUT);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -268,16 +264,23 @@ END_TEST
 Suite *model_suite(void)
 {
     Suite *s = suite_create("model");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_foam_composes);
-    tcase_add_test(tc, test_paths);
-    tcase_add_test(tc, test_assign_errors);
-    tcase_add_loop_test(tc, test_bad_models, 0, sizeof bad / sizeof bad[0]);
-    tcase_add_test(tc, test_missing_file);
-    tcase_add_test(tc, test_defaults);
-    tcase_add_test(tc, test_body_mass);
-    tcase_add_test(tc, test_limits);
-    tcase_add_test(tc, test_parse_double);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_foam_composes);
+    tcase_add_test(tc0, test_paths);
+    tcase_add_test(tc0, test_defaults);
+    tcase_add_test(tc0, test_body_mass);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_limits);
+    tcase_add_test(tc1, test_parse_double);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("errors");
+    tcase_add_checked_fixture(tc2, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc2, test_assign_errors);
+    tcase_add_loop_test(tc2, test_bad_models, 0, sizeof bad / sizeof bad[0]);
+    tcase_add_test(tc2, test_missing_file);
+    suite_add_tcase(s, tc2);
     return s;
 }

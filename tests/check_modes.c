@@ -104,7 +104,7 @@ END_TEST
 /* U^T M U = I and U^T K U = diag(w^2) for the 11-DOF model. */
 START_TEST(test_foam_orthogonality)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     wc_modes_t *w = modes_of(s, 0);
     size_t n = s->n;
@@ -126,7 +126,6 @@ START_TEST(test_foam_orthogonality)
         ck_assert(gsl_vector_get(w->freq_hz, j) > gsl_vector_get(w->freq_hz, j - 1));
     wc_modes_free(w);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -134,7 +133,7 @@ END_TEST
  * model has the three under-damped pairs the model notes record. */
 START_TEST(test_foam_damped)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     wc_modes_t *w = modes_of(s, 1);
     size_t n = s->n;
@@ -175,7 +174,6 @@ START_TEST(test_foam_damped)
     ck_assert_uint_eq(count, 22 - 3);
     wc_modes_free(w);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -372,18 +370,23 @@ END_TEST
 Suite *modes_suite(void)
 {
     Suite *s = suite_create("modes");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_one_mass);
-    tcase_add_test(tc, test_one_mass_overdamped);
-    tcase_add_test(tc, test_two_mass_chain);
-    tcase_add_test(tc, test_foam_orthogonality);
-    tcase_add_test(tc, test_foam_damped);
-    tcase_add_test(tc, test_free_null);
-    TCase *big = tcase_create("200 masses");
-    tcase_add_test(big, test_200_masses);
-    tcase_add_test(big, test_sparse_modes);
-    tcase_set_timeout(big, 120);
-    suite_add_tcase(s, big);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_one_mass);
+    tcase_add_test(tc0, test_two_mass_chain);
+    tcase_add_test(tc0, test_foam_orthogonality);
+    tcase_add_test(tc0, test_foam_damped);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_one_mass_overdamped);
+    tcase_add_test(tc1, test_free_null);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("200 masses");
+    tcase_set_timeout(tc2, 120);
+    tcase_add_checked_fixture(tc2, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc2, test_200_masses);
+    tcase_add_test(tc2, test_sparse_modes);
+    suite_add_tcase(s, tc2);
     return s;
 }

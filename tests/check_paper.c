@@ -136,7 +136,7 @@ static void check_low_frequency_row(char **f, size_t n, void *vctx)
 
 START_TEST(test_third_octave_and_low_frequency)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     frf_ctx_t c = {m, NULL};
     ck_assert_int_eq(wc_frf_alloc(_i ? wc_frf_modal : wc_frf_direct, s, &c.frf),
@@ -149,7 +149,6 @@ START_TEST(test_third_octave_and_low_frequency)
                       2);
     wc_frf_free(c.frf);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -176,7 +175,7 @@ static void read_shape_row(char **f, size_t n, void *vctx)
  * see experiments/weerapong2023/README.md for columns 6-8. */
 START_TEST(test_mode_shapes_eq18)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_system_t *s = tu_system(m);
     wc_modes_t *w = NULL;
     shape_ctx_t c;
@@ -205,18 +204,18 @@ START_TEST(test_mode_shapes_eq18)
     }
     wc_modes_free(w);
     wc_system_free(s);
-    wc_model_free(m);
 }
 END_TEST
 
 Suite *paper_suite(void)
 {
     Suite *s = suite_create("paper");
-    TCase *tc = tcase_create("weerapong2023");
-    tcase_add_loop_test(tc, test_paper_peaks, 0, 2);
-    tcase_add_loop_test(tc, test_recomputed_peaks, 0, 2);
-    tcase_add_loop_test(tc, test_third_octave_and_low_frequency, 0, 2);
-    tcase_add_test(tc, test_mode_shapes_eq18);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("weerapong2023");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_loop_test(tc0, test_paper_peaks, 0, 2);
+    tcase_add_loop_test(tc0, test_recomputed_peaks, 0, 2);
+    tcase_add_loop_test(tc0, test_third_octave_and_low_frequency, 0, 2);
+    tcase_add_test(tc0, test_mode_shapes_eq18);
+    suite_add_tcase(s, tc0);
     return s;
 }

@@ -222,12 +222,14 @@ END_TEST
 Suite *peaks_suite(void)
 {
     Suite *s = suite_create("peaks");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_one_mass_peak);
-    tcase_add_test(tc, test_narrow_one_mass);
-    tcase_add_test(tc, test_narrow_two_mass);
-    tcase_add_test(tc, test_masked_narrow);
-    tcase_add_test(tc, test_edge);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_one_mass_peak);
+    tcase_add_test(tc0, test_narrow_one_mass);
+    tcase_add_test(tc0, test_narrow_two_mass);
+    tcase_add_test(tc0, test_masked_narrow);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_test(tc1, test_edge);
+    suite_add_tcase(s, tc1);
     return s;
 }

@@ -149,7 +149,7 @@ END_TEST
  * the wheelbase delay changes the answer. */
 START_TEST(test_seat_model)
 {
-    wc_model_t *md = tu_model_file("params/foam.yaml");
+    wc_model_t *md = tu_foam;
     wc_system_t *sys = tu_system(md);
     size_t seat = wc_model_find_mass(md, "seat"), frame = wc_model_find_mass(md, "frame");
     const wc_weighting_t *wk = wc_weighting_lookup("Wk");
@@ -173,20 +173,20 @@ START_TEST(test_seat_model)
     wc_spectrum_clear(&a);
     wc_spectrum_clear(&b);
     wc_system_free(sys);
-    wc_model_free(md);
 }
 END_TEST
 
 Suite *ride_suite(void)
 {
     Suite *s = suite_create("ride");
-    TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, test_weighting_table);
-    tcase_add_test(tc, test_weighting_properties);
-    tcase_add_test(tc, test_road);
-    tcase_add_test(tc, test_seat_closed_form);
-    tcase_add_test(tc, test_seat_model);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_set_timeout(tc0, 60);
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_weighting_table);
+    tcase_add_test(tc0, test_weighting_properties);
+    tcase_add_test(tc0, test_road);
+    tcase_add_test(tc0, test_seat_closed_form);
+    tcase_add_test(tc0, test_seat_model);
+    suite_add_tcase(s, tc0);
     return s;
 }

@@ -49,9 +49,11 @@ END_TEST
 Suite *sha256_suite(void)
 {
     Suite *s = suite_create("sha256");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_vectors);
-    tcase_add_test(tc, test_million_a);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_vectors);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_add_test(tc1, test_million_a);
+    suite_add_tcase(s, tc1);
     return s;
 }

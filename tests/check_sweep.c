@@ -81,7 +81,7 @@ START_TEST(test_fast_equals_direct)
                                        "rear_tire_ground.k=2e3:6e4:3:log",
                                        "front_tire_ground.c=100:2000:2",
                                        "pelvis.m=20:40:3", "head_back.c=1000:8000:2"};
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     size_t all[12];
     for (size_t i = 0; i < 12; i++)
         all[i] = i;
@@ -111,7 +111,6 @@ START_TEST(test_fast_equals_direct)
         free(q);
         wc_sweep_free(sw);
     }
-    wc_model_free(m);
 }
 END_TEST
 
@@ -214,7 +213,7 @@ END_TEST
 /* Grid points: the first axis is slowest, ends are exact, log spacing. */
 START_TEST(test_grid_order)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     static const char *const vary[] = {"cushion.k=1e4:1e6:3:log", "cushion.c=100:300:3"};
     const size_t series[] = {11};
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.5);
@@ -237,7 +236,6 @@ START_TEST(test_grid_order)
     wc_system_free(s);
     free(out);
     wc_sweep_free(sw);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -245,7 +243,7 @@ END_TEST
  * equal-probability strata; reproducible from the seed. */
 START_TEST(test_lhs)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     static const char *const vary[] = {"cushion.k=1e4:1e6:log", "cushion.c=100:1000"};
     const size_t series[] = {11}, N = 50;
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_LHS, N, series, 1, 0.5, 15, 0.5);
@@ -275,14 +273,13 @@ START_TEST(test_lhs)
         ck_assert(k >= 1e4 && k <= 1e6);
     }
     wc_sweep_free(sw);
-    wc_model_free(m);
 }
 END_TEST
 
 /* Rows do not depend on threads; shards are the points p = I mod N. */
 START_TEST(test_threads_and_shards)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     static const char *const vary[] = {"cushion.k=1e4:1e6:20:log", "cushion.c=1e2:1e4:13:log"};
     const size_t series[] = {11};
     wc_sweep_t *sw = make(m, vary, 2, WC_SAMPLE_GRID, 0, series, 1, 0.5, 15, 0.05);
@@ -304,13 +301,12 @@ START_TEST(test_threads_and_shards)
     free(a);
     free(b);
     wc_sweep_free(sw);
-    wc_model_free(m);
 }
 END_TEST
 
 START_TEST(test_bad_axes)
 {
-    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_model_t *m = tu_foam;
     wc_sweep_axis_t ax;
     const struct {
         const char *spec, *msg;
@@ -370,7 +366,6 @@ START_TEST(test_bad_axes)
     ck_assert_msg(strstr(wc_error_message(), "no path of links with k > 0"), "%s",
                   wc_error_message());
     wc_grid_clear(&g);
-    wc_model_free(m);
 }
 END_TEST
 
@@ -485,17 +480,26 @@ END_TEST
 Suite *sweep_suite(void)
 {
     Suite *s = suite_create("sweep");
-    TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, test_fast_equals_direct);
-    tcase_add_test(tc, test_body_mass_fast);
-    tcase_add_test(tc, test_near_singular);
-    tcase_add_test(tc, test_grid_order);
-    tcase_add_test(tc, test_lhs);
-    tcase_add_test(tc, test_threads_and_shards);
-    tcase_add_test(tc, test_bad_axes);
-    tcase_add_test(tc, test_refined_equals_peaks);
-    tcase_add_test(tc, test_narrow_in_sweep);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_set_timeout(tc0, 60);
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_fast_equals_direct);
+    tcase_add_test(tc0, test_body_mass_fast);
+    tcase_add_test(tc0, test_grid_order);
+    tcase_add_test(tc0, test_lhs);
+    tcase_add_test(tc0, test_threads_and_shards);
+    tcase_add_test(tc0, test_refined_equals_peaks);
+    tcase_add_test(tc0, test_narrow_in_sweep);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_set_timeout(tc1, 60);
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_near_singular);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("errors");
+    tcase_set_timeout(tc2, 60);
+    tcase_add_checked_fixture(tc2, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc2, test_bad_axes);
+    suite_add_tcase(s, tc2);
     return s;
 }

@@ -99,10 +99,12 @@ END_TEST
 Suite *sweepfile_suite(void)
 {
     Suite *s = suite_create("sweepfile");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, test_complete_and_cut);
-    tcase_add_test(tc, test_malformed);
-    tcase_add_test(tc, test_same);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_add_test(tc0, test_complete_and_cut);
+    tcase_add_test(tc0, test_same);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("errors");
+    tcase_add_test(tc1, test_malformed);
+    suite_add_tcase(s, tc1);
     return s;
 }

@@ -175,7 +175,7 @@ END_TEST
 /* After a kerb drop everything settles where the ground went. */
 START_TEST(test_static_limit)
 {
-    wc_model_t *md = tu_model_file("params/foam.yaml");
+    wc_model_t *md = tu_foam;
     wc_system_t *sys = tu_system(md);
     wc_input_t in;
     ck_assert_int_eq(wc_input_step(-0.05, &in), WC_OK);
@@ -191,7 +191,6 @@ START_TEST(test_static_limit)
     free(a);
     wc_input_clear(&in);
     wc_system_free(sys);
-    wc_model_free(md);
 }
 END_TEST
 
@@ -201,7 +200,7 @@ START_TEST(test_vs_fft)
 {
     const size_t N = 8192;
     const double dt = 1e-3, D = 0.25, H = 0.01;
-    wc_model_t *md = tu_model_file("params/foam.yaml");
+    wc_model_t *md = tu_foam;
     wc_system_t *sys = tu_system(md);
     size_t n = sys->n;
     char path[] = "/tmp/wcfit-bump-XXXXXX";
@@ -267,7 +266,6 @@ START_TEST(test_vs_fft)
     free(u);
     wc_input_clear(&in);
     wc_system_free(sys);
-    wc_model_free(md);
 }
 END_TEST
 
@@ -297,13 +295,22 @@ END_TEST
 Suite *transient_suite(void)
 {
     Suite *s = suite_create("transient");
-    TCase *tc = tcase_create("core");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, test_step_one_mass);
-    tcase_add_test(tc, test_delayed_step);
-    tcase_add_test(tc, test_static_limit);
-    tcase_add_test(tc, test_vs_fft);
-    tcase_add_test(tc, test_inputs);
-    suite_add_tcase(s, tc);
+    TCase *tc0 = tcase_create("core");
+    tcase_set_timeout(tc0, 60);
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc0, test_step_one_mass);
+    tcase_add_test(tc0, test_delayed_step);
+    tcase_add_test(tc0, test_vs_fft);
+    suite_add_tcase(s, tc0);
+    TCase *tc1 = tcase_create("limits");
+    tcase_set_timeout(tc1, 60);
+    tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc1, test_static_limit);
+    suite_add_tcase(s, tc1);
+    TCase *tc2 = tcase_create("errors");
+    tcase_set_timeout(tc2, 60);
+    tcase_add_checked_fixture(tc2, tu_foam_setup, tu_foam_teardown);
+    tcase_add_test(tc2, test_inputs);
+    suite_add_tcase(s, tc2);
     return s;
 }

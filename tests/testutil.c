@@ -28,6 +28,19 @@ wc_model_t *tu_model_file(const char *relpath)
     return m;
 }
 
+wc_model_t *tu_foam;
+
+void tu_foam_setup(void)
+{
+    tu_foam = tu_model_file("params/foam.yaml");
+}
+
+void tu_foam_teardown(void)
+{
+    wc_model_free(tu_foam);
+    tu_foam = NULL;
+}
+
 int tu_model_error(const char *yaml, char *msg, size_t n)
 {
     wc_model_t *m = NULL;

@@ -14,6 +14,13 @@ wc_model_t *tu_model(const char *yaml);
 /* Loads a model file relative to the source tree (TOP_SRCDIR). */
 wc_model_t *tu_model_file(const char *relpath);
 
+/* The shipped model, params/foam.yaml, loaded afresh for each test of a
+ * TCase that has tu_foam_setup/tu_foam_teardown as its checked fixture
+ * (tcase_add_checked_fixture): a test may change it freely. */
+extern wc_model_t *tu_foam;
+void tu_foam_setup(void);
+void tu_foam_teardown(void);
+
 /* Loads YAML text expected to fail; returns the status and copies the
  * message into msg (size n). */
 int tu_model_error(const char *yaml, char *msg, size_t n);
