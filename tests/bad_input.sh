@@ -106,6 +106,10 @@ check "transient missing profile" "wcfit: $top_srcdir/nothere.csv: cannot open" 
 check "vary reversed" "wcfit: --vary cushion.k=5:1:3: cushion.k: the range's end 1 is below its start 5" "$WCFIT" sweep "$model" --vary cushion.k=5:1:3
 check "vary switch" "wcfit: occupant.scale_tissue is a switch (0 or 1): vary it from 0 to 1 on 2 points of a grid" "$WCFIT" sweep "$model" --vary occupant.scale_tissue=0:1:3
 check "vary twice" "wcfit: cushion.k is varied twice" "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --vary cushion.k=1:2:2
+# more observables than a sweep takes: an error, not the first 64
+{ echo "masses: [{name: a, m: 1}]"; echo "links: [{name: g, between: [a, ground], k: 1000, c: 10}]"
+  echo "observables:"; i=0; while [ $i -lt 65 ]; do echo "  o$i: {num: a}"; i=$((i + 1)); done; } >"$tmp/obs65.yaml"
+check "sweep of 65 observables" "wcfit: the model has 65 observables, more than the 64 a sweep takes: choose one with --observable" "$WCFIT" sweep "$tmp/obs65.yaml" --vary g.k=1e3:2e3:2
 check "fit twice" "wcfit: cushion.k is fitted twice" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --param cushion.k --param cushion.k
 check "fit start outside bounds" "wcfit: cushion.k starts at 183200, outside its bounds 1..10" "$WCFIT" fit "$model" "$top_srcdir/data/garcia_mendez.csv" --bound cushion.k=1:10
 check "unknown format" "wcfit: --format: unknown format 'xml'" "$WCFIT" peaks "$model" --format xml

@@ -51,7 +51,11 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
     if (m->n_obs == 0)
         return wc_error(WC_EINPUT, "the model defines no observable: name one "
                         "with --observable (an observable or a mass)");
-    *ns = m->n_obs < 64 ? m->n_obs : 64;
+    if (m->n_obs > WC_SWEEP_MAX_SERIES)
+        return wc_error(WC_EINPUT, "the model has %zu observables, more than the %d a "
+                        "sweep takes: choose one with --observable", m->n_obs,
+                        WC_SWEEP_MAX_SERIES);
+    *ns = m->n_obs;
     for (size_t i = 0; i < *ns; i++)
         series[i] = m->n_mass + i;
     return WC_OK;
@@ -161,7 +165,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
     char *identity = NULL;
-    size_t series[64], ns = 0, naxes = 0;
+    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
     wc_output_t o = {NULL, NULL, NULL, NULL, -1};
     int failed = 0;
     int status = WC_OK;
