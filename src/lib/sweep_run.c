@@ -358,7 +358,7 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
                  void (*progress)(size_t done, size_t total))
 {
     run_t R;
-    pthread_t tid[256];
+    pthread_t tid[WC_SWEEP_MAX_THREADS];
     size_t nt = 0;
     int status;
     if (done)
@@ -387,7 +387,7 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
         long cores = sysconf(_SC_NPROCESSORS_ONLN);
         threads = cores > 0 ? (size_t) cores : 1;
     }
-    threads = GSL_MIN(GSL_MIN(threads, 256), (R.ntodo + BLOCK - 1) / BLOCK);
+    threads = GSL_MIN(GSL_MIN(threads, WC_SWEEP_MAX_THREADS), (R.ntodo + BLOCK - 1) / BLOCK);
     pthread_mutex_init(&R.lock, NULL);
     /* With progress, this thread only watches; otherwise it works too. */
     for (size_t t = progress ? 0 : 1; t < threads; t++)

@@ -28,6 +28,7 @@
 #define WC_SWEEP_MAX_SERIES 64    /* observables and masses per sweep */
 #define WC_SWEEP_MAX_ELEMENTS 8   /* more varied elements: direct path */
 #define WC_SWEEP_MAX_POINTS 100000000UL   /* hard limit */
+#define WC_SWEEP_MAX_THREADS 256          /* threads wc_sweep_run starts at most */
 #define WC_SWEEP_DEFAULT_POINTS 10000000UL /* wcfit sweep's, --max-points */
 
 typedef struct {
@@ -93,7 +94,8 @@ int wc_sweep_lowrank(const wc_sweep_t *sweep, size_t *rank);
 
 /* Computes the points p with p % shard_n == shard_i, in order, into
  * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per
- * core).  progress, if not NULL, is called now and then from the calling
+ * core; at most WC_SWEEP_MAX_THREADS and one per 64 points; the values do
+ * not depend on it).  progress, if not NULL, is called now and then from the calling
  * thread with (points done, points in total).  *fallbacks, if not NULL,
  * counts (point, frequency) pairs the fast path left to the direct solve.
  * Returns WC_OK or WC_EFAIL (the message names the point); values of points
