@@ -41,37 +41,6 @@ static int fit_alloc(wc_model_t *m, const wc_data_t *d, size_t series,
     return status;
 }
 
-/* CSV of the model's series at n log-spaced frequencies 0.5-15 Hz, with
- * Gaussian noise of standard deviation sd (0: none) from rng, and an sd
- * column when sd > 0. */
-static char *synthetic_csv(wc_model_t *m, size_t series, size_t n, double sd,
-                           gsl_rng *rng)
-{
-    wc_system_t *s = tu_system(m);
-    wc_frf_t *f = NULL;
-    wc_grid_t g;
-    gsl_vector_complex *Y = gsl_vector_complex_alloc(m->n_mass);
-    size_t cap = 64 * (n + 2), len = 0;
-    char *buf = malloc(cap);
-    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
-    ck_assert_int_eq(wc_grid_points(&g, 0.5, 15, n, 1), WC_OK);
-    len += (size_t) snprintf(buf + len, cap - len, "freq_hz,transmissibility%s\n",
-                             sd > 0 ? ",sd" : "");
-    for (size_t i = 0; i < n; i++) {
-        ck_assert_int_eq(wc_frf_eval(f, g.f[i], Y), WC_OK);
-        double v = wc_series_value(m, series, Y, NULL);
-        if (sd > 0)
-            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g,%.17g\n",
-                                     g.f[i], v + gsl_ran_gaussian(rng, sd), sd);
-        else
-            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g\n", g.f[i], v);
-    }
-    wc_grid_clear(&g);
-    gsl_vector_complex_free(Y);
-    wc_frf_free(f);
-    wc_system_free(s);
-    return buf;
-}
 
 static wc_data_t *data_of(const char *csv)
 {
@@ -113,7 +82,7 @@ START_TEST(test_jacobian_vs_finite_differences)
         size_t np = si == 3   ? sizeof paths3 / sizeof paths3[0]
                     : si == 2 ? sizeof paths2 / sizeof paths2[0]
                               : sizeof paths / sizeof paths[0];
-        char *csv = synthetic_csv(m, series[si], 25, 0, NULL);
+        char *csv = tu_synthetic_csv(m, series[si], 25, 0, NULL);
         wc_data_t *d = data_of(csv);
         wc_fit_options_t opt;
         wc_fit_t *fit = NULL;
@@ -186,7 +155,7 @@ START_TEST(test_synthetic_recovery)
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 20261213 + (unsigned long) _i);
     set2(m, k, c);
-    char *csv = synthetic_csv(m, obs_series(m), 30, sd, rng);
+    char *csv = tu_synthetic_csv(m, obs_series(m), 30, sd, rng);
     wc_data_t *d = data_of(csv);
     set2(m, 2 * k, c / 2);
     wc_fit_options_t opt;
@@ -254,7 +223,7 @@ START_TEST(test_zero_noise)
 {
     wc_model_t *m = tu_foam;
     set2(m, 6e4, 900);
-    char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
+    char *csv = tu_synthetic_csv(m, obs_series(m), 30, 0, NULL);
     wc_data_t *d = data_of(csv);
     for (size_t t = 0; wc_fit_methods[t].name; t++) {
         wc_fit_options_t opt;
@@ -287,7 +256,7 @@ START_TEST(test_bounds)
 {
     wc_model_t *m = tu_foam;
     set2(m, 6e4, 900);
-    char *csv = synthetic_csv(m, obs_series(m), 30, 0, NULL);
+    char *csv = tu_synthetic_csv(m, obs_series(m), 30, 0, NULL);
     wc_data_t *d = data_of(csv);
     wc_fit_options_t opt;
     wc_fit_t *fit = NULL;
@@ -352,7 +321,7 @@ END_TEST
 START_TEST(test_not_identifiable)
 {
     wc_model_t *m = tu_foam;
-    char *csv = synthetic_csv(m, obs_series(m), 20, 0, NULL);
+    char *csv = tu_synthetic_csv(m, obs_series(m), 20, 0, NULL);
     wc_data_t *d = data_of(csv);
     char *paths[] = {"cushion.k", "ground.amplitude"};
     wc_fit_options_t opt;

@@ -80,6 +80,54 @@ grep -q '^warning: the fit did not converge (iteration limit reached)' "$tmp/rep
 expect "weighted, mass series" 0 "$WCFIT" fit "$model" "$tmp/seat.csv" --observable seat --param cushion.k --format csv
 close "$(value "$tmp/out" cushion.k)" 6e4 1e-6 && ok || bad "seat fit cushion.k: $(value "$tmp/out" cushion.k)"
 
+# confidence intervals of a curve fit: the curve the model makes with k =
+# 6e4, c = 900, with 2 % noise from a fixed seed (awk's srand), sd column
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
+    awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }
+             NR > 1 { printf "%s,%.8f,0.02\n", $1, $24 + 0.02 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/noisy.csv"
+for m in covariance profile bootstrap; do
+    expect "fit --ci $m" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci $m --format csv
+    cp "$tmp/out" "$tmp/ci_$m.csv"
+    [ "$(value "$tmp/out" ci_method)" = $m ] && ok || bad "--ci $m: ci_method row"
+    # nested intervals around the fitted value, at each level
+    for p in cushion.k cushion.c; do
+        v=$(value "$tmp/out" $p)
+        awk -F, -v p=$p -v v="$v" '$1 ~ "^" p "\\.ci[123]_lower$" { lo[substr($1, length(p) + 4, 1)] = $2 }
+                                   $1 ~ "^" p "\\.ci[123]_upper$" { hi[substr($1, length(p) + 4, 1)] = $2 }
+            END { exit !(lo[3] < lo[2] && lo[2] < lo[1] && lo[1] < v && v < hi[1] && hi[1] < hi[2] && hi[2] < hi[3]) }' \
+            "$tmp/out" && ok || bad "--ci $m: $p intervals not nested around $v"
+    done
+done
+# profile and covariance intervals agree to a few per cent of their width
+# on this nearly linear problem (the profile's are the exact ones)
+for p in cushion.k cushion.c; do
+    for l in 1 2; do
+        a=$(value "$tmp/ci_profile.csv" $p.ci${l}_upper) b=$(value "$tmp/ci_covariance.csv" $p.ci${l}_upper)
+        v=$(value "$tmp/ci_profile.csv" $p)
+        awk -v a="$a" -v b="$b" -v v="$v" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.05 * (b - v)) }' &&
+            ok || bad "$p level $l: profile $a, covariance $b"
+    done
+done
+# the bootstrap: its seed decides, its thread count does not
+expect "bootstrap seed 5, 1 thread" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 200 --seed 5 --threads 1 --format json
+cp "$tmp/out" "$tmp/b1.json"
+expect "bootstrap seed 5, 3 threads" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 200 --seed 5 --threads 3 --format json
+cmp -s "$tmp/out" "$tmp/b1.json" && ok || bad "--threads changed the bootstrap"
+grep -q '"replicates": 200, "seed": 5' "$tmp/out" && ok || bad "bootstrap JSON: replicates and seed"
+expect "bootstrap seed 6" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 200 --seed 6 --threads 3 --format json
+cmp -s "$tmp/out" "$tmp/b1.json" && bad "--seed 6 gave seed 5's bootstrap" || ok
+expect "profile table" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci profile
+grep -q '^confidence intervals: profile (profile likelihood, F test), 1/2/3 sigma = 68.27/95.45/99.73 %' "$tmp/out" && ok || bad "profile table heading"
+# where it cannot apply: exit 2, saying why
+expect "--ci on peak data" 2 "$WCFIT" fit "$model" "$gm" --ci profile
+grep -q '^wcfit: --ci profile: profile intervals need curve data' "$tmp/err" && ok || bad "--ci on a peak: $(cat "$tmp/err")"
+expect "--boot without bootstrap" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci profile --boot 100
+grep -q '^wcfit: --boot needs --ci bootstrap' "$tmp/err" && ok || bad "--boot message: $(cat "$tmp/err")"
+expect "too few replicates" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 5
+grep -q '^wcfit: --ci bootstrap: a bootstrap needs at least 10 replicates, got 5' "$tmp/err" && ok || bad "--boot 5: $(cat "$tmp/err")"
+expect "unknown --ci" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci jackknife
+grep -q "^wcfit: --ci: unknown method 'jackknife' (expected covariance, profile or bootstrap)" "$tmp/err" && ok || bad "--ci jackknife: $(cat "$tmp/err")"
+
 # scripts/reproduce prints the paper's numbers beside wcfit's
 expect "reproduce" 0 sh "$top_srcdir/scripts/reproduce" "$WCFIT"
 grep -q '^torso peak  *2.92  *2.918 ' "$tmp/out" && ok || bad "reproduce torso row: $(grep '^torso peak ' "$tmp/out")"

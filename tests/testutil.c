@@ -9,6 +9,11 @@
 #include <string.h>
 
 #include "error.h"
+#include "frf.h"
+#include "grid.h"
+#include "series.h"
+#include <gsl/gsl_randist.h>
+#include <stdlib.h>
 
 wc_model_t *tu_model(const char *yaml)
 {
@@ -142,4 +147,35 @@ wc_model_t *tu_two_mass_model(const double *p)
              "  - {name: ab, between: [a, b], k: %.17g, c: %.17g}\n",
              p[4], p[5], p[0], p[2], p[1], p[3]);
     return tu_model(yaml);
+}
+
+/* CSV of the model's series at n log-spaced frequencies 0.5-15 Hz, with
+ * Gaussian noise of standard deviation sd (0: none) from rng, and an sd
+ * column when sd > 0. */
+char *tu_synthetic_csv(wc_model_t *m, size_t series, size_t n, double sd, gsl_rng *rng)
+{
+    wc_system_t *s = tu_system(m);
+    wc_frf_t *f = NULL;
+    wc_grid_t g;
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(m->n_mass);
+    size_t cap = 64 * (n + 2), len = 0;
+    char *buf = malloc(cap);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
+    ck_assert_int_eq(wc_grid_points(&g, 0.5, 15, n, 1), WC_OK);
+    len += (size_t) snprintf(buf + len, cap - len, "freq_hz,transmissibility%s\n",
+                             sd > 0 ? ",sd" : "");
+    for (size_t i = 0; i < n; i++) {
+        ck_assert_int_eq(wc_frf_eval(f, g.f[i], Y), WC_OK);
+        double v = wc_series_value(m, series, Y, NULL);
+        if (sd > 0)
+            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g,%.17g\n",
+                                     g.f[i], v + gsl_ran_gaussian(rng, sd), sd);
+        else
+            len += (size_t) snprintf(buf + len, cap - len, "%.17g,%.17g\n", g.f[i], v);
+    }
+    wc_grid_clear(&g);
+    gsl_vector_complex_free(Y);
+    wc_frf_free(f);
+    wc_system_free(s);
+    return buf;
 }

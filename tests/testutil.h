@@ -3,6 +3,7 @@
 #define WC_TESTUTIL_H
 
 #include <gsl/gsl_complex.h>
+#include <gsl/gsl_rng.h>
 
 #include "assemble.h"
 #include "model.h"
@@ -30,6 +31,11 @@ const char *tu_path(const char *relpath);
 
 /* |a - b| / |b| (|a - b| when b is 0). */
 double tu_crel(gsl_complex a, gsl_complex b);
+
+/* CSV text (malloc'd) of model's series at n log-spaced frequencies
+ * 0.5-15 Hz, with Gaussian noise of standard deviation sd (0: none) from
+ * rng, and an sd column when sd > 0. */
+char *tu_synthetic_csv(wc_model_t *m, size_t series, size_t n, double sd, gsl_rng *rng);
 
 /* Builds a system for model; fails the test on error. */
 wc_system_t *tu_system(const wc_model_t *model);

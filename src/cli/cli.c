@@ -51,6 +51,8 @@ enum {
     O_DT,
     O_SUMMARY,
     O_PEAK,
+    O_CI,
+    O_BOOT,
     O_HELP
 };
 
@@ -104,7 +106,9 @@ static const struct {
     {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP, take_sweep},
     {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP, take_sweep},
     {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP, take_sweep},
-    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP, take_sweep},
+    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT, take_sweep},
+    {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
+    {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT, take_fit},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP, take_sweep},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP, take_sweep},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP, take_sweep},
@@ -255,6 +259,14 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return WC_OK;
     case O_MAX_ITER:
         return count_arg(name, arg, 1, &cli->max_iter);
+    case O_CI:
+        if ((cli->ci = wc_ci_method_lookup(arg)))
+            return WC_OK;
+        return wc_error(WC_EINPUT, "--ci: unknown method '%.64s' (expected covariance, "
+                        "profile or bootstrap)", arg);
+    case O_BOOT:
+        cli->boot_given = 1;
+        return count_arg(name, arg, 1, &cli->boot);
     default: /* O_THREADS */
         return count_arg(name, arg, 1, &cli->threads);
     }
@@ -369,6 +381,7 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->fit_method = &wc_fit_methods[0];
     cli->seed = 1;
     cli->shard_n = 1;
+    cli->boot = 1000;
     for (size_t i = 0; i < N_OPTIONS; i++)
         if (options[i].group == METHOD ? method != WC_CLI_METHOD_NONE
                                        : options[i].group == ANY || (options[i].group & accept)) {
@@ -424,6 +437,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         return wc_error(WC_EINPUT, "--log needs --points");
     if (cli->lhs && cli->random)
         return wc_error(WC_EINPUT, "--lhs and --random cannot both be given");
+    if (cli->boot_given && !(cli->ci && cli->ci->kind == WC_CI_BOOTSTRAP))
+        return wc_error(WC_EINPUT, "--boot needs --ci bootstrap");
     if (cli->wheelbase > 0 && !(cli->speed > 0))
         return wc_error(WC_EINPUT, "--wheelbase needs --speed V (m/s)");
     return WC_OK;

@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 
+#include "ci.h"
 #include "csv.h"
 #include "fit.h"
 #include "frf.h"
@@ -19,8 +20,8 @@ enum {
     WC_OPT_POINTS = 1 << 4, /* --points N --log --third-octave */
     WC_OPT_DAMPED = 1 << 6, /* --damped */
     WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
-                               --no-screen --max-iter --threads, --format
-                               json */
+                               --no-screen --max-iter --threads --ci --boot
+                               --seed, --format json */
     WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --seed --threads
                                --shard --observable --quiet --max-points
                                --resume --fresh --identity */
@@ -61,6 +62,9 @@ typedef struct {
     const char *write_model; /* --write-model FILE */
     int no_screen;       /* --no-screen */
     size_t max_iter;     /* --max-iter N (0: default) */
+    const wc_ci_method_t *ci; /* --ci METHOD (NULL: none) */
+    size_t boot;         /* --boot N bootstrap replicates (default 1000) */
+    int boot_given;
     char **vary;         /* --vary specs (borrowed) */
     size_t nvary;
     size_t lhs, random;  /* --lhs N, --random N (0: grid) */

@@ -92,6 +92,7 @@ typedef struct {
     size_t nreach;
     int screened;
     const int *defaulted;        /* per parameter: the command's default bounds */
+    const wc_ci_t *ci;           /* --ci: per parameter, or NULL */
     size_t nmeasured;            /* independent measured numbers */
     int determined;              /* -1 under-, 0 exactly, 1 over-determined */
     char warning[MAX_WARNINGS][320]; /* what every format reports */
@@ -230,6 +231,36 @@ static void report_table(FILE *fp, const report_t *R)
             fputc('\n', fp);
         }
     }
+    if (R->ci) {
+        fprintf(fp, "\nconfidence intervals: %s (%s), 1/2/3 sigma = 68.27/95.45/99.73 %%%s\n",
+                R->cli->ci->name, R->cli->ci->description,
+                R->cli->ci->kind == WC_CI_BOOTSTRAP ? "" : "");
+        if (R->cli->ci->kind == WC_CI_BOOTSTRAP)
+            fprintf(fp, "(%zu replicates from seed %lu)\n", R->cli->boot, R->cli->seed);
+        fprintf(fp, "%-22s %12s %12s %12s %12s %12s %12s %12s\n", "parameter", "-3 sigma",
+                "-2 sigma", "-1 sigma", "value", "+1 sigma", "+2 sigma", "+3 sigma");
+        int open = 0;
+        for (size_t j = 0; j < res->np; j++) {
+            const wc_ci_t *c = &R->ci[j];
+            char cell[32];
+            fprintf(fp, "%-22s", res->param[j].path);
+            for (int l = WC_CI_NLEVELS - 1; l >= 0; l--) {
+                snprintf(cell, sizeof cell, "%s%.6g", c->at_lo[l] ? "<" : "", c->lo[l]);
+                fprintf(fp, " %12s", isnan(c->lo[l]) ? "n/a" : cell);
+                open |= c->at_lo[l];
+            }
+            fprintf(fp, " %12.6g", res->param[j].value);
+            for (int l = 0; l < WC_CI_NLEVELS; l++) {
+                snprintf(cell, sizeof cell, "%s%.6g", c->at_hi[l] ? ">" : "", c->hi[l]);
+                fprintf(fp, " %12s", isnan(c->hi[l]) ? "n/a" : cell);
+                open |= c->at_hi[l];
+            }
+            fputc('\n', fp);
+        }
+        if (open)
+            fprintf(fp, "(< and >: the profile reached the parameter's bound or search limit "
+                    "first; the interval extends at least that far)\n");
+    }
     if (d->kind == WC_DATA_PEAK) {
         fprintf(fp, "\n%-22s %14s %14s %14s\n", "quantity", "measured",
                 "before", "after");
@@ -360,6 +391,24 @@ static void report_csv(FILE *fp, const report_t *R)
                      res->param[j].path);
             csv_row(&w, name, res->corr[i * res->np + j], NAN);
         }
+    if (R->ci) {
+        csv_text(&w, "ci_method", R->cli->ci->name);
+        if (R->cli->ci->kind == WC_CI_BOOTSTRAP) {
+            csv_row(&w, "ci_replicates", (double) R->cli->boot, NAN);
+            csv_row(&w, "ci_seed", (double) R->cli->seed, NAN);
+        }
+        for (size_t j = 0; j < res->np; j++)
+            for (int l = 0; l < WC_CI_NLEVELS; l++)
+                for (int side = 0; side < 2; side++) {
+                    const wc_ci_t *c = &R->ci[j];
+                    snprintf(name, sizeof name, "%s.ci%d_%s", res->param[j].path, l + 1,
+                             side ? "upper" : "lower");
+                    csv_row(&w, name, side ? c->hi[l] : c->lo[l], NAN);
+                    snprintf(name, sizeof name, "%s.ci%d_%s_at_limit", res->param[j].path,
+                             l + 1, side ? "upper" : "lower");
+                    csv_row(&w, name, side ? c->at_hi[l] : c->at_lo[l], NAN);
+                }
+    }
     if (d->kind == WC_DATA_PEAK) {
         csv_row(&w, "measured_peak_freq_hz", d->freq_hz[0], NAN);
         csv_row(&w, "measured_peak", d->value[0], NAN);
@@ -469,6 +518,37 @@ static void report_json(FILE *fp, const report_t *R)
         fprintf(fp, "]");
     }
     fprintf(fp, "],\n");
+    if (R->ci) {
+        fprintf(fp, "  \"ci\": {\"method\": \"%s\", \"sigmas\": [1, 2, 3], "
+                "\"probabilities\": [", R->cli->ci->name);
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            fprintf(fp, "%s", l ? ", " : "");
+            json_num(fp, wc_ci_probability(l + 1.0));
+        }
+        fprintf(fp, "]");
+        if (R->cli->ci->kind == WC_CI_BOOTSTRAP)
+            fprintf(fp, ", \"replicates\": %zu, \"seed\": %lu", R->cli->boot, R->cli->seed);
+        fprintf(fp, ", \"parameters\": [");
+        for (size_t j = 0; j < res->np; j++) {
+            const wc_ci_t *c = &R->ci[j];
+            fprintf(fp, "%s\n    {\"path\": ", j ? "," : "");
+            json_str(fp, res->param[j].path);
+            for (int side = 0; side < 2; side++) {
+                fprintf(fp, ", \"%s\": [", side ? "upper" : "lower");
+                for (int l = 0; l < WC_CI_NLEVELS; l++) {
+                    fprintf(fp, "%s", l ? ", " : "");
+                    json_num(fp, side ? c->hi[l] : c->lo[l]);
+                }
+                fprintf(fp, "], \"%s_at_limit\": [", side ? "upper" : "lower");
+                for (int l = 0; l < WC_CI_NLEVELS; l++)
+                    fprintf(fp, "%s%s", l ? ", " : "",
+                            (side ? c->at_hi[l] : c->at_lo[l]) ? "true" : "false");
+                fprintf(fp, "]");
+            }
+            fprintf(fp, "}");
+        }
+        fprintf(fp, "\n  ]},\n");
+    }
     if (R->data->kind == WC_DATA_PEAK) {
         fprintf(fp, "  \"peak\": {\"measured_freq_hz\": ");
         json_num(fp, R->data->freq_hz[0]);
@@ -554,6 +634,7 @@ int wc_cmd_fit(wc_cli_t *cli)
     const char *series_name = NULL;
     wc_fit_spec_t *spec = NULL;
     int *defaulted = NULL;
+    wc_ci_t *ci = NULL;
     wc_output_t out = {NULL, NULL, NULL, NULL, -1};
     wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
@@ -601,8 +682,23 @@ int wc_cmd_fit(wc_cli_t *cli)
             wc_model_set(model, res.param[j].path, res.param[j].value);
         screened = 1;
     }
+    if (cli->ci) {
+        /* the intervals of the fit as run (the screen does not change it) */
+        if (!(ci = calloc(np, sizeof *ci))) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        if ((status = wc_fit_ci(model, data, series, spec, np, &opt, &res, cli->ci->kind,
+                                cli->boot, cli->seed, cli->threads, ci, NULL))) {
+            char msg[600];
+            snprintf(msg, sizeof msg, "%s", wc_error_message());
+            status = wc_error(status, "--ci %s: %s", cli->ci->name, msg);
+            goto cleanup;
+        }
+    }
     report_t R;
     memset(&R, 0, sizeof R);
+    R.ci = ci;
     R.cli = cli;
     R.data = data;
     R.series_name = series_name;
@@ -634,6 +730,7 @@ cleanup:
     free(reach);
     free(spec);
     free(defaulted);
+    free(ci);
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(data);

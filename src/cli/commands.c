@@ -82,7 +82,8 @@ static const char usage_fit[] =
     "                 [--observable NAME] [--method lm|lmaccel|dogleg]\n"
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
     "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
-    "                 [--threads T] [--set P=V]... [-o FILE]\n"
+    "                 [--threads T] [--ci covariance|profile|bootstrap\n"
+    "                 [--boot N] [--seed S]] [--set P=V]... [-o FILE]\n"
     "   or: wcfit MODEL DATA [OPTION]...\n"
     "Fits parameters (default cushion.k and cushion.c, in log space, within\n"
     "default bounds 1e3..1e7 N/m and 1e1..1e5 N s/m) to the measured\n"
@@ -94,7 +95,12 @@ static const char usage_fit[] =
     "parameters that could reach it (skip with --no-screen; on --threads T\n"
     "threads, default one per core, up to 16, with the same result);\n"
     "--fmin/--fmax/--df set the peak search grid (default 0.5-15 Hz, 200\n"
-    "log-spaced points).\n"
+    "log-spaced points).  --ci adds confidence intervals of every fitted\n"
+    "parameter at 1, 2 and 3 sigma (68.27, 95.45, 99.73 %): covariance (value\n"
+    "-+ Student t x stderr), profile (profile likelihood: the F test of\n"
+    "constrained re-fits, asymmetric) or bootstrap (--boot N residual\n"
+    "resamplings, default 1000, from --seed S, on --threads T with the same\n"
+    "result; percentiles); curve data only.\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =

@@ -28,6 +28,7 @@
 #include "data.h"
 #include "gof.h"
 #include "fit.h"
+#include "ci.h"
 #include "sweep.h"
 #include "sweepfile.h"
 #include "sha256.h"

@@ -1,0 +1,443 @@
+/* ci.c: confidence intervals of fitted parameters (see ci.h). */
+#include "ci.h"
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_sf_erf.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "error.h"
+
+#define ROOT_RTOL 1e-10   /* crossings to this of their distance from the value */
+#define MAX_EVALS 200     /* profile evaluations per side at most */
+#define MAX_THREADS 64    /* bootstrap threads at most */
+
+const wc_ci_method_t wc_ci_methods[] = {
+    {"covariance", WC_CI_COVARIANCE, "covariance matrix, Student t"},
+    {"profile", WC_CI_PROFILE, "profile likelihood, F test"},
+    {"bootstrap", WC_CI_BOOTSTRAP, "residual bootstrap, percentiles"},
+    {NULL, WC_CI_COVARIANCE, NULL},
+};
+
+const wc_ci_method_t *wc_ci_method_lookup(const char *name)
+{
+    for (const wc_ci_method_t *m = wc_ci_methods; m->name; m++)
+        if (strcmp(m->name, name) == 0)
+            return m;
+    return NULL;
+}
+
+double wc_ci_probability(double k)
+{
+    return gsl_sf_erf(k / M_SQRT2);
+}
+
+/* ---- profile of one parameter ---------------------------------------- */
+
+/* The crossing of f = target between a (f < target) and b (f >= target)
+ * by the Illinois method (regula falsi that halves the stale end). */
+static int crossing(wc_ci_chi2_fn f, void *ctx, double target, double best, double a,
+                    double fa, double b, double fb, double *root, size_t *evals)
+{
+    double ga = fa - target, gb = fb - target, c = b;
+    int last = 0, status;
+    while (*evals < MAX_EVALS) {
+        c = gb - ga != 0 ? (a * gb - b * ga) / (gb - ga) : 0.5 * (a + b);
+        if (!(c > GSL_MIN(a, b) && c < GSL_MAX(a, b)))
+            c = 0.5 * (a + b);
+        if (fabs(b - a) <= ROOT_RTOL * fabs(c - best) + 4 * GSL_DBL_EPSILON * fabs(c))
+            break;
+        double fc;
+        (*evals)++;
+        if ((status = f(ctx, c, &fc)))
+            return status;
+        double gc = fc - target;
+        if (gc == 0)
+            break;
+        if (gc > 0) {
+            b = c;
+            gb = gc;
+            if (last == 1)
+                ga *= 0.5;
+            last = 1;
+        } else {
+            a = c;
+            ga = gc;
+            if (last == -1)
+                gb *= 0.5;
+            last = -1;
+        }
+    }
+    *root = c;
+    return WC_OK;
+}
+
+int wc_ci_profile(wc_ci_chi2_fn f, void *ctx, double best, double chi2_best, size_t ndata,
+                  size_t nparams, double step, double lo_limit, double hi_limit, wc_ci_t *out)
+{
+    double target[WC_CI_NLEVELS];
+    int status;
+    if (ndata <= nparams)
+        return wc_error(WC_EINPUT, "profile intervals need more data points (%zu) than "
+                        "fitted parameters (%zu)", ndata, nparams);
+    if (!(step > 0) || !isfinite(step) || !(lo_limit <= best && best <= hi_limit))
+        return wc_error(WC_EINPUT, "profile: bad step %g or limits %g..%g around %g", step,
+                        lo_limit, hi_limit, best);
+    double nfree = (double) (ndata - nparams);
+    for (int l = 0; l < WC_CI_NLEVELS; l++)
+        target[l] = chi2_best *
+                    (1 + gsl_cdf_fdist_Pinv(wc_ci_probability(l + 1.0), 1, nfree) / nfree);
+    for (int side = -1; side <= 1; side += 2) {
+        double limit = side < 0 ? lo_limit : hi_limit;
+        double xa = best, fa = chi2_best, xb = best, fb = chi2_best, h = step;
+        size_t evals = 0;
+        int have_b = 0;
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            double *bound = side < 0 ? &out->lo[l] : &out->hi[l];
+            int *at = side < 0 ? &out->at_lo[l] : &out->at_hi[l];
+            /* an outer point at or above this level's target */
+            while (!(have_b && fb >= target[l])) {
+                if (have_b) { /* below this target: the new inner point */
+                    xa = xb;
+                    fa = fb;
+                }
+                if (xa == limit || evals >= MAX_EVALS)
+                    break;
+                xb = xa + side * h;
+                if ((side < 0 && xb < limit) || (side > 0 && xb > limit))
+                    xb = limit;
+                evals++;
+                if ((status = f(ctx, xb, &fb)))
+                    return status;
+                have_b = 1;
+                h *= 2;
+            }
+            if (!(have_b && fb >= target[l])) { /* the limit first */
+                for (int m = l; m < WC_CI_NLEVELS; m++) {
+                    (side < 0 ? out->lo : out->hi)[m] = limit;
+                    (side < 0 ? out->at_lo : out->at_hi)[m] = 1;
+                }
+                break;
+            }
+            double r;
+            if ((status = crossing(f, ctx, target[l], best, xa, fa, xb, fb, &r, &evals)))
+                return status;
+            *bound = r;
+            *at = 0;
+            xa = r; /* the next level lies beyond */
+            fa = target[l];
+        }
+    }
+    return WC_OK;
+}
+
+/* ---- intervals of a fit ---------------------------------------------- */
+
+typedef struct {
+    wc_model_t *model;
+    const wc_data_t *data;
+    size_t series, np, j;
+    const wc_fit_spec_t *spec;
+    wc_fit_spec_t *sub;          /* spec without j */
+    const wc_fit_options_t *opt;
+    const wc_fit_result_t *res;
+    wc_fit_t *fit1;              /* np == 1: the fit itself, evaluated at v */
+    double *r;                   /* residuals (np == 1) */
+} profile_t;
+
+/* The model at the fitted values. */
+static void put_best(wc_model_t *model, const wc_fit_spec_t *spec, size_t np,
+                     const wc_fit_result_t *res)
+{
+    for (size_t i = 0; i < np; i++)
+        wc_model_set(model, spec[i].path, res->param[i].value);
+}
+
+static int profile_chi2(void *ctx, double v, double *chi2)
+{
+    profile_t *P = ctx;
+    int status;
+    put_best(P->model, P->spec, P->np, P->res);
+    if ((status = wc_model_set(P->model, P->spec[P->j].path, v)))
+        return status;
+    if (P->np == 1) {
+        if ((status = wc_fit_eval(P->fit1, &v, P->r, NULL)))
+            return status;
+        double s = 0;
+        for (size_t i = 0; i < P->data->n; i++)
+            s += P->r[i] * P->r[i];
+        *chi2 = s;
+        return WC_OK;
+    }
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t r;
+    memset(&r, 0, sizeof r);
+    if (!(status = wc_fit_alloc(P->model, P->data, P->series, P->sub, P->np - 1, P->opt,
+                                &fit)) &&
+        !(status = wc_fit_run(fit, &r)))
+        *chi2 = r.gof_after.chi2;
+    wc_fit_result_clear(&r);
+    wc_fit_free(fit);
+    return status;
+}
+
+/* The search limits of parameter q: its bounds, else six decades around
+ * its value (within the model's domain for masses). */
+static void limits(const wc_fit_param_t *q, double *lo, double *hi)
+{
+    if (q->bounded) {
+        *lo = q->lo;
+        *hi = q->hi;
+        return;
+    }
+    *lo = q->value * 1e-6;
+    *hi = q->value * 1e6;
+    if (q->ref.kind == WC_PARAM_MASS || q->ref.kind == WC_PARAM_BODY_MASS) {
+        *lo = GSL_MAX(*lo, WC_MODEL_MIN_MASS);
+        *hi = GSL_MIN(*hi, WC_MODEL_MAX_MASS);
+    } else if (q->ref.kind == WC_PARAM_K || q->ref.kind == WC_PARAM_C) {
+        *hi = GSL_MIN(*hi, WC_MODEL_MAX_KC);
+    }
+}
+
+static int ci_profile(wc_model_t *model, const wc_data_t *data, size_t series,
+                      const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                      const wc_fit_result_t *res, wc_ci_t *ci)
+{
+    profile_t P;
+    int status = WC_OK;
+    memset(&P, 0, sizeof P);
+    P.model = model;
+    P.data = data;
+    P.series = series;
+    P.np = np;
+    P.spec = spec;
+    P.opt = opt;
+    P.res = res;
+    P.sub = calloc(np, sizeof *P.sub);
+    P.r = malloc((data->n + np) * sizeof *P.r);
+    if (!P.sub || !P.r) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    if (np == 1) {
+        put_best(model, spec, np, res);
+        if ((status = wc_fit_alloc(model, data, series, spec, 1, opt, &P.fit1)))
+            goto cleanup;
+    }
+    for (size_t j = 0; j < np && !status; j++) {
+        const wc_fit_param_t *q = &res->param[j];
+        double lo, hi;
+        P.j = j;
+        for (size_t i = 0, k = 0; i < np; i++)
+            if (i != j)
+                P.sub[k++] = spec[i];
+        limits(q, &lo, &hi);
+        double step = isfinite(q->stderr_) && q->stderr_ > 0 ? q->stderr_ : 0.05 * q->value;
+        status = wc_ci_profile(profile_chi2, &P, q->value, res->gof_after.chi2, data->n, np,
+                               step, lo, hi, &ci[j]);
+    }
+cleanup:
+    wc_fit_free(P.fit1);
+    free(P.sub);
+    free(P.r);
+    put_best(model, spec, np, res);
+    return status;
+}
+
+static int ci_covariance(const wc_fit_result_t *res, size_t ndata, wc_ci_t *ci)
+{
+    if (!res->have_covar || ndata <= res->np)
+        return wc_error(WC_EINPUT, "covariance intervals need more data points (%zu) than "
+                        "fitted parameters (%zu)", ndata, res->np);
+    double nfree = (double) (ndata - res->np);
+    for (size_t j = 0; j < res->np; j++)
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), nfree);
+            double v = res->param[j].value, s = res->param[j].stderr_;
+            ci[j].lo[l] = isfinite(s) ? v - t * s : GSL_NAN;
+            ci[j].hi[l] = isfinite(s) ? v + t * s : GSL_NAN;
+            ci[j].at_lo[l] = ci[j].at_hi[l] = 0;
+        }
+    return WC_OK;
+}
+
+/* ---- bootstrap --------------------------------------------------------- */
+
+typedef struct {
+    const wc_model_t *model;
+    const wc_data_t *data;
+    size_t series, np, nboot;
+    const wc_fit_spec_t *spec;
+    const wc_fit_options_t *opt;
+    const wc_fit_result_t *res;
+    unsigned long seed;
+    const double *e;       /* standardised residuals (tm - fitted) / sd */
+    double *samples;       /* nboot x np */
+    size_t next;
+    int status;
+    pthread_mutex_t lock;
+} boot_t;
+
+/* A generator seed for replicate b (splitmix64 of seed and b). */
+static unsigned long replicate_seed(unsigned long seed, size_t b)
+{
+    uint64_t z = (uint64_t) seed * 0x9E3779B97F4A7C15ull + (uint64_t) b + 1;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return (unsigned long) (z ^ (z >> 31));
+}
+
+static void *boot_worker(void *arg)
+{
+    boot_t *B = arg;
+    const wc_data_t *d = B->data;
+    wc_model_t *model = NULL;
+    wc_data_t copy = *d;
+    double *tm = malloc(d->n * sizeof *tm);
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    int status = WC_OK;
+    if (!tm || !rng || wc_model_copy(B->model, &model)) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto done;
+    }
+    copy.value = tm;
+    for (;;) {
+        pthread_mutex_lock(&B->lock);
+        size_t b = B->next++;
+        int stop = B->status != WC_OK;
+        pthread_mutex_unlock(&B->lock);
+        if (b >= B->nboot || stop)
+            break;
+        gsl_rng_set(rng, replicate_seed(B->seed, b));
+        for (size_t i = 0; i < d->n; i++) {
+            double sd = d->sd ? d->sd[i] : 1.0;
+            double v = B->res->after[i] + sd * B->e[gsl_rng_uniform_int(rng, d->n)];
+            tm[i] = v > 0 ? v : 0; /* a magnitude */
+        }
+        put_best(model, B->spec, B->np, B->res);
+        wc_fit_t *fit = NULL;
+        wc_fit_result_t r;
+        memset(&r, 0, sizeof r);
+        if (!(status = wc_fit_alloc(model, &copy, B->series, B->spec, B->np, B->opt, &fit)) &&
+            !(status = wc_fit_run(fit, &r)))
+            for (size_t j = 0; j < B->np; j++)
+                B->samples[b * B->np + j] = r.param[j].value;
+        wc_fit_result_clear(&r);
+        wc_fit_free(fit);
+        if (status)
+            break;
+    }
+done:
+    if (status) {
+        pthread_mutex_lock(&B->lock);
+        if (!B->status)
+            B->status = status;
+        pthread_mutex_unlock(&B->lock);
+    }
+    gsl_rng_free(rng);
+    wc_model_free(model);
+    free(tm);
+    return NULL;
+}
+
+static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
+                        const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                        const wc_fit_result_t *res, size_t nboot, unsigned long seed,
+                        size_t threads, wc_ci_t *ci, double *samples_out)
+{
+    boot_t B;
+    pthread_t tid[MAX_THREADS];
+    size_t nt = 0;
+    int status = WC_OK;
+    if (data->n <= np)
+        return wc_error(WC_EINPUT, "bootstrap intervals need more data points (%zu) than "
+                        "fitted parameters (%zu)", data->n, np);
+    if (nboot < 10)
+        return wc_error(WC_EINPUT, "a bootstrap needs at least 10 replicates, got %zu", nboot);
+    memset(&B, 0, sizeof B);
+    double *e = malloc(data->n * sizeof *e);
+    double *s = samples_out ? samples_out : malloc(nboot * np * sizeof *s);
+    double *col = malloc(nboot * sizeof *col);
+    if (!e || !s || !col) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t i = 0; i < data->n; i++)
+        e[i] = (data->value[i] - res->after[i]) / (data->sd ? data->sd[i] : 1.0);
+    put_best(model, spec, np, res);
+    B.model = model;
+    B.data = data;
+    B.series = series;
+    B.np = np;
+    B.nboot = nboot;
+    B.spec = spec;
+    B.opt = opt;
+    B.res = res;
+    B.seed = seed;
+    B.e = e;
+    B.samples = s;
+    pthread_mutex_init(&B.lock, NULL);
+    if (threads == 0) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cores > 0 ? (size_t) cores : 1;
+    }
+    threads = GSL_MIN(GSL_MIN(threads, MAX_THREADS), nboot);
+    for (size_t t = 1; t < threads; t++)
+        if (pthread_create(&tid[nt], NULL, boot_worker, &B) == 0)
+            nt++;
+    boot_worker(&B);
+    for (size_t t = 0; t < nt; t++)
+        pthread_join(tid[t], NULL);
+    pthread_mutex_destroy(&B.lock);
+    if ((status = B.status))
+        goto cleanup;
+    for (size_t j = 0; j < np; j++) {
+        for (size_t b = 0; b < nboot; b++)
+            col[b] = s[b * np + j];
+        gsl_sort(col, 1, nboot);
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            double p = wc_ci_probability(l + 1.0);
+            ci[j].lo[l] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 - p));
+            ci[j].hi[l] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 + p));
+            ci[j].at_lo[l] = ci[j].at_hi[l] = 0;
+        }
+    }
+cleanup:
+    free(e);
+    free(col);
+    if (s != samples_out)
+        free(s);
+    return status;
+}
+
+int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
+              const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+              const wc_fit_result_t *res, wc_ci_kind_t kind, size_t nboot,
+              unsigned long seed, size_t threads, wc_ci_t *ci, double *samples)
+{
+    const char *name = kind == WC_CI_PROFILE ? "profile" : kind == WC_CI_BOOTSTRAP ? "bootstrap"
+                                                                                  : "covariance";
+    if (data->kind == WC_DATA_PEAK)
+        return wc_error(WC_EINPUT, "%s intervals need curve data: a peak (two numbers) "
+                        "leaves no degrees of freedom", name);
+    if (np != res->np)
+        return wc_error(WC_EINPUT, "%zu parameters given for a fit of %zu", np, res->np);
+    switch (kind) {
+    case WC_CI_PROFILE:
+        return ci_profile(model, data, series, spec, np, opt, res, ci);
+    case WC_CI_BOOTSTRAP:
+        return ci_bootstrap(model, data, series, spec, np, opt, res, nboot, seed, threads, ci,
+                            samples);
+    default:
+        return ci_covariance(res, data->n, ci);
+    }
+}

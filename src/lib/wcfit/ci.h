@@ -1,0 +1,80 @@
+/* ci.h: confidence intervals of fitted parameters, at 1, 2 and 3 sigma
+ * (probabilities erf(k / sqrt 2): 68.27, 95.45, 99.73 %).
+ *
+ * covariance: value -+ t q stderr, q the Student t quantile with N - P
+ *   degrees of freedom (exact for a model linear in its parameters with
+ *   Gaussian errors; symmetric, so it can cross 0 where the fit cannot).
+ * profile: the values where the profile chi-square, minimised over the
+ *   other parameters with this one held, reaches
+ *   chi2_best (1 + F^-1(P; 1, N - P) / (N - P)), the F-test form of
+ *   lmfit's conf_interval (Newville et al., doi:10.5281/zenodo.11813;
+ *   Bates & Watts, Nonlinear Regression Analysis, 1988, sec. 6.1):
+ *   asymmetric, from constrained re-fits.
+ * bootstrap: percentiles of the parameters re-fitted to B data sets made
+ *   by resampling the standardised residuals onto the fitted curve
+ *   (Efron & Tibshirani, An Introduction to the Bootstrap, 1993, ch. 9);
+ *   replicate b draws from its own generator seeded from (seed, b), so the
+ *   result is the same on any number of threads. */
+#ifndef WC_CI_H
+#define WC_CI_H
+
+#include <stddef.h>
+
+#include "data.h"
+#include "fit.h"
+#include "model.h"
+
+#define WC_CI_NLEVELS 3 /* 1, 2, 3 sigma */
+
+typedef enum { WC_CI_COVARIANCE, WC_CI_PROFILE, WC_CI_BOOTSTRAP } wc_ci_kind_t;
+
+typedef struct {
+    const char *name; /* "covariance", "profile", "bootstrap" */
+    wc_ci_kind_t kind;
+    const char *description;
+} wc_ci_method_t;
+
+/* Methods, ended by an entry with name NULL. */
+extern const wc_ci_method_t wc_ci_methods[];
+
+/* The method called name, or NULL. */
+const wc_ci_method_t *wc_ci_method_lookup(const char *name);
+
+/* The probability of the k-sigma level, erf(k / sqrt 2). */
+double wc_ci_probability(double k);
+
+/* A parameter's intervals, level l = 0, 1, 2 for 1, 2, 3 sigma, in the
+ * parameter's unit.  at_lo[l] (at_hi[l]): the profile reached the
+ * parameter's bound or search limit first: the interval is at least that
+ * wide there.  NaN where none could be computed (no standard error). */
+typedef struct {
+    double lo[WC_CI_NLEVELS], hi[WC_CI_NLEVELS];
+    int at_lo[WC_CI_NLEVELS], at_hi[WC_CI_NLEVELS];
+} wc_ci_t;
+
+/* The profile chi-square at v: chi-square minimised over the other
+ * parameters with this one held at v.  Returns a status. */
+typedef int (*wc_ci_chi2_fn)(void *ctx, double v, double *chi2);
+
+/* Profile intervals of one parameter from its profile chi2 (any model):
+ * best value and chi2 there, ndata residuals, nparams fitted; the search
+ * steps out from best by step (the parameter's unit, > 0; doubling),
+ * within [lo_limit, hi_limit], then brackets each level's crossing to
+ * 1e-10 of its distance from best (Illinois method).  Returns WC_OK, WC_EINPUT (ndata <= nparams) or
+ * f's status. */
+int wc_ci_profile(wc_ci_chi2_fn f, void *ctx, double best, double chi2_best, size_t ndata,
+                  size_t nparams, double step, double lo_limit, double hi_limit, wc_ci_t *out);
+
+/* Intervals of the fitted parameters res (from wc_fit_run of a fit set up
+ * with model, data, series, spec[np] and opt) by kind, into ci[np].
+ * model is used for the re-fits and left at res's values.  Bootstrap:
+ * nboot replicates (>= 10) from seed on threads threads (0: one per
+ * core); samples, if not NULL, gets them (nboot x np, row-major).
+ * Returns WC_OK, WC_EINPUT (peak data, or no more data than parameters:
+ * profile and bootstrap need curve data with N > P) or WC_EFAIL. */
+int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
+              const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+              const wc_fit_result_t *res, wc_ci_kind_t kind, size_t nboot,
+              unsigned long seed, size_t threads, wc_ci_t *ci, double *samples);
+
+#endif
