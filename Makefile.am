@@ -40,16 +40,15 @@ src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli.h \
 src_wcfit_LDADD = $(WC_LIBS)
 src_wcfit_LDFLAGS = -static
 
-EXTRA_PROGRAMS = src/wcfit-bench
+# the benchmarks, and the matrices tests/lmfit.sh gives lmfit
 src_wcfit_bench_SOURCES = src/cli/bench.c src/cli/spec.c src/cli/spec.h
 src_wcfit_bench_LDADD = $(WC_LIBS)
 src_wcfit_bench_LDFLAGS = -static
-CLEANFILES = src/wcfit-bench
 
 dist_man_MANS = doc/wcfit.1
 
 # ---- tests -----------------------------------------------------------
-check_PROGRAMS = tests/check_wcfit
+check_PROGRAMS = tests/check_wcfit src/wcfit-bench
 tests_check_wcfit_SOURCES = \
 	tests/check_main.c tests/suites.h tests/testutil.c tests/testutil.h \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
@@ -64,14 +63,14 @@ tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS)
 tests_check_wcfit_LDFLAGS = -static
 
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
-	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh
+	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh tests/lmfit.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
-	tests/reference.sh doc/reference.md \
+	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md \
 	wcfit.pc.in .ci/run

@@ -1,0 +1,35 @@
+#!/bin/sh
+# lmfit.sh: wcfit fit --ci profile against lmfit's conf_interval (Debian's
+# python3-lmfit) on the same noisy curve of the shipped model: the fitted
+# k and c to 1e-7, every interval end at 1, 2 and 3 sigma to 1e-5 of the
+# value (lmfit's own root tolerance is 5e-5).  Skipped (77) without lmfit,
+# unless WCFIT_REQUIRE_LMFIT=1 (CI installs it).
+set -u
+. "${top_srcdir:?}/tests/lib.sh"
+py=/usr/bin/python3
+if ! "$py" -c 'import lmfit' 2>/dev/null; then
+    [ "${WCFIT_REQUIRE_LMFIT:-0}" = 1 ] && { echo "FAIL: python3-lmfit not found"; exit 1; }
+    echo "SKIP: python3-lmfit not found"
+    exit 77
+fi
+model="$top_srcdir/params/foam.yaml"
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
+    awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }
+             NR > 1 { printf "%s,%.8f,0.02\n", $1, $24 + 0.02 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/noisy.csv"
+"$top_builddir/src/wcfit-bench" --matrices "$model" >"$tmp/matrices" || bad "wcfit-bench --matrices"
+"$py" "$top_srcdir/tests/lmfit_ci.py" "$tmp/noisy.csv" <"$tmp/matrices" >"$tmp/lmfit" 2>"$tmp/err" ||
+    bad "lmfit: $(cat "$tmp/err")"
+expect "fit --ci profile" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci profile --format csv
+for p in cushion.k cushion.c; do
+    v=$(awk -v p=$p '$1 == p && $2 == "value" { print $3 }' "$tmp/lmfit")
+    close "$(value "$tmp/out" $p)" "$v" 1e-7 && ok || bad "$p: wcfit $(value "$tmp/out" $p), lmfit $v"
+    for l in 1 2 3; do
+        for side in lower upper; do
+            want=$(awk -v p=$p -v q=ci${l}_$side '$1 == p && $2 == q { print $3 }' "$tmp/lmfit")
+            got=$(value "$tmp/out" $p.ci${l}_$side)
+            awk -v a="$got" -v b="$want" -v v="$v" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && b != "" && d <= 1e-5 * v) }' &&
+                ok || bad "$p ${l} sigma $side: wcfit $got, lmfit $want"
+        done
+    done
+done
+finish
