@@ -128,6 +128,30 @@ grep -q '^wcfit: --ci bootstrap: a bootstrap needs at least 10 replicates, got 5
 expect "unknown --ci" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci jackknife
 grep -q "^wcfit: --ci: unknown method 'jackknife' (expected covariance, profile or bootstrap)" "$tmp/err" && ok || bad "--ci jackknife: $(cat "$tmp/err")"
 
+# --band: the fitted curve with bands from the covariance, or from the bootstrap
+expect "fit --band" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --band "$tmp/band.csv" --format csv
+[ "$(grep -v '^#' "$tmp/band.csv" | head -n 1)" = "freq_hz,transmissibility,lower_1sigma,upper_1sigma,lower_2sigma,upper_2sigma,lower_3sigma,upper_3sigma" ] && ok || bad "band header"
+[ "$(grep -vc '^#' "$tmp/band.csv")" -eq 201 ] && ok || bad "band rows"
+awk -F, '!/^#/ && NR > 1 && $1 + 0 > 0 { if (!($7 < $5 && $5 < $3 && $3 < $2 && $2 < $4 && $4 < $6 && $6 < $8)) bad++ } END { exit bad > 0 }' "$tmp/band.csv" && ok || bad "band levels not nested"
+# its centre is the fitted curve: the model's own FRF at the fitted values
+k=$(value "$tmp/out" cushion.k) c=$(value "$tmp/out" cushion.c)
+"$WCFIT" frf "$model" --set cushion.k=$k --set cushion.c=$c --points 200 --log | awk -F, 'NR > 1 { print $24 }' >"$tmp/frf_fitted"
+grep -v '^#' "$tmp/band.csv" | awk -F, 'NR > 1 { print $2 }' | paste -d, - "$tmp/frf_fitted" |
+    awk -F, '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-9 * $2) bad++ } END { exit bad > 0 }' && ok || bad "band centre is not the fitted curve"
+expect "fit --band from the bootstrap" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 200 --band "$tmp/bband.csv"
+grep -q '^# bands: percentiles of 200 bootstrap replicates (seed 1)' "$tmp/bband.csv" && ok || bad "bootstrap band heading"
+expect "--band on peak data" 2 "$WCFIT" fit "$model" "$gm" --band "$tmp/pband.csv"
+grep -q '^wcfit: --band needs curve data' "$tmp/err" && ok || bad "--band on a peak: $(cat "$tmp/err")"
+[ ! -e "$tmp/pband.csv" ] && ok || bad "a failed --band left its file"
+# killed midway with three outputs open: none is left, nor any temporary file
+"$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 1000000 --threads 1 -o "$tmp/k.txt" --write-model "$tmp/k.yaml" --band "$tmp/k.csv" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+wait "$pid"
+[ $? -ne 0 ] && ok || bad "the killed fit exited 0"
+[ -z "$(ls "$tmp" | grep '^k\.')" ] && ok || bad "a killed fit left: $(ls "$tmp" | grep '^k\.')"
+
 # scripts/reproduce prints the paper's numbers beside wcfit's
 expect "reproduce" 0 sh "$top_srcdir/scripts/reproduce" "$WCFIT"
 grep -q '^torso peak  *2.92  *2.918 ' "$tmp/out" && ok || bad "reproduce torso row: $(grep '^torso peak ' "$tmp/out")"

@@ -53,6 +53,7 @@ enum {
     O_PEAK,
     O_CI,
     O_BOOT,
+    O_BAND,
     O_HELP
 };
 
@@ -109,6 +110,7 @@ static const struct {
     {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT, take_sweep},
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
     {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT, take_fit},
+    {{"band", required_argument, NULL, O_BAND}, WC_OPT_FIT, take_fit},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP, take_sweep},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP, take_sweep},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP, take_sweep},
@@ -267,6 +269,9 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     case O_BOOT:
         cli->boot_given = 1;
         return count_arg(name, arg, 1, &cli->boot);
+    case O_BAND:
+        cli->band = arg;
+        return WC_OK;
     default: /* O_THREADS */
         return count_arg(name, arg, 1, &cli->threads);
     }

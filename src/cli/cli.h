@@ -21,7 +21,7 @@ enum {
     WC_OPT_DAMPED = 1 << 6, /* --damped */
     WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
                                --no-screen --max-iter --threads --ci --boot
-                               --seed, --format json */
+                               --seed --band, --format json */
     WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --seed --threads
                                --shard --observable --quiet --max-points
                                --resume --fresh --identity */
@@ -64,6 +64,7 @@ typedef struct {
     size_t max_iter;     /* --max-iter N (0: default) */
     const wc_ci_method_t *ci; /* --ci METHOD (NULL: none) */
     size_t boot;         /* --boot N bootstrap replicates (default 1000) */
+    const char *band;    /* --band FILE: the fitted curve with its bands */
     int boot_given;
     char **vary;         /* --vary specs (borrowed) */
     size_t nvary;

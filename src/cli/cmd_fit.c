@@ -623,6 +623,69 @@ static int write_model(const wc_cli_t *cli, const wc_model_t *model,
     return status ? status : st;
 }
 
+#define BAND_POINTS 200 /* log-spaced, fmin..fmax */
+
+/* --band FILE: the fitted curve and its 1-3 sigma bands, from the
+ * covariance or, after --ci bootstrap, from its replicates. */
+static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *data,
+                      size_t series, const char *series_name, const wc_fit_spec_t *spec,
+                      size_t np, const wc_fit_result_t *res, const double *samples,
+                      wc_output_t *out)
+{
+    static const char *const hdr[] = {"freq_hz",      "transmissibility", "lower_1sigma",
+                                      "upper_1sigma", "lower_2sigma",     "upper_2sigma",
+                                      "lower_3sigma", "upper_3sigma"};
+    wc_grid_t g = {0, NULL};
+    double *T = NULL, *lo = NULL, *hi = NULL;
+    int status = wc_grid_points(&g, cli->fmin, cli->fmax, BAND_POINTS, 1);
+    if (status) {
+        status = wc_cli_range_prefix(cli, status);
+        goto done;
+    }
+    T = malloc(g.n * sizeof *T);
+    lo = malloc(WC_CI_NLEVELS * g.n * sizeof *lo);
+    hi = malloc(WC_CI_NLEVELS * g.n * sizeof *hi);
+    if (!T || !lo || !hi) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto done;
+    }
+    if ((status = wc_fit_band(model, series, spec, np, res, data->n, g.f, g.n, samples,
+                              samples ? cli->boot : 0, T, lo, hi))) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error(status, "--band: %s", msg);
+        goto done;
+    }
+    FILE *fp = out->fp;
+    fprintf(fp, "# wcfit fit band: %s against %s, %s\n", cli->pos[0], data->file, series_name);
+    if (samples)
+        fprintf(fp, "# bands: percentiles of %zu bootstrap replicates (seed %lu)\n", cli->boot,
+                cli->seed);
+    else
+        fprintf(fp, "# bands: delta method from the covariance of the fitted parameters "
+                "(their correlations included), Student t on %zu degrees of freedom\n",
+                data->n - np);
+    fprintf(fp, "# sigma levels 1, 2, 3: 68.27, 95.45, 99.73 %%\n");
+    wc_csv_t w;
+    wc_csv_begin(&w, fp, WC_FORMAT_CSV, 8, hdr);
+    for (size_t i = 0; i < g.n; i++) {
+        wc_csv_num(&w, g.f[i]);
+        wc_csv_num(&w, T[i]);
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            wc_csv_num(&w, lo[l * g.n + i]);
+            wc_csv_num(&w, hi[l * g.n + i]);
+        }
+        wc_csv_end_row(&w);
+    }
+    status = wc_csv_status(&w);
+done:
+    wc_grid_clear(&g);
+    free(T);
+    free(lo);
+    free(hi);
+    return status;
+}
+
 int wc_cmd_fit(wc_cli_t *cli)
 {
     wc_model_t *model = NULL;
@@ -635,6 +698,8 @@ int wc_cmd_fit(wc_cli_t *cli)
     wc_fit_spec_t *spec = NULL;
     int *defaulted = NULL;
     wc_ci_t *ci = NULL;
+    double *samples = NULL;
+    wc_output_t bout = {NULL, NULL, NULL, NULL, -1};
     wc_output_t out = {NULL, NULL, NULL, NULL, -1};
     wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
@@ -653,7 +718,8 @@ int wc_cmd_fit(wc_cli_t *cli)
         goto cleanup;
     /* outputs are checked and created before the fit runs */
     if ((status = wc_output_open(&out, cli->output)) ||
-        (cli->write_model && (status = wc_output_open(&mout, cli->write_model))))
+        (cli->write_model && (status = wc_output_open(&mout, cli->write_model))) ||
+        (cli->band && (status = wc_output_open(&bout, cli->band))))
         goto cleanup;
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
@@ -688,14 +754,27 @@ int wc_cmd_fit(wc_cli_t *cli)
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
+        if (cli->ci->kind == WC_CI_BOOTSTRAP && cli->band &&
+            !(samples = malloc(cli->boot * np * sizeof *samples))) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
         if ((status = wc_fit_ci(model, data, series, spec, np, &opt, &res, cli->ci->kind,
-                                cli->boot, cli->seed, cli->threads, ci, NULL))) {
+                                cli->boot, cli->seed, cli->threads, ci, samples))) {
             char msg[600];
             snprintf(msg, sizeof msg, "%s", wc_error_message());
             status = wc_error(status, "--ci %s: %s", cli->ci->name, msg);
             goto cleanup;
         }
     }
+    if (cli->band && data->kind == WC_DATA_PEAK) {
+        status = wc_error(WC_EINPUT, "--band needs curve data: a peak (two numbers) leaves "
+                          "no degrees of freedom");
+        goto cleanup;
+    }
+    if (cli->band && (status = write_band(cli, model, data, series, series_name, spec, np, &res,
+                                          samples, &bout)))
+        goto cleanup;
     report_t R;
     memset(&R, 0, sizeof R);
     R.ci = ci;
@@ -724,6 +803,7 @@ int wc_cmd_fit(wc_cli_t *cli)
     if (!res.converged && data->kind != WC_DATA_PEAK)
         status = wc_error(WC_EFAIL, "the fit did not converge (%s)", res.stop);
 cleanup:
+    status = wc_output_end(&bout, status, status == WC_OK || (have_res && status == WC_EFAIL));
     status = wc_output_end(&mout, status, 0); /* open only if not written */
     status = wc_output_end(&out, status,
                            status == WC_OK || (have_res && status == WC_EFAIL));
@@ -731,6 +811,7 @@ cleanup:
     free(spec);
     free(defaulted);
     free(ci);
+    free(samples);
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(data);

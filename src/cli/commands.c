@@ -83,7 +83,7 @@ static const char usage_fit[] =
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
     "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
     "                 [--threads T] [--ci covariance|profile|bootstrap\n"
-    "                 [--boot N] [--seed S]] [--set P=V]... [-o FILE]\n"
+    "                 [--boot N] [--seed S]] [--band FILE] [--set P=V]... [-o FILE]\n"
     "   or: wcfit MODEL DATA [OPTION]...\n"
     "Fits parameters (default cushion.k and cushion.c, in log space, within\n"
     "default bounds 1e3..1e7 N/m and 1e1..1e5 N s/m) to the measured\n"
@@ -100,7 +100,10 @@ static const char usage_fit[] =
     "-+ Student t x stderr), profile (profile likelihood: the F test of\n"
     "constrained re-fits, asymmetric) or bootstrap (--boot N residual\n"
     "resamplings, default 1000, from --seed S, on --threads T with the same\n"
-    "result; percentiles); curve data only.\n"
+    "result; percentiles); curve data only.  --band FILE writes the fitted\n"
+    "curve on 200 log-spaced points over --fmin..--fmax with its 1-3 sigma\n"
+    "bands (CSV): from the parameters' covariance (delta method, correlations\n"
+    "included), or from the replicates after --ci bootstrap.\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =

@@ -441,3 +441,82 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
         return ci_covariance(res, data->n, ci);
     }
 }
+
+/* ---- prediction bands ---------------------------------------------------- */
+
+int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
+                const wc_fit_result_t *res, size_t ndata, const double *freqs, size_t n,
+                const double *samples, size_t nboot, double *T, double *lo, double *hi)
+{
+    wc_data_t grid;
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    int status = WC_OK;
+    if (!samples && (!res->have_covar || ndata <= np))
+        return wc_error(WC_EINPUT, "a band from the covariance needs a curve fit with more "
+                        "data points (%zu) than parameters (%zu)", ndata, np);
+    memset(&grid, 0, sizeof grid);
+    double *zero = calloc(n ? n : 1, sizeof *zero), *J = malloc(n * np * sizeof *J);
+    double *p = malloc(np * sizeof *p), *Tb = samples ? malloc(nboot * n * sizeof *Tb) : NULL;
+    double *col = samples ? malloc(nboot * sizeof *col) : NULL;
+    if (!zero || !J || !p || (samples && (!Tb || !col))) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    /* |T| at freqs as the residuals of a fit to zeros, its Jacobian dT/dp */
+    grid.n = n;
+    grid.freq_hz = (double *) freqs;
+    grid.value = zero;
+    grid.kind = WC_DATA_CURVE;
+    grid.file = (char *) "band";
+    wc_fit_options_default(&opt);
+    put_best(model, spec, np, res);
+    for (size_t j = 0; j < np; j++)
+        p[j] = res->param[j].value;
+    if ((status = wc_fit_alloc(model, &grid, series, spec, np, &opt, &fit)) ||
+        (status = wc_fit_eval(fit, p, T, samples ? NULL : J)))
+        goto cleanup;
+    if (!samples) {
+        double t[WC_CI_NLEVELS], nfree = (double) (ndata - np);
+        for (int l = 0; l < WC_CI_NLEVELS; l++)
+            t[l] = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), nfree);
+        for (size_t i = 0; i < n; i++) {
+            double var = 0;
+            for (size_t a = 0; a < np; a++)
+                for (size_t b = 0; b < np; b++) {
+                    double sab = res->param[a].stderr_ * res->param[b].stderr_ *
+                                 (a == b ? 1 : res->corr[a * np + b]);
+                    var += J[i * np + a] * sab * J[i * np + b];
+                }
+            double sd = sqrt(GSL_MAX(var, 0.0));
+            for (int l = 0; l < WC_CI_NLEVELS; l++) {
+                lo[l * n + i] = T[i] - t[l] * sd;
+                hi[l * n + i] = T[i] + t[l] * sd;
+            }
+        }
+    } else {
+        for (size_t b = 0; b < nboot && !status; b++)
+            status = wc_fit_eval(fit, samples + b * np, Tb + b * n, NULL);
+        if (status)
+            goto cleanup;
+        for (size_t i = 0; i < n; i++) {
+            for (size_t b = 0; b < nboot; b++)
+                col[b] = Tb[b * n + i];
+            gsl_sort(col, 1, nboot);
+            for (int l = 0; l < WC_CI_NLEVELS; l++) {
+                double q = wc_ci_probability(l + 1.0);
+                lo[l * n + i] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 - q));
+                hi[l * n + i] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 + q));
+            }
+        }
+    }
+cleanup:
+    wc_fit_free(fit);
+    put_best(model, spec, np, res);
+    free(zero);
+    free(J);
+    free(p);
+    free(Tb);
+    free(col);
+    return status;
+}

@@ -179,23 +179,38 @@ static int read_file(const char *path, size_t max_bytes, char **buf,
 
 /* ---- output -------------------------------------------------------------- */
 
-/* The temporary file being written, for wc_output_abandon: a host's
- * signal handler removes it, so that a killed run leaves neither a partial
- * target nor a stray temporary file (SIGKILL cannot be caught; its
- * temporary file is named TARGET.tmp.XXXXXX).  The library installs no
- * handler itself. */
-static char *volatile pending_tmp;
+/* The temporary files being written, for wc_output_abandon: a host's
+ * signal handler removes them, so that a killed run leaves neither a
+ * partial target nor a stray temporary file, whatever number of outputs it
+ * had open (a fit's report, --write-model and --band; SIGKILL cannot be
+ * caught; its temporary files are named TARGET.tmp.XXXXXX).  The library
+ * installs no handler itself. */
+#define MAX_PENDING 16
+static char *volatile pending_tmp[MAX_PENDING];
 
 void wc_output_abandon(void)
 {
-    char *t = pending_tmp;
-    if (t)
-        unlink(t);
+    for (size_t i = 0; i < MAX_PENDING; i++) {
+        char *t = pending_tmp[i];
+        if (t)
+            unlink(t);
+    }
 }
 
 static void watch(char *tmp)
 {
-    pending_tmp = tmp;
+    for (size_t i = 0; i < MAX_PENDING; i++)
+        if (!pending_tmp[i]) {
+            pending_tmp[i] = tmp;
+            return;
+        }
+}
+
+static void unwatch(const char *tmp)
+{
+    for (size_t i = 0; i < MAX_PENDING; i++)
+        if (pending_tmp[i] == tmp)
+            pending_tmp[i] = NULL;
 }
 
 char *wc_file_join(const char *path, const char *rel)
@@ -416,7 +431,7 @@ int wc_output_close(wc_output_t *out, int ok)
                           strerror(errno));
     if (!ok || status)
         unlink(out->tmp);
-    pending_tmp = NULL;
+    unwatch(out->tmp);
     out->fp = NULL;
     output_reset(out);
     return status;

@@ -77,4 +77,18 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
               const wc_fit_result_t *res, wc_ci_kind_t kind, size_t nboot,
               unsigned long seed, size_t threads, wc_ci_t *ci, double *samples);
 
+/* The fitted transmissibility of series at freqs[n] Hz (ascending, > 0)
+ * into T[n], and its bands at 1, 2, 3 sigma into lo[l * n + i], hi[l * n +
+ * i]: with samples NULL, from res's covariance by the delta method, var
+ * T_i = g_i^T S g_i with g_i = dT_i/dp from the analytic Jacobian and S
+ * from the standard errors and correlations (so correlated parameters
+ * narrow or widen it as they should), T -+ Student t (ndata - np degrees
+ * of freedom) sqrt(var); with samples (nboot x np, from wc_fit_ci's
+ * bootstrap), the percentiles of T over the replicates.  model is left at
+ * res's values.  Returns WC_OK, WC_EINPUT (no covariance, n < np + 1) or
+ * WC_EFAIL. */
+int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
+                const wc_fit_result_t *res, size_t ndata, const double *freqs, size_t n,
+                const double *samples, size_t nboot, double *T, double *lo, double *hi);
+
 #endif

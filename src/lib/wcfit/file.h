@@ -65,8 +65,8 @@ void wc_file_forget(void);
  * or WC_EFAIL (cannot create: message names path). */
 int wc_output_open(wc_output_t *out, const char *path);
 
-/* Removes the temporary file of the output last opened and not yet
- * closed, if any.  Async-signal-safe: for the host's handler of SIGINT,
+/* Removes the temporary files of the outputs opened and not yet closed
+ * (up to 16 at once are tracked).  Async-signal-safe: for the host's handler of SIGINT,
  * SIGTERM or SIGHUP (the library installs none; wcfit's main does). */
 void wc_output_abandon(void);
 
