@@ -186,6 +186,58 @@ START_TEST(test_bootstrap_reproducible)
 }
 END_TEST
 
+/* The map at the fitted pair is the fit's chi2 (directly for two
+ * parameters, after re-fitting the third for three), and grows away from
+ * it; its probability is 0 there and its sigma 1 on the 1-sigma F contour. */
+START_TEST(test_chi2_map)
+{
+    const wc_fit_spec_t spec[3] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5},
+                                   {"pelvis_seat.k", 0, 0, 0}};
+    wc_model_t *m = tu_foam;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 12);
+    wc_fit_result_t res;
+    wc_data_t *d = NULL;
+    noisy_fit(m, rng, 0.02, spec, &res, &d);
+    wc_fit_options_t opt;
+    wc_fit_options_default(&opt);
+    double k = res.param[0].value, c = res.param[1].value;
+    double xa[3] = {0.98 * k, k, 1.02 * k}, xb[3] = {0.95 * c, c, 1.05 * c}, chi2[9];
+    ck_assert_int_eq(wc_fit_chi2_map(m, d, m->n_mass, spec, 2, &opt, &res, 0, 1, xa, 3, xb, 3,
+                                     chi2),
+                     WC_OK);
+    ck_assert_double_eq_tol(chi2[4], res.gof_after.chi2, 1e-12 * res.gof_after.chi2);
+    for (int i = 0; i < 9; i++)
+        ck_assert(i == 4 || chi2[i] > chi2[4]);
+    ck_assert_double_eq(wc_ci_map_probability(chi2[4], chi2[4], d->n, 2), 0);
+    double nu = (double) d->n - 2, x1 = gsl_cdf_fdist_Pinv(wc_ci_probability(1), 2, nu);
+    double on1 = chi2[4] * (1 + 2 * x1 / nu);
+    ck_assert_double_eq_tol(wc_ci_map_sigma(wc_ci_map_probability(on1, chi2[4], d->n, 2)), 1,
+                            1e-9);
+    double *v;
+    wc_model_param(m, "cushion.k", &v);
+    ck_assert_double_eq(*v, k);
+    wc_fit_result_clear(&res);
+    /* three parameters: pelvis_seat.k re-fitted at each point */
+    wc_fit_t *fit = NULL;
+    ck_assert_int_eq(wc_fit_alloc(m, d, m->n_mass, spec, 3, &opt, &fit), WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    wc_fit_free(fit);
+    xa[1] = res.param[0].value;
+    xb[1] = res.param[1].value;
+    ck_assert_int_eq(wc_fit_chi2_map(m, d, m->n_mass, spec, 3, &opt, &res, 0, 1, xa + 1, 1,
+                                     xb + 1, 1, chi2),
+                     WC_OK);
+    ck_assert_double_eq_tol(chi2[0], res.gof_after.chi2, 1e-8 * res.gof_after.chi2);
+    ck_assert_int_eq(wc_fit_chi2_map(m, d, m->n_mass, spec, 3, &opt, &res, 1, 1, xa, 1, xb, 1,
+                                     chi2),
+                     WC_EINPUT);
+    wc_fit_result_clear(&res);
+    wc_data_free(d);
+    gsl_rng_free(rng);
+}
+END_TEST
+
 START_TEST(test_errors)
 {
     const wc_fit_spec_t spec[2] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
@@ -234,6 +286,7 @@ Suite *ci_suite(void)
     tcase_add_test(core, test_linear_profile_is_covariance);
     tcase_add_test(core, test_profile_coverage);
     tcase_add_test(core, test_bootstrap_reproducible);
+    tcase_add_test(core, test_chi2_map);
     suite_add_tcase(s, core);
     TCase *errors = tcase_create("errors");
     tcase_add_checked_fixture(errors, tu_foam_setup, tu_foam_teardown);

@@ -143,6 +143,22 @@ grep -q '^# bands: percentiles of 200 bootstrap replicates (seed 1)' "$tmp/bband
 expect "--band on peak data" 2 "$WCFIT" fit "$model" "$gm" --band "$tmp/pband.csv"
 grep -q '^wcfit: --band needs curve data' "$tmp/err" && ok || bad "--band on a peak: $(cat "$tmp/err")"
 [ ! -e "$tmp/pband.csv" ] && ok || bad "a failed --band left its file"
+# --chi2-map: chi2 over two parameters, the others re-fitted, for contours
+expect "fit --chi2-map" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci profile --chi2-map cushion.k,cushion.c="$tmp/map.csv" --map-points 15 --format csv
+[ "$(grep -v '^#' "$tmp/map.csv" | head -n 1)" = "cushion.k,cushion.c,chi2,probability,sigma" ] && ok || bad "map header"
+[ "$(grep -vc '^#' "$tmp/map.csv")" -eq 226 ] && ok || bad "map rows"
+best=$(value "$tmp/out" chi2)
+# no point below the fit's chi2; the map's corners lie beyond the 3 sigma region
+awk -F, -v b="$best" '!/^#/ && $3 + 0 > 0 { if ($3 < b * (1 - 1e-9)) low++ } END { exit low > 0 }' "$tmp/map.csv" && ok || bad "a map point below the fit's chi2 $best"
+grep -v '^#' "$tmp/map.csv" | awk -F, 'NR == 2 || NR == 226 { if (!($5 > 3)) bad++ } END { exit bad > 0 }' && ok || bad "map corners inside 3 sigma"
+expect "--map-points alone" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --map-points 9
+grep -q '^wcfit: --map-points needs --chi2-map' "$tmp/err" && ok || bad "--map-points: $(cat "$tmp/err")"
+expect "--chi2-map of an unfitted path" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --chi2-map cushion.k,head.m="$tmp/m2.csv"
+grep -q "^wcfit: --chi2-map cushion.k,head.m=.*: 'head.m' is not a fitted parameter" "$tmp/err" && ok || bad "--chi2-map head.m: $(cat "$tmp/err")"
+expect "--chi2-map on peak data" 2 "$WCFIT" fit "$model" "$gm" --chi2-map cushion.k,cushion.c="$tmp/m3.csv"
+grep -q '^wcfit: --chi2-map needs curve data' "$tmp/err" && ok || bad "--chi2-map on a peak: $(cat "$tmp/err")"
+[ ! -e "$tmp/m3.csv" ] && ok || bad "a failed --chi2-map left its file"
+
 # killed midway with three outputs open: none is left, nor any temporary file
 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 1000000 --threads 1 -o "$tmp/k.txt" --write-model "$tmp/k.yaml" --band "$tmp/k.csv" &
 pid=$!

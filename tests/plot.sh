@@ -21,6 +21,10 @@ done
     awk -F, 'BEGIN { srand(7); print "# observable: seat_transmissibility" } NR > 1 { print $1 "," $24 * (1 + 0.01 * (rand() - 0.5)) ",0.005" }' >"$tmp/curve.csv"
 sh "$plot" fit "$model" "$tmp/curve.csv" "$tmp/fit" >/dev/null 2>"$tmp/err" || bad "fit: $(cat "$tmp/err")"
 png "$tmp/fit/fit.png" && ok || bad "fit.png"
+"$WCFIT" fit "$model" "$tmp/curve.csv" --chi2-map cushion.k,cushion.c="$tmp/map.csv" --map-points 25 >/dev/null
+sh "$plot" chi2-map "$tmp/map.csv" "$tmp/map" >/dev/null 2>"$tmp/err" || bad "chi2-map: $(cat "$tmp/err")"
+png "$tmp/map/chi2-map.png" && ok || bad "chi2-map.png"
+grep -q 'joint confidence regions' "$tmp/map/chi2-map.svg" && ok || bad "chi2-map.svg title"
 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:15:log --vary cushion.c=1e2:1e4:15:log -o "$tmp/kc.csv"
 sh "$plot" sweep "$tmp/kc.csv" "$tmp/sw" >/dev/null 2>"$tmp/err" || bad "sweep: $(cat "$tmp/err")"
 png "$tmp/sw/sweep.png" && ok || bad "sweep.png"

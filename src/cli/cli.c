@@ -54,6 +54,8 @@ enum {
     O_CI,
     O_BOOT,
     O_BAND,
+    O_CHI2_MAP,
+    O_MAP_POINTS,
     O_HELP
 };
 
@@ -111,6 +113,8 @@ static const struct {
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
     {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT, take_fit},
     {{"band", required_argument, NULL, O_BAND}, WC_OPT_FIT, take_fit},
+    {{"chi2-map", required_argument, NULL, O_CHI2_MAP}, WC_OPT_FIT, take_fit},
+    {{"map-points", required_argument, NULL, O_MAP_POINTS}, WC_OPT_FIT, take_fit},
     {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP, take_sweep},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP, take_sweep},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP, take_sweep},
@@ -272,6 +276,15 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     case O_BAND:
         cli->band = arg;
         return WC_OK;
+    case O_CHI2_MAP:
+        cli->chi2_map = arg;
+        return WC_OK;
+    case O_MAP_POINTS:
+        cli->map_points_given = 1;
+        if (count_arg(name, arg, 2, &cli->map_points) || cli->map_points > 1000)
+            return wc_error(WC_EINPUT, "--map-points: '%.64s' is not an integer from 2 to "
+                            "1000", arg);
+        return WC_OK;
     default: /* O_THREADS */
         return count_arg(name, arg, 1, &cli->threads);
     }
@@ -387,6 +400,7 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->seed = 1;
     cli->shard_n = 1;
     cli->boot = 1000;
+    cli->map_points = 41;
     for (size_t i = 0; i < N_OPTIONS; i++)
         if (options[i].group == METHOD ? method != WC_CLI_METHOD_NONE
                                        : options[i].group == ANY || (options[i].group & accept)) {
@@ -442,6 +456,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         return wc_error(WC_EINPUT, "--log needs --points");
     if (cli->lhs && cli->random)
         return wc_error(WC_EINPUT, "--lhs and --random cannot both be given");
+    if (cli->map_points_given && !cli->chi2_map)
+        return wc_error(WC_EINPUT, "--map-points needs --chi2-map");
     if (cli->boot_given && !(cli->ci && cli->ci->kind == WC_CI_BOOTSTRAP))
         return wc_error(WC_EINPUT, "--boot needs --ci bootstrap");
     if (cli->wheelbase > 0 && !(cli->speed > 0))

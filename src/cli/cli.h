@@ -21,7 +21,8 @@ enum {
     WC_OPT_DAMPED = 1 << 6, /* --damped */
     WC_OPT_FIT = 1 << 7,    /* --param --bound --observable --write-model
                                --no-screen --max-iter --threads --ci --boot
-                               --seed --band, --format json */
+                               --seed --band --chi2-map --map-points,
+                               --format json */
     WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --seed --threads
                                --shard --observable --quiet --max-points
                                --resume --fresh --identity */
@@ -65,6 +66,9 @@ typedef struct {
     const wc_ci_method_t *ci; /* --ci METHOD (NULL: none) */
     size_t boot;         /* --boot N bootstrap replicates (default 1000) */
     const char *band;    /* --band FILE: the fitted curve with its bands */
+    const char *chi2_map; /* --chi2-map P1,P2=FILE */
+    size_t map_points;   /* --map-points N per axis (default 41) */
+    int map_points_given;
     int boot_given;
     char **vary;         /* --vary specs (borrowed) */
     size_t nvary;

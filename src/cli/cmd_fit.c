@@ -686,6 +686,92 @@ done:
     return status;
 }
 
+/* --chi2-map P1,P2=FILE: chi2 over a grid of the two parameters, each over
+ * 1.25 times its 3-sigma interval (ci, or the covariance's), with the F
+ * test's probability and sigma of every point. */
+static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *data,
+                     size_t series, const wc_fit_spec_t *spec, size_t np,
+                     const wc_fit_options_t *opt, const wc_fit_result_t *res, const wc_ci_t *ci,
+                     size_t a, size_t b, wc_output_t *out)
+{
+    size_t n = cli->map_points, ab[2] = {a, b};
+    double *x[2] = {malloc(n * sizeof(double)), malloc(n * sizeof(double))};
+    double *chi2 = malloc(n * n * sizeof *chi2);
+    wc_ci_t cov[2];
+    int status = WC_OK;
+    if (!x[0] || !x[1] || !chi2) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto done;
+    }
+    if (data->kind == WC_DATA_PEAK) {
+        status = wc_error(WC_EINPUT, "--chi2-map needs curve data: a peak (two numbers) "
+                          "leaves no degrees of freedom");
+        goto done;
+    }
+    for (int k = 0; k < 2 && !status; k++) {
+        const wc_fit_param_t *q = &res->param[ab[k]];
+        const wc_ci_t *c = ci ? &ci[ab[k]] : NULL;
+        if (!c) { /* the covariance's 3-sigma interval */
+            if (!res->have_covar || !isfinite(q->stderr_)) {
+                status = wc_error(WC_EINPUT, "--chi2-map: %s has no standard error to set the "
+                                  "map's range; give --ci profile", q->path);
+                break;
+            }
+            if ((status = wc_fit_ci(model, data, series, spec, np, opt, res, WC_CI_COVARIANCE,
+                                    0, 0, 1, cov, NULL)))
+                break;
+            c = &cov[ab[k]];
+        }
+        double lo = c->lo[2], hi = c->hi[2], h = 0.125 * (hi - lo);
+        lo -= h;
+        hi += h;
+        if (q->bounded) {
+            lo = GSL_MAX(lo, q->lo);
+            hi = GSL_MIN(hi, q->hi);
+        }
+        lo = GSL_MAX(lo, 1e-3 * q->value); /* fitted in log space: > 0 */
+        for (size_t i = 0; i < n; i++)
+            x[k][i] = lo + (hi - lo) * (double) i / (double) (n - 1);
+    }
+    if (status || (status = wc_fit_chi2_map(model, data, series, spec, np, opt, res, a, b, x[0],
+                                            n, x[1], n, chi2))) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        if (strncmp(msg, "--chi2-map", 10) != 0)
+            status = wc_error(status, "--chi2-map: %s", msg);
+        goto done;
+    }
+    FILE *fp = out->fp;
+    double best = res->gof_after.chi2;
+    fprintf(fp, "# wcfit fit chi2 map: %s against %s\n", cli->pos[0], data->file);
+    fprintf(fp, "# %s x %s on %zu x %zu points; the other %zu parameters re-fitted at each\n",
+            res->param[a].path, res->param[b].path, n, n, np - 2);
+    fprintf(fp, "# chi2 at the fit %.17g, %zu data points, %zu parameters; probability: the F "
+            "test with 2 fixed parameters; sigma: its Gaussian equivalent (contours at 1, 2, 3 "
+            "bound the 68.27, 95.45, 99.73 %% joint regions)\n", best, data->n, np);
+    const char *hdr[] = {res->param[a].path, res->param[b].path, "chi2", "probability", "sigma"};
+    wc_csv_t w;
+    wc_csv_begin(&w, fp, WC_FORMAT_CSV, 5, hdr);
+    for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < n; k++) {
+            double c2 = chi2[i * n + k];
+            double p = wc_ci_map_probability(c2, best, data->n, np);
+            wc_csv_num(&w, x[0][i]);
+            wc_csv_num(&w, x[1][k]);
+            wc_csv_num(&w, c2);
+            wc_csv_num(&w, p);
+            double sg = wc_ci_map_sigma(p);
+            wc_csv_num(&w, isfinite(sg) ? sg : 99); /* beyond what a double tells */
+            wc_csv_end_row(&w);
+        }
+    status = wc_csv_status(&w);
+done:
+    free(x[0]);
+    free(x[1]);
+    free(chi2);
+    return status;
+}
+
 int wc_cmd_fit(wc_cli_t *cli)
 {
     wc_model_t *model = NULL;
@@ -700,6 +786,9 @@ int wc_cmd_fit(wc_cli_t *cli)
     wc_ci_t *ci = NULL;
     double *samples = NULL;
     wc_output_t bout = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t mapout = {NULL, NULL, NULL, NULL, -1};
+    size_t map_a = 0, map_b = 0;
+    const char *map_file = NULL;
     wc_output_t out = {NULL, NULL, NULL, NULL, -1};
     wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
     int have_res = 0, screened = 0;
@@ -716,10 +805,17 @@ int wc_cmd_fit(wc_cli_t *cli)
         (status = wc_data_load(cli->pos[1], &data)) ||
         (status = pick_series(cli, model, data, &series, &series_name)))
         goto cleanup;
+    if ((status = wc_cli_fit_specs(cli->params, cli->nparams, cli->bounds, cli->nbounds,
+                                   &spec, &np, &defaulted)))
+        goto cleanup;
+    if (cli->chi2_map &&
+        (status = wc_cli_map_spec(cli->chi2_map, spec, np, &map_a, &map_b, &map_file)))
+        goto cleanup;
     /* outputs are checked and created before the fit runs */
     if ((status = wc_output_open(&out, cli->output)) ||
         (cli->write_model && (status = wc_output_open(&mout, cli->write_model))) ||
-        (cli->band && (status = wc_output_open(&bout, cli->band))))
+        (cli->band && (status = wc_output_open(&bout, cli->band))) ||
+        (map_file && (status = wc_output_open(&mapout, map_file))))
         goto cleanup;
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
@@ -730,9 +826,6 @@ int wc_cmd_fit(wc_cli_t *cli)
     opt.fmax = cli->fmax;
     if (cli->have_df)
         opt.df = cli->df; /* else a log grid; the peak is refined anyway */
-    if ((status = wc_cli_fit_specs(cli->params, cli->nparams, cli->bounds, cli->nbounds,
-                                   &spec, &np, &defaulted)))
-        goto cleanup;
     if ((status = wc_fit_alloc(model, data, series, spec, np, &opt, &fit)) ||
         (status = wc_fit_run(fit, &res)))
         goto cleanup;
@@ -775,6 +868,9 @@ int wc_cmd_fit(wc_cli_t *cli)
     if (cli->band && (status = write_band(cli, model, data, series, series_name, spec, np, &res,
                                           samples, &bout)))
         goto cleanup;
+    if (cli->chi2_map && (status = write_map(cli, model, data, series, spec, np, &opt, &res, ci,
+                                             map_a, map_b, &mapout)))
+        goto cleanup;
     report_t R;
     memset(&R, 0, sizeof R);
     R.ci = ci;
@@ -803,6 +899,7 @@ int wc_cmd_fit(wc_cli_t *cli)
     if (!res.converged && data->kind != WC_DATA_PEAK)
         status = wc_error(WC_EFAIL, "the fit did not converge (%s)", res.stop);
 cleanup:
+    status = wc_output_end(&mapout, status, status == WC_OK || (have_res && status == WC_EFAIL));
     status = wc_output_end(&bout, status, status == WC_OK || (have_res && status == WC_EFAIL));
     status = wc_output_end(&mout, status, 0); /* open only if not written */
     status = wc_output_end(&out, status,

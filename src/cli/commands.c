@@ -83,7 +83,8 @@ static const char usage_fit[] =
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
     "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
     "                 [--threads T] [--ci covariance|profile|bootstrap\n"
-    "                 [--boot N] [--seed S]] [--band FILE] [--set P=V]... [-o FILE]\n"
+    "                 [--boot N] [--seed S]] [--band FILE]\n"
+    "                 [--chi2-map P1,P2=FILE [--map-points N]] [--set P=V]... [-o FILE]\n"
     "   or: wcfit MODEL DATA [OPTION]...\n"
     "Fits parameters (default cushion.k and cushion.c, in log space, within\n"
     "default bounds 1e3..1e7 N/m and 1e1..1e5 N s/m) to the measured\n"
@@ -103,7 +104,11 @@ static const char usage_fit[] =
     "result; percentiles); curve data only.  --band FILE writes the fitted\n"
     "curve on 200 log-spaced points over --fmin..--fmax with its 1-3 sigma\n"
     "bands (CSV): from the parameters' covariance (delta method, correlations\n"
-    "included), or from the replicates after --ci bootstrap.\n"
+    "included), or from the replicates after --ci bootstrap.  --chi2-map\n"
+    "P1,P2=FILE writes chi2 on an N x N grid (--map-points, default 41) of two\n"
+    "fitted parameters over 1.25 times their 3-sigma intervals, the others\n"
+    "re-fitted at each point, with the F-test probability and sigma of each\n"
+    "point (contours at sigma 1, 2, 3: the joint confidence regions).\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =

@@ -155,6 +155,34 @@ int wc_cli_fit_specs(char *const *params, size_t np, char *const *bounds, size_t
     return WC_OK;
 }
 
+int wc_cli_map_spec(const char *arg, const wc_fit_spec_t *spec, size_t np, size_t *a, size_t *b,
+                    const char **file)
+{
+    const char *comma = strchr(arg, ','), *eq = strchr(arg, '=');
+    char p[2][256];
+    size_t *idx[2] = {a, b};
+    if (!comma || !eq || eq < comma || eq[1] == '\0' || (size_t) (comma - arg) >= sizeof p[0] ||
+        (size_t) (eq - comma - 1) >= sizeof p[1])
+        return wc_error(WC_EINPUT, "--chi2-map %.200s: expected PATH1,PATH2=FILE", arg);
+    memcpy(p[0], arg, (size_t) (comma - arg));
+    p[0][comma - arg] = '\0';
+    memcpy(p[1], comma + 1, (size_t) (eq - comma - 1));
+    p[1][eq - comma - 1] = '\0';
+    for (int k = 0; k < 2; k++) {
+        size_t j;
+        for (j = 0; j < np && strcmp(spec[j].path, p[k]) != 0; j++)
+            ;
+        if (j == np)
+            return wc_error(WC_EINPUT, "--chi2-map %.200s: '%.100s' is not a fitted parameter",
+                            arg, p[k]);
+        *idx[k] = j;
+    }
+    if (*a == *b)
+        return wc_error(WC_EINPUT, "--chi2-map %.200s: name two different parameters", arg);
+    *file = eq + 1;
+    return WC_OK;
+}
+
 int wc_cli_input(const char *spec, wc_input_t *in)
 {
     char kind[16], tail[2];

@@ -27,6 +27,12 @@ int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t
 int wc_cli_fit_specs(char *const *params, size_t np, char *const *bounds, size_t nb,
                      wc_fit_spec_t **out, size_t *n, int **defaulted);
 
+/* --chi2-map SPEC: "PATH1,PATH2=FILE", two of the fitted parameters
+ * spec[np], into their indices *a, *b and the file (borrowed from spec).
+ * Returns WC_OK or WC_EINPUT. */
+int wc_cli_map_spec(const char *arg, const wc_fit_spec_t *spec, size_t np, size_t *a, size_t *b,
+                    const char **file);
+
 /* --input SPEC: "halfsine:HEIGHT_M:DURATION_S", "step:HEIGHT_M" or
  * "file:CSV" into in (free with wc_input_clear).  Returns WC_OK, WC_EINPUT
  * or WC_EFAIL. */

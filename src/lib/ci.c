@@ -520,3 +520,83 @@ cleanup:
     free(col);
     return status;
 }
+
+/* ---- 2-D chi-square maps ------------------------------------------------- */
+
+int wc_fit_chi2_map(wc_model_t *model, const wc_data_t *data, size_t series,
+                    const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                    const wc_fit_result_t *res, size_t a, size_t b, const double *xa, size_t na,
+                    const double *xb, size_t nb, double *chi2)
+{
+    int status = WC_OK;
+    if (data->kind == WC_DATA_PEAK)
+        return wc_error(WC_EINPUT, "a chi2 map needs curve data: a peak (two numbers) leaves "
+                        "no degrees of freedom");
+    if (a == b || a >= np || b >= np)
+        return wc_error(WC_EINPUT, "a chi2 map needs two different fitted parameters");
+    wc_fit_spec_t *sub = calloc(np, sizeof *sub);
+    double *p = malloc(np * sizeof *p), *r = malloc((data->n + np) * sizeof *r);
+    wc_fit_t *fit2 = NULL;
+    if (!sub || !p || !r) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t i = 0, k = 0; i < np; i++)
+        if (i != a && i != b)
+            sub[k++] = spec[i];
+    put_best(model, spec, np, res);
+    if (np == 2 && (status = wc_fit_alloc(model, data, series, spec, np, opt, &fit2)))
+        goto cleanup;
+    for (size_t i = 0; i < na && !status; i++)
+        for (size_t k = 0; k < nb && !status; k++) {
+            double *out = &chi2[i * nb + k];
+            if (np == 2) {
+                p[a] = xa[i];
+                p[b] = xb[k];
+                if (!(status = wc_fit_eval(fit2, p, r, NULL))) {
+                    double s = 0;
+                    for (size_t j = 0; j < data->n; j++)
+                        s += r[j] * r[j];
+                    *out = s;
+                }
+                continue;
+            }
+            put_best(model, spec, np, res);
+            if ((status = wc_model_set(model, spec[a].path, xa[i])) ||
+                (status = wc_model_set(model, spec[b].path, xb[k])))
+                break;
+            wc_fit_t *fit = NULL;
+            wc_fit_result_t rr;
+            memset(&rr, 0, sizeof rr);
+            if (!(status = wc_fit_alloc(model, data, series, sub, np - 2, opt, &fit)) &&
+                !(status = wc_fit_run(fit, &rr)))
+                *out = rr.gof_after.chi2;
+            wc_fit_result_clear(&rr);
+            wc_fit_free(fit);
+        }
+cleanup:
+    wc_fit_free(fit2);
+    put_best(model, spec, np, res);
+    free(sub);
+    free(p);
+    free(r);
+    return status;
+}
+
+double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams)
+{
+    if (ndata <= nparams || !(chi2_best > 0))
+        return GSL_NAN;
+    double nfree = (double) (ndata - nparams);
+    double x = (chi2 / chi2_best - 1) * nfree / 2;
+    return x > 0 ? gsl_cdf_fdist_P(x, 2, nfree) : 0;
+}
+
+double wc_ci_map_sigma(double probability)
+{
+    if (!(probability >= 0))
+        return GSL_NAN;
+    if (probability >= 1)
+        return GSL_POSINF;
+    return gsl_cdf_ugaussian_Pinv(0.5 * (1 + probability));
+}

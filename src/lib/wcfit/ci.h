@@ -77,6 +77,23 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
               const wc_fit_result_t *res, wc_ci_kind_t kind, size_t nboot,
               unsigned long seed, size_t threads, wc_ci_t *ci, double *samples);
 
+/* The chi-square of the fit over a grid of two of its parameters, a and
+ * b (indices into spec), at xa[na] x xb[nb] (row-major: chi2[i * nb +
+ * k] at xa[i], xb[k]): the other parameters re-fitted at each point from
+ * res's values (none when np is 2).  model is left at res's values.
+ * Returns WC_OK, WC_EINPUT (peak data, a == b) or WC_EFAIL. */
+int wc_fit_chi2_map(wc_model_t *model, const wc_data_t *data, size_t series,
+                    const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
+                    const wc_fit_result_t *res, size_t a, size_t b, const double *xa, size_t na,
+                    const double *xb, size_t nb, double *chi2);
+
+/* The probability that the true pair lies inside the contour through a
+ * point of the map with chi-square chi2 (F test with 2 fixed parameters,
+ * ndata points, nparams fitted), and the Gaussian sigma with that
+ * two-sided probability (1, 2, 3: the 68.27, 95.45, 99.73 % regions). */
+double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams);
+double wc_ci_map_sigma(double probability);
+
 /* The fitted transmissibility of series at freqs[n] Hz (ascending, > 0)
  * into T[n], and its bands at 1, 2, 3 sigma into lo[l * n + i], hi[l * n +
  * i]: with samples NULL, from res's covariance by the delta method, var
