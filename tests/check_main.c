@@ -19,6 +19,7 @@ int main(void)
     srunner_add_suite(sr, gof_suite());
     srunner_add_suite(sr, fit_suite());
     srunner_add_suite(sr, ci_suite());
+    srunner_add_suite(sr, sens_suite());
     srunner_add_suite(sr, sweep_suite());
     srunner_add_suite(sr, ride_suite());
     srunner_add_suite(sr, transient_suite());

@@ -15,6 +15,7 @@ Suite *data_suite(void);
 Suite *gof_suite(void);
 Suite *fit_suite(void);
 Suite *ci_suite(void);
+Suite *sens_suite(void);
 Suite *sweep_suite(void);
 Suite *ride_suite(void);
 Suite *transient_suite(void);

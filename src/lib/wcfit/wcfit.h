@@ -29,6 +29,7 @@
 #include "gof.h"
 #include "fit.h"
 #include "ci.h"
+#include "sens.h"
 #include "sweep.h"
 #include "sweepfile.h"
 #include "sha256.h"
