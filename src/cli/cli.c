@@ -55,6 +55,8 @@ enum {
     O_BOOT,
     O_BAND,
     O_CHI2_MAP,
+    O_SOBOL,
+    O_MORRIS,
     O_MAP_POINTS,
     O_HELP
 };
@@ -109,6 +111,8 @@ static const struct {
     {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP, take_sweep},
     {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP, take_sweep},
     {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP, take_sweep},
+    {{"sobol", required_argument, NULL, O_SOBOL}, WC_OPT_SWEEP, take_sweep},
+    {{"morris", required_argument, NULL, O_MORRIS}, WC_OPT_SWEEP, take_sweep},
     {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT, take_sweep},
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
     {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT, take_fit},
@@ -309,6 +313,10 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return count_arg(name, arg, 1, &cli->lhs);
     case O_RANDOM:
         return count_arg(name, arg, 1, &cli->random);
+    case O_SOBOL:
+        return count_arg(name, arg, 1, &cli->sobol);
+    case O_MORRIS:
+        return count_arg(name, arg, 1, &cli->morris);
     case O_MAX_POINTS:
         return count_arg(name, arg, 1, &cli->max_points);
     case O_SEED: {
@@ -454,8 +462,9 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
                         "--points");
     if (cli->logspace && !cli->have_points)
         return wc_error(WC_EINPUT, "--log needs --points");
-    if (cli->lhs && cli->random)
-        return wc_error(WC_EINPUT, "--lhs and --random cannot both be given");
+    if (!!cli->lhs + !!cli->random + !!cli->sobol + !!cli->morris > 1)
+        return wc_error(WC_EINPUT, "give one design at most: --lhs, --random, --sobol or "
+                        "--morris");
     if (cli->map_points_given && !cli->chi2_map)
         return wc_error(WC_EINPUT, "--map-points needs --chi2-map");
     if (cli->boot_given && !(cli->ci && cli->ci->kind == WC_CI_BOOTSTRAP))

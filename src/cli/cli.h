@@ -23,7 +23,8 @@ enum {
                                --no-screen --max-iter --threads --ci --boot
                                --seed --band --chi2-map --map-points,
                                --format json */
-    WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --seed --threads
+    WC_OPT_SWEEP = 1 << 8,  /* --vary --peak --lhs --random --sobol --morris
+                               --seed --threads
                                --shard --observable --quiet --max-points
                                --resume --fresh --identity */
     WC_OPT_RIDE = 1 << 9    /* --freq --road --speed --psd --wheelbase
@@ -73,6 +74,7 @@ typedef struct {
     char **vary;         /* --vary specs (borrowed) */
     size_t nvary;
     size_t lhs, random;  /* --lhs N, --random N (0: grid) */
+    size_t sobol, morris; /* --sobol N base samples, --morris R trajectories */
     unsigned long seed;  /* --seed S (default 1) */
     size_t threads;      /* --threads T (0: one per core) */
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */

@@ -61,6 +61,29 @@ static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
     return WC_OK;
 }
 
+/* The design the options ask for: its kind, its count (samples, base
+ * samples, trajectories; 0 for the grid) and its name in the identity. */
+static wc_sample_t sweep_design(const wc_cli_t *cli, size_t *n, const char **name)
+{
+    const struct {
+        size_t n;
+        wc_sample_t kind;
+        const char *name;
+    } d[] = {{cli->lhs, WC_SAMPLE_LHS, "lhs"},
+             {cli->random, WC_SAMPLE_RANDOM, "random"},
+             {cli->sobol, WC_SAMPLE_SOBOL, "sobol"},
+             {cli->morris, WC_SAMPLE_MORRIS, "morris"}};
+    for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+        if (d[i].n) {
+            *n = d[i].n;
+            *name = d[i].name;
+            return d[i].kind;
+        }
+    *n = 0;
+    *name = "grid";
+    return WC_SAMPLE_GRID;
+}
+
 /* The identity lines of this sweep (see sweepfile.h) in a new *out. */
 static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
                           const wc_sweep_axis_t *axes, size_t naxes,
@@ -88,7 +111,9 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
     free(mtext);
     if (!(fp = open_memstream(&id, &ilen)))
         return wc_error(WC_EFAIL, "out of memory");
-    int sampling = cli->lhs || cli->random;
+    size_t dn;
+    const char *dname;
+    int sampling = sweep_design(cli, &dn, &dname) != WC_SAMPLE_GRID;
     fprintf(fp, "# wcfit sweep\n# version: %s\n# model: sha256:%s\n# axes:",
             PACKAGE_VERSION, hex);
     char b1[32], b2[32], b3[32];
@@ -101,8 +126,7 @@ static int sweep_identity(const wc_cli_t *cli, const wc_model_t *model,
             fputs(":log", fp);
     }
     if (sampling)
-        fprintf(fp, "\n# design: %s %zu seed %lu", cli->lhs ? "lhs" : "random",
-                cli->lhs ? cli->lhs : cli->random, cli->seed);
+        fprintf(fp, "\n# design: %s %zu seed %lu", dname, dn, cli->seed);
     else
         fputs("\n# design: grid", fp);
     fprintf(fp, "\n# grid: %s:%s:%s Hz\n# series:", wc_shortest(b1, cli->fmin),
@@ -187,14 +211,20 @@ int wc_cmd_sweep(wc_cli_t *cli)
     if ((status = wc_cli_model(cli, &model)) ||
         (status = sweep_series(cli, model, series, &ns)))
         goto cleanup;
-    int sampling = cli->lhs || cli->random;
+    size_t dn;
+    const char *dname;
+    wc_sample_t design = sweep_design(cli, &dn, &dname);
+    int sampling = design != WC_SAMPLE_GRID;
     for (; naxes < cli->nvary; naxes++)
         if ((status = wc_cli_axis(model, cli->vary[naxes], !sampling,
                                           &axes[naxes])))
             goto cleanup;
     if ((status = wc_cli_grid(cli, &grid, 0.05)))
         goto cleanup;
-    double want = sampling ? (double) (cli->lhs ? cli->lhs : cli->random) : 1;
+    double want = design == WC_SAMPLE_SOBOL    ? (double) dn * (double) (naxes + 2)
+                  : design == WC_SAMPLE_MORRIS ? (double) dn * (double) (naxes + 1)
+                  : sampling                   ? (double) dn
+                                               : 1;
     for (size_t a = 0; a < naxes && !sampling; a++)
         want *= (double) axes[a].n;
     size_t limit = cli->max_points ? cli->max_points : WC_SWEEP_DEFAULT_POINTS;
@@ -220,12 +250,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
         if ((status = resume_check(cli, identity, &complete)) || complete)
             goto cleanup;
     }
-    status = wc_sweep_alloc(model, axes, naxes,
-                            cli->lhs      ? WC_SAMPLE_LHS
-                            : cli->random ? WC_SAMPLE_RANDOM
-                                         : WC_SAMPLE_GRID,
-                            cli->lhs ? cli->lhs : cli->random, cli->seed, series, ns,
-                            &grid, &sw);
+    status = wc_sweep_alloc(model, axes, naxes, design, dn, cli->seed, series, ns, &grid, &sw);
     naxes = 0; /* the sweep owns the axes now */
     if (status)
         goto cleanup;

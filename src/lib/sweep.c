@@ -25,6 +25,7 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
+#include "sens.h"
 #include "sweep_internal.h"
 
 /* ---- set-up ------------------------------------------------------------ */
@@ -132,6 +133,25 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
             return wc_error(WC_EINPUT, "sweep of %.0f points (limit %lu)", total,
                             WC_SWEEP_MAX_POINTS);
         sw->npoints = (size_t) total;
+    } else if (sample == WC_SAMPLE_SOBOL || sample == WC_SAMPLE_MORRIS) {
+        wc_sens_kind_t kind = sample == WC_SAMPLE_SOBOL ? WC_SENS_SOBOL : WC_SENS_MORRIS;
+        size_t runs = wc_sens_runs(kind, na, nsamples);
+        if (runs == 0 || runs > WC_SWEEP_MAX_POINTS)
+            return wc_error(WC_EINPUT, "a design of %zu %s over %zu axes is over the limit of "
+                            "%lu points", nsamples,
+                            kind == WC_SENS_SOBOL ? "base samples" : "trajectories", na,
+                            WC_SWEEP_MAX_POINTS);
+        sw->npoints = runs;
+        sw->values = malloc(runs * na * sizeof *sw->values);
+        if (!sw->values)
+            return wc_error(WC_EFAIL, "out of memory for %zu points", runs);
+        int status = wc_sens_design(kind, na, nsamples, seed, sw->values);
+        if (status)
+            return status;
+        for (size_t p = 0; p < runs; p++)
+            for (size_t a = 0; a < na; a++)
+                sw->values[p * na + a] = axis_value(&sw->axis[a], sw->values[p * na + a]);
+        return WC_OK;
     } else {
         if (nsamples < 1 || nsamples > WC_SWEEP_MAX_POINTS)
             return wc_error(WC_EINPUT, "sample size must be 1 to %lu",

@@ -39,7 +39,16 @@ typedef struct {
     int logscale;        /* log spacing / log-uniform sampling */
 } wc_sweep_axis_t;
 
-typedef enum { WC_SAMPLE_GRID, WC_SAMPLE_LHS, WC_SAMPLE_RANDOM } wc_sample_t;
+/* GRID: the axes' Cartesian grid; LHS, RANDOM: nsamples points; SOBOL,
+ * MORRIS: the sensitivity designs of sens.h for nsamples base samples or
+ * trajectories (wc_sens_runs points), mapped onto the axes. */
+typedef enum {
+    WC_SAMPLE_GRID,
+    WC_SAMPLE_LHS,
+    WC_SAMPLE_RANDOM,
+    WC_SAMPLE_SOBOL,
+    WC_SAMPLE_MORRIS
+} wc_sample_t;
 
 /* FAST: the low-rank update where it applies and costs less than the
  * sparse direct solve; DIRECT: every point solved in full; LOWRANK: the
