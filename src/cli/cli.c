@@ -57,6 +57,9 @@ enum {
     O_CHI2_MAP,
     O_SOBOL,
     O_MORRIS,
+    O_SAMPLES,
+    O_QUANTITY,
+    O_FROM,
     O_MAP_POINTS,
     O_HELP
 };
@@ -78,6 +81,7 @@ static int take_method(wc_cli_t *, const ctx_t *, int, const char *, const char 
 static int take_fit(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_sweep(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_ride(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_sens(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 
 /* group 0: every command; the method option: where ctx->method says */
 #define ANY 0u
@@ -102,20 +106,25 @@ static const struct {
     {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT, take_fit},
     {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT, take_fit},
     {{"observable", required_argument, NULL, O_OBSERVABLE},
-     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE, take_fit},
+     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE | WC_OPT_SENS, take_fit},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT, take_fit},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT, take_fit},
     {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT, take_fit},
-    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP | WC_OPT_FIT, take_fit},
-    {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP, take_sweep},
-    {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP, take_sweep},
+    {{"threads", required_argument, NULL, O_THREADS}, WC_OPT_SWEEP | WC_OPT_FIT | WC_OPT_SENS,
+     take_fit},
+    {{"vary", required_argument, NULL, O_VARY}, WC_OPT_SWEEP | WC_OPT_SENS, take_sweep},
+    {{"peak", required_argument, NULL, O_PEAK}, WC_OPT_SWEEP | WC_OPT_SENS, take_sweep},
     {{"lhs", required_argument, NULL, O_LHS}, WC_OPT_SWEEP, take_sweep},
     {{"random", required_argument, NULL, O_RANDOM}, WC_OPT_SWEEP, take_sweep},
     {{"sobol", required_argument, NULL, O_SOBOL}, WC_OPT_SWEEP, take_sweep},
     {{"morris", required_argument, NULL, O_MORRIS}, WC_OPT_SWEEP, take_sweep},
-    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT, take_sweep},
+    {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT | WC_OPT_SENS,
+     take_sweep},
+    {{"samples", required_argument, NULL, O_SAMPLES}, WC_OPT_SENS, take_sens},
+    {{"quantity", required_argument, NULL, O_QUANTITY}, WC_OPT_SENS, take_sens},
+    {{"from", required_argument, NULL, O_FROM}, WC_OPT_SENS, take_sens},
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
-    {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT, take_fit},
+    {{"boot", required_argument, NULL, O_BOOT}, WC_OPT_FIT | WC_OPT_SENS, take_fit},
     {{"band", required_argument, NULL, O_BAND}, WC_OPT_FIT, take_fit},
     {{"chi2-map", required_argument, NULL, O_CHI2_MAP}, WC_OPT_FIT, take_fit},
     {{"map-points", required_argument, NULL, O_MAP_POINTS}, WC_OPT_FIT, take_fit},
@@ -239,6 +248,11 @@ static int take_method(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
             return WC_OK;
         return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected lm, "
                         "lmaccel or dogleg)", arg);
+    case WC_CLI_METHOD_SENS:
+        if ((cli->sens = wc_sens_method_lookup(arg)))
+            return WC_OK;
+        return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected sobol or "
+                        "morris)", arg);
     default: /* WC_CLI_METHOD_FRF */
         if ((cli->method = wc_frf_lookup(arg)))
             return WC_OK;
@@ -391,6 +405,22 @@ static int take_ride(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     }
 }
 
+static int take_sens(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                     const char *arg)
+{
+    (void) ctx;
+    switch (c) {
+    case O_SAMPLES:
+        return count_arg(name, arg, 1, &cli->samples);
+    case O_QUANTITY:
+        cli->quantity[cli->nquantity++] = (char *) arg;
+        return WC_OK;
+    default: /* O_FROM */
+        cli->from = arg;
+        return WC_OK;
+    }
+}
+
 int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
                  wc_cli_method_t method, wc_format_t default_format)
 {
@@ -421,7 +451,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     cli->params = calloc((size_t) argc + 1, sizeof *cli->params);
     cli->bounds = calloc((size_t) argc + 1, sizeof *cli->bounds);
     cli->vary = calloc((size_t) argc + 1, sizeof *cli->vary);
-    if (!cli->sets || !cli->pos || !cli->params || !cli->bounds || !cli->vary)
+    cli->quantity = calloc((size_t) argc + 1, sizeof *cli->quantity);
+    if (!cli->sets || !cli->pos || !cli->params || !cli->bounds || !cli->vary || !cli->quantity)
         return wc_error(WC_EFAIL, "out of memory");
     opterr = 0;
     optind = 0; /* glibc: full re-initialisation */
@@ -467,7 +498,7 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
                         "--morris");
     if (cli->map_points_given && !cli->chi2_map)
         return wc_error(WC_EINPUT, "--map-points needs --chi2-map");
-    if (cli->boot_given && !(cli->ci && cli->ci->kind == WC_CI_BOOTSTRAP))
+    if (cli->boot_given && (accept & WC_OPT_FIT) && !(cli->ci && cli->ci->kind == WC_CI_BOOTSTRAP))
         return wc_error(WC_EINPUT, "--boot needs --ci bootstrap");
     if (cli->wheelbase > 0 && !(cli->speed > 0))
         return wc_error(WC_EINPUT, "--wheelbase needs --speed V (m/s)");
@@ -481,7 +512,8 @@ void wc_cli_free(wc_cli_t *cli)
     free(cli->params);
     free(cli->bounds);
     free(cli->vary);
-    cli->sets = cli->pos = cli->params = cli->bounds = cli->vary = NULL;
+    free(cli->quantity);
+    cli->sets = cli->pos = cli->params = cli->bounds = cli->vary = cli->quantity = NULL;
 }
 
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)

@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "ci.h"
+#include "sens.h"
 #include "csv.h"
 #include "fit.h"
 #include "frf.h"
@@ -27,9 +28,11 @@ enum {
                                --seed --threads
                                --shard --observable --quiet --max-points
                                --resume --fresh --identity */
-    WC_OPT_RIDE = 1 << 9    /* --freq --road --speed --psd --wheelbase
+    WC_OPT_RIDE = 1 << 9,   /* --freq --road --speed --psd --wheelbase
                                --duration --weighting --input --dt
                                --summary --observable */
+    WC_OPT_SENS = 1 << 10   /* --vary --samples --quantity --from --seed
+                               --threads --boot --observable --peak */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -37,7 +40,8 @@ typedef enum {
     WC_CLI_METHOD_NONE,
     WC_CLI_METHOD_FRF,   /* direct|modal: the FRF solver (wc_frf_lookup) */
     WC_CLI_METHOD_FIT,   /* lm|lmaccel|dogleg (wc_fit_method_lookup) */
-    WC_CLI_METHOD_SWEEP  /* fast|direct: the sweep's path */
+    WC_CLI_METHOD_SWEEP, /* fast|direct: the sweep's path */
+    WC_CLI_METHOD_SENS   /* sobol|morris (wc_sens_method_lookup) */
 } wc_cli_method_t;
 
 typedef struct {
@@ -79,6 +83,11 @@ typedef struct {
     size_t threads;      /* --threads T (0: one per core) */
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct, WC_CLI_METHOD_SWEEP */
+    const wc_sens_method_t *sens; /* --method, WC_CLI_METHOD_SENS (NULL: sobol) */
+    size_t samples;      /* --samples N (0: the method's default) */
+    char **quantity;     /* --quantity QTY (borrowed) */
+    size_t nquantity;
+    const char *from;    /* --from SWEEP.csv */
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */

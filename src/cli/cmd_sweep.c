@@ -36,7 +36,7 @@ static void progress_bar(size_t done, size_t total)
 
 /* Series: --observable NAME (an observable or a mass), else every
  * observable of the model. */
-static int sweep_series(const wc_cli_t *cli, const wc_model_t *m,
+int wc_cli_sweep_series(const wc_cli_t *cli, const wc_model_t *m,
                         size_t *series, size_t *ns)
 {
     if (cli->observable) {
@@ -209,7 +209,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
         goto cleanup;
     }
     if ((status = wc_cli_model(cli, &model)) ||
-        (status = sweep_series(cli, model, series, &ns)))
+        (status = wc_cli_sweep_series(cli, model, series, &ns)))
         goto cleanup;
     size_t dn;
     const char *dname;

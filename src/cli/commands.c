@@ -34,6 +34,7 @@ const char wc_usage_main[] =
     "  weighting W   ISO 2631-1 frequency weighting W (Wk, Wd, ...) at --freq\n"
     "  seat MODEL    SEAT %, weighted r.m.s. and VDV on an ISO 8608 road\n"
     "  transient MODEL  time response to a bump, a kerb drop or a profile\n"
+    "  sensitivity MODEL  Sobol indices or Morris screening of sweep quantities\n"
     "\n"
     "Common options:\n"
     "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
@@ -462,6 +463,25 @@ cleanup:
     return session_close(&s, status);
 }
 
+static const char usage_sensitivity[] =
+    "Usage: wcfit sensitivity MODEL --vary PATH=LO:HI[:log]... [--method sobol|morris]\n"
+    "                         [--samples N] [--seed S] [--quantity QTY]...\n"
+    "                         [--observable NAME] [--threads T] [--boot B]\n"
+    "                         [--fmin F --fmax F --df F] [--format table|csv]\n"
+    "                         [--set P=V]... [-o FILE]\n"
+    "   or: wcfit sensitivity --from SWEEP.csv [--quantity QTY]... [--boot B]\n"
+    "Global sensitivity of sweep quantities (<obs>_peak, <obs>_freq_hz,\n"
+    "<obs>_phase_deg, f1_hz; default all but the phases) to the --vary axes,\n"
+    "each uniform (log-uniform with :log) over its range.  sobol (default):\n"
+    "first-order and total Sobol indices from Saltelli's design of N base\n"
+    "samples (default 1024; N (d + 2) runs), by Saltelli 2010 and Jansen, with\n"
+    "95 % intervals from B bootstrap resamplings (default 1000).  morris:\n"
+    "elementary effects of N trajectories (default 50; N (d + 1) runs) on a\n"
+    "4-level grid, mu, mu* and sigma per unit of each range.  The runs are a\n"
+    "sweep (threads, the fast path where it applies); for a cluster, run\n"
+    "wcfit sweep --sobol N (or --morris N) --shard I/M, merge the shards and\n"
+    "read the result with --from.\n";
+
 /* ---- the command table ------------------------------------------------- */
 
 #define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
@@ -484,6 +504,8 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_seat},
     {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE, WC_CLI_METHOD_NONE,
      WC_FORMAT_CSV, wc_cmd_transient},
+    {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS,
+     WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, wc_cmd_sensitivity},
     {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},
 };
 

@@ -6,6 +6,7 @@
 #define WC_COMMANDS_H
 
 #include "cli.h"
+#include "model.h"
 
 typedef struct {
     const char *name;
@@ -42,5 +43,10 @@ int wc_cmd_merge(wc_cli_t *cli);
 int wc_cmd_weighting(wc_cli_t *cli);
 int wc_cmd_seat(wc_cli_t *cli);
 int wc_cmd_transient(wc_cli_t *cli);
+int wc_cmd_sensitivity(wc_cli_t *cli);
+
+/* The sweep's series: --observable NAME (an observable or a mass), else
+ * every observable of m (cmd_sweep.c; sensitivity uses it too). */
+int wc_cli_sweep_series(const wc_cli_t *cli, const wc_model_t *m, size_t *series, size_t *ns);
 
 #endif

@@ -120,8 +120,9 @@ static void sobol_estimate(size_t d, size_t n, const double *f, const size_t *id
     for (size_t i = 0; i < d; i++) {
         const double *fab = f + (2 + i) * n;
         double s1 = 0, st = 0;
-        for (size_t k = 0; k < n; k++) {
-            double fa = f[idx[k]], fb = f[n + idx[k]], fi = fab[idx[k]];
+        for (size_t k = 0; k < n; k++) { /* centred: the same expectation, far
+                                             less variance when the mean is large */
+            double fa = f[idx[k]] - mean, fb = f[n + idx[k]] - mean, fi = fab[idx[k]] - mean;
             s1 += fb * (fi - fa);
             st += (fa - fi) * (fa - fi);
         }

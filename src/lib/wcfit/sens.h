@@ -5,7 +5,9 @@
  * (independent, seeded Mersenne Twister) and the d matrices AB_i, A with
  * column i from B, n (d + 2) runs; first-order indices by Saltelli et al.
  * 2010 (Comput. Phys. Commun. 181:259, eq. (b) of table 2)
- *   S_i = mean(f_B (f_ABi - f_A)) / V,
+ *   S_i = mean(f_B (f_ABi - f_A)) / V
+ * on f less its mean over A and B (as SALib does: the same expectation,
+ * far less variance when the mean is large against the spread),
  * total indices by Jansen 1999 (Comput. Phys. Commun. 117:35)
  *   ST_i = mean((f_A - f_ABi)^2) / (2 V),
  * V the variance of f over A and B; 95 % intervals of both by a bootstrap
