@@ -216,7 +216,7 @@ expect "max-points lowered" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:5 --m
 
 # bad arguments
 expect "no --vary" 2 "$WCFIT" sweep "$model"
-grep -q 'give 1 to 16 --vary' "$tmp/err" && ok || bad "no --vary message"
+grep -q 'give 1 to 64 --vary' "$tmp/err" && ok || bad "no --vary message"
 expect "no N" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6
 expect "bad shard" 2 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:3 --shard 4/4
 grep -q -- '--shard: expected I/N with 0 <= I < N' "$tmp/err" && ok || bad "shard message: $(cat "$tmp/err")"

@@ -113,7 +113,8 @@ static const char usage_fit[] =
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =
-    "Usage: wcfit sweep MODEL --vary PATH=LO:HI:N[:log]... [--lhs N | --random N]\n"
+    "Usage: wcfit sweep MODEL --vary PATH=LO:HI:N[:log]...\n"
+    "                   [--lhs N | --random N | --sobol N | --morris N]\n"
     "                   [--seed S] [--observable NAME] [--fmin F --fmax F --df F]\n"
     "                   [--threads T] [--shard I/N] [--method fast|direct]\n"
     "                   [--set P=V]... [-o FILE] [--quiet] [--max-points N]\n"
@@ -124,7 +125,9 @@ static const char usage_sweep[] =
     "observable or a mass), and the lowest undamped natural frequency f1_hz,\n"
     "at every point of the Cartesian grid of the --vary axes (first axis\n"
     "slowest), or at N Latin hypercube (--lhs) or uniform (--random) samples\n"
-    "of their ranges (log-uniform on :log axes; N per axis is then not\n"
+    "of their ranges, or at the runs of a sensitivity design (--sobol N base\n"
+    "samples, --morris N trajectories: see wcfit sensitivity --from)\n"
+    "(log-uniform on :log axes; N per axis is then not\n"
     "needed), reproducible from --seed (default 1).  CSV: point, one column\n"
     "per PATH, <obs>_peak, <obs>_freq_hz, <obs>_phase_deg, f1_hz.  A point\n"
     "with an undamped resonance in range fails (its peak is unbounded).\n"

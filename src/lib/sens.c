@@ -155,9 +155,12 @@ int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned
     double V;
     sobol_estimate(d, n, f, idx, &V, s1, st);
     *variance = V;
-    if (!(V > 0)) {
-        status = wc_error(WC_EINPUT, "the output does not vary over the design (variance %g): "
-                          "no index can be computed", V);
+    double big = 0;
+    for (size_t k = 0; k < 2 * n; k++)
+        big = GSL_MAX(big, fabs(f[k]));
+    if (!(V > 1e-24 * big * big)) { /* zero, or the rounding of constant values */
+        status = wc_error(WC_EINPUT, "the output does not vary over the design (variance %g "
+                          "for values up to %g): no index can be computed", V, big);
         goto cleanup;
     }
     for (size_t i = 0; i < d; i++) {

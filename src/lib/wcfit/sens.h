@@ -57,7 +57,8 @@ typedef struct {
 /* Sobol indices of the d inputs from f[n (d + 2)], the function at the
  * Sobol design's runs; *variance gets V.  nboot bootstrap resamplings of
  * the n rows (0: no intervals, NaN) from seed.  Returns WC_OK or WC_EINPUT
- * (n < 2, or V = 0: f is constant, or some f is not finite). */
+ * (n < 2; V below 1e-24 of the largest |f|^2: f is constant to rounding;
+ * or some f is not finite). */
 int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned long seed,
                      double *variance, wc_sobol_index_t *out);
 

@@ -24,7 +24,7 @@
 #include "grid.h"
 #include "model.h"
 
-#define WC_SWEEP_MAX_AXES 16
+#define WC_SWEEP_MAX_AXES 64
 #define WC_SWEEP_MAX_SERIES 64    /* observables and masses per sweep */
 #define WC_SWEEP_MAX_ELEMENTS 8   /* more varied elements: direct path */
 #define WC_SWEEP_MAX_POINTS 100000000UL   /* hard limit */

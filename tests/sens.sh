@@ -1,0 +1,75 @@
+#!/bin/sh
+# sens.sh: wcfit sensitivity: Sobol indices of the cushion's k and c
+# against a brute-force double-loop estimate from a grid sweep; the same
+# indices computed in one process and read back from a sharded, merged
+# sweep of the same design; Morris screening; bad input.
+set -u
+. "${top_srcdir:?}/tests/lib.sh"
+model="$top_srcdir/params/foam.yaml"
+kc="--vary cushion.k=3e4:3e5:log --vary cushion.c=300:3000:log"
+
+# Sobol first-order indices of the seat/frame peak frequency
+# shellcheck disable=SC2086
+expect "sobol" 0 "$WCFIT" sensitivity "$model" $kc --samples 4096 --quantity seat_transmissibility_freq_hz --format csv
+cp "$tmp/out" "$tmp/sobol.csv"
+[ "$(head -n 1 "$tmp/out")" = "quantity,parameter,S1,S1_lo,S1_hi,ST,ST_lo,ST_hi" ] && ok || bad "sobol header: $(head -n 1 "$tmp/out")"
+# brute force: V_k = Var_k(E_c[f | k]) over a 64 x 64 grid uniform in log k
+# and log c (bin midpoints), and the same for c; S = V_i / Var f
+"$WCFIT" sweep "$model" --vary cushion.k=$(awk 'BEGIN { printf "%.12g", 3e4 * 10 ^ (0.5 / 64) }'):$(awk 'BEGIN { printf "%.12g", 3e5 * 10 ^ (-0.5 / 64) }'):64:log \
+    --vary cushion.c=$(awk 'BEGIN { printf "%.12g", 300 * 10 ^ (0.5 / 64) }'):$(awk 'BEGIN { printf "%.12g", 3000 * 10 ^ (-0.5 / 64) }'):64:log \
+    --quiet -o "$tmp/grid.csv"
+grep -v '^#' "$tmp/grid.csv" | awk -F, 'NR > 1 { f = $5; i = int($1 / 64); j = $1 % 64
+        sk[i] += f; sc[j] += f; s += f; s2 += f * f; n++ }
+    END { m = s / n; v = s2 / n - m * m
+          for (i = 0; i < 64; i++) { a = sk[i] / 64 - m; vk += a * a / 64; b = sc[i] / 64 - m; vc += b * b / 64 }
+          printf "%.6f %.6f\n", vk / v, vc / v }' >"$tmp/brute"
+read -r bk bc <"$tmp/brute"
+for p in cushion.k cushion.c; do
+    want=$bk
+    [ $p = cushion.c ] && want=$bc
+    awk -F, -v p=$p -v w="$want" '$2 == p { d = $3 - w; if (d < 0) d = -d; h = ($5 - $4) / 2
+            exit !(d <= h + 0.01) }' "$tmp/sobol.csv" && ok ||
+        bad "$p: Sobol S1 $(awk -F, -v p=$p '$2 == p { print $3 " [" $4 ", " $5 "]" }' "$tmp/sobol.csv"), brute force $want"
+done
+awk -F, '{ s += $3 } END { exit !(s > 0.8 && s <= 1.05) }' "$tmp/sobol.csv" && ok || bad "first-order indices do not nearly sum to 1 (k and c hardly interact)"
+
+# the same study as a sweep in 3 shards, merged, read back
+i=0
+while [ $i -lt 3 ]; do
+    # shellcheck disable=SC2086
+    "$WCFIT" sweep "$model" $kc --sobol 4096 --shard $i/3 --quiet -o "$tmp/s$i.csv" || bad "shard $i"
+    i=$((i + 1))
+done
+"$WCFIT" merge "$tmp/s0.csv" "$tmp/s1.csv" "$tmp/s2.csv" -o "$tmp/merged.csv" || bad "merge"
+expect "sensitivity --from" 0 "$WCFIT" sensitivity --from "$tmp/merged.csv" --quantity seat_transmissibility_freq_hz --format csv
+# the file keeps 12 digits: the indices agree to about that
+same_rows "$tmp/out" "$tmp/sobol.csv" 1e-8 && ok || bad "--from differs from the in-process study"
+expect "--from a shard" 2 "$WCFIT" sensitivity --from "$tmp/s1.csv"
+grep -q 'one shard of the sweep; merge the shards first' "$tmp/err" && ok || bad "--from a shard: $(cat "$tmp/err")"
+"$WCFIT" sweep "$model" --vary cushion.k=3e4:3e5:5 --quiet -o "$tmp/g5.csv"
+expect "--from a grid sweep" 2 "$WCFIT" sensitivity --from "$tmp/g5.csv"
+grep -q 'not a sweep of a sensitivity design' "$tmp/err" && ok || bad "--from a grid: $(cat "$tmp/err")"
+
+# Morris: mu* ranks k above c for the peak frequency; the table form
+# shellcheck disable=SC2086
+expect "morris" 0 "$WCFIT" sensitivity "$model" $kc --method morris --samples 40 --quantity seat_transmissibility_freq_hz --format csv
+awk -F, '$2 == "cushion.k" { k = $4 } $2 == "cushion.c" { c = $4 } END { exit !(k > 2 * c && c > 0) }' "$tmp/out" && ok || bad "Morris mu*: $(cat "$tmp/out")"
+# shellcheck disable=SC2086
+expect "sobol table" 0 "$WCFIT" sensitivity "$model" $kc --samples 64 --threads 2
+grep -q '^wcfit sensitivity: Sobol indices, Saltelli design of 64 base samples (256 runs, seed 1)' "$tmp/out" && ok || bad "table heading"
+
+# bad input: exit 2, saying why
+# shellcheck disable=SC2086
+expect "too few samples" 2 "$WCFIT" sensitivity "$model" $kc --samples 8
+grep -q '^wcfit: --samples: Sobol indices need at least 16 base samples, got 8' "$tmp/err" && ok || bad "few samples: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+expect "unknown quantity" 2 "$WCFIT" sensitivity "$model" $kc --quantity seat_percent
+grep -q "^wcfit: --quantity: unknown quantity 'seat_percent' (this study has seat_transmissibility_peak, " "$tmp/err" && ok || bad "unknown quantity: $(cat "$tmp/err")"
+expect "unknown method" 2 "$WCFIT" sensitivity "$model" --vary cushion.k=1:2 --method fast
+grep -q "^wcfit: --method: unknown method 'fast' (expected sobol or morris)" "$tmp/err" && ok || bad "method: $(cat "$tmp/err")"
+expect "no axes" 2 "$WCFIT" sensitivity "$model"
+expect "--from with a model" 2 "$WCFIT" sensitivity "$model" --from "$tmp/merged.csv"
+# an output that does not vary has no index: f1 over damping alone
+expect "constant quantity" 2 "$WCFIT" sensitivity "$model" --vary cushion.c=300:3000 --samples 16 --quantity f1_hz
+grep -q '^wcfit: f1_hz: the output does not vary over the design' "$tmp/err" && ok || bad "constant: $(cat "$tmp/err")"
+finish
