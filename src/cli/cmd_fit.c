@@ -232,11 +232,16 @@ static void report_table(FILE *fp, const report_t *R)
         }
     }
     if (R->ci) {
-        fprintf(fp, "\nconfidence intervals: %s (%s), 1/2/3 sigma = 68.27/95.45/99.73 %%%s\n",
-                R->cli->ci->name, R->cli->ci->description,
-                R->cli->ci->kind == WC_CI_BOOTSTRAP ? "" : "");
-        if (R->cli->ci->kind == WC_CI_BOOTSTRAP)
+        fprintf(fp, "\nconfidence intervals: %s (%s), 1/2/3 sigma = 68.27/95.45/99.73 %%\n",
+                R->cli->ci->name, R->cli->ci->description);
+        if (R->cli->ci->kind == WC_CI_BOOTSTRAP) {
             fprintf(fp, "(%zu replicates from seed %lu)\n", R->cli->boot, R->cli->seed);
+            /* a 3-sigma percentile has 0.135 % of the replicates beyond it */
+            if (R->cli->boot < 7500)
+                fprintf(fp, "(the 3 sigma bounds rest on the %.0f most extreme replicates on "
+                        "each side; --boot 7500 or more puts 10 beyond them)\n",
+                        ceil(0.00135 * (double) R->cli->boot));
+        }
         fprintf(fp, "%-22s %12s %12s %12s %12s %12s %12s %12s\n", "parameter", "-3 sigma",
                 "-2 sigma", "-1 sigma", "value", "+1 sigma", "+2 sigma", "+3 sigma");
         int open = 0;

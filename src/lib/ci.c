@@ -272,6 +272,21 @@ static int ci_covariance(const wc_fit_result_t *res, size_t ndata, wc_ci_t *ci)
 
 /* ---- bootstrap --------------------------------------------------------- */
 
+/* The 1-3 sigma percentile intervals of v[0], v[stride], ... (n values)
+ * into lo[l * lstride], hi[l * lstride]; col: n doubles of scratch. */
+static void percentiles(const double *v, size_t stride, size_t n, double *col, double *lo,
+                        double *hi, size_t lstride)
+{
+    for (size_t b = 0; b < n; b++)
+        col[b] = v[b * stride];
+    gsl_sort(col, 1, n);
+    for (int l = 0; l < WC_CI_NLEVELS; l++) {
+        double p = wc_ci_probability(l + 1.0);
+        lo[l * lstride] = gsl_stats_quantile_from_sorted_data(col, 1, n, 0.5 * (1 - p));
+        hi[l * lstride] = gsl_stats_quantile_from_sorted_data(col, 1, n, 0.5 * (1 + p));
+    }
+}
+
 typedef struct {
     const wc_model_t *model;
     const wc_data_t *data;
@@ -401,15 +416,9 @@ static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
     if ((status = B.status))
         goto cleanup;
     for (size_t j = 0; j < np; j++) {
-        for (size_t b = 0; b < nboot; b++)
-            col[b] = s[b * np + j];
-        gsl_sort(col, 1, nboot);
-        for (int l = 0; l < WC_CI_NLEVELS; l++) {
-            double p = wc_ci_probability(l + 1.0);
-            ci[j].lo[l] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 - p));
-            ci[j].hi[l] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 + p));
+        percentiles(s + j, np, nboot, col, ci[j].lo, ci[j].hi, 1);
+        for (int l = 0; l < WC_CI_NLEVELS; l++)
             ci[j].at_lo[l] = ci[j].at_hi[l] = 0;
-        }
     }
 cleanup:
     free(e);
@@ -499,16 +508,8 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
             status = wc_fit_eval(fit, samples + b * np, Tb + b * n, NULL);
         if (status)
             goto cleanup;
-        for (size_t i = 0; i < n; i++) {
-            for (size_t b = 0; b < nboot; b++)
-                col[b] = Tb[b * n + i];
-            gsl_sort(col, 1, nboot);
-            for (int l = 0; l < WC_CI_NLEVELS; l++) {
-                double q = wc_ci_probability(l + 1.0);
-                lo[l * n + i] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 - q));
-                hi[l * n + i] = gsl_stats_quantile_from_sorted_data(col, 1, nboot, 0.5 * (1 + q));
-            }
-        }
+        for (size_t i = 0; i < n; i++)
+            percentiles(Tb + i, n, nboot, col, lo + i, hi + i, n);
     }
 cleanup:
     wc_fit_free(fit);
