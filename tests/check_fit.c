@@ -461,6 +461,60 @@ START_TEST(test_write_model_round_trip)
 }
 END_TEST
 
+/* Two occupants on one cushion: curves made with cushion k = 6e4, c = 900
+ * under the model's occupant and under a 60 kg one; the joint fit finds k
+ * and c from both at once, its chi2 is the sum of the sets', and a peak
+ * data set is refused. */
+START_TEST(test_joint)
+{
+    wc_model_t *a = tu_foam, *b = NULL;
+    ck_assert_int_eq(wc_model_copy(a, &b), WC_OK);
+    ck_assert_int_eq(wc_model_set(b, "occupant.body_mass", 60), WC_OK);
+    wc_model_t *m[2] = {a, b};
+    wc_data_t *d[2];
+    for (int k = 0; k < 2; k++) {
+        set2(m[k], 6e4, 900);
+        char *csv = tu_synthetic_csv(m[k], obs_series(m[k]), 20 + 5 * k, 0, NULL);
+        d[k] = data_of(csv);
+        free(csv);
+        set2(m[k], 1.5e5, 2000); /* start elsewhere (the first's values count) */
+    }
+    const wc_fit_spec_t spec[2] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
+    wc_fit_set_t sets[2] = {{a, d[0], obs_series(a)}, {b, d[1], obs_series(b)}};
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_fit_options_default(&opt);
+    ck_assert_int_eq(wc_fit_alloc_joint(sets, 2, spec, 2, &opt, &fit), WC_OK);
+    ck_assert_uint_eq(wc_fit_nresiduals(fit), 45);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_int_eq(res.converged, 1);
+    ck_assert_double_eq_tol(res.param[0].value, 6e4, 6e4 * 1e-6);
+    ck_assert_double_eq_tol(res.param[1].value, 900, 900 * 1e-6);
+    ck_assert_uint_eq(res.nsets, 2);
+    ck_assert_uint_eq(res.n, 45);
+    ck_assert_double_eq_tol(res.gof_after.chi2, res.set_after[0].chi2 + res.set_after[1].chi2,
+                            1e-12 * res.gof_before.chi2);
+    ck_assert(res.set_before[1].chi2 > 0 && res.set_after[0].r2 > 0.999999);
+    /* both models are left at the fitted values */
+    double *v;
+    wc_model_param(b, "cushion.c", &v);
+    ck_assert_double_eq(*v, res.param[1].value);
+    wc_fit_result_clear(&res);
+    wc_fit_free(fit);
+    const char peak[] = "# kind: peak\nfreq_hz,transmissibility\n3.16,1.18\n";
+    wc_data_t *pk = data_of(peak);
+    sets[1].data = pk;
+    ck_assert_int_eq(wc_fit_alloc_joint(sets, 2, spec, 2, &opt, &fit), WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "a joint fit takes curve data"), "%s",
+                  wc_error_message());
+    wc_data_free(pk);
+    wc_data_free(d[0]);
+    wc_data_free(d[1]);
+    wc_model_free(b);
+}
+END_TEST
+
 Suite *fit_suite(void)
 {
     Suite *s = suite_create("fit");
@@ -473,6 +527,7 @@ Suite *fit_suite(void)
     tcase_add_test(tc0, test_bounds);
     tcase_add_test(tc0, test_peak_data);
     tcase_add_test(tc0, test_write_model_round_trip);
+    tcase_add_test(tc0, test_joint);
     suite_add_tcase(s, tc0);
     TCase *tc1 = tcase_create("errors");
     tcase_set_timeout(tc1, 60);

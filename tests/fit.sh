@@ -159,6 +159,40 @@ expect "--chi2-map on peak data" 2 "$WCFIT" fit "$model" "$gm" --chi2-map cushio
 grep -q '^wcfit: --chi2-map needs curve data' "$tmp/err" && ok || bad "--chi2-map on a peak: $(cat "$tmp/err")"
 [ ! -e "$tmp/m3.csv" ] && ok || bad "a failed --chi2-map left its file"
 
+# joint fits: two occupants on one cushion, the second's body mass in its
+# file's "# set:" line; one fit of k and c to both
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 20 --log |
+    awk -F, 'NR == 1 { print "freq_hz,transmissibility"; next } { print $1 "," $24 }' >"$tmp/j1.csv"
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --set occupant.body_mass=60 --points 25 --log |
+    awk -F, 'BEGIN { print "# set: occupant.body_mass=60" } NR == 1 { print "freq_hz,transmissibility"; next } { print $1 "," $24 }' >"$tmp/j2.csv"
+expect "joint fit" 0 "$WCFIT" fit "$model" "$tmp/j1.csv" "$tmp/j2.csv" --format csv
+close "$(value "$tmp/out" cushion.k)" 6e4 1e-6 && ok || bad "joint cushion.k: $(value "$tmp/out" cushion.k)"
+close "$(value "$tmp/out" cushion.c)" 900 1e-6 && ok || bad "joint cushion.c: $(value "$tmp/out" cushion.c)"
+[ "$(value "$tmp/out" measured_numbers)" = 45 ] && ok || bad "joint measured numbers"
+[ "$(value "$tmp/out" set2.points)" = 25 ] && [ "$(value "$tmp/out" set2.context)" = "occupant.body_mass=60" ] && ok || bad "joint set rows"
+awk -F, '$1 == "set1.r2" || $1 == "set2.r2" { if (!($2 > 0.999999)) bad++ } END { exit bad > 0 }' "$tmp/out" && ok || bad "joint per-set r2"
+expect "joint fit json" 0 "$WCFIT" fit "$model" "$tmp/j1.csv" "$tmp/j2.csv" --format json
+grep -q '"sets": \[' "$tmp/out" && grep -q '"context": "occupant.body_mass=60"' "$tmp/out" && ok || bad "joint JSON sets"
+# the context is applied to a single data set too, and matters: without
+# it the 60 kg curve is fitted by other values
+expect "context applied" 0 "$WCFIT" fit "$model" "$tmp/j2.csv" --format csv
+close "$(value "$tmp/out" cushion.k)" 6e4 1e-6 && ok || bad "context fit cushion.k: $(value "$tmp/out" cushion.k)"
+grep -v '^# set:' "$tmp/j2.csv" >"$tmp/j2bare.csv"
+expect "no context" 0 "$WCFIT" fit "$model" "$tmp/j2bare.csv" --format csv
+close "$(value "$tmp/out" cushion.k)" 6e4 1e-3 && bad "the context made no difference" || ok
+# refused: a context naming a fitted parameter, a misspelt path, a peak in
+# a joint fit, and what a joint fit does not do yet
+printf '# set: cushion.k=5e4\n1,1\n2,1.1\n3,0.9\n' >"$tmp/jc.csv"
+expect "context of a fitted parameter" 2 "$WCFIT" fit "$model" "$tmp/jc.csv"
+grep -q "jc.csv:1:8: # set: cushion.k is a fitted parameter" "$tmp/err" && ok || bad "fitted context: $(cat "$tmp/err")"
+printf '# set: cushon.k=5e4\n1,1\n2,1.1\n3,0.9\n' >"$tmp/jd.csv"
+expect "misspelt context" 2 "$WCFIT" fit "$model" "$tmp/jd.csv"
+grep -q "jd.csv:1:8: # set: cushon.k=5e4: unknown path 'cushon.k'; did you mean cushion.k" "$tmp/err" && ok || bad "misspelt context: $(cat "$tmp/err")"
+expect "joint with a peak" 2 "$WCFIT" fit "$model" "$tmp/j1.csv" "$gm"
+grep -q 'a joint fit takes curve data, not a peak' "$tmp/err" && ok || bad "joint peak: $(cat "$tmp/err")"
+expect "joint profile" 2 "$WCFIT" fit "$model" "$tmp/j1.csv" "$tmp/j2.csv" --ci profile
+grep -q 'not available yet (a joint fit gives --ci covariance)' "$tmp/err" && ok || bad "joint profile: $(cat "$tmp/err")"
+
 # killed midway with three outputs open: none is left, nor any temporary file
 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 1000000 --threads 1 -o "$tmp/k.txt" --write-model "$tmp/k.yaml" --band "$tmp/k.csv" &
 pid=$!

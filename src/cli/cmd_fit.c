@@ -93,6 +93,9 @@ typedef struct {
     int screened;
     const int *defaulted;        /* per parameter: the command's default bounds */
     const wc_ci_t *ci;           /* --ci: per parameter, or NULL */
+    size_t nsets;                /* data sets (more than 1: a joint fit) */
+    wc_data_t *const *sets;      /* nsets */
+    const char *const *set_names; /* nsets: the series each measures */
     size_t nmeasured;            /* independent measured numbers */
     int determined;              /* -1 under-, 0 exactly, 1 over-determined */
     char warning[MAX_WARNINGS][320]; /* what every format reports */
@@ -185,14 +188,21 @@ static void report_table(FILE *fp, const report_t *R)
     const wc_fit_result_t *res = R->res;
     const wc_data_t *d = R->data;
     char vb[512];
-    fprintf(fp, "wcfit fit: %s against %s\n", R->cli->pos[0], d->file);
+    fprintf(fp, "wcfit fit: %s against %s", R->cli->pos[0], d->file);
+    for (size_t k = 1; k < R->nsets; k++)
+        fprintf(fp, "%s%s", k + 1 == R->nsets ? " and " : ", ", R->sets[k]->file);
+    fprintf(fp, "%s\n", R->nsets > 1 ? " (one joint fit)" : "");
     if (d->kind == WC_DATA_PEAK)
         fprintf(fp, "data:    peak of %s: %g at %g Hz\n", R->series_name,
                 d->value[0], d->freq_hz[0]);
-    else
-        fprintf(fp, "data:    %zu points of %s%s\n", d->n, R->series_name,
-                d->sd ? ", weighted by 1/sd" : "");
-    if (d->source)
+    for (size_t k = 0; d->kind != WC_DATA_PEAK && k < R->nsets; k++) {
+        const wc_data_t *dk = R->sets[k];
+        fprintf(fp, "data:    %zu points of %s%s%s%s%s%s\n", dk->n, R->set_names[k],
+                dk->sd ? ", weighted by 1/sd" : "", R->nsets > 1 ? " in " : "",
+                R->nsets > 1 ? dk->file : "", dk->context ? "; with " : "",
+                dk->context ? dk->context : "");
+    }
+    if (d->source && R->nsets <= 1)
         fprintf(fp, "source:  %s\n", d->source);
     fprintf(fp, "method:  %s (%s), parameters fitted in log space\n",
             R->cli->fit_method->name, R->cli->fit_method->description);
@@ -301,6 +311,18 @@ static void report_table(FILE *fp, const report_t *R)
             }
             fputc('\n', fp);
         }
+    }
+    if (R->nsets > 1 && res->set_after) {
+        fprintf(fp, "\n%-34s %7s %11s %11s %12s %10s\n", "data set", "points", "eps_before",
+                "epsilon", "rmse", "r2");
+        for (size_t k = 0; k < R->nsets; k++) {
+            const wc_gof_t *b = &res->set_before[k], *a = &res->set_after[k];
+            fprintf(fp, "%-34.34s %7zu %10.1f%% %10.1f%% %12.6g %10.6g\n", R->sets[k]->file,
+                    R->sets[k]->n, 100 * b->epsilon, 100 * a->epsilon, a->rmse, a->r2);
+        }
+        fprintf(fp, "%-34s %7zu %10.1f%% %10.1f%% %12.6g %10.6g\n", "all (the statistics above)",
+                res->n, 100 * res->gof_before.epsilon, 100 * res->gof_after.epsilon,
+                res->gof_after.rmse, res->gof_after.r2);
     }
     fprintf(fp, "\niterations %zu, function evaluations %zu, Jacobian "
                 "evaluations %zu; stopped: %s\n",
@@ -437,6 +459,25 @@ static void report_csv(FILE *fp, const report_t *R)
             csv_row(&w, rows[i].name, rows[i].after, NAN);
             snprintf(name, sizeof name, "%s_before", rows[i].name);
             csv_row(&w, name, rows[i].before, NAN);
+        }
+    }
+    for (size_t k = 0; R->nsets > 1 && res->set_after && k < R->nsets; k++) {
+        const wc_gof_t *b = &res->set_before[k], *a = &res->set_after[k];
+        const struct {
+            const char *name;
+            double v;
+        } rows[] = {{"points", (double) R->sets[k]->n}, {"epsilon", a->epsilon},
+                    {"epsilon_before", b->epsilon},      {"rmse", a->rmse},
+                    {"r2", a->r2},                       {"chi2", a->chi2}};
+        snprintf(name, sizeof name, "set%zu.data", k + 1);
+        csv_text(&w, name, R->sets[k]->file);
+        snprintf(name, sizeof name, "set%zu.observable", k + 1);
+        csv_text(&w, name, R->set_names[k]);
+        snprintf(name, sizeof name, "set%zu.context", k + 1);
+        csv_text(&w, name, R->sets[k]->context ? R->sets[k]->context : "");
+        for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+            snprintf(name, sizeof name, "set%zu.%s", k + 1, rows[i].name);
+            csv_row(&w, name, rows[i].v, NAN);
         }
     }
     csv_row(&w, "iterations", (double) res->iterations, NAN);
@@ -596,6 +637,26 @@ static void report_json(FILE *fp, const report_t *R)
         json_gof(fp, &res->gof_after);
         fprintf(fp, ",\n");
     }
+    if (R->nsets > 1 && res->set_after) {
+        fprintf(fp, "  \"sets\": [");
+        for (size_t k = 0; k < R->nsets; k++) {
+            fprintf(fp, "%s\n    {\"data\": ", k ? "," : "");
+            json_str(fp, R->sets[k]->file);
+            fprintf(fp, ", \"observable\": ");
+            json_str(fp, R->set_names[k]);
+            fprintf(fp, ", \"context\": ");
+            if (R->sets[k]->context)
+                json_str(fp, R->sets[k]->context);
+            else
+                fprintf(fp, "null");
+            fprintf(fp, ", \"points\": %zu, \"before\": ", R->sets[k]->n);
+            json_gof(fp, &res->set_before[k]);
+            fprintf(fp, ", \"after\": ");
+            json_gof(fp, &res->set_after[k]);
+            fprintf(fp, "}");
+        }
+        fprintf(fp, "\n  ],\n");
+    }
     fprintf(fp, "  \"iterations\": %zu, \"nfev\": %zu, \"njev\": %zu,\n",
             res->iterations, res->nfev, res->njev);
     fprintf(fp, "  \"converged\": %s, \"stop\": ", res->converged ? "true" : "false");
@@ -626,6 +687,28 @@ static int write_model(const wc_cli_t *cli, const wc_model_t *model,
     int status = wc_model_write(model, out->fp, comment);
     int st = wc_output_close(out, status == WC_OK);
     return status ? status : st;
+}
+
+/* A copy of model with data's "# set:" context applied ("PATH=VALUE, ..."),
+ * into *out.  Errors point at the context in the data file. */
+static int set_model(const wc_model_t *model, const wc_data_t *data, wc_model_t **out)
+{
+    int status = wc_model_copy(model, out);
+    if (status || !data->context)
+        return status;
+    char *text = strdup(data->context), *save = NULL, *items[64];
+    size_t n = 0;
+    if (!text)
+        return wc_error(WC_EFAIL, "out of memory");
+    for (char *t = strtok_r(text, ", \t", &save); t && n < 64; t = strtok_r(NULL, ", \t", &save))
+        items[n++] = t;
+    if ((status = wc_model_assign_all(*out, items, n))) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error_at(status, &data->context_pos, "# set: %s", msg);
+    }
+    free(text);
+    return status;
 }
 
 #define BAND_POINTS 200 /* log-spaced, fmin..fmax */
@@ -779,8 +862,11 @@ done:
 
 int wc_cmd_fit(wc_cli_t *cli)
 {
-    wc_model_t *model = NULL;
-    wc_data_t *data = NULL;
+    wc_model_t *model = NULL, **smodel = NULL;
+    wc_data_t *data = NULL, **datas = NULL;
+    wc_fit_set_t *sets = NULL;
+    const char **snames = NULL;
+    size_t nsets = 0;
     wc_fit_t *fit = NULL;
     wc_fit_result_t res;
     wc_fit_reach_t *reach = NULL;
@@ -799,23 +885,61 @@ int wc_cmd_fit(wc_cli_t *cli)
     int have_res = 0, screened = 0;
     memset(&res, 0, sizeof res);
     int status = WC_OK;
-    if (cli->npos != 2) {
+    if (cli->npos < 2) {
         status = wc_error(WC_EINPUT,
                           "fit: expected MODEL and DATA files, got %zu "
                           "arguments (see wcfit fit --help)",
                           cli->npos);
         goto cleanup;
     }
-    if ((status = wc_cli_model(cli, &model)) ||
-        (status = wc_data_load(cli->pos[1], &data)) ||
-        (status = pick_series(cli, model, data, &series, &series_name)))
+    nsets = cli->npos - 1;
+    if (!(datas = calloc(nsets, sizeof *datas)) || !(smodel = calloc(nsets, sizeof *smodel)) ||
+        !(sets = calloc(nsets, sizeof *sets)) || !(snames = calloc(nsets, sizeof *snames))) {
+        status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
+    }
+    if ((status = wc_cli_model(cli, &model)))
+        goto cleanup;
+    for (size_t k = 0; k < nsets; k++) {
+        /* each data set on its own copy of the model, with its context */
+        if ((status = wc_data_load(cli->pos[1 + k], &datas[k])) ||
+            (status = set_model(model, datas[k], &smodel[k])) ||
+            (status = pick_series(cli, smodel[k], datas[k], &sets[k].series, &snames[k])))
+            goto cleanup;
+        sets[k].model = smodel[k];
+        sets[k].data = datas[k];
+    }
+    data = datas[0];
+    series = sets[0].series;
+    series_name = snames[0];
+    if (nsets > 1 && ((cli->ci && cli->ci->kind != WC_CI_COVARIANCE) || cli->band ||
+                      cli->chi2_map)) {
+        status = wc_error(WC_EINPUT, "%s with several data sets is not available yet (a joint "
+                          "fit gives --ci covariance)",
+                          cli->band ? "--band" : cli->chi2_map ? "--chi2-map" : "--ci profile "
+                                                                                  "or bootstrap");
+        goto cleanup;
+    }
     if ((status = wc_cli_fit_specs(cli->params, cli->nparams, cli->bounds, cli->nbounds,
                                    &spec, &np, &defaulted)))
         goto cleanup;
     if (cli->chi2_map &&
         (status = wc_cli_map_spec(cli->chi2_map, spec, np, &map_a, &map_b, &map_file)))
         goto cleanup;
+    for (size_t k = 0; k < nsets; k++) /* a context holds what is not fitted */
+        for (size_t j = 0; datas[k]->context && j < np; j++) {
+            const char *c = datas[k]->context, *at;
+            size_t pl = strlen(spec[j].path);
+            for (at = strstr(c, spec[j].path); at; at = strstr(at + 1, spec[j].path))
+                if ((at == c || strchr(", \t", at[-1])) && strchr(" \t=", at[pl]))
+                    break;
+            if (at) {
+                status = wc_error_at(WC_EINPUT, &datas[k]->context_pos,
+                                     "# set: %s is a fitted parameter: the context may hold "
+                                     "only values that are not fitted", spec[j].path);
+                goto cleanup;
+            }
+        }
     /* outputs are checked and created before the fit runs */
     if ((status = wc_output_open(&out, cli->output)) ||
         (cli->write_model && (status = wc_output_open(&mout, cli->write_model))) ||
@@ -831,19 +955,22 @@ int wc_cmd_fit(wc_cli_t *cli)
     opt.fmax = cli->fmax;
     if (cli->have_df)
         opt.df = cli->df; /* else a log grid; the peak is refined anyway */
-    if ((status = wc_fit_alloc(model, data, series, spec, np, &opt, &fit)) ||
+    wc_model_t *fm = smodel[0]; /* the model the fit changes (with its context) */
+    if ((status = wc_fit_alloc_joint(sets, nsets, spec, np, &opt, &fit)) ||
         (status = wc_fit_run(fit, &res)))
         goto cleanup;
     have_res = 1;
+    for (size_t j = 0; j < res.np; j++) /* the model as written: no context */
+        wc_model_set(model, res.param[j].path, res.param[j].value);
     if (data->kind == WC_DATA_PEAK && !res.peak_matched && !cli->no_screen) {
         /* the screen starts from the model as given, not the fitted one */
         for (size_t j = 0; j < res.np; j++)
-            wc_model_set(model, res.param[j].path, res.param[j].start);
-        if ((status = wc_fit_screen(model, data, series, spec, np, &opt, cli->threads,
+            wc_model_set(fm, res.param[j].path, res.param[j].start);
+        if ((status = wc_fit_screen(fm, data, series, spec, np, &opt, cli->threads,
                                     &reach, &nreach)))
             goto cleanup;
         for (size_t j = 0; j < res.np; j++)
-            wc_model_set(model, res.param[j].path, res.param[j].value);
+            wc_model_set(fm, res.param[j].path, res.param[j].value);
         screened = 1;
     }
     if (cli->ci) {
@@ -857,7 +984,7 @@ int wc_cmd_fit(wc_cli_t *cli)
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
-        if ((status = wc_fit_ci(model, data, series, spec, np, &opt, &res, cli->ci->kind,
+        if ((status = wc_fit_ci(fm, data, series, spec, np, &opt, &res, cli->ci->kind,
                                 cli->boot, cli->seed, cli->threads, ci, samples))) {
             char msg[600];
             snprintf(msg, sizeof msg, "%s", wc_error_message());
@@ -870,10 +997,10 @@ int wc_cmd_fit(wc_cli_t *cli)
                           "no degrees of freedom");
         goto cleanup;
     }
-    if (cli->band && (status = write_band(cli, model, data, series, series_name, spec, np, &res,
+    if (cli->band && (status = write_band(cli, fm, data, series, series_name, spec, np, &res,
                                           samples, &bout)))
         goto cleanup;
-    if (cli->chi2_map && (status = write_map(cli, model, data, series, spec, np, &opt, &res, ci,
+    if (cli->chi2_map && (status = write_map(cli, fm, data, series, spec, np, &opt, &res, ci,
                                              map_a, map_b, &mapout)))
         goto cleanup;
     report_t R;
@@ -888,7 +1015,10 @@ int wc_cmd_fit(wc_cli_t *cli)
     R.screened = screened;
     R.defaulted = defaulted;
     /* a peak is two numbers (its frequency and height), a curve n points */
-    R.nmeasured = data->kind == WC_DATA_PEAK ? 2 : data->n;
+    R.nmeasured = data->kind == WC_DATA_PEAK ? 2 : res.n;
+    R.nsets = nsets;
+    R.sets = datas;
+    R.set_names = snames;
     R.determined = res.np > R.nmeasured ? -1 : res.np == R.nmeasured ? 0 : 1;
     collect_warnings(&R);
     if (cli->format == WC_FORMAT_CSV)
@@ -916,7 +1046,14 @@ cleanup:
     free(samples);
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
-    wc_data_free(data);
+    for (size_t k = 0; datas && k < nsets; k++)
+        wc_data_free(datas[k]);
+    for (size_t k = 0; smodel && k < nsets; k++)
+        wc_model_free(smodel[k]);
+    free(datas);
+    free(smodel);
+    free(sets);
+    free(snames);
     wc_model_free(model);
     return status;
 }

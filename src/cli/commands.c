@@ -79,7 +79,7 @@ static const char usage_peaks[] =
     "is inf (with a warning).\n";
 
 static const char usage_fit[] =
-    "Usage: wcfit fit MODEL DATA [--param PATH]... [--bound PATH=LO:HI]...\n"
+    "Usage: wcfit fit MODEL DATA [DATA]... [--param PATH]... [--bound PATH=LO:HI]...\n"
     "                 [--observable NAME] [--method lm|lmaccel|dogleg]\n"
     "                 [--write-model OUT.yaml] [--format table|csv|json]\n"
     "                 [--fmin F --fmax F --df F] [--no-screen] [--max-iter N]\n"
@@ -110,6 +110,10 @@ static const char usage_fit[] =
     "fitted parameters over 1.25 times their 3-sigma intervals, the others\n"
     "re-fitted at each point, with the F-test probability and sigma of each\n"
     "point (contours at sigma 1, 2, 3: the joint confidence regions).\n"
+    "Several DATA files make one joint fit: the parameters shared, each file\n"
+    "on its own copy of the model with its '# set: PATH=VALUE, ...' context\n"
+    "(e.g. another occupant's body mass; applied to a single file too), the\n"
+    "report per file and over all (curve data; --ci covariance).\n"
     "Exit 0 with a verdict; 1 if a curve fit does not converge.\n";
 
 static const char usage_sweep[] =

@@ -11,11 +11,11 @@
 #include "grid.h"
 #include "table.h"
 
-static const char *const data_keys[] = {"observable", "source", "kind", NULL};
+static const char *const data_keys[] = {"observable", "source", "kind", "set", NULL};
 static const char *const psd_keys[] = {"source", "quantity", NULL};
 static const char *const quantity_key[] = {"quantity", NULL};
 static const char *const data_only_keys[] = {"observable", "kind", NULL};
-enum { K_OBSERVABLE, K_SOURCE, K_KIND };  /* data_keys */
+enum { K_OBSERVABLE, K_SOURCE, K_KIND, K_SET }; /* data_keys */
 enum { P_SOURCE, P_QUANTITY };            /* psd_keys */
 
 static const wc_table_column_t data_cols[] = {
@@ -90,6 +90,9 @@ static int from_table(wc_table_t *t, wc_data_format_t fmt, wc_data_t *d)
     d->observable_pos = t->meta_pos[K_OBSERVABLE];
     d->observable_pos.file = d->file;
     take(t, K_SOURCE, &d->source);
+    take(t, K_SET, &d->context);
+    d->context_pos = t->meta_pos[K_SET];
+    d->context_pos.file = d->file;
     return WC_OK;
 }
 
@@ -151,6 +154,7 @@ void wc_data_free(wc_data_t *data)
     free(data->line);
     free(data->observable);
     free(data->source);
+    free(data->context);
     free(data->file);
     free(data);
 }

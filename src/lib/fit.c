@@ -87,6 +87,15 @@ void wc_fit_free(wc_fit_t *fit)
 {
     if (!fit)
         return;
+    for (size_t k = 0; fit->part && k < fit->npart; k++)
+        wc_fit_free(fit->part[k]);
+    free(fit->part);
+    if (fit->npart) {
+        free(fit->joint.freq_hz);
+        free(fit->joint.value);
+        free(fit->joint.sd);
+        free(fit->joint.line);
+    }
     for (size_t j = 0; fit->param && j < fit->np; j++)
         free(fit->param[j].path);
     free(fit->param);
@@ -253,6 +262,93 @@ fail:
     return status;
 }
 
+int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec_t *spec,
+                       size_t np, const wc_fit_options_t *opt, wc_fit_t **out)
+{
+    wc_fit_t *fit = NULL;
+    int status = WC_OK;
+    *out = NULL;
+    if (nsets == 0)
+        return wc_error(WC_EINPUT, "a joint fit needs at least one data set");
+    if (nsets == 1)
+        return wc_fit_alloc(sets[0].model, sets[0].data, sets[0].series, spec, np, opt, out);
+    for (size_t k = 0; k < nsets; k++)
+        if (sets[k].data->kind == WC_DATA_PEAK)
+            return wc_error(WC_EINPUT, "%s: a joint fit takes curve data, not a peak",
+                            sets[k].data->file);
+    if (!(fit = calloc(1, sizeof *fit)) || !(fit->part = calloc(nsets, sizeof *fit->part)))
+        goto nomem;
+    fit->npart = nsets;
+    size_t n = 0;
+    int any_sd = 0;
+    for (size_t k = 0; k < nsets; k++) {
+        /* every part starts where the first does (its context may differ,
+           not the fitted values) */
+        if (k > 0)
+            for (size_t j = 0; j < np; j++) {
+                double *v0;
+                if ((status = wc_model_param(sets[0].model, spec[j].path, &v0)) ||
+                    (status = wc_model_set(sets[k].model, spec[j].path, *v0)))
+                    goto fail;
+            }
+        if ((status = wc_fit_alloc(sets[k].model, sets[k].data, sets[k].series, spec, np, opt,
+                                   &fit->part[k]))) {
+            char msg[600];
+            snprintf(msg, sizeof msg, "%s", wc_error_message());
+            if (!strstr(msg, sets[k].data->file))
+                status = wc_error(status, "%s: %s", sets[k].data->file, msg);
+            goto fail;
+        }
+        n += sets[k].data->n;
+        any_sd |= sets[k].data->sd != NULL;
+    }
+    const wc_fit_t *f0 = fit->part[0];
+    fit->model = f0->model;
+    fit->np = np;
+    fit->opt = *opt;
+    fit->series = f0->series;
+    fit->n = fit->ndata = n;
+    fit->param = calloc(np, sizeof *fit->param);
+    fit->lnp0 = malloc(np * sizeof *fit->lnp0);
+    fit->p = malloc(np * sizeof *fit->p);
+    fit->dpdu = malloc(np * sizeof *fit->dpdu);
+    fit->r1 = malloc(n * sizeof *fit->r1);
+    fit->r2 = malloc(n * sizeof *fit->r2);
+    fit->Jp = malloc(n * np * sizeof *fit->Jp);
+    fit->joint.freq_hz = malloc(n * sizeof(double));
+    fit->joint.value = malloc(n * sizeof(double));
+    fit->joint.sd = any_sd ? malloc(n * sizeof(double)) : NULL;
+    fit->joint.line = calloc(n, sizeof *fit->joint.line);
+    if (!fit->param || !fit->lnp0 || !fit->p || !fit->dpdu || !fit->r1 || !fit->r2 ||
+        !fit->Jp || !fit->joint.freq_hz || !fit->joint.value || (any_sd && !fit->joint.sd) ||
+        !fit->joint.line)
+        goto nomem;
+    for (size_t j = 0; j < np; j++) {
+        fit->param[j] = f0->param[j];
+        if (!(fit->param[j].path = strdup(f0->param[j].path)))
+            goto nomem;
+        fit->lnp0[j] = f0->lnp0[j];
+    }
+    for (size_t k = 0, off = 0; k < nsets; off += sets[k++].data->n) {
+        const wc_data_t *d = sets[k].data;
+        memcpy(fit->joint.freq_hz + off, d->freq_hz, d->n * sizeof(double));
+        memcpy(fit->joint.value + off, d->value, d->n * sizeof(double));
+        for (size_t i = 0; any_sd && i < d->n; i++)
+            fit->joint.sd[off + i] = d->sd ? d->sd[i] : 1.0;
+    }
+    fit->joint.n = n;
+    fit->joint.kind = WC_DATA_CURVE;
+    fit->joint.file = sets[0].data->file;
+    fit->data = &fit->joint;
+    *out = fit;
+    return WC_OK;
+nomem:
+    status = wc_error(WC_EFAIL, "out of memory");
+fail:
+    wc_fit_free(fit);
+    return status;
+}
+
 /* ---- run -------------------------------------------------------------- */
 
 /* Standard errors and correlations from the Jacobian in ln p at p. */
@@ -325,6 +421,8 @@ void wc_fit_result_clear(wc_fit_result_t *res)
     free(res->corr);
     free(res->before);
     free(res->after);
+    free(res->set_before);
+    free(res->set_after);
     memset(res, 0, sizeof *res);
 }
 
@@ -464,6 +562,18 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
             goto cleanup;
         wc_gof_compute(fit->data->value, res->after, fit->data->sd,
                        fit->data->n, np, &res->gof_after);
+        if (fit->npart) { /* each data set's own, before and after */
+            res->nsets = fit->npart;
+            res->set_before = calloc(fit->npart, sizeof *res->set_before);
+            res->set_after = calloc(fit->npart, sizeof *res->set_after);
+            if (!res->set_before || !res->set_after)
+                goto nomem;
+            for (size_t k = 0, off = 0; k < fit->npart; off += fit->part[k++]->data->n) {
+                const wc_data_t *d = fit->part[k]->data;
+                wc_gof_compute(d->value, res->before + off, d->sd, d->n, np, &res->set_before[k]);
+                wc_gof_compute(d->value, res->after + off, d->sd, d->n, np, &res->set_after[k]);
+            }
+        }
         if ((status = covariance(fit, res, res->gof_after.chi2)))
             goto cleanup;
         wci_fit_set_params(fit, fit->p); /* covariance() evaluated at the same p */

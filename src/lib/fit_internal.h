@@ -41,6 +41,10 @@ struct wc_fit {
     int local;         /* peak data: search near last_peak_f only */
     double last_peak_f; /* Hz */
     int status;        /* error raised inside a GSL callback */
+    /* a joint fit: its parts' residuals in turn, over their data joined */
+    struct wc_fit **part;
+    size_t npart;
+    wc_data_t joint;   /* the parts' data end to end (owned arrays) */
 };
 
 /* p = exp(u) or the bounded transform of u, into p[np]; dp/du into dpdu

@@ -46,6 +46,11 @@ double wci_fit_to_internal(const wc_fit_param_t *q, double p)
 
 void wci_fit_set_params(wc_fit_t *fit, const double *p)
 {
+    if (fit->npart) {
+        for (size_t k = 0; k < fit->npart; k++)
+            wci_fit_set_params(fit->part[k], p);
+        return;
+    }
     for (size_t j = 0; j < fit->np; j++)
         wc_model_param_put(fit->model, &fit->param[j].ref, p[j]);
     wc_system_fill(fit->sys, fit->model);
@@ -163,6 +168,12 @@ static double dmag(const wc_fit_t *fit, const gsl_vector_complex *Y,
 int wci_fit_curve_values(wc_fit_t *fit, double *out)
 {
     int status;
+    if (fit->npart) {
+        for (size_t k = 0, off = 0; k < fit->npart; off += fit->part[k++]->data->n)
+            if ((status = wci_fit_curve_values(fit->part[k], out + off)))
+                return status;
+        return WC_OK;
+    }
     for (size_t i = 0; i < fit->data->n; i++) {
         double omega = 2 * M_PI * fit->data->freq_hz[i];
         if ((status = wc_impedance_factor(fit->imp, fit->sys, omega)) ||
@@ -177,6 +188,12 @@ static int curve_eval(wc_fit_t *fit, double *r, double *J)
 {
     const wc_data_t *d = fit->data;
     int status;
+    if (fit->npart) { /* the parts' rows in turn */
+        for (size_t k = 0, off = 0; k < fit->npart; off += fit->part[k++]->data->n)
+            if ((status = curve_eval(fit->part[k], r + off, J ? J + off * fit->np : NULL)))
+                return status;
+        return WC_OK;
+    }
     for (size_t i = 0; i < d->n; i++) {
         double omega = 2 * M_PI * d->freq_hz[i];
         double w = d->sd ? d->sd[i] : 1.0;

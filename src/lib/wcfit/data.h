@@ -5,7 +5,8 @@
  * lines of the form "# key: value" carry metadata: observable (the model
  * observable the data measures), source (free text), kind ("curve", the
  * default, or "peak": one row giving a published resonance frequency and
- * peak magnitude).  WebPlotDigitizer's plain two-column export (no header)
+ * peak magnitude), set ("PATH=VALUE, ...": the model values the measurement
+ * was made with, e.g. its occupant's body mass; "wcfit fit" applies them).  WebPlotDigitizer's plain two-column export (no header)
  * is accepted as is. */
 #ifndef WC_DATA_H
 #define WC_DATA_H
@@ -37,6 +38,9 @@ typedef struct {
     wc_data_kind_t kind;
     char *observable;       /* "# observable:" value, or NULL */
     wc_pos_t observable_pos; /* where it was given */
+    char *context;          /* "# set: PATH=VALUE, ..." value: the model values
+                               the measurement was made with, or NULL */
+    wc_pos_t context_pos;   /* where it was given */
     char *source;           /* "# source:" value, or NULL */
     int displacement;       /* PSD: 1 for '# quantity: displacement' */
     char *file;             /* file name, owned; positions point here */

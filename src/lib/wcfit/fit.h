@@ -76,6 +76,10 @@ typedef struct {
     /* peak data: model peak of the series within fmin..fmax */
     double peak_f_before, peak_before, peak_f_after, peak_after;
     int peak_matched;        /* after: both within 0.5 % of the data */
+    /* a joint fit: each data set's goodness of fit (before, after the
+       fit; nsets entries, NULL otherwise); the above are over them all */
+    size_t nsets;
+    wc_gof_t *set_before, *set_after;
 } wc_fit_result_t;
 
 typedef struct wc_fit wc_fit_t;
@@ -98,6 +102,25 @@ typedef struct {
 int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
                  const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
                  wc_fit_t **out);
+
+/* One data set of a joint fit: its model (the shared model with this
+ * measurement's context set, e.g. another occupant; borrowed, changed by
+ * the fit), its data (borrowed) and the series it measures. */
+typedef struct {
+    wc_model_t *model;
+    const wc_data_t *data;
+    size_t series;
+} wc_fit_set_t;
+
+/* Sets up one fit of the parameters spec[np] to every data set sets[nsets]
+ * at once: the residuals of all, one parameter vector shared by all their
+ * models (starting from the first model's values), one covariance from the
+ * stacked Jacobians; wc_fit_run then reports the goodness of fit over all
+ * and per set (res->set_before, res->set_after).  Curve data only.  One set
+ * is wc_fit_alloc.  Returns WC_OK, WC_EINPUT (naming the data set) or
+ * WC_EFAIL. */
+int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec_t *spec,
+                       size_t np, const wc_fit_options_t *opt, wc_fit_t **out);
 
 /* Frees; NULL is a no-op. */
 void wc_fit_free(wc_fit_t *fit);
