@@ -2,7 +2,8 @@
 # sens.sh: wcfit sensitivity: Sobol indices of the cushion's k and c
 # against a brute-force double-loop estimate from a grid sweep; the same
 # indices computed in one process and read back from a sharded, merged
-# sweep of the same design; Morris screening; bad input.
+# sweep of the same design; Morris screening; ride quantities against
+# wcfit seat; bad input.
 set -u
 . "${top_srcdir:?}/tests/lib.sh"
 model="$top_srcdir/params/foam.yaml"
@@ -58,6 +59,29 @@ awk -F, '$2 == "cushion.k" { k = $4 } $2 == "cushion.c" { c = $4 } END { exit !(
 expect "sobol table" 0 "$WCFIT" sensitivity "$model" $kc --samples 64 --threads 2
 grep -q '^wcfit sensitivity: Sobol indices, Saltelli design of 64 base samples (256 runs, seed 1)' "$tmp/out" && ok || bad "table heading"
 
+# ride quantities: the runs' values are wcfit seat's.  With one axis a
+# Morris trajectory is the pair (0, 2/3) or (1/3, 1) of its range, so mu
+# lies between those two elementary effects, computed here by wcfit seat
+expect "morris, ride" 0 "$WCFIT" sensitivity "$model" --vary cushion.k=1e5:2e5 --method morris --samples 4 --road C --speed 1.5 --quantity head_wrms_ms2 --format csv
+mu=$(awk -F, '$2 == "cushion.k" { print $3 }' "$tmp/out")
+for u in 0 1 2 3; do
+    k=$(awk -v u=$u 'BEGIN { printf "%.17g", 1e5 + (u / 3) * 1e5 }')
+    "$WCFIT" seat "$model" --set cushion.k=$k --road C --speed 1.5 | awk -F, '$1 == "head_wrms_ms2" { print $2 }' >"$tmp/seat$u"
+done
+awk -v mu="$mu" -v a="$(cat "$tmp/seat0")" -v b="$(cat "$tmp/seat1")" -v c="$(cat "$tmp/seat2")" -v d="$(cat "$tmp/seat3")" \
+    'BEGIN { e1 = (c - a) / (2 / 3); e2 = (d - b) / (2 / 3); lo = e1 < e2 ? e1 : e2; hi = e1 < e2 ? e2 : e1
+             t = 1e-6 * (hi < 0 ? -hi : hi); exit !(mu >= lo - t && mu <= hi + t && mu != "") }' &&
+    ok || bad "Morris mu $mu of head_wrms_ms2 is not between the seat runs' effects"
+# shellcheck disable=SC2086
+expect "sobol, ride" 0 "$WCFIT" sensitivity "$model" $kc --samples 64 --road C --speed 1.5 --format csv
+[ "$(cut -d, -f1 "$tmp/out" | sort -u | tr '\n' ' ')" = "f1_hz quantity seat_percent seat_transmissibility_freq_hz seat_transmissibility_peak seat_wrms_ms2 " ] && ok || bad "ride defaults: $(cut -d, -f1 "$tmp/out" | sort -u | tr '\n' ' ')"
+# shellcheck disable=SC2086
+expect "ride without a road" 2 "$WCFIT" sensitivity "$model" $kc --quantity seat_percent
+grep -q 'ride quantities need --road and --speed, or --psd' "$tmp/err" && ok || bad "ride hint: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+expect "road without speed" 2 "$WCFIT" sensitivity "$model" $kc --road C
+grep -q '^wcfit: sensitivity: --road needs --speed V' "$tmp/err" && ok || bad "road speed: $(cat "$tmp/err")"
+
 # bad input: exit 2, saying why
 # shellcheck disable=SC2086
 expect "too few samples" 2 "$WCFIT" sensitivity "$model" $kc --samples 8
@@ -65,6 +89,8 @@ grep -q '^wcfit: --samples: Sobol indices need at least 16 base samples, got 8' 
 # shellcheck disable=SC2086
 expect "unknown quantity" 2 "$WCFIT" sensitivity "$model" $kc --quantity seat_percent
 grep -q "^wcfit: --quantity: unknown quantity 'seat_percent' (this study has seat_transmissibility_peak, " "$tmp/err" && ok || bad "unknown quantity: $(cat "$tmp/err")"
+# shellcheck disable=SC2086
+expect "not a sensitivity option" 2 "$WCFIT" sensitivity "$model" $kc --input step:0.01
 expect "unknown method" 2 "$WCFIT" sensitivity "$model" --vary cushion.k=1:2 --method fast
 grep -q "^wcfit: --method: unknown method 'fast' (expected sobol or morris)" "$tmp/err" && ok || bad "method: $(cat "$tmp/err")"
 expect "no axes" 2 "$WCFIT" sensitivity "$model"

@@ -98,8 +98,7 @@ cleanup:
 
 /* Seat (cushion top) and frame (cushion base): the masses of --observable,
  * else of the model's first observable. */
-static int seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat,
-                      size_t *frame)
+int wc_cli_seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat, size_t *frame)
 {
     size_t i = cli->observable ? wc_model_find_observable(m, cli->observable) : 0;
     if (cli->observable && i == WC_NONE)
@@ -111,6 +110,42 @@ static int seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat,
     *seat = m->obs[i].num;
     *frame = m->obs[i].den;
     return WC_OK;
+}
+
+int wc_cli_ride_check(const wc_cli_t *cli, const char *cmd, double fmin, double fmax,
+                      double *duration)
+{
+    if (!cli->road == !cli->psd)
+        return wc_error(WC_EINPUT, "%s: give --road A..H (with --speed) or --psd FILE", cmd);
+    if (cli->road && !(cli->speed > 0))
+        return wc_error(WC_EINPUT, "%s: --road needs --speed V (m/s)", cmd);
+    if (!(fmin >= WC_GRID_FMIN) || !(fmax <= WC_GRID_FMAX) || !(fmax > fmin))
+        return wc_error(WC_EINPUT, "%s: the band --fmin %g .. --fmax %g Hz must be increasing "
+                        "and within %g..%g Hz", cmd, fmin, fmax, WC_GRID_FMIN, WC_GRID_FMAX);
+    if (cli->speed > WC_RIDE_MAX_SPEED)
+        return wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli->speed,
+                        WC_RIDE_MAX_SPEED);
+    *duration = cli->duration > 0 ? cli->duration : 3600;
+    if (*duration > WC_RIDE_MAX_DURATION)
+        return wc_error(WC_EINPUT, "--duration %g s is beyond %g s", *duration,
+                        WC_RIDE_MAX_DURATION);
+    return WC_OK;
+}
+
+int wc_cli_spectrum(const wc_cli_t *cli, double fmin, double fmax, size_t npts,
+                    wc_spectrum_t *spec)
+{
+    if (cli->road) {
+        double gd;
+        wc_road_class(cli->road, &gd);
+        return wc_spectrum_road(spec, gd, cli->speed, fmin, fmax, npts);
+    }
+    return wc_spectrum_load(spec, cli->psd, fmin, fmax, npts);
+}
+
+int wc_cli_weighting(const wc_cli_t *cli, const wc_weighting_t **w)
+{
+    return pick_weighting(cli->weighting ? cli->weighting : "Wk", w);
 }
 
 int wc_cmd_seat(wc_cli_t *cli)
@@ -130,51 +165,19 @@ int wc_cmd_seat(wc_cli_t *cli)
                           "seat --help)");
         goto cleanup;
     }
-    if (!cli->road == !cli->psd) {
-        status = wc_error(WC_EINPUT, "seat: give --road A..H (with --speed) or "
-                          "--psd FILE");
-        goto cleanup;
-    }
-    if (cli->road && !(cli->speed > 0)) {
-        status = wc_error(WC_EINPUT, "seat: --road needs --speed V (m/s)");
-        goto cleanup;
-    }
     double fmin = cli->have_fmin ? cli->fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
-    double fmax = cli->have_fmax ? cli->fmax : 80;
-    if (!(fmin >= WC_GRID_FMIN) || !(fmax <= WC_GRID_FMAX) ||
-        !(fmax > fmin)) {
-        status = wc_error(WC_EINPUT, "seat: the band --fmin %g .. --fmax %g Hz "
-                          "must be increasing and within %g..%g Hz",
-                          fmin, fmax, WC_GRID_FMIN, WC_GRID_FMAX);
-        goto cleanup;
-    }
-    if (cli->speed > WC_RIDE_MAX_SPEED) {
-        status = wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli->speed,
-                          WC_RIDE_MAX_SPEED);
-        goto cleanup;
-    }
+    double fmax = cli->have_fmax ? cli->fmax : 80, duration = 0;
     size_t npts = cli->have_points ? cli->points : 4000;
-    double duration = cli->duration > 0 ? cli->duration : 3600;
-    if (duration > WC_RIDE_MAX_DURATION) {
-        status = wc_error(WC_EINPUT, "--duration %g s is beyond %g s", duration,
-                          WC_RIDE_MAX_DURATION);
+    if ((status = wc_cli_ride_check(cli, "seat", fmin, fmax, &duration)))
         goto cleanup;
-    }
     if ((status = pick_weighting(cli->weighting ? cli->weighting : "Wk", &w)) ||
         (status = wc_cli_model(cli, &model)) ||
-        (status = seat_frame(cli, model, &seat, &frame)) ||
+        (status = wc_cli_seat_frame(cli, model, &seat, &frame)) ||
         (status = wc_system_alloc(model, &sys)))
         goto cleanup;
     if ((status = wc_output_open(&o, cli->output)))
         goto cleanup; /* a PSD that is the output is refused as it is read */
-    if (cli->road) {
-        double gd;
-        wc_road_class(cli->road, &gd);
-        status = wc_spectrum_road(&spec, gd, cli->speed, fmin, fmax, npts);
-    } else {
-        status = wc_spectrum_load(&spec, cli->psd, fmin, fmax, npts);
-    }
-    if (status ||
+    if ((status = wc_cli_spectrum(cli, fmin, fmax, npts, &spec)) ||
         (status = wc_ride_compute(model, sys, &spec, w, seat, frame, cli->wheelbase,
                                   cli->speed, duration, &ride)))
         goto cleanup;

@@ -4,9 +4,11 @@
  * the same design (--from FILE: sweep --sobol/--morris, sharded and
  * merged). */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -15,6 +17,7 @@
 #include "file.h"
 #include "grid.h"
 #include "model.h"
+#include "ride.h"
 #include "sens.h"
 #include "series.h"
 #include "spec.h"
@@ -31,6 +34,7 @@ typedef struct {
     size_t d, n, runs, ncol;
     unsigned long seed;
     char **axis, **col; /* owned */
+    char *dflt;         /* per column: a default quantity (owned) */
     double *f;          /* owned */
 } study_t;
 
@@ -44,6 +48,7 @@ static void study_clear(study_t *S)
         free(S->col[c]);
     free(S->axis);
     free(S->col);
+    free(S->dflt);
     free(S->f);
     memset(S, 0, sizeof *S);
 }
@@ -52,8 +57,73 @@ static int add_col(study_t *S, const char *name, size_t cap)
 {
     if (S->ncol >= cap || !(S->col[S->ncol] = strdup(name)))
         return wc_error(WC_EFAIL, "out of memory");
+    if (S->dflt) /* the phases and most ride quantities only when asked for */
+        S->dflt[S->ncol] = !strstr(name, "_phase_deg");
     S->ncol++;
     return WC_OK;
+}
+
+/* ---- ride quantities: wc_ride_compute at every run, on threads ---------- */
+
+#define RIDE_MAX_THREADS 64
+
+typedef struct {
+    const wc_model_t *model;
+    const wc_sweep_t *sw;
+    const study_t *S;
+    size_t col0, nmass;          /* first ride column; masses */
+    const wc_spectrum_t *spec;
+    const wc_weighting_t *w;
+    size_t seat, frame;
+    double wheelbase, speed, duration;
+    double *f;                   /* S->f */
+    size_t next;
+    int status;
+    pthread_mutex_t lock;
+} ride_run_t;
+
+static void *ride_worker(void *arg)
+{
+    ride_run_t *R = arg;
+    wc_model_t *m = NULL;
+    wc_system_t *sys = NULL;
+    int status = wc_model_copy(R->model, &m);
+    if (!status)
+        status = wc_system_alloc(m, &sys);
+    for (;;) {
+        pthread_mutex_lock(&R->lock);
+        size_t r = R->next++;
+        int stop = R->status != WC_OK;
+        pthread_mutex_unlock(&R->lock);
+        if (status || stop || r >= R->S->runs)
+            break;
+        for (size_t a = 0; a < R->S->d && !status; a++)
+            status = wc_model_set(m, R->S->axis[a], wc_sweep_value(R->sw, r, a));
+        if (status)
+            break;
+        wc_system_fill(sys, m);
+        wc_ride_t ride;
+        memset(&ride, 0, sizeof ride);
+        if ((status = wc_ride_compute(m, sys, R->spec, R->w, R->seat, R->frame, R->wheelbase,
+                                      R->speed, R->duration, &ride)))
+            break;
+        double *row = R->f + r * R->S->ncol + R->col0;
+        row[0] = ride.seat_percent;
+        for (size_t i = 0; i < R->nmass; i++)
+            row[1 + i] = ride.wrms[i];
+        wc_ride_clear(&ride);
+    }
+    if (status) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        pthread_mutex_lock(&R->lock);
+        if (!R->status)
+            R->status = status;
+        pthread_mutex_unlock(&R->lock);
+    }
+    wc_system_free(sys);
+    wc_model_free(m);
+    return NULL;
 }
 
 /* The study computed here: the sweep of the design over the axes. */
@@ -63,7 +133,9 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
     wc_sweep_t *sw = NULL;
     wc_grid_t grid = {0, NULL};
-    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
+    wc_spectrum_t spec = {0, NULL, NULL};
+    const wc_weighting_t *weighting = NULL;
+    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0, seat = 0, frame = 0;
     int status;
     if (cli->npos != 1)
         return wc_error(WC_EINPUT, "sensitivity: expected one MODEL file (or --from "
@@ -73,6 +145,15 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
                         WC_SWEEP_MAX_AXES);
     if ((status = wc_cli_model(cli, &model)) ||
         (status = wc_cli_sweep_series(cli, model, series, &ns)))
+        goto done;
+    /* ride quantities over ISO 2631-1's band, 0.5-80 Hz on 4000 points (the
+       --fmin/--fmax options set the sweep's grid) */
+    int ride = cli->road || cli->psd;
+    double duration = 0;
+    if (ride && ((status = wc_cli_ride_check(cli, "sensitivity", 0.5, 80, &duration)) ||
+                 (status = wc_cli_weighting(cli, &weighting)) ||
+                 (status = wc_cli_seat_frame(cli, model, &seat, &frame)) ||
+                 (status = wc_cli_spectrum(cli, 0.5, 80, 4000, &spec))))
         goto done;
     for (; naxes < cli->nvary; naxes++)
         if ((status = wc_cli_axis(model, cli->vary[naxes], 0, &axes[naxes])))
@@ -92,10 +173,14 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     naxes = 0; /* the sweep owns the axes now */
     if (status)
         goto done;
-    size_t nv = wc_sweep_nvalues(sw);
-    if (!(S->col = calloc(nv, sizeof *S->col)) ||
-        !(S->f = malloc(S->runs * nv * sizeof *S->f)))
+    size_t nv = wc_sweep_nvalues(sw), nr = ride ? 1 + model->n_mass : 0, nc = nv + nr;
+    double *sweep_f = NULL;
+    if (!(S->col = calloc(nc, sizeof *S->col)) || !(S->dflt = calloc(nc, 1)) ||
+        !(S->f = malloc(S->runs * nc * sizeof *S->f)) ||
+        !(sweep_f = malloc(S->runs * nv * sizeof *sweep_f))) {
+        free(sweep_f);
         goto nomem;
+    }
     for (size_t s = 0; s < ns && !status; s++) {
         char name[300];
         const char *sn = wc_series_name(model, series[s]);
@@ -105,11 +190,60 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
             status = add_col(S, name, nv);
         }
     }
-    if (status || (status = add_col(S, "f1_hz", nv)) ||
-        (status = resolve_quantities(cli, S, qs, nq))) /* before the run */
+    if (!status)
+        status = add_col(S, "f1_hz", nc);
+    if (ride && !status) { /* seat_percent and the seat's wrms by default */
+        size_t c0 = S->ncol;
+        status = add_col(S, "seat_percent", nc);
+        for (size_t i = 0; i < model->n_mass && !status; i++) {
+            char name[300];
+            snprintf(name, sizeof name, "%s_wrms_ms2", model->mass[i].name);
+            status = add_col(S, name, nc);
+            S->dflt[c0 + 1 + i] = i == seat;
+        }
+    }
+    if (status || (status = resolve_quantities(cli, S, qs, nq))) { /* before the run */
+        free(sweep_f);
         goto done;
+    }
     status = wc_sweep_run(sw, cli->sweep_direct ? WC_SWEEP_DIRECT : WC_SWEEP_FAST, cli->threads,
-                          0, 1, S->f, NULL, NULL, NULL);
+                          0, 1, sweep_f, NULL, NULL, NULL);
+    for (size_t r = 0; !status && r < S->runs; r++)
+        memcpy(S->f + r * nc, sweep_f + r * nv, nv * sizeof *sweep_f);
+    free(sweep_f);
+    if (!status && ride) {
+        ride_run_t R;
+        pthread_t tid[RIDE_MAX_THREADS];
+        size_t nt = 0, want = cli->threads;
+        memset(&R, 0, sizeof R);
+        R.model = model;
+        R.sw = sw;
+        R.S = S;
+        R.col0 = nv;
+        R.nmass = model->n_mass;
+        R.spec = &spec;
+        R.w = weighting;
+        R.seat = seat;
+        R.frame = frame;
+        R.wheelbase = cli->wheelbase;
+        R.speed = cli->speed;
+        R.duration = duration;
+        R.f = S->f;
+        pthread_mutex_init(&R.lock, NULL);
+        if (want == 0) {
+            long cores = sysconf(_SC_NPROCESSORS_ONLN);
+            want = cores > 0 ? (size_t) cores : 1;
+        }
+        want = want < RIDE_MAX_THREADS ? want : RIDE_MAX_THREADS;
+        for (size_t t = 1; t < want; t++)
+            if (pthread_create(&tid[nt], NULL, ride_worker, &R) == 0)
+                nt++;
+        ride_worker(&R);
+        for (size_t t = 0; t < nt; t++)
+            pthread_join(tid[t], NULL);
+        pthread_mutex_destroy(&R.lock);
+        status = R.status;
+    }
     goto done;
 nomem:
     status = wc_error(WC_EFAIL, "out of memory");
@@ -118,6 +252,7 @@ done:
         free(axes[a].path);
     wc_sweep_free(sw);
     wc_grid_clear(&grid);
+    wc_spectrum_clear(&spec);
     wc_model_free(model);
     return status;
 }
@@ -217,8 +352,9 @@ done:
     return status;
 }
 
-/* The quantities asked for (--quantity, else every column but the
- * phases) as column indices qs[*nq] (room for ncol + nquantity). */
+/* The quantities asked for (--quantity, else the defaults: every sweep
+ * column but the phases, seat_percent and the seat's wrms) as column
+ * indices qs[*nq]. */
 static int resolve_quantities(const wc_cli_t *cli, const study_t *S, size_t *qs, size_t *nq)
 {
     *nq = 0;
@@ -232,13 +368,15 @@ static int resolve_quantities(const wc_cli_t *cli, const study_t *S, size_t *qs,
                 snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
                          k ? ", " : "", S->col[k]);
             return wc_error(WC_EINPUT, "--quantity: unknown quantity '%.100s' (this study has "
-                            "%s; ride quantities are not yet available here)", cli->quantity[i],
-                            known);
+                            "%s%s)", cli->quantity[i], known,
+                            cli->road || cli->psd || cli->from ? ""
+                                                               : "; ride quantities need --road "
+                                                                 "and --speed, or --psd");
         }
         qs[(*nq)++] = c;
     }
     for (size_t c = 0; !cli->nquantity && c < S->ncol; c++)
-        if (!strstr(S->col[c], "_phase_deg"))
+        if (S->dflt ? S->dflt[c] : !strstr(S->col[c], "_phase_deg"))
             qs[(*nq)++] = c;
     return WC_OK;
 }
@@ -259,6 +397,16 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
         status = wc_error(WC_EINPUT, "--format: sensitivity writes csv or table");
         goto cleanup;
     }
+    if (cli->input || cli->dt > 0 || cli->summary || cli->freq_list) {
+        status = wc_error(WC_EINPUT, "sensitivity: --input, --dt, --summary and --freq are "
+                          "not its options (ride quantities take --road and --speed or --psd, "
+                          "--weighting, --wheelbase, --duration)");
+        goto cleanup;
+    }
+    if (cli->from && (cli->road || cli->psd)) {
+        status = wc_error(WC_EINPUT, "--from FILE: a sweep file has no ride quantities");
+        goto cleanup;
+    }
     if (cli->from && (cli->samples || cli->sens)) {
         status = wc_error(WC_EINPUT, "--from FILE: the design is FILE's; give no --samples or "
                           "--method");
@@ -277,7 +425,9 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
             goto cleanup;
         }
     }
-    if (!(qs = malloc((WC_SWEEP_MAX_SERIES * 3 + 1 + cli->nquantity + 4096) * sizeof *qs)))
+    /* every column once, or each named: sweep, ride, or a file's (at most 4096) */
+    if (!(qs = malloc((WC_SWEEP_MAX_SERIES * 3 + 2 + WC_MODEL_MAX_MASSES + 4096 +
+                       cli->nquantity) * sizeof *qs)))
         goto nomem;
     if ((status = cli->from ? read_study(cli, &S, qs, &nq) : run_study(cli, &S, qs, &nq)))
         goto cleanup;

@@ -474,6 +474,7 @@ static const char usage_sensitivity[] =
     "Usage: wcfit sensitivity MODEL --vary PATH=LO:HI[:log]... [--method sobol|morris]\n"
     "                         [--samples N] [--seed S] [--quantity QTY]...\n"
     "                         [--observable NAME] [--threads T] [--boot B]\n"
+    "                         [--road A..H --speed V | --psd FILE] [--weighting W]\n"
     "                         [--fmin F --fmax F --df F] [--format table|csv]\n"
     "                         [--set P=V]... [-o FILE]\n"
     "   or: wcfit sensitivity --from SWEEP.csv [--quantity QTY]... [--boot B]\n"
@@ -487,7 +488,9 @@ static const char usage_sensitivity[] =
     "4-level grid, mu, mu* and sigma per unit of each range.  The runs are a\n"
     "sweep (threads, the fast path where it applies); for a cluster, run\n"
     "wcfit sweep --sobol N (or --morris N) --shard I/M, merge the shards and\n"
-    "read the result with --from.\n";
+    "read the result with --from.  With --road and --speed (or --psd) the ride\n"
+    "quantities join them: seat_percent and <mass>_wrms_ms2 (default: SEAT and\n"
+    "the seat's), as wcfit seat computes them over 0.5-80 Hz at every run.\n";
 
 /* ---- the command table ------------------------------------------------- */
 
@@ -511,7 +514,7 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_seat},
     {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE, WC_CLI_METHOD_NONE,
      WC_FORMAT_CSV, wc_cmd_transient},
-    {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS,
+    {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS | WC_OPT_RIDE,
      WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, wc_cmd_sensitivity},
     {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},
 };

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "model.h"
+#include "ride.h"
 
 typedef struct {
     const char *name;
@@ -44,6 +45,18 @@ int wc_cmd_weighting(wc_cli_t *cli);
 int wc_cmd_seat(wc_cli_t *cli);
 int wc_cmd_transient(wc_cli_t *cli);
 int wc_cmd_sensitivity(wc_cli_t *cli);
+
+/* The ride inputs of seat and sensitivity (cmd_ride.c): the options
+ * checked for command cmd over the band fmin..fmax Hz (*duration: --duration
+ * or an hour); the input spectrum on npts points; the --weighting (Wk by
+ * default; "none": NULL); the seat and frame masses of --observable (or the
+ * first observable). */
+int wc_cli_ride_check(const wc_cli_t *cli, const char *cmd, double fmin, double fmax,
+                      double *duration);
+int wc_cli_spectrum(const wc_cli_t *cli, double fmin, double fmax, size_t npts,
+                    wc_spectrum_t *spec);
+int wc_cli_weighting(const wc_cli_t *cli, const wc_weighting_t **w);
+int wc_cli_seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat, size_t *frame);
 
 /* The sweep's series: --observable NAME (an observable or a mass), else
  * every observable of m (cmd_sweep.c; sensitivity uses it too). */
