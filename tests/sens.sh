@@ -42,6 +42,10 @@ while [ $i -lt 3 ]; do
     i=$((i + 1))
 done
 "$WCFIT" merge "$tmp/s0.csv" "$tmp/s1.csv" "$tmp/s2.csv" -o "$tmp/merged.csv" || bad "merge"
+# sensitivity --shard writes the same shard as sweep --sobol --shard
+# shellcheck disable=SC2086
+expect "sensitivity --shard" 0 "$WCFIT" sensitivity "$model" $kc --samples 4096 --shard 1/3 -o "$tmp/t1.csv"
+cmp -s "$tmp/t1.csv" "$tmp/s1.csv" && ok || bad "sensitivity --shard 1/3 differs from sweep --sobol --shard 1/3"
 expect "sensitivity --from" 0 "$WCFIT" sensitivity --from "$tmp/merged.csv" --quantity seat_transmissibility_freq_hz --format csv
 # the file keeps 12 digits: the indices agree to about that
 same_rows "$tmp/out" "$tmp/sobol.csv" 1e-8 && ok || bad "--from differs from the in-process study"

@@ -128,7 +128,7 @@ static const struct {
     {{"band", required_argument, NULL, O_BAND}, WC_OPT_FIT, take_fit},
     {{"chi2-map", required_argument, NULL, O_CHI2_MAP}, WC_OPT_FIT, take_fit},
     {{"map-points", required_argument, NULL, O_MAP_POINTS}, WC_OPT_FIT, take_fit},
-    {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP, take_sweep},
+    {{"shard", required_argument, NULL, O_SHARD}, WC_OPT_SWEEP | WC_OPT_SENS, take_sweep},
     {{"quiet", no_argument, NULL, O_QUIET}, WC_OPT_SWEEP, take_sweep},
     {{"max-points", required_argument, NULL, O_MAX_POINTS}, WC_OPT_SWEEP, take_sweep},
     {{"resume", no_argument, NULL, O_RESUME}, WC_OPT_SWEEP, take_sweep},

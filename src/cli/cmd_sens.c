@@ -403,6 +403,24 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
                           "--weighting, --wheelbase, --duration)");
         goto cleanup;
     }
+    if (cli->shard_n > 1) {
+        /* a shard of the runs: the sweep of the design, for wcfit merge and
+           then --from */
+        if (cli->from || cli->road || cli->psd || cli->nquantity) {
+            status = wc_error(WC_EINPUT, "--shard writes a shard of the runs (a sweep file): "
+                              "give no --from, ride input or --quantity; merge the shards and "
+                              "compute the indices with --from");
+            goto cleanup;
+        }
+        if (S.kind == WC_SENS_SOBOL)
+            cli->sobol = S.n;
+        else
+            cli->morris = S.n;
+        if (!cli->format_given)
+            cli->format = WC_FORMAT_CSV;
+        cli->quiet = 1;
+        return wc_cmd_sweep(cli);
+    }
     if (cli->from && (cli->road || cli->psd)) {
         status = wc_error(WC_EINPUT, "--from FILE: a sweep file has no ride quantities");
         goto cleanup;

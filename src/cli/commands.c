@@ -477,6 +477,7 @@ static const char usage_sensitivity[] =
     "                         [--road A..H --speed V | --psd FILE] [--weighting W]\n"
     "                         [--fmin F --fmax F --df F] [--format table|csv]\n"
     "                         [--set P=V]... [-o FILE]\n"
+    "   or: wcfit sensitivity MODEL --vary ... --shard I/N -o FILE\n"
     "   or: wcfit sensitivity --from SWEEP.csv [--quantity QTY]... [--boot B]\n"
     "Global sensitivity of sweep quantities (<obs>_peak, <obs>_freq_hz,\n"
     "<obs>_phase_deg, f1_hz; default all but the phases) to the --vary axes,\n"
@@ -486,9 +487,9 @@ static const char usage_sensitivity[] =
     "95 % intervals from B bootstrap resamplings (default 1000).  morris:\n"
     "elementary effects of N trajectories (default 50; N (d + 1) runs) on a\n"
     "4-level grid, mu, mu* and sigma per unit of each range.  The runs are a\n"
-    "sweep (threads, the fast path where it applies); for a cluster, run\n"
-    "wcfit sweep --sobol N (or --morris N) --shard I/M, merge the shards and\n"
-    "read the result with --from.  With --road and --speed (or --psd) the ride\n"
+    "sweep (threads, the fast path where it applies); for a cluster, --shard\n"
+    "I/M -o FILE writes shard I of the runs (as wcfit sweep --sobol N --shard\n"
+    "I/M would), wcfit merge joins them and --from computes the indices.  With --road and --speed (or --psd) the ride\n"
     "quantities join them: seat_percent and <mass>_wrms_ms2 (default: SEAT and\n"
     "the seat's), as wcfit seat computes them over 0.5-80 Hz at every run.\n";
 
