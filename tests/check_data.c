@@ -42,6 +42,24 @@ START_TEST(test_header_sd_metadata)
 }
 END_TEST
 
+/* WebPlotDigitizer's export with column headers: x,y (in any case). */
+START_TEST(test_webplotdigitizer_header)
+{
+    wc_data_t *d = parse_ok("X,Y\n0.9981,1.0213\n1.5012,1.0877\n");
+    ck_assert_uint_eq(d->n, 2);
+    ck_assert_double_eq(d->value[1], 1.0877);
+    wc_data_free(d);
+    d = parse_ok("x; y\n2,1.5\n3,1.2\n");
+    ck_assert_uint_eq(d->n, 2);
+    wc_data_free(d);
+    /* x,y is the transmissibility format's alias, not the PSD's */
+    const char psd[] = "# quantity: acceleration\nx,y\n1,1\n2,1\n";
+    ck_assert_int_eq(wc_data_parse_as("p.csv", psd, strlen(psd), WC_DATA_PSD, &d), WC_EINPUT);
+    ck_assert_str_eq(wc_error_message(), "p.csv:2:1: expected column 'freq_hz' in the header, "
+                                         "got 'x'");
+}
+END_TEST
+
 /* WebPlotDigitizer's plain export: no header, comma-separated pairs. */
 START_TEST(test_webplotdigitizer)
 {
@@ -152,6 +170,7 @@ Suite *data_suite(void)
     TCase *tc0 = tcase_create("core");
     tcase_add_test(tc0, test_header_sd_metadata);
     tcase_add_test(tc0, test_webplotdigitizer);
+    tcase_add_test(tc0, test_webplotdigitizer_header);
     tcase_add_test(tc0, test_peak_kind);
     suite_add_tcase(s, tc0);
     TCase *tc1 = tcase_create("limits");

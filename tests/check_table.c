@@ -8,9 +8,9 @@
 #include "table.h"
 
 static const wc_table_column_t cols[] = {
-    {"t_s", "time", " s", WC_TABLE_FINITE, 0, 0},
-    {"y_m", "height", " m", WC_TABLE_NONNEG, 0, 0},
-    {"w", "weight", "", WC_TABLE_POSITIVE, 0, 10},
+    {"t_s", "t", "time", " s", WC_TABLE_FINITE, 0, 0},
+    {"y_m", NULL, "height", " m", WC_TABLE_NONNEG, 0, 0},
+    {"w", NULL, "weight", "", WC_TABLE_POSITIVE, 0, 10},
 };
 static const char *const keys[] = {"source", "unit", NULL};
 static const char *const other[] = {"kind", NULL};
@@ -46,6 +46,10 @@ START_TEST(test_rows_header_metadata)
     ck_assert_ptr_null(t.v);
     wc_table_clear(&t); /* twice, and NULL: no-ops */
     wc_table_clear(NULL);
+    /* a column's alias names it in any case */
+    ck_assert_int_eq(wc_table_parse("c.csv", "T,y_m\n1,2\n3,4\n", 14, &increasing, &t), WC_OK);
+    ck_assert_int_eq(t.header, 1);
+    wc_table_clear(&t);
     /* the optional column may be left out (in every row) */
     ck_assert_int_eq(wc_table_parse("b.csv", "1,2\n3,4\n", 8, &increasing, &t), WC_OK);
     ck_assert_uint_eq(t.ncol, 2);

@@ -18,14 +18,15 @@ static const char *const data_only_keys[] = {"observable", "kind", NULL};
 enum { K_OBSERVABLE, K_SOURCE, K_KIND, K_SET }; /* data_keys */
 enum { P_SOURCE, P_QUANTITY };            /* psd_keys */
 
+/* WebPlotDigitizer's export with column headers names them x and y */
 static const wc_table_column_t data_cols[] = {
-    {"freq_hz", "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
-    {"transmissibility", "transmissibility", "", WC_TABLE_NONNEG, 0, 0},
-    {"sd", "sd", "", WC_TABLE_POSITIVE, 0, 0},
+    {"freq_hz", "x", "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
+    {"transmissibility", "y", "transmissibility", "", WC_TABLE_NONNEG, 0, 0},
+    {"sd", NULL, "sd", "", WC_TABLE_POSITIVE, 0, 0},
 };
 static const wc_table_column_t psd_cols[] = {
-    {"freq_hz", "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
-    {"psd", "psd", "", WC_TABLE_NONNEG, 0, 0},
+    {"freq_hz", NULL, "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
+    {"psd", NULL, "psd", "", WC_TABLE_NONNEG, 0, 0},
 };
 
 static const wc_table_spec_t data_spec = {

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "file.h"
 #include "model.h"
@@ -119,7 +120,8 @@ static int header(parser_t *P, char **field, size_t *col, int nf)
     if (nf < (int) sp->nrequired || nf > (int) sp->ncol)
         return AT(P, 1, "expected header %s, got %d%s columns", all, SHOWN(nf));
     for (int i = 0; i < nf; i++)
-        if (strcmp(field[i], sp->col[i].name) != 0)
+        if (strcmp(field[i], sp->col[i].name) != 0 &&
+            !(sp->col[i].alias && strcasecmp(field[i], sp->col[i].alias) == 0))
             return AT(P, col[i], "expected column '%s' in the header, got '%.64s'",
                       sp->col[i].name, field[i]);
     P->t->ncol = (size_t) nf;

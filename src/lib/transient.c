@@ -17,8 +17,8 @@
 #define MAX_STEPS 50000000UL /* internal steps at most */
 
 static const wc_table_column_t profile_cols[] = {
-    {"time_s", "time", " s", WC_TABLE_FINITE, 0, 0},
-    {"displacement_m", "displacement", " m", WC_TABLE_FINITE, -WC_INPUT_MAX_HEIGHT,
+    {"time_s", NULL, "time", " s", WC_TABLE_FINITE, 0, 0},
+    {"displacement_m", NULL, "displacement", " m", WC_TABLE_FINITE, -WC_INPUT_MAX_HEIGHT,
      WC_INPUT_MAX_HEIGHT},
 };
 static const char *const profile_keys[] = {"source", NULL};

@@ -27,6 +27,7 @@ typedef enum {
 
 typedef struct {
     const char *name;     /* in the header: "freq_hz" */
+    const char *alias;    /* also accepted there, in any case ("x"), or NULL */
     const char *label;    /* in messages: "frequency" */
     const char *unit;     /* in messages, after a value: " Hz" (or "") */
     wc_table_sign_t sign;
