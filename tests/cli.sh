@@ -98,4 +98,16 @@ awk -F, 'NR > 1 { w = 2 * 3.14159265358979324 * $1; t = sqrt((1e4 + 400 * w * w)
 expect "-o into missing directory" 2 "$WCFIT" peaks "$model" -o "$tmp/no/such/dir.csv"
 grep -q 'cannot create output' "$tmp/err" && ok || bad "-o error message"
 
+# --select: the chosen masses and observables, in that order; tables fit
+# the names
+expect "peaks --select" 0 "$WCFIT" peaks "$model" --select seat_transmissibility,head --format csv
+[ "$(cut -d, -f1 "$tmp/out" | tr '\n' ' ')" = "name seat_transmissibility head " ] && ok || bad "peaks --select rows: $(cut -d, -f1 "$tmp/out" | tr '\n' ' ')"
+expect "peaks table" 0 "$WCFIT" peaks "$model"
+awk 'NR == 1 { h = index($0, "peak") + 3 } NR > 1 { p = index($0, $2) + length($2) - 1; if (p != h) bad++ } END { exit bad > 0 }' "$tmp/out" && ok || bad "peaks table columns do not line up with the names"
+expect "frf --select" 0 "$WCFIT" frf "$model" --select head --points 3
+[ "$(head -n 1 "$tmp/out")" = "freq_hz,head_mag,head_phase_deg" ] && ok || bad "frf --select header: $(head -n 1 "$tmp/out")"
+expect "--select unknown" 2 "$WCFIT" frf "$model" --select hed
+grep -q "^wcfit: --select: no mass or observable 'hed' (the model has head, back," "$tmp/err" && ok || bad "--select hed: $(cat "$tmp/err")"
+expect "--select twice" 2 "$WCFIT" peaks "$model" --select head,head
+expect "--select on modes" 2 "$WCFIT" modes "$model" --select head
 finish

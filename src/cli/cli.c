@@ -58,6 +58,7 @@ enum {
     O_SOBOL,
     O_MORRIS,
     O_SAMPLES,
+    O_SELECT,
     O_QUANTITY,
     O_FROM,
     O_MAP_POINTS,
@@ -121,6 +122,7 @@ static const struct {
     {{"seed", required_argument, NULL, O_SEED}, WC_OPT_SWEEP | WC_OPT_FIT | WC_OPT_SENS,
      take_sweep},
     {{"samples", required_argument, NULL, O_SAMPLES}, WC_OPT_SENS, take_sens},
+    {{"select", required_argument, NULL, O_SELECT}, WC_OPT_SELECT, take_sens},
     {{"quantity", required_argument, NULL, O_QUANTITY}, WC_OPT_SENS, take_sens},
     {{"from", required_argument, NULL, O_FROM}, WC_OPT_SENS, take_sens},
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
@@ -414,6 +416,9 @@ static int take_sens(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return count_arg(name, arg, 1, &cli->samples);
     case O_QUANTITY:
         cli->quantity[cli->nquantity++] = (char *) arg;
+        return WC_OK;
+    case O_SELECT:
+        cli->select = arg;
         return WC_OK;
     default: /* O_FROM */
         cli->from = arg;

@@ -31,8 +31,9 @@ enum {
     WC_OPT_RIDE = 1 << 9,   /* --freq --road --speed --psd --wheelbase
                                --duration --weighting --input --dt
                                --summary --observable */
-    WC_OPT_SENS = 1 << 10   /* --vary --samples --quantity --from --seed
+    WC_OPT_SENS = 1 << 10,  /* --vary --samples --quantity --from --seed
                                --threads --boot --observable --peak */
+    WC_OPT_SELECT = 1 << 11 /* --select NAME,... (frf, peaks) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -88,6 +89,7 @@ typedef struct {
     char **quantity;     /* --quantity QTY (borrowed) */
     size_t nquantity;
     const char *from;    /* --from SWEEP.csv */
+    const char *select;  /* --select NAME,...: the series to print */
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */

@@ -59,6 +59,7 @@ static const char usage_modes[] =
 
 static const char usage_frf[] =
     "Usage: wcfit frf MODEL [--fmin F] [--fmax F] [--df F | --points N [--log]\n"
+    "                 [--select NAME,...]\n"
     "                 | --third-octave] [--method direct|modal]\n"
     "                 [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Steady-state displacement transmissibility Y/y0 of every mass and every\n"
@@ -70,7 +71,7 @@ static const char usage_frf[] =
 
 static const char usage_peaks[] =
     "Usage: wcfit peaks MODEL [--fmin F] [--fmax F] [--df F] [--method M]\n"
-    "                   [--format table|csv] [--set P=V]... [-o FILE]\n"
+    "                   [--select NAME,...] [--format table|csv] [--set P=V]... [-o FILE]\n"
     "Peak transmissibility of every mass and observable and its frequency\n"
     "over the range (default 0.5-15 Hz, grid step 0.01 Hz), whatever the\n"
     "grid: grid maxima and the resonances narrower than 8 grid steps (from\n"
@@ -316,15 +317,68 @@ cleanup:
 }
 
 /* Column names "<name>_mag", "<name>_phase_deg" per series, after freq_hz. */
-static int series_headers(const wc_model_t *model, char ***out, size_t *ncol)
+/* The series --select names (NAME,NAME,...: masses or observables), else
+ * all, into a new *out[*n]. */
+static int select_series(const wc_cli_t *cli, const wc_model_t *model, size_t **out, size_t *n)
 {
-    size_t ns = wc_series_count(model), nc = 1 + 2 * ns;
+    size_t ns = wc_series_count(model), k = 0;
+    size_t *sel = malloc((ns ? ns : 1) * sizeof *sel);
+    *out = NULL;
+    *n = 0;
+    if (!sel)
+        return wc_error(WC_EFAIL, "out of memory");
+    if (!cli->select) {
+        for (size_t s = 0; s < ns; s++)
+            sel[s] = s;
+        *out = sel;
+        *n = ns;
+        return WC_OK;
+    }
+    char *text = strdup(cli->select), *save = NULL;
+    if (!text) {
+        free(sel);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    int status = WC_OK;
+    for (char *t = strtok_r(text, ",", &save); t && !status; t = strtok_r(NULL, ",", &save)) {
+        size_t s = wc_series_find(model, t);
+        if (s == WC_NONE) {
+            char known[512] = "";
+            for (size_t j = 0; j < ns && strlen(known) < sizeof known - 40; j++)
+                snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
+                         j ? ", " : "", wc_series_name(model, j));
+            status = wc_error(WC_EINPUT, "--select: no mass or observable '%.64s' (the model "
+                              "has %s)", t, known);
+            break;
+        }
+        for (size_t j = 0; j < k && !status; j++)
+            if (sel[j] == s)
+                status = wc_error(WC_EINPUT, "--select: %s named twice", t);
+        if (!status && k < ns)
+            sel[k++] = s;
+    }
+    free(text);
+    if (!status && k == 0)
+        status = wc_error(WC_EINPUT, "--select: name at least one mass or observable");
+    if (status) {
+        free(sel);
+        return status;
+    }
+    *out = sel;
+    *n = k;
+    return WC_OK;
+}
+
+static int series_headers(const wc_model_t *model, const size_t *sel, size_t ns, char ***out,
+                          size_t *ncol)
+{
+    size_t nc = 1 + 2 * ns;
     char **h = calloc(nc, sizeof *h);
     if (!h)
         return wc_error(WC_EFAIL, "out of memory");
     h[0] = strdup("freq_hz");
     for (size_t s = 0; s < ns; s++) {
-        const char *name = wc_series_name(model, s);
+        const char *name = wc_series_name(model, sel[s]);
         size_t len = strlen(name) + 16;
         h[1 + 2 * s] = malloc(len);
         h[2 + 2 * s] = malloc(len);
@@ -364,13 +418,14 @@ int wc_cmd_frf(wc_cli_t *cli)
     wc_frf_t *frf = NULL;
     gsl_vector_complex *Y = NULL;
     char **hdr = NULL;
-    size_t ncol = 0;
+    size_t ncol = 0, *sel = NULL, ns = 0;
     int status = session_open(&s, "frf", cli);
     if (status)
         goto cleanup;
     if ((status = wc_cli_grid(s.cli, &grid, 0.01)) ||
         (status = frf_open(s.cli, s.sys, &frf)) ||
-        (status = series_headers(s.model, &hdr, &ncol)))
+        (status = select_series(s.cli, s.model, &sel, &ns)) ||
+        (status = series_headers(s.model, sel, ns, &hdr, &ncol)))
         goto cleanup;
     Y = gsl_vector_complex_alloc(s.sys->n);
     if (!Y) {
@@ -378,14 +433,13 @@ int wc_cmd_frf(wc_cli_t *cli)
         goto cleanup;
     }
     wc_csv_t w;
-    size_t ns = wc_series_count(s.model);
     wc_csv_begin(&w, s.out.fp, s.cli->format, ncol, (const char *const *) hdr);
     for (size_t k = 0; k < grid.n; k++) {
         if ((status = wc_frf_eval(frf, grid.f[k], Y)))
             goto cleanup;
         wc_csv_num(&w, grid.f[k]);
         for (size_t j = 0; j < ns; j++) {
-            double ph, mag = wc_series_value(s.model, j, Y, &ph);
+            double ph, mag = wc_series_value(s.model, sel[j], Y, &ph);
             wc_csv_num(&w, mag);
             wc_csv_num(&w, ph);
         }
@@ -396,6 +450,7 @@ cleanup:
     for (size_t i = 0; hdr && i < ncol; i++)
         free(hdr[i]);
     free(hdr);
+    free(sel);
     gsl_vector_complex_free(Y);
     wc_frf_free(frf);
     wc_grid_clear(&grid);
@@ -410,6 +465,7 @@ int wc_cmd_peaks(wc_cli_t *cli)
     wc_grid_t grid = {0, NULL};
     wc_frf_t *frf = NULL;
     wc_peak_t *pk = NULL;
+    size_t *sel = NULL, nsel = 0;
     int status = session_open(&s, "peaks", cli);
     if (status)
         goto cleanup;
@@ -446,9 +502,17 @@ int wc_cmd_peaks(wc_cli_t *cli)
         fprintf(stderr, "wcfit: warning: %zu series unbounded (the first at %.10g "
                 "Hz): |T| is beyond %g there, an undamped resonance\n",
                 unb, first, WC_PEAKS_UNBOUNDED);
+    if ((status = select_series(s.cli, s.model, &sel, &nsel)))
+        goto cleanup;
+    size_t widths[5] = {0, 0, 0, 0, 0}; /* the name column fits the names */
+    for (size_t i = 0; i < nsel; i++) {
+        size_t len = strlen(wc_series_name(s.model, sel[i]));
+        widths[0] = len > widths[0] ? len : widths[0];
+    }
     wc_csv_t w;
-    wc_csv_begin(&w, s.out.fp, s.cli->format, 5, hdr);
-    for (size_t j = 0; j < ns; j++) {
+    wc_csv_begin_wide(&w, s.out.fp, s.cli->format, 5, hdr, widths);
+    for (size_t i = 0; i < nsel; i++) {
+        size_t j = sel[i];
         wc_csv_str(&w, wc_series_name(s.model, j));
         if (pk[j].undamped)
             wc_csv_str(&w, "inf");
@@ -465,6 +529,7 @@ int wc_cmd_peaks(wc_cli_t *cli)
     status = wc_csv_status(&w);
 cleanup:
     free(pk);
+    free(sel);
     wc_frf_free(frf);
     wc_grid_clear(&grid);
     return session_close(&s, status);
@@ -502,9 +567,11 @@ const wc_command_t wc_commands[] = {
      WC_FORMAT_TABLE, wc_cmd_fit},
     {"modes", usage_modes, MODEL_OPTS | WC_OPT_DAMPED, WC_CLI_METHOD_NONE, WC_FORMAT_TABLE,
      wc_cmd_modes},
-    {"frf", usage_frf, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS, WC_CLI_METHOD_FRF,
+    {"frf", usage_frf, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_SELECT,
+     WC_CLI_METHOD_FRF,
      WC_FORMAT_CSV, wc_cmd_frf},
-    {"peaks", usage_peaks, MODEL_OPTS | WC_OPT_RANGE, WC_CLI_METHOD_FRF, WC_FORMAT_TABLE,
+    {"peaks", usage_peaks, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SELECT, WC_CLI_METHOD_FRF,
+     WC_FORMAT_TABLE,
      wc_cmd_peaks},
     {"sweep", usage_sweep, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SWEEP, WC_CLI_METHOD_SWEEP,
      WC_FORMAT_CSV, wc_cmd_sweep},

@@ -55,6 +55,12 @@ static void cell(wc_csv_t *w, const char *text, int right)
 void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
                   const char *const *headers)
 {
+    wc_csv_begin_wide(w, fp, format, ncol, headers, NULL);
+}
+
+void wc_csv_begin_wide(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
+                       const char *const *headers, const size_t *min_width)
+{
     w->fp = fp;
     w->format = format;
     w->ncol = ncol;
@@ -64,6 +70,8 @@ void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
     w->nonfinite = 0;
     for (size_t i = 0; i < ncol && i < 64; i++) {
         size_t len = strlen(headers[i]);
+        if (min_width && min_width[i] > len)
+            len = min_width[i];
         w->width[i] = len > 12 ? (int) len : 12;
     }
     for (size_t i = 0; i < ncol; i++)

@@ -30,6 +30,11 @@ int wc_format_parse(const char *name, wc_format_t *format);
 void wc_csv_begin(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
                   const char *const *headers);
 
+/* As wc_csv_begin, with table columns at least min_width[i] characters
+ * wide (for the longest value to come; NULL: the headers' widths). */
+void wc_csv_begin_wide(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
+                       const char *const *headers, const size_t *min_width);
+
 /* Writes one cell of the current row. */
 void wc_csv_num(wc_csv_t *w, double v);
 
