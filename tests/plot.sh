@@ -6,21 +6,30 @@ set -u
 command -v gnuplot >/dev/null 2>&1 || { echo "gnuplot not installed: skipped"; exit 77; }
 model="$top_srcdir/params/foam.yaml"
 plot="$top_srcdir/scripts/plot"
-png() { # FILE: exists, PNG signature, more than 1 kB
+png() { # FILE: exists, PNG signature, more than 1 kB; and its SVG and PDF
     [ -s "$1" ] && [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = '211PNG' ] &&
-        [ "$(wc -c <"$1")" -gt 1000 ]
+        [ "$(wc -c <"$1")" -gt 1000 ] && [ -s "${1%.png}.svg" ] &&
+        [ "$(head -c 4 "${1%.png}.pdf")" = '%PDF' ] && [ "$(wc -c <"${1%.png}.pdf")" -gt 1000 ]
 }
+# svg_has FILE TEXT: the SVG's text holds TEXT (gnuplot escapes nothing here)
+svg_has() { grep -q -- "$2" "$1"; }
 export WCFIT
 sh "$plot" segments "$model" "$tmp/seg" >/dev/null 2>"$tmp/err" || bad "segments: $(cat "$tmp/err")"
 for f in head-torso back-seat thorax-diaphragm abdomen-pelvis; do
     png "$tmp/seg/$f.png" && ok || bad "$f.png"
-    [ -s "$tmp/seg/$f.svg" ] && ok || bad "$f.svg"
+    svg_has "$tmp/seg/$f.svg" "phase (deg, unwrapped)" && ok || bad "$f.svg: phase label"
 done
+# the unwrapped phases have no jump of more than 180 degrees between rows
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /_phase_deg$/) c[i] = 1; next }
+    { for (i in c) { if (NR > 2 && ($i - p[i] > 180 || p[i] - $i > 180)) bad++; p[i] = $i } }
+    END { exit bad > 0 }' "$tmp/seg/frf_unwrapped.csv" && ok || bad "phases not unwrapped"
 # a curve the model makes, with 1 % noise from a fixed seed
 "$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
     awk -F, 'BEGIN { srand(7); print "# observable: seat_transmissibility" } NR > 1 { print $1 "," $24 * (1 + 0.01 * (rand() - 0.5)) ",0.005" }' >"$tmp/curve.csv"
 sh "$plot" fit "$model" "$tmp/curve.csv" "$tmp/fit" >/dev/null 2>"$tmp/err" || bad "fit: $(cat "$tmp/err")"
 png "$tmp/fit/fit.png" && ok || bad "fit.png"
+svg_has "$tmp/fit/fit.svg" "measured (-+ sd)" && ok || bad "fit: sd error bars"
+svg_has "$tmp/fit/fit.svg" "1 sigma (68.27 %)" && ok || bad "fit: the band"
 "$WCFIT" fit "$model" "$tmp/curve.csv" --chi2-map cushion.k,cushion.c="$tmp/map.csv" --map-points 25 >/dev/null
 sh "$plot" chi2-map "$tmp/map.csv" "$tmp/map" >/dev/null 2>"$tmp/err" || bad "chi2-map: $(cat "$tmp/err")"
 png "$tmp/map/chi2-map.png" && ok || bad "chi2-map.png"
@@ -32,6 +41,9 @@ grep -q 'Sobol indices of seat_transmissibility_peak' "$tmp/sens/sensitivity.svg
 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:15:log --vary cushion.c=1e2:1e4:15:log -o "$tmp/kc.csv"
 sh "$plot" sweep "$tmp/kc.csv" "$tmp/sw" >/dev/null 2>"$tmp/err" || bad "sweep: $(cat "$tmp/err")"
 png "$tmp/sw/sweep.png" && ok || bad "sweep.png"
+svg_has "$tmp/sw/sweep.svg" "cushion stiffness k (N/m)" && svg_has "$tmp/sw/sweep.svg" "cushion damping c (N·s/m)" &&
+    ok || bad "sweep: axis labels"
+grep -q '^set logscale xy' "$tmp/sw/sweep.gp" && ok || bad "sweep: log axes of a log sweep"
 sh "$plot" transient "$model" halfsine:0.02:0.1 2 "$tmp/tr" >/dev/null 2>"$tmp/err" || bad "transient: $(cat "$tmp/err")"
 png "$tmp/tr/transient.png" && ok || bad "transient.png"
 finish
