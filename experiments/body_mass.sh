@@ -20,15 +20,15 @@ set output "$out/body_mass.png"
 set datafile separator ","
 set xlabel "occupant body mass (kg)"
 set ylabel "seat/frame peak frequency (Hz)"
-set y2label "peak |seat/frame|"
+set y2label "peak |seat/frame| (–)"
 set y2tics
 set ytics nomirror
 set grid
-set key top right
+set key outside below
 set title "params/foam.yaml: seat/frame peak against body mass (Table 1: 81.33 kg)"
-plot "$out/body_mass.dat" using 2:4 with lines lw 2 title "frequency, tissue as Table 1", \
-     "$out/body_mass_tissue.dat" using 2:4 with lines lw 2 dt 2 title "frequency, tissue scaled with mass", \
-     "$out/body_mass.dat" using 2:3 axes x1y2 with lines lw 2 title "peak, tissue as Table 1", \
-     "$out/body_mass_tissue.dat" using 2:3 axes x1y2 with lines lw 2 dt 2 title "peak, tissue scaled"
+plot "$out/body_mass.dat" using 2:4 with lines lw 2 title "frequency, tissue as Table 1 (left axis)", \
+     "$out/body_mass_tissue.dat" using 2:4 with lines lw 2 dt 2 title "frequency, tissue scaled with mass (left axis)", \
+     "$out/body_mass.dat" using 2:3 axes x1y2 with lines lw 2 title "peak, tissue as Table 1 (right axis)", \
+     "$out/body_mass_tissue.dat" using 2:3 axes x1y2 with lines lw 2 dt 2 title "peak, tissue scaled (right axis)"
 GP
 echo "wrote $out/body_mass.png"

@@ -46,4 +46,6 @@ svg_has "$tmp/sw/sweep.svg" "cushion stiffness k (N/m)" && svg_has "$tmp/sw/swee
 grep -q '^set logscale xy' "$tmp/sw/sweep.gp" && ok || bad "sweep: log axes of a log sweep"
 sh "$plot" transient "$model" halfsine:0.02:0.1 2 "$tmp/tr" >/dev/null 2>"$tmp/err" || bad "transient: $(cat "$tmp/err")"
 png "$tmp/tr/transient.png" && ok || bad "transient.png"
+svg_has "$tmp/tr/transient.svg" "ground input y0" && svg_has "$tmp/tr/transient.svg" "seat (right axis)" &&
+    ok || bad "transient: the input and the seat's own axis"
 finish
