@@ -110,4 +110,18 @@ expect "--select unknown" 2 "$WCFIT" frf "$model" --select hed
 grep -q "^wcfit: --select: no mass or observable 'hed' (the model has head, back," "$tmp/err" && ok || bad "--select hed: $(cat "$tmp/err")"
 expect "--select twice" 2 "$WCFIT" peaks "$model" --select head,head
 expect "--select on modes" 2 "$WCFIT" modes "$model" --select head
+# compare: a model against itself with a 60 kg occupant; each row is what
+# peaks gives for that model, the changes are against the first
+expect "compare" 0 "$WCFIT" compare "$model" "$model" --set 2:occupant.body_mass=60 --format csv --frf "$tmp/cmp.csv"
+"$WCFIT" peaks "$model" --set occupant.body_mass=60 --select seat_transmissibility --format csv >"$tmp/p60.csv"
+p60=$(awk -F, 'NR == 2 { print $2 }' "$tmp/p60.csv") f60=$(awk -F, 'NR == 2 { print $3 }' "$tmp/p60.csv")
+awk -F, -v p="$p60" -v f="$f60" '$1 == "foam#2" { exit !($2 == p && $3 == f) }' "$tmp/out" && ok || bad "compare row 2 is not peaks' ($p60 at $f60): $(cat "$tmp/out")"
+awk -F, '$1 == "foam" { a = $2; fa = $3 } $1 == "foam#2" { b = $2; fb = $3; c = $4; d = $5 }
+    END { e = 100 * (b / a - 1) - c; g = fb - fa - d; exit !(e * e < 1e-16 && g * g < 1e-16) }' "$tmp/out" && ok || bad "compare changes"
+[ "$(head -n 1 "$tmp/cmp.csv")" = "freq_hz,foam:seat_transmissibility_mag,foam:seat_transmissibility_phase_deg,foam#2:seat_transmissibility_mag,foam#2:seat_transmissibility_phase_deg" ] && ok || bad "compare --frf header: $(head -n 1 "$tmp/cmp.csv")"
+expect "compare one model" 2 "$WCFIT" compare "$model"
+expect "compare, no such model for --set" 2 "$WCFIT" compare "$model" "$model" --set 3:cushion.k=1
+grep -q '^wcfit: --set 3:cushion.k=1: there is no model 3' "$tmp/err" && ok || bad "compare --set K: $(cat "$tmp/err")"
+expect "compare, observable missing" 2 "$WCFIT" compare "$model" "$top_srcdir/tests/models/undamped.yaml"
+grep -q "undamped.yaml has no mass or observable 'seat_transmissibility'" "$tmp/err" && ok || bad "compare observable: $(cat "$tmp/err")"
 finish

@@ -38,6 +38,10 @@ grep -q 'joint confidence regions' "$tmp/map/chi2-map.svg" && ok || bad "chi2-ma
 sh "$plot" sensitivity "$tmp/sens.csv" "$tmp/sens" >/dev/null 2>"$tmp/err" || bad "sensitivity: $(cat "$tmp/err")"
 png "$tmp/sens/sensitivity.png" && ok || bad "sensitivity.png"
 grep -q 'Sobol indices of seat_transmissibility_peak' "$tmp/sens/sensitivity.svg" && ok || bad "sensitivity.svg title"
+"$WCFIT" compare "$model" "$model" --set 2:occupant.body_mass=60 --frf "$tmp/cmp.csv" >/dev/null
+sh "$plot" compare "$tmp/cmp.csv" "$tmp/cmp" >/dev/null 2>"$tmp/err" || bad "compare: $(cat "$tmp/err")"
+png "$tmp/cmp/compare.png" && ok || bad "compare.png"
+svg_has "$tmp/cmp/compare.svg" "foam#2" && ok || bad "compare.svg: model labels"
 "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:15:log --vary cushion.c=1e2:1e4:15:log -o "$tmp/kc.csv"
 sh "$plot" sweep "$tmp/kc.csv" "$tmp/sw" >/dev/null 2>"$tmp/err" || bad "sweep: $(cat "$tmp/err")"
 png "$tmp/sw/sweep.png" && ok || bad "sweep.png"

@@ -59,6 +59,7 @@ enum {
     O_MORRIS,
     O_SAMPLES,
     O_SELECT,
+    O_FRF_OUT,
     O_QUANTITY,
     O_FROM,
     O_MAP_POINTS,
@@ -107,7 +108,7 @@ static const struct {
     {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT, take_fit},
     {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT, take_fit},
     {{"observable", required_argument, NULL, O_OBSERVABLE},
-     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE | WC_OPT_SENS, take_fit},
+     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE | WC_OPT_SENS | WC_OPT_COMPARE, take_fit},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT, take_fit},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT, take_fit},
     {{"max-iter", required_argument, NULL, O_MAX_ITER}, WC_OPT_FIT, take_fit},
@@ -123,6 +124,7 @@ static const struct {
      take_sweep},
     {{"samples", required_argument, NULL, O_SAMPLES}, WC_OPT_SENS, take_sens},
     {{"select", required_argument, NULL, O_SELECT}, WC_OPT_SELECT, take_sens},
+    {{"frf", required_argument, NULL, O_FRF_OUT}, WC_OPT_COMPARE, take_sens},
     {{"quantity", required_argument, NULL, O_QUANTITY}, WC_OPT_SENS, take_sens},
     {{"from", required_argument, NULL, O_FROM}, WC_OPT_SENS, take_sens},
     {{"ci", required_argument, NULL, O_CI}, WC_OPT_FIT, take_fit},
@@ -419,6 +421,9 @@ static int take_sens(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return WC_OK;
     case O_SELECT:
         cli->select = arg;
+        return WC_OK;
+    case O_FRF_OUT:
+        cli->frf_out = arg;
         return WC_OK;
     default: /* O_FROM */
         cli->from = arg;

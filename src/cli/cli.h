@@ -33,7 +33,8 @@ enum {
                                --summary --observable */
     WC_OPT_SENS = 1 << 10,  /* --vary --samples --quantity --from --seed
                                --threads --boot --observable --peak */
-    WC_OPT_SELECT = 1 << 11 /* --select NAME,... (frf, peaks) */
+    WC_OPT_SELECT = 1 << 11, /* --select NAME,... (frf, peaks) */
+    WC_OPT_COMPARE = 1 << 12 /* --frf FILE --observable (compare) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -90,6 +91,7 @@ typedef struct {
     size_t nquantity;
     const char *from;    /* --from SWEEP.csv */
     const char *select;  /* --select NAME,...: the series to print */
+    const char *frf_out; /* --frf FILE (compare): every model's FRF */
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */

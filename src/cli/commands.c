@@ -35,6 +35,7 @@ const char wc_usage_main[] =
     "  seat MODEL    SEAT %, weighted r.m.s. and VDV on an ISO 8608 road\n"
     "  transient MODEL  time response to a bump, a kerb drop or a profile\n"
     "  sensitivity MODEL  Sobol indices or Morris screening of sweep quantities\n"
+    "  compare MODEL MODEL...  models side by side: peaks and transmissibility\n"
     "\n"
     "Common options:\n"
     "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
@@ -558,6 +559,20 @@ static const char usage_sensitivity[] =
     "quantities join them: seat_percent and <mass>_wrms_ms2 (default: SEAT and\n"
     "the seat's), as wcfit seat computes them over 0.5-80 Hz at every run.\n";
 
+static const char usage_compare[] =
+    "Usage: wcfit compare MODEL MODEL... [--observable NAME] [--set [K:]P=V]...\n"
+    "                     [--fmin F --fmax F --df F | --points N [--log]]\n"
+    "                     [--method direct|modal] [--frf FILE] [--format table|csv]\n"
+    "                     [-o FILE]\n"
+    "Models side by side: the refined peak of one observable (--observable, a\n"
+    "mass or an observable; default the first model's first observable) of\n"
+    "each model, and its change against the first model (per cent, Hz).\n"
+    "--set P=V applies to every model, --set K:P=V to model K only (1-based),\n"
+    "so one file can be compared with itself changed.  --frf FILE writes the\n"
+    "observable's transmissibility of every model on one grid (CSV, columns\n"
+    "LABEL:NAME_mag, LABEL:NAME_phase_deg; LABEL the file name, #K when\n"
+    "repeated); scripts/plot compare draws it.\n";
+
 /* ---- the command table ------------------------------------------------- */
 
 #define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
@@ -582,6 +597,9 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_seat},
     {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE, WC_CLI_METHOD_NONE,
      WC_FORMAT_CSV, wc_cmd_transient},
+    {"compare", usage_compare, WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RANGE |
+                                   WC_OPT_POINTS | WC_OPT_COMPARE,
+     WC_CLI_METHOD_FRF, WC_FORMAT_TABLE, wc_cmd_compare},
     {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS | WC_OPT_RIDE,
      WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, wc_cmd_sensitivity},
     {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},

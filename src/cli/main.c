@@ -66,7 +66,7 @@ int main(int argc, char **argv)
     }
     fprintf(stderr,
             "wcfit: unknown command '%s' (expected fit, modes, frf, peaks, "
-            "sweep, merge, weighting, seat, transient or sensitivity; see wcfit --help)\n",
+            "sweep, merge, weighting, seat, transient, sensitivity or compare; see wcfit --help)\n",
             argv[1]);
     return WC_EINPUT;
 }
