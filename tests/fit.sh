@@ -151,6 +151,10 @@ best=$(value "$tmp/out" chi2)
 # no point below the fit's chi2; the map's corners lie beyond the 3 sigma region
 awk -F, -v b="$best" '!/^#/ && $3 + 0 > 0 { if ($3 < b * (1 - 1e-9)) low++ } END { exit low > 0 }' "$tmp/map.csv" && ok || bad "a map point below the fit's chi2 $best"
 grep -v '^#' "$tmp/map.csv" | awk -F, 'NR == 2 || NR == 226 { if (!($5 > 3)) bad++ } END { exit bad > 0 }' && ok || bad "map corners inside 3 sigma"
+# three fitted parameters and no --ci: the range from the covariance of all
+expect "fit --chi2-map, 3 parameters" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --param cushion.k --param cushion.c --param pelvis_seat.k --chi2-map pelvis_seat.k,cushion.c="$tmp/map3.csv" --map-points 5
+[ "$(grep -vc '^#' "$tmp/map3.csv")" -eq 26 ] && ok || bad "3-parameter map rows"
+grep -q '^# pelvis_seat.k x cushion.c on 5 x 5 points; the other 1 parameters re-fitted' "$tmp/map3.csv" && ok || bad "3-parameter map heading"
 expect "--map-points alone" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --map-points 9
 grep -q '^wcfit: --map-points needs --chi2-map' "$tmp/err" && ok || bad "--map-points: $(cat "$tmp/err")"
 expect "--chi2-map of an unfitted path" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --chi2-map cushion.k,head.m="$tmp/m2.csv"

@@ -785,7 +785,7 @@ static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *da
     size_t n = cli->map_points, ab[2] = {a, b};
     double *x[2] = {malloc(n * sizeof(double)), malloc(n * sizeof(double))};
     double *chi2 = malloc(n * n * sizeof *chi2);
-    wc_ci_t cov[2];
+    wc_ci_t *cov = NULL; /* without --ci: the covariance's, every parameter's */
     int status = WC_OK;
     if (!x[0] || !x[1] || !chi2) {
         status = wc_error(WC_EFAIL, "out of memory");
@@ -796,20 +796,24 @@ static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *da
                           "leaves no degrees of freedom");
         goto done;
     }
+    for (int k = 0; k < 2 && !ci; k++)
+        if (!res->have_covar || !isfinite(res->param[ab[k]].stderr_)) {
+            status = wc_error(WC_EINPUT, "--chi2-map: %s has no standard error to set the "
+                              "map's range; give --ci profile", res->param[ab[k]].path);
+            goto done;
+        }
+    if (!ci) { /* the covariance's 3-sigma intervals */
+        if (!(cov = calloc(np, sizeof *cov))) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto done;
+        }
+        if ((status = wc_fit_ci(model, data, series, spec, np, opt, res, WC_CI_COVARIANCE, 0, 0,
+                                1, cov, NULL)))
+            goto done;
+    }
     for (int k = 0; k < 2 && !status; k++) {
         const wc_fit_param_t *q = &res->param[ab[k]];
-        const wc_ci_t *c = ci ? &ci[ab[k]] : NULL;
-        if (!c) { /* the covariance's 3-sigma interval */
-            if (!res->have_covar || !isfinite(q->stderr_)) {
-                status = wc_error(WC_EINPUT, "--chi2-map: %s has no standard error to set the "
-                                  "map's range; give --ci profile", q->path);
-                break;
-            }
-            if ((status = wc_fit_ci(model, data, series, spec, np, opt, res, WC_CI_COVARIANCE,
-                                    0, 0, 1, cov, NULL)))
-                break;
-            c = &cov[ab[k]];
-        }
+        const wc_ci_t *c = ci ? &ci[ab[k]] : &cov[ab[k]];
         double lo = c->lo[2], hi = c->hi[2], h = 0.125 * (hi - lo);
         lo -= h;
         hi += h;
@@ -857,6 +861,7 @@ done:
     free(x[0]);
     free(x[1]);
     free(chi2);
+    free(cov);
     return status;
 }
 
