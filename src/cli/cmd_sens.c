@@ -78,7 +78,9 @@ typedef struct {
     double wheelbase, speed, duration;
     double *f;                   /* S->f */
     size_t next;
-    int status;
+    int status;                  /* the first failure, and its message (a
+                                    worker's message is its own thread's) */
+    char msg[1024];
     pthread_mutex_t lock;
 } ride_run_t;
 
@@ -114,11 +116,11 @@ static void *ride_worker(void *arg)
         wc_ride_clear(&ride);
     }
     if (status) {
-        char msg[600];
-        snprintf(msg, sizeof msg, "%s", wc_error_message());
         pthread_mutex_lock(&R->lock);
-        if (!R->status)
+        if (!R->status) {
             R->status = status;
+            snprintf(R->msg, sizeof R->msg, "%s", wc_error_message());
+        }
         pthread_mutex_unlock(&R->lock);
     }
     wc_system_free(sys);
@@ -242,7 +244,8 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
         for (size_t t = 0; t < nt; t++)
             pthread_join(tid[t], NULL);
         pthread_mutex_destroy(&R.lock);
-        status = R.status;
+        if ((status = R.status))
+            wc_error(status, "%s", R.msg);
     }
     goto done;
 nomem:

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -298,7 +299,9 @@ typedef struct {
     const double *e;       /* standardised residuals (tm - fitted) / sd */
     double *samples;       /* nboot x np */
     size_t next;
-    int status;
+    int status;            /* the first failure, and its message (a worker's
+                              message is its own thread's) */
+    char msg[1024];
     pthread_mutex_t lock;
 } boot_t;
 
@@ -354,8 +357,10 @@ static void *boot_worker(void *arg)
 done:
     if (status) {
         pthread_mutex_lock(&B->lock);
-        if (!B->status)
+        if (!B->status) {
             B->status = status;
+            snprintf(B->msg, sizeof B->msg, "%s", wc_error_message());
+        }
         pthread_mutex_unlock(&B->lock);
     }
     gsl_rng_free(rng);
@@ -413,8 +418,10 @@ static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
     for (size_t t = 0; t < nt; t++)
         pthread_join(tid[t], NULL);
     pthread_mutex_destroy(&B.lock);
-    if ((status = B.status))
+    if ((status = B.status)) {
+        wc_error(status, "%s", B.msg);
         goto cleanup;
+    }
     for (size_t j = 0; j < np; j++) {
         percentiles(s + j, np, nboot, col, ci[j].lo, ci[j].hi, 1);
         for (int l = 0; l < WC_CI_NLEVELS; l++)
