@@ -7,7 +7,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE \
 lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
 	src/lib/error.c src/lib/model_load.c src/lib/model.c src/lib/assemble.c src/lib/modes.c \
-	src/lib/frf.c src/lib/grid.c src/lib/peaks.c src/lib/csv.c src/lib/file.c \
+	src/lib/frf.c src/lib/grid.c src/lib/peaks.c src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h \
@@ -21,7 +21,7 @@ wcfitincludedir = $(includedir)/wcfit
 wcfitinclude_HEADERS = \
 	src/lib/wcfit/wcfit.h src/lib/wcfit/error.h src/lib/wcfit/model.h src/lib/wcfit/series.h src/lib/wcfit/ci.h src/lib/wcfit/sens.h src/lib/wcfit/design.h \
 	src/lib/wcfit/assemble.h src/lib/wcfit/modes.h src/lib/wcfit/frf.h \
-	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/csv.h \
+	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/zeros.h src/lib/wcfit/csv.h \
 	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
 	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h \
@@ -64,14 +64,14 @@ tests_check_wcfit_LDFLAGS = -static
 
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh tests/lmfit.sh tests/sens.sh \
-	tests/design.sh
+	tests/design.sh tests/ratio.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
-	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh \
+	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md \
 	wcfit.pc.in .ci/run

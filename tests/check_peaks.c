@@ -11,6 +11,7 @@
 #include "series.h"
 #include "suites.h"
 #include "testutil.h"
+#include "zeros.h"
 
 /* T^2 = (1 + (2 z r)^2) / ((1 - r^2)^2 + (2 z r)^2) is largest at
  * r^2 = (sqrt(1 + 8 z^2) - 1) / (4 z^2). */
@@ -358,6 +359,78 @@ START_TEST(test_undamped_viscoelastic)
 }
 END_TEST
 
+/* A leaf b (m, k, c) on a damped mass a: Y_a vanishes where the leaf is
+ * an absorber, s^2 m + s c + k = 0, and the ratio b/a = (k + i w c) /
+ * (k - w^2 m + i w c) is the base-excited oscillator's: its peak is the
+ * closed form of test_one_mass_peak, 1e4 at zeta 5e-5, narrower than a
+ * thousandth of the grid step, which no grid maximum and no mode (the
+ * system's poles cancel in the ratio) points to.  Found from the zeros of
+ * Y_a by both searches (the exact zeros of wc_peaks_find, the undamped
+ * zeros damped to first order of wc_peaks_find_ws); undamped (c = 0), the
+ * ratio is unbounded there and marked so. */
+START_TEST(test_ratio_peak_at_zero)
+{
+    const double m = 1, k = 4000, z = 5e-5, wn = sqrt(k / m);
+    double r2 = (sqrt(1 + 8 * z * z) - 1) / (4 * z * z);
+    double fpk = wn * sqrt(r2) / (2 * M_PI);
+    double Tpk = sqrt((1 + 4 * z * z * r2) / ((1 - r2) * (1 - r2) + 4 * z * z * r2));
+    for (int undamped = 0; undamped < 2; undamped++) {
+        char yaml[400];
+        snprintf(yaml, sizeof yaml,
+                 "masses: [{name: a, m: 50}, {name: b, m: %g}]\n"
+                 "links: [{name: ga, between: [a, ground], k: 1e5, c: 500},\n"
+                 "        {name: ab, between: [b, a], k: %g, c: %.17g}]\n"
+                 "observables: {r: {num: b, den: a}}\n",
+                 m, k, undamped ? 0 : 2 * z * sqrt(k * m));
+        wc_model_t *mo = tu_model(yaml);
+        wc_system_t *s = tu_system(mo);
+        wc_zeros_t *zw = NULL;
+        ck_assert_int_eq(wc_zeros_alloc(s->n, &zw), WC_OK);
+        ck_assert_int_eq(wc_zeros_compute(zw, s, 0, 1.0), WC_OK);
+        /* the ground link's, 1e5 + 500 s = 0, and the leaf's */
+        ck_assert_uint_eq(zw->nz, 2);
+        gsl_complex z0 = gsl_vector_complex_get(zw->s, 0);
+        ck_assert_double_eq_tol(GSL_REAL(z0), -200, 1e-9 * 200);
+        ck_assert_double_eq_tol(GSL_IMAG(z0), 0, 1e-9 * 200);
+        z0 = gsl_vector_complex_get(zw->s, 1);
+        double zt = undamped ? 0 : z;
+        ck_assert_double_eq_tol(GSL_REAL(z0), -zt * wn, 1e-9 * wn);
+        ck_assert_double_eq_tol(GSL_IMAG(z0), wn * sqrt(1 - zt * zt), 1e-12 * wn);
+        ck_assert_int_eq(wc_zeros_undamped(zw, s, 0, 1, 100), WC_OK);
+        ck_assert_uint_eq(zw->nz, 1); /* undamped: F = kg has no zero */
+        z0 = gsl_vector_complex_get(zw->s, 0);
+        ck_assert_double_eq_tol(GSL_REAL(z0), -zt * wn, 1e-9 * wn);
+        ck_assert_double_eq_tol(GSL_IMAG(z0), wn, 1e-12 * wn);
+        wc_zeros_free(zw);
+        wc_frf_t *f = NULL;
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
+        wc_grid_t g;
+        ck_assert_int_eq(wc_grid_step(&g, 0.5, 30, 0.5), WC_OK);
+        wc_peak_t pk[3], pw[3];
+        wc_peaks_workspace_t *w = NULL;
+        ck_assert_int_eq(wc_peaks_find(f, mo, &g, pk), WC_OK);
+        ck_assert_int_eq(wc_peaks_workspace_alloc(mo, g.n, &w), WC_OK);
+        ck_assert_int_eq(wc_peaks_find_ws(f, mo, &g, w, 0, 3, pw), WC_OK);
+        for (int t = 0; t < 2; t++) {
+            const wc_peak_t *p = t ? &pw[2] : &pk[2];
+            ck_assert_int_eq(p->undamped, undamped);
+            if (undamped) {
+                ck_assert(isinf(p->peak));
+                ck_assert_double_eq_tol(p->freq_hz, wn / (2 * M_PI), 1e-9);
+            } else {
+                ck_assert_double_eq_tol(p->peak, Tpk, 1e-9 * Tpk);
+                ck_assert_double_eq_tol(p->freq_hz, fpk, 1e-9 * fpk);
+            }
+        }
+        wc_peaks_workspace_free(w);
+        wc_grid_clear(&g);
+        wc_frf_free(f);
+        wc_system_free(s);
+        wc_model_free(mo);
+    }
+}
+END_TEST
+
 Suite *peaks_suite(void)
 {
     Suite *s = suite_create("peaks");
@@ -369,6 +442,7 @@ Suite *peaks_suite(void)
     tcase_add_test(tc0, test_viscoelastic_peaks);
     tcase_add_test(tc0, test_masked_narrow_springpot);
     tcase_add_test(tc0, test_undamped_viscoelastic);
+    tcase_add_test(tc0, test_ratio_peak_at_zero);
     suite_add_tcase(s, tc0);
     TCase *tc1 = tcase_create("limits");
     tcase_add_test(tc1, test_edge);

@@ -509,7 +509,8 @@ int wc_cmd_peaks(wc_cli_t *cli)
             first = pk[j].freq_hz;
     if (!hit && unb) /* found by the search (a ratio whose denominator vanishes) */
         fprintf(stderr, "wcfit: warning: %zu series unbounded (the first at %.10g "
-                "Hz): |T| is beyond %g there, an undamped resonance\n",
+                "Hz): |T| is beyond %g there, an undamped resonance or, for a ratio, "
+                "an undamped zero of its denominator's response\n",
                 unb, first, WC_PEAKS_UNBOUNDED);
     if ((status = select_series(s.cli, s.model, &sel, &nsel)))
         goto cleanup;

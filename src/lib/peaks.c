@@ -172,6 +172,14 @@ static void series_at(const wc_peaks_workspace_t *w, wc_series_t q, int deriv,
         }
     } else {
         double complex b = cget(w->Y, q.den);
+        if (b == 0) { /* the denominator's zero to rounding: a / 0, or 0 / 0
+                         where the numerator's vanishes too (no value) */
+            g[0] = a != 0 ? INFINITY : GSL_NAN;
+            Td[0] = g[0];
+            for (int k = 1; deriv && k < 4; k++)
+                g[k] = 0, Td[k] = g[0];
+            return;
+        }
         T = a / b;
         if (deriv) { /* a = T b, differentiated three times */
             double complex b1 = cget(w->dY, q.den), b2 = cget(w->d2Y, q.den),
@@ -201,6 +209,10 @@ static int eval_g(wc_peaks_workspace_t *w, const wc_system_t *sys,
     if (status)
         return status;
     series_at(w, q, deriv, g, Td);
+    if (isinf(g[0])) /* a ratio's denominator exactly 0: unbounded, as
+                        where Z is singular */
+        return wc_error(WC_EFAIL, "a ratio's denominator vanishes at %g Hz",
+                        omega / (2 * M_PI));
     return WC_OK;
 }
 
@@ -456,16 +468,30 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->d3Y = gsl_vector_complex_alloc(n);
     w->rhs = gsl_vector_complex_alloc(n);
     w->dm = malloc(2 * n * sizeof *w->dm);
-    w->seed = malloc(4 * n * sizeof *w->seed);
+    w->den = malloc((w->nseries ? w->nseries : 1) * sizeof *w->den);
+    for (size_t s = 0; w->den && s < w->nseries; s++) { /* distinct denominators */
+        size_t d = wc_series_of(model, s).den, k = 0;
+        while (k < w->nden && w->den[k] != d)
+            k++;
+        if (d != WC_GROUND && k == w->nden)
+            w->den[w->nden++] = d;
+    }
+    w->seedcap = 4 * n + 2 * n * w->nden;
+    w->seed = malloc(w->seedcap * sizeof *w->seed);
     w->cu = malloc(2 * n * sizeof *w->cu);
     w->mdamp = malloc(n * sizeof *w->mdamp);
     w->sval = malloc(w->nseries * sizeof *w->sval);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->d3Y || !w->rhs ||
         !w->dm || !w->seed || !w->cu || !w->mdamp || !w->sval || wc_impedance_alloc(n, &w->imp) ||
-        wc_modes_alloc(n, &w->modes)) {
+        wc_modes_alloc(n, &w->modes) || !(w->zeros = calloc(w->nden + 1, sizeof *w->zeros))) {
         wc_peaks_workspace_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
+    for (size_t k = 0; k < w->nden; k++)
+        if (wc_zeros_alloc(n, &w->zeros[k])) {
+            wc_peaks_workspace_free(w);
+            return wc_error(WC_EFAIL, "out of memory");
+        }
     for (size_t s = 0; s < w->nseries; s++)
         w->series[s] = wc_series_of(model, s);
     *out = w;
@@ -490,6 +516,10 @@ void wc_peaks_workspace_free(wc_peaks_workspace_t *w)
     free(w->cu);
     free(w->mdamp);
     free(w->sval);
+    for (size_t k = 0; w->zeros && k < w->nden; k++)
+        wc_zeros_free(w->zeros[k]);
+    free(w->zeros);
+    free(w->den);
     free(w);
 }
 
@@ -530,7 +560,7 @@ static void add_seed(wc_peaks_workspace_t *w, const wc_grid_t *grid, double hz,
                      double zeta)
 {
     double fmin = grid->f[0], fmax = grid->f[grid->n - 1];
-    if (!(hz > fmin && hz < fmax) || !(zeta >= 1e-12) || w->nseed >= 4 * w->n)
+    if (!(hz > fmin && hz < fmax) || !(zeta >= 1e-12) || w->nseed >= w->seedcap)
         return;
     if (!(2 * zeta * hz < WC_PEAKS_SEED_WIDTH * local_step(grid, hz)))
         return; /* the grid resolves it */
@@ -588,12 +618,47 @@ static double pot_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j,
     return d;
 }
 
+/* The zeros of each denominator's response in the grid's range as
+ * seeds: a ratio series peaks there (its poles; the system's cancel).  An
+ * undamped zero (zeta below 1e-12) is seeded at 1e-12, where the climb
+ * from it finds |T| beyond WC_PEAKS_UNBOUNDED, or the finite value where
+ * the numerator vanishes too.  Springpots enter at the range's geometric
+ * middle (estimates, which the climb corrects). */
+static int zero_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys, const wc_grid_t *grid,
+                      int exact)
+{
+    w->have_zeros = 0;
+    if (!w->nden || sys->n > WC_PEAKS_COMPLEX_MAX || grid->n < 3)
+        return WC_OK;
+    double fmin = grid->f[0], fmax = grid->f[grid->n - 1];
+    double wref = 2 * M_PI * sqrt(GSL_MAX(fmin, 1e-3 * fmax) * fmax);
+    for (size_t k = 0; k < w->nden; k++) {
+        wc_zeros_t *z = w->zeros[k];
+        int status = exact ? wc_zeros_compute(z, sys, w->den[k], wref)
+                           : wc_zeros_undamped(z, sys, w->den[k], 2 * M_PI * fmin,
+                                               2 * M_PI * fmax);
+        if (status)
+            return status;
+        for (size_t j = 0; j < z->nz; j++) {
+            gsl_complex s = gsl_vector_complex_get(z->s, j);
+            double mag = gsl_complex_abs(s), hz = GSL_IMAG(s) / (2 * M_PI);
+            double zeta = mag > 0 ? fabs(GSL_REAL(s)) / mag : 1;
+            add_seed(w, grid, hz, GSL_MAX(zeta, 1e-12));
+        }
+    }
+    w->have_zeros = 1;
+    return WC_OK;
+}
+
 int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
                    const wc_grid_t *grid, int use_complex,
                    const wc_modes_t *undamped)
 {
     size_t n = sys->n;
     w->nseed = 0;
+    int status = zero_seeds(w, sys, grid, use_complex);
+    if (status)
+        return status;
     for (size_t j = 0; j < n; j++)
         w->mdamp[j] = GSL_NAN;
     if (use_complex && n <= WC_PEAKS_COMPLEX_MAX && grid->n >= 3) {
@@ -649,7 +714,11 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
         out[s].phase_deg = GSL_NAN;
         out[s].edge = best == 0 || best == n - 1;
         out[s].undamped = 0;
-        double floor = WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
+        /* a ratio whose denominator's zeros are not known: every grid
+           maximum (its peaks are where the denominator nearly vanishes,
+           which the modes do not locate) */
+        double floor = ser[s].den != WC_GROUND && !w->have_zeros
+                           ? 0 : WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
         for (size_t k = 1; k + 1 < n; k++)
             if (m[k] > m[k - 1] && m[k] > m[k + 1] && m[k] >= floor &&
                 (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
@@ -661,8 +730,12 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
        series there; a series climbs where the resonance may beat its best */
     for (size_t j = 0; j < w->nseed; j++) {
         const wc_peak_seed_t *sd = &w->seed[j];
-        if ((status = solve_at(w, sys, 2 * M_PI * sd->hz, 0)))
-            return status;
+        if (solve_at(w, sys, 2 * M_PI * sd->hz, 0)) {
+            /* Z singular: a zero at an undamped mode that the denominator
+               does not see (wc_peaks_mark_undamped's) */
+            wc_error_clear();
+            continue;
+        }
         for (size_t s = 0; s < count; s++) { /* before any climb moves Y */
             series_at(w, ser[s], 0, &g, &T);
             w->sval[s] = sqrt(g);

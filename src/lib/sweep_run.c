@@ -289,8 +289,9 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
     for (size_t s = 0; s < ns; s++)
         if (pk[s].undamped)
             return wc_error(WC_EFAIL,
-                            "%s is unbounded at %.10g Hz (an undamped resonance: "
-                            "no damping reaches it); give that mode some damping",
+                            "%s is unbounded at %.10g Hz (an undamped resonance, or "
+                            "for a ratio an undamped zero of its denominator's "
+                            "response: no damping reaches it); give it some damping",
                             wc_series_name(sw->model, sw->series[s]),
                             pk[s].freq_hz);
     return WC_OK;

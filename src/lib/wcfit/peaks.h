@@ -9,6 +9,7 @@
 #include "model.h"
 #include "modes.h"
 #include "series.h"
+#include "zeros.h"
 
 typedef struct {
     double peak;    /* largest |T| found, dimensionless */
@@ -102,6 +103,13 @@ typedef struct {
     double *mdamp;            /* n: u^T C u of the last seeds' undamped
                                  modes, 1/s (NaN: none were computed) */
     double *sval;             /* nseries: |T| at the seed being searched */
+    size_t seedcap;           /* seed's entries: 4 n + 2 n per denominator */
+    size_t *den;              /* nden: the distinct denominators (masses)
+                                 of the model's ratio series */
+    size_t nden;
+    wc_zeros_t **zeros;       /* nden: their zeros' workspaces */
+    int have_zeros;           /* 1: the last seeds hold every denominator's
+                                 zeros (up to WC_PEAKS_COMPLEX_MAX dof) */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.

@@ -22,6 +22,7 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
+#include "zeros.h"
 #include "csv.h"
 #include "file.h"
 #include "table.h"

@@ -1,0 +1,339 @@
+/* zeros.c: zeros of one mass's response to the ground input.
+ *
+ * Y_d(s) = 0 exactly where Rosenbrock's system matrix
+ *   P(s) = [Z(s) -F(s); e_d^T 0]
+ * is singular (Rosenbrock, State-space and Multivariable Theory, 1970,
+ * ch. 3: its finite zeros are the transmission zeros).  Y_d = 0 removes
+ * column d of Z, the input u takes its place: Q(s) v = 0 with Q(s) = Z(s),
+ * column d replaced by -F(s), a quadratic K' + s C' + s^2 M'.  Scaled
+ * (s = g t, g^2 = ||K'|| / ||M'||, divided by ||K'||: Fan, Lin & Van
+ * Dooren, SIAM J. Matrix Anal. Appl. 26(1), 2004) and linearised as the
+ * first companion pencil ([0 I; -K' -C'], [I 0; 0 M']) (Tisseur &
+ * Meerbergen, SIAM Review 43(2), 2001, sec. 3.4), solved by QZ
+ * (gsl_eigen_gen; Moler & Stewart, SIAM J. Numer. Anal. 10, 1973).
+ * M' has a zero column at d and at each massless node: their eigenvalues
+ * are infinite (beta = 0) and dropped.
+ *
+ * The cheaper estimate solves the undamped pencil (K', M') of size n by
+ * QZ and damps each real zero to first order, as a simple eigenvalue of
+ * a nonsymmetric pencil moves by -(y^T dQ x) / (y^T Q' x) (Wilkinson,
+ * The Algebraic Eigenvalue Problem, 1965, ch. 2), its vectors x and y
+ * from inverse iteration. */
+#include "zeros.h"
+
+#include <gsl/gsl_complex_math.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_linalg.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+int wc_zeros_alloc(size_t n, wc_zeros_t **out)
+{
+    wc_zeros_t *w = calloc(1, sizeof *w);
+    *out = NULL;
+    if (!w || n == 0 || n > ((size_t) -1) / 4) {
+        free(w);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    size_t N = 2 * n;
+    w->n = n;
+    w->A = gsl_matrix_alloc(N, N);
+    w->B = gsl_matrix_alloc(N, N);
+    w->alpha = gsl_vector_complex_alloc(N);
+    w->beta = gsl_vector_alloc(N);
+    w->s = gsl_vector_complex_alloc(N);
+    w->gw = gsl_eigen_gen_alloc(N);
+    w->gw1 = gsl_eigen_gen_alloc(n);
+    w->Kp = gsl_matrix_alloc(n, n);
+    w->Mp = gsl_matrix_alloc(n, n);
+    w->Kc = gsl_matrix_alloc(n, n);
+    w->Mc = gsl_matrix_alloc(n, n);
+    w->X = gsl_matrix_alloc(n, n);
+    w->Yl = gsl_matrix_alloc(n, n);
+    w->LU = gsl_matrix_alloc(n, n);
+    w->perm = gsl_permutation_alloc(n);
+    w->v = gsl_vector_alloc(n);
+    w->w0 = malloc(n * sizeof *w->w0);
+    w->cx = malloc(n * sizeof *w->cx);
+    w->cache_d = WC_NONE;
+    if (!w->A || !w->B || !w->alpha || !w->beta || !w->s || !w->gw || !w->gw1 || !w->Kp ||
+        !w->Mp || !w->Kc || !w->Mc || !w->X || !w->Yl || !w->LU || !w->perm || !w->v ||
+        !w->w0 || !w->cx) {
+        wc_zeros_free(w);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    *out = w;
+    return WC_OK;
+}
+
+void wc_zeros_free(wc_zeros_t *w)
+{
+    if (!w)
+        return;
+    gsl_matrix_free(w->A);
+    gsl_matrix_free(w->B);
+    gsl_vector_complex_free(w->alpha);
+    gsl_vector_free(w->beta);
+    gsl_vector_complex_free(w->s);
+    if (w->gw)
+        gsl_eigen_gen_free(w->gw);
+    if (w->gw1)
+        gsl_eigen_gen_free(w->gw1);
+    gsl_matrix *m[] = {w->Kp, w->Mp, w->Kc, w->Mc, w->X, w->Yl, w->LU};
+    for (size_t i = 0; i < sizeof m / sizeof m[0]; i++)
+        gsl_matrix_free(m[i]);
+    gsl_permutation_free(w->perm);
+    gsl_vector_free(w->v);
+    free(w->w0);
+    free(w->cx);
+    free(w);
+}
+
+/* Adds z * sg (a spring k and a dashpot c) at Q'(i, j) into the lower
+ * blocks of A, which hold -K' and -C'. */
+static void add_z(wc_zeros_t *w, size_t i, size_t j, double k, double c, double sg)
+{
+    size_t n = w->n;
+    *gsl_matrix_ptr(w->A, n + i, j) -= sg * k;
+    *gsl_matrix_ptr(w->A, n + i, n + j) -= sg * c;
+}
+
+/* Adds the springpots at omega as the spring and dashpot equal to them
+ * there: z into Z (column d dropped: Y_d = 0), and for one to the ground,
+ * z into F, so -z into column d. */
+static void add_pots(wc_zeros_t *w, const wc_system_t *sys, size_t d, double omega)
+{
+    for (size_t t = 0; t < sys->npot; t++) {
+        const wc_springpot_t *p = &sys->pot[t];
+        gsl_complex z = wc_springpot_z(p->c, p->alpha, omega);
+        double k = GSL_REAL(z), c = GSL_IMAG(z) / omega;
+        size_t a = p->a, b = p->b;
+        if (a != d)
+            add_z(w, a, a, k, c, 1);
+        if (b == WC_GROUND) {
+            add_z(w, a, d, k, c, -1);
+            continue;
+        }
+        if (b != d)
+            add_z(w, b, b, k, c, 1), add_z(w, a, b, k, c, -1);
+        if (a != d)
+            add_z(w, b, a, k, c, -1);
+    }
+}
+
+/* Adds the zero s (Im s >= 0) to w->s, kept in ascending Im s. */
+static void push(wc_zeros_t *w, gsl_complex s)
+{
+    size_t k = w->nz++;
+    while (k > 0 && GSL_IMAG(gsl_vector_complex_get(w->s, k - 1)) > GSL_IMAG(s)) {
+        gsl_vector_complex_set(w->s, k, gsl_vector_complex_get(w->s, k - 1));
+        k--;
+    }
+    gsl_vector_complex_set(w->s, k, s);
+}
+
+int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double omega_ref)
+{
+    size_t n = sys->n, N = 2 * n;
+    if (n != w->n || d >= sys->nm)
+        return wc_error(WC_EFAIL, "zeros: workspace or mass out of range");
+    gsl_matrix_set_zero(w->A);
+    gsl_matrix_set_zero(w->B);
+    /* K', C' into the lower blocks, negated: A = [0 I; -K' -C'] */
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            double k = j == d ? -gsl_vector_get(sys->kg, i) : gsl_matrix_get(sys->K, i, j);
+            double c = j == d ? -gsl_vector_get(sys->cg, i) : gsl_matrix_get(sys->C, i, j);
+            gsl_matrix_set(w->A, n + i, j, -k);
+            gsl_matrix_set(w->A, n + i, n + j, -c);
+        }
+    w->approx = sys->npot > 0;
+    w->cache_d = WC_NONE; /* A and B are the cache's scratch too */
+    if (sys->npot)
+        add_pots(w, sys, d, omega_ref);
+    /* the scaling: g from the largest entries of K' and M' */
+    double kmax = 0, mmax = 0;
+    for (size_t i = 0; i < n; i++) {
+        for (size_t j = 0; j < n; j++)
+            kmax = GSL_MAX(kmax, fabs(gsl_matrix_get(w->A, n + i, j)));
+        if (i != d)
+            mmax = GSL_MAX(mmax, gsl_matrix_get(sys->M, i, i));
+    }
+    w->nz = 0;
+    if (!(kmax > 0) || !(mmax > 0))
+        return WC_OK; /* no stiffness or no other mass: no finite zero */
+    double g = sqrt(kmax / mmax), dk = 1 / kmax;
+    for (size_t i = 0; i < n; i++) {
+        gsl_matrix_set(w->A, i, n + i, 1.0);
+        gsl_matrix_set(w->B, i, i, 1.0);
+        if (i != d)
+            gsl_matrix_set(w->B, n + i, n + i, dk * g * g * gsl_matrix_get(sys->M, i, i));
+        for (size_t j = 0; j < n; j++) {
+            *gsl_matrix_ptr(w->A, n + i, j) *= dk;
+            *gsl_matrix_ptr(w->A, n + i, n + j) *= dk * g;
+        }
+    }
+    int status = gsl_eigen_gen(w->A, w->B, w->alpha, w->beta, w->gw);
+    if (status)
+        return wc_error(WC_EFAIL, "zeros of the response of a mass: QZ failed: %s",
+                        gsl_strerror(status));
+    for (size_t j = 0; j < N; j++) {
+        double b = gsl_vector_get(w->beta, j);
+        gsl_complex a = gsl_vector_complex_get(w->alpha, j);
+        if (!(b != 0) || !(gsl_complex_abs(a) < 1e12 * fabs(b)))
+            continue; /* infinite */
+        gsl_complex s = gsl_complex_mul_real(a, g / b);
+        if (GSL_IMAG(s) < 0)
+            continue; /* a conjugate's */
+        push(w, s);
+    }
+    return WC_OK;
+}
+
+/* The null vector of (K' - lambda M') (transposed: of its transpose) into
+ * column j of out, by two steps of inverse iteration from a vector of
+ * ones, normalised to unit length.  lambda is an eigenvalue to rounding:
+ * shifted by 1e-10 of itself, so the factor is not exactly singular. */
+static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *out, size_t j)
+{
+    size_t n = w->n;
+    double l = lambda * (1 + 1e-10);
+    int sg, status;
+    for (size_t a = 0; a < n; a++)
+        for (size_t b = 0; b < n; b++) {
+            size_t r = transpose ? b : a, c = transpose ? a : b;
+            gsl_matrix_set(w->LU, a, b, gsl_matrix_get(w->Kp, r, c) -
+                                             l * gsl_matrix_get(w->Mp, r, c));
+        }
+    if ((status = gsl_linalg_LU_decomp(w->LU, w->perm, &sg)))
+        return wc_error(WC_EFAIL, "zeros: LU failed: %s", gsl_strerror(status));
+    gsl_vector_set_all(w->v, 1.0);
+    for (int it = 0; it < 2; it++) {
+        for (size_t a = 0; a < n; a++) /* an exactly zero pivot: a tiny one */
+            if (gsl_matrix_get(w->LU, a, a) == 0)
+                gsl_matrix_set(w->LU, a, a, GSL_DBL_EPSILON * (1 + fabs(l)));
+        if ((status = gsl_linalg_LU_svx(w->LU, w->perm, w->v)))
+            return wc_error(WC_EFAIL, "zeros: inverse iteration failed: %s",
+                            gsl_strerror(status));
+        double nv = gsl_blas_dnrm2(w->v);
+        if (!(nv > 0) || !isfinite(nv))
+            return wc_error(WC_EFAIL, "zeros: inverse iteration failed");
+        gsl_vector_scale(w->v, 1 / nv);
+    }
+    gsl_vector_view col = gsl_matrix_column(out, j);
+    return gsl_vector_memcpy(&col.vector, w->v);
+}
+
+/* C'(a, b) times x_b: C with column d replaced by -cg. */
+static double cprime(const wc_system_t *sys, size_t d, size_t a, size_t b)
+{
+    return b == d ? -gsl_vector_get(sys->cg, a) : gsl_matrix_get(sys->C, a, b);
+}
+
+/* y^T C' x for the real zero j (x, y: columns j of X, Yl), with the
+ * springpots as the dashpots equal to them at omega (Im z / omega). */
+static double damping_form(const wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
+                           double omega)
+{
+    size_t n = w->n;
+    double r = 0;
+    for (size_t a = 0; a < n; a++) {
+        double ya = gsl_matrix_get(w->Yl, a, j);
+        if (ya == 0)
+            continue;
+        for (size_t b = 0; b < n; b++)
+            r += ya * cprime(sys, d, a, b) * gsl_matrix_get(w->X, b, j);
+    }
+    for (size_t t = 0; t < sys->npot; t++) {
+        const wc_springpot_t *p = &sys->pot[t];
+        double c = GSL_IMAG(wc_springpot_z(p->c, p->alpha, omega)) / omega;
+        double ya = gsl_matrix_get(w->Yl, p->a, j), xa = p->a == d ? 0 : gsl_matrix_get(w->X, p->a, j);
+        if (p->b == WC_GROUND) { /* Z(a, a) += z; F(a) += z: Q(a, d) -= z */
+            r += ya * c * xa - ya * c * gsl_matrix_get(w->X, d, j);
+            continue;
+        }
+        double yb = gsl_matrix_get(w->Yl, p->b, j), xb = p->b == d ? 0 : gsl_matrix_get(w->X, p->b, j);
+        r += c * (ya - yb) * (xa - xb);
+    }
+    return r;
+}
+
+int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wlo,
+                      double whi)
+{
+    size_t n = sys->n;
+    int status;
+    if (n != w->n || d >= sys->nm)
+        return wc_error(WC_EFAIL, "zeros: workspace or mass out of range");
+    w->approx = 1;
+    w->nz = 0;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            gsl_matrix_set(w->Kp, i, j, j == d ? -gsl_vector_get(sys->kg, i)
+                                               : gsl_matrix_get(sys->K, i, j));
+            gsl_matrix_set(w->Mp, i, j, i == j && j != d ? gsl_matrix_get(sys->M, i, i) : 0);
+        }
+    size_t bytes = n * n * sizeof(double);
+    int hit = w->cache_d == d && w->cache_lo == wlo && w->cache_hi == whi &&
+              memcmp(w->Kp->data, w->Kc->data, bytes) == 0 &&
+              memcmp(w->Mp->data, w->Mc->data, bytes) == 0;
+    if (!hit) {
+        w->cache_d = WC_NONE;
+        w->nr = w->ncx = 0;
+        gsl_matrix_view A = gsl_matrix_submatrix(w->A, 0, 0, n, n),
+                        B = gsl_matrix_submatrix(w->B, 0, 0, n, n);
+        gsl_vector_complex_view al = gsl_vector_complex_subvector(w->alpha, 0, n);
+        gsl_vector_view be = gsl_vector_subvector(w->beta, 0, n);
+        gsl_matrix_memcpy(&A.matrix, w->Kp);
+        gsl_matrix_memcpy(&B.matrix, w->Mp);
+        if ((status = gsl_eigen_gen(&A.matrix, &B.matrix, &al.vector, &be.vector, w->gw1)))
+            return wc_error(WC_EFAIL, "zeros of the response of a mass: QZ failed: %s",
+                            gsl_strerror(status));
+        for (size_t j = 0; j < n; j++) {
+            double b = gsl_vector_get(&be.vector, j);
+            gsl_complex a = gsl_vector_complex_get(&al.vector, j);
+            if (!(b != 0) || !(gsl_complex_abs(a) < 1e24 * fabs(b)))
+                continue; /* infinite */
+            gsl_complex lam = gsl_complex_div_real(a, b); /* s^2 = -lambda */
+            if (fabs(GSL_IMAG(lam)) <= 1e-8 * gsl_complex_abs(lam) && GSL_REAL(lam) > 0) {
+                double w0 = sqrt(GSL_REAL(lam));
+                if (w0 >= 0.5 * wlo && w0 <= 2 * whi) {
+                    w->w0[w->nr] = w0;
+                    if ((status = null_vector(w, w0 * w0, 0, w->X, w->nr)) ||
+                        (status = null_vector(w, w0 * w0, 1, w->Yl, w->nr)))
+                        return status;
+                    w->nr++;
+                }
+                continue;
+            }
+            /* complex (or negative) lambda: a zero off the axis even
+               undamped, s = i sqrt(lambda) taken with Im s > 0 */
+            gsl_complex s = gsl_complex_mul_imag(gsl_complex_sqrt(lam), 1.0);
+            if (GSL_IMAG(s) < 0)
+                s = gsl_complex_negative(s);
+            if (GSL_IMAG(s) > 0 && GSL_IMAG(gsl_complex_conjugate(lam)) >= 0)
+                w->cx[w->ncx++] = s; /* one of each conjugate pair */
+        }
+        gsl_matrix_memcpy(w->Kc, w->Kp);
+        gsl_matrix_memcpy(w->Mc, w->Mp);
+        w->cache_d = d;
+        w->cache_lo = wlo;
+        w->cache_hi = whi;
+    }
+    for (size_t j = 0; j < w->ncx; j++)
+        push(w, w->cx[j]);
+    for (size_t j = 0; j < w->nr; j++) {
+        double w0 = w->w0[j], ym = 0;
+        for (size_t a = 0; a < n; a++)
+            ym += gsl_matrix_get(w->Yl, a, j) * gsl_matrix_get(w->Mp, a, a) *
+                  gsl_matrix_get(w->X, a, j);
+        double re = ym != 0 ? -damping_form(w, sys, d, j, w0) / (2 * ym) : 0;
+        push(w, gsl_complex_rect(re, w0));
+    }
+    return WC_OK;
+}
