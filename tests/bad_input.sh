@@ -134,4 +134,23 @@ check "fractional damped modes" "wcfit: damped modes: a fractional link (c (i w)
 check "fractional alpha bound" "wcfit: cushion.alpha: the bounds 0.1..2 are beyond its domain (0, 1]" "$WCFIT" fit "$frac" "$top_srcdir/data/garcia_mendez.csv" --param cushion.alpha --bound cushion.alpha=0.1:2
 check "modal zener" "wcfit: --method modal: the modal method takes springs and dampers only" "$WCFIT" frf "$zener" --method modal
 
+# counts so large that count x size overflows size_t: a clear "out of
+# memory" (exit 1), no crash, no temporary file left beside the output
+printf 'freq_hz,transmissibility\n1,1.1\n2,1.5\n3,1.2\n4,0.9\n5,0.7\n' >"$tmp/c5.csv"
+huge() {
+    name=$1
+    shift
+    (cd "$tmp" && "$@" >"$tmp/out" 2>"$tmp/err")
+    rc=$?
+    [ "$rc" -eq 1 ] && grep -q "out of memory" "$tmp/err" && ok ||
+        bad "$name: exit $rc, want 1 with out of memory: $(head -c 300 "$tmp/err")"
+    ls "$tmp"/*.tmp.* >/dev/null 2>&1 && bad "$name left $(ls "$tmp"/*.tmp.*)" || ok
+}
+huge "tradeoff points" "$WCFIT" design "$model" --minimize seat_transmissibility_peak \
+    --param cushion.k=1e4:1e6 --tradeoff cushion=to.csv --tradeoff-points 3689348814741910324 -o d.out
+huge "fit bootstrap" "$WCFIT" fit "$model" "$tmp/c5.csv" --ci bootstrap --boot 2305843009213693952 -o f.out
+huge "fit bootstrap 2^63" "$WCFIT" fit "$model" "$tmp/c5.csv" --ci bootstrap --boot 9223372036854775807 -o f.out
+huge "sensitivity bootstrap" "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6 \
+    --vary cushion.c=1e2:1e4 --samples 64 --boot 4611686018427387904 -o s.out
+
 finish

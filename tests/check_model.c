@@ -1,10 +1,16 @@
 /* check_model.c: YAML loading, composition, paths and input errors. */
 #include <check.h>
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 #include "error.h"
+#include "file.h"
+#include "frf.h"
+#include "grid.h"
 #include "model.h"
+#include "peaks.h"
+#include "series.h"
 #include "suites.h"
 #include "testutil.h"
 
@@ -360,12 +366,66 @@ START_TEST(test_parse_double)
 }
 END_TEST
 
+/* The library from several threads on separate objects: each thread
+ * loads its own models from files (the process's table of files read is
+ * shared), builds, finds peaks, frees and forgets the files read (as a
+ * host between jobs), 40 times; each thread's result
+ * is the one a single thread gets, and ASan sees no race on the table
+ * (it saw a double free there every run). */
+typedef struct {
+    int failures;
+    double peak;
+} thread_job_t;
+
+static void *thread_job(void *arg)
+{
+    thread_job_t *job = arg;
+    for (int it = 0; it < 40; it++) {
+        wc_model_t *m = NULL;
+        wc_system_t *sys = NULL;
+        wc_frf_t *f = NULL;
+        wc_grid_t g = {0, NULL};
+        wc_peak_t pk[32];
+        if (wc_model_load(tu_path(it % 2 ? "params/foam.yaml" : "params/foam_zener.yaml"), &m) ||
+            wc_system_alloc(m, &sys) || wc_frf_alloc(wc_frf_direct, sys, &f) ||
+            wc_grid_step(&g, 0.5, 15, 0.05) || wc_series_count(m) > 32 ||
+            wc_peaks_find(f, m, &g, pk))
+            job->failures++;
+        else if (it % 2)
+            job->peak = pk[wc_series_find(m, "seat_transmissibility")].peak;
+        wc_grid_clear(&g);
+        wc_frf_free(f);
+        wc_system_free(sys);
+        wc_model_free(m);
+        wc_file_forget(); /* a host between jobs */
+    }
+    return NULL;
+}
+
+START_TEST(test_threads)
+{
+    thread_job_t one = {0, 0}, job[4] = {{0, 0}};
+    thread_job(&one);
+    ck_assert_int_eq(one.failures, 0);
+    pthread_t t[4];
+    for (int i = 0; i < 4; i++)
+        ck_assert_int_eq(pthread_create(&t[i], NULL, thread_job, &job[i]), 0);
+    for (int i = 0; i < 4; i++) {
+        ck_assert_int_eq(pthread_join(t[i], NULL), 0);
+        ck_assert_int_eq(job[i].failures, 0);
+        ck_assert_double_eq(job[i].peak, one.peak);
+    }
+    wc_file_forget();
+}
+END_TEST
+
 Suite *model_suite(void)
 {
     Suite *s = suite_create("model");
     TCase *tc0 = tcase_create("core");
     tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
     tcase_add_test(tc0, test_foam_composes);
+    tcase_add_test(tc0, test_threads);
     tcase_add_test(tc0, test_paths);
     tcase_add_test(tc0, test_link_model_paths);
     tcase_add_test(tc0, test_defaults);

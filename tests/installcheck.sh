@@ -31,5 +31,58 @@ awk -v a="$got_peak" -v b="$want_peak" 'BEGIN { split(a, x, " "); split(b, y, " 
     { echo "installcheck: torso peak $got_peak, wcfit peaks says $want_peak" >&2; fail=1; }
 awk -v a="$got_k" -v b="$want_k" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-5 * b) }' ||
     { echo "installcheck: fitted cushion.k $got_k, wcfit fit says $want_k" >&2; fail=1; }
+# curve data without '# observable:' (a WebPlotDigitizer export): the
+# model's first observable, an epsilon, no crash
+"$BINDIR/wcfit" frf "$model" --points 12 --log --format csv |
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "seat_transmissibility_mag") c = i; print "freq_hz,transmissibility"; next }
+             { print $1 "," $c }' >"$t/curve.csv"
+if LD_LIBRARY_PATH="$LIBDIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" "$t/example" "$model" "$t/curve.csv" >"$t/out2" 2>"$t/err2"; then
+    grep -q '^epsilon ' "$t/out2" && ! grep -q '^peak after' "$t/out2" ||
+        { echo "installcheck: curve data without an observable: $(cat "$t/out2")" >&2; fail=1; }
+else
+    echo "installcheck: the example failed on curve data without an observable: $(cat "$t/err2")" >&2
+    fail=1
+fi
+# a program that calls GSL itself links with `pkg-config --libs wcfit`
+# alone (the headers use GSL's types), and a C++ program includes the
+# headers and links (extern "C")
+cat >"$t/gsl.c" <<'EOF2'
+#include <wcfit/wcfit.h>
+int main(void)
+{
+    wc_init();
+    gsl_vector_complex *v = gsl_vector_complex_alloc(3);
+    int ok = v != NULL;
+    gsl_vector_complex_free(v);
+    return !ok;
+}
+EOF2
+# shellcheck disable=SC2086
+$cc -std=c11 -Wall -Wextra -Werror -o "$t/gsl" "$t/gsl.c" $flags &&
+    LD_LIBRARY_PATH="$LIBDIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" "$t/gsl" ||
+    { echo "installcheck: a program calling GSL does not build or run with pkg-config --libs wcfit" >&2; fail=1; }
+if command -v "${CXX:-g++}" >/dev/null 2>&1; then
+    cat >"$t/cxx.cc" <<'EOF2'
+#include <wcfit/wcfit.h>
+#include <cstdio>
+int main(int argc, char **argv)
+{
+    wc_init();
+    wc_model_t *m = nullptr;
+    if (argc != 2 || wc_model_load(argv[1], &m) != WC_OK)
+        return 1;
+    std::printf("%zu series\n", wc_series_count(m));
+    wc_model_free(m);
+    return 0;
+}
+EOF2
+    # shellcheck disable=SC2086
+    "${CXX:-g++}" -Wall -Wextra -Werror -o "$t/cxx" "$t/cxx.cc" $flags &&
+        LD_LIBRARY_PATH="$LIBDIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" "$t/cxx" "$model" >"$t/cxx.out" &&
+        grep -q '^12 series$' "$t/cxx.out" ||
+        { echo "installcheck: a C++ program does not build, link or run against the headers" >&2; fail=1; }
+else
+    echo "installcheck: no C++ compiler: the C++ check skipped"
+fi
 [ "$fail" -eq 0 ] && echo "installcheck: the library example agrees with wcfit"
 exit "$fail"

@@ -129,7 +129,7 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
             wc_sweep_set_peak_grid(sw, m == 1);
             np = wc_sweep_npoints(sw);
             nv = wc_sweep_nvalues(sw);
-            if (!out[m] && !(out[m] = malloc(np * nv * sizeof *out[m]))) {
+            if (!out[m] && !(out[m] = wc_malloc_n(np, nv, sizeof *out[m]))) {
                 wc_sweep_free(sw);
                 status = wc_error(WC_EFAIL, "out of memory");
                 break;
@@ -222,7 +222,7 @@ static int bench_kinds(wc_model_t *model)
                 break;
             low = meth ? low : wc_sweep_lowrank(sw, &rank);
             fast = meth ? fast : wc_sweep_fast(sw);
-            double *out = malloc(wc_sweep_npoints(sw) * wc_sweep_nvalues(sw) * sizeof *out);
+            double *out = wc_malloc_n(wc_sweep_npoints(sw), wc_sweep_nvalues(sw), sizeof *out);
             if (!out)
                 status = wc_error(WC_EFAIL, "out of memory");
             else if (meth == 0 && !low)

@@ -130,7 +130,7 @@ int wc_cmd_compare(wc_cli_t *cli)
     /* the peaks: every series found, this one kept */
     for (size_t k = 0; k < nm; k++) {
         free(all);
-        if (!(all = malloc(wc_series_count(m[k]) * sizeof *all))) {
+        if (!(all = wc_malloc_n(wc_series_count(m[k]), 1, sizeof *all))) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }

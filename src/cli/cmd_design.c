@@ -234,8 +234,8 @@ static int tradeoff(const wc_cli_t *cli, setup_t *S, wc_design_t *dmain, wc_desi
     if ((status = wc_design_alloc(S->model, S->par, S->np, S->terms, S->nterms, S->cons,
                                   S->ncons + 1, &S->opt, &d)))
         goto cleanup;
-    if (!(cvals = malloc((S->ncons + 1) * sizeof *cvals)) ||
-        !(cv->row = calloc(cv->n * (4 + S->np), sizeof *cv->row))) {
+    if (!(cvals = wc_malloc_n((S->ncons + 1), 1, sizeof *cvals)) ||
+        !(cv->row = wc_calloc_n(cv->n, (4 + S->np), sizeof *cv->row))) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }

@@ -18,24 +18,19 @@
 #include "peaks.h"
 
 
-/* Series the data measure: --observable, else "# observable:", else the
- * model's first observable. Names may also be masses (Y/y0). */
+/* Series the data measure: --observable, else the data's own
+ * (wc_series_of_data). Names may also be masses (Y/y0). */
 static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
                        const wc_data_t *data, size_t *series,
                        const char **name)
 {
-    const char *want = cli->observable ? cli->observable : data->observable;
-    if (!want) {
-        if (model->n_obs == 0)
-            return wc_error(WC_EINPUT,
-                            "%s defines no observable and %s names none "
-                            "(add '# observable: NAME' or --observable)",
-                            cli->pos[0], data->file);
-        *series = model->n_mass;
-        *name = model->obs[0].name;
-        return WC_OK;
+    if (!cli->observable) {
+        int status = wc_series_of_data(model, data, series);
+        if (!status)
+            *name = wc_series_name(model, *series);
+        return status;
     }
-    size_t i = wc_series_find(model, want);
+    size_t i = wc_series_find(model, cli->observable);
     if (i != WC_NONE) {
         *series = i;
         *name = wc_series_name(model, i);
@@ -47,15 +42,10 @@ static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
             strncat(known, ", ", sizeof known - strlen(known) - 1);
         strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
     }
-    if (cli->observable)
-        return wc_error(WC_EINPUT,
-                        "--observable: unknown observable '%.64s' (model "
-                        "has: %s; or name a mass)",
-                        want, known[0] ? known : "none");
-    return wc_error_at(WC_EINPUT, &data->observable_pos,
-                       "unknown observable '%.64s' (model has: %s; or name a "
-                       "mass)",
-                       want, known[0] ? known : "none");
+    return wc_error(WC_EINPUT,
+                    "--observable: unknown observable '%.64s' (model "
+                    "has: %s; or name a mass)",
+                    cli->observable, known[0] ? known : "none");
 }
 
 static void json_num(FILE *fp, double v)
@@ -730,9 +720,9 @@ static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *d
         status = wc_cli_range_prefix(cli, status);
         goto done;
     }
-    T = malloc(g.n * sizeof *T);
-    lo = malloc(WC_CI_NLEVELS * g.n * sizeof *lo);
-    hi = malloc(WC_CI_NLEVELS * g.n * sizeof *hi);
+    T = wc_malloc_n(g.n, 1, sizeof *T);
+    lo = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *lo);
+    hi = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *hi);
     if (!T || !lo || !hi) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto done;
@@ -783,8 +773,8 @@ static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *da
                      size_t a, size_t b, wc_output_t *out)
 {
     size_t n = cli->map_points, ab[2] = {a, b};
-    double *x[2] = {malloc(n * sizeof(double)), malloc(n * sizeof(double))};
-    double *chi2 = malloc(n * n * sizeof *chi2);
+    double *x[2] = {wc_malloc_n(n, 1, sizeof(double)), wc_malloc_n(n, 1, sizeof(double))};
+    double *chi2 = wc_malloc_n(n, n, sizeof *chi2);
     wc_ci_t *cov = NULL; /* without --ci: the covariance's, every parameter's */
     int status = WC_OK;
     if (!x[0] || !x[1] || !chi2) {
@@ -985,7 +975,7 @@ int wc_cmd_fit(wc_cli_t *cli)
             goto cleanup;
         }
         if (cli->ci->kind == WC_CI_BOOTSTRAP && cli->band &&
-            !(samples = malloc(cli->boot * np * sizeof *samples))) {
+            !(samples = wc_malloc_n(cli->boot, np, sizeof *samples))) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }

@@ -54,7 +54,7 @@ int wc_cmd_weighting(wc_cli_t *cli)
     size_t nf = 1;
     for (const char *c = cli->freq_list; *c; c++)
         nf += *c == ',';
-    freqs = malloc(nf * sizeof *freqs);
+    freqs = wc_malloc_n(nf, 1, sizeof *freqs);
     if (!freqs) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -252,8 +252,8 @@ int wc_cmd_transient(wc_cli_t *cli)
                           "too many (over 1e8) time steps");
         goto cleanup;
     }
-    disp = malloc(nt * n * sizeof *disp);
-    acc = malloc(nt * n * sizeof *acc);
+    disp = wc_malloc_n(nt, n, sizeof *disp);
+    acc = wc_malloc_n(nt, n, sizeof *acc);
     if (!disp || !acc) {
         status = wc_error(WC_EFAIL, "out of memory for %zu time steps", nt);
         goto cleanup;

@@ -178,8 +178,8 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     size_t nv = wc_sweep_nvalues(sw), nr = ride ? 1 + model->n_mass : 0, nc = nv + nr;
     double *sweep_f = NULL;
     if (!(S->col = calloc(nc, sizeof *S->col)) || !(S->dflt = calloc(nc, 1)) ||
-        !(S->f = malloc(S->runs * nc * sizeof *S->f)) ||
-        !(sweep_f = malloc(S->runs * nv * sizeof *sweep_f))) {
+        !(S->f = wc_malloc_n(S->runs, nc, sizeof *S->f)) ||
+        !(sweep_f = wc_malloc_n(S->runs, nv, sizeof *sweep_f))) {
         free(sweep_f);
         goto nomem;
     }
@@ -313,7 +313,7 @@ static int read_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     }
     S->ncol = 0;
     if (!(S->axis = calloc(d, sizeof *S->axis)) || !(S->col = calloc(nf, sizeof *S->col)) ||
-        !(S->f = malloc(S->runs * (nf - 1 - d) * sizeof *S->f))) {
+        !(S->f = wc_malloc_n(S->runs, (nf - 1 - d), sizeof *S->f))) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto done;
     }
@@ -447,17 +447,17 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
         }
     }
     /* every column once, or each named: sweep, ride, or a file's (at most 4096) */
-    if (!(qs = malloc((WC_SWEEP_MAX_SERIES * 3 + 2 + WC_MODEL_MAX_MASSES + 4096 +
-                       cli->nquantity) * sizeof *qs)))
+    if (!(qs = wc_malloc_n((WC_SWEEP_MAX_SERIES * 3 + 2 + WC_MODEL_MAX_MASSES + 4096 +
+                       cli->nquantity), 1, sizeof *qs)))
         goto nomem;
     if ((status = cli->from ? read_study(cli, &S, qs, &nq) : run_study(cli, &S, qs, &nq)))
         goto cleanup;
-    if (!(fq = malloc(S.runs * sizeof *fq)) ||
-        !(idx = malloc(S.d * (S.kind == WC_SENS_SOBOL ? sizeof(wc_sobol_index_t)
+    if (!(fq = wc_malloc_n(S.runs, 1, sizeof *fq)) ||
+        !(idx = wc_malloc_n(S.d, 1, (S.kind == WC_SENS_SOBOL ? sizeof(wc_sobol_index_t)
                                                        : sizeof(wc_morris_index_t)))))
         goto nomem;
     if (S.kind == WC_SENS_MORRIS) { /* the unit design, as the sweep made it */
-        if (!(X = malloc(S.runs * S.d * sizeof *X)))
+        if (!(X = wc_malloc_n(S.runs, S.d, sizeof *X)))
             goto nomem;
         if ((status = wc_sens_design(WC_SENS_MORRIS, S.d, S.n, S.seed, X)))
             goto cleanup;

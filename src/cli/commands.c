@@ -252,7 +252,7 @@ int wc_cmd_modes(wc_cli_t *cli)
         if ((status = wc_modes_undamped(modes, s.sys)))
             goto cleanup;
         n = modes->nm; /* the masses (branch nodes are condensed out) */
-        hdr = malloc((n + 2) * sizeof *hdr);
+        hdr = wc_malloc_n((n + 2), 1, sizeof *hdr);
         if (!hdr) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
@@ -294,7 +294,7 @@ int wc_cmd_modes(wc_cli_t *cli)
         size_t count;
         if ((status = wc_modes_damped(modes, s.sys)))
             goto cleanup;
-        dm = malloc(2 * s.sys->n * sizeof *dm);
+        dm = wc_malloc_n(2, s.sys->n, sizeof *dm);
         if (!dm) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
@@ -331,7 +331,7 @@ cleanup:
 static int select_series(const wc_cli_t *cli, const wc_model_t *model, size_t **out, size_t *n)
 {
     size_t ns = wc_series_count(model), k = 0;
-    size_t *sel = malloc((ns ? ns : 1) * sizeof *sel);
+    size_t *sel = wc_malloc_n((ns ? ns : 1), 1, sizeof *sel);
     *out = NULL;
     *n = 0;
     if (!sel)
@@ -487,7 +487,7 @@ int wc_cmd_peaks(wc_cli_t *cli)
                           "frequencies; widen --fmin/--fmax or lower --df");
         goto cleanup;
     }
-    pk = malloc(ns * sizeof *pk);
+    pk = wc_malloc_n(ns, 1, sizeof *pk);
     if (!pk) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;

@@ -98,16 +98,16 @@ static int cmp_size(const void *a, const void *b)
 int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out)
 {
     size_t n = model->n_dof, nnz = 0, cap = 4 * n + 16;
-    unsigned char *adj = calloc(n * n, 1), *done = calloc(n, 1);
-    size_t *deg = calloc(n, sizeof *deg), *nb = malloc(n * sizeof *nb);
-    size_t *iperm = malloc(n * sizeof *iperm), *orig = malloc(cap * sizeof *orig);
+    unsigned char *adj = wc_calloc_n(n, n, 1), *done = calloc(n, 1);
+    size_t *deg = calloc(n, sizeof *deg), *nb = wc_malloc_n(n, 1, sizeof *nb);
+    size_t *iperm = wc_malloc_n(n, 1, sizeof *iperm), *orig = wc_malloc_n(cap, 1, sizeof *orig);
     wc_elim_t *e = calloc(1, sizeof *e);
     int status = WC_OK;
     *out = NULL;
     if (e) {
         e->n = n;
-        e->perm = malloc(n * sizeof *e->perm);
-        e->colptr = malloc((n + 1) * sizeof *e->colptr);
+        e->perm = wc_malloc_n(n, 1, sizeof *e->perm);
+        e->colptr = wc_malloc_n((n + 1), 1, sizeof *e->colptr);
     }
     if (!adj || !done || !deg || !nb || !iperm || !orig || !e || !e->perm ||
         !e->colptr) {
@@ -144,7 +144,7 @@ int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out)
                 }
         }
         if (nnz + m > cap) {
-            size_t *t = realloc(orig, (cap = 2 * (nnz + m)) * sizeof *t);
+            size_t *t = wc_realloc_n(orig, (cap = 2 * (nnz + m)), 1, sizeof *t);
             if (!t) {
                 status = wc_error(WC_EFAIL, "out of memory");
                 goto cleanup;
@@ -157,8 +157,8 @@ int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out)
         e->flops += (double) m * (m + 3) / 2 + 1;
     }
     e->colptr[n] = nnz;
-    e->rowind = malloc((nnz ? nnz : 1) * sizeof *e->rowind);
-    e->iperm = malloc(n * sizeof *e->iperm);
+    e->rowind = wc_malloc_n((nnz ? nnz : 1), 1, sizeof *e->rowind);
+    e->iperm = wc_malloc_n(n, 1, sizeof *e->iperm);
     if (!e->rowind || !e->iperm) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -196,10 +196,10 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out)
     s->K = gsl_matrix_alloc(n, n);
     s->kg = gsl_vector_alloc(n);
     s->cg = gsl_vector_alloc(n);
-    s->rowabs = malloc(3 * n * sizeof *s->rowabs);
+    s->rowabs = wc_malloc_n(3, n, sizeof *s->rowabs);
     for (size_t j = 0; j < model->n_link; j++)
         s->npot += model->link[j].model == WC_LINK_FRACTIONAL;
-    s->pot = malloc((s->npot ? s->npot : 1) * sizeof *s->pot);
+    s->pot = wc_malloc_n((s->npot ? s->npot : 1), 1, sizeof *s->pot);
     if (!s->M || !s->C || !s->K || !s->kg || !s->cg || !s->rowabs || !s->pot)
         goto fail;
     wc_system_fill(s, model);

@@ -226,7 +226,7 @@ static int ci_profile(wc_model_t *model, const wc_data_t *data, size_t series,
     P.opt = opt;
     P.res = res;
     P.sub = calloc(np, sizeof *P.sub);
-    P.r = malloc((data->n + np) * sizeof *P.r);
+    P.r = wc_malloc_n((data->n + np), 1, sizeof *P.r);
     if (!P.sub || !P.r) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -322,7 +322,7 @@ static void *boot_worker(void *arg)
     const wc_data_t *d = B->data;
     wc_model_t *model = NULL;
     wc_data_t copy = *d;
-    double *tm = malloc(d->n * sizeof *tm);
+    double *tm = wc_malloc_n(d->n, 1, sizeof *tm);
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     int status = WC_OK;
     if (!tm || !rng || wc_model_copy(B->model, &model)) {
@@ -386,9 +386,9 @@ static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
     if (nboot < 10)
         return wc_error(WC_EINPUT, "a bootstrap needs at least 10 replicates, got %zu", nboot);
     memset(&B, 0, sizeof B);
-    double *e = malloc(data->n * sizeof *e);
-    double *s = samples_out ? samples_out : malloc(nboot * np * sizeof *s);
-    double *col = malloc(nboot * sizeof *col);
+    double *e = wc_malloc_n(data->n, 1, sizeof *e);
+    double *s = samples_out ? samples_out : wc_malloc_n(nboot, np, sizeof *s);
+    double *col = wc_malloc_n(nboot, 1, sizeof *col);
     if (!e || !s || !col) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -474,9 +474,9 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
         return wc_error(WC_EINPUT, "a band from the covariance needs a curve fit with more "
                         "data points (%zu) than parameters (%zu)", ndata, np);
     memset(&grid, 0, sizeof grid);
-    double *zero = calloc(n ? n : 1, sizeof *zero), *J = malloc(n * np * sizeof *J);
-    double *p = malloc(np * sizeof *p), *Tb = samples ? malloc(nboot * n * sizeof *Tb) : NULL;
-    double *col = samples ? malloc(nboot * sizeof *col) : NULL;
+    double *zero = calloc(n ? n : 1, sizeof *zero), *J = wc_malloc_n(n, np, sizeof *J);
+    double *p = wc_malloc_n(np, 1, sizeof *p), *Tb = samples ? wc_malloc_n(nboot, n, sizeof *Tb) : NULL;
+    double *col = samples ? wc_malloc_n(nboot, 1, sizeof *col) : NULL;
     if (!zero || !J || !p || (samples && (!Tb || !col))) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -545,7 +545,7 @@ int wc_fit_chi2_map(wc_model_t *model, const wc_data_t *data, size_t series,
     if (a == b || a >= np || b >= np)
         return wc_error(WC_EINPUT, "a chi2 map needs two different fitted parameters");
     wc_fit_spec_t *sub = calloc(np, sizeof *sub);
-    double *p = malloc(np * sizeof *p), *r = malloc((data->n + np) * sizeof *r);
+    double *p = wc_malloc_n(np, 1, sizeof *p), *r = wc_malloc_n((data->n + np), 1, sizeof *r);
     wc_fit_t *fit2 = NULL;
     if (!sub || !p || !r) {
         status = wc_error(WC_EFAIL, "out of memory");

@@ -49,10 +49,10 @@ static void take(wc_table_t *t, size_t k, char **dst)
 static int from_table(wc_table_t *t, wc_data_format_t fmt, wc_data_t *d)
 {
     d->n = t->n;
-    d->freq_hz = malloc(t->n * sizeof *d->freq_hz);
-    d->value = malloc(t->n * sizeof *d->value);
+    d->freq_hz = wc_malloc_n(t->n, 1, sizeof *d->freq_hz);
+    d->value = wc_malloc_n(t->n, 1, sizeof *d->value);
     if (t->ncol == 3)
-        d->sd = malloc(t->n * sizeof *d->sd);
+        d->sd = wc_malloc_n(t->n, 1, sizeof *d->sd);
     if (!d->freq_hz || !d->value || (t->ncol == 3 && !d->sd))
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t i = 0; i < t->n; i++) {

@@ -3,7 +3,10 @@
 
 #include <gsl/gsl_errno.h>
 
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define WC_ERRMSG_MAX 1024
@@ -60,4 +63,41 @@ int wc_init(void)
 {
     gsl_set_error_handler_off();
     return WC_OK;
+}
+
+int wc_size_mul(size_t a, size_t b, size_t *out)
+{
+    if (__builtin_mul_overflow(a, b, out)) {
+        *out = (size_t) -1;
+        return 1;
+    }
+    return 0;
+}
+
+/* count1 * count2 * size, at least size; 0 when it overflows. */
+static size_t array_bytes(size_t count1, size_t count2, size_t size)
+{
+    size_t n, bytes;
+    if (wc_size_mul(count1, count2, &n) || wc_size_mul(n ? n : 1, size ? size : 1, &bytes) ||
+        bytes > (size_t) PTRDIFF_MAX)
+        return 0;
+    return bytes;
+}
+
+void *wc_malloc_n(size_t count1, size_t count2, size_t size)
+{
+    size_t bytes = array_bytes(count1, count2, size);
+    return bytes ? malloc(bytes) : NULL;
+}
+
+void *wc_calloc_n(size_t count1, size_t count2, size_t size)
+{
+    size_t bytes = array_bytes(count1, count2, size);
+    return bytes ? calloc(1, bytes) : NULL;
+}
+
+void *wc_realloc_n(void *p, size_t count1, size_t count2, size_t size)
+{
+    size_t bytes = array_bytes(count1, count2, size);
+    return bytes ? realloc(p, bytes) : NULL;
 }

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -23,8 +24,21 @@ typedef struct {
     int used;
 } entry_t;
 
+/* The table is the process's (an output must not replace what any thread
+ * read), so every access holds table_lock. */
 static entry_t *inputs, *outputs;
 static size_t n_inputs, n_outputs, cap_inputs, cap_outputs;
+static pthread_mutex_t table_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static void lock(void)
+{
+    pthread_mutex_lock(&table_lock);
+}
+
+static void unlock(void)
+{
+    pthread_mutex_unlock(&table_lock);
+}
 
 static wc_file_id_t id_of(const struct stat *st)
 {
@@ -49,7 +63,7 @@ static int add_entry(entry_t **tab, size_t *n, size_t *cap, wc_file_id_t id,
     if (i == *n) {
         if (*n == *cap) {
             size_t nc = *cap ? 2 * *cap : 16;
-            entry_t *t = realloc(*tab, nc * sizeof *t);
+            entry_t *t = wc_realloc_n(*tab, nc, 1, sizeof *t);
             if (!t)
                 return -1;
             *tab = t;
@@ -73,16 +87,21 @@ static int add_entry(entry_t **tab, size_t *n, size_t *cap, wc_file_id_t id,
 
 static void drop_output(int slot)
 {
-    if (slot < 0 || (size_t) slot >= n_outputs)
+    lock();
+    if (slot < 0 || (size_t) slot >= n_outputs) {
+        unlock();
         return;
+    }
     free(outputs[slot].name);
     free(outputs[slot].base);
     outputs[slot].name = outputs[slot].base = NULL;
     outputs[slot].used = 0;
+    unlock();
 }
 
 void wc_file_forget(void)
 {
+    lock();
     for (size_t i = 0; i < n_inputs; i++)
         free(inputs[i].name), free(inputs[i].base);
     for (size_t i = 0; i < n_outputs; i++)
@@ -91,6 +110,7 @@ void wc_file_forget(void)
     free(outputs);
     inputs = outputs = NULL;
     n_inputs = n_outputs = cap_inputs = cap_outputs = 0;
+    unlock();
 }
 
 /* ---- input --------------------------------------------------------------- */
@@ -133,14 +153,18 @@ static int read_file(const char *path, size_t max_bytes, char **buf,
         return wc_error_at(WC_EINPUT, &pos, "%s",
                            dir ? "is a directory" : "not a regular file");
     }
+    lock();
     for (size_t i = 0; i < n_outputs; i++)
         if (outputs[i].used && !outputs[i].base &&
             same_id(outputs[i].id, id_of(&st))) {
+            int status = wc_error_at(WC_EINPUT, &pos, "is also the output %s",
+                                     outputs[i].name);
+            unlock();
             close(fd);
-            return wc_error_at(WC_EINPUT, &pos, "is also the output %s",
-                               outputs[i].name);
+            return status;
         }
     if ((unsigned long long) st.st_size > max_bytes) {
+        unlock();
         close(fd);
         return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
     }
@@ -150,10 +174,12 @@ static int read_file(const char *path, size_t max_bytes, char **buf,
     char *b = malloc((size_t) st.st_size + 1);
     if (!b || (!known && add_entry(&inputs, &n_inputs, &cap_inputs, id_of(&st),
                                    path, NULL) < 0)) {
+        unlock();
         free(b);
         close(fd);
         return wc_error(WC_EFAIL, "out of memory");
     }
+    unlock();
     while (n < (size_t) st.st_size) {
         ssize_t r = read(fd, b + n, (size_t) st.st_size - n);
         if (r < 0 && (errno == EINTR || errno == EAGAIN))
@@ -199,18 +225,22 @@ void wc_output_abandon(void)
 
 static void watch(char *tmp)
 {
+    lock();
     for (size_t i = 0; i < MAX_PENDING; i++)
         if (!pending_tmp[i]) {
             pending_tmp[i] = tmp;
-            return;
+            break;
         }
+    unlock();
 }
 
 static void unwatch(const char *tmp)
 {
+    lock();
     for (size_t i = 0; i < MAX_PENDING; i++)
         if (pending_tmp[i] == tmp)
             pending_tmp[i] = NULL;
+    unlock();
 }
 
 char *wc_file_join(const char *path, const char *rel)
@@ -293,7 +323,17 @@ static void output_reset(wc_output_t *out)
 
 /* Checks the target against the inputs and the open outputs and records
  * it. exists: st describes the target; else it is new in its directory. */
+static int claim_locked(wc_output_t *out, int exists, const struct stat *st);
+
 static int claim(wc_output_t *out, int exists, const struct stat *st)
+{
+    lock();
+    int status = claim_locked(out, exists, st);
+    unlock();
+    return status;
+}
+
+static int claim_locked(wc_output_t *out, int exists, const struct stat *st)
 {
     wc_file_id_t id;
     const char *base = NULL;

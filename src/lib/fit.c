@@ -234,11 +234,11 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
     }
     if ((status = wc_system_alloc(model, &fit->sys)))
         goto fail;
-    fit->p = malloc(np * sizeof *fit->p);
-    fit->dpdu = malloc(np * sizeof *fit->dpdu);
-    fit->r1 = malloc(fit->n * sizeof *fit->r1);
-    fit->r2 = malloc(fit->n * sizeof *fit->r2);
-    fit->Jp = malloc(fit->n * np * sizeof *fit->Jp);
+    fit->p = wc_malloc_n(np, 1, sizeof *fit->p);
+    fit->dpdu = wc_malloc_n(np, 1, sizeof *fit->dpdu);
+    fit->r1 = wc_malloc_n(fit->n, 1, sizeof *fit->r1);
+    fit->r2 = wc_malloc_n(fit->n, 1, sizeof *fit->r2);
+    fit->Jp = wc_malloc_n(fit->n, np, sizeof *fit->Jp);
     if (!fit->p || !fit->dpdu || !fit->r1 || !fit->r2 || !fit->Jp)
         goto nomem;
     if (fit->peak) {
@@ -319,15 +319,15 @@ int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec
     fit->series = f0->series;
     fit->n = fit->ndata = n;
     fit->param = calloc(np, sizeof *fit->param);
-    fit->lnp0 = malloc(np * sizeof *fit->lnp0);
-    fit->p = malloc(np * sizeof *fit->p);
-    fit->dpdu = malloc(np * sizeof *fit->dpdu);
-    fit->r1 = malloc(n * sizeof *fit->r1);
-    fit->r2 = malloc(n * sizeof *fit->r2);
-    fit->Jp = malloc(n * np * sizeof *fit->Jp);
-    fit->joint.freq_hz = malloc(n * sizeof(double));
-    fit->joint.value = malloc(n * sizeof(double));
-    fit->joint.sd = any_sd ? malloc(n * sizeof(double)) : NULL;
+    fit->lnp0 = wc_malloc_n(np, 1, sizeof *fit->lnp0);
+    fit->p = wc_malloc_n(np, 1, sizeof *fit->p);
+    fit->dpdu = wc_malloc_n(np, 1, sizeof *fit->dpdu);
+    fit->r1 = wc_malloc_n(n, 1, sizeof *fit->r1);
+    fit->r2 = wc_malloc_n(n, 1, sizeof *fit->r2);
+    fit->Jp = wc_malloc_n(n, np, sizeof *fit->Jp);
+    fit->joint.freq_hz = wc_malloc_n(n, 1, sizeof(double));
+    fit->joint.value = wc_malloc_n(n, 1, sizeof(double));
+    fit->joint.sd = any_sd ? wc_malloc_n(n, 1, sizeof(double)) : NULL;
     fit->joint.line = calloc(n, sizeof *fit->joint.line);
     if (!fit->param || !fit->lnp0 || !fit->p || !fit->dpdu || !fit->r1 || !fit->r2 ||
         !fit->Jp || !fit->joint.freq_hz || !fit->joint.value || (any_sd && !fit->joint.sd) ||
@@ -370,13 +370,13 @@ static int covariance(wc_fit_t *fit, wc_fit_result_t *res, double chi2)
         return WC_OK; /* no degrees of freedom: no standard errors */
     gsl_matrix *J = gsl_matrix_alloc(nd, np);
     gsl_matrix *cov = gsl_matrix_alloc(np, np);
-    double *Jp = malloc(fit->n * np * sizeof *Jp);
-    double *r = malloc(fit->n * sizeof *r);
+    double *Jp = wc_malloc_n(fit->n, np, sizeof *Jp);
+    double *r = wc_malloc_n(fit->n, 1, sizeof *r);
     if (!J || !cov || !Jp || !r) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
-    double *pv = malloc(np * sizeof *pv);
+    double *pv = wc_malloc_n(np, 1, sizeof *pv);
     if (!pv) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -461,7 +461,7 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
     res->np = np;
     res->n = fit->peak ? 0 : fit->data->n;
     res->param = calloc(np, sizeof *res->param);
-    res->corr = malloc(np * np * sizeof *res->corr);
+    res->corr = wc_malloc_n(np, np, sizeof *res->corr);
     if (!x || !res->param || !res->corr)
         goto nomem;
     for (size_t j = 0; j < np * np; j++)
@@ -482,8 +482,8 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
         if ((status = wci_fit_model_peak(fit, &res->peak_f_before, &res->peak_before)))
             goto cleanup;
     } else {
-        res->before = malloc(fit->data->n * sizeof *res->before);
-        res->after = malloc(fit->data->n * sizeof *res->after);
+        res->before = wc_malloc_n(fit->data->n, 1, sizeof *res->before);
+        res->after = wc_malloc_n(fit->data->n, 1, sizeof *res->after);
         if (!res->before || !res->after)
             goto nomem;
         if ((status = wci_fit_curve_values(fit, res->before)))

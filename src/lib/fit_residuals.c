@@ -295,7 +295,7 @@ static int jacobian_u(wc_fit_t *fit, const double *u, double *J)
                 J[i * np + j] *= fit->dpdu[j];
         return WC_OK;
     }
-    double *uu = malloc(np * sizeof *uu);
+    double *uu = wc_malloc_n(np, 1, sizeof *uu);
     if (!uu)
         return wc_error(WC_EFAIL, "out of memory");
     memcpy(uu, u, np * sizeof *uu);
@@ -334,7 +334,7 @@ int wci_fit_cb_df(const gsl_vector *x, void *params, gsl_matrix *Jm)
 int wc_fit_eval(wc_fit_t *fit, const double *p, double *r, double *J)
 {
     int status;
-    double *u = malloc(fit->np * sizeof *u);
+    double *u = wc_malloc_n(fit->np, 1, sizeof *u);
     if (!u)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t j = 0; j < fit->np; j++)

@@ -36,8 +36,8 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out)
     w->LU = gsl_matrix_complex_alloc(n, n);
     w->perm = gsl_permutation_alloc(n);
     w->F = gsl_vector_complex_alloc(n);
-    w->rowscale = malloc((n ? n : 1) * sizeof *w->rowscale);
-    w->growth = malloc((n ? n : 1) * sizeof *w->growth);
+    w->rowscale = wc_malloc_n((n ? n : 1), 1, sizeof *w->rowscale);
+    w->growth = wc_malloc_n((n ? n : 1), 1, sizeof *w->growth);
     if (!w->LU || !w->perm || !w->F || !w->rowscale || !w->growth) {
         wc_impedance_free(w);
         return wc_error(WC_EFAIL, "out of memory");
@@ -387,14 +387,14 @@ static int modal_alloc(void *vs, size_t n)
         return status;
     if ((status = wc_impedance_alloc(n, &s->imp)))
         return status;
-    s->pack = malloc(2 * n * PACK_STRIDE(n) * sizeof *s->pack);
+    s->pack = wc_malloc_n(2 * n, PACK_STRIDE(n), sizeof *s->pack);
     s->Ywork = gsl_vector_complex_alloc(n);
     s->Yref = gsl_vector_complex_alloc(n);
-    s->inva = malloc(4 * n * sizeof *s->inva);
-    s->res = malloc(2 * n * sizeof *s->res);
-    s->cor = malloc(2 * n * sizeof *s->cor);
-    s->xabs = malloc(2 * n * n * sizeof *s->xabs);
-    s->terms = malloc(n * sizeof *s->terms);
+    s->inva = wc_malloc_n(4, n, sizeof *s->inva);
+    s->res = wc_malloc_n(2, n, sizeof *s->res);
+    s->cor = wc_malloc_n(2, n, sizeof *s->cor);
+    s->xabs = wc_malloc_n(2 * n, n, sizeof *s->xabs);
+    s->terms = wc_malloc_n(n, 1, sizeof *s->terms);
     return (s->pack && s->Ywork && s->Yref && s->inva && s->res && s->cor &&
             s->xabs && s->terms)
                ? WC_OK

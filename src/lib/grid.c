@@ -28,7 +28,7 @@ static int alloc_grid(wc_grid_t *g, size_t n)
     if (n == 0 || n > WC_GRID_MAX_POINTS)
         return wc_error(WC_EINPUT, "frequency grid of %zu points (limit %d)",
                         n, WC_GRID_MAX_POINTS);
-    g->f = malloc(n * sizeof *g->f);
+    g->f = wc_malloc_n(n, 1, sizeof *g->f);
     if (!g->f)
         return wc_error(WC_EFAIL, "out of memory");
     g->n = n;

@@ -82,6 +82,8 @@ void wc_model_free(wc_model_t *model)
 
 size_t wc_model_find_mass(const wc_model_t *model, const char *name)
 {
+    if (!name)
+        return WC_NONE;
     if (strcmp(name, "ground") == 0)
         return WC_GROUND;
     for (size_t i = 0; i < model->n_mass; i++)
@@ -92,6 +94,8 @@ size_t wc_model_find_mass(const wc_model_t *model, const char *name)
 
 size_t wc_model_find_observable(const wc_model_t *model, const char *name)
 {
+    if (!name)
+        return WC_NONE;
     for (size_t i = 0; i < model->n_obs; i++)
         if (strcmp(model->obs[i].name, name) == 0)
             return i;
@@ -441,7 +445,7 @@ int wc_model_check(const wc_model_t *model)
 {
     size_t n = model->n_mass;
     unsigned char *reached = calloc(n ? n : 1, 1);
-    size_t *stack = malloc((n ? n : 1) * sizeof *stack);
+    size_t *stack = wc_malloc_n((n ? n : 1), 1, sizeof *stack);
     size_t top = 0;
     int status = WC_OK;
     if (!reached || !stack) {

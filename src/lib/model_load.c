@@ -234,7 +234,7 @@ static int group_of(loader_t *L, const doc_t *d, const yaml_node_t *node,
             *out = (int) g;
             return WC_OK;
         }
-    wc_group_t *gr = realloc(M->groups, (M->n_group + 1) * sizeof *gr);
+    wc_group_t *gr = wc_realloc_n(M->groups, (M->n_group + 1), 1, sizeof *gr);
     if (!gr) {
         free(name);
         return wc_error(WC_EFAIL, "out of memory");
@@ -671,7 +671,7 @@ static int load_document(loader_t *L, const doc_t *d)
 /* Adds a copy of name to model->files and returns it (NULL: no memory). */
 static const char *intern_file(wc_model_t *M, const char *name)
 {
-    char **f = realloc(M->files, (M->n_files + 1) * sizeof *f);
+    char **f = wc_realloc_n(M->files, (M->n_files + 1), 1, sizeof *f);
     if (!f)
         return NULL;
     M->files = f;
@@ -786,7 +786,7 @@ static int add_branches(loader_t *L)
     M->n_dof = M->n_mass;
     if (!nb)
         return WC_OK;
-    wc_link_t *t = realloc(M->link, (M->n_link + 2 * nb) * sizeof *t);
+    wc_link_t *t = wc_realloc_n(M->link, (M->n_link + 2 * nb), 1, sizeof *t);
     if (!t)
         return wc_error(WC_EFAIL, "out of memory");
     M->link = t;

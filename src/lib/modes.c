@@ -52,8 +52,8 @@ int wc_modes_alloc(size_t n, wc_modes_t **out)
     w->q = gsl_vector_complex_alloc(n);
     w->y = gsl_vector_complex_alloc(n);
     w->d = gsl_vector_complex_alloc(n);
-    w->xabs = malloc(n * sizeof *w->xabs);
-    w->acc = malloc(n * sizeof *w->acc);
+    w->xabs = wc_malloc_n(n, 1, sizeof *w->xabs);
+    w->acc = wc_malloc_n(n, 1, sizeof *w->acc);
     if (!w->xabs || !w->acc || !w->freq_hz || !w->U || !w->lambda || !w->V || !w->A ||
         !w->S || !w->sw || !w->nw || !w->q || !w->y || !w->d ||
         wc_impedance_alloc(n, &w->imp))
@@ -116,17 +116,17 @@ static int sparse_setup(wc_modes_t *w, const wc_system_t *sys)
         npair += c * (c - 1) / 2;
     }
     sparse_free(w);
-    w->sp_ad = malloc(n * sizeof *w->sp_ad);
-    w->sp_ao = malloc((nnz + 1) * sizeof *w->sp_ao);
-    w->sp_d = malloc(n * sizeof *w->sp_d);
-    w->sp_o = malloc((nnz + 1) * sizeof *w->sp_o);
-    w->sp_a2 = malloc((nnz + 1) * sizeof *w->sp_a2);
-    w->sp_tgt = malloc((npair + 1) * sizeof *w->sp_tgt);
-    w->sp_x = malloc(n * sizeof *w->sp_x);
-    w->sp_b = malloc(n * sizeof *w->sp_b);
+    w->sp_ad = wc_malloc_n(n, 1, sizeof *w->sp_ad);
+    w->sp_ao = wc_malloc_n((nnz + 1), 1, sizeof *w->sp_ao);
+    w->sp_d = wc_malloc_n(n, 1, sizeof *w->sp_d);
+    w->sp_o = wc_malloc_n((nnz + 1), 1, sizeof *w->sp_o);
+    w->sp_a2 = wc_malloc_n((nnz + 1), 1, sizeof *w->sp_a2);
+    w->sp_tgt = wc_malloc_n((npair + 1), 1, sizeof *w->sp_tgt);
+    w->sp_x = wc_malloc_n(n, 1, sizeof *w->sp_x);
+    w->sp_b = wc_malloc_n(n, 1, sizeof *w->sp_b);
     w->sp_ncap = 64 * n + 64;
-    w->sp_ss = malloc(w->sp_ncap * sizeof *w->sp_ss);
-    w->sp_sc = malloc(w->sp_ncap * sizeof *w->sp_sc);
+    w->sp_ss = wc_malloc_n(w->sp_ncap, 1, sizeof *w->sp_ss);
+    w->sp_sc = wc_malloc_n(w->sp_ncap, 1, sizeof *w->sp_sc);
     w->sp_elim = NULL;
     if (!w->sp_ad || !w->sp_ao || !w->sp_a2 || !w->sp_d || !w->sp_o || !w->sp_tgt || !w->sp_x ||
         !w->sp_b || !w->sp_ss || !w->sp_sc)
@@ -798,7 +798,7 @@ static int damped_pencil(wc_modes_t *w, const wc_system_t *sys)
         w->galpha = gsl_vector_complex_alloc(N);
         w->gbeta = gsl_vector_alloc(N);
         w->gw = gsl_eigen_genv_alloc(N);
-        w->gorder = malloc(N * sizeof *w->gorder);
+        w->gorder = wc_malloc_n(N, 1, sizeof *w->gorder);
         if (!w->gA || !w->gB || !w->gV || !w->galpha || !w->gbeta || !w->gw || !w->gorder)
             return wc_error(WC_EFAIL, "out of memory");
     }

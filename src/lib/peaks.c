@@ -459,16 +459,15 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->n = n;
     w->nseries = wc_series_count(model);
     w->ngrid = ngrid;
-    size_t cells = w->nseries * ngrid;
-    w->mag = malloc((cells > 0 ? cells : 1) * sizeof *w->mag);
-    w->series = malloc(w->nseries * sizeof *w->series);
+    w->mag = wc_malloc_n(w->nseries, ngrid, sizeof *w->mag);
+    w->series = wc_malloc_n(w->nseries, 1, sizeof *w->series);
     w->Y = gsl_vector_complex_alloc(n);
     w->dY = gsl_vector_complex_alloc(n);
     w->d2Y = gsl_vector_complex_alloc(n);
     w->d3Y = gsl_vector_complex_alloc(n);
     w->rhs = gsl_vector_complex_alloc(n);
-    w->dm = malloc(2 * n * sizeof *w->dm);
-    w->den = malloc((w->nseries ? w->nseries : 1) * sizeof *w->den);
+    w->dm = wc_malloc_n(2, n, sizeof *w->dm);
+    w->den = wc_malloc_n((w->nseries ? w->nseries : 1), 1, sizeof *w->den);
     for (size_t s = 0; w->den && s < w->nseries; s++) { /* distinct denominators */
         size_t d = wc_series_of(model, s).den, k = 0;
         while (k < w->nden && w->den[k] != d)
@@ -476,11 +475,12 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
         if (d != WC_GROUND && k == w->nden)
             w->den[w->nden++] = d;
     }
-    w->seedcap = 4 * n + 2 * n * w->nden;
-    w->seed = malloc(w->seedcap * sizeof *w->seed);
-    w->cu = malloc(2 * n * sizeof *w->cu);
-    w->mdamp = malloc(n * sizeof *w->mdamp);
-    w->sval = malloc(w->nseries * sizeof *w->sval);
+    w->seedcap = 2 * n * (w->nden + 2); /* n <= 2^32 (no size_t overflow):
+                                           its matrices hold n^2 entries */
+    w->seed = wc_malloc_n(w->seedcap, 1, sizeof *w->seed);
+    w->cu = wc_malloc_n(2, n, sizeof *w->cu);
+    w->mdamp = wc_malloc_n(n, 1, sizeof *w->mdamp);
+    w->sval = wc_malloc_n(w->nseries, 1, sizeof *w->sval);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->d3Y || !w->rhs ||
         !w->dm || !w->seed || !w->cu || !w->mdamp || !w->sval || wc_impedance_alloc(n, &w->imp) ||
         wc_modes_alloc(n, &w->modes) || !(w->zeros = calloc(w->nden + 1, sizeof *w->zeros))) {
@@ -865,7 +865,7 @@ int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
 {
     size_t ns = wc_series_count(model);
     wc_modes_t *md = NULL;
-    wc_series_t *ser = malloc(ns * sizeof *ser);
+    wc_series_t *ser = wc_malloc_n(ns, 1, sizeof *ser);
     int status = ser ? wc_modes_alloc(sys->n, &md) : wc_error(WC_EFAIL, "out of memory");
     *modes_hit = 0;
     *first_hz = 0;

@@ -105,8 +105,8 @@ double wc_road_psd(double gd_n0, double speed, double f)
 static int alloc_spectrum(wc_spectrum_t *s, size_t n)
 {
     s->n = 0;
-    s->f = malloc(n * sizeof *s->f);
-    s->psd = malloc(n * sizeof *s->psd);
+    s->f = wc_malloc_n(n, 1, sizeof *s->f);
+    s->psd = wc_malloc_n(n, 1, sizeof *s->psd);
     if (!s->f || !s->psd) {
         wc_spectrum_clear(s);
         return wc_error(WC_EFAIL, "out of memory");

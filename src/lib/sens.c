@@ -51,7 +51,7 @@ int wc_sens_design(wc_sens_kind_t kind, size_t d, size_t n, unsigned long seed, 
     if (wc_sens_runs(kind, d, n) == 0)
         return wc_error(WC_EINPUT, "design too large");
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    size_t *order = malloc(d * sizeof *order);
+    size_t *order = wc_malloc_n(d, 1, sizeof *order);
     if (!rng || !order) {
         if (rng)
             gsl_rng_free(rng);
@@ -74,7 +74,7 @@ int wc_sens_design(wc_sens_kind_t kind, size_t d, size_t n, unsigned long seed, 
     } else {
         for (size_t t = 0; t < n; t++) {
             double *x = X + t * (d + 1) * d, dir[64], *sgn = d <= 64 ? dir : NULL;
-            double *own = sgn ? NULL : malloc(d * sizeof *own);
+            double *own = sgn ? NULL : wc_malloc_n(d, 1, sizeof *own);
             if (!sgn && !(sgn = own)) {
                 gsl_rng_free(rng);
                 free(order);
@@ -140,10 +140,10 @@ int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned
     for (size_t k = 0; k < runs; k++)
         if (!isfinite(f[k]))
             return wc_error(WC_EINPUT, "the output is not finite at run %zu", k);
-    size_t *idx = malloc(n * sizeof *idx);
-    double *s1 = malloc(d * sizeof *s1), *st = malloc(d * sizeof *st);
-    double *b1 = nboot ? malloc(nboot * d * sizeof *b1) : NULL;
-    double *bt = nboot ? malloc(nboot * d * sizeof *bt) : NULL, *col = NULL;
+    size_t *idx = wc_malloc_n(n, 1, sizeof *idx);
+    double *s1 = wc_malloc_n(d, 1, sizeof *s1), *st = wc_malloc_n(d, 1, sizeof *st);
+    double *b1 = nboot ? wc_malloc_n(nboot, d, sizeof *b1) : NULL;
+    double *bt = nboot ? wc_malloc_n(nboot, d, sizeof *bt) : NULL, *col = NULL;
     gsl_rng *rng = nboot ? gsl_rng_alloc(gsl_rng_mt19937) : NULL;
     int status = WC_OK;
     if (!idx || !s1 || !st || (nboot && (!b1 || !bt || !rng))) {
@@ -176,7 +176,7 @@ int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned
                 idx[k] = gsl_rng_uniform_int(rng, n);
             sobol_estimate(d, n, f, idx, &Vb, b1 + b * d, bt + b * d);
         }
-        if (!(col = malloc(nboot * sizeof *col))) {
+        if (!(col = wc_malloc_n(nboot, 1, sizeof *col))) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
@@ -220,7 +220,7 @@ int wc_morris_indices(size_t d, size_t n, const double *X, const double *f,
     for (size_t k = 0; k < runs; k++)
         if (!isfinite(f[k]))
             return wc_error(WC_EINPUT, "the output is not finite at run %zu", k);
-    double *ee = malloc(n * d * sizeof *ee);
+    double *ee = wc_malloc_n(n, d, sizeof *ee);
     if (!ee)
         return wc_error(WC_EFAIL, "out of memory");
     int status = WC_OK;

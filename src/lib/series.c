@@ -3,6 +3,9 @@
 
 #include <gsl/gsl_complex_math.h>
 
+#include <string.h>
+
+#include "error.h"
 #include "frf.h"
 
 size_t wc_series_count(const wc_model_t *model)
@@ -42,4 +45,32 @@ double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_compl
     if (phase_deg)
         *phase_deg = wc_phase_deg(z);
     return gsl_complex_abs(z);
+}
+
+int wc_series_of_data(const wc_model_t *model, const wc_data_t *data, size_t *series)
+{
+    *series = WC_NONE;
+    if (!data->observable) {
+        if (model->n_obs == 0)
+            return wc_error(WC_EINPUT,
+                            "%s names no observable and the model defines none "
+                            "(add '# observable: NAME')", data->file);
+        *series = model->n_mass;
+        return WC_OK;
+    }
+    size_t i = wc_series_find(model, data->observable);
+    if (i != WC_NONE) {
+        *series = i;
+        return WC_OK;
+    }
+    char known[512] = "";
+    for (size_t j = 0; j < model->n_obs; j++) {
+        if (j)
+            strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
+    }
+    return wc_error_at(WC_EINPUT, &data->observable_pos,
+                       "unknown observable '%.64s' (model has: %s; or name a "
+                       "mass)",
+                       data->observable, known[0] ? known : "none");
 }

@@ -144,7 +144,7 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
                             kind == WC_SENS_SOBOL ? "base samples" : "trajectories", na,
                             WC_SWEEP_MAX_POINTS);
         sw->npoints = runs;
-        sw->values = malloc(runs * na * sizeof *sw->values);
+        sw->values = wc_malloc_n(runs, na, sizeof *sw->values);
         if (!sw->values)
             return wc_error(WC_EFAIL, "out of memory for %zu points", runs);
         int status = wc_sens_design(kind, na, nsamples, seed, sw->values);
@@ -160,7 +160,7 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
                             WC_SWEEP_MAX_POINTS);
         sw->npoints = nsamples;
     }
-    sw->values = malloc(sw->npoints * (na ? na : 1) * sizeof *sw->values);
+    sw->values = wc_malloc_n(sw->npoints, (na ? na : 1), sizeof *sw->values);
     if (!sw->values)
         return wc_error(WC_EFAIL, "out of memory for %zu points", sw->npoints);
     if (sample == WC_SAMPLE_GRID) {
@@ -179,7 +179,7 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
         return WC_OK;
     }
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    size_t *perm = malloc(sw->npoints * sizeof *perm);
+    size_t *perm = wc_malloc_n(sw->npoints, 1, sizeof *perm);
     if (!rng || !perm) {
         if (rng)
             gsl_rng_free(rng);
@@ -383,9 +383,9 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
         status = wc_error_prefix(status, "a stiffness axis from 0");
         goto fail;
     }
-    sw->series = malloc(nseries * sizeof *sw->series);
-    sw->snum = malloc(nseries * sizeof *sw->snum);
-    sw->sden = malloc(nseries * sizeof *sw->sden);
+    sw->series = wc_malloc_n(nseries, 1, sizeof *sw->series);
+    sw->snum = wc_malloc_n(nseries, 1, sizeof *sw->snum);
+    sw->sden = wc_malloc_n(nseries, 1, sizeof *sw->sden);
     if (!sw->series || !sw->snum || !sw->sden)
         goto nomem;
     memcpy(sw->series, series, nseries * sizeof *series);
@@ -403,7 +403,7 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
         }
     }
     sw->grid.n = grid->n;
-    sw->grid.f = malloc(grid->n * sizeof *sw->grid.f);
+    sw->grid.f = wc_malloc_n(grid->n, 1, sizeof *sw->grid.f);
     if (!sw->grid.f)
         goto nomem;
     memcpy(sw->grid.f, grid->f, grid->n * sizeof *grid->f);

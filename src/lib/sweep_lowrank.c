@@ -50,10 +50,10 @@ int wci_sweep_precompute(wc_sweep_t *sw)
     gsl_vector_complex *e = gsl_vector_complex_alloc(n);
     gsl_vector_complex *u = gsl_vector_complex_alloc(n);
     int status;
-    sw->Y0 = malloc(nf * nr * sizeof *sw->Y0);
-    sw->U = malloc(nf * nr * (r ? r : 1) * sizeof *sw->U);
-    sw->S = malloc(nf * (r ? r * r : 1) * sizeof *sw->S);
-    sw->W = malloc(nf * (r ? r : 1) * sizeof *sw->W);
+    sw->Y0 = wc_malloc_n(nf, nr, sizeof *sw->Y0);
+    sw->U = wc_malloc_n(nf, (nr * (r ? r : 1)), sizeof *sw->U);
+    sw->S = wc_malloc_n(nf, (r ? r * r : 1), sizeof *sw->S);
+    sw->W = wc_malloc_n(nf, (r ? r : 1), sizeof *sw->W);
     if (!Y || !e || !u || !sw->Y0 || !sw->U || !sw->S || !sw->W) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -88,7 +88,7 @@ int wci_sweep_precompute(wc_sweep_t *sw)
         }
     }
     if (r == 1 && sw->nseries == 1 && !sw->el[0].pot) {
-        sw->r1 = malloc(nf * R1_STRIDE * sizeof *sw->r1);
+        sw->r1 = wc_malloc_n(nf, R1_STRIDE, sizeof *sw->r1);
         if (!sw->r1) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;

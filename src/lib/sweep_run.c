@@ -72,9 +72,9 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
         return status;
     w->Y = gsl_vector_complex_alloc(n);
     w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
-    w->ser = malloc(sw->nseries * sizeof *w->ser);
-    w->mag = malloc(sw->nseries * sw->grid.n * sizeof *w->mag);
-    w->ref = malloc(sw->naxes * sizeof *w->ref);
+    w->ser = wc_malloc_n(sw->nseries, 1, sizeof *w->ser);
+    w->mag = wc_malloc_n(sw->nseries, sw->grid.n, sizeof *w->mag);
+    w->ref = wc_malloc_n(sw->naxes, 1, sizeof *w->ref);
     if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t a = 0; a < sw->naxes; a++)

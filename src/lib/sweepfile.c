@@ -203,7 +203,7 @@ int wc_sweepfile_parse(const char *name, const char *text, size_t len,
         }
         if (f->nrows == cap) {
             cap = cap ? 2 * cap : 256;
-            char **r = realloc(f->rows, cap * sizeof *r);
+            char **r = wc_realloc_n(f->rows, cap, 1, sizeof *r);
             if (!r) {
                 free(row);
                 status = wc_error(WC_EFAIL, "out of memory");

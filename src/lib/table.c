@@ -166,10 +166,10 @@ static int row(parser_t *P, char **field, size_t *col, int nf)
         return AT(P, 1, "more than %d data rows", WC_TABLE_MAX_ROWS);
     if (t->n == P->cap) {
         size_t cap = P->cap ? 2 * P->cap : 64;
-        double *nv = realloc(t->v, cap * t->ncol * sizeof *nv);
+        double *nv = wc_realloc_n(t->v, cap, t->ncol, sizeof *nv);
         if (nv)
             t->v = nv;
-        unsigned long *nl = realloc(t->line, cap * sizeof *nl);
+        unsigned long *nl = wc_realloc_n(t->line, cap, 1, sizeof *nl);
         if (nl)
             t->line = nl;
         if (!nv || !nl)
@@ -197,7 +197,7 @@ static int cmp_keyed(const void *a, const void *b)
  * the error. */
 static int check_distinct(const wc_table_spec_t *sp, const wc_table_t *t)
 {
-    keyed_t *k = malloc((t->n ? t->n : 1) * sizeof *k);
+    keyed_t *k = wc_malloc_n((t->n ? t->n : 1), 1, sizeof *k);
     int status = WC_OK;
     if (!k)
         return wc_error(WC_EFAIL, "out of memory");

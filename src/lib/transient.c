@@ -32,8 +32,8 @@ static int load_profile(wc_input_t *in, const char *path)
     int status = wc_table_load(path, &profile_spec, &t);
     if (!status) {
         in->n = t.n;
-        in->t = malloc(t.n * sizeof *in->t);
-        in->y = malloc(t.n * sizeof *in->y);
+        in->t = wc_malloc_n(t.n, 1, sizeof *in->t);
+        in->y = wc_malloc_n(t.n, 1, sizeof *in->y);
         if (!in->t || !in->y)
             status = wc_error(WC_EFAIL, "out of memory");
         for (size_t i = 0; !status && i < t.n; i++) {
@@ -260,8 +260,8 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
     gsl_matrix *A = gsl_matrix_calloc(N, N), *B = gsl_matrix_calloc(N, m);
     gsl_matrix *R = gsl_matrix_calloc(n, N + m); /* y'' = R [y; q; u] + ... */
     gsl_vector *s = gsl_vector_calloc(N), *s2 = gsl_vector_alloc(N);
-    double *Minv_cg = calloc(2 * n, sizeof *Minv_cg); /* per track */
-    double *work = calloc(6 * n, sizeof *work);
+    double *Minv_cg = wc_calloc_n(2, n, sizeof *Minv_cg); /* per track */
+    double *work = wc_calloc_n(6, n, sizeof *work);
     int status = WC_OK;
     if (!Ea || !eE || !eE1 || !eE2 || !A || !B || !R || !s || !s2 || !Minv_cg || !work) {
         status = wc_error(WC_EFAIL, "out of memory");

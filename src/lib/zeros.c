@@ -58,8 +58,8 @@ int wc_zeros_alloc(size_t n, wc_zeros_t **out)
     w->LU = gsl_matrix_alloc(n, n);
     w->perm = gsl_permutation_alloc(n);
     w->v = gsl_vector_alloc(n);
-    w->w0 = malloc(n * sizeof *w->w0);
-    w->cx = malloc(n * sizeof *w->cx);
+    w->w0 = wc_malloc_n(n, 1, sizeof *w->w0);
+    w->cx = wc_malloc_n(n, 1, sizeof *w->cx);
     w->cache_d = WC_NONE;
     if (!w->A || !w->B || !w->alpha || !w->beta || !w->s || !w->gw || !w->gw1 || !w->Kp ||
         !w->Mp || !w->Kc || !w->Mc || !w->X || !w->Yl || !w->LU || !w->perm || !w->v ||

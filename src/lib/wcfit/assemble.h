@@ -18,6 +18,10 @@
 
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* An elimination order of Z's graph (masses, links between them) with the
  * fill it makes: Z = P L D L^T P^T needs column k of L only at rows
  * rowind[colptr[k] .. colptr[k+1]-1] (positions in the order, ascending,
@@ -82,5 +86,9 @@ void wc_elim_free(wc_elim_t *e);
 
 /* Frees a system; NULL is a no-op. */
 void wc_system_free(wc_system_t *sys);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -24,6 +24,10 @@
 #include "fit.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_CI_NLEVELS 3 /* 1, 2, 3 sigma */
 
 typedef enum { WC_CI_COVARIANCE, WC_CI_PROFILE, WC_CI_BOOTSTRAP } wc_ci_kind_t;
@@ -107,5 +111,9 @@ double wc_ci_map_sigma(double probability);
 int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
                 const wc_fit_result_t *res, size_t ndata, const double *freqs, size_t n,
                 const double *samples, size_t nboot, double *T, double *lo, double *hi);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,6 +8,10 @@
 
 #include <stdio.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { WC_FORMAT_CSV, WC_FORMAT_TABLE, WC_FORMAT_JSON } wc_format_t;
 
 typedef struct {
@@ -53,5 +57,9 @@ void wc_csv_end_row(wc_csv_t *w);
  * NaN or an infinity went through wc_csv_num: every command checks the
  * numbers it prints (an intended infinity is written with wc_csv_str). */
 int wc_csv_status(const wc_csv_t *w);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -16,6 +16,10 @@
 #include "error.h"
 #include "table.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_DATA_MAX_LINE WC_TABLE_MAX_LINE   /* longest line, characters */
 #define WC_DATA_MAX_ROWS WC_TABLE_MAX_ROWS   /* most data rows */
 #define WC_DATA_MAX_BYTES WC_TABLE_MAX_BYTES /* largest file read */
@@ -61,5 +65,9 @@ int wc_data_parse_as(const char *name, const char *text, size_t len,
 
 /* Frees; NULL is a no-op. */
 void wc_data_free(wc_data_t *data);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -40,6 +40,10 @@
 #include "ride.h"
 #include "sweep.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_DESIGN_MAX_PARAMS 16
 #define WC_DESIGN_MAX_TERMS 16
 #define WC_DESIGN_MAX_CONSTRAINTS 16
@@ -160,5 +164,9 @@ int wc_design_result_at(wc_design_t *d, const double *p, wc_design_result_t *res
 
 /* Frees what res holds and zeroes it (caller-owned); NULL: no-op. */
 void wc_design_result_clear(wc_design_result_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -13,7 +13,13 @@
 #ifndef WC_ERROR_H
 #define WC_ERROR_H
 
+#include <stddef.h>
+
 #include <stdarg.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 enum {
     WC_OK = 0,      /* success */
@@ -53,5 +59,22 @@ const char *wc_error_message(void);
 
 /* Clears the current thread's message. */
 void wc_error_clear(void);
+
+/* Arrays of count1 x count2 elements of size bytes: malloc, calloc
+ * (zeroed) and realloc with every product checked.  NULL when a product
+ * overflows size_t or memory is short (the caller's "out of memory"); a
+ * count of 0 still allocates (one element), so NULL always means failure.
+ * realloc leaves p untouched on failure. */
+void *wc_malloc_n(size_t count1, size_t count2, size_t size);
+void *wc_calloc_n(size_t count1, size_t count2, size_t size);
+void *wc_realloc_n(void *p, size_t count1, size_t count2, size_t size);
+
+/* a * b into *out; 1 when the product overflows size_t (*out is then
+ * SIZE_MAX), else 0. */
+int wc_size_mul(size_t a, size_t b, size_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -14,12 +14,19 @@
  * device and inode, whatever the name), or that another open output already
  * names, is refused before anything is written; so is an input read while
  * it is an open output.  "-" or NULL means standard output.  The table of
- * files is process state: read and open files from one thread. */
+ * files is process state: read and open files from one thread. *
+ * Threads: the table of files read and written is the process's (an
+ * output must not replace what another thread read) and is locked; a
+ * wc_output_t is one thread's. */
 #ifndef WC_FILE_H
 #define WC_FILE_H
 
 #include <stddef.h>
 #include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* A file's identity: device and inode. */
 typedef struct {
@@ -79,5 +86,9 @@ int wc_output_close(wc_output_t *out, int ok);
  * committing it when commit is set, and returns status, or the close's
  * status when status is WC_OK. For a command's clean-up. */
 int wc_output_end(wc_output_t *out, int status, int commit);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

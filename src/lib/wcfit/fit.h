@@ -21,6 +21,10 @@
 #include "gof.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     const char *name;                            /* "lm", "lmaccel", "dogleg" */
     const gsl_multifit_nlinear_trs *const *trs;  /* GSL's method */
@@ -168,5 +172,9 @@ int wc_fit_eval(wc_fit_t *fit, const double *p, double *r, double *J);
 
 /* Number of residuals of the fit. */
 size_t wc_fit_nresiduals(const wc_fit_t *fit);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,6 +18,10 @@
 #include "assemble.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Z(w) factorised, with F(w), at one frequency: by sparse complex
  * symmetric L D L^T along the system's elimination order (sys->elim: no
  * pivoting, O(n) for a chain or tree), accepted when every pivot is above
@@ -120,5 +124,9 @@ gsl_complex wc_frf_observable(const wc_observable_t *obs,
 
 /* Phase of z in degrees, in (-180, 180]. */
 double wc_phase_deg(gsl_complex z);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

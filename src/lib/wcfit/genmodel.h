@@ -5,6 +5,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { WC_GEN_CHAIN, WC_GEN_TREE, WC_GEN_LOOPS } wc_gen_kind_t;
 
 /* A model of n masses (2 <= n <= 100000) as YAML text in *yaml (malloc'd;
@@ -17,5 +21,9 @@ typedef enum { WC_GEN_CHAIN, WC_GEN_TREE, WC_GEN_LOOPS } wc_gen_kind_t;
  * WC_EINPUT (bad n). */
 int wc_gen_model(wc_gen_kind_t kind, size_t n, unsigned long seed, double zeta0,
                  char **yaml);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -4,6 +4,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     size_t n;         /* data points */
     size_t np;        /* fitted parameters (0 when scoring) */
@@ -28,5 +32,9 @@ double wc_gof_epsilon(const double *tm, const double *tc, size_t n);
  * np fitted parameters. */
 void wc_gof_compute(const double *tm, const double *tc, const double *sd,
                     size_t n, size_t np, wc_gof_t *g);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

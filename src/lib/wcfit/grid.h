@@ -4,6 +4,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_GRID_MAX_POINTS 10000000 /* more points than this: input error */
 
 /* The frequencies any grid may hold, Hz: beyond them w^2 m and w c leave
@@ -32,5 +36,9 @@ int wc_grid_third_octave(wc_grid_t *g, double fmin, double fmax);
 
 /* Frees g->f and zeroes g (caller-owned); NULL or a zeroed grid: no-op. */
 void wc_grid_clear(wc_grid_t *g);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -17,6 +17,10 @@
 
 #include "error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_GROUND ((size_t) -1) /* link end / observable denominator: ground */
 #define WC_NONE ((size_t) -2)   /* lookup failed */
 
@@ -249,5 +253,9 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment);
 /* Parses a whole string as a finite double. Returns 0 on success, -1 if
  * text is empty, has trailing characters, overflows or is NaN/Inf. */
 int wc_parse_double(const char *text, double *value);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

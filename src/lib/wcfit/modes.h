@@ -25,6 +25,10 @@
 #include "assemble.h"
 #include "frf.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     size_t n;                   /* degrees of freedom */
     size_t nm;                  /* of which masses (sys->nm of the last
@@ -108,5 +112,9 @@ int wc_modes_damped(wc_modes_t *w, const wc_system_t *sys);
  * one per conjugate pair), in order of natural frequency. */
 void wc_modes_damped_summary(const wc_modes_t *w, wc_damped_mode_t *out,
                              size_t *count);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -11,6 +11,10 @@
 #include "series.h"
 #include "zeros.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double peak;    /* largest |T| found, dimensionless */
     double freq_hz; /* where, Hz */
@@ -152,5 +156,9 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
 int wc_peaks_local(wc_frf_t *frf, const wc_model_t *model,
                    wc_peaks_workspace_t *w, size_t s, double f0, double fmin,
                    double fmax, wc_peak_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,6 +10,10 @@
 #include "grid.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ISO 2631-1:1997 Annex A weighting: band limiting (f1, f2), acceleration-
  * velocity transition (f3, f4, Q4) and upward step (f5, Q5, f6, Q6);
  * 0 stands for infinity (the term is absent). */
@@ -93,5 +97,9 @@ int wc_ride_compute(const wc_model_t *model, const wc_system_t *sys,
 
 /* Frees what res holds and zeroes it (caller-owned); NULL: no-op. */
 void wc_ride_clear(wc_ride_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

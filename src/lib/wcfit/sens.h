@@ -22,6 +22,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { WC_SENS_SOBOL, WC_SENS_MORRIS } wc_sens_kind_t;
 
 typedef struct {
@@ -71,5 +75,9 @@ typedef struct {
  * some f not finite). */
 int wc_morris_indices(size_t d, size_t n, const double *X, const double *f,
                       wc_morris_index_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,7 +10,12 @@
 #include <gsl/gsl_vector_complex_double.h>
 #include <stddef.h>
 
+#include "data.h"
 #include "model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* A series as masses: |T| of mass num over mass den (WC_GROUND: over the
  * ground's displacement). */
@@ -25,7 +30,7 @@ size_t wc_series_count(const wc_model_t *model);
 wc_series_t wc_series_of(const wc_model_t *model, size_t s);
 
 /* The series called name (an observable or a mass; their names never
- * clash), or WC_NONE. */
+ * clash), or WC_NONE (also for name NULL). */
 size_t wc_series_find(const wc_model_t *model, const char *name);
 
 /* The name of series s (borrowed from model). */
@@ -35,5 +40,15 @@ const char *wc_series_name(const wc_model_t *model, size_t s);
  * degrees in (-180, 180], into *phase_deg if not NULL. */
 double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
                        double *phase_deg);
+
+/* The series data measure: its "# observable:" (an observable or a
+ * mass), else the model's first observable.  Returns WC_OK, or WC_EINPUT
+ * (an unknown name, with data's position and the model's observables; no
+ * name and no observable): *series is then WC_NONE. */
+int wc_series_of_data(const wc_model_t *model, const wc_data_t *data, size_t *series);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

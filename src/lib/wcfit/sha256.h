@@ -6,6 +6,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     uint32_t h[8];       /* chaining state */
     uint64_t bytes;      /* message length so far, bytes */
@@ -17,5 +21,9 @@ void wc_sha256_init(wc_sha256_t *s);
 void wc_sha256_update(wc_sha256_t *s, const void *data, size_t len);
 /* Finishes and writes the digest as 64 lowercase hex digits and a NUL. */
 void wc_sha256_hex(wc_sha256_t *s, char hex[65]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

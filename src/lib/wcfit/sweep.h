@@ -24,6 +24,10 @@
 #include "grid.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_SWEEP_MAX_AXES 64
 #define WC_SWEEP_MAX_SERIES 64    /* observables and masses per sweep */
 #define WC_SWEEP_MAX_ELEMENTS 8   /* more varied elements: direct path */
@@ -114,5 +118,9 @@ int wc_sweep_run(wc_sweep_t *sweep, wc_sweep_method_t method, size_t threads,
                  size_t shard_i, size_t shard_n, double *out, size_t *done,
                  unsigned long *fallbacks,
                  void (*progress)(size_t done, size_t total));
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

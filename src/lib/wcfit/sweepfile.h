@@ -27,6 +27,10 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     const char *name;        /* file name (borrowed) */
     char *identity;          /* identity lines, each ending in '\n' (owned) */
@@ -62,5 +66,9 @@ int wc_sweepfile_same(const char *fa, const char *a, const char *fb,
 /* Writes the shard line. */
 void wc_sweepfile_write_shard(FILE *fp, unsigned long i, unsigned long n,
                               unsigned long long points);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

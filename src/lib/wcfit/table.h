@@ -12,6 +12,10 @@
 
 #include "error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define WC_TABLE_MAX_LINE 4096       /* longest line, characters */
 #define WC_TABLE_MAX_ROWS 1000000    /* most rows */
 #define WC_TABLE_MAX_BYTES (1 << 26) /* largest file read (64 MiB) */
@@ -79,5 +83,9 @@ static inline double wc_table_get(const wc_table_t *t, size_t i, size_t j)
 {
     return t->v[i * t->ncol + j];
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,6 +18,10 @@
 #include "assemble.h"
 #include "model.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The largest ground displacement of an input, m: beyond it a result
  * could overflow, and no road has such bumps. */
 #define WC_INPUT_MAX_HEIGHT 1e3
@@ -59,5 +63,9 @@ int wc_transient_run(const wc_model_t *model, const wc_system_t *sys,
 
 /* Number of output times for duration and dt (0 if they are invalid). */
 size_t wc_transient_points(double duration, double dt);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,7 +10,16 @@
  * The library calls GSL with GSL's error handler off for the calls it
  * makes: call wc_init() once before anything else (it turns GSL's
  * aborting default handler off, which the library's status returns
- * replace). */
+ * replace).
+ *
+ * Threads: the library may be used from several threads at once on
+ * separate objects (models, systems, FRF and peak workspaces, fits,
+ * sweeps, designs).  An object is one thread's at a time; what a function
+ * takes as const (a model, a system, a grid, data) may be read by several
+ * threads at once while no thread changes it.  Shared by the process and
+ * locked: the table of files read and written (file.h).  Per thread: the
+ * error message (error.h).  wc_init() once, before any thread starts.
+ * Each header repeats what concerns it. */
 #ifndef WCFIT_H
 #define WCFIT_H
 
@@ -38,5 +47,13 @@
 #include "ride.h"
 #include "transient.h"
 #include "genmodel.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
