@@ -153,4 +153,22 @@ huge "fit bootstrap 2^63" "$WCFIT" fit "$model" "$tmp/c5.csv" --ci bootstrap --b
 huge "sensitivity bootstrap" "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6 \
     --vary cushion.c=1e2:1e4 --samples 64 --boot 4611686018427387904 -o s.out
 
+# every option acts or is refused; messages say what was given
+dmin="--minimize seat_transmissibility_peak --param cushion.k=1e4:1e6"
+check "tradeoff twice" "wcfit: --tradeoff is given twice" "$WCFIT" design "$model" $dmin --tradeoff cushion=a.csv --tradeoff cushion=b.csv
+check "tradeoff points alone" "wcfit: --tradeoff-points: without --tradeoff" "$WCFIT" design "$model" $dmin --tradeoff-points 5
+check "tradeoff points 1" "wcfit: --tradeoff-points: '1' is not an integer of at least 2" "$WCFIT" design "$model" $dmin --tradeoff cushion=a.csv --tradeoff-points 1
+check "design range count" "wcfit: --param cushion.k=1e4:1e6:5: a range takes no count" "$WCFIT" design "$model" --minimize seat_transmissibility_peak --param cushion.k=1e4:1e6:5
+check "design range says --param" "wcfit: --param cushion.k=1e4: expected PATH=LO:HI[:log]" "$WCFIT" design "$model" --minimize seat_transmissibility_peak --param cushion.k=1e4
+check "sensitivity range count" "wcfit: --vary cushion.k=1e4:1e6:5: a range takes no count" "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6:5 --vary cushion.c=1e2:1e3
+check "sensitivity empty range" "wcfit: --vary cushion.k=5e4:5e4: LO = HI: nothing varies" "$WCFIT" sensitivity "$model" --vary cushion.k=5e4:5e4 --vary cushion.c=1e2:1e3
+printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], model: fractional, k: 10, c: 1, alpha: 1.0000001}]\n' >"$tmp/alpha.yaml"
+check "alpha shown as given" "wcfit: $tmp/alpha.yaml:2:80: alpha must be within (0, 1] (the order of a springpot between a spring, 0, and a dashpot, 1), got 1.0000001" "$WCFIT" peaks "$tmp/alpha.yaml"
+check "set alpha shown as given" "wcfit: --set cushion.alpha=1.0000001: cushion.alpha must be within (0, 1], got 1.0000001" "$WCFIT" peaks "$frac" --set cushion.alpha=1.0000001
+check "command suggestion" "wcfit: unknown command 'desing'; did you mean design?" "$WCFIT" desing
+check "option suggestion" "wcfit: unknown option '--selct'; did you mean --select or --set?" "$WCFIT" peaks "$model" --selct seat
+"$WCFIT" seat "$model" --road C --speed 1 >"$tmp/seat.csv" 2>"$tmp/err"
+[ -z "$(cut -d, -f1 "$tmp/seat.csv" | sort | uniq -d)" ] && ok || bad "seat table repeats $(cut -d, -f1 "$tmp/seat.csv" | sort | uniq -d | tr '\n' ' ')"
+"$WCFIT" frf --help 2>&1 | sed -n 1,3p | grep -q -- '--third-octave\] \[--method' && ok || bad "frf --help: $("$WCFIT" frf --help 2>&1 | sed -n 1,3p)"
+
 finish

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csv.h"
 #include "error.h"
 
 enum {
@@ -178,9 +179,13 @@ static int count_arg(const char *opt, const char *arg, long long min, size_t *v)
     char *end;
     errno = 0;
     long long x = strtoll(arg, &end, 10);
-    if (*arg == '\0' || *end != '\0' || errno || x < min)
+    if (*arg == '\0' || *end != '\0' || errno || x < min) {
+        if (min > 1)
+            return wc_error(WC_EINPUT, "%s: '%.64s' is not an integer of at least %lld",
+                            opt, arg, min);
         return wc_error(WC_EINPUT, "%s: '%.64s' is not a %s integer", opt, arg,
                         min == 0 ? "non-negative" : "positive");
+    }
     *v = (size_t) x;
     return WC_OK;
 }
@@ -190,7 +195,7 @@ static int positive_arg(const char *opt, const char *arg, int zero_ok, double *v
 {
     int status = number_arg(opt, arg, v);
     if (!status && !(*v > 0) && !(zero_ok && *v == 0))
-        status = wc_error(WC_EINPUT, "%s must be > 0, got %g", opt, *v);
+        status = wc_error(WC_EINPUT, "%s must be > 0, got %s", opt, WC_G(*v));
     return status;
 }
 
@@ -295,6 +300,9 @@ static int take_design(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     case O_STARTS:
         return count_arg(name, arg, 1, &cli->starts);
     case O_TRADEOFF:
+        if (cli->tradeoff)
+            return wc_error(WC_EINPUT, "--tradeoff is given twice (one trade-off curve a "
+                            "run: the first, %.100s, would not be written)", cli->tradeoff);
         cli->tradeoff = arg;
         return WC_OK;
     case O_TRADEOFF_POINTS:
@@ -525,8 +533,20 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         } else if (c == '?' || li < 0) {
             if (optopt && optopt < 256)
                 status = wc_error(WC_EINPUT, "unknown option '-%c'", optopt);
-            else
-                status = wc_error(WC_EINPUT, "unknown option '%s'", opt);
+            else {
+                const char *names[N_OPTIONS];
+                char full[N_OPTIONS][48], hint[200], word[64];
+                snprintf(word, sizeof word, "%.60s", opt);
+                char *eq = strchr(word, '=');
+                if (eq)
+                    *eq = '\0';
+                for (size_t i = 0; i < nl; i++) {
+                    snprintf(full[i], sizeof full[i], "--%s", longopts[i].name);
+                    names[i] = full[i];
+                }
+                wc_did_you_mean(word, names, nl, hint, sizeof hint);
+                status = wc_error(WC_EINPUT, "unknown option '%s'%s", opt, hint);
+            }
         } else {
             char name[48];
             snprintf(name, sizeof name, "--%s", longopts[li].name);

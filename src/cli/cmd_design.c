@@ -65,8 +65,8 @@ static int setup(const wc_cli_t *cli, setup_t *S)
     if ((status = wc_cli_model(cli, &S->model)))
         return status;
     for (; S->np < cli->nparams; S->np++)
-        if ((status = wc_cli_axis(S->model, cli->params[S->np], 0, &S->par[S->np])))
-            return wc_error_prefix(status, "--param");
+        if ((status = wc_cli_range(S->model, "--param", cli->params[S->np], &S->par[S->np])))
+            return status;
     if ((status = wc_design_parse_objective(S->model, cli->minimize, S->terms, &S->nterms)))
         return wc_error_prefix(status, "--minimize");
     for (; S->ncons < cli->nconstraints; S->ncons++)
@@ -96,6 +96,9 @@ static int setup(const wc_cli_t *cli, setup_t *S)
     if (cli->starts)
         S->opt.starts = cli->starts;
     S->opt.seed = cli->seed;
+    if (cli->tradeoff_points && !cli->tradeoff)
+        return wc_error(WC_EINPUT, "--tradeoff-points: without --tradeoff LINK=FILE there "
+                        "is no trade-off curve to sample");
     if (cli->tradeoff) { /* LINK=FILE, checked before any search */
         const char *eq = strchr(cli->tradeoff, '=');
         char qn[160];

@@ -204,14 +204,19 @@ int wc_cmd_seat(wc_cli_t *cli)
     ROW("duration_s", duration);
     ROW("fmin_hz", spec.f[0]);
     ROW("fmax_hz", spec.f[spec.n - 1]);
-    for (size_t i = 0; i < model->n_mass; i++) {
-        snprintf(name, sizeof name, "%s_wrms_ms2", model->mass[i].name);
-        ROW(name, ride.wrms[i]);
-    }
-    for (size_t i = 0; i < model->n_mass; i++) {
-        snprintf(name, sizeof name, "%s_vdv_ms175", model->mass[i].name);
-        ROW(name, ride.vdv[i]);
-    }
+    /* every mass's, but not again a row above (a mass called seat or
+       frame is the seat's or the frame's) */
+    const char *said[] = {"seat_wrms_ms2", frame == WC_GROUND ? "ground_wrms_ms2" : "frame_wrms_ms2",
+                          "seat_vdv_ms175", "input_wrms_ms2"};
+    for (int q = 0; q < 2; q++)
+        for (size_t i = 0; i < model->n_mass; i++) {
+            snprintf(name, sizeof name, q ? "%s_vdv_ms175" : "%s_wrms_ms2", model->mass[i].name);
+            int dup = 0;
+            for (size_t k = 0; k < sizeof said / sizeof said[0]; k++)
+                dup |= strcmp(name, said[k]) == 0;
+            if (!dup)
+                ROW(name, q ? ride.vdv[i] : ride.wrms[i]);
+        }
 #undef ROW
     status = wc_csv_status(&t);
 cleanup:

@@ -158,7 +158,7 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
                  (status = wc_cli_spectrum(cli, 0.5, 80, 4000, &spec))))
         goto done;
     for (; naxes < cli->nvary; naxes++)
-        if ((status = wc_cli_axis(model, cli->vary[naxes], 0, &axes[naxes])))
+        if ((status = wc_cli_range(model, "--vary", cli->vary[naxes], &axes[naxes])))
             goto done;
     if ((status = wc_cli_grid(cli, &grid, 0.05)))
         goto done;

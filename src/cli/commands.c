@@ -62,9 +62,8 @@ static const char usage_modes[] =
 
 static const char usage_frf[] =
     "Usage: wcfit frf MODEL [--fmin F] [--fmax F] [--df F | --points N [--log]\n"
-    "                 [--select NAME,...]\n"
     "                 | --third-octave] [--method direct|modal]\n"
-    "                 [--format csv|table] [--set P=V]... [-o FILE]\n"
+    "                 [--select NAME,...] [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Steady-state displacement transmissibility Y/y0 of every mass and every\n"
     "observable: magnitude and phase (degrees, in (-180, 180]).\n"
     "Defaults: 0.5-15 Hz in steps of 0.01 Hz, method direct, CSV.  --df F\n"

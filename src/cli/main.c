@@ -64,9 +64,16 @@ int main(int argc, char **argv)
         wc_file_forget();
         return status;
     }
-    fprintf(stderr,
-            "wcfit: unknown command '%s' (expected fit, modes, frf, peaks, "
-            "sweep, merge, weighting, seat, transient, sensitivity or compare; see wcfit --help)\n",
-            argv[1]);
+    const char *names[64];
+    char known[512] = "", hint[160];
+    size_t nc = 0;
+    for (const wc_command_t *c = wc_commands; c->name && nc < 64; c++) {
+        names[nc++] = c->name;
+        snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s",
+                 nc > 1 ? (c[1].name ? ", " : " or ") : "", c->name);
+    }
+    wc_did_you_mean(argv[1], names, nc, hint, sizeof hint);
+    fprintf(stderr, "wcfit: unknown command '%s'%s (expected %s; see wcfit --help)\n",
+            argv[1], hint, known);
     return WC_EINPUT;
 }

@@ -9,9 +9,11 @@
 
 #include "error.h"
 
-int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t *axis)
+/* need_n: 1 a count is required, 0 optional, -1 refused (a range). */
+static int axis_of(wc_model_t *model, const char *opt, const char *spec, int need_n,
+                   wc_sweep_axis_t *axis)
 {
-    const char *eq = strchr(spec, '='), *nform = need_n ? ":N" : "[:N]";
+    const char *eq = strchr(spec, '='), *nform = need_n > 0 ? ":N" : need_n == 0 ? "[:N]" : "";
     char path[256], rest[256], *tok[4];
     int nt = 0, logscale = 0, status;
     double lo, hi;
@@ -19,7 +21,7 @@ int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t
     memset(axis, 0, sizeof *axis);
     if (!eq || eq == spec || (size_t) (eq - spec) >= sizeof path ||
         strlen(eq + 1) >= sizeof rest)
-        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]", spec,
+        return wc_error(WC_EINPUT, "%s %.200s: expected PATH=LO:HI%s[:log]", opt, spec,
                         nform);
     memcpy(path, spec, (size_t) (eq - spec));
     path[eq - spec] = '\0';
@@ -28,14 +30,14 @@ int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t
     for (char *t = rest;;) {
         char *colon = strchr(t, ':');
         if (nt == 4)
-            return wc_error(WC_EINPUT, "--vary %.200s: too many fields (expected "
-                            "PATH=LO:HI%s[:log])", spec, nform);
+            return wc_error(WC_EINPUT, "%s %.200s: too many fields (expected "
+                            "PATH=LO:HI%s[:log])", opt, spec, nform);
         tok[nt++] = t;
         if (colon)
             *colon = '\0';
         if (*t == '\0')
-            return wc_error(WC_EINPUT, "--vary %.200s: field %d is empty "
-                            "(expected PATH=LO:HI%s[:log])", spec, nt, nform);
+            return wc_error(WC_EINPUT, "%s %.200s: field %d is empty "
+                            "(expected PATH=LO:HI%s[:log])", opt, spec, nt, nform);
         if (!colon)
             break;
         t = colon + 1;
@@ -46,38 +48,54 @@ int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t
     }
     for (int i = 0; i < nt; i++)
         if (strcmp(tok[i], "log") == 0)
-            return wc_error(WC_EINPUT, "--vary %.200s: 'log' comes last "
-                            "(PATH=LO:HI%s:log)", spec, nform);
-    if (nt < 2 || nt > 3 || (need_n && nt != 3)) {
+            return wc_error(WC_EINPUT, "%s %.200s: 'log' comes last "
+                            "(PATH=LO:HI%s:log)", opt, spec, nform);
+    if (need_n < 0 && nt == 3)
+        return wc_error(WC_EINPUT, "%s %.200s: a range takes no count (PATH=LO:HI[:log]; "
+                        "the method chooses its points)", opt, spec);
+    if (nt < 2 || nt > 3 || (need_n > 0 && nt != 3)) {
         /* the path first: a misspelt one is the likelier mistake */
         wc_param_ref_t ref;
         if ((status = wc_model_param_ref(model, path, &ref)))
-            return wc_error_prefix(status, "--vary");
-        return wc_error(WC_EINPUT, "--vary %.200s: expected PATH=LO:HI%s[:log]", spec,
+            return wc_error_prefix(status, opt);
+        return wc_error(WC_EINPUT, "%s %.200s: expected PATH=LO:HI%s[:log]", opt, spec,
                         nform);
     }
     if (wc_parse_double(tok[0], &lo) || wc_parse_double(tok[1], &hi)) {
         wc_param_ref_t ref;
         if ((status = wc_model_param_ref(model, path, &ref)))
-            return wc_error_prefix(status, "--vary");
-        return wc_error(WC_EINPUT, "--vary %.200s: LO and HI must be finite numbers",
-                        spec);
+            return wc_error_prefix(status, opt);
+        return wc_error(WC_EINPUT, "%s %.200s: LO and HI must be finite numbers",
+                        opt, spec);
     }
     if (nt == 3) {
         char *end;
         errno = 0;
         long v = strtol(tok[2], &end, 10);
         if (*end || v < 1 || errno)
-            return wc_error(WC_EINPUT, "--vary %.200s: N must be a positive integer",
-                            spec);
+            return wc_error(WC_EINPUT, "%s %.200s: N must be a positive integer",
+                            opt, spec);
         n = (size_t) v;
     }
+    if (need_n < 0 && lo == hi)
+        return wc_error(WC_EINPUT, "%s %.200s: LO = HI: nothing varies (to fix a value, "
+                        "use --set)", opt, spec);
     if ((status = wc_sweep_axis_init(model, path, lo, hi, n, logscale, axis))) {
         char where[240];
-        snprintf(where, sizeof where, "--vary %.200s", spec);
+        snprintf(where, sizeof where, "%s %.200s", opt, spec);
         return wc_error_prefix(status, where);
     }
     return WC_OK;
+}
+
+int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t *axis)
+{
+    return axis_of(model, "--vary", spec, need_n ? 1 : 0, axis);
+}
+
+int wc_cli_range(wc_model_t *model, const char *opt, const char *spec, wc_sweep_axis_t *axis)
+{
+    return axis_of(model, opt, spec, -1, axis);
 }
 
 /* The command's defaults: the paper's pair and its bounds. */

@@ -16,6 +16,10 @@
  * into axis (wc_sweep_axis_init).  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
 int wc_cli_axis(wc_model_t *model, const char *spec, int need_n, wc_sweep_axis_t *axis);
 
+/* A range PATH=LO:HI[:log] of option opt (for its messages): as
+ * wc_cli_axis, with no count (refused) and LO != HI. */
+int wc_cli_range(wc_model_t *model, const char *opt, const char *spec, wc_sweep_axis_t *axis);
+
 /* The fitted parameters of "wcfit fit": params[np] (--param PATH; none:
  * cushion.k and cushion.c, the paper's pair) with bounds[nb] (--bound
  * PATH=LO:HI) over the command's defaults (cushion.k 1e3..1e7 N/m,

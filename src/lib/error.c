@@ -101,3 +101,66 @@ void *wc_realloc_n(void *p, size_t count1, size_t count2, size_t size)
     size_t bytes = array_bytes(count1, count2, size);
     return bytes ? realloc(p, bytes) : NULL;
 }
+
+/* Edit distance of a and b (insertions, deletions, substitutions and
+ * swaps of neighbours: Damerau, CACM 7(3), 1964), for paths of up to 95
+ * characters; larger otherwise. */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 95 || lb > 95)
+        return (size_t) -1;
+    size_t d[97][97];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            size_t c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            if (d[i - 1][j] + 1 < c)
+                c = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < c)
+                c = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < c)
+                c = d[i - 2][j - 2] + 1;
+            d[i][j] = c;
+        }
+    return d[la][lb];
+}
+
+
+void wc_did_you_mean(const char *word, const char *const *cand, size_t n, char *out,
+                     size_t len)
+{
+    const char *best[3] = {NULL, NULL, NULL};
+    size_t dist[3] = {(size_t) -1, (size_t) -1, (size_t) -1};
+    size_t limit = strlen(word) / 3 > 2 ? strlen(word) / 3 : 2;
+    if (len)
+        out[0] = '\0';
+    for (size_t t = 0; t < n; t++) {
+        size_t d = edit_distance(word, cand[t]);
+        if (d > limit)
+            continue;
+        for (int k = 0; k < 3; k++) /* keep the three nearest, in order */
+            if (d < dist[k]) {
+                for (int m = 2; m > k; m--) {
+                    dist[m] = dist[m - 1];
+                    best[m] = best[m - 1];
+                }
+                dist[k] = d;
+                best[k] = cand[t];
+                break;
+            }
+    }
+    if (!best[0] || len == 0)
+        return;
+    int many = best[1] ? (best[2] ? 3 : 2) : 1;
+    size_t k = (size_t) snprintf(out, len, "; did you mean %s", best[0]);
+    for (int j = 1; j < many && k < len; j++)
+        k += (size_t) snprintf(out + k, len - k, "%s%s", j + 1 == many ? " or " : ", ",
+                               best[j]);
+    if (k < len)
+        snprintf(out + k, len - k, "?");
+}

@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csv.h"
 #include "error.h"
 #include "modes.h"
 
@@ -750,7 +751,7 @@ int wc_frf_update(wc_frf_t *frf)
 int wc_frf_eval(wc_frf_t *frf, double freq_hz, gsl_vector_complex *Y)
 {
     if (!(freq_hz > 0) || !gsl_finite(freq_hz))
-        return wc_error(WC_EINPUT, "frequency must be > 0, got %g", freq_hz);
+        return wc_error(WC_EINPUT, "frequency must be > 0, got %s", WC_G(freq_hz));
     if (Y->size != frf->sys->n) /* with branch nodes, n_dof, not n_mass */
         return wc_error(WC_EFAIL, "response vector of %zu entries for a system of %zu "
                         "degrees of freedom", Y->size, frf->sys->n);

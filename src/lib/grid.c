@@ -5,12 +5,13 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "csv.h"
 #include "error.h"
 
 static int check_range(double fmin, double fmax)
 {
     if (!isfinite(fmin) || !isfinite(fmax) || !(fmin > 0))
-        return wc_error(WC_EINPUT, "fmin must be > 0 Hz, got %g", fmin);
+        return wc_error(WC_EINPUT, "fmin must be > 0 Hz, got %s", WC_G(fmin));
     if (!(fmax >= fmin))
         return wc_error(WC_EINPUT,
                         "empty frequency range: fmax %g Hz is below fmin %g Hz",
@@ -41,7 +42,7 @@ int wc_grid_step(wc_grid_t *g, double fmin, double fmax, double df)
     if (status)
         return status;
     if (!(df > 0) || !isfinite(df))
-        return wc_error(WC_EINPUT, "frequency step df must be > 0 Hz, got %g", df);
+        return wc_error(WC_EINPUT, "frequency step df must be > 0 Hz, got %s", WC_G(df));
     double steps = floor((fmax - fmin) / df + 1e-9);
     if (steps >= WC_GRID_MAX_POINTS)
         return wc_error(WC_EINPUT, "frequency grid of more than %d points",

@@ -102,81 +102,35 @@ size_t wc_model_find_observable(const wc_model_t *model, const char *name)
     return WC_NONE;
 }
 
-/* Edit distance of a and b (insertions, deletions, substitutions and
- * swaps of neighbours: Damerau, CACM 7(3), 1964), for paths of up to 95
- * characters; larger otherwise. */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 95 || lb > 95)
-        return (size_t) -1;
-    size_t d[97][97];
-    for (size_t i = 0; i <= la; i++)
-        d[i][0] = i;
-    for (size_t j = 0; j <= lb; j++)
-        d[0][j] = j;
-    for (size_t i = 1; i <= la; i++)
-        for (size_t j = 1; j <= lb; j++) {
-            size_t c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-            if (d[i - 1][j] + 1 < c)
-                c = d[i - 1][j] + 1;
-            if (d[i][j - 1] + 1 < c)
-                c = d[i][j - 1] + 1;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
-                d[i - 2][j - 2] + 1 < c)
-                c = d[i - 2][j - 2] + 1;
-            d[i][j] = c;
-        }
-    return d[la][lb];
-}
-
-/* "; did you mean A, B or C?": the model's paths nearest to path (at most
- * three, nearest first, within max(2, a third of its length) edits), or
- * "". */
+/* "; did you mean A, B or C?" for path among the model's paths, or "". */
 static void nearest_paths(const wc_model_t *model, const char *path, char *out,
                           size_t len)
 {
-    char cand[3][100], buf[100];
-    size_t dist[3] = {(size_t) -1, (size_t) -1, (size_t) -1};
-    size_t limit = strlen(path) / 3 > 2 ? strlen(path) / 3 : 2;
     size_t total = 1 + model->n_mass + 2 * model->n_link + 2 * model->n_group;
+    char *buf = wc_malloc_n(total, 100, 1);
+    const char **cand = wc_malloc_n(total, 1, sizeof *cand);
     out[0] = '\0';
-    for (size_t t = 0; t < total; t++) {
-        if (t == 0)
-            snprintf(buf, sizeof buf, "ground.amplitude");
-        else if (t <= model->n_mass)
-            snprintf(buf, sizeof buf, "%.90s.m", model->mass[t - 1].name);
-        else if (t <= model->n_mass + 2 * model->n_link) {
-            size_t l = t - 1 - model->n_mass;
-            snprintf(buf, sizeof buf, "%.90s.%s", model->link[l / 2].name, l % 2 ? "c" : "k");
-        } else {
-            size_t g = t - 1 - model->n_mass - 2 * model->n_link;
-            snprintf(buf, sizeof buf, "%.80s.%s", model->groups[g / 2].name,
-                     g % 2 ? "scale_tissue" : "body_mass");
-        }
-        size_t d = edit_distance(path, buf);
-        if (d > limit)
-            continue;
-        for (int k = 0; k < 3; k++) /* keep the three nearest, in order */
-            if (d < dist[k]) {
-                for (int m = 2; m > k; m--) {
-                    dist[m] = dist[m - 1];
-                    memcpy(cand[m], cand[m - 1], sizeof cand[m]);
-                }
-                dist[k] = d;
-                memcpy(cand[k], buf, sizeof buf);
-                break;
+    if (buf && cand) {
+        for (size_t t = 0; t < total; t++) {
+            char *b = buf + 100 * t;
+            if (t == 0)
+                snprintf(b, 100, "ground.amplitude");
+            else if (t <= model->n_mass)
+                snprintf(b, 100, "%.90s.m", model->mass[t - 1].name);
+            else if (t <= model->n_mass + 2 * model->n_link) {
+                size_t l = t - 1 - model->n_mass;
+                snprintf(b, 100, "%.90s.%s", model->link[l / 2].name, l % 2 ? "c" : "k");
+            } else {
+                size_t g = t - 1 - model->n_mass - 2 * model->n_link;
+                snprintf(b, 100, "%.80s.%s", model->groups[g / 2].name,
+                         g % 2 ? "scale_tissue" : "body_mass");
             }
+            cand[t] = b;
+        }
+        wc_did_you_mean(path, cand, total, out, len);
     }
-    if (dist[0] == (size_t) -1)
-        return;
-    int many = dist[1] != (size_t) -1 ? (dist[2] != (size_t) -1 ? 3 : 2) : 1;
-    size_t n = (size_t) snprintf(out, len, "; did you mean %s", cand[0]);
-    for (int k = 1; k < many && n < len; k++)
-        n += (size_t) snprintf(out + n, len - n, "%s%s", k + 1 == many ? " or " : ", ",
-                               cand[k]);
-    if (n < len)
-        snprintf(out + n, len - n, "?");
+    free(buf);
+    free(cand);
 }
 
 int wc_model_param_ref(wc_model_t *model, const char *path,
@@ -330,17 +284,17 @@ int wc_model_check_domain(wc_param_kind_t kind, const wc_pos_t *pos, const char 
 {
     if (kind == WC_PARAM_MASS || kind == WC_PARAM_BODY_MASS) {
         if (!(v > 0))
-            return wc_error_at(WC_EINPUT, pos, "%s must be > 0, got %g", what, v);
+            return wc_error_at(WC_EINPUT, pos, "%s must be > 0, got %s", what, WC_G(v));
         if (v < WC_MODEL_MIN_MASS || v > WC_MODEL_MAX_MASS)
-            return wc_error_at(WC_EINPUT, pos, "%s must be within %g..%g kg, got %g", what,
-                               WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS, v);
+            return wc_error_at(WC_EINPUT, pos, "%s must be within %g..%g kg, got %s", what,
+                               WC_MODEL_MIN_MASS, WC_MODEL_MAX_MASS, WC_G(v));
     }
     if (kind == WC_PARAM_K || kind == WC_PARAM_C) {
         if (!(v >= 0))
-            return wc_error_at(WC_EINPUT, pos, "%s must be >= 0, got %g", what, v);
+            return wc_error_at(WC_EINPUT, pos, "%s must be >= 0, got %s", what, WC_G(v));
         if (v > WC_MODEL_MAX_KC)
-            return wc_error_at(WC_EINPUT, pos, "%s must be at most %g, got %g", what,
-                               WC_MODEL_MAX_KC, v);
+            return wc_error_at(WC_EINPUT, pos, "%s must be at most %g, got %s", what,
+                               WC_MODEL_MAX_KC, WC_G(v));
     }
     return WC_OK;
 }
@@ -356,16 +310,16 @@ int wc_model_check_value(const wc_model_t *model, const wc_param_ref_t *ref,
     if (ref->kind == WC_PARAM_AMPLITUDE && value == 0)
         return wc_error(WC_EINPUT, "%s must not be 0", path);
     if (ref->kind == WC_PARAM_BODY_MASS && !(value > 0))
-        return wc_error(WC_EINPUT, "%s must be > 0, got %g", path, value);
+        return wc_error(WC_EINPUT, "%s must be > 0, got %s", path, WC_G(value));
     if ((ref->kind == WC_PARAM_K || ref->kind == WC_PARAM_C) &&
         model->link[ref->index].parent != WC_NONE && !(value > 0))
         return wc_error(WC_EINPUT, "%s must be > 0 (a Maxwell branch with %s1 = 0 "
-                        "carries no force), got %g", path,
-                        ref->kind == WC_PARAM_K ? "k" : "c", value);
+                        "carries no force), got %s", path,
+                        ref->kind == WC_PARAM_K ? "k" : "c", WC_G(value));
     if (ref->kind == WC_PARAM_SCALE_TISSUE && value != 0 && value != 1)
-        return wc_error(WC_EINPUT, "%s must be 0 or 1, got %g", path, value);
+        return wc_error(WC_EINPUT, "%s must be 0 or 1, got %s", path, WC_G(value));
     if (ref->kind == WC_PARAM_ALPHA && !(value > 0 && value <= 1))
-        return wc_error(WC_EINPUT, "%s must be within (0, 1], got %g", path, value);
+        return wc_error(WC_EINPUT, "%s must be within (0, 1], got %s", path, WC_G(value));
     return WC_OK;
 }
 

@@ -389,7 +389,7 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
             if (!(l->alpha > 0 && l->alpha <= 1))
                 return wc_error_at(WC_EINPUT, &qp, "alpha must be within (0, 1] (the order "
                                    "of a springpot between a spring, 0, and a dashpot, 1), "
-                                   "got %g", l->alpha);
+                                   "got %s", WC_G(l->alpha));
         }
         for (int q = 2; q < 4; q++)
             if (pn[q]) {
@@ -401,7 +401,7 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
                    would be singular (or, c1 = 0, have no dynamics) */
                 if (!(*v > 0) || *v > WC_MODEL_MAX_KC)
                     return wc_error_at(WC_EINPUT, &qp, "%s must be within 0..%g "
-                                       "(> 0), got %g", pnames[q], WC_MODEL_MAX_KC, *v);
+                                       "(> 0), got %s", pnames[q], WC_MODEL_MAX_KC, WC_G(*v));
             }
         l->group = L->group;
         yaml_node_t *gn = get(d, node, "group");

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "data.h"
+#include "csv.h"
 #include "error.h"
 #include "file.h"
 #include "frf.h"
@@ -146,7 +147,7 @@ int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
                      double fmax, size_t n)
 {
     if (!(speed > 0))
-        return wc_error(WC_EINPUT, "the speed must be > 0 m/s, got %g", speed);
+        return wc_error(WC_EINPUT, "the speed must be > 0 m/s, got %s", WC_G(speed));
     int status = log_grid(s, fmin, fmax, n);
     if (status)
         return status;

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "assemble.h"
+#include "csv.h"
 #include "error.h"
 #include "frf.h"
 #include "modes.h"
@@ -49,7 +50,7 @@ int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi
         return wc_error(WC_EINPUT, "%s: the range's end %g is below its start %g", path,
                         hi, lo);
     if (logscale && !(lo > 0))
-        return wc_error(WC_EINPUT, "%s: a log axis needs a start > 0, got %g", path, lo);
+        return wc_error(WC_EINPUT, "%s: a log axis needs a start > 0, got %s", path, WC_G(lo));
     /* the values wc_model_set takes (a switch's axis is judged by
        wc_sweep_alloc, which knows the design) */
     if (axis->ref.kind != WC_PARAM_SCALE_TISSUE &&

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csv.h"
 #include "error.h"
 #include "file.h"
 #include "table.h"
@@ -73,8 +74,7 @@ int wc_input_halfsine(double height, double duration, wc_input_t *in)
     if (status)
         return status;
     if (!(duration > 0 && isfinite(duration)))
-        return wc_error(WC_EINPUT, "the half-sine's duration must be > 0 s, got %g",
-                        duration);
+        return wc_error(WC_EINPUT, "the half-sine's duration must be > 0 s, got %s", WC_G(duration));
     in->kind = WC_INPUT_HALFSINE;
     in->height = height;
     in->duration = duration;

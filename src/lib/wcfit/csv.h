@@ -47,6 +47,10 @@ void wc_csv_num(wc_csv_t *w, double v);
  * when that is no longer: "60", "53640", "1e+06"), written into buf;
  * returns buf. */
 const char *wc_shortest(char buf[32], double v);
+
+/* wc_shortest(v) in a buffer of the enclosing block (a compound literal),
+ * for a message's arguments: "got %s", WC_G(v). */
+#define WC_G(v) wc_shortest((char[32]){0}, (v))
 void wc_csv_int(wc_csv_t *w, long v);
 void wc_csv_str(wc_csv_t *w, const char *s);
 

@@ -73,6 +73,13 @@ void *wc_realloc_n(void *p, size_t count1, size_t count2, size_t size);
  * SIZE_MAX), else 0. */
 int wc_size_mul(size_t a, size_t b, size_t *out);
 
+/* "; did you mean A, B or C?" into out (len bytes): the (at most three)
+ * of cand[n] nearest to word, nearest first, within max(2, a third of its
+ * length) edits (Damerau's distance: insertions, deletions, substitutions,
+ * swaps of neighbours); "" when none is that near. */
+void wc_did_you_mean(const char *word, const char *const *cand, size_t n, char *out,
+                     size_t len);
+
 #ifdef __cplusplus
 }
 #endif
