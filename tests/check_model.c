@@ -2,6 +2,7 @@
 #include <check.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "error.h"
@@ -386,7 +387,10 @@ static void *thread_job(void *arg)
         wc_frf_t *f = NULL;
         wc_grid_t g = {0, NULL};
         wc_peak_t pk[32];
-        if (wc_model_load(tu_path(it % 2 ? "params/foam.yaml" : "params/foam_zener.yaml"), &m) ||
+        char path[4096]; /* tu_path's buffer is shared: not from threads */
+        snprintf(path, sizeof path, "%s/%s", TOP_SRCDIR,
+                 it % 2 ? "params/foam.yaml" : "params/foam_zener.yaml");
+        if (wc_model_load(path, &m) ||
             wc_system_alloc(m, &sys) || wc_frf_alloc(wc_frf_direct, sys, &f) ||
             wc_grid_step(&g, 0.5, 15, 0.05) || wc_series_count(m) > 32 ||
             wc_peaks_find(f, m, &g, pk))
