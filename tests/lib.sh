@@ -8,6 +8,9 @@
 #   hdr FILE / nrows FILE the CSV header / the number of rows of a file
 #                         with '#' comment lines (a sweep file)
 #   finish                print "N passed, N failed" and exit accordingly
+#   need WHAT REQUIRED COMMAND...   an independent reference: unless
+#                         COMMAND succeeds, "SKIP: WHAT not found" and exit
+#                         77, or with REQUIRED = 1 (CI) "FAIL: ..." and exit 1
 : "${WCFIT:?set WCFIT to the wcfit binary}" "${top_srcdir:?}"
 fail=0 n=0
 tmp=$(mktemp -d) || exit 1
@@ -50,4 +53,12 @@ finish() {
     echo "$((n - fail)) passed, $fail failed"
     [ "$fail" -eq 0 ]
     exit $?
+}
+need() {
+    what=$1 required=$2
+    shift 2
+    "$@" >/dev/null 2>&1 && return 0
+    [ "$required" = 1 ] && { echo "FAIL: $what not found"; exit 1; }
+    echo "SKIP: $what not found"
+    exit 77
 }

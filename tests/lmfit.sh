@@ -7,11 +7,7 @@
 set -u
 . "${top_srcdir:?}/tests/lib.sh"
 py=/usr/bin/python3
-if ! "$py" -c 'import lmfit' 2>/dev/null; then
-    [ "${WCFIT_REQUIRE_LMFIT:-0}" = 1 ] && { echo "FAIL: python3-lmfit not found"; exit 1; }
-    echo "SKIP: python3-lmfit not found"
-    exit 77
-fi
+need python3-lmfit "${WCFIT_REQUIRE_LMFIT:-0}" "$py" -c 'import lmfit'
 model="$top_srcdir/params/foam.yaml"
 "$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
     awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }

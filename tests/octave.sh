@@ -6,11 +6,7 @@
 # WCFIT_REQUIRE_OCTAVE=1 (CI installs it).
 set -u
 . "${top_srcdir:?}/tests/lib.sh"
-if ! command -v octave-cli >/dev/null 2>&1; then
-    [ "${WCFIT_REQUIRE_OCTAVE:-0}" = 1 ] && { echo "FAIL: octave-cli not found"; exit 1; }
-    echo "SKIP: octave-cli not found"
-    exit 77
-fi
+need octave-cli "${WCFIT_REQUIRE_OCTAVE:-0}" command -v octave-cli
 dir="$top_srcdir/experiments/weerapong2023"
 expect "octave recompute" 0 octave-cli --no-gui --norc --quiet "$dir/recompute.m"
 grep -v '^#' "$dir/recomputed.csv" | awk -F, 'NR > 1' >"$tmp/want"

@@ -12,11 +12,7 @@
 set -u
 . "${top_srcdir:?}/tests/lib.sh"
 py=/usr/bin/python3
-if ! "$py" -c 'import scipy' 2>/dev/null; then
-    [ "${WCFIT_REQUIRE_SCIPY:-0}" = 1 ] && { echo "FAIL: python3-scipy not found"; exit 1; }
-    echo "SKIP: python3-scipy not found"
-    exit 77
-fi
+need python3-scipy "${WCFIT_REQUIRE_SCIPY:-0}" "$py" -c 'import scipy'
 "$py" "$top_srcdir/tests/ratio_peaks.py" make 7 "$tmp" 24 2>"$tmp/err" || bad "ratio_peaks.py: $(cat "$tmp/err")"
 ninf=0 nfin=0
 for y in "$tmp"/m*.yaml; do
