@@ -24,28 +24,12 @@ static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
                        const wc_data_t *data, size_t *series,
                        const char **name)
 {
-    if (!cli->observable) {
-        int status = wc_series_of_data(model, data, series);
-        if (!status)
-            *name = wc_series_name(model, *series);
-        return status;
-    }
-    size_t i = wc_series_find(model, cli->observable);
-    if (i != WC_NONE) {
-        *series = i;
-        *name = wc_series_name(model, i);
-        return WC_OK;
-    }
-    char known[512] = "";
-    for (size_t j = 0; j < model->n_obs; j++) {
-        if (j)
-            strncat(known, ", ", sizeof known - strlen(known) - 1);
-        strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
-    }
-    return wc_error(WC_EINPUT,
-                    "--observable: unknown observable '%.64s' (model "
-                    "has: %s; or name a mass)",
-                    cli->observable, known[0] ? known : "none");
+    int status = cli->observable ? wc_series_named(model, cli->observable, NULL, series)
+                                 : wc_series_of_data(model, data, series);
+    if (status)
+        return cli->observable ? wc_error_prefix(status, "--observable") : status;
+    *name = wc_series_name(model, *series);
+    return WC_OK;
 }
 
 static void json_num(FILE *fp, double v)

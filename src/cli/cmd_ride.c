@@ -187,8 +187,12 @@ int wc_cmd_seat(wc_cli_t *cli)
     wc_csv_begin(&t, o.fp, cli->format == WC_FORMAT_TABLE ? WC_FORMAT_TABLE : WC_FORMAT_CSV,
                  2, hdr);
     char name[128];
+    const char *said[16]; /* the summary rows' labels */
+    size_t nsaid = 0;
 #define ROW(label, v)                                                          \
     do {                                                                       \
+        if (nsaid < 16)                                                        \
+            said[nsaid++] = label;                                             \
         wc_csv_str(&t, label);                                                 \
         wc_csv_num(&t, v);                                                     \
         wc_csv_end_row(&t);                                                    \
@@ -204,18 +208,20 @@ int wc_cmd_seat(wc_cli_t *cli)
     ROW("duration_s", duration);
     ROW("fmin_hz", spec.f[0]);
     ROW("fmax_hz", spec.f[spec.n - 1]);
-    /* every mass's, but not again a row above (a mass called seat or
+    /* every mass's, but not again a summary row (a mass called seat or
        frame is the seat's or the frame's) */
-    const char *said[] = {"seat_wrms_ms2", frame == WC_GROUND ? "ground_wrms_ms2" : "frame_wrms_ms2",
-                          "seat_vdv_ms175", "input_wrms_ms2"};
+    size_t nsummary = nsaid;
     for (int q = 0; q < 2; q++)
         for (size_t i = 0; i < model->n_mass; i++) {
             snprintf(name, sizeof name, q ? "%s_vdv_ms175" : "%s_wrms_ms2", model->mass[i].name);
             int dup = 0;
-            for (size_t k = 0; k < sizeof said / sizeof said[0]; k++)
+            for (size_t k = 0; k < nsummary; k++)
                 dup |= strcmp(name, said[k]) == 0;
-            if (!dup)
-                ROW(name, q ? ride.vdv[i] : ride.wrms[i]);
+            if (!dup) {
+                wc_csv_str(&t, name);
+                wc_csv_num(&t, q ? ride.vdv[i] : ride.wrms[i]);
+                wc_csv_end_row(&t);
+            }
         }
 #undef ROW
     status = wc_csv_status(&t);

@@ -267,7 +267,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
     wc_sweep_set_peak_grid(sw, cli->peak_grid);
     size_t np = wc_sweep_npoints(sw), nv = wc_sweep_nvalues(sw);
     size_t mine = np > cli->shard_i ? (np - cli->shard_i - 1) / cli->shard_n + 1 : 0;
-    out = wc_malloc_n((mine ? mine : 1), nv, sizeof *out);
+    out = wc_malloc_n(mine, nv, sizeof *out);
     if (!out) {
         status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
         goto cleanup;

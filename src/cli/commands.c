@@ -330,7 +330,7 @@ cleanup:
 static int select_series(const wc_cli_t *cli, const wc_model_t *model, size_t **out, size_t *n)
 {
     size_t ns = wc_series_count(model), k = 0;
-    size_t *sel = wc_malloc_n((ns ? ns : 1), 1, sizeof *sel);
+    size_t *sel = wc_malloc_n(ns, 1, sizeof *sel);
     *out = NULL;
     *n = 0;
     if (!sel)

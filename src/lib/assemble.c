@@ -157,7 +157,7 @@ int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out)
         e->flops += (double) m * (m + 3) / 2 + 1;
     }
     e->colptr[n] = nnz;
-    e->rowind = wc_malloc_n((nnz ? nnz : 1), 1, sizeof *e->rowind);
+    e->rowind = wc_malloc_n(nnz, 1, sizeof *e->rowind);
     e->iperm = wc_malloc_n(n, 1, sizeof *e->iperm);
     if (!e->rowind || !e->iperm) {
         status = wc_error(WC_EFAIL, "out of memory");
@@ -199,7 +199,7 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out)
     s->rowabs = wc_malloc_n(3, n, sizeof *s->rowabs);
     for (size_t j = 0; j < model->n_link; j++)
         s->npot += model->link[j].model == WC_LINK_FRACTIONAL;
-    s->pot = wc_malloc_n((s->npot ? s->npot : 1), 1, sizeof *s->pot);
+    s->pot = wc_malloc_n(s->npot, 1, sizeof *s->pot);
     if (!s->M || !s->C || !s->K || !s->kg || !s->cg || !s->rowabs || !s->pot)
         goto fail;
     wc_system_fill(s, model);

@@ -347,7 +347,7 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
         goto fail;
     if (d->need_static && (!(d->Kf = gsl_matrix_alloc(n, n)) || !(d->y = gsl_vector_alloc(n))))
         goto nomem;
-    if (!(d->x = wc_malloc_n(np, 1, sizeof *d->x)) || !(d->cv = wc_malloc_n((ncons ? ncons : 1), 1, sizeof *d->cv)))
+    if (!(d->x = wc_malloc_n(np, 1, sizeof *d->x)) || !(d->cv = wc_malloc_n(ncons, 1, sizeof *d->cv)))
         goto nomem;
     *out = d;
     return WC_OK;
@@ -565,7 +565,7 @@ int wc_design_run(wc_design_t *d, wc_design_result_t *res)
     res->np = np;
     res->ncons = d->ncons;
     res->p = wc_malloc_n(np, 1, sizeof *res->p);
-    res->cv = wc_malloc_n((d->ncons ? d->ncons : 1), 1, sizeof *res->cv);
+    res->cv = wc_malloc_n(d->ncons, 1, sizeof *res->cv);
     res->active = calloc(d->ncons ? d->ncons : 1, sizeof *res->active);
     if (!s || !rng || !res->p || !res->cv || !res->active) {
         status = wc_error(WC_EFAIL, "out of memory");

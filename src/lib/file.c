@@ -135,6 +135,33 @@ int wc_file_read_previous(const char *path, size_t max_bytes, char **buf,
     return read_file(path, max_bytes, buf, len, NULL, 0);
 }
 
+/* Checks the input st against the outputs and its size, and records it
+ * (track; once), holding table_lock. */
+static int note_input_locked(const struct stat *st, const char *path, int track,
+                             size_t max_bytes, const wc_pos_t *pos)
+{
+    for (size_t i = 0; i < n_outputs; i++)
+        if (outputs[i].used && !outputs[i].base && same_id(outputs[i].id, id_of(st)))
+            return wc_error_at(WC_EINPUT, pos, "is also the output %s", outputs[i].name);
+    if ((unsigned long long) st->st_size > max_bytes)
+        return wc_error_at(WC_EINPUT, pos, "larger than %zu bytes", max_bytes);
+    int known = !track; /* a file read again is remembered once */
+    for (size_t i = 0; i < n_inputs && !known; i++)
+        known = inputs[i].used && same_id(inputs[i].id, id_of(st));
+    if (!known && add_entry(&inputs, &n_inputs, &cap_inputs, id_of(st), path, NULL) < 0)
+        return wc_error(WC_EFAIL, "out of memory");
+    return WC_OK;
+}
+
+static int note_input(const struct stat *st, const char *path, int track, size_t max_bytes,
+                      const wc_pos_t *pos)
+{
+    lock();
+    int status = note_input_locked(st, path, track, max_bytes, pos);
+    unlock();
+    return status;
+}
+
 static int read_file(const char *path, size_t max_bytes, char **buf,
                      size_t *len, wc_file_id_t *id, int track)
 {
@@ -153,33 +180,12 @@ static int read_file(const char *path, size_t max_bytes, char **buf,
         return wc_error_at(WC_EINPUT, &pos, "%s",
                            dir ? "is a directory" : "not a regular file");
     }
-    lock();
-    for (size_t i = 0; i < n_outputs; i++)
-        if (outputs[i].used && !outputs[i].base &&
-            same_id(outputs[i].id, id_of(&st))) {
-            int status = wc_error_at(WC_EINPUT, &pos, "is also the output %s",
-                                     outputs[i].name);
-            unlock();
-            close(fd);
-            return status;
-        }
-    if ((unsigned long long) st.st_size > max_bytes) {
-        unlock();
+    int status = note_input(&st, path, track, max_bytes, &pos);
+    char *b = status ? NULL : malloc((size_t) st.st_size + 1);
+    if (status || !b) {
         close(fd);
-        return wc_error_at(WC_EINPUT, &pos, "larger than %zu bytes", max_bytes);
+        return status ? status : wc_error(WC_EFAIL, "out of memory");
     }
-    int known = !track; /* a file read again is remembered once */
-    for (size_t i = 0; i < n_inputs && !known; i++)
-        known = inputs[i].used && same_id(inputs[i].id, id_of(&st));
-    char *b = malloc((size_t) st.st_size + 1);
-    if (!b || (!known && add_entry(&inputs, &n_inputs, &cap_inputs, id_of(&st),
-                                   path, NULL) < 0)) {
-        unlock();
-        free(b);
-        close(fd);
-        return wc_error(WC_EFAIL, "out of memory");
-    }
-    unlock();
     while (n < (size_t) st.st_size) {
         ssize_t r = read(fd, b + n, (size_t) st.st_size - n);
         if (r < 0 && (errno == EINTR || errno == EAGAIN))

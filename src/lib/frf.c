@@ -37,8 +37,8 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out)
     w->LU = gsl_matrix_complex_alloc(n, n);
     w->perm = gsl_permutation_alloc(n);
     w->F = gsl_vector_complex_alloc(n);
-    w->rowscale = wc_malloc_n((n ? n : 1), 1, sizeof *w->rowscale);
-    w->growth = wc_malloc_n((n ? n : 1), 1, sizeof *w->growth);
+    w->rowscale = wc_malloc_n(n, 1, sizeof *w->rowscale);
+    w->growth = wc_malloc_n(n, 1, sizeof *w->growth);
     if (!w->LU || !w->perm || !w->F || !w->rowscale || !w->growth) {
         wc_impedance_free(w);
         return wc_error(WC_EFAIL, "out of memory");

@@ -59,7 +59,7 @@ int wc_gen_model(wc_gen_kind_t kind, size_t n, unsigned long seed, double zeta0,
 {
     uint64_t s = seed;
     text_t t = {malloc(4096), 0, 4096, 0};
-    double *m = wc_malloc_n((n ? n : 1), 1, sizeof *m);
+    double *m = wc_malloc_n(n, 1, sizeof *m);
     *yaml = NULL;
     if (n < 2 || n > 100000 || !(zeta0 > 0)) {
         free(t.buf);

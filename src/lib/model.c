@@ -399,7 +399,7 @@ int wc_model_check(const wc_model_t *model)
 {
     size_t n = model->n_mass;
     unsigned char *reached = calloc(n ? n : 1, 1);
-    size_t *stack = wc_malloc_n((n ? n : 1), 1, sizeof *stack);
+    size_t *stack = wc_malloc_n(n, 1, sizeof *stack);
     size_t top = 0;
     int status = WC_OK;
     if (!reached || !stack) {

@@ -467,7 +467,7 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->d3Y = gsl_vector_complex_alloc(n);
     w->rhs = gsl_vector_complex_alloc(n);
     w->dm = wc_malloc_n(2, n, sizeof *w->dm);
-    w->den = wc_malloc_n((w->nseries ? w->nseries : 1), 1, sizeof *w->den);
+    w->den = wc_malloc_n(w->nseries, 1, sizeof *w->den);
     for (size_t s = 0; w->den && s < w->nseries; s++) { /* distinct denominators */
         size_t d = wc_series_of(model, s).den, k = 0;
         while (k < w->nden && w->den[k] != d)
@@ -483,7 +483,7 @@ int wc_peaks_workspace_alloc(const wc_model_t *model, size_t ngrid,
     w->sval = wc_malloc_n(w->nseries, 1, sizeof *w->sval);
     if (!w->mag || !w->series || !w->Y || !w->dY || !w->d2Y || !w->d3Y || !w->rhs ||
         !w->dm || !w->seed || !w->cu || !w->mdamp || !w->sval || wc_impedance_alloc(n, &w->imp) ||
-        wc_modes_alloc(n, &w->modes) || !(w->zeros = calloc(w->nden + 1, sizeof *w->zeros))) {
+        wc_modes_alloc(n, &w->modes) || !(w->zeros = wc_calloc_n(w->nden, 1, sizeof *w->zeros))) {
         wc_peaks_workspace_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }

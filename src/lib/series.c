@@ -47,6 +47,23 @@ double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_compl
     return gsl_complex_abs(z);
 }
 
+int wc_series_named(const wc_model_t *model, const char *name, const wc_pos_t *pos,
+                    size_t *series)
+{
+    *series = wc_series_find(model, name);
+    if (*series != WC_NONE)
+        return WC_OK;
+    char known[512] = "";
+    for (size_t j = 0; j < model->n_obs; j++) {
+        if (j)
+            strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
+    }
+    return wc_error_at(WC_EINPUT, pos,
+                       "unknown observable '%.64s' (model has: %s; or name a mass)",
+                       name ? name : "", known[0] ? known : "none");
+}
+
 int wc_series_of_data(const wc_model_t *model, const wc_data_t *data, size_t *series)
 {
     *series = WC_NONE;
@@ -58,19 +75,5 @@ int wc_series_of_data(const wc_model_t *model, const wc_data_t *data, size_t *se
         *series = model->n_mass;
         return WC_OK;
     }
-    size_t i = wc_series_find(model, data->observable);
-    if (i != WC_NONE) {
-        *series = i;
-        return WC_OK;
-    }
-    char known[512] = "";
-    for (size_t j = 0; j < model->n_obs; j++) {
-        if (j)
-            strncat(known, ", ", sizeof known - strlen(known) - 1);
-        strncat(known, model->obs[j].name, sizeof known - strlen(known) - 1);
-    }
-    return wc_error_at(WC_EINPUT, &data->observable_pos,
-                       "unknown observable '%.64s' (model has: %s; or name a "
-                       "mass)",
-                       data->observable, known[0] ? known : "none");
+    return wc_series_named(model, data->observable, &data->observable_pos, series);
 }

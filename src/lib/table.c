@@ -197,7 +197,7 @@ static int cmp_keyed(const void *a, const void *b)
  * the error. */
 static int check_distinct(const wc_table_spec_t *sp, const wc_table_t *t)
 {
-    keyed_t *k = wc_malloc_n((t->n ? t->n : 1), 1, sizeof *k);
+    keyed_t *k = wc_malloc_n(t->n, 1, sizeof *k);
     int status = WC_OK;
     if (!k)
         return wc_error(WC_EFAIL, "out of memory");

@@ -137,6 +137,25 @@ static void push(wc_zeros_t *w, gsl_complex s)
     gsl_vector_complex_set(w->s, k, s);
 }
 
+/* C'(a, b): C with column d replaced by -cg. */
+static double cprime(const wc_system_t *sys, size_t d, size_t a, size_t b)
+{
+    return b == d ? -gsl_vector_get(sys->cg, a) : gsl_matrix_get(sys->C, a, b);
+}
+
+/* K' (K with column d replaced by -kg) and M' (M with column d zeroed)
+ * into w->Kp, w->Mp. */
+static void fill_prime(wc_zeros_t *w, const wc_system_t *sys, size_t d)
+{
+    size_t n = w->n;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            gsl_matrix_set(w->Kp, i, j, j == d ? -gsl_vector_get(sys->kg, i)
+                                               : gsl_matrix_get(sys->K, i, j));
+            gsl_matrix_set(w->Mp, i, j, i == j && j != d ? gsl_matrix_get(sys->M, i, i) : 0);
+        }
+}
+
 int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double omega_ref)
 {
     size_t n = sys->n, N = 2 * n;
@@ -145,15 +164,13 @@ int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double ome
     gsl_matrix_set_zero(w->A);
     gsl_matrix_set_zero(w->B);
     /* K', C' into the lower blocks, negated: A = [0 I; -K' -C'] */
+    fill_prime(w, sys, d);
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < n; j++) {
-            double k = j == d ? -gsl_vector_get(sys->kg, i) : gsl_matrix_get(sys->K, i, j);
-            double c = j == d ? -gsl_vector_get(sys->cg, i) : gsl_matrix_get(sys->C, i, j);
-            gsl_matrix_set(w->A, n + i, j, -k);
-            gsl_matrix_set(w->A, n + i, n + j, -c);
+            gsl_matrix_set(w->A, n + i, j, -gsl_matrix_get(w->Kp, i, j));
+            gsl_matrix_set(w->A, n + i, n + j, -cprime(sys, d, i, j));
         }
     w->approx = sys->npot > 0;
-    w->cache_d = WC_NONE; /* A and B are the cache's scratch too */
     if (sys->npot)
         add_pots(w, sys, d, omega_ref);
     /* the scaling: g from the largest entries of K' and M' */
@@ -161,8 +178,7 @@ int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double ome
     for (size_t i = 0; i < n; i++) {
         for (size_t j = 0; j < n; j++)
             kmax = GSL_MAX(kmax, fabs(gsl_matrix_get(w->A, n + i, j)));
-        if (i != d)
-            mmax = GSL_MAX(mmax, gsl_matrix_get(sys->M, i, i));
+        mmax = GSL_MAX(mmax, gsl_matrix_get(w->Mp, i, i));
     }
     w->nz = 0;
     if (!(kmax > 0) || !(mmax > 0))
@@ -171,8 +187,7 @@ int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double ome
     for (size_t i = 0; i < n; i++) {
         gsl_matrix_set(w->A, i, n + i, 1.0);
         gsl_matrix_set(w->B, i, i, 1.0);
-        if (i != d)
-            gsl_matrix_set(w->B, n + i, n + i, dk * g * g * gsl_matrix_get(sys->M, i, i));
+        gsl_matrix_set(w->B, n + i, n + i, dk * g * g * gsl_matrix_get(w->Mp, i, i));
         for (size_t j = 0; j < n; j++) {
             *gsl_matrix_ptr(w->A, n + i, j) *= dk;
             *gsl_matrix_ptr(w->A, n + i, n + j) *= dk * g;
@@ -229,12 +244,6 @@ static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *
     return gsl_vector_memcpy(&col.vector, w->v);
 }
 
-/* C'(a, b) times x_b: C with column d replaced by -cg. */
-static double cprime(const wc_system_t *sys, size_t d, size_t a, size_t b)
-{
-    return b == d ? -gsl_vector_get(sys->cg, a) : gsl_matrix_get(sys->C, a, b);
-}
-
 /* y^T C' x for the real zero j (x, y: columns j of X, Yl), with the
  * springpots as the dashpots equal to them at omega (Im z / omega). */
 static double damping_form(const wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
@@ -272,12 +281,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
         return wc_error(WC_EFAIL, "zeros: workspace or mass out of range");
     w->approx = 1;
     w->nz = 0;
-    for (size_t i = 0; i < n; i++)
-        for (size_t j = 0; j < n; j++) {
-            gsl_matrix_set(w->Kp, i, j, j == d ? -gsl_vector_get(sys->kg, i)
-                                               : gsl_matrix_get(sys->K, i, j));
-            gsl_matrix_set(w->Mp, i, j, i == j && j != d ? gsl_matrix_get(sys->M, i, i) : 0);
-        }
+    fill_prime(w, sys, d);
     size_t bytes = n * n * sizeof(double);
     int hit = w->cache_d == d && w->cache_lo == wlo && w->cache_hi == whi &&
               memcmp(w->Kp->data, w->Kc->data, bytes) == 0 &&
@@ -316,7 +320,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
             gsl_complex s = gsl_complex_mul_imag(gsl_complex_sqrt(lam), 1.0);
             if (GSL_IMAG(s) < 0)
                 s = gsl_complex_negative(s);
-            if (GSL_IMAG(s) > 0 && GSL_IMAG(gsl_complex_conjugate(lam)) >= 0)
+            if (GSL_IMAG(s) > 0 && GSL_IMAG(lam) <= 0)
                 w->cx[w->ncx++] = s; /* one of each conjugate pair */
         }
         gsl_matrix_memcpy(w->Kc, w->Kp);

@@ -41,6 +41,12 @@ const char *wc_series_name(const wc_model_t *model, size_t s);
 double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
                        double *phase_deg);
 
+/* The series called name into *series: WC_OK, or WC_EINPUT with a
+ * message at pos (NULL: none) naming the model's observables; *series is
+ * then WC_NONE. */
+int wc_series_named(const wc_model_t *model, const char *name, const wc_pos_t *pos,
+                    size_t *series);
+
 /* The series data measure: its "# observable:" (an observable or a
  * mass), else the model's first observable.  Returns WC_OK, or WC_EINPUT
  * (an unknown name, with data's position and the model's observables; no
