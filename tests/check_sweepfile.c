@@ -1,5 +1,6 @@
-/* check_sweepfile.c: the sweep file format: a complete shard parses, a cut
- * one parses as incomplete, malformed ones are positioned errors, and
+/* check_sweepfile.c: the sweep file format: a complete shard parses (with
+ * CRLF too), a cut one parses as incomplete, malformed ones (a header that
+ * is not the identity's among them) are positioned errors, and
  * identities compare line by line. */
 #include <check.h>
 #include <stdio.h>
@@ -9,7 +10,7 @@
 #include "suites.h"
 #include "sweepfile.h"
 
-#define ID "# wcfit sweep\n# version: 0.1.0\n# model: sha256:00\n# points: 5\n"
+#define ID "# wcfit sweep\n# version: 0.1.0\n# model: sha256:00\n# axes: k=0:1:5\n# series:\n# points: 5\n"
 
 static int parse(const char *text, wc_sweepfile_t *f)
 {
@@ -19,7 +20,7 @@ static int parse(const char *text, wc_sweepfile_t *f)
 START_TEST(test_complete_and_cut)
 {
     wc_sweepfile_t f;
-    const char *ok = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n3,4,5e-3\n";
+    const char *ok = ID "# shard: 1/2 (2 points)\npoint,k,f1_hz\n1,2,3.5\n3,4,5e-3\n";
     ck_assert_int_eq(parse(ok, &f), WC_OK);
     ck_assert(f.complete);
     ck_assert_uint_eq(f.nrows, 2);
@@ -27,19 +28,28 @@ START_TEST(test_complete_and_cut)
     ck_assert_str_eq(f.identity, ID);
     ck_assert_str_eq(f.rows[1], "3,4,5e-3");
     wc_sweepfile_clear(&f);
+    /* CRLF line ends read as LF ones */
+    const char *crlf = "# wcfit sweep\r\n# version: 0.1.0\r\n# model: sha256:00\r\n"
+                       "# axes: k=0:1:5\r\n# series:\r\n# points: 5\r\n"
+                       "# shard: 1/2 (2 points)\r\npoint,k,f1_hz\r\n1,2,3.5\r\n3,4,5e-3\r\n";
+    ck_assert_int_eq(parse(crlf, &f), WC_OK);
+    ck_assert(f.complete);
+    ck_assert_str_eq(f.identity, ID);
+    ck_assert_str_eq(f.rows[1], "3,4,5e-3");
+    wc_sweepfile_clear(&f);
     /* cut mid-row, and at a row boundary */
-    const char *cut = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n3,4,5";
+    const char *cut = ID "# shard: 1/2 (2 points)\npoint,k,f1_hz\n1,2,3.5\n3,4,5";
     ck_assert_int_eq(parse(cut, &f), WC_OK);
     ck_assert(!f.complete);
-    ck_assert_str_eq(f.why, "line 8 is cut short");
+    ck_assert_str_eq(f.why, "line 10 is cut short");
     wc_sweepfile_clear(&f);
-    const char *rows = ID "# shard: 1/2 (2 points)\npoint,k,peak\n1,2,3.5\n";
+    const char *rows = ID "# shard: 1/2 (2 points)\npoint,k,f1_hz\n1,2,3.5\n";
     ck_assert_int_eq(parse(rows, &f), WC_OK);
     ck_assert(!f.complete);
     ck_assert_str_eq(f.why, "1 of its 2 rows");
     wc_sweepfile_clear(&f);
     /* a shard with no points is complete */
-    const char *none = "# wcfit sweep\n# points: 3\n# shard: 5/10 (0 points)\npoint,k\n";
+    const char *none = "# wcfit sweep\n# axes: k=0:1\n# series:\n# points: 3\n# shard: 5/10 (0 points)\npoint,k,f1_hz\n";
     ck_assert_int_eq(parse(none, &f), WC_OK);
     ck_assert(f.complete);
     wc_sweepfile_clear(&f);
@@ -55,20 +65,22 @@ START_TEST(test_malformed)
         const char *text, *msg;
     } bad[] = {
         {"point,k\n0,1\n", "s.csv:1: not a wcfit sweep file"},
-        {ID "point,k\n", "s.csv:5: expected '# shard: I/N (M points)' before"},
-        {ID "# shard: 2/2 (1 points)\npoint,k\n", "s.csv:5: bad shard line"},
+        {ID "point,k\n", "s.csv:7: expected '# shard: I/N (M points)' before"},
+        {ID "# shard: 2/2 (1 points)\npoint,k\n", "s.csv:7: bad shard line"},
         {ID "# shard: 0/2 (2 points)\npoint,k\n", "shard point count does not match"},
         {"# wcfit sweep\n# shard: 0/1 (0 points)\npoint,k\n", "no '# points:' line"},
-        {ID "# shard: 0/2 (3 points)\nk,point\n", "s.csv:6: expected the header"},
-        {ID "# shard: 0/2 (3 points)\npoint,k\n0,1\n4,1\n", "s.csv:8: point 4 where point 2 belongs"},
-        {ID "# shard: 0/2 (3 points)\npoint,k\n0,1,2\n", "s.csv:7: 3 fields where the header has 2"},
-        {ID "# shard: 0/2 (3 points)\npoint,k,j\n0,1\n", "s.csv:7: 2 fields where the header has 3"},
-        {ID "# shard: 0/2 (3 points)\npoint,k\n0,nan\n", "field 2 'nan' is not a finite number"},
-        {ID "# shard: 0/2 (3 points)\npoint,k\n0,\n", "field 2 is empty"},
-        {ID "# shard: 0/2 (3 points)\npoint,k\nx,1\n", "expected a point index"},
-        {ID "# shard: 0/1 (5 points)\npoint,k\n0,1\n1,1\n2,1\n3,1\n4,1\n5,1\n",
+        {ID "# shard: 0/2 (3 points)\nk,point\n", "s.csv:8: expected the header"},
+        {ID "# shard: 0/2 (3 points)\npoint,f1_hz,k\n", "s.csv:8: the header does not match the '# axes:' and '# series:' lines (expected 'point,k,f1_hz')"},
+        {"# wcfit sweep\n# points: 1\n# shard: 0/1 (1 points)\npoint,k\n", "s.csv:4: the header does not match"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\n0,1,1\n4,1,1\n", "s.csv:10: point 4 where point 2 belongs"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\n0,1,2,3\n", "s.csv:9: 4 fields where the header has 3"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\n0,1\n", "s.csv:9: 2 fields where the header has 3"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\n0,nan,1\n", "field 2 'nan' is not a finite number"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\n0,,1\n", "field 2 is empty"},
+        {ID "# shard: 0/2 (3 points)\npoint,k,f1_hz\nx,1,1\n", "expected a point index"},
+        {ID "# shard: 0/1 (5 points)\npoint,k,f1_hz\n0,1,1\n1,1,1\n2,1,1\n3,1,1\n4,1,1\n5,1,1\n",
          "more rows than the shard's points"},
-        {ID "# shard: 0/1 (5 points)", "s.csv:5: no header line"},
+        {ID "# shard: 0/1 (5 points)", "s.csv:7: no header line"},
         /* found by fuzz_sweep: a last identity line without its newline */
         {"# wcfit sweep\n# version: unknown\n# mode", "s.csv:3: no '# shard:' line"},
     };

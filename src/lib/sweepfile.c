@@ -2,6 +2,7 @@
 #include "sweepfile.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -46,6 +47,42 @@ static int parse_ull(const char *s, char **end, unsigned long long *v)
     errno = 0;
     *v = strtoull(s, end, 10);
     return errno ? -1 : 0;
+}
+
+/* The header the identity's "# axes:" and "# series:" lines call for:
+   point, each axis's path, then each series's _peak, _freq_hz and
+   _phase_deg, then f1_hz (malloc'd; NULL: out of memory or no such lines). */
+static char *expected_header(const char *identity)
+{
+    const char *ax = strstr(identity, "\n# axes:"), *se = strstr(identity, "\n# series:");
+    char *out;
+    size_t len;
+    FILE *fp;
+    if (!ax || !se || !(fp = open_memstream(&out, &len)))
+        return NULL;
+    fputs("point", fp);
+    for (const char *t = ax + 8; *t && *t != '\n';) {
+        while (*t == ' ')
+            t++;
+        size_t l = strcspn(t, " \n");
+        const char *eq = memchr(t, '=', l);
+        if (l)
+            fprintf(fp, ",%.*s", (int) (eq ? (size_t) (eq - t) : l), t);
+        t += l;
+    }
+    for (const char *t = se + 10; *t && *t != '\n';) {
+        while (*t == ' ')
+            t++;
+        size_t l = strcspn(t, " \n");
+        if (l)
+            fprintf(fp, ",%.*s_peak,%.*s_freq_hz,%.*s_phase_deg", (int) l, t, (int) l, t,
+                    (int) l, t);
+        t += l;
+    }
+    fputs(",f1_hz", fp);
+    if (fclose(fp) != 0)
+        return NULL;
+    return out;
 }
 
 /* Checks a row: ncol fields, its index first, numbers after. */
@@ -113,6 +150,8 @@ int wc_sweepfile_parse(const char *name, const char *text, size_t len,
         const char *s = text + pos;
         line++;
         pos += ll + 1;
+        if (nl && ll > 0 && s[ll - 1] == '\r') /* CRLF, as an editor may save it */
+            ll--;
         if (line == 1 && (ll != 13 || strncmp(s, "# wcfit sweep", 13) != 0)) {
             status = bad(name, 1, "not a wcfit sweep file (no '# wcfit sweep' "
                                   "line: a file of another program, or of a "
@@ -177,6 +216,19 @@ int wc_sweepfile_parse(const char *name, const char *text, size_t len,
                 status = wc_error(WC_EFAIL, "out of memory");
                 break;
             }
+            /* the columns are the identity's: a header edited or swapped
+               against it would label one column's numbers with another's
+               name */
+            char *want = expected_header(f->identity);
+            if (!want || strcmp(want, f->header) != 0) {
+                char msg[400];
+                snprintf(msg, sizeof msg, "the header does not match the '# axes:' and "
+                         "'# series:' lines (expected '%.300s')", want ? want : "point,...");
+                free(want);
+                status = bad(name, line, msg);
+                break;
+            }
+            free(want);
             ncol = 1;
             for (size_t k = 0; k < ll; k++)
                 ncol += s[k] == ',';
