@@ -171,4 +171,27 @@ check "option suggestion" "wcfit: unknown option '--selct'; did you mean --selec
 [ -z "$(cut -d, -f1 "$tmp/seat.csv" | sort | uniq -d)" ] && ok || bad "seat table repeats $(cut -d, -f1 "$tmp/seat.csv" | sort | uniq -d | tr '\n' ' ')"
 "$WCFIT" frf --help 2>&1 | sed -n 1,3p | grep -q -- '--third-octave\] \[--method' && ok || bad "frf --help: $("$WCFIT" frf --help 2>&1 | sed -n 1,3p)"
 
+# one domain check for every range: a stiffness from 0 must keep a path to ground
+for c in "design $model --minimize seat_transmissibility_peak --param cushion.k=0:1e5" \
+         "sensitivity $model --vary cushion.k=0:1e5 --vary cushion.c=10:100" \
+         "sweep $model --vary cushion.k=0:1e5:3"; do
+    check "range from k=0: ${c%% *}" "wcfit: cushion.k = 0 (the range's start): " "$WCFIT" $c
+done
+
+# seeds: distinct seeds give distinct streams, or are refused
+for sd in 0 4294967296; do
+    check "seed $sd" "wcfit: --seed: '$sd' is not an integer from 1 to 4294967295" "$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6 --lhs 4 --seed $sd
+done
+
+# a springpot of order 1e-12 is a spring of about c: the undamped resonance
+# is where k + c w^alpha cos(alpha pi/2) = w^2 m (5.682968176 Hz), in the
+# warning and the table alike, not the relaxed model's 5.627 Hz
+printf 'masses: [{name: a, m: 80}]\nlinks: [{name: g, between: [a, ground], model: fractional, k: 1e5, c: 2000, alpha: 1e-12}]\n' >"$tmp/fr.yaml"
+"$WCFIT" peaks "$tmp/fr.yaml" --format csv >"$tmp/out" 2>"$tmp/err"
+grep -q '^wcfit: warning: 1 undamped resonance in range (the first at 5.682968176 Hz)' "$tmp/err" &&
+    close "$(awk -F, '$1 == "a" { print $3 }' "$tmp/out")" 5.682968175698104 1e-10 && ok ||
+    bad "springpot resonance: $(cat "$tmp/err" "$tmp/out")"
+# design: ride options without ride quantities are refused
+check "design --observable without ride" "wcfit: --observable, --weighting, --wheelbase and --duration choose how ride quantities" "$WCFIT" design "$model" $dmin --observable nosuch
+
 finish

@@ -353,6 +353,31 @@ START_TEST(test_undamped_viscoelastic)
         ck_assert_double_eq_tol(first, sqrt(400.0) / (2 * M_PI), 1e-12);
         ck_assert_int_eq(pk[0].undamped, 0);
         ck_assert_int_eq(pk[1].undamped, 1);
+        /* the searches themselves say so (design and fits use them), by
+           both paths; a grid of 1..5 Hz holds the undamped mode at 3.18 */
+        wc_frf_t *f = NULL;
+        wc_grid_t g;
+        wc_peaks_workspace_t *w = NULL;
+        wc_peak_t pf[2], pw[2];
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);
+        ck_assert_int_eq(wc_grid_step(&g, 1, 5, 0.05), WC_OK);
+        ck_assert_int_eq(wc_peaks_find(f, m, &g, pf), WC_OK);
+        ck_assert_int_eq(wc_peaks_workspace_alloc(m, g.n, &w), WC_OK);
+        ck_assert_int_eq(wc_peaks_find_ws(f, m, &g, w, 0, 2, pw), WC_OK);
+        for (int i = 0; i < 2; i++) {
+            const wc_peak_t *p = i ? pw : pf;
+            ck_assert(isfinite(p[0].peak) && !p[0].undamped);
+            ck_assert(isinf(p[1].peak) && p[1].undamped);
+            ck_assert_double_eq_tol(p[1].freq_hz, sqrt(400.0) / (2 * M_PI), 1e-12);
+        }
+        /* out of range, a finite peak */
+        wc_grid_clear(&g);
+        ck_assert_int_eq(wc_grid_step(&g, 3.5, 5, 0.05), WC_OK);
+        ck_assert_int_eq(wc_peaks_find_ws(f, m, &g, w, 0, 2, pw), WC_OK);
+        ck_assert(isfinite(pw[1].peak) && !pw[1].undamped);
+        wc_peaks_workspace_free(w);
+        wc_grid_clear(&g);
+        wc_frf_free(f);
         wc_system_free(s);
         wc_model_free(m);
     }

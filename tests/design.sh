@@ -86,4 +86,22 @@ cp "$tmp/m.yaml" "$tmp/m0.yaml"
 expect "tradeoff over the model" 2 "$WCFIT" design "$tmp/m.yaml" --param s.k=500:900 --minimize a_peak --tradeoff s="$tmp/m.yaml"
 grep -q "output would overwrite the input" "$tmp/err" && [ ! -s "$tmp/out" ] && cmp -s "$tmp/m0.yaml" "$tmp/m.yaml" && ok || bad "tradeoff over the model: $(cat "$tmp/err")"
 expect "minimize twice" 2 "$WCFIT" design "$model" --param cushion.k=5e4:5e5 --minimize seat_transmissibility_peak --minimize f1_hz
+# feasibility first whatever the objective's scale: a weight of 1e200 or
+# 1e-300 finds the same point (at 1e200 infeasible points once won)
+wkc="--param cushion.k=1e4:1e6:log --param cushion.c=100:5000:log --constraint cushion_deflection_mm>=5 --starts 2 --format csv"
+for w in 1 1e200 1e-300; do
+    # shellcheck disable=SC2086
+    expect "design weight $w" 0 "$WCFIT" design "$model" $wkc --minimize "$w*seat_transmissibility_peak" -o "$tmp/w$w.csv"
+done
+for w in 1e200 1e-300; do
+    [ "$(value "$tmp/w$w.csv" cushion.k)" = "$(value "$tmp/w1.csv" cushion.k)" ] &&
+        [ "$(value "$tmp/w$w.csv" cushion.c)" = "$(value "$tmp/w1.csv" cushion.c)" ] &&
+        [ "$(value "$tmp/w$w.csv" feasible)" = 1 ] &&
+        close "$(awk -v w="$w" -F, '$1 == "objective_value" { printf "%.17g\n", $2 / w }' "$tmp/w$w.csv")" "$(value "$tmp/w1.csv" objective_value)" 1e-11 &&
+        ok || bad "weight $w changes the design: $(grep -E '^cushion.[kc],|objective_value|feasible' "$tmp/w$w.csv" | tr '\n' ' ')"
+done
+# a peak objective of an undamped model: inf everywhere, and the reason said
+printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], k: 100, c: 0}]\n' >"$tmp/u.yaml"
+expect "undamped objective" 1 "$WCFIT" design "$tmp/u.yaml" --param g.k=10:1000 --minimize a_peak
+grep -q '^wcfit: design: no evaluation succeeded (the objective is inf at g.k=100)' "$tmp/err" && ok || bad "undamped: $(cat "$tmp/err")"
 finish

@@ -54,6 +54,23 @@ grep -q 'one shard of the sweep; merge the shards first' "$tmp/err" && ok || bad
 "$WCFIT" sweep "$model" --vary cushion.k=3e4:3e5:5 --quiet -o "$tmp/g5.csv"
 expect "--from a grid sweep" 2 "$WCFIT" sensitivity --from "$tmp/g5.csv"
 grep -q 'not a sweep of a sensitivity design' "$tmp/err" && ok || bad "--from a grid: $(cat "$tmp/err")"
+# a reader of wcfit's files checks the header against the identity: two
+# axis columns swapped would give one axis's indices to the other
+awk -F, 'BEGIN { OFS = "," } /^#/ { print; next } { t = $2; $2 = $3; $3 = t; print }' \
+    "$tmp/merged.csv" >"$tmp/swapped.csv"
+expect "--from swapped columns" 2 "$WCFIT" sensitivity --from "$tmp/swapped.csv"
+grep -q "^wcfit: $tmp/swapped.csv:13: the header does not match the '# axes:' and '# series:' lines" "$tmp/err" &&
+    ok || bad "--from swapped: $(cat "$tmp/err")"
+# CRLF (an editor's save) reads as the same file
+sed 's/$/\r/' "$tmp/merged.csv" >"$tmp/crlf.csv"
+expect "--from CRLF" 0 "$WCFIT" sensitivity --from "$tmp/crlf.csv" --quantity seat_transmissibility_freq_hz --format csv
+same_rows "$tmp/out" "$tmp/sobol.csv" 1e-8 && ok || bad "--from a CRLF file differs"
+# options that would change FILE's numbers are refused, not ignored
+for o in "--set cushion.c=900" "--seed 5" "--fmax 20" "--observable seat" "--peak grid"; do
+    # shellcheck disable=SC2086
+    expect "--from $o" 2 "$WCFIT" sensitivity --from "$tmp/merged.csv" $o
+    grep -q "^wcfit: --from FILE: " "$tmp/err" && ok || bad "--from $o: $(cat "$tmp/err")"
+done
 
 # Morris: mu* ranks k above c for the peak frequency; the table form
 # shellcheck disable=SC2086
@@ -110,4 +127,12 @@ grep -q '^f1_hz: constant over the design (variance .*): no indices$' "$tmp/out"
 expect "damping only, csv" 0 "$WCFIT" sensitivity "$model" --vary cushion.c=300:3000 --vary pelvis_seat.c=100:800 --samples 16 --format csv
 grep -q '^wcfit: warning: f1_hz is constant over the design' "$tmp/err" && ! grep -q '^f1_hz,' "$tmp/out" &&
     grep -q '^seat_transmissibility_peak,cushion.c,' "$tmp/out" && ok || bad "damping only, csv: $(cat "$tmp/err")"
+# bootstrap intervals: enough resamplings, and one to a side of its
+# estimate said (seed 22 at 16 samples and 10 resamplings has one)
+expect "--boot 1" 2 "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6 --vary cushion.c=100:1000 --samples 16 --boot 1
+grep -q '^wcfit: --boot: a bootstrap needs at least 10 resamplings, got 1' "$tmp/err" && ok || bad "--boot 1: $(cat "$tmp/err")"
+expect "biased interval" 0 "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6 --vary cushion.c=100:1000 --samples 16 --boot 10 --seed 22 --format csv
+awk -F, '$1 == "seat_transmissibility_peak" && $2 == "cushion.c" && ($3 < $4 || $3 > $5 || $6 < $7 || $6 > $8) { n++ } END { exit n != 1 }' "$tmp/out" &&
+    grep -q '^wcfit: warning: seat_transmissibility_peak, cushion.c: a bootstrap interval does not contain its estimate' "$tmp/err" &&
+    ok || bad "biased interval not said: $(cat "$tmp/err")"
 finish

@@ -369,6 +369,7 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     case O_PEAK:
         if (strcmp(arg, "grid") == 0 || strcmp(arg, "refined") == 0) {
             cli->peak_grid = strcmp(arg, "grid") == 0;
+            cli->peak_given = 1;
             return WC_OK;
         }
         return wc_error(WC_EINPUT, "--peak: unknown peak '%.64s' (expected refined or "
@@ -385,8 +386,15 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return count_arg(name, arg, 1, &cli->max_points);
     case O_SEED: {
         size_t v;
-        int status = count_arg(name, arg, 0, &v);
+        int status = count_arg(name, arg, 1, &v);
+        if (!status && v > WC_SEED_MAX)
+            status = WC_EINPUT;
+        if (status)
+            return wc_error(WC_EINPUT, "%s: '%.64s' is not an integer from 1 to %lu (the "
+                            "generator takes 32 bits, and 0 is its default seed 4357)", name,
+                            arg, WC_SEED_MAX);
         cli->seed = (unsigned long) v;
+        cli->seed_given = 1;
         return status;
     }
     case O_SHARD: {

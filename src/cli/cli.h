@@ -85,6 +85,7 @@ typedef struct {
     size_t lhs, random;  /* --lhs N, --random N (0: grid) */
     size_t sobol, morris; /* --sobol N base samples, --morris R trajectories */
     unsigned long seed;  /* --seed S (default 1) */
+    int seed_given;
     size_t threads;      /* --threads T (0: one per core) */
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct, WC_CLI_METHOD_SWEEP */
@@ -96,6 +97,7 @@ typedef struct {
     const char *select;  /* --select NAME,...: the series to print */
     const char *frf_out; /* --frf FILE (compare): every model's FRF */
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
+    int peak_given;
     int quiet;           /* --quiet: no progress bar */
     size_t max_points;   /* --max-points N (0: default) */
     int resume;          /* --resume: keep a complete shard of this sweep */

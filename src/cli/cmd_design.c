@@ -81,6 +81,12 @@ static int setup(const wc_cli_t *cli, setup_t *S)
     if ((status = wc_cli_grid(cli, &S->grid, 0.05)))
         return status;
     S->opt.grid = &S->grid;
+    if (!(S->ride || cli->road || cli->psd) &&
+        (cli->observable || cli->weighting || cli->wheelbase > 0 || cli->duration > 0))
+        return wc_error(WC_EINPUT, "--observable, --weighting, --wheelbase and --duration "
+                        "choose how ride quantities are computed; this design has none "
+                        "(no <mass>_wrms_ms2, <mass>_vdv_ms175 or seat_percent, no --road or "
+                        "--psd)");
     if (S->ride || cli->road || cli->psd) {
         /* ride quantities over ISO 2631-1's band, 0.5-80 Hz on 4000 points
            (--fmin/--fmax set the peak search's grid) */

@@ -428,9 +428,23 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
         status = wc_error(WC_EINPUT, "--from FILE: a sweep file has no ride quantities");
         goto cleanup;
     }
-    if (cli->from && (cli->samples || cli->sens)) {
-        status = wc_error(WC_EINPUT, "--from FILE: the design is FILE's; give no --samples or "
-                          "--method");
+    if (cli->from && (cli->samples || cli->sens || cli->seed_given)) {
+        status = wc_error(WC_EINPUT, "--from FILE: the design is FILE's; give no --samples, "
+                          "--method or --seed");
+        goto cleanup;
+    }
+    /* what made FILE's numbers is FILE's too: options that would change
+       them are refused, not ignored */
+    if (cli->from && (cli->nsets || cli->have_fmin || cli->have_fmax || cli->have_df ||
+                      cli->observable || cli->peak_given)) {
+        status = wc_error(WC_EINPUT, "--from FILE: its model, grid and observables are "
+                          "FILE's; give no --set, --fmin, --fmax, --df, --observable or --peak "
+                          "(run the sweep again with them)");
+        goto cleanup;
+    }
+    if (cli->boot_given && cli->boot < WC_SENS_MIN_BOOT) {
+        status = wc_error(WC_EINPUT, "--boot: a bootstrap needs at least %d resamplings, got "
+                          "%zu", WC_SENS_MIN_BOOT, cli->boot);
         goto cleanup;
     }
     /* the design is checked before anything runs */
@@ -472,6 +486,11 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
             fprintf(fp, "wcfit sensitivity: Sobol indices, Saltelli design of %zu base samples "
                     "(%zu runs, seed %lu); first order by Saltelli 2010, total by Jansen; 95 %% "
                     "intervals from %zu bootstrap resamplings\n", S.n, S.runs, S.seed, nboot);
+        /* a 95 % percentile has 2.5 % of the resamplings beyond it */
+        if (S.kind == WC_SENS_SOBOL && nboot < 400)
+            fprintf(fp, "(the interval bounds rest on the %.0f most extreme resamplings on "
+                    "each side; --boot 400 or more puts 10 beyond them)\n",
+                    ceil(0.025 * (double) nboot));
         else
             fprintf(fp, "wcfit sensitivity: Morris screening, %zu trajectories (%zu runs, seed "
                     "%lu); elementary effects per unit of each axis' range\n", S.n, S.runs,
@@ -490,7 +509,7 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
             fq[r] = S.f[r * S.ncol + c];
         double V = NAN;
         if (S.kind == WC_SENS_SOBOL)
-            status = wc_sobol_indices(S.d, S.n, fq, nboot, S.seed + 1, &V, idx);
+            status = wc_sobol_indices(S.d, S.n, fq, nboot, S.seed % WC_SEED_MAX + 1, &V, idx);
         else
             status = wc_morris_indices(S.d, S.n, X, fq, idx);
         if (status == WC_EINPUT && S.kind == WC_SENS_SOBOL && !cli->nquantity && isfinite(V)) {
@@ -524,6 +543,13 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
         for (size_t a = 0; a < S.d; a++) {
             if (S.kind == WC_SENS_SOBOL) {
                 const wc_sobol_index_t *x = (const wc_sobol_index_t *) idx + a;
+                /* a percentile interval to one side of its estimate: the
+                   estimator's bias at this sample size, said */
+                if (x->S1 < x->S1_lo || x->S1 > x->S1_hi || x->ST < x->ST_lo ||
+                    x->ST > x->ST_hi)
+                    fprintf(stderr, "wcfit: warning: %s, %s: a bootstrap interval does not "
+                            "contain its estimate (the estimator is biased at %zu base "
+                            "samples: raise --samples)\n", S.col[c], S.axis[a], S.n);
                 if (table) {
                     fprintf(fp, "%-24s %8.4f [%8.4f, %8.4f] %8.4f [%8.4f, %8.4f]\n", S.axis[a],
                             x->S1, x->S1_lo, x->S1_hi, x->ST, x->ST_lo, x->ST_hi);

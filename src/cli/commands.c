@@ -498,14 +498,16 @@ int wc_cmd_peaks(wc_cli_t *cli)
     if ((status = wc_peaks_undamped(s.model, s.sys, grid.f[0], grid.f[grid.n - 1],
                                     pk, &hit, &first)))
         goto cleanup;
-    if (hit) /* a finding, not a failure: said, and printed as inf */
-        fprintf(stderr, "wcfit: warning: %zu undamped resonance%s in range (the "
-                "first at %.10g Hz): |T| is infinite there\n",
-                hit, hit > 1 ? "s" : "", first);
+    /* where the table says: the search's refined frequency where it found
+       the series unbounded first */
     size_t unb = 0;
     for (size_t j = 0; j < ns; j++)
         if (pk[j].undamped && (unb++ == 0 || pk[j].freq_hz < first))
             first = pk[j].freq_hz;
+    if (hit) /* a finding, not a failure: said, and printed as inf */
+        fprintf(stderr, "wcfit: warning: %zu undamped resonance%s in range (the "
+                "first at %.10g Hz): |T| is infinite there\n",
+                hit, hit > 1 ? "s" : "", first);
     if (!hit && unb) /* found by the search (a ratio whose denominator vanishes) */
         fprintf(stderr, "wcfit: warning: %zu series unbounded (the first at %.10g "
                 "Hz): |T| is beyond %g there, an undamped resonance or, for a ratio, "

@@ -444,6 +444,8 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
 {
     const char *name = kind == WC_CI_PROFILE ? "profile" : kind == WC_CI_BOOTSTRAP ? "bootstrap"
                                                                                   : "covariance";
+    if (kind == WC_CI_BOOTSTRAP && wc_seed_check(seed))
+        return WC_EINPUT;
     if (data->kind == WC_DATA_PEAK)
         return wc_error(WC_EINPUT, "%s intervals need curve data: a peak (two numbers) "
                         "leaves no degrees of freedom", name);

@@ -21,9 +21,14 @@
 #include "peaks.h"
 #include "series.h"
 
-/* rank of an infeasible point: behind every feasible one (objectives are
-   physical quantities, far below), ordered by its violation */
-#define INFEASIBLE 1e100
+/* Ranks for the simplex, feasibility first whatever the objective's scale:
+   a feasible point ranks at its objective divided by 2^e, e the binary
+   exponent of the run's first feasible objective (exact, so the ranks keep
+   every digit; clamped to +-2^RANK_MAX), an infeasible one at
+   2^(RANK_MAX+1) (1 + violation), behind every feasible one and ordered by
+   its violation; a failed one behind all. */
+#define RANK_MAX 600
+#define VIOLATION_CAP 1e100
 #define FAILED 1e300
 
 static int ends_with(const char *s, const char *suffix, size_t *stem)
@@ -208,6 +213,7 @@ struct wc_design {
     wc_model_t *model; /* owned copy */
     size_t np, nterms, ncons;
     wc_param_ref_t ref[WC_DESIGN_MAX_PARAMS];
+    char path[WC_DESIGN_MAX_PARAMS][128]; /* the parameters' paths, for messages */
     double lo[WC_DESIGN_MAX_PARAMS], hi[WC_DESIGN_MAX_PARAMS]; /* log where logscale */
     int logscale[WC_DESIGN_MAX_PARAMS];
     wc_design_term_t terms[WC_DESIGN_MAX_TERMS];
@@ -227,6 +233,8 @@ struct wc_design {
     size_t nextra;
     double own[WC_DESIGN_MAX_PARAMS]; /* the model's values of the parameters */
     int failed;           /* an evaluation failed (its message kept) */
+    int have_scale;       /* scale_exp set: the first feasible objective seen */
+    int scale_exp;        /* its binary exponent (ranks are objective / 2^scale_exp) */
     char fail_msg[300];
 };
 
@@ -283,6 +291,8 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     if (opt->starts < 1 || opt->max_evals < 10 || !(opt->xtol > 0) || !opt->grid)
         return wc_error(WC_EINPUT, "design options: at least 1 start, 10 evaluations, "
                         "xtol > 0 and a frequency grid");
+    if ((status = wc_seed_check(opt->seed)))
+        return status;
     if (!(d = calloc(1, sizeof *d)))
         return wc_error(WC_EFAIL, "out of memory");
     d->np = np;
@@ -322,9 +332,12 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
             goto fail;
         }
         d->own[j] = *d->ref[j].value;
+        snprintf(d->path[j], sizeof d->path[j], "%s", a->path);
         d->lo[j] = d->logscale[j] ? log(a->lo) : a->lo;
         d->hi[j] = d->logscale[j] ? log(a->hi) : a->hi;
     }
+    if ((status = wc_sweep_axes_check(d->model, params, np)))
+        goto fail;
     for (size_t t = 0; t < nterms; t++)
         need(d, &terms[t].q);
     for (size_t k = 0; k < ncons; k++)
@@ -497,8 +510,23 @@ static double rank(const gsl_vector *u, void *vd)
     }
     double v = violation(d, d->cv);
     if (v > 0)
-        return INFEASIBLE * (1 + GSL_MIN(v, 1e150));
-    return isfinite(obj) ? obj : FAILED;
+        return ldexp(1 + GSL_MIN(v, VIOLATION_CAP), RANK_MAX + 1);
+    if (!isfinite(obj)) {
+        if (!d->failed) {
+            int at = snprintf(d->fail_msg, sizeof d->fail_msg, "the objective is %g at", obj);
+            for (size_t j = 0; j < d->np && at > 0 && (size_t) at < sizeof d->fail_msg; j++)
+                at += snprintf(d->fail_msg + at, sizeof d->fail_msg - (size_t) at, "%s %s=%.10g",
+                               j ? "," : "", d->path[j], d->x[j]);
+        }
+        d->failed = 1;
+        return FAILED;
+    }
+    if (!d->have_scale && obj != 0) {
+        frexp(obj, &d->scale_exp);
+        d->have_scale = 1;
+    }
+    double r = ldexp(obj, -d->scale_exp), cap = ldexp(1, RANK_MAX);
+    return GSL_MAX(GSL_MIN(r, cap), -cap);
 }
 
 /* One start from u0: simplex runs, each restarted from the last one's
@@ -574,6 +602,8 @@ int wc_design_run(wc_design_t *d, wc_design_result_t *res)
     gsl_rng_set(rng, d->opt.seed);
     d->evals = 0;
     d->failed = 0;
+    d->have_scale = 0;
+    d->scale_exp = 0;
     /* the model's own values (as set when the design was made: every
        evaluation overwrites them), then the added starts, then random */
     double own[WC_DESIGN_MAX_PARAMS];

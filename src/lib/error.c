@@ -131,6 +131,14 @@ static size_t edit_distance(const char *a, const char *b)
 }
 
 
+int wc_seed_check(unsigned long seed)
+{
+    if (seed >= 1 && seed <= WC_SEED_MAX)
+        return WC_OK;
+    return wc_error(WC_EINPUT, "a seed must be an integer from 1 to %lu (the generator takes 32 "
+                    "bits, and 0 is its default seed 4357), got %lu", WC_SEED_MAX, seed);
+}
+
 void wc_did_you_mean(const char *word, const char *const *cand, size_t n, char *out,
                      size_t len)
 {

@@ -618,6 +618,32 @@ static double pot_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j,
     return d;
 }
 
+/* The frequency, Hz, of relaxed mode j (f0, Hz; mass-normalised shape U's
+ * column j) with the springpots' storage stiffness Re c (i w)^alpha at that
+ * frequency added: the fixed point of w^2 = w0^2 + sum Re z(w) du^2 (exact
+ * where the springpots move no other mode, as for one mass; first order in
+ * their storage otherwise).  A springpot whose loss is below the damping
+ * threshold acts as a spring of about c: its undamped resonance is here,
+ * not at the relaxed model's. */
+static double pot_shifted_hz(const wc_system_t *sys, const gsl_matrix *U, size_t j, double f0)
+{
+    double w0 = 2 * M_PI * f0, w = w0;
+    for (int it = 0; it < 100; it++) {
+        double w2 = w0 * w0;
+        for (size_t t = 0; t < sys->npot; t++) {
+            const wc_springpot_t *p = &sys->pot[t];
+            double du = gsl_matrix_get(U, p->a, j) - (p->b == WC_GROUND ? 0 : gsl_matrix_get(U, p->b, j));
+            w2 += GSL_REAL(wc_springpot_z(p->c, p->alpha, w)) * du * du;
+        }
+        double wn = sqrt(GSL_MAX(w2, 0.0));
+        int done = fabs(wn - w) <= 1e-15 * wn;
+        w = wn;
+        if (done)
+            break;
+    }
+    return w / (2 * M_PI);
+}
+
 /* The zeros of each denominator's response in the grid's range as
  * seeds: a ratio series peaks there (its poles; the system's cancel).  An
  * undamped zero (zeta below 1e-12) is seeded at 1e-12, where the climb
@@ -656,6 +682,7 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
 {
     size_t n = sys->n;
     w->nseed = 0;
+    w->seed_modes = NULL;
     int status = zero_seeds(w, sys, grid, use_complex);
     if (status)
         return status;
@@ -680,6 +707,7 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
        their rows recovered, so u^T C u has the branches' dampers); a mode
        that no branch or springpot moves is exactly one of this model */
     size_t nmode = md->nm;
+    w->seed_modes = md;
     modal_damping(sys, md->U, 0, nmode, w->mdamp);
     /* springpots (no damped modes to seed from): their damping at each
        mode's frequency, so that a lightly damped mode elsewhere is seeded */
@@ -765,6 +793,20 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
     return WC_OK;
 }
 
+/* After a search: the series an undamped resonance in the grid's range
+   makes infinite (from the seeds' modes; none computed, nothing marked). */
+static int mark_undamped(const wc_peaks_workspace_t *w, const wc_system_t *sys,
+                         const wc_grid_t *grid, const wc_series_t *ser, size_t count,
+                         wc_peak_t *out)
+{
+    size_t hit;
+    double first;
+    if (!w->seed_modes)
+        return WC_OK;
+    return wc_peaks_mark_undamped(w->seed_modes, sys, w->mdamp, ser, count, grid->f[0],
+                                  grid->f[grid->n - 1], out, &hit, &first);
+}
+
 int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
                      const wc_grid_t *grid, wc_peaks_workspace_t *w,
                      size_t first, size_t count, wc_peak_t *out)
@@ -773,9 +815,10 @@ int wc_peaks_find_ws(wc_frf_t *frf, const wc_model_t *model,
     if (grid->n > w->ngrid || first + count > w->nseries || grid->n < 1)
         return wc_error(WC_EFAIL, "peak workspace too small");
     if ((status = scan(frf, model, grid, w, first, count)) ||
-        (status = wc_peaks_seeds(w, frf->sys, grid, 0, NULL)))
+        (status = wc_peaks_seeds(w, frf->sys, grid, 0, NULL)) ||
+        (status = wc_peaks_search(w, frf->sys, w->series + first, count, grid, w->mag, out)))
         return status;
-    return wc_peaks_search(w, frf->sys, w->series + first, count, grid, w->mag, out);
+    return mark_undamped(w, frf->sys, grid, w->series + first, count, out);
 }
 
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
@@ -786,8 +829,9 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
     if (status)
         return status;
     if (!(status = scan(frf, model, grid, w, 0, w->nseries)) &&
-        !(status = wc_peaks_seeds(w, frf->sys, grid, 1, NULL)))
-        status = wc_peaks_search(w, frf->sys, w->series, w->nseries, grid, w->mag, out);
+        !(status = wc_peaks_seeds(w, frf->sys, grid, 1, NULL)) &&
+        !(status = wc_peaks_search(w, frf->sys, w->series, w->nseries, grid, w->mag, out)))
+        status = mark_undamped(w, frf->sys, grid, w->series, w->nseries, out);
     wc_peaks_workspace_free(w);
     return status;
 }
@@ -820,7 +864,7 @@ int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
     *first_hz = 0;
     for (size_t j = 0; j < md->nm; j++) { /* see wc_peaks_seeds */
         double f = gsl_vector_get(md->freq_hz, j), w = 2 * M_PI * f;
-        if (!(f >= fmin && f <= fmax) || !(w > 0))
+        if (!(w > 0) || (!sys->npot && !(f >= fmin && f <= fmax)))
             continue;
         double utcu;
         if (modal_d && !isnan(modal_d[j]))
@@ -840,7 +884,12 @@ int wc_peaks_mark_undamped(const wc_modes_t *md, const wc_system_t *sys,
         }
         if (!(utcu / (2 * w) <= 1e-12) || !(fabs(force) > 1e-9 * fscale))
             continue; /* damped, or not excited from the ground */
-        if ((*modes_hit)++ == 0)
+        if (sys->npot) { /* the springpots' storage stiffens the mode */
+            f = pot_shifted_hz(sys, md->U, j, f);
+            if (!(f >= fmin && f <= fmax))
+                continue;
+        }
+        if ((*modes_hit)++ == 0 || f < *first_hz)
             *first_hz = f;
         for (size_t s = 0; s < count; s++) {
             size_t num = ser[s].num, den = ser[s].den;

@@ -40,8 +40,11 @@ size_t wc_sens_runs(wc_sens_kind_t kind, size_t d, size_t n)
 
 int wc_sens_design(wc_sens_kind_t kind, size_t d, size_t n, unsigned long seed, double *X)
 {
+    int status;
     if (d == 0)
         return wc_error(WC_EINPUT, "a sensitivity design needs at least one input");
+    if ((status = wc_seed_check(seed)))
+        return status;
     if (kind == WC_SENS_SOBOL && n < WC_SENS_MIN_SAMPLES)
         return wc_error(WC_EINPUT, "Sobol indices need at least %d base samples, got %zu",
                         WC_SENS_MIN_SAMPLES, n);
@@ -137,6 +140,11 @@ int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned
     size_t runs = wc_sens_runs(WC_SENS_SOBOL, d, n);
     if (n < 2 || runs == 0)
         return wc_error(WC_EINPUT, "Sobol indices need at least 2 base samples");
+    if (nboot && wc_seed_check(seed))
+        return WC_EINPUT;
+    if (nboot && nboot < WC_SENS_MIN_BOOT)
+        return wc_error(WC_EINPUT, "a bootstrap needs at least %d resamplings, got %zu",
+                        WC_SENS_MIN_BOOT, nboot);
     for (size_t k = 0; k < runs; k++)
         if (!isfinite(f[k]))
             return wc_error(WC_EINPUT, "the output is not finite at run %zu", k);

@@ -64,6 +64,49 @@ int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi
     return WC_OK;
 }
 
+int wc_sweep_axes_check(wc_model_t *model, const wc_sweep_axis_t *axes, size_t n)
+{
+    wc_param_ref_t ref[WC_SWEEP_MAX_AXES];
+    double own[WC_SWEEP_MAX_AXES];
+    int status = WC_OK, moved = 0;
+    char where[300];
+    if (n > WC_SWEEP_MAX_AXES)
+        return wc_error(WC_EINPUT, "more than %d ranges", WC_SWEEP_MAX_AXES);
+    for (size_t a = 0; a < n; a++) {
+        if ((status = wc_model_param_ref(model, axes[a].path, &ref[a])))
+            return status;
+        own[a] = *ref[a].value;
+        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
+            moved = 1;
+    }
+    if (!moved)
+        return WC_OK;
+    /* a stiffness at 0 may cut a mass from the ground: the corner where
+       every stiffness range is at its start must still be a model */
+    for (size_t a = 0; a < n; a++)
+        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
+            wc_model_param_put(model, &ref[a], 0);
+    status = wc_model_check(model);
+    for (size_t a = 0; a < n; a++)
+        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
+            wc_model_param_put(model, &ref[a], own[a]);
+    if (status) {
+        size_t at = 0;
+        for (size_t a = 0; a < n; a++)
+            if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0) {
+                at += (size_t) snprintf(where + at, sizeof where - at, "%s%.100s", at ? ", " : "",
+                                        axes[a].path);
+                if (at >= sizeof where - 40)
+                    break;
+            }
+        snprintf(where + (at < sizeof where ? at : sizeof where - 1),
+                 sizeof where - (at < sizeof where ? at : sizeof where - 1),
+                 " = 0 (the range's start)");
+        return wc_error_prefix(status, where);
+    }
+    return WC_OK;
+}
+
 void wc_sweep_set_peak_grid(wc_sweep_t *sw, int grid_only)
 {
     sw->peak_grid = grid_only != 0;
@@ -350,6 +393,8 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
                           WC_SWEEP_MAX_SERIES);
         goto fail;
     }
+    if (sample != WC_SAMPLE_GRID && (status = wc_seed_check(seed)))
+        goto fail;
     for (size_t a = 0; a < naxes; a++) {
         if ((status = wc_model_param_ref(sw->model, sw->axis[a].path,
                                          &sw->axis[a].ref)))
@@ -369,21 +414,8 @@ int wc_sweep_alloc(wc_model_t *model, wc_sweep_axis_t *axes, size_t naxes,
                 goto fail;
             }
     }
-    /* stiffness axes reaching 0 must keep a path to ground */
-    for (size_t a = 0; a < naxes; a++)
-        if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0)
-            wc_model_param_put(sw->model, &sw->axis[a].ref, 0);
-    status = wc_model_check(sw->model);
-    for (size_t a = 0; a < naxes; a++)
-        if (sw->axis[a].ref.kind == WC_PARAM_K && sw->axis[a].lo == 0) {
-            double *v0;
-            wc_model_param(model, sw->axis[a].path, &v0);
-            wc_model_param_put(sw->model, &sw->axis[a].ref, *v0);
-        }
-    if (status) {
-        status = wc_error_prefix(status, "a stiffness axis from 0");
+    if ((status = wc_sweep_axes_check(sw->model, sw->axis, naxes)))
         goto fail;
-    }
     sw->series = wc_malloc_n(nseries, 1, sizeof *sw->series);
     sw->snum = wc_malloc_n(nseries, 1, sizeof *sw->snum);
     sw->sden = wc_malloc_n(nseries, 1, sizeof *sw->sden);

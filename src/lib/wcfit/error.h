@@ -73,6 +73,14 @@ void *wc_realloc_n(void *p, size_t count1, size_t count2, size_t size);
  * SIZE_MAX), else 0. */
 int wc_size_mul(size_t a, size_t b, size_t *out);
 
+/* The seeds of wcfit's generators (Mersenne Twister, whose seeds are 32
+ * bits and whose seed 0 is its default 4357): 1 to WC_SEED_MAX, so that
+ * distinct seeds give distinct streams. */
+#define WC_SEED_MAX 4294967295UL
+
+/* WC_OK when seed is 1 .. WC_SEED_MAX, else WC_EINPUT saying so. */
+int wc_seed_check(unsigned long seed);
+
 /* "; did you mean A, B or C?" into out (len bytes): the (at most three)
  * of cand[n] nearest to word, nearest first, within max(2, a third of its
  * length) edits (Damerau's distance: insertions, deletions, substitutions,

@@ -67,8 +67,11 @@ typedef struct {
  * convergence), from the minimum of the interpolant of 1/|T|^2 through
  * five grid points, safeguarded by bisection of the bracket, with
  * frequency derivatives of Y from Z Y' = F' - Z' Y, Z Y'' = -2 Z' Y' - Z'' Y,
- * Z Y''' = -3 Z' Y'' - 3 Z'' Y' (one factorisation, four solves).  out has wc_series_count() entries.
- * Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
+ * Z Y''' = -3 Z' Y'' - 3 Z'' Y' (one factorisation, four solves).  A series
+ * that an undamped resonance in the grid's range makes infinite gets
+ * peak = INFINITY and undamped = 1 (as wc_peaks_undamped marks it), as does
+ * a ratio whose denominator's response vanishes.  out has
+ * wc_series_count() entries.  Returns WC_OK, WC_EFAIL or WC_EINPUT (bad grid). */
 int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
                   const wc_grid_t *grid, wc_peak_t *out);
 
@@ -77,7 +80,9 @@ int wc_peaks_find(wc_frf_t *frf, const wc_model_t *model,
  * u^T C u = 0 (damping ratio below 1e-12; C is semi-definite, so C u = 0)
  * that the ground excites (kg^T u != 0) and the series sees (u of its mass
  * != 0; for a ratio to another mass, that mass's u = 0).  Such a series
- * gets peak = INFINITY at the lowest such mode, undamped = 1.  *modes_hit
+ * gets peak = INFINITY at the lowest such mode, undamped = 1 (with
+ * springpots, at the mode's frequency with their storage stiffness added,
+ * a fixed point exact for one mass and first order in it otherwise).  *modes_hit
  * gets the number of such modes in range.  Returns WC_OK or WC_EFAIL. */
 int wc_peaks_undamped(const wc_model_t *model, const wc_system_t *sys,
                       double fmin, double fmax, wc_peak_t *out,
@@ -114,6 +119,8 @@ typedef struct {
     wc_zeros_t **zeros;       /* nden: their zeros' workspaces */
     int have_zeros;           /* 1: the last seeds hold every denominator's
                                  zeros (up to WC_PEAKS_COMPLEX_MAX dof) */
+    const wc_modes_t *seed_modes; /* the last seeds' undamped modes (the
+                                 workspace's or borrowed); NULL: none */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.

@@ -41,6 +41,7 @@ extern const wc_sens_method_t wc_sens_methods[];
 const wc_sens_method_t *wc_sens_method_lookup(const char *name);
 
 /* The fewest base samples (Sobol) or trajectories (Morris) accepted. */
+#define WC_SENS_MIN_BOOT 10 /* bootstrap resamplings for an interval */
 #define WC_SENS_MIN_SAMPLES 16
 #define WC_SENS_MIN_TRAJECTORIES 4
 
@@ -60,8 +61,9 @@ typedef struct {
 
 /* Sobol indices of the d inputs from f[n (d + 2)], the function at the
  * Sobol design's runs; *variance gets V.  nboot bootstrap resamplings of
- * the n rows (0: no intervals, NaN) from seed.  Returns WC_OK or WC_EINPUT
- * (n < 2; V below 1e-24 of the largest |f|^2: f is constant to rounding;
+ * the n rows (0: no intervals, NaN; else at least WC_SENS_MIN_BOOT) from
+ * seed (wc_seed_check).  Returns WC_OK or WC_EINPUT (n < 2; too few
+ * resamplings; V below 1e-24 of the largest |f|^2: f is constant to rounding;
  * or some f is not finite). */
 int wc_sobol_indices(size_t d, size_t n, const double *f, size_t nboot, unsigned long seed,
                      double *variance, wc_sobol_index_t *out);
