@@ -130,7 +130,20 @@ grep -q "^wcfit: --ci: unknown method 'jackknife' (expected covariance, profile 
 
 # --band: the fitted curve with bands from the covariance, or from the bootstrap
 expect "fit --band" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --band "$tmp/band.csv" --format csv
-[ "$(grep -v '^#' "$tmp/band.csv" | head -n 1)" = "freq_hz,transmissibility,lower_1sigma,upper_1sigma,lower_2sigma,upper_2sigma,lower_3sigma,upper_3sigma" ] && ok || bad "band header"
+[ "$(grep -v '^#' "$tmp/band.csv" | head -n 1)" = "freq_hz,transmissibility,lower_1sigma,upper_1sigma,lower_2sigma,upper_2sigma,lower_3sigma,upper_3sigma,pred_lower_1sigma,pred_upper_1sigma,pred_lower_2sigma,pred_upper_2sigma,pred_lower_3sigma,pred_upper_3sigma" ] && ok || bad "band header"
+# the prediction band: each side of the confidence band widened by t s,
+# s = sd 0.02 sqrt(chi2_red), t Student's on 23 degrees of freedom (the
+# quantiles from scipy.stats.t.ppf)
+red=$(value "$tmp/out" chi2_red)
+awk -F, -v red="$red" 'BEGIN { t[1] = 1.0222168; t[2] = 2.1147266; t[3] = 3.3613204 }
+    !/^#/ && $1 + 0 > 0 { s = 0.02 * sqrt(red)
+        for (l = 1; l <= 3; l++) {
+            a = $2 - $(1 + 2 * l); b = $(2 + 2 * l) - $2
+            pa = $2 - $(7 + 2 * l); pb = $(8 + 2 * l) - $2
+            wa = sqrt(a * a + t[l] * t[l] * s * s); wb = sqrt(b * b + t[l] * t[l] * s * s)
+            if ((pa - wa) ^ 2 > (1e-5 * wa) ^ 2 || (pb - wb) ^ 2 > (1e-5 * wb) ^ 2) bad++ } }
+    END { exit bad > 0 }' "$tmp/band.csv" && grep -q '^# prediction bands' "$tmp/band.csv" && grep -q '^# confidence bands' "$tmp/band.csv" &&
+    ok || bad "prediction band is not the confidence band widened by the noise"
 [ "$(grep -vc '^#' "$tmp/band.csv")" -eq 201 ] && ok || bad "band rows"
 awk -F, '!/^#/ && NR > 1 && $1 + 0 > 0 { if (!($7 < $5 && $5 < $3 && $3 < $2 && $2 < $4 && $4 < $6 && $6 < $8)) bad++ } END { exit bad > 0 }' "$tmp/band.csv" && ok || bad "band levels not nested"
 # its centre is the fitted curve: the model's own FRF at the fitted values
@@ -139,7 +152,7 @@ k=$(value "$tmp/out" cushion.k) c=$(value "$tmp/out" cushion.c)
 grep -v '^#' "$tmp/band.csv" | awk -F, 'NR > 1 { print $2 }' | paste -d, - "$tmp/frf_fitted" |
     awk -F, '{ d = $1 - $2; if (d < 0) d = -d; if (d > 1e-9 * $2) bad++ } END { exit bad > 0 }' && ok || bad "band centre is not the fitted curve"
 expect "fit --band from the bootstrap" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --ci bootstrap --boot 200 --band "$tmp/bband.csv"
-grep -q '^# bands: percentiles of 200 bootstrap replicates (seed 1)' "$tmp/bband.csv" && ok || bad "bootstrap band heading"
+grep -q "^# confidence bands (the fitted curve's): percentiles of 200 bootstrap replicates (seed 1)" "$tmp/bband.csv" && ok || bad "bootstrap band heading"
 expect "--band on peak data" 2 "$WCFIT" fit "$model" "$gm" --band "$tmp/pband.csv"
 grep -q '^wcfit: --band needs curve data' "$tmp/err" && ok || bad "--band on a peak: $(cat "$tmp/err")"
 [ ! -e "$tmp/pband.csv" ] && ok || bad "a failed --band left its file"
@@ -211,4 +224,51 @@ expect "reproduce" 0 sh "$top_srcdir/scripts/reproduce" "$WCFIT"
 grep -q '^torso peak  *2.92  *2.918 ' "$tmp/out" && ok || bad "reproduce torso row: $(grep '^torso peak ' "$tmp/out")"
 grep -q '^goodness of fit epsilon (eq. 36)  *84 %  *n/a ' "$tmp/out" && ok || bad "reproduce epsilon row"
 
+# a start on a bound does not decide the result (the sine transform is
+# flat there): c from its lower bound 10, k from its lower bound 1000, and
+# a springpot's order from its bound 1, each to the values that made the
+# curve (before: c 15.37, alpha 0.5709)
+for st in cushion.c=10 cushion.k=1000 cushion.c=1e5; do
+    expect "start on a bound $st" 0 "$WCFIT" fit "$model" "$tmp/curve.csv" --set $st --format csv
+    close "$(value "$tmp/out" cushion.k)" 6e4 1e-6 && close "$(value "$tmp/out" cushion.c)" 900 1e-6 &&
+        ok || bad "start $st: k $(value "$tmp/out" cushion.k), c $(value "$tmp/out" cushion.c)"
+done
+frac="$top_srcdir/params/foam_fractional.yaml"
+"$WCFIT" frf "$frac" --set cushion.c=3000 --set cushion.alpha=0.6 --select seat_transmissibility --df 0.25 --format csv |
+    awk -F, 'BEGIN { print "# observable: seat_transmissibility" } NR > 1 { print $1 "," $2 }' >"$tmp/frac.csv"
+expect "alpha from its bound" 0 "$WCFIT" fit "$frac" "$tmp/frac.csv" --param cushion.k --param cushion.c --param cushion.alpha --set cushion.alpha=1 --format csv
+close "$(value "$tmp/out" cushion.alpha)" 0.6 1e-6 && close "$(value "$tmp/out" cushion.c)" 3000 1e-6 &&
+    ok || bad "alpha from 1: $(value "$tmp/out" cushion.alpha), c $(value "$tmp/out" cushion.c)"
+# covariance intervals where the parameters are fitted, ln p: positive,
+# symmetric in ln p, and held and marked at a bound (c fitted to its bound
+# 10 from noisy data of c = 40 once reached -221 N s/m)
+for p in cushion.k cushion.c; do
+    v=$(value "$tmp/ci_covariance.csv" $p)
+    for l in 1 2 3; do
+        lo=$(value "$tmp/ci_covariance.csv" $p.ci${l}_lower) hi=$(value "$tmp/ci_covariance.csv" $p.ci${l}_upper)
+        awk -v lo="$lo" -v hi="$hi" -v v="$v" 'BEGIN { d = log(hi / v) - log(v / lo); if (d < 0) d = -d; exit !(lo > 0 && d < 1e-6 * log(hi / v)) }' &&
+            ok || bad "$p level $l: covariance interval $lo .. $hi not symmetric in ln p about $v"
+    done
+done
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=40 --points 25 --log |
+    awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }
+             NR > 1 { printf "%s,%.8f,0.05\n", $1, $24 + 0.05 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/low_c.csv"
+for m in covariance bootstrap; do
+    expect "low c, $m" 0 "$WCFIT" fit "$model" "$tmp/low_c.csv" --ci $m --format csv
+    [ "$(value "$tmp/out" cushion.c)" = 10 ] && [ "$(value "$tmp/out" cushion.c.ci3_lower)" = 10 ] &&
+        [ "$(value "$tmp/out" cushion.c.ci3_lower_at_limit)" = 1 ] && ok ||
+        bad "low c, $m: c $(value "$tmp/out" cushion.c), 3 sigma lower $(value "$tmp/out" cushion.c.ci3_lower) marked $(value "$tmp/out" cushion.c.ci3_lower_at_limit)"
+done
+# a band from a parameter the data cannot tell from another (two springs
+# in parallel) is refused, not written with zero width; a parameter the
+# curve does not depend on at all (a tyre for the seat/frame ratio) is
+# refused before the fit (it once ran to inf: "wcfit: " and exit 1)
+printf 'masses: [{name: a, m: 10}]\nlinks:\n  - {name: g1, between: [a, ground], k: 5000, c: 50}\n  - {name: g2, between: [a, ground], k: 3000, c: 0}\n' >"$tmp/par.yaml"
+"$WCFIT" frf "$tmp/par.yaml" --points 30 --log --format csv |
+    awk -F, 'BEGIN { print "# observable: a"; print "freq_hz,transmissibility" } NR > 1 { print $1 "," $2 }' >"$tmp/par.csv"
+expect "band, parallel springs" 2 "$WCFIT" fit "$tmp/par.yaml" "$tmp/par.csv" --param g1.k --param g2.k --band "$tmp/pb.csv"
+grep -q '^wcfit: --band: a band from the covariance needs every fitted parameter determined: g[12].k is not' "$tmp/err" && [ ! -e "$tmp/pb.csv" ] &&
+    ok || bad "parallel band: $(cat "$tmp/err")"
+expect "invisible parameter" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --param cushion.k --param cushion.c --param front_tire_ground.k
+grep -q '^wcfit: front_tire_ground.k does not change the fitted curve at any data frequency' "$tmp/err" && ok || bad "invisible: $(cat "$tmp/err")"
 finish

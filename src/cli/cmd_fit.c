@@ -247,8 +247,9 @@ static void report_table(FILE *fp, const report_t *R)
             fputc('\n', fp);
         }
         if (open)
-            fprintf(fp, "(< and >: the profile reached the parameter's bound or search limit "
-                    "first; the interval extends at least that far)\n");
+            fprintf(fp, "(< and >: the interval reached the parameter's bound%s first; it "
+                    "extends at least that far)\n",
+                    R->cli->ci->kind == WC_CI_PROFILE ? " or the profile's search limit" : "");
     }
     if (d->kind == WC_DATA_PEAK) {
         fprintf(fp, "\n%-22s %14s %14s %14s\n", "quantity", "measured",
@@ -687,18 +688,21 @@ static int set_model(const wc_model_t *model, const wc_data_t *data, wc_model_t 
 
 #define BAND_POINTS 200 /* log-spaced, fmin..fmax */
 
-/* --band FILE: the fitted curve and its 1-3 sigma bands, from the
- * covariance or, after --ci bootstrap, from its replicates. */
+/* --band FILE: the fitted curve, its 1-3 sigma confidence bands (from the
+ * covariance or, after --ci bootstrap, from its replicates) and its
+ * prediction bands (with the measurement noise). */
 static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *data,
                       size_t series, const char *series_name, const wc_fit_spec_t *spec,
                       size_t np, const wc_fit_result_t *res, const double *samples,
                       wc_output_t *out)
 {
-    static const char *const hdr[] = {"freq_hz",      "transmissibility", "lower_1sigma",
-                                      "upper_1sigma", "lower_2sigma",     "upper_2sigma",
-                                      "lower_3sigma", "upper_3sigma"};
+    static const char *const hdr[] = {
+        "freq_hz",           "transmissibility",   "lower_1sigma",      "upper_1sigma",
+        "lower_2sigma",      "upper_2sigma",       "lower_3sigma",      "upper_3sigma",
+        "pred_lower_1sigma", "pred_upper_1sigma",  "pred_lower_2sigma", "pred_upper_2sigma",
+        "pred_lower_3sigma", "pred_upper_3sigma"};
     wc_grid_t g = {0, NULL};
-    double *T = NULL, *lo = NULL, *hi = NULL;
+    double *T = NULL, *lo = NULL, *hi = NULL, *plo = NULL, *phi = NULL;
     int status = wc_grid_points(&g, cli->fmin, cli->fmax, BAND_POINTS, 1);
     if (status) {
         status = wc_cli_range_prefix(cli, status);
@@ -707,12 +711,14 @@ static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *d
     T = wc_malloc_n(g.n, 1, sizeof *T);
     lo = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *lo);
     hi = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *hi);
-    if (!T || !lo || !hi) {
+    plo = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *plo);
+    phi = wc_malloc_n(WC_CI_NLEVELS, g.n, sizeof *phi);
+    if (!T || !lo || !hi || !plo || !phi) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto done;
     }
-    if ((status = wc_fit_band(model, series, spec, np, res, data->n, g.f, g.n, samples,
-                              samples ? cli->boot : 0, T, lo, hi))) {
+    if ((status = wc_fit_band(model, series, spec, np, res, data, g.f, g.n, samples,
+                              samples ? cli->boot : 0, T, lo, hi, plo, phi))) {
         char msg[600];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         status = wc_error(status, "--band: %s", msg);
@@ -721,22 +727,26 @@ static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *d
     FILE *fp = out->fp;
     fprintf(fp, "# wcfit fit band: %s against %s, %s\n", cli->pos[0], data->file, series_name);
     if (samples)
-        fprintf(fp, "# bands: percentiles of %zu bootstrap replicates (seed %lu)\n", cli->boot,
-                cli->seed);
+        fprintf(fp, "# confidence bands (the fitted curve's): percentiles of %zu bootstrap "
+                "replicates (seed %lu)\n", cli->boot, cli->seed);
     else
-        fprintf(fp, "# bands: delta method from the covariance of the fitted parameters "
-                "(their correlations included), Student t on %zu degrees of freedom\n",
-                data->n - np);
+        fprintf(fp, "# confidence bands (the fitted curve's): delta method from the covariance "
+                "of the fitted parameters (their correlations included), Student t on %zu "
+                "degrees of freedom\n", data->n - np);
+    fprintf(fp, "# prediction bands (a new measurement's, pred_): the confidence band widened "
+            "by the measurement noise, %s\n", data->sd ? "the data's sd interpolated in "
+            "frequency times sqrt(chi2_red)" : "the residuals' sqrt(chi2 / (N - P))");
     fprintf(fp, "# sigma levels 1, 2, 3: 68.27, 95.45, 99.73 %%\n");
     wc_csv_t w;
-    wc_csv_begin(&w, fp, WC_FORMAT_CSV, 8, hdr);
+    wc_csv_begin(&w, fp, WC_FORMAT_CSV, 14, hdr);
     for (size_t i = 0; i < g.n; i++) {
         wc_csv_num(&w, g.f[i]);
         wc_csv_num(&w, T[i]);
-        for (int l = 0; l < WC_CI_NLEVELS; l++) {
-            wc_csv_num(&w, lo[l * g.n + i]);
-            wc_csv_num(&w, hi[l * g.n + i]);
-        }
+        for (int b = 0; b < 2; b++)
+            for (int l = 0; l < WC_CI_NLEVELS; l++) {
+                wc_csv_num(&w, (b ? plo : lo)[l * g.n + i]);
+                wc_csv_num(&w, (b ? phi : hi)[l * g.n + i]);
+            }
         wc_csv_end_row(&w);
     }
     status = wc_csv_status(&w);
@@ -745,6 +755,8 @@ done:
     free(T);
     free(lo);
     free(hi);
+    free(plo);
+    free(phi);
     return status;
 }
 

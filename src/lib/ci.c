@@ -256,6 +256,23 @@ cleanup:
     return status;
 }
 
+/* An interval end beyond the parameter's bounds, or on them within the
+   fit's at-bound tolerance, is held at the bound and marked (the interval
+   is at least that wide there, as a profile's that reaches a bound). */
+static void mark_bounds(const wc_fit_param_t *q, wc_ci_t *c, int l)
+{
+    if (!q->bounded)
+        return;
+    if (c->lo[l] <= q->lo * (1 + 1e-3)) {
+        c->lo[l] = q->lo;
+        c->at_lo[l] = 1;
+    }
+    if (c->hi[l] >= q->hi * (1 - 1e-3)) {
+        c->hi[l] = q->hi;
+        c->at_hi[l] = 1;
+    }
+}
+
 static int ci_covariance(const wc_fit_result_t *res, size_t ndata, wc_ci_t *ci)
 {
     if (!res->have_covar || ndata <= res->np)
@@ -265,10 +282,13 @@ static int ci_covariance(const wc_fit_result_t *res, size_t ndata, wc_ci_t *ci)
     for (size_t j = 0; j < res->np; j++)
         for (int l = 0; l < WC_CI_NLEVELS; l++) {
             double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), nfree);
-            double v = res->param[j].value, s = res->param[j].stderr_;
-            ci[j].lo[l] = isfinite(s) ? v - t * s : GSL_NAN;
-            ci[j].hi[l] = isfinite(s) ? v + t * s : GSL_NAN;
+            const wc_fit_param_t *q = &res->param[j];
+            /* where the parameter is fitted: ln p -+ t s_ln, s_ln = stderr / p */
+            double v = q->value, s = q->stderr_ / v;
+            ci[j].lo[l] = isfinite(s) ? v * exp(-t * s) : GSL_NAN;
+            ci[j].hi[l] = isfinite(s) ? v * exp(t * s) : GSL_NAN;
             ci[j].at_lo[l] = ci[j].at_hi[l] = 0;
+            mark_bounds(q, &ci[j], l);
         }
     return WC_OK;
 }
@@ -426,8 +446,10 @@ static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
     }
     for (size_t j = 0; j < np; j++) {
         percentiles(s + j, np, nboot, col, ci[j].lo, ci[j].hi, 1);
-        for (int l = 0; l < WC_CI_NLEVELS; l++)
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
             ci[j].at_lo[l] = ci[j].at_hi[l] = 0;
+            mark_bounds(&res->param[j], &ci[j], l);
+        }
     }
 cleanup:
     free(e);
@@ -464,17 +486,46 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
 
 /* ---- prediction bands ---------------------------------------------------- */
 
+/* The measurement noise at f (see wc_fit_band). */
+static double noise_at(const wc_data_t *d, const wc_fit_result_t *res, size_t np, double f)
+{
+    double red = res->gof_after.chi2 / (double) (d->n - np);
+    if (!d->sd)
+        return sqrt(red);
+    size_t i = 0;
+    while (i + 1 < d->n && d->freq_hz[i + 1] < f)
+        i++;
+    double sd;
+    if (f <= d->freq_hz[0])
+        sd = d->sd[0];
+    else if (i + 1 >= d->n)
+        sd = d->sd[d->n - 1];
+    else {
+        double t = (f - d->freq_hz[i]) / (d->freq_hz[i + 1] - d->freq_hz[i]);
+        sd = d->sd[i] + t * (d->sd[i + 1] - d->sd[i]);
+    }
+    return sd * sqrt(red);
+}
+
 int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
-                const wc_fit_result_t *res, size_t ndata, const double *freqs, size_t n,
-                const double *samples, size_t nboot, double *T, double *lo, double *hi)
+                const wc_fit_result_t *res, const wc_data_t *data, const double *freqs,
+                size_t n, const double *samples, size_t nboot, double *T, double *lo,
+                double *hi, double *plo, double *phi)
 {
     wc_data_t grid;
     wc_fit_options_t opt;
     wc_fit_t *fit = NULL;
     int status = WC_OK;
-    if (!samples && (!res->have_covar || ndata <= np))
-        return wc_error(WC_EINPUT, "a band from the covariance needs a curve fit with more "
-                        "data points (%zu) than parameters (%zu)", ndata, np);
+    size_t ndata = data->n;
+    if (ndata <= np || (!samples && !res->have_covar))
+        return wc_error(WC_EINPUT, "a band needs a curve fit with more data points (%zu) "
+                        "than parameters (%zu)", ndata, np);
+    for (size_t j = 0; j < np && !samples; j++)
+        if (!isfinite(res->param[j].stderr_) || !res->param[j].identifiable)
+            return wc_error(WC_EINPUT, "a band from the covariance needs every fitted "
+                            "parameter determined: %s is not (the data do not tell it from "
+                            "the others); fix it with --set, or take the band from --ci "
+                            "bootstrap", res->param[j].path);
     memset(&grid, 0, sizeof grid);
     double *zero = calloc(n ? n : 1, sizeof *zero), *J = wc_malloc_n(n, np, sizeof *J);
     double *p = wc_malloc_n(np, 1, sizeof *p), *Tb = samples ? wc_malloc_n(nboot, n, sizeof *Tb) : NULL;
@@ -521,6 +572,16 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
             goto cleanup;
         for (size_t i = 0; i < n; i++)
             percentiles(Tb + i, n, nboot, col, lo + i, hi + i, n);
+    }
+    for (size_t i = 0; plo && phi && i < n; i++) {
+        double s = noise_at(data, res, np, freqs[i]);
+        for (int l = 0; l < WC_CI_NLEVELS; l++) {
+            double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)),
+                                          (double) (ndata - np));
+            double a = T[i] - lo[l * n + i], b = hi[l * n + i] - T[i];
+            plo[l * n + i] = T[i] - sqrt(a * a + t * t * s * s);
+            phi[l * n + i] = T[i] + sqrt(b * b + t * t * s * s);
+        }
     }
 cleanup:
     wc_fit_free(fit);

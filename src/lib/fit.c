@@ -449,6 +449,114 @@ static const char *stop_reason(int status, int info)
     return "solver error";
 }
 
+/* Within BOUND_NUDGE (radians of the sine transform) of a bound the
+   transform's slope is below a tenth of its largest: a start there, or an
+   end there after a stall, is moved to that distance inside. */
+#define BOUND_NUDGE 0.1
+
+/* Moves x's bounded parameters that are within BOUND_NUDGE (on_bound:
+   within a hundredth of it, the transform's flat top) of a bound to
+   BOUND_NUDGE inside; returns how many moved. */
+static size_t nudge_inside(const wc_fit_t *fit, gsl_vector *x, int on_bound)
+{
+    size_t moved = 0;
+    double edge = M_PI_2 - BOUND_NUDGE, near = M_PI_2 - (on_bound ? BOUND_NUDGE / 100 : BOUND_NUDGE);
+    for (size_t j = 0; j < fit->np; j++) {
+        if (!fit->param[j].bounded)
+            continue;
+        /* the transform is periodic: u's place on its sine */
+        double u = gsl_vector_get(x, j), s = sin(u);
+        if (fabs(s) >= sin(near)) {
+            gsl_vector_set(x, j, s > 0 ? edge : -edge);
+            moved++;
+        }
+    }
+    return moved;
+}
+
+/* gsl_multifit_nlinear_driver's loop from x, plus: peak data stop as soon
+ * as the measured peak is matched (the remaining freedom is the weak pull
+ * toward the start values, which is not worth iterating on).  Returns the
+ * GSL status; *info the test's reason; fit->status a failed evaluation. */
+static int solve(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w,
+                 gsl_multifit_nlinear_fdf *fdf, const gsl_vector *x, int *info)
+{
+    fit->status = WC_OK;
+    fdf->nevalf = fdf->nevaldf = 0;
+    int gs = gsl_multifit_nlinear_init(x, fdf, w);
+    for (size_t iter = 0; !gs;) {
+        if (iter == fit->opt.max_iter) {
+            gs = GSL_EMAXITER;
+            break;
+        }
+        int it = gsl_multifit_nlinear_iterate(w);
+        iter++;
+        if (it == GSL_ENOPROG && iter == 1) {
+            gs = GSL_ENOPROG;
+            break;
+        }
+        if (it && it != GSL_ENOPROG) { /* later ENOPROG: test anyway */
+            gs = it;
+            break;
+        }
+        if (gsl_multifit_nlinear_test(fit->opt.xtol, fit->opt.gtol,
+                                      fit->opt.ftol, info,
+                                      w) == GSL_SUCCESS)
+            break;
+        if (fit->peak) {
+            const gsl_vector *f = gsl_multifit_nlinear_residual(w);
+            if (fabs(gsl_vector_get(f, 0)) < fit->opt.peak_tol &&
+                fabs(gsl_vector_get(f, 1)) < fit->opt.peak_tol) {
+                *info = 3;
+                break;
+            }
+        }
+    }
+    return gs;
+}
+
+/* Puts w back at x (an earlier end), without iterating. */
+static void solve_at(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w,
+                     gsl_multifit_nlinear_fdf *fdf, const gsl_vector *x)
+{
+    size_t nf = fdf->nevalf, nj = fdf->nevaldf;
+    gsl_multifit_nlinear_init(x, fdf, w);
+    fit->status = WC_OK; /* it was evaluated before */
+    fdf->nevalf = nf;
+    fdf->nevaldf = nj;
+}
+
+/* A parameter the fitted curve does not depend on (its column of
+   d|T|/d ln p is 0 at every data frequency, as a tyre's stiffness for a
+   seat/frame ratio) has no value to find: the solver's scaling divides by
+   that column and steps to infinity.  Refused, named, before the fit. */
+static int check_visible(wc_fit_t *fit)
+{
+    size_t n = fit->n, np = fit->np;
+    double *r = wc_malloc_n(n, 1, sizeof *r), *J = wc_malloc_n(n, np, sizeof *J);
+    double *norm = wc_malloc_n(np, 1, sizeof *norm), big = 0;
+    int status = r && J && norm ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+    if (!status)
+        status = wc_fit_eval(fit, fit->p, r, J);
+    for (size_t j = 0; !status && j < np; j++) {
+        double s = 0;
+        for (size_t i = 0; i < n; i++)
+            s += gsl_pow_2(J[i * np + j] * fit->p[j]);
+        norm[j] = sqrt(s);
+        big = GSL_MAX(big, norm[j]);
+    }
+    for (size_t j = 0; !status && j < np; j++)
+        if (!(norm[j] > 1e-12 * big) && isfinite(norm[j]))
+            status = wc_error(WC_EINPUT, "%s does not change the fitted curve at any data "
+                              "frequency (at its start value %g): the data cannot determine "
+                              "it; drop it from the fitted parameters", fit->param[j].path,
+                              fit->p[j]);
+    free(r);
+    free(J);
+    free(norm);
+    return status;
+}
+
 int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
 {
     size_t np = fit->np, n = fit->n;
@@ -492,6 +600,8 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
            their start values */
         wc_gof_compute(fit->data->value, res->before, fit->data->sd,
                        fit->data->n, fit->np, &res->gof_before);
+        if ((status = check_visible(fit)))
+            goto cleanup;
     }
     /* fit */
     fdf.f = wci_fit_cb_f;
@@ -505,36 +615,38 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
     if (!w)
         goto nomem;
     fit->status = WC_OK;
-    gs = gsl_multifit_nlinear_init(x, &fdf, w);
-    /* gsl_multifit_nlinear_driver's loop, plus: peak data stop as soon as
-     * the measured peak is matched (the remaining freedom is the weak pull
-     * toward the start values, which is not worth iterating on). */
-    for (size_t iter = 0; !gs;) {
-        if (iter == fit->opt.max_iter) {
-            gs = GSL_EMAXITER;
-            break;
-        }
-        int it = gsl_multifit_nlinear_iterate(w);
-        iter++;
-        if (it == GSL_ENOPROG && iter == 1) {
-            gs = GSL_ENOPROG;
-            break;
-        }
-        if (it && it != GSL_ENOPROG) { /* later ENOPROG: test anyway */
-            gs = it;
-            break;
-        }
-        if (gsl_multifit_nlinear_test(fit->opt.xtol, fit->opt.gtol,
-                                      fit->opt.ftol, &info,
-                                      w) == GSL_SUCCESS)
-            break;
-        if (fit->peak) {
-            const gsl_vector *f = gsl_multifit_nlinear_residual(w);
-            if (fabs(gsl_vector_get(f, 0)) < fit->opt.peak_tol &&
-                fabs(gsl_vector_get(f, 1)) < fit->opt.peak_tol) {
-                info = 3;
-                break;
+    /* a start on a bound is where the sine transform is flat (no gradient
+       moves it): from just inside, as from any other start */
+    nudge_inside(fit, x, 0);
+    gs = solve(fit, w, &fdf, x, &info);
+    size_t iters = gsl_multifit_nlinear_niter(w), nfev = fdf.nevalf, njev = fdf.nevaldf;
+    if (!fit->status && (gs == GSL_SUCCESS || gs == GSL_EMAXITER || gs == GSL_ENOPROG)) {
+        /* ended on a bound: the transform may have stalled it there (a step
+           onto the bound stops every gradient); once more from just inside,
+           the better kept */
+        gsl_vector_memcpy(x, gsl_multifit_nlinear_position(w));
+        if (nudge_inside(fit, x, 1)) {
+            double chi0 = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
+            gsl_vector *x0 = gsl_vector_alloc(np);
+            if (!x0)
+                goto nomem;
+            gsl_vector_memcpy(x0, gsl_multifit_nlinear_position(w));
+            int info2 = 0, gs2 = solve(fit, w, &fdf, x, &info2);
+            iters += gsl_multifit_nlinear_niter(w);
+            nfev += fdf.nevalf;
+            njev += fdf.nevaldf;
+            double chi1 = fit->status ? GSL_POSINF
+                                      : gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
+            if ((gs2 == GSL_SUCCESS || gs2 == GSL_EMAXITER || gs2 == GSL_ENOPROG) &&
+                chi1 < chi0) {
+                gs = gs2;
+                info = info2;
+            } else { /* back to the first run's end */
+                fit->status = WC_OK;
+                wc_error_clear();
+                solve_at(fit, w, &fdf, x0);
             }
+            gsl_vector_free(x0);
         }
     }
     if (fit->status) {
@@ -547,9 +659,9 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
     }
     res->converged = gs == GSL_SUCCESS;
     res->stop = stop_reason(gs, info);
-    res->iterations = gsl_multifit_nlinear_niter(w);
-    res->nfev = fdf.nevalf;
-    res->njev = fdf.nevaldf;
+    res->iterations = iters;
+    res->nfev = nfev;
+    res->njev = njev;
     /* after */
     wci_fit_to_external(fit, gsl_multifit_nlinear_position(w)->data, fit->p, NULL);
     for (size_t j = 0; j < np; j++) {

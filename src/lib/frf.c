@@ -287,6 +287,9 @@ int wc_impedance_factor(wc_impedance_t *w, const wc_system_t *sys,
     int status = factor_q(w, sys, -omega * omega, 0, 0, omega, FACTOR_STRICT, &pmin);
     if (status && pmin <= WC_IMPEDANCE_RCOND)
         return singular(omega / (2 * M_PI), pmin);
+    if (status && isnan(pmin)) /* a NaN pivot: no number went in right */
+        return wc_error(WC_EFAIL, "the impedance matrix at %g Hz is not finite (a mass, "
+                        "stiffness or damping of inf or NaN)", omega / (2 * M_PI));
     return status;
 }
 

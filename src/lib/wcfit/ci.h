@@ -1,9 +1,10 @@
 /* ci.h: confidence intervals of fitted parameters, at 1, 2 and 3 sigma
  * (probabilities erf(k / sqrt 2): 68.27, 95.45, 99.73 %).
  *
- * covariance: value -+ t q stderr, q the Student t quantile with N - P
- *   degrees of freedom (exact for a model linear in its parameters with
- *   Gaussian errors; symmetric, so it can cross 0 where the fit cannot).
+ * covariance: where the parameters are fitted, ln p -+ t stderr / p, t
+ *   the Student t quantile with N - P degrees of freedom (exact for a model
+ *   linear in ln p with Gaussian errors): p e^(-+ t stderr / p), positive
+ *   and asymmetric.
  * profile: the values where the profile chi-square, minimised over the
  *   other parameters with this one held, reaches
  *   chi2_best (1 + F^-1(P; 1, N - P) / (N - P)), the F-test form of
@@ -48,9 +49,9 @@ const wc_ci_method_t *wc_ci_method_lookup(const char *name);
 double wc_ci_probability(double k);
 
 /* A parameter's intervals, level l = 0, 1, 2 for 1, 2, 3 sigma, in the
- * parameter's unit.  at_lo[l] (at_hi[l]): the profile reached the
- * parameter's bound or search limit first: the interval is at least that
- * wide there.  NaN where none could be computed (no standard error). */
+ * parameter's unit.  at_lo[l] (at_hi[l]): the interval reached the
+ * parameter's bound (any method; within 1e-3 of it, or beyond, held there)
+ * or the profile's search limit first: it is at least that wide there.  NaN where none could be computed (no standard error). */
 typedef struct {
     double lo[WC_CI_NLEVELS], hi[WC_CI_NLEVELS];
     int at_lo[WC_CI_NLEVELS], at_hi[WC_CI_NLEVELS];
@@ -99,18 +100,26 @@ double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t
 double wc_ci_map_sigma(double probability);
 
 /* The fitted transmissibility of series at freqs[n] Hz (ascending, > 0)
- * into T[n], and its bands at 1, 2, 3 sigma into lo[l * n + i], hi[l * n +
- * i]: with samples NULL, from res's covariance by the delta method, var
- * T_i = g_i^T S g_i with g_i = dT_i/dp from the analytic Jacobian and S
- * from the standard errors and correlations (so correlated parameters
- * narrow or widen it as they should), T -+ Student t (ndata - np degrees
- * of freedom) sqrt(var); with samples (nboot x np, from wc_fit_ci's
- * bootstrap), the percentiles of T over the replicates.  model is left at
- * res's values.  Returns WC_OK, WC_EINPUT (no covariance, n < np + 1) or
- * WC_EFAIL. */
+ * into T[n], and its confidence bands (where the true curve lies) at 1, 2,
+ * 3 sigma into lo[l * n + i], hi[l * n + i]: with samples NULL, from res's
+ * covariance by the delta method, var T_i = g_i^T S g_i with g_i = dT_i/dp
+ * from the analytic Jacobian and S from the standard errors and
+ * correlations (so correlated parameters narrow or widen it as they
+ * should), T -+ t sqrt(var) with t Student's (N - np degrees of freedom, N
+ * data's points); with samples (nboot x np, from wc_fit_ci's bootstrap),
+ * the percentiles of T over the replicates.  plo, phi (NULL: not computed)
+ * get the prediction bands (where a new measurement lies): each side's
+ * half-width h of the confidence band widened to sqrt(h^2 + (t s_i)^2),
+ * s_i the measurement noise at freqs[i]: the data's sd interpolated
+ * linearly in frequency (held beyond its ends) times sqrt(chi2_red), or
+ * without sd the residuals' sqrt(chi2 / (N - np)).  data is res's data.
+ * model is left at res's values.  Returns WC_OK, WC_EINPUT (no covariance,
+ * N < np + 1, a parameter without a standard error for a covariance band)
+ * or WC_EFAIL. */
 int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
-                const wc_fit_result_t *res, size_t ndata, const double *freqs, size_t n,
-                const double *samples, size_t nboot, double *T, double *lo, double *hi);
+                const wc_fit_result_t *res, const wc_data_t *data, const double *freqs,
+                size_t n, const double *samples, size_t nboot, double *T, double *lo,
+                double *hi, double *plo, double *phi);
 
 #ifdef __cplusplus
 }
