@@ -61,7 +61,7 @@ START_TEST(test_linear_profile_is_covariance)
     double a = sxy / sxx, chi2 = line_chi2_at(&L, a), nu = (double) L.n - 2;
     double se = sqrt(chi2 / nu / sxx);
     wc_ci_t ci;
-    ck_assert_int_eq(wc_ci_profile(line_chi2, &L, a, chi2, L.n, 2, se, a - 100, a + 100, &ci),
+    ck_assert_int_eq(wc_ci_profile(line_chi2, &L, a, chi2, L.n, 2, 0, se, a - 100, a + 100, &ci),
                      WC_OK);
     for (int l = 0; l < WC_CI_NLEVELS; l++) {
         double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), nu);
@@ -72,7 +72,7 @@ START_TEST(test_linear_profile_is_covariance)
         ck_assert_int_eq(ci.at_lo[l] + ci.at_hi[l], 0);
     }
     /* a limit inside the interval is reported as reached */
-    ck_assert_int_eq(wc_ci_profile(line_chi2, &L, a, chi2, L.n, 2, se, a - 0.5 * se, a + 100,
+    ck_assert_int_eq(wc_ci_profile(line_chi2, &L, a, chi2, L.n, 2, 0, se, a - 0.5 * se, a + 100,
                                    &ci),
                      WC_OK);
     ck_assert_double_eq(ci.lo[0], a - 0.5 * se);
@@ -209,10 +209,10 @@ START_TEST(test_chi2_map)
     ck_assert_double_eq_tol(chi2[4], res.gof_after.chi2, 1e-12 * res.gof_after.chi2);
     for (int i = 0; i < 9; i++)
         ck_assert(i == 4 || chi2[i] > chi2[4]);
-    ck_assert_double_eq(wc_ci_map_probability(chi2[4], chi2[4], d->n, 2), 0);
+    ck_assert_double_eq(wc_ci_map_probability(chi2[4], chi2[4], d->n, 2, 0), 0);
     double nu = (double) d->n - 2, x1 = gsl_cdf_fdist_Pinv(wc_ci_probability(1), 2, nu);
     double on1 = chi2[4] * (1 + 2 * x1 / nu);
-    ck_assert_double_eq_tol(wc_ci_map_sigma(wc_ci_map_probability(on1, chi2[4], d->n, 2)), 1,
+    ck_assert_double_eq_tol(wc_ci_map_sigma(wc_ci_map_probability(on1, chi2[4], d->n, 2, 0)), 1,
                             1e-9);
     double *v;
     wc_model_param(m, "cushion.k", &v);

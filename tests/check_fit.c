@@ -316,8 +316,9 @@ START_TEST(test_bounds)
 }
 END_TEST
 
-/* An unidentifiable parameter (the ground amplitude does not change Y/y0)
- * is flagged by a singular covariance. */
+/* A parameter the curve does not depend on (the ground amplitude does not
+ * change Y/y0) is refused before the fit, named; two the data cannot tell
+ * apart (springs in parallel) are flagged by a singular covariance. */
 START_TEST(test_not_identifiable)
 {
     wc_model_t *m = tu_foam;
@@ -330,14 +331,28 @@ START_TEST(test_not_identifiable)
     wc_fit_options_default(&opt);
     ck_assert_int_eq(fit_alloc(m, d, obs_series(m), paths, 2, NULL, 0, &opt, &fit),
                      WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "ground.amplitude does not change the fitted curve"),
+                  "%s", wc_error_message());
+    wc_fit_free(fit);
+    wc_data_free(d);
+    free(csv);
+    wc_model_t *p = tu_model("masses: [{name: a, m: 10}]\n"
+                             "links: [{name: g1, between: [a, ground], k: 5000, c: 50},\n"
+                             "        {name: g2, between: [a, ground], k: 3000, c: 0}]\n");
+    csv = tu_synthetic_csv(p, 0, 20, 0, NULL);
+    d = data_of(csv);
+    char *par[] = {"g1.k", "g2.k"};
+    ck_assert_int_eq(fit_alloc(p, d, 0, par, 2, NULL, 0, &opt, &fit), WC_OK);
     ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
     ck_assert_int_eq(res.covar_singular, 1);
-    ck_assert_int_eq(res.param[1].identifiable, 0);
-    ck_assert(isnan(res.param[1].stderr_));
+    ck_assert(!res.param[0].identifiable || !res.param[1].identifiable);
+    ck_assert(isnan(res.param[0].stderr_) || isnan(res.param[1].stderr_));
     wc_fit_result_clear(&res);
     wc_fit_free(fit);
     wc_data_free(d);
     free(csv);
+    wc_model_free(p);
 }
 END_TEST
 

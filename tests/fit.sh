@@ -271,4 +271,46 @@ grep -q '^wcfit: --band: a band from the covariance needs every fitted parameter
     ok || bad "parallel band: $(cat "$tmp/err")"
 expect "invisible parameter" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" --param cushion.k --param cushion.c --param front_tire_ground.k
 grep -q '^wcfit: front_tire_ground.k does not change the fitted curve at any data frequency' "$tmp/err" && ok || bad "invisible: $(cat "$tmp/err")"
+# --absolute-sigma: standard errors from the sd as given, not scaled by
+# chi2_red (lmfit's scale_covar=False): the scaled ones over sqrt(chi2_red)
+expect "absolute sigma" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --absolute-sigma --format csv
+cp "$tmp/out" "$tmp/abs.csv"
+red=$(value "$tmp/ci_covariance.csv" chi2_red)
+for p in cushion.k cushion.c; do
+    a=$(awk -F, -v p=$p '$1 == p { print $3 }' "$tmp/abs.csv") s=$(awk -F, -v p=$p '$1 == p { print $3 }' "$tmp/ci_covariance.csv")
+    close "$a" "$(awk -v s="$s" -v r="$red" 'BEGIN { printf "%.17g", s / sqrt(r) }')" 1e-9 && ok || bad "$p: absolute stderr $a, scaled $s, chi2_red $red"
+done
+grep -q 'standard errors from the sd as given (absolute sigma)' "$tmp/err" || "$WCFIT" fit "$model" "$tmp/noisy.csv" --absolute-sigma | grep -q '^method: .*standard errors from the sd as given (absolute sigma)' && ok || bad "absolute sigma not said"
+# its profile: chi2 reaches chi2_best + 1 at the 1 sigma ends (checked by
+# re-fitting c with k held there)
+expect "absolute sigma profile" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --absolute-sigma --ci profile --format csv
+best=$(value "$tmp/out" chi2) klo=$(value "$tmp/out" cushion.k.ci1_lower)
+expect "held at the profile end" 0 "$WCFIT" fit "$model" "$tmp/noisy.csv" --set cushion.k="$klo" --param cushion.c --format csv
+close "$(value "$tmp/out" chi2)" "$(awk -v b="$best" 'BEGIN { printf "%.17g", b + 1 }')" 1e-6 && ok || bad "absolute profile: chi2 $(value "$tmp/out" chi2) at k = $klo, best $best"
+expect "absolute sigma without sd" 2 "$WCFIT" fit "$model" "$tmp/curve.csv" --absolute-sigma
+grep -q "^wcfit: $tmp/curve.csv: absolute sigma takes the data's sd as the measurement's: the data have no sd column" "$tmp/err" && ok || bad "absolute without sd: $(cat "$tmp/err")"
+# joint fits: sd for every set or none; one measurement twice (a symbolic
+# link, a copy) is refused, not counted twice
+expect "joint, mixed sd" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" "$tmp/curve.csv"
+grep -q "^wcfit: $tmp/noisy.csv has an sd column and $tmp/curve.csv has none" "$tmp/err" && ok || bad "mixed sd: $(cat "$tmp/err")"
+ln -s "$tmp/noisy.csv" "$tmp/link.csv"
+cp "$tmp/noisy.csv" "$tmp/copy.csv"
+for twin in link copy; do
+    expect "joint, same data ($twin)" 2 "$WCFIT" fit "$model" "$tmp/noisy.csv" "$tmp/$twin.csv"
+    grep -q "^wcfit: $tmp/$twin.csv holds the same points of the same observable as $tmp/noisy.csv" "$tmp/err" && ok || bad "same data ($twin): $(cat "$tmp/err")"
+done
+# a bootstrap on 3 points (1 degree of freedom) says it is unreliable
+(head -n 1 "$tmp/noisy.csv"; sed -n '8p;14p;20p' "$tmp/noisy.csv") >"$tmp/three.csv"
+expect "bootstrap, 3 points" 0 "$WCFIT" fit "$model" "$tmp/three.csv" --ci bootstrap --boot 100
+grep -q '^warning: the bootstrap rests on 1 degree of freedom (3 points, 2 parameters)' "$tmp/out" && ok || bad "3-point bootstrap: $(grep warning "$tmp/out")"
+# --write-model writes what was fitted: the data's context (# set:) too,
+# so the written model reproduces the fitted curve (it once wrote the
+# base body mass: 0.57 off)
+"$WCFIT" frf "$model" --set occupant.body_mass=60 --set cushion.k=6e4 --set cushion.c=900 --points 30 --log |
+    awk -F, 'BEGIN { print "# set: occupant.body_mass=60" } NR > 1 { print $1 "," $24 }' >"$tmp/ctx.csv"
+expect "write-model with a context" 0 "$WCFIT" fit "$model" "$tmp/ctx.csv" --write-model "$tmp/ctx.yaml"
+grep -q '^# with the data.s context: occupant.body_mass=60' "$tmp/ctx.yaml" && ok || bad "context not recorded in the model"
+"$WCFIT" frf "$tmp/ctx.yaml" --points 30 --log | awk -F, 'NR > 1 { print $24 }' >"$tmp/ctx_fitted"
+grep -v '^#' "$tmp/ctx.csv" | paste -d, "$tmp/ctx_fitted" - |
+    awk -F, '{ d = $1 - $3; if (d < 0) d = -d; if (d > 1e-8) bad++ } END { exit bad > 0 || NR != 30 }' && ok || bad "the written model does not reproduce the fitted curve"
 finish

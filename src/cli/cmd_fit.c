@@ -120,6 +120,14 @@ static void collect_warnings(report_t *R)
     }
     if (!res->converged)
         warn(R, "the fit did not converge (%s)", res->stop);
+    /* a residual bootstrap stands the residuals for the noise: with a few
+       degrees of freedom they are too few to (the fit absorbed most of it) */
+    if (R->ci && R->cli->ci->kind == WC_CI_BOOTSTRAP && R->nmeasured > res->np &&
+        R->nmeasured - res->np < WC_CI_BOOT_MIN_DOF)
+        warn(R, "the bootstrap rests on %zu degree%s of freedom (%zu points, %zu parameters): "
+                "too few residuals to stand for the noise, so its intervals are unreliable; "
+                "the profile's are the honest ones here", R->nmeasured - res->np,
+             R->nmeasured - res->np > 1 ? "s" : "", R->nmeasured, res->np);
 }
 
 static const char *verdict(const report_t *R, char *buf, size_t size)
@@ -172,14 +180,19 @@ static void report_table(FILE *fp, const report_t *R)
     for (size_t k = 0; d->kind != WC_DATA_PEAK && k < R->nsets; k++) {
         const wc_data_t *dk = R->sets[k];
         fprintf(fp, "data:    %zu points of %s%s%s%s%s%s\n", dk->n, R->set_names[k],
-                dk->sd ? ", weighted by 1/sd" : "", R->nsets > 1 ? " in " : "",
+                dk->sd ? ", weighted by 1/sd" : ", unweighted (sd 1 in |T| units)",
+                R->nsets > 1 ? " in " : "",
                 R->nsets > 1 ? dk->file : "", dk->context ? "; with " : "",
                 dk->context ? dk->context : "");
     }
     if (d->source && R->nsets <= 1)
         fprintf(fp, "source:  %s\n", d->source);
-    fprintf(fp, "method:  %s (%s), parameters fitted in log space\n",
-            R->cli->fit_method->name, R->cli->fit_method->description);
+    fprintf(fp, "method:  %s (%s), parameters fitted in log space; standard errors %s\n",
+            R->cli->fit_method->name, R->cli->fit_method->description,
+            d->kind == WC_DATA_PEAK ? "not defined (no degrees of freedom)"
+            : R->cli->absolute_sigma ? "from the sd as given (absolute sigma)"
+            : d->sd ? "scaled by chi2_red (the sd's scale from the residuals)"
+                    : "from the residuals' scatter (chi2_red)");
     for (size_t j = 0; j < res->np; j++) {
         const wc_fit_param_t *q = &res->param[j];
         if (q->bounded)
@@ -648,18 +661,39 @@ static void report_json(FILE *fp, const report_t *R)
     fprintf(fp, "\n}\n");
 }
 
-/* Writes the fitted model to out (opened before the fit) and closes it. */
-static int write_model(const wc_cli_t *cli, const wc_model_t *model,
-                       const wc_fit_result_t *res, wc_output_t *out)
+/* Writes the fitted model to out (opened before the fit) and closes it:
+ * what was fitted, the model with the data's "# set:" context and the
+ * fitted values (fitted), so that it reproduces the fitted curve; data sets
+ * of different contexts: the base model with the fitted values, said. */
+static int write_model(const wc_cli_t *cli, const wc_model_t *base, const wc_model_t *fitted,
+                       const wc_fit_result_t *res, wc_data_t *const *datas, size_t nsets,
+                       wc_output_t *out)
 {
-    char comment[1024];
-    int n = snprintf(comment, sizeof comment,
-                     "written by wcfit fit from %s and %s\nfitted:",
-                     cli->pos[0], cli->pos[1]);
+    char comment[1400];
+    const char *ctx = datas[0]->context;
+    int same = 1, status = WC_OK;
+    for (size_t k = 1; k < nsets; k++)
+        same &= !ctx == !datas[k]->context && (!ctx || strcmp(ctx, datas[k]->context) == 0);
+    int n = snprintf(comment, sizeof comment, "written by wcfit fit from %s and %s%s\nfitted:",
+                     cli->pos[0], cli->pos[1], nsets > 1 ? " (and the other data sets)" : "");
     for (size_t j = 0; j < res->np && n > 0 && (size_t) n < sizeof comment; j++)
         n += snprintf(comment + n, sizeof comment - (size_t) n, " %s = %.10g",
                       res->param[j].path, res->param[j].value);
-    int status = wc_model_write(model, out->fp, comment);
+    if (ctx && n > 0 && (size_t) n < sizeof comment)
+        snprintf(comment + n, sizeof comment - (size_t) n, same
+                 ? "\nwith the data's context: %.300s"
+                 : "\nthe data sets' contexts differ (the first: %.300s): this is the base "
+                   "model with the fitted values; apply a set's context to reproduce its curve",
+                 ctx);
+    wc_model_t *m = NULL;
+    if (!same) {
+        if (!(status = wc_model_copy(base, &m)))
+            for (size_t j = 0; j < res->np && !status; j++)
+                status = wc_model_set(m, res->param[j].path, res->param[j].value);
+    }
+    if (!status)
+        status = wc_model_write(same ? fitted : m, out->fp, comment);
+    wc_model_free(m);
     int st = wc_output_close(out, status == WC_OK);
     return status ? status : st;
 }
@@ -717,7 +751,8 @@ static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *d
         status = wc_error(WC_EFAIL, "out of memory");
         goto done;
     }
-    if ((status = wc_fit_band(model, series, spec, np, res, data, g.f, g.n, samples,
+    if ((status = wc_fit_band(model, series, spec, np, res, data, cli->absolute_sigma, g.f, g.n,
+                              samples,
                               samples ? cli->boot : 0, T, lo, hi, plo, phi))) {
         char msg[600];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
@@ -824,16 +859,19 @@ static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *da
     fprintf(fp, "# wcfit fit chi2 map: %s against %s\n", cli->pos[0], data->file);
     fprintf(fp, "# %s x %s on %zu x %zu points; the other %zu parameters re-fitted at each\n",
             res->param[a].path, res->param[b].path, n, n, np - 2);
-    fprintf(fp, "# chi2 at the fit %.17g, %zu data points, %zu parameters; probability: the F "
-            "test with 2 fixed parameters; sigma: its Gaussian equivalent (contours at 1, 2, 3 "
-            "bound the 68.27, 95.45, 99.73 %% joint regions)\n", best, data->n, np);
+    fprintf(fp, "# chi2 at the fit %.17g, %zu data points, %zu parameters; probability: %s; "
+            "sigma: its Gaussian equivalent (contours at 1, 2, 3 bound the 68.27, 95.45, "
+            "99.73 %% joint regions)\n", best, data->n, np,
+            opt->absolute_sigma ? "chi-square with 2 degrees of freedom of chi2 - chi2 at the "
+                                  "fit (absolute sigma: the sd are the measurement's)"
+                                : "the F test with 2 fixed parameters");
     const char *hdr[] = {res->param[a].path, res->param[b].path, "chi2", "probability", "sigma"};
     wc_csv_t w;
     wc_csv_begin(&w, fp, WC_FORMAT_CSV, 5, hdr);
     for (size_t i = 0; i < n; i++)
         for (size_t k = 0; k < n; k++) {
             double c2 = chi2[i * n + k];
-            double p = wc_ci_map_probability(c2, best, data->n, np);
+            double p = wc_ci_map_probability(c2, best, data->n, np, opt->absolute_sigma);
             wc_csv_num(&w, x[0][i]);
             wc_csv_num(&w, x[1][k]);
             wc_csv_num(&w, c2);
@@ -940,6 +978,7 @@ int wc_cmd_fit(wc_cli_t *cli)
     wc_fit_options_t opt;
     wc_fit_options_default(&opt);
     opt.method = cli->fit_method;
+    opt.absolute_sigma = cli->absolute_sigma;
     if (cli->max_iter)
         opt.max_iter = cli->max_iter;
     opt.fmin = cli->fmin;
@@ -1018,7 +1057,8 @@ int wc_cmd_fit(wc_cli_t *cli)
         report_json(out.fp, &R);
     else
         report_table(out.fp, &R);
-    if (cli->write_model && (status = write_model(cli, model, &res, &mout)))
+    if (cli->write_model &&
+        (status = write_model(cli, model, fm, &res, datas, nsets, &mout)))
         goto cleanup;
     /* A peak the parameters cannot reach is a finding (exit 0); a curve fit
      * that did not converge is a numerical failure (exit 1). */

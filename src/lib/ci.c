@@ -82,7 +82,8 @@ static int crossing(wc_ci_chi2_fn f, void *ctx, double target, double best, doub
 }
 
 int wc_ci_profile(wc_ci_chi2_fn f, void *ctx, double best, double chi2_best, size_t ndata,
-                  size_t nparams, double step, double lo_limit, double hi_limit, wc_ci_t *out)
+                  size_t nparams, int absolute, double step, double lo_limit, double hi_limit,
+                  wc_ci_t *out)
 {
     double target[WC_CI_NLEVELS];
     int status;
@@ -93,9 +94,10 @@ int wc_ci_profile(wc_ci_chi2_fn f, void *ctx, double best, double chi2_best, siz
         return wc_error(WC_EINPUT, "profile: bad step %g or limits %g..%g around %g", step,
                         lo_limit, hi_limit, best);
     double nfree = (double) (ndata - nparams);
-    for (int l = 0; l < WC_CI_NLEVELS; l++)
-        target[l] = chi2_best *
-                    (1 + gsl_cdf_fdist_Pinv(wc_ci_probability(l + 1.0), 1, nfree) / nfree);
+    for (int l = 0; l < WC_CI_NLEVELS; l++) /* absolute: chi2 with 1 df, k^2 at k sigma */
+        target[l] = absolute ? chi2_best + (l + 1.0) * (l + 1.0)
+                             : chi2_best * (1 + gsl_cdf_fdist_Pinv(wc_ci_probability(l + 1.0),
+                                                                   1, nfree) / nfree);
     for (int side = -1; side <= 1; side += 2) {
         double limit = side < 0 ? lo_limit : hi_limit;
         double xa = best, fa = chi2_best, xb = best, fb = chi2_best, h = step;
@@ -246,7 +248,7 @@ static int ci_profile(wc_model_t *model, const wc_data_t *data, size_t series,
         limits(q, &lo, &hi);
         double step = isfinite(q->stderr_) && q->stderr_ > 0 ? q->stderr_ : 0.05 * q->value;
         status = wc_ci_profile(profile_chi2, &P, q->value, res->gof_after.chi2, data->n, np,
-                               step, lo, hi, &ci[j]);
+                               opt->absolute_sigma, step, lo, hi, &ci[j]);
     }
 cleanup:
     wc_fit_free(P.fit1);
@@ -413,8 +415,11 @@ static int ci_bootstrap(wc_model_t *model, const wc_data_t *data, size_t series,
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
+    /* the residuals are smaller than the noise by sqrt((N - P) / N): the
+       fit took P degrees of freedom from them */
+    double infl = sqrt((double) data->n / (double) (data->n - np));
     for (size_t i = 0; i < data->n; i++)
-        e[i] = (data->value[i] - res->after[i]) / (data->sd ? data->sd[i] : 1.0);
+        e[i] = infl * (data->value[i] - res->after[i]) / (data->sd ? data->sd[i] : 1.0);
     put_best(model, spec, np, res);
     B.model = model;
     B.data = data;
@@ -487,9 +492,10 @@ int wc_fit_ci(wc_model_t *model, const wc_data_t *data, size_t series,
 /* ---- prediction bands ---------------------------------------------------- */
 
 /* The measurement noise at f (see wc_fit_band). */
-static double noise_at(const wc_data_t *d, const wc_fit_result_t *res, size_t np, double f)
+static double noise_at(const wc_data_t *d, const wc_fit_result_t *res, size_t np, double f,
+                       int absolute)
 {
-    double red = res->gof_after.chi2 / (double) (d->n - np);
+    double red = absolute ? 1 : res->gof_after.chi2 / (double) (d->n - np);
     if (!d->sd)
         return sqrt(red);
     size_t i = 0;
@@ -508,9 +514,9 @@ static double noise_at(const wc_data_t *d, const wc_fit_result_t *res, size_t np
 }
 
 int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
-                const wc_fit_result_t *res, const wc_data_t *data, const double *freqs,
-                size_t n, const double *samples, size_t nboot, double *T, double *lo,
-                double *hi, double *plo, double *phi)
+                const wc_fit_result_t *res, const wc_data_t *data, int absolute,
+                const double *freqs, size_t n, const double *samples, size_t nboot, double *T,
+                double *lo, double *hi, double *plo, double *phi)
 {
     wc_data_t grid;
     wc_fit_options_t opt;
@@ -574,7 +580,7 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
             percentiles(Tb + i, n, nboot, col, lo + i, hi + i, n);
     }
     for (size_t i = 0; plo && phi && i < n; i++) {
-        double s = noise_at(data, res, np, freqs[i]);
+        double s = noise_at(data, res, np, freqs[i], absolute);
         for (int l = 0; l < WC_CI_NLEVELS; l++) {
             double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)),
                                           (double) (ndata - np));
@@ -656,8 +662,11 @@ cleanup:
     return status;
 }
 
-double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams)
+double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams,
+                             int absolute)
 {
+    if (absolute) /* chi2 with 2 degrees of freedom */
+        return chi2 > chi2_best ? -expm1(-(chi2 - chi2_best) / 2) : 0;
     if (ndata <= nparams || !(chi2_best > 0))
         return GSL_NAN;
     double nfree = (double) (ndata - nparams);

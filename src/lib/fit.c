@@ -53,6 +53,7 @@ void wc_fit_options_default(wc_fit_options_t *opt)
     opt->gtol = 1e-10;
     opt->ftol = 0.0;
     opt->peak_tol = 1e-7;
+    opt->absolute_sigma = 0;
 }
 
 
@@ -130,11 +131,15 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
                  const wc_fit_spec_t *spec, size_t np, const wc_fit_options_t *opt,
                  wc_fit_t **out)
 {
-    wc_fit_t *fit = calloc(1, sizeof *fit);
+    wc_fit_t *fit;
     wc_pos_t dpos = {data->file, 0, 0};
     int status = WC_OK;
     *out = NULL;
-    if (!fit)
+    if (opt->absolute_sigma && (!data->sd || data->kind == WC_DATA_PEAK))
+        return wc_error_at(WC_EINPUT, &dpos, "absolute sigma takes the data's sd as the "
+                           "measurement's: the data have %s", data->kind == WC_DATA_PEAK
+                               ? "a peak (two numbers) and no sd" : "no sd column");
+    if (!(fit = calloc(1, sizeof *fit)))
         return wc_error(WC_EFAIL, "out of memory");
     fit->model = model;
     fit->data = data;
@@ -272,6 +277,21 @@ fail:
     return status;
 }
 
+/* The same measurement: the same observable, model context ("# set:"),
+   frequencies, values and sd. */
+static int same_set(const wc_fit_set_t *a, const wc_fit_set_t *b)
+{
+    const wc_data_t *x = a->data, *y = b->data;
+    if (a->series != b->series || x->n != y->n || !x->sd != !y->sd || !x->context != !y->context ||
+        (x->context && strcmp(x->context, y->context) != 0))
+        return 0;
+    for (size_t i = 0; i < x->n; i++)
+        if (x->freq_hz[i] != y->freq_hz[i] || x->value[i] != y->value[i] ||
+            (x->sd && x->sd[i] != y->sd[i]))
+            return 0;
+    return 1;
+}
+
 int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec_t *spec,
                        size_t np, const wc_fit_options_t *opt, wc_fit_t **out)
 {
@@ -312,6 +332,29 @@ int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec
         n += sets[k].data->n;
         any_sd |= sets[k].data->sd != NULL;
     }
+    /* one measurement given twice (a symbolic link, a copy) would count
+       twice: standard errors sqrt 2 too small */
+    for (size_t k = 1; k < nsets; k++)
+        for (size_t i = 0; i < k; i++)
+            if (same_set(&sets[i], &sets[k])) {
+                status = wc_error(WC_EINPUT, "%s holds the same points of the same observable "
+                                  "as %s: one measurement given twice would count twice (its "
+                                  "standard errors sqrt 2 too small)", sets[k].data->file,
+                                  sets[i].data->file);
+                goto fail;
+            }
+    /* weights: every set's from its sd, or none's (a set without sd would
+       weigh as sd = 1 in |T| units, against the others' sd: meaningless) */
+    for (size_t k = 1; k < nsets; k++)
+        if ((sets[k].data->sd != NULL) != (sets[0].data->sd != NULL)) {
+            size_t with = sets[0].data->sd ? 0 : k, without = sets[0].data->sd ? k : 0;
+            status = wc_error(WC_EINPUT, "%s has an sd column and %s has none: a joint fit "
+                              "weighs every set by its sd or none by any (its points would "
+                              "count as sd = 1, in |T| units, against the others' sd); add sd "
+                              "to %s or drop it from the others", sets[with].data->file,
+                              sets[without].data->file, sets[without].data->file);
+            goto fail;
+        }
     const wc_fit_t *f0 = fit->part[0];
     fit->model = f0->model;
     fit->np = np;
@@ -396,7 +439,7 @@ static int covariance(wc_fit_t *fit, wc_fit_result_t *res, double chi2)
                           gsl_strerror(status));
         goto cleanup;
     }
-    double scale = chi2 / (double) (nd - np);
+    double scale = fit->opt.absolute_sigma ? 1 : chi2 / (double) (nd - np);
     res->have_covar = 1;
     for (size_t j = 0; j < np; j++) {
         double c = gsl_matrix_get(cov, j, j);

@@ -12,7 +12,9 @@
  *   Bates & Watts, Nonlinear Regression Analysis, 1988, sec. 6.1):
  *   asymmetric, from constrained re-fits.
  * bootstrap: percentiles of the parameters re-fitted to B data sets made
- *   by resampling the standardised residuals onto the fitted curve
+ *   by resampling the standardised residuals, scaled by sqrt(N / (N - P))
+ *   for the degrees of freedom the fit took (Davison & Hinkley, Bootstrap
+ *   Methods and their Application, 1997, sec. 6.2.3), onto the fitted curve
  *   (Efron & Tibshirani, An Introduction to the Bootstrap, 1993, ch. 9);
  *   replicate b draws from its own generator seeded from (seed, b), so the
  *   result is the same on any number of threads. */
@@ -30,6 +32,7 @@ extern "C" {
 #endif
 
 #define WC_CI_NLEVELS 3 /* 1, 2, 3 sigma */
+#define WC_CI_BOOT_MIN_DOF 10 /* fewer degrees of freedom: a bootstrap is unreliable */
 
 typedef enum { WC_CI_COVARIANCE, WC_CI_PROFILE, WC_CI_BOOTSTRAP } wc_ci_kind_t;
 
@@ -62,13 +65,16 @@ typedef struct {
 typedef int (*wc_ci_chi2_fn)(void *ctx, double v, double *chi2);
 
 /* Profile intervals of one parameter from its profile chi2 (any model):
- * best value and chi2 there, ndata residuals, nparams fitted; the search
+ * best value and chi2 there, ndata residuals, nparams fitted; each level
+ * where chi2 reaches the F-test form above, or with absolute (the sd are
+ * the true ones) chi2_best + k^2 at k sigma; the search
  * steps out from best by step (the parameter's unit, > 0; doubling),
  * within [lo_limit, hi_limit], then brackets each level's crossing to
  * 1e-10 of its distance from best (Illinois method).  Returns WC_OK, WC_EINPUT (ndata <= nparams) or
  * f's status. */
 int wc_ci_profile(wc_ci_chi2_fn f, void *ctx, double best, double chi2_best, size_t ndata,
-                  size_t nparams, double step, double lo_limit, double hi_limit, wc_ci_t *out);
+                  size_t nparams, int absolute, double step, double lo_limit, double hi_limit,
+                  wc_ci_t *out);
 
 /* Intervals of the fitted parameters res (from wc_fit_run of a fit set up
  * with model, data, series, spec[np] and opt) by kind, into ci[np].
@@ -94,9 +100,11 @@ int wc_fit_chi2_map(wc_model_t *model, const wc_data_t *data, size_t series,
 
 /* The probability that the true pair lies inside the contour through a
  * point of the map with chi-square chi2 (F test with 2 fixed parameters,
- * ndata points, nparams fitted), and the Gaussian sigma with that
+ * ndata points, nparams fitted; absolute: chi-square with 2 degrees of
+ * freedom on chi2 - chi2_best, the sd being the true ones), and the Gaussian sigma with that
  * two-sided probability (1, 2, 3: the 68.27, 95.45, 99.73 % regions). */
-double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams);
+double wc_ci_map_probability(double chi2, double chi2_best, size_t ndata, size_t nparams,
+                             int absolute);
 double wc_ci_map_sigma(double probability);
 
 /* The fitted transmissibility of series at freqs[n] Hz (ascending, > 0)
@@ -111,15 +119,16 @@ double wc_ci_map_sigma(double probability);
  * get the prediction bands (where a new measurement lies): each side's
  * half-width h of the confidence band widened to sqrt(h^2 + (t s_i)^2),
  * s_i the measurement noise at freqs[i]: the data's sd interpolated
- * linearly in frequency (held beyond its ends) times sqrt(chi2_red), or
- * without sd the residuals' sqrt(chi2 / (N - np)).  data is res's data.
+ * linearly in frequency (held beyond its ends) times sqrt(chi2_red) (not
+ * scaled when absolute: the fit's absolute_sigma), or without sd the
+ * residuals' sqrt(chi2 / (N - np)).  data is res's data.
  * model is left at res's values.  Returns WC_OK, WC_EINPUT (no covariance,
  * N < np + 1, a parameter without a standard error for a covariance band)
  * or WC_EFAIL. */
 int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, size_t np,
-                const wc_fit_result_t *res, const wc_data_t *data, const double *freqs,
-                size_t n, const double *samples, size_t nboot, double *T, double *lo,
-                double *hi, double *plo, double *phi);
+                const wc_fit_result_t *res, const wc_data_t *data, int absolute,
+                const double *freqs, size_t n, const double *samples, size_t nboot, double *T,
+                double *lo, double *hi, double *plo, double *phi);
 
 #ifdef __cplusplus
 }

@@ -46,10 +46,15 @@ typedef struct {
     double peak_tol;        /* peak data: stop when both relative residuals
                                are below this (default 1e-7) */
     double xtol, gtol, ftol;
+    int absolute_sigma;     /* 1: the data's sd are the measurement's true
+                               standard deviations: standard errors, profile
+                               levels and bands from them alone, not scaled
+                               by chi2_red (lmfit's scale_covar=False); needs
+                               an sd column (default 0) */
 } wc_fit_options_t;
 
 /* lm, 0.5-15 Hz on a 200-point log grid, 200 iterations, xtol 1e-10,
- * gtol 1e-10, ftol 0, peak_tol 1e-7. */
+ * gtol 1e-10, ftol 0, peak_tol 1e-7, sd scaled by chi2_red. */
 void wc_fit_options_default(wc_fit_options_t *opt);
 
 typedef struct {
@@ -121,8 +126,9 @@ typedef struct {
  * models (starting from the first model's values), one covariance from the
  * stacked Jacobians; wc_fit_run then reports the goodness of fit over all
  * and per set (res->set_before, res->set_after).  Curve data only.  One set
- * is wc_fit_alloc.  Returns WC_OK, WC_EINPUT (naming the data set) or
- * WC_EFAIL. */
+ * is wc_fit_alloc.  Every set has an sd column or none has (WC_EINPUT
+ * otherwise), and no two are the same measurement (observable, context and
+ * points).  Returns WC_OK, WC_EINPUT (naming the data set) or WC_EFAIL. */
 int wc_fit_alloc_joint(const wc_fit_set_t *sets, size_t nsets, const wc_fit_spec_t *spec,
                        size_t np, const wc_fit_options_t *opt, wc_fit_t **out);
 
