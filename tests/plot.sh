@@ -30,6 +30,13 @@ sh "$plot" fit "$model" "$tmp/curve.csv" "$tmp/fit" >/dev/null 2>"$tmp/err" || b
 png "$tmp/fit/fit.png" && ok || bad "fit.png"
 svg_has "$tmp/fit/fit.svg" "measured (-+ sd)" && ok || bad "fit: sd error bars"
 svg_has "$tmp/fit/fit.svg" "1 sigma (68.27 %)" && ok || bad "fit: the band"
+# a good fit with the ordinary "poorly determined" warning is a fit, drawn
+# with its bands (the script once grepped the report for "determined")
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
+    awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" } NR > 1 { printf "%s,%.8f,0.1\n", $1, $24 + 0.1 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/poor.csv"
+"$WCFIT" fit "$model" "$tmp/poor.csv" | grep -q 'poorly determined' && ok || bad "poor.csv: no poorly determined warning to provoke"
+sh "$plot" fit "$model" "$tmp/poor.csv" "$tmp/poor" >/dev/null 2>"$tmp/err" || bad "fit, poorly determined: $(cat "$tmp/err")"
+svg_has "$tmp/poor/fit.svg" "1 sigma (68.27 %)" && ! svg_has "$tmp/poor/fit.svg" "not a fit" && ok || bad "fit, poorly determined: drawn as not a fit"
 # any fitted parameters: fit options after OUTDIR go to wcfit fit
 sh "$plot" fit "$model" "$tmp/curve.csv" "$tmp/fit3" --param cushion.k --param cushion.c --param pelvis_seat.k >/dev/null 2>"$tmp/err" ||
     bad "fit, 3 parameters: $(cat "$tmp/err")"
