@@ -17,6 +17,13 @@ src_lib_libwcfit_la_SOURCES = \
 src_lib_libwcfit_la_LDFLAGS = -version-info 0:0:0 -export-symbols-regex '^wc_' \
 	-no-undefined
 src_lib_libwcfit_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
+# the static archive exports only the wc_ names too (scripts/prelink-archive)
+all-local: src/lib/libwcfit.prelinked
+src/lib/libwcfit.prelinked: src/lib/libwcfit.la $(srcdir)/scripts/prelink-archive
+	LD='$(LD)' OBJCOPY='$(OBJCOPY)' AR='$(AR)' \
+	$(SHELL) $(srcdir)/scripts/prelink-archive src/lib/.libs/libwcfit.a
+	touch $@
+CLEANFILES = src/lib/libwcfit.prelinked
 wcfitincludedir = $(includedir)/wcfit
 wcfitinclude_HEADERS = \
 	src/lib/wcfit/wcfit.h src/lib/wcfit/error.h src/lib/wcfit/model.h src/lib/wcfit/series.h src/lib/wcfit/ci.h src/lib/wcfit/sens.h src/lib/wcfit/design.h \
@@ -64,14 +71,14 @@ tests_check_wcfit_LDFLAGS = -static
 
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh tests/lmfit.sh tests/sens.sh \
-	tests/design.sh tests/ratio.sh
+	tests/design.sh tests/ratio.sh tests/exports.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
-	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py \
+	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md \
 	wcfit.pc.in .ci/run

@@ -8,6 +8,8 @@ AM_SILENT_RULES([yes])
 AC_PROG_CC
 AM_PROG_AR
 LT_INIT
+AC_CHECK_TOOL([OBJCOPY], [objcopy], [:])
+AS_IF([test "x$OBJCOPY" = "x:"], [AC_MSG_ERROR([objcopy (binutils) is needed to keep the static library's internal names local])])
 
 PKG_PROG_PKG_CONFIG
 PKG_CHECK_MODULES([GSL], [gsl >= 2.5])
