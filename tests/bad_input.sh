@@ -194,4 +194,35 @@ grep -q '^wcfit: warning: 1 undamped resonance in range (the first at 5.68296817
 # design: ride options without ride quantities are refused
 check "design --observable without ride" "wcfit: --observable, --weighting, --wheelbase and --duration choose how ride quantities" "$WCFIT" design "$model" $dmin --observable nosuch
 
+# a Maxwell branch stiffer than double precision resolves beside its c1
+# (k1/c1 beyond 1e7 1/s) is refused wherever it appears: in a model, by
+# --set, at a range's corner, and where a fit runs to it (exit 1); it
+# once gave real poles for the stable pair -12.5 +- 33.07i (k1 = 1e16)
+z='masses: [{name: a, m: 80}]\nlinks: [{name: g, between: [a, ground], model: zener, k: 1e5, k1: %s, c1: 2000}]\n'
+# shellcheck disable=SC2059
+printf "$z" 1e16 >"$tmp/stiff.yaml"
+check "stiff branch" "wcfit: $tmp/stiff.yaml:2:9: link 'g': its branch's k1/c1 = 5e+12 1/s is beyond 1e+07 1/s" "$WCFIT" modes "$tmp/stiff.yaml" --damped
+# shellcheck disable=SC2059
+printf "$z" 2e10 >"$tmp/limit.yaml"
+check "stiff branch by --set" "wcfit: --set g.k1=1e12: $tmp/limit.yaml:2:9: link 'g': its branch's k1/c1" "$WCFIT" peaks "$tmp/limit.yaml" --set g.k1=1e12
+check "stiff branch at a range's corner" "wcfit: g.k1 = 1e+10 (the range's end), g.c1 = 100 (the range's start): " "$WCFIT" design "$tmp/limit.yaml" --param g.k1=1e8:1e10:log --param g.c1=100:2000:log --minimize a_peak
+"$WCFIT" frf "$model" --set cushion.c=1500 --points 30 --log | awk -F, 'NR > 1 { print $1 "," $24 }' >"$tmp/dash.csv"
+"$WCFIT" fit "$top_srcdir/params/foam_zener.yaml" "$tmp/dash.csv" --set cushion.k1=2e10 --set cushion.k=183200 --param cushion.c1 >"$tmp/out" 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "^wcfit: the fit ran to values beyond what wcfit computes reliably: .*link 'cushion': its branch's k1/c1" "$tmp/err" &&
+    ok || bad "fit to a stiff branch: exit $rc, $(cat "$tmp/err")"
+# at the limit the damped pair is right: Newton on the characteristic
+# polynomial m c1 s^3 + m k1 s^2 + c1 (k + k1) s + k k1 from the reported root
+"$WCFIT" modes "$tmp/limit.yaml" --damped --format csv >"$tmp/out"
+awk -F, '$1 == 1 { a = $6; b = $7 } END {
+    m = 80; k = 1e5; k1 = 2e10; c1 = 2000; x = a; y = b
+    for (i = 0; i < 40; i++) {
+        x2 = x * x - y * y; y2 = 2 * x * y; x3 = x2 * x - y2 * y; y3 = x2 * y + y2 * x
+        pr = m * c1 * x3 + m * k1 * x2 + c1 * (k + k1) * x + k * k1; pi = m * c1 * y3 + m * k1 * y2 + c1 * (k + k1) * y
+        dr = 3 * m * c1 * x2 + 2 * m * k1 * x + c1 * (k + k1); di = 3 * m * c1 * y2 + 2 * m * k1 * y
+        d = dr * dr + di * di; x -= (pr * dr + pi * di) / d; y -= (pi * dr - pr * di) / d
+    }
+    e = sqrt((a - x) ^ 2 + (b - y) ^ 2) / sqrt(x * x + y * y); exit !(b > 33 && e < 1e-10) }' "$tmp/out" &&
+    ok || bad "damped pair at k1/c1 = 1e7: $(sed -n 2p "$tmp/out")"
+
 finish

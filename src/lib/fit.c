@@ -716,6 +716,15 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
         }
     }
     wci_fit_set_params(fit, fit->p);
+    /* the values found must be a model the numbers can be trusted on (a
+       zener cushion fitted to dashpot-like data runs k1 up without bound) */
+    if ((status = wc_model_check(fit->model))) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error(WC_EFAIL, "the fit ran to values beyond what wcfit computes "
+                          "reliably: %s", msg);
+        goto cleanup;
+    }
     if (fit->peak) {
         if ((status = wci_fit_model_peak(fit, &res->peak_f_after, &res->peak_after)))
             goto cleanup;

@@ -440,6 +440,23 @@ int wc_model_check(const wc_model_t *model)
                                  model->mass[i].name);
             break;
         }
+    /* a branch stiffer than double precision resolves: its node's force
+       k1 (x_n - x_a) cancels to eps k1 / (w c1) of the branch's */
+    for (size_t j = 0; !status && j < model->n_link; j++) {
+        const wc_link_t *l = &model->link[j];
+        if (l->model != WC_LINK_ZENER && l->model != WC_LINK_MAXWELL)
+            continue;
+        double k1 = model->link[l->branch].k, c1 = model->link[l->branch + 1].c;
+        if (k1 > WC_MODEL_MAX_RELAX * c1)
+            status = wc_error_at(WC_EINPUT, &l->pos, "link '%s': its branch's k1/c1 = %.3g 1/s "
+                                 "is beyond %g 1/s: double precision cannot resolve the branch "
+                                 "(it is a dashpot of c1 = %g N s/m to %.1g at 15 Hz): use %s, "
+                                 "c: %g instead", l->name, k1 / c1, WC_MODEL_MAX_RELAX, c1,
+                                 2 * M_PI * 15 * c1 / k1,
+                                 l->model == WC_LINK_ZENER ? "a kelvin link of its k"
+                                                           : "a dashpot (a kelvin link of k: 0)",
+                                 c1);
+    }
 cleanup:
     free(reached);
     free(stack);

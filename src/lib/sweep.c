@@ -64,10 +64,23 @@ int wc_sweep_axis_init(wc_model_t *model, const char *path, double lo, double hi
     return WC_OK;
 }
 
+/* The end of axis a (ref) that wc_sweep_axes_check tries, or NaN: none.  A
+   stiffness from 0 may cut a mass from the ground; a branch's k1 at its
+   top and c1 at its bottom make its relaxation rate k1/c1 the largest. */
+static double corner(const wc_model_t *m, const wc_param_ref_t *ref, const wc_sweep_axis_t *a)
+{
+    int branch = ref->index >= m->n_link;
+    if (ref->kind == WC_PARAM_K)
+        return branch ? a->hi : a->lo == 0 ? 0 : GSL_NAN;
+    if (ref->kind == WC_PARAM_C && branch)
+        return a->lo;
+    return GSL_NAN;
+}
+
 int wc_sweep_axes_check(wc_model_t *model, const wc_sweep_axis_t *axes, size_t n)
 {
     wc_param_ref_t ref[WC_SWEEP_MAX_AXES];
-    double own[WC_SWEEP_MAX_AXES];
+    double own[WC_SWEEP_MAX_AXES], at[WC_SWEEP_MAX_AXES];
     int status = WC_OK, moved = 0;
     char where[300];
     if (n > WC_SWEEP_MAX_AXES)
@@ -76,32 +89,29 @@ int wc_sweep_axes_check(wc_model_t *model, const wc_sweep_axis_t *axes, size_t n
         if ((status = wc_model_param_ref(model, axes[a].path, &ref[a])))
             return status;
         own[a] = *ref[a].value;
-        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
-            moved = 1;
+        at[a] = corner(model, &ref[a], &axes[a]);
+        moved |= !isnan(at[a]);
     }
     if (!moved)
         return WC_OK;
-    /* a stiffness at 0 may cut a mass from the ground: the corner where
-       every stiffness range is at its start must still be a model */
+    /* the corner where every such range is at that end must still be a
+       model */
     for (size_t a = 0; a < n; a++)
-        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
-            wc_model_param_put(model, &ref[a], 0);
+        if (!isnan(at[a]))
+            wc_model_param_put(model, &ref[a], at[a]);
     status = wc_model_check(model);
     for (size_t a = 0; a < n; a++)
-        if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0)
+        if (!isnan(at[a]))
             wc_model_param_put(model, &ref[a], own[a]);
     if (status) {
-        size_t at = 0;
-        for (size_t a = 0; a < n; a++)
-            if (ref[a].kind == WC_PARAM_K && axes[a].lo == 0) {
-                at += (size_t) snprintf(where + at, sizeof where - at, "%s%.100s", at ? ", " : "",
-                                        axes[a].path);
-                if (at >= sizeof where - 40)
-                    break;
-            }
-        snprintf(where + (at < sizeof where ? at : sizeof where - 1),
-                 sizeof where - (at < sizeof where ? at : sizeof where - 1),
-                 " = 0 (the range's start)");
+        size_t len = 0;
+        where[0] = '\0';
+        for (size_t a = 0; a < n && len < sizeof where - 60; a++)
+            if (!isnan(at[a]))
+                len += (size_t) snprintf(where + len, sizeof where - len,
+                                         "%s%.100s = %g (the range's %s)", len ? ", " : "",
+                                         axes[a].path, at[a],
+                                         at[a] == axes[a].lo ? "start" : "end");
         return wc_error_prefix(status, where);
     }
     return WC_OK;

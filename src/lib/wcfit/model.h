@@ -32,6 +32,11 @@ extern "C" {
 #define WC_MODEL_MIN_MASS 1e-9      /* kg: masses within these ... */
 #define WC_MODEL_MAX_MASS 1e12      /* ... and no link's k (N/m) or c */
 #define WC_MODEL_MAX_KC 1e20        /* (N s/m) above this: input error */
+#define WC_MODEL_MAX_RELAX 1e7      /* 1/s: a Maxwell branch's k1 / c1 at most:
+                                       its node's force cancels to about
+                                       2e-18 k1/c1 relative (1e-9 at 5e8, seen
+                                       in damped modes), and beyond the branch
+                                       is a dashpot c1 to 1e-5 below 15 Hz */
 
 typedef struct {
     char *name;   /* unique among masses; [A-Za-z_][A-Za-z0-9_-]* */

@@ -61,12 +61,14 @@ typedef enum { WC_SWEEP_FAST, WC_SWEEP_DIRECT, WC_SWEEP_LOWRANK } wc_sweep_metho
 
 typedef struct wc_sweep wc_sweep_t;
 
-/* Checks that model is still a model where every stiffness range of axes
- * (n of them, paths resolved in model) that starts at 0 is at 0: a stiffness
- * of 0 may cut a mass from the ground.  The one domain check of a range
- * beyond each value's own (wc_sweep_axis_init); sweeps, sensitivity and
- * designs call it.  model is changed during the call and restored.
- * Returns WC_OK or WC_EINPUT naming the ranges. */
+/* Checks that model is still a model (wc_model_check) at the corner of
+ * the ranges of axes (n of them, paths resolved in model) where every
+ * stiffness range that starts at 0 is at 0 (a stiffness of 0 may cut a
+ * mass from the ground) and every Maxwell branch's k1 range is at its end
+ * and c1 range at its start (the largest relaxation rate k1/c1).  The one
+ * domain check of a range beyond each value's own (wc_sweep_axis_init);
+ * sweeps, sensitivity and designs call it.  model is changed during the
+ * call and restored.  Returns WC_OK or WC_EINPUT naming the ranges. */
 int wc_sweep_axes_check(wc_model_t *model, const wc_sweep_axis_t *axes, size_t n);
 
 /* Sets axis to vary path (resolved in model; copied) from lo to hi on n
