@@ -52,6 +52,14 @@ enum {
     O_INPUT,
     O_DT,
     O_SUMMARY,
+    O_RESPONSE,
+    O_SEGMENT,
+    O_RESOLUTION,
+    O_OVERLAP,
+    O_WINDOW,
+    O_DETREND,
+    O_ESTIMATOR,
+    O_MIN_COHERENCE,
     O_PEAK,
     O_CI,
     O_BOOT,
@@ -92,6 +100,7 @@ static int take_sweep(wc_cli_t *, const ctx_t *, int, const char *, const char *
 static int take_ride(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_sens(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_design(wc_cli_t *, const ctx_t *, int, const char *, const char *);
+static int take_estimate(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 
 /* group 0: every command; the method option: where ctx->method says */
 #define ANY 0u
@@ -116,7 +125,8 @@ static const struct {
     {{"param", required_argument, NULL, O_PARAM}, WC_OPT_FIT | WC_OPT_DESIGN, take_fit},
     {{"bound", required_argument, NULL, O_BOUND}, WC_OPT_FIT, take_fit},
     {{"observable", required_argument, NULL, O_OBSERVABLE},
-     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE | WC_OPT_SENS | WC_OPT_COMPARE | WC_OPT_DESIGN,
+     WC_OPT_FIT | WC_OPT_SWEEP | WC_OPT_RIDE | WC_OPT_SENS | WC_OPT_COMPARE | WC_OPT_DESIGN |
+         WC_OPT_ESTIMATE,
      take_fit},
     {{"write-model", required_argument, NULL, O_WRITE_MODEL}, WC_OPT_FIT, take_fit},
     {{"no-screen", no_argument, NULL, O_NO_SCREEN}, WC_OPT_FIT, take_fit},
@@ -157,11 +167,20 @@ static const struct {
     {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE, take_ride},
     {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE, take_ride},
     {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE, take_ride},
-    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE, take_ride},
+    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE | WC_OPT_ESTIMATE, take_ride},
     {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE, take_ride},
     {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE, take_ride},
     {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE, take_ride},
-    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE, take_ride},
+    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE | WC_OPT_ESTIMATE, take_ride},
+    {{"response", required_argument, NULL, O_RESPONSE}, WC_OPT_ESTIMATE, take_estimate},
+    {{"segment", required_argument, NULL, O_SEGMENT}, WC_OPT_ESTIMATE, take_estimate},
+    {{"resolution", required_argument, NULL, O_RESOLUTION}, WC_OPT_ESTIMATE, take_estimate},
+    {{"overlap", required_argument, NULL, O_OVERLAP}, WC_OPT_ESTIMATE, take_estimate},
+    {{"window", required_argument, NULL, O_WINDOW}, WC_OPT_ESTIMATE, take_estimate},
+    {{"detrend", required_argument, NULL, O_DETREND}, WC_OPT_ESTIMATE, take_estimate},
+    {{"estimator", required_argument, NULL, O_ESTIMATOR}, WC_OPT_ESTIMATE, take_estimate},
+    {{"min-coherence", required_argument, NULL, O_MIN_COHERENCE}, WC_OPT_ESTIMATE,
+     take_estimate},
     {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE, take_ride},
     {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, take_ride},
 };
@@ -429,6 +448,46 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         cli->identity = 1;
         return WC_OK;
     }
+}
+
+static int take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
+                         const char *arg)
+{
+    (void) ctx;
+    int status = WC_OK;
+    switch (c) {
+    case O_RESPONSE:
+        cli->response = arg;
+        break;
+    case O_SEGMENT:
+        status = positive_arg(name, arg, 0, &cli->segment);
+        break;
+    case O_RESOLUTION:
+        status = positive_arg(name, arg, 0, &cli->resolution);
+        break;
+    case O_OVERLAP:
+        status = number_arg(name, arg, &cli->overlap);
+        if (!status && !(cli->overlap >= 0 && cli->overlap < 1))
+            status = wc_error(WC_EINPUT, "%s must be within [0, 1), got %s", name,
+                              WC_G(cli->overlap));
+        cli->have_overlap = 1;
+        break;
+    case O_WINDOW:
+        cli->window = arg;
+        break;
+    case O_DETREND:
+        cli->detrend = arg;
+        break;
+    case O_ESTIMATOR:
+        cli->estimator = arg;
+        break;
+    default: /* O_MIN_COHERENCE */
+        status = number_arg(name, arg, &cli->min_coherence);
+        if (!status && !(cli->min_coherence >= 0 && cli->min_coherence < 1))
+            status = wc_error(WC_EINPUT, "%s must be within [0, 1), got %s", name,
+                              WC_G(cli->min_coherence));
+    }
+    return status;
 }
 
 static int take_ride(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,

@@ -35,9 +35,13 @@ enum {
                                --threads --boot --observable --peak */
     WC_OPT_SELECT = 1 << 11, /* --select NAME,... (frf, peaks) */
     WC_OPT_COMPARE = 1 << 12, /* --frf FILE --observable (compare) */
-    WC_OPT_DESIGN = 1 << 13  /* --param PATH=LO:HI[:log] --minimize --constraint
+    WC_OPT_DESIGN = 1 << 13, /* --param PATH=LO:HI[:log] --minimize --constraint
                                 --starts --seed --tradeoff --tradeoff-points
                                 --observable (design) */
+    WC_OPT_ESTIMATE = 1 << 14 /* --input CH --response CH,... --segment
+                                 --resolution --overlap --window --detrend
+                                 --estimator --min-coherence --psd FILE
+                                 --observable (estimate) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -120,6 +124,15 @@ typedef struct {
     size_t starts;       /* --starts N (0: default) */
     const char *tradeoff;    /* --tradeoff LINK=FILE */
     size_t tradeoff_points;  /* --tradeoff-points N (0: default) */
+    const char *response;    /* --response CH[,CH...] (estimate) */
+    double segment;          /* --segment s (0: not given) */
+    double resolution;       /* --resolution Hz (0: not given) */
+    double overlap;          /* --overlap fraction, valid when have_overlap */
+    int have_overlap;
+    const char *window;      /* --window NAME (NULL: hann) */
+    const char *detrend;     /* --detrend NAME (NULL: mean) */
+    const char *estimator;   /* --estimator NAME (NULL: h1) */
+    double min_coherence;    /* --min-coherence (0: keep every defined bin) */
     int help;            /* --help was given */
 } wc_cli_t;
 

@@ -611,6 +611,32 @@ static const char usage_design[] =
     "static deflection, from the optimum's down to the least the bounds allow\n"
     "(CSV; --tradeoff-points N, default 8; scripts/plot tradeoff draws it).\n";
 
+static const char usage_estimate[] =
+    "Usage: wcfit estimate RECORDING... --input CH --response CH[,CH...]\n"
+    "                      [--segment S | --resolution HZ] [--overlap F]\n"
+    "                      [--window hann|hamming|boxcar|flattop]\n"
+    "                      [--detrend none|mean|linear] [--estimator h1|h2|hv]\n"
+    "                      [--fmin F] [--fmax F] [--min-coherence G]\n"
+    "                      [--observable NAME] [--psd FILE] [-o FILE]\n"
+    "The transmissibility from --input to each --response channel of the\n"
+    "recordings (CSV: a header naming time_s and the channels, or a '#\n"
+    "sample_rate_hz:' line; '# units:', default m/s^2; several files are\n"
+    "several runs of one test, at one rate), by Welch's method: segments of S\n"
+    "seconds (or 1/HZ; default 0.25 Hz bins) overlapping by F (default 0.5),\n"
+    "detrended (default mean) and windowed (default hann), spectra scaled as\n"
+    "scipy.signal's csd and welch (one-sided densities); the estimator H1\n"
+    "(Pxy/Pxx, the default), H2 (Pyy/Pyx) or Hv (total least squares); the\n"
+    "ordinary coherence; and per bin the random error of |H| and of the phase\n"
+    "(Bendat & Piersol: sqrt(1 - g^2) / (|g| sqrt(2 n_d)), n_d the averages\n"
+    "made equivalent to independent ones for the overlap).  Bins with a\n"
+    "coherence at or below G (default 0: none) are dropped and counted.\n"
+    "Writes a data file wcfit fit reads as it is: freq_hz,transmissibility,\n"
+    "sd,phase_deg,phase_sd_deg,coherence, with '# observable:' (default\n"
+    "RESPONSE_transmissibility) and '# source:' (the recordings with their\n"
+    "sha256, channels, rate, segments, window, estimator).  Several responses:\n"
+    "-o with {} for the channel's name.  --psd FILE writes the input's PSD\n"
+    "as wcfit seat --psd reads it (acceleration for m/s^2, displacement for m).\n";
+
 /* ---- the command table ------------------------------------------------- */
 
 #define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
@@ -642,6 +668,8 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, wc_cmd_sensitivity},
     {"design", usage_design, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_RIDE | WC_OPT_DESIGN,
      WC_CLI_METHOD_NONE, WC_FORMAT_TABLE, wc_cmd_design},
+    {"estimate", usage_estimate, WC_OPT_OUTPUT | WC_OPT_RANGE | WC_OPT_ESTIMATE,
+     WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_estimate},
     {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},
 };
 

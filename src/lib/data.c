@@ -23,6 +23,10 @@ static const wc_table_column_t data_cols[] = {
     {"freq_hz", "x", "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
     {"transmissibility", "y", "transmissibility", "", WC_TABLE_NONNEG, 0, 0},
     {"sd", NULL, "sd", "", WC_TABLE_POSITIVE, 0, 0},
+    /* as wcfit estimate writes them */
+    {"phase_deg", NULL, "phase", " deg", WC_TABLE_FINITE, 0, 0},
+    {"phase_sd_deg", NULL, "phase sd", " deg", WC_TABLE_POSITIVE, 0, 0},
+    {"coherence", NULL, "coherence", "", WC_TABLE_NONNEG, 0, 1},
 };
 static const wc_table_column_t psd_cols[] = {
     {"freq_hz", NULL, "frequency", " Hz", WC_TABLE_POSITIVE, WC_GRID_FMIN, WC_GRID_FMAX},
@@ -30,7 +34,7 @@ static const wc_table_column_t psd_cols[] = {
 };
 
 static const wc_table_spec_t data_spec = {
-    data_cols, 3, 2, data_keys, quantity_key,
+    data_cols, 6, 2, data_keys, quantity_key,
     "for PSD files, not transmissibility data",
     WC_TABLE_DISTINCT, "frequencies", 1, "a data file"};
 static const wc_table_spec_t psd_spec = {
@@ -51,15 +55,17 @@ static int from_table(wc_table_t *t, wc_data_format_t fmt, wc_data_t *d)
     d->n = t->n;
     d->freq_hz = wc_malloc_n(t->n, 1, sizeof *d->freq_hz);
     d->value = wc_malloc_n(t->n, 1, sizeof *d->value);
-    if (t->ncol == 3)
-        d->sd = wc_malloc_n(t->n, 1, sizeof *d->sd);
-    if (!d->freq_hz || !d->value || (t->ncol == 3 && !d->sd))
+    double **opt[4] = {&d->sd, &d->phase_deg, &d->phase_sd_deg, &d->coherence};
+    for (size_t j = 2; j < t->ncol; j++)
+        if (!(*opt[j - 2] = wc_malloc_n(t->n, 1, sizeof(double))))
+            return wc_error(WC_EFAIL, "out of memory");
+    if (!d->freq_hz || !d->value)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t i = 0; i < t->n; i++) {
         d->freq_hz[i] = wc_table_get(t, i, 0);
         d->value[i] = wc_table_get(t, i, 1);
-        if (d->sd)
-            d->sd[i] = wc_table_get(t, i, 2);
+        for (size_t j = 2; j < t->ncol; j++)
+            (*opt[j - 2])[i] = wc_table_get(t, i, j);
     }
     d->line = t->line;
     t->line = NULL;
@@ -152,6 +158,9 @@ void wc_data_free(wc_data_t *data)
     free(data->freq_hz);
     free(data->value);
     free(data->sd);
+    free(data->phase_deg);
+    free(data->phase_sd_deg);
+    free(data->coherence);
     free(data->line);
     free(data->observable);
     free(data->source);

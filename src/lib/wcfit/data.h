@@ -1,6 +1,7 @@
 /* data.h: measured transmissibility files.
  *
- * CSV rows "freq_hz,transmissibility[,sd]" (',' ';' or tab between fields),
+ * CSV rows "freq_hz,transmissibility[,sd[,phase_deg[,phase_sd_deg[,coherence]]]]"
+ * (the last three as wcfit estimate writes them; ',' ';' or tab between fields),
  * an optional header naming those columns, and '#' comment lines.  Comment
  * lines of the form "# key: value" carry metadata: observable (the model
  * observable the data measures), source (free text), kind ("curve", the
@@ -38,6 +39,10 @@ typedef struct {
     double *freq_hz;        /* frequencies, Hz (> 0, distinct) */
     double *value;          /* measured |transmissibility| (>= 0) */
     double *sd;             /* standard deviations (> 0), NULL if no column */
+    double *phase_deg;      /* measured phase, deg, or NULL (as wcfit
+                               estimate writes it; fits use magnitudes) */
+    double *phase_sd_deg;   /* its standard deviation, deg (> 0), or NULL */
+    double *coherence;      /* ordinary coherence (0..1), or NULL */
     unsigned long *line;    /* 1-based line of each row */
     wc_data_kind_t kind;
     char *observable;       /* "# observable:" value, or NULL */

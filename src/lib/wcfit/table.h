@@ -19,7 +19,7 @@ extern "C" {
 #define WC_TABLE_MAX_LINE 4096       /* longest line, characters */
 #define WC_TABLE_MAX_ROWS 1000000    /* most rows */
 #define WC_TABLE_MAX_BYTES (1 << 26) /* largest file read (64 MiB) */
-#define WC_TABLE_MAX_COLS 4
+#define WC_TABLE_MAX_COLS 6
 #define WC_TABLE_MAX_KEYS 8
 
 /* What a column's values must be. */

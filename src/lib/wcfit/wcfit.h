@@ -47,6 +47,8 @@
 #include "ride.h"
 #include "transient.h"
 #include "genmodel.h"
+#include "recording.h"
+#include "spectral.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,0 +1,377 @@
+/* recording.c: CSV recordings of measured time series (see recording.h). */
+#include "recording.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "file.h"
+#include "model.h"
+#include "sha256.h"
+
+void wc_recording_free(wc_recording_t *r)
+{
+    if (!r)
+        return;
+    for (size_t c = 0; r->name && c < r->nch; c++)
+        free(r->name[c]);
+    free(r->name);
+    free(r->x);
+    free(r->units);
+    free(r->source);
+    free(r->clipped);
+    free(r->file);
+    free(r);
+}
+
+size_t wc_recording_channel(const wc_recording_t *r, const char *name)
+{
+    for (size_t c = 0; c < r->nch; c++)
+        if (strcmp(r->name[c], name) == 0)
+            return c;
+    return WC_REC_NONE;
+}
+
+static int is_sep(char ch)
+{
+    return ch == ',' || ch == ';' || ch == '\t';
+}
+
+/* A copy of s[0..len) without surrounding blanks (NULL: no memory). */
+static char *trimmed(const char *s, size_t len)
+{
+    while (len && isspace((unsigned char) *s)) {
+        s++;
+        len--;
+    }
+    while (len && isspace((unsigned char) s[len - 1]))
+        len--;
+    char *t = malloc(len + 1);
+    if (t) {
+        memcpy(t, s, len);
+        t[len] = '\0';
+    }
+    return t;
+}
+
+typedef struct {
+    const char *name;
+    const char *text;
+    size_t len, pos;
+    unsigned long line;
+} cursor_t;
+
+/* The next line (without its '\n' and a '\r' before it) into *s, *ll;
+   0 at the end. */
+static int next_line(cursor_t *c, const char **s, size_t *ll)
+{
+    if (c->pos >= c->len)
+        return 0;
+    const char *p = c->text + c->pos, *nl = memchr(p, '\n', c->len - c->pos);
+    size_t n = nl ? (size_t) (nl - p) : c->len - c->pos;
+    c->pos += n + 1;
+    c->line++;
+    if (n && p[n - 1] == '\r')
+        n--;
+    *s = p;
+    *ll = n;
+    return 1;
+}
+
+static int blank(const char *s, size_t ll)
+{
+    for (size_t i = 0; i < ll; i++)
+        if (!isspace((unsigned char) s[i]))
+            return 0;
+    return 1;
+}
+
+/* "# key: value" into the recording's metadata. */
+static int meta(const cursor_t *c, const char *s, size_t ll, wc_recording_t *r, double *rate,
+                wc_pos_t *rate_pos)
+{
+    size_t i = 1;
+    while (i < ll && isspace((unsigned char) s[i]))
+        i++;
+    const char *key = s + i, *colon = memchr(key, ':', ll - i);
+    if (!colon)
+        return WC_OK; /* a plain comment */
+    size_t kl = (size_t) (colon - key), vo = (size_t) (colon + 1 - s);
+    char *v = trimmed(colon + 1, ll - vo);
+    wc_pos_t p = {c->name, c->line, (unsigned long) vo + 2};
+    int status = WC_OK;
+    if (!v)
+        return wc_error(WC_EFAIL, "out of memory");
+    if (kl == 14 && strncmp(key, "sample_rate_hz", 14) == 0) {
+        if (wc_parse_double(v, rate) || !(*rate > 0))
+            status = wc_error_at(WC_EINPUT, &p, "sample_rate_hz must be a number > 0, got "
+                                 "'%.64s'", v);
+        *rate_pos = p;
+    } else if (kl == 5 && strncmp(key, "units", 5) == 0) {
+        free(r->units);
+        r->units = v;
+        v = NULL;
+    } else if (kl == 6 && strncmp(key, "source", 6) == 0) {
+        free(r->source);
+        r->source = v;
+        v = NULL;
+    }
+    free(v);
+    return status;
+}
+
+int wc_recording_parse(const char *name, const char *text, size_t len, wc_recording_t **out)
+{
+    wc_recording_t *r = calloc(1, sizeof *r);
+    cursor_t c = {name, text, len, 0, 0};
+    const char *s;
+    size_t ll, ncol = 0, tcol = (size_t) -1;
+    double rate = 0;
+    wc_pos_t rate_pos = {name, 0, 0};
+    double *t = NULL;
+    unsigned long *tline = NULL;
+    int status = WC_OK;
+    *out = NULL;
+    if (!r || !(r->file = strdup(name)) || !(r->units = strdup("m/s^2")))
+        goto nomem;
+    wc_sha256_t h;
+    wc_sha256_init(&h);
+    wc_sha256_update(&h, text, len);
+    wc_sha256_hex(&h, r->sha256);
+    if (memchr(text, '\0', len)) {
+        wc_pos_t p = {name, 0, 0};
+        status = wc_error_at(WC_EINPUT, &p, "binary data (NUL byte): not a CSV recording "
+                             "(WAV and FLAC are not read yet)");
+        goto fail;
+    }
+    /* comments, then the header */
+    int have_header = 0;
+    while (!have_header && next_line(&c, &s, &ll)) {
+        if (blank(s, ll))
+            continue;
+        if (s[0] == '#') {
+            if ((status = meta(&c, s, ll, r, &rate, &rate_pos)))
+                goto fail;
+            continue;
+        }
+        /* the header: names, one per column */
+        char *names[WC_REC_MAX_CHANNELS + 1];
+        size_t nn = 0, start = 0;
+        for (size_t i = 0; i <= ll; i++) {
+            if (i < ll && !is_sep(s[i]))
+                continue;
+            wc_pos_t p = {name, c.line, (unsigned long) start + 1};
+            if (nn == WC_REC_MAX_CHANNELS + 1) {
+                status = wc_error_at(WC_EINPUT, &p, "more than %d channels",
+                                     WC_REC_MAX_CHANNELS);
+                break;
+            }
+            char *nm = trimmed(s + start, i - start);
+            if (!nm) {
+                status = wc_error(WC_EFAIL, "out of memory");
+                break;
+            }
+            names[nn++] = nm;
+            if (!nm[0] || isdigit((unsigned char) nm[0]) || nm[0] == '-' || nm[0] == '.' ||
+                nm[0] == '+') {
+                status = wc_error_at(WC_EINPUT, &p, "expected a header naming the columns "
+                                     "(time_s and the channels), got '%.32s'", nm);
+                break;
+            }
+            for (size_t k = 0; k + 1 < nn; k++)
+                if (strcmp(names[k], nm) == 0) {
+                    status = wc_error_at(WC_EINPUT, &p, "column '%.64s' is named twice", nm);
+                    break;
+                }
+            if (status)
+                break;
+            start = i + 1;
+        }
+        if (!status) {
+            ncol = nn;
+            for (size_t k = 0; k < nn; k++)
+                if (strcmp(names[k], "time_s") == 0)
+                    tcol = k;
+            r->nch = nn - (tcol != (size_t) -1);
+            if (r->nch == 0) {
+                wc_pos_t p = {name, c.line, 1};
+                status = wc_error_at(WC_EINPUT, &p, "no channel columns (only time_s)");
+            } else if (!(r->name = calloc(r->nch, sizeof *r->name))) {
+                status = wc_error(WC_EFAIL, "out of memory");
+            }
+        }
+        for (size_t k = 0, ch = 0; k < nn; k++) {
+            if (!status && k != tcol)
+                r->name[ch++] = names[k];
+            else
+                free(names[k]);
+        }
+        if (status)
+            goto fail;
+        have_header = 1;
+    }
+    if (!have_header) {
+        wc_pos_t p = {name, c.line, 0};
+        status = wc_error_at(WC_EINPUT, &p, "no header line (time_s and the channels)");
+        goto fail;
+    }
+    if (tcol == (size_t) -1 && !(rate > 0)) {
+        wc_pos_t p = {name, 0, 0};
+        status = wc_error_at(WC_EINPUT, &p, "no time_s column and no '# sample_rate_hz:' "
+                             "line: the sample rate is unknown");
+        goto fail;
+    }
+    /* the rows: at most as many as lines left */
+    size_t cap = 1;
+    for (size_t i = c.pos; i < len; i++)
+        cap += text[i] == '\n';
+    r->x = wc_malloc_n(r->nch, cap, sizeof *r->x);
+    r->clipped = calloc(r->nch, sizeof *r->clipped);
+    if (tcol != (size_t) -1) {
+        t = wc_malloc_n(cap, 1, sizeof *t);
+        tline = wc_malloc_n(cap, 1, sizeof *tline);
+    }
+    if (!r->x || !r->clipped || (tcol != (size_t) -1 && (!t || !tline)))
+        goto nomem;
+    size_t n = 0;
+    while (next_line(&c, &s, &ll)) {
+        if (blank(s, ll) || s[0] == '#')
+            continue;
+        size_t k = 0, i = 0;
+        for (;;) {
+            const char *f = s + i;
+            char buf[64], *end;
+            size_t fl = 0;
+            while (i + fl < ll && !is_sep(s[i + fl]))
+                fl++;
+            wc_pos_t p = {name, c.line, (unsigned long) i + 1};
+            if (k == ncol) {
+                status = wc_error_at(WC_EINPUT, &p, "more fields than the %zu columns of the "
+                                     "header", ncol);
+                goto fail;
+            }
+            size_t a = 0, b = fl;
+            while (a < b && isspace((unsigned char) f[a]))
+                a++;
+            while (b > a && isspace((unsigned char) f[b - 1]))
+                b--;
+            if (b - a == 0 || b - a >= sizeof buf) {
+                status = wc_error_at(WC_EINPUT, &p, b == a ? "field %zu is empty"
+                                                           : "field %zu is too long", k + 1);
+                goto fail;
+            }
+            memcpy(buf, f + a, b - a);
+            buf[b - a] = '\0';
+            errno = 0;
+            double v = strtod(buf, &end);
+            if (end == buf || *end) {
+                status = wc_error_at(WC_EINPUT, &p, "'%.32s' is not a number", buf);
+                goto fail;
+            }
+            if (!isfinite(v)) {
+                status = wc_error_at(WC_EINPUT, &p, "'%.32s': a recording's samples must be "
+                                     "finite (a dropout?)", buf);
+                goto fail;
+            }
+            if (k == tcol) {
+                t[n] = v;
+                tline[n] = c.line;
+            } else {
+                size_t ch = k - (tcol != (size_t) -1 && k > tcol);
+                r->x[ch * cap + n] = v;
+            }
+            k++;
+            i += fl;
+            if (i >= ll)
+                break;
+            i++; /* the separator */
+        }
+        if (k < ncol) {
+            wc_pos_t p = {name, c.line, (unsigned long) ll + 1};
+            status = wc_error_at(WC_EINPUT, &p, "%zu fields where the header has %zu", k, ncol);
+            goto fail;
+        }
+        n++;
+    }
+    if (n < WC_REC_MIN_SAMPLES) {
+        wc_pos_t p = {name, c.line, 0};
+        status = wc_error_at(WC_EINPUT, &p, "%zu samples: a recording needs at least %d", n,
+                             WC_REC_MIN_SAMPLES);
+        goto fail;
+    }
+    /* channel-major with stride n */
+    for (size_t ch = 1; ch < r->nch; ch++)
+        memmove(r->x + ch * n, r->x + ch * cap, n * sizeof *r->x);
+    r->n = n;
+    if (t) { /* uniform times */
+        double dt = (t[n - 1] - t[0]) / (double) (n - 1);
+        if (!(dt > 0)) {
+            wc_pos_t p = {name, tline[n - 1], 1};
+            status = wc_error_at(WC_EINPUT, &p, "time_s must increase");
+            goto fail;
+        }
+        for (size_t i = 0; i < n; i++) {
+            double e = t[i] - (t[0] + (double) i * dt);
+            if (!(fabs(e) <= WC_REC_JITTER * dt)) {
+                wc_pos_t p = {name, tline[i], (unsigned long) 1};
+                status = wc_error_at(WC_EINPUT, &p, "time %.10g s is %.3g s off the uniform "
+                                     "grid of %.10g Hz (tolerance %g of the interval): "
+                                     "resample the recording first", t[i], e, 1 / dt,
+                                     WC_REC_JITTER);
+                goto fail;
+            }
+        }
+        if (rate > 0 && !(fabs(rate * dt - 1) <= WC_REC_JITTER)) {
+            status = wc_error_at(WC_EINPUT, &rate_pos, "sample_rate_hz %.10g disagrees with "
+                                 "the time_s column's %.10g Hz", rate, 1 / dt);
+            goto fail;
+        }
+        rate = rate > 0 ? rate : 1 / dt;
+    }
+    r->rate_hz = rate;
+    /* clipping: runs of equal samples at a channel's extreme */
+    for (size_t ch = 0; ch < r->nch; ch++) {
+        const double *x = r->x + ch * n;
+        double lo = x[0], hi = x[0];
+        for (size_t i = 1; i < n; i++) {
+            lo = x[i] < lo ? x[i] : lo;
+            hi = x[i] > hi ? x[i] : hi;
+        }
+        if (!(hi > lo))
+            continue; /* constant: not clipping, and said by whoever uses it */
+        for (size_t i = 0; i < n;) {
+            size_t j = i;
+            while (j < n && x[j] == x[i])
+                j++;
+            if (j - i >= WC_REC_CLIP_RUN && (x[i] == lo || x[i] == hi))
+                r->clipped[ch] += j - i;
+            i = j;
+        }
+    }
+    free(t);
+    free(tline);
+    *out = r;
+    return WC_OK;
+nomem:
+    status = wc_error(WC_EFAIL, "out of memory");
+fail:
+    free(t);
+    free(tline);
+    wc_recording_free(r);
+    return status;
+}
+
+int wc_recording_load(const char *path, wc_recording_t **out)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    *out = NULL;
+    int status = wc_file_read(path, (size_t) WC_REC_MAX_BYTES, &buf, &len);
+    if (!status)
+        status = wc_recording_parse(path, buf, len, out);
+    free(buf);
+    return status;
+}

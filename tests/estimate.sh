@@ -1,0 +1,82 @@
+#!/bin/sh
+# estimate.sh: wcfit estimate against scipy.signal (python3-scipy): two
+# runs of a frame and two responses (tests/estimate_ref.py, seed 11; one
+# run with a time_s column, one with '# sample_rate_hz:' and its columns in
+# another order), for each window, detrend and estimator and two overlaps:
+# the bins, |H|, phase, coherence, the random errors (Bendat & Piersol with
+# Welch's equivalent averages) and the input's PSD against csd, welch and
+# coherence pooled over the runs, to 1e-8; then the data file through
+# wcfit fit and the PSD through wcfit seat, and bad recordings (exit 2).
+# Skipped (77) without python3-scipy, unless WCFIT_REQUIRE_SCIPY=1.
+set -u
+. "${top_srcdir:?}/tests/lib.sh"
+py=/usr/bin/python3
+need python3-scipy "${WCFIT_REQUIRE_SCIPY:-0}" "$py" -c 'import scipy'
+ref="$top_srcdir/tests/estimate_ref.py"
+"$py" "$ref" make "$tmp" 2>"$tmp/err" || bad "estimate_ref.py make: $(cat "$tmp/err")"
+runs="$tmp/run1.csv $tmp/run2.csv"
+for combo in "1000 500 hann mean h1" "1000 250 hamming linear h2" "512 0 boxcar none hv" \
+    "1250 625 flattop mean h1" "1000 900 hann linear hv"; do
+    set -- $combo
+    seg=$(awk -v n="$1" 'BEGIN { printf "%.10g", n / 250 }') ov=$(awk -v a="$2" -v n="$1" 'BEGIN { printf "%.10g", a / n }')
+    # shellcheck disable=SC2086
+    expect "estimate $combo" 0 "$WCFIT" estimate $runs --input frame --response seat,back --segment "$seg" \
+        --overlap "$ov" --window "$3" --detrend "$4" --estimator "$5" --fmax 40 -o "$tmp/est_{}.csv" --psd "$tmp/psd.csv"
+    "$py" "$ref" check "$tmp" "$tmp/est_seat.csv" "$tmp/psd.csv" "$1" "$2" "$3" "$4" "$5" >"$tmp/cmp" 2>&1
+    [ ! -s "$tmp/cmp" ] && ok || bad "estimate $combo: $(head -n 5 "$tmp/cmp")"
+done
+[ -s "$tmp/est_back.csv" ] && grep -q '^# observable: back_transmissibility' "$tmp/est_back.csv" && ok || bad "the second response's file"
+grep -q "^# source: wcfit estimate of $tmp/run1.csv (sha256:[0-9a-f]\{64\}), $tmp/run2.csv (sha256:" "$tmp/est_seat.csv" && ok || bad "source line: $(grep source "$tmp/est_seat.csv")"
+# the data file is fit's, the PSD seat's, as they are
+expect "fit reads it" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/est_seat.csv" --format csv
+grep -q '^kind,curve' "$tmp/out" && ok || bad "fit of the estimate: $(head -n 5 "$tmp/out")"
+expect "seat reads the PSD" 0 "$WCFIT" seat "$top_srcdir/params/foam.yaml" --psd "$tmp/psd.csv" --fmin 0.5 --fmax 40
+# --min-coherence drops and counts
+expect "min coherence" 0 "$WCFIT" estimate $runs --input frame --response back --segment 4 --min-coherence 0.9 -o "$tmp/mc.csv"
+grep -q '^# dropped: [0-9]* of [0-9]* bins' "$tmp/mc.csv" && awk -F, '!/^#/ && NR > 1 && $1 + 0 > 0 && $6 <= 0.9 { b++ } END { exit b > 0 }' "$tmp/mc.csv" &&
+    ok || bad "min coherence: $(grep -c . "$tmp/mc.csv") lines"
+
+# bad recordings and options: exit 2, positioned
+r="$tmp/bad.csv"
+printf 'time_s,frame,seat\n' >"$r"
+i=0; while [ $i -lt 40 ]; do printf '%s,1,2\n' "$(awk -v i=$i 'BEGIN { print i / 100 }')" >>"$r"; i=$((i + 1)); done
+cp "$r" "$tmp/nan.csv"; sed -i '10s/,1,2$/,nan,2/' "$tmp/nan.csv"
+cp "$r" "$tmp/jitter.csv"; sed -i '12s/^0.1,/0.1004,/' "$tmp/jitter.csv"
+printf '# sample_rate_hz: 100\nframe,seat\n1,2\n3,4\n' >"$tmp/short.csv"
+printf 'frame,seat\n1,2\n' >"$tmp/norate.csv"
+printf '# sample_rate_hz: 200\nframe,seat\n' >"$tmp/rate200.csv"
+i=0; while [ $i -lt 40 ]; do printf '%s,2\n' $i >>"$tmp/rate200.csv"; i=$((i + 1)); done
+for c in "nan:$tmp/nan.csv:10:6: 'nan': a recording's samples must be finite" \
+    "jitter:$tmp/jitter.csv:12:1: time 0.1004 s is" \
+    "short:$tmp/short.csv:4:0: 2 samples: a recording needs at least 16" \
+    "no rate:$tmp/norate.csv: no time_s column and no '# sample_rate_hz:' line"; do
+    name=${c%%:*} rest=${c#*:}
+    file=${rest%%:*}
+    expect "bad recording: $name" 2 "$WCFIT" estimate "$file" --input frame --response seat --segment 0.1
+    grep -q "^wcfit: ${rest#*:}" "$tmp/err" 2>/dev/null || grep -qF "wcfit: $file:${rest#*:}" "$tmp/err" && ok || bad "$name: $(cat "$tmp/err")"
+done
+expect "rates differ" 2 "$WCFIT" estimate "$r" "$tmp/rate200.csv" --input frame --response seat --segment 0.1
+grep -q "is sampled at 200 Hz and $r at 100 Hz" "$tmp/err" && ok || bad "rates: $(cat "$tmp/err")"
+expect "no such channel" 2 "$WCFIT" estimate "$r" --input frame --response sat --segment 0.1
+grep -q "^wcfit: --response sat: $r has no such channel (it has: frame, seat)" "$tmp/err" && ok || bad "channel: $(cat "$tmp/err")"
+expect "same run twice" 2 "$WCFIT" estimate "$r" "$r" --input frame --response seat --segment 0.1
+expect "segment too long" 2 "$WCFIT" estimate "$r" --input frame --response seat --segment 10
+grep -q "^wcfit: --segment: a segment of 10 s is 1000 samples" "$tmp/err" && ok || bad "segment: $(cat "$tmp/err")"
+expect "unknown window" 2 "$WCFIT" estimate "$r" --input frame --response seat --window hanning
+grep -q "^wcfit: --window: unknown window 'hanning' (expected hann, hamming, boxcar or flattop)" "$tmp/err" && ok || bad "window: $(cat "$tmp/err")"
+expect "several responses, one file" 2 "$WCFIT" estimate $runs --input frame --response seat,back -o "$tmp/one.csv"
+# a clipped channel is said
+"$py" -c "
+import sys
+lines = open('$tmp/run1.csv').read().splitlines()
+out = []
+hi = max(float(l.split(',')[2]) for l in lines[2:])
+for i, l in enumerate(lines):
+    if 1000 <= i < 1012:
+        f = l.split(','); f[2] = repr(hi); l = ','.join(f)
+    out.append(l)
+open('$tmp/clip.csv', 'w').write('\n'.join(out) + '\n')
+"
+expect "clipping" 0 "$WCFIT" estimate "$tmp/clip.csv" --input frame --response seat --segment 4 -o "$tmp/clip_est.csv"
+grep -q "^wcfit: warning: $tmp/clip.csv: channel seat has 1[23] samples in runs of 8 or more at its extreme value: clipped?" "$tmp/err" && ok || bad "clipping: $(cat "$tmp/err")"
+finish
