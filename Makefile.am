@@ -63,7 +63,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
 	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_ci.c tests/check_sens.c tests/check_design.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
-	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c \
+	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_spectral.c \
 	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'

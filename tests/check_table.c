@@ -70,7 +70,7 @@ static const struct {
     {&increasing, "1,2,0\n", "x.csv:1:5: weight must be > 0, got '0'"},
     {&increasing, "1,2,11\n", "x.csv:1:5: weight must be within 0..10, got '11'"},
     {&increasing, "1,2\n2,3,1\n", "x.csv:2:1: expected 2 columns, got 3"},
-    {&increasing, "1,2,3,4,5\n", "x.csv:1:1: expected 2 or 3 columns (t_s,y_m[,w]), got 4 or more"},
+    {&increasing, "1,2,3,4,5\n", "x.csv:1:1: expected 2 or 3 columns (t_s,y_m[,w]), got 5"},
     {&increasing, "t_s,h\n", "x.csv:1:5: expected column 'y_m' in the header, got 'h'"},
     {&increasing, "t_s\n", "x.csv:1:1: expected header t_s,y_m[,w], got 1 columns"},
     {&increasing, "t_s,y_m\n", "x.csv: no data rows (header only)"},

@@ -36,25 +36,23 @@ expect "min coherence" 0 "$WCFIT" estimate $runs --input frame --response back -
 grep -q '^# dropped: [0-9]* of [0-9]* bins' "$tmp/mc.csv" && awk -F, '!/^#/ && NR > 1 && $1 + 0 > 0 && $6 <= 0.9 { b++ } END { exit b > 0 }' "$tmp/mc.csv" &&
     ok || bad "min coherence: $(grep -c . "$tmp/mc.csv") lines"
 
-# bad recordings and options: exit 2, positioned
+# bad recordings (tests/bad/recordings) and options: exit 2, positioned
+b="$top_srcdir/tests/bad/recordings"
+for c in "nan.csv:10:6: 'nan': a recording's samples must be finite" \
+    "jitter.csv:13:1: time 0.1004 s is" \
+    "short.csv: 2 samples: a recording needs at least 16" \
+    "norate.csv: no time_s column and no '# sample_rate_hz:' line" \
+    "twice.csv:2:7: column 'frame' is named twice" \
+    "ragged.csv:4:2: 1 fields where the header has 2"; do
+    f=${c%%:*}
+    expect "bad recording: $f" 2 "$WCFIT" estimate "$b/$f" --input frame --response seat --segment 0.1
+    grep -qF "wcfit: $b/$c" "$tmp/err" && ok || bad "$f: $(cat "$tmp/err")"
+done
 r="$tmp/bad.csv"
 printf 'time_s,frame,seat\n' >"$r"
-i=0; while [ $i -lt 40 ]; do printf '%s,1,2\n' "$(awk -v i=$i 'BEGIN { print i / 100 }')" >>"$r"; i=$((i + 1)); done
-cp "$r" "$tmp/nan.csv"; sed -i '10s/,1,2$/,nan,2/' "$tmp/nan.csv"
-cp "$r" "$tmp/jitter.csv"; sed -i '12s/^0.1,/0.1004,/' "$tmp/jitter.csv"
-printf '# sample_rate_hz: 100\nframe,seat\n1,2\n3,4\n' >"$tmp/short.csv"
-printf 'frame,seat\n1,2\n' >"$tmp/norate.csv"
+i=0; while [ $i -lt 40 ]; do printf '%s,%s,2\n' "$(awk -v i=$i 'BEGIN { print i / 100 }')" $((i % 3)) >>"$r"; i=$((i + 1)); done
 printf '# sample_rate_hz: 200\nframe,seat\n' >"$tmp/rate200.csv"
 i=0; while [ $i -lt 40 ]; do printf '%s,2\n' $i >>"$tmp/rate200.csv"; i=$((i + 1)); done
-for c in "nan:$tmp/nan.csv:10:6: 'nan': a recording's samples must be finite" \
-    "jitter:$tmp/jitter.csv:12:1: time 0.1004 s is" \
-    "short:$tmp/short.csv:4:0: 2 samples: a recording needs at least 16" \
-    "no rate:$tmp/norate.csv: no time_s column and no '# sample_rate_hz:' line"; do
-    name=${c%%:*} rest=${c#*:}
-    file=${rest%%:*}
-    expect "bad recording: $name" 2 "$WCFIT" estimate "$file" --input frame --response seat --segment 0.1
-    grep -q "^wcfit: ${rest#*:}" "$tmp/err" 2>/dev/null || grep -qF "wcfit: $file:${rest#*:}" "$tmp/err" && ok || bad "$name: $(cat "$tmp/err")"
-done
 expect "rates differ" 2 "$WCFIT" estimate "$r" "$tmp/rate200.csv" --input frame --response seat --segment 0.1
 grep -q "is sampled at 200 Hz and $r at 100 Hz" "$tmp/err" && ok || bad "rates: $(cat "$tmp/err")"
 expect "no such channel" 2 "$WCFIT" estimate "$r" --input frame --response sat --segment 0.1

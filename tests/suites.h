@@ -24,5 +24,7 @@ Suite *sha256_suite(void);
 Suite *sweepfile_suite(void);
 Suite *csv_suite(void);
 Suite *design_suite(void);
+Suite *recording_suite(void);
+Suite *spectral_suite(void);
 
 #endif

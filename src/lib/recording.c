@@ -214,7 +214,7 @@ int wc_recording_parse(const char *name, const char *text, size_t len, wc_record
         have_header = 1;
     }
     if (!have_header) {
-        wc_pos_t p = {name, c.line, 0};
+        wc_pos_t p = {name, 0, 0};
         status = wc_error_at(WC_EINPUT, &p, "no header line (time_s and the channels)");
         goto fail;
     }
@@ -297,7 +297,7 @@ int wc_recording_parse(const char *name, const char *text, size_t len, wc_record
         n++;
     }
     if (n < WC_REC_MIN_SAMPLES) {
-        wc_pos_t p = {name, c.line, 0};
+        wc_pos_t p = {name, 0, 0};
         status = wc_error_at(WC_EINPUT, &p, "%zu samples: a recording needs at least %d", n,
                              WC_REC_MIN_SAMPLES);
         goto fail;

@@ -109,7 +109,7 @@ static int split(char *line, char **field, size_t *col)
 }
 
 /* "3" or "4 or more" (split's count) */
-#define SHOWN(nf) ((nf) > WC_TABLE_MAX_COLS ? WC_TABLE_MAX_COLS : (nf)), \
+#define SHOWN(nf) ((nf) > WC_TABLE_MAX_COLS ? WC_TABLE_MAX_COLS + 1 : (nf)), \
                   ((nf) > WC_TABLE_MAX_COLS ? " or more" : "")
 
 static int header(parser_t *P, char **field, size_t *col, int nf)
