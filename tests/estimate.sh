@@ -77,4 +77,9 @@ open('$tmp/clip.csv', 'w').write('\n'.join(out) + '\n')
 "
 expect "clipping" 0 "$WCFIT" estimate "$tmp/clip.csv" --input frame --response seat --segment 4 -o "$tmp/clip_est.csv"
 grep -q "^wcfit: warning: $tmp/clip.csv: channel seat has 1[23] samples in runs of 8 or more at its extreme value: clipped?" "$tmp/err" && ok || bad "clipping: $(cat "$tmp/err")"
+# the PSD and the estimate may not be one file; --fmin beyond Nyquist
+expect "psd over the estimate" 2 "$WCFIT" estimate $runs --input frame --response seat -o "$tmp/same.csv" --psd "$tmp/same.csv"
+grep -q "already an output" "$tmp/err" && [ ! -e "$tmp/same.csv" ] && ok || bad "psd over the estimate: $(cat "$tmp/err")"
+expect "fmin beyond Nyquist" 2 "$WCFIT" estimate $runs --input frame --response seat --fmin 200
+grep -q "^wcfit: --fmin 200 Hz is above the recordings' Nyquist frequency 125 Hz" "$tmp/err" && ok || bad "fmin: $(cat "$tmp/err")"
 finish

@@ -300,8 +300,10 @@ done:
     return status;
 }
 
+/* Writes the input's PSD into o (opened before the estimates, so that no
+   estimate may name the same file) and closes it. */
 static int write_psd(const est_t *E, const wc_cli_t *cli, const wc_welch_t *w,
-                     const double *pxx)
+                     const double *pxx, wc_output_t *o_)
 {
     const char *u = E->rec[0]->units, *quantity;
     if (strcmp(u, "m/s^2") == 0 || strcmp(u, "m/s2") == 0)
@@ -311,10 +313,8 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, const wc_welch_t *w,
     else
         return wc_error(WC_EINPUT, "--psd: the recordings' units '%.32s' are neither m/s^2 "
                         "nor m: a PSD for wcfit seat is of one of those", u);
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
-    int status = wc_output_open(&o, cli->psd);
-    if (status)
-        return status;
+    wc_output_t o = *o_;
+    int status = WC_OK;
     double df = E->fs / (double) E->nperseg;
     double fmin = cli->have_fmin ? cli->fmin : df, fmax = cli->have_fmax ? cli->fmax : E->fs / 2;
     fprintf(o.fp, "# wcfit estimate: the one-sided PSD of %s ((%s)^2/Hz)\n# quantity: %s\n",
@@ -336,7 +336,9 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, const wc_welch_t *w,
     if (rows < 2)
         status = wc_error(WC_EINPUT, "--psd: %zu bins in %.6g..%.6g Hz: a PSD needs 2", rows,
                           fmin, fmax);
-    return wc_output_end(&o, status, status == WC_OK);
+    status = wc_output_end(&o, status, status == WC_OK);
+    *o_ = o;
+    return status;
 }
 
 int wc_cmd_estimate(wc_cli_t *cli)
@@ -344,14 +346,21 @@ int wc_cmd_estimate(wc_cli_t *cli)
     est_t E;
     wc_welch_t *w = NULL;
     double *pxx = NULL;
+    wc_output_t po = {NULL, NULL, NULL, NULL, -1};
     memset(&E, 0, sizeof E);
     int status;
     if (cli->have_fmin && cli->have_fmax && !(cli->fmax > cli->fmin))
         return wc_error(WC_EINPUT, "--fmin %g must be below --fmax %g", cli->fmin, cli->fmax);
     if ((status = choose(&E, cli)) || (status = load_runs(&E, cli)) ||
         (status = segments(&E, cli)) ||
-        (status = wc_welch_alloc(E.nresp + 1, E.nperseg, E.noverlap, E.win, E.det, &w)))
+        (status = wc_welch_alloc(E.nresp + 1, E.nperseg, E.noverlap, E.win, E.det, &w)) ||
+        (cli->psd && (status = wc_output_open(&po, cli->psd))))
         goto done;
+    if (cli->have_fmin && !(cli->fmin <= E.fs / 2)) {
+        status = wc_error(WC_EINPUT, "--fmin %g Hz is above the recordings' Nyquist frequency "
+                          "%.10g Hz", cli->fmin, E.fs / 2);
+        goto done;
+    }
     for (size_t k = 0; k < E.nrun; k++) {
         const double *x[MAX_RESPONSES + 1];
         for (size_t j = 0; j <= E.nresp; j++)
@@ -367,8 +376,9 @@ int wc_cmd_estimate(wc_cli_t *cli)
     for (size_t j = 0; j < E.nresp && !status; j++)
         status = write_estimate(&E, cli, j, w, pxx);
     if (!status && cli->psd)
-        status = write_psd(&E, cli, w, pxx);
+        status = write_psd(&E, cli, w, pxx, &po);
 done:
+    status = wc_output_end(&po, status, 0); /* still open only if not written */
     free(pxx);
     wc_welch_free(w);
     est_clear(&E);
