@@ -26,5 +26,6 @@ Suite *csv_suite(void);
 Suite *design_suite(void);
 Suite *recording_suite(void);
 Suite *spectral_suite(void);
+Suite *exposure_suite(void);
 
 #endif

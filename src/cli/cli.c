@@ -60,6 +60,12 @@ enum {
     O_DETREND,
     O_ESTIMATOR,
     O_MIN_COHERENCE,
+    O_CHANNEL,
+    O_AXIS,
+    O_PURPOSE,
+    O_DAILY_HOURS,
+    O_SEAT_CH,
+    O_FLOOR_CH,
     O_PEAK,
     O_CI,
     O_BOOT,
@@ -170,7 +176,8 @@ static const struct {
     {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE | WC_OPT_ESTIMATE, take_ride},
     {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE, take_ride},
     {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE, take_ride},
-    {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE, take_ride},
+    {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE | WC_OPT_EVALUATE,
+     take_ride},
     {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE | WC_OPT_ESTIMATE, take_ride},
     {{"response", required_argument, NULL, O_RESPONSE}, WC_OPT_ESTIMATE, take_estimate},
     {{"segment", required_argument, NULL, O_SEGMENT}, WC_OPT_ESTIMATE, take_estimate},
@@ -181,6 +188,12 @@ static const struct {
     {{"estimator", required_argument, NULL, O_ESTIMATOR}, WC_OPT_ESTIMATE, take_estimate},
     {{"min-coherence", required_argument, NULL, O_MIN_COHERENCE}, WC_OPT_ESTIMATE,
      take_estimate},
+    {{"channel", required_argument, NULL, O_CHANNEL}, WC_OPT_EVALUATE, take_estimate},
+    {{"axis", required_argument, NULL, O_AXIS}, WC_OPT_EVALUATE, take_estimate},
+    {{"purpose", required_argument, NULL, O_PURPOSE}, WC_OPT_EVALUATE, take_estimate},
+    {{"daily-hours", required_argument, NULL, O_DAILY_HOURS}, WC_OPT_EVALUATE, take_estimate},
+    {{"seat", required_argument, NULL, O_SEAT_CH}, WC_OPT_EVALUATE, take_estimate},
+    {{"floor", required_argument, NULL, O_FLOOR_CH}, WC_OPT_EVALUATE, take_estimate},
     {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE, take_ride},
     {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, take_ride},
 };
@@ -481,6 +494,35 @@ static int take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *nam
     case O_ESTIMATOR:
         cli->estimator = arg;
         break;
+    case O_CHANNEL:
+        cli->channel = arg;
+        break;
+    case O_AXIS: {
+        char **a = realloc(cli->axes, (cli->naxes + 1) * sizeof *a);
+        if (!a)
+            return wc_error(WC_EFAIL, "out of memory");
+        cli->axes = a;
+        cli->axes[cli->naxes++] = (char *) arg;
+        break;
+    }
+    case O_PURPOSE:
+        if (strcmp(arg, "health") != 0 && strcmp(arg, "comfort") != 0)
+            return wc_error(WC_EINPUT, "%s: unknown purpose '%.64s' (expected health or "
+                            "comfort)", name, arg);
+        cli->purpose = arg;
+        break;
+    case O_DAILY_HOURS:
+        status = positive_arg(name, arg, 0, &cli->daily_hours);
+        if (!status && cli->daily_hours > 24)
+            status = wc_error(WC_EINPUT, "%s: a day has 24 hours, got %s", name,
+                              WC_G(cli->daily_hours));
+        break;
+    case O_SEAT_CH:
+        cli->seat_ch = arg;
+        break;
+    case O_FLOOR_CH:
+        cli->floor_ch = arg;
+        break;
     default: /* O_MIN_COHERENCE */
         status = number_arg(name, arg, &cli->min_coherence);
         if (!status && !(cli->min_coherence >= 0 && cli->min_coherence < 1))
@@ -656,8 +698,9 @@ void wc_cli_free(wc_cli_t *cli)
     free(cli->vary);
     free(cli->quantity);
     free(cli->constraints);
+    free(cli->axes);
     cli->sets = cli->pos = cli->params = cli->bounds = cli->vary = cli->quantity = NULL;
-    cli->constraints = NULL;
+    cli->constraints = cli->axes = NULL;
 }
 
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)

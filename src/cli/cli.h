@@ -38,10 +38,12 @@ enum {
     WC_OPT_DESIGN = 1 << 13, /* --param PATH=LO:HI[:log] --minimize --constraint
                                 --starts --seed --tradeoff --tradeoff-points
                                 --observable (design) */
-    WC_OPT_ESTIMATE = 1 << 14 /* --input CH --response CH,... --segment
+    WC_OPT_ESTIMATE = 1 << 14, /* --input CH --response CH,... --segment
                                  --resolution --overlap --window --detrend
                                  --estimator --min-coherence --psd FILE
                                  --observable (estimate) */
+    WC_OPT_EVALUATE = 1 << 15 /* --channel --axis --purpose --daily-hours
+                                 --seat --floor --weighting (evaluate) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -133,6 +135,12 @@ typedef struct {
     const char *detrend;     /* --detrend NAME (NULL: mean) */
     const char *estimator;   /* --estimator NAME (NULL: h1) */
     double min_coherence;    /* --min-coherence (0: keep every defined bin) */
+    const char *channel;     /* --channel CH[,CH...] (evaluate) */
+    char **axes;             /* --axis x|y|z=CH (borrowed) */
+    size_t naxes;
+    const char *purpose;     /* --purpose health|comfort (NULL: health) */
+    double daily_hours;      /* --daily-hours H (0: not given) */
+    const char *seat_ch, *floor_ch; /* --seat CH --floor CH */
     int help;            /* --help was given */
 } wc_cli_t;
 

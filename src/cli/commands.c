@@ -637,6 +637,26 @@ static const char usage_estimate[] =
     "-o with {} for the channel's name.  --psd FILE writes the input's PSD\n"
     "as wcfit seat --psd reads it (acceleration for m/s^2, displacement for m).\n";
 
+static const char usage_evaluate[] =
+    "Usage: wcfit evaluate RECORDING... (--channel CH[,CH...] | --axis x|y|z=CH...\n"
+    "                      | --seat CH --floor CH) [--weighting Wk|Wd|Wf|Wc|We|Wj|none]\n"
+    "                      [--purpose health|comfort] [--daily-hours H]\n"
+    "                      [--format table|csv] [-o FILE]\n"
+    "ISO 2631-1 values of recorded accelerations, each run on its own: the\n"
+    "weighted r.m.s. a_w (Annex A's weighting in the time domain: second-order\n"
+    "sections by the prewarped bilinear transform; its deviation from Annex A\n"
+    "is said where above 2 %), peak and crest factor, running r.m.s. over 1 s\n"
+    "(linear and exponential) and their largest, MTVV, VDV, and the ratios\n"
+    "MTVV/a_w and VDV/(a_w T^1/4) with the standard's advice above 1.5 and 1.75.\n"
+    "--channel: each channel (default Wk) with Annex C's comfort reaction;\n"
+    "--axis: seat-surface axes (x, y Wd; z Wk) and their vector sum with the\n"
+    "factors of --purpose (health 1.4, 1.4, 1, the default; comfort 1, 1, 1);\n"
+    "--daily-hours H: A(8) by the EU directive 2002/44/EC (the largest of\n"
+    "1.4 a_wx, 1.4 a_wy, a_wz, times sqrt(H/8)) against its action (0.5) and\n"
+    "limit (1.15 m/s^2) values; --seat/--floor: SEAT = 100 a_w,seat/a_w,floor\n"
+    "per run and its mean, sd and range over the runs.  A rate whose Nyquist\n"
+    "frequency is not above the weighting's band limit is refused.\n";
+
 /* ---- the command table ------------------------------------------------- */
 
 #define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
@@ -670,6 +690,8 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_TABLE, wc_cmd_design},
     {"estimate", usage_estimate, WC_OPT_OUTPUT | WC_OPT_RANGE | WC_OPT_ESTIMATE,
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_estimate},
+    {"evaluate", usage_evaluate, WC_OPT_OUTPUT | WC_OPT_FORMAT | WC_OPT_EVALUATE,
+     WC_CLI_METHOD_NONE, WC_FORMAT_TABLE, wc_cmd_evaluate},
     {NULL, NULL, 0, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, NULL},
 };
 

@@ -49,6 +49,7 @@
 #include "genmodel.h"
 #include "recording.h"
 #include "spectral.h"
+#include "exposure.h"
 
 #ifdef __cplusplus
 extern "C" {

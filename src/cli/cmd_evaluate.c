@@ -1,0 +1,309 @@
+/* cmd_evaluate.c: "wcfit evaluate": ISO 2631-1 values of recorded
+ * accelerations (exposure.h): per channel, per axis with their vector sum
+ * and the daily exposure A(8), or SEAT from a seat and a floor channel,
+ * each run of the recordings on its own and, for SEAT, over the runs. */
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "csv.h"
+#include "error.h"
+#include "exposure.h"
+#include "file.h"
+#include "recording.h"
+#include "ride.h"
+
+#define MAX_RUNS 256
+#define MAX_CH 16
+#define TAU 1.0 /* s: ISO 2631-1's running r.m.s. */
+
+typedef struct {
+    const char *label;             /* channel, or "x" etc. for an axis */
+    const char *chan;              /* the recording's channel */
+    const wc_weighting_t *w;
+    double k;                      /* multiplying factor (axes) */
+} item_t;
+
+typedef struct {
+    FILE *fp;
+    int table;
+} out_t;
+
+static void row(const out_t *o, const char *run, const char *what, const char *q, double v)
+{
+    if (o->table)
+        return;
+    fprintf(o->fp, "%s,%s,%s,%.10g\n", run, what, q, v);
+}
+
+/* The ISO 2631-1 band the weighting's deviation is reported over. */
+static void band(const wc_weighting_t *w, double fs, double *lo, double *hi)
+{
+    *lo = w ? 1.25 * w->f1 : 0.5;
+    *hi = w ? 0.8 * w->f2 : 80;
+    if (*hi > 0.4 * fs)
+        *hi = 0.4 * fs;
+}
+
+/* Weights channel c of r into a new array and computes its values. */
+static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
+                    wc_exposure_t *e, double *dev, double *dev_hz)
+{
+    wc_wfilter_t f;
+    int status = wc_wfilter_init(&f, w, r->rate_hz);
+    if (status) {
+        char msg[400];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "%s, channel %s: %s", r->file, r->name[c], msg);
+    }
+    double *aw = wc_malloc_n(r->n, 1, sizeof *aw), lo, hi;
+    if (!aw)
+        return wc_error(WC_EFAIL, "out of memory");
+    wc_wfilter_run(&f, r->x + c * r->n, r->n, aw);
+    wc_exposure_compute(aw, r->n, r->rate_hz, TAU, e);
+    band(w, r->rate_hz, &lo, &hi);
+    *dev = hi > lo ? wc_wfilter_deviation(&f, lo, hi, dev_hz) : 0;
+    free(aw);
+    return WC_OK;
+}
+
+static void print_values(const out_t *o, const char *run, const item_t *it,
+                         const wc_exposure_t *e, double dev, double dev_hz)
+{
+    if (o->table) {
+        fprintf(o->fp, "%-12s %-5s %10.5g %10.5g %7.3f %10.5g %10.5g %10.5g %8.3f %8.3f\n",
+                it->label, it->w ? it->w->name : "none", e->rms, e->peak, e->crest, e->mtvv,
+                e->mtvv_exp, e->vdv, e->mtvv_ratio, e->vdv_ratio);
+        return;
+    }
+    const struct {
+        const char *q;
+        double v;
+    } q[] = {{"duration_s", e->duration_s}, {"aw_ms2", e->rms}, {"peak_ms2", e->peak},
+             {"crest", e->crest}, {"mtvv_ms2", e->mtvv}, {"mtvv_exp_ms2", e->mtvv_exp},
+             {"vdv_ms175", e->vdv}, {"mtvv_ratio", e->mtvv_ratio},
+             {"vdv_ratio", e->vdv_ratio}, {"weighting_deviation", dev},
+             {"weighting_deviation_at_hz", dev_hz}};
+    for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
+        row(o, run, it->label, q[i].q, q[i].v);
+}
+
+static void advice(const out_t *o, const char *label, const wc_exposure_t *e)
+{
+    if (!o->table)
+        return;
+    if (e->mtvv_ratio > 1.5 || e->vdv_ratio > 1.75)
+        fprintf(o->fp, "  %s: MTVV/a_w %.3g %s 1.5, VDV/(a_w T^1/4) %.3g %s 1.75: the basic "
+                "method may underestimate shocks; report MTVV and VDV too (ISO 2631-1 sec. "
+                "6.3.3)\n", label, e->mtvv_ratio, e->mtvv_ratio > 1.5 ? ">" : "<=",
+                e->vdv_ratio, e->vdv_ratio > 1.75 ? ">" : "<=");
+    if (e->crest > 9)
+        fprintf(o->fp, "  %s: crest factor %.3g above 9: the basic method is not enough "
+                "(ISO 2631-1 sec. 6.2.1)\n", label, e->crest);
+}
+
+/* Items of --channel, --axis or --seat/--floor. */
+static int items(const wc_cli_t *cli, item_t *it, size_t *n, char *buf, size_t bufsize,
+                 int *mode)
+{
+    int status;
+    const wc_weighting_t *given = NULL;
+    int nmodes = !!cli->channel + !!cli->naxes + !!(cli->seat_ch || cli->floor_ch);
+    *n = 0;
+    if (nmodes != 1)
+        return wc_error(WC_EINPUT, "evaluate: give one of --channel CH[,CH...], --axis "
+                        "x|y|z=CH (repeatable) or --seat CH --floor CH");
+    if (cli->weighting && (status = wc_cli_weighting(cli, &given)))
+        return status;
+    if (cli->seat_ch || cli->floor_ch) {
+        *mode = 2;
+        if (!cli->seat_ch || !cli->floor_ch)
+            return wc_error(WC_EINPUT, "SEAT needs --seat CH and --floor CH");
+        const wc_weighting_t *w = cli->weighting ? given : wc_weighting_lookup("Wk");
+        it[0] = (item_t){"seat", cli->seat_ch, w, 1};
+        it[1] = (item_t){"floor", cli->floor_ch, w, 1};
+        *n = 2;
+        return WC_OK;
+    }
+    if (cli->channel) {
+        *mode = 0;
+        if (strlen(cli->channel) >= bufsize)
+            return wc_error(WC_EINPUT, "--channel: too long");
+        strcpy(buf, cli->channel);
+        const wc_weighting_t *w = cli->weighting ? given : wc_weighting_lookup("Wk");
+        for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+            if (*n == MAX_CH)
+                return wc_error(WC_EINPUT, "--channel: at most %d", MAX_CH);
+            it[(*n)++] = (item_t){t, t, w, 1};
+        }
+        if (*n == 0)
+            return wc_error(WC_EINPUT, "--channel: name a channel");
+        return WC_OK;
+    }
+    *mode = 1;
+    int health = !cli->purpose || strcmp(cli->purpose, "health") == 0;
+    for (size_t a = 0; a < cli->naxes; a++) {
+        const char *s = cli->axes[a];
+        if (!(s[0] == 'x' || s[0] == 'y' || s[0] == 'z') || s[1] != '=' || !s[2])
+            return wc_error(WC_EINPUT, "--axis %.64s: expected x=CH, y=CH or z=CH", s);
+        for (size_t b = 0; b < *n; b++)
+            if (it[b].label[0] == s[0])
+                return wc_error(WC_EINPUT, "--axis %c is given twice", s[0]);
+        /* ISO 2631-1 Table 1, seat surface: Wd for x and y, Wk for z; the
+           factors of sec. 7.2.3 (health) and 8.2.3 (comfort, seated) */
+        const wc_weighting_t *w = cli->weighting ? given
+                                  : wc_weighting_lookup(s[0] == 'z' ? "Wk" : "Wd");
+        double k = s[0] == 'z' ? 1 : health ? 1.4 : 1;
+        it[(*n)++] = (item_t){s[0] == 'x' ? "x" : s[0] == 'y' ? "y" : "z", s + 2, w, k};
+    }
+    return WC_OK;
+}
+
+int wc_cmd_evaluate(wc_cli_t *cli)
+{
+    wc_recording_t *rec[MAX_RUNS] = {NULL};
+    size_t nrun = 0, nit = 0;
+    item_t it[MAX_CH];
+    char buf[1024];
+    int mode = 0, status;
+    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    double seat[MAX_RUNS];
+    if (cli->npos < 1 || cli->npos > MAX_RUNS)
+        return wc_error(WC_EINPUT, "evaluate: expected 1 to %d RECORDING files, got %zu",
+                        MAX_RUNS, cli->npos);
+    if ((status = items(cli, it, &nit, buf, sizeof buf, &mode)))
+        return status;
+    if (cli->daily_hours > 0 && mode == 2)
+        return wc_error(WC_EINPUT, "--daily-hours: A(8) is of --axis (or --channel) values, "
+                        "not of SEAT");
+    if (cli->purpose && mode != 1)
+        return wc_error(WC_EINPUT, "--purpose sets the axes' multiplying factors: give --axis");
+    for (; nrun < cli->npos; nrun++)
+        if ((status = wc_recording_load(cli->pos[nrun], &rec[nrun])))
+            goto done;
+    /* every channel in every run, before anything is written */
+    size_t ch[MAX_RUNS][MAX_CH];
+    for (size_t k = 0; k < nrun; k++)
+        for (size_t i = 0; i < nit; i++)
+            if ((ch[k][i] = wc_recording_channel(rec[k], it[i].chan)) == WC_REC_NONE) {
+                status = wc_error(WC_EINPUT, "%s has no channel '%.64s'", rec[k]->file,
+                                  it[i].chan);
+                goto done;
+            }
+    if ((status = wc_output_open(&o, cli->output)))
+        goto done;
+    out_t out = {o.fp, cli->format != WC_FORMAT_CSV};
+    if (!out.table)
+        fprintf(o.fp, "run,channel,quantity,value\n");
+    for (size_t k = 0; k < nrun && !status; k++) {
+        const wc_recording_t *r = rec[k];
+        wc_exposure_t e[MAX_CH];
+        double dev[MAX_CH], dev_hz[MAX_CH];
+        for (size_t i = 0; i < nit && !status; i++)
+            status = evaluate(r, ch[k][i], it[i].w, &e[i], &dev[i], &dev_hz[i]);
+        if (status)
+            break;
+        if (out.table) {
+            fprintf(o.fp, "%swcfit evaluate: %s (%.10g Hz, %.6g s, %s)\n", k ? "\n" : "",
+                    r->file, r->rate_hz, e[0].duration_s, r->units);
+            fprintf(o.fp, "%-12s %-5s %10s %10s %7s %10s %10s %10s %8s %8s\n", "channel",
+                    "w", "a_w", "peak", "crest", "MTVV", "MTVV_exp", "VDV", "MTVV/aw",
+                    "VDV/awT4");
+        }
+        for (size_t i = 0; i < nit; i++)
+            print_values(&out, r->file, &it[i], &e[i], dev[i], dev_hz[i]);
+        for (size_t i = 0; i < nit; i++)
+            advice(&out, it[i].label, &e[i]);
+        for (size_t i = 0; out.table && i < nit; i++)
+            if (it[i].w && dev[i] > 0.02)
+                fprintf(o.fp, "  %s: the digital %s is %.2g %% off ISO 2631-1 Annex A at %.3g "
+                        "Hz at this rate (record faster for less)\n", it[i].label,
+                        it[i].w->name, 100 * dev[i], dev_hz[i]);
+        if (strcmp(r->units, "m/s^2") != 0 && strcmp(r->units, "m/s2") != 0)
+            fprintf(stderr, "wcfit: warning: %s is in %s, not m/s^2: the values are in its "
+                    "units, and the standard's limits and reactions assume m/s^2\n", r->file,
+                    r->units);
+        if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */
+            double av = 0, vdv4 = 0, awx = NAN, awy = NAN, awz = NAN;
+            for (size_t i = 0; i < nit; i++) {
+                av += gsl_pow_2(it[i].k * e[i].rms);
+                vdv4 += gsl_pow_2(gsl_pow_2(it[i].k * e[i].vdv));
+                double *slot = it[i].label[0] == 'x' ? &awx : it[i].label[0] == 'y' ? &awy : &awz;
+                *slot = e[i].rms;
+            }
+            av = sqrt(av);
+            double vdv = pow(vdv4, 0.25);
+            row(&out, r->file, "vector", "av_ms2", av);
+            row(&out, r->file, "vector", "vdv_ms175", vdv);
+            if (out.table)
+                fprintf(o.fp, "vector sum (%s factors): a_v %.5g m/s^2, VDV %.5g m/s^1.75; "
+                        "comfort (ISO 2631-1 Annex C): %s\n",
+                        !cli->purpose || strcmp(cli->purpose, "health") == 0 ? "health"
+                                                                             : "comfort",
+                        av, vdv, wc_exposure_comfort(av));
+            if (cli->daily_hours > 0) {
+                double a8 = wc_exposure_a8(awx, awy, awz, cli->daily_hours);
+                row(&out, r->file, "daily", "a8_ms2", a8);
+                if (out.table)
+                    fprintf(o.fp, "A(8) for %.3g h a day: %.4g m/s^2 (EU 2002/44/EC: the "
+                            "largest of 1.4 a_wx, 1.4 a_wy, a_wz): %s the action value %g "
+                            "and %s the limit value %g m/s^2\n", cli->daily_hours, a8,
+                            a8 > WC_EU_ACTION ? "above" : "below", WC_EU_ACTION,
+                            a8 > WC_EU_LIMIT ? "above" : "below", WC_EU_LIMIT);
+            }
+        } else if (mode == 0 && cli->daily_hours > 0) {
+            for (size_t i = 0; i < nit; i++) { /* a single channel is the z axis */
+                double a8 = wc_exposure_a8(NAN, NAN, e[i].rms, cli->daily_hours);
+                row(&out, r->file, it[i].label, "a8_ms2", a8);
+                if (out.table)
+                    fprintf(o.fp, "%s: A(8) for %.3g h a day as the z axis: %.4g m/s^2, %s "
+                            "the action value %g, %s the limit value %g m/s^2\n", it[i].label,
+                            cli->daily_hours, a8, a8 > WC_EU_ACTION ? "above" : "below",
+                            WC_EU_ACTION, a8 > WC_EU_LIMIT ? "above" : "below", WC_EU_LIMIT);
+            }
+        } else if (mode == 0) {
+            for (size_t i = 0; out.table && i < nit; i++)
+                fprintf(o.fp, "%s: comfort (ISO 2631-1 Annex C): %s\n", it[i].label,
+                        wc_exposure_comfort(e[i].rms));
+        }
+        if (mode == 2) {
+            if (!(e[1].rms > 0)) {
+                status = wc_error(WC_EINPUT, "%s: the floor channel %s is still (a_w 0): no "
+                                  "SEAT", r->file, it[1].chan);
+                break;
+            }
+            seat[k] = 100 * e[0].rms / e[1].rms;
+            row(&out, r->file, "seat", "seat_percent", seat[k]);
+            if (out.table)
+                fprintf(o.fp, "SEAT %.4g %% (a_w of %s over %s, %s)\n", seat[k], it[0].chan,
+                        it[1].chan, it[0].w ? it[0].w->name : "unweighted");
+        }
+    }
+    if (!status && mode == 2 && nrun > 1) { /* the spread over the runs */
+        double m = 0, s = 0, lo = seat[0], hi = seat[0];
+        for (size_t k = 0; k < nrun; k++) {
+            m += seat[k] / (double) nrun;
+            lo = fmin(lo, seat[k]);
+            hi = fmax(hi, seat[k]);
+        }
+        for (size_t k = 0; k < nrun; k++)
+            s += gsl_pow_2(seat[k] - m) / (double) (nrun - 1);
+        s = sqrt(s);
+        row(&out, "all", "seat", "seat_percent_mean", m);
+        row(&out, "all", "seat", "seat_percent_sd", s);
+        row(&out, "all", "seat", "seat_percent_min", lo);
+        row(&out, "all", "seat", "seat_percent_max", hi);
+        if (out.table)
+            fprintf(o.fp, "\nSEAT over %zu runs: mean %.4g %%, sd %.3g %%, %.4g to %.4g %%\n",
+                    nrun, m, s, lo, hi);
+    }
+done:
+    status = wc_output_end(&o, status, status == WC_OK);
+    for (size_t k = 0; k < nrun; k++)
+        wc_recording_free(rec[k]);
+    return status;
+}
