@@ -3,6 +3,7 @@
  * each malformed file a positioned error. */
 #include <check.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
@@ -11,7 +12,7 @@
 
 static int parse(const char *text, wc_recording_t **r)
 {
-    return wc_recording_parse("r.csv", text, strlen(text), r);
+    return wc_recording_parse("r.csv", text, strlen(text), WC_REC_SHA256, r);
 }
 
 /* n rows "t,a,b" at 100 Hz with a = i, b = (i % 5) */
@@ -106,6 +107,38 @@ START_TEST(test_errors)
                   wc_error_message());
     ck_assert_int_eq(parse("time_s,a\n0,1\n0,2\n", &r), WC_EINPUT);
     ck_assert_int_eq(parse("a\0b", &r), WC_EINPUT);
+    /* without the flag no digest is computed */
+    const char *ok = "# sample_rate_hz: 5\na\n1\n2\n3\n4\n5\n6\n7\n8\n9\n10\n11\n12\n13\n14\n15\n16\n";
+    ck_assert_int_eq(wc_recording_parse("r.csv", ok, strlen(ok), 0, &r), WC_OK);
+    ck_assert_str_eq(r->sha256, "");
+    wc_recording_free(r);
+}
+END_TEST
+
+/* The reader's numbers are strtod's, digit for digit: its fast path (up to
+ * 19 digits, |exponent| <= 22) and strtod elsewhere. */
+START_TEST(test_numbers)
+{
+    static const char *const v[] = {
+        "0.1", "-0.000123", "3.14159265358979", "1e22", "1e23", "9007199254740993",
+        "123456789012345678901", "1.7976931348623157e308", "4.9e-324", "2.2250738585072014e-308",
+        "-0", "+5.", ".5", "0.30000000000000004", "1E-5", "7e+03", "12345678901234567.89",
+        "0.000000000000000000000000001", "99999999999999999999e-20", "1e-22", "1e-23"};
+    size_t nv = sizeof v / sizeof v[0];
+    char text[4000];
+    size_t len = (size_t) snprintf(text, sizeof text, "# sample_rate_hz: 1\nx\n");
+    for (size_t i = 0; i < 16; i++)
+        for (size_t j = 0; j < nv && i == 0; j++)
+            len += (size_t) snprintf(text + len, sizeof text - len, "%s\n", v[j]);
+    wc_recording_t *r = NULL;
+    ck_assert_int_eq(parse(text, &r), WC_OK);
+    ck_assert_uint_eq(r->n, nv);
+    for (size_t j = 0; j < nv; j++) {
+        double want = strtod(v[j], NULL);
+        ck_assert_msg(memcmp(&r->x[j], &want, sizeof want) == 0, "%s: %.17g, strtod %.17g", v[j],
+                      r->x[j], want);
+    }
+    wc_recording_free(r);
 }
 END_TEST
 
@@ -116,6 +149,7 @@ Suite *recording_suite(void)
     tcase_add_test(tc0, test_parse);
     tcase_add_test(tc0, test_clipping);
     tcase_add_test(tc0, test_errors);
+    tcase_add_test(tc0, test_numbers);
     suite_add_tcase(s, tc0);
     return s;
 }

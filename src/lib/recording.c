@@ -57,6 +57,65 @@ static char *trimmed(const char *s, size_t len)
     return t;
 }
 
+/* s (NUL-terminated) as a double, as strtod gives it (*end past what was
+   read): decimal numbers of up to 19 digits whose value is m 10^e with m <
+   2^53 and |e| <= 22 by Clinger's fast path (m and 10^|e| are exact
+   doubles, so one product or quotient is correctly rounded: W. D. Clinger,
+   "How to read floating point numbers accurately", PLDI 1990); the rest by
+   strtod. */
+static double read_double(const char *s, char **end)
+{
+    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char *p = s;
+    int neg = 0, nd = 0, frac = 0, any = 0;
+    unsigned long long m = 0;
+    if (*p == '-' || *p == '+')
+        neg = *p++ == '-';
+    for (; *p >= '0' && *p <= '9'; p++, any = 1)
+        if (m || *p != '0') {
+            if (++nd > 19)
+                goto slow;
+            m = m * 10 + (unsigned) (*p - '0');
+        }
+    if (*p == '.')
+        for (p++; *p >= '0' && *p <= '9'; p++, any = 1) {
+            frac++;
+            if (m || *p != '0') {
+                if (++nd > 19)
+                    goto slow;
+                m = m * 10 + (unsigned) (*p - '0');
+            }
+        }
+    if (!any)
+        goto slow;
+    int e = 0;
+    if (*p == 'e' || *p == 'E') {
+        const char *q = p + 1;
+        int eneg = 0, ed = 0;
+        if (*q == '-' || *q == '+')
+            eneg = *q++ == '-';
+        for (; *q >= '0' && *q <= '9'; q++)
+            if (++ed > 4)
+                goto slow;
+            else
+                e = e * 10 + (*q - '0');
+        if (!ed)
+            goto slow;
+        e = eneg ? -e : e;
+        p = q;
+    }
+    e -= frac;
+    if (m > (1ULL << 53) || e > 22 || e < -22)
+        goto slow;
+    double v = e >= 0 ? (double) m * p10[e] : (double) m / p10[-e];
+    *end = (char *) p;
+    return neg ? -v : v;
+slow:
+    return strtod(s, end);
+}
+
 typedef struct {
     const char *name;
     const char *text;
@@ -123,7 +182,8 @@ static int meta(const cursor_t *c, const char *s, size_t ll, wc_recording_t *r, 
     return status;
 }
 
-int wc_recording_parse(const char *name, const char *text, size_t len, wc_recording_t **out)
+int wc_recording_parse(const char *name, const char *text, size_t len, unsigned flags,
+                       wc_recording_t **out)
 {
     wc_recording_t *r = calloc(1, sizeof *r);
     cursor_t c = {name, text, len, 0, 0};
@@ -137,10 +197,12 @@ int wc_recording_parse(const char *name, const char *text, size_t len, wc_record
     *out = NULL;
     if (!r || !(r->file = strdup(name)) || !(r->units = strdup("m/s^2")))
         goto nomem;
-    wc_sha256_t h;
-    wc_sha256_init(&h);
-    wc_sha256_update(&h, text, len);
-    wc_sha256_hex(&h, r->sha256);
+    if (flags & WC_REC_SHA256) {
+        wc_sha256_t h;
+        wc_sha256_init(&h);
+        wc_sha256_update(&h, text, len);
+        wc_sha256_hex(&h, r->sha256);
+    }
     if (memchr(text, '\0', len)) {
         wc_pos_t p = {name, 0, 0};
         status = wc_error_at(WC_EINPUT, &p, "binary data (NUL byte): not a CSV recording "
@@ -266,7 +328,7 @@ int wc_recording_parse(const char *name, const char *text, size_t len, wc_record
             memcpy(buf, f + a, b - a);
             buf[b - a] = '\0';
             errno = 0;
-            double v = strtod(buf, &end);
+            double v = read_double(buf, &end);
             if (end == buf || *end) {
                 status = wc_error_at(WC_EINPUT, &p, "'%.32s' is not a number", buf);
                 goto fail;
@@ -364,14 +426,14 @@ fail:
     return status;
 }
 
-int wc_recording_load(const char *path, wc_recording_t **out)
+int wc_recording_load(const char *path, unsigned flags, wc_recording_t **out)
 {
     char *buf = NULL;
     size_t len = 0;
     *out = NULL;
     int status = wc_file_read(path, (size_t) WC_REC_MAX_BYTES, &buf, &len);
     if (!status)
-        status = wc_recording_parse(path, buf, len, out);
+        status = wc_recording_parse(path, buf, len, flags, out);
     free(buf);
     return status;
 }

@@ -33,7 +33,7 @@ extern "C" {
 
 typedef struct {
     char *file;            /* name as given, owned */
-    char sha256[65];       /* of the file's bytes */
+    char sha256[65];       /* of the file's bytes ("" unless WC_REC_SHA256) */
     size_t n;              /* samples per channel */
     size_t nch;            /* channels */
     char **name;           /* nch channel names, owned */
@@ -44,12 +44,15 @@ typedef struct {
     size_t *clipped;       /* nch: samples in clipped runs (0: none) */
 } wc_recording_t;
 
-/* Reads the CSV recording path into a new *out.  Returns WC_OK, WC_EINPUT
- * or WC_EFAIL (no memory); on failure *out is NULL. */
-int wc_recording_load(const char *path, wc_recording_t **out);
+#define WC_REC_SHA256 1 /* flags: compute the file's sha256 (0.4 s per 100 MB) */
+
+/* Reads the CSV recording path into a new *out; flags: WC_REC_SHA256 or 0.
+ * Returns WC_OK, WC_EINPUT or WC_EFAIL (no memory); on failure *out is
+ * NULL. */
+int wc_recording_load(const char *path, unsigned flags, wc_recording_t **out);
 
 /* As wc_recording_load from text[len], called name in messages. */
-int wc_recording_parse(const char *name, const char *text, size_t len,
+int wc_recording_parse(const char *name, const char *text, size_t len, unsigned flags,
                        wc_recording_t **out);
 
 /* The index of channel name, or WC_REC_NONE. */
