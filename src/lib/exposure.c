@@ -37,22 +37,10 @@ int wc_wfilter_init(wc_wfilter_t *f, const wc_weighting_t *w, double fs)
         return wc_error(WC_EINPUT, "%s: a rate of %g Hz cannot carry its band up to %g Hz (the "
                         "Nyquist frequency must be above it: record at more than %g Hz)",
                         w->name, fs, w->f2, 2 * w->f2);
-    double w1 = 2 * M_PI * w->f1, w2 = 2 * M_PI * w->f2;
-    /* A.1 high-pass s^2 / (s^2 + sqrt2 w1 s + w1^2); A.2 low-pass */
-    double hb[3] = {1, 0, 0}, ha[2] = {M_SQRT2 * w1, w1 * w1};
-    bilinear(hb, ha, w1, fs, &f->s[f->n++]);
-    double lb[3] = {0, 0, w2 * w2}, la[2] = {M_SQRT2 * w2, w2 * w2};
-    bilinear(lb, la, w2, fs, &f->s[f->n++]);
-    if (w->f4 > 0) { /* A.3: (1 + s/w3) / (1 + s/(w4 q4) + s^2/w4^2) */
-        double w4 = 2 * M_PI * w->f4, w3 = w->f3 > 0 ? 2 * M_PI * w->f3 : 0;
-        double tb[3] = {0, w3 > 0 ? w4 * w4 / w3 : 0, w4 * w4}, ta[2] = {w4 / w->q4, w4 * w4};
-        bilinear(tb, ta, w4, fs, &f->s[f->n++]);
-    }
-    if (w->f5 > 0) { /* A.4: (s^2 + s w5/q5 + w5^2) / (s^2 + s w6/q6 + w6^2), 1 at high f */
-        double w5 = 2 * M_PI * w->f5, w6 = 2 * M_PI * w->f6;
-        double ub[3] = {1, w5 / w->q5, w5 * w5}, ua[2] = {w6 / w->q6, w6 * w6};
-        bilinear(ub, ua, sqrt(w5 * w6), fs, &f->s[f->n++]);
-    }
+    wc_wsection_t a[WC_WEIGHTING_MAX_SECTIONS];
+    f->n = wc_weighting_sections(w, a);
+    for (size_t k = 0; k < f->n; k++)
+        bilinear(a[k].b, a[k].a, a[k].wp, fs, &f->s[k]);
     return WC_OK;
 }
 

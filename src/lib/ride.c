@@ -42,46 +42,42 @@ const wc_weighting_t *wc_weighting_lookup(const char *name)
     return NULL;
 }
 
+size_t wc_weighting_sections(const wc_weighting_t *w, wc_wsection_t *s)
+{
+    size_t n = 0;
+    if (!w)
+        return 0;
+    double w1 = 2 * M_PI * w->f1, w2 = 2 * M_PI * w->f2;
+    /* A.1, A.2: band limiting, second-order Butterworth high- and low-pass */
+    s[n++] = (wc_wsection_t){{1, 0, 0}, {M_SQRT2 * w1, w1 * w1}, w1};
+    s[n++] = (wc_wsection_t){{0, 0, w2 * w2}, {M_SQRT2 * w2, w2 * w2}, w2};
+    if (w->f4 > 0) { /* A.3: (1 + s/w3) / (1 + s/(w4 q4) + s^2/w4^2), f3 0: no zero */
+        double w4 = 2 * M_PI * w->f4, w3 = w->f3 > 0 ? 2 * M_PI * w->f3 : 0;
+        s[n++] = (wc_wsection_t){{0, w3 > 0 ? w4 * w4 / w3 : 0, w4 * w4}, {w4 / w->q4, w4 * w4},
+                                 w4};
+    }
+    if (w->f5 > 0) { /* A.4: (s^2 + s w5/q5 + w5^2) / (s^2 + s w6/q6 + w6^2), 1 at high f */
+        double w5 = 2 * M_PI * w->f5, w6 = 2 * M_PI * w->f6;
+        s[n++] = (wc_wsection_t){{1, w5 / w->q5, w5 * w5}, {w6 / w->q6, w6 * w6}, sqrt(w5 * w6)};
+    }
+    return n;
+}
+
 double wc_weighting_eval(const wc_weighting_t *w, double f)
 {
-    if (!w)
-        return 1.0;
-    gsl_complex p = gsl_complex_rect(0, 2 * M_PI * f), one = GSL_COMPLEX_ONE;
-    double w1 = 2 * M_PI * w->f1, w2 = 2 * M_PI * w->f2;
-    /* A.1, A.2: band limiting (second-order Butterworth high- and low-pass) */
-    gsl_complex r1 = gsl_complex_div(gsl_complex_rect(w1, 0), p); /* w1 / p */
-    gsl_complex hh = gsl_complex_inverse(gsl_complex_add(
-        gsl_complex_add(one, gsl_complex_mul_real(r1, M_SQRT2)),
-        gsl_complex_mul(r1, r1)));
-    gsl_complex r2 = gsl_complex_div_real(p, w2); /* p / w2 */
-    gsl_complex hl = gsl_complex_inverse(gsl_complex_add(
-        gsl_complex_add(one, gsl_complex_mul_real(r2, M_SQRT2)),
-        gsl_complex_mul(r2, r2)));
-    gsl_complex h = gsl_complex_mul(hh, hl);
-    if (w->f4 > 0) { /* A.3: acceleration-velocity transition */
-        double w4 = 2 * M_PI * w->f4;
-        gsl_complex num = w->f3 > 0
-                              ? gsl_complex_add(one, gsl_complex_div_real(
-                                                         p, 2 * M_PI * w->f3))
-                              : one;
-        gsl_complex r4 = gsl_complex_div_real(p, w4);
-        gsl_complex den = gsl_complex_add(
-            gsl_complex_add(one, gsl_complex_div_real(r4, w->q4)),
-            gsl_complex_mul(r4, r4));
-        h = gsl_complex_mul(h, gsl_complex_div(num, den));
-    }
-    if (w->f5 > 0) { /* A.4: upward step */
-        double w5 = 2 * M_PI * w->f5, w6 = 2 * M_PI * w->f6;
-        gsl_complex r5 = gsl_complex_div_real(p, w5);
-        gsl_complex r6 = gsl_complex_div_real(p, w6);
+    wc_wsection_t s[WC_WEIGHTING_MAX_SECTIONS];
+    size_t n = wc_weighting_sections(w, s);
+    double om = 2 * M_PI * f;
+    gsl_complex p = gsl_complex_rect(0, om), p2 = gsl_complex_rect(-om * om, 0);
+    gsl_complex h = GSL_COMPLEX_ONE;
+    for (size_t k = 0; k < n; k++) {
+        const wc_wsection_t *q = &s[k];
         gsl_complex num = gsl_complex_add(
-            gsl_complex_add(one, gsl_complex_div_real(r5, w->q5)),
-            gsl_complex_mul(r5, r5));
-        gsl_complex den = gsl_complex_add(
-            gsl_complex_add(one, gsl_complex_div_real(r6, w->q6)),
-            gsl_complex_mul(r6, r6));
-        h = gsl_complex_mul(
-            h, gsl_complex_mul_real(gsl_complex_div(num, den), (w5 / w6) * (w5 / w6)));
+            gsl_complex_add(gsl_complex_mul_real(p2, q->b[0]), gsl_complex_mul_real(p, q->b[1])),
+            gsl_complex_rect(q->b[2], 0));
+        gsl_complex den = gsl_complex_add(gsl_complex_add(p2, gsl_complex_mul_real(p, q->a[0])),
+                                          gsl_complex_rect(q->a[1], 0));
+        h = gsl_complex_mul(h, gsl_complex_div(num, den));
     }
     return gsl_complex_abs(h);
 }

@@ -5,8 +5,9 @@
  * directive 2002/44/EC.
  *
  * The weighting filter is ISO 2631-1:1997 Annex A's (eqs. A.1-A.5: band
- * limiting, acceleration-velocity transition, upward step; as ride.h's
- * wc_weighting_eval) as a cascade of second-order sections, each mapped
+ * limiting, acceleration-velocity transition, upward step) as the cascade
+ * of its second-order sections (ride.h's wc_weighting_sections, which
+ * wc_weighting_eval evaluates), each mapped
  * to the sample rate by the bilinear transform prewarped at its own
  * characteristic frequency (Oppenheim & Schafer, Discrete-Time Signal
  * Processing, 3rd ed., 2010, sec. 7.2.2); its deviation from Annex A's
@@ -25,7 +26,7 @@
 extern "C" {
 #endif
 
-#define WC_WFILTER_MAX_SECTIONS 4
+#define WC_WFILTER_MAX_SECTIONS WC_WEIGHTING_MAX_SECTIONS
 
 typedef struct {
     double b[3], a[3]; /* a[0] = 1 */

@@ -38,7 +38,25 @@ const wc_weighting_t *wc_weighting_lookup(const char *name);
 #define WC_RIDE_MAX_SPEED 1e3
 #define WC_RIDE_MAX_DURATION 1e9
 
-/* |W(f)| at f Hz (> 0); w NULL means no weighting (1). */
+/* One analog second-order section of a weighting, (b0 s^2 + b1 s + b2) /
+ * (s^2 + a1 s + a2) with b[] = {b0, b1, b2}, a[] = {a1, a2} (rad/s), and
+ * wp its characteristic angular frequency (rad/s). */
+typedef struct {
+    double b[3], a[2], wp;
+} wc_wsection_t;
+
+#define WC_WEIGHTING_MAX_SECTIONS 4
+
+/* w's transfer function (Annex A, eqs. A.1-A.4) as its product of second-
+ * order sections into s[WC_WEIGHTING_MAX_SECTIONS]: the high- and low-pass
+ * of band limiting, then the acceleration-velocity transition and the
+ * upward step where w has them.  Returns their number (0 for w NULL).
+ * wc_weighting_eval evaluates them in the frequency domain, exposure.h's
+ * wc_wfilter_init maps them to a sample rate. */
+size_t wc_weighting_sections(const wc_weighting_t *w, wc_wsection_t *s);
+
+/* |W(f)| at f Hz (> 0): the product of w's sections at s = i 2 pi f; w
+ * NULL means no weighting (1). */
 double wc_weighting_eval(const wc_weighting_t *w, double f);
 
 /* ISO 8608:1995 road class 'A'..'H': geometric mean displacement PSD
