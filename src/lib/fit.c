@@ -517,16 +517,23 @@ static size_t nudge_inside(const wc_fit_t *fit, gsl_vector *x, int on_bound)
     return moved;
 }
 
-/* gsl_multifit_nlinear_driver's loop from x, plus: peak data stop as soon
- * as the measured peak is matched (the remaining freedom is the weak pull
- * toward the start values, which is not worth iterating on).  Returns the
- * GSL status; *info the test's reason; fit->status a failed evaluation. */
-static int solve(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w,
-                 gsl_multifit_nlinear_fdf *fdf, const gsl_vector *x, int *info)
+/* Starts w at x (residuals and Jacobian evaluated).  Returns the GSL
+ * status; fit->status a failed evaluation. */
+static int start(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w,
+                 gsl_multifit_nlinear_fdf *fdf, const gsl_vector *x)
 {
     fit->status = WC_OK;
     fdf->nevalf = fdf->nevaldf = 0;
-    int gs = gsl_multifit_nlinear_init(x, fdf, w);
+    return gsl_multifit_nlinear_init(x, fdf, w);
+}
+
+/* gsl_multifit_nlinear_driver's loop from where w was started (gs: the
+ * start's status), plus: peak data stop as soon as the measured peak is
+ * matched (the remaining freedom is the weak pull toward the start values,
+ * which is not worth iterating on).  Returns the GSL status; *info the
+ * test's reason; fit->status a failed evaluation. */
+static int iterate(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w, int gs, int *info)
+{
     for (size_t iter = 0; !gs;) {
         if (iter == fit->opt.max_iter) {
             gs = GSL_EMAXITER;
@@ -569,35 +576,29 @@ static void solve_at(wc_fit_t *fit, gsl_multifit_nlinear_workspace *w,
     fdf->nevaldf = nj;
 }
 
-/* A parameter the fitted curve does not depend on (its column of
-   d|T|/d ln p is 0 at every data frequency, as a tyre's stiffness for a
-   seat/frame ratio) has no value to find: the solver's scaling divides by
-   that column and steps to infinity.  Refused, named, before the fit. */
-static int check_visible(wc_fit_t *fit)
+/* A parameter the fitted curve does not depend on (its column of the
+   started solver's Jacobian J, d r / d u, is 0 at every data frequency,
+   as a tyre's stiffness for a seat/frame ratio) has no value to find: the
+   solver's scaling divides by that column and steps to infinity.  Refused,
+   named, before the first step.  (d u / d ln p is bounded away from 0 at
+   a start moved inside its bounds, so a 0 column is one of d r / d ln p.) */
+static int check_visible(const wc_fit_t *fit, const gsl_matrix *J)
 {
-    size_t n = fit->n, np = fit->np;
-    double *r = wc_malloc_n(n, 1, sizeof *r), *J = wc_malloc_n(n, np, sizeof *J);
-    double *norm = wc_malloc_n(np, 1, sizeof *norm), big = 0;
-    int status = r && J && norm ? WC_OK : wc_error(WC_EFAIL, "out of memory");
-    if (!status)
-        status = wc_fit_eval(fit, fit->p, r, J);
-    for (size_t j = 0; !status && j < np; j++) {
-        double s = 0;
-        for (size_t i = 0; i < n; i++)
-            s += gsl_pow_2(J[i * np + j] * fit->p[j]);
-        norm[j] = sqrt(s);
-        big = GSL_MAX(big, norm[j]);
+    double big = 0;
+    for (size_t j = 0; j < fit->np; j++) {
+        gsl_vector_const_view c = gsl_matrix_const_column(J, j);
+        big = GSL_MAX(big, gsl_blas_dnrm2(&c.vector));
     }
-    for (size_t j = 0; !status && j < np; j++)
-        if (!(norm[j] > 1e-12 * big) && isfinite(norm[j]))
-            status = wc_error(WC_EINPUT, "%s does not change the fitted curve at any data "
-                              "frequency (at its start value %g): the data cannot determine "
-                              "it; drop it from the fitted parameters", fit->param[j].path,
-                              fit->p[j]);
-    free(r);
-    free(J);
-    free(norm);
-    return status;
+    for (size_t j = 0; j < fit->np; j++) {
+        gsl_vector_const_view c = gsl_matrix_const_column(J, j);
+        double norm = gsl_blas_dnrm2(&c.vector);
+        if (!(norm > 1e-12 * big) && isfinite(norm))
+            return wc_error(WC_EINPUT, "%s does not change the fitted curve at any data "
+                            "frequency (at its start value %g): the data cannot determine "
+                            "it; drop it from the fitted parameters", fit->param[j].path,
+                            fit->param[j].start);
+    }
+    return WC_OK;
 }
 
 int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
@@ -643,8 +644,6 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
            their start values */
         wc_gof_compute(fit->data->value, res->before, fit->data->sd,
                        fit->data->n, fit->np, &res->gof_before);
-        if ((status = check_visible(fit)))
-            goto cleanup;
     }
     /* fit */
     fdf.f = wci_fit_cb_f;
@@ -661,7 +660,11 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
     /* a start on a bound is where the sine transform is flat (no gradient
        moves it): from just inside, as from any other start */
     nudge_inside(fit, x, 0);
-    gs = solve(fit, w, &fdf, x, &info);
+    gs = start(fit, w, &fdf, x);
+    if (!gs && !fit->status && !fit->peak &&
+        (status = check_visible(fit, gsl_multifit_nlinear_jac(w))))
+        goto cleanup;
+    gs = iterate(fit, w, gs, &info);
     size_t iters = gsl_multifit_nlinear_niter(w), nfev = fdf.nevalf, njev = fdf.nevaldf;
     if (!fit->status && (gs == GSL_SUCCESS || gs == GSL_EMAXITER || gs == GSL_ENOPROG)) {
         /* ended on a bound: the transform may have stalled it there (a step
@@ -674,7 +677,7 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
             if (!x0)
                 goto nomem;
             gsl_vector_memcpy(x0, gsl_multifit_nlinear_position(w));
-            int info2 = 0, gs2 = solve(fit, w, &fdf, x, &info2);
+            int info2 = 0, gs2 = iterate(fit, w, start(fit, w, &fdf, x), &info2);
             iters += gsl_multifit_nlinear_niter(w);
             nfev += fdf.nevalf;
             njev += fdf.nevaldf;
