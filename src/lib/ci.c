@@ -553,10 +553,12 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
     if ((status = wc_fit_alloc(model, &grid, series, spec, np, &opt, &fit)) ||
         (status = wc_fit_eval(fit, p, T, samples ? NULL : J)))
         goto cleanup;
+    /* Student's t on N - P degrees of freedom at each level, for the
+       covariance band and the prediction band alike */
+    double t[WC_CI_NLEVELS];
+    for (int l = 0; l < WC_CI_NLEVELS; l++)
+        t[l] = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), (double) (ndata - np));
     if (!samples) {
-        double t[WC_CI_NLEVELS], nfree = (double) (ndata - np);
-        for (int l = 0; l < WC_CI_NLEVELS; l++)
-            t[l] = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)), nfree);
         for (size_t i = 0; i < n; i++) {
             double var = 0;
             for (size_t a = 0; a < np; a++)
@@ -582,11 +584,9 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
     for (size_t i = 0; plo && phi && i < n; i++) {
         double s = noise_at(data, res, np, freqs[i], absolute);
         for (int l = 0; l < WC_CI_NLEVELS; l++) {
-            double t = gsl_cdf_tdist_Pinv(0.5 * (1 + wc_ci_probability(l + 1.0)),
-                                          (double) (ndata - np));
-            double a = T[i] - lo[l * n + i], b = hi[l * n + i] - T[i];
-            plo[l * n + i] = T[i] - sqrt(a * a + t * t * s * s);
-            phi[l * n + i] = T[i] + sqrt(b * b + t * t * s * s);
+            double a = T[i] - lo[l * n + i], b = hi[l * n + i] - T[i], ts = t[l] * s;
+            plo[l * n + i] = T[i] - sqrt(a * a + ts * ts);
+            phi[l * n + i] = T[i] + sqrt(b * b + ts * ts);
         }
     }
 cleanup:
