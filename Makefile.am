@@ -17,7 +17,7 @@ src_lib_libwcfit_la_SOURCES = \
 # libtool's current:revision:age; only the wc_ names are exported
 src_lib_libwcfit_la_LDFLAGS = -version-info 0:0:0 -export-symbols-regex '^wc_' \
 	-no-undefined
-src_lib_libwcfit_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(SNDFILE_LIBS) $(LIBS)
+src_lib_libwcfit_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LIBS)
 # the static archive exports only the wc_ names too (scripts/prelink-archive)
 all-local: src/lib/libwcfit.prelinked
 src/lib/libwcfit.prelinked: src/lib/libwcfit.la $(srcdir)/scripts/prelink-archive
@@ -45,7 +45,13 @@ bin_PROGRAMS = src/wcfit
 src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli.h \
 	src/cli/commands.c src/cli/commands.h src/cli/cmd_fit.c src/cli/cmd_sweep.c \
 	src/cli/cmd_ride.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/ride_runs.c src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
+# (with GSL's static archives where configure found them: see configure.ac)
+if WC_STATIC_GSL
+src_wcfit_LDADD = src/lib/.libs/libwcfit.a $(WC_GSL_STATIC_LIBS) $(YAML_LIBS) $(LIBS)
+src_wcfit_DEPENDENCIES = src/lib/libwcfit.la src/lib/libwcfit.prelinked
+else
 src_wcfit_LDADD = $(WC_LIBS)
+endif
 src_wcfit_LDFLAGS = -static
 
 # the benchmarks, and the matrices tests/lmfit.sh gives lmfit

@@ -18,6 +18,33 @@ PKG_CHECK_MODULES([SNDFILE], [sndfile >= 1.0.25])
 PKG_CHECK_MODULES([CHECK], [check >= 0.11])
 AC_SEARCH_LIBS([sqrt], [m])
 AC_SEARCH_LIBS([pthread_create], [pthread], [], [AC_MSG_ERROR([wcfit needs POSIX threads])])
+AC_SEARCH_LIBS([dlopen], [dl], [], [AC_MSG_ERROR([wcfit needs dlopen (to load libsndfile)])])
+
+# libsndfile is loaded when the first sound file is read (recording.c), by
+# the soname of the library pkg-config found
+AC_CHECK_TOOL([OBJDUMP], [objdump], [:])
+AC_MSG_CHECKING([the soname of libsndfile])
+wc_sndfile_libdir=`$PKG_CONFIG --variable=libdir sndfile`
+wc_sndfile_soname=`$OBJDUMP -p "$wc_sndfile_libdir/libsndfile.so" 2>/dev/null | sed -n 's/^ *SONAME *//p'`
+AS_IF([test -z "$wc_sndfile_soname"], [wc_sndfile_soname=libsndfile.so.1])
+AC_MSG_RESULT([$wc_sndfile_soname])
+AC_DEFINE_UNQUOTED([WC_SNDFILE_SONAME], ["$wc_sndfile_soname"], [the library dlopen loads for sound files])
+
+# the program links GSL's static archives when they exist: a process then
+# starts without resolving GSL's thousands of symbols (wcfit runs often, in
+# batches and sweeps: start-up counts); the shared library links GSL's
+# shared library as before
+AC_ARG_ENABLE([static-gsl],
+  [AS_HELP_STRING([--disable-static-gsl], [link the wcfit program with GSL's shared library])],
+  [], [enable_static_gsl=auto])
+wc_gsl_libdir=`$PKG_CONFIG --variable=libdir gsl`
+WC_GSL_STATIC_LIBS=
+AS_IF([test "x$enable_static_gsl" != xno && test "x$enable_static" = xyes &&
+       test -f "$wc_gsl_libdir/libgsl.a" && test -f "$wc_gsl_libdir/libgslcblas.a"],
+  [WC_GSL_STATIC_LIBS="$wc_gsl_libdir/libgsl.a $wc_gsl_libdir/libgslcblas.a"],
+  [AS_IF([test "x$enable_static_gsl" = xyes], [AC_MSG_ERROR([GSL's static archives (libgsl.a, libgslcblas.a) are not in $wc_gsl_libdir])])])
+AC_SUBST([WC_GSL_STATIC_LIBS])
+AM_CONDITIONAL([WC_STATIC_GSL], [test -n "$WC_GSL_STATIC_LIBS"])
 
 AC_ARG_ENABLE([werror],
   [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <dlfcn.h>
+#include <pthread.h>
 #include <sndfile.h>
 
 #include "file.h"
@@ -504,9 +506,44 @@ static sf_count_t mem_tell(void *u)
     return ((membuf_t *) u)->at;
 }
 
+/* libsndfile, loaded when the first sound file is read (dlopen): a
+ * program that reads no sound file does not load it and its eight codec
+ * libraries, which took half of wcfit's start-up (2.5 of 5 ms). */
+static struct {
+    SNDFILE *(*open_virtual)(SF_VIRTUAL_IO *, int, SF_INFO *, void *);
+    int (*command)(SNDFILE *, int, void *, int);
+    sf_count_t (*readf_double)(SNDFILE *, double *, sf_count_t);
+    int (*close)(SNDFILE *);
+    const char *(*strerror)(SNDFILE *);
+    char error[200]; /* why it could not be loaded; empty when loaded */
+} sfl;
+static pthread_once_t sfl_once = PTHREAD_ONCE_INIT;
+
+static void sfl_load(void)
+{
+    void *h = dlopen(WC_SNDFILE_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (h) {
+        *(void **) &sfl.open_virtual = dlsym(h, "sf_open_virtual");
+        *(void **) &sfl.command = dlsym(h, "sf_command");
+        *(void **) &sfl.readf_double = dlsym(h, "sf_readf_double");
+        *(void **) &sfl.close = dlsym(h, "sf_close");
+        *(void **) &sfl.strerror = dlsym(h, "sf_strerror");
+    }
+    if (!h || !sfl.open_virtual || !sfl.command || !sfl.readf_double || !sfl.close ||
+        !sfl.strerror) {
+        const char *why = dlerror();
+        snprintf(sfl.error, sizeof sfl.error, "%s", why ? why : WC_SNDFILE_SONAME);
+        sfl.open_virtual = NULL;
+    }
+}
+
 static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags,
                       wc_recording_t **out)
 {
+    pthread_once(&sfl_once, sfl_load);
+    if (!sfl.open_virtual)
+        return wc_error(WC_EFAIL, "%s: reading sound files needs libsndfile, which could not "
+                        "be loaded (%s)", path, sfl.error);
     SF_INFO info;
     memset(&info, 0, sizeof info);
     wc_pos_t p = {path, 0, 0};
@@ -517,11 +554,11 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
         return rs;
     SF_VIRTUAL_IO vio = {mem_len, mem_seek, mem_read, mem_write, mem_tell};
     membuf_t mb = {bytes, (sf_count_t) blen, 0};
-    SNDFILE *sf = sf_open_virtual(&vio, SFM_READ, &info, &mb);
+    SNDFILE *sf = sfl.open_virtual(&vio, SFM_READ, &info, &mb);
     if (!sf) {
         free(bytes);
         return wc_error_at(WC_EINPUT, &p, "not a sound file libsndfile reads: %s",
-                           sf_strerror(NULL));
+                           sfl.strerror(NULL));
     }
     wc_recording_t *r = calloc(1, sizeof *r);
     double *buf = NULL;
@@ -569,9 +606,9 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
     }
     if (!(buf = wc_malloc_n(n, nch, sizeof *buf)) || !(r->x = wc_malloc_n(n, nch, sizeof *r->x)))
         goto nomem;
-    sf_command(sf, SFC_SET_NORM_DOUBLE, NULL, floating ? SF_FALSE : SF_TRUE);
-    if (sf_readf_double(sf, buf, (sf_count_t) n) != (sf_count_t) n) {
-        status = wc_error_at(WC_EINPUT, &p, "cannot read its %zu frames: %s", n, sf_strerror(sf));
+    sfl.command(sf, SFC_SET_NORM_DOUBLE, NULL, floating ? SF_FALSE : SF_TRUE);
+    if (sfl.readf_double(sf, buf, (sf_count_t) n) != (sf_count_t) n) {
+        status = wc_error_at(WC_EINPUT, &p, "cannot read its %zu frames: %s", n, sfl.strerror(sf));
         goto fail;
     }
     for (size_t i = 0; i < n; i++)
@@ -594,7 +631,7 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
         wc_sha256_buffer(bytes, blen, r->sha256);
     count_clipping(r);
     free(buf);
-    sf_close(sf);
+    sfl.close(sf);
     free(bytes);
     *out = r;
     return WC_OK;
@@ -602,7 +639,7 @@ nomem:
     status = wc_error(WC_EFAIL, "out of memory");
 fail:
     free(buf);
-    sf_close(sf);
+    sfl.close(sf);
     free(bytes);
     wc_recording_free(r);
     return status;
