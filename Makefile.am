@@ -12,7 +12,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
-	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c \
+	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age; only the wc_ names are exported
 src_lib_libwcfit_la_LDFLAGS = -version-info 0:0:0 -export-symbols-regex '^wc_' \

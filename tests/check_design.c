@@ -216,6 +216,31 @@ START_TEST(test_cushion_vs_grid)
     ck_assert_msg(fabs(r.objective - fref) <= 1e-6 * fref, "design %.12g, refined grid %.12g",
                   r.objective, fref);
     ck_assert(r.objective <= best * (1 + 1e-9));
+    /* the SQP with closed-form derivatives: at least as low as the refined
+       grid (to rounding), k where the constraint holds, every start at one
+       optimum, in a few evaluations a start */
+    ck_assert_str_eq(wc_design_method(d)->name, "sqp");
+    ck_assert(wc_design_closed_form(d));
+    ck_assert_msg(r.objective <= fref * (1 + 1e-13), "design %.15g, refined %.15g", r.objective,
+                  fref);
+    ck_assert_msg(fabs(r.p[0] / kk - 1) < 1e-9, "k %.12g, constraint's %.12g", r.p[0], kk);
+    ck_assert_uint_eq(r.optima, 1);
+    ck_assert_uint_le(r.evals, 20 * r.starts_run);
+    double sqp_obj = r.objective;
+    wc_design_result_clear(&r);
+    wc_design_free(d);
+    /* Nelder-Mead on the same problem: no lower */
+    opt.method = wc_design_method_lookup("simplex");
+    opt.adaptive = 0;
+    ck_assert_ptr_nonnull(opt.method);
+    ck_assert_int_eq(wc_design_alloc(m, par, 2, &t, 1, &c, 1, &opt, &d), WC_OK);
+    ck_assert_int_eq(wc_design_run(d, &r), WC_OK);
+    ck_assert_uint_eq(r.starts_run, 3);
+    fprintf(stderr, "design: simplex %.15g in %zu evals, sqp %.15g\n", r.objective, r.evals,
+            sqp_obj);
+    ck_assert(sqp_obj <= r.objective * (1 + 1e-13));
+    ck_assert(fabs(sqp_obj - r.objective) <= 1e-9 * sqp_obj);
+    ck_assert_ptr_null(wc_design_method_lookup("newton"));
     wc_design_result_clear(&r);
     wc_design_free(d);
     wc_spectrum_clear(&spec);

@@ -318,25 +318,51 @@ START_TEST(test_ride_lowrank)
         wc_ride_ws_t *ws = NULL;
         ck_assert_int_eq(wc_ride_ws_alloc(&road, wk, 0.7, 1, md->n_dof, &ws), WC_OK);
         ck_assert_int_eq(wc_ride_ws_lowrank(ws, md, sys, link), WC_OK);
-        double worst = 0;
+        double worst = 0, dworst = 0;
         for (int t = 0; t < 12; t++) {
             md->link[link].k = k0 * pow(10, -1 + 2 * (t % 4) / 3.0);
             md->link[link].c = c0 * pow(10, -1 + (double) (t / 4));
             wc_system_fill(sys, md);
             wc_ride_t a, b;
             int used;
-            ck_assert_int_eq(wc_ride_ws_compute_lowrank(ws, md, seat, frame, 600, &used, &a),
-                             WC_OK);
+            size_t n = md->n_dof;
+            double dws[2 * 64];
+            ck_assert_uint_le(n, 64);
+            ck_assert_int_eq(wc_ride_ws_compute_lowrank(ws, md, seat, frame, 600, &used, &a,
+                                                        dws), WC_OK);
             ck_assert(used);
             ck_assert_int_eq(wc_ride_ws_compute(ws, md, sys, seat, frame, 600, &b), WC_OK);
             for (size_t k = 0; k < md->n_mass; k++)
                 worst = fmax(worst, fabs(a.wrms[k] / b.wrms[k] - 1));
             worst = fmax(worst, fabs(a.seat_percent / b.seat_percent - 1));
+            /* the derivatives against central differences of the same path
+               (relative steps 1e-5: truncation about 1e-10) */
+            for (int p = 0; p < 2; p++) {
+                double *v = p ? &md->link[link].c : &md->link[link].k, v0 = *v, h = 1e-5 * v0;
+                wc_ride_t up, dn;
+                *v = v0 + h;
+                ck_assert_int_eq(wc_ride_ws_compute_lowrank(ws, md, seat, frame, 600, &used, &up,
+                                                            NULL), WC_OK);
+                *v = v0 - h;
+                ck_assert_int_eq(wc_ride_ws_compute_lowrank(ws, md, seat, frame, 600, &used, &dn,
+                                                            NULL), WC_OK);
+                *v = v0;
+                for (size_t k = 0; k < md->n_mass; k++) {
+                    double fd = (up.wrms[k] * up.wrms[k] - dn.wrms[k] * dn.wrms[k]) / (2 * h);
+                    double scale = a.wrms[k] * a.wrms[k] / v0; /* a relative change's */
+                    dworst = fmax(dworst, fabs(dws[p * n + k] - fd) / scale);
+                }
+                wc_ride_clear(&up);
+                wc_ride_clear(&dn);
+            }
             wc_ride_clear(&a);
             wc_ride_clear(&b);
         }
         ck_assert_msg(worst < 1e-10, "%s: rank-one against full %.3g", links[li], worst);
-        fprintf(stderr, "ride: rank-one path (%s): worst %.2g against full\n", links[li], worst);
+        ck_assert_msg(dworst < 1e-8, "%s: derivatives against differences %.3g", links[li],
+                      dworst);
+        fprintf(stderr, "ride: rank-one path (%s): worst %.2g against full, derivatives %.2g "
+                "against differences\n", links[li], worst, dworst);
         md->link[link].k = k0;
         md->link[link].c = c0;
         wc_ride_ws_free(ws);

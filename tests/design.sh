@@ -100,6 +100,35 @@ for w in 1e200 1e-300; do
         close "$(awk -v w="$w" -F, '$1 == "objective_value" { printf "%.17g\n", $2 / w }' "$tmp/w$w.csv")" "$(value "$tmp/w1.csv" objective_value)" 1e-11 &&
         ok || bad "weight $w changes the design: $(grep -E '^cushion.[kc],|objective_value|feasible' "$tmp/w$w.csv" | tr '\n' ' ')"
 done
+# the SQP on the README's cushion: closed-form derivatives, the first 3
+# starts agree so the rest are skipped, no higher than Nelder-Mead's 8
+# starts; --starts N runs N; a weight scales nothing; an unknown method is
+# named
+cush="--param cushion.k=5e4:5e5:log --param cushion.c=100:5000:log --minimize seat_wrms_ms2 --road C --speed 1 --constraint cushion_deflection_mm<=8 --format csv"
+# shellcheck disable=SC2086
+expect "sqp design" 0 "$WCFIT" design "$model" $cush -o "$tmp/sqp.csv"
+# shellcheck disable=SC2086
+expect "simplex design" 0 "$WCFIT" design "$model" $cush --method simplex --starts 8 -o "$tmp/nm.csv"
+[ "$(value "$tmp/sqp.csv" method)" = sqp ] && [ "$(value "$tmp/sqp.csv" derivatives)" = closed-form ] &&
+    [ "$(value "$tmp/sqp.csv" starts_run)" = 3 ] && [ "$(value "$tmp/sqp.csv" optima)" = 1 ] &&
+    [ "$(value "$tmp/sqp.csv" evaluations)" -le 60 ] && [ "$(value "$tmp/nm.csv" method)" = simplex ] &&
+    [ "$(value "$tmp/nm.csv" starts_run)" = 8 ] &&
+    awk -v a="$(value "$tmp/sqp.csv" objective_value)" -v b="$(value "$tmp/nm.csv" objective_value)" \
+        'BEGIN { exit !(a <= b * (1 + 1e-12) && a >= b * (1 - 1e-9)) }' &&
+    ok || bad "sqp against simplex: $(tr '\n' ' ' <"$tmp/sqp.csv") / $(tr '\n' ' ' <"$tmp/nm.csv")"
+# shellcheck disable=SC2086
+expect "sqp --starts 5" 0 "$WCFIT" design "$model" $cush --starts 5 -o "$tmp/s5.csv"
+[ "$(value "$tmp/s5.csv" starts_run)" = 5 ] && ok || bad "--starts 5 ran $(value "$tmp/s5.csv" starts_run)"
+for w in 1e200 1e-300; do
+    # shellcheck disable=SC2086
+    expect "sqp weight $w" 0 "$WCFIT" design "$model" $(echo "$cush" | sed "s/seat_wrms_ms2/$w*seat_wrms_ms2/") -o "$tmp/sw.csv"
+    close "$(value "$tmp/sw.csv" cushion.k)" "$(value "$tmp/sqp.csv" cushion.k)" 1e-9 &&
+        close "$(value "$tmp/sw.csv" cushion.c)" "$(value "$tmp/sqp.csv" cushion.c)" 1e-8 &&
+        ok || bad "sqp weight $w: $(grep -E '^cushion.[kc],' "$tmp/sw.csv" | tr '\n' ' ')"
+done
+# shellcheck disable=SC2086
+expect "unknown method" 2 "$WCFIT" design "$model" $cush --method newton
+grep -q "^wcfit: --method: unknown method 'newton' (expected sqp or simplex)$" "$tmp/err" && ok || bad "method: $(cat "$tmp/err")"
 # a peak objective of an undamped model: inf everywhere, and the reason said
 printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], k: 100, c: 0}]\n' >"$tmp/u.yaml"
 expect "undamped objective" 1 "$WCFIT" design "$tmp/u.yaml" --param g.k=10:1000 --minimize a_peak

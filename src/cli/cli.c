@@ -322,6 +322,11 @@ static int take_method(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
             return WC_OK;
         return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected lm, "
                         "lmaccel or dogleg)", arg);
+    case WC_CLI_METHOD_DESIGN:
+        if ((cli->design_method = wc_design_method_lookup(arg)))
+            return WC_OK;
+        return wc_error(WC_EINPUT, "--method: unknown method '%.64s' (expected sqp or "
+                        "simplex)", arg);
     case WC_CLI_METHOD_SENS:
         if ((cli->sens = wc_sens_method_lookup(arg)))
             return WC_OK;

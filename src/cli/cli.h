@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "ci.h"
+#include "design.h"
 #include "sens.h"
 #include "csv.h"
 #include "fit.h"
@@ -57,7 +58,8 @@ typedef enum {
     WC_CLI_METHOD_FRF,   /* direct|modal: the FRF solver (wc_frf_lookup) */
     WC_CLI_METHOD_FIT,   /* lm|lmaccel|dogleg (wc_fit_method_lookup) */
     WC_CLI_METHOD_SWEEP, /* fast|direct: the sweep's path */
-    WC_CLI_METHOD_SENS   /* sobol|morris (wc_sens_method_lookup) */
+    WC_CLI_METHOD_SENS,  /* sobol|morris (wc_sens_method_lookup) */
+    WC_CLI_METHOD_DESIGN /* sqp|simplex (wc_design_method_lookup) */
 } wc_cli_method_t;
 
 typedef struct {
@@ -103,6 +105,8 @@ typedef struct {
     size_t shard_i, shard_n; /* --shard I/N (default 0/1) */
     int sweep_direct;    /* --method direct, WC_CLI_METHOD_SWEEP */
     const wc_sens_method_t *sens; /* --method, WC_CLI_METHOD_SENS (NULL: sobol) */
+    const wc_design_method_t *design_method; /* --method, WC_CLI_METHOD_DESIGN (NULL: by
+                                    the quantities) */
     size_t samples;      /* --samples N (0: the method's default) */
     char **quantity;     /* --quantity QTY (borrowed) */
     size_t nquantity;

@@ -33,6 +33,8 @@ typedef struct {
     wc_spectrum_t spec;
     wc_design_options_t opt;
     int ride;
+    const wc_design_method_t *method; /* the search's */
+    int closed_form;           /* its derivatives in closed form */
     const char *tradeoff_file; /* --tradeoff LINK=FILE: FILE, or NULL */
     wc_quantity_t tradeoff_q;  /* LINK_deflection_mm */
 } setup_t;
@@ -109,8 +111,11 @@ static int setup(const wc_cli_t *cli, setup_t *S)
         S->opt.wheelbase = cli->wheelbase;
         S->opt.speed = cli->speed;
     }
-    if (cli->starts)
+    if (cli->starts) { /* N asked for: N run */
         S->opt.starts = cli->starts;
+        S->opt.adaptive = 0;
+    }
+    S->opt.method = cli->design_method;
     S->opt.seed = cli->seed;
     S->opt.progress = design_progress;
     if (cli->tradeoff_points && !cli->tradeoff)
@@ -148,9 +153,13 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
                     S->cons[k].q.name, r->cv[k], S->cons[k].q.name,
                     S->cons[k].upper ? "<=" : ">=", S->cons[k].bound, S->cons[k].q.name,
                     r->active[k]);
-        fprintf(fp, "feasible,%d\nviolation,%.6g\nstarts,%zu\nseed,%lu\nevaluations,%zu\n"
+        fprintf(fp, "feasible,%d\nviolation,%.6g\nmethod,%s\nderivatives,%s\nstarts,%zu\n"
+                "starts_run,%zu\noptima,%zu\nseed,%lu\nevaluations,%zu\n"
                 "best_start,%zu\nimproved_by_tradeoff,%d\n",
-                r->feasible, r->violation, S->opt.starts, S->opt.seed, r->evals,
+                r->feasible, r->violation, S->method->name,
+                S->method->search == wc_design_methods[0].search
+                    ? (S->closed_form ? "closed-form" : "differences") : "none",
+                S->opt.starts, r->starts_run, r->optima, S->opt.seed, r->evals,
                 r->best_start + 1, improved);
         return;
     }
@@ -162,11 +171,21 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
             fprintf(fp, " (input PSD %s", cli->psd);
         fprintf(fp, ", %s)", S->opt.weighting ? S->opt.weighting->name : "unweighted");
     }
-    fprintf(fp, "\nsearch:  Nelder-Mead on the sine-transformed bounds, %zu start%s (the "
-            "model's values", S->opt.starts, S->opt.starts > 1 ? "s" : "");
-    if (S->opt.starts > 1)
+    int sqp = S->method->search == wc_design_methods[0].search;
+    fprintf(fp, "\nsearch:  %s%s\n", S->method->description,
+            !sqp ? "" : S->closed_form ? ", derivatives in closed form"
+                                        : ", derivatives by differences");
+    fprintf(fp, "starts:  %zu of %zu (the model's values", r->starts_run, S->opt.starts);
+    if (r->starts_run > 1)
         fprintf(fp, ", then random from seed %lu", S->opt.seed);
-    fprintf(fp, "), %zu evaluations; best from start %zu%s\n\n", r->evals, r->best_start + 1,
+    fprintf(fp, "), %zu evaluations; ", r->evals);
+    if (r->optima <= 1)
+        fprintf(fp, "%s one optimum%s", r->starts_run > 1 ? "all reached" : "reached",
+                r->starts_run < S->opt.starts ? ", so the rest were skipped" : "");
+    else
+        fprintf(fp, "%zu distinct optima (a problem with several: more --starts may find "
+                "better)", r->optima);
+    fprintf(fp, "; best from start %zu%s\n\n", r->best_start + 1,
             improved ? ", improved along the trade-off curve" : "");
     fprintf(fp, "%-24s %14s %14s %14s %14s\n", "parameter", "start", "optimum", "lower", "upper");
     for (size_t j = 0; j < S->np; j++) {
@@ -352,6 +371,8 @@ int wc_cmd_design(wc_cli_t *cli)
                                   &S.opt, &d)) ||
         (status = wc_output_open(&o, cli->output)))
         goto cleanup;
+    S.method = wc_design_method(d);
+    S.closed_form = wc_design_closed_form(d);
     /* the trade-off file too, before the search: a bad one fails at once */
     if (S.tradeoff_file && (status = wc_output_open(&ot, S.tradeoff_file)))
         goto cleanup;

@@ -611,7 +611,8 @@ static const char usage_compare[] =
 
 static const char usage_design[] =
     "Usage: wcfit design MODEL --param PATH=LO:HI[:log]... --minimize OBJECTIVE\n"
-    "                    [--constraint QTY<=X | QTY>=X]... [--starts N] [--seed S]\n"
+    "                    [--constraint QTY<=X | QTY>=X]... [--method sqp|simplex]\n"
+    "                    [--starts N] [--seed S]\n"
     "                    [--road A..H --speed V | --psd FILE] [--weighting W]\n"
     "                    [--wheelbase L] [--duration T] [--observable NAME]\n"
     "                    [--fmin F --fmax F --df F] [--tradeoff LINK=FILE\n"
@@ -624,10 +625,14 @@ static const char usage_design[] =
     "frequency), <mass>_wrms_ms2, <mass>_vdv_ms175 and seat_percent (ISO 2631-1,\n"
     "as wcfit seat computes them, with --road/--speed or --psd), and\n"
     "<link>_deflection_mm (static deflection under the model's own weight).\n"
-    "Nelder-Mead on sine-transformed bounds from --starts N starting points\n"
-    "(default 8: the model's values, then random from --seed S), feasible\n"
-    "points first; reports the optimum, each constraint's value and whether\n"
-    "it is active.  No feasible point: the closest one is reported, exit 1.\n"
+    "The search (--method) is SQP with derivatives (closed form for a link's\n"
+    "k and c with ride and deflection quantities, else differences), or, by\n"
+    "default where a peak quantity is used, Nelder-Mead on sine-transformed\n"
+    "bounds; from the model's values, then random starts from --seed S: by\n"
+    "default up to 8, stopping after 3 that all reach one optimum; --starts N\n"
+    "runs N.  Feasible points first; reports the optimum, the distinct optima\n"
+    "the starts reached, each constraint's value and whether it is active.\n"
+    "No feasible point: the closest one is reported, exit 1.\n"
     "--tradeoff LINK=FILE writes the optimum against an upper limit on LINK's\n"
     "static deflection, from the optimum's down to the least the bounds allow\n"
     "(CSV; --tradeoff-points N, default 8; scripts/plot tradeoff draws it).\n";
@@ -744,7 +749,7 @@ const wc_command_t wc_commands[] = {
     {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS | WC_OPT_RIDE | WC_OPT_PROGRESS,
      WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, wc_cmd_sensitivity},
     {"design", usage_design, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_RIDE | WC_OPT_DESIGN | WC_OPT_PROGRESS,
-     WC_CLI_METHOD_NONE, WC_FORMAT_TABLE, wc_cmd_design},
+     WC_CLI_METHOD_DESIGN, WC_FORMAT_TABLE, wc_cmd_design},
     {"estimate", usage_estimate, WC_OPT_OUTPUT | WC_OPT_RANGE | WC_OPT_ESTIMATE,
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_estimate},
     {"evaluate", usage_evaluate, WC_OPT_OUTPUT | WC_OPT_FORMAT | WC_OPT_EVALUATE,

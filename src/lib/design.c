@@ -1,6 +1,7 @@
-/* design.c: constrained multi-start minimisation of ride and response
- * quantities over model parameters (see design.h for the method and its
- * references). */
+/* design.c: a design's quantities (parsed by name), its set-up, and the
+ * evaluation of its objective and constraints with their derivatives in
+ * closed form where they exist; the search is in design_search.c (see
+ * design.h for the method and its references). */
 #include "design.h"
 
 #include <ctype.h>
@@ -12,7 +13,6 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_multimin.h>
-#include <gsl/gsl_rng.h>
 
 #include "assemble.h"
 #include "error.h"
@@ -20,16 +20,8 @@
 #include "modes.h"
 #include "peaks.h"
 #include "series.h"
+#include "design_internal.h"
 
-/* Ranks for the simplex, feasibility first whatever the objective's scale:
-   a feasible point ranks at its objective divided by 2^e, e the binary
-   exponent of the run's first feasible objective (exact, so the ranks keep
-   every digit; clamped to +-2^RANK_MAX), an infeasible one at
-   2^(RANK_MAX+1) (1 + violation), behind every feasible one and ordered by
-   its violation; a failed one behind all. */
-#define RANK_MAX 600
-#define VIOLATION_CAP 1e100
-#define FAILED 1e300
 
 static int ends_with(const char *s, const char *suffix, size_t *stem)
 {
@@ -208,37 +200,10 @@ void wc_design_options_default(wc_design_options_t *opt)
     opt->max_evals = 4000;
     opt->xtol = 1e-10;
     opt->progress = NULL;
+    opt->method = NULL;
+    opt->adaptive = 1;
 }
 
-struct wc_design {
-    wc_model_t *model; /* owned copy */
-    size_t np, nterms, ncons;
-    wc_param_ref_t ref[WC_DESIGN_MAX_PARAMS];
-    char path[WC_DESIGN_MAX_PARAMS][128]; /* the parameters' paths, for messages */
-    double lo[WC_DESIGN_MAX_PARAMS], hi[WC_DESIGN_MAX_PARAMS]; /* log where logscale */
-    int logscale[WC_DESIGN_MAX_PARAMS];
-    wc_design_term_t terms[WC_DESIGN_MAX_TERMS];
-    wc_design_constraint_t cons[WC_DESIGN_MAX_CONSTRAINTS];
-    wc_design_options_t opt;
-    int need_peaks, need_modes, need_ride, need_static;
-    wc_system_t *sys;
-    wc_frf_t *frf;
-    wc_peak_t *pk;        /* wc_series_count entries */
-    wc_modes_t *modes;
-    wc_ride_ws_t *ride;   /* the ride input's nodes, computed once */
-    gsl_matrix *Kf;       /* n x n: K factorised for the static solve */
-    gsl_vector *y;        /* n: static displacement, m */
-    double *x;            /* np: scratch parameter values */
-    double *cv;           /* ncons: scratch */
-    size_t evals;
-    double extra[WC_DESIGN_MAX_EXTRA][WC_DESIGN_MAX_PARAMS]; /* added starts */
-    size_t nextra;
-    double own[WC_DESIGN_MAX_PARAMS]; /* the model's values of the parameters */
-    int failed;           /* an evaluation failed (its message kept) */
-    int have_scale;       /* scale_exp set: the first feasible objective seen */
-    int scale_exp;        /* its binary exponent (ranks are objective / 2^scale_exp) */
-    char fail_msg[300];
-};
 
 void wc_design_free(wc_design_t *d)
 {
@@ -248,8 +213,12 @@ void wc_design_free(wc_design_t *d)
     wc_system_free(d->sys);
     wc_modes_free(d->modes);
     wc_ride_ws_free(d->ride);
+    if (d->nm)
+        gsl_multimin_fminimizer_free(d->nm);
     gsl_matrix_free(d->Kf);
     gsl_vector_free(d->y);
+    gsl_vector_free(d->ke);
+    free(d->dws);
     free(d->pk);
     free(d->x);
     free(d->cv);
@@ -367,18 +336,37 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     /* a cushion's k and c (one kelvin link's, nothing else): the ride by the
        rank-one path from the model's own values */
     size_t link = WC_NONE;
-    int one_link = d->need_ride && np > 0;
+    int one_link = np > 0;
     for (size_t j = 0; j < np && one_link; j++) {
         const wc_param_ref_t *r = &d->ref[j];
         one_link = (r->kind == WC_PARAM_K || r->kind == WC_PARAM_C) &&
                    r->index < d->model->n_link && (link == WC_NONE || link == r->index);
         link = r->index;
     }
-    if (one_link && d->model->link[link].model == WC_LINK_KELVIN && !d->sys->npot) {
+    if (d->need_ride && one_link && d->model->link[link].model == WC_LINK_KELVIN &&
+        !d->sys->npot) {
         if ((status = wc_ride_ws_lowrank(d->ride, d->model, d->sys, link)))
             goto fail;
     }
-    if (d->need_static && (!(d->Kf = gsl_matrix_alloc(n, n)) || !(d->y = gsl_vector_alloc(n))))
+    if (d->need_static && (!(d->Kf = gsl_matrix_alloc(n, n)) || !(d->y = gsl_vector_alloc(n)) ||
+                           !(d->ke = gsl_vector_alloc(n))))
+        goto nomem;
+    /* closed-form derivatives: every parameter a k or c (not coupled to
+       another path) of one kelvin link, every quantity a ride one by the
+       rank-one path or a static deflection */
+    d->analytic = one_link && d->model->link[link].model == WC_LINK_KELVIN && !d->sys->npot &&
+                  !d->need_peaks && !d->need_modes;
+    for (size_t j = 0; j < np && d->analytic; j++) {
+        int coupled = 0;
+        d->dscale[j] = wc_model_param_scale(d->model, &d->ref[j], &coupled);
+        d->analytic = !coupled && isfinite(d->dscale[j]);
+    }
+    d->link = link;
+    if (d->analytic && !(d->dws = wc_malloc_n(n, 2, sizeof *d->dws)))
+        goto nomem;
+    int smooth = !d->need_peaks;
+    d->method = opt->method ? opt->method : &wc_design_methods[smooth ? 0 : 1];
+    if (!(d->nm = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, np)))
         goto nomem;
     if (!(d->x = wc_malloc_n(np, 1, sizeof *d->x)) || !(d->cv = wc_malloc_n(ncons, 1, sizeof *d->cv)))
         goto nomem;
@@ -401,14 +389,6 @@ void wc_design_add_start(wc_design_t *d, const double *p)
 {
     if (d->nextra < WC_DESIGN_MAX_EXTRA)
         memcpy(d->extra[d->nextra++], p, d->np * sizeof *p);
-}
-
-/* Where value v of parameter j lies in its range, 0..1 (clipped). */
-static double unit(const wc_design_t *d, size_t j, double v)
-{
-    v = d->logscale[j] ? log(v) : v;
-    double t = (v - d->lo[j]) / (d->hi[j] - d->lo[j]);
-    return GSL_MIN(GSL_MAX(t, 0.0), 1.0);
 }
 
 /* The static displacement under the model's weight: K y = -g M 1. */
@@ -454,10 +434,54 @@ static double quantity(const wc_design_t *d, const wc_quantity_t *q, const wc_ri
     return GSL_NAN;
 }
 
-int wc_design_eval(wc_design_t *d, const double *p, double *obj, double *cv)
+/* e^T v for link l's ends (e = e_a - e_b). */
+static double link_diff(const wc_link_t *l, const gsl_vector *v)
+{
+    return gsl_vector_get(v, l->a) - (l->b == WC_GROUND ? 0 : gsl_vector_get(v, l->b));
+}
+
+/* dq/d(value used) of q by the link d->link's k (p 0) or c (p 1), at the
+ * evaluation just made (d->analytic): the ride's from the rank-one path's
+ * d(wrms^2) (wrms = sqrt(ms), VDV = (3 T)^1/4 sqrt(ms), SEAT = 100
+ * sqrt(ms_seat / ms_frame)); a deflection's from K dy = -dK y, dK/dk =
+ * e e^T (d->ke = K^-1 e), nothing by c. */
+static double quantity_deriv(const wc_design_t *d, const wc_quantity_t *q, const wc_ride_t *ride,
+                             int p)
+{
+    size_t n = d->model->n_dof;
+    const double *dms = d->dws ? d->dws + p * n : NULL;
+    switch (q->kind) {
+    case WC_QTY_WRMS:
+        return dms[q->index] / (2 * ride->wrms[q->index]);
+    case WC_QTY_VDV: {
+        double w = ride->wrms[q->index];
+        return ride->vdv[q->index] * dms[q->index] / (2 * w * w);
+    }
+    case WC_QTY_SEAT: {
+        double ws = ride->wrms[ride->seat], dl = dms[ride->seat] / (ws * ws);
+        if (ride->frame != WC_GROUND) {
+            double wf = ride->wrms[ride->frame];
+            dl -= dms[ride->frame] / (wf * wf);
+        }
+        return ride->seat_percent * dl / 2;
+    }
+    case WC_QTY_DEFLECTION: {
+        if (p == 1)
+            return 0;
+        const wc_link_t *l = &d->model->link[q->index], *c = &d->model->link[d->link];
+        double dq = -link_diff(c, d->y) * link_diff(l, d->ke);
+        return 1e3 * (link_diff(l, d->y) < 0 ? -dq : dq);
+    }
+    default:
+        return GSL_NAN;
+    }
+}
+
+int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv, double *gobj,
+                       double *gcv)
 {
     wc_ride_t ride;
-    int status = WC_OK, have_ride = 0;
+    int status = WC_OK, have_ride = 0, grad = gobj && d->analytic;
     memset(&ride, 0, sizeof ride);
     for (size_t j = 0; j < d->np; j++) /* O(masses + links) each */
         wc_model_param_put(d->model, &d->ref[j], p[j]);
@@ -470,15 +494,31 @@ int wc_design_eval(wc_design_t *d, const double *p, double *obj, double *cv)
         goto done;
     if (d->need_static && (status = static_solve(d)))
         goto done;
+    if (grad && d->need_static) {
+        const wc_link_t *l = &d->model->link[d->link];
+        gsl_vector_set_zero(d->ke);
+        gsl_vector_set(d->ke, l->a, 1);
+        if (l->b != WC_GROUND)
+            gsl_vector_set(d->ke, l->b, -1);
+        if ((status = gsl_linalg_cholesky_svx(d->Kf, d->ke))) {
+            status = wc_error(WC_EFAIL, "static deflection: %s", gsl_strerror(status));
+            goto done;
+        }
+    }
     if (d->need_ride) {
         const wc_design_options_t *o = &d->opt;
         int used = 0;
         if ((status = wc_ride_ws_compute_lowrank(d->ride, d->model, o->seat, o->frame,
-                                                 o->duration, &used, &ride)) ||
+                                                 o->duration, &used, &ride,
+                                                 grad ? d->dws : NULL)) ||
             (!used && (status = wc_ride_ws_compute(d->ride, d->model, d->sys, o->seat, o->frame,
                                                    o->duration, &ride))))
             goto done;
         have_ride = 1;
+        if (grad && !used) {
+            status = wc_error(WC_EFAIL, "design: the rank-one path is singular at this point");
+            goto done;
+        }
     }
     double f = 0;
     for (size_t t = 0; t < d->nterms; t++)
@@ -486,215 +526,23 @@ int wc_design_eval(wc_design_t *d, const double *p, double *obj, double *cv)
     *obj = f;
     for (size_t k = 0; cv && k < d->ncons; k++)
         cv[k] = quantity(d, &d->cons[k].q, &ride);
+    for (size_t j = 0; grad && j < d->np; j++) {
+        int pc = d->ref[j].kind == WC_PARAM_C;
+        double g = 0;
+        for (size_t t = 0; t < d->nterms; t++)
+            g += d->terms[t].weight * quantity_deriv(d, &d->terms[t].q, &ride, pc);
+        gobj[j] = g * d->dscale[j];
+        for (size_t k = 0; k < d->ncons; k++)
+            gcv[k * d->np + j] = quantity_deriv(d, &d->cons[k].q, &ride, pc) * d->dscale[j];
+    }
 done:
     if (have_ride)
         wc_ride_clear(&ride);
     return status;
 }
 
-/* Summed relative violation of the constraints at values cv. */
-static double violation(const wc_design_t *d, const double *cv)
+int wc_design_eval(wc_design_t *d, const double *p, double *obj, double *cv)
 {
-    double v = 0;
-    for (size_t k = 0; k < d->ncons; k++) {
-        const wc_design_constraint_t *c = &d->cons[k];
-        double scale = fabs(c->bound) > 0 ? fabs(c->bound) : 1;
-        double e = c->upper ? cv[k] - c->bound : c->bound - cv[k];
-        if (!(e <= 0)) /* NaN counts as violated */
-            v += isnan(e) ? 1e6 : e / scale;
-    }
-    return v;
+    return wci_design_eval_at(d, p, obj, cv, NULL, NULL);
 }
 
-/* u (the unconstrained plane) to parameter values x. */
-static void to_params(const wc_design_t *d, const double *u, double *x)
-{
-    for (size_t j = 0; j < d->np; j++) {
-        double t = (1 + sin(u[j])) / 2, v = d->lo[j] + t * (d->hi[j] - d->lo[j]);
-        x[j] = d->logscale[j] ? exp(v) : v;
-        /* rounding may step just outside: keep the bounds */
-        double lo = d->logscale[j] ? exp(d->lo[j]) : d->lo[j];
-        double hi = d->logscale[j] ? exp(d->hi[j]) : d->hi[j];
-        x[j] = GSL_MIN(GSL_MAX(x[j], lo), hi);
-    }
-}
-
-static double rank(const gsl_vector *u, void *vd)
-{
-    wc_design_t *d = vd;
-    double obj;
-    to_params(d, u->data, d->x);
-    if (wc_design_eval(d, d->x, &obj, d->cv)) {
-        if (!d->failed)
-            snprintf(d->fail_msg, sizeof d->fail_msg, "%s", wc_error_message());
-        d->failed = 1;
-        wc_error_clear();
-        return FAILED;
-    }
-    double v = violation(d, d->cv);
-    if (v > 0)
-        return ldexp(1 + GSL_MIN(v, VIOLATION_CAP), RANK_MAX + 1);
-    if (!isfinite(obj)) {
-        if (!d->failed) {
-            int at = snprintf(d->fail_msg, sizeof d->fail_msg, "the objective is %g at", obj);
-            for (size_t j = 0; j < d->np && at > 0 && (size_t) at < sizeof d->fail_msg; j++)
-                at += snprintf(d->fail_msg + at, sizeof d->fail_msg - (size_t) at, "%s %s=%.10g",
-                               j ? "," : "", d->path[j], d->x[j]);
-        }
-        d->failed = 1;
-        return FAILED;
-    }
-    if (!d->have_scale && obj != 0) {
-        frexp(obj, &d->scale_exp);
-        d->have_scale = 1;
-    }
-    double r = ldexp(obj, -d->scale_exp), cap = ldexp(1, RANK_MAX);
-    return GSL_MAX(GSL_MIN(r, cap), -cap);
-}
-
-/* One start from u0: simplex runs, each restarted from the last one's
- * best with a smaller simplex, until a run no longer improves.  u0 gets
- * the best point, *best its rank. */
-static int search(wc_design_t *d, gsl_multimin_fminimizer *s, double *u0, double *best,
-                  size_t budget)
-{
-    gsl_multimin_function fn = {rank, d->np, d};
-    gsl_vector_view uv = gsl_vector_view_array(u0, d->np);
-    gsl_vector *step = gsl_vector_alloc(d->np);
-    size_t start = d->evals;
-    double fbest = GSL_POSINF, size0 = 0.4;
-    int status = WC_OK;
-    if (!step)
-        return wc_error(WC_EFAIL, "out of memory");
-    for (int pass = 0; pass < 8 && d->evals - start < budget; pass++) {
-        gsl_vector_set_all(step, size0);
-        if ((status = gsl_multimin_fminimizer_set(s, &fn, &uv.vector, step))) {
-            status = wc_error(WC_EFAIL, "design: the simplex could not start: %s",
-                              gsl_strerror(status));
-            break;
-        }
-        /* stops when the simplex is small, or when its best value has not
-           moved by 1e-13 of itself in 40 np iterations (a minimum at a
-           bound, where the sine transform is flat, or a flat valley) */
-        double flast = GSL_POSINF;
-        size_t still = 0;
-        while (d->evals - start < budget) {
-            if (gsl_multimin_fminimizer_iterate(s))
-                break; /* no progress possible */
-            if (gsl_multimin_fminimizer_size(s) < d->opt.xtol)
-                break;
-            double fm = gsl_multimin_fminimizer_minimum(s);
-            if (fm < flast - 1e-13 * fabs(flast)) {
-                flast = fm;
-                still = 0;
-            } else if (++still >= 40 * d->np)
-                break;
-        }
-        double f = gsl_multimin_fminimizer_minimum(s);
-        int better = f < fbest - 1e-15 * fabs(fbest);
-        if (f <= fbest) {
-            fbest = f;
-            gsl_vector_memcpy(&uv.vector, gsl_multimin_fminimizer_x(s));
-        }
-        if (!better && pass > 0)
-            break;
-        size0 = 0.05;
-    }
-    gsl_vector_free(step);
-    *best = fbest;
-    return status;
-}
-
-int wc_design_run(wc_design_t *d, wc_design_result_t *res)
-{
-    size_t np = d->np;
-    gsl_multimin_fminimizer *s = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, np);
-    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    double u[WC_DESIGN_MAX_PARAMS], ubest[WC_DESIGN_MAX_PARAMS], fbest = GSL_POSINF;
-    int status = WC_OK;
-    memset(res, 0, sizeof *res);
-    res->np = np;
-    res->ncons = d->ncons;
-    res->p = wc_malloc_n(np, 1, sizeof *res->p);
-    res->cv = wc_malloc_n(d->ncons, 1, sizeof *res->cv);
-    res->active = calloc(d->ncons ? d->ncons : 1, sizeof *res->active);
-    if (!s || !rng || !res->p || !res->cv || !res->active) {
-        status = wc_error(WC_EFAIL, "out of memory");
-        goto cleanup;
-    }
-    gsl_rng_set(rng, d->opt.seed);
-    d->evals = 0;
-    d->failed = 0;
-    d->have_scale = 0;
-    d->scale_exp = 0;
-    /* the model's own values (as set when the design was made: every
-       evaluation overwrites them), then the added starts, then random */
-    double own[WC_DESIGN_MAX_PARAMS];
-    for (size_t j = 0; j < np; j++)
-        own[j] = d->own[j];
-    size_t nstarts = d->opt.starts + d->nextra;
-    if (d->opt.progress)
-        d->opt.progress(0, nstarts);
-    for (size_t k = 0; k < nstarts; k++) {
-        for (size_t j = 0; j < np; j++) {
-            double t = k == 0              ? unit(d, j, own[j])
-                       : k <= d->nextra    ? unit(d, j, d->extra[k - 1][j])
-                                           : gsl_rng_uniform(rng);
-            u[j] = asin(2 * t - 1);
-        }
-        double f = GSL_POSINF;
-        if ((status = search(d, s, u, &f, d->opt.max_evals)))
-            goto cleanup;
-        if (f < fbest) {
-            fbest = f;
-            memcpy(ubest, u, np * sizeof *u);
-            res->best_start = k;
-        }
-        if (d->opt.progress)
-            d->opt.progress(k + 1, nstarts);
-    }
-    if (!(fbest < FAILED)) {
-        status = wc_error(WC_EFAIL, "design: no evaluation succeeded (%s)", d->fail_msg);
-        goto cleanup;
-    }
-    to_params(d, ubest, res->p);
-    size_t evals = d->evals;
-    if ((status = wc_design_result_at(d, res->p, res)))
-        goto cleanup;
-    res->evals = evals;
-cleanup:
-    if (s)
-        gsl_multimin_fminimizer_free(s);
-    gsl_rng_free(rng);
-    if (status)
-        wc_design_result_clear(res);
-    return status;
-}
-
-int wc_design_result_at(wc_design_t *d, const double *p, wc_design_result_t *res)
-{
-    if (p != res->p)
-        memcpy(res->p, p, d->np * sizeof *p);
-    int status = wc_design_eval(d, res->p, &res->objective, res->cv);
-    if (status)
-        return status;
-    res->violation = violation(d, res->cv);
-    res->feasible = !(res->violation > 1e-9);
-    for (size_t k = 0; k < d->ncons; k++) {
-        double scale = fabs(d->cons[k].bound) > 0 ? fabs(d->cons[k].bound) : 1;
-        res->active[k] = fabs(res->cv[k] - d->cons[k].bound) <= 1e-6 * scale ||
-                         (d->cons[k].upper ? res->cv[k] > d->cons[k].bound
-                                           : res->cv[k] < d->cons[k].bound);
-    }
-    return WC_OK;
-}
-
-void wc_design_result_clear(wc_design_result_t *res)
-{
-    if (!res)
-        return;
-    free(res->p);
-    free(res->cv);
-    free(res->active);
-    memset(res, 0, sizeof *res);
-}

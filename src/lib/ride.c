@@ -531,7 +531,8 @@ cleanup:
 }
 
 int wc_ride_ws_compute_lowrank(wc_ride_ws_t *r, const wc_model_t *model, size_t seat,
-                               size_t frame, double duration, int *used, wc_ride_t *res)
+                               size_t frame, double duration, int *used, wc_ride_t *res,
+                               double *dws)
 {
     size_t n = r->n;
     *used = 0;
@@ -543,6 +544,8 @@ int wc_ride_ws_compute_lowrank(wc_ride_ws_t *r, const wc_model_t *model, size_t 
     double *ws = r->ws, *us = r->us, in_w = 0, in_u = 0;
     memset(ws, 0, n * sizeof *ws);
     memset(us, 0, n * sizeof *us);
+    if (dws)
+        memset(dws, 0, 2 * n * sizeof *dws);
     int ground = l->b == WC_GROUND;
     for (size_t q = 0; q < r->nodes; q++) {
         double om = 2 * M_PI * r->f[q];
@@ -573,12 +576,21 @@ int wc_ride_ws_compute_lowrank(wc_ride_ws_t *r, const wc_model_t *model, size_t 
         double pr = tr * nr - ti * ni, pi = tr * ni + ti * nr;     /* t (rho - h) */
         double cr = (pr * dr + pi * di) / d2, ci = (pi * dr - pr * di) / d2;
         double wu = r->wu[q], ww = r->ww[q];
+        /* dY/dt = g (rho - h) / (1 + t s)^2 = g E; dt/dk = 1, dt/dc = i w */
+        double qr = dr * dr - di * di, qi = 2 * dr * di, q2 = d2 * d2; /* (1 + t s)^2 */
+        double er = (nr * qr + ni * qi) / q2, ei = (ni * qr - nr * qi) / q2;
         for (size_t k = 0; k < n; k++) {
             double yr = y0[2 * k] + g[2 * k] * cr - g[2 * k + 1] * ci;
             double yi = y0[2 * k + 1] + g[2 * k] * ci + g[2 * k + 1] * cr;
             double y2 = yr * yr + yi * yi;
             ws[k] += ww * y2;
             us[k] += wu * y2;
+            if (dws) { /* d|Y|^2 = 2 Re(conj(Y) dY) */
+                double ar = g[2 * k] * er - g[2 * k + 1] * ei;
+                double ai = g[2 * k] * ei + g[2 * k + 1] * er;
+                dws[k] += ww * 2 * (yr * ar + yi * ai);
+                dws[n + k] -= ww * 2 * om * (yr * ai - yi * ar);
+            }
         }
         in_w += ww;
         in_u += wu;

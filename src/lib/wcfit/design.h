@@ -16,20 +16,26 @@
  * The objective is a weighted sum of quantities ("W*Q+W*Q..."); a
  * constraint bounds one ("Q<=X", "Q>=X").
  *
- * Method: the parameters map to the unconstrained plane by the sine
- * transform (of ln p on log axes; MINUIT's, James & Roos, Comput. Phys.
- * Commun. 10, 1975), where the Nelder-Mead simplex (gsl_multimin's
- * nmsimplex2; Nelder & Mead, Comput. J. 7, 1965) minimises, restarted from
- * its own result until it no longer improves.  Feasibility comes first: a
- * point that violates a constraint ranks behind every feasible one, and
- * among themselves such points rank by their summed relative violation, so
- * the search reaches the feasible set when it can and reports the least
- * infeasible point when it cannot.  The simplex uses only the order of
- * values, so peak objectives (the largest of several resonances: not
- * differentiable where two are equal, as at an absorber's optimum) are
- * handled as smooth ones are.  Multi-start: the first start is the model's
- * own values (clipped to the bounds), the others uniform (log-uniform on
- * log axes) from a seeded generator. */
+ * Methods (wc_design_methods, by name): "sqp", the default for smooth
+ * problems, is Fletcher's S-l1-QP with damped BFGS (sqp_internal.h) in the
+ * bounds' unit box (of ln p on log axes), with derivatives in closed form
+ * where every parameter is a k or c of one kelvin link and every quantity
+ * a ride one (through the rank-one path, ride.h) or a static deflection,
+ * and by central differences otherwise.  "simplex", the default where a
+ * peak quantity is used (the largest of several resonances: not
+ * differentiable where two are equal, as at an absorber's optimum), maps
+ * the parameters to the unconstrained plane by the sine transform (MINUIT's,
+ * James & Roos, Comput. Phys. Commun. 10, 1975), where the Nelder-Mead
+ * simplex (gsl_multimin's nmsimplex2; Nelder & Mead, Comput. J. 7, 1965)
+ * minimises, restarted from its own result until it no longer improves.
+ * Feasibility comes first: a point that violates a constraint ranks behind
+ * every feasible one, and among themselves such points rank by their summed
+ * relative violation, so the search reaches the feasible set when it can
+ * and reports the least infeasible point when it cannot.  Multi-start: the
+ * first start is the model's own values (clipped to the bounds), the
+ * others uniform (log-uniform on log axes) from a seeded generator; by
+ * default the run stops when its first WC_DESIGN_AGREE starts reach one
+ * optimum, and the result says how many distinct optima the starts found. */
 #ifndef WC_DESIGN_H
 #define WC_DESIGN_H
 
@@ -91,6 +97,32 @@ int wc_design_parse_objective(const wc_model_t *model, const char *text,
 int wc_design_parse_constraint(const wc_model_t *model, const char *text,
                                wc_design_constraint_t *c);
 
+typedef struct wc_design wc_design_t;
+
+/* A search method: name, what it is, and its search from one start (u[np]
+ * in the sine-transformed plane, in and out; *best the point's rank). */
+typedef struct {
+    const char *name;
+    const char *description;
+    int (*search)(wc_design_t *d, double *u, double *best, size_t budget);
+} wc_design_method_t;
+
+/* "sqp", "simplex"; ended by an entry with name NULL. */
+extern const wc_design_method_t wc_design_methods[];
+
+/* The method called name, or NULL. */
+const wc_design_method_t *wc_design_method_lookup(const char *name);
+
+/* The method d searches with, and whether its derivatives are in closed
+ * form (1: every parameter a k or c of one kelvin link, every quantity a
+ * ride one or a static deflection; 0: by differences, for the SQP). */
+const wc_design_method_t *wc_design_method(const wc_design_t *d);
+int wc_design_closed_form(const wc_design_t *d);
+
+/* Starts that all reach one optimum before the rest are skipped
+ * (wc_design_options_t.adaptive). */
+#define WC_DESIGN_AGREE 3
+
 typedef struct {
     const wc_grid_t *grid;       /* peak search grid (borrowed) */
     const wc_spectrum_t *spec;   /* ride input (borrowed), or NULL */
@@ -101,18 +133,24 @@ typedef struct {
     size_t starts;               /* multi-start runs (>= 1) */
     unsigned long seed;          /* of the random starts */
     size_t max_evals;            /* per start, over its restarts */
-    double xtol;                 /* simplex size at which a run stops, in
-                                    the transformed plane */
+    double xtol;                 /* a run stops at a simplex this small (in
+                                    the sine plane) or an SQP step this short
+                                    (in the bounds' unit box) */
     void (*progress)(size_t done, size_t total); /* called as a run's starts
                                     end: done of its total starts (NULL: none);
                                     from the calling thread */
+    const wc_design_method_t *method; /* NULL: sqp, or simplex where a peak
+                                    quantity is used (the largest of several
+                                    resonances: not smooth where two trade
+                                    places) */
+    int adaptive;                /* 1: stop after the first WC_DESIGN_AGREE
+                                    starts when they all reach one optimum */
 } wc_design_options_t;
 
-/* Defaults: no ride input, 8 starts, seed 1, 4000 evaluations per start,
- * xtol 1e-10, no progress (grid must still be set). */
+/* Defaults: no ride input, 8 starts (adaptive), seed 1, 4000 evaluations
+ * per start, xtol 1e-10, the method by the quantities, no progress (grid
+ * must still be set). */
 void wc_design_options_default(wc_design_options_t *opt);
-
-typedef struct wc_design wc_design_t;
 
 /* A design of model's (copied: model is not changed) parameters
  * params[np] (their paths, ranges and log flags; ranges checked as
@@ -153,6 +191,9 @@ typedef struct {
     size_t evals;      /* objective evaluations, over all starts */
     size_t best_start; /* which start found it (0: the model's values; then
                           the added starts, then the random ones) */
+    size_t starts_run; /* starts searched from (fewer than asked when adaptive) */
+    size_t optima;     /* distinct optima they reached (1: every start found the
+                          same; more: the problem needs its starts) */
 } wc_design_result_t;
 
 /* Runs the multi-start search and fills res (free with

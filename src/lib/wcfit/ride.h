@@ -174,9 +174,14 @@ int wc_ride_ws_lowrank(wc_ride_ws_t *ws, const wc_model_t *model, const wc_syste
 /* As wc_ride_ws_compute for model (the base's, with that link's k and c
  * as they are now; nothing else changed) by the rank-one path: *used 1;
  * *used 0 (res untouched) where the path was not prepared or the update
- * is near singular at a node, for the caller's full evaluation. */
+ * is near singular at a node, for the caller's full evaluation.  dws
+ * (2 n_dof, or NULL) gets the derivatives of each degree of freedom's
+ * weighted mean square acceleration (wrms^2, (m/s^2)^2) by the link's k
+ * (dws[i], per N/m) and c (dws[n_dof + i], per N s/m), exact for the
+ * quadrature: dY/dt = g (rho - h) / (1 + t s)^2. */
 int wc_ride_ws_compute_lowrank(wc_ride_ws_t *ws, const wc_model_t *model, size_t seat,
-                               size_t frame, double duration, int *used, wc_ride_t *res);
+                               size_t frame, double duration, int *used, wc_ride_t *res,
+                               double *dws);
 
 /* Frees; NULL is a no-op. */
 void wc_ride_ws_free(wc_ride_ws_t *ws);
