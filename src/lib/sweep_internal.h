@@ -48,13 +48,15 @@ struct wc_sweep {
     cplx *U;               /* nf x nrows x nel */
     cplx *S;               /* nf x nel x nel */
     cplx *W;               /* nf x nel */
-    double *r1;            /* nf x R1_STRIDE: rank 1, one series (see below) */
+    double *r1;            /* R1_STRIDE x nf: rank 1, one series, by field
+                              (field f at frequency k: r1[f nf + k], see below) */
     int precomputed;
     int peak_grid;         /* 1: rows carry the raw grid maximum */
 };
 
 /* Rank 1, one series: per frequency omega, omega^2, s, w, Y0 and u of the
- * numerator and denominator rows, |Y0|^2 of both, packed for one pass. */
+ * numerator and denominator rows, |Y0|^2 of both, each field contiguous
+ * over the frequencies for a vectorised pass. */
 enum { R1_OM, R1_OM2, R1_SR, R1_SI, R1_WR, R1_WI, R1_NR, R1_NI, R1_UNR, R1_UNI,
        R1_DR, R1_DI, R1_UDR, R1_UDI, R1_N2, R1_D2, R1_STRIDE };
 

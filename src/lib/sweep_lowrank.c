@@ -95,7 +95,7 @@ int wci_sweep_precompute(wc_sweep_t *sw)
         }
         size_t qn = sw->snum[0], qd = sw->sden[0];
         for (size_t k = 0; k < nf; k++) {
-            double *p = sw->r1 + k * R1_STRIDE;
+            double p[R1_STRIDE];
             cplx yn = sw->Y0[k * nr + qn], un = sw->U[k * nr + qn];
             cplx yd = qd == (size_t) -1 ? 1 : sw->Y0[k * nr + qd];
             cplx ud = qd == (size_t) -1 ? 0 : sw->U[k * nr + qd];
@@ -115,6 +115,8 @@ int wci_sweep_precompute(wc_sweep_t *sw)
             p[R1_UDI] = cimag(ud);
             p[R1_N2] = creal(yn) * creal(yn) + cimag(yn) * cimag(yn);
             p[R1_D2] = creal(yd) * creal(yd) + cimag(yd) * cimag(yd);
+            for (size_t f = 0; f < R1_STRIDE; f++)
+                sw->r1[f * nf + k] = p[f];
         }
     }
     sw->precomputed = 1;

@@ -42,6 +42,8 @@ typedef struct {
     wc_peaks_workspace_t *pw; /* refined peaks */
     wc_series_t *ser;       /* nseries: the series as masses */
     double *mag;            /* nseries x nf: |T|^2 on the grid */
+    double *r1re, *r1im;    /* nf: the rank-one pass's T (unnormalised) */
+    unsigned char *r1bad;   /* nf: where it was unreliable */
     wc_param_ref_t *ref;    /* naxes: the axes in the private model */
     size_t model_point;     /* 1 + the point the model holds, 0: none */
 } worker_t;
@@ -57,6 +59,9 @@ static void worker_free(worker_t *w)
     wc_peaks_workspace_free(w->pw);
     free(w->ser);
     free(w->mag);
+    free(w->r1re);
+    free(w->r1im);
+    free(w->r1bad);
     free(w->ref);
 }
 
@@ -75,7 +80,11 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     w->ser = wc_malloc_n(sw->nseries, 1, sizeof *w->ser);
     w->mag = wc_malloc_n(sw->nseries, sw->grid.n, sizeof *w->mag);
     w->ref = wc_malloc_n(sw->naxes, 1, sizeof *w->ref);
-    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref)
+    w->r1re = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1re);
+    w->r1im = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1im);
+    w->r1bad = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1bad);
+    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref || !w->r1re || !w->r1im ||
+        !w->r1bad)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t a = 0; a < sw->naxes; a++)
         if ((status = wc_model_param_ref(w->model, sw->axis[a].path, &w->ref[a])))
@@ -160,6 +169,95 @@ static int f1_at(worker_t *w, const wc_sweep_t *sw, size_t p, double *f1)
     return WC_OK;
 }
 
+/* The rank-one update of the reference case (one element, one series) at
+ * every grid frequency, four at a time (GCC's and clang's vector
+ * extensions: SIMD on any target), for element changes dk, dc, dm: |T|^2
+ * into mag[nf], T times |Yd|^2 |1 + d s|^4 (its phase) into re, im, and
+ * bad[k] 1 where the update is unreliable (near singular, or cancelling:
+ * solve directly).  Everything is times a2 = |1 + d s|^2, which |T|^2 =
+ * |Yn / Yd|^2, its phase and the tests do not see: one division per
+ * frequency instead of two.  The same operations as one at a time, so the
+ * same numbers. */
+typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
+typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
+
+/* (macros, not functions: a 32-byte vector passed by value changes the ABI
+   without AVX) */
+#define V4_LOAD(p) __extension__({ v4d v_; memcpy(&v_, (p), sizeof v_); v_; })
+#define V4_STORE(p, v) __extension__({ v4d w_ = (v); memcpy((p), &w_, sizeof w_); })
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+/* an AVX2 build besides the baseline's, chosen at load time (no FMA: the
+   same roundings, so the same numbers) */
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void r1_pass(const wc_sweep_t *sw, double dk, double dc, double dm, double *mag,
+                    double *re, double *im, unsigned char *bad)
+{
+    size_t nf = sw->grid.n, k = 0;
+    const double *r1 = sw->r1;
+    const double tol2 = 2 * COND_TOL * COND_TOL, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
+    int ground = sw->el[0].ground;
+    const v4d one = {1, 1, 1, 1}, zero = {0, 0, 0, 0};
+    const v4d vdk = {dk, dk, dk, dk}, vdc = {dc, dc, dc, dc}, vdm = {dm, dm, dm, dm};
+#define F(f) V4_LOAD(r1 + (f) * nf + k)
+    for (; k + 4 <= nf; k += 4) {
+        v4d dr = vdk - F(R1_OM2) * vdm, di = F(R1_OM) * vdc;
+        v4d sr = F(R1_SR), si = F(R1_SI);
+        v4d dsr = dr * sr - di * si, dsi = dr * si + di * sr;
+        v4d er = one + dsr, ei = dsi, a2 = er * er + ei * ei;
+        v4d gr = ground ? dr : zero, gi = ground ? di : zero;
+        v4d tr = sr * gr - si * gi + F(R1_WR);
+        v4d ti = sr * gi + si * gr + F(R1_WI);
+        v4d nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
+        v4d cr = gr * a2 - (nr_ * er + ni_ * ei);
+        v4d ci = gi * a2 - (ni_ * er - nr_ * ei);
+        v4d unr = F(R1_UNR), uni = F(R1_UNI), udr = F(R1_UDR), udi = F(R1_UDI);
+        v4d upr = unr * cr - uni * ci, upi = unr * ci + uni * cr;
+        v4d ynr = F(R1_NR) * a2 + upr, yni = F(R1_NI) * a2 + upi;
+        v4d vpr = udr * cr - udi * ci, vpi = udr * ci + udi * cr;
+        v4d ydr = F(R1_DR) * a2 + vpr, ydi = F(R1_DI) * a2 + vpi;
+        v4d n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
+        v4l b = (a2 < tol2 * (one + dsr * dsr + dsi * dsi)) |
+                (n2 < can2 * (F(R1_N2) * a4 + upr * upr + upi * upi)) |
+                (d2 < can2 * (F(R1_D2) * a4 + vpr * vpr + vpi * vpi));
+        V4_STORE(mag + k, n2 / d2);
+        V4_STORE(re + k, ynr * ydr + yni * ydi);
+        V4_STORE(im + k, yni * ydr - ynr * ydi);
+        for (int j = 0; j < 4; j++)
+            bad[k + j] = b[j] != 0;
+    }
+#undef F
+    for (; k < nf; k++) { /* the last few, one at a time */
+        const double *q = r1 + k;
+#define G(f) q[(f) * nf]
+        double dr = dk - G(R1_OM2) * dm, di = G(R1_OM) * dc;
+        double sr = G(R1_SR), si = G(R1_SI);
+        double dsr = dr * sr - di * si, dsi = dr * si + di * sr;
+        double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
+        double gr = ground ? dr : 0, gi = ground ? di : 0;
+        double tr = sr * gr - si * gi + G(R1_WR);
+        double ti = sr * gi + si * gr + G(R1_WI);
+        double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
+        double cr = gr * a2 - (nr_ * er + ni_ * ei);
+        double ci = gi * a2 - (ni_ * er - nr_ * ei);
+        double upr = G(R1_UNR) * cr - G(R1_UNI) * ci;
+        double upi = G(R1_UNR) * ci + G(R1_UNI) * cr;
+        double ynr = G(R1_NR) * a2 + upr, yni = G(R1_NI) * a2 + upi;
+        double vpr = G(R1_UDR) * cr - G(R1_UDI) * ci;
+        double vpi = G(R1_UDR) * ci + G(R1_UDI) * cr;
+        double ydr = G(R1_DR) * a2 + vpr, ydi = G(R1_DI) * a2 + vpi;
+        double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
+        bad[k] = a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
+                 n2 < can2 * (G(R1_N2) * a4 + upr * upr + upi * upi) ||
+                 d2 < can2 * (G(R1_D2) * a4 + vpr * vpr + vpi * vpi);
+        mag[k] = n2 / d2;
+        re[k] = ynr * ydr + yni * ydi;
+        im[k] = yni * ydr - ynr * ydi;
+#undef G
+    }
+}
+
 static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                  size_t p, double *out)
 {
@@ -192,47 +290,20 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
         at[s] = 0;
     }
     if (fast && sw->r1) { /* rank 1, one series: the reference case */
-        const double tol2 = 2 * COND_TOL * COND_TOL;
-        const double can2 = 2 * CANCEL_TOL * CANCEL_TOL;
-        int ground = sw->el[0].ground;
+        r1_pass(sw, dk[0], dc[0], dm[0], w->mag, w->r1re, w->r1im, w->r1bad);
         for (size_t k = 0; k < nf; k++) {
-            const double *q = sw->r1 + k * R1_STRIDE;
-            double dr = dk[0] - q[R1_OM2] * dm[0], di = q[R1_OM] * dc[0];
-            double sr = q[R1_SR], si = q[R1_SI];
-            double dsr = dr * sr - di * si, dsi = dr * si + di * sr;
-            double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
-            double gr = ground ? dr : 0, gi = ground ? di : 0;
-            double tr = sr * gr - si * gi + q[R1_WR];
-            double ti = sr * gi + si * gr + q[R1_WI];
-            /* everything times a2 = |1 + d s|^2, which |T|^2 = |Yn / Yd|^2,
-               its phase and the cancellation tests do not see: one
-               division per frequency instead of two */
-            double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
-            double cr = gr * a2 - (nr_ * er + ni_ * ei);
-            double ci = gi * a2 - (ni_ * er - nr_ * ei);
-            double upr = q[R1_UNR] * cr - q[R1_UNI] * ci;
-            double upi = q[R1_UNR] * ci + q[R1_UNI] * cr;
-            double ynr = q[R1_NR] * a2 + upr, yni = q[R1_NI] * a2 + upi;
-            double vpr = q[R1_UDR] * cr - q[R1_UDI] * ci;
-            double vpi = q[R1_UDR] * ci + q[R1_UDI] * cr;
-            double ydr = q[R1_DR] * a2 + vpr, ydi = q[R1_DI] * a2 + vpi;
-            double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
-            if (a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
-                n2 < can2 * (q[R1_N2] * a4 + upr * upr + upi * upi) ||
-                d2 < can2 * (q[R1_D2] * a4 + vpr * vpr + vpi * vpi)) {
+            if (w->r1bad[k]) {
                 w->fallbacks++;
-                if ((status = direct_at(w, sw, p, q[R1_OM], mag2, re, im)))
+                if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2, re, im)))
                     return status;
-            } else {
-                mag2[0] = n2 / d2;
-                re[0] = ynr * ydr + yni * ydi;
-                im[0] = yni * ydr - ynr * ydi;
+                w->mag[k] = mag2[0];
+                w->r1re[k] = re[0];
+                w->r1im[k] = im[0];
             }
-            w->mag[k] = mag2[0];
-            if (mag2[0] > best[0]) {
-                best[0] = mag2[0];
-                bre[0] = re[0];
-                bim[0] = im[0];
+            if (w->mag[k] > best[0]) {
+                best[0] = w->mag[k];
+                bre[0] = w->r1re[k];
+                bim[0] = w->r1im[k];
                 at[0] = k;
             }
         }

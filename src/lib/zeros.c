@@ -156,6 +156,23 @@ static void fill_prime(wc_zeros_t *w, const wc_system_t *sys, size_t d)
         }
 }
 
+/* Whether K' and M' of sys for mass d are the cached ones (w->Kc, w->Mc),
+ * without building them; then w->Kp and w->Mp (built with the cache) hold
+ * them too. */
+static int prime_cached(const wc_zeros_t *w, const wc_system_t *sys, size_t d)
+{
+    size_t n = w->n, tk = sys->K->tda, tm = sys->M->tda, tc = w->Kc->tda, td = w->Mc->tda;
+    const double *K = sys->K->data, *M = sys->M->data, *Kc = w->Kc->data, *Mc = w->Mc->data;
+    for (size_t i = 0; i < n; i++) {
+        const double *k = K + i * tk, *kc = Kc + i * tc, *mc = Mc + i * td;
+        for (size_t j = 0; j < n; j++)
+            if (kc[j] != (j == d ? -gsl_vector_get(sys->kg, i) : k[j]) ||
+                mc[j] != (i == j && j != d ? M[i * tm + i] : 0))
+                return 0;
+    }
+    return 1;
+}
+
 int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double omega_ref)
 {
     size_t n = sys->n, N = 2 * n;
@@ -249,14 +266,27 @@ static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *
 static double damping_form(const wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
                            double omega)
 {
-    size_t n = w->n;
-    double r = 0;
+    size_t n = w->n, tc = sys->C->tda, tx = w->X->tda, ty = w->Yl->tda;
+    const double *C = sys->C->data, *X = w->X->data, *Y = w->Yl->data;
+    double *x = w->v->data, r = 0; /* x: column j of X, contiguous (v is scratch here) */
+    for (size_t b = 0; b < n; b++)
+        x[b] = X[b * tx + j];
+    double xd = x[d];
+    x[d] = 0; /* C' = C with column d replaced by -cg */
     for (size_t a = 0; a < n; a++) {
-        double ya = gsl_matrix_get(w->Yl, a, j);
+        double ya = Y[a * ty + j];
         if (ya == 0)
             continue;
-        for (size_t b = 0; b < n; b++)
-            r += ya * cprime(sys, d, a, b) * gsl_matrix_get(w->X, b, j);
+        const double *row = C + a * tc;
+        double s0 = 0, s1 = 0; /* two chains: the sum is latency-bound */
+        size_t b = 0;
+        for (; b + 1 < n; b += 2) {
+            s0 += row[b] * x[b];
+            s1 += row[b + 1] * x[b + 1];
+        }
+        if (b < n)
+            s0 += row[b] * x[b];
+        r += ya * (s0 + s1 - gsl_vector_get(sys->cg, a) * xd);
     }
     for (size_t t = 0; t < sys->npot; t++) {
         const wc_springpot_t *p = &sys->pot[t];
@@ -281,12 +311,10 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
         return wc_error(WC_EFAIL, "zeros: workspace or mass out of range");
     w->approx = 1;
     w->nz = 0;
-    fill_prime(w, sys, d);
-    size_t bytes = n * n * sizeof(double);
     int hit = w->cache_d == d && w->cache_lo == wlo && w->cache_hi == whi &&
-              memcmp(w->Kp->data, w->Kc->data, bytes) == 0 &&
-              memcmp(w->Mp->data, w->Mc->data, bytes) == 0;
+              prime_cached(w, sys, d);
     if (!hit) {
+        fill_prime(w, sys, d);
         w->cache_d = WC_NONE;
         w->nr = w->ncx = 0;
         gsl_matrix_view A = gsl_matrix_submatrix(w->A, 0, 0, n, n),
