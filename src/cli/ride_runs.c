@@ -34,6 +34,20 @@ static void *worker(void *arg)
         status = wc_system_alloc(m, &sys);
     if (!status)
         status = wc_ride_ws_alloc(J->spec, J->w, J->wheelbase, J->speed, m->n_dof, &ws);
+    /* axes that are one kelvin link's k and c (a cushion's): the rank-one
+       path from the model's own values */
+    wc_param_ref_t ref[WC_SWEEP_MAX_AXES];
+    size_t nref = 0;
+    for (size_t a = 0; a < J->naxes && !status && a < WC_SWEEP_MAX_AXES; a++)
+        if (!wc_model_param_ref(m, J->axis[a], &ref[nref]))
+            nref++;
+    wc_error_clear();
+    if (!status) {
+        wc_system_fill(sys, m);
+        size_t link = nref == J->naxes ? wc_ride_lowrank_link(m, sys, ref, nref) : WC_NONE;
+        if (link != WC_NONE)
+            status = wc_ride_ws_lowrank(ws, m, sys, link);
+    }
     for (;;) {
         pthread_mutex_lock(&R->lock);
         size_t r = R->next++;
@@ -47,11 +61,17 @@ static void *worker(void *arg)
             status = wc_model_set(m, J->axis[a], wc_sweep_value(J->sw, p, a));
         if (status)
             break;
-        wc_system_fill(sys, m);
         wc_ride_t ride;
+        int used = 0;
         memset(&ride, 0, sizeof ride);
-        if ((status = wc_ride_ws_compute(ws, m, sys, J->seat, J->frame, J->duration, &ride)))
+        if ((status = wc_ride_ws_compute_lowrank(ws, m, J->seat, J->frame, J->duration, &used,
+                                                 &ride, NULL)))
             break;
+        if (!used) {
+            wc_system_fill(sys, m);
+            if ((status = wc_ride_ws_compute(ws, m, sys, J->seat, J->frame, J->duration, &ride)))
+                break;
+        }
         double *row = J->out + r * J->row_stride;
         row[0] = ride.seat_percent;
         for (size_t i = 0; i < m->n_mass; i++)

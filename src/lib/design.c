@@ -335,27 +335,17 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
         goto fail;
     /* a cushion's k and c (one kelvin link's, nothing else): the ride by the
        rank-one path from the model's own values */
-    size_t link = WC_NONE;
-    int one_link = np > 0;
-    for (size_t j = 0; j < np && one_link; j++) {
-        const wc_param_ref_t *r = &d->ref[j];
-        one_link = (r->kind == WC_PARAM_K || r->kind == WC_PARAM_C) &&
-                   r->index < d->model->n_link && (link == WC_NONE || link == r->index);
-        link = r->index;
-    }
-    if (d->need_ride && one_link && d->model->link[link].model == WC_LINK_KELVIN &&
-        !d->sys->npot) {
-        if ((status = wc_ride_ws_lowrank(d->ride, d->model, d->sys, link)))
-            goto fail;
-    }
+    size_t link = wc_ride_lowrank_link(d->model, d->sys, d->ref, np);
+    if (d->need_ride && link != WC_NONE &&
+        (status = wc_ride_ws_lowrank(d->ride, d->model, d->sys, link)))
+        goto fail;
     if (d->need_static && (!(d->Kf = gsl_matrix_alloc(n, n)) || !(d->y = gsl_vector_alloc(n)) ||
                            !(d->ke = gsl_vector_alloc(n))))
         goto nomem;
     /* closed-form derivatives: every parameter a k or c (not coupled to
        another path) of one kelvin link, every quantity a ride one by the
        rank-one path or a static deflection */
-    d->analytic = one_link && d->model->link[link].model == WC_LINK_KELVIN && !d->sys->npot &&
-                  !d->need_peaks && !d->need_modes;
+    d->analytic = link != WC_NONE && !d->need_peaks && !d->need_modes;
     for (size_t j = 0; j < np && d->analytic; j++) {
         int coupled = 0;
         d->dscale[j] = wc_model_param_scale(d->model, &d->ref[j], &coupled);

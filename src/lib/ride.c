@@ -530,6 +530,22 @@ cleanup:
     return status;
 }
 
+size_t wc_ride_lowrank_link(const wc_model_t *model, const wc_system_t *sys,
+                            const wc_param_ref_t *refs, size_t n)
+{
+    size_t link = WC_NONE;
+    for (size_t j = 0; j < n; j++) {
+        const wc_param_ref_t *r = &refs[j];
+        if ((r->kind != WC_PARAM_K && r->kind != WC_PARAM_C) || r->index >= model->n_link ||
+            (link != WC_NONE && link != r->index))
+            return WC_NONE;
+        link = r->index;
+    }
+    if (link == WC_NONE || model->link[link].model != WC_LINK_KELVIN || sys->npot)
+        return WC_NONE;
+    return link;
+}
+
 int wc_ride_ws_compute_lowrank(wc_ride_ws_t *r, const wc_model_t *model, size_t seat,
                                size_t frame, double duration, int *used, wc_ride_t *res,
                                double *dws)

@@ -183,6 +183,12 @@ int wc_ride_ws_compute_lowrank(wc_ride_ws_t *ws, const wc_model_t *model, size_t
                                size_t frame, double duration, int *used, wc_ride_t *res,
                                double *dws);
 
+/* The link whose k and c are all of refs[n] (n >= 1), when it is a kelvin
+ * link of a model without fractional links (sys: its system), so the
+ * rank-one path applies; else WC_NONE. */
+size_t wc_ride_lowrank_link(const wc_model_t *model, const wc_system_t *sys,
+                            const wc_param_ref_t *refs, size_t n);
+
 /* Frees; NULL is a no-op. */
 void wc_ride_ws_free(wc_ride_ws_t *ws);
 
