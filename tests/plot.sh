@@ -109,5 +109,14 @@ svg_has "$tmp/es/estimate.svg" "model fitted to its |T| and phase" && svg_has "$
     bad "the ride sweep to plot"
 sh "$plot" sweep "$tmp/ride.csv" "$tmp/rs" seat_wrms_ms2 >/dev/null 2>"$tmp/err" || bad "ride map: $(cat "$tmp/err")"
 png "$tmp/rs/sweep.png" && svg_has "$tmp/rs/sweep.svg" "seat weighted r.m.s. acceleration" && ok || bad "ride map: file or label"
+# its contour lines: drawn, each labelled with its level, every level
+# inside the map's range and on the column's values along the line
+grep -q 'contour.dat" using 1:2:3 with lines' "$tmp/rs/sweep.gp" && [ "$(wc -l <"$tmp/rs/labels.dat")" -ge 3 ] &&
+    col=$(grep -v '^#' "$tmp/ride.csv" | head -n 1 | tr ',' '\n' | grep -n '^seat_wrms_ms2$' | cut -d: -f1) &&
+    lo=$(grep -v '^#' "$tmp/ride.csv" | awk -F, -v c="$col" 'NR > 1 { if (n++ == 0 || $c < m) m = $c } END { print m }') &&
+    hi=$(grep -v '^#' "$tmp/ride.csv" | awk -F, -v c="$col" 'NR > 1 { if (n++ == 0 || $c > m) m = $c } END { print m }') &&
+    awk -F, -v lo="$lo" -v hi="$hi" '{ if (!($3 > lo && $3 < hi) || $4 != sprintf("%.3g", $3)) bad = 1 } END { exit bad }' "$tmp/rs/labels.dat" &&
+    svg_has "$tmp/rs/sweep.svg" "$(head -n 1 "$tmp/rs/labels.dat" | cut -d, -f4)" &&
+    ok || bad "ride map: contour lines $(tr '\n' ' ' <"$tmp/rs/labels.dat")"
 expect "estimate of another file" 2 sh "$plot" estimate "$tmp/trade.csv" "$model" "$tmp/es2"
 finish
