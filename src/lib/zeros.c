@@ -59,11 +59,12 @@ int wc_zeros_alloc(size_t n, wc_zeros_t **out)
     w->perm = gsl_permutation_alloc(n);
     w->v = gsl_vector_alloc(n);
     w->w0 = wc_malloc_n(n, 1, sizeof *w->w0);
+    w->ym = wc_malloc_n(n, 1, sizeof *w->ym);
     w->cx = wc_malloc_n(n, 1, sizeof *w->cx);
     w->cache_d = WC_NONE;
     if (!w->A || !w->B || !w->alpha || !w->beta || !w->s || !w->gw || !w->gw1 || !w->Kp ||
         !w->Mp || !w->Kc || !w->Mc || !w->X || !w->Yl || !w->LU || !w->perm || !w->v ||
-        !w->w0 || !w->cx) {
+        !w->w0 || !w->ym || !w->cx) {
         wc_zeros_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -90,6 +91,7 @@ void wc_zeros_free(wc_zeros_t *w)
     gsl_permutation_free(w->perm);
     gsl_vector_free(w->v);
     free(w->w0);
+    free(w->ym);
     free(w->cx);
     free(w);
 }
@@ -339,6 +341,11 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
                     if ((status = null_vector(w, w0 * w0, 0, w->X, w->nr)) ||
                         (status = null_vector(w, w0 * w0, 1, w->Yl, w->nr)))
                         return status;
+                    double ym = 0;
+                    for (size_t i = 0; i < n; i++)
+                        ym += gsl_matrix_get(w->Yl, i, w->nr) * gsl_matrix_get(w->Mp, i, i) *
+                              gsl_matrix_get(w->X, i, w->nr);
+                    w->ym[w->nr] = ym;
                     w->nr++;
                 }
                 continue;
@@ -360,10 +367,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
     for (size_t j = 0; j < w->ncx; j++)
         push(w, w->cx[j]);
     for (size_t j = 0; j < w->nr; j++) {
-        double w0 = w->w0[j], ym = 0;
-        for (size_t a = 0; a < n; a++)
-            ym += gsl_matrix_get(w->Yl, a, j) * gsl_matrix_get(w->Mp, a, a) *
-                  gsl_matrix_get(w->X, a, j);
+        double w0 = w->w0[j], ym = w->ym[j]; /* y^T M' x: with the cache */
         double re = ym != 0 ? -damping_form(w, sys, d, j, w0) / (2 * ym) : 0;
         push(w, gsl_complex_rect(re, w0));
     }

@@ -38,6 +38,8 @@ typedef struct {
     size_t ncx;                /* undamped zeros off the axis */
     gsl_complex *cx;           /* n: those, 1/s */
     double *w0;                /* n: their frequencies, rad/s */
+    double *ym;                /* n: y^T M' x of each (left and right null
+                                  vectors), for their first-order damping */
     gsl_matrix *X, *Yl;        /* n x n: right and left null vectors (columns) */
     gsl_matrix *LU;            /* n x n */
     gsl_permutation *perm;     /* n */
