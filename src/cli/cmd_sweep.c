@@ -403,15 +403,22 @@ int wc_cmd_sweep(wc_cli_t *cli)
             fprintf(o.fp, ",%s_wrms_ms2", model->mass[i].name);
     }
     fputc('\n', o.fp);
-    for (size_t k = 0; k < mine; k++) {
+    for (size_t k = 0; k < mine; k++) { /* %.12g, by wc_format_g */
         size_t p = cli->shard_i + k * cli->shard_n;
+        char b[32];
         fprintf(o.fp, "%zu", p);
-        for (size_t a = 0; a < cli->nvary; a++)
-            fprintf(o.fp, ",%.12g", wc_sweep_value(sw, p, a));
-        for (size_t v = 0; v < nv; v++)
-            fprintf(o.fp, ",%.12g", out[k * nv + v]);
-        for (size_t v = 0; v < nr; v++)
-            fprintf(o.fp, ",%.12g", rout[k * nr + v]);
+        for (size_t a = 0; a < cli->nvary; a++) {
+            fputc(',', o.fp);
+            fputs(wc_format_g(b, wc_sweep_value(sw, p, a), 12), o.fp);
+        }
+        for (size_t v = 0; v < nv; v++) {
+            fputc(',', o.fp);
+            fputs(wc_format_g(b, out[k * nv + v], 12), o.fp);
+        }
+        for (size_t v = 0; v < nr; v++) {
+            fputc(',', o.fp);
+            fputs(wc_format_g(b, rout[k * nr + v], 12), o.fp);
+        }
         fputc('\n', o.fp);
     }
 cleanup:

@@ -1,6 +1,7 @@
 /* csv.c: CSV (RFC 4180 quoting) and fixed-width table rows. */
 #include "csv.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -79,6 +80,108 @@ void wc_csv_begin_wide(wc_csv_t *w, FILE *fp, wc_format_t format, size_t ncol,
     wc_csv_end_row(w);
 }
 
+/* 10^k for k = 0..27, exact in a long double's 64-bit significand (5^27 <
+ * 2^63). */
+static long double pow10l_exact(int k)
+{
+    static const long double t[28] = {
+        1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
+        1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
+        1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+    return t[k];
+}
+
+const char *wc_format_g(char buf[32], double v, int prec)
+{
+    /* |v| 10^s = y in [10^(P-1), 10^P) by one exact power and one rounding
+       (relative error at most 2^-64 where long double has 64 bits), so
+       round(y) is the P digits unless y is within that error of a half
+       (a tie, or too close to tell): then snprintf, as everywhere else */
+    if (LDBL_MANT_DIG < 64 || prec < 1 || prec > 17 || !isfinite(v) || v == 0) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        return buf;
+    }
+    double a = fabs(v);
+    int e = (int) floor(log10(a)); /* the decimal exponent, perhaps off by one */
+    unsigned long long N = 0;
+    for (int tries = 0; tries < 3; tries++) {
+        int s = prec - 1 - e;
+        if (s > 27 || s < -27) {
+            snprintf(buf, 32, "%.*g", prec, v);
+            return buf;
+        }
+        long double y = s >= 0 ? (long double) a * pow10l_exact(s) : (long double) a / pow10l_exact(-s);
+        long double lo = pow10l_exact(prec - 1), hi = pow10l_exact(prec);
+        if (y < lo) {
+            e--;
+            continue;
+        }
+        if (y >= hi) {
+            e++;
+            continue;
+        }
+        long double f = y - floorl(y), tol = y * 0x1p-60L;
+        if (fabsl(f - 0.5L) <= tol) {
+            snprintf(buf, 32, "%.*g", prec, v);
+            return buf;
+        }
+        N = (unsigned long long) (floorl(y) + (f > 0.5L));
+        if ((long double) N >= hi) { /* 99..9.6 rounds up a digit */
+            N /= 10;
+            e++;
+        }
+        break;
+    }
+    if (!N) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        return buf;
+    }
+    char d[20];
+    int nd = prec;
+    for (int i = prec - 1; i >= 0; i--, N /= 10)
+        d[i] = (char) ('0' + N % 10);
+    while (nd > 1 && d[nd - 1] == '0') /* %g drops trailing zeros */
+        nd--;
+    char *p = buf;
+    if (v < 0)
+        *p++ = '-';
+    if (e < -4 || e >= prec) { /* d.ddde+XX */
+        *p++ = d[0];
+        if (nd > 1) {
+            *p++ = '.';
+            for (int i = 1; i < nd; i++)
+                *p++ = d[i];
+        }
+        int x = e < 0 ? -e : e; /* at most 3 digits, at least 2 */
+        *p++ = 'e';
+        *p++ = e < 0 ? '-' : '+';
+        if (x >= 100)
+            *p++ = (char) ('0' + x / 100);
+        *p++ = (char) ('0' + x / 10 % 10);
+        *p++ = (char) ('0' + x % 10);
+        *p = 0;
+        return buf;
+    }
+    if (e >= 0) { /* ddd.ddd */
+        for (int i = 0; i <= e; i++)
+            *p++ = i < nd ? d[i] : '0';
+        if (nd > e + 1) {
+            *p++ = '.';
+            for (int i = e + 1; i < nd; i++)
+                *p++ = d[i];
+        }
+    } else { /* 0.000ddd */
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -e - 1; i++)
+            *p++ = '0';
+        for (int i = 0; i < nd; i++)
+            *p++ = d[i];
+    }
+    *p = 0;
+    return buf;
+}
+
 void wc_csv_num(wc_csv_t *w, double v)
 {
     char buf[64];
@@ -87,7 +190,7 @@ void wc_csv_num(wc_csv_t *w, double v)
         w->bad_row = w->row;
         w->bad_col = w->col;
     }
-    snprintf(buf, sizeof buf, w->format == WC_FORMAT_CSV ? "%.12g" : "%.6g", v);
+    wc_format_g(buf, v, w->format == WC_FORMAT_CSV ? 12 : 6);
     cell(w, buf, 1);
 }
 

@@ -48,6 +48,11 @@ void wc_csv_num(wc_csv_t *w, double v);
  * returns buf. */
 const char *wc_shortest(char buf[32], double v);
 
+/* snprintf(buf, 32, "%.*g", prec, v), the same characters, several times
+ * faster (prec 1..17): the digits from one long double product where it is
+ * certain of their rounding, else from snprintf.  Returns buf. */
+const char *wc_format_g(char buf[32], double v, int prec);
+
 /* wc_shortest(v) in a buffer of the enclosing block (a compound literal),
  * for a message's arguments: "got %s", WC_G(v). */
 #define WC_G(v) wc_shortest((char[32]){0}, (v))
