@@ -58,6 +58,18 @@ static double violation(size_t m, const double *c)
     return v;
 }
 
+/* a_i . y for the subproblem's row i: J_i . y for a constraint, +-y_j for
+ * the box. */
+static double row_dot(size_t n, size_t m, const double *J, size_t i, const double *y)
+{
+    if (i >= m)
+        return i < m + n ? y[i - m] : -y[i - m - n];
+    double s = 0;
+    for (size_t j = 0; j < n; j++)
+        s += J[i * n + j] * y[j];
+    return s;
+}
+
 /* The subproblem at t: d[n] minimising g.d + d.B.d/2 + rho sum_k max(0,
  * c_k + J_k d) with t + d in the box; lam[m] the constraints' multipliers.
  * Returns 0, or -1 where B is not positive definite. */
@@ -91,25 +103,11 @@ static int subproblem(size_t n, size_t m, const double *B, const double *g, cons
     memcpy(v, g, n * sizeof *v);
     chol_solve(n, L, v);
     /* the dual: min lam.H.lam/2 + q.lam, 0 <= lam <= up, H = A B^-1 A^T,
-       q = A B^-1 g + b; a_i . y is J_i . y or +-y_j */
+       q = A B^-1 g + b */
     for (size_t i = 0; i < r; i++) {
-        double s = 0;
-        if (i < m)
-            for (size_t j = 0; j < n; j++)
-                s += J[i * n + j] * v[j];
-        else
-            s = i < m + n ? v[i - m] : -v[i - m - n];
-        q[i] += s;
-        for (size_t k = 0; k < r; k++) {
-            const double *w = W + k * n;
-            double h = 0;
-            if (i < m)
-                for (size_t j = 0; j < n; j++)
-                    h += J[i * n + j] * w[j];
-            else
-                h = i < m + n ? w[i - m] : -w[i - m - n];
-            H[i * r + k] = h;
-        }
+        q[i] += row_dot(n, m, J, i, v);
+        for (size_t k = 0; k < r; k++)
+            H[i * r + k] = row_dot(n, m, J, i, W + k * n);
     }
     memset(x, 0, r * sizeof *x);
     for (int sweep = 0; sweep < GS_SWEEPS; sweep++) {
