@@ -518,6 +518,9 @@ static struct {
     char error[200]; /* why it could not be loaded; empty when loaded */
 } sfl;
 static pthread_once_t sfl_once = PTHREAD_ONCE_INIT;
+#ifndef WC_SNDFILE_SONAME /* configure's, from the library pkg-config found */
+#define WC_SNDFILE_SONAME "libsndfile.so.1"
+#endif
 
 static void sfl_load(void)
 {
