@@ -426,6 +426,14 @@ START_TEST(test_ratio_peak_at_zero)
         z0 = gsl_vector_complex_get(zw->s, 0);
         ck_assert_double_eq_tol(GSL_REAL(z0), -zt * wn, 1e-9 * wn);
         ck_assert_double_eq_tol(GSL_IMAG(z0), wn, 1e-12 * wn);
+        /* only the zeros in the range asked for: none below wn, and wn again
+           from the kept ones */
+        ck_assert_int_eq(wc_zeros_undamped(zw, s, 0, 1, 0.9 * wn), WC_OK);
+        ck_assert_uint_eq(zw->nz, 0);
+        ck_assert_int_eq(wc_zeros_undamped(zw, s, 0, 1, 100), WC_OK);
+        ck_assert_uint_eq(zw->nz, 1);
+        z0 = gsl_vector_complex_get(zw->s, 0);
+        ck_assert_double_eq_tol(GSL_IMAG(z0), wn, 1e-12 * wn);
         wc_zeros_free(zw);
         wc_frf_t *f = NULL;
         ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, s, &f), WC_OK);

@@ -368,6 +368,8 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
         push(w, w->cx[j]);
     for (size_t j = 0; j < w->nr; j++) {
         double w0 = w->w0[j], ym = w->ym[j]; /* y^T M' x: with the cache */
+        if (w0 < wlo || w0 > whi)
+            continue; /* kept (within 1/2..2 of the range) but not asked for */
         double re = ym != 0 ? -damping_form(w, sys, d, j, w0) / (2 * ym) : 0;
         push(w, gsl_complex_rect(re, w0));
     }
