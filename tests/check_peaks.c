@@ -427,7 +427,7 @@ START_TEST(test_ratio_peak_at_zero)
         ck_assert_double_eq_tol(GSL_REAL(z0), -zt * wn, 1e-9 * wn);
         ck_assert_double_eq_tol(GSL_IMAG(z0), wn, 1e-12 * wn);
         /* only the zeros in the range asked for: none below wn, and wn again
-           from the kept ones */
+           over the wider range */
         ck_assert_int_eq(wc_zeros_undamped(zw, s, 0, 1, 0.9 * wn), WC_OK);
         ck_assert_uint_eq(zw->nz, 0);
         ck_assert_int_eq(wc_zeros_undamped(zw, s, 0, 1, 100), WC_OK);

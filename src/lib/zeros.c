@@ -336,7 +336,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
             gsl_complex lam = gsl_complex_div_real(a, b); /* s^2 = -lambda */
             if (fabs(GSL_IMAG(lam)) <= 1e-8 * gsl_complex_abs(lam) && GSL_REAL(lam) > 0) {
                 double w0 = sqrt(GSL_REAL(lam));
-                if (w0 >= 0.5 * wlo && w0 <= 2 * whi) {
+                if (w0 >= wlo && w0 <= whi) { /* vectors only where asked for */
                     w->w0[w->nr] = w0;
                     if ((status = null_vector(w, w0 * w0, 0, w->X, w->nr)) ||
                         (status = null_vector(w, w0 * w0, 1, w->Yl, w->nr)))
@@ -368,8 +368,6 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
         push(w, w->cx[j]);
     for (size_t j = 0; j < w->nr; j++) {
         double w0 = w->w0[j], ym = w->ym[j]; /* y^T M' x: with the cache */
-        if (w0 < wlo || w0 > whi)
-            continue; /* kept (within 1/2..2 of the range) but not asked for */
         double re = ym != 0 ? -damping_form(w, sys, d, j, w0) / (2 * ym) : 0;
         push(w, gsl_complex_rect(re, w0));
     }
