@@ -277,15 +277,12 @@ int wc_design_closed_form(const wc_design_t *d)
     return d->analytic;
 }
 
-/* Whether the points u and v (sine plane) of ranks fu and fv are one
- * optimum: within 1e-5 of the range in every parameter, ranks within 1e-9
- * (relative). */
-static int same_optimum(const wc_design_t *d, const double *u, double fu, const double *v,
-                        double fv)
+/* Whether two starts that ended at ranks fu and fv reached one optimum:
+ * ranks within 1e-9 (relative), wherever the points are (a flat valley
+ * leaves them apart; optima of one value are one for what more starts
+ * could find). */
+static int same_optimum(double fu, double fv)
 {
-    for (size_t j = 0; j < d->np; j++)
-        if (fabs(sin(u[j]) - sin(v[j])) > 2e-5)
-            return 0;
     return fabs(fu - fv) <= 1e-9 * GSL_MAX(fabs(fu), fabs(fv));
 }
 
@@ -294,7 +291,7 @@ int wc_design_run(wc_design_t *d, wc_design_result_t *res)
     size_t np = d->np;
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     double u[WC_DESIGN_MAX_PARAMS], ubest[WC_DESIGN_MAX_PARAMS], fbest = GSL_POSINF;
-    double opt_u[WC_DESIGN_AGREE][WC_DESIGN_MAX_PARAMS], opt_f[WC_DESIGN_AGREE];
+    double opt_f[WC_DESIGN_AGREE];
     int status = WC_OK;
     memset(res, 0, sizeof *res);
     res->np = np;
@@ -340,12 +337,10 @@ int wc_design_run(wc_design_t *d, wc_design_result_t *res)
            compare with) */
         int seen = !(f < FAILED);
         for (size_t i = 0; i < res->optima && i < WC_DESIGN_AGREE && !seen; i++)
-            seen = same_optimum(d, u, f, opt_u[i], opt_f[i]);
+            seen = same_optimum(f, opt_f[i]);
         if (!seen) {
-            if (res->optima < WC_DESIGN_AGREE) {
-                memcpy(opt_u[res->optima], u, np * sizeof *u);
+            if (res->optima < WC_DESIGN_AGREE)
                 opt_f[res->optima] = f;
-            }
             res->optima++;
         }
         if (d->opt.progress)

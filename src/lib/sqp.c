@@ -11,7 +11,7 @@
 #define R (M + 2 * N) /* the subproblem's rows: constraints, then the box */
 
 #define RHO0 1.0         /* the first penalty (f is scaled to about 1 by the caller) */
-#define RHO_MAX 1e12
+#define RHO_MAX 1e10
 #define ARMIJO 1e-4
 #define GS_SWEEPS 5000   /* projected Gauss-Seidel sweeps at most */
 
@@ -173,6 +173,20 @@ static int subproblem(size_t n, size_t m, const double *B, const double *g, cons
     return 0;
 }
 
+/* sum_k max(0, c_k + J_k d): the linearised constraints' violation. */
+static double linear_violation(size_t n, size_t m, const double *c, const double *J,
+                               const double *d)
+{
+    double lv = 0;
+    for (size_t k = 0; k < m; k++) {
+        double ck = c[k];
+        for (size_t j = 0; j < n; j++)
+            ck += J[k * n + j] * d[j];
+        lv += ck > 0 ? ck : 0;
+    }
+    return lv;
+}
+
 typedef struct {
     double t[N], f, c[M], g[N], J[M * N];
 } point_t;
@@ -250,6 +264,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
         /* the step, with the penalty raised while the linearised
            constraints cannot be met within it */
         double lv = 0;
+        double dprev[N], lamprev[M], lvprev = INFINITY;
         for (int tries = 0;; tries++) {
             if (subproblem(n, m, B, P.g, P.J, P.c, P.t, rho, d, lam)) {
                 memset(B, 0, sizeof B); /* B lost definiteness: start it again */
@@ -258,15 +273,21 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
                 if (tries > 0 || subproblem(n, m, B, P.g, P.J, P.c, P.t, rho, d, lam))
                     goto done;
             }
-            lv = 0;
-            for (size_t k = 0; k < m; k++) {
-                double ck = P.c[k];
-                for (size_t j = 0; j < n; j++)
-                    ck += P.J[k * n + j] * d[j];
-                lv += ck > 0 ? ck : 0;
-            }
-            if (!(lv > 1e-12 * (1 + violation(m, P.c))) || rho >= RHO_MAX || tries >= 12)
+            lv = linear_violation(n, m, P.c, P.J, d);
+            /* a higher penalty only while it buys feasibility of the
+               linearised constraints (it cannot where the box forbids it) */
+            if (tries > 0 && !(lv < 0.9 * lvprev)) {
+                rho /= 10;
+                memcpy(d, dprev, n * sizeof *d);
+                memcpy(lam, lamprev, m * sizeof *lam);
+                lv = lvprev;
                 break;
+            }
+            if (!(lv > 1e-12 * (1 + violation(m, P.c))) || rho >= RHO_MAX)
+                break;
+            memcpy(dprev, d, n * sizeof *d);
+            memcpy(lamprev, lam, m * sizeof *lam);
+            lvprev = lv;
             rho *= 10;
         }
         for (size_t k = 0; k < m; k++) /* an exact penalty: above the multipliers */
@@ -280,7 +301,10 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
                 dBd += d[j] * B[j * n + k] * d[k];
         }
         double phi0 = P.f + rho * violation(m, P.c);
-        double pred = -(gd + dBd / 2) + rho * (violation(m, P.c) - lv);
+        double v0 = violation(m, P.c), dv = v0 - lv;
+        if (fabs(dv) <= 1e-14 * (1 + v0))
+            dv = 0; /* rounding, which a large penalty must not amplify */
+        double pred = -(gd + dBd / 2) + rho * dv;
         if (dn < o->xtol || !(pred > 1e-16 * (1 + fabs(phi0))))
             break;
         /* backtracking on the merit, after a second-order correction of a
