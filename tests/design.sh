@@ -126,6 +126,15 @@ for w in 1e200 1e-300; do
         close "$(value "$tmp/sw.csv" cushion.c)" "$(value "$tmp/sqp.csv" cushion.c)" 1e-8 &&
         ok || bad "sqp weight $w: $(grep -E '^cushion.[kc],' "$tmp/sw.csv" | tr '\n' ' ')"
 done
+# every one of 8 starts reaches the optimum to 1e-9, with the deflection
+# or SEAT bound active (a start that began where the box forbids the
+# linearised constraint once stopped 3e-9 short)
+for con in "cushion_deflection_mm<=8" "seat_percent>=95"; do
+    # shellcheck disable=SC2086
+    expect "sqp 8 starts, $con" 0 "$WCFIT" design "$model" $(echo "$cush" | sed "s/cushion_deflection_mm<=8/$con/") --starts 8 -o "$tmp/s8.csv"
+    [ "$(value "$tmp/s8.csv" optima)" = 1 ] && [ "$(value "$tmp/s8.csv" constraint:${con%%[<>]*}:active)" = 1 ] &&
+        ok || bad "sqp 8 starts, $con: $(tr '\n' ' ' <"$tmp/s8.csv")"
+done
 # shellcheck disable=SC2086
 expect "unknown method" 2 "$WCFIT" design "$model" $cush --method newton
 grep -q "^wcfit: --method: unknown method 'newton' (expected sqp or simplex)$" "$tmp/err" && ok || bad "method: $(cat "$tmp/err")"
