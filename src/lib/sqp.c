@@ -263,8 +263,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
     for (size_t iter = 0; iter < o->max_iter; iter++) {
         /* the step, with the penalty raised while the linearised
            constraints cannot be met within it */
-        double lv = 0;
-        double dprev[N], lamprev[M], lvprev = INFINITY;
+        double lv = 0, dprev[N], lamprev[M], lvprev = INFINITY;
         for (int tries = 0;; tries++) {
             if (subproblem(n, m, B, P.g, P.J, P.c, P.t, rho, d, lam)) {
                 memset(B, 0, sizeof B); /* B lost definiteness: start it again */
@@ -300,8 +299,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
             for (size_t k = 0; k < n; k++)
                 dBd += d[j] * B[j * n + k] * d[k];
         }
-        double phi0 = P.f + rho * violation(m, P.c);
-        double v0 = violation(m, P.c), dv = v0 - lv;
+        double v0 = violation(m, P.c), phi0 = P.f + rho * v0, dv = v0 - lv;
         if (fabs(dv) <= 1e-14 * (1 + v0))
             dv = 0; /* rounding, which a large penalty must not amplify */
         double pred = -(gd + dBd / 2) + rho * dv;
