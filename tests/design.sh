@@ -122,9 +122,12 @@ expect "sqp --starts 5" 0 "$WCFIT" design "$model" $cush --starts 5 -o "$tmp/s5.
 for w in 1e200 1e-300; do
     # shellcheck disable=SC2086
     expect "sqp weight $w" 0 "$WCFIT" design "$model" $(echo "$cush" | sed "s/seat_wrms_ms2/$w*seat_wrms_ms2/") -o "$tmp/sw.csv"
+    # k is the active constraint's (1e-9); c minimises a function flat to
+    # second order there, so the objective fixes it to about sqrt(eps) (1e-7)
     close "$(value "$tmp/sw.csv" cushion.k)" "$(value "$tmp/sqp.csv" cushion.k)" 1e-9 &&
-        close "$(value "$tmp/sw.csv" cushion.c)" "$(value "$tmp/sqp.csv" cushion.c)" 1e-8 &&
-        ok || bad "sqp weight $w: $(grep -E '^cushion.[kc],' "$tmp/sw.csv" | tr '\n' ' ')"
+        close "$(value "$tmp/sw.csv" cushion.c)" "$(value "$tmp/sqp.csv" cushion.c)" 1e-7 &&
+        close "$(awk -v w="$w" -F, '$1 == "objective_value" { printf "%.17g\n", $2 / w }' "$tmp/sw.csv")" "$(value "$tmp/sqp.csv" objective_value)" 1e-11 &&
+        ok || bad "sqp weight $w: $(grep -E '^cushion.[kc],|^objective_value' "$tmp/sw.csv" | tr '\n' ' ')"
 done
 # every one of 8 starts reaches the optimum to 1e-9, with the deflection
 # or SEAT bound active (a start that began where the box forbids the

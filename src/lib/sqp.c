@@ -3,6 +3,7 @@
  * at most 16, the subproblem at most 48 rows. */
 #include "sqp_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -251,7 +252,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
     size_t n = o->n, m = o->m;
     point_t P, T, S;
     double B[N * N], d[N], d2[N], lam[M], lam2[M], cs[M], rho = RHO0;
-    int st, first = 1;
+    int st, first = 1, stall = 0;
     for (size_t j = 0; j < n; j++)
         P.t[j] = t[j] < 0 ? 0 : t[j] > 1 ? 1 : t[j];
     if ((st = evaluate(fn, data, &P, 1, calls)))
@@ -303,12 +304,13 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
         if (fabs(dv) <= 1e-14 * (1 + v0))
             dv = 0; /* rounding, which a large penalty must not amplify */
         double pred = -(gd + dBd / 2) + rho * dv;
-        if (dn < o->xtol || !(pred > 1e-16 * (1 + fabs(phi0))))
+        /* a short step, or a decrease at the rounding of the merit */
+        if (dn < o->xtol || !(pred > 4 * DBL_EPSILON * (1 + fabs(phi0))))
             break;
         /* backtracking on the merit, after a second-order correction of a
            rejected full step */
         int accepted = 0, soc = 0;
-        double alpha = 1;
+        double alpha = 1, phi_new = phi0;
         for (int ls = 0; ls < 40 && !accepted; ls++) {
             for (size_t j = 0; j < n; j++) {
                 double tj = P.t[j] + alpha * d[j];
@@ -318,6 +320,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
             double phi = st ? INFINITY : T.f + rho * violation(m, T.c);
             if (phi <= phi0 - ARMIJO * alpha * pred) {
                 accepted = 1;
+                phi_new = phi;
                 break;
             }
             if (alpha == 1 && !st && m > 0 && !soc) {
@@ -334,6 +337,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
                     }
                     if (!evaluate(fn, data, &S, o->cheap_gradient, calls) &&
                         S.f + rho * violation(m, S.c) <= phi0 - ARMIJO * pred) {
+                        phi_new = S.f + rho * violation(m, S.c);
                         T = S;
                         accepted = 1;
                         break;
@@ -354,6 +358,11 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
         bfgs(n, B, s, y, first);
         first = 0;
         P = T;
+        /* three steps in a row that move the merit by its rounding only:
+           as far as it goes */
+        stall = phi0 - phi_new <= 4 * DBL_EPSILON * fabs(phi0) ? stall + 1 : 0;
+        if (stall >= 3)
+            break;
     }
 done:
     memcpy(t, P.t, n * sizeof *t);
