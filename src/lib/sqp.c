@@ -50,6 +50,12 @@ static void chol_solve(size_t n, const double *L, double *x)
     }
 }
 
+/* t kept in [0, 1]. */
+static double clamp01(double t)
+{
+    return t < 0 ? 0 : t > 1 ? 1 : t;
+}
+
 /* Summed violation of c[m] <= 0 (NaN counts as infinite). */
 static double violation(size_t m, const double *c)
 {
@@ -135,20 +141,17 @@ static int subproblem(size_t n, size_t m, const double *B, const double *g, cons
     /* exact on the free multipliers (strictly inside their bounds): solve
        H_FF x_F = -(q_F + H_FU x_U), kept when it stays inside */
     size_t F[R], nf = 0;
+    unsigned char in_f[R];
     for (size_t i = 0; i < r; i++)
-        if (x[i] > 0 && x[i] < up[i])
+        if ((in_f[i] = x[i] > 0 && x[i] < up[i]))
             F[nf++] = i;
     if (nf > 0 && nf <= N) {
         double HF[N * N], LF[N * N], xf[N];
         for (size_t a = 0; a < nf; a++) {
             double s = q[F[a]];
-            for (size_t k = 0; k < r; k++) {
-                int free = 0;
-                for (size_t b = 0; b < nf; b++)
-                    free |= F[b] == k;
-                if (!free)
+            for (size_t k = 0; k < r; k++)
+                if (!in_f[k])
                     s += H[F[a] * r + k] * x[k];
-            }
             xf[a] = -s;
             for (size_t b = 0; b < nf; b++)
                 HF[a * nf + b] = H[F[a] * r + F[b]];
@@ -166,9 +169,7 @@ static int subproblem(size_t n, size_t m, const double *B, const double *g, cons
         double s = v[j];
         for (size_t i = 0; i < r; i++)
             s += x[i] * W[i * n + j];
-        double dj = -s;
-        dj = t[j] + dj < 0 ? -t[j] : t[j] + dj > 1 ? 1 - t[j] : dj;
-        d[j] = dj;
+        d[j] = t[j] - s < 0 ? -t[j] : t[j] - s > 1 ? 1 - t[j] : -s; /* t + d in the box */
     }
     memcpy(lam, x, m * sizeof *lam);
     return 0;
@@ -254,7 +255,7 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
     double B[N * N], d[N], d2[N], lam[M], lam2[M], cs[M], rho = RHO0;
     int st, first = 1, stall = 0;
     for (size_t j = 0; j < n; j++)
-        P.t[j] = t[j] < 0 ? 0 : t[j] > 1 ? 1 : t[j];
+        P.t[j] = clamp01(t[j]);
     if ((st = evaluate(fn, data, &P, 1, calls)))
         return st;
     memset(B, 0, sizeof B);
@@ -312,10 +313,8 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
         int accepted = 0, soc = 0;
         double alpha = 1, phi_new = phi0;
         for (int ls = 0; ls < 40 && !accepted; ls++) {
-            for (size_t j = 0; j < n; j++) {
-                double tj = P.t[j] + alpha * d[j];
-                T.t[j] = tj < 0 ? 0 : tj > 1 ? 1 : tj;
-            }
+            for (size_t j = 0; j < n; j++)
+                T.t[j] = clamp01(P.t[j] + alpha * d[j]);
             st = evaluate(fn, data, &T, o->cheap_gradient, calls);
             double phi = st ? INFINITY : T.f + rho * violation(m, T.c);
             if (phi <= phi0 - ARMIJO * alpha * pred) {
@@ -331,10 +330,8 @@ int wci_sqp_minimize(wci_sqp_fn fn, void *data, const wci_sqp_opts_t *o, double 
                         cs[k] -= P.J[k * n + j] * d[j];
                 }
                 if (!subproblem(n, m, B, P.g, P.J, cs, P.t, rho, d2, lam2)) {
-                    for (size_t j = 0; j < n; j++) {
-                        double tj = P.t[j] + d2[j];
-                        S.t[j] = tj < 0 ? 0 : tj > 1 ? 1 : tj;
-                    }
+                    for (size_t j = 0; j < n; j++)
+                        S.t[j] = clamp01(P.t[j] + d2[j]);
                     if (!evaluate(fn, data, &S, o->cheap_gradient, calls) &&
                         S.f + rho * violation(m, S.c) <= phi0 - ARMIJO * pred) {
                         phi_new = S.f + rho * violation(m, S.c);
