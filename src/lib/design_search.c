@@ -35,31 +35,52 @@ static double unit(const wc_design_t *d, size_t j, double v)
     return GSL_MIN(GSL_MAX(t, 0.0), 1.0);
 }
 
+/* A constraint's scale: its bound's size (1 for a bound of 0). */
+static double cons_scale(const wc_design_constraint_t *c)
+{
+    return fabs(c->bound) > 0 ? fabs(c->bound) : 1;
+}
+
+/* How far value v is past constraint c's bound (> 0: violated), unscaled. */
+static double cons_excess(const wc_design_constraint_t *c, double v)
+{
+    return c->upper ? v - c->bound : c->bound - v;
+}
+
 /* Summed relative violation of the constraints at values cv. */
 static double violation(const wc_design_t *d, const double *cv)
 {
     double v = 0;
     for (size_t k = 0; k < d->ncons; k++) {
-        const wc_design_constraint_t *c = &d->cons[k];
-        double scale = fabs(c->bound) > 0 ? fabs(c->bound) : 1;
-        double e = c->upper ? cv[k] - c->bound : c->bound - cv[k];
+        double e = cons_excess(&d->cons[k], cv[k]);
         if (!(e <= 0)) /* NaN counts as violated */
-            v += isnan(e) ? 1e6 : e / scale;
+            v += isnan(e) ? 1e6 : e / cons_scale(&d->cons[k]);
     }
     return v;
 }
 
-/* u (the unconstrained plane) to parameter values x. */
-static void to_params(const wc_design_t *d, const double *u, double *x)
+/* t in the unit box to parameter values x (rounding may step just
+ * outside: the bounds are kept), and dx_j/dt_j (dxdt may be NULL). */
+static void t_to_params(const wc_design_t *d, const double *t, double *x, double *dxdt)
 {
     for (size_t j = 0; j < d->np; j++) {
-        double t = (1 + sin(u[j])) / 2, v = d->lo[j] + t * (d->hi[j] - d->lo[j]);
+        double w = d->hi[j] - d->lo[j], v = d->lo[j] + t[j] * w;
         x[j] = d->logscale[j] ? exp(v) : v;
-        /* rounding may step just outside: keep the bounds */
         double lo = d->logscale[j] ? exp(d->lo[j]) : d->lo[j];
         double hi = d->logscale[j] ? exp(d->hi[j]) : d->hi[j];
         x[j] = GSL_MIN(GSL_MAX(x[j], lo), hi);
+        if (dxdt)
+            dxdt[j] = d->logscale[j] ? w * x[j] : w;
     }
+}
+
+/* u (the unconstrained plane, t = (1 + sin u) / 2) to parameter values x. */
+static void to_params(const wc_design_t *d, const double *u, double *x)
+{
+    double t[WC_DESIGN_MAX_PARAMS];
+    for (size_t j = 0; j < d->np; j++)
+        t[j] = (1 + sin(u[j])) / 2;
+    t_to_params(d, t, x, NULL);
 }
 
 static double rank(const gsl_vector *u, void *vd)
@@ -152,25 +173,8 @@ static int search_simplex(wc_design_t *d, double *u0, double *best, size_t budge
  * terms, signed). */
 static void cons_form(const wc_design_t *d, const double *cv, double *c)
 {
-    for (size_t k = 0; k < d->ncons; k++) {
-        const wc_design_constraint_t *q = &d->cons[k];
-        double scale = fabs(q->bound) > 0 ? fabs(q->bound) : 1;
-        c[k] = (q->upper ? cv[k] - q->bound : q->bound - cv[k]) / scale;
-    }
-}
-
-/* t in the unit box to parameter values x, and dx_j/dt_j. */
-static void t_to_params(const wc_design_t *d, const double *t, double *x, double *dxdt)
-{
-    for (size_t j = 0; j < d->np; j++) {
-        double w = d->hi[j] - d->lo[j], v = d->lo[j] + t[j] * w;
-        x[j] = d->logscale[j] ? exp(v) : v;
-        double lo = d->logscale[j] ? exp(d->lo[j]) : d->lo[j];
-        double hi = d->logscale[j] ? exp(d->hi[j]) : d->hi[j];
-        x[j] = GSL_MIN(GSL_MAX(x[j], lo), hi);
-        if (dxdt)
-            dxdt[j] = d->logscale[j] ? w * x[j] : w;
-    }
+    for (size_t k = 0; k < d->ncons; k++)
+        c[k] = cons_excess(&d->cons[k], cv[k]) / cons_scale(&d->cons[k]);
 }
 
 /* sqp.c's function: the objective over d->fscale (set by a run's first
@@ -209,11 +213,9 @@ static int sqp_fn(void *vd, const double *t, double *f, double *c, double *g, do
     if (closed) {
         for (size_t j = 0; j < np; j++) {
             g[j] = gobj[j] * dxdt[j] / d->fscale;
-            for (size_t k = 0; k < m; k++) {
-                const wc_design_constraint_t *q = &d->cons[k];
-                double scale = fabs(q->bound) > 0 ? fabs(q->bound) : 1;
-                J[k * np + j] = (q->upper ? 1 : -1) * gcv[k * np + j] * dxdt[j] / scale;
-            }
+            for (size_t k = 0; k < m; k++)
+                J[k * np + j] = (d->cons[k].upper ? 1 : -1) * gcv[k * np + j] * dxdt[j] /
+                                cons_scale(&d->cons[k]);
         }
         return 0;
     }
@@ -376,12 +378,9 @@ int wc_design_result_at(wc_design_t *d, const double *p, wc_design_result_t *res
         return status;
     res->violation = violation(d, res->cv);
     res->feasible = !(res->violation > 1e-9);
-    for (size_t k = 0; k < d->ncons; k++) {
-        double scale = fabs(d->cons[k].bound) > 0 ? fabs(d->cons[k].bound) : 1;
-        res->active[k] = fabs(res->cv[k] - d->cons[k].bound) <= 1e-6 * scale ||
-                         (d->cons[k].upper ? res->cv[k] > d->cons[k].bound
-                                           : res->cv[k] < d->cons[k].bound);
-    }
+    for (size_t k = 0; k < d->ncons; k++)
+        res->active[k] = fabs(res->cv[k] - d->cons[k].bound) <= 1e-6 * cons_scale(&d->cons[k]) ||
+                         cons_excess(&d->cons[k], res->cv[k]) > 0;
     return WC_OK;
 }
 
