@@ -505,10 +505,7 @@ int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv,
                                                    o->duration, &ride))))
             goto done;
         have_ride = 1;
-        if (grad && !used) {
-            status = wc_error(WC_EFAIL, "design: the rank-one path is singular at this point");
-            goto done;
-        }
+        grad = grad && used; /* near the update's singularity: no derivatives */
     }
     double f = 0;
     for (size_t t = 0; t < d->nterms; t++)
@@ -516,6 +513,7 @@ int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv,
     *obj = f;
     for (size_t k = 0; cv && k < d->ncons; k++)
         cv[k] = quantity(d, &d->cons[k].q, &ride);
+    d->grad_done = grad;
     for (size_t j = 0; grad && j < d->np; j++) {
         int pc = d->ref[j].kind == WC_PARAM_C;
         double g = 0;

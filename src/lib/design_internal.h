@@ -44,6 +44,7 @@ struct wc_design {
     char fail_msg[300];
     const wc_design_method_t *method;
     int analytic;         /* derivatives in closed form (see wci_design_eval_at) */
+    int grad_done;        /* the last evaluation filled them */
     size_t link;          /* the one link whose k and c are the parameters */
     double dscale[WC_DESIGN_MAX_PARAMS]; /* the value used per path value */
     double *dws;          /* 2 n: the ride's mean squares' derivatives */
@@ -55,7 +56,9 @@ struct wc_design {
 
 /* wc_design_eval, and with gobj[np] and gcv[ncons np] non-NULL (where
  * d->analytic) the derivatives by the parameters' path values (gcv[k np +
- * j]: constraint k's quantity by parameter j).  Returns WC_OK or WC_EFAIL. */
+ * j]: constraint k's quantity by parameter j), d->grad_done 1 when they
+ * were filled (0 where the rank-one path is near singular: the caller
+ * differences).  Returns WC_OK or WC_EFAIL. */
 int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv, double *gobj,
                        double *gcv);
 

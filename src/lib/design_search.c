@@ -179,8 +179,9 @@ static void cons_form(const wc_design_t *d, const double *cv, double *c)
 
 /* sqp.c's function: the objective over d->fscale (set by a run's first
  * evaluation: a power of 2, so no digit is lost) and the constraints at t,
- * with their derivatives in closed form where d->analytic, else by central
- * differences (one-sided at the box's faces) of 1e-6 in t. */
+ * with their derivatives in closed form where d->analytic (and the
+ * evaluation gave them), else by central differences (one-sided at the
+ * box's faces) of 1e-6 in t. */
 static int sqp_fn(void *vd, const double *t, double *f, double *c, double *g, double *J)
 {
     wc_design_t *d = vd;
@@ -210,7 +211,7 @@ static int sqp_fn(void *vd, const double *t, double *f, double *c, double *g, do
     cons_form(d, cv, c);
     if (!grad)
         return 0;
-    if (closed) {
+    if (closed && d->grad_done) {
         for (size_t j = 0; j < np; j++) {
             g[j] = gobj[j] * dxdt[j] / d->fscale;
             for (size_t k = 0; k < m; k++)
