@@ -140,6 +140,7 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
                          const wc_design_result_t *r, const double *start, int improved)
 {
     char b1[32];
+    int sqp = S->method->search == wc_design_methods[0].search;
     if (cli->format == WC_FORMAT_CSV) {
         fprintf(fp, "quantity,value\nmodel,%s\nobjective,%s\n", cli->pos[0], cli->minimize);
         for (size_t j = 0; j < S->np; j++)
@@ -157,8 +158,7 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
                 "starts_run,%zu\noptima,%zu\nseed,%lu\nevaluations,%zu\n"
                 "best_start,%zu\nimproved_by_tradeoff,%d\n",
                 r->feasible, r->violation, S->method->name,
-                S->method->search == wc_design_methods[0].search
-                    ? (S->closed_form ? "closed-form" : "differences") : "none",
+                !sqp ? "none" : S->closed_form ? "closed-form" : "differences",
                 S->opt.starts, r->starts_run, r->optima, S->opt.seed, r->evals,
                 r->best_start + 1, improved);
         return;
@@ -171,7 +171,6 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
             fprintf(fp, " (input PSD %s", cli->psd);
         fprintf(fp, ", %s)", S->opt.weighting ? S->opt.weighting->name : "unweighted");
     }
-    int sqp = S->method->search == wc_design_methods[0].search;
     fprintf(fp, "\nsearch:  %s%s\n", S->method->description,
             !sqp ? "" : S->closed_form ? ", derivatives in closed form"
                                         : ", derivatives by differences");

@@ -212,6 +212,14 @@ static int resume_check(const wc_cli_t *cli, const char *identity, int *done)
     return WC_OK;
 }
 
+/* ",%.12g" of v (by wc_format_g: the same characters, faster). */
+static void put_cell(FILE *fp, double v)
+{
+    char b[32];
+    fputc(',', fp);
+    fputs(wc_format_g(b, v, 12), fp);
+}
+
 int wc_cmd_sweep(wc_cli_t *cli)
 {
     wc_model_t *model = NULL;
@@ -403,22 +411,15 @@ int wc_cmd_sweep(wc_cli_t *cli)
             fprintf(o.fp, ",%s_wrms_ms2", model->mass[i].name);
     }
     fputc('\n', o.fp);
-    for (size_t k = 0; k < mine; k++) { /* %.12g, by wc_format_g */
+    for (size_t k = 0; k < mine; k++) {
         size_t p = cli->shard_i + k * cli->shard_n;
-        char b[32];
         fprintf(o.fp, "%zu", p);
-        for (size_t a = 0; a < cli->nvary; a++) {
-            fputc(',', o.fp);
-            fputs(wc_format_g(b, wc_sweep_value(sw, p, a), 12), o.fp);
-        }
-        for (size_t v = 0; v < nv; v++) {
-            fputc(',', o.fp);
-            fputs(wc_format_g(b, out[k * nv + v], 12), o.fp);
-        }
-        for (size_t v = 0; v < nr; v++) {
-            fputc(',', o.fp);
-            fputs(wc_format_g(b, rout[k * nr + v], 12), o.fp);
-        }
+        for (size_t a = 0; a < cli->nvary; a++)
+            put_cell(o.fp, wc_sweep_value(sw, p, a));
+        for (size_t v = 0; v < nv; v++)
+            put_cell(o.fp, out[k * nv + v]);
+        for (size_t v = 0; v < nr; v++)
+            put_cell(o.fp, rout[k * nr + v]);
         fputc('\n', o.fp);
     }
 cleanup:

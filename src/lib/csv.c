@@ -97,19 +97,15 @@ const char *wc_format_g(char buf[32], double v, int prec)
        (relative error at most 2^-64 where long double has 64 bits), so
        round(y) is the P digits unless y is within that error of a half
        (a tie, or too close to tell): then snprintf, as everywhere else */
-    if (LDBL_MANT_DIG < 64 || prec < 1 || prec > 17 || !isfinite(v) || v == 0) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        return buf;
-    }
+    if (LDBL_MANT_DIG < 64 || prec < 1 || prec > 17 || !isfinite(v) || v == 0)
+        goto slow;
     double a = fabs(v);
     int e = (int) floor(log10(a)); /* the decimal exponent, perhaps off by one */
     unsigned long long N = 0;
     for (int tries = 0; tries < 3; tries++) {
         int s = prec - 1 - e;
-        if (s > 27 || s < -27) {
-            snprintf(buf, 32, "%.*g", prec, v);
-            return buf;
-        }
+        if (s > 27 || s < -27)
+            goto slow;
         long double y = s >= 0 ? (long double) a * pow10l_exact(s) : (long double) a / pow10l_exact(-s);
         long double lo = pow10l_exact(prec - 1), hi = pow10l_exact(prec);
         if (y < lo) {
@@ -121,10 +117,8 @@ const char *wc_format_g(char buf[32], double v, int prec)
             continue;
         }
         long double f = y - floorl(y), tol = y * 0x1p-60L;
-        if (fabsl(f - 0.5L) <= tol) {
-            snprintf(buf, 32, "%.*g", prec, v);
-            return buf;
-        }
+        if (fabsl(f - 0.5L) <= tol)
+            goto slow;
         N = (unsigned long long) (floorl(y) + (f > 0.5L));
         if ((long double) N >= hi) { /* 99..9.6 rounds up a digit */
             N /= 10;
@@ -132,10 +126,8 @@ const char *wc_format_g(char buf[32], double v, int prec)
         }
         break;
     }
-    if (!N) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        return buf;
-    }
+    if (!N)
+        goto slow;
     char d[20];
     int nd = prec;
     for (int i = prec - 1; i >= 0; i--, N /= 10)
@@ -179,6 +171,9 @@ const char *wc_format_g(char buf[32], double v, int prec)
             *p++ = d[i];
     }
     *p = 0;
+    return buf;
+slow:
+    snprintf(buf, 32, "%.*g", prec, v);
     return buf;
 }
 

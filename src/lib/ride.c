@@ -593,8 +593,12 @@ int wc_ride_ws_compute_lowrank(wc_ride_ws_t *r, const wc_model_t *model, size_t 
         double cr = (pr * dr + pi * di) / d2, ci = (pi * dr - pr * di) / d2;
         double wu = r->wu[q], ww = r->ww[q];
         /* dY/dt = g (rho - h) / (1 + t s)^2 = g E; dt/dk = 1, dt/dc = i w */
-        double qr = dr * dr - di * di, qi = 2 * dr * di, q2 = d2 * d2; /* (1 + t s)^2 */
-        double er = (nr * qr + ni * qi) / q2, ei = (ni * qr - nr * qi) / q2;
+        double er = 0, ei = 0;
+        if (dws) {
+            double qr = dr * dr - di * di, qi = 2 * dr * di, q2 = d2 * d2; /* (1 + t s)^2 */
+            er = (nr * qr + ni * qi) / q2;
+            ei = (ni * qr - nr * qi) / q2;
+        }
         for (size_t k = 0; k < n; k++) {
             double yr = y0[2 * k] + g[2 * k] * cr - g[2 * k + 1] * ci;
             double yi = y0[2 * k + 1] + g[2 * k] * ci + g[2 * k + 1] * cr;
