@@ -145,16 +145,26 @@ static double cprime(const wc_system_t *sys, size_t d, size_t a, size_t b)
     return b == d ? -gsl_vector_get(sys->cg, a) : gsl_matrix_get(sys->C, a, b);
 }
 
-/* K' (K with column d replaced by -kg) and M' (M with column d zeroed)
- * into w->Kp, w->Mp. */
+/* K'(i, j): K with column d replaced by -kg; M'(i, j): M with column d
+ * zeroed. */
+static double kprime(const wc_system_t *sys, size_t d, size_t i, size_t j)
+{
+    return j == d ? -gsl_vector_get(sys->kg, i) : gsl_matrix_get(sys->K, i, j);
+}
+
+static double mprime(const wc_system_t *sys, size_t d, size_t i, size_t j)
+{
+    return i == j && j != d ? gsl_matrix_get(sys->M, i, i) : 0;
+}
+
+/* K' and M' into w->Kp, w->Mp. */
 static void fill_prime(wc_zeros_t *w, const wc_system_t *sys, size_t d)
 {
     size_t n = w->n;
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < n; j++) {
-            gsl_matrix_set(w->Kp, i, j, j == d ? -gsl_vector_get(sys->kg, i)
-                                               : gsl_matrix_get(sys->K, i, j));
-            gsl_matrix_set(w->Mp, i, j, i == j && j != d ? gsl_matrix_get(sys->M, i, i) : 0);
+            gsl_matrix_set(w->Kp, i, j, kprime(sys, d, i, j));
+            gsl_matrix_set(w->Mp, i, j, mprime(sys, d, i, j));
         }
 }
 
@@ -163,15 +173,12 @@ static void fill_prime(wc_zeros_t *w, const wc_system_t *sys, size_t d)
  * them too. */
 static int prime_cached(const wc_zeros_t *w, const wc_system_t *sys, size_t d)
 {
-    size_t n = w->n, tk = sys->K->tda, tm = sys->M->tda, tc = w->Kc->tda, td = w->Mc->tda;
-    const double *K = sys->K->data, *M = sys->M->data, *Kc = w->Kc->data, *Mc = w->Mc->data;
-    for (size_t i = 0; i < n; i++) {
-        const double *k = K + i * tk, *kc = Kc + i * tc, *mc = Mc + i * td;
+    size_t n = w->n;
+    for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < n; j++)
-            if (kc[j] != (j == d ? -gsl_vector_get(sys->kg, i) : k[j]) ||
-                mc[j] != (i == j && j != d ? M[i * tm + i] : 0))
+            if (gsl_matrix_get(w->Kc, i, j) != kprime(sys, d, i, j) ||
+                gsl_matrix_get(w->Mc, i, j) != mprime(sys, d, i, j))
                 return 0;
-    }
     return 1;
 }
 
@@ -265,7 +272,7 @@ static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *
 
 /* y^T C' x for the real zero j (x, y: columns j of X, Yl), with the
  * springpots as the dashpots equal to them at omega (Im z / omega). */
-static double damping_form(const wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
+static double damping_form(wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
                            double omega)
 {
     size_t n = w->n, tc = sys->C->tda, tx = w->X->tda, ty = w->Yl->tda;
