@@ -194,14 +194,33 @@ __attribute__((target_clones("avx2", "default")))
 static void r1_pass(const wc_sweep_t *sw, double dk, double dc, double dm, double *mag,
                     double *re, double *im, unsigned char *bad)
 {
-    size_t nf = sw->grid.n, k = 0;
+    size_t nf = sw->grid.n;
     const double *r1 = sw->r1;
     const double tol2 = 2 * COND_TOL * COND_TOL, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
     int ground = sw->el[0].ground;
     const v4d one = {1, 1, 1, 1}, zero = {0, 0, 0, 0};
     const v4d vdk = {dk, dk, dk, dk}, vdc = {dc, dc, dc, dc}, vdm = {dm, dm, dm, dm};
-#define F(f) V4_LOAD(r1 + (f) * nf + k)
-    for (; k + 4 <= nf; k += 4) {
+    /* the last block, when nf is not a multiple of 4: its fields copied and
+       padded with the last frequency's, its results copied back */
+    double tail[R1_STRIDE * 4], tmag[4], tre[4], tim[4];
+    unsigned char tbad[4];
+    for (size_t k = 0; k < nf; k += 4) {
+        size_t cnt = nf - k < 4 ? nf - k : 4, stride = nf;
+        const double *src = r1 + k;
+        double *omag = mag + k, *ore = re + k, *oim = im + k;
+        unsigned char *obad = bad + k;
+        if (cnt < 4) {
+            for (size_t f = 0; f < R1_STRIDE; f++)
+                for (size_t j = 0; j < 4; j++)
+                    tail[f * 4 + j] = r1[f * nf + k + (j < cnt ? j : cnt - 1)];
+            src = tail;
+            stride = 4;
+            omag = tmag;
+            ore = tre;
+            oim = tim;
+            obad = tbad;
+        }
+#define F(f) V4_LOAD(src + (f) * stride)
         v4d dr = vdk - F(R1_OM2) * vdm, di = F(R1_OM) * vdc;
         v4d sr = F(R1_SR), si = F(R1_SI);
         v4d dsr = dr * sr - di * si, dsi = dr * si + di * sr;
@@ -221,40 +240,18 @@ static void r1_pass(const wc_sweep_t *sw, double dk, double dc, double dm, doubl
         v4l b = (a2 < tol2 * (one + dsr * dsr + dsi * dsi)) |
                 (n2 < can2 * (F(R1_N2) * a4 + upr * upr + upi * upi)) |
                 (d2 < can2 * (F(R1_D2) * a4 + vpr * vpr + vpi * vpi));
-        V4_STORE(mag + k, n2 / d2);
-        V4_STORE(re + k, ynr * ydr + yni * ydi);
-        V4_STORE(im + k, yni * ydr - ynr * ydi);
-        for (int j = 0; j < 4; j++)
-            bad[k + j] = b[j] != 0;
-    }
 #undef F
-    for (; k < nf; k++) { /* the last few, one at a time */
-        const double *q = r1 + k;
-#define G(f) q[(f) * nf]
-        double dr = dk - G(R1_OM2) * dm, di = G(R1_OM) * dc;
-        double sr = G(R1_SR), si = G(R1_SI);
-        double dsr = dr * sr - di * si, dsi = dr * si + di * sr;
-        double er = 1 + dsr, ei = dsi, a2 = er * er + ei * ei;
-        double gr = ground ? dr : 0, gi = ground ? di : 0;
-        double tr = sr * gr - si * gi + G(R1_WR);
-        double ti = sr * gi + si * gr + G(R1_WI);
-        double nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
-        double cr = gr * a2 - (nr_ * er + ni_ * ei);
-        double ci = gi * a2 - (ni_ * er - nr_ * ei);
-        double upr = G(R1_UNR) * cr - G(R1_UNI) * ci;
-        double upi = G(R1_UNR) * ci + G(R1_UNI) * cr;
-        double ynr = G(R1_NR) * a2 + upr, yni = G(R1_NI) * a2 + upi;
-        double vpr = G(R1_UDR) * cr - G(R1_UDI) * ci;
-        double vpi = G(R1_UDR) * ci + G(R1_UDI) * cr;
-        double ydr = G(R1_DR) * a2 + vpr, ydi = G(R1_DI) * a2 + vpi;
-        double n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
-        bad[k] = a2 < tol2 * (1 + dsr * dsr + dsi * dsi) ||
-                 n2 < can2 * (G(R1_N2) * a4 + upr * upr + upi * upi) ||
-                 d2 < can2 * (G(R1_D2) * a4 + vpr * vpr + vpi * vpi);
-        mag[k] = n2 / d2;
-        re[k] = ynr * ydr + yni * ydi;
-        im[k] = yni * ydr - ynr * ydi;
-#undef G
+        V4_STORE(omag, n2 / d2);
+        V4_STORE(ore, ynr * ydr + yni * ydi);
+        V4_STORE(oim, yni * ydr - ynr * ydi);
+        for (int j = 0; j < 4; j++)
+            obad[j] = b[j] != 0;
+        if (cnt < 4) {
+            memcpy(mag + k, tmag, cnt * sizeof *tmag);
+            memcpy(re + k, tre, cnt * sizeof *tre);
+            memcpy(im + k, tim, cnt * sizeof *tim);
+            memcpy(bad + k, tbad, cnt);
+        }
     }
 }
 
