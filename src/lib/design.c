@@ -19,9 +19,8 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
-#include "series.h"
 #include "design_internal.h"
-
+#include "series.h"
 
 static int ends_with(const char *s, const char *suffix, size_t *stem)
 {
@@ -203,7 +202,6 @@ void wc_design_options_default(wc_design_options_t *opt)
     opt->method = NULL;
     opt->adaptive = 1;
 }
-
 
 void wc_design_free(wc_design_t *d)
 {
