@@ -248,6 +248,72 @@ START_TEST(test_near_singular)
 }
 END_TEST
 
+/* The rank-one pass (one element, one series: T = (A + d B) / (C + d D)
+ * per frequency) = direct to 1e-9 for every kind of element it takes (a
+ * link between masses, a link to ground, which moves the input too, a
+ * mass), for a ratio and for a mass over ground (C = 1, D = s), refined
+ * and grid-only; on the lightly damped two-mass model for each series
+ * alone; and on the absorber tuned to a grid frequency, where the
+ * numerator of a (a over ground) and the denominator of b / a cancel: the
+ * pass must hand those frequencies to the direct solve. */
+START_TEST(test_rank_one_pass)
+{
+    static const char *const link[] = {"cushion.k=1e4:1e6:9:log", "cushion.c=1e2:1e4:7:log"};
+    static const char *const gnd[] = {"rear_tire_ground.k=2e3:6e4:8:log",
+                                      "rear_tire_ground.c=50:5000:5:log"};
+    static const char *const mass[] = {"pelvis.m=15:45:13"};
+    const char *const *vary[] = {link, gnd, mass};
+    const size_t nvary[] = {2, 2, 1}, series[] = {11, 0, 3};
+    for (size_t v = 0; v < 3; v++)
+        for (size_t s = 0; s < 3; s++)
+            for (int grid = 0; grid < 2; grid++) {
+                wc_sweep_t *sw = make(tu_foam, vary[v], nvary[v], WC_SAMPLE_GRID, 0,
+                                      &series[s], 1, 0.5, 15, 0.05);
+                wc_sweep_set_peak_grid(sw, grid);
+                size_t rank = 0;
+                ck_assert(wc_sweep_lowrank(sw, &rank));
+                ck_assert_uint_eq(rank, 1);
+                double *f = run(sw, WC_SWEEP_LOWRANK, 1, NULL),
+                       *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+                double w = worst_rel(sw, f, d, wc_sweep_npoints(sw) * wc_sweep_nvalues(sw));
+                ck_assert_msg(w < 1e-9, "axes %zu, series %zu, grid %d: worst %g", v,
+                              series[s], grid, w);
+                free(f);
+                free(d);
+                wc_sweep_free(sw);
+            }
+    wc_model_t *m = tu_model("masses: [{name: a, m: 1}, {name: b, m: 0.5}]\n"
+                             "links:\n"
+                             "  - {name: g, between: [a, ground], k: 4000, c: 0.01}\n"
+                             "  - {name: ab, between: [a, b], k: 2000, c: 0.002}\n"
+                             "observables: {ba: {num: b, den: a}}\n");
+    char spec[128];
+    double w10 = 2 * M_PI * 10;
+    snprintf(spec, sizeof spec, "ab.k=%.17g:3000:2", 0.5 * w10 * w10);
+    static const char *const sharp[] = {"ab.k=100:20000:400:log", "ab.c=2e-5:0.002:2"};
+    const char *const tuned[] = {spec, "ab.c=1e-8:0.002:2"};
+    for (int c = 0; c < 2; c++)
+        for (size_t s = 0; s < 3; s++)
+            for (int grid = 0; grid < 2; grid++) {
+                wc_sweep_t *sw = make(m, c ? tuned : sharp, 2, WC_SAMPLE_GRID, 0, &s, 1, 1,
+                                      40, c ? 0.5 : 0.05);
+                wc_sweep_set_peak_grid(sw, grid);
+                unsigned long fb = 0;
+                double *f = run(sw, WC_SWEEP_LOWRANK, 1, &fb),
+                       *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
+                double w = worst_rel(sw, f, d, wc_sweep_npoints(sw) * wc_sweep_nvalues(sw));
+                ck_assert_msg(w < 1e-9, "%s, series %zu, grid %d: worst %g",
+                              c ? "tuned" : "sharp", s, grid, w);
+                if (c && s != 1)
+                    ck_assert_msg(fb > 0, "tuned, series %zu: no fallback", s);
+                free(f);
+                free(d);
+                wc_sweep_free(sw);
+            }
+    wc_model_free(m);
+}
+END_TEST
+
 /* Grid points: the first axis is slowest, ends are exact, log spacing. */
 START_TEST(test_grid_order)
 {
@@ -534,6 +600,7 @@ Suite *sweep_suite(void)
     tcase_set_timeout(tc1, 60);
     tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
     tcase_add_test(tc1, test_near_singular);
+    tcase_add_test(tc1, test_rank_one_pass);
     suite_add_tcase(s, tc1);
     TCase *tc2 = tcase_create("errors");
     tcase_set_timeout(tc2, 60);

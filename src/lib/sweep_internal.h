@@ -48,17 +48,25 @@ struct wc_sweep {
     cplx *U;               /* nf x nrows x nel */
     cplx *S;               /* nf x nel x nel */
     cplx *W;               /* nf x nel */
-    double *r1;            /* R1_STRIDE x nf: rank 1, one series, by field
-                              (field f at frequency k: r1[f nf + k], see below) */
+    double *r1;            /* R1_STRIDE x r1n: rank 1, one series, by field
+                              (field f at frequency k: r1[f r1n + k], see below) */
+    size_t r1n;            /* nf rounded up to R1_LANES, the padding the last
+                              frequency's copies */
     int precomputed;
     int peak_grid;         /* 1: rows carry the raw grid maximum */
 };
 
-/* Rank 1, one series: per frequency omega, omega^2, s, w, Y0 and u of the
- * numerator and denominator rows, |Y0|^2 of both, each field contiguous
- * over the frequencies for a vectorised pass. */
-enum { R1_OM, R1_OM2, R1_SR, R1_SI, R1_WR, R1_WI, R1_NR, R1_NI, R1_UNR, R1_UNI,
-       R1_DR, R1_DI, R1_UDR, R1_UDI, R1_N2, R1_D2, R1_STRIDE };
+/* Rank 1, one series: the update as a ratio of two affine functions of
+ * the element's change d = dk - omega^2 dm + i omega dc,
+ *   T = (A + d B) / (C + d D),
+ * (Sherman-Morrison: (1 + d s) Y_q = Y0_q + d (Y0_q s - u_q w), plus d u_q
+ * for a link to ground, whose d also moves the input; a series over
+ * ground has C = 1, D = s), per frequency omega, omega^2, A, B, C, D and
+ * |A|^2, |B|^2, |C|^2, |D|^2 (the cancellation tests' scales), each field
+ * contiguous over the frequencies for a vectorised pass. */
+#define R1_LANES 4
+enum { R1_OM, R1_OM2, R1_AR, R1_AI, R1_BR, R1_BI, R1_CR, R1_CI, R1_DR, R1_DI,
+       R1_A2, R1_B2, R1_C2, R1_D2, R1_STRIDE };
 
 /* The low-rank precomputation, once per sweep: Y0, U = Z0^-1 E, S, w per
  * frequency (and the rank-1 table).  Returns WC_OK or WC_EFAIL. */

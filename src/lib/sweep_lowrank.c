@@ -88,35 +88,41 @@ int wci_sweep_precompute(wc_sweep_t *sw)
         }
     }
     if (r == 1 && sw->nseries == 1 && !sw->el[0].pot) {
-        sw->r1 = wc_malloc_n(nf, R1_STRIDE, sizeof *sw->r1);
+        sw->r1n = (nf + R1_LANES - 1) / R1_LANES * R1_LANES;
+        sw->r1 = wc_malloc_n(sw->r1n, R1_STRIDE, sizeof *sw->r1);
         if (!sw->r1) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
         size_t qn = sw->snum[0], qd = sw->sden[0];
+        int ground = sw->el[0].ground;
         for (size_t k = 0; k < nf; k++) {
             double p[R1_STRIDE];
+            cplx s = sw->S[k], wk = sw->W[k];
             cplx yn = sw->Y0[k * nr + qn], un = sw->U[k * nr + qn];
-            cplx yd = qd == (size_t) -1 ? 1 : sw->Y0[k * nr + qd];
-            cplx ud = qd == (size_t) -1 ? 0 : sw->U[k * nr + qd];
+            cplx A = yn, B = yn * s - un * wk + (ground ? un : 0), C = 1, D = s;
+            if (qd != (size_t) -1) {
+                cplx yd = sw->Y0[k * nr + qd], ud = sw->U[k * nr + qd];
+                C = yd;
+                D = yd * s - ud * wk + (ground ? ud : 0);
+            }
             p[R1_OM] = 2 * M_PI * sw->grid.f[k];
             p[R1_OM2] = p[R1_OM] * p[R1_OM];
-            p[R1_SR] = creal(sw->S[k]);
-            p[R1_SI] = cimag(sw->S[k]);
-            p[R1_WR] = creal(sw->W[k]);
-            p[R1_WI] = cimag(sw->W[k]);
-            p[R1_NR] = creal(yn);
-            p[R1_NI] = cimag(yn);
-            p[R1_UNR] = creal(un);
-            p[R1_UNI] = cimag(un);
-            p[R1_DR] = creal(yd);
-            p[R1_DI] = cimag(yd);
-            p[R1_UDR] = creal(ud);
-            p[R1_UDI] = cimag(ud);
-            p[R1_N2] = creal(yn) * creal(yn) + cimag(yn) * cimag(yn);
-            p[R1_D2] = creal(yd) * creal(yd) + cimag(yd) * cimag(yd);
+            p[R1_AR] = creal(A);
+            p[R1_AI] = cimag(A);
+            p[R1_BR] = creal(B);
+            p[R1_BI] = cimag(B);
+            p[R1_CR] = creal(C);
+            p[R1_CI] = cimag(C);
+            p[R1_DR] = creal(D);
+            p[R1_DI] = cimag(D);
+            p[R1_A2] = creal(A) * creal(A) + cimag(A) * cimag(A);
+            p[R1_B2] = creal(B) * creal(B) + cimag(B) * cimag(B);
+            p[R1_C2] = creal(C) * creal(C) + cimag(C) * cimag(C);
+            p[R1_D2] = creal(D) * creal(D) + cimag(D) * cimag(D);
             for (size_t f = 0; f < R1_STRIDE; f++)
-                sw->r1[f * nf + k] = p[f];
+                for (size_t j = k; j < (k + 1 < nf ? k + 1 : sw->r1n); j++)
+                    sw->r1[f * sw->r1n + j] = p[f];
         }
     }
     sw->precomputed = 1;

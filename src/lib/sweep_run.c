@@ -28,6 +28,9 @@
 
 /* ---- per-thread work ---------------------------------------------------- */
 
+/* the rank-one table at one (dk, dm), by field (see r1_prepare) */
+enum { R1K_AR, R1K_AI, R1K_CR, R1K_CI, R1K_TN, R1K_TD, R1K_STRIDE };
+
 typedef struct {
     wc_model_t *model;      /* private copy */
     wc_system_t *sys;
@@ -42,8 +45,11 @@ typedef struct {
     wc_peaks_workspace_t *pw; /* refined peaks */
     wc_series_t *ser;       /* nseries: the series as masses */
     double *mag;            /* nseries x nf: |T|^2 on the grid */
-    double *r1re, *r1im;    /* nf: the rank-one pass's T (unnormalised) */
-    unsigned char *r1bad;   /* nf: where it was unreliable */
+    double *r1k;            /* R1K_STRIDE x r1n: the rank-one table at r1_dk,
+                               r1_dm (see r1_prepare) */
+    double r1_dk, r1_dm;    /* N/m, kg: the element's changes r1k is for */
+    int r1_valid;
+    unsigned char *r1bad;   /* r1n: where the rank-one pass was unreliable */
     wc_param_ref_t *ref;    /* naxes: the axes in the private model */
     size_t model_point;     /* 1 + the point the model holds, 0: none */
 } worker_t;
@@ -59,8 +65,7 @@ static void worker_free(worker_t *w)
     wc_peaks_workspace_free(w->pw);
     free(w->ser);
     free(w->mag);
-    free(w->r1re);
-    free(w->r1im);
+    free(w->r1k);
     free(w->r1bad);
     free(w->ref);
 }
@@ -78,13 +83,11 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     w->Y = gsl_vector_complex_alloc(n);
     w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
     w->ser = wc_malloc_n(sw->nseries, 1, sizeof *w->ser);
-    w->mag = wc_malloc_n(sw->nseries, sw->grid.n, sizeof *w->mag);
+    w->mag = wc_malloc_n(GSL_MAX(sw->nseries * sw->grid.n, sw->r1n), 1, sizeof *w->mag);
     w->ref = wc_malloc_n(sw->naxes, 1, sizeof *w->ref);
-    w->r1re = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1re);
-    w->r1im = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1im);
-    w->r1bad = wc_malloc_n(sw->grid.n, 1, sizeof *w->r1bad);
-    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref || !w->r1re || !w->r1im ||
-        !w->r1bad)
+    w->r1k = wc_malloc_n(GSL_MAX(sw->r1n, 1), R1K_STRIDE, sizeof *w->r1k);
+    w->r1bad = wc_malloc_n(GSL_MAX(sw->r1n, sw->grid.n), 1, sizeof *w->r1bad);
+    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref || !w->r1k || !w->r1bad)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t a = 0; a < sw->naxes; a++)
         if ((status = wc_model_param_ref(w->model, sw->axis[a].path, &w->ref[a])))
@@ -169,17 +172,36 @@ static int f1_at(worker_t *w, const wc_sweep_t *sw, size_t p, double *f1)
     return WC_OK;
 }
 
-/* The rank-one update of the reference case (one element, one series) at
- * every grid frequency, four at a time (GCC's and clang's vector
- * extensions: SIMD on any target), for element changes dk, dc, dm: |T|^2
- * into mag[nf], T times |Yd|^2 |1 + d s|^4 (its phase) into re, im, and
- * bad[k] 1 where the update is unreliable (near singular, or cancelling:
- * solve directly).  Everything is times a2 = |1 + d s|^2, which |T|^2 =
- * |Yn / Yd|^2, its phase and the tests do not see: one division per
- * frequency instead of two.  The same operations as one at a time, so the
- * same numbers. */
-typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
-typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
+/* The rank-one update of the reference case (one element, one series):
+ * T = (A + d B) / (C + d D) (sweep_internal.h) with d = dr + i omega dc,
+ * dr = dk - omega^2 dm.  r1_prepare puts A + dr B, C + dr D and the
+ * cancellation tests' dc-free scales into the worker's table r1k once per
+ * (dk, dm), which a k x c map's points share along c; r1_pass then costs
+ * per frequency two complex multiply-adds, two norms and a division, four
+ * frequencies at a time (GCC's and clang's vector extensions: SIMD on any
+ * target): |T|^2 into mag[nf] and bad[k] 1 where the numerator or the
+ * denominator cancels below CANCEL_TOL of its terms (solve directly). */
+static void r1_prepare(worker_t *w, const wc_sweep_t *sw, double dk, double dm)
+{
+    size_t n = sw->r1n;
+    const double *r1 = sw->r1, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
+    double *t = w->r1k;
+    for (size_t k = 0; k < n; k++) {
+        double dr = dk - r1[R1_OM2 * n + k] * dm;
+        t[R1K_AR * n + k] = r1[R1_AR * n + k] + dr * r1[R1_BR * n + k];
+        t[R1K_AI * n + k] = r1[R1_AI * n + k] + dr * r1[R1_BI * n + k];
+        t[R1K_CR * n + k] = r1[R1_CR * n + k] + dr * r1[R1_DR * n + k];
+        t[R1K_CI * n + k] = r1[R1_CI * n + k] + dr * r1[R1_DI * n + k];
+        t[R1K_TN * n + k] = can2 * (r1[R1_A2 * n + k] + dr * dr * r1[R1_B2 * n + k]);
+        t[R1K_TD * n + k] = can2 * (r1[R1_C2 * n + k] + dr * dr * r1[R1_D2 * n + k]);
+    }
+    w->r1_dk = dk;
+    w->r1_dm = dm;
+    w->r1_valid = 1;
+}
+
+typedef double v4d __attribute__((vector_size(R1_LANES * sizeof(double))));
+typedef long long v4l __attribute__((vector_size(R1_LANES * sizeof(long long))));
 
 /* (macros, not functions: a 32-byte vector passed by value changes the ABI
    without AVX) */
@@ -191,68 +213,45 @@ typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
    same roundings, so the same numbers) */
 __attribute__((target_clones("avx2", "default")))
 #endif
-static void r1_pass(const wc_sweep_t *sw, double dk, double dc, double dm, double *mag,
-                    double *re, double *im, unsigned char *bad)
+static size_t r1_pass(const wc_sweep_t *sw, const double *t, double dc, double *mag,
+                      unsigned char *bad)
 {
-    size_t nf = sw->grid.n;
-    const double *r1 = sw->r1;
-    const double tol2 = 2 * COND_TOL * COND_TOL, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
-    int ground = sw->el[0].ground;
-    const v4d one = {1, 1, 1, 1}, zero = {0, 0, 0, 0};
-    const v4d vdk = {dk, dk, dk, dk}, vdc = {dc, dc, dc, dc}, vdm = {dm, dm, dm, dm};
-    /* the last block, when nf is not a multiple of 4: its fields copied and
-       padded with the last frequency's, its results copied back */
-    double tail[R1_STRIDE * 4], tmag[4], tre[4], tim[4];
-    unsigned char tbad[4];
-    for (size_t k = 0; k < nf; k += 4) {
-        size_t cnt = nf - k < 4 ? nf - k : 4, stride = nf;
-        const double *src = r1 + k;
-        double *omag = mag + k, *ore = re + k, *oim = im + k;
-        unsigned char *obad = bad + k;
-        if (cnt < 4) {
-            for (size_t f = 0; f < R1_STRIDE; f++)
-                for (size_t j = 0; j < 4; j++)
-                    tail[f * 4 + j] = r1[f * nf + k + (j < cnt ? j : cnt - 1)];
-            src = tail;
-            stride = 4;
-            omag = tmag;
-            ore = tre;
-            oim = tim;
-            obad = tbad;
-        }
-#define F(f) V4_LOAD(src + (f) * stride)
-        v4d dr = vdk - F(R1_OM2) * vdm, di = F(R1_OM) * vdc;
-        v4d sr = F(R1_SR), si = F(R1_SI);
-        v4d dsr = dr * sr - di * si, dsi = dr * si + di * sr;
-        v4d er = one + dsr, ei = dsi, a2 = er * er + ei * ei;
-        v4d gr = ground ? dr : zero, gi = ground ? di : zero;
-        v4d tr = sr * gr - si * gi + F(R1_WR);
-        v4d ti = sr * gi + si * gr + F(R1_WI);
-        v4d nr_ = dr * tr - di * ti, ni_ = dr * ti + di * tr;
-        v4d cr = gr * a2 - (nr_ * er + ni_ * ei);
-        v4d ci = gi * a2 - (ni_ * er - nr_ * ei);
-        v4d unr = F(R1_UNR), uni = F(R1_UNI), udr = F(R1_UDR), udi = F(R1_UDI);
-        v4d upr = unr * cr - uni * ci, upi = unr * ci + uni * cr;
-        v4d ynr = F(R1_NR) * a2 + upr, yni = F(R1_NI) * a2 + upi;
-        v4d vpr = udr * cr - udi * ci, vpi = udr * ci + udi * cr;
-        v4d ydr = F(R1_DR) * a2 + vpr, ydi = F(R1_DI) * a2 + vpi;
-        v4d n2 = ynr * ynr + yni * yni, d2 = ydr * ydr + ydi * ydi, a4 = a2 * a2;
-        v4l b = (a2 < tol2 * (one + dsr * dsr + dsi * dsi)) |
-                (n2 < can2 * (F(R1_N2) * a4 + upr * upr + upi * upi)) |
-                (d2 < can2 * (F(R1_D2) * a4 + vpr * vpr + vpi * vpi));
+    size_t n = sw->r1n, nbad = 0;
+    const double *r1 = sw->r1, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
+    const v4d vdc = {dc, dc, dc, dc}, vcan = {can2, can2, can2, can2};
+    for (size_t k = 0; k < n; k += R1_LANES) { /* r1n: a multiple of 4 */
+#define F(f) V4_LOAD(r1 + (f) * n + k)
+#define G(f) V4_LOAD(t + (f) * n + k)
+        v4d y = F(R1_OM) * vdc, y2 = y * y;
+        v4d br = F(R1_BR), bi = F(R1_BI), dr = F(R1_DR), di = F(R1_DI);
+        v4d nr = G(R1K_AR) - y * bi, ni = G(R1K_AI) + y * br;
+        v4d er = G(R1K_CR) - y * di, ei = G(R1K_CI) + y * dr;
+        v4d n2 = nr * nr + ni * ni, d2 = er * er + ei * ei;
+        v4l b = (n2 < G(R1K_TN) + vcan * y2 * F(R1_B2)) |
+                (d2 < G(R1K_TD) + vcan * y2 * F(R1_D2));
 #undef F
-        V4_STORE(omag, n2 / d2);
-        V4_STORE(ore, ynr * ydr + yni * ydi);
-        V4_STORE(oim, yni * ydr - ynr * ydi);
-        for (int j = 0; j < 4; j++)
-            obad[j] = b[j] != 0;
-        if (cnt < 4) {
-            memcpy(mag + k, tmag, cnt * sizeof *tmag);
-            memcpy(re + k, tre, cnt * sizeof *tre);
-            memcpy(im + k, tim, cnt * sizeof *tim);
-            memcpy(bad + k, tbad, cnt);
+#undef G
+        V4_STORE(mag + k, n2 / d2);
+        for (int j = 0; j < R1_LANES; j++) {
+            bad[k + j] = b[j] != 0;
+            nbad += b[j] != 0;
         }
     }
+    return nbad;
+}
+
+/* T at grid frequency k by the same update (times |C + d D|^2: only its
+ * phase is used). */
+static double complex r1_T(const wc_sweep_t *sw, const double *t, double dc, size_t k)
+{
+    size_t n = sw->r1n;
+    const double *r1 = sw->r1;
+    double y = r1[R1_OM * n + k] * dc;
+    double complex num = t[R1K_AR * n + k] - y * r1[R1_BI * n + k] +
+                         I * (t[R1K_AI * n + k] + y * r1[R1_BR * n + k]);
+    double complex den = t[R1K_CR * n + k] - y * r1[R1_DI * n + k] +
+                         I * (t[R1K_CI * n + k] + y * r1[R1_DR * n + k]);
+    return num * conj(den);
 }
 
 static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
@@ -287,22 +286,32 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
         at[s] = 0;
     }
     if (fast && sw->r1) { /* rank 1, one series: the reference case */
-        r1_pass(sw, dk[0], dc[0], dm[0], w->mag, w->r1re, w->r1im, w->r1bad);
-        for (size_t k = 0; k < nf; k++) {
+        if (!w->r1_valid || w->r1_dk != dk[0] || w->r1_dm != dm[0])
+            r1_prepare(w, sw, dk[0], dm[0]);
+        size_t nbad = r1_pass(sw, w->r1k, dc[0], w->mag, w->r1bad);
+        for (size_t k = 0; k < nf && nbad; k++)
             if (w->r1bad[k]) {
                 w->fallbacks++;
                 if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[k], mag2, re, im)))
                     return status;
                 w->mag[k] = mag2[0];
-                w->r1re[k] = re[0];
-                w->r1im[k] = im[0];
             }
-            if (w->mag[k] > best[0]) {
-                best[0] = w->mag[k];
-                bre[0] = w->r1re[k];
-                bim[0] = w->r1im[k];
-                at[0] = k;
+        if (sw->peak_grid) { /* the grid's maximum and its phase */
+            for (size_t k = 1; k < nf; k++)
+                if (w->mag[k] > w->mag[at[0]])
+                    at[0] = k;
+            best[0] = w->mag[at[0]];
+            double complex T = r1_T(sw, w->r1k, dc[0], at[0]);
+            if (w->r1bad[at[0]]) {
+                if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[at[0]], mag2, re,
+                                        im)))
+                    return status;
+                T = re[0] + I * im[0];
             }
+            bre[0] = creal(T);
+            bim[0] = cimag(T);
+        } else {
+            best[0] = bre[0] = bim[0] = 0; /* the search's */
         }
         nf = 0; /* done */
     }
