@@ -170,15 +170,21 @@ static void fill_prime(wc_zeros_t *w, const wc_system_t *sys, size_t d)
 
 /* Whether K' and M' of sys for mass d are the cached ones (w->Kc, w->Mc),
  * without building them; then w->Kp and w->Mp (built with the cache) hold
- * them too. */
+ * them too.  K' is K but for column d (-kg), M' the diagonal of M but for
+ * d (0): each row of K compared around d as bytes (a -0 for a 0 is a miss,
+ * which only recomputes). */
 static int prime_cached(const wc_zeros_t *w, const wc_system_t *sys, size_t d)
 {
-    size_t n = w->n;
-    for (size_t i = 0; i < n; i++)
-        for (size_t j = 0; j < n; j++)
-            if (gsl_matrix_get(w->Kc, i, j) != kprime(sys, d, i, j) ||
-                gsl_matrix_get(w->Mc, i, j) != mprime(sys, d, i, j))
-                return 0;
+    size_t n = w->n, tk = sys->K->tda, tc = w->Kc->tda;
+    const double *K = sys->K->data, *Kc = w->Kc->data;
+    for (size_t i = 0; i < n; i++) {
+        const double *k = K + i * tk, *c = Kc + i * tc;
+        if (memcmp(c, k, d * sizeof *k) ||
+            memcmp(c + d + 1, k + d + 1, (n - d - 1) * sizeof *k) ||
+            c[d] != kprime(sys, d, i, d) ||
+            gsl_matrix_get(w->Mc, i, i) != mprime(sys, d, i, i))
+            return 0;
+    }
     return 1;
 }
 
@@ -270,45 +276,44 @@ static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *
     return gsl_vector_memcpy(&col.vector, w->v);
 }
 
-/* y^T C' x for the real zero j (x, y: columns j of X, Yl), with the
- * springpots as the dashpots equal to them at omega (Im z / omega). */
-static double damping_form(wc_zeros_t *w, const wc_system_t *sys, size_t d, size_t j,
-                           double omega)
+/* y^T C' x of every real zero j < w->nr (x, y: columns j of X, Yl) into
+ * r[j]: over the nonzero entries of C' (C with column d replaced by -cg),
+ * the zeros innermost (a row of X or Yl is contiguous over them), with the
+ * springpots as the dashpots equal to them at each zero's frequency
+ * (Im z / omega). */
+static void damping_all(const wc_zeros_t *w, const wc_system_t *sys, size_t d, double *r)
 {
-    size_t n = w->n, tc = sys->C->tda, tx = w->X->tda, ty = w->Yl->tda;
+    size_t n = w->n, nr = w->nr, tc = sys->C->tda, tx = w->X->tda, ty = w->Yl->tda;
     const double *C = sys->C->data, *X = w->X->data, *Y = w->Yl->data;
-    double *x = w->v->data, r = 0; /* x: column j of X, contiguous (v is scratch here) */
-    for (size_t b = 0; b < n; b++)
-        x[b] = X[b * tx + j];
-    double xd = x[d];
-    x[d] = 0; /* C' = C with column d replaced by -cg */
+    for (size_t j = 0; j < nr; j++)
+        r[j] = 0;
     for (size_t a = 0; a < n; a++) {
-        double ya = Y[a * ty + j];
-        if (ya == 0)
-            continue;
-        const double *row = C + a * tc;
-        double s0 = 0, s1 = 0; /* two chains: the sum is latency-bound */
-        size_t b = 0;
-        for (; b + 1 < n; b += 2) {
-            s0 += row[b] * x[b];
-            s1 += row[b + 1] * x[b + 1];
+        const double *ya = Y + a * ty, *row = C + a * tc;
+        for (size_t b = 0; b < n; b++) {
+            double c = b == d ? -gsl_vector_get(sys->cg, a) : row[b];
+            if (c == 0)
+                continue;
+            const double *xb = X + b * tx;
+            for (size_t j = 0; j < nr; j++)
+                r[j] += ya[j] * c * xb[j];
         }
-        if (b < n)
-            s0 += row[b] * x[b];
-        r += ya * (s0 + s1 - gsl_vector_get(sys->cg, a) * xd);
     }
-    for (size_t t = 0; t < sys->npot; t++) {
-        const wc_springpot_t *p = &sys->pot[t];
-        double c = GSL_IMAG(wc_springpot_z(p->c, p->alpha, omega)) / omega;
-        double ya = gsl_matrix_get(w->Yl, p->a, j), xa = p->a == d ? 0 : gsl_matrix_get(w->X, p->a, j);
-        if (p->b == WC_GROUND) { /* Z(a, a) += z; F(a) += z: Q(a, d) -= z */
-            r += ya * c * xa - ya * c * gsl_matrix_get(w->X, d, j);
-            continue;
+    for (size_t j = 0; j < nr && sys->npot; j++) {
+        double omega = w->w0[j];
+        for (size_t t = 0; t < sys->npot; t++) {
+            const wc_springpot_t *p = &sys->pot[t];
+            double c = GSL_IMAG(wc_springpot_z(p->c, p->alpha, omega)) / omega;
+            double ya = gsl_matrix_get(w->Yl, p->a, j),
+                   xa = p->a == d ? 0 : gsl_matrix_get(w->X, p->a, j);
+            if (p->b == WC_GROUND) { /* Z(a, a) += z; F(a) += z: Q(a, d) -= z */
+                r[j] += ya * c * xa - ya * c * gsl_matrix_get(w->X, d, j);
+                continue;
+            }
+            double yb = gsl_matrix_get(w->Yl, p->b, j),
+                   xb = p->b == d ? 0 : gsl_matrix_get(w->X, p->b, j);
+            r[j] += c * (ya - yb) * (xa - xb);
         }
-        double yb = gsl_matrix_get(w->Yl, p->b, j), xb = p->b == d ? 0 : gsl_matrix_get(w->X, p->b, j);
-        r += c * (ya - yb) * (xa - xb);
     }
-    return r;
 }
 
 int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wlo,
@@ -373,9 +378,11 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
     }
     for (size_t j = 0; j < w->ncx; j++)
         push(w, w->cx[j]);
+    double *r = w->v->data; /* v: scratch here */
+    damping_all(w, sys, d, r);
     for (size_t j = 0; j < w->nr; j++) {
         double w0 = w->w0[j], ym = w->ym[j]; /* y^T M' x: with the cache */
-        double re = ym != 0 ? -damping_form(w, sys, d, j, w0) / (2 * ym) : 0;
+        double re = ym != 0 ? -r[j] / (2 * ym) : 0;
         push(w, gsl_complex_rect(re, w0));
     }
     return WC_OK;
