@@ -212,12 +212,15 @@ static int resume_check(const wc_cli_t *cli, const char *identity, int *done)
     return WC_OK;
 }
 
-/* ",%.12g" of v (by wc_format_g: the same characters, faster). */
-static void put_cell(FILE *fp, double v)
+/* ",%.12g" of v at p (by wc_format_g: the same characters, faster; at
+ * most 32 characters); returns the end. */
+static char *put_cell(char *p, double v)
 {
     char b[32];
-    fputc(',', fp);
-    fputs(wc_format_g(b, v, 12), fp);
+    size_t len = strlen(wc_format_g(b, v, 12));
+    *p++ = ',';
+    memcpy(p, b, len);
+    return p + len;
 }
 
 int wc_cmd_sweep(wc_cli_t *cli)
@@ -227,7 +230,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
-    char *identity = NULL, ride_id[8192] = "";
+    char *identity = NULL, ride_id[8192] = "", *line = NULL;
     size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0, seat = 0, frame = 0;
     wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
     const wc_weighting_t *weighting = NULL;
@@ -411,16 +414,23 @@ int wc_cmd_sweep(wc_cli_t *cli)
             fprintf(o.fp, ",%s_wrms_ms2", model->mass[i].name);
     }
     fputc('\n', o.fp);
+    /* each row built in line and written at once */
+    line = malloc(33 * (2 + cli->nvary + nv + nr));
+    if (!line) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
     for (size_t k = 0; k < mine; k++) {
         size_t p = cli->shard_i + k * cli->shard_n;
-        fprintf(o.fp, "%zu", p);
+        char *e = line + snprintf(line, 33, "%zu", p);
         for (size_t a = 0; a < cli->nvary; a++)
-            put_cell(o.fp, wc_sweep_value(sw, p, a));
+            e = put_cell(e, wc_sweep_value(sw, p, a));
         for (size_t v = 0; v < nv; v++)
-            put_cell(o.fp, out[k * nv + v]);
+            e = put_cell(e, out[k * nv + v]);
         for (size_t v = 0; v < nr; v++)
-            put_cell(o.fp, rout[k * nr + v]);
-        fputc('\n', o.fp);
+            e = put_cell(e, rout[k * nr + v]);
+        *e++ = '\n';
+        fwrite(line, 1, (size_t) (e - line), o.fp);
     }
 cleanup:
     /* a failed sweep still commits the rows it kept (to FILE.partial) */
@@ -429,6 +439,7 @@ cleanup:
         free(axes[a].path);
     free(out);
     free(rout);
+    free(line);
     free(identity);
     wc_spectrum_clear(&spec);
     wc_grid_clear(&grid);

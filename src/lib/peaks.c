@@ -542,10 +542,18 @@ static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
     return WC_OK;
 }
 
-/* The grid step around f Hz (grid of at least 2 points). */
+/* The grid step around f Hz (grid of at least 2 points, f inside it): the
+ * interval that an equal spacing puts f in when it holds f (at once, on
+ * an equally spaced grid), else by bisection. */
 static double local_step(const wc_grid_t *g, double f)
 {
     size_t lo = 0, hi = g->n - 1;
+    double u = (f - g->f[0]) / (g->f[hi] - g->f[0]) * (double) hi;
+    if (u >= 0 && u < hi) {
+        size_t i = (size_t) u;
+        if (g->f[i] <= f && f < g->f[i + 1])
+            return g->f[i + 1] - g->f[i];
+    }
     while (hi - lo > 1) {
         size_t mid = (lo + hi) / 2;
         if (g->f[mid] <= f)
@@ -723,6 +731,45 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
     return WC_OK;
 }
 
+typedef double v2d __attribute__((vector_size(2 * sizeof(double))));
+typedef long long v2l __attribute__((vector_size(2 * sizeof(long long))));
+
+/* Whether any of m[0 .. 3] is above both neighbours and at least floor
+ * (m[-1] .. m[4] read), two at a time (GCC's and clang's vector
+ * extensions, 16 bytes: SSE2 or NEON): most of a grid is not a maximum. */
+static int any_peak4(const double *m, double floor)
+{
+    v2d f = {floor, floor};
+    v2l t = {0, 0};
+    for (int h = 0; h < 4; h += 2) {
+        v2d a, b, c;
+        memcpy(&a, m + h - 1, sizeof a);
+        memcpy(&b, m + h, sizeof b);
+        memcpy(&c, m + h + 1, sizeof c);
+        t |= (b > a) & (b > c) & (b >= f);
+    }
+    return (t[0] | t[1]) != 0;
+}
+
+/* The first index of the largest of m[0 .. n - 1] (NaNs skipped; 0 when
+ * m[0] is NaN): its value first, by four independent maxima. */
+static size_t grid_argmax(const double *m, size_t n)
+{
+    double a[4] = {m[0], m[0], m[0], m[0]};
+    size_t k = 1;
+    for (; k + 4 <= n; k += 4)
+        for (int j = 0; j < 4; j++)
+            a[j] = m[k + j] > a[j] ? m[k + j] : a[j];
+    for (; k < n; k++)
+        a[0] = m[k] > a[0] ? m[k] : a[0];
+    for (int j = 1; j < 4; j++)
+        a[0] = a[j] > a[0] ? a[j] : a[0];
+    for (k = 0; k < n; k++)
+        if (m[k] == a[0])
+            return k;
+    return 0;
+}
+
 int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
                     const wc_series_t *ser, size_t count, const wc_grid_t *grid,
                     const double *mag2, wc_peak_t *out)
@@ -733,10 +780,7 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
     int status;
     for (size_t s = 0; s < count; s++) {
         const double *m = mag2 + s * n;
-        size_t best = 0;
-        for (size_t k = 1; k < n; k++)
-            if (m[k] > m[best])
-                best = k;
+        size_t best = grid_argmax(m, n);
         out[s].peak = sqrt(m[best]);
         out[s].freq_hz = grid->f[best];
         out[s].phase_deg = GSL_NAN;
@@ -747,12 +791,17 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
            which the modes do not locate) */
         double floor = ser[s].den != WC_GROUND && !w->have_zeros
                            ? 0 : WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
-        for (size_t k = 1; k + 1 < n; k++)
+        for (size_t k = 1; k + 1 < n; k++) {
+            if (k + 4 < n && !any_peak4(m + k, floor)) {
+                k += 3;
+                continue;
+            }
             if (m[k] > m[k - 1] && m[k] > m[k + 1] && m[k] >= floor &&
                 (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
                                  m[k], grid->f[k + 1], m[k + 1],
                                  grid_start(grid->f, m, n, k), &out[s])))
                 return status;
+        }
     }
     /* every resonance the grid may not resolve: one solve gives every
        series there; a series climbs where the resonance may beat its best */
