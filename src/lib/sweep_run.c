@@ -219,24 +219,36 @@ static size_t r1_pass(const wc_sweep_t *sw, const double *t, double dc, double *
     size_t n = sw->r1n, nbad = 0;
     const double *r1 = sw->r1, can2 = 2 * CANCEL_TOL * CANCEL_TOL;
     const v4d vdc = {dc, dc, dc, dc}, vcan = {can2, can2, can2, can2};
-    for (size_t k = 0; k < n; k += R1_LANES) { /* r1n: a multiple of 4 */
+    v4l any = {0, 0, 0, 0};
+    /* four frequencies from k: n2 / d2 = |T|^2, b: the lanes that cancel */
 #define F(f) V4_LOAD(r1 + (f) * n + k)
 #define G(f) V4_LOAD(t + (f) * n + k)
-        v4d y = F(R1_OM) * vdc, y2 = y * y;
-        v4d br = F(R1_BR), bi = F(R1_BI), dr = F(R1_DR), di = F(R1_DI);
-        v4d nr = G(R1K_AR) - y * bi, ni = G(R1K_AI) + y * br;
-        v4d er = G(R1K_CR) - y * di, ei = G(R1K_CI) + y * dr;
-        v4d n2 = nr * nr + ni * ni, d2 = er * er + ei * ei;
-        v4l b = (n2 < G(R1K_TN) + vcan * y2 * F(R1_B2)) |
-                (d2 < G(R1K_TD) + vcan * y2 * F(R1_D2));
-#undef F
-#undef G
+#define R1_BLOCK()                                                              \
+    v4d y = F(R1_OM) * vdc, y2 = y * y;                                         \
+    v4d br = F(R1_BR), bi = F(R1_BI), dr = F(R1_DR), di = F(R1_DI);             \
+    v4d nr = G(R1K_AR) - y * bi, ni = G(R1K_AI) + y * br;                       \
+    v4d er = G(R1K_CR) - y * di, ei = G(R1K_CI) + y * dr;                       \
+    v4d n2 = nr * nr + ni * ni, d2 = er * er + ei * ei;                         \
+    v4l b = (n2 < G(R1K_TN) + vcan * y2 * F(R1_B2)) |                           \
+            (d2 < G(R1K_TD) + vcan * y2 * F(R1_D2))
+    for (size_t k = 0; k < n; k += R1_LANES) { /* r1n: a multiple of 4 */
+        R1_BLOCK();
         V4_STORE(mag + k, n2 / d2);
+        any |= b;
+    }
+    if (!(any[0] | any[1] | any[2] | any[3]))
+        return 0;
+    for (size_t k = 0; k < n; k += R1_LANES) { /* rare: which ones */
+        R1_BLOCK();
+        (void) n2;
         for (int j = 0; j < R1_LANES; j++) {
             bad[k + j] = b[j] != 0;
             nbad += b[j] != 0;
         }
     }
+#undef R1_BLOCK
+#undef F
+#undef G
     return nbad;
 }
 
@@ -302,7 +314,7 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                     at[0] = k;
             best[0] = w->mag[at[0]];
             double complex T = r1_T(sw, w->r1k, dc[0], at[0]);
-            if (w->r1bad[at[0]]) {
+            if (nbad && w->r1bad[at[0]]) { /* (flags only where nbad) */
                 if ((status = direct_at(w, sw, p, 2 * M_PI * sw->grid.f[at[0]], mag2, re,
                                         im)))
                     return status;
