@@ -26,6 +26,7 @@
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_linalg.h>
+#include <gsl/gsl_permute_vector.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -242,38 +243,48 @@ int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double ome
     return WC_OK;
 }
 
-/* The null vector of (K' - lambda M') (transposed: of its transpose) into
- * column j of out, by two steps of inverse iteration from a vector of
- * ones, normalised to unit length.  lambda is an eigenvalue to rounding:
- * shifted by 1e-10 of itself, so the factor is not exactly singular. */
-static int null_vector(wc_zeros_t *w, double lambda, int transpose, gsl_matrix *out, size_t j)
+/* The right and left null vectors of Q = K' - lambda M' into column j of
+ * w->X and w->Yl, by two steps of inverse iteration each from a vector of
+ * ones on one LU factorisation (P Q = L U; the left ones solve
+ * U^T L^T P y = v), at lambda (1 + 1e-10) so that Q is not exactly
+ * singular (an exactly zero pivot is made a tiny one). */
+static int null_vectors(wc_zeros_t *w, double lambda, size_t j)
 {
     size_t n = w->n;
     double l = lambda * (1 + 1e-10);
     int sg, status;
     for (size_t a = 0; a < n; a++)
-        for (size_t b = 0; b < n; b++) {
-            size_t r = transpose ? b : a, c = transpose ? a : b;
-            gsl_matrix_set(w->LU, a, b, gsl_matrix_get(w->Kp, r, c) -
-                                             l * gsl_matrix_get(w->Mp, r, c));
-        }
+        for (size_t b = 0; b < n; b++)
+            gsl_matrix_set(w->LU, a, b, gsl_matrix_get(w->Kp, a, b) -
+                                            l * gsl_matrix_get(w->Mp, a, b));
     if ((status = gsl_linalg_LU_decomp(w->LU, w->perm, &sg)))
         return wc_error(WC_EFAIL, "zeros: LU failed: %s", gsl_strerror(status));
-    gsl_vector_set_all(w->v, 1.0);
-    for (int it = 0; it < 2; it++) {
-        for (size_t a = 0; a < n; a++) /* an exactly zero pivot: a tiny one */
-            if (gsl_matrix_get(w->LU, a, a) == 0)
-                gsl_matrix_set(w->LU, a, a, GSL_DBL_EPSILON * (1 + fabs(l)));
-        if ((status = gsl_linalg_LU_svx(w->LU, w->perm, w->v)))
-            return wc_error(WC_EFAIL, "zeros: inverse iteration failed: %s",
-                            gsl_strerror(status));
-        double nv = gsl_blas_dnrm2(w->v);
-        if (!(nv > 0) || !isfinite(nv))
-            return wc_error(WC_EFAIL, "zeros: inverse iteration failed");
-        gsl_vector_scale(w->v, 1 / nv);
+    for (size_t a = 0; a < n; a++)
+        if (gsl_matrix_get(w->LU, a, a) == 0)
+            gsl_matrix_set(w->LU, a, a, GSL_DBL_EPSILON * (1 + fabs(l)));
+    for (int left = 0; left < 2; left++) {
+        gsl_vector_set_all(w->v, 1.0);
+        for (int it = 0; it < 2; it++) {
+            if (!left)
+                status = gsl_linalg_LU_svx(w->LU, w->perm, w->v);
+            else if (!(status = gsl_blas_dtrsv(CblasUpper, CblasTrans, CblasNonUnit, w->LU,
+                                               w->v)) &&
+                     !(status = gsl_blas_dtrsv(CblasLower, CblasTrans, CblasUnit, w->LU,
+                                               w->v)))
+                status = gsl_permute_vector_inverse(w->perm, w->v);
+            if (status)
+                return wc_error(WC_EFAIL, "zeros: inverse iteration failed: %s",
+                                gsl_strerror(status));
+            double nv = gsl_blas_dnrm2(w->v);
+            if (!(nv > 0) || !isfinite(nv))
+                return wc_error(WC_EFAIL, "zeros: inverse iteration failed");
+            gsl_vector_scale(w->v, 1 / nv);
+        }
+        gsl_vector_view col = gsl_matrix_column(left ? w->Yl : w->X, j);
+        if ((status = gsl_vector_memcpy(&col.vector, w->v)))
+            return wc_error(WC_EFAIL, "zeros: %s", gsl_strerror(status));
     }
-    gsl_vector_view col = gsl_matrix_column(out, j);
-    return gsl_vector_memcpy(&col.vector, w->v);
+    return WC_OK;
 }
 
 /* y^T C' x of every real zero j < w->nr (x, y: columns j of X, Yl) into
@@ -350,8 +361,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
                 double w0 = sqrt(GSL_REAL(lam));
                 if (w0 >= wlo && w0 <= whi) { /* vectors only where asked for */
                     w->w0[w->nr] = w0;
-                    if ((status = null_vector(w, w0 * w0, 0, w->X, w->nr)) ||
-                        (status = null_vector(w, w0 * w0, 1, w->Yl, w->nr)))
+                    if ((status = null_vectors(w, w0 * w0, w->nr)))
                         return status;
                     double ym = 0;
                     for (size_t i = 0; i < n; i++)
