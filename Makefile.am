@@ -1,6 +1,10 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 $(WC_CFLAGS) $(GSL_CFLAGS) $(YAML_CFLAGS) $(SNDFILE_CFLAGS)
-AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE \
+# GSL_RANGE_CHECK_OFF: GSL's inline accessors skip their index checks.
+# With the error handler off (wcfit's and the tests') a bad index would
+# only return 0 unnoticed; unchecked, it is a real access that ASan and
+# valgrind (.ci/run) report, and every loop is faster.
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RANGE_CHECK_OFF \
 	-I$(top_srcdir)/src/lib/wcfit -I$(top_srcdir)/src/cli
 
 # ---- the library: src/lib, public headers in src/lib/wcfit -------------

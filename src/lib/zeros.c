@@ -296,19 +296,40 @@ static void damping_all(const wc_zeros_t *w, const wc_system_t *sys, size_t d, d
 {
     size_t n = w->n, nr = w->nr, tc = sys->C->tda, tx = w->X->tda, ty = w->Yl->tda;
     const double *C = sys->C->data, *X = w->X->data, *Y = w->Yl->data;
+    const wc_elim_t *e = sys->elim;
     for (size_t j = 0; j < nr; j++)
         r[j] = 0;
-    for (size_t a = 0; a < n; a++) {
-        const double *ya = Y + a * ty, *row = C + a * tc;
-        for (size_t b = 0; b < n; b++) {
-            double c = b == d ? -gsl_vector_get(sys->cg, a) : row[b];
-            if (c == 0)
-                continue;
-            const double *xb = X + b * tx;
-            for (size_t j = 0; j < nr; j++)
-                r[j] += ya[j] * c * xb[j];
-        }
+#define TERM(a, b, c)                                                          \
+    do {                                                                       \
+        const double *ya_ = Y + (a) * ty, *xb_ = X + (b) * tx, c_ = (c);        \
+        for (size_t j = 0; j < nr; j++)                                        \
+            r[j] += ya_[j] * c_ * xb_[j];                                      \
+    } while (0)
+    for (size_t a = 0; a < n; a++) { /* column d: -cg */
+        double c = -gsl_vector_get(sys->cg, a);
+        if (c != 0)
+            TERM(a, d, c);
     }
+    if (e) { /* C's entries lie on the links' pattern (and its fill) */
+        for (size_t k = 0; k < n; k++) {
+            size_t a = e->perm[k];
+            if (a != d && C[a * tc + a] != 0)
+                TERM(a, a, C[a * tc + a]);
+            for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
+                size_t b = e->perm[e->rowind[t]];
+                if (b != d && C[a * tc + b] != 0)
+                    TERM(a, b, C[a * tc + b]);
+                if (a != d && C[b * tc + a] != 0)
+                    TERM(b, a, C[b * tc + a]);
+            }
+        }
+    } else {
+        for (size_t a = 0; a < n; a++)
+            for (size_t b = 0; b < n; b++)
+                if (b != d && C[a * tc + b] != 0)
+                    TERM(a, b, C[a * tc + b]);
+    }
+#undef TERM
     for (size_t j = 0; j < nr && sys->npot; j++) {
         double omega = w->w0[j];
         for (size_t t = 0; t < sys->npot; t++) {
