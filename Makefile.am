@@ -14,7 +14,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/frf.c src/lib/grid.c src/lib/peaks.c src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
-	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h \
+	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h src/lib/simd_internal.h \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c

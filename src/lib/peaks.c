@@ -6,6 +6,7 @@
  * the Lorentzian shape of an isolated resonance makes 1/|T|^2 nearly
  * quadratic, so one step is nearly exact). */
 #include "peaks.h"
+#include "simd_internal.h"
 
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
@@ -589,26 +590,19 @@ static void modal_damping(const wc_system_t *sys, const gsl_matrix *U, size_t j0
         d[j] = 0;
     for (size_t a = 0; a < n; a++) {
         const double *ua = u + a * ut;
-        double c = C[a * ct + a];
-        for (size_t j = 0; j < nj; j++)
-            d[j] += c * ua[j] * ua[j];
+        wci_add_products(d, C[a * ct + a], ua, ua, nj);
         if (!e) /* dense: every pair */
             for (size_t b = a + 1; b < n; b++) {
-                const double *ub = u + b * ut;
                 double c2 = 2 * C[a * ct + b];
                 if (c2 != 0)
-                    for (size_t j = 0; j < nj; j++)
-                        d[j] += c2 * ua[j] * ub[j];
+                    wci_add_products(d, c2, ua, u + b * ut, nj);
             }
     }
     if (e)
         for (size_t k = 0; k < n; k++)
             for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
                 size_t a = e->perm[k], b = e->perm[e->rowind[t]];
-                const double *ua = u + a * ut, *ub = u + b * ut;
-                double c2 = 2 * C[a * ct + b];
-                for (size_t j = 0; j < nj; j++)
-                    d[j] += c2 * ua[j] * ub[j];
+                wci_add_products(d, 2 * C[a * ct + b], u + a * ut, u + b * ut, nj);
             }
 }
 
@@ -730,9 +724,6 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
     }
     return WC_OK;
 }
-
-typedef double v2d __attribute__((vector_size(2 * sizeof(double))));
-typedef long long v2l __attribute__((vector_size(2 * sizeof(long long))));
 
 /* Whether any of m[0 .. 3] is above both neighbours and at least floor
  * (m[-1] .. m[4] read), two at a time (GCC's and clang's vector

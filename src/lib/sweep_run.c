@@ -24,6 +24,7 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
+#include "simd_internal.h"
 #include "sweep_internal.h"
 
 /* ---- per-thread work ---------------------------------------------------- */
@@ -199,14 +200,6 @@ static void r1_prepare(worker_t *w, const wc_sweep_t *sw, double dk, double dm)
     w->r1_dm = dm;
     w->r1_valid = 1;
 }
-
-typedef double v4d __attribute__((vector_size(R1_LANES * sizeof(double))));
-typedef long long v4l __attribute__((vector_size(R1_LANES * sizeof(long long))));
-
-/* (macros, not functions: a 32-byte vector passed by value changes the ABI
-   without AVX) */
-#define V4_LOAD(p) __extension__({ v4d v_; memcpy(&v_, (p), sizeof v_); v_; })
-#define V4_STORE(p, v) __extension__({ v4d w_ = (v); memcpy((p), &w_, sizeof w_); })
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 /* an AVX2 build besides the baseline's, chosen at load time (no FMA: the

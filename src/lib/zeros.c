@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "simd_internal.h"
 
 int wc_zeros_alloc(size_t n, wc_zeros_t **out)
 {
@@ -299,12 +300,7 @@ static void damping_all(const wc_zeros_t *w, const wc_system_t *sys, size_t d, d
     const wc_elim_t *e = sys->elim;
     for (size_t j = 0; j < nr; j++)
         r[j] = 0;
-#define TERM(a, b, c)                                                          \
-    do {                                                                       \
-        const double *ya_ = Y + (a) * ty, *xb_ = X + (b) * tx, c_ = (c);        \
-        for (size_t j = 0; j < nr; j++)                                        \
-            r[j] += ya_[j] * c_ * xb_[j];                                      \
-    } while (0)
+#define TERM(a, b, c) wci_add_products(r, (c), Y + (a) * ty, X + (b) * tx, nr)
     for (size_t a = 0; a < n; a++) { /* column d: -cg */
         double c = -gsl_vector_get(sys->cg, a);
         if (c != 0)
