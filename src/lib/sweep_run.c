@@ -53,12 +53,18 @@ typedef struct {
     unsigned char *r1bad;   /* r1n: where the rank-one pass was unreliable */
     wc_param_ref_t *ref;    /* naxes: the axes in the private model */
     size_t model_point;     /* 1 + the point the model holds, 0: none */
+    wc_system_t *sys0;      /* the base model's, where points patch it (see
+                               load_point), else NULL */
+    int delta;              /* dk, dc, dm hold this point's changes */
+    double dk[WC_SWEEP_MAX_ELEMENTS], dc[WC_SWEEP_MAX_ELEMENTS],
+        dm[WC_SWEEP_MAX_ELEMENTS]; /* N/m, N s/m, kg */
 } worker_t;
 
 static void worker_free(worker_t *w)
 {
     wc_model_free(w->model);
     wc_system_free(w->sys);
+    wc_system_free(w->sys0);
     wc_impedance_free(w->imp);
     wc_modes_free(w->modes);
     gsl_vector_complex_free(w->Y);
@@ -96,6 +102,11 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     if (!sw->peak_grid &&
         (status = wc_peaks_workspace_alloc(w->model, sw->grid.n, &w->pw)))
         return status;
+    int patch = sw->nel > 0;
+    for (size_t j = 0; j < sw->nel; j++)
+        patch = patch && !sw->el[j].pot;
+    if (patch && (status = wc_system_alloc(sw->model, &w->sys0)))
+        return status;
     for (size_t s = 0; s < sw->nseries; s++)
         w->ser[s] = wc_series_of(sw->model, sw->series[s]);
     return WC_OK;
@@ -106,17 +117,65 @@ static void set_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
     if (w->model_point == p + 1)
         return;
-    for (size_t a = 0; a < sw->naxes; a++)
-        wc_model_param_put(w->model, &w->ref[a], sw->values[p * sw->naxes + a]);
+    wc_model_params_put(w->model, w->ref, sw->values + p * sw->naxes, sw->naxes);
     w->model_point = p + 1;
 }
 
-/* ... and into its system. */
+/* ... and into its system: where the point's changes are known and no
+ * element is a springpot, the base system with each element's change
+ * added where wc_system_fill adds it (its entries, kg and cg, the row
+ * sums), else filled from the model.  The two agree to rounding. */
 static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
     set_point(w, sw, p);
-    wc_system_fill(w->sys, w->model);
     w->sys_point = 1;
+    if (!w->delta || !w->sys0) {
+        wc_system_fill(w->sys, w->model);
+        return;
+    }
+    wc_system_t *s = w->sys;
+    const wc_system_t *s0 = w->sys0;
+    const gsl_matrix *from[] = {s0->K, s0->C, s0->M};
+    gsl_matrix *to[] = {s->K, s->C, s->M};
+    for (int m = 0; m < 3; m++) /* rows by memcpy (gsl_matrix_memcpy: by element) */
+        for (size_t i = 0; i < s->n; i++)
+            memcpy(to[m]->data + i * to[m]->tda, from[m]->data + i * from[m]->tda,
+                   s->n * sizeof *to[m]->data);
+    for (size_t i = 0; i < s->n; i++) {
+        gsl_vector_set(s->kg, i, gsl_vector_get(s0->kg, i));
+        gsl_vector_set(s->cg, i, gsl_vector_get(s0->cg, i));
+    }
+    memcpy(s->rowabs, s0->rowabs, 3 * s->n * sizeof *s->rowabs);
+    memcpy(s->pot, s0->pot, s->npot * sizeof *s->pot);
+    for (size_t j = 0; j < sw->nel; j++) {
+        const element_t *e = &sw->el[j];
+        size_t a = e->a, b = e->b;
+        double dk = w->dk[j], dc = w->dc[j], *ra = s->rowabs;
+        if (e->mass) {
+            *gsl_matrix_ptr(s->M, a, a) += w->dm[j];
+            ra[3 * a + 1] += w->dm[j];
+            continue;
+        }
+        *gsl_matrix_ptr(s->K, a, a) += dk;
+        *gsl_matrix_ptr(s->C, a, a) += dc;
+        if (b == WC_GROUND) {
+            *gsl_vector_ptr(s->kg, a) += dk;
+            *gsl_vector_ptr(s->cg, a) += dc;
+            ra[3 * a] += dk;
+            ra[3 * a + 2] += dc;
+            continue;
+        }
+        *gsl_matrix_ptr(s->K, b, b) += dk;
+        *gsl_matrix_ptr(s->C, b, b) += dc;
+        *gsl_matrix_ptr(s->K, a, b) -= dk;
+        *gsl_matrix_ptr(s->K, b, a) -= dk;
+        *gsl_matrix_ptr(s->C, a, b) -= dc;
+        *gsl_matrix_ptr(s->C, b, a) -= dc;
+        ra[3 * a] += 2 * dk;
+        ra[3 * a + 2] += 2 * dc;
+        ra[3 * b] += 2 * dk;
+        ra[3 * b + 2] += 2 * dc;
+    }
 }
 
 
@@ -272,6 +331,7 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
     size_t at[WC_SWEEP_MAX_SERIES];
     int fast = wci_sweep_uses_lowrank(sw, method) && sw->precomputed, status;
     w->sys_point = 0;
+    w->delta = 0;
     if (fast) { /* the elements' changes, from the point's model */
         set_point(w, sw, p);
         for (size_t j = 0; j < sw->nel; j++) {
@@ -285,6 +345,10 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                 da[j] = l->alpha;
             }
         }
+        memcpy(w->dk, dk, sizeof dk);
+        memcpy(w->dc, dc, sizeof dc);
+        memcpy(w->dm, dm, sizeof dm);
+        w->delta = 1;
     }
     for (size_t s = 0; s < ns; s++) {
         best[s] = -1;
