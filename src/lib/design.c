@@ -471,8 +471,7 @@ int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv,
     wc_ride_t ride;
     int status = WC_OK, have_ride = 0, grad = gobj && d->analytic;
     memset(&ride, 0, sizeof ride);
-    for (size_t j = 0; j < d->np; j++) /* O(masses + links) each */
-        wc_model_param_put(d->model, &d->ref[j], p[j]);
+    wc_model_params_put(d->model, d->ref, p, d->np); /* O(masses + links) */
     wc_system_fill(d->sys, d->model);
     d->evals++;
     if (d->need_peaks && ((status = wc_frf_update(d->frf)) ||

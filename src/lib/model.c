@@ -221,10 +221,20 @@ int wc_model_param(wc_model_t *model, const char *path, double **value)
 void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
                         double value)
 {
-    *ref->value = value;
-    if (ref->kind == WC_PARAM_BODY_MASS)
-        model->groups[ref->index].body_mass_set = 1;
-    if (ref->kind != WC_PARAM_AMPLITUDE)
+    wc_model_params_put(model, ref, &value, 1);
+}
+
+void wc_model_params_put(wc_model_t *model, const wc_param_ref_t *ref,
+                         const double *values, size_t n)
+{
+    int derive = 0;
+    for (size_t j = 0; j < n; j++) {
+        *ref[j].value = values[j];
+        if (ref[j].kind == WC_PARAM_BODY_MASS)
+            model->groups[ref[j].index].body_mass_set = 1;
+        derive = derive || ref[j].kind != WC_PARAM_AMPLITUDE;
+    }
+    if (derive)
         wc_model_derive(model);
 }
 

@@ -199,6 +199,11 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
 void wc_model_param_put(wc_model_t *model, const wc_param_ref_t *ref,
                         double value);
 
+/* Writes values[j] at ref[j] for j < n (no checks) and derives the values
+ * used once (wc_model_derive): n wc_model_param_put for one derivation. */
+void wc_model_params_put(wc_model_t *model, const wc_param_ref_t *ref,
+                         const double *values, size_t n);
+
 /* Computes the masses, stiffnesses and dampings used from the path values
  * (see wc_group_t). O(masses + links). */
 void wc_model_derive(wc_model_t *model);
