@@ -100,7 +100,9 @@ const char *wc_format_g(char buf[32], double v, int prec)
     if (LDBL_MANT_DIG < 64 || prec < 1 || prec > 17 || !isfinite(v) || v == 0)
         goto slow;
     double a = fabs(v);
-    int e = (int) floor(log10(a)); /* the decimal exponent, perhaps off by one */
+    int e2;
+    frexp(a, &e2); /* a = f 2^e2, 1/2 <= f < 1: log10 a in [(e2 - 1) lg 2, e2 lg 2) */
+    int e = (int) floor((e2 - 1) * 0.30102999566398120); /* the decimal exponent, or one below */
     unsigned long long N = 0;
     for (int tries = 0; tries < 3; tries++) {
         int s = prec - 1 - e;
