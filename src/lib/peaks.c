@@ -708,14 +708,22 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
     /* the relaxed model's modes (nm of them: branch nodes are condensed,
        their rows recovered, so u^T C u has the branches' dampers); a mode
        that no branch or springpot moves is exactly one of this model */
-    size_t nmode = md->nm;
+    size_t nmode = md->nm, j0 = 0, j1 = nmode;
     w->seed_modes = md;
-    modal_damping(sys, md->U, 0, nmode, w->mdamp);
+    if (grid->n < 3)
+        return WC_OK;
+    /* the modes inside the grid's range only (ascending frequencies; the
+       others' mdamp stays NaN, which wc_peaks_mark_undamped computes) */
+    while (j0 < nmode && !(gsl_vector_get(md->freq_hz, j0) > grid->f[0]))
+        j0++;
+    while (j1 > j0 && !(gsl_vector_get(md->freq_hz, j1 - 1) < grid->f[grid->n - 1]))
+        j1--;
+    modal_damping(sys, md->U, j0, j1, w->mdamp + j0);
     /* springpots (no damped modes to seed from): their damping at each
        mode's frequency, so that a lightly damped mode elsewhere is seeded */
-    for (size_t j = 0; j < nmode && sys->npot; j++)
+    for (size_t j = j0; j < j1 && sys->npot; j++)
         w->mdamp[j] += pot_damping(sys, md->U, j, 2 * M_PI * gsl_vector_get(md->freq_hz, j));
-    for (size_t j = 0; j < nmode && grid->n >= 3; j++) {
+    for (size_t j = j0; j < j1; j++) {
         double f = gsl_vector_get(md->freq_hz, j), omega = 2 * M_PI * f;
         if (!(f > grid->f[0] && f < grid->f[grid->n - 1]))
             continue;
@@ -723,23 +731,6 @@ int wc_peaks_seeds(wc_peaks_workspace_t *w, const wc_system_t *sys,
         add_seed(w, grid, f * sqrt(GSL_MAX(1 - zeta * zeta, 0.0)), zeta);
     }
     return WC_OK;
-}
-
-/* Whether any of m[0 .. 3] is above both neighbours and at least floor
- * (m[-1] .. m[4] read), two at a time (GCC's and clang's vector
- * extensions, 16 bytes: SSE2 or NEON): most of a grid is not a maximum. */
-static int any_peak4(const double *m, double floor)
-{
-    v2d f = {floor, floor};
-    v2l t = {0, 0};
-    for (int h = 0; h < 4; h += 2) {
-        v2d a, b, c;
-        memcpy(&a, m + h - 1, sizeof a);
-        memcpy(&b, m + h, sizeof b);
-        memcpy(&c, m + h + 1, sizeof c);
-        t |= (b > a) & (b > c) & (b >= f);
-    }
-    return (t[0] | t[1]) != 0;
 }
 
 /* The first index of the largest of m[0 .. n - 1] (NaNs skipped; 0 when
@@ -782,17 +773,12 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
            which the modes do not locate) */
         double floor = ser[s].den != WC_GROUND && !w->have_zeros
                            ? 0 : WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
-        for (size_t k = 1; k + 1 < n; k++) {
-            if (k + 4 < n && !any_peak4(m + k, floor)) {
-                k += 3;
-                continue;
-            }
-            if (m[k] > m[k - 1] && m[k] > m[k + 1] && m[k] >= floor &&
+        for (size_t k = 1; k + 1 < n; k++) /* the floor first: most are below */
+            if (m[k] >= floor && m[k] > m[k - 1] && m[k] > m[k + 1] &&
                 (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
                                  m[k], grid->f[k + 1], m[k + 1],
                                  grid_start(grid->f, m, n, k), &out[s])))
                 return status;
-        }
     }
     /* every resonance the grid may not resolve: one solve gives every
        series there; a series climbs where the resonance may beat its best */
