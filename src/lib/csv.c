@@ -91,6 +91,47 @@ static long double pow10l_exact(int k)
     return t[k];
 }
 
+/* The P <= 15 significant digits of a > 0 (P-digit integer *N, decimal
+ * exponent *eo; e: an estimate, at most one too small) in double
+ * arithmetic where that is certain: y = a 10^s with s = P - 1 - e in
+ * [0, 22] (10^s exact) is one rounding of the exact product (an error of
+ * at most y 2^-53; y - floor(y) is exact), so round(y) is the digits
+ * unless y's fraction is within twice that of a half.  Returns 0 where it
+ * cannot tell (the caller's long double path decides). */
+static int digits_double(double a, int prec, int e, unsigned long long *N, int *eo)
+{
+    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    if (prec > 15)
+        return 0;
+    for (int tries = 0; tries < 2; tries++) {
+        int s = prec - 1 - e;
+        if (s < 0 || s > 22)
+            return 0;
+        double y = a * p10[s];
+        if (y < p10[prec - 1]) {
+            e--;
+            continue;
+        }
+        if (y >= p10[prec]) {
+            e++;
+            continue;
+        }
+        double fl = floor(y), f = y - fl;
+        if (fabs(f - 0.5) <= y * 0x1p-52)
+            return 0;
+        *N = (unsigned long long) fl + (f > 0.5);
+        if ((double) *N >= p10[prec]) { /* 99..9.6 rounds up a digit */
+            *N /= 10;
+            e++;
+        }
+        *eo = e;
+        return 1;
+    }
+    return 0;
+}
+
 const char *wc_format_g(char buf[32], double v, int prec)
 {
     /* |v| 10^s = y in [10^(P-1), 10^P) by one exact power and one rounding
@@ -104,7 +145,7 @@ const char *wc_format_g(char buf[32], double v, int prec)
     frexp(a, &e2); /* a = f 2^e2, 1/2 <= f < 1: log10 a in [(e2 - 1) lg 2, e2 lg 2) */
     int e = (int) floor((e2 - 1) * 0.30102999566398120); /* the decimal exponent, or one below */
     unsigned long long N = 0;
-    for (int tries = 0; tries < 3; tries++) {
+    for (int tries = digits_double(a, prec, e, &N, &e) ? 3 : 0; tries < 3; tries++) {
         int s = prec - 1 - e;
         if (s > 27 || s < -27)
             goto slow;
