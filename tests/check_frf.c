@@ -481,7 +481,7 @@ START_TEST(test_link_models_closed_form)
         /* the modal method refuses internal states, with a reason */
         if (t > 0) {
             ck_assert_int_eq(wc_frf_alloc(wc_frf_modal, sys, &f), WC_EINPUT);
-            ck_assert_ptr_nonnull(strstr(wc_error_message(), "use --method direct"));
+            ck_assert_ptr_nonnull(strstr(wc_error_message(), "use the direct method"));
             wc_error_clear();
         }
         gsl_vector_complex_free(Y);

@@ -23,7 +23,7 @@
 #include <gsl/gsl_vector.h>
 
 #include "assemble.h"
-#include "frf.h"
+#include "impedance.h"
 
 #ifdef __cplusplus
 extern "C" {

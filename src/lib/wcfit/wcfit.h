@@ -28,6 +28,7 @@
 #include "series.h"
 #include "assemble.h"
 #include "grid.h"
+#include "impedance.h"
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
