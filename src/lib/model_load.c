@@ -1,5 +1,6 @@
 /* model_load.c: load wcfit models from YAML (libyaml document API).  This
- * is the only file that sees libyaml types; model.c edits what it loads.
+ * and yaml_nodes.c, which reads its nodes, are the only files that see
+ * libyaml types; model.c edits what it loads.
  *
  * Schema (every key optional unless stated):
  *   include:     FILE or [FILE, ...]      relative to this file's directory
@@ -27,6 +28,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
+
+#include "yaml_internal.h"
 
 /* The two ends of a link or observable as written, until resolved. */
 typedef struct {
@@ -56,153 +59,11 @@ typedef struct {
     size_t n_chain;
 } loader_t;
 
-typedef struct {
-    yaml_document_t *doc;
-    const char *file; /* display name, owned by model->files */
-} doc_t;
+typedef wci_yaml_doc_t doc_t;
 
 static int load_buffer(loader_t *L, const char *name, const char *text,
                        size_t len);
 static int parse_buffer(loader_t *L, doc_t *d, const char *text, size_t len);
-
-static wc_pos_t node_pos(const doc_t *d, const yaml_node_t *node)
-{
-    wc_pos_t p;
-    p.file = d->file;
-    p.line = (unsigned long) node->start_mark.line + 1;
-    p.col = (unsigned long) node->start_mark.column + 1;
-    return p;
-}
-
-static const char *scalar(const yaml_node_t *node)
-{
-    return (const char *) node->data.scalar.value;
-}
-
-static const char *node_kind(const yaml_node_t *node)
-{
-    switch (node->type) {
-    case YAML_SCALAR_NODE:
-        return "a scalar";
-    case YAML_SEQUENCE_NODE:
-        return "a list";
-    case YAML_MAPPING_NODE:
-        return "a mapping";
-    default:
-        return "nothing";
-    }
-}
-
-static int expect_type(const doc_t *d, const yaml_node_t *node,
-                       yaml_node_type_t type, const char *what)
-{
-    if (node->type == type)
-        return WC_OK;
-    wc_pos_t p = node_pos(d, node);
-    const char *want = type == YAML_SCALAR_NODE     ? "a scalar"
-                       : type == YAML_SEQUENCE_NODE ? "a list"
-                                                    : "a mapping";
-    return wc_error_at(WC_EINPUT, &p, "%s must be %s, got %s", what, want,
-                       node_kind(node));
-}
-
-
-static int node_number(const doc_t *d, const yaml_node_t *node,
-                       const char *what, double *value)
-{
-    int status = expect_type(d, node, YAML_SCALAR_NODE, what);
-    if (status)
-        return status;
-    if (wc_parse_double(scalar(node), value)) {
-        wc_pos_t p = node_pos(d, node);
-        return wc_error_at(WC_EINPUT, &p,
-                           "%s must be a finite number, got '%.64s'", what,
-                           scalar(node));
-    }
-    return WC_OK;
-}
-
-static int valid_name(const char *s)
-{
-    if (!(isalpha((unsigned char) *s) || *s == '_'))
-        return 0;
-    for (s++; *s; s++)
-        if (!(isalnum((unsigned char) *s) || *s == '_' || *s == '-'))
-            return 0;
-    return 1;
-}
-
-static int node_name(const doc_t *d, const yaml_node_t *node,
-                     const char *what, char **out)
-{
-    int status = expect_type(d, node, YAML_SCALAR_NODE, what);
-    if (status)
-        return status;
-    const char *s = scalar(node);
-    if (!valid_name(s) || strlen(s) > 64) {
-        wc_pos_t p = node_pos(d, node);
-        return wc_error_at(WC_EINPUT, &p,
-                           "invalid %s '%.64s' (use up to 64 letters, digits, "
-                           "'_' or '-', starting with a letter or '_')",
-                           what, s);
-    }
-    *out = strdup(s);
-    return *out ? WC_OK : wc_error(WC_EFAIL, "out of memory");
-}
-
-/* Checks a mapping for duplicate and unknown keys; keys[] is NULL-ended. */
-static int check_keys(const doc_t *d, const yaml_node_t *map,
-                      const char *const *keys, const char *what)
-{
-    yaml_node_pair_t *p, *q;
-    for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
-         p++) {
-        yaml_node_t *k = yaml_document_get_node(d->doc, p->key);
-        int status = expect_type(d, k, YAML_SCALAR_NODE, "a key");
-        if (status)
-            return status;
-        size_t i;
-        for (i = 0; keys[i]; i++)
-            if (strcmp(keys[i], scalar(k)) == 0)
-                break;
-        if (!keys[i]) {
-            char list[256] = "";
-            for (i = 0; keys[i]; i++) {
-                if (i)
-                    strncat(list, ", ", sizeof list - strlen(list) - 1);
-                strncat(list, keys[i], sizeof list - strlen(list) - 1);
-            }
-            wc_pos_t pos = node_pos(d, k);
-            return wc_error_at(WC_EINPUT, &pos,
-                               "unknown key '%.64s' in %s (expected %s)",
-                               scalar(k), what, list);
-        }
-        for (q = map->data.mapping.pairs.start; q < p; q++) {
-            yaml_node_t *k2 = yaml_document_get_node(d->doc, q->key);
-            if (strcmp(scalar(k2), scalar(k)) == 0) {
-                wc_pos_t pos = node_pos(d, k);
-                return wc_error_at(WC_EINPUT, &pos,
-                                   "duplicate key '%.64s' in %s", scalar(k),
-                                   what);
-            }
-        }
-    }
-    return WC_OK;
-}
-
-/* Value node of key in map, or NULL. */
-static yaml_node_t *get(const doc_t *d, const yaml_node_t *map,
-                        const char *key)
-{
-    yaml_node_pair_t *p;
-    for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
-         p++) {
-        yaml_node_t *k = yaml_document_get_node(d->doc, p->key);
-        if (k->type == YAML_SCALAR_NODE && strcmp(scalar(k), key) == 0)
-            return yaml_document_get_node(d->doc, p->value);
-    }
-    return NULL;
-}
 
 static int grow(void **ptr, size_t *cap, size_t need, size_t size)
 {
@@ -225,7 +86,7 @@ static int group_of(loader_t *L, const doc_t *d, const yaml_node_t *node,
 {
     wc_model_t *M = L->model;
     char *name = NULL;
-    int status = node_name(d, node, "group name", &name);
+    int status = wci_yaml_name(d, node, "group name", &name);
     if (status)
         return status;
     for (size_t g = 0; g < M->n_group; g++)
@@ -251,17 +112,17 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
     static const char *const keys[] = {"name", "m", "group", NULL};
     wc_model_t *M = L->model;
     yaml_node_item_t *it;
-    int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "masses");
+    int status = wci_yaml_expect(d, seq, YAML_SEQUENCE_NODE, "masses");
     if (status)
         return status;
     for (it = seq->data.sequence.items.start;
          it < seq->data.sequence.items.top; it++) {
         yaml_node_t *node = yaml_document_get_node(d->doc, *it);
-        wc_pos_t pos = node_pos(d, node);
-        if ((status = expect_type(d, node, YAML_MAPPING_NODE, "a mass")) ||
-            (status = check_keys(d, node, keys, "mass")))
+        wc_pos_t pos = wci_yaml_pos(d, node);
+        if ((status = wci_yaml_expect(d, node, YAML_MAPPING_NODE, "a mass")) ||
+            (status = wci_yaml_check_keys(d, node, keys, "mass")))
             return status;
-        yaml_node_t *nn = get(d, node, "name"), *mn = get(d, node, "m");
+        yaml_node_t *nn = wci_yaml_get(d, node, "name"), *mn = wci_yaml_get(d, node, "m");
         if (!nn)
             return wc_error_at(WC_EINPUT, &pos, "mass has no 'name'");
         if (!mn)
@@ -277,13 +138,13 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         memset(m, 0, sizeof *m);
         m->pos = pos;
         m->group = L->group;
-        yaml_node_t *gn = get(d, node, "group");
+        yaml_node_t *gn = wci_yaml_get(d, node, "group");
         if (gn && (status = group_of(L, d, gn, &m->group)))
             return status;
-        if ((status = node_name(d, nn, "mass name", &m->name)))
+        if ((status = wci_yaml_name(d, nn, "mass name", &m->name)))
             return status;
         M->n_mass++; /* owned by the model from here on */
-        wc_pos_t np = node_pos(d, nn);
+        wc_pos_t np = wci_yaml_pos(d, nn);
         if (strcmp(m->name, "ground") == 0)
             return wc_error_at(WC_EINPUT, &np,
                                "'ground' is reserved and cannot name a mass");
@@ -294,9 +155,9 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
                                    "at %s:%lu:%lu)",
                                    m->name, M->mass[i].pos.file,
                                    M->mass[i].pos.line, M->mass[i].pos.col);
-        if ((status = node_number(d, mn, "m", &m->m)))
+        if ((status = wci_yaml_number(d, mn, "m", &m->m)))
             return status;
-        wc_pos_t mp = node_pos(d, mn);
+        wc_pos_t mp = wci_yaml_pos(d, mn);
         if ((status = wc_model_check_domain(WC_PARAM_MASS, &mp, "m", m->m)))
             return status;
         m->m_path = m->m;
@@ -313,45 +174,45 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
     const char *const *pnames = wc_link_params;
     wc_model_t *M = L->model;
     yaml_node_item_t *it;
-    int status = expect_type(d, seq, YAML_SEQUENCE_NODE, "links");
+    int status = wci_yaml_expect(d, seq, YAML_SEQUENCE_NODE, "links");
     if (status)
         return status;
     for (it = seq->data.sequence.items.start;
          it < seq->data.sequence.items.top; it++) {
         yaml_node_t *node = yaml_document_get_node(d->doc, *it);
-        wc_pos_t pos = node_pos(d, node);
-        if ((status = expect_type(d, node, YAML_MAPPING_NODE, "a link")) ||
-            (status = check_keys(d, node, keys, "link")))
+        wc_pos_t pos = wci_yaml_pos(d, node);
+        if ((status = wci_yaml_expect(d, node, YAML_MAPPING_NODE, "a link")) ||
+            (status = wci_yaml_check_keys(d, node, keys, "link")))
             return status;
-        yaml_node_t *nn = get(d, node, "name"), *bn = get(d, node, "between");
-        yaml_node_t *kn = get(d, node, "k"), *cn = get(d, node, "c");
+        yaml_node_t *nn = wci_yaml_get(d, node, "name"), *bn = wci_yaml_get(d, node, "between");
+        yaml_node_t *kn = wci_yaml_get(d, node, "k"), *cn = wci_yaml_get(d, node, "c");
         if (!nn)
             return wc_error_at(WC_EINPUT, &pos, "link has no 'name'");
         if (!bn)
             return wc_error_at(WC_EINPUT, &pos, "link has no 'between'");
-        yaml_node_t *mdn = get(d, node, "model");
+        yaml_node_t *mdn = wci_yaml_get(d, node, "model");
         size_t mi = 0;
         if (mdn) {
-            wc_pos_t mp = node_pos(d, mdn);
-            if ((status = expect_type(d, mdn, YAML_SCALAR_NODE, "model")))
+            wc_pos_t mp = wci_yaml_pos(d, mdn);
+            if ((status = wci_yaml_expect(d, mdn, YAML_SCALAR_NODE, "model")))
                 return status;
-            while (wc_link_models[mi].name && strcmp(scalar(mdn), wc_link_models[mi].name) != 0)
+            while (wc_link_models[mi].name && strcmp(wci_yaml_scalar(mdn), wc_link_models[mi].name) != 0)
                 mi++;
             if (!wc_link_models[mi].name)
                 return wc_error_at(WC_EINPUT, &mp,
                                    "unknown link model '%.64s' (expected kelvin, "
                                    "zener, maxwell or fractional)",
-                                   scalar(mdn));
+                                   wci_yaml_scalar(mdn));
         }
         const wc_link_model_info_t *info = &wc_link_models[mi];
         yaml_node_t *pn[WC_LINK_NPARAMS] = {kn, cn};
         for (int q = 2; q < WC_LINK_NPARAMS; q++)
-            pn[q] = get(d, node, pnames[q]);
+            pn[q] = wci_yaml_get(d, node, pnames[q]);
         char params[80];
         wc_link_params_text(info->allowed, "", "", params, sizeof params);
         for (int q = 0; q < WC_LINK_NPARAMS; q++) {
             if (pn[q] && !(info->allowed & (1u << q))) {
-                wc_pos_t qp = node_pos(d, pn[q]);
+                wc_pos_t qp = wci_yaml_pos(d, pn[q]);
                 return wc_error_at(WC_EINPUT, &qp,
                                    "a %s link has no parameter '%s' (its "
                                    "parameters: %s)",
@@ -383,8 +244,8 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         l->parent = WC_NONE;
         l->alpha = 1;
         if (pn[4]) {
-            wc_pos_t qp = node_pos(d, pn[4]);
-            if ((status = node_number(d, pn[4], "alpha", &l->alpha)))
+            wc_pos_t qp = wci_yaml_pos(d, pn[4]);
+            if ((status = wci_yaml_number(d, pn[4], "alpha", &l->alpha)))
                 return status;
             if (!(l->alpha > 0 && l->alpha <= 1))
                 return wc_error_at(WC_EINPUT, &qp, "alpha must be within (0, 1] (the order "
@@ -393,9 +254,9 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
         }
         for (int q = 2; q < 4; q++)
             if (pn[q]) {
-                wc_pos_t qp = node_pos(d, pn[q]);
+                wc_pos_t qp = wci_yaml_pos(d, pn[q]);
                 double *v = q == 2 ? &ends->k1 : &ends->c1;
-                if ((status = node_number(d, pn[q], pnames[q], v)))
+                if ((status = wci_yaml_number(d, pn[q], pnames[q], v)))
                     return status;
                 /* a branch with k1 or c1 = 0 carries no force, and its node
                    would be singular (or, c1 = 0, have no dynamics) */
@@ -404,13 +265,13 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
                                        "(> 0), got %s", pnames[q], WC_MODEL_MAX_KC, WC_G(*v));
             }
         l->group = L->group;
-        yaml_node_t *gn = get(d, node, "group");
+        yaml_node_t *gn = wci_yaml_get(d, node, "group");
         if (gn && (status = group_of(L, d, gn, &l->group)))
             return status;
-        if ((status = node_name(d, nn, "link name", &l->name)))
+        if ((status = wci_yaml_name(d, nn, "link name", &l->name)))
             return status;
         M->n_link++;
-        wc_pos_t np = node_pos(d, nn);
+        wc_pos_t np = wci_yaml_pos(d, nn);
         for (size_t i = 0; i < j; i++)
             if (strcmp(M->link[i].name, l->name) == 0)
                 return wc_error_at(WC_EINPUT, &np,
@@ -418,46 +279,46 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
                                    "at %s:%lu:%lu)",
                                    l->name, M->link[i].pos.file,
                                    M->link[i].pos.line, M->link[i].pos.col);
-        if ((status = expect_type(d, bn, YAML_SEQUENCE_NODE, "between")))
+        if ((status = wci_yaml_expect(d, bn, YAML_SEQUENCE_NODE, "between")))
             return status;
         if (bn->data.sequence.items.top - bn->data.sequence.items.start != 2) {
-            wc_pos_t bp = node_pos(d, bn);
+            wc_pos_t bp = wci_yaml_pos(d, bn);
             return wc_error_at(WC_EINPUT, &bp,
                                "between must list exactly two ends");
         }
         for (int e = 0; e < 2; e++) {
             yaml_node_t *en =
                 yaml_document_get_node(d->doc, bn->data.sequence.items.start[e]);
-            if ((status = expect_type(d, en, YAML_SCALAR_NODE, "a link end")))
+            if ((status = wci_yaml_expect(d, en, YAML_SCALAR_NODE, "a link end")))
                 return status;
-            ends->name[e] = strdup(scalar(en));
+            ends->name[e] = strdup(wci_yaml_scalar(en));
             if (!ends->name[e])
                 return wc_error(WC_EFAIL, "out of memory");
-            ends->pos[e] = node_pos(d, en);
+            ends->pos[e] = wci_yaml_pos(d, en);
         }
         if (kn) {
-            wc_pos_t kp = node_pos(d, kn);
-            if ((status = node_number(d, kn, "k", &l->k)) ||
+            wc_pos_t kp = wci_yaml_pos(d, kn);
+            if ((status = wci_yaml_number(d, kn, "k", &l->k)) ||
                 (status = wc_model_check_domain(WC_PARAM_K, &kp, "k", l->k)))
                 return status;
         }
         if (cn) {
-            wc_pos_t cp = node_pos(d, cn);
-            if ((status = node_number(d, cn, "c", &l->c)) ||
+            wc_pos_t cp = wci_yaml_pos(d, cn);
+            if ((status = wci_yaml_number(d, cn, "c", &l->c)) ||
                 (status = wc_model_check_domain(WC_PARAM_C, &cp, "c", l->c)))
                 return status;
         }
-        yaml_node_t *in = get(d, node, "input");
+        yaml_node_t *in = wci_yaml_get(d, node, "input");
         if (in) {
-            wc_pos_t ip = node_pos(d, in);
-            if ((status = expect_type(d, in, YAML_SCALAR_NODE, "input")))
+            wc_pos_t ip = wci_yaml_pos(d, in);
+            if ((status = wci_yaml_expect(d, in, YAML_SCALAR_NODE, "input")))
                 return status;
-            if (strcmp(scalar(in), "rear") == 0)
+            if (strcmp(wci_yaml_scalar(in), "rear") == 0)
                 l->rear = 1;
-            else if (strcmp(scalar(in), "front") != 0)
+            else if (strcmp(wci_yaml_scalar(in), "front") != 0)
                 return wc_error_at(WC_EINPUT, &ip,
                                    "input must be front or rear, got '%.64s'",
-                                   scalar(in));
+                                   wci_yaml_scalar(in));
         }
     }
     return WC_OK;
@@ -469,18 +330,18 @@ static int load_observables(loader_t *L, const doc_t *d,
     static const char *const keys[] = {"num", "den", NULL};
     wc_model_t *M = L->model;
     yaml_node_pair_t *p;
-    int status = expect_type(d, map, YAML_MAPPING_NODE, "observables");
+    int status = wci_yaml_expect(d, map, YAML_MAPPING_NODE, "observables");
     if (status)
         return status;
     for (p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
          p++) {
         yaml_node_t *kn = yaml_document_get_node(d->doc, p->key);
         yaml_node_t *vn = yaml_document_get_node(d->doc, p->value);
-        wc_pos_t pos = node_pos(d, kn);
-        if ((status = expect_type(d, vn, YAML_MAPPING_NODE, "an observable")) ||
-            (status = check_keys(d, vn, keys, "observable")))
+        wc_pos_t pos = wci_yaml_pos(d, kn);
+        if ((status = wci_yaml_expect(d, vn, YAML_MAPPING_NODE, "an observable")) ||
+            (status = wci_yaml_check_keys(d, vn, keys, "observable")))
             return status;
-        yaml_node_t *num = get(d, vn, "num"), *den = get(d, vn, "den");
+        yaml_node_t *num = wci_yaml_get(d, vn, "num"), *den = wci_yaml_get(d, vn, "den");
         if (!num)
             return wc_error_at(WC_EINPUT, &pos, "observable has no 'num'");
         if ((status = grow((void **) &M->obs, &L->cap_obs, M->n_obs + 1,
@@ -494,7 +355,7 @@ static int load_observables(loader_t *L, const doc_t *d,
         memset(o, 0, sizeof *o);
         memset(oe, 0, sizeof *oe);
         o->pos = pos;
-        if ((status = node_name(d, kn, "observable name", &o->name)))
+        if ((status = wci_yaml_name(d, kn, "observable name", &o->name)))
             return status;
         M->n_obs++;
         for (size_t i = 0; i < j; i++)
@@ -505,13 +366,13 @@ static int load_observables(loader_t *L, const doc_t *d,
         for (int e = 0; e < 2; e++) {
             if (!en[e])
                 continue;
-            if ((status = expect_type(d, en[e], YAML_SCALAR_NODE,
+            if ((status = wci_yaml_expect(d, en[e], YAML_SCALAR_NODE,
                                       e ? "den" : "num")))
                 return status;
-            oe->name[e] = strdup(scalar(en[e]));
+            oe->name[e] = strdup(wci_yaml_scalar(en[e]));
             if (!oe->name[e])
                 return wc_error(WC_EFAIL, "out of memory");
-            oe->pos[e] = node_pos(d, en[e]);
+            oe->pos[e] = wci_yaml_pos(d, en[e]);
         }
     }
     return WC_OK;
@@ -521,9 +382,9 @@ static int load_ground(loader_t *L, const doc_t *d, const yaml_node_t *map)
 {
     static const char *const keys[] = {"amplitude", NULL};
     int status;
-    wc_pos_t pos = node_pos(d, map);
-    if ((status = expect_type(d, map, YAML_MAPPING_NODE, "ground")) ||
-        (status = check_keys(d, map, keys, "ground")))
+    wc_pos_t pos = wci_yaml_pos(d, map);
+    if ((status = wci_yaml_expect(d, map, YAML_MAPPING_NODE, "ground")) ||
+        (status = wci_yaml_check_keys(d, map, keys, "ground")))
         return status;
     if (L->ground_seen)
         return wc_error_at(WC_EINPUT, &pos,
@@ -532,10 +393,10 @@ static int load_ground(loader_t *L, const doc_t *d, const yaml_node_t *map)
                            L->ground_pos.col);
     L->ground_seen = 1;
     L->ground_pos = pos;
-    yaml_node_t *an = get(d, map, "amplitude");
+    yaml_node_t *an = wci_yaml_get(d, map, "amplitude");
     if (an) {
-        wc_pos_t ap = node_pos(d, an);
-        if ((status = node_number(d, an, "amplitude", &L->model->y0)))
+        wc_pos_t ap = wci_yaml_pos(d, an);
+        if ((status = wci_yaml_number(d, an, "amplitude", &L->model->y0)))
             return status;
         if (L->model->y0 == 0)
             return wc_error_at(WC_EINPUT, &ap, "amplitude must not be 0");
@@ -596,20 +457,20 @@ static int load_include(loader_t *L, const doc_t *d, const yaml_node_t *node)
         it = node->data.sequence.items.start;
         end = node->data.sequence.items.top;
     } else {
-        return expect_type(d, node, YAML_SEQUENCE_NODE, "include");
+        return wci_yaml_expect(d, node, YAML_SEQUENCE_NODE, "include");
     }
     for (; it < end; it++) {
         yaml_node_t *fn = yaml_document_get_node(d->doc, *it);
-        wc_pos_t fp = node_pos(d, fn);
+        wc_pos_t fp = wci_yaml_pos(d, fn);
         char *buf = NULL, *path;
         size_t len = 0;
         wc_file_id_t id;
-        if ((status = expect_type(d, fn, YAML_SCALAR_NODE, "an include")))
+        if ((status = wci_yaml_expect(d, fn, YAML_SCALAR_NODE, "an include")))
             return status;
         if (L->depth >= WC_MODEL_MAX_INCLUDE)
             return wc_error_at(WC_EINPUT, &fp, "includes nested deeper than %d",
                                WC_MODEL_MAX_INCLUDE);
-        path = wc_file_join(d->file, scalar(fn));
+        path = wc_file_join(d->file, wci_yaml_scalar(fn));
         if (!path)
             return wc_error(WC_EFAIL, "out of memory");
         status = wc_file_read_id(path, WC_MODEL_MAX_BYTES, &buf, &len, &id);
@@ -645,24 +506,24 @@ static int load_document(loader_t *L, const doc_t *d)
         wc_pos_t pos = {d->file, 0, 0};
         return wc_error_at(WC_EINPUT, &pos, "empty model file");
     }
-    if ((status = expect_type(d, root, YAML_MAPPING_NODE, "a model")) ||
-        (status = check_keys(d, root, keys, "model")))
+    if ((status = wci_yaml_expect(d, root, YAML_MAPPING_NODE, "a model")) ||
+        (status = wci_yaml_check_keys(d, root, keys, "model")))
         return status;
-    if ((n = get(d, root, "description")) &&
-        (status = expect_type(d, n, YAML_SCALAR_NODE, "description")))
+    if ((n = wci_yaml_get(d, root, "description")) &&
+        (status = wci_yaml_expect(d, n, YAML_SCALAR_NODE, "description")))
         return status;
-    if ((n = get(d, root, "include")) && (status = load_include(L, d, n)))
+    if ((n = wci_yaml_get(d, root, "include")) && (status = load_include(L, d, n)))
         return status;
     L->group = -1; /* this file's own group, set after its includes */
-    if ((n = get(d, root, "group")) && (status = group_of(L, d, n, &L->group)))
+    if ((n = wci_yaml_get(d, root, "group")) && (status = group_of(L, d, n, &L->group)))
         return status;
-    if ((n = get(d, root, "ground")) && (status = load_ground(L, d, n)))
+    if ((n = wci_yaml_get(d, root, "ground")) && (status = load_ground(L, d, n)))
         return status;
-    if ((n = get(d, root, "masses")) && (status = load_masses(L, d, n)))
+    if ((n = wci_yaml_get(d, root, "masses")) && (status = load_masses(L, d, n)))
         return status;
-    if ((n = get(d, root, "links")) && (status = load_links(L, d, n)))
+    if ((n = wci_yaml_get(d, root, "links")) && (status = load_links(L, d, n)))
         return status;
-    if ((n = get(d, root, "observables")) &&
+    if ((n = wci_yaml_get(d, root, "observables")) &&
         (status = load_observables(L, d, n)))
         return status;
     return WC_OK;
@@ -699,30 +560,6 @@ static int load_buffer(loader_t *L, const char *name, const char *text,
     return status;
 }
 
-/* Where the parser failed: libyaml's reader errors (bad UTF-8, control
- * characters) give a byte offset, not a mark: count lines and characters
- * up to it. */
-static wc_pos_t parser_pos(const yaml_parser_t *parser, const char *file,
-                           const char *text, size_t len)
-{
-    wc_pos_t pos = {file, (unsigned long) parser->problem_mark.line + 1,
-                    (unsigned long) parser->problem_mark.column + 1};
-    if (parser->error == YAML_READER_ERROR) {
-        size_t off = parser->problem_offset < len ? parser->problem_offset : len;
-        pos.line = pos.col = 1;
-        for (size_t i = 0; i < off; i++) {
-            unsigned char ch = (unsigned char) text[i];
-            if (ch == '\n') {
-                pos.line++;
-                pos.col = 1;
-            } else if ((ch & 0xC0) != 0x80) { /* not a continuation byte */
-                pos.col++;
-            }
-        }
-    }
-    return pos;
-}
-
 static int parse_buffer(loader_t *L, doc_t *dp, const char *text, size_t len)
 {
     yaml_parser_t parser;
@@ -737,7 +574,7 @@ static int parse_buffer(loader_t *L, doc_t *dp, const char *text, size_t len)
         return wc_error(WC_EFAIL, "out of memory");
     yaml_parser_set_input_string(&parser, (const unsigned char *) text, len);
     if (!yaml_parser_load(&parser, &doc)) {
-        wc_pos_t pos = parser_pos(&parser, d.file, text, len);
+        wc_pos_t pos = wci_yaml_parser_pos(&parser, d.file, text, len);
         if (parser.context)
             status = wc_error_at(WC_EINPUT, &pos, "%s %s",
                                  parser.problem ? parser.problem : "syntax error",
@@ -753,14 +590,14 @@ static int parse_buffer(loader_t *L, doc_t *dp, const char *text, size_t len)
     if (!status) {
         /* A second document in the stream is a mistake, not ignored. */
         if (!yaml_parser_load(&parser, &extra)) {
-            wc_pos_t pos = parser_pos(&parser, d.file, text, len);
+            wc_pos_t pos = wci_yaml_parser_pos(&parser, d.file, text, len);
             status = wc_error_at(WC_EINPUT, &pos, "%s",
                                  parser.problem ? parser.problem : "syntax error");
         } else {
             yaml_node_t *r = yaml_document_get_root_node(&extra);
             if (r) {
                 doc_t d2 = {&extra, d.file};
-                wc_pos_t pos = node_pos(&d2, r);
+                wc_pos_t pos = wci_yaml_pos(&d2, r);
                 status = wc_error_at(WC_EINPUT, &pos,
                                      "more than one YAML document in file");
             }
