@@ -1,0 +1,87 @@
+/* cli_inputs.c: what the parsed options open or build for a command
+ * (see cli.h): its recordings (with --channels and --full-scale), its
+ * model (with --set), its frequency grid (--fmin, --fmax, --df, --points,
+ * --log, --third-octave), and the flags a range error names. */
+#include "cli.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
+                     wc_recording_t **out)
+{
+    const char *names[WC_REC_MAX_CHANNELS];
+    wc_sound_opts_t o = {names, 0, cli->full_scale, NULL};
+    char *text = cli->channels ? strdup(cli->channels) : NULL, *save = NULL;
+    int status = WC_OK;
+    *out = NULL;
+    if (cli->channels && !text)
+        return wc_error(WC_EFAIL, "out of memory");
+    for (char *t = text ? strtok_r(text, ",", &save) : NULL; t; t = strtok_r(NULL, ",", &save)) {
+        if (o.nnames == WC_REC_MAX_CHANNELS) {
+            status = wc_error(WC_EINPUT, "--channels: at most %d names", WC_REC_MAX_CHANNELS);
+            break;
+        }
+        names[o.nnames++] = t;
+    }
+    if (!status && cli->channels && o.nnames == 0)
+        status = wc_error(WC_EINPUT, "--channels: name the channels, NAME,NAME,...");
+    if (!status)
+        status = wc_recording_open(path, &o, flags, out);
+    free(text);
+    return status;
+}
+
+int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
+{
+    int status;
+    *out = NULL;
+    if (cli->npos < 1)
+        return wc_error(WC_EINPUT, "missing MODEL file");
+    if ((status = wc_model_load(cli->pos[0], out)))
+        return status;
+    if ((status = wc_model_assign_all(*out, cli->sets, cli->nsets))) {
+        wc_model_free(*out);
+        *out = NULL;
+        /* "--set PATH=VALUE: ...": the engine's message starts with the
+           assignment */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "--set %s", msg);
+    }
+    return WC_OK;
+}
+
+/* The options that define the frequency range as given ("--fmin 5
+ * --fmax 1"), for the library's messages, which name the quantities. */
+int wc_cli_range_prefix(const wc_cli_t *cli, int status)
+{
+    char buf[160];
+    size_t n = 0;
+    buf[0] = '\0';
+    if (cli->have_fmin)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--fmin %g", n ? " " : "", cli->fmin);
+    if (cli->have_fmax && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--fmax %g", n ? " " : "", cli->fmax);
+    if (cli->have_df && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--df %g", n ? " " : "", cli->df);
+    if (cli->have_points && n < sizeof buf)
+        n += (size_t) snprintf(buf + n, sizeof buf - n, "%s--points %zu", n ? " " : "",
+                               cli->points);
+    return n ? wc_error_prefix(status, buf) : status;
+}
+
+int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df)
+{
+    int status;
+    if (cli->third_octave)
+        status = wc_grid_third_octave(grid, cli->fmin, cli->fmax);
+    else if (cli->have_points)
+        status = wc_grid_points(grid, cli->fmin, cli->fmax, cli->points, cli->logspace);
+    else
+        status = wc_grid_step(grid, cli->fmin, cli->fmax,
+                              cli->have_df ? cli->df : default_df);
+    return status == WC_EINPUT ? wc_cli_range_prefix(cli, status) : status;
+}
