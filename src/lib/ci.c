@@ -572,8 +572,8 @@ int wc_fit_band(wc_model_t *model, size_t series, const wc_fit_spec_t *spec, siz
         if (!isfinite(res->param[j].stderr_) || !res->param[j].identifiable)
             return wc_error(WC_EINPUT, "a band from the covariance needs every fitted "
                             "parameter determined: %s is not (the data do not tell it from "
-                            "the others); fix it with --set, or take the band from --ci "
-                            "bootstrap", res->param[j].path);
+                            "the others); hold it at a value, or take the band from bootstrap "
+                            "replicates", res->param[j].path);
     memset(&grid, 0, sizeof grid);
     double *zero = calloc(n ? n : 1, sizeof *zero), *J = wc_malloc_n(n, np, sizeof *J);
     double *p = wc_malloc_n(np, 1, sizeof *p), *Tb = samples ? wc_malloc_n(nboot, n, sizeof *Tb) : NULL;

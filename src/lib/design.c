@@ -313,8 +313,8 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     for (size_t k = 0; k < ncons; k++)
         need(d, &cons[k].q);
     if (d->need_ride && !opt->spec) {
-        status = wc_error(WC_EINPUT, "ride quantities (wrms, VDV, SEAT) need a ride input "
-                          "(--road A..H --speed V, or --psd FILE)");
+        status = wc_error(WC_EINPUT, "ride quantities (wrms, VDV, SEAT) need a ride input: "
+                          "a road's class and speed, or a measured PSD");
         goto fail;
     }
     size_t n = d->model->n_dof;
