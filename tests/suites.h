@@ -29,5 +29,6 @@ Suite *spectral_suite(void);
 Suite *exposure_suite(void);
 Suite *drive_suite(void);
 Suite *respond_suite(void);
+Suite *calc_suite(void);
 
 #endif

@@ -333,6 +333,15 @@ int wc_model_check_value(const wc_model_t *model, const wc_param_ref_t *ref,
     return WC_OK;
 }
 
+int wc_model_get(wc_model_t *model, const char *path, double *value)
+{
+    wc_param_ref_t ref;
+    int status = wc_model_param_ref(model, path, &ref);
+    if (!status)
+        *value = *ref.value;
+    return status;
+}
+
 int wc_model_set(wc_model_t *model, const char *path, double value)
 {
     wc_param_ref_t ref;

@@ -226,6 +226,11 @@ int wc_model_param(wc_model_t *model, const char *path, double **value);
 int wc_model_check_value(const wc_model_t *model, const wc_param_ref_t *ref,
                          const char *path, double value);
 
+/* The value at path into *value: what wc_model_set(model, path, v) sets
+ * (a link's own k or c, before its group's tissue scaling).  Returns WC_OK
+ * or WC_EINPUT ("unknown path ..."). */
+int wc_model_get(wc_model_t *model, const char *path, double *value);
+
 /* Sets path to value after checking it (m > 0, k, c >= 0, amplitude != 0,
  * all finite).  Does not re-check connectivity: call wc_model_check().
  * Returns WC_OK or WC_EINPUT. */

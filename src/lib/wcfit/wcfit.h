@@ -53,6 +53,7 @@
 #include "exposure.h"
 #include "drive.h"
 #include "respond.h"
+#include "calc.h"
 
 #ifdef __cplusplus
 extern "C" {

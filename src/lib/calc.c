@@ -1,0 +1,155 @@
+/* calc.c: one model's results in plain arrays (see calc.h): each call
+ * assembles the model's system, runs the solver the command line runs
+ * for the same result (frf.h, peaks.h, modes.h) and copies what it found
+ * into the caller's arrays. */
+#include "calc.h"
+
+#include <gsl/gsl_complex_math.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "assemble.h"
+#include "error.h"
+#include "frf.h"
+#include "grid.h"
+#include "modes.h"
+#include "peaks.h"
+#include "series.h"
+
+int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const double *freq_hz,
+                size_t n, double *re, double *im)
+{
+    const wc_frf_type *type = wc_frf_lookup(method ? method : "direct");
+    wc_system_t *sys = NULL;
+    wc_frf_t *frf = NULL;
+    gsl_vector_complex *Y = NULL;
+    int status = WC_OK;
+    if (!type)
+        return wc_error(WC_EINPUT, "unknown method '%s' (expected direct or modal)", method);
+    if (s >= wc_series_count(model))
+        return wc_error(WC_EINPUT, "series %zu: the model has %zu", s, wc_series_count(model));
+    for (size_t k = 0; k < n; k++)
+        if (!(freq_hz[k] > 0) || !isfinite(freq_hz[k]))
+            return wc_error(WC_EINPUT, "frequency %zu (%g Hz): frequencies must be finite "
+                            "and positive", k, freq_hz[k]);
+    if ((status = wc_system_alloc(model, &sys)) ||
+        (status = wc_frf_alloc(type, sys, &frf)))
+        goto cleanup;
+    if (!(Y = gsl_vector_complex_alloc(sys->n))) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    for (size_t k = 0; k < n; k++) {
+        if ((status = wc_frf_eval(frf, freq_hz[k], Y)))
+            goto cleanup;
+        wc_series_t q = wc_series_of(model, s);
+        gsl_complex t = gsl_vector_complex_get(Y, q.num);
+        if (q.den != WC_GROUND)
+            t = gsl_complex_div(t, gsl_vector_complex_get(Y, q.den));
+        re[k] = GSL_REAL(t);
+        im[k] = GSL_IMAG(t);
+    }
+cleanup:
+    gsl_vector_complex_free(Y);
+    wc_frf_free(frf);
+    wc_system_free(sys);
+    return status;
+}
+
+int wc_calc_peaks(const wc_model_t *model, double fmin, double fmax, double df, double *peak,
+                  double *freq_hz, double *phase_deg)
+{
+    size_t ns = wc_series_count(model), hit;
+    double first;
+    wc_system_t *sys = NULL;
+    wc_frf_t *frf = NULL;
+    wc_grid_t grid = {0, NULL};
+    wc_peak_t *pk = wc_malloc_n(ns, 1, sizeof *pk);
+    int status = pk ? WC_OK : wc_error(WC_EFAIL, "out of memory");
+    if (status || (status = wc_grid_step(&grid, fmin, fmax, df)))
+        goto cleanup;
+    if (grid.n < 3) {
+        status = wc_error(WC_EINPUT, "a peak search needs at least 3 frequencies "
+                          "(%g..%g Hz by %g)", fmin, fmax, df);
+        goto cleanup;
+    }
+    if ((status = wc_system_alloc(model, &sys)) ||
+        (status = wc_frf_alloc(wc_frf_direct, sys, &frf)) ||
+        (status = wc_peaks_find(frf, model, &grid, pk)) ||
+        (status = wc_peaks_undamped(model, sys, grid.f[0], grid.f[grid.n - 1], pk, &hit,
+                                    &first)))
+        goto cleanup;
+    for (size_t j = 0; j < ns; j++) {
+        peak[j] = pk[j].undamped ? INFINITY : pk[j].peak;
+        freq_hz[j] = pk[j].freq_hz;
+        phase_deg[j] = pk[j].undamped ? NAN : pk[j].phase_deg;
+    }
+cleanup:
+    free(pk);
+    wc_grid_clear(&grid);
+    wc_frf_free(frf);
+    wc_system_free(sys);
+    return status;
+}
+
+int wc_calc_modes(const wc_model_t *model, size_t cap, double *freq_hz, double *shape,
+                  size_t *nm)
+{
+    wc_system_t *sys = NULL;
+    wc_modes_t *modes = NULL;
+    int status;
+    *nm = 0;
+    if ((status = wc_system_alloc(model, &sys)) ||
+        (status = wc_modes_alloc(sys->n, &modes)) ||
+        (status = wc_modes_undamped(modes, sys)))
+        goto cleanup;
+    if (modes->nm > cap) {
+        status = wc_error(WC_EINPUT, "room for %zu modes, the model has %zu", cap, modes->nm);
+        goto cleanup;
+    }
+    for (size_t j = 0; j < modes->nm; j++) {
+        freq_hz[j] = gsl_vector_get(modes->freq_hz, j);
+        for (size_t i = 0; shape && i < modes->nm; i++)
+            shape[i * cap + j] = gsl_matrix_get(modes->U, i, j);
+    }
+    *nm = modes->nm;
+cleanup:
+    wc_modes_free(modes);
+    wc_system_free(sys);
+    return status;
+}
+
+int wc_calc_damped(const wc_model_t *model, size_t cap, double *natural_hz,
+                   double *damping_ratio, double *damped_hz, size_t *count)
+{
+    wc_system_t *sys = NULL;
+    wc_modes_t *modes = NULL;
+    wc_damped_mode_t *dm = NULL;
+    size_t nd = 0;
+    int status;
+    *count = 0;
+    if ((status = wc_system_alloc(model, &sys)) ||
+        (status = wc_modes_alloc(sys->n, &modes)) ||
+        (status = wc_modes_damped(modes, sys)))
+        goto cleanup;
+    if (!(dm = wc_malloc_n(2, sys->n, sizeof *dm))) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
+    wc_modes_damped_summary(modes, dm, &nd);
+    if (nd > cap) {
+        status = wc_error(WC_EINPUT, "room for %zu damped modes, the model has %zu", cap, nd);
+        goto cleanup;
+    }
+    for (size_t j = 0; j < nd; j++) {
+        natural_hz[j] = dm[j].natural_hz;
+        damping_ratio[j] = dm[j].zeta;
+        damped_hz[j] = dm[j].damped_hz;
+    }
+    *count = nd;
+cleanup:
+    free(dm);
+    wc_modes_free(modes);
+    wc_system_free(sys);
+    return status;
+}

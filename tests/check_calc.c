@@ -1,0 +1,290 @@
+/* check_calc.c: the plain-array calls (calc.h).  Each equals, digit for
+ * digit, the module calls it wraps (wc_frf_eval, wc_peaks_find with
+ * wc_peaks_undamped, wc_modes_undamped, wc_modes_damped_summary); one mass
+ * on a kelvin link has its closed forms (fn = sqrt(k / m) / 2 pi, zeta =
+ * c / 2 sqrt(k m), T = (k + i w c) / (k - w^2 m + i w c)); the shapes are
+ * M-orthonormal; bad input is refused with a message.  Threads: eight
+ * threads on one model that none changes, and each on a model of its own
+ * that it changes, get what one thread gets, bit for bit, and each its
+ * own error message. */
+#include <check.h>
+#include <complex.h>
+#include <gsl/gsl_complex_math.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "assemble.h"
+#include "calc.h"
+#include "error.h"
+#include "frf.h"
+#include "grid.h"
+#include "modes.h"
+#include "peaks.h"
+#include "series.h"
+#include "suites.h"
+#include "testutil.h"
+
+static const char *one_mass = "masses: [{name: seat, m: 2}]\n"
+                              "links: [{name: cushion, between: [seat, ground], k: 4000, "
+                              "c: 30}]\n";
+
+START_TEST(test_calc_frf)
+{
+    wc_model_t *m = tu_foam;
+    size_t ns = wc_series_count(m), n = 60;
+    double f[60], re[60], im[60];
+    for (size_t k = 0; k < n; k++)
+        f[k] = 0.5 + 0.25 * (double) k;
+    wc_system_t *sys = tu_system(m);
+    wc_frf_t *frf = NULL;
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sys, &frf), WC_OK);
+    gsl_vector_complex *Y = gsl_vector_complex_alloc(sys->n);
+    for (size_t s = 0; s < ns; s++) {
+        ck_assert_int_eq(wc_calc_frf(m, s, NULL, f, n, re, im), WC_OK);
+        for (size_t k = 0; k < n; k++) {
+            ck_assert_int_eq(wc_frf_eval(frf, f[k], Y), WC_OK);
+            double ph, v = wc_series_value(m, s, Y, &ph);
+            ck_assert_double_eq(hypot(re[k], im[k]), v); /* the same solve */
+            ck_assert_double_eq_tol(atan2(im[k], re[k]) * 180 / M_PI, ph, 1e-12);
+        }
+    }
+    /* the modal method: the same numbers to 1e-10 */
+    size_t seat = wc_series_find(m, "seat_transmissibility");
+    double re2[60], im2[60];
+    ck_assert_int_eq(wc_calc_frf(m, seat, NULL, f, n, re, im), WC_OK);
+    ck_assert_int_eq(wc_calc_frf(m, seat, "modal", f, n, re2, im2), WC_OK);
+    for (size_t k = 0; k < n; k++)
+        ck_assert_double_le(cabs((re2[k] + I * im2[k]) - (re[k] + I * im[k])),
+                            1e-10 * cabs(re[k] + I * im[k]));
+    /* one mass: T in closed form */
+    wc_model_t *m1 = tu_model(one_mass);
+    ck_assert_int_eq(wc_calc_frf(m1, 0, "direct", f, n, re, im), WC_OK);
+    for (size_t k = 0; k < n; k++) {
+        double w = 2 * M_PI * f[k];
+        double complex T = (4000 + I * w * 30) / (4000 - w * w * 2 + I * w * 30);
+        ck_assert_double_le(cabs(re[k] + I * im[k] - T), 1e-14 * cabs(T));
+    }
+    /* refusals, each with its reason */
+    ck_assert_int_eq(wc_calc_frf(m, ns, NULL, f, n, re, im), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "series"));
+    ck_assert_int_eq(wc_calc_frf(m, 0, "lu", f, n, re, im), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "unknown method 'lu'"));
+    f[3] = 0;
+    ck_assert_int_eq(wc_calc_frf(m, 0, NULL, f, n, re, im), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "frequency 3"));
+    f[3] = NAN;
+    ck_assert_int_eq(wc_calc_frf(m, 0, NULL, f, n, re, im), WC_EINPUT);
+    wc_model_t *z = tu_model_file("params/foam_zener.yaml");
+    f[3] = 1;
+    ck_assert_int_eq(wc_calc_frf(z, 0, "modal", f, n, re, im), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "use the direct method"));
+    wc_error_clear();
+    wc_model_free(z);
+    wc_model_free(m1);
+    gsl_vector_complex_free(Y);
+    wc_frf_free(frf);
+    wc_system_free(sys);
+}
+END_TEST
+
+START_TEST(test_calc_peaks)
+{
+    wc_model_t *m = tu_foam;
+    size_t ns = wc_series_count(m), hit;
+    double *pk = malloc(3 * ns * sizeof *pk), first;
+    ck_assert_int_eq(wc_calc_peaks(m, 0.5, 15, 0.01, pk, pk + ns, pk + 2 * ns), WC_OK);
+    wc_system_t *sys = tu_system(m);
+    wc_frf_t *frf = NULL;
+    wc_grid_t g = {0, NULL};
+    wc_peak_t *p = malloc(ns * sizeof *p);
+    ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sys, &frf), WC_OK);
+    ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.01), WC_OK);
+    ck_assert_int_eq(wc_peaks_find(frf, m, &g, p), WC_OK);
+    ck_assert_int_eq(wc_peaks_undamped(m, sys, 0.5, 15, p, &hit, &first), WC_OK);
+    for (size_t s = 0; s < ns; s++) {
+        ck_assert_double_eq(pk[s], p[s].peak);
+        ck_assert_double_eq(pk[ns + s], p[s].freq_hz);
+        ck_assert_double_eq(pk[2 * ns + s], p[s].phase_deg);
+    }
+    /* one mass: the peak of |T| where d|T|^2/dw = 0, w^2 = (sqrt(1 + 8 g)
+       - 1) k / (4 g m)... checked as the maximum: nothing higher nearby */
+    wc_model_t *m1 = tu_model(one_mass);
+    double one[3];
+    ck_assert_int_eq(wc_calc_peaks(m1, 0.5, 15, 0.05, one, one + 1, one + 2), WC_OK);
+    for (int d = -1; d <= 1; d += 2) {
+        double f[1] = {one[1] * (1 + d * 1e-6)}, re, im;
+        ck_assert_int_eq(wc_calc_frf(m1, 0, NULL, f, 1, &re, &im), WC_OK);
+        ck_assert_double_le(hypot(re, im), one[0]);
+    }
+    /* undamped: unbounded, at the closed-form frequency */
+    wc_model_t *u = tu_model("masses: [{name: seat, m: 2}]\n"
+                             "links: [{name: spring, between: [seat, ground], k: 4000}]\n");
+    ck_assert_int_eq(wc_calc_peaks(u, 0.5, 15, 0.05, one, one + 1, one + 2), WC_OK);
+    ck_assert(isinf(one[0]) && isnan(one[2]));
+    ck_assert_double_eq_tol(one[1], sqrt(4000 / 2.0) / (2 * M_PI), 1e-9);
+    ck_assert_int_eq(wc_calc_peaks(m, 1, 1.01, 0.01, one, one + 1, one + 2), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "at least 3 frequencies"));
+    wc_error_clear();
+    wc_model_free(u);
+    wc_model_free(m1);
+    free(p);
+    wc_grid_clear(&g);
+    wc_frf_free(frf);
+    wc_system_free(sys);
+    free(pk);
+}
+END_TEST
+
+START_TEST(test_calc_modes)
+{
+    wc_model_t *m = tu_foam;
+    size_t nmass = m->n_mass, nm, nd;
+    double *f = malloc(nmass * sizeof *f), *U = malloc(nmass * nmass * sizeof *U);
+    ck_assert_int_eq(wc_calc_modes(m, nmass, f, U, &nm), WC_OK);
+    ck_assert_uint_eq(nm, nmass);
+    wc_system_t *sys = tu_system(m);
+    wc_modes_t *md = NULL;
+    ck_assert_int_eq(wc_modes_alloc(sys->n, &md), WC_OK);
+    ck_assert_int_eq(wc_modes_undamped(md, sys), WC_OK);
+    for (size_t j = 0; j < nm; j++) {
+        ck_assert_double_eq(f[j], gsl_vector_get(md->freq_hz, j));
+        if (j)
+            ck_assert_double_le(f[j - 1], f[j]);
+        for (size_t k = 0; k < nm; k++) { /* U^T M U = I */
+            double s = 0;
+            for (size_t i = 0; i < nmass; i++)
+                s += U[i * nmass + j] * m->mass[i].m * U[i * nmass + k];
+            ck_assert_double_eq_tol(s, j == k, 1e-12);
+        }
+    }
+    ck_assert_int_eq(wc_calc_modes(m, nmass - 1, f, NULL, &nm), WC_EINPUT);
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "room for"));
+    /* damped: the summary's numbers; one mass in closed form */
+    size_t cap = 2 * sys->n;
+    double *fn = malloc(3 * cap * sizeof *fn);
+    wc_damped_mode_t *dm = malloc(cap * sizeof *dm);
+    ck_assert_int_eq(wc_calc_damped(m, cap, fn, fn + cap, fn + 2 * cap, &nd), WC_OK);
+    ck_assert_int_eq(wc_modes_damped(md, sys), WC_OK);
+    size_t count;
+    wc_modes_damped_summary(md, dm, &count);
+    ck_assert_uint_eq(nd, count);
+    for (size_t j = 0; j < nd; j++) {
+        ck_assert_double_eq(fn[j], dm[j].natural_hz);
+        ck_assert_double_eq(fn[cap + j], dm[j].zeta);
+        ck_assert_double_eq(fn[2 * cap + j], dm[j].damped_hz);
+    }
+    wc_model_t *m1 = tu_model(one_mass);
+    double one[3], f1;
+    ck_assert_int_eq(wc_calc_damped(m1, 2, one, one + 1, one + 2, &nd), WC_OK);
+    double wn = sqrt(4000 / 2.0), zeta = 30 / (2 * sqrt(4000 * 2.0));
+    ck_assert_uint_eq(nd, 1);
+    ck_assert_double_eq_tol(one[0], wn / (2 * M_PI), 1e-12 * wn);
+    ck_assert_double_eq_tol(one[1], zeta, 1e-12);
+    ck_assert_double_eq_tol(one[2], wn * sqrt(1 - zeta * zeta) / (2 * M_PI), 1e-12 * wn);
+    ck_assert_int_eq(wc_calc_modes(m1, 1, &f1, NULL, &nd), WC_OK);
+    ck_assert_double_eq_tol(f1, wn / (2 * M_PI), 1e-12 * wn);
+    ck_assert_int_eq(wc_calc_damped(m, 1, fn, fn + 1, fn + 2, &nd), WC_EINPUT);
+    wc_error_clear();
+    wc_model_free(m1);
+    free(dm);
+    free(fn);
+    wc_modes_free(md);
+    wc_system_free(sys);
+    free(U);
+    free(f);
+}
+END_TEST
+
+/* ---- threads ------------------------------------------------------------ */
+
+#define NTHREADS 8
+#define NF 40
+
+typedef struct {
+    const wc_model_t *shared; /* read by every thread, changed by none */
+    wc_model_t *own;          /* this thread's, changed by it */
+    size_t id;
+    double peak[3 * 16], re[NF], im[NF], own_peak[3 * 16];
+    int status;
+    char msg[256];
+} job_t;
+
+static const double *freqs(void)
+{
+    static double f[NF];
+    for (size_t k = 0; k < NF; k++)
+        f[k] = 0.5 + 0.35 * (double) k;
+    return f;
+}
+
+static void *run_job(void *arg)
+{
+    job_t *J = arg;
+    size_t ns = wc_series_count(J->shared);
+    J->status = wc_calc_peaks(J->shared, 0.5, 15, 0.01, J->peak, J->peak + ns, J->peak + 2 * ns);
+    J->status = J->status ||
+                wc_calc_frf(J->shared, ns - 1, NULL, freqs(), NF, J->re, J->im) ||
+                wc_model_set(J->own, "cushion.k", 1e5 + 1e4 * (double) J->id) ||
+                wc_calc_peaks(J->own, 0.5, 15, 0.01, J->own_peak, J->own_peak + ns,
+                              J->own_peak + 2 * ns);
+    /* an error of this thread's own, with its own number in the message */
+    double f = -(double) J->id - 1, re, im;
+    if (wc_calc_frf(J->shared, 0, NULL, &f, 1, &re, &im) == WC_EINPUT)
+        snprintf(J->msg, sizeof J->msg, "%s", wc_error_message());
+    return NULL;
+}
+
+START_TEST(test_calc_threads)
+{
+    wc_model_t *m = tu_foam;
+    size_t ns = wc_series_count(m);
+    ck_assert_uint_le(ns, 16);
+    job_t *jobs = calloc(NTHREADS, sizeof *jobs);
+    pthread_t th[NTHREADS];
+    for (size_t t = 0; t < NTHREADS; t++) {
+        jobs[t].shared = m;
+        jobs[t].id = t;
+        ck_assert_int_eq(wc_model_copy(m, &jobs[t].own), WC_OK);
+        ck_assert_int_eq(pthread_create(&th[t], NULL, run_job, &jobs[t]), 0);
+    }
+    for (size_t t = 0; t < NTHREADS; t++)
+        ck_assert_int_eq(pthread_join(th[t], NULL), 0);
+    /* one thread's numbers, computed after */
+    double peak[3 * 16], re[NF], im[NF], own[3 * 16];
+    ck_assert_int_eq(wc_calc_peaks(m, 0.5, 15, 0.01, peak, peak + ns, peak + 2 * ns), WC_OK);
+    ck_assert_int_eq(wc_calc_frf(m, ns - 1, NULL, freqs(), NF, re, im), WC_OK);
+    for (size_t t = 0; t < NTHREADS; t++) {
+        ck_assert_int_eq(jobs[t].status, WC_OK);
+        ck_assert_mem_eq(jobs[t].peak, peak, 3 * ns * sizeof *peak);
+        ck_assert_mem_eq(jobs[t].re, re, sizeof re);
+        ck_assert_mem_eq(jobs[t].im, im, sizeof im);
+        wc_model_t *c = NULL;
+        ck_assert_int_eq(wc_model_copy(m, &c), WC_OK);
+        ck_assert_int_eq(wc_model_set(c, "cushion.k", 1e5 + 1e4 * (double) t), WC_OK);
+        ck_assert_int_eq(wc_calc_peaks(c, 0.5, 15, 0.01, own, own + ns, own + 2 * ns), WC_OK);
+        ck_assert_mem_eq(jobs[t].own_peak, own, 3 * ns * sizeof *own);
+        char want[64];
+        snprintf(want, sizeof want, "(%g Hz)", -(double) t - 1);
+        ck_assert_msg(strstr(jobs[t].msg, want), "thread %zu's message: %s", t, jobs[t].msg);
+        wc_model_free(c);
+        wc_model_free(jobs[t].own);
+    }
+    free(jobs);
+}
+END_TEST
+
+Suite *calc_suite(void)
+{
+    Suite *s = suite_create("calc");
+    TCase *tc0 = tcase_create("core");
+    tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
+    tcase_set_timeout(tc0, 60);
+    tcase_add_test(tc0, test_calc_frf);
+    tcase_add_test(tc0, test_calc_peaks);
+    tcase_add_test(tc0, test_calc_modes);
+    tcase_add_test(tc0, test_calc_threads);
+    suite_add_tcase(s, tc0);
+    return s;
+}
