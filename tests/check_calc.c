@@ -186,6 +186,9 @@ START_TEST(test_calc_modes)
     ck_assert_int_eq(wc_calc_modes(m1, 1, &f1, NULL, &nd), WC_OK);
     ck_assert_double_eq_tol(f1, wn / (2 * M_PI), 1e-12 * wn);
     ck_assert_int_eq(wc_calc_damped(m, 1, fn, fn + 1, fn + 2, &nd), WC_EINPUT);
+    ck_assert_uint_eq(nd, count); /* how many there are */
+    ck_assert_int_eq(wc_calc_modes(m, 1, fn, NULL, &nd), WC_EINPUT);
+    ck_assert_uint_eq(nd, nmass);
     wc_error_clear();
     wc_model_free(m1);
     free(dm);

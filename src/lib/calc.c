@@ -104,6 +104,7 @@ int wc_calc_modes(const wc_model_t *model, size_t cap, double *freq_hz, double *
         (status = wc_modes_undamped(modes, sys)))
         goto cleanup;
     if (modes->nm > cap) {
+        *nm = modes->nm;
         status = wc_error(WC_EINPUT, "room for %zu modes, the model has %zu", cap, modes->nm);
         goto cleanup;
     }
@@ -138,6 +139,7 @@ int wc_calc_damped(const wc_model_t *model, size_t cap, double *natural_hz,
     }
     wc_modes_damped_summary(modes, dm, &nd);
     if (nd > cap) {
+        *count = nd;
         status = wc_error(WC_EINPUT, "room for %zu damped modes, the model has %zu", cap, nd);
         goto cleanup;
     }

@@ -41,15 +41,17 @@ int wc_calc_peaks(const wc_model_t *model, double fmin, double fmax, double df, 
  * - 1] (*nm: the masses, at most model->n_mass; cap: the room in
  * freq_hz), and, with shape not NULL, the mass-normalised shapes, kg^-1/2,
  * mode j's of mass i at shape[i * cap + j] (n_mass x cap).  Returns WC_OK,
- * WC_EINPUT (cap too small) or WC_EFAIL (K not positive definite). */
+ * WC_EINPUT (cap too small: *nm then says how many there are) or WC_EFAIL
+ * (K not positive definite). */
 int wc_calc_modes(const wc_model_t *model, size_t cap, double *freq_hz, double *shape,
                   size_t *nm);
 
 /* The damped (state-space) modes in order of natural frequency, a
  * conjugate pair once, into natural_hz, damping_ratio, damped_hz (Hz; 0
  * and ratio 1 for a real pole) [0 .. *count - 1] (cap: their room, 2
- * n_dof is always enough).  Returns WC_OK, WC_EINPUT (cap too small, or a
- * fractional link: no finite state) or WC_EFAIL. */
+ * n_dof is always enough).  Returns WC_OK, WC_EINPUT (cap too small:
+ * *count then says how many there are; or a fractional link, which has no
+ * finite state) or WC_EFAIL. */
 int wc_calc_damped(const wc_model_t *model, size_t cap, double *natural_hz,
                    double *damping_ratio, double *damped_hz, size_t *count);
 
