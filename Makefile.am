@@ -93,7 +93,7 @@ EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/swe
 	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh \
 	src/python/pyproject.toml src/python/README.md src/python/wcfit/__init__.py src/python/tests/test_wcfit.py \
 	tests/bad tests/models \
-	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md doc/figures \
+	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md doc/python.md doc/figures \
 	wcfit.pc.in .ci/run
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
