@@ -84,5 +84,15 @@ EOF2
 else
     echo "installcheck: no C++ compiler: the C++ check skipped"
 fi
+# the Python package on the installed library, against the installed wcfit
+# (python3 with numpy and pytest; skipped without them)
+if /usr/bin/python3 -c "import numpy, pytest" 2>/dev/null; then
+    PYTHONDONTWRITEBYTECODE=1 WCFIT_LIB="$LIBDIR/libwcfit.so" WCFIT="$BINDIR/wcfit" \
+        WCFIT_TOP="$top_srcdir" PYTHONPATH="$top_srcdir/src/python" \
+        /usr/bin/python3 -m pytest -q -p no:cacheprovider "$top_srcdir/src/python/tests" >"$t/py.out" 2>&1 ||
+        { echo "installcheck: the Python package on the installed library: $(tail -n 20 "$t/py.out")" >&2; fail=1; }
+else
+    echo "installcheck: no python3 with numpy and pytest: the Python check skipped"
+fi
 [ "$fail" -eq 0 ] && echo "installcheck: the library example agrees with wcfit"
 exit "$fail"
