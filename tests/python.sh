@@ -16,6 +16,11 @@ if ! "$py" -c "import numpy, pytest" 2>/dev/null; then
 fi
 lib="$top_builddir/src/lib/.libs/libwcfit.so"
 [ -f "$lib" ] || { echo "python.sh: skipped: no shared library ($lib)"; exit 77; }
+# a sanitizer build's library cannot be loaded into an uninstrumented python3
+if ldd "$lib" 2>/dev/null | grep -q 'lib[at]san'; then
+    echo "python.sh: skipped: the library is built with a sanitizer"
+    exit 77
+fi
 if PYTHONDONTWRITEBYTECODE=1 WCFIT_LIB="$lib" WCFIT_TOP="$top_srcdir" PYTHONPATH="$top_srcdir/src/python" \
     "$py" -m pytest -q -p no:cacheprovider "$top_srcdir/src/python/tests" >"$tmp/out" 2>&1; then
     ok

@@ -1,0 +1,64 @@
+## octave_mex.m: the MEX gateway's numbers, printed as the command line's
+## CSV prints them (%.12g), for tests/octave_mex.sh to compare character
+## for character.  Arguments: the model file, the output directory.
+args = argv ();
+model = args{1};
+out = args{2};
+pk = wcfit_peaks (model);
+fid = fopen (fullfile (out, "peaks.csv"), "w");
+for s = 1:numel (pk)
+  fprintf (fid, "%s,%.12g,%.12g,%.12g\n", pk(s).name, pk(s).peak, pk(s).freq_hz, pk(s).phase_deg);
+endfor
+fclose (fid);
+pk = wcfit_peaks (model, "cushion.k", 1.2e5);
+fid = fopen (fullfile (out, "peaks_set.csv"), "w");
+for s = 1:numel (pk)
+  fprintf (fid, "%s,%.12g,%.12g,%.12g\n", pk(s).name, pk(s).peak, pk(s).freq_hz, pk(s).phase_deg);
+endfor
+fclose (fid);
+f = 0.5:0.5:15;
+fid = fopen (fullfile (out, "frf.csv"), "w");
+cols = zeros (numel (f), 2 * numel (pk));
+for s = 1:numel (pk)
+  T = wcfit_frf (model, f, pk(s).name);
+  cols(:, 2 * s - 1) = abs (T);
+  cols(:, 2 * s) = angle (T) * (180 / pi);
+endfor
+for k = 1:numel (f)
+  fprintf (fid, "%.12g", f(k));
+  fprintf (fid, ",%.12g", cols(k, :));
+  fprintf (fid, "\n");
+endfor
+fclose (fid);
+[fr, U] = wcfit_modes (model);
+fid = fopen (fullfile (out, "modes.csv"), "w");
+for j = 1:numel (fr)
+  fprintf (fid, "%d,%.12g", j, fr(j));
+  fprintf (fid, ",%.12g", U(:, j));
+  fprintf (fid, "\n");
+endfor
+fclose (fid);
+d = wcfit_modes (model, "damped");
+fid = fopen (fullfile (out, "damped.csv"), "w");
+for j = 1:numel (d)
+  fprintf (fid, "%.12g,%.12g,%.12g\n", d(j).natural_hz, d(j).damping_ratio, d(j).damped_hz);
+endfor
+fclose (fid);
+## errors carry the library's message
+fid = fopen (fullfile (out, "errors.txt"), "w");
+try
+  wcfit_peaks ([model ".missing"]);
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_peaks (model, "cushion.k", -1);
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_frf (model, [1 2], "no_such_series");
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+fclose (fid);

@@ -1,0 +1,63 @@
+#!/bin/sh
+# octave_mex.sh: the MEX gateway (src/octave) built with mkoctfile --mex
+# against the library just built, run under Octave: its peaks (also with a
+# parameter set), FRF, modes and damped modes equal the command line's to
+# the last printed digit, and its errors carry the library's messages.
+# Skipped (77) without octave-cli and mkoctfile (liboctave-dev), unless
+# WCFIT_REQUIRE_OCTAVE=1 (CI installs them).
+set -u
+. "${top_srcdir:?}/tests/lib.sh"
+need octave-cli "${WCFIT_REQUIRE_OCTAVE:-0}" command -v octave-cli
+need mkoctfile "${WCFIT_REQUIRE_OCTAVE:-0}" command -v mkoctfile
+libdir="$top_builddir/src/lib/.libs"
+[ -f "$libdir/libwcfit.so" ] || { echo "octave_mex.sh: skipped: no shared library"; exit 77; }
+# a sanitizer build's library cannot be loaded into an uninstrumented octave
+if ldd "$libdir/libwcfit.so" 2>/dev/null | grep -q 'lib[at]san'; then
+    echo "octave_mex.sh: skipped: the library is built with a sanitizer"
+    exit 77
+fi
+model="$top_srcdir/params/foam.yaml"
+# shellcheck disable=SC2046
+if (cd "$tmp" && mkoctfile --mex -I"$top_srcdir/src/lib/wcfit" $(pkg-config --cflags gsl) \
+    -o wcfit_mex.mex "$top_srcdir/src/octave/wcfit_mex.c" -L"$libdir" -lwcfit \
+    -Wl,-rpath,"$libdir") >"$tmp/build" 2>&1; then
+    ok
+else
+    bad "mkoctfile --mex: $(cat "$tmp/build")"
+    finish
+fi
+expect "octave" 0 octave-cli --no-gui --norc --quiet --path "$top_srcdir/src/octave" --path "$tmp" \
+    "$top_srcdir/tests/octave_mex.m" "$model" "$tmp"
+csv() { "$WCFIT" "$@" --format csv | grep -v '^#' | tail -n +2; }
+same() { # what, cli file, octave file
+    if cmp -s "$2" "$3"; then ok; else bad "$1: octave differs from wcfit: $(diff "$2" "$3" | head -4)"; fi
+}
+csv peaks "$model" | cut -d, -f1-4 >"$tmp/want_peaks"
+same "peaks" "$tmp/want_peaks" "$tmp/peaks.csv"
+csv peaks "$model" --set cushion.k=1.2e5 | cut -d, -f1-4 >"$tmp/want_set"
+same "peaks with cushion.k set" "$tmp/want_set" "$tmp/peaks_set.csv"
+csv frf "$model" --fmin 0.5 --fmax 15 --df 0.5 >"$tmp/want_frf"
+same "frf" "$tmp/want_frf" "$tmp/frf.csv"
+# the modes go through BLAS (GSL's eigensolvers), and in Octave's process
+# GSL's cblas calls bind to Octave's own BLAS, whose roundings differ in
+# the last bits: equal to 1e-10 (of the largest entry of a shape)
+close() { # what, cli file, octave file
+    if paste -d, "$2" "$3" | awk -F, '{ n = NF / 2; s = 0
+            for (i = 1; i <= n; i++) { a = $i < 0 ? -$i : $i; if (i > 2 && a > s) s = a }
+            for (i = 1; i <= n; i++) { d = $i - $(i + n); if (d < 0) d = -d
+                t = (i <= 2 ? ($i < 0 ? -$i : $i) : s); if (d > 1e-10 * t) exit 1 } }
+            END { if (NR == 0) exit 1 }'; then
+        ok
+    else
+        bad "$1: octave differs from wcfit beyond 1e-10: $(diff "$2" "$3" | head -4)"
+    fi
+}
+csv modes "$model" >"$tmp/want_modes"
+close "modes" "$tmp/want_modes" "$tmp/modes.csv"
+csv modes "$model" --damped | cut -d, -f3-5 >"$tmp/want_damped"
+close "damped modes" "$tmp/want_damped" "$tmp/damped.csv"
+[ "$(wc -l <"$tmp/peaks.csv")" -eq 12 ] && ok || bad "octave printed $(wc -l <"$tmp/peaks.csv") peaks, not 12"
+grep -q "foam.yaml.missing: cannot open" "$tmp/errors.txt" && ok || bad "missing model: $(cat "$tmp/errors.txt")"
+grep -q "cushion.k" "$tmp/errors.txt" && ok || bad "bad value: $(cat "$tmp/errors.txt")"
+grep -q "no series 'no_such_series'" "$tmp/errors.txt" && ok || bad "bad series: $(cat "$tmp/errors.txt")"
+finish
