@@ -18,7 +18,10 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
-# libtool's current:revision:age; only the wc_ names are exported
+# libtool's current:revision:age (doc/library.md: a release that only adds
+# functions increments current and age, one that changes or removes any
+# increments current and sets age to 0, one that changes none sets
+# revision); only the wc_ names are exported
 src_lib_libwcfit_la_LDFLAGS = -version-info 0:0:0 -export-symbols-regex '^wc_' \
 	-no-undefined
 src_lib_libwcfit_la_LIBADD = $(GSL_LIBS) $(YAML_LIBS) $(LIBS)

@@ -65,6 +65,11 @@ int wc_init(void)
     return WC_OK;
 }
 
+const char *wc_version(void)
+{
+    return PACKAGE_VERSION;
+}
+
 int wc_size_mul(size_t a, size_t b, size_t *out)
 {
     if (__builtin_mul_overflow(a, b, out)) {

@@ -40,6 +40,10 @@ typedef struct {
  * handler afterwards gets its calls too.  Returns WC_OK. */
 int wc_init(void);
 
+/* The library's version, "MAJOR.MINOR.PATCH" (the package's: `wcfit
+ * --version` says the same).  Static; any thread. */
+const char *wc_version(void);
+
 /* Records "fmt ..." as the current message and returns status. */
 int wc_error(int status, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));

@@ -109,6 +109,12 @@ def test_undamped_is_infinite():
     assert abs(pk["freq_hz"][0] - math.sqrt(2000) / (2 * math.pi)) < 1e-9
 
 
+def test_version_is_the_command_lines():
+    out = subprocess.run([WCFIT, "--version"], check=True, capture_output=True,
+                         text=True).stdout
+    assert wcfit.__version__ in out
+
+
 def test_threads_get_what_one_thread_gets():
     m = wcfit.Model(MODEL)
     want = m.peaks()

@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-__all__ = ["Model", "WcfitError", "library_path"]
+__all__ = ["Model", "WcfitError", "library_path", "__version__"]
 
 WC_OK, WC_EFAIL, WC_EINPUT = 0, 1, 2
 
@@ -51,6 +51,7 @@ for name, res, args in [
     ("wc_init", ctypes.c_int, []),
     ("wc_error_message", ctypes.c_char_p, []),
     ("wc_error_clear", None, []),
+    ("wc_version", ctypes.c_char_p, []),
     ("wc_model_load", ctypes.c_int, [ctypes.c_char_p, ctypes.POINTER(_vp)]),
     ("wc_model_load_string", ctypes.c_int, [ctypes.c_char_p, ctypes.c_char_p, _sz,
                                             ctypes.POINTER(_vp)]),
@@ -70,6 +71,7 @@ for name, res, args in [
     f.restype = res
     f.argtypes = args
 _lib.wc_init()
+__version__ = _lib.wc_version().decode()
 
 
 def _check(status):
