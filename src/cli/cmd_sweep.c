@@ -20,11 +20,6 @@
 #include "progress.h"
 #include "sweepfile.h"
 
-#ifndef PACKAGE_VERSION
-#define PACKAGE_VERSION "unknown"
-#endif
-
-
 /* Series: --observable NAME (an observable or a mass), else every
  * observable of the model. */
 int wc_cli_sweep_series(const wc_cli_t *cli, const wc_model_t *m,
@@ -103,7 +98,7 @@ static int sweep_identity(const wc_cli_t *cli, wc_model_t *model,
     const char *dname;
     int sampling = sweep_design(cli, &dn, &dname) != WC_SAMPLE_GRID;
     fprintf(fp, "# wcfit sweep\n# version: %s\n# model: sha256:%s\n# axes:",
-            PACKAGE_VERSION, hex);
+            wc_version(), hex);
     char b1[32], b2[32], b3[32];
     for (size_t a = 0; a < naxes; a++) {
         fprintf(fp, " %s=%s:%s", axes[a].path, wc_shortest(b1, axes[a].lo),

@@ -12,11 +12,6 @@
 #include "file.h"
 #include "progress.h"
 
-#ifndef PACKAGE_VERSION
-#define PACKAGE_VERSION "unknown"
-#endif
-
-
 /* Ctrl-C, scancel, parallel --halt: the command says where it was, the
  * output being written leaves no temporary file behind, and the process
  * dies of the signal as it would have. */
@@ -48,7 +43,7 @@ int main(int argc, char **argv)
         return WC_OK;
     }
     if (strcmp(argv[1], "--version") == 0) {
-        printf("wcfit %s\n", PACKAGE_VERSION);
+        printf("wcfit %s\n", wc_version());
         return WC_OK;
     }
     const wc_command_t *cmd = wc_command_lookup(argv[1]);

@@ -65,6 +65,10 @@ int wc_init(void)
     return WC_OK;
 }
 
+#ifndef PACKAGE_VERSION
+#define PACKAGE_VERSION "unknown" /* a build without configure's */
+#endif
+
 const char *wc_version(void)
 {
     return PACKAGE_VERSION;
