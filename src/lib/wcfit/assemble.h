@@ -8,7 +8,11 @@
  *   Z(w) = K - w^2 M + i w C + sum_l c_l (i w)^alpha_l b_l b_l^T,
  *   F(w) = kg + i w cg + sum_l c_l (i w)^alpha_l [b_l to ground] e_a,
  * the sum over the springpots of fractional links (b_l = e_a - e_b, or e_a
- * to ground), which K and C leave out (their k is in K). */
+ * to ground), which K and C leave out (their k is in K).
+ *
+ * Threads: wc_system_alloc and wc_elim_alloc only read the model.  A
+ * system is written by wc_system_fill and read by every solver: threads
+ * may share one while none fills it. */
 #ifndef WC_ASSEMBLE_H
 #define WC_ASSEMBLE_H
 

@@ -17,7 +17,10 @@
  *   Methods and their Application, 1997, sec. 6.2.3), onto the fitted curve
  *   (Efron & Tibshirani, An Introduction to the Bootstrap, 1993, ch. 9);
  *   replicate b draws from its own generator seeded from (seed, b), so the
- *   result is the same on any number of threads. */
+ *   result is the same on any number of threads.
+ *
+ * Threads: the intervals start threads of their own; their inputs are
+ * only read. */
 #ifndef WC_CI_H
 #define WC_CI_H
 

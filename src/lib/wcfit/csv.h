@@ -2,7 +2,10 @@
  *
  * CSV numbers use %.12g (12 significant digits); tables use %.6g in columns
  * at least as wide as their headers.  Strings in CSV are quoted when they
- * contain a comma, quote or newline. */
+ * contain a comma, quote or newline.
+ *
+ * Threads: a wc_csv_t is one thread's; wc_format_g and the parsers are
+ * pure. */
 #ifndef WC_CSV_H
 #define WC_CSV_H
 

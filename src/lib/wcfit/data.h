@@ -8,7 +8,10 @@
  * default, or "peak": one row giving a published resonance frequency and
  * peak magnitude), set ("PATH=VALUE, ...": the model values the measurement
  * was made with, e.g. its occupant's body mass; "wcfit fit" applies them).  WebPlotDigitizer's plain two-column export (no header)
- * is accepted as is. */
+ * is accepted as is.
+ *
+ * Threads: loading reads only its file; loaded data are only read
+ * after: threads may share them. */
 #ifndef WC_DATA_H
 #define WC_DATA_H
 

@@ -35,7 +35,10 @@
  * first start is the model's own values (clipped to the bounds), the
  * others uniform (log-uniform on log axes) from a seeded generator; by
  * default the run stops when its first WC_DESIGN_AGREE starts reach one
- * optimum, and the result says how many distinct optima the starts found. */
+ * optimum, and the result says how many distinct optima the starts found.
+ *
+ * Threads: a wc_design_t is one thread's (it changes its own copy of
+ * the model); the model it was made from is only read. */
 #ifndef WC_DESIGN_H
 #define WC_DESIGN_H
 

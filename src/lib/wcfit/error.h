@@ -9,7 +9,10 @@
  * Lifecycles: what wc_X_alloc makes, wc_X_free frees (NULL is a no-op); a
  * struct the caller owns (on its stack: a grid, a result) is emptied by
  * wc_X_clear, which frees what it holds and leaves it zeroed (NULL and a
- * zeroed struct are no-ops). */
+ * zeroed struct are no-ops).
+ *
+ * Threads: wc_init once, before any thread starts; the messages are each
+ * thread's own; the rest is pure. */
 #ifndef WC_ERROR_H
 #define WC_ERROR_H
 

@@ -11,7 +11,10 @@
  * relative residuals, model peak frequency and magnitude against the
  * measured ones, with a forward-difference Jacobian (step 1e-5 in the
  * internal parameters; the perturbed peaks by a local search from the last
- * peak). */
+ * peak).
+ *
+ * Threads: a wc_fit_t is one thread's, and changes its model; the
+ * screen and the intervals start threads of their own. */
 #ifndef WC_FIT_H
 #define WC_FIT_H
 

@@ -6,7 +6,11 @@
  * from a const table, as GSL does for its solvers:
  *   "direct": complex LU of Z(w) at each frequency (gsl_linalg_complex_LU_*);
  *   "modal":  superposition of the 2n complex modes of the state-space form,
- *             exact for non-proportional damping. */
+ *             exact for non-proportional damping.
+ *
+ * Threads: a wc_frf_t is one thread's (its method keeps state between
+ * frequencies); the system is only read; wc_frf_observable and
+ * wc_phase_deg are pure. */
 #ifndef WC_FRF_H
 #define WC_FRF_H
 

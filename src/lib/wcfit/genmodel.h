@@ -1,5 +1,7 @@
 /* genmodel.h: synthetic models for tests and scaling benchmarks: chains,
- * random trees and trees with a few extra links, reproducible from a seed. */
+ * random trees and trees with a few extra links, reproducible from a seed.
+ *
+ * Threads: each call writes only the model it makes (the caller's). */
 #ifndef WC_GENMODEL_H
 #define WC_GENMODEL_H
 

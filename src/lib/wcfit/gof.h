@@ -1,4 +1,6 @@
-/* gof.h: goodness-of-fit statistics of a computed curve against data. */
+/* gof.h: goodness-of-fit statistics of a computed curve against data.
+ *
+ * Threads: pure. */
 #ifndef WC_GOF_H
 #define WC_GOF_H
 

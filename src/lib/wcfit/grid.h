@@ -1,4 +1,6 @@
-/* grid.h: frequency grids for responses and peak searches. */
+/* grid.h: frequency grids for responses and peak searches.
+ *
+ * Threads: a grid is only read once made: threads may share it. */
 #ifndef WC_GRID_H
 #define WC_GRID_H
 

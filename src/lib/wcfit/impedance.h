@@ -1,7 +1,9 @@
 /* impedance.h: the impedance Z(w) = K - w^2 M + i w C of an assembled
  * system factorised at one frequency, and solves with it: the kernel that
  * the frequency response (frf.h), the complex modes' inverse iteration
- * (modes.h) and the refined peaks (peaks.h) share. */
+ * (modes.h) and the refined peaks (peaks.h) share.
+ *
+ * Threads: a wc_impedance_t is one thread's; the system is only read. */
 #ifndef WC_IMPEDANCE_H
 #define WC_IMPEDANCE_H
 

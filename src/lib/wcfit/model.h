@@ -8,7 +8,13 @@
  * second time is an error naming both places, an include cycle an error
  * naming the chain; includes nest at most WC_MODEL_MAX_INCLUDE deep.  Every
  * numeric value has a path ("NAME.m", "NAME.k", "NAME.c",
- * "ground.amplitude") that wc_model_set() overrides. */
+ * "ground.amplitude") that wc_model_set() overrides.
+ *
+ * Threads: loading reads only its files and makes a new model.  A
+ * model is read by every computation and changed only by the setters
+ * (wc_model_set, _assign, _params_put, _param_put, _derive) and by fits:
+ * threads may share one while none changes it (wc_model_copy gives each
+ * its own). */
 #ifndef WC_MODEL_H
 #define WC_MODEL_H
 

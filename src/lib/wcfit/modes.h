@@ -13,7 +13,9 @@
  * a real lambda is an over-damped pole.  With massless branch nodes, the
  * eigenvalues are the finite ones of the pencil [0 I; -K -C] - l [I 0; 0 M]
  * (gsl_eigen_genv; one infinite eigenvalue per node is dropped): 2 nm plus
- * one real relaxation pole per branch, refined the same way. */
+ * one real relaxation pole per branch, refined the same way.
+ *
+ * Threads: a wc_modes_t is one thread's; the system is only read. */
 #ifndef WC_MODES_H
 #define WC_MODES_H
 

@@ -1,5 +1,8 @@
 /* peaks.h: peak transmissibility of every mass and observable, refined
- * between grid points. */
+ * between grid points.
+ *
+ * Threads: a wc_peaks_workspace_t is one thread's, and so is the
+ * wc_frf_t a search evaluates; the model and the system are only read. */
 #ifndef WC_PEAKS_H
 #define WC_PEAKS_H
 

@@ -1,6 +1,9 @@
 /* ride.h: what a rider feels: ISO 2631-1 frequency weightings, ISO 8608
  * road profiles, and the seat's and body's weighted vibration predicted by
- * the model (SEAT, weighted r.m.s., VDV) from an input spectrum. */
+ * the model (SEAT, weighted r.m.s., VDV) from an input spectrum.
+ *
+ * Threads: a wc_ride_ws_t is one thread's; the weightings, PSDs and
+ * the rest read only their inputs. */
 #ifndef WC_RIDE_H
 #define WC_RIDE_H
 

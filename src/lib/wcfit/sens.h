@@ -16,7 +16,10 @@
  * Cariboni & Saltelli 2007, Environ. Model. Softw. 22:1509): r one-at-a-time
  * trajectories of d + 1 points on a 4-level grid, steps of 2/3 of the
  * range, random order and direction; elementary effects per unit of the
- * range, their mean mu, mean absolute value mu* and standard deviation. */
+ * range, their mean mu, mean absolute value mu* and standard deviation.
+ *
+ * Threads: pure on the caller's arrays (the model runs are the
+ * caller's, on as many threads as it likes). */
 #ifndef WC_SENS_H
 #define WC_SENS_H
 

@@ -3,7 +3,9 @@
  * Series s is |T| of one response: the masses first (s = i: Y_i / y0,
  * mass i over the ground), then the observables (s = n_mass + j: Y_num /
  * Y_den of observable j).  frf columns, peaks rows, fit and sweep
- * observables all use this order. */
+ * observables all use this order.
+ *
+ * Threads: these only read the model. */
 #ifndef WC_SERIES_H
 #define WC_SERIES_H
 

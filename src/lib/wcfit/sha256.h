@@ -1,5 +1,7 @@
 /* sha256.h: SHA-256 (FIPS 180-4), for the identity of a resolved model in
- * sweep files. */
+ * sweep files.
+ *
+ * Threads: a context is one thread's; wc_sha256_buffer is pure. */
 #ifndef WC_SHA256_H
 #define WC_SHA256_H
 

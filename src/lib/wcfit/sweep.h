@@ -15,7 +15,10 @@
  *   Y = Y0 + U (D g - x),  (I + D S) x = D (w0 + S D g),
  * an r x r solve per point and frequency (Hager, SIAM Review 31(2), 1989).
  * A point falls back to the direct solve where that r x r system is
- * ill-conditioned or the update cancels. */
+ * ill-conditioned or the update cancels.
+ *
+ * Threads: a wc_sweep_t is one caller's; wc_sweep_run starts threads
+ * of its own. */
 #ifndef WC_SWEEP_H
 #define WC_SWEEP_H
 

@@ -22,7 +22,10 @@
  * Every line before "# shard:" is the identity: two files belong to the
  * same sweep exactly when their identities are equal.  Shard I/N holds the
  * points p = I + kN < P in order; a file is complete when it has all M of
- * them, each whole. */
+ * them, each whole.
+ *
+ * Threads: a wc_sweepfile_t is one thread's; reading one reads only
+ * its file. */
 #ifndef WC_SWEEPFILE_H
 #define WC_SWEEPFILE_H
 

@@ -4,7 +4,10 @@
  * Rows of numbers separated by ',' ';' or tab; an optional header naming
  * the columns, as the first line that is not a comment; '#' comment lines,
  * of which "# key: value" lines carry metadata (the keys a format
- * accepts); blank lines.  Every error is "FILE:LINE:COL: message". */
+ * accepts); blank lines.  Every error is "FILE:LINE:COL: message".
+ *
+ * Threads: a table is one thread's while it is read; after, it is only
+ * read. */
 #ifndef WC_TABLE_H
 #define WC_TABLE_H
 

@@ -9,7 +9,10 @@
  * (first-order hold, from the exponential of the augmented matrix; Franklin,
  * Powell & Workman, Digital Control of Dynamic Systems, 3rd ed., sec. 6.3):
  * steps and recorded profiles are exact, a half-sine is followed to
- * O(h^2) with internal steps h <= D / 400. */
+ * O(h^2) with internal steps h <= D / 400.
+ *
+ * Threads: a transient's workspace is one thread's; the model and the
+ * system are only read. */
 #ifndef WC_TRANSIENT_H
 #define WC_TRANSIENT_H
 
