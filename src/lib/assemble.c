@@ -24,6 +24,40 @@ gsl_complex wc_link_z(const wc_link_t *l, double omega)
     return gsl_complex_rect(l->k, omega * l->c);
 }
 
+void wc_system_add_link(wc_system_t *sys, size_t a, size_t b, double k, double c)
+{
+    *gsl_matrix_ptr(sys->K, a, a) += k;
+    *gsl_matrix_ptr(sys->C, a, a) += c;
+    if (b == WC_GROUND) {
+        *gsl_vector_ptr(sys->kg, a) += k;
+        *gsl_vector_ptr(sys->cg, a) += c;
+    } else {
+        *gsl_matrix_ptr(sys->K, b, b) += k;
+        *gsl_matrix_ptr(sys->C, b, b) += c;
+        *gsl_matrix_ptr(sys->K, a, b) -= k;
+        *gsl_matrix_ptr(sys->K, b, a) -= k;
+        *gsl_matrix_ptr(sys->C, a, b) -= c;
+        *gsl_matrix_ptr(sys->C, b, a) -= c;
+    }
+    if (sys->rowabs) { /* k, c >= 0: the sums of |entries| per row */
+        double *ra = sys->rowabs;
+        int twice = b != WC_GROUND && b != a;
+        ra[3 * a] += (1 + twice) * k;
+        ra[3 * a + 2] += (1 + twice) * c;
+        if (twice) {
+            ra[3 * b] += 2 * k;
+            ra[3 * b + 2] += 2 * c;
+        }
+    }
+}
+
+void wc_system_add_mass(wc_system_t *sys, size_t i, double m)
+{
+    *gsl_matrix_ptr(sys->M, i, i) += m;
+    if (sys->rowabs)
+        sys->rowabs[3 * i + 1] += m;
+}
+
 void wc_system_fill(wc_system_t *sys, const wc_model_t *model)
 {
     gsl_matrix_set_zero(sys->M);
@@ -31,48 +65,18 @@ void wc_system_fill(wc_system_t *sys, const wc_model_t *model)
     gsl_matrix_set_zero(sys->K);
     gsl_vector_set_zero(sys->kg);
     gsl_vector_set_zero(sys->cg);
+    if (sys->rowabs)
+        for (size_t i = 0; i < 3 * model->n_dof; i++)
+            sys->rowabs[i] = 0;
     for (size_t i = 0; i < model->n_mass; i++)
-        gsl_matrix_set(sys->M, i, i, model->mass[i].m);
+        wc_system_add_mass(sys, i, model->mass[i].m);
     size_t t = 0;
     for (size_t j = 0; j < model->n_link_all; j++) {
         const wc_link_t *l = &model->link[j];
-        size_t a = l->a;
         /* a fractional link's c is its springpot's, not a dashpot's */
-        double c = l->model == WC_LINK_FRACTIONAL ? 0 : l->c;
         if (l->model == WC_LINK_FRACTIONAL && t < sys->npot)
-            sys->pot[t++] = (wc_springpot_t){a, l->b, l->c, l->alpha, l->rear};
-        *gsl_matrix_ptr(sys->K, a, a) += l->k;
-        *gsl_matrix_ptr(sys->C, a, a) += c;
-        if (l->b == WC_GROUND) {
-            *gsl_vector_ptr(sys->kg, a) += l->k;
-            *gsl_vector_ptr(sys->cg, a) += c;
-        } else {
-            size_t b = l->b;
-            *gsl_matrix_ptr(sys->K, b, b) += l->k;
-            *gsl_matrix_ptr(sys->C, b, b) += c;
-            *gsl_matrix_ptr(sys->K, a, b) -= l->k;
-            *gsl_matrix_ptr(sys->K, b, a) -= l->k;
-            *gsl_matrix_ptr(sys->C, a, b) -= c;
-            *gsl_matrix_ptr(sys->C, b, a) -= c;
-        }
-    }
-    if (sys->rowabs) { /* k, c >= 0: the sums of |entries| per row */
-        double *ra = sys->rowabs;
-        for (size_t i = 0; i < model->n_dof; i++) {
-            ra[3 * i] = ra[3 * i + 2] = 0;
-            ra[3 * i + 1] = i < model->n_mass ? model->mass[i].m : 0;
-        }
-        for (size_t j = 0; j < model->n_link_all; j++) {
-            const wc_link_t *l = &model->link[j];
-            int twice = l->b != WC_GROUND && l->b != l->a;
-            double c = l->model == WC_LINK_FRACTIONAL ? 0 : l->c;
-            ra[3 * l->a] += (1 + twice) * l->k;
-            ra[3 * l->a + 2] += (1 + twice) * c;
-            if (twice) {
-                ra[3 * l->b] += 2 * l->k;
-                ra[3 * l->b + 2] += 2 * c;
-            }
-        }
+            sys->pot[t++] = (wc_springpot_t){l->a, l->b, l->c, l->alpha, l->rear};
+        wc_system_add_link(sys, l->a, l->b, l->k, l->model == WC_LINK_FRACTIONAL ? 0 : l->c);
     }
 }
 

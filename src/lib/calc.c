@@ -4,7 +4,6 @@
  * into the caller's arrays. */
 #include "calc.h"
 
-#include <gsl/gsl_complex_math.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -42,10 +41,7 @@ int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const dou
     for (size_t k = 0; k < n; k++) {
         if ((status = wc_frf_eval(frf, freq_hz[k], Y)))
             goto cleanup;
-        wc_series_t q = wc_series_of(model, s);
-        gsl_complex t = gsl_vector_complex_get(Y, q.num);
-        if (q.den != WC_GROUND)
-            t = gsl_complex_div(t, gsl_vector_complex_get(Y, q.den));
+        gsl_complex t = wc_series_complex(model, s, Y);
         re[k] = GSL_REAL(t);
         im[k] = GSL_IMAG(t);
     }

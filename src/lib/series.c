@@ -37,11 +37,16 @@ const char *wc_series_name(const wc_model_t *model, size_t s)
     return s < model->n_mass ? model->mass[s].name : model->obs[s - model->n_mass].name;
 }
 
+gsl_complex wc_series_complex(const wc_model_t *model, size_t s, const gsl_vector_complex *Y)
+{
+    return s < model->n_mass ? gsl_vector_complex_get(Y, s)
+                             : wc_frf_observable(&model->obs[s - model->n_mass], Y);
+}
+
 double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
                        double *phase_deg)
 {
-    gsl_complex z = s < model->n_mass ? gsl_vector_complex_get(Y, s)
-                                      : wc_frf_observable(&model->obs[s - model->n_mass], Y);
+    gsl_complex z = wc_series_complex(model, s, Y);
     if (phase_deg)
         *phase_deg = wc_phase_deg(z);
     return gsl_complex_abs(z);

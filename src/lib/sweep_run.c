@@ -24,6 +24,7 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
+#include "series.h"
 #include "simd_internal.h"
 #include "sweep_internal.h"
 
@@ -123,8 +124,8 @@ static void set_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 
 /* ... and into its system: where the point's changes are known and no
  * element is a springpot, the base system with each element's change
- * added where wc_system_fill adds it (its entries, kg and cg, the row
- * sums), else filled from the model.  The two agree to rounding. */
+ * added as wc_system_fill adds a link or a mass, else filled from the
+ * model.  The two agree to rounding. */
 static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
 {
     set_point(w, sw, p);
@@ -141,43 +142,18 @@ static void load_point(worker_t *w, const wc_sweep_t *sw, size_t p)
         for (size_t i = 0; i < s->n; i++)
             memcpy(to[m]->data + i * to[m]->tda, from[m]->data + i * from[m]->tda,
                    s->n * sizeof *to[m]->data);
-    for (size_t i = 0; i < s->n; i++) {
-        gsl_vector_set(s->kg, i, gsl_vector_get(s0->kg, i));
-        gsl_vector_set(s->cg, i, gsl_vector_get(s0->cg, i));
-    }
+    gsl_vector_memcpy(s->kg, s0->kg);
+    gsl_vector_memcpy(s->cg, s0->cg);
     memcpy(s->rowabs, s0->rowabs, 3 * s->n * sizeof *s->rowabs);
     memcpy(s->pot, s0->pot, s->npot * sizeof *s->pot);
     for (size_t j = 0; j < sw->nel; j++) {
         const element_t *e = &sw->el[j];
-        size_t a = e->a, b = e->b;
-        double dk = w->dk[j], dc = w->dc[j], *ra = s->rowabs;
-        if (e->mass) {
-            *gsl_matrix_ptr(s->M, a, a) += w->dm[j];
-            ra[3 * a + 1] += w->dm[j];
-            continue;
-        }
-        *gsl_matrix_ptr(s->K, a, a) += dk;
-        *gsl_matrix_ptr(s->C, a, a) += dc;
-        if (b == WC_GROUND) {
-            *gsl_vector_ptr(s->kg, a) += dk;
-            *gsl_vector_ptr(s->cg, a) += dc;
-            ra[3 * a] += dk;
-            ra[3 * a + 2] += dc;
-            continue;
-        }
-        *gsl_matrix_ptr(s->K, b, b) += dk;
-        *gsl_matrix_ptr(s->C, b, b) += dc;
-        *gsl_matrix_ptr(s->K, a, b) -= dk;
-        *gsl_matrix_ptr(s->K, b, a) -= dk;
-        *gsl_matrix_ptr(s->C, a, b) -= dc;
-        *gsl_matrix_ptr(s->C, b, a) -= dc;
-        ra[3 * a] += 2 * dk;
-        ra[3 * a + 2] += 2 * dc;
-        ra[3 * b] += 2 * dk;
-        ra[3 * b + 2] += 2 * dc;
+        if (e->mass)
+            wc_system_add_mass(s, e->a, w->dm[j]);
+        else
+            wc_system_add_link(s, e->a, e->b, w->dk[j], w->dc[j]);
     }
 }
-
 
 /* |T|^2 of each series from the worker's full solution Y, and T itself
  * (re, im: only its phase is used). */
@@ -187,8 +163,7 @@ static void series_from_full(const wc_sweep_t *sw, const worker_t *w,
     const wc_model_t *m = w->model;
     for (size_t s = 0; s < sw->nseries; s++) {
         size_t q = sw->series[s];
-        gsl_complex t = q < m->n_mass ? gsl_vector_complex_get(w->Y, q)
-                                      : wc_frf_observable(&m->obs[q - m->n_mass], w->Y);
+        gsl_complex t = wc_series_complex(m, q, w->Y);
         re[s] = GSL_REAL(t);
         im[s] = GSL_IMAG(t);
         mag2[s] = re[s] * re[s] + im[s] * im[s];

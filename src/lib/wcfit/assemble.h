@@ -81,6 +81,14 @@ int wc_system_alloc(const wc_model_t *model, wc_system_t **out);
  * have as many masses as sys was allocated for. */
 void wc_system_fill(wc_system_t *sys, const wc_model_t *model);
 
+/* Adds a spring k (N/m) and dashpot c (N s/m) between a and b (b =
+ * WC_GROUND: to ground, into kg and cg too) to sys, and to its row sums;
+ * negative k, c take back as much (a change of a link's values). */
+void wc_system_add_link(wc_system_t *sys, size_t a, size_t b, double k, double c);
+
+/* Adds m (kg) to mass i of sys, and to its row sums. */
+void wc_system_add_mass(wc_system_t *sys, size_t i, double m);
+
 /* The minimum-degree elimination order of model's link graph and its fill
  * (wc_elim_t).  Returns WC_OK or WC_EFAIL; on failure *out is NULL. */
 int wc_elim_alloc(const wc_model_t *model, wc_elim_t **out);

@@ -38,6 +38,10 @@ size_t wc_series_find(const wc_model_t *model, const char *name);
 /* The name of series s (borrowed from model). */
 const char *wc_series_name(const wc_model_t *model, size_t s);
 
+/* T of series s given the mass responses Y (n_mass): Y_s for a mass,
+ * Y_num / Y_den for an observable. */
+gsl_complex wc_series_complex(const wc_model_t *model, size_t s, const gsl_vector_complex *Y);
+
 /* |T| of series s given the mass responses Y (n_mass); its phase, in
  * degrees in (-180, 180], into *phase_deg if not NULL. */
 double wc_series_value(const wc_model_t *model, size_t s, const gsl_vector_complex *Y,
