@@ -10,7 +10,6 @@
 #include <string.h>
 
 typedef double v2d __attribute__((vector_size(2 * sizeof(double))));
-typedef long long v2l __attribute__((vector_size(2 * sizeof(long long))));
 typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
 typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
 

@@ -62,6 +62,7 @@ for name, res, args in [
     ("wc_model_check", ctypes.c_int, [_vp]),
     ("wc_series_count", _sz, [_vp]),
     ("wc_series_name", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_series_find", _sz, [_vp, ctypes.c_char_p]),
     ("wc_calc_frf", ctypes.c_int, [_vp, _sz, ctypes.c_char_p, _dp, _sz, _dp, _dp]),
     ("wc_calc_peaks", ctypes.c_int, [_vp, _d, _d, _d, _dp, _dp, _dp]),
     ("wc_calc_modes", ctypes.c_int, [_vp, _sz, _dp, _dp, ctypes.POINTER(_sz)]),
@@ -147,11 +148,11 @@ class Model:
         return [_lib.wc_series_name(self._h, i).decode() for i in range(n)]
 
     def _series_index(self, name):
-        names = self.series
-        if name not in names:
+        i = _lib.wc_series_find(self._h, name.encode())
+        if i >= _lib.wc_series_count(self._h):  # WC_NONE
             raise WcfitError(WC_EINPUT, "no series '%s' (the model has %s)"
-                             % (name, ", ".join(names)))
-        return names.index(name)
+                             % (name, ", ".join(self.series)))
+        return i
 
     def frf(self, freq_hz, series=None, method="direct"):
         """T of a series (a name; None: every series) at the frequencies
