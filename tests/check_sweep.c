@@ -13,6 +13,7 @@
 #include "modes.h"
 #include "peaks.h"
 #include "suites.h"
+#include "series.h"
 #include "spec.h"
 #include "sweep.h"
 #include "testutil.h"
@@ -248,6 +249,16 @@ START_TEST(test_near_singular)
 }
 END_TEST
 
+/* The rank-one cases on the foam model: a link, a link to ground, a mass
+ * (r1_vary[v], r1_nvary[v] axes), and the series seat / frame (a ratio),
+ * 0 and 3 (masses over ground). */
+static const char *const r1_link[] = {"cushion.k=1e4:1e6:9:log", "cushion.c=1e2:1e4:7:log"};
+static const char *const r1_gnd[] = {"rear_tire_ground.k=2e3:6e4:8:log",
+                                     "rear_tire_ground.c=50:5000:5:log"};
+static const char *const r1_mass[] = {"pelvis.m=15:45:13"};
+static const char *const *const r1_vary[] = {r1_link, r1_gnd, r1_mass};
+static const size_t r1_nvary[] = {2, 2, 1}, r1_series[] = {11, 0, 3};
+
 /* The rank-one pass (one element, one series: T = (A + d B) / (C + d D)
  * per frequency) = direct to 1e-9 for every kind of element it takes (a
  * link between masses, a link to ground, which moves the input too, a
@@ -258,17 +269,11 @@ END_TEST
  * pass must hand those frequencies to the direct solve. */
 START_TEST(test_rank_one_pass)
 {
-    static const char *const link[] = {"cushion.k=1e4:1e6:9:log", "cushion.c=1e2:1e4:7:log"};
-    static const char *const gnd[] = {"rear_tire_ground.k=2e3:6e4:8:log",
-                                      "rear_tire_ground.c=50:5000:5:log"};
-    static const char *const mass[] = {"pelvis.m=15:45:13"};
-    const char *const *vary[] = {link, gnd, mass};
-    const size_t nvary[] = {2, 2, 1}, series[] = {11, 0, 3};
     for (size_t v = 0; v < 3; v++)
         for (size_t s = 0; s < 3; s++)
             for (int grid = 0; grid < 2; grid++) {
-                wc_sweep_t *sw = make(tu_foam, vary[v], nvary[v], WC_SAMPLE_GRID, 0,
-                                      &series[s], 1, 0.5, 15, 0.05);
+                wc_sweep_t *sw = make(tu_foam, r1_vary[v], r1_nvary[v], WC_SAMPLE_GRID, 0,
+                                      &r1_series[s], 1, 0.5, 15, 0.05);
                 wc_sweep_set_peak_grid(sw, grid);
                 size_t rank = 0;
                 ck_assert(wc_sweep_lowrank(sw, &rank));
@@ -277,7 +282,7 @@ START_TEST(test_rank_one_pass)
                        *d = run(sw, WC_SWEEP_DIRECT, 1, NULL);
                 double w = worst_rel(sw, f, d, wc_sweep_npoints(sw) * wc_sweep_nvalues(sw));
                 ck_assert_msg(w < 1e-9, "axes %zu, series %zu, grid %d: worst %g", v,
-                              series[s], grid, w);
+                              r1_series[s], grid, w);
                 free(f);
                 free(d);
                 wc_sweep_free(sw);
@@ -310,6 +315,121 @@ START_TEST(test_rank_one_pass)
                 free(d);
                 wc_sweep_free(sw);
             }
+    wc_model_free(m);
+}
+END_TEST
+
+/* A sweep (shard of shards) run batched and one by one: status, message, points done and
+ * every value (bit for bit); returns the batched run's refinements from
+ * batches, and the error message ("" for none) into message[size]. */
+static unsigned long same_unbatched(wc_sweep_t *sw, size_t threads, size_t shard,
+                                    size_t shards, const char *what, char *message,
+                                    size_t size)
+{
+    size_t n = wc_sweep_npoints(sw) * wc_sweep_nvalues(sw), done[2];
+    double *out[2];
+    int status[2];
+    char msg[2][512];
+    unsigned long batched = 0, fb[2];
+    for (int u = 0; u < 2; u++) {
+        out[u] = malloc(n * sizeof *out[u]);
+        ck_assert_ptr_nonnull(out[u]);
+        memset(out[u], 0, n * sizeof *out[u]);
+        wc_sweep_set_unbatched(sw, u);
+        status[u] = wc_sweep_run(sw, WC_SWEEP_LOWRANK, threads, shard, shards, out[u],
+                                 &done[u], &fb[u], NULL);
+        snprintf(msg[u], sizeof msg[u], "%s", status[u] ? wc_error_message() : "");
+        if (u == 0)
+            batched = wc_sweep_batched(sw);
+        else
+            ck_assert_uint_eq(wc_sweep_batched(sw), 0);
+    }
+    ck_assert_msg(status[0] == status[1], "%s: status %d batched, %d one by one", what,
+                  status[0], status[1]);
+    ck_assert_msg(!strcmp(msg[0], msg[1]), "%s: '%s' batched, '%s' one by one", what,
+                  msg[0], msg[1]);
+    ck_assert_uint_eq(done[0], done[1]);
+    ck_assert_uint_eq(fb[0], fb[1]);
+    size_t nv = wc_sweep_nvalues(sw);
+    for (size_t i = 0; i < done[0] * nv; i++)
+        ck_assert_msg(!memcmp(&out[0][i], &out[1][i], sizeof out[0][i]),
+                      "%s: point %zu value %zu: %.17g batched, %.17g one by one", what,
+                      i / nv, i % nv, out[0][i], out[1][i]);
+    free(out[0]);
+    free(out[1]);
+    snprintf(message, size, "%s", msg[0]);
+    return batched;
+}
+
+/* The refinements' first solves in batches of four systems (SIMD lanes)
+ * give the one-by-one numbers to the bit, with their errors at the same
+ * point: links, a link to ground and a mass, a ratio and a mass series,
+ * one and two threads, point counts that leave a short last group, lanes
+ * whose pivots fail the sparse test (the tuned absorber's), a ratio
+ * whose grid has many maxima, and a point that fails in the grid or in
+ * its refinement. */
+#define CHAIN_YAML "masses: [{name: a, m: 10}, {name: b, m: 8}, {name: c, m: 6},\n" \
+                        "  {name: d, m: 4}, {name: e, m: 2}, {name: f, m: 0.5},\n" \
+                        "  {name: h, m: 0.5}]\n" \
+                        "links:\n" \
+                        "  - {name: g, between: [a, ground], k: 40000, c: %g}\n" \
+                        "  - {name: ab, between: [a, b], k: 30000, c: %g}\n" \
+                        "  - {name: bc, between: [b, c], k: 20000, c: %g}\n" \
+                        "  - {name: cd, between: [c, d], k: 10000, c: %g}\n" \
+                        "  - {name: de, between: [d, e], k: 5000, c: 10}\n" \
+                        "  - {name: ef, between: [e, f], k: 1973.9208802178716, c: %g}\n" \
+                        "  - {name: hg, between: [h, ground], k: 1973.9208802178716, c: 0.5}\n" \
+                        "observables: {fe: {num: f, den: e}}\n"
+
+START_TEST(test_batched_refinements)
+{
+    char what[128], msg[512];
+    for (size_t v = 0; v < 3; v++)
+        for (size_t s = 0; s < 3; s++)
+            for (size_t t = 1; t <= 2; t++) {
+                wc_sweep_t *sw = make(tu_foam, r1_vary[v], r1_nvary[v], WC_SAMPLE_GRID, 0,
+                                      &r1_series[s], 1, 0.5, 15, 0.05);
+                snprintf(what, sizeof what, "axes %zu, series %zu, %zu threads", v,
+                         r1_series[s], t);
+                unsigned long b = same_unbatched(sw, t, 0, 1, what, msg, sizeof msg);
+                ck_assert_msg(b >= wc_sweep_npoints(sw) / 2, "%s: %lu batched", what, b);
+                wc_sweep_free(sw);
+            }
+    /* a chain of six (sparse) with a lightly damped leaf f and an
+       isolated mass h on a spring tuned to 10 Hz: sharp ratio peaks; and
+       with c = 0 at every third point (the first of the whole sweep and
+       the second of shard 1 of 2) an unbounded resonance found in the
+       refinement (de.c: every c is then 0) or a singular grid solve
+       (hg.c: h's mode is on the grid) */
+    char yaml[1024];
+    snprintf(yaml, sizeof yaml, CHAIN_YAML, 200.0, 100.0, 50.0, 30.0, 0.02);
+    wc_model_t *m = tu_model(yaml);
+    static const char *const leaf[] = {"ef.k=1900:2050:7", "ef.c=0.005:0.05:5:log"};
+    static const char *const chain_series[] = {"fe", "a", "f", "h"};
+    for (size_t s = 0; s < 4; s++) {
+        size_t q = wc_series_find(m, chain_series[s]);
+        wc_sweep_t *sw = make(m, leaf, 2, WC_SAMPLE_GRID, 0, &q, 1, 9, 11, 0.002);
+        snprintf(what, sizeof what, "chain, %s", chain_series[s]);
+        unsigned long b = same_unbatched(sw, 1, 0, 1, what, msg, sizeof msg);
+        ck_assert_msg(b >= wc_sweep_npoints(sw) / 2, "%s: %lu batched", what, b);
+        wc_sweep_free(sw);
+    }
+    wc_model_free(m);
+    snprintf(yaml, sizeof yaml, CHAIN_YAML, 0.0, 0.0, 0.0, 0.0, 0.0);
+    m = tu_model(yaml);
+    static const char *const undamped[] = {"ef.k=1900:2050:4", "de.c=0:10:3"};
+    static const char *const singular[] = {"hg.k=1973.9208802178716:2500:4", "hg.c=0:1:3"};
+    const char *const *uvary[] = {undamped, singular};
+    for (int c = 0; c < 2; c++) {
+        size_t q = wc_series_find(m, c ? "h" : "b");
+        wc_sweep_t *sw = make(m, uvary[c], 2, WC_SAMPLE_GRID, 0, &q, 1, 9, 11, 0.002);
+        snprintf(what, sizeof what, "%s", c ? "singular" : "undamped");
+        same_unbatched(sw, 1, 0, 1, what, msg, sizeof msg); /* point 0 */
+        ck_assert_msg(strstr(msg, "sweep point 0:") != NULL, "%s: '%s'", what, msg);
+        same_unbatched(sw, 1, 1, 2, what, msg, sizeof msg); /* its second point */
+        ck_assert_msg(strstr(msg, "sweep point 3:") != NULL, "%s: '%s'", what, msg);
+        wc_sweep_free(sw);
+    }
     wc_model_free(m);
 }
 END_TEST
@@ -601,6 +721,7 @@ Suite *sweep_suite(void)
     tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);
     tcase_add_test(tc1, test_near_singular);
     tcase_add_test(tc1, test_rank_one_pass);
+    tcase_add_test(tc1, test_batched_refinements);
     suite_add_tcase(s, tc1);
     TCase *tc2 = tcase_create("errors");
     tcase_set_timeout(tc2, 60);

@@ -18,6 +18,7 @@
 #include <gsl/gsl_math.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "error.h"
 
@@ -33,7 +34,8 @@ int wc_impedance_alloc(size_t n, wc_impedance_t **out)
     w->F = gsl_vector_complex_alloc(n);
     w->rowscale = wc_malloc_n(n, 1, sizeof *w->rowscale);
     w->growth = wc_malloc_n(n, 1, sizeof *w->growth);
-    if (!w->LU || !w->perm || !w->F || !w->rowscale || !w->growth) {
+    w->dinv = wc_malloc_n(2 * n, 1, sizeof *w->dinv);
+    if (!w->LU || !w->perm || !w->F || !w->rowscale || !w->growth || !w->dinv) {
         wc_impedance_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -50,6 +52,7 @@ void wc_impedance_free(wc_impedance_t *w)
     gsl_vector_complex_free(w->F);
     free(w->rowscale);
     free(w->growth);
+    free(w->dinv);
     free(w);
 }
 
@@ -140,6 +143,8 @@ static int sparse_factor(wc_impedance_t *w, const wc_system_t *sys, double ar,
         if (strict && !(g[k] <= WC_IMPEDANCE_SPARSE_GROWTH * s))
             return 1;
         double ir = dr / d2, ii = -di / d2; /* 1 / d */
+        w->dinv[2 * k] = ir;
+        w->dinv[2 * k + 1] = ii;
         for (size_t t = cp[k]; t < cp[k + 1]; t++) {
             double *l = W + 2 * (ri[t] * td + k), lr = l[0], li = l[1];
             l[0] = lr * ir - li * ii;
@@ -172,8 +177,12 @@ static void sparse_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
     const size_t n = w->n, *perm = e->perm, *cp = e->colptr, *ri = e->rowind;
     const size_t td = w->LU->tda, xs = 2 * x->stride;
     const double *W = w->LU->data;
+    const double *B = b->data, *dinv = w->dinv;
     double *X = x->data;
-    gsl_vector_complex_memcpy(x, b);
+    if (x->stride == 1 && b->stride == 1)
+        memcpy(X, B, 2 * n * sizeof *X);
+    else
+        gsl_vector_complex_memcpy(x, b);
     for (size_t k = 0; k < n; k++) {
         const double *xk = X + perm[k] * xs;
         double zr = xk[0], zi = xk[1];
@@ -185,11 +194,9 @@ static void sparse_solve(const wc_impedance_t *w, const gsl_vector_complex *b,
         }
     }
     for (size_t k = 0; k < n; k++) { /* D^-1 */
-        const double *d = W + 2 * (k * td + k);
-        double *xk = X + perm[k] * xs, d2 = d[0] * d[0] + d[1] * d[1];
-        double zr = xk[0], zi = xk[1];
-        xk[0] = (zr * d[0] + zi * d[1]) / d2;
-        xk[1] = (zi * d[0] - zr * d[1]) / d2;
+        double *xk = X + perm[k] * xs, zr = xk[0], zi = xk[1];
+        xk[0] = zr * dinv[2 * k] - zi * dinv[2 * k + 1];
+        xk[1] = zr * dinv[2 * k + 1] + zi * dinv[2 * k];
     }
     for (size_t k = n; k-- > 0;) {
         double *xk = X + perm[k] * xs;

@@ -17,143 +17,13 @@
 
 #include "error.h"
 #include "modes.h"
+#include "peaks_internal.h"
+#include "simd_internal.h"
 
 static double complex cget(const gsl_vector_complex *v, size_t i)
 {
     gsl_complex z = gsl_vector_complex_get(v, i);
     return GSL_REAL(z) + I * GSL_IMAG(z);
-}
-
-/* out = C v (n complex, interleaved; v's stride vs): over the elimination
- * pattern (which holds every link) when sys has one, else dense. */
-static void c_apply(const wc_system_t *sys, const double *v, size_t vs,
-                    double *out)
-{
-    size_t n = sys->n, ct = sys->C->tda;
-    const double *C = sys->C->data;
-    const wc_elim_t *e = sys->elim;
-    if (!e) {
-        for (size_t i = 0; i < n; i++) {
-            double ar = 0, ai = 0;
-            for (size_t j = 0; j < n; j++) {
-                ar += C[i * ct + j] * v[j * vs];
-                ai += C[i * ct + j] * v[j * vs + 1];
-            }
-            out[2 * i] = ar;
-            out[2 * i + 1] = ai;
-        }
-        return;
-    }
-    for (size_t i = 0; i < n; i++) {
-        out[2 * i] = C[i * ct + i] * v[i * vs];
-        out[2 * i + 1] = C[i * ct + i] * v[i * vs + 1];
-    }
-    for (size_t k = 0; k < n; k++) {
-        size_t pk = e->perm[k];
-        for (size_t t = e->colptr[k]; t < e->colptr[k + 1]; t++) {
-            size_t pr = e->perm[e->rowind[t]];
-            double c = C[pr * ct + pk];
-            out[2 * pr] += c * v[pk * vs];
-            out[2 * pr + 1] += c * v[pk * vs + 1];
-            out[2 * pk] += c * v[pr * vs];
-            out[2 * pk + 1] += c * v[pr * vs + 1];
-        }
-    }
-}
-
-/* The springpots' part of the right-hand side of derivative d (1..3):
- * with z = c (i w)^alpha, z^(n) = z alpha (alpha-1)..(alpha-n+1) / w^n, and
- * u_n = b^T Y^(n) (u_0 less the unit ground input for a springpot to
- * ground), rhs -= (z' u0) b, (2 z' u1 + z'' u0) b, (3 z' u2 + 3 z'' u1 +
- * z''' u0) b for d = 1, 2, 3. */
-static void pot_rhs(const wc_peaks_workspace_t *w, const wc_system_t *sys, double omega,
-                    int d)
-{
-    for (size_t t = 0; t < sys->npot; t++) {
-        const wc_springpot_t *p = &sys->pot[t];
-        double al = p->alpha;
-        gsl_complex z = wc_springpot_z(p->c, al, omega);
-        gsl_complex z1 = gsl_complex_mul_real(z, al / omega);
-        gsl_complex z2 = gsl_complex_mul_real(z, al * (al - 1) / (omega * omega));
-        gsl_complex z3 = gsl_complex_mul_real(z, al * (al - 1) * (al - 2) / (omega * omega * omega));
-        const gsl_vector_complex *v[3] = {w->Y, w->dY, w->d2Y};
-        gsl_complex u[3];
-        for (int k = 0; k < d; k++) {
-            u[k] = gsl_vector_complex_get(v[k], p->a);
-            if (p->b != WC_GROUND)
-                u[k] = gsl_complex_sub(u[k], gsl_vector_complex_get(v[k], p->b));
-        }
-        if (p->b == WC_GROUND)
-            u[0] = gsl_complex_sub_real(u[0], 1.0);
-        gsl_complex s;
-        if (d == 1)
-            s = gsl_complex_mul(z1, u[0]);
-        else if (d == 2)
-            s = gsl_complex_add(gsl_complex_mul_real(gsl_complex_mul(z1, u[1]), 2),
-                                gsl_complex_mul(z2, u[0]));
-        else
-            s = gsl_complex_add(
-                gsl_complex_add(gsl_complex_mul_real(gsl_complex_mul(z1, u[2]), 3),
-                                gsl_complex_mul_real(gsl_complex_mul(z2, u[1]), 3)),
-                gsl_complex_mul(z3, u[0]));
-        gsl_complex *ra = gsl_vector_complex_ptr(w->rhs, p->a);
-        *ra = gsl_complex_sub(*ra, s);
-        if (p->b != WC_GROUND) {
-            gsl_complex *rb = gsl_vector_complex_ptr(w->rhs, p->b);
-            *rb = gsl_complex_add(*rb, s);
-        }
-    }
-}
-
-/* Solves Z(omega) Y = F into w->Y, and with deriv also Y', Y'' and Y'''
- * (d/d omega) into w->dY, w->d2Y, w->d3Y:
- *   Z Y' = F' - Z' Y,  Z Y'' = -2 Z' Y' - Z'' Y,  Z Y''' = -3 Z' Y'' - 3 Z'' Y',
- *   Z' = -2 omega M + i C,  Z'' = -2 M,  Z''' = 0,  F' = i cg,  F'' = 0,
- * and the springpots' terms (pot_rhs): their Z''' and F'' are not 0. */
-static int solve_at(wc_peaks_workspace_t *w, const wc_system_t *sys,
-                    double omega, int deriv)
-{
-    size_t n = sys->n, mt = sys->M->tda + 1;
-    int status = wc_impedance_factor(w->imp, sys, omega);
-    if (status || (status = wc_impedance_solve(w->imp, w->imp->F, w->Y)))
-        return status;
-    if (!deriv)
-        return WC_OK;
-    const double *M = sys->M->data, *cg = sys->cg->data;
-    const size_t cs = sys->cg->stride, ys = 2 * w->Y->stride, ds = 2 * w->dY->stride,
-                 d2s = 2 * w->d2Y->stride;
-    const double *y = w->Y->data, *dy = w->dY->data, *d2y = w->d2Y->data;
-    double *r = w->rhs->data, *cv = w->cu; /* cu: 2n doubles of scratch */
-    const size_t rs = 2 * w->rhs->stride;
-    /* rhs = i cg - (-2 omega M Y + i C Y) */
-    c_apply(sys, y, ys, cv);
-    for (size_t i = 0; i < n; i++) {
-        double m2 = 2 * omega * M[i * mt];
-        r[i * rs] = m2 * y[i * ys] + cv[2 * i + 1];
-        r[i * rs + 1] = cg[i * cs] + m2 * y[i * ys + 1] - cv[2 * i];
-    }
-    pot_rhs(w, sys, omega, 1);
-    if ((status = wc_impedance_solve(w->imp, w->rhs, w->dY)))
-        return status;
-    /* rhs = -2 (-2 omega M Y' + i C Y') + 2 M Y */
-    c_apply(sys, dy, ds, cv);
-    for (size_t i = 0; i < n; i++) {
-        double m = M[i * mt], m4 = 4 * omega * m;
-        r[i * rs] = m4 * dy[i * ds] + 2 * cv[2 * i + 1] + 2 * m * y[i * ys];
-        r[i * rs + 1] = m4 * dy[i * ds + 1] - 2 * cv[2 * i] + 2 * m * y[i * ys + 1];
-    }
-    pot_rhs(w, sys, omega, 2);
-    if ((status = wc_impedance_solve(w->imp, w->rhs, w->d2Y)))
-        return status;
-    /* rhs = -3 (-2 omega M Y'' + i C Y'') + 6 M Y' */
-    c_apply(sys, d2y, d2s, cv);
-    for (size_t i = 0; i < n; i++) {
-        double m = M[i * mt], m6 = 6 * omega * m;
-        r[i * rs] = m6 * d2y[i * d2s] + 3 * cv[2 * i + 1] + 6 * m * dy[i * ds];
-        r[i * rs + 1] = m6 * d2y[i * d2s + 1] - 3 * cv[2 * i] + 6 * m * dy[i * ds + 1];
-    }
-    pot_rhs(w, sys, omega, 3);
-    return wc_impedance_solve(w->imp, w->rhs, w->d3Y);
 }
 
 /* T of series q from the last solve into Td[0]; with deriv also T', T''
@@ -205,7 +75,7 @@ static int eval_g(wc_peaks_workspace_t *w, const wc_system_t *sys,
                   wc_series_t q, double omega, int deriv, double *g,
                   double complex *Td)
 {
-    int status = solve_at(w, sys, omega, deriv);
+    int status = wci_peaks_solve_at(w, sys, omega, deriv);
     if (status)
         return status;
     series_at(w, q, deriv, g, Td);
@@ -294,6 +164,17 @@ static double grid_start(const double *f, const double *m, size_t n, size_t k)
     return t;
 }
 
+/* refine's trial start (rad/s; see there) for the bracket (lo_hz, x_hz,
+ * hi_hz) with |T|^2 = ml, mx, mh and t0_hz; its first solve is there, or
+ * at x where it equals x. */
+static double trial(double lo_hz, double ml, double x_hz, double mx, double hi_hz,
+                    double mh, double t0_hz)
+{
+    double lo = 2 * M_PI * lo_hz, x = 2 * M_PI * x_hz, hi = 2 * M_PI * hi_hz;
+    return t0_hz > lo_hz && t0_hz < hi_hz ? 2 * M_PI * t0_hz
+                                           : vertex(lo, 1 / ml, x, 1 / mx, hi, 1 / mh);
+}
+
 /* Refines the local maximum of |T| of series q in (lo, hi) Hz from x, with
  * |T|^2 = ml, mx, mh there (mx above both ends).  The first trial is t0
  * Hz, or where t0 is 0, the vertex of the parabola through 1/|T|^2 at the
@@ -320,8 +201,7 @@ static int refine(wc_peaks_workspace_t *w, const wc_system_t *sys,
     double lo = 2 * M_PI * lo_hz, x = 2 * M_PI * x_hz, hi = 2 * M_PI * hi_hz;
     double g[4], gt[4], at;
     double complex T[4], Tt[4];
-    double t = t0_hz > lo_hz && t0_hz < hi_hz ? 2 * M_PI * t0_hz
-                                               : vertex(lo, 1 / ml, x, 1 / mx, hi, 1 / mh);
+    double t = trial(lo_hz, ml, x_hz, mx, hi_hz, mh, t0_hz);
     int have = 0;
     if (t != x) { /* the trial start first */
         if (eval_g(w, sys, q, t, 1, gt, Tt)) {
@@ -543,22 +423,105 @@ static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
 }
 
 /* The first index of the largest of m[0 .. n - 1] (NaNs skipped; 0 when
- * m[0] is NaN): its value first, by four independent maxima. */
+ * m[0] is NaN): its value first, by four running maxima, then its place. */
+__attribute__((target_clones("avx2", "default")))
 static size_t grid_argmax(const double *m, size_t n)
 {
-    double a[4] = {m[0], m[0], m[0], m[0]};
+    v4d a = {m[0], m[0], m[0], m[0]};
     size_t k = 1;
-    for (; k + 4 <= n; k += 4)
-        for (int j = 0; j < 4; j++)
-            a[j] = m[k + j] > a[j] ? m[k + j] : a[j];
+    for (; k + 4 <= n; k += 4) { /* a[j] = m > a[j] ? m : a[j] */
+        v4d x = V4_LOAD(m + k);
+        v4l gt = x > a;
+        a = (v4d) (((v4l) x & gt) | ((v4l) a & ~gt));
+    }
+    double best = a[0];
     for (; k < n; k++)
-        a[0] = m[k] > a[0] ? m[k] : a[0];
+        best = m[k] > best ? m[k] : best;
     for (int j = 1; j < 4; j++)
-        a[0] = a[j] > a[0] ? a[j] : a[0];
-    for (k = 0; k < n; k++)
-        if (m[k] == a[0])
+        best = a[j] > best ? a[j] : best;
+    const v4d vb = {best, best, best, best};
+    for (k = 0; k + 4 <= n; k += 4) {
+        v4l eq = V4_LOAD(m + k) == vb;
+        v2l o = __builtin_shufflevector(eq, eq, 0, 1) | __builtin_shufflevector(eq, eq, 2, 3);
+        if (o[0] | o[1])
+            break;
+    }
+    for (; k < n; k++)
+        if (m[k] == best)
             return k;
     return 0;
+}
+
+/* The first k in [k0, n - 1) with m[k] >= floor, m[k] > m[k - 1] and m[k] >
+ * m[k + 1] (a local maximum at or above the floor; k0 >= 1), or n - 1.
+ * Four at a time, since most are not. */
+__attribute__((target_clones("avx2", "default")))
+static size_t next_candidate(const double *m, size_t k, size_t n, double floor)
+{
+    const v4d vf = {floor, floor, floor, floor};
+    for (;;) {
+        for (; k + 5 <= n; k += 4) {
+            v4d a = V4_LOAD(m + k);
+            v4l h = (a >= vf) & (a > V4_LOAD(m + k - 1)) & (a > V4_LOAD(m + k + 1));
+            v2l o = __builtin_shufflevector(h, h, 0, 1) | __builtin_shufflevector(h, h, 2, 3);
+            if (o[0] | o[1])
+                break;
+        }
+        size_t end = k + 4 < n - 1 ? k + 4 : n - 1;
+        for (; k < end; k++)
+            if (m[k] >= floor && m[k] > m[k - 1] && m[k] > m[k + 1])
+                return k;
+        if (k + 1 >= n)
+            return n - 1;
+    }
+}
+
+/* The grid maxima of |T|^2 at or above this are refined: best's
+ * WC_PEAKS_CANDIDATE^2; for a ratio whose denominator's zeros are not
+ * known, every one (its peaks are where the denominator nearly vanishes,
+ * which the modes do not locate). */
+static double candidate_floor(const wc_peaks_workspace_t *w, wc_series_t q, double best)
+{
+    return q.den != WC_GROUND && !w->have_zeros
+               ? 0 : WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * best;
+}
+
+void wci_peaks_plan(const wc_peaks_workspace_t *w, const wc_series_t *ser, size_t count,
+                    const wc_grid_t *grid, const double *mag2, wci_peaks_plan_t *plan)
+{
+    size_t n = grid->n;
+    const double *f = grid->f;
+    plan->mag2 = mag2;
+    plan->count = count;
+    plan->have_zeros = w->have_zeros;
+    plan->complete = count <= WCI_PEAKS_PLAN_CAP && n >= 1;
+    plan->n = 0;
+    plan->used = 0;
+    for (size_t s = 0; s < count && plan->complete; s++) { /* wc_peaks_search's loop */
+        const double *m = mag2 + s * n;
+        size_t best = plan->best[s] = grid_argmax(m, n);
+        double floor = candidate_floor(w, ser[s], m[best]);
+        for (size_t k = next_candidate(m, 1, n, floor); k + 1 < n;
+             k = next_candidate(m, k + 1, n, floor)) {
+            size_t i = plan->n++;
+            if (i == WCI_PEAKS_PLAN_CAP) {
+                plan->complete = 0;
+                plan->n = i;
+                break;
+            }
+            plan->s[i] = s;
+            plan->k[i] = k;
+            plan->t0_hz[i] = grid_start(f, m, n, k);
+            plan->omega[i] = trial(f[k - 1], m[k - 1], f[k], m[k], f[k + 1], m[k + 1],
+                                   plan->t0_hz[i]);
+            plan->ok[i] = 0;
+        }
+    }
+}
+
+void wci_peaks_prepare(wc_peaks_workspace_t *w, wci_peaks_plan_t *plan)
+{
+    w->plan = plan;
 }
 
 int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
@@ -569,22 +532,31 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
     double fmin = grid->f[0], fmax = grid->f[n - 1], g;
     double complex T;
     int status;
-    for (size_t s = 0; s < count; s++) {
+    const wci_peaks_plan_t *pl = w->plan;
+    if (pl && !(pl->complete && pl->mag2 == mag2 && pl->count == count &&
+                pl->have_zeros == w->have_zeros))
+        pl = NULL; /* planned for other magnitudes or another floor */
+    for (size_t s = 0, i = 0; s < count; s++) {
         const double *m = mag2 + s * n;
-        size_t best = grid_argmax(m, n);
+        size_t best = pl ? pl->best[s] : grid_argmax(m, n);
         out[s].peak = sqrt(m[best]);
         out[s].freq_hz = grid->f[best];
         out[s].phase_deg = GSL_NAN;
         out[s].edge = best == 0 || best == n - 1;
         out[s].undamped = 0;
-        /* a ratio whose denominator's zeros are not known: every grid
-           maximum (its peaks are where the denominator nearly vanishes,
-           which the modes do not locate) */
-        double floor = ser[s].den != WC_GROUND && !w->have_zeros
-                           ? 0 : WC_PEAKS_CANDIDATE * WC_PEAKS_CANDIDATE * m[best];
-        for (size_t k = 1; k + 1 < n; k++) /* the floor first: most are below */
-            if (m[k] >= floor && m[k] > m[k - 1] && m[k] > m[k + 1] &&
-                (status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
+        if (pl) { /* its grid maxima as planned */
+            for (; i < pl->n && pl->s[i] == s; i++) {
+                size_t k = pl->k[i];
+                if ((status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
+                                     m[k], grid->f[k + 1], m[k + 1], pl->t0_hz[i], &out[s])))
+                    return status;
+            }
+            continue;
+        }
+        double floor = candidate_floor(w, ser[s], m[best]);
+        for (size_t k = next_candidate(m, 1, n, floor); k + 1 < n;
+             k = next_candidate(m, k + 1, n, floor))
+            if ((status = refine(w, sys, ser[s], grid->f[k - 1], m[k - 1], grid->f[k],
                                  m[k], grid->f[k + 1], m[k + 1],
                                  grid_start(grid->f, m, n, k), &out[s])))
                 return status;
@@ -593,7 +565,7 @@ int wc_peaks_search(wc_peaks_workspace_t *w, const wc_system_t *sys,
        series there; a series climbs where the resonance may beat its best */
     for (size_t j = 0; j < w->nseed; j++) {
         const wc_peak_seed_t *sd = &w->seed[j];
-        if (solve_at(w, sys, 2 * M_PI * sd->hz, 0)) {
+        if (wci_peaks_solve_at(w, sys, 2 * M_PI * sd->hz, 0)) {
             /* Z singular: a zero at an undamped mode that the denominator
                does not see (wc_peaks_mark_undamped's) */
             wc_error_clear();

@@ -11,6 +11,7 @@
 
 typedef double v2d __attribute__((vector_size(2 * sizeof(double))));
 typedef double v4d __attribute__((vector_size(4 * sizeof(double))));
+typedef long long v2l __attribute__((vector_size(2 * sizeof(long long))));
 typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
 
 /* Loads and stores at any alignment (macros, not functions: a 32-byte

@@ -122,6 +122,16 @@ void wc_sweep_set_peak_grid(wc_sweep_t *sw, int grid_only)
     sw->peak_grid = grid_only != 0;
 }
 
+void wc_sweep_set_unbatched(wc_sweep_t *sw, int one_by_one)
+{
+    sw->unbatched = one_by_one != 0;
+}
+
+unsigned long wc_sweep_batched(const wc_sweep_t *sw)
+{
+    return sw->batched;
+}
+
 int wc_sweep_fast(const wc_sweep_t *sw)
 {
     return sw->fast;

@@ -54,6 +54,8 @@ struct wc_sweep {
                               frequency's copies */
     int precomputed;
     int peak_grid;         /* 1: rows carry the raw grid maximum */
+    int unbatched;         /* 1: no batched refinements (sweep_run.c) */
+    unsigned long batched; /* the last run's refinements from a batch */
 };
 
 /* Rank 1, one series: the update as a ratio of two affine functions of

@@ -24,11 +24,15 @@
 #include "frf.h"
 #include "modes.h"
 #include "peaks.h"
+#include "peaks_internal.h"
 #include "series.h"
 #include "simd_internal.h"
 #include "sweep_internal.h"
 
 /* ---- per-thread work ---------------------------------------------------- */
+
+#define GROUP 8    /* points whose refinements are solved in one batch */
+#define PLAN_CAP WCI_PEAKS_PLAN_CAP
 
 /* the rank-one table at one (dk, dm), by field (see r1_prepare) */
 enum { R1K_AR, R1K_AI, R1K_CR, R1K_CI, R1K_TN, R1K_TD, R1K_STRIDE };
@@ -44,6 +48,7 @@ typedef struct {
     double f1_prev;
     int sys_point;          /* sys holds this point's values */
     unsigned long fallbacks;
+    unsigned long batched;  /* refinements that started from a batch */
     wc_peaks_workspace_t *pw; /* refined peaks */
     wc_series_t *ser;       /* nseries: the series as masses */
     double *mag;            /* nseries x nf: |T|^2 on the grid */
@@ -59,12 +64,26 @@ typedef struct {
     int delta;              /* dk, dc, dm hold this point's changes */
     double dk[WC_SWEEP_MAX_ELEMENTS], dc[WC_SWEEP_MAX_ELEMENTS],
         dm[WC_SWEEP_MAX_ELEMENTS]; /* N/m, N s/m, kg */
+    /* groups of GROUP points whose refinements' first solves are batched
+       (point_group): lane j's system, magnitudes, changes and solves; sys
+       and mag point at the lane being worked on */
+    wci_peaks_batch_t *batch; /* NULL: no groups */
+    wc_system_t *lsys[GROUP]; /* lsys[0]: the worker's own sys */
+    double *lmag;           /* GROUP x magsize */
+    size_t magsize;
+    double ldk[GROUP][WC_SWEEP_MAX_ELEMENTS], ldc[GROUP][WC_SWEEP_MAX_ELEMENTS],
+        ldm[GROUP][WC_SWEEP_MAX_ELEMENTS];
+    wci_peaks_plan_t lplan[GROUP]; /* their refinements */
+    double *ly;             /* GROUP x PLAN_CAP x 8 n: the plans' solves */
 } worker_t;
 
 static void worker_free(worker_t *w)
 {
     wc_model_free(w->model);
-    wc_system_free(w->sys);
+    for (size_t j = 0; j < GROUP; j++)
+        wc_system_free(w->lsys[j]);
+    wci_peaks_batch_free(w->batch);
+    free(w->ly);
     wc_system_free(w->sys0);
     wc_impedance_free(w->imp);
     wc_modes_free(w->modes);
@@ -72,7 +91,7 @@ static void worker_free(worker_t *w)
     free(w->km_prev);
     wc_peaks_workspace_free(w->pw);
     free(w->ser);
-    free(w->mag);
+    free(w->lmag);
     free(w->r1k);
     free(w->r1bad);
     free(w->ref);
@@ -91,7 +110,9 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     w->Y = gsl_vector_complex_alloc(n);
     w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
     w->ser = wc_malloc_n(sw->nseries, 1, sizeof *w->ser);
-    w->mag = wc_malloc_n(GSL_MAX(sw->nseries * sw->grid.n, sw->r1n), 1, sizeof *w->mag);
+    w->magsize = GSL_MAX(sw->nseries * sw->grid.n, sw->r1n);
+    w->mag = w->lmag = wc_malloc_n(w->magsize, 1, sizeof *w->mag);
+    w->lsys[0] = w->sys;
     w->ref = wc_malloc_n(sw->naxes, 1, sizeof *w->ref);
     w->r1k = wc_malloc_n(GSL_MAX(sw->r1n, 1), R1K_STRIDE, sizeof *w->r1k);
     w->r1bad = wc_malloc_n(GSL_MAX(sw->r1n, sw->grid.n), 1, sizeof *w->r1bad);
@@ -110,6 +131,20 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
         return status;
     for (size_t s = 0; s < sw->nseries; s++)
         w->ser[s] = wc_series_of(sw->model, sw->series[s]);
+    /* the reference case's refinements in batches (see point_group) */
+    if (w->pw && w->sys0 && sw->r1 && !w->pw->imp->dense_only &&
+        (status = wci_peaks_batch_alloc(w->sys, &w->batch)))
+        return status;
+    if (w->batch) {
+        free(w->lmag);
+        w->mag = w->lmag = wc_malloc_n(GROUP, w->magsize, sizeof *w->lmag);
+        w->ly = wc_malloc_n(GROUP * PLAN_CAP, 8 * n, sizeof *w->ly);
+        if (!w->lmag || !w->ly)
+            return wc_error(WC_EFAIL, "out of memory");
+        for (size_t j = 1; j < GROUP; j++)
+            if ((status = wc_system_alloc(w->model, &w->lsys[j])))
+                return status;
+    }
     return WC_OK;
 }
 
@@ -293,8 +328,10 @@ static double complex r1_T(const wc_sweep_t *sw, const double *t, double dc, siz
     return num * conj(den);
 }
 
-static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
-                 size_t p, double *out)
+/* Point p's grid: |T|^2 of every series at every grid frequency into
+ * w->mag (the low-rank update where it applies), and out's grid maxima. */
+static int point_grid(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
+                      size_t p, double *out)
 {
     size_t ns = sw->nseries, nf = sw->grid.n;
     double mag2[WC_SWEEP_MAX_SERIES], best[WC_SWEEP_MAX_SERIES], re[WC_SWEEP_MAX_SERIES],
@@ -381,6 +418,15 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
         out[3 * s + 1] = sw->grid.f[at[s]];
         out[3 * s + 2] = wc_phase_deg(gsl_complex_rect(bre[s], bim[s]));
     }
+    return WC_OK;
+}
+
+/* ... then its lowest natural frequency, refined peaks and the test for
+ * an undamped resonance, from w->mag. */
+static int point_finish(worker_t *w, const wc_sweep_t *sw, size_t p, double *out)
+{
+    size_t ns = sw->nseries;
+    int status;
     if ((status = f1_at(w, sw, p, &out[3 * ns])))
         return status;
     wc_peak_t pk[WC_SWEEP_MAX_SERIES];
@@ -418,6 +464,92 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
     return WC_OK;
 }
 
+static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
+                 size_t p, double *out)
+{
+    int status = point_grid(w, sw, method, p, out);
+    return status ? status : point_finish(w, sw, p, out);
+}
+
+/* Points p[ng] (ng <= GROUP) of the reference case with refined peaks:
+ * each one's grid into its lane, its system patched, the first solves of
+ * its refinements planned (wci_peaks_plan); those solved four at a time
+ * (wci_peaks_batch_solve: the scalar solve's numbers); then each point
+ * finished in order with its solves handed to the search.  *done gets
+ * how many points are complete.  A grid that fails makes *redo 1 (the
+ * caller repeats the points one by one, which reports it where it
+ * belongs); else returns the status of point p[*done]. */
+static int point_group(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
+                       const size_t *p, double *const *out, size_t ng, size_t *done,
+                       int *redo)
+{
+    size_t n = sw->model->n_dof, ne = sizeof w->dk;
+    unsigned long fallbacks = w->fallbacks;
+    size_t lane[GROUP * PLAN_CAP], slot[GROUP * PLAN_CAP], nreq = 0, j;
+    int status = WC_OK;
+    *done = 0;
+    *redo = 0;
+    for (j = 0; j < ng; j++) {
+        w->sys = w->lsys[j];
+        w->mag = w->lmag + j * w->magsize;
+        if ((status = point_grid(w, sw, method, p[j], out[j])))
+            break;
+        if (!w->sys_point)
+            load_point(w, sw, p[j]);
+        memcpy(w->ldk[j], w->dk, ne);
+        memcpy(w->ldc[j], w->dc, ne);
+        memcpy(w->ldm[j], w->dm, ne);
+        wci_peaks_plan_t *pl = &w->lplan[j];
+        pl->y = w->ly + j * PLAN_CAP * 8 * n;
+        wci_peaks_plan(w->pw, w->ser, sw->nseries, &sw->grid, w->mag, pl);
+        for (size_t i = 0; i < pl->n; i++) {
+            lane[nreq] = j;
+            slot[nreq++] = i;
+        }
+    }
+    if (status) {
+        wc_error_clear();
+        w->fallbacks = fallbacks;
+        w->sys = w->lsys[0];
+        w->mag = w->lmag;
+        *redo = 1;
+        return WC_OK;
+    }
+    for (size_t r = 0; r + 1 < nreq; r += WCI_PEAKS_LANES) { /* a lone one: the search's */
+        size_t nl = GSL_MIN(WCI_PEAKS_LANES, nreq - r);
+        const wc_system_t *ls[WCI_PEAKS_LANES];
+        double om[WCI_PEAKS_LANES], *y[WCI_PEAKS_LANES];
+        int ok[WCI_PEAKS_LANES];
+        for (size_t l = 0; l < nl; l++) {
+            size_t a = lane[r + l], i = slot[r + l];
+            ls[l] = w->lsys[a];
+            om[l] = w->lplan[a].omega[i];
+            y[l] = w->lplan[a].y + i * 8 * n;
+        }
+        wci_peaks_batch_solve(w->batch, ls, om, nl, y, ok);
+        for (size_t l = 0; l < nl; l++)
+            w->lplan[lane[r + l]].ok[slot[r + l]] = ok[l];
+    }
+    for (j = 0; j < ng && !status; j++) {
+        w->sys = w->lsys[j];
+        w->mag = w->lmag + j * w->magsize;
+        w->sys_point = 1;
+        w->delta = 1;
+        memcpy(w->dk, w->ldk[j], ne);
+        memcpy(w->dc, w->ldc[j], ne);
+        memcpy(w->dm, w->ldm[j], ne);
+        wci_peaks_prepare(w->pw, &w->lplan[j]);
+        status = point_finish(w, sw, p[j], out[j]);
+        wci_peaks_prepare(w->pw, NULL);
+        w->batched += w->lplan[j].used;
+        if (!status)
+            (*done)++;
+    }
+    w->sys = w->lsys[0];
+    w->mag = w->lmag;
+    return status;
+}
+
 /* ---- threads ------------------------------------------------------------ */
 
 typedef struct {
@@ -432,7 +564,7 @@ typedef struct {
     int stop;
     int status;
     char msg[1024];
-    unsigned long fallbacks;
+    unsigned long fallbacks, batched;
 } run_t;
 
 static void *run_worker(void *arg)
@@ -448,16 +580,35 @@ static void *run_worker(void *arg)
         pthread_mutex_unlock(&R->lock);
         if (k0 >= R->ntodo)
             break;
-        size_t k1 = GSL_MIN(R->ntodo, k0 + BLOCK), k;
-        for (k = k0; k < k1 && !status; k++) {
-            size_t p = R->shard_i + k * R->shard_n;
-            status = point(&w, R->sw, R->method, p, R->out + k * nv);
+        size_t k1 = GSL_MIN(R->ntodo, k0 + BLOCK), k = k0;
+        /* the reference case with refined peaks: in groups */
+        int group = w.batch && !R->sw->unbatched &&
+                    wci_sweep_uses_lowrank(R->sw, R->method) && R->sw->precomputed;
+        while (k < k1 && !status) {
+            size_t ng = group ? GSL_MIN(GROUP, k1 - k) : 0, done = 0, p[GROUP];
+            double *out[GROUP];
+            int redo = 1;
+            for (size_t j = 0; j < ng; j++) {
+                p[j] = R->shard_i + (k + j) * R->shard_n;
+                out[j] = R->out + (k + j) * nv;
+            }
+            if (ng > 1)
+                status = point_group(&w, R->sw, R->method, p, out, ng, &done, &redo);
+            if (!redo) {
+                for (size_t j = 0; j < done; j++)
+                    R->ok[k + j] = 1;
+                k += done;
+            } else { /* one point */
+                p[0] = R->shard_i + k * R->shard_n;
+                status = point(&w, R->sw, R->method, p[0], R->out + k * nv);
+                done = 0;
+                if (!status)
+                    R->ok[k++] = 1;
+            }
             if (status) {
                 char where[64];
-                snprintf(where, sizeof where, "sweep point %zu", p);
+                snprintf(where, sizeof where, "sweep point %zu", p[done]);
                 wc_error_prefix(status, where);
-            } else {
-                R->ok[k] = 1;
             }
         }
         pthread_mutex_lock(&R->lock);
@@ -466,6 +617,7 @@ static void *run_worker(void *arg)
     }
     pthread_mutex_lock(&R->lock);
     R->fallbacks += w.fallbacks;
+    R->batched += w.batched;
     if (status && !R->status) {
         R->status = status;
         snprintf(R->msg, sizeof R->msg, "%s", wc_error_message());
@@ -490,6 +642,7 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
         *done = 0;
     if (fallbacks)
         *fallbacks = 0;
+    sw->batched = 0;
     if (shard_n == 0 || shard_i >= shard_n)
         return wc_error(WC_EINPUT, "shard %zu of %zu: need shard < shards", shard_i,
                         shard_n);
@@ -544,6 +697,7 @@ int wc_sweep_run(wc_sweep_t *sw, wc_sweep_method_t method, size_t threads,
         *done = lead;
     if (fallbacks)
         *fallbacks = R.fallbacks;
+    sw->batched = R.batched;
     if (R.status)
         return wc_error(R.status, "%s", R.msg);
     return WC_OK;

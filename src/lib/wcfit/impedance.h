@@ -35,6 +35,7 @@ typedef struct {
     gsl_vector_complex *F;  /* F(omega) = kg + i omega cg */
     double *rowscale;       /* n: sum over the row of |K| + w^2 |M| + w |C| */
     double *growth;         /* n: (|L| |D| |L^T|)_ii, sparse factorisation */
+    double *dinv;           /* 2n: 1/D (re, im), sparse factorisation */
     const wc_elim_t *sparse; /* the order of the current sparse factors, or
                                NULL: the factors are dense LU */
     int dense_only;         /* 1: never sparse (tests, benchmarks) */

@@ -124,6 +124,9 @@ typedef struct {
                                  zeros (up to WC_PEAKS_COMPLEX_MAX dof) */
     const wc_modes_t *seed_modes; /* the last seeds' undamped modes (the
                                  workspace's or borrowed); NULL: none */
+    struct wci_peaks_plan *plan; /* the refinements planned and
+                                 solved already (the sweep's batches), or
+                                 NULL; borrowed */
 } wc_peaks_workspace_t;
 
 /* Allocates a workspace for model's series and grids up to ngrid points.

@@ -96,6 +96,16 @@ void wc_sweep_free(wc_sweep_t *sweep);
  * (faster, up to a few per cent low), not the refined peak (default). */
 void wc_sweep_set_peak_grid(wc_sweep_t *sweep, int grid_only);
 
+/* one_by_one = 1: every refinement solves alone.  By default the refined
+ * peaks of a one-element, one-series sweep on the low-rank path solve the
+ * first step of four points' refinements at once in SIMD lanes, with the
+ * same numbers to the bit (tests compare the two). */
+void wc_sweep_set_unbatched(wc_sweep_t *sweep, int one_by_one);
+
+/* How many refinements of the last wc_sweep_run started from a batched
+ * solve (0 where none applied or wc_sweep_set_unbatched asked so). */
+unsigned long wc_sweep_batched(const wc_sweep_t *sweep);
+
 /* Number of points, and the value of axis a at point p. */
 size_t wc_sweep_npoints(const wc_sweep_t *sweep);
 double wc_sweep_value(const wc_sweep_t *sweep, size_t p, size_t a);
