@@ -132,6 +132,28 @@ static int digits_double(double a, int prec, int e, unsigned long long *N, int *
     return 0;
 }
 
+/* The n decimal digits of N (with leading zeros) into d[n]: two at a time
+ * from a table, on 32-bit chunks of eight (short dependency chains where
+ * one digit per division makes a long one). */
+static void put_digits(char *d, int n, unsigned long long N)
+{
+    static const char pair[201] = "00010203040506070809101112131415161718192021222324"
+                                  "25262728293031323334353637383940414243444546474849"
+                                  "50515253545556575859606162636465666768697071727374"
+                                  "75767778798081828384858687888990919293949596979899";
+    while (n > 0) {
+        int k = n < 8 ? n : 8;
+        unsigned r = (unsigned) (N % 100000000u);
+        N /= 100000000u;
+        for (; k >= 2; k -= 2, n -= 2, r /= 100) {
+            d[n - 2] = pair[2 * (r % 100)];
+            d[n - 1] = pair[2 * (r % 100) + 1];
+        }
+        if (k)
+            d[--n] = (char) ('0' + r % 10);
+    }
+}
+
 const char *wc_format_g(char buf[32], double v, int prec)
 {
     /* |v| 10^s = y in [10^(P-1), 10^P) by one exact power and one rounding
@@ -173,8 +195,7 @@ const char *wc_format_g(char buf[32], double v, int prec)
         goto slow;
     char d[20];
     int nd = prec;
-    for (int i = prec - 1; i >= 0; i--, N /= 10)
-        d[i] = (char) ('0' + N % 10);
+    put_digits(d, prec, N);
     while (nd > 1 && d[nd - 1] == '0') /* %g drops trailing zeros */
         nd--;
     char *p = buf;
