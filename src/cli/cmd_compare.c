@@ -83,7 +83,7 @@ int wc_cmd_compare(wc_cli_t *cli)
     char label[MAX_MODELS][256];
     wc_grid_t grid = {0, NULL};
     gsl_vector_complex *Y[MAX_MODELS] = {NULL};
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1}, fo = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT, fo = WC_OUTPUT_INIT;
     wc_peak_t *all = NULL;
     char **hdr = NULL;
     size_t nh = 0;

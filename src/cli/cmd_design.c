@@ -351,7 +351,7 @@ int wc_cmd_design(wc_cli_t *cli)
     setup_t S;
     wc_design_t *d = NULL;
     wc_design_result_t r;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1}, ot = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT, ot = WC_OUTPUT_INIT;
     double start[WC_DESIGN_MAX_PARAMS];
     curve_t curve;
     int status, commit = 0;

@@ -220,7 +220,7 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, const w
     size_t nb = wc_welch_bins(w);
     double *pyy = wc_malloc_n(nb, 1, sizeof *pyy), *pxy = wc_malloc_n(nb, 2, sizeof *pxy);
     char path[1200], obs[256];
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     int status = pyy && pxy ? WC_OK : wc_error(WC_EFAIL, "out of memory");
     if (!status && !(status = wc_welch_spectra(w, E->fs, j + 1, pyy, pxy)))
         status = out_name(E, cli, j, path, sizeof path);
@@ -360,7 +360,7 @@ int wc_cmd_estimate(wc_cli_t *cli)
     est_t E;
     wc_welch_t *w = NULL;
     double *pxx = NULL;
-    wc_output_t po = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t po = WC_OUTPUT_INIT;
     memset(&E, 0, sizeof E);
     int status;
     if (cli->have_fmin && cli->have_fmax && !(cli->fmax > cli->fmin))

@@ -170,7 +170,7 @@ int wc_cmd_evaluate(wc_cli_t *cli)
     item_t it[MAX_CH];
     char buf[1024];
     int mode = 0, status;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     double seat[MAX_RUNS];
     if (cli->npos < 1 || cli->npos > MAX_RUNS)
         return wc_error(WC_EINPUT, "evaluate: expected 1 to %d RECORDING files, got %zu",

@@ -280,12 +280,12 @@ int wc_cmd_fit(wc_cli_t *cli)
     int *defaulted = NULL;
     wc_ci_t *ci = NULL;
     double *samples = NULL;
-    wc_output_t bout = {NULL, NULL, NULL, NULL, -1};
-    wc_output_t mapout = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t bout = WC_OUTPUT_INIT;
+    wc_output_t mapout = WC_OUTPUT_INIT;
     size_t map_a = 0, map_b = 0;
     const char *map_file = NULL;
-    wc_output_t out = {NULL, NULL, NULL, NULL, -1};
-    wc_output_t mout = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t out = WC_OUTPUT_INIT;
+    wc_output_t mout = WC_OUTPUT_INIT;
     int have_res = 0, screened = 0;
     memset(&res, 0, sizeof res);
     int status = WC_OK;

@@ -87,7 +87,7 @@ int wc_cmd_respond(wc_cli_t *cli)
     wc_model_t *model = NULL, *driven = NULL;
     wc_system_t *sys = NULL;
     wc_recording_t *rec = NULL;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     double *y = NULL;
     char path[4096];
     const char *ch = NULL;

@@ -43,7 +43,7 @@ static int pick_weighting(const char *name, const wc_weighting_t **w)
 
 int wc_cmd_weighting(wc_cli_t *cli)
 {
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     const wc_weighting_t *w = NULL;
     double *freqs = NULL;
     int status = WC_OK;
@@ -167,7 +167,7 @@ int wc_cmd_seat(wc_cli_t *cli)
     wc_system_t *sys = NULL;
     wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
     wc_ride_t ride;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     int have_ride = 0;
     const wc_weighting_t *w = NULL;
     size_t seat = 0, frame = 0;
@@ -291,7 +291,7 @@ int wc_cmd_transient(wc_cli_t *cli)
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
     wc_input_t in;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     tr_out_t out = {NULL, NULL, 0, 0, NULL};
     int have_in = 0;
     memset(&in, 0, sizeof in);
@@ -367,7 +367,7 @@ cleanup:
 
 int wc_cmd_road(wc_cli_t *cli)
 {
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     double *y = NULL, gd;
     int status = WC_OK;
     if (cli->npos != 0 || !cli->road || !(cli->speed > 0) || !(cli->duration > 0)) {

@@ -298,7 +298,7 @@ static int resolve_quantities(const wc_cli_t *cli, const study_t *S, size_t *qs,
 int wc_cmd_sensitivity(wc_cli_t *cli)
 {
     study_t S;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     size_t *qs = NULL, nq = 0;
     double *X = NULL, *fq = NULL;
     void *idx = NULL;

@@ -230,7 +230,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
     wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
     const wc_weighting_t *weighting = NULL;
     double ride_duration = 0, *rout = NULL;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     int failed = 0;
     int status = WC_OK;
     if (cli->npos != 1) {
@@ -449,7 +449,7 @@ int wc_cmd_merge(wc_cli_t *cli)
 {
     wc_sweepfile_t *f = NULL, **by = NULL;
     size_t nf = 0;
-    wc_output_t o = {NULL, NULL, NULL, NULL, -1};
+    wc_output_t o = WC_OUTPUT_INIT;
     int status = WC_OK;
     if (cli->npos < 1) {
         status = wc_error(WC_EINPUT, "merge: expected shard files (see wcfit "

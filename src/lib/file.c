@@ -316,12 +316,24 @@ static int create_status(int e)
                : WC_EFAIL;
 }
 
+/* Gives the new stream out->fp a WC_OUTPUT_BUFFER-byte buffer (glibc
+ * ignores setvbuf's size without one); without memory, stdio's own. */
+static void set_buffer(wc_output_t *out)
+{
+    out->buf = malloc(WC_OUTPUT_BUFFER);
+    if (out->buf && setvbuf(out->fp, out->buf, _IOFBF, WC_OUTPUT_BUFFER) != 0) {
+        free(out->buf);
+        out->buf = NULL;
+    }
+}
+
 static void output_reset(wc_output_t *out)
 {
     free(out->path);
     free(out->target);
     free(out->tmp);
-    out->path = out->target = out->tmp = NULL;
+    free(out->buf);
+    out->path = out->target = out->tmp = out->buf = NULL;
     out->fp = NULL;
     drop_output(out->slot);
     out->slot = -1;
@@ -410,6 +422,7 @@ int wc_output_open(wc_output_t *out, const char *path)
                 close(fd);
             goto fail;
         }
+        set_buffer(out);
         return WC_OK;
     }
     out->tmp = malloc(strlen(out->target) + 16);
@@ -438,6 +451,7 @@ int wc_output_open(wc_output_t *out, const char *path)
         goto fail;
     }
     watch(out->tmp);
+    set_buffer(out);
     return WC_OK;
 fail:
     output_reset(out);

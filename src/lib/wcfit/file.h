@@ -39,7 +39,15 @@ typedef struct {
     char *target; /* file renamed over (symbolic links followed), owned */
     char *tmp;    /* temporary file, owned (NULL when written directly) */
     int slot;     /* entry in the open-output table, or -1 */
+    char *buf;    /* the stream's buffer (WC_OUTPUT_BUFFER bytes), owned */
 } wc_output_t;
+
+/* A closed output, to initialise one with. */
+#define WC_OUTPUT_INIT {NULL, NULL, NULL, NULL, -1, NULL}
+
+/* Bytes an output's stream buffers: a few large writes (a 4 KiB stdio
+ * buffer makes a 300 kB sweep 75 writes, about 1 ms on ext4). */
+#define WC_OUTPUT_BUFFER 65536
 
 /* Reads the regular file path (opened read-only, never blocking) into a
  * new NUL-terminated buffer *buf of *len bytes (the caller frees it); id,
