@@ -73,7 +73,7 @@ check_PROGRAMS = tests/check_wcfit src/wcfit-bench
 tests_check_wcfit_SOURCES = \
 	tests/check_main.c tests/suites.h tests/testutil.c tests/testutil.h \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
-	tests/check_frf.c tests/check_peaks.c tests/check_grid.c \
+	tests/check_frf.c tests/check_peaks.c tests/check_zeros.c tests/check_grid.c \
 	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_ci.c tests/check_sens.c tests/check_design.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
 	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_spectral.c tests/check_exposure.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \

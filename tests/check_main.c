@@ -34,6 +34,7 @@ int main(void)
     srunner_add_suite(sr, drive_suite());
     srunner_add_suite(sr, respond_suite());
     srunner_add_suite(sr, calc_suite());
+    srunner_add_suite(sr, zeros_suite());
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);
     srunner_free(sr);

@@ -30,5 +30,6 @@ Suite *exposure_suite(void);
 Suite *drive_suite(void);
 Suite *respond_suite(void);
 Suite *calc_suite(void);
+Suite *zeros_suite(void);
 
 #endif

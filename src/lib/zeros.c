@@ -14,8 +14,9 @@
  * M' has a zero column at d and at each massless node: their eigenvalues
  * are infinite (beta = 0) and dropped.
  *
- * The cheaper estimate solves the undamped pencil (K', M') of size n by
- * QZ and damps each real zero to first order, as a simple eigenvalue of
+ * The cheaper estimate solves the undamped pencil (K', M') of size n (as
+ * a real matrix of n - 1 by Francis QR where the masses allow, else by
+ * QZ) and damps each real zero to first order, as a simple eigenvalue of
  * a nonsymmetric pencil moves by -(y^T dQ x) / (y^T Q' x) (Wilkinson,
  * The Algebraic Eigenvalue Problem, 1965, ch. 2), its vectors x and y
  * from inverse iteration. */
@@ -25,6 +26,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_blas.h>
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_permute_vector.h>
 #include <math.h>
@@ -64,6 +66,16 @@ int wc_zeros_alloc(size_t n, wc_zeros_t **out)
     w->ym = wc_malloc_n(n, 1, sizeof *w->ym);
     w->cx = wc_malloc_n(n, 1, sizeof *w->cx);
     w->cache_d = WC_NONE;
+    if (n >= 3) {
+        w->G = gsl_matrix_alloc(n - 1, n - 1);
+        w->ev = gsl_vector_complex_alloc(n - 1);
+        w->nw = gsl_eigen_nonsymm_alloc(n - 1);
+        if (!w->G || !w->ev || !w->nw) {
+            wc_zeros_free(w);
+            return wc_error(WC_EFAIL, "out of memory");
+        }
+        gsl_eigen_nonsymm_params(0, 1, w->nw); /* balanced */
+    }
     if (!w->A || !w->B || !w->alpha || !w->beta || !w->s || !w->gw || !w->gw1 || !w->Kp ||
         !w->Mp || !w->Kc || !w->Mc || !w->X || !w->Yl || !w->LU || !w->perm || !w->v ||
         !w->w0 || !w->ym || !w->cx) {
@@ -87,6 +99,10 @@ void wc_zeros_free(wc_zeros_t *w)
         gsl_eigen_gen_free(w->gw);
     if (w->gw1)
         gsl_eigen_gen_free(w->gw1);
+    gsl_matrix_free(w->G);
+    gsl_vector_complex_free(w->ev);
+    if (w->nw)
+        gsl_eigen_nonsymm_free(w->nw);
     gsl_matrix *m[] = {w->Kp, w->Mp, w->Kc, w->Mc, w->X, w->Yl, w->LU};
     for (size_t i = 0; i < sizeof m / sizeof m[0]; i++)
         gsl_matrix_free(m[i]);
@@ -344,6 +360,76 @@ static void damping_all(const wc_zeros_t *w, const wc_system_t *sys, size_t d, d
     }
 }
 
+/* The eigenvalues lambda of K' x = lambda M' x (w->Kp, w->Mp for mass d)
+ * as those of a real matrix of n - 1, where every other mass is positive:
+ * with x = (y, u) (u in d's place), K' = [A b; c^T e] and M' = [M1 0; 0 0]
+ * (d last), the last row gives u = -c^T y / e when e != 0, so M1^-1 (A -
+ * b c^T / e) y = lambda y; when e = 0 it says c^T y = 0, and u =
+ * -c^T M1^-1 A y / c^T M1^-1 b makes it (I - v c^T / c^T v) M1^-1 A y =
+ * lambda y (v = M1^-1 b), whose one extra eigenvalue, 0 to rounding (c^T
+ * of the matrix is 0), is dropped.  Into w->ev[0 .. *m - 1]; returns 0,
+ * or 1 where QZ must decide (no G, a mass at 0, c^T v or e cancelling, or
+ * more than one eigenvalue at 0). */
+static int reduced(wc_zeros_t *w, size_t d, size_t *m)
+{
+    size_t n = w->n, r = n - 1;
+    if (!w->G)
+        return 1;
+    const gsl_matrix *K = w->Kp, *M = w->Mp;
+    double *G = w->G->data, *v = w->v->data, e = gsl_matrix_get(K, d, d);
+    size_t tg = w->G->tda;
+#define IX(i) ((i) < d ? (i) : (i) + 1) /* index i of y in K' */
+    double cv = 0, cvabs = 0, gmax = 0;
+    for (size_t i = 0; i < r; i++) {
+        double mi = gsl_matrix_get(M, IX(i), IX(i));
+        if (!(mi > 0) || !isfinite(mi))
+            return 1;
+        v[i] = gsl_matrix_get(K, IX(i), d) / mi; /* M1^-1 b */
+        for (size_t j = 0; j < r; j++)
+            G[i * tg + j] = gsl_matrix_get(K, IX(i), IX(j)) / mi; /* M1^-1 A */
+        double c = gsl_matrix_get(K, d, IX(i));
+        cv += c * v[i];
+        cvabs += fabs(c * v[i]);
+    }
+    if (e != 0) { /* G = M1^-1 A - v c^T / e */
+        for (size_t i = 0; i < r; i++)
+            for (size_t j = 0; j < r; j++)
+                G[i * tg + j] -= v[i] * gsl_matrix_get(K, d, IX(j)) / e;
+    } else { /* G = (I - v c^T / c^T v) M1^-1 A */
+        if (!(fabs(cv) > 1e-8 * cvabs))
+            return 1;
+        double *cg = w->ym; /* scratch until the vectors: c^T M1^-1 A */
+        for (size_t j = 0; j < r; j++) {
+            cg[j] = 0;
+            for (size_t i = 0; i < r; i++)
+                cg[j] += gsl_matrix_get(K, d, IX(i)) * G[i * tg + j];
+        }
+        for (size_t i = 0; i < r; i++)
+            for (size_t j = 0; j < r; j++)
+                G[i * tg + j] -= v[i] / cv * cg[j];
+    }
+#undef IX
+    for (size_t i = 0; i < r * r; i++)
+        gmax = GSL_MAX(gmax, fabs(G[(i / r) * tg + i % r]));
+    if (!isfinite(gmax) || gsl_eigen_nonsymm(w->G, w->ev, w->nw))
+        return 1;
+    *m = r;
+    if (e != 0)
+        return 0;
+    size_t at = 0, small = 0;
+    for (size_t i = 0; i < r; i++) {
+        double a = gsl_complex_abs(gsl_vector_complex_get(w->ev, i));
+        small += a <= 1e-10 * r * gmax;
+        if (a < gsl_complex_abs(gsl_vector_complex_get(w->ev, at)))
+            at = i;
+    }
+    if (small != 1)
+        return 1;
+    gsl_vector_complex_set(w->ev, at, gsl_vector_complex_get(w->ev, r - 1));
+    *m = r - 1;
+    return 0;
+}
+
 int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wlo,
                       double whi)
 {
@@ -363,12 +449,21 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
                         B = gsl_matrix_submatrix(w->B, 0, 0, n, n);
         gsl_vector_complex_view al = gsl_vector_complex_subvector(w->alpha, 0, n);
         gsl_vector_view be = gsl_vector_subvector(w->beta, 0, n);
-        gsl_matrix_memcpy(&A.matrix, w->Kp);
-        gsl_matrix_memcpy(&B.matrix, w->Mp);
-        if ((status = gsl_eigen_gen(&A.matrix, &B.matrix, &al.vector, &be.vector, w->gw1)))
-            return wc_error(WC_EFAIL, "zeros of the response of a mass: QZ failed: %s",
-                            gsl_strerror(status));
-        for (size_t j = 0; j < n; j++) {
+        size_t nl = n;
+        if (reduced(w, d, &nl)) { /* QZ of the pencil */
+            gsl_matrix_memcpy(&A.matrix, w->Kp);
+            gsl_matrix_memcpy(&B.matrix, w->Mp);
+            if ((status = gsl_eigen_gen(&A.matrix, &B.matrix, &al.vector, &be.vector,
+                                        w->gw1)))
+                return wc_error(WC_EFAIL, "zeros of the response of a mass: QZ failed: %s",
+                                gsl_strerror(status));
+        } else {
+            for (size_t j = 0; j < nl; j++) {
+                gsl_vector_complex_set(&al.vector, j, gsl_vector_complex_get(w->ev, j));
+                gsl_vector_set(&be.vector, j, 1.0);
+            }
+        }
+        for (size_t j = 0; j < nl; j++) {
             double b = gsl_vector_get(&be.vector, j);
             gsl_complex a = gsl_vector_complex_get(&al.vector, j);
             if (!(b != 0) || !(gsl_complex_abs(a) < 1e24 * fabs(b)))

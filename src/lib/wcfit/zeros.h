@@ -24,6 +24,10 @@ typedef struct {
     gsl_vector_complex *alpha; /* 2n */
     gsl_vector *beta;          /* 2n */
     gsl_eigen_gen_workspace *gw, *gw1; /* 2n; n */
+    gsl_matrix *G;             /* n - 1 square (n >= 3): the undamped zeros'
+                                  standard eigenproblem (NULL: QZ only) */
+    gsl_vector_complex *ev;    /* n - 1: its eigenvalues */
+    gsl_eigen_nonsymm_workspace *nw; /* n - 1 */
     size_t nz;                 /* zeros found (of 2n) */
     gsl_vector_complex *s;     /* 2n: the zeros, 1/s (s = -zeta w + i w_d),
                                   those with Im s >= 0, ascending Im s */
