@@ -69,26 +69,6 @@ static int write_model(const wc_cli_t *cli, const wc_model_t *base, const wc_mod
 
 /* A copy of model with data's "# set:" context applied ("PATH=VALUE, ..."),
  * into *out.  Errors point at the context in the data file. */
-static int set_model(const wc_model_t *model, const wc_data_t *data, wc_model_t **out)
-{
-    int status = wc_model_copy(model, out);
-    if (status || !data->context)
-        return status;
-    char *text = strdup(data->context), *save = NULL, *items[64];
-    size_t n = 0;
-    if (!text)
-        return wc_error(WC_EFAIL, "out of memory");
-    for (char *t = strtok_r(text, ", \t", &save); t && n < 64; t = strtok_r(NULL, ", \t", &save))
-        items[n++] = t;
-    if ((status = wc_model_assign_all(*out, items, n))) {
-        char msg[600];
-        snprintf(msg, sizeof msg, "%s", wc_error_message());
-        status = wc_error_at(status, &data->context_pos, "# set: %s", msg);
-    }
-    free(text);
-    return status;
-}
-
 #define BAND_POINTS 200 /* log-spaced, fmin..fmax */
 
 /* --band FILE: the fitted curve, its 1-3 sigma confidence bands (from the
@@ -307,7 +287,7 @@ int wc_cmd_fit(wc_cli_t *cli)
     for (size_t k = 0; k < nsets; k++) {
         /* each data set on its own copy of the model, with its context */
         if ((status = wc_data_load(cli->pos[1 + k], &datas[k])) ||
-            (status = set_model(model, datas[k], &smodel[k])) ||
+            (status = wc_fit_context_model(model, datas[k], &smodel[k])) ||
             (status = pick_series(cli, smodel[k], datas[k], &sets[k].series, &snames[k])))
             goto cleanup;
         sets[k].model = smodel[k];

@@ -98,22 +98,13 @@ int wc_cli_range(wc_model_t *model, const char *opt, const char *spec, wc_sweep_
     return axis_of(model, opt, spec, -1, axis);
 }
 
-/* The command's defaults: the paper's pair and its bounds. */
-static char *const default_params[] = {"cushion.k", "cushion.c"};
-static const struct {
-    const char *path;
-    double lo, hi;
-} default_bounds[] = {
-    {"cushion.k", 1e3, 1e7}, /* N/m */
-    {"cushion.c", 1e1, 1e5}, /* N s/m */
-};
-
 int wc_cli_fit_specs(char *const *params, size_t np, char *const *bounds, size_t nb,
                      wc_fit_spec_t **out, size_t *n, int **defaulted)
 {
+    const char *const *defaults;
     if (np == 0) {
-        params = default_params;
-        np = sizeof default_params / sizeof default_params[0];
+        np = wc_fit_default_params(&defaults);
+        params = (char *const *) defaults;
     }
     wc_fit_spec_t *sp = calloc(np, sizeof *sp);
     int *def = calloc(np, sizeof *def);
@@ -127,12 +118,7 @@ int wc_cli_fit_specs(char *const *params, size_t np, char *const *bounds, size_t
     }
     for (size_t j = 0; j < np; j++) {
         sp[j].path = params[j];
-        for (size_t i = 0; i < sizeof default_bounds / sizeof default_bounds[0]; i++)
-            if (strcmp(default_bounds[i].path, params[j]) == 0) {
-                sp[j].bounded = def[j] = 1;
-                sp[j].lo = default_bounds[i].lo;
-                sp[j].hi = default_bounds[i].hi;
-            }
+        sp[j].bounded = def[j] = wc_fit_default_bounds(params[j], &sp[j].lo, &sp[j].hi);
     }
     for (size_t b = 0; b < nb; b++) {
         const char *spec = bounds[b], *eq = strchr(spec, '=');

@@ -71,6 +71,58 @@ void wc_fit_options_default(wc_fit_options_t *opt)
 }
 
 
+/* the paper's pair and their bounds */
+static const char *const default_params[] = {"cushion.k", "cushion.c"};
+static const struct {
+    const char *path;
+    double lo, hi;
+} default_bounds[] = {
+    {"cushion.k", 1e3, 1e7}, /* N/m */
+    {"cushion.c", 1e1, 1e5}, /* N s/m */
+};
+
+size_t wc_fit_default_params(const char *const **paths)
+{
+    *paths = default_params;
+    return sizeof default_params / sizeof default_params[0];
+}
+
+int wc_fit_default_bounds(const char *path, double *lo, double *hi)
+{
+    for (size_t i = 0; i < sizeof default_bounds / sizeof default_bounds[0]; i++)
+        if (strcmp(default_bounds[i].path, path) == 0) {
+            *lo = default_bounds[i].lo;
+            *hi = default_bounds[i].hi;
+            return 1;
+        }
+    return 0;
+}
+
+int wc_fit_context_model(const wc_model_t *model, const wc_data_t *data, wc_model_t **out)
+{
+    int status = wc_model_copy(model, out);
+    if (status || !data->context)
+        return status;
+    char *text = strdup(data->context), *save = NULL, *items[64];
+    size_t n = 0;
+    if (!text) {
+        wc_model_free(*out);
+        *out = NULL;
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    for (char *t = strtok_r(text, ", \t", &save); t && n < 64; t = strtok_r(NULL, ", \t", &save))
+        items[n++] = t;
+    if ((status = wc_model_assign_all(*out, items, n))) {
+        char msg[600];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error_at(status, &data->context_pos, "# set: %s", msg);
+        wc_model_free(*out);
+        *out = NULL;
+    }
+    free(text);
+    return status;
+}
+
 size_t wc_fit_nresiduals(const wc_fit_t *fit)
 {
     return fit->n;

@@ -79,6 +79,21 @@ typedef struct {
  * gtol 1e-10, ftol 0, peak_tol 1e-7, sd scaled by chi2_red. */
 void wc_fit_options_default(wc_fit_options_t *opt);
 
+/* The parameters a fit takes when none are named: the paper's pair,
+ * cushion.k and cushion.c (static paths into *paths); returns their
+ * count. */
+size_t wc_fit_default_params(const char *const **paths);
+
+/* The bounds a fit of path takes when none are given: 1 with lo, hi for
+ * cushion.k (1e3 .. 1e7 N/m) and cushion.c (1e1 .. 1e5 N s/m), else 0
+ * (unbounded: 0 .. inf in log space). */
+int wc_fit_default_bounds(const char *path, double *lo, double *hi);
+
+/* A copy of model with data's context ("# set: PATH=VALUE, ..."; none:
+ * a plain copy) applied: the model the measurement was made on.  Returns
+ * WC_OK, WC_EINPUT ("FILE:LINE:COL: # set: ...") or WC_EFAIL. */
+int wc_fit_context_model(const wc_model_t *model, const wc_data_t *data, wc_model_t **out);
+
 typedef struct {
     char *path;            /* owned */
     wc_param_ref_t ref;
