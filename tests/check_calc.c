@@ -17,7 +17,9 @@
 
 #include "assemble.h"
 #include "calc.h"
+#include "ci.h"
 #include "error.h"
+#include "fit.h"
 #include "frf.h"
 #include "grid.h"
 #include "modes.h"
@@ -278,6 +280,106 @@ START_TEST(test_calc_threads)
 }
 END_TEST
 
+/* The fit handle runs the fit wc_fit_alloc / wc_fit_run / wc_fit_ci run
+ * with the command line's defaults (cushion.k and cushion.c within their
+ * bounds), to the bit; its numbers by name; its errors. */
+START_TEST(test_calc_fit)
+{
+    wc_model_t *m = tu_foam;
+    size_t seat = wc_series_find(m, "seat_transmissibility"), n = 40;
+    double f[40], t[40], sd[40], re, im;
+    /* the model's curve with k, c changed, and noise from a fixed LCG */
+    wc_model_t *truth = NULL;
+    ck_assert_int_eq(wc_model_copy(m, &truth), WC_OK);
+    ck_assert_int_eq(wc_model_set(truth, "cushion.k", 2.4e5), WC_OK);
+    ck_assert_int_eq(wc_model_set(truth, "cushion.c", 900), WC_OK);
+    unsigned long x = 12345;
+    for (size_t i = 0; i < n; i++) {
+        f[i] = 0.5 * pow(30.0, (double) i / (double) (n - 1));
+        ck_assert_int_eq(wc_calc_frf(truth, seat, NULL, &f[i], 1, &re, &im), WC_OK);
+        x = (x * 1103515245 + 12345) % 2147483648UL;
+        sd[i] = 0.02;
+        t[i] = hypot(re, im) + sd[i] * ((double) x / 2147483648.0 - 0.5);
+    }
+    wc_model_free(truth);
+    wc_data_t *d = NULL;
+    ck_assert_int_eq(wc_data_new("curve", f, t, sd, n, &d), WC_OK);
+    /* the same fit by hand */
+    wc_model_t *mm = NULL;
+    ck_assert_int_eq(wc_model_copy(m, &mm), WC_OK);
+    wc_fit_spec_t spec[2] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
+    wc_fit_options_t opt;
+    wc_fit_options_default(&opt);
+    wc_fit_t *fit = NULL;
+    wc_fit_result_t res;
+    wc_ci_t ci[2];
+    ck_assert_int_eq(wc_fit_alloc(mm, d, seat, spec, 2, &opt, &fit), WC_OK);
+    ck_assert_int_eq(wc_fit_run(fit, &res), WC_OK);
+    ck_assert_int_eq(wc_fit_ci(mm, d, seat, spec, 2, &opt, &res, WC_CI_PROFILE, 0, 1, 1, ci,
+                               NULL), WC_OK);
+    wc_calc_fit_t *h = NULL;
+    ck_assert_int_eq(wc_calc_fit_alloc(m, d, WC_NONE, &h), WC_OK);
+    ck_assert_uint_eq(wc_calc_fit_series(h), seat);
+    ck_assert_int_eq(wc_calc_fit_intervals(h, "profile", 0, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_fit_run(h, 2), WC_OK);
+    ck_assert_uint_eq(wc_calc_fit_np(h), 2);
+    ck_assert_str_eq(wc_calc_fit_path(h, 1), "cushion.c");
+    for (size_t j = 0; j < 2; j++) {
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "value"), res.param[j].value);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "stderr"), res.param[j].stderr_);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "lower"), spec[j].lo);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "upper"), spec[j].hi);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "lo2"), ci[j].lo[1]);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "hi3"), ci[j].hi[2]);
+        ck_assert_double_eq(wc_calc_fit_param(h, j, "at_lo1"), ci[j].at_lo[0]);
+        ck_assert(isnan(wc_calc_fit_param(h, j, "hi4")));
+        ck_assert_double_eq(wc_calc_fit_corr(h, j, 1 - j), res.corr[1]);
+    }
+    ck_assert_double_eq_tol(wc_calc_fit_param(h, 0, "value"), 2.4e5, 0.05 * 2.4e5);
+    ck_assert_double_eq(wc_calc_fit_stat(h, "epsilon"), res.gof_after.epsilon);
+    ck_assert_double_eq(wc_calc_fit_stat(h, "epsilon_before"), res.gof_before.epsilon);
+    ck_assert_double_eq(wc_calc_fit_stat(h, "chi2_red"), res.gof_after.chi2_red);
+    ck_assert_double_eq(wc_calc_fit_stat(h, "converged"), 1);
+    ck_assert_double_eq(wc_calc_fit_stat(h, "iterations"), (double) res.iterations);
+    ck_assert(isnan(wc_calc_fit_stat(h, "peak")));
+    ck_assert(isnan(wc_calc_fit_stat(h, "nonsense")));
+    double after[40];
+    ck_assert_int_eq(wc_calc_fit_curve(h, 1, after), WC_OK);
+    ck_assert_mem_eq(after, res.after, n * sizeof *after);
+    wc_model_t *fitted = NULL;
+    double kf;
+    ck_assert_int_eq(wc_model_copy(wc_calc_fit_model(h), &fitted), WC_OK);
+    ck_assert_int_eq(wc_model_get(fitted, "cushion.k", &kf), WC_OK);
+    ck_assert_double_eq(kf, res.param[0].value);
+    wc_model_free(fitted);
+    ck_assert_int_eq(wc_calc_fit_add(h, "cushion.m", 0, 0), WC_EINPUT); /* after the run */
+    ck_assert_int_eq(wc_calc_fit_run(h, 1), WC_EINPUT);
+    wc_calc_fit_free(h);
+    /* errors before a run */
+    ck_assert_int_eq(wc_calc_fit_alloc(m, d, 999, &h), WC_EINPUT);
+    ck_assert_ptr_null(h);
+    ck_assert_int_eq(wc_calc_fit_alloc(m, d, seat, &h), WC_OK);
+    ck_assert_int_eq(wc_calc_fit_add(h, "cushion.k", 0, 0), WC_OK);
+    ck_assert_int_eq(wc_calc_fit_add(h, "cushion.k", 0, 0), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_fit_add(h, "cushion.c", 5, 1), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_fit_intervals(h, "jackknife", 0, 1), WC_EINPUT);
+    ck_assert(isnan(wc_calc_fit_stat(h, "epsilon")));
+    ck_assert_int_eq(wc_calc_fit_curve(h, 0, after), WC_EINPUT);
+    wc_calc_fit_free(h);
+    wc_calc_fit_free(NULL);
+    /* data from arrays are checked as a file's rows */
+    wc_data_t *bad = NULL;
+    f[3] = -1;
+    ck_assert_int_eq(wc_data_new("arrays", f, t, NULL, n, &bad), WC_EINPUT);
+    ck_assert_ptr_null(bad);
+    ck_assert_msg(strncmp(wc_error_message(), "arrays:4:", 9) == 0, "%s", wc_error_message());
+    wc_fit_result_clear(&res);
+    wc_fit_free(fit);
+    wc_model_free(mm);
+    wc_data_free(d);
+}
+END_TEST
+
 Suite *calc_suite(void)
 {
     Suite *s = suite_create("calc");
@@ -288,6 +390,7 @@ Suite *calc_suite(void)
     tcase_add_test(tc0, test_calc_peaks);
     tcase_add_test(tc0, test_calc_modes);
     tcase_add_test(tc0, test_calc_threads);
+    tcase_add_test(tc0, test_calc_fit);
     suite_add_tcase(s, tc0);
     return s;
 }

@@ -151,6 +151,30 @@ int wc_data_load_as(const char *path, wc_data_format_t fmt, wc_data_t **out)
     return status;
 }
 
+int wc_data_new(const char *name, const double *freq_hz, const double *value, const double *sd,
+                size_t n, wc_data_t **out)
+{
+    /* as the text of a file, so that one reader checks every row: %.17g
+       reads back as the same double */
+    size_t cap = 80 * n + 1, len = 0;
+    char *text = n <= WC_DATA_MAX_ROWS ? malloc(cap) : NULL;
+    *out = NULL;
+    if (n > WC_DATA_MAX_ROWS)
+        return wc_error(WC_EINPUT, "%s: more than %d rows", name, WC_DATA_MAX_ROWS);
+    if (!text)
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        int w = sd ? snprintf(text + len, cap - len, "%.17g,%.17g,%.17g\n", freq_hz[i], value[i],
+                              sd[i])
+                   : snprintf(text + len, cap - len, "%.17g,%.17g\n", freq_hz[i], value[i]);
+        len += (size_t) w;
+    }
+    text[len] = '\0';
+    int status = wc_data_parse(name, text, len, out);
+    free(text);
+    return status;
+}
+
 void wc_data_free(wc_data_t *data)
 {
     if (!data)

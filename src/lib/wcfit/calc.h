@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 
+#include "data.h"
 #include "model.h"
 
 #ifdef __cplusplus
@@ -54,6 +55,85 @@ int wc_calc_modes(const wc_model_t *model, size_t cap, double *freq_hz, double *
  * finite state) or WC_EFAIL. */
 int wc_calc_damped(const wc_model_t *model, size_t cap, double *natural_hz,
                    double *damping_ratio, double *damped_hz, size_t *count);
+
+/* ---- fits --------------------------------------------------------------- */
+
+/* A fit as `wcfit fit MODEL DATA` runs it (one data set), held behind a
+ * handle: parameters to add, the intervals to ask for, then run and read
+ * the results by name.  The handle owns a copy of the model with the
+ * data's "# set:" context applied and, after the run, the fitted values. */
+typedef struct wc_calc_fit wc_calc_fit_t;
+
+/* A fit of model (copied) to data (borrowed until wc_calc_fit_free) on
+ * series s, or with s = WC_NONE the series the command line takes (the
+ * data's "# observable:", else the model's first observable).  Returns
+ * WC_OK, WC_EINPUT (no such series; a bad context) or WC_EFAIL; on
+ * failure *out is NULL. */
+int wc_calc_fit_alloc(const wc_model_t *model, const wc_data_t *data, size_t s,
+                      wc_calc_fit_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_calc_fit_free(wc_calc_fit_t *f);
+
+/* Fits the parameter at path too, within lo .. hi (0 < lo < hi, its unit),
+ * or with lo = hi = 0 within its default bounds (wc_fit_default_bounds;
+ * none: unbounded).  Without any, the run fits wc_fit_default_params.
+ * Returns WC_OK or WC_EINPUT (a path given twice, bad bounds, after the
+ * run). */
+int wc_calc_fit_add(wc_calc_fit_t *f, const char *path, double lo, double hi);
+
+/* Intervals at 1, 2 and 3 sigma by method "covariance", "profile" or
+ * "bootstrap" (nboot replicates from seed; nboot 0: 1000), as --ci;
+ * NULL: none (the default).  Returns WC_OK or WC_EINPUT. */
+int wc_calc_fit_intervals(wc_calc_fit_t *f, const char *method, size_t nboot,
+                          unsigned long seed);
+
+/* Runs the fit (and the intervals) on threads threads (0: one per core;
+ * the same numbers on any).  Returns WC_OK also when a curve fit did not
+ * converge (wc_calc_fit_stat "converged" 0), WC_EINPUT (bad parameters or
+ * data for what was asked) or WC_EFAIL. */
+int wc_calc_fit_run(wc_calc_fit_t *f, size_t threads);
+
+/* After the run: the parameters fitted, their paths (owned by the
+ * handle), the series fitted (series.h index). */
+size_t wc_calc_fit_np(const wc_calc_fit_t *f);
+const char *wc_calc_fit_path(const wc_calc_fit_t *f, size_t j);
+size_t wc_calc_fit_series(const wc_calc_fit_t *f);
+
+/* A number of the result by name: "peak_data" (1: the data are a
+ * published peak, 0: a curve), "converged" (1 or 0), "iterations",
+ * "nfev", "njev", "n" (data points), "chi2_fitted" (of every residual
+ * fitted, the phase's too); the goodness of fit of |T| after the fit
+ * "epsilon", "rmse", "mae", "r2", "chi2", "chi2_red", "aic", "bic", and
+ * before it with "_before" ("epsilon_before",
+ * ...); for peak data "peak_freq_hz", "peak" (after), "peak_freq_hz_before",
+ * "peak_before", "peak_matched".  NaN for a name it does not know or a
+ * number the fit does not have. */
+double wc_calc_fit_stat(const wc_calc_fit_t *f, const char *name);
+
+/* Parameter j's number by name: "value", "start", "stderr", "lower",
+ * "upper" (bounds; 0 and inf when unbounded), "at_bound", "identifiable",
+ * and with intervals "lo1", "hi1", "lo2", "hi2", "lo3", "hi3" (at 1, 2,
+ * 3 sigma) and "at_lo1" .. "at_hi3" (1: held at a bound).  NaN as
+ * wc_calc_fit_stat. */
+double wc_calc_fit_param(const wc_calc_fit_t *f, size_t j, const char *name);
+
+/* The correlation of parameters i and j (NaN without a covariance). */
+double wc_calc_fit_corr(const wc_calc_fit_t *f, size_t i, size_t j);
+
+/* The model's |T| at the data's frequencies (curve data: n values) before
+ * (after = 0) or after the fit into out.  Returns WC_OK or WC_EINPUT
+ * (peak data, or before the run). */
+int wc_calc_fit_curve(const wc_calc_fit_t *f, int after, double *out);
+
+/* The data's rows (their frequencies, Hz, and measured |T|) into
+ * freq_hz[cap], value[cap] (either may be NULL); returns how many there
+ * are. */
+size_t wc_calc_fit_measured(const wc_calc_fit_t *f, double *freq_hz, double *value, size_t cap);
+
+/* The fitted model (owned by the handle: copy it to keep it), with the
+ * data's context applied. */
+const wc_model_t *wc_calc_fit_model(const wc_calc_fit_t *f);
 
 #ifdef __cplusplus
 }

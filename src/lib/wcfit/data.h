@@ -71,6 +71,13 @@ int wc_data_load_as(const char *path, wc_data_format_t fmt, wc_data_t **out);
 int wc_data_parse_as(const char *name, const char *text, size_t len,
                      wc_data_format_t fmt, wc_data_t **out);
 
+/* Curve data from arrays: n rows of freq_hz (Hz), value (|T|) and, if sd
+ * is not NULL, sd, checked as a file's rows are (they are read as the
+ * file "name", row i at line i + 1: "NAME:LINE:COL: message").  Returns
+ * WC_OK, WC_EINPUT or WC_EFAIL (no memory); on failure *out is NULL. */
+int wc_data_new(const char *name, const double *freq_hz, const double *value, const double *sd,
+                size_t n, wc_data_t **out);
+
 /* Frees; NULL is a no-op. */
 void wc_data_free(wc_data_t *data);
 

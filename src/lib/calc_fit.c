@@ -1,0 +1,263 @@
+/* calc_fit.c: a fit as the command line runs it, behind a handle (see
+ * calc.h): the data's context applied to a copy of the model, the
+ * default parameters and bounds (fit.h), wc_fit_run and wc_fit_ci, and
+ * the results read by name through const tables. */
+#include "calc.h"
+
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ci.h"
+#include "error.h"
+#include "fit.h"
+#include "series.h"
+
+struct wc_calc_fit {
+    wc_model_t *model;        /* the data's model: a copy, its context applied */
+    const wc_data_t *data;    /* borrowed */
+    size_t series;
+    wc_fit_spec_t *spec;      /* np, paths owned */
+    size_t np, cap;
+    const wc_ci_method_t *ci; /* NULL: no intervals */
+    size_t nboot;
+    unsigned long seed;
+    int ran;
+    wc_fit_result_t res;
+    wc_ci_t *iv;              /* np, with ci */
+};
+
+int wc_calc_fit_alloc(const wc_model_t *model, const wc_data_t *data, size_t s,
+                      wc_calc_fit_t **out)
+{
+    wc_calc_fit_t *f = calloc(1, sizeof *f);
+    int status;
+    *out = NULL;
+    if (!f)
+        return wc_error(WC_EFAIL, "out of memory");
+    f->data = data;
+    if ((status = wc_fit_context_model(model, data, &f->model)) ||
+        (s == WC_NONE && (status = wc_series_of_data(f->model, data, &s)))) {
+        wc_calc_fit_free(f);
+        return status;
+    }
+    if (s >= wc_series_count(f->model)) {
+        size_t ns = wc_series_count(f->model);
+        wc_calc_fit_free(f);
+        return wc_error(WC_EINPUT, "series %zu: the model has %zu", s, ns);
+    }
+    f->series = s;
+    *out = f;
+    return WC_OK;
+}
+
+void wc_calc_fit_free(wc_calc_fit_t *f)
+{
+    if (!f)
+        return;
+    for (size_t j = 0; j < f->np; j++)
+        free((char *) f->spec[j].path);
+    free(f->spec);
+    free(f->iv);
+    wc_fit_result_clear(&f->res);
+    wc_model_free(f->model);
+    free(f);
+}
+
+int wc_calc_fit_add(wc_calc_fit_t *f, const char *path, double lo, double hi)
+{
+    if (f->ran)
+        return wc_error(WC_EINPUT, "%s: the fit has run: add parameters before it", path);
+    for (size_t j = 0; j < f->np; j++)
+        if (strcmp(f->spec[j].path, path) == 0)
+            return wc_error(WC_EINPUT, "%s: given twice", path);
+    wc_fit_spec_t sp = {NULL, 0, 0, 0};
+    if (lo == 0 && hi == 0)
+        sp.bounded = wc_fit_default_bounds(path, &sp.lo, &sp.hi);
+    else if (!(lo > 0 && hi > lo && isfinite(hi)))
+        return wc_error(WC_EINPUT, "%s: bounds %g .. %g: expected 0 < lo < hi (or 0, 0 for "
+                        "the defaults)", path, lo, hi);
+    else
+        sp.bounded = 1, sp.lo = lo, sp.hi = hi;
+    if (f->np == f->cap) {
+        size_t cap = f->cap ? 2 * f->cap : 4;
+        wc_fit_spec_t *n = realloc(f->spec, cap * sizeof *n);
+        if (!n)
+            return wc_error(WC_EFAIL, "out of memory");
+        f->spec = n;
+        f->cap = cap;
+    }
+    if (!(sp.path = strdup(path)))
+        return wc_error(WC_EFAIL, "out of memory");
+    f->spec[f->np++] = sp;
+    return WC_OK;
+}
+
+int wc_calc_fit_intervals(wc_calc_fit_t *f, const char *method, size_t nboot,
+                          unsigned long seed)
+{
+    if (!method) {
+        f->ci = NULL;
+        return WC_OK;
+    }
+    if (!(f->ci = wc_ci_method_lookup(method)))
+        return wc_error(WC_EINPUT, "unknown intervals '%s' (expected covariance, profile or "
+                        "bootstrap)", method);
+    f->nboot = nboot ? nboot : 1000;
+    f->seed = seed;
+    return WC_OK;
+}
+
+int wc_calc_fit_run(wc_calc_fit_t *f, size_t threads)
+{
+    wc_fit_options_t opt;
+    wc_fit_t *fit = NULL;
+    int status;
+    if (f->ran)
+        return wc_error(WC_EINPUT, "the fit has run already");
+    if (f->np == 0) {
+        const char *const *paths;
+        size_t n = wc_fit_default_params(&paths);
+        for (size_t j = 0; j < n; j++)
+            if ((status = wc_calc_fit_add(f, paths[j], 0, 0)))
+                return status;
+    }
+    wc_fit_options_default(&opt);
+    if ((status = wc_fit_alloc(f->model, f->data, f->series, f->spec, f->np, &opt, &fit)) ||
+        (status = wc_fit_run(fit, &f->res)))
+        goto cleanup;
+    f->ran = 1;
+    if (f->ci) {
+        if (!(f->iv = calloc(f->np, sizeof *f->iv))) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        status = wc_fit_ci(f->model, f->data, f->series, f->spec, f->np, &opt, &f->res,
+                           f->ci->kind, f->nboot, f->seed, threads, f->iv, NULL);
+        if (status) {
+            free(f->iv);
+            f->iv = NULL;
+        }
+    }
+cleanup:
+    wc_fit_free(fit);
+    return status;
+}
+
+size_t wc_calc_fit_np(const wc_calc_fit_t *f)
+{
+    return f->ran ? f->res.np : f->np;
+}
+
+const char *wc_calc_fit_path(const wc_calc_fit_t *f, size_t j)
+{
+    return j < f->np ? f->spec[j].path : NULL;
+}
+
+size_t wc_calc_fit_series(const wc_calc_fit_t *f)
+{
+    return f->series;
+}
+
+/* ---- the result's numbers by name ---------------------------------------- */
+
+static double gof_field(const wc_gof_t *g, size_t k)
+{
+    const double v[] = {g->has_epsilon ? g->epsilon : GSL_NAN, g->rmse, g->mae, g->r2, g->chi2,
+                        g->chi2_red, g->aic, g->bic};
+    return v[k];
+}
+
+static const char *const gof_names[] = {"epsilon", "rmse", "mae", "r2", "chi2", "chi2_red",
+                                        "aic", "bic", NULL};
+
+double wc_calc_fit_stat(const wc_calc_fit_t *f, const char *name)
+{
+    const wc_fit_result_t *r = &f->res;
+    int peak = f->data->kind == WC_DATA_PEAK;
+    static const char *const scalar[] = {"converged", "iterations", "nfev", "njev", "n",
+                                         "chi2_fitted",
+                                         "peak_freq_hz", "peak", "peak_freq_hz_before",
+                                         "peak_before", "peak_matched", NULL};
+    if (name && strcmp(name, "peak_data") == 0)
+        return peak;
+    if (!f->ran || !name)
+        return GSL_NAN;
+    for (size_t k = 0; scalar[k]; k++)
+        if (strcmp(name, scalar[k]) == 0) {
+            const double v[] = {r->converged, (double) r->iterations, (double) r->nfev,
+                                (double) r->njev, (double) r->n, r->chi2,
+                                peak ? r->peak_f_after : GSL_NAN, peak ? r->peak_after : GSL_NAN,
+                                peak ? r->peak_f_before : GSL_NAN,
+                                peak ? r->peak_before : GSL_NAN,
+                                peak ? r->peak_matched : GSL_NAN};
+            return v[k];
+        }
+    size_t len = strlen(name), sl = strlen("_before");
+    int before = len > sl && strcmp(name + len - sl, "_before") == 0;
+    for (size_t k = 0; gof_names[k] && !peak; k++)
+        if (strlen(gof_names[k]) == (before ? len - sl : len) &&
+            strncmp(name, gof_names[k], before ? len - sl : len) == 0)
+            return gof_field(before ? &r->gof_before : &r->gof_after, k);
+    return GSL_NAN;
+}
+
+double wc_calc_fit_param(const wc_calc_fit_t *f, size_t j, const char *name)
+{
+    static const char *const names[] = {"value", "start", "stderr", "lower", "upper",
+                                        "at_bound", "identifiable", NULL};
+    if (!f->ran || j >= f->res.np || !name)
+        return GSL_NAN;
+    const wc_fit_param_t *p = &f->res.param[j];
+    for (size_t k = 0; names[k]; k++)
+        if (strcmp(name, names[k]) == 0) {
+            const double v[] = {p->value, p->start, p->stderr_, p->bounded ? p->lo : 0,
+                                p->bounded ? p->hi : GSL_POSINF, p->at_bound,
+                                p->identifiable};
+            return v[k];
+        }
+    /* lo1 .. hi3, at_lo1 .. at_hi3 */
+    int at = strncmp(name, "at_", 3) == 0;
+    const char *q = at ? name + 3 : name;
+    if (!f->iv || strlen(q) != 3 || (strncmp(q, "lo", 2) && strncmp(q, "hi", 2)) ||
+        q[2] < '1' || q[2] > '0' + WC_CI_NLEVELS)
+        return GSL_NAN;
+    int l = q[2] - '1', hi = q[0] == 'h';
+    const wc_ci_t *c = &f->iv[j];
+    if (at)
+        return hi ? c->at_hi[l] : c->at_lo[l];
+    return hi ? c->hi[l] : c->lo[l];
+}
+
+double wc_calc_fit_corr(const wc_calc_fit_t *f, size_t i, size_t j)
+{
+    if (!f->ran || i >= f->res.np || j >= f->res.np || !f->res.have_covar)
+        return GSL_NAN;
+    return f->res.corr[i * f->res.np + j];
+}
+
+int wc_calc_fit_curve(const wc_calc_fit_t *f, int after, double *out)
+{
+    const double *v = after ? f->res.after : f->res.before;
+    if (!f->ran || f->data->kind == WC_DATA_PEAK || !v)
+        return wc_error(WC_EINPUT, "%s", f->ran ? "peak data have no curve"
+                                                : "the fit has not run");
+    memcpy(out, v, f->res.n * sizeof *out);
+    return WC_OK;
+}
+
+size_t wc_calc_fit_measured(const wc_calc_fit_t *f, double *freq_hz, double *value, size_t cap)
+{
+    size_t n = GSL_MIN(cap, f->data->n);
+    if (freq_hz)
+        memcpy(freq_hz, f->data->freq_hz, n * sizeof *freq_hz);
+    if (value)
+        memcpy(value, f->data->value, n * sizeof *value);
+    return f->data->n;
+}
+
+const wc_model_t *wc_calc_fit_model(const wc_calc_fit_t *f)
+{
+    return f->model;
+}
