@@ -130,3 +130,119 @@ def test_threads_get_what_one_thread_gets():
         t.join()
     for r in got:
         assert r.tobytes() == want.tobytes()
+
+
+# ---- fits -------------------------------------------------------------------
+
+def noisy_curve(tmp_path, seed=4):
+    """The shipped model's seat transmissibility at k 6e4, c 900 on 25
+    log-spaced points with noise of sd 0.02 from a fixed seed (as
+    tests/lmfit.sh makes it), as a data file."""
+    out = subprocess.run([WCFIT, "frf", MODEL, "--set", "cushion.k=6e4", "--set",
+                          "cushion.c=900", "--points", "25", "--log", "--format", "csv"],
+                         check=True, capture_output=True, text=True).stdout
+    rows = [r for r in csv.reader(io.StringIO(out)) if r and not r[0].startswith("#")]
+    col = rows[0].index("seat_transmissibility_mag")
+    rng = np.random.default_rng(seed)
+    path = tmp_path / "noisy.csv"
+    with open(path, "w") as f:
+        f.write("freq_hz,transmissibility,sd\n")
+        for r in rows[1:]:
+            f.write("%s,%.8f,0.02\n" % (r[0], float(r[col]) + 0.02 * rng.standard_normal()))
+    return path
+
+
+def cli_json(*args):
+    import json
+    out = subprocess.run([WCFIT, *args, "--format", "json"], check=True, capture_output=True,
+                         text=True).stdout
+    return json.loads(out)
+
+
+@pytest.mark.parametrize("ci", [None, "covariance", "profile", "bootstrap"])
+def test_fit_equals_the_command_line(tmp_path, ci):
+    data = noisy_curve(tmp_path)
+    args = ["fit", MODEL, str(data), "--threads", "2"]
+    if ci:
+        args += ["--ci", ci]
+    if ci == "bootstrap":
+        args += ["--boot", "200", "--seed", "3"]
+    want = cli_json(*args)
+    r = wcfit.Model(MODEL).fit(str(data), ci=ci, boot=200, seed=3, threads=2)
+    assert r.kind == "curve" and r.series == want["observable"] and r.converged
+    assert list(r.params) == [p["path"] for p in want["parameters"]]
+    for p in want["parameters"]:
+        q = r.params[p["path"]]
+        for k in ("start", "value", "stderr", "lower", "upper"):
+            assert g(getattr(q, k)) == g(p[k]), (p["path"], k)
+        assert q.at_bound == p["at_bound"] and q.identifiable == p["identifiable"]
+    for i, row in enumerate(want["correlation"]):
+        assert [g(c) for c in r.corr[i]] == [g(c) for c in row]
+    for side in ("before", "after"):
+        for k, v in want[side].items():
+            key = k + ("_before" if side == "before" else "")
+            assert g(r.stats[key]) == g(v), key
+    for k in ("iterations", "nfev", "njev"):
+        assert r.stats[k] == want[k]
+    if ci:
+        for p in want["ci"]["parameters"]:
+            q = r.params[p["path"]]
+            for level in (1, 2, 3):
+                lo, hi = q.intervals[level]
+                assert (g(lo), g(hi)) == (g(p["lower"][level - 1]), g(p["upper"][level - 1]))
+                assert q.at_limit[level] == (p["lower_at_limit"][level - 1],
+                                             p["upper_at_limit"][level - 1])
+    else:
+        assert all(not q.intervals for q in r.params.values())
+    text = r.report()
+    assert "[[Variables]]" in text and g(r.params["cushion.k"].value) in text
+    assert ("[[Confidence intervals]]" in text) == bool(ci)
+
+
+def test_fit_from_arrays_equals_the_file(tmp_path):
+    data = noisy_curve(tmp_path)
+    f, t, sd = np.loadtxt(data, delimiter=",", skiprows=1, unpack=True)
+    m = wcfit.Model(MODEL)
+    a = m.fit(str(data))
+    b = m.fit((f, t, sd), series="seat_transmissibility")
+    assert [q.value for q in a.params.values()] == [q.value for q in b.params.values()]
+    assert np.array_equal(a.after, b.after) and np.array_equal(b.freq_hz, f)
+    # the model is not changed; the result holds the fitted one
+    assert m.get("cushion.k") == 183200
+    assert b.model.get("cushion.k") == b.params["cushion.k"].value
+    c = m.fit((f, t), params=["cushion.k"], bounds={"cushion.k": (1e4, 1e6)},
+              series="seat_transmissibility")
+    assert list(c.params) == ["cushion.k"] and c.params["cushion.k"].upper == 1e6
+
+
+def test_fit_peak_data_equals_the_command_line():
+    data = os.path.join(TOP, "data", "garcia_mendez.csv")
+    want = cli_json("fit", MODEL, data, "--no-screen")
+    r = wcfit.Model(MODEL).fit(data)
+    assert r.kind == "peak" and r.before is None
+    pk = want["peak"]
+    assert g(r.stats["peak"]) == g(pk["after"]) and g(r.stats["peak_freq_hz"]) == g(
+        pk["after_freq_hz"])
+    assert bool(r.stats["peak_matched"]) == pk["reached"]
+    for p in want["parameters"]:
+        assert g(r.params[p["path"]].value) == g(p["value"])
+    assert "not reached" in r.report()
+
+
+def test_fit_errors(tmp_path):
+    m = wcfit.Model(MODEL)
+    data = noisy_curve(tmp_path)
+    with pytest.raises(wcfit.WcfitError) as e:
+        m.fit(str(data), params=["cushion.k"], bounds={"cushion.k": (5, 1)})
+    assert e.value.status == 2 and "cushion.k" in str(e.value)
+    with pytest.raises(wcfit.WcfitError, match="not a fitted parameter"):
+        m.fit(str(data), bounds={"cushion.c": (1, 10)}, params=["cushion.k"])
+    with pytest.raises(wcfit.WcfitError, match="jackknife"):
+        m.fit(str(data), ci="jackknife")
+    with pytest.raises(wcfit.WcfitError, match="^data:3:"):
+        m.fit(([1.0, 2.0, -3.0], [1.0, 1.1, 1.2]))
+    with pytest.raises(wcfit.WcfitError, match="no such|nosuch"):
+        m.fit(str(data), series="nosuch")
+    with pytest.raises(wcfit.WcfitError) as e:
+        m.fit(str(tmp_path / "missing.csv"))
+    assert "missing.csv" in str(e.value)

@@ -11,15 +11,17 @@ the GIL, so threads run them in parallel.
     m.set("cushion.k", 1.2e5)
     pk = m.peaks()                      # numpy structured array, one row per series
     T = m.frf([1.0, 2.0, 3.0], "seat_transmissibility")   # complex numpy array
+    r = m.fit("curve.csv", ci="profile")  # as wcfit fit; r.report(), r.params
 """
 
 import ctypes
 import ctypes.util
+import math
 import os
 
 import numpy as np
 
-__all__ = ["Model", "WcfitError", "library_path", "__version__"]
+__all__ = ["Model", "FitResult", "FitParam", "WcfitError", "library_path", "__version__"]
 
 WC_OK, WC_EFAIL, WC_EINPUT = 0, 1, 2
 
@@ -67,6 +69,23 @@ for name, res, args in [
     ("wc_calc_peaks", ctypes.c_int, [_vp, _d, _d, _d, _dp, _dp, _dp]),
     ("wc_calc_modes", ctypes.c_int, [_vp, _sz, _dp, _dp, ctypes.POINTER(_sz)]),
     ("wc_calc_damped", ctypes.c_int, [_vp, _sz, _dp, _dp, _dp, ctypes.POINTER(_sz)]),
+    ("wc_data_load", ctypes.c_int, [ctypes.c_char_p, ctypes.POINTER(_vp)]),
+    ("wc_data_new", ctypes.c_int, [ctypes.c_char_p, _dp, _dp, _dp, _sz, ctypes.POINTER(_vp)]),
+    ("wc_data_free", None, [_vp]),
+    ("wc_calc_fit_alloc", ctypes.c_int, [_vp, _vp, _sz, ctypes.POINTER(_vp)]),
+    ("wc_calc_fit_free", None, [_vp]),
+    ("wc_calc_fit_add", ctypes.c_int, [_vp, ctypes.c_char_p, _d, _d]),
+    ("wc_calc_fit_intervals", ctypes.c_int, [_vp, ctypes.c_char_p, _sz, ctypes.c_ulong]),
+    ("wc_calc_fit_run", ctypes.c_int, [_vp, _sz]),
+    ("wc_calc_fit_np", _sz, [_vp]),
+    ("wc_calc_fit_path", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_fit_series", _sz, [_vp]),
+    ("wc_calc_fit_stat", _d, [_vp, ctypes.c_char_p]),
+    ("wc_calc_fit_param", _d, [_vp, _sz, ctypes.c_char_p]),
+    ("wc_calc_fit_corr", _d, [_vp, _sz, _sz]),
+    ("wc_calc_fit_curve", ctypes.c_int, [_vp, ctypes.c_int, _dp]),
+    ("wc_calc_fit_model", _vp, [_vp]),
+    ("wc_calc_fit_measured", _sz, [_vp, _dp, _dp, _sz]),
 ]:
     f = getattr(_lib, name)
     f.restype = res
@@ -211,3 +230,189 @@ class Model:
                                  ("damped_hz", float)])
         out["natural_hz"], out["damping_ratio"], out["damped_hz"] = a[:k], b[:k], c[:k]
         return out
+
+
+class FitParam:
+    """One fitted parameter: value, stderr (nan without a covariance),
+    start, lower and upper bounds (0 and inf: unbounded), at_bound,
+    identifiable, and intervals {1: (lo, hi), 2: ..., 3: ...} at 1, 2, 3
+    sigma (empty without ci; an end held at a bound is in at_limit)."""
+
+    def __init__(self, path, get, levels):
+        self.path = path
+        for k in ("value", "stderr", "start", "lower", "upper"):
+            setattr(self, k, get(k))
+        self.at_bound = bool(get("at_bound"))
+        self.identifiable = bool(get("identifiable"))
+        self.intervals, self.at_limit = {}, {}
+        for level in range(1, levels + 1):
+            lo, hi = get("lo%d" % level), get("hi%d" % level)
+            if not (math.isnan(lo) and math.isnan(hi)):
+                self.intervals[level] = (lo, hi)
+                self.at_limit[level] = (bool(get("at_lo%d" % level)), bool(get("at_hi%d" % level)))
+
+    def __repr__(self):
+        return "FitParam(%s = %.10g +/- %.3g)" % (self.path, self.value, self.stderr)
+
+
+class FitResult:
+    """What Model.fit found (the numbers wcfit fit prints): params (a dict
+    of FitParam by path, in fit order), corr (correlations, numpy array in
+    that order), stats (converged, iterations, nfev, n, chi2_fitted, the
+    goodness of fit of |T| after the fit: epsilon, rmse, mae, r2, chi2,
+    chi2_red, aic, bic, and before it as NAME_before; peak data: peak,
+    peak_freq_hz, ..._before,
+    peak_matched), epsilon, converged, series, ci (the intervals' method
+    or None), before and after (the model's |T| at the data's frequencies;
+    None for peak data), freq_hz and measured (the data), and model (the
+    fitted Model, the data's context applied)."""
+
+    _STATS = ["converged", "iterations", "nfev", "njev", "n", "chi2_fitted", "epsilon", "rmse",
+              "mae", "r2", "chi2", "chi2_red", "aic", "bic", "epsilon_before", "rmse_before",
+              "mae_before", "r2_before", "chi2_before", "chi2_red_before", "aic_before",
+              "bic_before", "peak_freq_hz", "peak", "peak_freq_hz_before", "peak_before",
+              "peak_matched"]
+
+    def __init__(self, h, series, ci, freq_hz, measured, kind):
+        np_ = _lib.wc_calc_fit_np(h)
+        self.series, self.ci, self.kind = series, ci, kind
+        self.freq_hz, self.measured = freq_hz, measured
+        self.params = {}
+        for j in range(np_):
+            path = _lib.wc_calc_fit_path(h, j).decode()
+            self.params[path] = FitParam(
+                path, lambda k, j=j: _lib.wc_calc_fit_param(h, j, k.encode()), 3)
+        self.corr = np.array([[_lib.wc_calc_fit_corr(h, i, j) for j in range(np_)]
+                              for i in range(np_)]).reshape(np_, np_)
+        self.stats = {}
+        for k in self._STATS:
+            v = _lib.wc_calc_fit_stat(h, k.encode())
+            if not math.isnan(v):
+                self.stats[k] = int(v) if k in ("converged", "iterations", "nfev", "njev", "n",
+                                                "peak_matched") else v
+        self.converged = bool(self.stats.get("converged", 0))
+        self.epsilon = self.stats.get("epsilon", float("nan"))
+        self.before = self.after = None
+        if kind == "curve":
+            n = self.stats["n"]
+            self.before, self.after = np.empty(n), np.empty(n)
+            _check(_lib.wc_calc_fit_curve(h, 0, _ptr(self.before)))
+            _check(_lib.wc_calc_fit_curve(h, 1, _ptr(self.after)))
+        c = _vp()
+        _check(_lib.wc_model_copy(_lib.wc_calc_fit_model(h), ctypes.byref(c)))
+        self.model = Model(_handle=c)
+
+    def __repr__(self):
+        return "FitResult(%s, epsilon %.6g, %s)" % (
+            ", ".join("%s = %.6g" % (p, q.value) for p, q in self.params.items()),
+            self.epsilon, "converged" if self.converged else "not converged")
+
+    def report(self, min_correl=0.1):
+        """A text report in the manner of lmfit's fit_report: statistics,
+        variables with standard errors, correlations above min_correl, and
+        the intervals (with ci)."""
+        st, out = self.stats, []
+        out.append("[[Fit Statistics]]")
+        out.append("    # series           = %s" % self.series)
+        for label, key in [("# function evals", "nfev"), ("# iterations", "iterations")]:
+            if key in st:
+                out.append("    %-18s = %d" % (label, st[key]))
+        out.append("    %-18s = %s" % ("# data points", "a peak (2 numbers)" if self.kind == "peak"
+                                       else st.get("n", len(self.measured))))
+        out.append("    %-18s = %d" % ("# variables", len(self.params)))
+        out.append("    %-18s = %s" % ("converged", "yes" if self.converged else "no"))
+        for label, key in [("chi-square", "chi2"), ("reduced chi-square", "chi2_red"),
+                           ("Akaike info crit", "aic"), ("Bayesian info crit", "bic"),
+                           ("R-squared", "r2"), ("RMSE", "rmse"), ("epsilon (eq. 36)", "epsilon")]:
+            if key in st:
+                before = st.get(key + "_before")
+                out.append("    %-18s = %.12g%s" % (label, st[key], "" if before is None
+                                                    else "  (before: %.12g)" % before))
+        if self.kind == "peak":
+            out.append("    %-18s = %.12g at %.12g Hz (before: %.12g at %.12g Hz)%s" % (
+                "peak", st["peak"], st["peak_freq_hz"], st["peak_before"],
+                st["peak_freq_hz_before"], "" if st.get("peak_matched") else ", not reached"))
+        out.append("[[Variables]]")
+        for p in self.params.values():
+            err = ""
+            if not math.isnan(p.stderr):
+                err = " +/- %.6g (%.2f%%)" % (p.stderr, 100 * abs(p.stderr / p.value))
+            note = " (at a bound)" if p.at_bound else ""
+            out.append("    %s:  %.12g%s (init = %.12g)%s" % (p.path, p.value, err, p.start,
+                                                             note))
+        pairs = [(abs(self.corr[i, j]), i, j) for i in range(len(self.params))
+                 for j in range(i + 1, len(self.params)) if not math.isnan(self.corr[i, j])]
+        pairs = sorted((c for c in pairs if c[0] >= min_correl), reverse=True)
+        if pairs:
+            names = list(self.params)
+            out.append("[[Correlations]] (unreported correlations are < %.3f)" % min_correl)
+            for _, i, j in pairs:
+                out.append("    C(%s, %s) = %+.4f" % (names[i], names[j], self.corr[i, j]))
+        if self.ci:
+            out.append("[[Confidence intervals]] (%s)" % self.ci)
+            out.append("    %-14s %14s %14s %14s %14s %14s %14s" % (
+                "", "-3sigma", "-2sigma", "-1sigma", "+1sigma", "+2sigma", "+3sigma"))
+            for p in self.params.values():
+                iv = p.intervals
+                cells = [iv[l][0] if l in iv else float("nan") for l in (3, 2, 1)] + \
+                        [iv[l][1] if l in iv else float("nan") for l in (1, 2, 3)]
+                out.append("    %-14s " % p.path + " ".join("%14.8g" % c for c in cells))
+        return "\n".join(out)
+
+
+def _data_handle(data):
+    """A library data handle from a path, or (freq_hz, T[, sd]) arrays."""
+    h = _vp()
+    if isinstance(data, (str, bytes, os.PathLike)):
+        _check(_lib.wc_data_load(os.fsencode(data), ctypes.byref(h)))
+        return h
+    cols = [np.ascontiguousarray(np.asarray(c, dtype=float).ravel()) for c in data]
+    if len(cols) not in (2, 3) or any(c.size != cols[0].size for c in cols):
+        raise WcfitError(WC_EINPUT, "data: expected a file or (freq_hz, T[, sd]) arrays of "
+                         "one length")
+    sd = _ptr(cols[2]) if len(cols) == 3 else None
+    _check(_lib.wc_data_new(b"data", _ptr(cols[0]), _ptr(cols[1]), sd, cols[0].size,
+                            ctypes.byref(h)))
+    return h
+
+
+def _fit(self, data, params=None, bounds=None, series=None, ci=None, boot=1000, seed=1,
+         threads=0):
+    """Fits params (paths; None: cushion.k and cushion.c) to data (a data
+    file, as wcfit fit reads it, or (freq_hz, T[, sd]) arrays) as wcfit fit
+    does: in log space, within bounds (a dict of path: (lo, hi); the
+    command line's defaults for cushion.k and cushion.c), on series (a
+    name; None: the data's '# observable:', else the model's first
+    observable), from this model's values (which stay as they are: the
+    result holds the fitted model).  ci: None, "covariance", "profile" or
+    "bootstrap" (boot replicates from seed) for intervals at 1, 2 and 3
+    sigma; threads: 0 for one per core (the same numbers on any).  Returns
+    a FitResult; raises WcfitError as wcfit fit reports errors (a curve
+    fit that does not converge returns converged False)."""
+    d = _data_handle(data)
+    h = _vp()
+    try:
+        s = 2 ** (8 * ctypes.sizeof(_sz)) - 2 if series is None else self._series_index(series)
+        _check(_lib.wc_calc_fit_alloc(self._h, d, s, ctypes.byref(h)))
+        for p in params or []:
+            lo, hi = (bounds or {}).get(p, (0.0, 0.0))
+            _check(_lib.wc_calc_fit_add(h, p.encode(), float(lo), float(hi)))
+        for p in bounds or {}:
+            if p not in (params or []):
+                raise WcfitError(WC_EINPUT, "bound for %s, which is not a fitted parameter "
+                                 "(add it to params)" % p)
+        _check(_lib.wc_calc_fit_intervals(h, ci.encode() if ci else None, boot, seed))
+        _check(_lib.wc_calc_fit_run(h, threads))
+        name = _lib.wc_series_name(self._h, _lib.wc_calc_fit_series(h)).decode()
+        n = _lib.wc_calc_fit_measured(h, None, None, 0)
+        freq, meas = np.empty(n), np.empty(n)
+        _lib.wc_calc_fit_measured(h, _ptr(freq), _ptr(meas), n)
+        kind = "peak" if _lib.wc_calc_fit_stat(h, b"peak_data") == 1 else "curve"
+        return FitResult(h, name, ci, freq, meas, kind)
+    finally:
+        if h:
+            _lib.wc_calc_fit_free(h)
+        _lib.wc_data_free(d)
+
+
+Model.fit = _fit
