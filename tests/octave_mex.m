@@ -44,8 +44,45 @@ for j = 1:numel (d)
   fprintf (fid, "%.12g,%.12g,%.12g\n", d(j).natural_hz, d(j).damping_ratio, d(j).damped_hz);
 endfor
 fclose (fid);
+## a fit with profile intervals, printed in the command line's CSV order
+noisy = args{3};
+r = wcfit_fit (model, noisy, "ci", "profile", "threads", 2);
+fid = fopen (fullfile (out, "fit.csv"), "w");
+for j = 1:numel (r.params)
+  fprintf (fid, "%s,%.12g,%.12g\n", r.params(j).path, r.params(j).value, r.params(j).stderr);
+endfor
+for j = 1:numel (r.params)
+  for l = 1:3
+    fprintf (fid, "%s.ci%d_lower,%.12g,\n%s.ci%d_upper,%.12g,\n", r.params(j).path, l,
+             r.params(j).ci_lo(l), r.params(j).path, l, r.params(j).ci_hi(l));
+  endfor
+endfor
+for k = {"epsilon", "rmse", "mae", "r2", "chi2", "chi2_red", "aic", "bic"}
+  fprintf (fid, "%s,%.12g,\n%s_before,%.12g,\n", k{1}, r.stats.(k{1}), k{1},
+           r.stats.([k{1} "_before"]));
+endfor
+fclose (fid);
+## the same data as a matrix: the same fit; one parameter within bounds
+d = dlmread (noisy, ",", 1, 0);
+r2 = wcfit_fit (model, d, "series", "seat_transmissibility");
+r3 = wcfit_fit (model, d(:, 1:2), "params", "cushion.k", "bounds", [1e4 1e6]);
+fid = fopen (fullfile (out, "fit_arrays.txt"), "w");
+fprintf (fid, "same %d\n", isequal ([r.params.value], [r2.params.value]) && isequal (r.after, r2.after));
+fprintf (fid, "one %d %s %.12g %s\n", numel (r3.params), r3.params(1).path, r3.params(1).upper,
+         r3.kind);
+fclose (fid);
 ## errors carry the library's message
 fid = fopen (fullfile (out, "errors.txt"), "w");
+try
+  wcfit_fit (model, noisy, "ci", "jackknife");
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_fit (model, [1 1; 2 1.1; -3 1.2]);
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
 try
   wcfit_peaks ([model ".missing"]);
 catch err

@@ -1,8 +1,9 @@
 #!/bin/sh
 # octave_mex.sh: the MEX gateway (src/octave) built with mkoctfile --mex
 # against the library just built, run under Octave: its peaks (also with a
-# parameter set), FRF, modes and damped modes equal the command line's to
-# the last printed digit, and its errors carry the library's messages.
+# parameter set), FRF, modes, damped modes and a fit with profile intervals
+# equal the command line's to the last printed digit (the modes to 1e-10:
+# see below), and its errors carry the library's messages.
 # Skipped (77) without octave-cli and mkoctfile (liboctave-dev), unless
 # WCFIT_REQUIRE_OCTAVE=1 (CI installs them).
 set -u
@@ -26,8 +27,12 @@ else
     bad "mkoctfile --mex: $(cat "$tmp/build")"
     finish
 fi
+# a noisy curve of the model to fit (as tests/lmfit.sh makes it)
+"$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
+    awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }
+             NR > 1 { printf "%s,%.8f,0.02\n", $1, $24 + 0.02 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/noisy.csv"
 expect "octave" 0 octave-cli --no-gui --norc --quiet --path "$top_srcdir/src/octave" --path "$tmp" \
-    "$top_srcdir/tests/octave_mex.m" "$model" "$tmp"
+    "$top_srcdir/tests/octave_mex.m" "$model" "$tmp" "$tmp/noisy.csv"
 csv() { "$WCFIT" "$@" --format csv | grep -v '^#' | tail -n +2; }
 same() { # what, cli file, octave file
     if cmp -s "$2" "$3"; then ok; else bad "$1: octave differs from wcfit: $(diff "$2" "$3" | head -4)"; fi
@@ -56,6 +61,21 @@ csv modes "$model" >"$tmp/want_modes"
 close "modes" "$tmp/want_modes" "$tmp/modes.csv"
 csv modes "$model" --damped | cut -d, -f3-5 >"$tmp/want_damped"
 close "damped modes" "$tmp/want_damped" "$tmp/damped.csv"
+"$WCFIT" fit "$model" "$tmp/noisy.csv" --ci profile --threads 2 --format csv |
+    grep -E '^(cushion\.[kc]|cushion\.[kc]\.ci[123]_(lower|upper)|(epsilon|rmse|mae|r2|chi2|chi2_red|aic|bic)(_before)?),' >"$tmp/want_fit"
+# the fit's solver goes through BLAS too (see below): each number to 1e-9
+if paste -d, "$tmp/want_fit" "$tmp/fit.csv" | awk -F, '{ if ($1 != $4) exit 1
+        for (i = 2; i <= 3; i++) { a = $i; b = $(i + 3); d = a - b; if (d < 0) d = -d
+            m = a < 0 ? -a : a; if ((a == "") != (b == "") || d > 1e-9 * m) exit 1 } }
+        END { if (NR < 20) exit 1 }'; then
+    ok
+else
+    bad "fit --ci profile: octave differs from wcfit beyond 1e-9: $(diff "$tmp/want_fit" "$tmp/fit.csv" | head -4)"
+fi
+grep -qx "same 1" "$tmp/fit_arrays.txt" && ok || bad "a fit from a matrix differs from the file's: $(cat "$tmp/fit_arrays.txt")"
+grep -qx "one 1 cushion.k 1000000 curve" "$tmp/fit_arrays.txt" && ok || bad "a fit of one bounded parameter: $(cat "$tmp/fit_arrays.txt")"
+grep -q "unknown intervals 'jackknife'" "$tmp/errors.txt" && ok || bad "bad ci: $(cat "$tmp/errors.txt")"
+grep -q "data:3:" "$tmp/errors.txt" && ok || bad "bad data matrix: $(cat "$tmp/errors.txt")"
 [ "$(wc -l <"$tmp/peaks.csv")" -eq 12 ] && ok || bad "octave printed $(wc -l <"$tmp/peaks.csv") peaks, not 12"
 grep -q "foam.yaml.missing: cannot open" "$tmp/errors.txt" && ok || bad "missing model: $(cat "$tmp/errors.txt")"
 grep -q "cushion.k" "$tmp/errors.txt" && ok || bad "bad value: $(cat "$tmp/errors.txt")"

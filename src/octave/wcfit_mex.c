@@ -1,12 +1,20 @@
 /* wcfit_mex.c: the MEX gateway of wcfit for Octave and MATLAB: one model's
- * peaks, FRF and modes from the library's plain-array calls (calc.h), so
+ * peaks, FRF, modes and fits from the library's plain-array calls and its
+ * fit handle (calc.h), so
  * the numbers are the library's, as the command line prints them.  The
- * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes) are its faces:
+ * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes, wcfit_fit) are
+ * its faces:
  *
  *   wcfit_mex('peaks', MODEL, FMIN, FMAX, DF, SETS)      struct array
  *   wcfit_mex('frf', MODEL, FREQ_HZ, SERIES, SETS)       complex column
  *   wcfit_mex('modes', MODEL, SETS)                      [freq_hz, shapes]
  *   wcfit_mex('damped', MODEL, SETS)                     struct array
+ *   wcfit_mex('fit', MODEL, DATA, OPTS, SETS)            struct
+ *
+ * DATA: a data file's name, or a matrix [freq_hz, T] or [freq_hz, T, sd];
+ * OPTS: a struct with optional fields params (cellstr), bounds (one row
+ * [lo hi] per parameter, [0 0]: its default), series, ci (strings),
+ * boot, seed, threads (numbers), as wcfit fit's options.
  *
  * SETS: a cell {PATH, VALUE, PATH, VALUE, ...} applied as --set does.
  * Written to the MEX API with separate real and imaginary parts (Octave's
@@ -170,6 +178,156 @@ static void damped(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     wc_model_free(m);
 }
 
+/* Field name of struct s (scalar), or NULL. */
+static const mxArray *opt_field(const mxArray *s, const char *name)
+{
+    return s && mxIsStruct(s) ? mxGetField(s, 0, name) : NULL;
+}
+
+/* The fit handle's result as a struct: params (struct array), corr,
+ * stats (every number it has), converged, epsilon, series, kind,
+ * freq_hz, measured, before, after. */
+static mxArray *fit_result(const wc_calc_fit_t *f, const wc_model_t *m)
+{
+    static const char *const stats[] = {
+        "converged", "iterations", "nfev", "njev", "n", "chi2_fitted", "epsilon", "rmse", "mae",
+        "r2", "chi2", "chi2_red", "aic", "bic", "epsilon_before", "rmse_before", "mae_before",
+        "r2_before", "chi2_before", "chi2_red_before", "aic_before", "bic_before",
+        "peak_freq_hz", "peak", "peak_freq_hz_before", "peak_before", "peak_matched"};
+    static const char *const pnames[] = {"value", "stderr", "start", "lower", "upper",
+                                         "at_bound", "identifiable"};
+    static const char *const top[] = {"params", "corr", "stats", "converged", "epsilon",
+                                      "series", "kind", "freq_hz", "measured", "before",
+                                      "after"};
+    size_t np = wc_calc_fit_np(f), nd = wc_calc_fit_measured(f, NULL, NULL, 0);
+    int peak = wc_calc_fit_stat(f, "peak_data") == 1;
+    const char *pf[10] = {"path"};
+    for (int k = 0; k < 7; k++)
+        pf[k + 1] = pnames[k];
+    pf[8] = "ci_lo";
+    pf[9] = "ci_hi";
+    mxArray *P = mxCreateStructMatrix(np, 1, 10, (const char **) pf);
+    for (size_t j = 0; j < np; j++) {
+        mxSetField(P, j, "path", mxCreateString(wc_calc_fit_path(f, j)));
+        for (int k = 0; k < 7; k++)
+            mxSetField(P, j, pnames[k], mxCreateDoubleScalar(wc_calc_fit_param(f, j, pnames[k])));
+        mxArray *lo = mxCreateDoubleMatrix(3, 1, mxREAL), *hi = mxCreateDoubleMatrix(3, 1, mxREAL);
+        for (int l = 0; l < 3; l++) {
+            char a[8], b[8];
+            snprintf(a, sizeof a, "lo%d", l + 1);
+            snprintf(b, sizeof b, "hi%d", l + 1);
+            mxGetPr(lo)[l] = wc_calc_fit_param(f, j, a);
+            mxGetPr(hi)[l] = wc_calc_fit_param(f, j, b);
+        }
+        mxSetField(P, j, "ci_lo", lo);
+        mxSetField(P, j, "ci_hi", hi);
+    }
+    mxArray *C = mxCreateDoubleMatrix(np, np, mxREAL);
+    for (size_t i = 0; i < np; i++)
+        for (size_t j = 0; j < np; j++)
+            mxGetPr(C)[j * np + i] = wc_calc_fit_corr(f, i, j);
+    const char *sf[sizeof stats / sizeof *stats];
+    size_t ns = 0;
+    for (size_t k = 0; k < sizeof stats / sizeof *stats; k++)
+        if (!isnan(wc_calc_fit_stat(f, stats[k])))
+            sf[ns++] = stats[k];
+    mxArray *S = mxCreateStructMatrix(1, 1, (int) ns, (const char **) sf);
+    for (size_t k = 0; k < ns; k++)
+        mxSetField(S, 0, sf[k], mxCreateDoubleScalar(wc_calc_fit_stat(f, sf[k])));
+    mxArray *R = mxCreateStructMatrix(1, 1, 11, (const char **) top);
+    mxSetField(R, 0, "params", P);
+    mxSetField(R, 0, "corr", C);
+    mxSetField(R, 0, "stats", S);
+    mxSetField(R, 0, "converged", mxCreateLogicalScalar(wc_calc_fit_stat(f, "converged") == 1));
+    mxSetField(R, 0, "epsilon", mxCreateDoubleScalar(wc_calc_fit_stat(f, "epsilon")));
+    mxSetField(R, 0, "series", mxCreateString(wc_series_name(m, wc_calc_fit_series(f))));
+    mxSetField(R, 0, "kind", mxCreateString(peak ? "peak" : "curve"));
+    mxArray *fr = mxCreateDoubleMatrix(nd, 1, mxREAL), *me = mxCreateDoubleMatrix(nd, 1, mxREAL);
+    wc_calc_fit_measured(f, mxGetPr(fr), mxGetPr(me), nd);
+    mxSetField(R, 0, "freq_hz", fr);
+    mxSetField(R, 0, "measured", me);
+    for (int a = 0; a < 2; a++) {
+        mxArray *c = mxCreateDoubleMatrix(peak ? 0 : nd, 1, mxREAL);
+        if (!peak)
+            wc_calc_fit_curve(f, a, mxGetPr(c));
+        mxSetField(R, 0, a ? "after" : "before", c);
+    }
+    return R;
+}
+
+static void fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    (void) nlhs;
+    if (nrhs < 3)
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: fit needs MODEL and DATA");
+    const mxArray *opts = nrhs > 3 ? prhs[3] : NULL, *o;
+    wc_model_t *m = open_model(prhs[1], nrhs > 4 ? prhs[4] : NULL);
+    wc_data_t *d = NULL;
+    wc_calc_fit_t *f = NULL;
+    int status;
+    char what[64] = "the data";
+    if (mxIsChar(prhs[2])) {
+        char *path = mxArrayToString(prhs[2]);
+        status = wc_data_load(path, &d);
+        mxFree(path);
+    } else if (mxIsDouble(prhs[2]) && !mxIsComplex(prhs[2]) &&
+               (mxGetN(prhs[2]) == 2 || mxGetN(prhs[2]) == 3)) {
+        size_t n = mxGetM(prhs[2]);
+        const double *a = mxGetPr(prhs[2]);
+        status = wc_data_new("data", a, a + n, mxGetN(prhs[2]) == 3 ? a + 2 * n : NULL, n, &d);
+    } else {
+        wc_model_free(m);
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: the data must be a file name or a matrix "
+                                         "[freq_hz, T] or [freq_hz, T, sd]");
+    }
+    size_t s = WC_NONE;
+    if (!status && (o = opt_field(opts, "series")) && mxIsChar(o)) {
+        char *name = mxArrayToString(o);
+        status = wc_series_named(m, name, NULL, &s);
+        mxFree(name);
+        snprintf(what, sizeof what, "series");
+    }
+    if (!status)
+        snprintf(what, sizeof what, "fit"), status = wc_calc_fit_alloc(m, d, s, &f);
+    if (!status && (o = opt_field(opts, "params")) && mxIsCell(o)) {
+        const mxArray *b = opt_field(opts, "bounds");
+        size_t np = mxGetNumberOfElements(o), nb = b && mxIsDouble(b) ? mxGetM(b) : 0;
+        if (b && !mxIsEmpty(b) && (!mxIsDouble(b) || mxGetN(b) != 2 || nb != np))
+            mexErrMsgIdAndTxt("wcfit:input", "wcfit: bounds must have one row [lo hi] per "
+                                             "parameter");
+        for (size_t j = 0; j < np && !status; j++) {
+            char *p = str_arg(mxGetCell(o, j), "a parameter");
+            double lo = nb ? mxGetPr(b)[j] : 0, hi = nb ? mxGetPr(b)[np + j] : 0;
+            status = wc_calc_fit_add(f, p, lo, hi);
+            mxFree(p);
+        }
+    }
+    if (!status && (o = opt_field(opts, "ci")) && mxIsChar(o)) {
+        char *ci = mxArrayToString(o);
+        const mxArray *nb = opt_field(opts, "boot"), *sd = opt_field(opts, "seed");
+        status = wc_calc_fit_intervals(f, ci, nb ? (size_t) mxGetScalar(nb) : 0,
+                                       sd ? (unsigned long) mxGetScalar(sd) : 1);
+        mxFree(ci);
+    }
+    if (!status) {
+        o = opt_field(opts, "threads");
+        status = wc_calc_fit_run(f, o ? (size_t) mxGetScalar(o) : 0);
+    }
+    if (status) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        wc_calc_fit_free(f);
+        wc_data_free(d);
+        wc_model_free(m);
+        mexErrMsgIdAndTxt(status == WC_EINPUT ? "wcfit:input" : "wcfit:error", "wcfit: %s: %s",
+                          what, msg);
+    }
+    plhs[0] = fit_result(f, m);
+    wc_calc_fit_free(f);
+    wc_data_free(d);
+    wc_model_free(m);
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     static int ready;
@@ -182,10 +340,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     char *what = str_arg(prhs[0], "what");
     void (*fn)(int, mxArray *[], int, const mxArray *[]) =
         !strcmp(what, "peaks") ? peaks : !strcmp(what, "frf") ? frf
-        : !strcmp(what, "modes") ? modes : !strcmp(what, "damped") ? damped : NULL;
+        : !strcmp(what, "modes") ? modes : !strcmp(what, "damped") ? damped
+        : !strcmp(what, "fit") ? fit : NULL;
     mxFree(what);
     if (!fn)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: unknown computation (peaks, frf, modes, "
-                                         "damped)");
+                                         "damped, fit)");
     fn(nlhs, plhs, nrhs, prhs);
 }
