@@ -43,6 +43,27 @@ else
     echo "installcheck: the example failed on curve data without an observable: $(cat "$t/err2")" >&2
     fail=1
 fi
+# statically: libwcfit.a with `pkg-config --static --libs wcfit` (its
+# Libs.private) links, needs no libwcfit.so, and prints the same
+if [ -f "$LIBDIR/libwcfit.a" ]; then
+    sflags=$(pkg-config --define-variable=prefix="$PREFIX" --static --cflags --libs wcfit |
+        sed 's/-lwcfit/-Wl,-Bstatic -lwcfit -Wl,-Bdynamic/')
+    # shellcheck disable=SC2086
+    if $cc -std=c11 -Wall -Wextra -Werror -o "$t/example_static" "$t/example.c" $sflags 2>"$t/serr"; then
+        if readelf -d "$t/example_static" | grep -q 'NEEDED.*libwcfit'; then
+            echo "installcheck: the static build still needs libwcfit.so" >&2
+            fail=1
+        elif ! "$t/example_static" "$model" "$data" >"$t/out_static" || ! cmp -s "$t/out" "$t/out_static"; then
+            echo "installcheck: the static build prints otherwise: $(cat "$t/out_static")" >&2
+            fail=1
+        fi
+    else
+        echo "installcheck: libwcfit.a does not link with pkg-config --static --libs wcfit: $(cat "$t/serr")" >&2
+        fail=1
+    fi
+else
+    echo "installcheck: no libwcfit.a (--disable-static): the static check skipped"
+fi
 # a program that calls GSL itself links with `pkg-config --libs wcfit`
 # alone (the headers use GSL's types), and a C++ program includes the
 # headers and links (extern "C")
