@@ -11,7 +11,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RA
 lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
 	src/lib/error.c src/lib/model_load.c src/lib/yaml_nodes.c src/lib/yaml_internal.h src/lib/model.c src/lib/assemble.c src/lib/modes.c src/lib/modes_damped.c \
-	src/lib/impedance.c src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
+	src/lib/impedance.c src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h src/lib/simd_internal.h \
@@ -94,7 +94,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
 	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m \
-	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m \
+	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m src/octave/wcfit_sweep.m \
 	src/python/pyproject.toml src/python/README.md src/python/wcfit/__init__.py src/python/tests/test_wcfit.py \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md doc/python.md doc/octave.md doc/figures \

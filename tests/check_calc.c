@@ -26,6 +26,7 @@
 #include "peaks.h"
 #include "series.h"
 #include "suites.h"
+#include "sweep.h"
 #include "testutil.h"
 
 static const char *one_mass = "masses: [{name: seat, m: 2}]\n"
@@ -380,6 +381,76 @@ START_TEST(test_calc_fit)
 }
 END_TEST
 
+/* The sweep handle runs the sweep wc_sweep_alloc / wc_sweep_run run (the
+ * command line's grid, every observable), to the bit, with the command
+ * line's column names; its errors. */
+START_TEST(test_calc_sweep)
+{
+    wc_model_t *m = tu_foam;
+    wc_calc_sweep_t *h = NULL;
+    ck_assert_int_eq(wc_calc_sweep_alloc(m, &h), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_run(h, 1), WC_EINPUT); /* no axis */
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "cushion.k", -1, 1e5, 3, 0), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "cushion.k", 1e4, 1e6, 4, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "cushion.c", 1e2, 1e4, 3, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_series(h, 999), WC_EINPUT);
+    ck_assert_uint_eq(wc_calc_sweep_npoints(h), 0);
+    ck_assert_ptr_null(wc_calc_sweep_values(h));
+    ck_assert_int_eq(wc_calc_sweep_run(h, 2), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "pelvis.m", 15, 45, 3, 0), WC_EINPUT);
+    size_t np = wc_calc_sweep_npoints(h), nc = wc_calc_sweep_ncolumns(h);
+    ck_assert_uint_eq(np, 12);
+    ck_assert_uint_eq(nc, 2 + 3 * m->n_obs + 1);
+    ck_assert_str_eq(wc_calc_sweep_column(h, 0), "cushion.k");
+    ck_assert_str_eq(wc_calc_sweep_column(h, 2), "seat_transmissibility_peak");
+    ck_assert_str_eq(wc_calc_sweep_column(h, 4), "seat_transmissibility_phase_deg");
+    ck_assert_str_eq(wc_calc_sweep_column(h, nc - 1), "f1_hz");
+    ck_assert_ptr_null(wc_calc_sweep_column(h, nc));
+    /* the same sweep by hand */
+    wc_sweep_axis_t ax[2];
+    wc_grid_t g;
+    size_t series[WC_SWEEP_MAX_SERIES], done = 0;
+    for (size_t q = 0; q < m->n_obs; q++)
+        series[q] = m->n_mass + q;
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.k", 1e4, 1e6, 4, 1, &ax[0]), WC_OK);
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.c", 1e2, 1e4, 3, 1, &ax[1]), WC_OK);
+    ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.05), WC_OK);
+    wc_sweep_t *sw = NULL;
+    ck_assert_int_eq(wc_sweep_alloc(m, ax, 2, WC_SAMPLE_GRID, 0, 1, series, m->n_obs, &g, &sw),
+                     WC_OK);
+    size_t nv = wc_sweep_nvalues(sw);
+    double *out = malloc(np * nv * sizeof *out);
+    ck_assert_int_eq(wc_sweep_run(sw, WC_SWEEP_FAST, 1, 0, 1, out, &done, NULL, NULL), WC_OK);
+    const double *t = wc_calc_sweep_values(h);
+    for (size_t p = 0; p < np; p++) {
+        ck_assert_double_eq(t[p * nc], wc_sweep_value(sw, p, 0));
+        ck_assert_double_eq(t[p * nc + 1], wc_sweep_value(sw, p, 1));
+        ck_assert_mem_eq(t + p * nc + 2, out + p * nv, nv * sizeof *out);
+    }
+    free(out);
+    wc_sweep_free(sw);
+    wc_grid_clear(&g);
+    wc_calc_sweep_free(h);
+    wc_calc_sweep_free(NULL);
+    /* a bad grid, and no observable to default to */
+    ck_assert_int_eq(wc_calc_sweep_alloc(m, &h), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "cushion.k", 1e4, 1e6, 2, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_grid(h, 10, 1, 0.1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_run(h, 1), WC_EINPUT);
+    wc_calc_sweep_free(h);
+    wc_model_t *one = tu_model("masses: [{name: a, m: 1}]\n"
+                               "links: [{name: g, between: [a, ground], k: 1000, c: 5}]\n");
+    ck_assert_int_eq(wc_calc_sweep_alloc(one, &h), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(h, "g.k", 500, 1500, 3, 0), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_run(h, 1), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sweep_series(h, 0), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_run(h, 1), WC_OK);
+    ck_assert_uint_eq(wc_calc_sweep_npoints(h), 3);
+    wc_calc_sweep_free(h);
+    wc_model_free(one);
+}
+END_TEST
+
 Suite *calc_suite(void)
 {
     Suite *s = suite_create("calc");
@@ -391,6 +462,7 @@ Suite *calc_suite(void)
     tcase_add_test(tc0, test_calc_modes);
     tcase_add_test(tc0, test_calc_threads);
     tcase_add_test(tc0, test_calc_fit);
+    tcase_add_test(tc0, test_calc_sweep);
     suite_add_tcase(s, tc0);
     return s;
 }

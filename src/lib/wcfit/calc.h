@@ -135,6 +135,54 @@ size_t wc_calc_fit_measured(const wc_calc_fit_t *f, double *freq_hz, double *val
  * data's context applied. */
 const wc_model_t *wc_calc_fit_model(const wc_calc_fit_t *f);
 
+/* ---- sweeps -------------------------------------------------------------- */
+
+/* A grid sweep as `wcfit sweep MODEL --vary ...` runs it, behind a
+ * handle: axes and series to add, then run and read the table (a row per
+ * point: the axes' values, then per series its peak |T|, frequency (Hz)
+ * and phase (deg), then the lowest natural frequency f1_hz). */
+typedef struct wc_calc_sweep wc_calc_sweep_t;
+
+/* A sweep of model (copied): no axes yet; every observable of the model
+ * unless series are added; 0.5-15 Hz by 0.05 Hz; refined peaks.  Returns
+ * WC_OK or WC_EFAIL; on failure *out is NULL. */
+int wc_calc_sweep_alloc(const wc_model_t *model, wc_calc_sweep_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_calc_sweep_free(wc_calc_sweep_t *s);
+
+/* Varies path from lo to hi on n points (log-spaced with logscale), as
+ * --vary PATH=LO:HI:N[:log]; the first axis added varies slowest.
+ * Returns WC_OK or WC_EINPUT (a bad path or range, too many axes, after
+ * the run). */
+int wc_calc_sweep_axis(wc_calc_sweep_t *s, const char *path, double lo, double hi, size_t n,
+                       int logscale);
+
+/* Adds series (series.h index), as --observable.  Returns WC_OK or
+ * WC_EINPUT. */
+int wc_calc_sweep_series(wc_calc_sweep_t *s, size_t series);
+
+/* The frequency grid: fmin .. fmax Hz by df (as --fmin --fmax --df); and
+ * grid_only 1 for the raw grid maxima (--peak grid).  Return WC_OK or
+ * WC_EINPUT (a bad range: at the run). */
+int wc_calc_sweep_grid(wc_calc_sweep_t *s, double fmin, double fmax, double df);
+void wc_calc_sweep_peak_grid(wc_calc_sweep_t *s, int grid_only);
+
+/* Runs every point on threads threads (0: one per core; the same numbers
+ * on any).  Returns WC_OK, WC_EINPUT (no axis, no observable, a bad grid,
+ * a range that leaves a mass without support) or WC_EFAIL (a point that
+ * fails: "sweep point P: ..."). */
+int wc_calc_sweep_run(wc_calc_sweep_t *s, size_t threads);
+
+/* After the run: the table's points (rows) and columns, each column's
+ * name (the command line's header: the axes' paths, SERIES_peak,
+ * SERIES_freq_hz, SERIES_phase_deg, ..., f1_hz; owned by the handle),
+ * and the values, row-major (owned by the handle). */
+size_t wc_calc_sweep_npoints(const wc_calc_sweep_t *s);
+size_t wc_calc_sweep_ncolumns(const wc_calc_sweep_t *s);
+const char *wc_calc_sweep_column(const wc_calc_sweep_t *s, size_t j);
+const double *wc_calc_sweep_values(const wc_calc_sweep_t *s);
+
 #ifdef __cplusplus
 }
 #endif
