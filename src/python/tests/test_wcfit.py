@@ -246,3 +246,45 @@ def test_fit_errors(tmp_path):
     with pytest.raises(wcfit.WcfitError) as e:
         m.fit(str(tmp_path / "missing.csv"))
     assert "missing.csv" in str(e.value)
+
+
+# ---- sweeps -----------------------------------------------------------------
+
+def cli_sweep(*args):
+    out = subprocess.run([WCFIT, "sweep", MODEL, *args, "--threads", "2"], check=True,
+                         capture_output=True, text=True).stdout
+    rows = [r for r in csv.reader(io.StringIO(out)) if r and not r[0].startswith("#")]
+    return rows[0], rows[1:]
+
+
+@pytest.mark.parametrize("peak", ["refined", "grid"])
+def test_sweep_equals_the_command_line(peak):
+    m = wcfit.Model(MODEL)
+    t = m.sweep([("cushion.k", 1e4, 1e6, 7, "log"), ("cushion.c", 1e2, 1e4, 5, "log")],
+                peak=peak, threads=2)
+    hdr, rows = cli_sweep("--vary", "cushion.k=1e4:1e6:7:log", "--vary",
+                          "cushion.c=1e2:1e4:5:log", "--peak", peak)
+    assert hdr[0] == "point" and list(t.dtype.names) == hdr[1:]
+    assert len(t) == len(rows) == 35
+    for r, row in zip(rows, t):
+        assert r[1:] == [g(v) for v in row]
+
+
+def test_sweep_series_grid_and_errors():
+    m = wcfit.Model(MODEL)
+    t = m.sweep([("pelvis.m", 15, 45, 4)], series=["seat", "head"], fmin=1, fmax=10, df=0.1)
+    hdr, rows = cli_sweep("--vary", "pelvis.m=15:45:4", "--observable", "seat", "--fmin", "1",
+                          "--fmax", "10", "--df", "0.1")
+    assert t.dtype.names[:4] == ("pelvis.m", "seat_peak", "seat_freq_hz", "seat_phase_deg")
+    assert "head_peak" in t.dtype.names
+    assert [r[2] for r in rows] == [g(v) for v in t["seat_peak"]]
+    with pytest.raises(wcfit.WcfitError, match="cushion.k"):
+        m.sweep([("cushion.k", -1, 10, 3)])
+    with pytest.raises(wcfit.WcfitError, match="at least one axis"):
+        m.sweep([])
+    with pytest.raises(wcfit.WcfitError, match="an axis is"):
+        m.sweep([("cushion.k", 1, 10)])
+    with pytest.raises(wcfit.WcfitError, match="no series"):
+        m.sweep([("cushion.k", 1e4, 1e5, 2)], series="nosuch")
+    with pytest.raises(wcfit.WcfitError):
+        m.sweep([("cushion.k", 1e4, 1e5, 2)], fmin=10, fmax=1)

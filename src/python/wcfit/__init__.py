@@ -12,6 +12,7 @@ the GIL, so threads run them in parallel.
     pk = m.peaks()                      # numpy structured array, one row per series
     T = m.frf([1.0, 2.0, 3.0], "seat_transmissibility")   # complex numpy array
     r = m.fit("curve.csv", ci="profile")  # as wcfit fit; r.report(), r.params
+    t = m.sweep([("cushion.k", 1e4, 1e6, 50, "log"), ("cushion.c", 1e2, 1e4, 50, "log")])
 """
 
 import ctypes
@@ -86,6 +87,17 @@ for name, res, args in [
     ("wc_calc_fit_curve", ctypes.c_int, [_vp, ctypes.c_int, _dp]),
     ("wc_calc_fit_model", _vp, [_vp]),
     ("wc_calc_fit_measured", _sz, [_vp, _dp, _dp, _sz]),
+    ("wc_calc_sweep_alloc", ctypes.c_int, [_vp, ctypes.POINTER(_vp)]),
+    ("wc_calc_sweep_free", None, [_vp]),
+    ("wc_calc_sweep_axis", ctypes.c_int, [_vp, ctypes.c_char_p, _d, _d, _sz, ctypes.c_int]),
+    ("wc_calc_sweep_series", ctypes.c_int, [_vp, _sz]),
+    ("wc_calc_sweep_grid", ctypes.c_int, [_vp, _d, _d, _d]),
+    ("wc_calc_sweep_peak_grid", None, [_vp, ctypes.c_int]),
+    ("wc_calc_sweep_run", ctypes.c_int, [_vp, _sz]),
+    ("wc_calc_sweep_npoints", _sz, [_vp]),
+    ("wc_calc_sweep_ncolumns", _sz, [_vp]),
+    ("wc_calc_sweep_column", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_sweep_values", _dp, [_vp]),
 ]:
     f = getattr(_lib, name)
     f.restype = res
@@ -416,3 +428,43 @@ def _fit(self, data, params=None, bounds=None, series=None, ci=None, boot=1000, 
 
 
 Model.fit = _fit
+
+
+def _sweep(self, vary, series=None, fmin=0.5, fmax=15.0, df=0.05, peak="refined", threads=0):
+    """The grid sweep wcfit sweep runs: vary is a list of axes (path, lo,
+    hi, n) or (path, lo, hi, n, "log"), the first varying slowest; series
+    a name or a list of them (None: every observable); the peaks over
+    fmin..fmax Hz on a grid of step df, refined (peak "refined") or the
+    raw grid maxima ("grid"); threads 0 for one per core (the same numbers
+    on any).  Returns a numpy structured array, one row per point, with the
+    command line's columns: the axes' paths, then SERIES_peak,
+    SERIES_freq_hz, SERIES_phase_deg per series, then f1_hz (the lowest
+    undamped natural frequency)."""
+    if peak not in ("refined", "grid"):
+        raise WcfitError(WC_EINPUT, "peak: expected 'refined' or 'grid', got %r" % (peak,))
+    h = _vp()
+    _check(_lib.wc_calc_sweep_alloc(self._h, ctypes.byref(h)))
+    try:
+        for ax in vary:
+            if len(ax) not in (4, 5) or (len(ax) == 5 and ax[4] not in ("log", "lin")):
+                raise WcfitError(WC_EINPUT, "an axis is (path, lo, hi, n) or (path, lo, hi, n, "
+                                 "'log'), not %r" % (ax,))
+            _check(_lib.wc_calc_sweep_axis(h, ax[0].encode(), float(ax[1]), float(ax[2]),
+                                           int(ax[3]), len(ax) == 5 and ax[4] == "log"))
+        for name in [series] if isinstance(series, str) else (series or []):
+            _check(_lib.wc_calc_sweep_series(h, self._series_index(name)))
+        _check(_lib.wc_calc_sweep_grid(h, fmin, fmax, df))
+        _lib.wc_calc_sweep_peak_grid(h, peak == "grid")
+        _check(_lib.wc_calc_sweep_run(h, threads))
+        n, nc = _lib.wc_calc_sweep_npoints(h), _lib.wc_calc_sweep_ncolumns(h)
+        names = [_lib.wc_calc_sweep_column(h, j).decode() for j in range(nc)]
+        v = np.ctypeslib.as_array(_lib.wc_calc_sweep_values(h), shape=(n, nc)).copy()
+    finally:
+        _lib.wc_calc_sweep_free(h)
+    out = np.empty(n, dtype=[(c, float) for c in names])
+    for j, c in enumerate(names):
+        out[c] = v[:, j]
+    return out
+
+
+Model.sweep = _sweep
