@@ -71,8 +71,26 @@ fprintf (fid, "same %d\n", isequal ([r.params.value], [r2.params.value]) && iseq
 fprintf (fid, "one %d %s %.12g %s\n", numel (r3.params), r3.params(1).path, r3.params(1).upper,
          r3.kind);
 fclose (fid);
+## a sweep, printed as the command line's CSV (without its point column)
+t = wcfit_sweep (model, {"cushion.k", 1e4, 1e6, 7, "log"; "cushion.c", 1e2, 1e4, 5, "log"},
+                 "threads", 2);
+fid = fopen (fullfile (out, "sweep.csv"), "w");
+fprintf (fid, "%s", t.columns{1});
+fprintf (fid, ",%s", t.columns{2:end});
+fprintf (fid, "\n");
+for p = 1:rows (t.values)
+  fprintf (fid, "%.12g", t.values(p, 1));
+  fprintf (fid, ",%.12g", t.values(p, 2:end));
+  fprintf (fid, "\n");
+endfor
+fclose (fid);
 ## errors carry the library's message
 fid = fopen (fullfile (out, "errors.txt"), "w");
+try
+  wcfit_sweep (model, {"cushion.k", -1, 10, 3});
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
 try
   wcfit_fit (model, noisy, "ci", "jackknife");
 catch err

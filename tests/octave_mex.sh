@@ -72,10 +72,23 @@ if paste -d, "$tmp/want_fit" "$tmp/fit.csv" | awk -F, '{ if ($1 != $4) exit 1
 else
     bad "fit --ci profile: octave differs from wcfit beyond 1e-9: $(diff "$tmp/want_fit" "$tmp/fit.csv" | head -4)"
 fi
+"$WCFIT" sweep "$model" --vary cushion.k=1e4:1e6:7:log --vary cushion.c=1e2:1e4:5:log --threads 2 |
+    grep -v '^#' | cut -d, -f2- >"$tmp/want_sweep"
+# the modes and zeros go through BLAS (see below): each number to 1e-9
+if [ "$(head -n 1 "$tmp/want_sweep")" = "$(head -n 1 "$tmp/sweep.csv")" ] &&
+    paste -d, "$tmp/want_sweep" "$tmp/sweep.csv" | awk -F, 'NR > 1 { n = NF / 2
+        for (i = 1; i <= n; i++) { a = $i; b = $(i + n); d = a - b; if (d < 0) d = -d
+            m = a < 0 ? -a : a; if (i % 3 == 2 && i > 2 && i < n) m = 360; if (d > 1e-9 * m) exit 1 } }
+        END { if (NR != 36) exit 1 }'; then
+    ok
+else
+    bad "sweep: octave differs from wcfit beyond 1e-9: $(diff "$tmp/want_sweep" "$tmp/sweep.csv" | head -4)"
+fi
 grep -qx "same 1" "$tmp/fit_arrays.txt" && ok || bad "a fit from a matrix differs from the file's: $(cat "$tmp/fit_arrays.txt")"
 grep -qx "one 1 cushion.k 1000000 curve" "$tmp/fit_arrays.txt" && ok || bad "a fit of one bounded parameter: $(cat "$tmp/fit_arrays.txt")"
 grep -q "unknown intervals 'jackknife'" "$tmp/errors.txt" && ok || bad "bad ci: $(cat "$tmp/errors.txt")"
 grep -q "data:3:" "$tmp/errors.txt" && ok || bad "bad data matrix: $(cat "$tmp/errors.txt")"
+grep -q "sweep: .*cushion.k" "$tmp/errors.txt" && ok || bad "bad sweep axis: $(cat "$tmp/errors.txt")"
 [ "$(wc -l <"$tmp/peaks.csv")" -eq 12 ] && ok || bad "octave printed $(wc -l <"$tmp/peaks.csv") peaks, not 12"
 grep -q "foam.yaml.missing: cannot open" "$tmp/errors.txt" && ok || bad "missing model: $(cat "$tmp/errors.txt")"
 grep -q "cushion.k" "$tmp/errors.txt" && ok || bad "bad value: $(cat "$tmp/errors.txt")"

@@ -1,20 +1,24 @@
 /* wcfit_mex.c: the MEX gateway of wcfit for Octave and MATLAB: one model's
- * peaks, FRF, modes and fits from the library's plain-array calls and its
- * fit handle (calc.h), so
+ * peaks, FRF, modes, fits and sweeps from the library's plain-array calls
+ * and its handles (calc.h), so
  * the numbers are the library's, as the command line prints them.  The
- * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes, wcfit_fit) are
- * its faces:
+ * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes, wcfit_fit,
+ * wcfit_sweep) are its faces:
  *
  *   wcfit_mex('peaks', MODEL, FMIN, FMAX, DF, SETS)      struct array
  *   wcfit_mex('frf', MODEL, FREQ_HZ, SERIES, SETS)       complex column
  *   wcfit_mex('modes', MODEL, SETS)                      [freq_hz, shapes]
  *   wcfit_mex('damped', MODEL, SETS)                     struct array
  *   wcfit_mex('fit', MODEL, DATA, OPTS, SETS)            struct
+ *   wcfit_mex('sweep', MODEL, AXES, OPTS, SETS)          struct
  *
  * DATA: a data file's name, or a matrix [freq_hz, T] or [freq_hz, T, sd];
  * OPTS: a struct with optional fields params (cellstr), bounds (one row
  * [lo hi] per parameter, [0 0]: its default), series, ci (strings),
- * boot, seed, threads (numbers), as wcfit fit's options.
+ * boot, seed, threads (numbers), as wcfit fit's options.  AXES: a cell
+ * with a row {PATH, LO, HI, N} or {PATH, LO, HI, N, "log"} per axis; OPTS
+ * for a sweep: series (a string or cellstr), fmin, fmax, df, peak ("grid"
+ * or "refined"), threads.
  *
  * SETS: a cell {PATH, VALUE, PATH, VALUE, ...} applied as --set does.
  * Written to the MEX API with separate real and imaginary parts (Octave's
@@ -178,6 +182,29 @@ static void damped(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     wc_model_free(m);
 }
 
+/* The library's message, kept (in a static buffer: MEX calls run one at
+ * a time) while the caller frees what it holds. */
+static const char *saved_message(void)
+{
+    static char msg[1024];
+    snprintf(msg, sizeof msg, "%s", wc_error_message());
+    return msg;
+}
+
+/* Raises the library's failure status with what and msg. */
+static void raise_status(int status, const char *what, const char *msg)
+{
+    mexErrMsgIdAndTxt(status == WC_EINPUT ? "wcfit:input" : "wcfit:error", "wcfit: %s: %s", what,
+                      msg);
+}
+
+/* The "threads" option: 0 (one per core) where absent. */
+static size_t threads_opt(const mxArray *opts)
+{
+    const mxArray *o = opts && mxIsStruct(opts) ? mxGetField(opts, 0, "threads") : NULL;
+    return o ? (size_t) mxGetScalar(o) : 0;
+}
+
 /* Field name of struct s (scalar), or NULL. */
 static const mxArray *opt_field(const mxArray *s, const char *name)
 {
@@ -309,22 +336,92 @@ static void fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                                        sd ? (unsigned long) mxGetScalar(sd) : 1);
         mxFree(ci);
     }
-    if (!status) {
-        o = opt_field(opts, "threads");
-        status = wc_calc_fit_run(f, o ? (size_t) mxGetScalar(o) : 0);
-    }
+    if (!status)
+        status = wc_calc_fit_run(f, threads_opt(opts));
     if (status) {
-        char msg[1024];
-        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        const char *msg = saved_message();
         wc_calc_fit_free(f);
         wc_data_free(d);
         wc_model_free(m);
-        mexErrMsgIdAndTxt(status == WC_EINPUT ? "wcfit:input" : "wcfit:error", "wcfit: %s: %s",
-                          what, msg);
+        raise_status(status, what, msg);
     }
     plhs[0] = fit_result(f, m);
     wc_calc_fit_free(f);
     wc_data_free(d);
+    wc_model_free(m);
+}
+
+static void sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    (void) nlhs;
+    if (nrhs < 3 || !mxIsCell(prhs[2]) || (mxGetN(prhs[2]) != 4 && mxGetN(prhs[2]) != 5))
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: sweep needs MODEL and a cell of axes, a row "
+                                         "{PATH, LO, HI, N[, \"log\"]} each");
+    const mxArray *opts = nrhs > 3 ? prhs[3] : NULL, *ax = prhs[2], *o;
+    size_t na = mxGetM(ax), nc = mxGetN(ax);
+    wc_model_t *m = open_model(prhs[1], nrhs > 4 ? prhs[4] : NULL);
+    wc_calc_sweep_t *sw = NULL;
+    int status = wc_calc_sweep_alloc(m, &sw);
+    for (size_t a = 0; a < na && !status; a++) {
+        char *path = str_arg(mxGetCell(ax, a), "an axis's path"), *scale = NULL;
+        double lo = num_arg(mxGetCell(ax, na + a), "an axis's lo"),
+               hi = num_arg(mxGetCell(ax, 2 * na + a), "an axis's hi"),
+               n = num_arg(mxGetCell(ax, 3 * na + a), "an axis's n");
+        if (nc == 5)
+            scale = str_arg(mxGetCell(ax, 4 * na + a), "an axis's scale");
+        if (!(n >= 1 && n == (double) (size_t) n))
+            status = wc_error(WC_EINPUT, "%s: n must be a whole number >= 1", path);
+        else
+            status = wc_calc_sweep_axis(sw, path, lo, hi, (size_t) n,
+                                        scale && !strcmp(scale, "log"));
+        mxFree(path);
+        if (scale)
+            mxFree(scale);
+    }
+    if (!status && (o = opt_field(opts, "series"))) {
+        size_t k = mxIsCell(o) ? mxGetNumberOfElements(o) : 1;
+        for (size_t i = 0; i < k && !status; i++) {
+            char *name = str_arg(mxIsCell(o) ? mxGetCell(o, i) : o, "a series");
+            size_t q;
+            if (!(status = wc_series_named(m, name, NULL, &q)))
+                status = wc_calc_sweep_series(sw, q);
+            mxFree(name);
+        }
+    }
+    if (!status) {
+        const mxArray *a = opt_field(opts, "fmin"), *b = opt_field(opts, "fmax"),
+                      *c = opt_field(opts, "df"), *p = opt_field(opts, "peak");
+        wc_calc_sweep_grid(sw, a ? mxGetScalar(a) : 0.5, b ? mxGetScalar(b) : 15,
+                           c ? mxGetScalar(c) : 0.05);
+        if (p) {
+            char *pk = str_arg(p, "peak");
+            if (strcmp(pk, "grid") && strcmp(pk, "refined"))
+                status = wc_error(WC_EINPUT, "peak: expected grid or refined, got '%s'", pk);
+            wc_calc_sweep_peak_grid(sw, !strcmp(pk, "grid"));
+            mxFree(pk);
+        }
+    }
+    if (!status)
+        status = wc_calc_sweep_run(sw, threads_opt(opts));
+    if (status) {
+        const char *msg = saved_message();
+        wc_calc_sweep_free(sw);
+        wc_model_free(m);
+        raise_status(status, "sweep", msg);
+    }
+    size_t np = wc_calc_sweep_npoints(sw), ncol = wc_calc_sweep_ncolumns(sw);
+    static const char *const fields[] = {"columns", "values"};
+    mxArray *cols = mxCreateCellMatrix(1, ncol), *vals = mxCreateDoubleMatrix(np, ncol, mxREAL);
+    const double *v = wc_calc_sweep_values(sw);
+    for (size_t j = 0; j < ncol; j++) {
+        mxSetCell(cols, j, mxCreateString(wc_calc_sweep_column(sw, j)));
+        for (size_t p = 0; p < np; p++)
+            mxGetPr(vals)[j * np + p] = v[p * ncol + j];
+    }
+    plhs[0] = mxCreateStructMatrix(1, 1, 2, (const char **) fields);
+    mxSetField(plhs[0], 0, "columns", cols);
+    mxSetField(plhs[0], 0, "values", vals);
+    wc_calc_sweep_free(sw);
     wc_model_free(m);
 }
 
@@ -341,10 +438,10 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     void (*fn)(int, mxArray *[], int, const mxArray *[]) =
         !strcmp(what, "peaks") ? peaks : !strcmp(what, "frf") ? frf
         : !strcmp(what, "modes") ? modes : !strcmp(what, "damped") ? damped
-        : !strcmp(what, "fit") ? fit : NULL;
+        : !strcmp(what, "fit") ? fit : !strcmp(what, "sweep") ? sweep : NULL;
     mxFree(what);
     if (!fn)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: unknown computation (peaks, frf, modes, "
-                                         "damped, fit)");
+                                         "damped, fit, sweep)");
     fn(nlhs, plhs, nrhs, prhs);
 }

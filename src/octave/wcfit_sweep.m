@@ -1,0 +1,30 @@
+## -*- texinfo -*-
+## @deftypefn {} {@var{t} =} wcfit_sweep (@var{model}, @var{axes})
+## @deftypefnx {} {@var{t} =} wcfit_sweep (@dots{}, @var{option}, @var{value}, @dots{})
+## The grid sweep @code{wcfit sweep} runs over @var{axes}, a cell with a row
+## @{PATH, LO, HI, N@} or @{PATH, LO, HI, N, "log"@} per axis (the first
+## varies slowest).  Options: "series" (a name or a cellstr; default every
+## observable), "fmin", "fmax", "df" (the grid, default 0.5, 15, 0.05 Hz),
+## "peak" ("refined", the default, or "grid"), "threads", "set" (a cell
+## @{PATH, VALUE, @dots{}@} applied first).  @var{t} has fields columns (the
+## command line's header: the axes' paths, SERIES_peak, SERIES_freq_hz,
+## SERIES_phase_deg, @dots{}, f1_hz) and values (a row per point).
+## @end deftypefn
+function t = wcfit_sweep (model, axes, varargin)
+  opts = struct ();
+  sets = {};
+  if (mod (numel (varargin), 2))
+    error ("wcfit: wcfit_sweep options come in pairs: NAME, VALUE");
+  endif
+  for k = 1:2:numel (varargin)
+    name = varargin{k};
+    if (strcmp (name, "set"))
+      sets = varargin{k + 1};
+    elseif (any (strcmp (name, {"series", "fmin", "fmax", "df", "peak", "threads"})))
+      opts.(name) = varargin{k + 1};
+    else
+      error ("wcfit: unknown option '%s' (series, fmin, fmax, df, peak, threads, set)", name);
+    endif
+  endfor
+  t = wcfit_mex ("sweep", model, axes, opts, sets);
+endfunction
