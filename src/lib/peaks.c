@@ -423,17 +423,25 @@ static int scan(wc_frf_t *frf, const wc_model_t *model, const wc_grid_t *grid,
 }
 
 /* The first index of the largest of m[0 .. n - 1] (NaNs skipped; 0 when
- * m[0] is NaN): its value first, by four running maxima, then its place. */
+ * m[0] is NaN): its value first, by eight running maxima, then its place. */
 __attribute__((target_clones("avx2", "default")))
 static size_t grid_argmax(const double *m, size_t n)
 {
-    v4d a = {m[0], m[0], m[0], m[0]};
+    v4d a = {m[0], m[0], m[0], m[0]}, b = a;
     size_t k = 1;
-    for (; k + 4 <= n; k += 4) { /* a[j] = m > a[j] ? m : a[j] */
-        v4d x = V4_LOAD(m + k);
-        v4l gt = x > a;
-        a = (v4d) (((v4l) x & gt) | ((v4l) a & ~gt));
+    for (; k + 8 <= n; k += 8) { /* a[j] = m > a[j] ? m : a[j]: two chains */
+        v4d x = V4_LOAD(m + k), y = V4_LOAD(m + k + 4);
+        v4l gx = x > a, gy = y > b;
+        a = (v4d) (((v4l) x & gx) | ((v4l) a & ~gx));
+        b = (v4d) (((v4l) y & gy) | ((v4l) b & ~gy));
     }
+    for (; k + 4 <= n; k += 4) {
+        v4d x = V4_LOAD(m + k);
+        v4l gx = x > a;
+        a = (v4d) (((v4l) x & gx) | ((v4l) a & ~gx));
+    }
+    v4l gb = b > a;
+    a = (v4d) (((v4l) b & gb) | ((v4l) a & ~gb));
     double best = a[0];
     for (; k < n; k++)
         best = m[k] > best ? m[k] : best;

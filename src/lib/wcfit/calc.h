@@ -1,13 +1,16 @@
 /* calc.h: one model's results in plain arrays of doubles (no GSL types),
- * for the bindings (Python, Octave/MATLAB) and for short programs.  Each
+ * for the bindings (Python, Octave/MATLAB) and for short programs, and a
+ * fit and a sweep behind handles (opaque: read by accessors).  Each plain
  * call builds the system, solver and workspaces it needs from the model as
  * it stands, and frees them before it returns.  Series are indexed as in
  * series.h (the masses, then the observables; wc_series_find).
  *
  * Threads: a call only reads the model and writes its outputs, so calls
  * may run at once in several threads on different models, or on one
- * model that no thread changes meanwhile (wc_model_set).  Errors are kept
- * per thread (wc_error_message). */
+ * model that no thread changes meanwhile (wc_model_set).  A fit or sweep
+ * handle is one thread's (it holds its own copy of the model; its run may
+ * start threads of its own); its data are only read.  Errors are kept per
+ * thread (wc_error_message). */
 #ifndef WC_CALC_H
 #define WC_CALC_H
 
