@@ -351,8 +351,9 @@ LANE void lane_c_apply(const wci_peaks_batch_t *b, int v)
 
 /* The right-hand side of derivative d (1..3) into vector d (wci_peaks_solve_at's,
  * without springpots). */
-LANE void lane_rhs(wci_peaks_batch_t *b, int d, v4d om)
+LANE void lane_rhs(wci_peaks_batch_t *b, int d, const double *omega)
 {
+    const v4d om = V4_LOAD(omega); /* (a pointer: a vector argument changes the ABI) */
     size_t n = b->n;
     const v4d two = {2, 2, 2, 2}, three = {3, 3, 3, 3}, four = {4, 4, 4, 4},
               six = {6, 6, 6, 6};
@@ -464,7 +465,7 @@ void wci_peaks_batch_solve(wci_peaks_batch_t *b, const wc_system_t *const *sys,
     }
     lane_solve(b, 0);
     for (int d = 1; d <= 3; d++) {
-        lane_rhs(b, d, vom);
+        lane_rhs(b, d, om);
         lane_solve(b, d);
     }
     for (size_t j = 0; j < nl; j++) {
