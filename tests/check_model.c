@@ -4,6 +4,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "error.h"
 #include "file.h"
@@ -140,6 +141,27 @@ START_TEST(test_link_model_paths)
     free(text);
     wc_model_free(r);
     wc_model_free(c);
+    /* saved to a file: the same text, read back; no temporary left; a
+       file this process read is refused */
+    char dir[] = "/tmp/wcfit-save-XXXXXX", path[64];
+    ck_assert_ptr_nonnull(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/m.yaml", dir);
+    ck_assert_int_eq(wc_model_save(m, path, "a comment"), WC_OK);
+    ck_assert_int_eq(wc_model_load(path, &r), WC_OK);
+    ck_assert_double_eq_tol(r->link[r->link[1].branch].k, 80, 1e-12);
+    ck_assert_int_eq(wc_model_save(m, path, NULL), WC_EINPUT); /* now an input */
+    ck_assert_ptr_nonnull(strstr(wc_error_message(), "input"));
+    FILE *in = fopen(path, "r");
+    char line[64] = "";
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, in));
+    fclose(in);
+    ck_assert_str_eq(line, "# a comment\n");
+    wc_model_free(r);
+    snprintf(path, sizeof path, "%s/no/such.yaml", dir);
+    ck_assert_int_eq(wc_model_save(m, path, NULL), WC_EINPUT);
+    snprintf(path, sizeof path, "%s/m.yaml", dir);
+    unlink(path);
+    ck_assert_int_eq(rmdir(dir), 0); /* nothing else was left there */
     wc_model_free(m);
 }
 END_TEST

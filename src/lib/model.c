@@ -535,6 +535,16 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
     return ferror(fp) ? wc_error(WC_EFAIL, "write error") : WC_OK;
 }
 
+int wc_model_save(const wc_model_t *model, const char *path, const char *comment)
+{
+    wc_output_t o = WC_OUTPUT_INIT;
+    int status = wc_output_open(&o, path);
+    if (status)
+        return status;
+    status = wc_model_write(model, o.fp, comment);
+    return wc_output_end(&o, status, status == WC_OK);
+}
+
 int wc_model_copy(const wc_model_t *model, wc_model_t **out)
 {
     wc_model_t *c = calloc(1, sizeof *c);

@@ -271,6 +271,13 @@ int wc_model_copy(const wc_model_t *model, wc_model_t **out);
  * given, head it as "# ..." lines.  Returns WC_OK or WC_EFAIL. */
 int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment);
 
+/* As wc_model_write, to the file path (NULL: standard output), written as
+ * every output is (a temporary file renamed over path, so a reader never
+ * sees half of it; a file this process read is refused).  Returns WC_OK,
+ * WC_EINPUT ("PATH: cannot create output: ...", "is also an input") or
+ * WC_EFAIL. */
+int wc_model_save(const wc_model_t *model, const char *path, const char *comment);
+
 /* Parses a whole string as a finite double. Returns 0 on success, -1 if
  * text is empty, has trailing characters, overflows or is NaN/Inf. */
 int wc_parse_double(const char *text, double *value);

@@ -288,3 +288,22 @@ def test_sweep_series_grid_and_errors():
         m.sweep([("cushion.k", 1e4, 1e5, 2)], series="nosuch")
     with pytest.raises(wcfit.WcfitError):
         m.sweep([("cushion.k", 1e4, 1e5, 2)], fmin=10, fmax=1)
+
+
+def test_write_reads_back(tmp_path):
+    m = wcfit.Model(MODEL)
+    m.set("cushion.k", 123456.789)
+    m.set("pelvis.m", 31.25)
+    out = tmp_path / "written.yaml"
+    m.write(str(out), comment="written by a test\nsecond line")
+    text = out.read_text()
+    assert text.startswith("# written by a test\n# second line\n")
+    w = wcfit.Model(str(out))
+    assert w.get("cushion.k") == 123456.789 and w.get("pelvis.m") == 31.25
+    assert w.series == m.series
+    assert [g(v) for v in w.peaks()["peak"]] == [g(v) for v in m.peaks()["peak"]]
+    assert not list(tmp_path.glob("written.yaml.tmp*"))
+    with pytest.raises(wcfit.WcfitError, match="input"):
+        m.write(MODEL)  # its own file: inputs are never written
+    with pytest.raises(wcfit.WcfitError, match="cannot"):
+        m.write(str(tmp_path / "no" / "such" / "dir.yaml"))

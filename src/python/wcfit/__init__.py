@@ -63,6 +63,7 @@ for name, res, args in [
     ("wc_model_get", ctypes.c_int, [_vp, ctypes.c_char_p, _dp]),
     ("wc_model_set", ctypes.c_int, [_vp, ctypes.c_char_p, _d]),
     ("wc_model_check", ctypes.c_int, [_vp]),
+    ("wc_model_save", ctypes.c_int, [_vp, ctypes.c_char_p, ctypes.c_char_p]),
     ("wc_series_count", _sz, [_vp]),
     ("wc_series_name", ctypes.c_char_p, [_vp, _sz]),
     ("wc_series_find", _sz, [_vp, ctypes.c_char_p]),
@@ -170,6 +171,15 @@ class Model:
         """Sets path to value (checked as --set checks it)."""
         _check(_lib.wc_model_set(self._h, path.encode(), float(value)))
         _check(_lib.wc_model_check(self._h))
+
+    def write(self, path, comment=None):
+        """Writes the model with its current values as one self-contained
+        YAML file (no includes) that Model reads back to the same values,
+        headed by the comment lines, if given; atomically (a temporary file
+        renamed over path).  A file this process read, the model's own
+        file among them, is refused."""
+        _check(_lib.wc_model_save(self._h, os.fsencode(path),
+                                  comment.encode() if comment else None))
 
     @property
     def series(self):
