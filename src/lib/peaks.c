@@ -431,29 +431,22 @@ static size_t grid_argmax(const double *m, size_t n)
     size_t k = 1;
     for (; k + 8 <= n; k += 8) { /* a[j] = m > a[j] ? m : a[j]: two chains */
         v4d x = V4_LOAD(m + k), y = V4_LOAD(m + k + 4);
-        v4l gx = x > a, gy = y > b;
-        a = (v4d) (((v4l) x & gx) | ((v4l) a & ~gx));
-        b = (v4d) (((v4l) y & gy) | ((v4l) b & ~gy));
+        a = V4_SELECT(x > a, x, a);
+        b = V4_SELECT(y > b, y, b);
     }
     for (; k + 4 <= n; k += 4) {
         v4d x = V4_LOAD(m + k);
-        v4l gx = x > a;
-        a = (v4d) (((v4l) x & gx) | ((v4l) a & ~gx));
+        a = V4_SELECT(x > a, x, a);
     }
-    v4l gb = b > a;
-    a = (v4d) (((v4l) b & gb) | ((v4l) a & ~gb));
+    a = V4_SELECT(b > a, b, a);
     double best = a[0];
     for (; k < n; k++)
         best = m[k] > best ? m[k] : best;
     for (int j = 1; j < 4; j++)
         best = a[j] > best ? a[j] : best;
     const v4d vb = {best, best, best, best};
-    for (k = 0; k + 4 <= n; k += 4) {
-        v4l eq = V4_LOAD(m + k) == vb;
-        v2l o = __builtin_shufflevector(eq, eq, 0, 1) | __builtin_shufflevector(eq, eq, 2, 3);
-        if (o[0] | o[1])
-            break;
-    }
+    for (k = 0; k + 4 <= n && !V4L_ANY(V4_LOAD(m + k) == vb); k += 4)
+        ;
     for (; k < n; k++)
         if (m[k] == best)
             return k;
@@ -470,9 +463,7 @@ static size_t next_candidate(const double *m, size_t k, size_t n, double floor)
     for (;;) {
         for (; k + 5 <= n; k += 4) {
             v4d a = V4_LOAD(m + k);
-            v4l h = (a >= vf) & (a > V4_LOAD(m + k - 1)) & (a > V4_LOAD(m + k + 1));
-            v2l o = __builtin_shufflevector(h, h, 0, 1) | __builtin_shufflevector(h, h, 2, 3);
-            if (o[0] | o[1])
+            if (V4L_ANY((a >= vf) & (a > V4_LOAD(m + k - 1)) & (a > V4_LOAD(m + k + 1))))
                 break;
         }
         size_t end = k + 4 < n - 1 ? k + 4 : n - 1;
@@ -511,12 +502,11 @@ void wci_peaks_plan(const wc_peaks_workspace_t *w, const wc_series_t *ser, size_
         double floor = candidate_floor(w, ser[s], m[best]);
         for (size_t k = next_candidate(m, 1, n, floor); k + 1 < n;
              k = next_candidate(m, k + 1, n, floor)) {
-            size_t i = plan->n++;
-            if (i == WCI_PEAKS_PLAN_CAP) {
+            if (plan->n == WCI_PEAKS_PLAN_CAP) { /* more: the search scans */
                 plan->complete = 0;
-                plan->n = i;
                 break;
             }
+            size_t i = plan->n++;
             plan->s[i] = s;
             plan->k[i] = k;
             plan->t0_hz[i] = grid_start(f, m, n, k);

@@ -21,6 +21,17 @@ typedef long long v4l __attribute__((vector_size(4 * sizeof(long long))));
 #define V4_LOAD(p) __extension__({ v4d v_; memcpy(&v_, (p), sizeof v_); v_; })
 #define V4_STORE(p, v) __extension__({ v4d w_ = (v); memcpy((p), &w_, sizeof w_); })
 
+/* x where the mask m (v4l, all ones or zeros per lane) is set, else y. */
+#define V4_SELECT(m, x, y) ((v4d) (((v4l) (x) & (m)) | ((v4l) (y) & ~(m))))
+
+/* Whether any lane of the mask m (v4l) is set. */
+#define V4L_ANY(m)                                                                  \
+    __extension__({                                                                 \
+        v4l m_ = (m);                                                               \
+        v2l o_ = __builtin_shufflevector(m_, m_, 0, 1) | __builtin_shufflevector(m_, m_, 2, 3); \
+        (o_[0] | o_[1]) != 0;                                                       \
+    })
+
 /* d[j] += x[j] c y[j] for j < n (x c first, as the scalar loop). */
 static inline void wci_add_products(double *d, double c, const double *x, const double *y,
                                     size_t n)

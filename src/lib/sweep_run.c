@@ -65,14 +65,12 @@ typedef struct {
     double dk[WC_SWEEP_MAX_ELEMENTS], dc[WC_SWEEP_MAX_ELEMENTS],
         dm[WC_SWEEP_MAX_ELEMENTS]; /* N/m, N s/m, kg */
     /* groups of GROUP points whose refinements' first solves are batched
-       (point_group): lane j's system, magnitudes, changes and solves; sys
-       and mag point at the lane being worked on */
+       (point_group): lane j's system, magnitudes and solves; sys and mag
+       point at the lane being worked on */
     wci_peaks_batch_t *batch; /* NULL: no groups */
     wc_system_t *lsys[GROUP]; /* lsys[0]: the worker's own sys */
     double *lmag;           /* GROUP x magsize */
     size_t magsize;
-    double ldk[GROUP][WC_SWEEP_MAX_ELEMENTS], ldc[GROUP][WC_SWEEP_MAX_ELEMENTS],
-        ldm[GROUP][WC_SWEEP_MAX_ELEMENTS];
     wci_peaks_plan_t lplan[GROUP]; /* their refinements */
     double *ly;             /* GROUP x PLAN_CAP x 8 n: the plans' solves */
 } worker_t;
@@ -110,13 +108,11 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     w->Y = gsl_vector_complex_alloc(n);
     w->km_prev = calloc(sw->naxes, sizeof *w->km_prev);
     w->ser = wc_malloc_n(sw->nseries, 1, sizeof *w->ser);
-    w->magsize = GSL_MAX(sw->nseries * sw->grid.n, sw->r1n);
-    w->mag = w->lmag = wc_malloc_n(w->magsize, 1, sizeof *w->mag);
     w->lsys[0] = w->sys;
     w->ref = wc_malloc_n(sw->naxes, 1, sizeof *w->ref);
     w->r1k = wc_malloc_n(GSL_MAX(sw->r1n, 1), R1K_STRIDE, sizeof *w->r1k);
     w->r1bad = wc_malloc_n(GSL_MAX(sw->r1n, sw->grid.n), 1, sizeof *w->r1bad);
-    if (!w->Y || !w->km_prev || !w->ser || !w->mag || !w->ref || !w->r1k || !w->r1bad)
+    if (!w->Y || !w->km_prev || !w->ser || !w->ref || !w->r1k || !w->r1bad)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t a = 0; a < sw->naxes; a++)
         if ((status = wc_model_param_ref(w->model, sw->axis[a].path, &w->ref[a])))
@@ -132,19 +128,15 @@ static int worker_init(worker_t *w, const wc_sweep_t *sw)
     for (size_t s = 0; s < sw->nseries; s++)
         w->ser[s] = wc_series_of(sw->model, sw->series[s]);
     /* the reference case's refinements in batches (see point_group) */
-    if (w->pw && w->sys0 && sw->r1 && !w->pw->imp->dense_only &&
-        (status = wci_peaks_batch_alloc(w->sys, &w->batch)))
+    if (w->pw && w->sys0 && sw->r1 && (status = wci_peaks_batch_alloc(w->sys, &w->batch)))
         return status;
-    if (w->batch) {
-        free(w->lmag);
-        w->mag = w->lmag = wc_malloc_n(GROUP, w->magsize, sizeof *w->lmag);
-        w->ly = wc_malloc_n(GROUP * PLAN_CAP, 8 * n, sizeof *w->ly);
-        if (!w->lmag || !w->ly)
-            return wc_error(WC_EFAIL, "out of memory");
-        for (size_t j = 1; j < GROUP; j++)
-            if ((status = wc_system_alloc(w->model, &w->lsys[j])))
-                return status;
-    }
+    w->magsize = GSL_MAX(sw->nseries * sw->grid.n, sw->r1n);
+    w->mag = w->lmag = wc_malloc_n(w->batch ? GROUP : 1, w->magsize, sizeof *w->lmag);
+    if (!w->lmag || (w->batch && !(w->ly = wc_malloc_n(GROUP * PLAN_CAP, 8 * n, sizeof *w->ly))))
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t j = 1; w->batch && j < GROUP; j++)
+        if ((status = wc_system_alloc(w->model, &w->lsys[j])))
+            return status;
     return WC_OK;
 }
 
@@ -298,7 +290,7 @@ static size_t r1_pass(const wc_sweep_t *sw, const double *t, double dc, double *
         V4_STORE(mag + k, n2 / d2);
         any |= b;
     }
-    if (!(any[0] | any[1] | any[2] | any[3]))
+    if (!V4L_ANY(any))
         return 0;
     for (size_t k = 0; k < n; k += R1_LANES) { /* rare: which ones */
         R1_BLOCK();
@@ -477,13 +469,13 @@ static int point(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
  * (wci_peaks_batch_solve: the scalar solve's numbers); then each point
  * finished in order with its solves handed to the search.  *done gets
  * how many points are complete.  A grid that fails makes *redo 1 (the
- * caller repeats the points one by one, which reports it where it
- * belongs); else returns the status of point p[*done]. */
+ * caller runs the points one by one, which reports it where it belongs);
+ * else returns the status of point p[*done]. */
 static int point_group(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t method,
                        const size_t *p, double *const *out, size_t ng, size_t *done,
                        int *redo)
 {
-    size_t n = sw->model->n_dof, ne = sizeof w->dk;
+    size_t n = sw->model->n_dof;
     unsigned long fallbacks = w->fallbacks;
     size_t lane[GROUP * PLAN_CAP], slot[GROUP * PLAN_CAP], nreq = 0, j;
     int status = WC_OK;
@@ -494,11 +486,8 @@ static int point_group(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t meth
         w->mag = w->lmag + j * w->magsize;
         if ((status = point_grid(w, sw, method, p[j], out[j])))
             break;
-        if (!w->sys_point)
+        if (!w->sys_point) /* the lane's system holds its point from here on */
             load_point(w, sw, p[j]);
-        memcpy(w->ldk[j], w->dk, ne);
-        memcpy(w->ldc[j], w->dc, ne);
-        memcpy(w->ldm[j], w->dm, ne);
         wci_peaks_plan_t *pl = &w->lplan[j];
         pl->y = w->ly + j * PLAN_CAP * 8 * n;
         wci_peaks_plan(w->pw, w->ser, sw->nseries, &sw->grid, w->mag, pl);
@@ -533,11 +522,7 @@ static int point_group(worker_t *w, const wc_sweep_t *sw, wc_sweep_method_t meth
     for (j = 0; j < ng && !status; j++) {
         w->sys = w->lsys[j];
         w->mag = w->lmag + j * w->magsize;
-        w->sys_point = 1;
-        w->delta = 1;
-        memcpy(w->dk, w->ldk[j], ne);
-        memcpy(w->dc, w->ldc[j], ne);
-        memcpy(w->dm, w->ldm[j], ne);
+        w->sys_point = 1; /* so nothing loads another point's changes */
         wci_peaks_prepare(w->pw, &w->lplan[j]);
         status = point_finish(w, sw, p[j], out[j]);
         wci_peaks_prepare(w->pw, NULL);
@@ -585,7 +570,7 @@ static void *run_worker(void *arg)
         int group = w.batch && !R->sw->unbatched &&
                     wci_sweep_uses_lowrank(R->sw, R->method) && R->sw->precomputed;
         while (k < k1 && !status) {
-            size_t ng = group ? GSL_MIN(GROUP, k1 - k) : 0, done = 0, p[GROUP];
+            size_t ng = group ? GSL_MIN(GROUP, k1 - k) : 1, done = 0, p[GROUP];
             double *out[GROUP];
             int redo = 1;
             for (size_t j = 0; j < ng; j++) {
@@ -594,17 +579,11 @@ static void *run_worker(void *arg)
             }
             if (ng > 1)
                 status = point_group(&w, R->sw, R->method, p, out, ng, &done, &redo);
-            if (!redo) {
-                for (size_t j = 0; j < done; j++)
-                    R->ok[k + j] = 1;
-                k += done;
-            } else { /* one point */
-                p[0] = R->shard_i + k * R->shard_n;
-                status = point(&w, R->sw, R->method, p[0], R->out + k * nv);
-                done = 0;
-                if (!status)
-                    R->ok[k++] = 1;
-            }
+            for (; redo && done < ng && !status; done += !status) /* one by one */
+                status = point(&w, R->sw, R->method, p[done], out[done]);
+            for (size_t j = 0; j < done; j++)
+                R->ok[k + j] = 1;
+            k += done;
             if (status) {
                 char where[64];
                 snprintf(where, sizeof where, "sweep point %zu", p[done]);

@@ -409,8 +409,9 @@ static int reduced(wc_zeros_t *w, size_t d, size_t *m)
                 G[i * tg + j] -= v[i] / cv * cg[j];
     }
 #undef IX
-    for (size_t i = 0; i < r * r; i++)
-        gmax = GSL_MAX(gmax, fabs(G[(i / r) * tg + i % r]));
+    for (size_t i = 0; i < r; i++)
+        for (size_t j = 0; j < r; j++)
+            gmax = GSL_MAX(gmax, fabs(G[i * tg + j]));
     if (!isfinite(gmax) || gsl_eigen_nonsymm(w->G, w->ev, w->nw))
         return 1;
     *m = r;

@@ -25,6 +25,7 @@ import numpy as np
 __all__ = ["Model", "FitResult", "FitParam", "WcfitError", "library_path", "__version__"]
 
 WC_OK, WC_EFAIL, WC_EINPUT = 0, 1, 2
+_WC_NONE = ctypes.c_size_t(-2).value  # model.h's WC_NONE: no index (a lookup failed)
 
 
 class WcfitError(Exception):
@@ -190,7 +191,7 @@ class Model:
 
     def _series_index(self, name):
         i = _lib.wc_series_find(self._h, name.encode())
-        if i >= _lib.wc_series_count(self._h):  # WC_NONE
+        if i == _WC_NONE:
             raise WcfitError(WC_EINPUT, "no series '%s' (the model has %s)"
                              % (name, ", ".join(self.series)))
         return i
@@ -414,7 +415,7 @@ def _fit(self, data, params=None, bounds=None, series=None, ci=None, boot=1000, 
     d = _data_handle(data)
     h = _vp()
     try:
-        s = 2 ** (8 * ctypes.sizeof(_sz)) - 2 if series is None else self._series_index(series)
+        s = _WC_NONE if series is None else self._series_index(series)
         _check(_lib.wc_calc_fit_alloc(self._h, d, s, ctypes.byref(h)))
         for p in params or []:
             lo, hi = (bounds or {}).get(p, (0.0, 0.0))
