@@ -10,7 +10,7 @@
  * Numerical Algorithms, 2nd ed., 2002, sec. 9.3); otherwise complex LU
  * with partial pivoting (gsl_linalg_complex_LU_*).  Singularity is judged
  * on the equilibrated matrix's pivots. */
-#include "impedance.h"
+#include "impedance_internal.h"
 
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
@@ -306,6 +306,15 @@ int wc_impedance_factor_qep(wc_impedance_t *w, const wc_system_t *sys,
     if (status)
         return wc_error(WC_EFAIL, "Q(lambda) singular at lambda = %g%+gi", lr, li);
     return WC_OK;
+}
+
+int wci_impedance_factor_km(wc_impedance_t *w, const wc_system_t *sys, double a)
+{
+    w->omega = GSL_NAN;
+    w->sparse = NULL;
+    if (!sys->elim || !sys->rowabs || w->dense_only || sys->n != w->n || sys->npot)
+        return 1;
+    return sparse_factor(w, sys, a, 0, 0, 0, 1);
 }
 
 int wc_impedance_solve(const wc_impedance_t *w, const gsl_vector_complex *b,

@@ -19,7 +19,8 @@
  * QZ) and damps each real zero to first order, as a simple eigenvalue of
  * a nonsymmetric pencil moves by -(y^T dQ x) / (y^T Q' x) (Wilkinson,
  * The Algebraic Eigenvalue Problem, 1965, ch. 2), its vectors x and y
- * from inverse iteration. */
+ * from two sparse solves with K - w0^2 M (inverse iteration where that
+ * does not factorise sparse). */
 #include "zeros.h"
 
 #include <gsl/gsl_complex_math.h>
@@ -34,6 +35,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "impedance_internal.h"
 #include "simd_internal.h"
 
 int wc_zeros_alloc(size_t n, wc_zeros_t **out)
@@ -65,6 +67,12 @@ int wc_zeros_alloc(size_t n, wc_zeros_t **out)
     w->w0 = wc_malloc_n(n, 1, sizeof *w->w0);
     w->ym = wc_malloc_n(n, 1, sizeof *w->ym);
     w->cx = wc_malloc_n(n, 1, sizeof *w->cx);
+    w->zb = gsl_vector_complex_alloc(n);
+    w->zx = gsl_vector_complex_alloc(n);
+    if (wc_impedance_alloc(n, &w->imp)) {
+        wc_zeros_free(w);
+        return WC_EFAIL;
+    }
     w->cache_d = WC_NONE;
     if (n >= 3) {
         w->G = gsl_matrix_alloc(n - 1, n - 1);
@@ -78,7 +86,7 @@ int wc_zeros_alloc(size_t n, wc_zeros_t **out)
     }
     if (!w->A || !w->B || !w->alpha || !w->beta || !w->s || !w->gw || !w->gw1 || !w->Kp ||
         !w->Mp || !w->Kc || !w->Mc || !w->X || !w->Yl || !w->LU || !w->perm || !w->v ||
-        !w->w0 || !w->ym || !w->cx) {
+        !w->w0 || !w->ym || !w->cx || !w->zb || !w->zx) {
         wc_zeros_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -111,6 +119,9 @@ void wc_zeros_free(wc_zeros_t *w)
     free(w->w0);
     free(w->ym);
     free(w->cx);
+    gsl_vector_complex_free(w->zb);
+    gsl_vector_complex_free(w->zx);
+    wc_impedance_free(w->imp);
     free(w);
 }
 
@@ -260,14 +271,72 @@ int wc_zeros_compute(wc_zeros_t *w, const wc_system_t *sys, size_t d, double ome
     return WC_OK;
 }
 
+/* Column j of X and Yl directly where K - lambda M (S) factorises sparse:
+ * Q = K' - lambda M' = S + u e_d^T with u = -kg - S e_d (M diagonal), so
+ * x = S^-1 kg + e_d and y = S^-1 e_d (S symmetric) leave Q x = -f (kg +
+ * S e_d) and y^T Q = -f e_d^T, f = (S^-1 kg)_d: null vectors where f is
+ * 0, as it is at an exact zero (Y_d = 0).  lambda's rounding makes f
+ * grow as S nears singular (a zero near a pole): the vectors are taken
+ * where both residuals are below DIRECT_TOL of |Q| |x| and |Q| |y|.
+ * Returns 0, or 1 where S has no sparse order, a pivot too small (K -
+ * w0^2 M unpivoted) or larger residuals: inverse iteration then. */
+#define DIRECT_TOL 1e-11
+
+static int direct_vectors(wc_zeros_t *w, const wc_system_t *sys, size_t d, double lambda,
+                          size_t j)
+{
+    size_t n = w->n;
+    if (wci_impedance_factor_km(w->imp, sys, -lambda))
+        return 1;
+    /* |Q| (bounded by its largest diagonal terms) and |kg + S e_d| */
+    double qmax = 0, umax = 0, f = 0;
+    for (size_t i = 0; i < n; i++) {
+        double kg = gsl_vector_get(sys->kg, i), m = gsl_matrix_get(sys->M, i, i);
+        qmax = GSL_MAX(qmax, GSL_MAX(fabs(kg), fabs(gsl_matrix_get(sys->K, i, i))));
+        qmax = GSL_MAX(qmax, lambda * m);
+        umax = GSL_MAX(umax, fabs(kg + gsl_matrix_get(sys->K, i, d) - (i == d) * lambda * m));
+    }
+    for (int left = 0; left < 2; left++) {
+        gsl_vector_complex_set_zero(w->zb);
+        if (left)
+            gsl_vector_complex_set(w->zb, d, GSL_COMPLEX_ONE);
+        else
+            for (size_t i = 0; i < n; i++)
+                gsl_vector_complex_set(w->zb, i, gsl_complex_rect(gsl_vector_get(sys->kg, i), 0));
+        if (wc_impedance_solve(w->imp, w->zb, w->zx)) {
+            wc_error_clear();
+            return 1;
+        }
+        gsl_matrix *V = left ? w->Yl : w->X;
+        double nv = 0;
+        for (size_t i = 0; i < n; i++) {
+            double x = GSL_REAL(gsl_vector_complex_get(w->zx, i)) + (!left && i == d);
+            gsl_matrix_set(V, i, j, x);
+            nv = GSL_MAX(nv, fabs(x));
+        }
+        if (!left)
+            f = gsl_matrix_get(V, d, j) - 1; /* (S^-1 kg)_d */
+        /* |Q x| = |f| |kg + S e_d|, |y^T Q| = |f| */
+        if (!(nv > 0) || !isfinite(nv) || !(fabs(f) * (left ? 1 : umax) <= DIRECT_TOL * qmax * nv))
+            return 1;
+        for (size_t i = 0; i < n; i++)
+            gsl_matrix_set(V, i, j, gsl_matrix_get(V, i, j) / nv);
+    }
+    w->nsparse++;
+    return 0;
+}
+
 /* The right and left null vectors of Q = K' - lambda M' into column j of
  * w->X and w->Yl, by two steps of inverse iteration each from a vector of
  * ones on one LU factorisation (P Q = L U; the left ones solve
  * U^T L^T P y = v), at lambda (1 + 1e-10) so that Q is not exactly
  * singular (an exactly zero pivot is made a tiny one). */
-static int null_vectors(wc_zeros_t *w, double lambda, size_t j)
+static int null_vectors(wc_zeros_t *w, const wc_system_t *sys, size_t d, double lambda,
+                        size_t j)
 {
     size_t n = w->n;
+    if (direct_vectors(w, sys, d, lambda, j) == 0)
+        return WC_OK;
     double l = lambda * (1 + 1e-10);
     int sg, status;
     for (size_t a = 0; a < n; a++)
@@ -474,7 +543,7 @@ int wc_zeros_undamped(wc_zeros_t *w, const wc_system_t *sys, size_t d, double wl
                 double w0 = sqrt(GSL_REAL(lam));
                 if (w0 >= wlo && w0 <= whi) { /* vectors only where asked for */
                     w->w0[w->nr] = w0;
-                    if ((status = null_vectors(w, w0 * w0, w->nr)))
+                    if ((status = null_vectors(w, sys, d, w0 * w0, w->nr)))
                         return status;
                     double ym = 0;
                     for (size_t i = 0; i < n; i++)

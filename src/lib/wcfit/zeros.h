@@ -13,6 +13,7 @@
 #include <gsl/gsl_vector.h>
 
 #include "assemble.h"
+#include "impedance.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -48,6 +49,10 @@ typedef struct {
     gsl_matrix *LU;            /* n x n */
     gsl_permutation *perm;     /* n */
     gsl_vector *v;             /* n */
+    wc_impedance_t *imp;       /* n: K - w0^2 M, sparse, for the vectors */
+    gsl_vector_complex *zb, *zx; /* n: its right-hand side and solution */
+    size_t nsparse;            /* real zeros whose vectors came from the sparse
+                                  solves, since allocated (diagnostics) */
 } wc_zeros_t;
 
 /* Allocates a workspace for systems of n degrees of freedom.  Returns
