@@ -14,8 +14,8 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
-	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_internal.h src/lib/simd_internal.h \
-	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/transient.c \
+	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
+	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age (doc/library.md: a release that only adds
@@ -51,7 +51,7 @@ WC_LIBS = src/lib/libwcfit.la
 bin_PROGRAMS = src/wcfit
 src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli_inputs.c src/cli/cli.h \
 	src/cli/commands.c src/cli/commands.h src/cli/cmd_fit.c src/cli/fit_report.c src/cli/fit_report.h src/cli/cmd_sweep.c \
-	src/cli/cmd_ride.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/ride_runs.c src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
+	src/cli/cmd_ride.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
 # (with GSL's static archives where configure found them: see configure.ac)
 if WC_STATIC_GSL
 src_wcfit_LDADD = src/lib/.libs/libwcfit.a $(WC_GSL_STATIC_LIBS) $(YAML_LIBS) $(LIBS)

@@ -381,6 +381,59 @@ START_TEST(test_ride_lowrank)
 }
 END_TEST
 
+/* A ride request resolved (wc_ride_input_init): a road's spectrum is
+ * wc_spectrum_road's, the defaults are Wk, an hour and the first
+ * observable's masses; every bad request an input error naming what is
+ * wrong, with nothing left allocated. */
+START_TEST(test_ride_input)
+{
+    wc_model_t *m = tu_model_file("params/foam.yaml");
+    wc_ride_input_t in;
+    wc_ride_request_t req = {'C', 3.0, NULL, NULL, NULL, 0.4, 0, 0, 0, 0};
+    ck_assert_int_eq(wc_ride_input_init(&in, m, &req), WC_OK);
+    wc_spectrum_t ref;
+    double gd;
+    ck_assert_int_eq(wc_road_class('C', &gd), 0);
+    ck_assert_int_eq(wc_spectrum_road(&ref, gd, 3.0, 0.5, 80, 4000), WC_OK);
+    ck_assert_uint_eq(in.spec.n, ref.n);
+    for (size_t k = 0; k < ref.n; k++)
+        ck_assert(in.spec.f[k] == ref.f[k] && in.spec.psd[k] == ref.psd[k]);
+    ck_assert_str_eq(in.weighting->name, "Wk");
+    ck_assert(in.duration == 3600 && in.speed == 3.0 && in.wheelbase == 0.4);
+    ck_assert_uint_eq(in.seat, m->obs[0].num);
+    ck_assert_uint_eq(in.frame, m->obs[0].den);
+    wc_spectrum_clear(&ref);
+    wc_ride_input_clear(&in);
+    ck_assert_ptr_null(in.spec.f);
+    static const struct {
+        wc_ride_request_t req;
+        const char *says;
+    } bad[] = {
+        {{0, 3, NULL, NULL, NULL, 0, 0, 0, 0, 0}, "give one of them"},
+        {{'C', 3, "x.csv", NULL, NULL, 0, 0, 0, 0, 0}, "give one of them"},
+        {{'Q', 3, NULL, NULL, NULL, 0, 0, 0, 0, 0}, "road class 'Q'"},
+        {{'C', 0, NULL, NULL, NULL, 0, 0, 0, 0, 0}, "needs a speed"},
+        {{'C', 2e3, NULL, NULL, NULL, 0, 0, 0, 0, 0}, "speed 2000 m/s"},
+        {{'C', 3, NULL, NULL, NULL, -1, 0, 0, 0, 0}, "wheelbase -1 m"},
+        {{'C', 3, NULL, NULL, NULL, 0, 2e9, 0, 0, 0}, "duration 2e+09 s"},
+        {{'C', 3, NULL, NULL, NULL, 0, 0, 10, 5, 0}, "ride band 10 .. 5 Hz"},
+        {{'C', 3, NULL, NULL, NULL, 0, 0, 0, 0, 1}, "1 spectrum points"},
+        {{'C', 3, NULL, "Wz", NULL, 0, 0, 0, 0, 0}, "unknown weighting 'Wz'"},
+        {{'C', 3, NULL, NULL, "nope", 0, 0, 0, 0, 0}, "unknown observable 'nope'"},
+        {{0, 0, "/nonexistent/psd.csv", NULL, NULL, 0, 0, 0, 0, 0}, "/nonexistent/psd.csv"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        ck_assert_int_eq(wc_ride_input_init(&in, m, &bad[i].req), WC_EINPUT);
+        ck_assert_msg(strstr(wc_error_message(), bad[i].says), "case %zu: '%s'", i,
+                      wc_error_message());
+        ck_assert_ptr_null(in.spec.f);
+    }
+    ck_assert_int_eq(wc_weighting_pick("none", &in.weighting), WC_OK);
+    ck_assert_ptr_null(in.weighting);
+    wc_model_free(m);
+}
+END_TEST
+
 Suite *ride_suite(void)
 {
     Suite *s = suite_create("ride");
@@ -396,6 +449,7 @@ Suite *ride_suite(void)
     tcase_add_test(tc0, test_ride_lowrank);
     tcase_add_test(tc0, test_seat_closed_form);
     tcase_add_test(tc0, test_seat_model);
+    tcase_add_test(tc0, test_ride_input);
     suite_add_tcase(s, tc0);
     return s;
 }

@@ -30,7 +30,7 @@ typedef struct {
     wc_design_constraint_t cons[WC_DESIGN_MAX_CONSTRAINTS + 1];
     size_t ncons;
     wc_grid_t grid;
-    wc_spectrum_t spec;
+    wc_ride_input_t rin;
     wc_design_options_t opt;
     int ride;
     const wc_design_method_t *method; /* the search's */
@@ -44,7 +44,7 @@ static void setup_clear(setup_t *S)
     for (size_t j = 0; j < S->np; j++)
         free(S->par[j].path);
     wc_grid_clear(&S->grid);
-    wc_spectrum_clear(&S->spec);
+    wc_ride_input_clear(&S->rin);
     wc_model_free(S->model);
 }
 
@@ -102,14 +102,9 @@ static int setup(const wc_cli_t *cli, setup_t *S)
     if (S->ride || cli->road || cli->psd) {
         /* ride quantities over ISO 2631-1's band, 0.5-80 Hz on 4000 points
            (--fmin/--fmax set the peak search's grid) */
-        if ((status = wc_cli_ride_check(cli, "design", 0.5, 80, &S->opt.duration)) ||
-            (status = wc_cli_weighting(cli, &S->opt.weighting)) ||
-            (status = wc_cli_seat_frame(cli, S->model, &S->opt.seat, &S->opt.frame)) ||
-            (status = wc_cli_spectrum(cli, 0.5, 80, 4000, &S->spec)))
+        if ((status = wc_cli_ride_input(cli, S->model, "design", 0.5, 80, 4000, &S->rin)))
             return status;
-        S->opt.spec = &S->spec;
-        S->opt.wheelbase = cli->wheelbase;
-        S->opt.speed = cli->speed;
+        wc_design_options_ride(&S->opt, &S->rin);
     }
     if (cli->starts) { /* N asked for: N run */
         S->opt.starts = cli->starts;

@@ -117,7 +117,7 @@ static int items(const wc_cli_t *cli, item_t *it, size_t *n, char *buf, size_t b
     if (nmodes != 1)
         return wc_error(WC_EINPUT, "evaluate: give one of --channel CH[,CH...], --axis "
                         "x|y|z=CH (repeatable) or --seat CH --floor CH");
-    if (cli->weighting && (status = wc_cli_weighting(cli, &given)))
+    if (cli->weighting && (status = wc_weighting_pick(cli->weighting, &given)))
         return status;
     if (cli->seat_ch || cli->floor_ch) {
         *mode = 2;

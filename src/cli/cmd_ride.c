@@ -28,19 +28,6 @@ static const char *weighting_names(char *buf, size_t size)
     return buf;
 }
 
-static int pick_weighting(const char *name, const wc_weighting_t **w)
-{
-    char names[128];
-    *w = NULL;
-    if (!name || strcmp(name, "none") == 0)
-        return WC_OK;
-    *w = wc_weighting_lookup(name);
-    if (!*w)
-        return wc_error(WC_EINPUT, "unknown weighting '%.64s' (expected %s or none)", name,
-                        weighting_names(names, sizeof names));
-    return WC_OK;
-}
-
 int wc_cmd_weighting(wc_cli_t *cli)
 {
     wc_output_t o = WC_OUTPUT_INIT;
@@ -53,7 +40,7 @@ int wc_cmd_weighting(wc_cli_t *cli)
                           weighting_names(names, sizeof names));
         goto cleanup;
     }
-    if ((status = pick_weighting(cli->pos[0], &w)))
+    if ((status = wc_weighting_pick(cli->pos[0], &w)))
         goto cleanup;
     if (!w) {
         status = wc_error(WC_EINPUT, "weighting: expected a weighting name");
@@ -109,25 +96,10 @@ cleanup:
     return status;
 }
 
-/* Seat (cushion top) and frame (cushion base): the masses of --observable,
- * else of the model's first observable. */
-int wc_cli_seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat, size_t *frame)
+int wc_cli_ride_input(const wc_cli_t *cli, const wc_model_t *m, const char *cmd, double fmin,
+                      double fmax, size_t npts, wc_ride_input_t *in)
 {
-    size_t i = cli->observable ? wc_model_find_observable(m, cli->observable) : 0;
-    if (cli->observable && i == WC_NONE)
-        return wc_error(WC_EINPUT, "--observable: unknown observable '%.64s'",
-                        cli->observable);
-    if (m->n_obs == 0)
-        return wc_error(WC_EINPUT, "the model defines no observable seat/frame "
-                        "(e.g. seat_transmissibility: {num: seat, den: frame})");
-    *seat = m->obs[i].num;
-    *frame = m->obs[i].den;
-    return WC_OK;
-}
-
-int wc_cli_ride_check(const wc_cli_t *cli, const char *cmd, double fmin, double fmax,
-                      double *duration)
-{
+    memset(in, 0, sizeof *in);
     if (!cli->road == !cli->psd)
         return wc_error(WC_EINPUT, "%s: give --road A..H (with --speed) or --psd FILE", cmd);
     if (cli->road && !(cli->speed > 0))
@@ -138,39 +110,25 @@ int wc_cli_ride_check(const wc_cli_t *cli, const char *cmd, double fmin, double 
     if (cli->speed > WC_RIDE_MAX_SPEED)
         return wc_error(WC_EINPUT, "--speed %g m/s is beyond %g m/s", cli->speed,
                         WC_RIDE_MAX_SPEED);
-    *duration = cli->duration > 0 ? cli->duration : 3600;
-    if (*duration > WC_RIDE_MAX_DURATION)
-        return wc_error(WC_EINPUT, "--duration %g s is beyond %g s", *duration,
+    if (cli->duration > WC_RIDE_MAX_DURATION)
+        return wc_error(WC_EINPUT, "--duration %g s is beyond %g s", cli->duration,
                         WC_RIDE_MAX_DURATION);
-    return WC_OK;
-}
-
-int wc_cli_spectrum(const wc_cli_t *cli, double fmin, double fmax, size_t npts,
-                    wc_spectrum_t *spec)
-{
-    if (cli->road) {
-        double gd;
-        wc_road_class(cli->road, &gd);
-        return wc_spectrum_road(spec, gd, cli->speed, fmin, fmax, npts);
-    }
-    return wc_spectrum_load(spec, cli->psd, fmin, fmax, npts);
-}
-
-int wc_cli_weighting(const wc_cli_t *cli, const wc_weighting_t **w)
-{
-    return pick_weighting(cli->weighting ? cli->weighting : "Wk", w);
+    if (cli->observable && wc_model_find_observable(m, cli->observable) == WC_NONE)
+        return wc_error(WC_EINPUT, "--observable: unknown observable '%.64s'",
+                        cli->observable);
+    wc_ride_request_t req = {cli->road, cli->speed, cli->psd, cli->weighting, cli->observable,
+                             cli->wheelbase, cli->duration, fmin, fmax, npts};
+    return wc_ride_input_init(in, m, &req);
 }
 
 int wc_cmd_seat(wc_cli_t *cli)
 {
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
-    wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
+    wc_ride_input_t in = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
     wc_ride_t ride;
     wc_output_t o = WC_OUTPUT_INIT;
     int have_ride = 0;
-    const wc_weighting_t *w = NULL;
-    size_t seat = 0, frame = 0;
     memset(&ride, 0, sizeof ride);
     int status = WC_OK;
     if (cli->npos != 1) {
@@ -179,21 +137,19 @@ int wc_cmd_seat(wc_cli_t *cli)
         goto cleanup;
     }
     double fmin = cli->have_fmin ? cli->fmin : 0.5; /* ISO 2631-1: 0.5-80 Hz */
-    double fmax = cli->have_fmax ? cli->fmax : 80, duration = 0;
+    double fmax = cli->have_fmax ? cli->fmax : 80;
     size_t npts = cli->have_points ? cli->points : 4000;
-    if ((status = wc_cli_ride_check(cli, "seat", fmin, fmax, &duration)))
-        goto cleanup;
-    if ((status = pick_weighting(cli->weighting ? cli->weighting : "Wk", &w)) ||
-        (status = wc_cli_model(cli, &model)) ||
-        (status = wc_cli_seat_frame(cli, model, &seat, &frame)) ||
-        (status = wc_system_alloc(model, &sys)))
+    if ((status = wc_cli_model(cli, &model)) || (status = wc_system_alloc(model, &sys)))
         goto cleanup;
     if ((status = wc_output_open(&o, cli->output)))
         goto cleanup; /* a PSD that is the output is refused as it is read */
-    if ((status = wc_cli_spectrum(cli, fmin, fmax, npts, &spec)) ||
-        (status = wc_ride_compute(model, sys, &spec, w, seat, frame, cli->wheelbase,
-                                  cli->speed, duration, &ride)))
+    if ((status = wc_cli_ride_input(cli, model, "seat", fmin, fmax, npts, &in)) ||
+        (status = wc_ride_compute(model, sys, &in.spec, in.weighting, in.seat, in.frame,
+                                  in.wheelbase, in.speed, in.duration, &ride)))
         goto cleanup;
+    const wc_spectrum_t *spec = &in.spec;
+    size_t seat = in.seat, frame = in.frame;
+    double duration = in.duration;
     have_ride = 1;
     static const char *const hdr[] = {"quantity", "value"};
     wc_csv_t t;
@@ -219,8 +175,8 @@ int wc_cmd_seat(wc_cli_t *cli)
     ROW("input_wrms_ms2", ride.input_wrms);
     ROW("input_rms_ms2", ride.input_rms);
     ROW("duration_s", duration);
-    ROW("fmin_hz", spec.f[0]);
-    ROW("fmax_hz", spec.f[spec.n - 1]);
+    ROW("fmin_hz", spec->f[0]);
+    ROW("fmax_hz", spec->f[spec->n - 1]);
     /* every mass's, but not again a summary row (a mass called seat or
        frame is the seat's or the frame's) */
     size_t nsummary = nsaid;
@@ -242,7 +198,7 @@ cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
     if (have_ride)
         wc_ride_clear(&ride);
-    wc_spectrum_clear(&spec);
+    wc_ride_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(model);
     return status;

@@ -69,9 +69,8 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
     wc_sweep_t *sw = NULL;
     wc_grid_t grid = {0, NULL};
-    wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
-    const wc_weighting_t *weighting = NULL;
-    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0, seat = 0, frame = 0;
+    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
     int status;
     if (cli->npos != 1)
         return wc_error(WC_EINPUT, "sensitivity: expected one MODEL file (or --from "
@@ -85,11 +84,7 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     /* ride quantities over ISO 2631-1's band, 0.5-80 Hz on 4000 points (the
        --fmin/--fmax options set the sweep's grid) */
     int ride = cli->road || cli->psd;
-    double duration = 0;
-    if (ride && ((status = wc_cli_ride_check(cli, "sensitivity", 0.5, 80, &duration)) ||
-                 (status = wc_cli_weighting(cli, &weighting)) ||
-                 (status = wc_cli_seat_frame(cli, model, &seat, &frame)) ||
-                 (status = wc_cli_spectrum(cli, 0.5, 80, 4000, &spec))))
+    if (ride && (status = wc_cli_ride_input(cli, model, "sensitivity", 0.5, 80, 4000, &rin)))
         goto done;
     for (; naxes < cli->nvary; naxes++)
         if ((status = wc_cli_range(model, "--vary", cli->vary[naxes], &axes[naxes])))
@@ -135,7 +130,7 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
             char name[300];
             snprintf(name, sizeof name, "%s_wrms_ms2", model->mass[i].name);
             status = add_col(S, name, nc);
-            S->dflt[c0 + 1 + i] = i == seat;
+            S->dflt[c0 + 1 + i] = i == rin.seat;
         }
     }
     if (status || (status = resolve_quantities(cli, S, qs, nq))) { /* before the run */
@@ -151,11 +146,10 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
         memcpy(S->f + r * nc, sweep_f + r * nv, nv * sizeof *sweep_f);
     free(sweep_f);
     if (!status && ride) { /* every run's, after the sweep's columns */
-        wc_ride_runs_t job = {model, sw, (const char *const *) S->axis, S->d, 0, 1, S->runs,
-                              &spec, weighting, seat, frame, cli->wheelbase, cli->speed,
-                              duration, S->f + nv, S->ncol};
         wc_progress_start(cli, "sensitivity: ride quantities", S->runs);
-        status = wc_cli_ride_runs(&job, cli->threads);
+        status = wc_sweep_ride(sw, &rin, 0, 1, S->runs, cli->threads,
+                               wc_progress_drawing() ? wc_progress_set : NULL, S->f + nv,
+                               S->ncol);
         wc_progress_stop();
     }
     goto done;
@@ -166,7 +160,7 @@ done:
         free(axes[a].path);
     wc_sweep_free(sw);
     wc_grid_clear(&grid);
-    wc_spectrum_clear(&spec);
+    wc_ride_input_clear(&rin);
     wc_model_free(model);
     return status;
 }

@@ -144,9 +144,12 @@ static int sweep_identity(const wc_cli_t *cli, wc_model_t *model,
 /* The ride columns' input as the identity says it, into buf: the road or
  * the PSD file's sha256, the weighting, SEAT's masses, wheelbase, speed,
  * exposure and band. */
-static int ride_text(const wc_cli_t *cli, const wc_model_t *m, const wc_weighting_t *w,
-                     size_t seat, size_t frame, double duration, char *buf, size_t n)
+static int ride_text(const wc_cli_t *cli, const wc_model_t *m, const wc_ride_input_t *in,
+                     char *buf, size_t n)
 {
+    const wc_weighting_t *w = in->weighting;
+    size_t seat = in->seat, frame = in->frame;
+    double duration = in->duration;
     char input[200], b1[32], b2[32], b3[32];
     if (cli->psd) {
         char *bytes = NULL, hex[65];
@@ -226,10 +229,9 @@ int wc_cmd_sweep(wc_cli_t *cli)
     wc_grid_t grid = {0, NULL};
     double *out = NULL;
     char *identity = NULL, ride_id[8192] = "", *line = NULL;
-    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0, seat = 0, frame = 0;
-    wc_spectrum_t spec = {0, NULL, NULL, 0, 0};
-    const wc_weighting_t *weighting = NULL;
-    double ride_duration = 0, *rout = NULL;
+    size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
+    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    double *rout = NULL;
     wc_output_t o = WC_OUTPUT_INIT;
     int failed = 0;
     int status = WC_OK;
@@ -265,12 +267,8 @@ int wc_cmd_sweep(wc_cli_t *cli)
                           "are for ride columns: give --road A..H --speed V or --psd FILE");
         goto cleanup;
     }
-    if (ride && ((status = wc_cli_ride_check(cli, "sweep", 0.5, 80, &ride_duration)) ||
-                 (status = wc_cli_weighting(cli, &weighting)) ||
-                 (status = wc_cli_seat_frame(cli, model, &seat, &frame)) ||
-                 (status = wc_cli_spectrum(cli, 0.5, 80, 4000, &spec)) ||
-                 (status = ride_text(cli, model, weighting, seat, frame, ride_duration, ride_id,
-                                     sizeof ride_id))))
+    if (ride && ((status = wc_cli_ride_input(cli, model, "sweep", 0.5, 80, 4000, &rin)) ||
+                 (status = ride_text(cli, model, &rin, ride_id, sizeof ride_id))))
         goto cleanup;
     size_t dn;
     const char *dname;
@@ -355,22 +353,13 @@ int wc_cmd_sweep(wc_cli_t *cli)
     }
     size_t nr = ride ? 1 + model->n_mass : 0;
     if (ride && mine > 0) { /* the ride columns of the points computed */
-        const char *paths[WC_SWEEP_MAX_AXES];
-        char pbuf[WC_SWEEP_MAX_AXES][256];
-        for (size_t a = 0; a < cli->nvary; a++) { /* as the header names them */
-            const char *eq = strchr(cli->vary[a], '=');
-            snprintf(pbuf[a], sizeof pbuf[a], "%.*s", (int) (eq - cli->vary[a]), cli->vary[a]);
-            paths[a] = pbuf[a];
-        }
         if (!(rout = wc_malloc_n(mine, nr, sizeof *rout))) {
             status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
             goto cleanup;
         }
-        wc_ride_runs_t job = {model, sw, paths, cli->nvary, cli->shard_i, cli->shard_n, mine,
-                              &spec, weighting, seat, frame, cli->wheelbase, cli->speed,
-                              ride_duration, rout, nr};
         wc_progress_start(cli, "sweep: ride columns", mine);
-        int st = wc_cli_ride_runs(&job, cli->threads);
+        int st = wc_sweep_ride(sw, &rin, cli->shard_i, cli->shard_n, mine, cli->threads,
+                               wc_progress_drawing() ? wc_progress_set : NULL, rout, nr);
         wc_progress_stop();
         if (st) {
             status = st;
@@ -436,7 +425,7 @@ cleanup:
     free(rout);
     free(line);
     free(identity);
-    wc_spectrum_clear(&spec);
+    wc_ride_input_clear(&rin);
     wc_grid_clear(&grid);
     wc_sweep_free(sw);
     wc_model_free(model);

@@ -53,37 +53,13 @@ int wc_cmd_evaluate(wc_cli_t *cli);
 int wc_cmd_respond(wc_cli_t *cli);
 int wc_cmd_road(wc_cli_t *cli);
 
-/* The ride inputs of seat and sensitivity (cmd_ride.c): the options
- * checked for command cmd over the band fmin..fmax Hz (*duration: --duration
- * or an hour); the input spectrum on npts points; the --weighting (Wk by
- * default; "none": NULL); the seat and frame masses of --observable (or the
- * first observable). */
-int wc_cli_ride_check(const wc_cli_t *cli, const char *cmd, double fmin, double fmax,
-                      double *duration);
-int wc_cli_spectrum(const wc_cli_t *cli, double fmin, double fmax, size_t npts,
-                    wc_spectrum_t *spec);
-int wc_cli_weighting(const wc_cli_t *cli, const wc_weighting_t **w);
-int wc_cli_seat_frame(const wc_cli_t *cli, const wc_model_t *m, size_t *seat, size_t *frame);
-
-/* The ride quantities of nruns points of sweep sw (first, first + stride,
- * ...: a shard's), on threads (0: one per core): row r of out (row_stride
- * doubles apart) gets seat_percent, then every mass's weighted r.m.s.
- * (m/s^2).  The model (borrowed, read only) is set at each point's axis
- * values (axis[naxes], the sweep's paths).  Progress: wc_progress_set. */
-typedef struct {
-    const wc_model_t *model;
-    const wc_sweep_t *sw;
-    const char *const *axis;
-    size_t naxes;
-    size_t first, stride, nruns;
-    const wc_spectrum_t *spec;
-    const wc_weighting_t *w;
-    size_t seat, frame;
-    double wheelbase, speed, duration; /* m, m/s, s */
-    double *out;
-    size_t row_stride;
-} wc_ride_runs_t;
-int wc_cli_ride_runs(const wc_ride_runs_t *job, size_t threads);
+/* The ride input of seat, sweep, sensitivity and design (cmd_ride.c):
+ * the options checked for command cmd (--road with --speed, or --psd;
+ * --speed, --duration), then resolved for m over the band fmin..fmax Hz
+ * on npts points (wc_ride_input_init: --weighting, Wk by default;
+ * --observable's seat and frame, or the first observable's). */
+int wc_cli_ride_input(const wc_cli_t *cli, const wc_model_t *m, const char *cmd, double fmin,
+                      double fmax, size_t npts, wc_ride_input_t *in);
 
 /* The sweep's series: --observable NAME (an observable or a mass), else
  * every observable of m (cmd_sweep.c; sensitivity uses it too). */

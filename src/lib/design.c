@@ -203,6 +203,17 @@ void wc_design_options_default(wc_design_options_t *opt)
     opt->adaptive = 1;
 }
 
+void wc_design_options_ride(wc_design_options_t *opt, const wc_ride_input_t *in)
+{
+    opt->spec = &in->spec;
+    opt->weighting = in->weighting;
+    opt->seat = in->seat;
+    opt->frame = in->frame;
+    opt->wheelbase = in->wheelbase;
+    opt->speed = in->speed;
+    opt->duration = in->duration;
+}
+
 void wc_design_free(wc_design_t *d)
 {
     if (!d)

@@ -155,6 +155,10 @@ typedef struct {
  * must still be set). */
 void wc_design_options_default(wc_design_options_t *opt);
 
+/* Sets opt's ride input (spec, weighting, seat, frame, wheelbase, speed,
+ * duration) from in, which opt then borrows. */
+void wc_design_options_ride(wc_design_options_t *opt, const wc_ride_input_t *in);
+
 /* A design of model's (copied: model is not changed) parameters
  * params[np] (their paths, ranges and log flags; ranges checked as
  * wc_model_set would), minimising terms[nterms] under cons[ncons] with

@@ -195,6 +195,49 @@ size_t wc_ride_lowrank_link(const wc_model_t *model, const wc_system_t *sys,
 /* Frees; NULL is a no-op. */
 void wc_ride_ws_free(wc_ride_ws_t *ws);
 
+/* What a study's ride quantities are of, as a caller names it: a road
+ * (ISO 8608 class and speed) or an input PSD file, the weighting, the
+ * observable whose masses SEAT compares, and the band.  Zeroes mean the
+ * defaults (wc_ride_input_init). */
+typedef struct {
+    char road;             /* 'A'..'H', or 0 with psd */
+    double speed;          /* m/s: the road's (> 0), and the rear input's delay */
+    const char *psd;       /* an input PSD file (wc_spectrum_load), or NULL */
+    const char *weighting; /* ISO 2631-1 weighting or "none"; NULL: Wk */
+    const char *observable; /* whose num and den are SEAT's seat and frame;
+                               NULL: the model's first observable */
+    double wheelbase;      /* m: rear input delayed by wheelbase / speed (0: none) */
+    double duration;       /* s: VDV exposure (0: 3600) */
+    double fmin, fmax;     /* Hz: the band (0, 0: ISO 2631-1's 0.5-80 Hz) */
+    size_t npts;           /* the spectrum's points (0: 4000) */
+} wc_ride_request_t;
+
+/* A request resolved against a model: its spectrum (owned), weighting,
+ * SEAT's masses and the rest, as wc_ride_compute and the design take
+ * them. */
+typedef struct {
+    wc_spectrum_t spec;
+    const wc_weighting_t *weighting; /* NULL: unweighted */
+    size_t seat, frame;    /* mass indices (frame may be WC_GROUND) */
+    double wheelbase, speed, duration; /* m, m/s, s */
+} wc_ride_input_t;
+
+/* The weighting called name ("none": *w NULL, as NULL is).  Returns WC_OK
+ * or WC_EINPUT naming the weightings there are. */
+int wc_weighting_pick(const char *name, wc_weighting_t const **w);
+
+/* Resolves req for model into in (free with wc_ride_input_clear): the
+ * checks (exactly one of road and psd, a road's class and speed, speed
+ * and duration within WC_RIDE_MAX_*, the band within the grids' range, a
+ * known weighting and observable), the spectrum read or built.  Returns
+ * WC_OK or WC_EINPUT (messages name the request's fields, not a tool's
+ * options); on failure in holds nothing. */
+int wc_ride_input_init(wc_ride_input_t *in, const wc_model_t *model,
+                       const wc_ride_request_t *req);
+
+/* Frees what in holds and zeroes it (caller-owned); NULL: no-op. */
+void wc_ride_input_clear(wc_ride_input_t *in);
+
 #ifdef __cplusplus
 }
 #endif

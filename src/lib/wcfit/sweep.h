@@ -26,6 +26,7 @@
 
 #include "grid.h"
 #include "model.h"
+#include "ride.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -127,6 +128,19 @@ int wc_sweep_fast(const wc_sweep_t *sweep);
 /* 1 when the low-rank update applies at all (WC_SWEEP_LOWRANK); *rank, if
  * not NULL, gets the number of masses and links that move. */
 int wc_sweep_lowrank(const wc_sweep_t *sweep, size_t *rank);
+
+/* The ride quantities of nruns points of sweep, first, first + stride,
+ * ...: row r of out (row_stride >= 1 + n_mass doubles apart) gets
+ * seat_percent, then every mass's weighted r.m.s. acceleration (m/s^2),
+ * for input in (borrowed).  Each of threads (0: one per core) works on
+ * its own copy of the sweep's model with the point's axis values set, by
+ * the rank-one path where the axes are one kelvin link's k and c.
+ * progress(r, 0) as run r is taken (NULL: none; from any of the threads).
+ * Returns WC_OK, or the first failure with its message. */
+int wc_sweep_ride(const wc_sweep_t *sweep, const wc_ride_input_t *in, size_t first,
+                  size_t stride, size_t nruns, size_t threads,
+                  void (*progress)(size_t done, size_t total), double *out,
+                  size_t row_stride);
 
 /* Computes the points p with p % shard_n == shard_i, in order, into
  * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per
