@@ -11,7 +11,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RA
 lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
 	src/lib/error.c src/lib/model_load.c src/lib/yaml_nodes.c src/lib/yaml_internal.h src/lib/model.c src/lib/assemble.c src/lib/modes.c src/lib/modes_damped.c \
-	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
+	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/calc_sens.c src/lib/calc_design.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \

@@ -18,12 +18,14 @@
 #include "assemble.h"
 #include "calc.h"
 #include "ci.h"
+#include "design.h"
 #include "error.h"
 #include "fit.h"
 #include "frf.h"
 #include "grid.h"
 #include "modes.h"
 #include "peaks.h"
+#include "ride.h"
 #include "series.h"
 #include "suites.h"
 #include "sweep.h"
@@ -451,6 +453,201 @@ START_TEST(test_calc_sweep)
 }
 END_TEST
 
+/* A sweep's ride columns (wc_calc_sweep_ride) and sampled designs: the
+ * ride columns equal wc_ride_compute's full solves at each point (1e-9;
+ * the sweep takes the rank-one path); a Sobol study of cushion.k and
+ * cushion.c: f1_hz (undamped: k only) has ST and S1 of c exactly 0 and
+ * S1, ST of k near 1, the peaks and seat_percent indices within [-0.2,
+ * 1.2]; Morris of the same: f1_hz's mu of c exactly 0; bad studies
+ * refused. */
+START_TEST(test_calc_sens)
+{
+    wc_model_t *m = tu_foam;
+    wc_calc_sens_t *h = NULL;
+    ck_assert_int_eq(wc_calc_sens_alloc(m, "sobolev", 0, 1, &h), WC_EINPUT);
+    ck_assert_ptr_null(h);
+    ck_assert_int_eq(wc_calc_sens_alloc(m, "sobol", 8, 1, &h), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sens_alloc(m, "morris", 2, 1, &h), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sens_alloc(m, "sobol", 64, 0, &h), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sens_alloc(m, NULL, 64, 7, &h), WC_OK);
+    wc_calc_sweep_t *sw = wc_calc_sens_sweep(h);
+    ck_assert_int_eq(wc_calc_sweep_axis(sw, "cushion.k", 5e4, 5e5, 0, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(sw, "cushion.c", 100, 5000, 0, 1), WC_OK);
+    wc_ride_request_t bad = {'C', 0, NULL, NULL, NULL, 0, 0, 0, 0, 0};
+    ck_assert_int_eq(wc_calc_sweep_ride(sw, &bad), WC_EINPUT);
+    wc_ride_request_t req = {'C', 1.0, NULL, NULL, NULL, 0, 0, 0, 0, 0};
+    ck_assert_int_eq(wc_calc_sweep_ride(sw, &req), WC_OK);
+    ck_assert_int_eq(wc_calc_sens_boot(h, 3), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sens_boot(h, 100), WC_OK);
+    ck_assert_uint_eq(wc_calc_sens_nquantities(h), 0);
+    ck_assert_int_eq(wc_calc_sens_run(h, 2), WC_OK);
+    ck_assert_int_eq(wc_calc_sens_run(h, 2), WC_EINPUT);
+    size_t nq = wc_calc_sens_nquantities(h), nc = wc_calc_sweep_ncolumns(sw);
+    ck_assert_uint_eq(nq, 3 * m->n_obs + 1 + 1 + m->n_mass);
+    ck_assert_uint_eq(nc, 2 + nq);
+    ck_assert_uint_eq(wc_calc_sweep_npoints(sw), 64 * 4);
+    ck_assert_uint_eq(wc_calc_sens_naxes(h), 2);
+    ck_assert_str_eq(wc_calc_sens_parameter(h, 1), "cushion.c");
+    ck_assert_ptr_null(wc_calc_sens_parameter(h, 2));
+    size_t f1 = 3 * m->n_obs, seat = f1 + 1;
+    ck_assert_str_eq(wc_calc_sens_quantity(h, f1), "f1_hz");
+    ck_assert_str_eq(wc_calc_sens_quantity(h, seat), "seat_percent");
+    ck_assert_double_eq(wc_calc_sens_index(h, f1, 1, "ST"), 0);
+    ck_assert_double_eq(wc_calc_sens_index(h, f1, 1, "S1"), 0);
+    ck_assert(fabs(wc_calc_sens_index(h, f1, 0, "S1") - 1) < 0.2);
+    ck_assert(fabs(wc_calc_sens_index(h, f1, 0, "ST") - 1) < 0.2);
+    ck_assert(wc_calc_sens_variance(h, f1) > 0);
+    ck_assert(isnan(wc_calc_sens_index(h, f1, 0, "mu")));
+    ck_assert(isnan(wc_calc_sens_index(h, nq, 0, "S1")));
+    for (size_t q = 0; q < nq; q++)
+        for (size_t a = 0; a < 2; a++) {
+            double s1 = wc_calc_sens_index(h, q, a, "S1"), st = wc_calc_sens_index(h, q, a, "ST");
+            double lo = wc_calc_sens_index(h, q, a, "ST_lo"), hi = wc_calc_sens_index(h, q, a, "ST_hi");
+            ck_assert_msg(s1 > -0.2 && s1 < 1.2 && st > -0.2 && st < 1.2 && lo <= hi,
+                          "%s, axis %zu: S1 %g, ST %g [%g, %g]", wc_calc_sens_quantity(h, q), a,
+                          s1, st, lo, hi);
+        }
+    /* the ride columns against full solves at each of the first runs */
+    const double *t = wc_calc_sweep_values(sw);
+    wc_model_t *mc = NULL;
+    wc_system_t *sys = NULL;
+    wc_ride_input_t in;
+    ck_assert_int_eq(wc_model_copy(m, &mc), WC_OK);
+    ck_assert_int_eq(wc_system_alloc(mc, &sys), WC_OK);
+    ck_assert_int_eq(wc_ride_input_init(&in, mc, &req), WC_OK);
+    for (size_t r = 0; r < 12; r++) {
+        ck_assert_int_eq(wc_model_set(mc, "cushion.k", t[r * nc]), WC_OK);
+        ck_assert_int_eq(wc_model_set(mc, "cushion.c", t[r * nc + 1]), WC_OK);
+        wc_system_fill(sys, mc);
+        wc_ride_t ride;
+        ck_assert_int_eq(wc_ride_compute(mc, sys, &in.spec, in.weighting, in.seat, in.frame,
+                                         0, 1.0, in.duration, &ride), WC_OK);
+        const double *row = t + r * nc + 2 + seat;
+        ck_assert(fabs(row[0] - ride.seat_percent) <= 1e-9 * ride.seat_percent);
+        for (size_t i = 0; i < m->n_mass; i++)
+            ck_assert_msg(fabs(row[1 + i] - ride.wrms[i]) <= 1e-9 * ride.wrms[i],
+                          "run %zu, mass %zu: %.15g, full %.15g", r, i, row[1 + i],
+                          ride.wrms[i]);
+        wc_ride_clear(&ride);
+    }
+    wc_ride_input_clear(&in);
+    wc_system_free(sys);
+    wc_model_free(mc);
+    wc_calc_sens_free(h);
+    wc_calc_sens_free(NULL);
+    /* Morris */
+    ck_assert_int_eq(wc_calc_sens_alloc(m, "morris", 8, 3, &h), WC_OK);
+    sw = wc_calc_sens_sweep(h);
+    ck_assert_int_eq(wc_calc_sweep_axis(sw, "cushion.k", 5e4, 5e5, 0, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(sw, "cushion.c", 100, 5000, 0, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_sens_run(h, 1), WC_OK);
+    ck_assert_uint_eq(wc_calc_sweep_npoints(sw), 8 * 3);
+    ck_assert_double_eq(wc_calc_sens_index(h, f1, 1, "mu"), 0);
+    ck_assert_double_eq(wc_calc_sens_index(h, f1, 1, "sigma"), 0);
+    ck_assert(wc_calc_sens_index(h, f1, 0, "mu_star") > 0);
+    ck_assert(isnan(wc_calc_sens_variance(h, f1)));
+    wc_calc_sens_free(h);
+    /* a sampled plain sweep: its design and a bad one */
+    wc_calc_sweep_t *s2 = NULL;
+    ck_assert_int_eq(wc_calc_sweep_alloc(m, &s2), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_sample(s2, "latin", 10, 1), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sweep_sample(s2, "lhs", 0, 1), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_sweep_sample(s2, "lhs", 10, 5), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_axis(s2, "pelvis.m", 15, 45, 0, 0), WC_OK);
+    ck_assert_int_eq(wc_calc_sweep_run(s2, 1), WC_OK);
+    ck_assert_uint_eq(wc_calc_sweep_npoints(s2), 10);
+    for (size_t p = 0; p < 10; p++) {
+        double v = wc_calc_sweep_values(s2)[p * wc_calc_sweep_ncolumns(s2)];
+        ck_assert(v >= 15 && v <= 45);
+    }
+    wc_calc_sweep_free(s2);
+}
+END_TEST
+
+/* A design through the handle equals wc_design_run's with the same
+ * options, bit for bit (the README's cushion: seat_wrms_ms2 on road C at
+ * 1 m/s under cushion_deflection_mm <= 8, the constraint active); its
+ * accessors; bad designs refused. */
+START_TEST(test_calc_design)
+{
+    wc_model_t *m = tu_foam;
+    wc_calc_design_t *h = NULL;
+    ck_assert_int_eq(wc_calc_design_alloc(m, "seat_wobble", &h), WC_EINPUT);
+    ck_assert_ptr_null(h);
+    ck_assert_int_eq(wc_calc_design_alloc(m, "seat_wrms_ms2", &h), WC_OK);
+    ck_assert_int_eq(wc_calc_design_run(h), WC_EINPUT); /* no parameter */
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.q", 1, 2, 0), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.k", 5e5, 5e5, 0), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.k", 5e4, 5e5, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.c", 100, 5000, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_design_constraint(h, "cushion_deflection_mm<<8"), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_design_constraint(h, "cushion_deflection_mm<=8"), WC_OK);
+    ck_assert_int_eq(wc_calc_design_search(h, "newton", 0, 1), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_design_search(h, NULL, 0, 0), WC_EINPUT);
+    ck_assert_int_eq(wc_calc_design_run(h), WC_EINPUT); /* a ride quantity, no input */
+    wc_calc_design_free(h);
+    ck_assert_int_eq(wc_calc_design_alloc(m, "seat_wrms_ms2", &h), WC_OK);
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.k", 5e4, 5e5, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_design_param(h, "cushion.c", 100, 5000, 1), WC_OK);
+    ck_assert_int_eq(wc_calc_design_constraint(h, "cushion_deflection_mm<=8"), WC_OK);
+    wc_ride_request_t req = {'C', 1.0, NULL, NULL, NULL, 0, 0, 0, 0, 0};
+    ck_assert_int_eq(wc_calc_design_ride(h, &req), WC_OK);
+    ck_assert(isnan(wc_calc_design_stat(h, "objective")));
+    ck_assert_int_eq(wc_calc_design_run(h), WC_OK);
+    ck_assert_int_eq(wc_calc_design_run(h), WC_EINPUT);
+    ck_assert_str_eq(wc_calc_design_method(h), "sqp");
+    ck_assert_uint_eq(wc_calc_design_np(h), 2);
+    ck_assert_str_eq(wc_calc_design_path(h, 1), "cushion.c");
+    ck_assert_str_eq(wc_calc_design_constraint_name(h, 0), "cushion_deflection_mm");
+    ck_assert_double_eq(wc_calc_design_constraint_value(h, 0, "active"), 1);
+    ck_assert_double_eq(wc_calc_design_stat(h, "feasible"), 1);
+    ck_assert_double_eq(wc_calc_design_stat(h, "closed_form"), 1);
+    double *v;
+    ck_assert_int_eq(wc_model_param(m, "cushion.k", &v), WC_OK);
+    ck_assert_double_eq(wc_calc_design_value(h, 0, "start"), *v);
+    ck_assert_double_eq(wc_calc_design_value(h, 0, "lower"), 5e4);
+    ck_assert(isnan(wc_calc_design_value(h, 0, "best")));
+    /* the same design by hand */
+    wc_sweep_axis_t par[2];
+    wc_design_term_t terms[WC_DESIGN_MAX_TERMS];
+    wc_design_constraint_t con;
+    size_t nt = 0;
+    wc_grid_t g;
+    wc_ride_input_t in;
+    wc_design_options_t opt;
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.k", 5e4, 5e5, 1, 1, &par[0]), WC_OK);
+    ck_assert_int_eq(wc_sweep_axis_init(m, "cushion.c", 100, 5000, 1, 1, &par[1]), WC_OK);
+    ck_assert_int_eq(wc_design_parse_objective(m, "seat_wrms_ms2", terms, &nt), WC_OK);
+    ck_assert_int_eq(wc_design_parse_constraint(m, "cushion_deflection_mm<=8", &con), WC_OK);
+    ck_assert_int_eq(wc_grid_step(&g, 0.5, 15, 0.05), WC_OK);
+    ck_assert_int_eq(wc_ride_input_init(&in, m, &req), WC_OK);
+    wc_design_options_default(&opt);
+    opt.grid = &g;
+    wc_design_options_ride(&opt, &in);
+    wc_design_t *d = NULL;
+    wc_design_result_t r;
+    memset(&r, 0, sizeof r);
+    ck_assert_int_eq(wc_design_alloc(m, par, 2, terms, nt, &con, 1, &opt, &d), WC_OK);
+    ck_assert_int_eq(wc_design_run(d, &r), WC_OK);
+    ck_assert_double_eq(wc_calc_design_value(h, 0, "optimum"), r.p[0]);
+    ck_assert_double_eq(wc_calc_design_value(h, 1, "optimum"), r.p[1]);
+    ck_assert_double_eq(wc_calc_design_stat(h, "objective"), r.objective);
+    ck_assert_double_eq(wc_calc_design_stat(h, "evaluations"), (double) r.evals);
+    ck_assert_double_eq(wc_calc_design_constraint_value(h, 0, "value"), r.cv[0]);
+    /* the README's optimum: about 1.50 m/s^2 at k 1.02e5, c 805 */
+    ck_assert(fabs(r.objective - 1.50) < 0.01);
+    ck_assert(fabs(r.p[0] - 1.02e5) < 0.01e5 && fabs(r.p[1] - 805) < 10);
+    wc_design_result_clear(&r);
+    wc_design_free(d);
+    wc_ride_input_clear(&in);
+    wc_grid_clear(&g);
+    free(par[0].path);
+    free(par[1].path);
+    wc_calc_design_free(h);
+    wc_calc_design_free(NULL);
+}
+END_TEST
+
 Suite *calc_suite(void)
 {
     Suite *s = suite_create("calc");
@@ -463,6 +660,8 @@ Suite *calc_suite(void)
     tcase_add_test(tc0, test_calc_threads);
     tcase_add_test(tc0, test_calc_fit);
     tcase_add_test(tc0, test_calc_sweep);
+    tcase_add_test(tc0, test_calc_sens);
+    tcase_add_test(tc0, test_calc_design);
     suite_add_tcase(s, tc0);
     return s;
 }

@@ -1,14 +1,15 @@
 /* calc.h: one model's results in plain arrays of doubles (no GSL types),
- * for the bindings (Python, Octave/MATLAB) and for short programs, and a
- * fit and a sweep behind handles (opaque: read by accessors).  Each plain
+ * for the bindings (Python, Octave/MATLAB) and for short programs, and
+ * fits, sweeps, sensitivity studies and designs behind handles (opaque:
+ * read by accessors).  Each plain
  * call builds the system, solver and workspaces it needs from the model as
  * it stands, and frees them before it returns.  Series are indexed as in
  * series.h (the masses, then the observables; wc_series_find).
  *
  * Threads: a call only reads the model and writes its outputs, so calls
  * may run at once in several threads on different models, or on one
- * model that no thread changes meanwhile (wc_model_set).  A fit or sweep
- * handle is one thread's (it holds its own copy of the model; its run may
+ * model that no thread changes meanwhile (wc_model_set).  A handle is
+ * one thread's (it holds its own copy of the model; its run may
  * start threads of its own); its data are only read.  Errors are kept per
  * thread (wc_error_message). */
 #ifndef WC_CALC_H
@@ -18,6 +19,7 @@
 
 #include "data.h"
 #include "model.h"
+#include "ride.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -171,6 +173,18 @@ int wc_calc_sweep_series(wc_calc_sweep_t *s, size_t series);
 int wc_calc_sweep_grid(wc_calc_sweep_t *s, double fmin, double fmax, double df);
 void wc_calc_sweep_peak_grid(wc_calc_sweep_t *s, int grid_only);
 
+/* The design instead of the axes' grid, as --lhs N, --random N, --sobol
+ * N or --morris N (n samples, base samples or trajectories) with --seed
+ * seed (1 .. WC_SEED_MAX): an axis's n is then not used; "grid" (n not
+ * used) is the default.  Returns WC_OK or WC_EINPUT. */
+int wc_calc_sweep_sample(wc_calc_sweep_t *s, const char *design, size_t n, unsigned long seed);
+
+/* Ride columns for req (ride.h; checked now against the model), as --road
+ * or --psd with --weighting, --wheelbase, --duration and --observable:
+ * seat_percent and every mass's MASS_wrms_ms2 (m/s^2) after f1_hz.
+ * req's strings are copied.  Returns WC_OK or WC_EINPUT. */
+int wc_calc_sweep_ride(wc_calc_sweep_t *s, const wc_ride_request_t *req);
+
 /* Runs every point on threads threads (0: one per core; the same numbers
  * on any).  Returns WC_OK, WC_EINPUT (no axis, no observable, a bad grid,
  * a range that leaves a mass without support) or WC_EFAIL (a point that
@@ -179,12 +193,121 @@ int wc_calc_sweep_run(wc_calc_sweep_t *s, size_t threads);
 
 /* After the run: the table's points (rows) and columns, each column's
  * name (the command line's header: the axes' paths, SERIES_peak,
- * SERIES_freq_hz, SERIES_phase_deg, ..., f1_hz; owned by the handle),
- * and the values, row-major (owned by the handle). */
+ * SERIES_freq_hz, SERIES_phase_deg, ..., f1_hz, then any ride columns;
+ * owned by the handle), and the values, row-major (owned by the
+ * handle). */
 size_t wc_calc_sweep_npoints(const wc_calc_sweep_t *s);
 size_t wc_calc_sweep_ncolumns(const wc_calc_sweep_t *s);
 const char *wc_calc_sweep_column(const wc_calc_sweep_t *s, size_t j);
 const double *wc_calc_sweep_values(const wc_calc_sweep_t *s);
+
+/* ---- sensitivity --------------------------------------------------------- */
+
+/* Sobol indices or Morris screening of every quantity of a sampled sweep,
+ * as `wcfit sensitivity MODEL --vary ...` computes them: the sweep's
+ * quantities (SERIES_peak, _freq_hz, _phase_deg, f1_hz, and with a ride
+ * input seat_percent and MASS_wrms_ms2) over its axes. */
+typedef struct wc_calc_sens wc_calc_sens_t;
+
+/* A study of model (copied) by method "sobol" or "morris" (NULL: sobol)
+ * with n base samples or trajectories (0: 1024 or 50) from seed (1 ..
+ * WC_SEED_MAX); Sobol intervals from 1000 bootstrap resamplings.  Returns
+ * WC_OK, WC_EINPUT (a bad method, n or seed) or WC_EFAIL; on failure
+ * *out is NULL. */
+int wc_calc_sens_alloc(const wc_model_t *model, const char *method, size_t n,
+                       unsigned long seed, wc_calc_sens_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_calc_sens_free(wc_calc_sens_t *s);
+
+/* The study's sweep (owned by the study): add its axes (n not used),
+ * series, grid and ride input there, as for any sweep, before the run;
+ * after it, its table holds every run (wc_calc_sweep_values). */
+wc_calc_sweep_t *wc_calc_sens_sweep(wc_calc_sens_t *s);
+
+/* Bootstrap resamplings of the Sobol intervals (0: none, NaN; else at
+ * least WC_SENS_MIN_BOOT), as --boot.  Returns WC_OK or WC_EINPUT. */
+int wc_calc_sens_boot(wc_calc_sens_t *s, size_t nboot);
+
+/* Runs the design's points (threads as wc_calc_sweep_run) and computes
+ * the indices of every quantity over every axis.  A quantity constant
+ * over the design has NaN indices (its variance says so).  Returns WC_OK,
+ * WC_EINPUT (as the sweep's; too few samples) or WC_EFAIL. */
+int wc_calc_sens_run(wc_calc_sens_t *s, size_t threads);
+
+/* After the run: the quantities (the sweep's columns after its axes; names
+ * owned by the handle), the parameters (the axes' paths), and index name of
+ * quantity q with respect to axis a: "S1", "S1_lo", "S1_hi", "ST",
+ * "ST_lo", "ST_hi" (Sobol; the 95 % bootstrap intervals) or "mu",
+ * "mu_star", "sigma" (Morris; per unit of the axis' range); NaN for
+ * another name or out of range.  wc_calc_sens_variance: quantity q's
+ * variance over the design (Sobol; NaN for Morris). */
+size_t wc_calc_sens_nquantities(const wc_calc_sens_t *s);
+const char *wc_calc_sens_quantity(const wc_calc_sens_t *s, size_t q);
+size_t wc_calc_sens_naxes(const wc_calc_sens_t *s);
+const char *wc_calc_sens_parameter(const wc_calc_sens_t *s, size_t a);
+double wc_calc_sens_index(const wc_calc_sens_t *s, size_t q, size_t a, const char *name);
+double wc_calc_sens_variance(const wc_calc_sens_t *s, size_t q);
+
+/* ---- designs --------------------------------------------------------------- */
+
+/* The parameters that minimise an objective within bounds and under
+ * constraints, as `wcfit design MODEL --minimize ...` finds them (no
+ * trade-off curve). */
+typedef struct wc_calc_design wc_calc_design_t;
+
+/* A design of model (copied) minimising objective ("Q" or "W*Q+W*Q...",
+ * as --minimize; design.h's quantities): no parameters yet, no ride
+ * input, the peak grid 0.5-15 Hz by 0.05 Hz, the search by the quantities
+ * from 8 starts (adaptive) of seed 1.  Returns WC_OK, WC_EINPUT (a bad
+ * objective) or WC_EFAIL; on failure *out is NULL. */
+int wc_calc_design_alloc(const wc_model_t *model, const char *objective,
+                         wc_calc_design_t **out);
+
+/* Frees; NULL is a no-op. */
+void wc_calc_design_free(wc_calc_design_t *d);
+
+/* Adds parameter path searched from lo to hi (in log space with
+ * logscale), as --param PATH=LO:HI[:log]; a constraint "Q<=B" or "Q>=B",
+ * as --constraint; the ride input (ride.h) that ride quantities need, as
+ * --road/--psd and the rest; the peak search's grid (fmin .. fmax Hz by
+ * df); the search (method "sqp", "simplex" or NULL: by the quantities;
+ * starts 0: adaptive, else that many; seed 1 .. WC_SEED_MAX).  Each
+ * returns WC_OK or WC_EINPUT (before the run; the grid is checked by
+ * it). */
+int wc_calc_design_param(wc_calc_design_t *d, const char *path, double lo, double hi,
+                         int logscale);
+int wc_calc_design_constraint(wc_calc_design_t *d, const char *text);
+int wc_calc_design_ride(wc_calc_design_t *d, const wc_ride_request_t *req);
+int wc_calc_design_grid(wc_calc_design_t *d, double fmin, double fmax, double df);
+int wc_calc_design_search(wc_calc_design_t *d, const char *method, size_t starts,
+                          unsigned long seed);
+
+/* Runs the multi-start search.  Returns WC_OK (also when nothing feasible
+ * was found: stat "feasible" is 0), WC_EINPUT (no parameter, a bad grid,
+ * a ride quantity without a ride input) or WC_EFAIL. */
+int wc_calc_design_run(wc_calc_design_t *d);
+
+/* The parameters: their paths (owned by the handle) and value what of
+ * parameter j: "start" (the model's), "lower", "upper", "optimum" (after
+ * the run); NaN otherwise. */
+size_t wc_calc_design_np(const wc_calc_design_t *d);
+const char *wc_calc_design_path(const wc_calc_design_t *d, size_t j);
+double wc_calc_design_value(const wc_calc_design_t *d, size_t j, const char *what);
+
+/* The constraints: their quantities' names and value what of constraint
+ * k: "bound", "upper" (1: Q <= bound), and after the run "value" (at the
+ * optimum) and "active" (1: within 1e-6 of its bound); NaN otherwise. */
+size_t wc_calc_design_nconstraints(const wc_calc_design_t *d);
+const char *wc_calc_design_constraint_name(const wc_calc_design_t *d, size_t k);
+double wc_calc_design_constraint_value(const wc_calc_design_t *d, size_t k, const char *what);
+
+/* After the run: "objective", "feasible", "violation", "evaluations",
+ * "starts_run", "optima", "best_start" (1: the model's values),
+ * "closed_form" (1: derivatives in closed form); NaN otherwise.  And the
+ * method's name ("sqp", "simplex"; NULL before the run). */
+double wc_calc_design_stat(const wc_calc_design_t *d, const char *name);
+const char *wc_calc_design_method(const wc_calc_design_t *d);
 
 #ifdef __cplusplus
 }
