@@ -84,10 +84,55 @@ for p = 1:rows (t.values)
   fprintf (fid, "\n");
 endfor
 fclose (fid);
+## ride columns, as the command line's CSV
+t = wcfit_sweep (model, {"cushion.k", 5e4, 5e5, 3, "log"; "cushion.c", 100, 5000, 2, "log"},
+                 "road", "C", "speed", 1.5, "wheelbase", 0.45, "threads", 2);
+fid = fopen (fullfile (out, "sweep_ride.csv"), "w");
+fprintf (fid, "%s", t.columns{1});
+fprintf (fid, ",%s", t.columns{2:end});
+fprintf (fid, "\n");
+for p = 1:rows (t.values)
+  fprintf (fid, "%.12g", t.values(p, 1));
+  fprintf (fid, ",%.12g", t.values(p, 2:end));
+  fprintf (fid, "\n");
+endfor
+fclose (fid);
+## a Morris study: quantity,parameter,mu,mu_star,sigma rows
+s = wcfit_sensitivity (model, {"cushion.k", 5e4, 5e5, "log"; "cushion.c", 100, 5000, "log"},
+                       "method", "morris", "samples", 8, "seed", 3, "road", "C", "speed", 1);
+fid = fopen (fullfile (out, "morris.csv"), "w");
+for q = 1:numel (s.quantities)
+  for a = 1:numel (s.parameters)
+    fprintf (fid, "%s,%s,%.12g,%.12g,%.12g\n", s.quantities{q}, s.parameters{a}, s.mu(q, a),
+             s.mu_star(q, a), s.sigma(q, a));
+  endfor
+endfor
+fclose (fid);
+## the README's design: quantity,value rows as wcfit design's CSV
+d = wcfit_design (model, {"cushion.k", 5e4, 5e5, "log"; "cushion.c", 100, 5000, "log"},
+                  "seat_wrms_ms2", "road", "C", "speed", 1,
+                  "constraints", "cushion_deflection_mm<=8");
+fid = fopen (fullfile (out, "design.csv"), "w");
+for j = 1:numel (d.params)
+  fprintf (fid, "%s,%.12g\n", d.params{j}, d.optimum(j));
+endfor
+fprintf (fid, "objective_value,%.12g\nconstraint:%s,%.12g\nfeasible,%d\nmethod,%s\n",
+         d.objective, d.constraints{1}, d.constraint_value(1), d.feasible, d.method);
+fclose (fid);
 ## errors carry the library's message
 fid = fopen (fullfile (out, "errors.txt"), "w");
 try
   wcfit_sweep (model, {"cushion.k", -1, 10, 3});
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_design (model, {"cushion.k", 5e4, 5e5, "log"}, "seat_wrms_ms2");
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_sensitivity (model, {"cushion.k", 5e4, 5e5}, "samples", 8);
 catch err
   fprintf (fid, "%s\n", err.message);
 end_try_catch

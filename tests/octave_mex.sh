@@ -84,6 +84,42 @@ if [ "$(head -n 1 "$tmp/want_sweep")" = "$(head -n 1 "$tmp/sweep.csv")" ] &&
 else
     bad "sweep: octave differs from wcfit beyond 1e-9: $(diff "$tmp/want_sweep" "$tmp/sweep.csv" | head -4)"
 fi
+"$WCFIT" sweep "$model" --vary cushion.k=5e4:5e5:3:log --vary cushion.c=100:5000:2:log \
+    --road C --speed 1.5 --wheelbase 0.45 --threads 2 | grep -v '^#' | cut -d, -f2- >"$tmp/want_sweep_ride"
+if [ "$(head -n 1 "$tmp/want_sweep_ride")" = "$(head -n 1 "$tmp/sweep_ride.csv")" ] &&
+    paste -d, "$tmp/want_sweep_ride" "$tmp/sweep_ride.csv" | awk -F, 'NR > 1 { n = NF / 2
+        for (i = 1; i <= n; i++) { a = $i; b = $(i + n); d = a - b; if (d < 0) d = -d
+            m = a < 0 ? -a : a; if (m < 360) m = 360; if (d > 1e-9 * m) exit 1 } }
+        END { if (NR != 7) exit 1 }'; then
+    ok
+else
+    bad "sweep with ride columns: octave differs from wcfit: $(diff "$tmp/want_sweep_ride" "$tmp/sweep_ride.csv" | head -4)"
+fi
+# the study's default quantities, each (quantity, parameter) row to 1e-9
+csv sensitivity "$model" --vary cushion.k=5e4:5e5:log --vary cushion.c=100:5000:log \
+    --method morris --samples 8 --seed 3 --road C --speed 1 >"$tmp/want_morris"
+if awk -F, 'NR == FNR { k[$1 "," $2] = $0; next }
+        { if (!(($1 "," $2) in k)) exit 1; split(k[$1 "," $2], o, ",")
+          for (i = 3; i <= 5; i++) { d = $i - o[i]; if (d < 0) d = -d; m = $i < 0 ? -$i : $i
+              if (d > 1e-9 * (m > 1 ? m : 1)) exit 1 }; n++ }
+        END { if (n < 10) exit 1 }' "$tmp/morris.csv" "$tmp/want_morris"; then
+    ok
+else
+    bad "sensitivity: octave differs from wcfit: $(head -3 "$tmp/want_morris") / $(head -3 "$tmp/morris.csv")"
+fi
+csv design "$model" --param cushion.k=5e4:5e5:log --param cushion.c=100:5000:log \
+    --minimize seat_wrms_ms2 --road C --speed 1 --constraint 'cushion_deflection_mm<=8' |
+    grep -E '^(cushion\.[kc]|objective_value|constraint:cushion_deflection_mm|feasible|method),' >"$tmp/want_design"
+if [ "$(cut -d, -f1 "$tmp/want_design")" = "$(cut -d, -f1 "$tmp/design.csv")" ] &&
+    paste -d, "$tmp/want_design" "$tmp/design.csv" | awk -F, '{ if ($2 + 0 == $2) {
+            d = $2 - $4; if (d < 0) d = -d; m = $2 < 0 ? -$2 : $2; if (d > 1e-7 * m) exit 1 }
+        else if ($2 != $4) exit 1 }'; then
+    ok
+else
+    bad "design: octave differs from wcfit: $(diff "$tmp/want_design" "$tmp/design.csv" | head -4)"
+fi
+grep -q "design: ride quantities" "$tmp/errors.txt" && ok || bad "design without a ride input: $(cat "$tmp/errors.txt")"
+grep -q "sensitivity: Sobol indices need at least 16" "$tmp/errors.txt" && ok || bad "a small study: $(cat "$tmp/errors.txt")"
 grep -qx "same 1" "$tmp/fit_arrays.txt" && ok || bad "a fit from a matrix differs from the file's: $(cat "$tmp/fit_arrays.txt")"
 grep -qx "one 1 cushion.k 1000000 curve" "$tmp/fit_arrays.txt" && ok || bad "a fit of one bounded parameter: $(cat "$tmp/fit_arrays.txt")"
 grep -q "unknown intervals 'jackknife'" "$tmp/errors.txt" && ok || bad "bad ci: $(cat "$tmp/errors.txt")"

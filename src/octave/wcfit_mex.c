@@ -1,9 +1,9 @@
 /* wcfit_mex.c: the MEX gateway of wcfit for Octave and MATLAB: one model's
- * peaks, FRF, modes, fits and sweeps from the library's plain-array calls
+ * peaks, FRF, modes, fits, sweeps, sensitivity studies and designs from the library's plain-array calls
  * and its handles (calc.h), so
  * the numbers are the library's, as the command line prints them.  The
  * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes, wcfit_fit,
- * wcfit_sweep) are its faces:
+ * wcfit_sweep, wcfit_sensitivity, wcfit_design) are its faces:
  *
  *   wcfit_mex('peaks', MODEL, FMIN, FMAX, DF, SETS)      struct array
  *   wcfit_mex('frf', MODEL, FREQ_HZ, SERIES, SETS)       complex column
@@ -11,6 +11,8 @@
  *   wcfit_mex('damped', MODEL, SETS)                     struct array
  *   wcfit_mex('fit', MODEL, DATA, OPTS, SETS)            struct
  *   wcfit_mex('sweep', MODEL, AXES, OPTS, SETS)          struct
+ *   wcfit_mex('sensitivity', MODEL, AXES, OPTS, SETS)    struct
+ *   wcfit_mex('design', MODEL, PARAMS, MINIMIZE, OPTS, SETS) struct
  *
  * DATA: a data file's name, or a matrix [freq_hz, T] or [freq_hz, T, sd];
  * OPTS: a struct with optional fields params (cellstr), bounds (one row
@@ -18,7 +20,12 @@
  * boot, seed, threads (numbers), as wcfit fit's options.  AXES: a cell
  * with a row {PATH, LO, HI, N} or {PATH, LO, HI, N, "log"} per axis; OPTS
  * for a sweep: series (a string or cellstr), fmin, fmax, df, peak ("grid"
- * or "refined"), threads.
+ * or "refined"), threads, design ({NAME, N}: lhs, random, sobol, morris;
+ * then AXES rows {PATH, LO, HI[, "log"]}) and seed, and the ride input:
+ * road ("A".."H") with speed, or psd (a file), weighting, observable,
+ * wheelbase, duration.  A sensitivity study's: method, samples, seed,
+ * boot and a sweep's; a design's: constraints, method, starts, seed, the
+ * grid and the ride input.
  *
  * SETS: a cell {PATH, VALUE, PATH, VALUE, ...} applied as --set does.
  * Written to the MEX API with separate real and imaginary parts (Octave's
@@ -211,6 +218,119 @@ static const mxArray *opt_field(const mxArray *s, const char *name)
     return s && mxIsStruct(s) ? mxGetField(s, 0, name) : NULL;
 }
 
+/* Axis a of the cell ax into *path (mxFree it), lo, hi, and with_n 1: n
+ * (rows {PATH, LO, HI, N[, "log"]}), else rows {PATH, LO, HI[, "log"]};
+ * *logscale from the last column.  Returns WC_OK or WC_EINPUT. */
+static int range_row(const mxArray *ax, size_t a, int with_n, char **path, double *lo,
+                     double *hi, size_t *n, int *logscale)
+{
+    size_t na = mxGetM(ax), nc = mxGetN(ax), c = 1;
+    *path = str_arg(mxGetCell(ax, a), "an axis's path");
+    *lo = num_arg(mxGetCell(ax, c++ * na + a), "an axis's lo");
+    *hi = num_arg(mxGetCell(ax, c++ * na + a), "an axis's hi");
+    *n = 1;
+    if (with_n) {
+        double v = num_arg(mxGetCell(ax, c++ * na + a), "an axis's n");
+        if (!(v >= 1 && v == (double) (size_t) v))
+            return wc_error(WC_EINPUT, "%s: n must be a whole number >= 1", *path);
+        *n = (size_t) v;
+    }
+    *logscale = 0;
+    if (nc > c) {
+        char *scale = str_arg(mxGetCell(ax, c * na + a), "an axis's scale");
+        *logscale = !strcmp(scale, "log");
+        mxFree(scale);
+    }
+    return WC_OK;
+}
+
+/* A string option's value (mxFree it), or NULL where absent. */
+static char *str_opt(const mxArray *opts, const char *name)
+{
+    const mxArray *o = opt_field(opts, name);
+    return o ? str_arg(o, name) : NULL;
+}
+
+/* The ride request of opts' fields road, speed, psd, weighting,
+ * observable, wheelbase, duration into req (its strings mxMalloc'd:
+ * ride_free); 0 where opts has neither road nor psd. */
+static int ride_opts(const mxArray *opts, wc_ride_request_t *req)
+{
+    memset(req, 0, sizeof *req);
+    char *road = str_opt(opts, "road");
+    const mxArray *v;
+    req->psd = str_opt(opts, "psd");
+    if (!road && !req->psd)
+        return 0;
+    req->road = road ? road[0] : 0;
+    if (road)
+        mxFree(road);
+    req->weighting = str_opt(opts, "weighting");
+    req->observable = str_opt(opts, "observable");
+    if ((v = opt_field(opts, "speed")))
+        req->speed = num_arg(v, "speed");
+    if ((v = opt_field(opts, "wheelbase")))
+        req->wheelbase = num_arg(v, "wheelbase");
+    if ((v = opt_field(opts, "duration")))
+        req->duration = num_arg(v, "duration");
+    return 1;
+}
+
+static void ride_free(wc_ride_request_t *req)
+{
+    const char *s[] = {req->psd, req->weighting, req->observable};
+    for (int i = 0; i < 3; i++)
+        if (s[i])
+            mxFree((void *) s[i]);
+}
+
+/* A sweep handle's series, grid (fmin, fmax, df) and ride input from
+ * opts.  Returns WC_OK or the failure. */
+static int sweep_opts(wc_calc_sweep_t *sw, const wc_model_t *m, const mxArray *opts)
+{
+    const mxArray *o;
+    int status = WC_OK;
+    if ((o = opt_field(opts, "series"))) {
+        size_t k = mxIsCell(o) ? mxGetNumberOfElements(o) : 1;
+        for (size_t i = 0; i < k && !status; i++) {
+            char *name = str_arg(mxIsCell(o) ? mxGetCell(o, i) : o, "a series");
+            size_t q;
+            if (!(status = wc_series_named(m, name, NULL, &q)))
+                status = wc_calc_sweep_series(sw, q);
+            mxFree(name);
+        }
+    }
+    const mxArray *a = opt_field(opts, "fmin"), *b = opt_field(opts, "fmax"),
+                  *c = opt_field(opts, "df");
+    if (!status)
+        status = wc_calc_sweep_grid(sw, a ? mxGetScalar(a) : 0.5, b ? mxGetScalar(b) : 15,
+                                    c ? mxGetScalar(c) : 0.05);
+    wc_ride_request_t req;
+    if (!status && ride_opts(opts, &req)) {
+        status = wc_calc_sweep_ride(sw, &req);
+        ride_free(&req);
+    }
+    return status;
+}
+
+/* A sweep handle's table as a struct {columns (cellstr), values}. */
+static mxArray *sweep_table(const wc_calc_sweep_t *sw)
+{
+    size_t np = wc_calc_sweep_npoints(sw), ncol = wc_calc_sweep_ncolumns(sw);
+    static const char *const fields[] = {"columns", "values"};
+    mxArray *cols = mxCreateCellMatrix(1, ncol), *vals = mxCreateDoubleMatrix(np, ncol, mxREAL);
+    const double *v = wc_calc_sweep_values(sw);
+    for (size_t j = 0; j < ncol; j++) {
+        mxSetCell(cols, j, mxCreateString(wc_calc_sweep_column(sw, j)));
+        for (size_t p = 0; p < np; p++)
+            mxGetPr(vals)[j * np + p] = v[p * ncol + j];
+    }
+    mxArray *t = mxCreateStructMatrix(1, 1, 2, (const char **) fields);
+    mxSetField(t, 0, "columns", cols);
+    mxSetField(t, 0, "values", vals);
+    return t;
+}
+
 /* The fit handle's result as a struct: params (struct array), corr,
  * stats (every number it has), converged, epsilon, series, kind,
  * freq_hz, measured, before, after. */
@@ -354,53 +474,44 @@ static void fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 static void sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     (void) nlhs;
-    if (nrhs < 3 || !mxIsCell(prhs[2]) || (mxGetN(prhs[2]) != 4 && mxGetN(prhs[2]) != 5))
+    if (nrhs < 3 || !mxIsCell(prhs[2]) || mxGetN(prhs[2]) < 3 || mxGetN(prhs[2]) > 5)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: sweep needs MODEL and a cell of axes, a row "
                                          "{PATH, LO, HI, N[, \"log\"]} each");
     const mxArray *opts = nrhs > 3 ? prhs[3] : NULL, *ax = prhs[2], *o;
-    size_t na = mxGetM(ax), nc = mxGetN(ax);
+    size_t na = mxGetM(ax);
     wc_model_t *m = open_model(prhs[1], nrhs > 4 ? prhs[4] : NULL);
     wc_calc_sweep_t *sw = NULL;
-    int status = wc_calc_sweep_alloc(m, &sw);
-    for (size_t a = 0; a < na && !status; a++) {
-        char *path = str_arg(mxGetCell(ax, a), "an axis's path"), *scale = NULL;
-        double lo = num_arg(mxGetCell(ax, na + a), "an axis's lo"),
-               hi = num_arg(mxGetCell(ax, 2 * na + a), "an axis's hi"),
-               n = num_arg(mxGetCell(ax, 3 * na + a), "an axis's n");
-        if (nc == 5)
-            scale = str_arg(mxGetCell(ax, 4 * na + a), "an axis's scale");
-        if (!(n >= 1 && n == (double) (size_t) n))
-            status = wc_error(WC_EINPUT, "%s: n must be a whole number >= 1", path);
-        else
-            status = wc_calc_sweep_axis(sw, path, lo, hi, (size_t) n,
-                                        scale && !strcmp(scale, "log"));
-        mxFree(path);
-        if (scale)
-            mxFree(scale);
-    }
-    if (!status && (o = opt_field(opts, "series"))) {
-        size_t k = mxIsCell(o) ? mxGetNumberOfElements(o) : 1;
-        for (size_t i = 0; i < k && !status; i++) {
-            char *name = str_arg(mxIsCell(o) ? mxGetCell(o, i) : o, "a series");
-            size_t q;
-            if (!(status = wc_series_named(m, name, NULL, &q)))
-                status = wc_calc_sweep_series(sw, q);
+    int status = wc_calc_sweep_alloc(m, &sw), sampled = 0;
+    if (!status && (o = opt_field(opts, "design"))) { /* {NAME, N} */
+        if (!mxIsCell(o) || mxGetNumberOfElements(o) != 2)
+            status = wc_error(WC_EINPUT, "design: expected {NAME, N}");
+        else {
+            char *name = str_arg(mxGetCell(o, 0), "the design's name");
+            const mxArray *sd = opt_field(opts, "seed");
+            status = wc_calc_sweep_sample(sw, name, (size_t) num_arg(mxGetCell(o, 1), "N"),
+                                          sd ? (unsigned long) num_arg(sd, "seed") : 1);
+            sampled = strcmp(name, "grid") != 0;
             mxFree(name);
         }
     }
-    if (!status) {
-        const mxArray *a = opt_field(opts, "fmin"), *b = opt_field(opts, "fmax"),
-                      *c = opt_field(opts, "df"), *p = opt_field(opts, "peak");
-        wc_calc_sweep_grid(sw, a ? mxGetScalar(a) : 0.5, b ? mxGetScalar(b) : 15,
-                           c ? mxGetScalar(c) : 0.05);
-        if (p) {
-            char *pk = str_arg(p, "peak");
-            if (strcmp(pk, "grid") && strcmp(pk, "refined"))
-                status = wc_error(WC_EINPUT, "peak: expected grid or refined, got '%s'", pk);
-            wc_calc_sweep_peak_grid(sw, !strcmp(pk, "grid"));
-            mxFree(pk);
-        }
+    for (size_t a = 0; a < na && !status; a++) {
+        char *path;
+        double lo, hi;
+        size_t n;
+        int lg;
+        if (!(status = range_row(ax, a, !sampled, &path, &lo, &hi, &n, &lg)))
+            status = wc_calc_sweep_axis(sw, path, lo, hi, n, lg);
+        mxFree(path);
     }
+    char *pk = status ? NULL : str_opt(opts, "peak");
+    if (pk) {
+        if (strcmp(pk, "grid") && strcmp(pk, "refined"))
+            status = wc_error(WC_EINPUT, "peak: expected grid or refined, got '%s'", pk);
+        wc_calc_sweep_peak_grid(sw, !strcmp(pk, "grid"));
+        mxFree(pk);
+    }
+    if (!status)
+        status = sweep_opts(sw, m, opts);
     if (!status)
         status = wc_calc_sweep_run(sw, threads_opt(opts));
     if (status) {
@@ -409,19 +520,178 @@ static void sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         wc_model_free(m);
         raise_status(status, "sweep", msg);
     }
-    size_t np = wc_calc_sweep_npoints(sw), ncol = wc_calc_sweep_ncolumns(sw);
-    static const char *const fields[] = {"columns", "values"};
-    mxArray *cols = mxCreateCellMatrix(1, ncol), *vals = mxCreateDoubleMatrix(np, ncol, mxREAL);
-    const double *v = wc_calc_sweep_values(sw);
-    for (size_t j = 0; j < ncol; j++) {
-        mxSetCell(cols, j, mxCreateString(wc_calc_sweep_column(sw, j)));
-        for (size_t p = 0; p < np; p++)
-            mxGetPr(vals)[j * np + p] = v[p * ncol + j];
-    }
-    plhs[0] = mxCreateStructMatrix(1, 1, 2, (const char **) fields);
-    mxSetField(plhs[0], 0, "columns", cols);
-    mxSetField(plhs[0], 0, "values", vals);
+    plhs[0] = sweep_table(sw);
     wc_calc_sweep_free(sw);
+    wc_model_free(m);
+}
+
+/* wcfit_mex('sensitivity', MODEL, AXES, OPTS, SETS): AXES rows {PATH, LO,
+ * HI[, "log"]}; OPTS method, samples, seed, boot, threads and a sweep's. */
+static void sensitivity(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    (void) nlhs;
+    if (nrhs < 3 || !mxIsCell(prhs[2]) || mxGetN(prhs[2]) < 3 || mxGetN(prhs[2]) > 4)
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: sensitivity needs MODEL and a cell of axes, "
+                                         "a row {PATH, LO, HI[, \"log\"]} each");
+    const mxArray *opts = nrhs > 3 ? prhs[3] : NULL, *ax = prhs[2], *o;
+    wc_model_t *m = open_model(prhs[1], nrhs > 4 ? prhs[4] : NULL);
+    char *method = str_opt(opts, "method");
+    const mxArray *ns = opt_field(opts, "samples"), *sd = opt_field(opts, "seed");
+    wc_calc_sens_t *h = NULL;
+    int status = wc_calc_sens_alloc(m, method, ns ? (size_t) num_arg(ns, "samples") : 0,
+                                    sd ? (unsigned long) num_arg(sd, "seed") : 1, &h);
+    int sobol = !method || !strcmp(method, "sobol");
+    if (method)
+        mxFree(method);
+    wc_calc_sweep_t *sw = status ? NULL : wc_calc_sens_sweep(h);
+    for (size_t a = 0; a < mxGetM(ax) && !status; a++) {
+        char *path;
+        double lo, hi;
+        size_t n;
+        int lg;
+        if (!(status = range_row(ax, a, 0, &path, &lo, &hi, &n, &lg)))
+            status = wc_calc_sweep_axis(sw, path, lo, hi, 1, lg);
+        mxFree(path);
+    }
+    if (!status && (o = opt_field(opts, "boot")))
+        status = wc_calc_sens_boot(h, (size_t) num_arg(o, "boot"));
+    if (!status)
+        status = sweep_opts(sw, m, opts);
+    if (!status)
+        status = wc_calc_sens_run(h, threads_opt(opts));
+    if (status) {
+        const char *msg = saved_message();
+        wc_calc_sens_free(h);
+        wc_model_free(m);
+        raise_status(status, "sensitivity", msg);
+    }
+    static const char *const sob[] = {"S1", "S1_lo", "S1_hi", "ST", "ST_lo", "ST_hi"};
+    static const char *const mor[] = {"mu", "mu_star", "sigma"};
+    const char *const *idx = sobol ? sob : mor;
+    size_t nidx = sobol ? 6 : 3, nq = wc_calc_sens_nquantities(h), na = wc_calc_sens_naxes(h);
+    const char *fields[12] = {"method", "quantities", "parameters", "variance", "runs"};
+    for (size_t k = 0; k < nidx; k++)
+        fields[5 + k] = idx[k];
+    mxArray *r = mxCreateStructMatrix(1, 1, (int) (5 + nidx), fields);
+    mxArray *qs = mxCreateCellMatrix(nq, 1), *ps = mxCreateCellMatrix(1, na),
+            *var = mxCreateDoubleMatrix(nq, 1, mxREAL);
+    for (size_t q = 0; q < nq; q++) {
+        mxSetCell(qs, q, mxCreateString(wc_calc_sens_quantity(h, q)));
+        mxGetPr(var)[q] = wc_calc_sens_variance(h, q);
+    }
+    for (size_t a = 0; a < na; a++)
+        mxSetCell(ps, a, mxCreateString(wc_calc_sens_parameter(h, a)));
+    for (size_t k = 0; k < nidx; k++) {
+        mxArray *x = mxCreateDoubleMatrix(nq, na, mxREAL);
+        for (size_t q = 0; q < nq; q++)
+            for (size_t a = 0; a < na; a++)
+                mxGetPr(x)[a * nq + q] = wc_calc_sens_index(h, q, a, idx[k]);
+        mxSetField(r, 0, idx[k], x);
+    }
+    mxSetField(r, 0, "method", mxCreateString(sobol ? "sobol" : "morris"));
+    mxSetField(r, 0, "quantities", qs);
+    mxSetField(r, 0, "parameters", ps);
+    mxSetField(r, 0, "variance", var);
+    mxSetField(r, 0, "runs", sweep_table(sw));
+    plhs[0] = r;
+    wc_calc_sens_free(h);
+    wc_model_free(m);
+}
+
+/* wcfit_mex('design', MODEL, PARAMS, MINIMIZE, OPTS, SETS): PARAMS rows
+ * {PATH, LO, HI[, "log"]}; OPTS constraints (a string or cellstr),
+ * method, starts, seed, fmin, fmax, df and the ride input's. */
+static void design(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    (void) nlhs;
+    if (nrhs < 4 || !mxIsCell(prhs[2]) || mxGetN(prhs[2]) < 3 || mxGetN(prhs[2]) > 4)
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: design needs MODEL, a cell of parameters (a "
+                                         "row {PATH, LO, HI[, \"log\"]} each) and MINIMIZE");
+    const mxArray *opts = nrhs > 4 ? prhs[4] : NULL, *ax = prhs[2], *o;
+    char *objective = str_arg(prhs[3], "the objective");
+    wc_model_t *m = open_model(prhs[1], nrhs > 5 ? prhs[5] : NULL);
+    wc_calc_design_t *h = NULL;
+    int status = wc_calc_design_alloc(m, objective, &h);
+    mxFree(objective);
+    for (size_t a = 0; a < mxGetM(ax) && !status; a++) {
+        char *path;
+        double lo, hi;
+        size_t n;
+        int lg;
+        if (!(status = range_row(ax, a, 0, &path, &lo, &hi, &n, &lg)))
+            status = wc_calc_design_param(h, path, lo, hi, lg);
+        mxFree(path);
+    }
+    if (!status && (o = opt_field(opts, "constraints"))) {
+        size_t k = mxIsCell(o) ? mxGetNumberOfElements(o) : 1;
+        for (size_t i = 0; i < k && !status; i++) {
+            char *c = str_arg(mxIsCell(o) ? mxGetCell(o, i) : o, "a constraint");
+            status = wc_calc_design_constraint(h, c);
+            mxFree(c);
+        }
+    }
+    wc_ride_request_t req;
+    if (!status && ride_opts(opts, &req)) {
+        status = wc_calc_design_ride(h, &req);
+        ride_free(&req);
+    }
+    if (!status) {
+        const mxArray *a = opt_field(opts, "fmin"), *b = opt_field(opts, "fmax"),
+                      *c = opt_field(opts, "df"), *st = opt_field(opts, "starts"),
+                      *sd = opt_field(opts, "seed");
+        char *method = str_opt(opts, "method");
+        wc_calc_design_grid(h, a ? mxGetScalar(a) : 0.5, b ? mxGetScalar(b) : 15,
+                            c ? mxGetScalar(c) : 0.05);
+        status = wc_calc_design_search(h, method, st ? (size_t) num_arg(st, "starts") : 0,
+                                       sd ? (unsigned long) num_arg(sd, "seed") : 1);
+        if (method)
+            mxFree(method);
+    }
+    if (!status)
+        status = wc_calc_design_run(h);
+    if (status) {
+        const char *msg = saved_message();
+        wc_calc_design_free(h);
+        wc_model_free(m);
+        raise_status(status, "design", msg);
+    }
+    static const char *const pv[] = {"start", "optimum", "lower", "upper"};
+    static const char *const stats[] = {"objective", "feasible", "violation", "evaluations",
+                                        "starts_run", "optima", "best_start", "closed_form"};
+    static const char *const cv[] = {"value", "bound", "upper", "active"};
+    const char *fields[20] = {"params", "method", "constraints", "constraint_value",
+                              "constraint_bound", "constraint_upper", "constraint_active"};
+    size_t nf = 7;
+    for (size_t k = 0; k < 4; k++)
+        fields[nf++] = pv[k];
+    for (size_t k = 0; k < 8; k++)
+        fields[nf++] = stats[k];
+    size_t np = wc_calc_design_np(h), nc = wc_calc_design_nconstraints(h);
+    mxArray *r = mxCreateStructMatrix(1, 1, (int) nf, fields), *ps = mxCreateCellMatrix(1, np),
+            *cs = mxCreateCellMatrix(1, nc);
+    for (size_t j = 0; j < np; j++)
+        mxSetCell(ps, j, mxCreateString(wc_calc_design_path(h, j)));
+    for (size_t k = 0; k < 4; k++) {
+        mxArray *x = mxCreateDoubleMatrix(1, np, mxREAL);
+        for (size_t j = 0; j < np; j++)
+            mxGetPr(x)[j] = wc_calc_design_value(h, j, pv[k]);
+        mxSetField(r, 0, pv[k], x);
+    }
+    for (size_t k = 0; k < 4; k++) {
+        mxArray *x = mxCreateDoubleMatrix(1, nc, mxREAL);
+        for (size_t c = 0; c < nc; c++)
+            mxGetPr(x)[c] = wc_calc_design_constraint_value(h, c, cv[k]);
+        mxSetField(r, 0, fields[3 + k], x);
+    }
+    for (size_t c = 0; c < nc; c++)
+        mxSetCell(cs, c, mxCreateString(wc_calc_design_constraint_name(h, c)));
+    for (size_t k = 0; k < 8; k++)
+        mxSetField(r, 0, stats[k], mxCreateDoubleScalar(wc_calc_design_stat(h, stats[k])));
+    mxSetField(r, 0, "params", ps);
+    mxSetField(r, 0, "constraints", cs);
+    mxSetField(r, 0, "method", mxCreateString(wc_calc_design_method(h)));
+    plhs[0] = r;
+    wc_calc_design_free(h);
     wc_model_free(m);
 }
 
@@ -438,10 +708,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     void (*fn)(int, mxArray *[], int, const mxArray *[]) =
         !strcmp(what, "peaks") ? peaks : !strcmp(what, "frf") ? frf
         : !strcmp(what, "modes") ? modes : !strcmp(what, "damped") ? damped
-        : !strcmp(what, "fit") ? fit : !strcmp(what, "sweep") ? sweep : NULL;
+        : !strcmp(what, "fit") ? fit : !strcmp(what, "sweep") ? sweep
+        : !strcmp(what, "sensitivity") ? sensitivity : !strcmp(what, "design") ? design : NULL;
     mxFree(what);
     if (!fn)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: unknown computation (peaks, frf, modes, "
-                                         "damped, fit, sweep)");
+                                         "damped, fit, sweep, sensitivity, design)");
     fn(nlhs, plhs, nrhs, prhs);
 }

@@ -6,9 +6,14 @@
 ## varies slowest).  Options: "series" (a name or a cellstr; default every
 ## observable), "fmin", "fmax", "df" (the grid, default 0.5, 15, 0.05 Hz),
 ## "peak" ("refined", the default, or "grid"), "threads", "set" (a cell
-## @{PATH, VALUE, @dots{}@} applied first).  @var{t} has fields columns (the
+## @{PATH, VALUE, @dots{}@} applied first); "design" (@{NAME, N@}: "lhs",
+## "random", "sobol" or "morris" with its N, the axes then rows @{PATH, LO,
+## HI@} or @{PATH, LO, HI, "log"@}) and "seed"; ride columns with "road"
+## ("A".."H") and "speed" (m/s), or "psd" (a file), and "weighting",
+## "observable", "wheelbase", "duration".  @var{t} has fields columns (the
 ## command line's header: the axes' paths, SERIES_peak, SERIES_freq_hz,
-## SERIES_phase_deg, @dots{}, f1_hz) and values (a row per point).
+## SERIES_phase_deg, @dots{}, f1_hz, then seat_percent and MASS_wrms_ms2
+## with a ride input) and values (a row per point).
 ## @end deftypefn
 function t = wcfit_sweep (model, axes, varargin)
   opts = struct ();
@@ -20,10 +25,13 @@ function t = wcfit_sweep (model, axes, varargin)
     name = varargin{k};
     if (strcmp (name, "set"))
       sets = varargin{k + 1};
-    elseif (any (strcmp (name, {"series", "fmin", "fmax", "df", "peak", "threads"})))
+    elseif (any (strcmp (name, {"series", "fmin", "fmax", "df", "peak", "threads", "design", ...
+                                "seed", "road", "speed", "psd", "weighting", "observable", ...
+                                "wheelbase", "duration"})))
       opts.(name) = varargin{k + 1};
     else
-      error ("wcfit: unknown option '%s' (series, fmin, fmax, df, peak, threads, set)", name);
+      error (["wcfit: unknown option '%s' (series, fmin, fmax, df, peak, threads, set, ", ...
+              "design, seed, road, speed, psd, weighting, observable, wheelbase, duration)"], name);
     endif
   endfor
   t = wcfit_mex ("sweep", model, axes, opts, sets);

@@ -307,3 +307,106 @@ def test_write_reads_back(tmp_path):
         m.write(MODEL)  # its own file: inputs are never written
     with pytest.raises(wcfit.WcfitError, match="cannot"):
         m.write(str(tmp_path / "no" / "such" / "dir.yaml"))
+
+
+# ---- ride columns, sampled sweeps, sensitivity, designs ----------------------
+
+KC = [("cushion.k", 5e4, 5e5, "log"), ("cushion.c", 100, 5000, "log")]
+KC_CLI = ["cushion.k=5e4:5e5:log", "cushion.c=100:5000:log"]
+
+
+def test_sweep_ride_and_sampled_equal_the_command_line():
+    m = wcfit.Model(MODEL)
+    t = m.sweep([("cushion.k", 5e4, 5e5, 4, "log"), ("cushion.c", 100, 5000, 3, "log")],
+                road="C", speed=1.5, wheelbase=0.45, weighting="Wd", threads=2)
+    hdr, rows = cli_sweep("--vary", "cushion.k=5e4:5e5:4:log", "--vary",
+                          "cushion.c=100:5000:3:log", "--road", "C", "--speed", "1.5",
+                          "--wheelbase", "0.45", "--weighting", "Wd")
+    assert list(t.dtype.names) == hdr[1:] and "seat_percent" in hdr
+    assert [r[1:] for r in rows] == [[g(v) for v in row] for row in t]
+    t = m.sweep([("cushion.k", 5e4, 5e5, "log"), ("pelvis.m", 15, 45)], design=("lhs", 9),
+                seed=5)
+    hdr, rows = cli_sweep("--vary", "cushion.k=5e4:5e5:log", "--vary", "pelvis.m=15:45",
+                          "--lhs", "9", "--seed", "5")
+    assert len(rows) == 9 and [r[1:] for r in rows] == [[g(v) for v in row] for row in t]
+    with pytest.raises(wcfit.WcfitError, match="speed"):
+        m.sweep([("cushion.k", 5e4, 5e5, 2)], road="C")
+    with pytest.raises(wcfit.WcfitError, match="road"):
+        m.sweep([("cushion.k", 5e4, 5e5, 2)], road="Z", speed=1)
+    with pytest.raises(wcfit.WcfitError, match="ride quantities"):
+        m.sweep([("cushion.k", 5e4, 5e5, 2)], weighting="Wk")
+    with pytest.raises(wcfit.WcfitError, match="unknown sweep design"):
+        m.sweep([("cushion.k", 5e4, 5e5)], design=("latin", 4))
+
+
+@pytest.mark.parametrize("method,n", [("sobol", 64), ("morris", 8)])
+def test_sensitivity_equals_the_command_line(method, n):
+    m = wcfit.Model(MODEL)
+    s = m.sensitivity(KC, method=method, n=n, seed=3, boot=200, road="C", speed=1, threads=2)
+    args = ["sensitivity", MODEL, "--vary", KC_CLI[0], "--vary", KC_CLI[1], "--method", method,
+            "--samples", str(n), "--seed", "3", "--road", "C", "--speed", "1", "--threads", "2"]
+    if method == "sobol":
+        args += ["--boot", "200"]
+    for q in s.quantities:
+        args += ["--quantity", q]
+    hdr, rows = cli(*args)
+    assert list(s.table.dtype.names) == hdr
+    assert len(rows) == len(s.table) == 2 * len(s.quantities)
+    for r, row in zip(rows, s.table):
+        assert r[:2] == [row["quantity"], row["parameter"]]
+        assert r[2:] == [g(row[k]) for k in hdr[2:]]
+    assert len(s.runs) == n * (4 if method == "sobol" else 3)
+    assert s.index("f1_hz", "cushion.c", "mu" if method == "morris" else "ST") == 0
+
+
+def test_sensitivity_errors():
+    m = wcfit.Model(MODEL)
+    with pytest.raises(wcfit.WcfitError, match="at least 16 base samples"):
+        m.sensitivity(KC, n=8)
+    with pytest.raises(wcfit.WcfitError, match="unknown sensitivity method"):
+        m.sensitivity(KC, method="fast")
+    with pytest.raises(wcfit.WcfitError, match="a range is"):
+        m.sensitivity([("cushion.k", 1, 2, 3, "log")])
+
+
+def cli_design(*args):
+    hdr, rows = cli("design", MODEL, *args)
+    return dict((r[0], r[1]) for r in rows)
+
+
+def test_design_equals_the_command_line():
+    m = wcfit.Model(MODEL)
+    r = m.design(KC, "seat_wrms_ms2", constraints=["cushion_deflection_mm<=8"], road="C",
+                 speed=1)
+    d = cli_design("--param", KC_CLI[0], "--param", KC_CLI[1], "--minimize", "seat_wrms_ms2",
+                   "--road", "C", "--speed", "1", "--constraint", "cushion_deflection_mm<=8")
+    for p, v in r.params.items():
+        assert d[p] == g(v) and d[p + ".start"] == g(r.start[p])
+        assert (d[p + ".lower"], d[p + ".upper"]) == tuple(g(b) for b in r.bounds[p])
+    assert d["objective_value"] == g(r.objective)
+    v, b, op, act = r.constraints["cushion_deflection_mm"]
+    assert d["constraint:cushion_deflection_mm"] == g(v) and act and op == "<="
+    assert d["constraint:cushion_deflection_mm:active"] == "1"
+    assert (d["feasible"], d["method"], d["derivatives"]) == ("1", r.method, "closed-form")
+    assert int(d["evaluations"]) == r.evaluations and int(d["starts_run"]) == r.starts_run
+    assert int(d["best_start"]) == r.best_start and int(d["optima"]) == r.optima
+    assert "cushion.k" in r.report() and abs(r.objective - 1.4994) < 1e-3
+    # a peak objective by the simplex from 3 starts of seed 9
+    r = m.design([("cushion.c", 100, 5000, "log")], "seat_transmissibility_peak", starts=3,
+                 seed=9)
+    d = cli_design("--param", "cushion.c=100:5000:log", "--minimize",
+                   "seat_transmissibility_peak", "--starts", "3", "--seed", "9")
+    assert d["cushion.c"] == g(r.params["cushion.c"]) and d["objective_value"] == g(r.objective)
+    assert d["method"] == r.method == "simplex" and int(d["starts_run"]) == r.starts_run == 3
+
+
+def test_design_errors():
+    m = wcfit.Model(MODEL)
+    with pytest.raises(wcfit.WcfitError, match="seat_wobble"):
+        m.design(KC, "seat_wobble")
+    with pytest.raises(wcfit.WcfitError, match="cushion.q"):
+        m.design([("cushion.q", 1, 2)], "seat_transmissibility_peak")
+    with pytest.raises(wcfit.WcfitError):
+        m.design(KC, "seat_wrms_ms2")  # a ride quantity without a ride input
+    with pytest.raises(wcfit.WcfitError, match="unknown design method"):
+        m.design(KC, "seat_transmissibility_peak", method="newton")

@@ -100,6 +100,36 @@ for name, res, args in [
     ("wc_calc_sweep_ncolumns", _sz, [_vp]),
     ("wc_calc_sweep_column", ctypes.c_char_p, [_vp, _sz]),
     ("wc_calc_sweep_values", _dp, [_vp]),
+    ("wc_calc_sweep_sample", ctypes.c_int, [_vp, ctypes.c_char_p, _sz, ctypes.c_ulong]),
+    ("wc_calc_sweep_ride", ctypes.c_int, [_vp, ctypes.c_void_p]),
+    ("wc_calc_sens_alloc", ctypes.c_int, [_vp, ctypes.c_char_p, _sz, ctypes.c_ulong,
+                                          ctypes.POINTER(_vp)]),
+    ("wc_calc_sens_free", None, [_vp]),
+    ("wc_calc_sens_sweep", _vp, [_vp]),
+    ("wc_calc_sens_boot", ctypes.c_int, [_vp, _sz]),
+    ("wc_calc_sens_run", ctypes.c_int, [_vp, _sz]),
+    ("wc_calc_sens_nquantities", _sz, [_vp]),
+    ("wc_calc_sens_quantity", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_sens_naxes", _sz, [_vp]),
+    ("wc_calc_sens_parameter", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_sens_index", _d, [_vp, _sz, _sz, ctypes.c_char_p]),
+    ("wc_calc_sens_variance", _d, [_vp, _sz]),
+    ("wc_calc_design_alloc", ctypes.c_int, [_vp, ctypes.c_char_p, ctypes.POINTER(_vp)]),
+    ("wc_calc_design_free", None, [_vp]),
+    ("wc_calc_design_param", ctypes.c_int, [_vp, ctypes.c_char_p, _d, _d, ctypes.c_int]),
+    ("wc_calc_design_constraint", ctypes.c_int, [_vp, ctypes.c_char_p]),
+    ("wc_calc_design_ride", ctypes.c_int, [_vp, ctypes.c_void_p]),
+    ("wc_calc_design_grid", ctypes.c_int, [_vp, _d, _d, _d]),
+    ("wc_calc_design_search", ctypes.c_int, [_vp, ctypes.c_char_p, _sz, ctypes.c_ulong]),
+    ("wc_calc_design_run", ctypes.c_int, [_vp]),
+    ("wc_calc_design_np", _sz, [_vp]),
+    ("wc_calc_design_path", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_design_value", _d, [_vp, _sz, ctypes.c_char_p]),
+    ("wc_calc_design_nconstraints", _sz, [_vp]),
+    ("wc_calc_design_constraint_name", ctypes.c_char_p, [_vp, _sz]),
+    ("wc_calc_design_constraint_value", _d, [_vp, _sz, ctypes.c_char_p]),
+    ("wc_calc_design_stat", _d, [_vp, ctypes.c_char_p]),
+    ("wc_calc_design_method", ctypes.c_char_p, [_vp]),
 ]:
     f = getattr(_lib, name)
     f.restype = res
@@ -441,41 +471,260 @@ def _fit(self, data, params=None, bounds=None, series=None, ci=None, boot=1000, 
 Model.fit = _fit
 
 
-def _sweep(self, vary, series=None, fmin=0.5, fmax=15.0, df=0.05, peak="refined", threads=0):
-    """The grid sweep wcfit sweep runs: vary is a list of axes (path, lo,
-    hi, n) or (path, lo, hi, n, "log"), the first varying slowest; series
-    a name or a list of them (None: every observable); the peaks over
-    fmin..fmax Hz on a grid of step df, refined (peak "refined") or the
-    raw grid maxima ("grid"); threads 0 for one per core (the same numbers
-    on any).  Returns a numpy structured array, one row per point, with the
-    command line's columns: the axes' paths, then SERIES_peak,
-    SERIES_freq_hz, SERIES_phase_deg per series, then f1_hz (the lowest
-    undamped natural frequency)."""
-    if peak not in ("refined", "grid"):
-        raise WcfitError(WC_EINPUT, "peak: expected 'refined' or 'grid', got %r" % (peak,))
-    h = _vp()
-    _check(_lib.wc_calc_sweep_alloc(self._h, ctypes.byref(h)))
-    try:
-        for ax in vary:
-            if len(ax) not in (4, 5) or (len(ax) == 5 and ax[4] not in ("log", "lin")):
-                raise WcfitError(WC_EINPUT, "an axis is (path, lo, hi, n) or (path, lo, hi, n, "
-                                 "'log'), not %r" % (ax,))
-            _check(_lib.wc_calc_sweep_axis(h, ax[0].encode(), float(ax[1]), float(ax[2]),
-                                           int(ax[3]), len(ax) == 5 and ax[4] == "log"))
-        for name in [series] if isinstance(series, str) else (series or []):
-            _check(_lib.wc_calc_sweep_series(h, self._series_index(name)))
-        _check(_lib.wc_calc_sweep_grid(h, fmin, fmax, df))
-        _lib.wc_calc_sweep_peak_grid(h, peak == "grid")
-        _check(_lib.wc_calc_sweep_run(h, threads))
-        n, nc = _lib.wc_calc_sweep_npoints(h), _lib.wc_calc_sweep_ncolumns(h)
-        names = [_lib.wc_calc_sweep_column(h, j).decode() for j in range(nc)]
-        v = np.ctypeslib.as_array(_lib.wc_calc_sweep_values(h), shape=(n, nc)).copy()
-    finally:
-        _lib.wc_calc_sweep_free(h)
+
+
+class _RideRequest(ctypes.Structure):
+    """ride.h's wc_ride_request_t."""
+    _fields_ = [("road", ctypes.c_char), ("speed", _d), ("psd", ctypes.c_char_p),
+                ("weighting", ctypes.c_char_p), ("observable", ctypes.c_char_p),
+                ("wheelbase", _d), ("duration", _d), ("fmin", _d), ("fmax", _d),
+                ("npts", _sz)]
+
+
+def _ride(road, speed, psd, weighting, observable, wheelbase, duration):
+    """The ride request of the keyword arguments, or None when neither a
+    road nor a PSD is given (then the others must not be)."""
+    if road is None and psd is None:
+        if weighting is not None or wheelbase or duration is not None or speed is not None:
+            raise WcfitError(WC_EINPUT, "weighting, wheelbase, duration and speed are for ride "
+                             "quantities: give road='A'..'H' with speed, or psd=FILE")
+        return None
+    if road is not None and (not isinstance(road, str) or len(road) != 1):
+        raise WcfitError(WC_EINPUT, "road: an ISO 8608 class 'A' to 'H', not %r" % (road,))
+    enc = lambda t: None if t is None else str(t).encode()
+    return _RideRequest(road.encode() if road else b"\0", float(speed or 0),
+                        None if psd is None else os.fsencode(psd),
+                        enc(weighting), enc(observable), float(wheelbase or 0),
+                        float(duration or 0), 0.0, 0.0, 0)
+
+
+def _axis_range(ax):
+    """(path, lo, hi) or (path, lo, hi, "log") -> path, lo, hi, logscale."""
+    if len(ax) not in (3, 4) or (len(ax) == 4 and ax[3] not in ("log", "lin")):
+        raise WcfitError(WC_EINPUT, "a range is (path, lo, hi) or (path, lo, hi, 'log'), not %r"
+                         % (ax,))
+    return ax[0].encode(), float(ax[1]), float(ax[2]), int(len(ax) == 4 and ax[3] == "log")
+
+
+def _table(h):
+    """A calc sweep's table as a numpy structured array."""
+    n, nc = _lib.wc_calc_sweep_npoints(h), _lib.wc_calc_sweep_ncolumns(h)
+    names = [_lib.wc_calc_sweep_column(h, j).decode() for j in range(nc)]
+    v = np.ctypeslib.as_array(_lib.wc_calc_sweep_values(h), shape=(n, nc)).copy()
     out = np.empty(n, dtype=[(c, float) for c in names])
     for j, c in enumerate(names):
         out[c] = v[:, j]
     return out
 
 
+def _sweep_setup(self, h, series, fmin, fmax, df, ride):
+    for name in [series] if isinstance(series, str) else (series or []):
+        _check(_lib.wc_calc_sweep_series(h, self._series_index(name)))
+    _check(_lib.wc_calc_sweep_grid(h, fmin, fmax, df))
+    if ride is not None:
+        _check(_lib.wc_calc_sweep_ride(h, ctypes.byref(ride)))
+
+
+def _sweep(self, vary, series=None, fmin=0.5, fmax=15.0, df=0.05, peak="refined", threads=0,
+           design=None, seed=1, road=None, speed=None, psd=None, weighting=None,
+           observable=None, wheelbase=0.0, duration=None):
+    """The sweep wcfit sweep runs.  vary: a list of axes, (path, lo, hi, n)
+    or (path, lo, hi, n, "log") on the axes' grid, the first varying
+    slowest; with design=("lhs" | "random" | "sobol" | "morris", N) the
+    points are that design's (N samples, base samples or trajectories, from
+    seed) and an axis is (path, lo, hi[, "log"]).  series: a name or a list
+    of them (None: every observable); the peaks over fmin..fmax Hz on a grid
+    of step df, refined (peak "refined") or the raw grid maxima ("grid");
+    threads 0 for one per core (the same numbers on any).  Ride columns
+    (seat_percent and every mass's MASS_wrms_ms2, m/s^2) with road ("A" to
+    "H") and speed (m/s), or psd (a PSD file), and weighting (default "Wk";
+    "none"), observable (SEAT's seat and frame; default the first),
+    wheelbase (m), duration (s).  Returns a numpy structured array, one row
+    per point, with the command line's columns: the axes' paths, then
+    SERIES_peak, SERIES_freq_hz, SERIES_phase_deg per series, then f1_hz
+    (the lowest undamped natural frequency), then the ride columns."""
+    if peak not in ("refined", "grid"):
+        raise WcfitError(WC_EINPUT, "peak: expected 'refined' or 'grid', got %r" % (peak,))
+    ride = _ride(road, speed, psd, weighting, observable, wheelbase, duration)
+    h = _vp()
+    _check(_lib.wc_calc_sweep_alloc(self._h, ctypes.byref(h)))
+    try:
+        if design is not None:
+            if len(design) != 2:
+                raise WcfitError(WC_EINPUT, "design: (name, N), not %r" % (design,))
+            _check(_lib.wc_calc_sweep_sample(h, str(design[0]).encode(), int(design[1]), seed))
+        for ax in vary:
+            if design is not None and design[0] != "grid":
+                path, lo, hi, lg = _axis_range(ax)
+                _check(_lib.wc_calc_sweep_axis(h, path, lo, hi, 1, lg))
+                continue
+            if len(ax) not in (4, 5) or (len(ax) == 5 and ax[4] not in ("log", "lin")):
+                raise WcfitError(WC_EINPUT, "an axis is (path, lo, hi, n) or (path, lo, hi, n, "
+                                 "'log'), not %r" % (ax,))
+            _check(_lib.wc_calc_sweep_axis(h, ax[0].encode(), float(ax[1]), float(ax[2]),
+                                           int(ax[3]), len(ax) == 5 and ax[4] == "log"))
+        _sweep_setup(self, h, series, fmin, fmax, df, ride)
+        _lib.wc_calc_sweep_peak_grid(h, peak == "grid")
+        _check(_lib.wc_calc_sweep_run(h, threads))
+        return _table(h)
+    finally:
+        _lib.wc_calc_sweep_free(h)
+
+
 Model.sweep = _sweep
+
+
+class SensResult:
+    """A sensitivity study's indices: table, a numpy structured array with
+    a row per (quantity, parameter) and the command line's CSV columns
+    (quantity, parameter, then S1, S1_lo, S1_hi, ST, ST_lo, ST_hi for Sobol,
+    or mu, mu_star, sigma for Morris); quantities and parameters, the names;
+    variance, each quantity's variance over the design (Sobol); runs, the
+    design's points with every quantity (as Model.sweep returns them);
+    method, n, seed."""
+
+    def __init__(self, table, quantities, parameters, variance, runs, method, n, seed):
+        self.table, self.quantities, self.parameters = table, quantities, parameters
+        self.variance, self.runs, self.method, self.n, self.seed = variance, runs, method, n, seed
+
+    def index(self, quantity, parameter, name):
+        """One index (e.g. "ST") of quantity with respect to parameter."""
+        row = self.table[(self.table["quantity"] == quantity) &
+                         (self.table["parameter"] == parameter)]
+        if len(row) != 1:
+            raise KeyError("%s, %s: not in this study" % (quantity, parameter))
+        return float(row[name][0])
+
+    def __repr__(self):
+        return "<wcfit.SensResult %s, %d quantities x %d parameters>" % (
+            self.method, len(self.quantities), len(self.parameters))
+
+
+def _sensitivity(self, vary, method="sobol", n=None, seed=1, boot=1000, series=None, fmin=0.5,
+                 fmax=15.0, df=0.05, threads=0, road=None, speed=None, psd=None,
+                 weighting=None, observable=None, wheelbase=0.0, duration=None):
+    """Sobol indices (method "sobol": Saltelli's design of n base samples,
+    default 1024, first order by Saltelli 2010, total by Jansen, 95 %
+    intervals from boot bootstrap resamplings) or Morris screening ("morris":
+    n trajectories, default 50) of every sweep quantity over the axes vary,
+    each (path, lo, hi) or (path, lo, hi, "log"), as wcfit sensitivity
+    computes them; series, grid, threads and the ride input as for
+    Model.sweep.  A quantity constant over the design has NaN indices.
+    Returns a SensResult."""
+    ride = _ride(road, speed, psd, weighting, observable, wheelbase, duration)
+    h = _vp()
+    _check(_lib.wc_calc_sens_alloc(self._h, str(method).encode(), int(n or 0), seed,
+                                   ctypes.byref(h)))
+    try:
+        sw = _lib.wc_calc_sens_sweep(h)
+        for ax in vary:
+            path, lo, hi, lg = _axis_range(ax)
+            _check(_lib.wc_calc_sweep_axis(sw, path, lo, hi, 1, lg))
+        _sweep_setup(self, sw, series, fmin, fmax, df, ride)
+        _check(_lib.wc_calc_sens_boot(h, int(boot)))
+        _check(_lib.wc_calc_sens_run(h, threads))
+        nq, na = _lib.wc_calc_sens_nquantities(h), _lib.wc_calc_sens_naxes(h)
+        qs = [_lib.wc_calc_sens_quantity(h, q).decode() for q in range(nq)]
+        ps = [_lib.wc_calc_sens_parameter(h, a).decode() for a in range(na)]
+        names = (["S1", "S1_lo", "S1_hi", "ST", "ST_lo", "ST_hi"] if method == "sobol"
+                 else ["mu", "mu_star", "sigma"])
+        width = max([len(t) for t in qs + ps] + [1])
+        table = np.empty(nq * na, dtype=[("quantity", "U%d" % width),
+                                         ("parameter", "U%d" % width)] +
+                         [(k, float) for k in names])
+        for q in range(nq):
+            for a in range(na):
+                row = table[q * na + a]
+                row["quantity"], row["parameter"] = qs[q], ps[a]
+                for k in names:
+                    row[k] = _lib.wc_calc_sens_index(h, q, a, k.encode())
+        variance = {qs[q]: _lib.wc_calc_sens_variance(h, q) for q in range(nq)}
+        n_used = (_lib.wc_calc_sweep_npoints(sw) // (na + (2 if method == "sobol" else 1)))
+        return SensResult(table, qs, ps, variance, _table(sw), method, n_used, seed)
+    finally:
+        _lib.wc_calc_sens_free(h)
+
+
+Model.sensitivity = _sensitivity
+
+
+class DesignResult:
+    """A design's optimum: params (path -> optimum), start (path -> the
+    model's value), bounds (path -> (lower, upper)), objective, constraints
+    (name -> (value, bound, "<=" or ">=", active)), feasible, violation,
+    evaluations, starts_run, optima, best_start, method, closed_form."""
+
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+
+    def report(self):
+        """The optimum as text."""
+        lines = ["wcfit design: minimize %s (%s%s)" % (
+            self.minimize, self.method,
+            ", derivatives in closed form" if self.closed_form else ""),
+            "starts: %d run, %d distinct optima, %d evaluations; best from start %d" % (
+                self.starts_run, self.optima, self.evaluations, self.best_start), "",
+            "%-24s %14s %14s %14s %14s" % ("parameter", "start", "optimum", "lower", "upper")]
+        for p, v in self.params.items():
+            lo, hi = self.bounds[p]
+            lines.append("%-24s %14.6g %14.8g %14.6g %14.6g" % (p, self.start[p], v, lo, hi))
+        lines += ["", "%-32s %14.10g" % ("objective", self.objective)]
+        for c, (v, b, op, act) in self.constraints.items():
+            lines.append("%-32s %14.10g   %s %g%s" % (c, v, op, b, "  (active)" if act else ""))
+        lines.append("feasible" if self.feasible else
+                     "not feasible (violation %.3g)" % self.violation)
+        return "\n".join(lines)
+
+    def __repr__(self):
+        return "<wcfit.DesignResult %s = %.6g at %s>" % (self.minimize, self.objective,
+                                                         self.params)
+
+
+def _design(self, params, minimize, constraints=(), method=None, starts=None, seed=1,
+            fmin=0.5, fmax=15.0, df=0.05, road=None, speed=None, psd=None, weighting=None,
+            observable=None, wheelbase=0.0, duration=None):
+    """The parameters that minimise the objective minimize ("Q" or
+    "W*Q+W*Q...", as wcfit design --minimize) within their ranges, params
+    a list of (path, lo, hi) or (path, lo, hi, "log"), under constraints
+    ("Q<=B" or "Q>=B" strings), as wcfit design finds them: the search by
+    method ("sqp", "simplex"; None: by the quantities) from starts starts
+    (None: adaptive, up to 8) of seed; the peak grid fmin..fmax Hz by df;
+    the ride input as for Model.sweep (needed by ride quantities such as
+    seat_wrms_ms2).  Returns a DesignResult."""
+    ride = _ride(road, speed, psd, weighting, observable, wheelbase, duration)
+    h = _vp()
+    _check(_lib.wc_calc_design_alloc(self._h, str(minimize).encode(), ctypes.byref(h)))
+    try:
+        for ax in params:
+            path, lo, hi, lg = _axis_range(ax)
+            _check(_lib.wc_calc_design_param(h, path, lo, hi, lg))
+        for c in [constraints] if isinstance(constraints, str) else constraints:
+            _check(_lib.wc_calc_design_constraint(h, str(c).encode()))
+        if ride is not None:
+            _check(_lib.wc_calc_design_ride(h, ctypes.byref(ride)))
+        _check(_lib.wc_calc_design_grid(h, fmin, fmax, df))
+        _check(_lib.wc_calc_design_search(h, None if method is None else str(method).encode(),
+                                          int(starts or 0), seed))
+        _check(_lib.wc_calc_design_run(h))
+        val = lambda j, w: _lib.wc_calc_design_value(h, j, w.encode())
+        stat = lambda name: _lib.wc_calc_design_stat(h, name.encode())
+        paths = [_lib.wc_calc_design_path(h, j).decode() for j in range(_lib.wc_calc_design_np(h))]
+        cons = {}
+        for k in range(_lib.wc_calc_design_nconstraints(h)):
+            cv = lambda w: _lib.wc_calc_design_constraint_value(h, k, w.encode())
+            cons[_lib.wc_calc_design_constraint_name(h, k).decode()] = (
+                cv("value"), cv("bound"), "<=" if cv("upper") else ">=", bool(cv("active")))
+        return DesignResult(
+            minimize=str(minimize), params={p: val(j, "optimum") for j, p in enumerate(paths)},
+            start={p: val(j, "start") for j, p in enumerate(paths)},
+            bounds={p: (val(j, "lower"), val(j, "upper")) for j, p in enumerate(paths)},
+            objective=stat("objective"), constraints=cons, feasible=bool(stat("feasible")),
+            violation=stat("violation"), evaluations=int(stat("evaluations")),
+            starts_run=int(stat("starts_run")), optima=int(stat("optima")),
+            best_start=int(stat("best_start")), closed_form=bool(stat("closed_form")),
+            method=_lib.wc_calc_design_method(h).decode())
+    finally:
+        _lib.wc_calc_design_free(h)
+
+
+Model.design = _design
