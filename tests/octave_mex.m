@@ -1,6 +1,22 @@
 ## octave_mex.m: the MEX gateway's numbers, printed as the command line's
 ## CSV prints them (%.12g), for tests/octave_mex.sh to compare character
 ## for character.  Arguments: the model file, the output directory.
+1;  # a script (the function below is its own)
+
+## A sweep's struct t as the command line's CSV without its point column.
+function write_table (file, t)
+  fid = fopen (file, "w");
+  fprintf (fid, "%s", t.columns{1});
+  fprintf (fid, ",%s", t.columns{2:end});
+  fprintf (fid, "\n");
+  for p = 1:rows (t.values)
+    fprintf (fid, "%.12g", t.values(p, 1));
+    fprintf (fid, ",%.12g", t.values(p, 2:end));
+    fprintf (fid, "\n");
+  endfor
+  fclose (fid);
+endfunction
+
 args = argv ();
 model = args{1};
 out = args{2};
@@ -74,29 +90,11 @@ fclose (fid);
 ## a sweep, printed as the command line's CSV (without its point column)
 t = wcfit_sweep (model, {"cushion.k", 1e4, 1e6, 7, "log"; "cushion.c", 1e2, 1e4, 5, "log"},
                  "threads", 2);
-fid = fopen (fullfile (out, "sweep.csv"), "w");
-fprintf (fid, "%s", t.columns{1});
-fprintf (fid, ",%s", t.columns{2:end});
-fprintf (fid, "\n");
-for p = 1:rows (t.values)
-  fprintf (fid, "%.12g", t.values(p, 1));
-  fprintf (fid, ",%.12g", t.values(p, 2:end));
-  fprintf (fid, "\n");
-endfor
-fclose (fid);
+write_table (fullfile (out, "sweep.csv"), t);
 ## ride columns, as the command line's CSV
 t = wcfit_sweep (model, {"cushion.k", 5e4, 5e5, 3, "log"; "cushion.c", 100, 5000, 2, "log"},
                  "road", "C", "speed", 1.5, "wheelbase", 0.45, "threads", 2);
-fid = fopen (fullfile (out, "sweep_ride.csv"), "w");
-fprintf (fid, "%s", t.columns{1});
-fprintf (fid, ",%s", t.columns{2:end});
-fprintf (fid, "\n");
-for p = 1:rows (t.values)
-  fprintf (fid, "%.12g", t.values(p, 1));
-  fprintf (fid, ",%.12g", t.values(p, 2:end));
-  fprintf (fid, "\n");
-endfor
-fclose (fid);
+write_table (fullfile (out, "sweep_ride.csv"), t);
 ## a Morris study: quantity,parameter,mu,mu_star,sigma rows
 s = wcfit_sensitivity (model, {"cushion.k", 5e4, 5e5, "log"; "cushion.c", 100, 5000, "log"},
                        "method", "morris", "samples", 8, "seed", 3, "road", "C", "speed", 1);

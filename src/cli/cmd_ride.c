@@ -17,17 +17,6 @@
 #include "progress.h"
 #include "transient.h"
 
-/* "Wk, Wd, ..., Wb" from the library's table, into buf. */
-static const char *weighting_names(char *buf, size_t size)
-{
-    size_t used = 0;
-    buf[0] = '\0';
-    for (size_t i = 0; wc_weightings[i].name && used < size; i++)
-        used += (size_t) snprintf(buf + used, size - used, "%s%s", i ? ", " : "",
-                                  wc_weightings[i].name);
-    return buf;
-}
-
 int wc_cmd_weighting(wc_cli_t *cli)
 {
     wc_output_t o = WC_OUTPUT_INIT;
@@ -37,7 +26,7 @@ int wc_cmd_weighting(wc_cli_t *cli)
     if (cli->npos != 1) {
         char names[128];
         status = wc_error(WC_EINPUT, "weighting: expected one weighting name (%s)",
-                          weighting_names(names, sizeof names));
+                          wc_weighting_names(names, sizeof names));
         goto cleanup;
     }
     if ((status = wc_weighting_pick(cli->pos[0], &w)))

@@ -9,8 +9,7 @@
 #include "error.h"
 #include "ride.h"
 
-/* "Wk, Wd, ..., Wb" from the table, into buf. */
-static const char *weighting_names(char *buf, size_t size)
+const char *wc_weighting_names(char *buf, size_t size)
 {
     size_t used = 0;
     buf[0] = '\0';
@@ -29,7 +28,7 @@ int wc_weighting_pick(const char *name, wc_weighting_t const **w)
     *w = wc_weighting_lookup(name);
     if (!*w)
         return wc_error(WC_EINPUT, "unknown weighting '%.64s' (expected %s or none)", name,
-                        weighting_names(names, sizeof names));
+                        wc_weighting_names(names, sizeof names));
     return WC_OK;
 }
 

@@ -222,6 +222,10 @@ typedef struct {
     double wheelbase, speed, duration; /* m, m/s, s */
 } wc_ride_input_t;
 
+/* The weightings' names, "Wk, Wd, ..., Wb", into buf[size] (truncated to
+ * fit); returns buf. */
+const char *wc_weighting_names(char *buf, size_t size);
+
 /* The weighting called name ("none": *w NULL, as NULL is).  Returns WC_OK
  * or WC_EINPUT naming the weightings there are. */
 int wc_weighting_pick(const char *name, wc_weighting_t const **w);
