@@ -10,7 +10,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RA
 # ---- the library: src/lib, public headers in src/lib/wcfit -------------
 lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
-	src/lib/error.c src/lib/model_load.c src/lib/yaml_nodes.c src/lib/yaml_internal.h src/lib/model.c src/lib/assemble.c src/lib/modes.c src/lib/modes_damped.c \
+	src/lib/error.c src/lib/model_load.c src/lib/yaml_nodes.c src/lib/yaml_internal.h src/lib/model.c src/lib/model_internal.h src/lib/assemble.c src/lib/modes.c src/lib/modes_damped.c \
 	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/calc_sens.c src/lib/calc_design.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
@@ -79,7 +79,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_spectral.c tests/check_exposure.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
 	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
-tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -DTOP_SRCDIR='"$(abs_top_srcdir)"'
+tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/lib -DTOP_SRCDIR='"$(abs_top_srcdir)"'
 tests_check_wcfit_LDADD = $(WC_LIBS) $(CHECK_LIBS) $(SNDFILE_LIBS)
 tests_check_wcfit_LDFLAGS = -static
 

@@ -39,6 +39,26 @@ START_TEST(test_foam_composes)
     /* positions point into the included files */
     ck_assert_ptr_nonnull(strstr(m->mass[0].pos.file, "occupant/patil.yaml"));
     ck_assert_ptr_nonnull(strstr(m->mass[7].pos.file, "wheelchair/manual.yaml"));
+    /* the accessors callers read the model by */
+    ck_assert_uint_eq(wc_model_n_masses(m), m->n_mass);
+    ck_assert_uint_eq(wc_model_n_links(m), m->n_link);
+    ck_assert_uint_eq(wc_model_n_observables(m), m->n_obs);
+    ck_assert_uint_eq(wc_model_n_dof(m), m->n_dof);
+    for (size_t i = 0; i < m->n_mass; i++)
+        ck_assert_ptr_eq(wc_model_mass(m, i), &m->mass[i]);
+    for (size_t i = 0; i < m->n_link; i++)
+        ck_assert_ptr_eq(wc_model_link(m, i), &m->link[i]);
+    ck_assert_ptr_eq(wc_model_observable(m, 0), &m->obs[0]);
+    ck_assert_ptr_null(wc_model_mass(m, m->n_mass));
+    ck_assert_ptr_null(wc_model_link(m, m->n_link));
+    ck_assert_ptr_null(wc_model_observable(m, m->n_obs));
+    /* a zener link's internal spring and damper are not the model's links */
+    wc_model_t *z = tu_model_file("params/foam_zener.yaml");
+    ck_assert_uint_eq(wc_model_n_links(z), z->n_link);
+    ck_assert_uint_gt(z->n_link_all, z->n_link);
+    ck_assert_uint_eq(wc_model_n_dof(z), z->n_mass + z->n_branch);
+    ck_assert_ptr_null(wc_model_link(z, z->n_link));
+    wc_model_free(z);
 }
 END_TEST
 

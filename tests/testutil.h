@@ -7,6 +7,7 @@
 
 #include "assemble.h"
 #include "model.h"
+#include "model_internal.h" /* the tests read models' fields */
 
 /* Loads a model from YAML text; fails the test (with the message) if the
  * text does not load. */

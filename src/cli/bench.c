@@ -37,7 +37,7 @@ static int bench_fit(wc_model_t *model, wc_system_t *sys,
 {
     char csv[4096];
     const wc_fit_spec_t spec[] = {{"cushion.k", 1, 1e3, 1e7}, {"cushion.c", 1, 1e1, 1e5}};
-    size_t len = 0, series = model->n_mass;
+    size_t len = 0, series = wc_model_n_masses(model);
     double k0, c0, *v;
     wc_grid_t g;
     wc_frf_t *frf = NULL;
@@ -114,7 +114,7 @@ static int bench_sweep(wc_model_t *model, double min_seconds)
     for (int m = 0; m < 3 && !status; m++) {
         wc_sweep_axis_t axes[2];
         wc_sweep_t *sw = NULL;
-        size_t series = model->n_mass; /* seat_transmissibility */
+        size_t series = wc_model_n_masses(model); /* seat_transmissibility */
         int reps = 0;
         double t0 = now(), best = GSL_POSINF;
         do { /* the fast path's precomputation counts in every run; the
@@ -199,7 +199,7 @@ static int bench_kinds(wc_model_t *model)
     int status = wc_grid_step(&g, 0.5, 15, 0.05);
     if (status)
         return status;
-    size_t series = model->n_mass;
+    size_t series = wc_model_n_masses(model);
     printf("\n# low-rank update per kind of parameter: one axis (400 points; the tissue "
            "switch 2), 291 frequencies, 1 thread, refined peaks\n");
     printf("%-14s %-36s %5s %9s %10s %10s %8s\n", "kind", "axis", "rank", "default",
@@ -258,11 +258,11 @@ static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
 {
     size_t n = sys->n, l, o;
     const gsl_matrix *mat[3] = {sys->M, sys->K, sys->C};
-    for (l = 0; l < model->n_link && strcmp(model->link[l].name, "cushion"); l++)
+    for (l = 0; l < wc_model_n_links(model) && strcmp(wc_model_link(model, l)->name, "cushion"); l++)
         ;
-    for (o = 0; o < model->n_obs && strcmp(model->obs[o].name, "seat_transmissibility"); o++)
+    for (o = 0; o < wc_model_n_observables(model) && strcmp(wc_model_observable(model, o)->name, "seat_transmissibility"); o++)
         ;
-    if (l == model->n_link || o == model->n_obs)
+    if (l == wc_model_n_links(model) || o == wc_model_n_observables(model))
         return wc_error(WC_EINPUT, "no cushion link or seat_transmissibility");
     printf("%zu\n", n);
     for (int m = 0; m < 3; m++)
@@ -273,8 +273,8 @@ static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
         printf("%.17g%c", gsl_vector_get(sys->kg, i), i + 1 < n ? ' ' : '\n');
     for (size_t i = 0; i < n; i++)
         printf("%.17g%c", gsl_vector_get(sys->cg, i), i + 1 < n ? ' ' : '\n');
-    printf("%zu %zu %.17g %.17g\n%zu %zu\n", model->link[l].a, model->link[l].b,
-           model->link[l].k, model->link[l].c, model->obs[o].num, model->obs[o].den);
+    printf("%zu %zu %.17g %.17g\n%zu %zu\n", wc_model_link(model, l)->a, wc_model_link(model, l)->b,
+           wc_model_link(model, l)->k, wc_model_link(model, l)->c, wc_model_observable(model, o)->num, wc_model_observable(model, o)->den);
     return WC_OK;
 }
 

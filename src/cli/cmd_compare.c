@@ -98,13 +98,13 @@ int wc_cmd_compare(wc_cli_t *cli)
         if ((status = load_model(cli, k, &m[k])) || (status = wc_system_alloc(m[k], &sys[k])) ||
             (status = wc_frf_alloc(cli->method, sys[k], &frf[k])))
             goto cleanup;
-        if (!(Y[k] = gsl_vector_complex_alloc(m[k]->n_dof))) {
+        if (!(Y[k] = gsl_vector_complex_alloc(wc_model_n_dof(m[k])))) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
         /* the observable: --observable, else the first model's first one */
         const char *want = cli->observable ? cli->observable
-                           : m[0]->n_obs ? m[0]->obs[0].name
+                           : wc_model_n_observables(m[0]) ? wc_model_observable(m[0], 0)->name
                                          : NULL;
         if (!want) {
             status = wc_error(WC_EINPUT, "%s defines no observable: name a mass or an "

@@ -47,9 +47,9 @@ static int pick(const wc_cli_t *cli, const wc_model_t *m, const wc_model_t *d, s
 {
     o->nsel = 0;
     if (!cli->select) {
-        for (size_t i = 0; i < d->n_mass && o->nsel < MAX_OUT; i++) {
+        for (size_t i = 0; i < wc_model_n_masses(d) && o->nsel < MAX_OUT; i++) {
             o->sel[o->nsel] = i;
-            o->name[o->nsel++] = d->mass[i].name;
+            o->name[o->nsel++] = wc_model_mass(d, i)->name;
         }
         return WC_OK;
     }
@@ -67,7 +67,7 @@ static int pick(const wc_cli_t *cli, const wc_model_t *m, const wc_model_t *d, s
         else if (i == WC_NONE)
             status = wc_error(WC_EINPUT, "--select: '%.64s' is tied to the ground other than "
                               "through '%s': a prescribed '%s' does not determine its motion",
-                              t, m->mass[at].name, m->mass[at].name);
+                              t, wc_model_mass(m, at)->name, wc_model_mass(m, at)->name);
         else if (o->nsel == MAX_OUT)
             status = wc_error(WC_EINPUT, "--select: at most %d masses", MAX_OUT);
         else {
@@ -75,7 +75,7 @@ static int pick(const wc_cli_t *cli, const wc_model_t *m, const wc_model_t *d, s
                 if (o->sel[j] == i)
                     status = wc_error(WC_EINPUT, "--select: %s named twice", t);
             o->sel[o->nsel] = i;
-            o->name[o->nsel++] = d->mass[i].name;
+            o->name[o->nsel++] = wc_model_mass(d, i)->name;
         }
     }
     free(text);
@@ -150,12 +150,12 @@ int wc_cmd_respond(wc_cli_t *cli)
     if ((status = wc_output_open(&o, cli->output)))
         goto cleanup;
     fprintf(o.fp, "# source: wcfit respond %s --at %s --input %s%s (sha256:%s)\n",
-            cli->pos[0], at == WC_GROUND ? "ground" : model->mass[at].name, cli->input,
+            cli->pos[0], at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name, cli->input,
             cli->periodic ? " --periodic" : "", rec->sha256);
     fprintf(o.fp, "# units: %s\n# sample_rate_hz: %.17g\ntime_s", rec->units, rec->rate_hz);
     for (size_t j = 0; j < out.nsel; j++)
         fprintf(o.fp, ",%s", out.name[j]);
-    fprintf(o.fp, ",%s\n", at == WC_GROUND ? "ground" : model->mass[at].name);
+    fprintf(o.fp, ",%s\n", at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name);
     for (size_t i = 0; i < rec->n; i++) {
         fprintf(o.fp, "%.12g", (double) i / rec->rate_hz);
         for (size_t j = 0; j < out.nsel; j++)

@@ -170,8 +170,8 @@ int wc_cmd_seat(wc_cli_t *cli)
        frame is the seat's or the frame's) */
     size_t nsummary = nsaid;
     for (int q = 0; q < 2; q++)
-        for (size_t i = 0; i < model->n_mass; i++) {
-            snprintf(name, sizeof name, q ? "%s_vdv_ms175" : "%s_wrms_ms2", model->mass[i].name);
+        for (size_t i = 0; i < wc_model_n_masses(model); i++) {
+            snprintf(name, sizeof name, q ? "%s_vdv_ms175" : "%s_wrms_ms2", wc_model_mass(model, i)->name);
             int dup = 0;
             for (size_t k = 0; k < nsummary; k++)
                 dup |= strcmp(name, said[k]) == 0;
@@ -206,13 +206,13 @@ typedef struct {
 static int tr_emit(void *vctx, size_t k, const double *disp, const double *acc)
 {
     tr_out_t *o = vctx;
-    size_t n = o->model->n_mass;
+    size_t n = wc_model_n_masses(o->model);
     double t = (double) k * o->dt;
     wc_progress_set(k + 1, 0);
     for (size_t i = 0; i < n; i++) /* every number is checked before it is kept */
         if (!isfinite(disp[i]) || !isfinite(acc[i]))
             return wc_error(WC_EFAIL, "non-finite result: %s_%s at t = %g s (overflow: are "
-                            "the inputs within reason?)", o->model->mass[i].name,
+                            "the inputs within reason?)", wc_model_mass(o->model, i)->name,
                             isfinite(disp[i]) ? "acc_ms2" : "disp_m", t);
     if (o->summary) {
         for (size_t i = 0; i < n; i++) {
@@ -253,7 +253,7 @@ int wc_cmd_transient(wc_cli_t *cli)
         (status = wc_system_alloc(model, &sys)))
         goto cleanup;
     double dt = cli->dt > 0 ? cli->dt : 1e-3;
-    size_t nt = wc_transient_points(cli->duration, dt), n = model->n_mass;
+    size_t nt = wc_transient_points(cli->duration, dt), n = wc_model_n_masses(model);
     if (nt == 0) {
         status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "
                           "too many (over 1e8) time steps");
@@ -274,8 +274,8 @@ int wc_cmd_transient(wc_cli_t *cli)
     if (!cli->summary) {
         fputs("time_s", o.fp);
         for (size_t i = 0; i < n; i++)
-            fprintf(o.fp, ",%s_disp_m,%s_acc_ms2", model->mass[i].name,
-                    model->mass[i].name);
+            fprintf(o.fp, ",%s_disp_m,%s_acc_ms2", wc_model_mass(model, i)->name,
+                    wc_model_mass(model, i)->name);
         fputc('\n', o.fp);
     }
     /* a profile starts settled at its first height: a chair standing on the
@@ -293,7 +293,7 @@ int wc_cmd_transient(wc_cli_t *cli)
         wc_csv_t t;
         wc_csv_begin(&t, o.fp, cli->format, 5, hdr);
         for (size_t i = 0; i < n; i++) {
-            wc_csv_str(&t, model->mass[i].name);
+            wc_csv_str(&t, wc_model_mass(model, i)->name);
             for (int q = 0; q < 4; q++)
                 wc_csv_num(&t, out.peak[4 * i + (size_t) q]);
             wc_csv_end_row(&t);

@@ -104,7 +104,7 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     naxes = 0; /* the sweep owns the axes now */
     if (status)
         goto done;
-    size_t nv = wc_sweep_nvalues(sw), nr = ride ? 1 + model->n_mass : 0, nc = nv + nr;
+    size_t nv = wc_sweep_nvalues(sw), nr = ride ? 1 + wc_model_n_masses(model) : 0, nc = nv + nr;
     double *sweep_f = NULL;
     if (!(S->col = calloc(nc, sizeof *S->col)) || !(S->dflt = calloc(nc, 1)) ||
         !(S->f = wc_malloc_n(S->runs, nc, sizeof *S->f)) ||
@@ -126,9 +126,9 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     if (ride && !status) { /* seat_percent and the seat's wrms by default */
         size_t c0 = S->ncol;
         status = add_col(S, "seat_percent", nc);
-        for (size_t i = 0; i < model->n_mass && !status; i++) {
+        for (size_t i = 0; i < wc_model_n_masses(model) && !status; i++) {
             char name[300];
-            snprintf(name, sizeof name, "%s_wrms_ms2", model->mass[i].name);
+            snprintf(name, sizeof name, "%s_wrms_ms2", wc_model_mass(model, i)->name);
             status = add_col(S, name, nc);
             S->dflt[c0 + 1 + i] = i == rin.seat;
         }

@@ -34,16 +34,16 @@ int wc_cli_sweep_series(const wc_cli_t *cli, const wc_model_t *m,
         *ns = 1;
         return WC_OK;
     }
-    if (m->n_obs == 0)
+    if (wc_model_n_observables(m) == 0)
         return wc_error(WC_EINPUT, "the model defines no observable: name one "
                         "with --observable (an observable or a mass)");
-    if (m->n_obs > WC_SWEEP_MAX_SERIES)
+    if (wc_model_n_observables(m) > WC_SWEEP_MAX_SERIES)
         return wc_error(WC_EINPUT, "the model has %zu observables, more than the %d a "
-                        "sweep takes: choose one with --observable", m->n_obs,
+                        "sweep takes: choose one with --observable", wc_model_n_observables(m),
                         WC_SWEEP_MAX_SERIES);
-    *ns = m->n_obs;
+    *ns = wc_model_n_observables(m);
     for (size_t i = 0; i < *ns; i++)
-        series[i] = m->n_mass + i;
+        series[i] = wc_model_n_masses(m) + i;
     return WC_OK;
 }
 
@@ -165,11 +165,11 @@ static int ride_text(const wc_cli_t *cli, const wc_model_t *m, const wc_ride_inp
     }
     int len = snprintf(buf, n, "%s wheelbase %s weighting %s seat %s frame %s duration %s s "
                        "band 0.5:80 Hz; columns: seat_percent", input,
-                       wc_shortest(b2, cli->wheelbase), w ? w->name : "none", m->mass[seat].name,
-                       frame == WC_GROUND ? "ground" : m->mass[frame].name,
+                       wc_shortest(b2, cli->wheelbase), w ? w->name : "none", wc_model_mass(m, seat)->name,
+                       frame == WC_GROUND ? "ground" : wc_model_mass(m, frame)->name,
                        wc_shortest(b3, duration));
-    for (size_t i = 0; i < m->n_mass && len > 0 && (size_t) len < n; i++)
-        len += snprintf(buf + len, n - (size_t) len, " %s_wrms_ms2", m->mass[i].name);
+    for (size_t i = 0; i < wc_model_n_masses(m) && len > 0 && (size_t) len < n; i++)
+        len += snprintf(buf + len, n - (size_t) len, " %s_wrms_ms2", wc_model_mass(m, i)->name);
     if (!(len > 0 && (size_t) len < n))
         return wc_error(WC_EINPUT, "sweep: the ride columns' names are too long");
     return WC_OK;
@@ -351,7 +351,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
                  cli->output ? partial : "the output");
         mine = done;
     }
-    size_t nr = ride ? 1 + model->n_mass : 0;
+    size_t nr = ride ? 1 + wc_model_n_masses(model) : 0;
     if (ride && mine > 0) { /* the ride columns of the points computed */
         if (!(rout = wc_malloc_n(mine, nr, sizeof *rout))) {
             status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
@@ -394,8 +394,8 @@ int wc_cmd_sweep(wc_cli_t *cli)
     fputs(",f1_hz", o.fp);
     if (ride) {
         fputs(",seat_percent", o.fp);
-        for (size_t i = 0; i < model->n_mass; i++)
-            fprintf(o.fp, ",%s_wrms_ms2", model->mass[i].name);
+        for (size_t i = 0; i < wc_model_n_masses(model); i++)
+            fprintf(o.fp, ",%s_wrms_ms2", wc_model_mass(model, i)->name);
     }
     fputc('\n', o.fp);
     /* each row built in line and written at once */

@@ -285,7 +285,7 @@ int wc_cmd_modes(wc_cli_t *cli)
         hdr[0] = "mode";
         hdr[1] = "freq_hz";
         for (size_t i = 0; i < n; i++)
-            hdr[i + 2] = s.model->mass[i].name;
+            hdr[i + 2] = wc_model_mass(s.model, i)->name;
         if (table)
             fputs("# undamped modes: natural frequency (Hz) and "
                   "mass-normalised shape (kg^-1/2)\n",

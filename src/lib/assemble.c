@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "model_internal.h"
 
 gsl_complex wc_springpot_z(double c, double alpha, double omega)
 {

@@ -13,6 +13,7 @@
 #include "grid.h"
 #include "series.h"
 #include "sweep.h"
+#include "model_internal.h"
 
 typedef struct {
     char *path;

@@ -21,6 +21,7 @@
 #include "peaks.h"
 #include "design_internal.h"
 #include "series.h"
+#include "model_internal.h"
 
 static int ends_with(const char *s, const char *suffix, size_t *stem)
 {

@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "file.h"
+#include "model_internal.h"
 
 /* Union-find over degrees of freedom, path halving. */
 static size_t root(size_t *up, size_t i)

@@ -20,6 +20,7 @@
 #include "frf.h"
 #include "grid.h"
 #include "peaks.h"
+#include "model_internal.h"
 
 
 const wc_fit_method_t wc_fit_methods[] = {

@@ -14,6 +14,7 @@
 
 #include "error.h"
 #include "fit_internal.h"
+#include "model_internal.h"
 
 /* ---- parameter transforms ------------------------------------------- */
 

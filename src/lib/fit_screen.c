@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "model_internal.h"
 
 /* ---- reachability screen (peak data) ---------------------------------- */
 

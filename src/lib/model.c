@@ -6,6 +6,7 @@
 
 #include "csv.h"
 #include "file.h"
+#include "model_internal.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -78,6 +79,41 @@ void wc_model_free(wc_model_t *model)
     free(model->obs);
     free(model->files);
     free(model);
+}
+
+size_t wc_model_n_masses(const wc_model_t *model)
+{
+    return model->n_mass;
+}
+
+size_t wc_model_n_links(const wc_model_t *model)
+{
+    return model->n_link;
+}
+
+size_t wc_model_n_observables(const wc_model_t *model)
+{
+    return model->n_obs;
+}
+
+size_t wc_model_n_dof(const wc_model_t *model)
+{
+    return model->n_dof;
+}
+
+const wc_mass_t *wc_model_mass(const wc_model_t *model, size_t i)
+{
+    return i < model->n_mass ? &model->mass[i] : NULL;
+}
+
+const wc_link_t *wc_model_link(const wc_model_t *model, size_t i)
+{
+    return i < model->n_link ? &model->link[i] : NULL;
+}
+
+const wc_observable_t *wc_model_observable(const wc_model_t *model, size_t i)
+{
+    return i < model->n_obs ? &model->obs[i] : NULL;
 }
 
 size_t wc_model_find_mass(const wc_model_t *model, const char *name)

@@ -30,6 +30,7 @@
 #include <yaml.h>
 
 #include "yaml_internal.h"
+#include "model_internal.h"
 
 /* The two ends of a link or observable as written, until resolved. */
 typedef struct {

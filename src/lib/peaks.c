@@ -19,6 +19,7 @@
 #include "modes.h"
 #include "peaks_internal.h"
 #include "simd_internal.h"
+#include "model_internal.h"
 
 static double complex cget(const gsl_vector_complex *v, size_t i)
 {

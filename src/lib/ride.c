@@ -23,6 +23,7 @@
 #include "error.h"
 #include "file.h"
 #include "frf.h"
+#include "model_internal.h"
 
 /* ISO 2631-1:1997 Table A.2 and, for Wb (ISO 2631-4:2001), ISO 8041:2005
  * Table 3 with its gain K (0: infinite). */

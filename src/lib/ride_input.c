@@ -8,6 +8,7 @@
 
 #include "error.h"
 #include "ride.h"
+#include "model_internal.h"
 
 const char *wc_weighting_names(char *buf, size_t size)
 {

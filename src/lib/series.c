@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "frf.h"
+#include "model_internal.h"
 
 size_t wc_series_count(const wc_model_t *model)
 {

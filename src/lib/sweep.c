@@ -28,6 +28,7 @@
 #include "peaks.h"
 #include "sens.h"
 #include "sweep_internal.h"
+#include "model_internal.h"
 
 /* ---- set-up ------------------------------------------------------------ */
 

@@ -26,6 +26,7 @@
 #include "modes.h"
 #include "peaks.h"
 #include "sweep_internal.h"
+#include "model_internal.h"
 
 /* ---- per-frequency precomputation (fast path) --------------------------- */
 

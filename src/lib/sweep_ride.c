@@ -12,6 +12,7 @@
 #include "error.h"
 #include "sweep.h"
 #include "sweep_internal.h"
+#include "model_internal.h"
 
 typedef struct {
     const wc_sweep_t *sw;

@@ -28,6 +28,7 @@
 #include "series.h"
 #include "simd_internal.h"
 #include "sweep_internal.h"
+#include "model_internal.h"
 
 /* ---- per-thread work ---------------------------------------------------- */
 

@@ -14,6 +14,7 @@
 #include "error.h"
 #include "file.h"
 #include "table.h"
+#include "model_internal.h"
 
 #define MAX_STEPS 50000000UL /* internal steps at most */
 

@@ -26,7 +26,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (wc_model_load_string("fuzz.yaml", (const char *) data, size, &m))
         return 0;
     wc_system_t *s = NULL;
-    if (m->n_mass <= 64 && wc_system_alloc(m, &s) == 0) {
+    if (wc_model_n_masses(m) <= 64 && wc_system_alloc(m, &s) == 0) {
         wc_modes_t *md = NULL;
         if (wc_modes_alloc(s->n, &md) == 0) {
             wc_modes_undamped(md, s);

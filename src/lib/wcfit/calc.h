@@ -44,7 +44,7 @@ int wc_calc_peaks(const wc_model_t *model, double fmin, double fmax, double df, 
                   double *freq_hz, double *phase_deg);
 
 /* The undamped natural frequencies, Hz, ascending, into freq_hz[0 .. *nm
- * - 1] (*nm: the masses, at most model->n_mass; cap: the room in
+ * - 1] (*nm: the masses, at most wc_model_n_masses; cap: the room in
  * freq_hz), and, with shape not NULL, the mass-normalised shapes, kg^-1/2,
  * mode j's of mass i at shape[i * cap + j] (n_mass x cap).  Returns WC_OK,
  * WC_EINPUT (cap too small: *nm then says how many there are) or WC_EFAIL

@@ -143,19 +143,28 @@ typedef struct {
  * with r = body_mass / path_mass of a mass's group, m = r m_path, and a
  * group's links have k = r k_path, c = r c_path when scale_tissue is 1. */
 
-typedef struct {
-    size_t n_mass, n_link, n_obs, n_group;
-    size_t n_branch;        /* Maxwell branches (zener and maxwell links) */
-    size_t n_link_all;      /* n_link + 2 n_branch: with the internal links */
-    size_t n_dof;           /* n_mass + n_branch degrees of freedom */
-    wc_group_t *groups;     /* n_group groups */
-    wc_mass_t *mass;        /* n_mass masses, in model order */
-    wc_link_t *link;        /* n_link_all links: the model's, then internal */
-    wc_observable_t *obs;   /* n_obs observables (complex ratios num/den) */
-    double y0;              /* ground displacement amplitude, m (default 1) */
-    char **files;           /* every file read, owned; wc_pos_t.file points here */
-    size_t n_files;
-} wc_model_t;
+/* A model: its masses, links, observables and groups behind a handle
+ * (the layout is the library's own and may change), read through
+ * wc_model_n_masses, wc_model_mass, ... and changed by path
+ * (wc_model_set). */
+typedef struct wc_model wc_model_t;
+
+/* How many masses, links (the model's own: a zener or maxwell link's
+ * internal spring and damper are not counted), observables and degrees of
+ * freedom (the masses, then one massless node per Maxwell branch) model
+ * has. */
+size_t wc_model_n_masses(const wc_model_t *model);
+size_t wc_model_n_links(const wc_model_t *model);
+size_t wc_model_n_observables(const wc_model_t *model);
+size_t wc_model_n_dof(const wc_model_t *model);
+
+/* Mass, link and observable i (0-based, in the model's order) as the
+ * model holds them (read only; valid until the model is freed), or NULL
+ * for i out of range.  Their names are those of the paths (NAME.m,
+ * LINK.k) and series. */
+const wc_mass_t *wc_model_mass(const wc_model_t *model, size_t i);
+const wc_link_t *wc_model_link(const wc_model_t *model, size_t i);
+const wc_observable_t *wc_model_observable(const wc_model_t *model, size_t i);
 
 /* Loads the model in file path (and its includes) into a new model *out.
  * Validates names, values, references and that every mass has a stiffness
