@@ -11,7 +11,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RA
 lib_LTLIBRARIES = src/lib/libwcfit.la
 src_lib_libwcfit_la_SOURCES = \
 	src/lib/error.c src/lib/model_load.c src/lib/yaml_nodes.c src/lib/yaml_internal.h src/lib/model.c src/lib/model_internal.h src/lib/assemble.c src/lib/modes.c src/lib/modes_damped.c \
-	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/calc_sens.c src/lib/calc_design.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
+	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/calc_sens.c src/lib/calc_design.c src/lib/estimate.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
@@ -35,7 +35,7 @@ CLEANFILES = src/lib/libwcfit.prelinked
 wcfitincludedir = $(includedir)/wcfit
 wcfitinclude_HEADERS = \
 	src/lib/wcfit/wcfit.h src/lib/wcfit/error.h src/lib/wcfit/model.h src/lib/wcfit/series.h src/lib/wcfit/ci.h src/lib/wcfit/sens.h src/lib/wcfit/design.h \
-	src/lib/wcfit/assemble.h src/lib/wcfit/impedance.h src/lib/wcfit/calc.h src/lib/wcfit/modes.h src/lib/wcfit/frf.h \
+	src/lib/wcfit/assemble.h src/lib/wcfit/impedance.h src/lib/wcfit/calc.h src/lib/wcfit/estimate.h src/lib/wcfit/modes.h src/lib/wcfit/frf.h \
 	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/zeros.h src/lib/wcfit/csv.h \
 	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
@@ -76,7 +76,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_frf.c tests/check_peaks.c tests/check_zeros.c tests/check_grid.c \
 	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_ci.c tests/check_sens.c tests/check_design.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
-	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_spectral.c tests/check_exposure.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
+	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_estimate.c tests/check_spectral.c tests/check_exposure.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
 	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/lib -DTOP_SRCDIR='"$(abs_top_srcdir)"'
@@ -94,7 +94,7 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
 	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m \
-	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m src/octave/wcfit_sweep.m src/octave/wcfit_sensitivity.m src/octave/wcfit_design.m \
+	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m src/octave/wcfit_sweep.m src/octave/wcfit_sensitivity.m src/octave/wcfit_design.m src/octave/wcfit_estimate.m \
 	src/python/pyproject.toml src/python/README.md src/python/wcfit/__init__.py src/python/tests/test_wcfit.py \
 	tests/bad tests/models \
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md doc/python.md doc/octave.md doc/figures \

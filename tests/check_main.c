@@ -29,6 +29,7 @@ int main(void)
     srunner_add_suite(sr, csv_suite());
     srunner_add_suite(sr, design_suite());
     srunner_add_suite(sr, recording_suite());
+    srunner_add_suite(sr, estimate_suite());
     srunner_add_suite(sr, spectral_suite());
     srunner_add_suite(sr, exposure_suite());
     srunner_add_suite(sr, drive_suite());

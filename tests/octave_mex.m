@@ -117,6 +117,21 @@ endfor
 fprintf (fid, "objective_value,%.12g\nconstraint:%s,%.12g\nfeasible,%d\nmethod,%s\n",
          d.objective, d.constraints{1}, d.constraint_value(1), d.feasible, d.method);
 fclose (fid);
+## an estimate from the recording octave_mex.sh wrote, and from arrays
+rec = fullfile (out, "rec.csv");
+e = wcfit_estimate (rec, "frame", "seat", "segment", 2);
+fid = fopen (fullfile (out, "estimate.csv"), "w");
+for k = 1:numel (e.freq_hz)
+  fprintf (fid, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", e.freq_hz(k), e.transmissibility(k),
+           e.sd(k), e.phase_deg(k), e.phase_sd_deg(k), e.coherence(k));
+endfor
+fclose (fid);
+d = dlmread (rec, ",", 2, 0);
+a = wcfit_estimate (struct ("rate_hz", 100, "channels", struct ("frame", d(:, 1), "seat", d(:, 2))),
+                    "frame", "seat", "segment", 2);
+fid = fopen (fullfile (out, "estimate_arrays.txt"), "w");
+fprintf (fid, "same %d\n", isequal (a.transmissibility, e.transmissibility) && isequal (a.sd, e.sd));
+fclose (fid);
 ## errors carry the library's message
 fid = fopen (fullfile (out, "errors.txt"), "w");
 try
@@ -131,6 +146,11 @@ catch err
 end_try_catch
 try
   wcfit_sensitivity (model, {"cushion.k", 5e4, 5e5}, "samples", 8);
+catch err
+  fprintf (fid, "%s\n", err.message);
+end_try_catch
+try
+  wcfit_estimate (rec, "frame", "sat");
 catch err
   fprintf (fid, "%s\n", err.message);
 end_try_catch

@@ -31,6 +31,9 @@ fi
 "$WCFIT" frf "$model" --set cushion.k=6e4 --set cushion.c=900 --points 25 --log |
     awk -F, 'BEGIN { srand(4); print "freq_hz,transmissibility,sd" }
              NR > 1 { printf "%s,%.8f,0.02\n", $1, $24 + 0.02 * (rand() + rand() + rand() - 1.5) * 2 }' >"$tmp/noisy.csv"
+# a recording at 100 Hz: frame noise, seat a lagged mix of it (for estimate)
+awk 'BEGIN { srand(7); print "# sample_rate_hz: 100"; print "frame,seat"; p = 0
+             for (i = 0; i < 2000; i++) { x = rand() - 0.5; printf "%.17g,%.17g\n", x, 1.2 * p + 0.3 * x + 0.05 * (rand() - 0.5); p = x } }' >"$tmp/rec.csv"
 expect "octave" 0 octave-cli --no-gui --norc --quiet --path "$top_srcdir/src/octave" --path "$tmp" \
     "$top_srcdir/tests/octave_mex.m" "$model" "$tmp" "$tmp/noisy.csv"
 csv() { "$WCFIT" "$@" --format csv | grep -v '^#' | tail -n +2; }
@@ -120,6 +123,16 @@ else
 fi
 grep -q "design: ride quantities" "$tmp/errors.txt" && ok || bad "design without a ride input: $(cat "$tmp/errors.txt")"
 grep -q "sensitivity: Sobol indices need at least 16" "$tmp/errors.txt" && ok || bad "a small study: $(cat "$tmp/errors.txt")"
+"$WCFIT" estimate "$tmp/rec.csv" --input frame --response seat --segment 2 | grep -v '^#' | tail -n +2 >"$tmp/want_estimate"
+if [ -s "$tmp/want_estimate" ] && paste -d, "$tmp/want_estimate" "$tmp/estimate.csv" | awk -F, '{ for (i = 1; i <= 6; i++) {
+            d = $i - $(i + 6); if (d < 0) d = -d; m = $i < 0 ? -$i : $i; if (m < 1) m = 1
+            if (d > 1e-9 * m) exit 1 } } END { if (NR < 50) exit 1 }'; then
+    ok
+else
+    bad "estimate: octave differs from wcfit: $(diff "$tmp/want_estimate" "$tmp/estimate.csv" | head -4)"
+fi
+grep -qx "same 1" "$tmp/estimate_arrays.txt" && ok || bad "an estimate from arrays differs from the file's: $(cat "$tmp/estimate_arrays.txt")"
+grep -q "estimate: response channel sat" "$tmp/errors.txt" && ok || bad "estimate of a missing channel: $(cat "$tmp/errors.txt")"
 grep -qx "same 1" "$tmp/fit_arrays.txt" && ok || bad "a fit from a matrix differs from the file's: $(cat "$tmp/fit_arrays.txt")"
 grep -qx "one 1 cushion.k 1000000 curve" "$tmp/fit_arrays.txt" && ok || bad "a fit of one bounded parameter: $(cat "$tmp/fit_arrays.txt")"
 grep -q "unknown intervals 'jackknife'" "$tmp/errors.txt" && ok || bad "bad ci: $(cat "$tmp/errors.txt")"

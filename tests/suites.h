@@ -25,6 +25,7 @@ Suite *sweepfile_suite(void);
 Suite *csv_suite(void);
 Suite *design_suite(void);
 Suite *recording_suite(void);
+Suite *estimate_suite(void);
 Suite *spectral_suite(void);
 Suite *exposure_suite(void);
 Suite *drive_suite(void);

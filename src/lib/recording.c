@@ -433,6 +433,54 @@ fail:
     return status;
 }
 
+int wc_recording_new(const char *name, double rate_hz, const char *units, size_t nch,
+                     const char *const *names, size_t n, const double *x, wc_recording_t **out)
+{
+    *out = NULL;
+    const char *nm = name ? name : "<arrays>";
+    if (!(rate_hz > 0) || !isfinite(rate_hz))
+        return wc_error(WC_EINPUT, "%s: the sample rate must be a positive number of Hz, got "
+                        "%g", nm, rate_hz);
+    if (nch < 1 || nch > WC_REC_MAX_CHANNELS)
+        return wc_error(WC_EINPUT, "%s: 1 to %d channels, got %zu", nm, WC_REC_MAX_CHANNELS, nch);
+    if (n < WC_REC_MIN_SAMPLES)
+        return wc_error(WC_EINPUT, "%s: %zu samples: a recording has at least %d", nm, n,
+                        WC_REC_MIN_SAMPLES);
+    for (size_t c = 0; c < nch; c++) {
+        if (!names[c] || !names[c][0])
+            return wc_error(WC_EINPUT, "%s: channel %zu has no name", nm, c + 1);
+        for (size_t d = 0; d < c; d++)
+            if (strcmp(names[c], names[d]) == 0)
+                return wc_error(WC_EINPUT, "%s: channel name '%.64s' twice", nm, names[c]);
+    }
+    for (size_t i = 0; i < nch * n; i++)
+        if (!isfinite(x[i]))
+            return wc_error(WC_EINPUT, "%s: channel %s, sample %zu is not a finite number", nm,
+                            names[i / n], i % n);
+    wc_recording_t *r = calloc(1, sizeof *r);
+    if (!r)
+        return wc_error(WC_EFAIL, "out of memory");
+    r->n = n;
+    r->nch = nch;
+    r->rate_hz = rate_hz;
+    r->file = strdup(nm);
+    r->units = strdup(units ? units : "m/s^2");
+    r->name = calloc(nch, sizeof *r->name);
+    r->x = wc_malloc_n(nch, n, sizeof *r->x);
+    r->clipped = calloc(nch, sizeof *r->clipped);
+    int ok = r->file && r->units && r->name && r->x && r->clipped;
+    for (size_t c = 0; ok && c < nch; c++)
+        ok = (r->name[c] = strdup(names[c])) != NULL;
+    if (!ok) {
+        wc_recording_free(r);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
+    memcpy(r->x, x, nch * n * sizeof *x);
+    count_clipping(r);
+    *out = r;
+    return WC_OK;
+}
+
 int wc_recording_load(const char *path, unsigned flags, wc_recording_t **out)
 {
     char *buf = NULL;

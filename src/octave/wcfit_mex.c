@@ -3,7 +3,8 @@
  * and its handles (calc.h), so
  * the numbers are the library's, as the command line prints them.  The
  * .m files beside it (wcfit_peaks, wcfit_frf, wcfit_modes, wcfit_fit,
- * wcfit_sweep, wcfit_sensitivity, wcfit_design) are its faces:
+ * wcfit_sweep, wcfit_sensitivity, wcfit_design, wcfit_estimate) are its
+ * faces:
  *
  *   wcfit_mex('peaks', MODEL, FMIN, FMAX, DF, SETS)      struct array
  *   wcfit_mex('frf', MODEL, FREQ_HZ, SERIES, SETS)       complex column
@@ -13,6 +14,7 @@
  *   wcfit_mex('sweep', MODEL, AXES, OPTS, SETS)          struct
  *   wcfit_mex('sensitivity', MODEL, AXES, OPTS, SETS)    struct
  *   wcfit_mex('design', MODEL, PARAMS, MINIMIZE, OPTS, SETS) struct
+ *   wcfit_mex('estimate', RUNS, INPUT, RESPONSE, OPTS)  struct array
  *
  * DATA: a data file's name, or a matrix [freq_hz, T] or [freq_hz, T, sd];
  * OPTS: a struct with optional fields params (cellstr), bounds (one row
@@ -695,6 +697,135 @@ static void design(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     wc_model_free(m);
 }
 
+/* Run k of RUNS (a cellstr of files, or a struct array with rate_hz,
+ * channels (a struct: a field of samples per channel) and units) into a
+ * new recording.  Returns WC_OK or the failure. */
+static int run_of(const mxArray *runs, size_t k, wc_recording_t **out)
+{
+    int status;
+    if (mxIsCell(runs)) {
+        char *path = str_arg(mxGetCell(runs, k), "a recording's file");
+        status = wc_recording_open(path, NULL, WC_REC_SHA256, out);
+        mxFree(path);
+        return status;
+    }
+    const mxArray *rate = mxGetField(runs, k, "rate_hz"), *ch = mxGetField(runs, k, "channels"),
+                  *un = mxGetField(runs, k, "units");
+    if (!rate || !ch || !mxIsStruct(ch))
+        return wc_error(WC_EINPUT, "a recording is a file or a struct with rate_hz and "
+                        "channels (a field of samples per channel)");
+    size_t nch = (size_t) mxGetNumberOfFields(ch), n = 0;
+    if (nch < 1 || nch > WC_REC_MAX_CHANNELS)
+        return wc_error(WC_EINPUT, "a recording has 1 to %d channels", WC_REC_MAX_CHANNELS);
+    const char *names[WC_REC_MAX_CHANNELS];
+    for (size_t c = 0; c < nch; c++) {
+        const mxArray *v = mxGetFieldByNumber(ch, 0, (int) c);
+        names[c] = mxGetFieldNameByNumber(ch, (int) c);
+        if (!v || !mxIsDouble(v) || mxIsComplex(v))
+            return wc_error(WC_EINPUT, "channel %s: samples must be real numbers", names[c]);
+        if (c == 0)
+            n = mxGetNumberOfElements(v);
+        else if (mxGetNumberOfElements(v) != n)
+            return wc_error(WC_EINPUT, "channel %s: %zu samples, the first channel %zu",
+                            names[c], (size_t) mxGetNumberOfElements(v), n);
+    }
+    double *x = mxMalloc((nch * n + 1) * sizeof *x);
+    for (size_t c = 0; c < nch; c++)
+        memcpy(x + c * n, mxGetPr(mxGetFieldByNumber(ch, 0, (int) c)), n * sizeof *x);
+    char *units = un ? str_arg(un, "units") : NULL;
+    status = wc_recording_new("<arrays>", num_arg(rate, "rate_hz"), units, nch, names, n, x, out);
+    if (units)
+        mxFree(units);
+    mxFree(x);
+    return status;
+}
+
+/* wcfit_mex('estimate', RUNS, INPUT, RESPONSE, OPTS): RESPONSE a string
+ * or cellstr; OPTS window, detrend, estimator, segment, resolution,
+ * overlap, fmin, fmax, min_coherence, all_bins. */
+static void estimate(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
+{
+    (void) nlhs;
+    if (nrhs < 4 || !(mxIsCell(prhs[1]) || mxIsStruct(prhs[1])))
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: estimate needs RUNS (a cellstr of files or "
+                                         "a struct array), INPUT and RESPONSE");
+    const mxArray *runs = prhs[1], *opts = nrhs > 4 ? prhs[4] : NULL, *rp = prhs[3], *v;
+    size_t nrun = mxGetNumberOfElements(runs), nresp = mxIsCell(rp) ? mxGetNumberOfElements(rp) : 1;
+    if (nrun < 1 || nrun > WC_ESTIMATE_MAX_RUNS || nresp < 1 || nresp > WC_ESTIMATE_MAX_RESPONSES)
+        mexErrMsgIdAndTxt("wcfit:input", "wcfit: estimate takes 1 to %d runs and 1 to %d "
+                                         "responses", WC_ESTIMATE_MAX_RUNS,
+                          WC_ESTIMATE_MAX_RESPONSES);
+    char *input = str_arg(prhs[2], "the input channel"), *resp[WC_ESTIMATE_MAX_RESPONSES];
+    for (size_t j = 0; j < nresp; j++)
+        resp[j] = str_arg(mxIsCell(rp) ? mxGetCell(rp, j) : rp, "a response channel");
+    wc_estimate_opts_t o;
+    wc_estimate_opts_default(&o);
+    char *win = str_opt(opts, "window"), *det = str_opt(opts, "detrend"),
+         *est = str_opt(opts, "estimator");
+    o.window = win, o.detrend = det, o.estimator = est;
+    if ((v = opt_field(opts, "segment")))
+        o.segment_s = num_arg(v, "segment");
+    if ((v = opt_field(opts, "resolution")))
+        o.resolution_hz = num_arg(v, "resolution");
+    if ((v = opt_field(opts, "overlap")))
+        o.overlap = num_arg(v, "overlap");
+    if ((v = opt_field(opts, "fmin")))
+        o.fmin = num_arg(v, "fmin");
+    if ((v = opt_field(opts, "fmax")))
+        o.fmax = num_arg(v, "fmax");
+    if ((v = opt_field(opts, "min_coherence")))
+        o.min_coherence = num_arg(v, "min_coherence");
+    if ((v = opt_field(opts, "all_bins")))
+        o.all_bins = num_arg(v, "all_bins") != 0;
+    wc_recording_t **rec = mxCalloc(nrun, sizeof *rec);
+    wc_estimate_t *e = NULL;
+    int status = WC_OK;
+    for (size_t k = 0; k < nrun && !status; k++)
+        status = run_of(runs, k, &rec[k]);
+    if (!status)
+        status = wc_estimate_make((const wc_recording_t *const *) rec, nrun, input,
+                                  (const char *const *) resp, nresp, &o, &e);
+    const char *msg = status ? saved_message() : NULL;
+    for (size_t k = 0; k < nrun; k++)
+        wc_recording_free(rec[k]);
+    mxFree(rec);
+    char *strs[] = {win, det, est, input};
+    for (int i = 0; i < 4; i++)
+        if (strs[i])
+            mxFree(strs[i]);
+    if (status) {
+        for (size_t j = 0; j < nresp; j++)
+            mxFree(resp[j]);
+        raise_status(status, "estimate", msg);
+    }
+    static const char *const cols[] = {"freq_hz", "transmissibility", "sd", "phase_deg",
+                                       "phase_sd_deg", "coherence"};
+    const char *fields[] = {"response", "freq_hz", "transmissibility", "sd", "phase_deg",
+                            "phase_sd_deg", "coherence", "fs", "segments", "averages",
+                            "nperseg", "noverlap", "window", "estimator"};
+    const wc_estimate_info_t *I = wc_estimate_info(e);
+    mxArray *r = mxCreateStructMatrix(nresp, 1, 14, fields);
+    for (size_t j = 0; j < nresp; j++) {
+        size_t n = wc_estimate_rows(e, j);
+        mxSetField(r, j, "response", mxCreateString(resp[j]));
+        mxFree(resp[j]);
+        for (int c = 0; c < WC_EST_NCOLS; c++) {
+            mxArray *x = mxCreateDoubleMatrix(n, 1, mxREAL);
+            memcpy(mxGetPr(x), wc_estimate_column(e, j, (wc_est_col_t) c), n * sizeof(double));
+            mxSetField(r, j, cols[c], x);
+        }
+        mxSetField(r, j, "fs", mxCreateDoubleScalar(I->fs));
+        mxSetField(r, j, "segments", mxCreateDoubleScalar((double) I->segments));
+        mxSetField(r, j, "averages", mxCreateDoubleScalar(I->averages));
+        mxSetField(r, j, "nperseg", mxCreateDoubleScalar((double) I->nperseg));
+        mxSetField(r, j, "noverlap", mxCreateDoubleScalar((double) I->noverlap));
+        mxSetField(r, j, "window", mxCreateString(I->win->name));
+        mxSetField(r, j, "estimator", mxCreateString(I->est->name));
+    }
+    plhs[0] = r;
+    wc_estimate_free(e);
+}
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     static int ready;
@@ -709,10 +840,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         !strcmp(what, "peaks") ? peaks : !strcmp(what, "frf") ? frf
         : !strcmp(what, "modes") ? modes : !strcmp(what, "damped") ? damped
         : !strcmp(what, "fit") ? fit : !strcmp(what, "sweep") ? sweep
-        : !strcmp(what, "sensitivity") ? sensitivity : !strcmp(what, "design") ? design : NULL;
+        : !strcmp(what, "sensitivity") ? sensitivity : !strcmp(what, "design") ? design
+        : !strcmp(what, "estimate") ? estimate : NULL;
     mxFree(what);
     if (!fn)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: unknown computation (peaks, frf, modes, "
-                                         "damped, fit, sweep, sensitivity, design)");
+                                         "damped, fit, sweep, sensitivity, design, estimate)");
     fn(nlhs, plhs, nrhs, prhs);
 }

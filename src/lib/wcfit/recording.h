@@ -79,6 +79,17 @@ typedef struct {
 int wc_recording_open(const char *path, const wc_sound_opts_t *opts, unsigned flags,
                       wc_recording_t **out);
 
+/* A recording from arrays: nch channels named names[nch] (distinct), n
+ * samples each in x[nch x n] (channel-major: x[c * n + i]; copied), at
+ * rate_hz, in units (NULL: m/s^2), called name (NULL: "<arrays>") in
+ * messages; no sha256.  Clipping is counted as for a file.  Returns WC_OK,
+ * WC_EINPUT (a bad rate, too few samples or too many channels, a name
+ * missing or repeated, a sample not finite) or WC_EFAIL; on failure *out
+ * is NULL. */
+int wc_recording_new(const char *name, double rate_hz, const char *units, size_t nch,
+                     const char *const *names, size_t n, const double *x,
+                     wc_recording_t **out);
+
 /* The index of channel name, or WC_REC_NONE. */
 size_t wc_recording_channel(const wc_recording_t *r, const char *name);
 

@@ -50,6 +50,7 @@
 #include "genmodel.h"
 #include "recording.h"
 #include "spectral.h"
+#include "estimate.h"
 #include "exposure.h"
 #include "drive.h"
 #include "respond.h"

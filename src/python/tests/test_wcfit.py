@@ -410,3 +410,75 @@ def test_design_errors():
         m.design(KC, "seat_wrms_ms2")  # a ride quantity without a ride input
     with pytest.raises(wcfit.WcfitError, match="unknown design method"):
         m.design(KC, "seat_transmissibility_peak", method="newton")
+
+
+# ---- recordings -------------------------------------------------------------
+
+def _runs(tmp_path, n=2):
+    """n synthetic runs at 200 Hz: frame white noise, seat = a lagged and
+    scaled frame plus noise, back another mix (a fixed seed)."""
+    rng = np.random.default_rng(11)
+    paths, dicts = [], []
+    for k in range(n):
+        fr = rng.standard_normal(4000)
+        seat = 1.3 * np.roll(fr, 3) + 0.2 * rng.standard_normal(4000)
+        back = 0.5 * fr + 0.8 * rng.standard_normal(4000)
+        p = tmp_path / ("run%d.csv" % k)
+        with open(p, "w") as fp:
+            fp.write("# sample_rate_hz: 200\nframe,seat,back\n")
+            for a, b, c in zip(fr, seat, back):
+                fp.write("%.17g,%.17g,%.17g\n" % (a, b, c))
+        paths.append(str(p))
+        dicts.append({"rate_hz": 200, "channels": {"frame": fr, "seat": seat, "back": back}})
+    return paths, dicts
+
+
+def test_estimate_equals_the_command_line(tmp_path):
+    paths, dicts = _runs(tmp_path)
+    e = wcfit.estimate(paths, "frame", ["seat", "back"], segment=2, min_coherence=0.1)
+    out = str(tmp_path / "est_{}.csv")
+    subprocess.run([WCFIT, "estimate", *paths, "--input", "frame", "--response", "seat,back",
+                    "--segment", "2", "--min-coherence", "0.1", "-o", out], check=True,
+                   capture_output=True)
+    for name in ("seat", "back"):
+        rows = [r for r in csv.reader(open(out.replace("{}", name)))
+                if r and not r[0].startswith("#")]
+        assert tuple(rows[0]) == wcfit._EST_COLUMNS
+        assert [r for r in rows[1:]] == [[g(v) for v in row] for row in e.responses[name]]
+    assert (e.fs, e.nperseg, e.window, e.estimator) == (200, 400, "hann", "h1")
+    assert e.counts["seat"][1] == 0 and e.segments == 2 * 19
+    # the same runs as arrays: the same numbers (the CSV's %.17g reads back exactly)
+    a = wcfit.estimate(dicts, "frame", "seat", segment=2, min_coherence=0.1)
+    assert np.array_equal(a.responses["seat"].view(float), e.responses["seat"].view(float))
+    # |H| of seat = 1.3 frame, delayed 3 samples: near 1.3, the phase -3 samples
+    t = a.responses["seat"]
+    assert np.all(np.abs(t["transmissibility"] - 1.3) < 5 * t["sd"] + 0.05)
+    f, T, sd = a.data()
+    fit_data = (f, T, sd)
+    assert len(fit_data[0]) == len(t)
+
+
+def test_estimate_psd_and_errors(tmp_path):
+    paths, dicts = _runs(tmp_path, 1)
+    psd = str(tmp_path / "psd.csv")
+    subprocess.run([WCFIT, "estimate", paths[0], "--input", "frame", "--response", "seat",
+                    "--resolution", "1", "--fmin", "2", "--fmax", "40", "-o",
+                    str(tmp_path / "e.csv"), "--psd", psd], check=True, capture_output=True)
+    e = wcfit.estimate(paths[0], "frame", "seat", resolution=1, fmin=2, fmax=40)
+    rows = [r for r in csv.reader(open(psd)) if r and not r[0].startswith("#")][1:]
+    assert rows == [[g(a), g(b)] for a, b in zip(e.psd["freq_hz"], e.psd["psd"])]
+    with pytest.raises(wcfit.WcfitError, match="response channel sat"):
+        wcfit.estimate(paths, "frame", "sat")
+    with pytest.raises(wcfit.WcfitError, match="window: unknown window 'hanning'"):
+        wcfit.estimate(paths, "frame", "seat", window="hanning")
+    with pytest.raises(wcfit.WcfitError, match="segment: a segment of 100 s"):
+        wcfit.estimate(paths, "frame", "seat", segment=100)
+    with pytest.raises(wcfit.WcfitError, match="same bytes"):
+        wcfit.estimate([paths[0], paths[0]], "frame", "seat")
+    with pytest.raises(wcfit.WcfitError, match="not a finite number"):
+        d = dict(dicts[0])
+        d["channels"] = dict(d["channels"], seat=np.full(4000, np.nan))
+        wcfit.estimate([d], "frame", "seat")
+    with pytest.raises(wcfit.WcfitError, match="sample rate"):
+        wcfit.estimate([{"channels": {"frame": np.zeros(100), "seat": np.ones(100)}}],
+                       "frame", "seat")
