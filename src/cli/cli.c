@@ -68,6 +68,7 @@ enum {
     O_SEAT_CH,
     O_FLOOR_CH,
     O_AT,
+    O_DRIVE,
     O_PROGRESS,
     O_CHANNELS,
     O_FULL_SCALE,
@@ -126,6 +127,7 @@ static const struct {
 } options[] = {
     {{"help", no_argument, NULL, O_HELP}, ANY, take_common},
     {{"set", required_argument, NULL, O_SET}, WC_OPT_SET, take_common},
+    {{"drive", required_argument, NULL, O_DRIVE}, WC_OPT_DRIVE, take_common},
     {{"format", required_argument, NULL, O_FORMAT}, WC_OPT_FORMAT, take_common},
     {{"output", required_argument, NULL, 'o'}, WC_OPT_OUTPUT, take_common},
     {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED, take_common},
@@ -261,6 +263,11 @@ static int take_common(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return WC_OK;
     case O_SET:
         cli->sets[cli->nsets++] = (char *) arg;
+        return WC_OK;
+    case O_DRIVE:
+        if (cli->drive)
+            return wc_error(WC_EINPUT, "--drive: one driven mass (given twice)");
+        cli->drive = arg;
         return WC_OK;
     case O_FORMAT:
         cli->format_given = 1;

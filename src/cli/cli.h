@@ -49,7 +49,8 @@ enum {
     WC_OPT_RESPOND = 1 << 16, /* --input REC:CH --at ground|MASS --periodic
                                  (respond) */
     WC_OPT_ROAD = 1 << 17,    /* --road --speed --duration --dt --seed (road) */
-    WC_OPT_PROGRESS = 1 << 18 /* --progress --quiet (long commands) */
+    WC_OPT_PROGRESS = 1 << 18, /* --progress --quiet (long commands) */
+    WC_OPT_DRIVE = 1 << 19     /* --drive MASS (the commands of a model's responses) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -153,6 +154,7 @@ typedef struct {
     double daily_hours;      /* --daily-hours H (0: not given) */
     const char *seat_ch, *floor_ch; /* --seat CH --floor CH */
     const char *at;          /* --at ground|MASS (respond; NULL: ground) */
+    const char *drive;       /* --drive MASS: that mass's motion prescribed (NULL: none) */
     int periodic;            /* --periodic (respond): the recording is one period */
     int all_bins;            /* --all-bins (estimate): every bin, correlated or not */
     const char *channels;    /* --channels NAME,... (a sound file's channels) */
@@ -173,8 +175,14 @@ void wc_cli_free(wc_cli_t *cli);
 
 /* Loads the model named by the first positional argument and applies the
  * --set assignments together (wc_model_assign_all: their order does not
- * matter). Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+ * matter), then --drive (wc_cli_drive). Returns WC_OK, WC_EINPUT or
+ * WC_EFAIL. */
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out);
+
+/* With --drive MASS, *m (loaded from file) replaced by the model with that
+ * mass's motion prescribed (wc_model_drive; *m freed, NULL on failure).
+ * Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_cli_drive(const wc_cli_t *cli, const char *file, wc_model_t **m);
 
 /* The recording path (a sound file with --channels and --full-scale, or
  * CSV): wc_recording_open. */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "drive.h"
 #include "error.h"
 
 int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
@@ -34,6 +35,25 @@ int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
     return status;
 }
 
+int wc_cli_drive(const wc_cli_t *cli, const char *file, wc_model_t **m)
+{
+    if (!cli->drive)
+        return WC_OK;
+    size_t d = wc_model_find_mass(*m, cli->drive);
+    wc_model_t *driven = NULL;
+    int status = d == WC_NONE || d == WC_GROUND
+                     ? wc_error(WC_EINPUT, "no mass of that name in %s", file)
+                     : wc_model_drive(*m, d, &driven);
+    wc_model_free(*m);
+    *m = driven;
+    if (status) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "--drive %.64s: %s", cli->drive, msg);
+    }
+    return WC_OK;
+}
+
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
 {
     int status;
@@ -51,7 +71,7 @@ int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         return wc_error(status, "--set %s", msg);
     }
-    return WC_OK;
+    return wc_cli_drive(cli, cli->pos[0], out);
 }
 
 /* The options that define the frequency range as given ("--fmin 5

@@ -70,7 +70,7 @@ static int load_model(const wc_cli_t *cli, size_t k, wc_model_t **out)
         *out = NULL;
         return wc_error(status, "--set %s (model %zu, %s)", msg, k + 1, cli->pos[k]);
     }
-    return WC_OK;
+    return wc_cli_drive(cli, cli->pos[k], out);
 }
 
 int wc_cmd_compare(wc_cli_t *cli)

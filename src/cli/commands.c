@@ -52,6 +52,11 @@ const char wc_usage_main[] =
     "  --set PATH=VALUE   override a model value (MASS.m, LINK.k, LINK.c,\n"
     "                     LINK.k1, LINK.c1, ground.amplitude, occupant.body_mass,\n"
     "                     occupant.scale_tissue); repeatable\n"
+    "  --drive MASS       prescribe MASS's motion (a shaker's rigid seat): its\n"
+    "                     equation goes, its links drive the rest, and a mass's\n"
+    "                     series is over the driven mass (frf, peaks, modes,\n"
+    "                     fit, sweep, sensitivity, compare, design, seat,\n"
+    "                     transient)\n"
     "  --format csv|table output format\n"
     "  -o, --output FILE  write to FILE (atomically) instead of stdout\n"
     "  --help             help for a command: wcfit COMMAND --help\n"
@@ -721,7 +726,7 @@ static const char usage_road[] =
 
 /* ---- the command table ------------------------------------------------- */
 
-#define MODEL_OPTS (WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT)
+#define MODEL_OPTS (WC_OPT_SET | WC_OPT_DRIVE | WC_OPT_FORMAT | WC_OPT_OUTPUT)
 
 const wc_command_t wc_commands[] = {
     {"fit", usage_fit, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_FIT | WC_OPT_PROGRESS, WC_CLI_METHOD_FIT,
@@ -743,7 +748,7 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, wc_cmd_seat},
     {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE | WC_OPT_PROGRESS, WC_CLI_METHOD_NONE,
      WC_FORMAT_CSV, wc_cmd_transient},
-    {"compare", usage_compare, WC_OPT_SET | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RANGE |
+    {"compare", usage_compare, WC_OPT_SET | WC_OPT_DRIVE | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RANGE |
                                    WC_OPT_POINTS | WC_OPT_COMPARE,
      WC_CLI_METHOD_FRF, WC_FORMAT_TABLE, wc_cmd_compare},
     {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS | WC_OPT_RIDE | WC_OPT_PROGRESS,

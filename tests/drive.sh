@@ -1,0 +1,57 @@
+#!/bin/sh
+# drive.sh: --drive MASS (the mass's motion prescribed) in every command of
+# a model's responses.  params/foam.yaml with --drive seat is the occupant on
+# a rigid seat: tests/models/occupant_rigid_seat.yaml (the same masses and
+# links with pelvis_seat ending at the ground), an independent model file,
+# so every number of frf, peaks, modes, sweep, fit, compare and transient
+# must be the reference's (the same text, or 1e-12 where a command's
+# headers name the file); and bad drives are refused.
+set -u
+. "${top_srcdir:?}/tests/lib.sh"
+foam="$top_srcdir/params/foam.yaml"
+ref="$top_srcdir/tests/models/occupant_rigid_seat.yaml"
+same() { # what, command...: the command on foam --drive seat and on the reference
+    what=$1 cmd=$2
+    shift 2
+    "$WCFIT" "$cmd" "$foam" --drive seat "$@" 2>"$tmp/err" | grep -v '^#' >"$tmp/a"
+    "$WCFIT" "$cmd" "$ref" "$@" 2>>"$tmp/err" | grep -v '^#' >"$tmp/b"
+    if [ -s "$tmp/a" ] && [ ! -s "$tmp/err" ] && cmp -s "$tmp/a" "$tmp/b"; then ok
+    else bad "$what: $(head -2 "$tmp/err") $(diff "$tmp/a" "$tmp/b" | head -4)"; fi
+}
+same "frf" frf --fmin 0.5 --fmax 20 --df 0.25
+same "frf, modal" frf --method modal --points 40 --log
+same "peaks" peaks --format csv
+same "modes" modes --format csv
+same "damped modes" modes --damped --format csv
+same "sweep of the seat's link" sweep --vary pelvis_seat.k=1e4:1e5:5:log --vary pelvis_seat.c=100:1000:3 --observable head --threads 1
+same "sweep of a body mass" sweep --vary occupant.body_mass=50:110:4 --observable head --threads 2
+same "transient" transient --input halfsine:0.02:0.1 --dt 0.01 --duration 2
+# a fit of the driven model: the head's curve of the reference (noise-free)
+"$WCFIT" frf "$ref" --set pelvis_seat.k=3e4 --set pelvis_seat.c=500 --points 30 --log |
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "head_mag") c = i
+                       print "# observable: head\nfreq_hz,transmissibility"; next }
+             { printf "%s,%s\n", $1, $c }' >"$tmp/head.csv"
+expect "fit, driven" 0 "$WCFIT" fit "$foam" "$tmp/head.csv" --drive seat --param pelvis_seat.k --param pelvis_seat.c --format csv
+grep -v '^model,' "$tmp/out" >"$tmp/fa"
+expect "fit, reference" 0 "$WCFIT" fit "$ref" "$tmp/head.csv" --param pelvis_seat.k --param pelvis_seat.c --format csv
+grep -v '^model,' "$tmp/out" >"$tmp/fb"
+cmp -s "$tmp/fa" "$tmp/fb" && ok || bad "fit: $(diff "$tmp/fa" "$tmp/fb" | head -4)"
+close "$(value "$tmp/fa" pelvis_seat.k)" 3e4 1e-6 && close "$(value "$tmp/fa" pelvis_seat.c)" 500 1e-6 &&
+    ok || bad "the fit does not recover k 3e4, c 500: $(grep pelvis_seat "$tmp/fa")"
+# compare: --drive applies to every model; two driven foams, one with a
+# stiffer seat link, against each other
+expect "compare" 0 "$WCFIT" compare "$foam" "$foam" --drive seat --set 2:pelvis_seat.k=4e4 --observable head --format csv
+grep -q '^foam#2,' "$tmp/out" && ! grep -q '^foam#2,2.89964590228,' "$tmp/out" && ok || bad "compare --drive: $(head -3 "$tmp/out")"
+expect "compare, a model without the mass" 2 "$WCFIT" compare "$foam" "$ref" --drive seat --observable head
+grep -q "no mass of that name in $ref" "$tmp/err" && ok || bad "compare --drive on a model without the mass: $(cat "$tmp/err")"
+# bad drives
+expect "no such mass" 2 "$WCFIT" frf "$foam" --drive nosuch
+grep -q "^wcfit: --drive nosuch: no mass of that name in $foam" "$tmp/err" && ok || bad "no such mass: $(cat "$tmp/err")"
+expect "ground" 2 "$WCFIT" peaks "$foam" --drive ground
+expect "twice" 2 "$WCFIT" peaks "$foam" --drive seat --drive frame
+grep -q 'given twice' "$tmp/err" && ok || bad "twice: $(cat "$tmp/err")"
+expect "respond has --at" 2 "$WCFIT" respond "$foam" --drive seat
+expect "a removed link's path" 2 "$WCFIT" sweep "$foam" --drive seat --vary cushion.k=1e4:1e5:3
+# the set applies before the drive: a value set on a mass that goes is no error
+expect "set, then drive" 0 "$WCFIT" peaks "$foam" --set frame.m=20 --drive seat
+finish
