@@ -482,3 +482,21 @@ def test_estimate_psd_and_errors(tmp_path):
     with pytest.raises(wcfit.WcfitError, match="sample rate"):
         wcfit.estimate([{"channels": {"frame": np.zeros(100), "seat": np.ones(100)}}],
                        "frame", "seat")
+
+
+# ---- driven masses ----------------------------------------------------------
+
+def test_drive_equals_the_command_line():
+    d = wcfit.Model(MODEL).drive("seat")
+    assert d.series == ["head", "back", "torso", "thorax", "diaphragm", "abdomen", "pelvis"]
+    pk = d.peaks()
+    hdr, rows = cli("peaks", MODEL, "--drive", "seat")
+    assert [(r[0], r[1], r[2]) for r in rows] == [(p["name"], g(p["peak"]), g(p["freq_hz"]))
+                                                  for p in pk]
+    ref = wcfit.Model(os.path.join(TOP, "tests", "models", "occupant_rigid_seat.yaml"))
+    f = np.linspace(0.5, 20, 40)
+    assert np.array_equal(d.frf(f, "head"), ref.frf(f, "head"))
+    with pytest.raises(wcfit.WcfitError, match="no mass 'nosuch'"):
+        wcfit.Model(MODEL).drive("nosuch")
+    with pytest.raises(wcfit.WcfitError, match="no mass 'ground'"):
+        wcfit.Model(MODEL).drive("ground")
