@@ -1,7 +1,12 @@
-/* check_assemble.c: M, C, K and ground forcing from a model. */
+/* check_assemble.c: M, C, K and ground forcing from a model; the apparent
+ * mass at the input. */
 #include <check.h>
+#include <gsl/gsl_complex_math.h>
+#include <math.h>
 
 #include "assemble.h"
+#include "drive.h"
+#include "frf.h"
 #include "error.h"
 #include "suites.h"
 #include "testutil.h"
@@ -89,6 +94,69 @@ START_TEST(test_free_null)
 }
 END_TEST
 
+/* The apparent mass sum m_i Y_i (the masses' inertia) against the force
+ * the links to the ground pass, -sum z_l (1 - Y_a) / w^2 (Newton's third
+ * law, computed from the links' own impedances), to 1e-10 of it from 1 to
+ * 40 Hz: the paper's model, its zener variant (internal branch links), the
+ * occupant on a driven seat; its closed form for one mass on a kelvin link,
+ * m z / (z - m w^2); and the total mass at 1e-3 Hz. */
+START_TEST(test_apparent_mass)
+{
+    const char *files[] = {"params/foam.yaml", "params/foam_zener.yaml", "params/foam.yaml"};
+    for (int c = 0; c < 4; c++) {
+        wc_model_t *m = c < 3 ? tu_model_file(files[c])
+                              : tu_model("masses: [{name: a, m: 3}]\n"
+                                         "links: [{name: g, between: [a, ground], k: 1000, c: 5}]\n");
+        if (c == 2) { /* the seat driven */
+            wc_model_t *d = NULL;
+            ck_assert_int_eq(wc_model_drive(m, wc_model_find_mass(m, "seat"), &d), WC_OK);
+            wc_model_free(m);
+            m = d;
+        }
+        wc_system_t *sys = tu_system(m);
+        wc_frf_t *f = NULL;
+        gsl_vector_complex *Y = gsl_vector_complex_alloc(sys->n);
+        ck_assert_int_eq(wc_frf_alloc(wc_frf_direct, sys, &f), WC_OK);
+        double total = 0;
+        for (size_t i = 0; i < m->n_mass; i++)
+            total += m->mass[i].m;
+        ck_assert_int_eq(wc_frf_eval(f, 1e-3, Y), WC_OK);
+        gsl_complex am = wc_system_apparent_mass(sys, Y);
+        ck_assert_msg(fabs(GSL_REAL(am) - total) <= 1e-6 * total, "case %d: %.15g kg at 1e-3 Hz, "
+                      "total %.15g", c, GSL_REAL(am), total);
+        for (double hz = 1; hz <= 40; hz *= 1.37) {
+            double w = 2 * M_PI * hz;
+            ck_assert_int_eq(wc_frf_eval(f, hz, Y), WC_OK);
+            am = wc_system_apparent_mass(sys, Y);
+            gsl_complex force = GSL_COMPLEX_ZERO;
+            for (size_t l = 0; l < m->n_link_all; l++) {
+                const wc_link_t *L = &m->link[l];
+                if (L->b != WC_GROUND)
+                    continue;
+                gsl_complex z = wc_link_z(L, w); /* a branch: its internal links' */
+                force = gsl_complex_add(
+                    force, gsl_complex_mul(z, gsl_complex_sub(GSL_COMPLEX_ONE,
+                                                              gsl_vector_complex_get(Y, L->a))));
+            }
+            gsl_complex want = gsl_complex_div_real(force, -w * w);
+            ck_assert_msg(gsl_complex_abs(gsl_complex_sub(am, want)) <= 1e-10 * gsl_complex_abs(want),
+                          "case %d, %g Hz: %.15g%+.15gi kg, from the links %.15g%+.15gi", c, hz,
+                          GSL_REAL(am), GSL_IMAG(am), GSL_REAL(want), GSL_IMAG(want));
+            if (c == 3) {
+                gsl_complex z = gsl_complex_rect(1000, w * 5);
+                gsl_complex cf = gsl_complex_div(gsl_complex_mul_real(z, 3),
+                                                 gsl_complex_sub_real(z, 3 * w * w));
+                ck_assert(gsl_complex_abs(gsl_complex_sub(am, cf)) <= 1e-12 * gsl_complex_abs(cf));
+            }
+        }
+        gsl_vector_complex_free(Y);
+        wc_frf_free(f);
+        wc_system_free(sys);
+        wc_model_free(m);
+    }
+}
+END_TEST
+
 Suite *assemble_suite(void)
 {
     Suite *s = suite_create("assemble");
@@ -96,6 +164,7 @@ Suite *assemble_suite(void)
     tcase_add_checked_fixture(tc0, tu_foam_setup, tu_foam_teardown);
     tcase_add_test(tc0, test_two_mass_chain);
     tcase_add_test(tc0, test_foam_invariants);
+    tcase_add_test(tc0, test_apparent_mass);
     suite_add_tcase(s, tc0);
     TCase *tc1 = tcase_create("limits");
     tcase_add_checked_fixture(tc1, tu_foam_setup, tu_foam_teardown);

@@ -4,8 +4,8 @@
 # a rigid seat: tests/models/occupant_rigid_seat.yaml (the same masses and
 # links with pelvis_seat ending at the ground), an independent model file,
 # so every number of frf, peaks, modes, sweep, fit, compare and transient
-# must be the reference's (the same text, or 1e-12 where a command's
-# headers name the file); and bad drives are refused.
+# must be the reference's (the same text); the apparent mass and impedance
+# (frf --apparent-mass) against closed forms; and bad drives are refused.
 set -u
 . "${top_srcdir:?}/tests/lib.sh"
 foam="$top_srcdir/params/foam.yaml"
@@ -44,6 +44,23 @@ expect "compare" 0 "$WCFIT" compare "$foam" "$foam" --drive seat --set 2:pelvis_
 grep -q '^foam#2,' "$tmp/out" && ! grep -q '^foam#2,2.89964590228,' "$tmp/out" && ok || bad "compare --drive: $(head -3 "$tmp/out")"
 expect "compare, a model without the mass" 2 "$WCFIT" compare "$foam" "$ref" --drive seat --observable head
 grep -q "no mass of that name in $ref" "$tmp/err" && ok || bad "compare --drive on a model without the mass: $(cat "$tmp/err")"
+# the apparent mass and impedance of one mass on a kelvin link, m z / (z -
+# m w^2) and i w times it, against their closed forms (1e-10)
+printf 'masses: [{name: a, m: 3}]\nlinks: [{name: g, between: [a, ground], k: 1000, c: 5}]\n' >"$tmp/one.yaml"
+expect "apparent mass" 0 "$WCFIT" frf "$tmp/one.yaml" --apparent-mass --points 25 --log
+awk -F, 'NR == 1 { next }
+    { w = 2 * 3.141592653589793 * $1; zr = 1000; zi = 5 * w; dr = zr - 3 * w * w; d2 = dr * dr + zi * zi
+      mr = 3 * (zr * dr + zi * zi) / d2; mi = 3 * (zi * dr - zr * zi) / d2
+      m = sqrt(mr * mr + mi * mi); ph = atan2(mi, mr) * 180 / 3.141592653589793
+      if ((($4 - m) ^ 2) ^ 0.5 > 1e-10 * m || (($5 - ph) ^ 2) ^ 0.5 > 1e-8 ||
+          (($6 - w * m) ^ 2) ^ 0.5 > 1e-10 * w * m) bad++; n++ }
+    END { exit !(n == 25 && !bad) }' "$tmp/out" && ok || bad "apparent mass of one mass: $(head -3 "$tmp/out")"
+# a driven model's at low frequency: the occupant's mass (81.33 kg)
+"$WCFIT" frf "$foam" --drive seat --apparent-mass --fmin 0.001 --fmax 0.002 --points 2 |
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "apparent_mass_kg") c = i; next }
+             NR == 2 { d = $c - 81.33; exit !(d < 1e-4 && d > -1e-4) }' && ok ||
+    bad "the apparent mass of the driven occupant at 1 mHz is not its 81.33 kg"
+expect "apparent mass is frf's" 2 "$WCFIT" peaks "$foam" --apparent-mass
 # bad drives
 expect "no such mass" 2 "$WCFIT" frf "$foam" --drive nosuch
 grep -q "^wcfit: --drive nosuch: no mass of that name in $foam" "$tmp/err" && ok || bad "no such mass: $(cat "$tmp/err")"

@@ -69,6 +69,7 @@ enum {
     O_FLOOR_CH,
     O_AT,
     O_DRIVE,
+    O_APPARENT,
     O_PROGRESS,
     O_CHANNELS,
     O_FULL_SCALE,
@@ -128,6 +129,7 @@ static const struct {
     {{"help", no_argument, NULL, O_HELP}, ANY, take_common},
     {{"set", required_argument, NULL, O_SET}, WC_OPT_SET, take_common},
     {{"drive", required_argument, NULL, O_DRIVE}, WC_OPT_DRIVE, take_common},
+    {{"apparent-mass", no_argument, NULL, O_APPARENT}, WC_OPT_FORCE, take_common},
     {{"format", required_argument, NULL, O_FORMAT}, WC_OPT_FORMAT, take_common},
     {{"output", required_argument, NULL, 'o'}, WC_OPT_OUTPUT, take_common},
     {{"damped", no_argument, NULL, O_DAMPED}, WC_OPT_DAMPED, take_common},
@@ -263,6 +265,9 @@ static int take_common(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return WC_OK;
     case O_SET:
         cli->sets[cli->nsets++] = (char *) arg;
+        return WC_OK;
+    case O_APPARENT:
+        cli->apparent_mass = 1;
         return WC_OK;
     case O_DRIVE:
         if (cli->drive)

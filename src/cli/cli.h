@@ -50,7 +50,8 @@ enum {
                                  (respond) */
     WC_OPT_ROAD = 1 << 17,    /* --road --speed --duration --dt --seed (road) */
     WC_OPT_PROGRESS = 1 << 18, /* --progress --quiet (long commands) */
-    WC_OPT_DRIVE = 1 << 19     /* --drive MASS (the commands of a model's responses) */
+    WC_OPT_DRIVE = 1 << 19,    /* --drive MASS (the commands of a model's responses) */
+    WC_OPT_FORCE = 1 << 20     /* --apparent-mass (frf) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -155,6 +156,7 @@ typedef struct {
     const char *seat_ch, *floor_ch; /* --seat CH --floor CH */
     const char *at;          /* --at ground|MASS (respond; NULL: ground) */
     const char *drive;       /* --drive MASS: that mass's motion prescribed (NULL: none) */
+    int apparent_mass;       /* --apparent-mass: frf's apparent mass and impedance columns */
     int periodic;            /* --periodic (respond): the recording is one period */
     int all_bins;            /* --all-bins (estimate): every bin, correlated or not */
     const char *channels;    /* --channels NAME,... (a sound file's channels) */

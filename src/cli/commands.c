@@ -2,6 +2,7 @@
  * computing is done by the modules; this file only wires and prints. */
 #include "commands.h"
 
+#include <gsl/gsl_complex_math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -77,9 +78,14 @@ static const char usage_modes[] =
 static const char usage_frf[] =
     "Usage: wcfit frf MODEL [--fmin F] [--fmax F] [--df F | --points N [--log]\n"
     "                 | --third-octave] [--method direct|modal]\n"
-    "                 [--select NAME,...] [--format csv|table] [--set P=V]... [-o FILE]\n"
+    "                 [--select NAME,...] [--apparent-mass] [--drive MASS]\n"
+    "                 [--format csv|table] [--set P=V]... [-o FILE]\n"
     "Steady-state displacement transmissibility Y/y0 of every mass and every\n"
     "observable: magnitude and phase (degrees, in (-180, 180]).\n"
+    "--apparent-mass adds the apparent mass at the input (the driven mass with\n"
+    "--drive), force over acceleration, sum m_i Y_i (apparent_mass_kg and its\n"
+    "phase), and the driving-point impedance, force over velocity, i w M\n"
+    "(impedance_nsm, N s/m, and its phase).\n"
     "Defaults: 0.5-15 Hz in steps of 0.01 Hz, method direct, CSV.  --df F\n"
     "gives fmin + k F up to fmax (fmax itself only when the range is a whole\n"
     "number of steps, to 1e-9 of a step); --points N gives N points from\n"
@@ -466,6 +472,21 @@ int wc_cmd_frf(wc_cli_t *cli)
         (status = select_series(s.cli, s.model, &sel, &ns)) ||
         (status = series_headers(s.model, sel, ns, &hdr, &ncol)))
         goto cleanup;
+    if (s.cli->apparent_mass) { /* four columns more */
+        static const char *const fh[] = {"apparent_mass_kg", "apparent_mass_phase_deg",
+                                         "impedance_nsm", "impedance_phase_deg"};
+        char **h = realloc(hdr, (ncol + 4) * sizeof *h);
+        if (!h) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        hdr = h;
+        for (int k = 0; k < 4; k++)
+            if (!(hdr[ncol++] = strdup(fh[k]))) {
+                status = wc_error(WC_EFAIL, "out of memory");
+                goto cleanup;
+            }
+    }
     Y = gsl_vector_complex_alloc(s.sys->n);
     if (!Y) {
         status = wc_error(WC_EFAIL, "out of memory");
@@ -481,6 +502,15 @@ int wc_cmd_frf(wc_cli_t *cli)
             double ph, mag = wc_series_value(s.model, sel[j], Y, &ph);
             wc_csv_num(&w, mag);
             wc_csv_num(&w, ph);
+        }
+        if (s.cli->apparent_mass) { /* M = sum m_i Y_i, Z = i w M */
+            gsl_complex am = wc_system_apparent_mass(s.sys, Y);
+            double w_ = 2 * M_PI * grid.f[k];
+            gsl_complex z = gsl_complex_mul_imag(am, w_);
+            wc_csv_num(&w, gsl_complex_abs(am));
+            wc_csv_num(&w, wc_phase_deg(am));
+            wc_csv_num(&w, gsl_complex_abs(z));
+            wc_csv_num(&w, wc_phase_deg(z));
         }
         wc_csv_end_row(&w);
     }
@@ -733,7 +763,7 @@ const wc_command_t wc_commands[] = {
      WC_FORMAT_TABLE, wc_cmd_fit},
     {"modes", usage_modes, MODEL_OPTS | WC_OPT_DAMPED, WC_CLI_METHOD_NONE, WC_FORMAT_TABLE,
      wc_cmd_modes},
-    {"frf", usage_frf, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_SELECT,
+    {"frf", usage_frf, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_SELECT | WC_OPT_FORCE,
      WC_CLI_METHOD_FRF,
      WC_FORMAT_CSV, wc_cmd_frf},
     {"peaks", usage_peaks, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SELECT, WC_CLI_METHOD_FRF,

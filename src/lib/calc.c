@@ -15,8 +15,10 @@
 #include "peaks.h"
 #include "series.h"
 
-int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const double *freq_hz,
-                size_t n, double *re, double *im)
+/* At each frequency, series s of the responses (WC_NONE: the apparent
+ * mass at the input) into re, im. */
+static int eval_each(const wc_model_t *model, size_t s, const char *method,
+                     const double *freq_hz, size_t n, double *re, double *im)
 {
     const wc_frf_type *type = wc_frf_lookup(method ? method : "direct");
     wc_system_t *sys = NULL;
@@ -25,8 +27,6 @@ int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const dou
     int status = WC_OK;
     if (!type)
         return wc_error(WC_EINPUT, "unknown method '%s' (expected direct or modal)", method);
-    if (s >= wc_series_count(model))
-        return wc_error(WC_EINPUT, "series %zu: the model has %zu", s, wc_series_count(model));
     for (size_t k = 0; k < n; k++)
         if (!(freq_hz[k] > 0) || !isfinite(freq_hz[k]))
             return wc_error(WC_EINPUT, "frequency %zu (%g Hz): frequencies must be finite "
@@ -41,7 +41,8 @@ int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const dou
     for (size_t k = 0; k < n; k++) {
         if ((status = wc_frf_eval(frf, freq_hz[k], Y)))
             goto cleanup;
-        gsl_complex t = wc_series_complex(model, s, Y);
+        gsl_complex t = s == WC_NONE ? wc_system_apparent_mass(sys, Y)
+                                     : wc_series_complex(model, s, Y);
         re[k] = GSL_REAL(t);
         im[k] = GSL_IMAG(t);
     }
@@ -50,6 +51,20 @@ cleanup:
     wc_frf_free(frf);
     wc_system_free(sys);
     return status;
+}
+
+int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const double *freq_hz,
+                size_t n, double *re, double *im)
+{
+    if (s >= wc_series_count(model))
+        return wc_error(WC_EINPUT, "series %zu: the model has %zu", s, wc_series_count(model));
+    return eval_each(model, s, method, freq_hz, n, re, im);
+}
+
+int wc_calc_apparent_mass(const wc_model_t *model, const char *method, const double *freq_hz,
+                          size_t n, double *re, double *im)
+{
+    return eval_each(model, WC_NONE, method, freq_hz, n, re, im);
 }
 
 int wc_calc_peaks(const wc_model_t *model, double fmin, double fmax, double df, double *peak,

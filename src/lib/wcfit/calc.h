@@ -33,6 +33,14 @@ extern "C" {
 int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const double *freq_hz,
                 size_t n, double *re, double *im);
 
+/* The apparent mass at the input (the driven mass of a driven model,
+ * drive.h), kg, at the n frequencies freq_hz: its real and imaginary parts
+ * into re[n], im[n] (assemble.h's wc_system_apparent_mass; the
+ * driving-point impedance is i 2 pi f times it).  Methods and returns as
+ * wc_calc_frf's. */
+int wc_calc_apparent_mass(const wc_model_t *model, const char *method, const double *freq_hz,
+                          size_t n, double *re, double *im);
+
 /* The peak of |T| of every series (wc_series_count(model) of them) over
  * fmin..fmax Hz, searched on the grid of step df Hz (at least 3 points)
  * and refined as `wcfit peaks` refines it: |T| into peak[], its frequency

@@ -500,3 +500,22 @@ def test_drive_equals_the_command_line():
         wcfit.Model(MODEL).drive("nosuch")
     with pytest.raises(wcfit.WcfitError, match="no mass 'ground'"):
         wcfit.Model(MODEL).drive("ground")
+
+
+def test_apparent_mass_equals_the_command_line():
+    d = wcfit.Model(MODEL).drive("seat")
+    hdr, rows = cli("frf", MODEL, "--drive", "seat", "--apparent-mass", "--points", "30",
+                    "--select", "head")
+    f = np.array([float(r[0]) for r in rows])
+    am, z = d.apparent_mass(f), d.impedance(f)
+    j = hdr.index("apparent_mass_kg")
+    for r, a, b in zip(rows, am, z):
+        assert r[j:j + 4] == [g(abs(a)), g(np.angle(a, deg=True)), g(abs(b)),
+                              g(np.angle(b, deg=True))]
+    one = wcfit.Model.from_yaml("masses: [{name: a, m: 3}]\n"
+                                "links: [{name: g, between: [a, ground], k: 1000, c: 5}]\n")
+    w = 2 * np.pi * f
+    zl = 1000 + 5j * w
+    assert np.allclose(one.apparent_mass(f), 3 * zl / (zl - 3 * w * w), rtol=1e-12, atol=0)
+    with pytest.raises(wcfit.WcfitError, match="frequencies must be finite"):
+        d.apparent_mass([1, -1])

@@ -73,6 +73,7 @@ for name, res, args in [
     ("wc_series_find", _sz, [_vp, ctypes.c_char_p]),
     ("wc_calc_frf", ctypes.c_int, [_vp, _sz, ctypes.c_char_p, _dp, _sz, _dp, _dp]),
     ("wc_calc_peaks", ctypes.c_int, [_vp, _d, _d, _d, _dp, _dp, _dp]),
+    ("wc_calc_apparent_mass", ctypes.c_int, [_vp, ctypes.c_char_p, _dp, _sz, _dp, _dp]),
     ("wc_calc_modes", ctypes.c_int, [_vp, _sz, _dp, _dp, ctypes.POINTER(_sz)]),
     ("wc_calc_damped", ctypes.c_int, [_vp, _sz, _dp, _dp, _dp, ctypes.POINTER(_sz)]),
     ("wc_data_load", ctypes.c_int, [ctypes.c_char_p, ctypes.POINTER(_vp)]),
@@ -252,6 +253,22 @@ class Model:
         _check(_lib.wc_calc_frf(self._h, self._series_index(series), method.encode(),
                                 _ptr(f), f.size, _ptr(re), _ptr(im)))
         return re + 1j * im
+
+    def apparent_mass(self, freq_hz, method="direct"):
+        """The apparent mass at the input (the driven mass of a driven
+        model), kg, complex, at freq_hz: force over acceleration, sum m_i Y_i,
+        as wcfit frf --apparent-mass."""
+        f = np.ascontiguousarray(np.atleast_1d(np.asarray(freq_hz, dtype=float)))
+        re, im = np.empty(f.size), np.empty(f.size)
+        _check(_lib.wc_calc_apparent_mass(self._h, method.encode(), _ptr(f), f.size, _ptr(re),
+                                          _ptr(im)))
+        return re + 1j * im
+
+    def impedance(self, freq_hz, method="direct"):
+        """The driving-point impedance at the input, N s/m, complex: force
+        over velocity, i 2 pi f times the apparent mass."""
+        f = np.atleast_1d(np.asarray(freq_hz, dtype=float))
+        return 2j * np.pi * f * self.apparent_mass(f, method)
 
     def peaks(self, fmin=0.5, fmax=15.0, df=0.01):
         """The peak of |T| of every series over fmin..fmax Hz (a grid of step
