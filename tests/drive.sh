@@ -61,6 +61,20 @@ awk -F, 'NR == 1 { next }
              NR == 2 { d = $c - 81.33; exit !(d < 1e-4 && d > -1e-4) }' && ok ||
     bad "the apparent mass of the driven occupant at 1 mHz is not its 81.33 kg"
 expect "apparent mass is frf's" 2 "$WCFIT" peaks "$foam" --apparent-mass
+# declared in the model: "drive: seat" in a file that includes the paper's
+printf 'include: [%s]\ndrive: seat\n' "$foam" >"$tmp/driven.yaml"
+"$WCFIT" peaks "$tmp/driven.yaml" --format csv >"$tmp/a" 2>"$tmp/err" &&
+    "$WCFIT" peaks "$ref" --format csv >"$tmp/b" && cmp -s "$tmp/a" "$tmp/b" && ok ||
+    bad "drive: seat in the model file: $(cat "$tmp/err") $(diff "$tmp/a" "$tmp/b" | head -3)"
+printf 'include: [%s]\ndrive: sat\n' "$foam" >"$tmp/bad1.yaml"
+expect "drive: an unknown mass" 2 "$WCFIT" peaks "$tmp/bad1.yaml"
+grep -q "^wcfit: $tmp/bad1.yaml:2:8: drive: no mass 'sat' in the model" "$tmp/err" && ok || bad "drive: sat: $(cat "$tmp/err")"
+printf 'include: [%s]\n' "$tmp/driven.yaml" >"$tmp/bad2.yaml"
+expect "drive: in an include" 2 "$WCFIT" peaks "$tmp/bad2.yaml"
+grep -q "driven.yaml:2:8: drive: only the model file itself" "$tmp/err" && ok || bad "drive in an include: $(cat "$tmp/err")"
+printf 'include: [%s]\ndrive: [seat]\n' "$foam" >"$tmp/bad3.yaml"
+expect "drive: not a name" 2 "$WCFIT" peaks "$tmp/bad3.yaml"
+grep -q "bad3.yaml:2:8: " "$tmp/err" && ok || bad "drive: [seat]: $(cat "$tmp/err")"
 # bad drives
 expect "no such mass" 2 "$WCFIT" frf "$foam" --drive nosuch
 grep -q "^wcfit: --drive nosuch: no mass of that name in $foam" "$tmp/err" && ok || bad "no such mass: $(cat "$tmp/err")"

@@ -175,3 +175,20 @@ cleanup:
     free(grounded);
     return status;
 }
+
+int wci_model_drive_named(wc_model_t **m, const char *mass, const wc_pos_t *pos)
+{
+    size_t d = wc_model_find_mass(*m, mass);
+    wc_model_t *driven = NULL;
+    int status = d == WC_NONE || d == WC_GROUND
+                     ? wc_error_at(WC_EINPUT, pos, "drive: no mass '%.64s' in the model", mass)
+                     : wc_model_drive(*m, d, &driven);
+    if (status && d != WC_NONE && d != WC_GROUND) {
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error_at(status, pos, "drive: %s", msg);
+    }
+    wc_model_free(*m);
+    *m = driven;
+    return status;
+}

@@ -19,4 +19,10 @@ struct wc_model {
     size_t n_files;
 };
 
+/* *m replaced by the model with mass's motion prescribed (wc_model_drive;
+ * *m freed, NULL on failure): the model file's "drive: MASS", pos where it
+ * says so.  Returns WC_OK, WC_EINPUT ("FILE:LINE:COL: drive: ...") or
+ * WC_EFAIL. */
+int wci_model_drive_named(wc_model_t **m, const char *mass, const wc_pos_t *pos);
+
 #endif

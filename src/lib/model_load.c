@@ -48,6 +48,7 @@ typedef struct {
     int ground_seen;
     wc_pos_t ground_pos;
     int depth;
+    char *drive; wc_pos_t drive_pos; /* the top file's "drive: MASS" (or NULL) */
     int group;           /* the current file's group, or -1 */
     /* every file loaded (by device and inode), where it was included
        (line 0: the top file), and the chain of files being loaded */
@@ -499,7 +500,7 @@ static int load_document(loader_t *L, const doc_t *d)
 {
     static const char *const keys[] = {"description", "include", "ground",
                                        "masses",      "links",   "observables",
-                                       "group",       NULL};
+                                       "group",       "drive",   NULL};
     yaml_node_t *root = yaml_document_get_root_node(d->doc);
     yaml_node_t *n;
     int status;
@@ -517,6 +518,11 @@ static int load_document(loader_t *L, const doc_t *d)
         return status;
     L->group = -1; /* this file's own group, set after its includes */
     if ((n = wci_yaml_get(d, root, "group")) && (status = group_of(L, d, n, &L->group)))
+        return status;
+    if ((n = wci_yaml_get(d, root, "drive")) && (L->drive_pos = wci_yaml_pos(d, n), 1) &&
+        (status = L->depth ? wc_error_at(WC_EINPUT, &L->drive_pos, "drive: only the model "
+                                         "file itself (not an include) names the driven mass")
+                           : wci_yaml_name(d, n, "drive", &L->drive)))
         return status;
     if ((n = wci_yaml_get(d, root, "ground")) && (status = load_ground(L, d, n)))
         return status;
@@ -757,6 +763,9 @@ static int load(const char *name, const char *text, size_t len,
     if (!status)
         status = resolve(L);
     loader_free(L);
+    if (!status && L->drive) /* the driven model is the model */
+        status = wci_model_drive_named(&L->model, L->drive, &L->drive_pos);
+    free(L->drive);
     if (status) {
         wc_model_free(L->model);
         free(L);
