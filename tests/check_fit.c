@@ -55,13 +55,15 @@ static size_t obs_series(const wc_model_t *m)
 }
 
 /* The fit's analytic Jacobian at p against central differences (step
- * 1e-6 p), each column's error relative to the column (in d r / d ln p)
+ * step p: 1e-6, or 1e-4 for the apparent mass, whose kg residuals are far
+ * above its derivatives by a tissue damper, so that 1e-6's rounding noise
+ * would pass the tolerance; its truncation error, 1e-8, does not), each column's error relative to the column (in d r / d ln p)
  * plus the rounding noise of the differences, about 1e-16 |r| / 1e-6
  * (columns that are zero stay within that: below the frame, the tires do
  * not change seat/frame at all); every error below tol, named by what and
  * the path.  Returns the worst. */
 static double jacobian_check(wc_fit_t *fit, char *const *P, size_t np, const double *p,
-                             double tol, const char *what)
+                             double step, double tol, const char *what)
 {
     size_t n = wc_fit_nresiduals(fit);
     double q[16], worst = 0, *r = malloc(n * sizeof *r), *r1 = malloc(n * sizeof *r1),
@@ -69,7 +71,7 @@ static double jacobian_check(wc_fit_t *fit, char *const *P, size_t np, const dou
     ck_assert(np <= 16);
     ck_assert_int_eq(wc_fit_eval(fit, p, r, J), WC_OK);
     for (size_t j = 0; j < np; j++) {
-        double h = 1e-6 * p[j], scale = 0, rmax = 1;
+        double h = step * p[j], scale = 0, rmax = 1;
         memcpy(q, p, np * sizeof *q);
         q[j] = p[j] + h;
         ck_assert_int_eq(wc_fit_eval(fit, q, r1, NULL), WC_OK);
@@ -96,7 +98,8 @@ static double jacobian_check(wc_fit_t *fit, char *const *P, size_t np, const dou
 
 /* The analytic Jacobian dY/dp = Z^-1 (dF/dp - dZ/dp Y) against central
  * differences, for masses, links between masses, links to ground (dF/dp is
- * not zero there), and for a ratio observable and a plain mass series. */
+ * not zero there), and for a ratio observable, a plain mass series and the
+ * apparent mass (whose masses change with a mass parameter too). */
 START_TEST(test_jacobian_vs_finite_differences)
 {
     char *paths[] = {"cushion.k",          "cushion.c",          "frame.m",
@@ -111,17 +114,21 @@ START_TEST(test_jacobian_vs_finite_differences)
     char *paths3[] = {"pelvis.m", "head.m", "pelvis_seat.k", "head_back.c",
                       "cushion.k", "seat.m"};
     wc_model_t *m = tu_foam;
-    size_t series[4] = {obs_series(m), wc_model_find_mass(m, "head"),
-                        wc_model_find_mass(m, "pelvis"), obs_series(m)};
-    for (int si = 0; si < 4; si++) {
+    size_t series[6] = {obs_series(m), wc_model_find_mass(m, "head"),
+                        wc_model_find_mass(m, "pelvis"), obs_series(m),
+                        WC_SERIES_APPARENT_MASS, WC_SERIES_APPARENT_MASS};
+    for (int si = 0; si < 6; si++) {
         if (si == 2) /* the body mass scaling the tissue too */
             ck_assert_int_eq(wc_model_set(m, "occupant.scale_tissue", 1), WC_OK);
         if (si == 3)
             ck_assert_int_eq(wc_model_set(m, "occupant.body_mass", 70), WC_OK);
-        char **P = si == 3 ? paths3 : si == 2 ? paths2 : paths;
-        size_t np = si == 3   ? sizeof paths3 / sizeof paths3[0]
-                    : si == 2 ? sizeof paths2 / sizeof paths2[0]
-                              : sizeof paths / sizeof paths[0];
+        /* the apparent mass (sum m_i Y_i, its masses' own derivatives too):
+           with the body mass set and the tissue scaled, segment masses,
+           then the body mass and plain masses */
+        char **P = si == 3 || si == 4 ? paths3 : si == 2 || si == 5 ? paths2 : paths;
+        size_t np = si == 3 || si == 4   ? sizeof paths3 / sizeof paths3[0]
+                    : si == 2 || si == 5 ? sizeof paths2 / sizeof paths2[0]
+                                         : sizeof paths / sizeof paths[0];
         char *csv = tu_synthetic_csv(m, series[si], 25, 0, NULL);
         wc_data_t *d = data_of(csv);
         wc_fit_options_t opt;
@@ -135,9 +142,9 @@ START_TEST(test_jacobian_vs_finite_differences)
             ck_assert_int_eq(wc_model_param(m, P[j], &v), WC_OK);
             p[j] = *v * (1.3 + 0.1 * (double) j); /* away from the data's values */
         }
-        double worst = jacobian_check(fit, P, np, p, 1e-6, "magnitude");
-        fprintf(stderr, "fit: Jacobian vs central differences (series %zu): worst %.2g\n",
-                series[si], worst);
+        double worst = jacobian_check(fit, P, np, p, si >= 4 ? 1e-4 : 1e-6, 1e-6, "magnitude");
+        fprintf(stderr, "fit: Jacobian vs central differences (%s): worst %.2g\n",
+                wc_series_name(m, series[si]), worst);
         wc_fit_free(fit);
         wc_data_free(d);
         free(csv);
@@ -147,7 +154,7 @@ END_TEST
 
 /* The phase's residuals and Jacobian (--fit phase and both): d arg T =
  * Im(conj T dT) / |T|^2 against central differences, for the ratio
- * observable and a mass, with a link to ground among the parameters; the
+ * observable, a mass and the apparent mass, with a link to ground among the parameters; the
  * residuals are the wrapped phase difference over phase_sd_deg, stacked
  * after |T|'s for both; a phase fit without a phase column is refused. */
 START_TEST(test_phase_jacobian)
@@ -155,8 +162,8 @@ START_TEST(test_phase_jacobian)
     char *P[] = {"cushion.k", "cushion.c", "frame.m", "rear_tire_ground.c", "head_back.c"};
     const size_t np = sizeof P / sizeof P[0];
     wc_model_t *m = tu_foam;
-    size_t series[2] = {obs_series(m), wc_model_find_mass(m, "head")};
-    for (int si = 0; si < 2; si++)
+    size_t series[3] = {obs_series(m), wc_model_find_mass(m, "head"), WC_SERIES_APPARENT_MASS};
+    for (int si = 0; si < 3; si++)
         for (int what = WC_FIT_PHASE; what <= WC_FIT_BOTH; what++) {
             /* the model's own phase, shifted by 3 degrees, as data */
             wc_system_t *sys = tu_system(m);
@@ -170,7 +177,7 @@ START_TEST(test_phase_jacobian)
                 double f = 0.5 + 0.7 * i, ph;
                 ck_assert_int_eq(wc_frf_eval(frf, f, Y), WC_OK);
                 double mag = wc_series_value(m, series[si], Y, &ph);
-                len += (size_t) snprintf(csv + len, cap - len, "%.12g,%.12g,0.01,%.12g,%g\n", f,
+                len += (size_t) snprintf(csv + len, cap - len, "%.12g,%.17g,0.01,%.17g,%g\n", f,
                                          mag, ph + 3, 0.5 + 0.1 * i);
             }
             wc_frf_free(frf);
@@ -201,7 +208,7 @@ START_TEST(test_phase_jacobian)
             }
             for (size_t j = 0; j < np; j++)
                 p[j] *= 1.2 + 0.05 * (double) j;
-            jacobian_check(fit, P, np, p, 1e-5, opt.what->name);
+            jacobian_check(fit, P, np, p, 1e-6, 1e-5, opt.what->name);
             free(r);
             wc_fit_free(fit);
             wc_data_free(d);
@@ -654,7 +661,7 @@ START_TEST(test_viscoelastic)
             ck_assert_int_eq(wc_model_param(m, cases[t].paths[j], &v), WC_OK);
             p[j] = *v * (1.3 + 0.1 * (double) j);
         }
-        jacobian_check(fit, (char *const *) cases[t].paths, 4, p, 1e-6, cases[t].file);
+        jacobian_check(fit, (char *const *) cases[t].paths, 4, p, 1e-6, 1e-6, cases[t].file);
         wc_fit_free(fit);
         /* recovery from 1.5x the truth (the model afresh: the evaluations
            left their values in it) */

@@ -61,6 +61,41 @@ awk -F, 'NR == 1 { next }
              NR == 2 { d = $c - 81.33; exit !(d < 1e-4 && d > -1e-4) }' && ok ||
     bad "the apparent mass of the driven occupant at 1 mHz is not its 81.33 kg"
 expect "apparent mass is frf's" 2 "$WCFIT" peaks "$foam" --apparent-mass
+# a synthetic occupant (pelvis_seat k 3e4, c 500, body mass 70 kg) on the
+# shaker: its seat-to-head transmissibility and apparent mass with 1 %
+# noise (awk's srand: fixed); fitted alone and jointly, each recovers the
+# three parameters within 3 of its standard errors and 2 %
+"$WCFIT" frf "$foam" --drive seat --set pelvis_seat.k=3e4 --set pelvis_seat.c=500 \
+    --set occupant.body_mass=70 --apparent-mass --points 40 --log >"$tmp/truth.csv"
+awk -F, -v seed=3 'BEGIN { srand(seed) }
+    NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "head_mag") h = i; if ($i == "apparent_mass_kg") a = i }
+              print "# observable: head\nfreq_hz,transmissibility,sd" >"'"$tmp"'/stht.csv"
+              print "# observable: apparent_mass\nfreq_hz,transmissibility,sd" >"'"$tmp"'/am.csv"; next }
+    { e1 = 0.01 * $h * (rand() + rand() + rand() - 1.5) * 2; e2 = 0.01 * $a * (rand() + rand() + rand() - 1.5) * 2
+      printf "%s,%.10g,%.10g\n", $1, $h + e1, 0.01 * $h >"'"$tmp"'/stht.csv"
+      printf "%s,%.10g,%.10g\n", $1, $a + e2, 0.01 * $a >"'"$tmp"'/am.csv" }' "$tmp/truth.csv"
+recovers() { # what, fit output
+    for pv in pelvis_seat.k=3e4 pelvis_seat.c=500 occupant.body_mass=70; do
+        path=${pv%%=*} want=${pv#*=}
+        got=$(awk -F, -v p="$path" '$1 == p { print $2 }' "$2")
+        se=$(awk -F, -v p="$path" '$1 == p { print $3 }' "$2")
+        awk -v g="$got" -v w="$want" -v s="$se" 'BEGIN { d = g - w; if (d < 0) d = -d
+            exit !(g != "" && d <= 3 * s + 1e-12 && d <= 0.02 * w) }' && ok ||
+            bad "$1: $path $got +/- $se, not $want"
+    done
+}
+for data in "$tmp/am.csv" "$tmp/stht.csv $tmp/am.csv"; do
+    # shellcheck disable=SC2086
+    expect "fit of $data" 0 "$WCFIT" fit "$foam" $data --drive seat --param pelvis_seat.k \
+        --param pelvis_seat.c --param occupant.body_mass --format csv
+    recovers "fit of $(basename "$data")" "$tmp/out"
+done
+grep -q '^set2.observable,apparent_mass' "$tmp/out" && grep -q '^set1.epsilon,' "$tmp/out" && ok ||
+    bad "the joint fit's sets: $(grep '^set' "$tmp/out" | head -4)"
+printf '# kind: peak\n# observable: apparent_mass\nfreq_hz,transmissibility\n2.5,80\n' >"$tmp/ampeak.csv"
+expect "a peak of the apparent mass" 2 "$WCFIT" fit "$foam" "$tmp/ampeak.csv" --drive seat
+grep -q 'a peak of the apparent mass is not fitted' "$tmp/err" && ok || bad "apparent mass peak: $(cat "$tmp/err")"
+expect "a sweep of the apparent mass" 2 "$WCFIT" sweep "$foam" --drive seat --vary pelvis_seat.k=1e4:1e5:3 --observable apparent_mass
 # declared in the model: "drive: seat" in a file that includes the paper's
 printf 'include: [%s]\ndrive: seat\n' "$foam" >"$tmp/driven.yaml"
 "$WCFIT" peaks "$tmp/driven.yaml" --format csv >"$tmp/a" 2>"$tmp/err" &&

@@ -42,7 +42,7 @@ int wc_calc_fit_alloc(const wc_model_t *model, const wc_data_t *data, size_t s,
         wc_calc_fit_free(f);
         return status;
     }
-    if (s >= wc_series_count(f->model)) {
+    if (s >= wc_series_count(f->model) && s != WC_SERIES_APPARENT_MASS) {
         size_t ns = wc_series_count(f->model);
         wc_calc_fit_free(f);
         return wc_error(WC_EINPUT, "series %zu: the model has %zu", s, ns);

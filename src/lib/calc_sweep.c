@@ -152,6 +152,9 @@ int wc_calc_sweep_axis(wc_calc_sweep_t *s, const char *path, double lo, double h
 
 int wc_calc_sweep_series(wc_calc_sweep_t *s, size_t series)
 {
+    if (series == WC_SERIES_APPARENT_MASS)
+        return wc_error(WC_EINPUT, "%s: sweeps take the masses and observables, not the "
+                        "apparent mass", WC_SERIES_APPARENT_MASS_NAME);
     if (series >= wc_series_count(s->model))
         return wc_error(WC_EINPUT, "series %zu: the model has %zu", series,
                         wc_series_count(s->model));

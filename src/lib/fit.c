@@ -206,6 +206,9 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
         return wc_error_at(WC_EINPUT, &dpos, "absolute sigma takes the data's sd as the "
                            "measurement's: the data have %s", data->kind == WC_DATA_PEAK
                                ? "a peak (two numbers) and no sd" : "no sd column");
+    if (series == WC_SERIES_APPARENT_MASS && data->kind == WC_DATA_PEAK)
+        return wc_error_at(WC_EINPUT, &dpos, "a peak of the apparent mass is not fitted: "
+                           "give its curve");
     if (!(fit = calloc(1, sizeof *fit)))
         return wc_error(WC_EFAIL, "out of memory");
     fit->model = model;

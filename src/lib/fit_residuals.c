@@ -144,11 +144,45 @@ static void dz_rhs(const wc_fit_t *fit, const wc_param_ref_t *ref,
     } /* the amplitude does not change Y / y0 */
 }
 
-/* T of the fit's series and dT/dp from Y and dY. */
-static void series_dT(const wc_fit_t *fit, const gsl_vector_complex *Y,
+/* sum_q (dm_q/dp) Y_q for parameter ref: the masses' own change, which
+ * the apparent mass sum m_q Y_q has beside sum m_q dY_q (the mass cases
+ * of dz_rhs). */
+static gsl_complex dmass_Y(const wc_fit_t *fit, const wc_param_ref_t *ref,
+                           const gsl_vector_complex *Y)
+{
+    const wc_model_t *m = fit->model;
+    double re = 0, im = 0;
+    int coupled;
+    double r = wc_model_param_scale(m, ref, &coupled);
+    for (size_t q = 0; q < m->n_mass; q++) {
+        double dm = 0;
+        if (ref->kind == WC_PARAM_MASS && coupled) {
+            const wc_mass_t *mi = &m->mass[ref->index];
+            if (m->mass[q].group == mi->group)
+                dm = (q == ref->index ? r : 0) - m->mass[q].m / m->groups[mi->group].path_mass;
+        } else if (ref->kind == WC_PARAM_MASS) {
+            dm = q == ref->index;
+        } else if (ref->kind == WC_PARAM_BODY_MASS && m->mass[q].group == (int) ref->index) {
+            dm = m->mass[q].m / m->groups[ref->index].body_mass;
+        }
+        gsl_complex y = gsl_vector_complex_get(Y, q);
+        re += dm * GSL_REAL(y);
+        im += dm * GSL_IMAG(y);
+    }
+    return gsl_complex_rect(re, im);
+}
+
+/* T of the fit's series and dT/dp (parameter j) from Y and dY. */
+static void series_dT(const wc_fit_t *fit, size_t j, const gsl_vector_complex *Y,
                       const gsl_vector_complex *dY, gsl_complex *T, gsl_complex *dT)
 {
     const wc_model_t *m = fit->model;
+    if (fit->series == WC_SERIES_APPARENT_MASS) { /* sum m_q Y_q */
+        *T = wc_series_complex(m, fit->series, Y);
+        *dT = gsl_complex_add(wc_series_complex(m, fit->series, dY),
+                              dmass_Y(fit, &fit->param[j].ref, Y));
+        return;
+    }
     if (fit->series < m->n_mass) {
         *T = gsl_vector_complex_get(Y, fit->series);
         *dT = gsl_vector_complex_get(dY, fit->series);
@@ -240,7 +274,7 @@ static int curve_eval(wc_fit_t *fit, double *r, double *J)
             if ((status = wc_impedance_solve(fit->imp, fit->rhs, fit->dY)))
                 return status;
             gsl_complex T, dT;
-            series_dT(fit, fit->Y, fit->dY, &T, &dT);
+            series_dT(fit, j, fit->Y, fit->dY, &T, &dT);
             double a = gsl_complex_abs(T);
             gsl_complex cd = gsl_complex_mul(gsl_complex_conjugate(T), dT);
             /* d|T| = Re(conj T dT) / |T|, d arg T = Im(conj T dT) / |T|^2 */

@@ -35,11 +35,22 @@ size_t wc_series_find(const wc_model_t *model, const char *name)
 
 const char *wc_series_name(const wc_model_t *model, size_t s)
 {
+    if (s == WC_SERIES_APPARENT_MASS)
+        return WC_SERIES_APPARENT_MASS_NAME;
     return s < model->n_mass ? model->mass[s].name : model->obs[s - model->n_mass].name;
 }
 
 gsl_complex wc_series_complex(const wc_model_t *model, size_t s, const gsl_vector_complex *Y)
 {
+    if (s == WC_SERIES_APPARENT_MASS) { /* sum m_i Y_i */
+        double re = 0, im = 0;
+        for (size_t i = 0; i < model->n_mass; i++) {
+            gsl_complex y = gsl_vector_complex_get(Y, i);
+            re += model->mass[i].m * GSL_REAL(y);
+            im += model->mass[i].m * GSL_IMAG(y);
+        }
+        return gsl_complex_rect(re, im);
+    }
     return s < model->n_mass ? gsl_vector_complex_get(Y, s)
                              : wc_frf_observable(&model->obs[s - model->n_mass], Y);
 }
@@ -59,6 +70,10 @@ int wc_series_named(const wc_model_t *model, const char *name, const wc_pos_t *p
     *series = wc_series_find(model, name);
     if (*series != WC_NONE)
         return WC_OK;
+    if (name && strcmp(name, WC_SERIES_APPARENT_MASS_NAME) == 0) {
+        *series = WC_SERIES_APPARENT_MASS;
+        return WC_OK;
+    }
     char known[512] = "";
     for (size_t j = 0; j < model->n_obs; j++) {
         if (j)

@@ -25,6 +25,15 @@ typedef struct {
     size_t num, den;
 } wc_series_t;
 
+/* The apparent mass at the input (assemble.h's wc_system_apparent_mass:
+ * sum m_i Y_i, kg; the driven mass's of a driven model) as the series of a
+ * fit ("# observable: apparent_mass" in a data file, unless a mass or an
+ * observable has that name), and of wc_series_name, _complex and _value:
+ * not one of the wc_series_count series that frf columns, peaks and sweeps
+ * take. */
+#define WC_SERIES_APPARENT_MASS ((size_t) -3)
+#define WC_SERIES_APPARENT_MASS_NAME "apparent_mass"
+
 /* Number of series of model: n_mass + n_obs. */
 size_t wc_series_count(const wc_model_t *model);
 
