@@ -78,6 +78,13 @@ for k = {"epsilon", "rmse", "mae", "r2", "chi2", "chi2_red", "aic", "bic"}
            r.stats.([k{1} "_before"]));
 endfor
 fclose (fid);
+## the occupant on a driven seat ("drive", "seat" among the settings)
+pk = wcfit_peaks (model, "drive", "seat");
+fid = fopen (fullfile (out, "peaks_drive.csv"), "w");
+for s = 1:numel (pk)
+  fprintf (fid, "%s,%.12g,%.12g,%.12g\n", pk(s).name, pk(s).peak, pk(s).freq_hz, pk(s).phase_deg);
+endfor
+fclose (fid);
 ## the same data as a matrix: the same fit; one parameter within bounds
 d = dlmread (noisy, ",", 1, 0);
 r2 = wcfit_fit (model, d, "series", "seat_transmissibility");

@@ -44,6 +44,8 @@ csv peaks "$model" | cut -d, -f1-4 >"$tmp/want_peaks"
 same "peaks" "$tmp/want_peaks" "$tmp/peaks.csv"
 csv peaks "$model" --set cushion.k=1.2e5 | cut -d, -f1-4 >"$tmp/want_set"
 same "peaks with cushion.k set" "$tmp/want_set" "$tmp/peaks_set.csv"
+csv peaks "$model" --drive seat | cut -d, -f1-4 >"$tmp/want_drive"
+same "peaks with the seat driven" "$tmp/want_drive" "$tmp/peaks_drive.csv"
 csv frf "$model" --fmin 0.5 --fmax 15 --df 0.5 >"$tmp/want_frf"
 same "frf" "$tmp/want_frf" "$tmp/frf.csv"
 # the modes go through BLAS (GSL's eigensolvers), and in Octave's process

@@ -29,7 +29,8 @@
  * boot and a sweep's; a design's: constraints, method, starts, seed, the
  * grid and the ride input.
  *
- * SETS: a cell {PATH, VALUE, PATH, VALUE, ...} applied as --set does.
+ * SETS: a cell {PATH, VALUE, PATH, VALUE, ...} applied as --set does (a
+ * pair "drive", MASS: that mass's motion prescribed, as --drive).
  * Written to the MEX API with separate real and imaginary parts (Octave's
  * mkoctfile --mex; MATLAB's mex -R2017b). */
 #include "mex.h"
@@ -61,10 +62,11 @@ static double num_arg(const mxArray *a, const char *what)
 }
 
 /* The model file, with the cell {PATH, VALUE, ...} applied (sets may be
- * NULL or empty). */
+ * NULL or empty); a pair "drive", MASS prescribes that mass's motion after
+ * the settings, as --drive does. */
 static wc_model_t *open_model(const mxArray *file, const mxArray *sets)
 {
-    char *path = str_arg(file, "the model");
+    char *path = str_arg(file, "the model"), *drive = NULL;
     wc_model_t *m = NULL;
     int status = wc_model_load(path, &m);
     mxFree(path);
@@ -77,11 +79,30 @@ static wc_model_t *open_model(const mxArray *file, const mxArray *sets)
                                              "VALUE, ...}");
         for (size_t i = 0; i < n && !status; i += 2) {
             char *p = str_arg(mxGetCell(sets, i), "a setting's path");
-            double v = num_arg(mxGetCell(sets, i + 1), "a setting's value");
-            status = wc_model_set(m, p, v);
+            if (!strcmp(p, "drive") && mxIsChar(mxGetCell(sets, i + 1))) {
+                if (drive)
+                    mxFree(drive);
+                drive = mxArrayToString(mxGetCell(sets, i + 1));
+            } else {
+                double v = num_arg(mxGetCell(sets, i + 1), "a setting's value");
+                status = wc_model_set(m, p, v);
+            }
             mxFree(p);
         }
-        if (status || (status = wc_model_check(m))) {
+        if (!status)
+            status = wc_model_check(m);
+        if (!status && drive) {
+            size_t d = wc_model_find_mass(m, drive);
+            wc_model_t *driven = NULL;
+            status = d == WC_NONE || d == WC_GROUND
+                         ? wc_error(WC_EINPUT, "drive %.64s: no mass of that name", drive)
+                         : wc_model_drive(m, d, &driven);
+            wc_model_free(m);
+            m = driven;
+        }
+        if (drive)
+            mxFree(drive);
+        if (status) {
             char msg[1024];
             snprintf(msg, sizeof msg, "%s", wc_error_message());
             wc_model_free(m);
