@@ -5,7 +5,7 @@ AM_CFLAGS = -std=c11 $(WC_CFLAGS) $(GSL_CFLAGS) $(YAML_CFLAGS) $(SNDFILE_CFLAGS)
 # only return 0 unnoticed; unchecked, it is a real access that ASan and
 # valgrind (.ci/run) report, and every loop is faster.
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHAVE_INLINE -DGSL_RANGE_CHECK_OFF \
-	-I$(top_srcdir)/src/lib/wcfit -I$(top_srcdir)/src/cli
+	-I$(top_srcdir)/src/lib/wcfit -I$(top_srcdir)/src/cli -DWCFIT_PKGDATADIR='"$(pkgdatadir)"'
 
 # ---- the library: src/lib, public headers in src/lib/wcfit -------------
 lib_LTLIBRARIES = src/lib/libwcfit.la
@@ -100,12 +100,18 @@ EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/swe
 	tests/fuzz params data experiments scripts README.md doc/model.md doc/library.md doc/python.md doc/octave.md doc/figures \
 	wcfit.pc.in .ci/run
 
+# the shipped models, installed under $(pkgdatadir)/params: an installed
+# wcfit finds one by name (wcfit peaks foam; src/cli/cli_inputs.c)
+nobase_dist_pkgdata_DATA = params/foam.yaml params/foam_zener.yaml params/foam_maxwell.yaml \
+	params/foam_fractional.yaml params/occupant/patil.yaml params/wheelchair/manual.yaml
+
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
 # the program of doc/library.md, against the installed library
 installcheck-local:
 	top_srcdir='$(abs_top_srcdir)' PREFIX='$(DESTDIR)$(prefix)' \
 	LIBDIR='$(DESTDIR)$(libdir)' BINDIR='$(DESTDIR)$(bindir)' CC='$(CC)' \
+	PKGDATADIR='$(DESTDIR)$(pkgdatadir)' DESTDIR='$(DESTDIR)' \
 	$(SHELL) $(abs_top_srcdir)/tests/installcheck.sh
 
 bench: src/wcfit-bench

@@ -124,4 +124,16 @@ expect "compare, no such model for --set" 2 "$WCFIT" compare "$model" "$model" -
 grep -q '^wcfit: --set 3:cushion.k=1: there is no model 3' "$tmp/err" && ok || bad "compare --set K: $(cat "$tmp/err")"
 expect "compare, observable missing" 2 "$WCFIT" compare "$model" "$top_srcdir/tests/models/undamped.yaml"
 grep -q "undamped.yaml has no mass or observable 'seat_transmissibility'" "$tmp/err" && ok || bad "compare observable: $(cat "$tmp/err")"
+# a model by name: the installed params/NAME[.yaml] ($WCFIT_DATADIR here),
+# for a name with no '/' that is no file where it is run
+(cd "$tmp" && WCFIT_DATADIR="$top_srcdir" "$WCFIT" peaks foam --format csv) >"$tmp/byname" 2>"$tmp/err" &&
+    "$WCFIT" peaks "$model" --format csv >"$tmp/byfile" && cmp -s "$tmp/byname" "$tmp/byfile" && ok ||
+    bad "a model by name: $(cat "$tmp/err")"
+(cd "$tmp" && WCFIT_DATADIR="$top_srcdir" "$WCFIT" compare foam foam_zener.yaml --format csv) >"$tmp/out" 2>"$tmp/err" &&
+    grep -q '^foam_zener' "$tmp/out" && ok || bad "compare by name: $(cat "$tmp/err")"
+(cd "$tmp" && WCFIT_DATADIR="$top_srcdir" "$WCFIT" peaks nosuch) >/dev/null 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q '^wcfit: nosuch: cannot open' "$tmp/err" && ok || bad "no model of that name: $(cat "$tmp/err")"
+printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], k: 100, c: 1}]\n' >"$tmp/foam"
+(cd "$tmp" && WCFIT_DATADIR="$top_srcdir" "$WCFIT" peaks foam --format csv) >"$tmp/out" 2>"$tmp/err" &&
+    grep -q '^a,' "$tmp/out" && ok || bad "a file of that name where it is run comes first: $(cat "$tmp/err")"
 finish

@@ -2,8 +2,9 @@
 # tests/installcheck.sh: `make installcheck`: builds the program of
 # doc/library.md against the installed library with pkg-config, runs it on
 # the shipped model and data, and compares its numbers with the installed
-# wcfit's.  Environment: top_srcdir, PREFIX (the install prefix, with any
-# DESTDIR), LIBDIR, BINDIR, CC.
+# wcfit's; and the installed models, by name.  Environment: top_srcdir,
+# PREFIX (the install prefix, with any DESTDIR), LIBDIR, BINDIR,
+# PKGDATADIR (with DESTDIR), DESTDIR, CC.
 set -eu
 : "${top_srcdir:?}" "${PREFIX:?}" "${LIBDIR:?}" "${BINDIR:?}"
 cc=${CC:-cc}
@@ -31,6 +32,18 @@ awk -v a="$got_peak" -v b="$want_peak" 'BEGIN { split(a, x, " "); split(b, y, " 
     { echo "installcheck: torso peak $got_peak, wcfit peaks says $want_peak" >&2; fail=1; }
 awk -v a="$got_k" -v b="$want_k" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 1e-5 * b) }' ||
     { echo "installcheck: fitted cushion.k $got_k, wcfit fit says $want_k" >&2; fail=1; }
+# the installed models, found by name: under DESTDIR through
+# $WCFIT_DATADIR, else where the build says they are
+: "${PKGDATADIR:?}"
+if [ -n "${DESTDIR:-}" ]; then
+    (cd "$t" && WCFIT_DATADIR="$PKGDATADIR" "$BINDIR/wcfit" peaks foam --set cushion.k=1.2e5 --format csv) >"$t/byname.csv"
+else
+    (cd "$t" && "$BINDIR/wcfit" peaks foam --set cushion.k=1.2e5 --format csv) >"$t/byname.csv"
+fi
+cmp -s "$t/byname.csv" "$t/peaks.csv" ||
+    { echo "installcheck: wcfit peaks foam (the installed model) differs from $model's" >&2; fail=1; }
+[ -f "$PKGDATADIR/params/occupant/patil.yaml" ] && [ -f "$PKGDATADIR/params/wheelchair/manual.yaml" ] ||
+    { echo "installcheck: the included models are not installed under $PKGDATADIR/params" >&2; fail=1; }
 # curve data without '# observable:' (a WebPlotDigitizer export): the
 # model's first observable, an epsilon, no crash
 "$BINDIR/wcfit" frf "$model" --points 12 --log --format csv |

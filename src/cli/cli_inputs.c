@@ -6,6 +6,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "drive.h"
 #include "error.h"
@@ -54,13 +55,34 @@ int wc_cli_drive(const wc_cli_t *cli, const char *file, wc_model_t **m)
     return WC_OK;
 }
 
+#ifndef WCFIT_PKGDATADIR
+#define WCFIT_PKGDATADIR "/usr/local/share/wcfit"
+#endif
+
+const char *wc_cli_model_path(const char *arg, char *buf, size_t n)
+{
+    struct stat st;
+    if (strchr(arg, '/') || stat(arg, &st) == 0)
+        return arg;
+    const char *dir = getenv("WCFIT_DATADIR");
+    if (!dir || !*dir)
+        dir = WCFIT_PKGDATADIR;
+    size_t len = strlen(arg);
+    int yaml = len > 5 && strcmp(arg + len - 5, ".yaml") == 0;
+    int w = snprintf(buf, n, "%s/params/%s%s", dir, arg, yaml ? "" : ".yaml");
+    if (w < 0 || (size_t) w >= n || stat(buf, &st) != 0 || !S_ISREG(st.st_mode))
+        return arg; /* none installed: the name's own error */
+    return buf;
+}
+
 int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
 {
     int status;
+    char path[4096];
     *out = NULL;
     if (cli->npos < 1)
         return wc_error(WC_EINPUT, "missing MODEL file");
-    if ((status = wc_model_load(cli->pos[0], out)))
+    if ((status = wc_model_load(wc_cli_model_path(cli->pos[0], path, sizeof path), out)))
         return status;
     if ((status = wc_model_assign_all(*out, cli->sets, cli->nsets))) {
         wc_model_free(*out);

@@ -61,7 +61,8 @@ static int load_model(const wc_cli_t *cli, size_t k, wc_model_t **out)
             mine[n++] = (char *) a;
         }
     }
-    if ((status = wc_model_load(cli->pos[k], out)))
+    char path[4096];
+    if ((status = wc_model_load(wc_cli_model_path(cli->pos[k], path, sizeof path), out)))
         return status;
     if ((status = wc_model_assign_all(*out, mine, n))) {
         char msg[1024];
