@@ -7,6 +7,7 @@
 #include "assemble.h"
 #include "drive.h"
 #include "frf.h"
+#include "series.h"
 #include "error.h"
 #include "suites.h"
 #include "testutil.h"
@@ -121,13 +122,13 @@ START_TEST(test_apparent_mass)
         for (size_t i = 0; i < m->n_mass; i++)
             total += m->mass[i].m;
         ck_assert_int_eq(wc_frf_eval(f, 1e-3, Y), WC_OK);
-        gsl_complex am = wc_system_apparent_mass(sys, Y);
+        gsl_complex am = wc_series_complex(m, WC_SERIES_APPARENT_MASS, Y);
         ck_assert_msg(fabs(GSL_REAL(am) - total) <= 1e-6 * total, "case %d: %.15g kg at 1e-3 Hz, "
                       "total %.15g", c, GSL_REAL(am), total);
         for (double hz = 1; hz <= 40; hz *= 1.37) {
             double w = 2 * M_PI * hz;
             ck_assert_int_eq(wc_frf_eval(f, hz, Y), WC_OK);
-            am = wc_system_apparent_mass(sys, Y);
+            am = wc_series_complex(m, WC_SERIES_APPARENT_MASS, Y);
             gsl_complex force = GSL_COMPLEX_ZERO;
             for (size_t l = 0; l < m->n_link_all; l++) {
                 const wc_link_t *L = &m->link[l];

@@ -287,7 +287,7 @@ int wc_cmd_frf(wc_cli_t *cli)
             wc_csv_num(&w, ph);
         }
         if (s.cli->apparent_mass) { /* M = sum m_i Y_i, Z = i w M */
-            gsl_complex am = wc_system_apparent_mass(s.sys, Y);
+            gsl_complex am = wc_series_complex(s.model, WC_SERIES_APPARENT_MASS, Y);
             double w_ = 2 * M_PI * grid.f[k];
             gsl_complex z = gsl_complex_mul_imag(am, w_);
             wc_csv_num(&w, gsl_complex_abs(am));

@@ -251,15 +251,3 @@ void wc_system_free(wc_system_t *sys)
     free(sys->pot);
     free(sys);
 }
-
-gsl_complex wc_system_apparent_mass(const wc_system_t *sys, const gsl_vector_complex *Y)
-{
-    double re = 0, im = 0;
-    for (size_t i = 0; i < sys->nm; i++) {
-        double m = gsl_matrix_get(sys->M, i, i);
-        gsl_complex y = gsl_vector_complex_get(Y, i);
-        re += m * GSL_REAL(y);
-        im += m * GSL_IMAG(y);
-    }
-    return gsl_complex_rect(re, im);
-}

@@ -15,8 +15,7 @@
 #include "peaks.h"
 #include "series.h"
 
-/* At each frequency, series s of the responses (WC_NONE: the apparent
- * mass at the input) into re, im. */
+/* At each frequency, series s of the responses into re, im. */
 static int eval_each(const wc_model_t *model, size_t s, const char *method,
                      const double *freq_hz, size_t n, double *re, double *im)
 {
@@ -41,8 +40,7 @@ static int eval_each(const wc_model_t *model, size_t s, const char *method,
     for (size_t k = 0; k < n; k++) {
         if ((status = wc_frf_eval(frf, freq_hz[k], Y)))
             goto cleanup;
-        gsl_complex t = s == WC_NONE ? wc_system_apparent_mass(sys, Y)
-                                     : wc_series_complex(model, s, Y);
+        gsl_complex t = wc_series_complex(model, s, Y);
         re[k] = GSL_REAL(t);
         im[k] = GSL_IMAG(t);
     }
@@ -64,7 +62,7 @@ int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const dou
 int wc_calc_apparent_mass(const wc_model_t *model, const char *method, const double *freq_hz,
                           size_t n, double *re, double *im)
 {
-    return eval_each(model, WC_NONE, method, freq_hz, n, re, im);
+    return eval_each(model, WC_SERIES_APPARENT_MASS, method, freq_hz, n, re, im);
 }
 
 int wc_calc_peaks(const wc_model_t *model, double fmin, double fmax, double df, double *peak,

@@ -73,15 +73,6 @@ gsl_complex wc_springpot_z(double c, double alpha, double omega);
  * or maxwell link's branch is its internal links'). */
 gsl_complex wc_link_z(const wc_link_t *l, double omega);
 
-/* The apparent mass at the ground input (the driven mass of a model with
- * one prescribed, drive.h), kg: the force the input passes to the model
- * over the input's acceleration, M = sum_i m_i Y_i for the responses Y
- * (n) to a unit input displacement (every external force comes through
- * the input, so it is the masses' inertia: exact as w -> 0, where M ->
- * the total mass, with none of the cancellation of the links' forces).
- * The driving-point impedance is Z = i w M (N s/m). */
-gsl_complex wc_system_apparent_mass(const wc_system_t *sys, const gsl_vector_complex *Y);
-
 /* Allocates a system for model and fills it (wc_system_fill).  Returns
  * WC_OK or WC_EFAIL (no memory); on failure *out is NULL. */
 int wc_system_alloc(const wc_model_t *model, wc_system_t **out);

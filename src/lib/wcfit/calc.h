@@ -35,7 +35,7 @@ int wc_calc_frf(const wc_model_t *model, size_t s, const char *method, const dou
 
 /* The apparent mass at the input (the driven mass of a driven model,
  * drive.h), kg, at the n frequencies freq_hz: its real and imaginary parts
- * into re[n], im[n] (assemble.h's wc_system_apparent_mass; the
+ * into re[n], im[n] (series.h's WC_SERIES_APPARENT_MASS; the
  * driving-point impedance is i 2 pi f times it).  Methods and returns as
  * wc_calc_frf's. */
 int wc_calc_apparent_mass(const wc_model_t *model, const char *method, const double *freq_hz,

@@ -25,12 +25,16 @@ typedef struct {
     size_t num, den;
 } wc_series_t;
 
-/* The apparent mass at the input (assemble.h's wc_system_apparent_mass:
- * sum m_i Y_i, kg; the driven mass's of a driven model) as the series of a
- * fit ("# observable: apparent_mass" in a data file, unless a mass or an
- * observable has that name), and of wc_series_name, _complex and _value:
- * not one of the wc_series_count series that frf columns, peaks and sweeps
- * take. */
+/* The apparent mass at the input (the driven mass of a driven model,
+ * drive.h), kg: the force the input passes to the model over the input's
+ * acceleration, M = sum_i m_i Y_i for the responses Y to a unit input
+ * displacement (every external force comes through the input, so it is
+ * the masses' inertia: exact as w -> 0, where M -> the total mass, with
+ * none of the cancellation of the links' forces); the driving-point
+ * impedance is Z = i w M (N s/m).  A series of wc_series_name, _complex
+ * and _value and of fits ("# observable: apparent_mass" in a data file,
+ * unless a mass or an observable has that name), not one of the
+ * wc_series_count series that frf columns, peaks and sweeps take. */
 #define WC_SERIES_APPARENT_MASS ((size_t) -3)
 #define WC_SERIES_APPARENT_MASS_NAME "apparent_mass"
 
