@@ -176,14 +176,20 @@ cleanup:
     return status;
 }
 
+int wc_model_drive_mass(const wc_model_t *src, const char *mass, wc_model_t **out)
+{
+    size_t d = mass ? wc_model_find_mass(src, mass) : WC_NONE;
+    *out = NULL;
+    if (d == WC_NONE || d == WC_GROUND)
+        return wc_error(WC_EINPUT, "no mass '%.64s' in the model", mass ? mass : "");
+    return wc_model_drive(src, d, out);
+}
+
 int wci_model_drive_named(wc_model_t **m, const char *mass, const wc_pos_t *pos)
 {
-    size_t d = wc_model_find_mass(*m, mass);
     wc_model_t *driven = NULL;
-    int status = d == WC_NONE || d == WC_GROUND
-                     ? wc_error_at(WC_EINPUT, pos, "drive: no mass '%.64s' in the model", mass)
-                     : wc_model_drive(*m, d, &driven);
-    if (status && d != WC_NONE && d != WC_GROUND) {
+    int status = wc_model_drive_mass(*m, mass, &driven);
+    if (status) {
         char msg[1024];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         status = wc_error_at(status, pos, "drive: %s", msg);

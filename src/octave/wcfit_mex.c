@@ -92,11 +92,8 @@ static wc_model_t *open_model(const mxArray *file, const mxArray *sets)
         if (!status)
             status = wc_model_check(m);
         if (!status && drive) {
-            size_t d = wc_model_find_mass(m, drive);
             wc_model_t *driven = NULL;
-            status = d == WC_NONE || d == WC_GROUND
-                         ? wc_error(WC_EINPUT, "drive %.64s: no mass of that name", drive)
-                         : wc_model_drive(m, d, &driven);
+            status = wc_model_drive_mass(m, drive, &driven);
             wc_model_free(m);
             m = driven;
         }

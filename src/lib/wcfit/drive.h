@@ -30,6 +30,11 @@ extern "C" {
  * or WC_EFAIL; on failure *out is NULL. */
 int wc_model_drive(const wc_model_t *src, size_t d, wc_model_t **out);
 
+/* As wc_model_drive for the mass called mass.  Returns WC_OK, WC_EINPUT
+ * ("no mass 'NAME' in the model", or wc_model_drive's) or WC_EFAIL; on
+ * failure *out is NULL. */
+int wc_model_drive_mass(const wc_model_t *src, const char *mass, wc_model_t **out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -26,7 +26,6 @@ __all__ = ["Model", "FitResult", "FitParam", "WcfitError", "library_path", "__ve
 
 WC_OK, WC_EFAIL, WC_EINPUT = 0, 1, 2
 _WC_NONE = ctypes.c_size_t(-2).value  # model.h's WC_NONE: no index (a lookup failed)
-_WC_GROUND = ctypes.c_size_t(-1).value  # model.h's WC_GROUND
 
 
 class WcfitError(Exception):
@@ -61,8 +60,7 @@ for name, res, args in [
     ("wc_model_load_string", ctypes.c_int, [ctypes.c_char_p, ctypes.c_char_p, _sz,
                                             ctypes.POINTER(_vp)]),
     ("wc_model_copy", ctypes.c_int, [_vp, ctypes.POINTER(_vp)]),
-    ("wc_model_drive", ctypes.c_int, [_vp, _sz, ctypes.POINTER(_vp)]),
-    ("wc_model_find_mass", _sz, [_vp, ctypes.c_char_p]),
+    ("wc_model_drive_mass", ctypes.c_int, [_vp, ctypes.c_char_p, ctypes.POINTER(_vp)]),
     ("wc_model_free", None, [_vp]),
     ("wc_model_get", ctypes.c_int, [_vp, ctypes.c_char_p, _dp]),
     ("wc_model_set", ctypes.c_int, [_vp, ctypes.c_char_p, _d]),
@@ -183,11 +181,8 @@ class Model:
         """A new model with mass's motion prescribed (wcfit --drive MASS): its
         equation goes, its links drive the rest, and every mass's series is
         over it (head over a driven seat: the seat-to-head transmissibility)."""
-        i = _lib.wc_model_find_mass(self._h, str(mass).encode())
-        if i in (_WC_NONE, _WC_GROUND):
-            raise WcfitError(WC_EINPUT, "drive: no mass '%s' in the model" % (mass,))
         h = _vp()
-        _check(_lib.wc_model_drive(self._h, i, ctypes.byref(h)))
+        _check(_lib.wc_model_drive_mass(self._h, str(mass).encode(), ctypes.byref(h)))
         return Model(_handle=h)
 
     def close(self):
