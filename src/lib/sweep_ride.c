@@ -46,8 +46,8 @@ static void *worker(void *arg)
     for (size_t a = 0; a < sw->naxes && !status; a++)
         if (!wc_model_param_ref(m, sw->axis[a].path, &ref[nref]))
             nref++;
-    wc_error_clear();
     if (!status) {
+        wc_error_clear(); /* an axis that is no parameter path: no rank-one path */
         wc_system_fill(sys, m);
         size_t link = nref == sw->naxes ? wc_ride_lowrank_link(m, sys, ref, nref) : WC_NONE;
         if (link != WC_NONE)

@@ -327,10 +327,11 @@ static int direct_vectors(wc_zeros_t *w, const wc_system_t *sys, size_t d, doubl
 }
 
 /* The right and left null vectors of Q = K' - lambda M' into column j of
- * w->X and w->Yl, by two steps of inverse iteration each from a vector of
- * ones on one LU factorisation (P Q = L U; the left ones solve
- * U^T L^T P y = v), at lambda (1 + 1e-10) so that Q is not exactly
- * singular (an exactly zero pivot is made a tiny one). */
+ * w->X and w->Yl: by direct_vectors where it can, else by two steps of
+ * inverse iteration each from a vector of ones on one LU factorisation
+ * (P Q = L U; the left ones solve U^T L^T P y = v), at lambda (1 + 1e-10)
+ * so that Q is not exactly singular (an exactly zero pivot is made a tiny
+ * one). */
 static int null_vectors(wc_zeros_t *w, const wc_system_t *sys, size_t d, double lambda,
                         size_t j)
 {
