@@ -85,10 +85,63 @@ START_TEST(test_sinusoid_values)
     double w = 2 * M_PI * hz, mmax = A * A / 2 * (1 + 1 / sqrt(1 + 4 * w * w * tau * tau));
     ck_assert_double_eq_tol(e.mtvv_exp, sqrt(mmax), 2e-4 * sqrt(mmax));
     free(x);
-    /* shorter than tau: MTVV is the whole record's */
+    /* shorter than tau: no running r.m.s. (undefined, not a_w); one
+       window exactly: the whole record's */
     double y[10] = {1, -1, 1, -1, 1, -1, 1, -1, 1, -1};
     wc_exposure_compute(y, 10, 100, 1, &e);
+    ck_assert(isnan(e.mtvv) && isnan(e.mtvv_exp) && isnan(e.mtvv_ratio));
+    ck_assert_double_eq(e.rms, 1);
+    wc_exposure_compute(y, 10, 10, 1, &e);
     ck_assert_double_eq(e.mtvv, 1);
+}
+END_TEST
+
+/* A constant offset (a DC-coupled accelerometer's 1 g) changes no weighted
+   value, with any weighting or none: the filters start at the steady state
+   of the first sample and the mean is removed. */
+START_TEST(test_offset_invariant)
+{
+    double fs = 500;
+    size_t n = 20000;
+    double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), *a = malloc(n * sizeof *a),
+           *b = malloc(n * sizeof *b);
+    unsigned long long s = 12345;
+    for (size_t i = 0; i < n; i++) { /* a road-like signal: noise and a shock */
+        s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+        x[i] = (double) (s >> 11) / 9007199254740992.0 - 0.5 + (i > 9000 && i < 9050 ? 3 : 0);
+        y[i] = x[i] + 9.80665;
+    }
+    const char *names[] = {"Wk", "Wd", "Wb", "Wc", "We", "Wf", NULL};
+    for (int k = 0; k <= 6; k++) {
+        const wc_weighting_t *w = names[k] ? wc_weighting_lookup(names[k]) : NULL;
+        if (names[k] && !w)
+            continue;
+        wc_wfilter_t f;
+        if (wc_wfilter_init(&f, w, fs) != WC_OK)
+            continue;
+        double m0 = wc_exposure_weigh(&f, x, n, a), m1 = wc_exposure_weigh(&f, y, n, b);
+        ck_assert_double_eq_tol(m1 - m0, 9.80665, 1e-12);
+        wc_exposure_t e0, e1;
+        wc_exposure_compute(a, n, fs, 1, &e0);
+        wc_exposure_compute(b, n, fs, 1, &e1);
+        ck_assert_double_eq_tol(e1.rms, e0.rms, 1e-9 * e0.rms);
+        ck_assert_double_eq_tol(e1.peak, e0.peak, 1e-9 * e0.peak);
+        ck_assert_double_eq_tol(e1.mtvv, e0.mtvv, 1e-9 * e0.mtvv);
+        ck_assert_double_eq_tol(e1.vdv, e0.vdv, 1e-9 * e0.vdv);
+        ck_assert_double_eq_tol(e1.crest, e0.crest, 1e-9 * e0.crest);
+        /* a constant alone weights to nothing */
+        if (w) {
+            for (size_t i = 0; i < n; i++)
+                b[i] = 9.80665;
+            wc_wfilter_run(&f, b, n, b);
+            for (size_t i = 0; i < n; i++)
+                ck_assert(fabs(b[i]) < 1e-12);
+        }
+    }
+    free(x);
+    free(y);
+    free(a);
+    free(b);
 }
 END_TEST
 
@@ -113,6 +166,7 @@ Suite *exposure_suite(void)
     tcase_set_timeout(tc0, 60);
     tcase_add_test(tc0, test_weighting_response);
     tcase_add_test(tc0, test_sinusoid_values);
+    tcase_add_test(tc0, test_offset_invariant);
     tcase_add_test(tc0, test_a8_and_comfort);
     suite_add_tcase(s, tc0);
     return s;

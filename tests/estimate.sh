@@ -44,7 +44,7 @@ b="$top_srcdir/tests/bad/recordings"
 for c in "nan.csv:10:6: 'nan': a recording's samples must be finite" \
     "jitter.csv:13:1: time 0.1004 s is" \
     "short.csv: 2 samples: a recording needs at least 16" \
-    "norate.csv: no time_s column and no '# sample_rate_hz:' line" \
+    "norate.csv:2:1: no time column (time_s, time, t, 'Time (s)', ...) and no '# sample_rate_hz: R' line: the sample rate is unknown; give the rate (--rate HZ)" \
     "twice.csv:2:7: column 'frame' is named twice" \
     "ragged.csv:4:2: 1 fields where the header has 2"; do
     f=${c%%:*}

@@ -74,6 +74,9 @@ enum {
     O_PROGRESS,
     O_CHANNELS,
     O_FULL_SCALE,
+    O_UNITS,
+    O_RATE,
+    O_SKIP,
     O_ALL_BINS,
     O_ACCELERATION,
     O_PERIODIC,
@@ -215,6 +218,12 @@ static const struct {
     {{"channels", required_argument, NULL, O_CHANNELS},
      WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
     {{"full-scale", required_argument, NULL, O_FULL_SCALE},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+    {{"units", required_argument, NULL, O_UNITS},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+    {{"rate", required_argument, NULL, O_RATE},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+    {{"skip", required_argument, NULL, O_SKIP},
      WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
     {{"acceleration", no_argument, NULL, O_ACCELERATION}, WC_OPT_ROAD, take_estimate},
     {{"periodic", no_argument, NULL, O_PERIODIC}, WC_OPT_RESPOND, take_estimate},
@@ -588,6 +597,24 @@ static int take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *nam
         break;
     case O_FULL_SCALE:
         status = positive_arg(name, arg, 0, &cli->full_scale);
+        break;
+    case O_UNITS: {
+        wc_rec_quantity_t q;
+        double sc;
+        const char *si;
+        if ((status = wc_units_lookup(arg, &q, &sc, &si)))
+            status = wc_error_prefix(status, name);
+        cli->units = arg;
+        break;
+    }
+    case O_RATE:
+        status = positive_arg(name, arg, 0, &cli->rate);
+        if (!status && cli->rate > 1e9)
+            status = wc_error(WC_EINPUT, "%s: %s Hz is beyond 1e9 Hz", name, WC_G(cli->rate));
+        break;
+    case O_SKIP:
+        status = count_arg(name, arg, 0, &cli->skip);
+        cli->have_skip = 1;
         break;
     default: /* O_MIN_COHERENCE */
         status = number_arg(name, arg, &cli->min_coherence);

@@ -164,6 +164,10 @@ typedef struct {
     int all_bins;            /* --all-bins (estimate): every bin, correlated or not */
     const char *channels;    /* --channels NAME,... (a sound file's channels) */
     double full_scale;       /* --full-scale V (a sound file's integer full scale; 0: 1) */
+    const char *units;       /* --units U: a recording's units when it says none */
+    double rate;             /* --rate HZ: a CSV recording's rate (0: its own) */
+    size_t skip;             /* --skip N: lines before a CSV recording's header */
+    int have_skip;
     int acceleration;        /* --acceleration (road): write the acceleration */
     int help;            /* --help was given */
 } wc_cli_t;

@@ -15,7 +15,8 @@ int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
                      wc_recording_t **out)
 {
     const char *names[WC_REC_MAX_CHANNELS];
-    wc_sound_opts_t o = {names, 0, cli->full_scale, NULL};
+    wc_rec_opts_t o = {names, 0, cli->full_scale, cli->units, cli->rate, cli->skip,
+                       cli->have_skip};
     char *text = cli->channels ? strdup(cli->channels) : NULL, *save = NULL;
     int status = WC_OK;
     *out = NULL;
@@ -33,6 +34,13 @@ int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
     if (!status)
         status = wc_recording_open(path, &o, flags, out);
     free(text);
+    /* the library's "the rate given" and "lines to skip" are these options */
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", wc_error_message());
+    if (status == WC_EINPUT && (strstr(msg, "the rate given") || strstr(msg, "give the rate")))
+        status = wc_error(status, "%s (--rate HZ)", msg);
+    else if (status == WC_EINPUT && strstr(msg, "header naming the columns"))
+        status = wc_error(status, "%s (--skip N skips N lines before the header)", msg);
     return status;
 }
 

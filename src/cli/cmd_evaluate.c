@@ -37,7 +37,8 @@ static void row(const out_t *o, const char *run, const char *what, const char *q
 {
     if (o->table)
         return;
-    fprintf(o->fp, "%s,%s,%s,%.10g\n", run, what, q, v);
+    if (isfinite(v)) /* an undefined value (MTVV of a short record) is left out */
+        fprintf(o->fp, "%s,%s,%s,%.12g\n", run, what, q, v);
 }
 
 /* The ISO 2631-1 band the weighting's deviation is reported over. */
@@ -49,9 +50,10 @@ static void band(const wc_weighting_t *w, double fs, double *lo, double *hi)
         *hi = 0.4 * fs;
 }
 
-/* Weights channel c of r into a new array and computes its values. */
+/* Weights channel c of r (its offset, the mean, removed into *offset)
+   into a new array and computes its values. */
 static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
-                    wc_exposure_t *e, double *dev, double *dev_hz)
+                    wc_exposure_t *e, double *offset, double *dev, double *dev_hz)
 {
     wc_wfilter_t f;
     int status = wc_wfilter_init(&f, w, r->rate_hz);
@@ -63,7 +65,7 @@ static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
     double *aw = wc_malloc_n(r->n, 1, sizeof *aw), lo, hi;
     if (!aw)
         return wc_error(WC_EFAIL, "out of memory");
-    wc_wfilter_run(&f, r->x + c * r->n, r->n, aw);
+    *offset = wc_exposure_weigh(&f, r->x + c * r->n, r->n, aw);
     wc_exposure_compute(aw, r->n, r->rate_hz, TAU, e);
     band(w, r->rate_hz, &lo, &hi);
     *dev = hi > lo ? wc_wfilter_deviation(&f, lo, hi, dev_hz) : 0;
@@ -72,12 +74,17 @@ static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
 }
 
 static void print_values(const out_t *o, const char *run, const item_t *it,
-                         const wc_exposure_t *e, double dev, double dev_hz)
+                         const wc_exposure_t *e, double offset, double dev, double dev_hz)
 {
     if (o->table) {
-        fprintf(o->fp, "%-12s %-5s %10.5g %10.5g %7.3f %10.5g %10.5g %10.5g %8.3f %8.3f\n",
-                it->label, it->w ? it->w->name : "none", e->rms, e->peak, e->crest, e->mtvv,
-                e->mtvv_exp, e->vdv, e->mtvv_ratio, e->vdv_ratio);
+        if (isnan(e->mtvv))
+            fprintf(o->fp, "%-12s %-5s %10.5g %10.5g %7.3f %10s %10s %10.5g %8s %8.3f\n",
+                    it->label, it->w ? it->w->name : "none", e->rms, e->peak, e->crest,
+                    "undefined", "undefined", e->vdv, "-", e->vdv_ratio);
+        else
+            fprintf(o->fp, "%-12s %-5s %10.5g %10.5g %7.3f %10.5g %10.5g %10.5g %8.3f %8.3f\n",
+                    it->label, it->w ? it->w->name : "none", e->rms, e->peak, e->crest,
+                    e->mtvv, e->mtvv_exp, e->vdv, e->mtvv_ratio, e->vdv_ratio);
         return;
     }
     const struct {
@@ -86,7 +93,7 @@ static void print_values(const out_t *o, const char *run, const item_t *it,
     } q[] = {{"duration_s", e->duration_s}, {"aw_ms2", e->rms}, {"peak_ms2", e->peak},
              {"crest", e->crest}, {"mtvv_ms2", e->mtvv}, {"mtvv_exp_ms2", e->mtvv_exp},
              {"vdv_ms175", e->vdv}, {"mtvv_ratio", e->mtvv_ratio},
-             {"vdv_ratio", e->vdv_ratio}, {"weighting_deviation", dev},
+             {"vdv_ratio", e->vdv_ratio}, {"offset_ms2", offset}, {"weighting_deviation", dev},
              {"weighting_deviation_at_hz", dev_hz}};
     for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
         row(o, run, it->label, q[i].q, q[i].v);
@@ -94,6 +101,10 @@ static void print_values(const out_t *o, const char *run, const item_t *it,
 
 static void advice(const out_t *o, const char *label, const wc_exposure_t *e)
 {
+    if (isnan(e->mtvv))
+        fprintf(o->table ? o->fp : stderr, "%s%s: MTVV undefined: the recording (%.3g s) is "
+                "shorter than ISO 2631-1's 1 s running r.m.s. window\n",
+                o->table ? "  " : "wcfit: warning: ", label, e->duration_s);
     if (!o->table)
         return;
     if (e->mtvv_ratio > 1.5 || e->vdv_ratio > 1.75)
@@ -185,15 +196,28 @@ int wc_cmd_evaluate(wc_cli_t *cli)
     for (; nrun < cli->npos; nrun++)
         if ((status = wc_cli_recording(cli, cli->pos[nrun], 0, &rec[nrun])))
             goto done;
-    /* every channel in every run, before anything is written */
+    /* every channel in every run, before anything is written: there, an
+       acceleration, not constant */
     size_t ch[MAX_RUNS][MAX_CH];
     for (size_t k = 0; k < nrun; k++)
-        for (size_t i = 0; i < nit; i++)
-            if ((ch[k][i] = wc_recording_channel(rec[k], it[i].chan)) == WC_REC_NONE) {
-                status = wc_error(WC_EINPUT, "%s has no channel '%.64s'", rec[k]->file,
-                                  it[i].chan);
+        for (size_t i = 0; i < nit; i++) {
+            const wc_recording_t *r = rec[k];
+            if ((ch[k][i] = wc_recording_channel(r, it[i].chan)) == WC_REC_NONE) {
+                char list[512];
+                status = wc_error(WC_EINPUT, "%s has no channel '%.64s' (its channels: %s)",
+                                  r->file, it[i].chan,
+                                  wc_recording_channel_list(r, list, sizeof list));
                 goto done;
             }
+            if (r->quantity[ch[k][i]] != WC_REC_ACCELERATION) {
+                status = wc_error(WC_EINPUT, "%s: channel %s is a displacement (%s): ISO "
+                                  "2631-1 weighs accelerations", r->file, it[i].chan,
+                                  r->given_units[ch[k][i]]);
+                goto done;
+            }
+            if ((status = wc_recording_check_live(r, ch[k][i])))
+                goto done;
+        }
     if ((status = wc_output_open(&o, cli->output)))
         goto done;
     out_t out = {o.fp, cli->format != WC_FORMAT_CSV};
@@ -202,31 +226,33 @@ int wc_cmd_evaluate(wc_cli_t *cli)
     for (size_t k = 0; k < nrun && !status; k++) {
         const wc_recording_t *r = rec[k];
         wc_exposure_t e[MAX_CH];
-        double dev[MAX_CH], dev_hz[MAX_CH];
+        double dev[MAX_CH], dev_hz[MAX_CH], off[MAX_CH];
         for (size_t i = 0; i < nit && !status; i++)
-            status = evaluate(r, ch[k][i], it[i].w, &e[i], &dev[i], &dev_hz[i]);
+            status = evaluate(r, ch[k][i], it[i].w, &e[i], &off[i], &dev[i], &dev_hz[i]);
         if (status)
             break;
         if (out.table) {
-            fprintf(o.fp, "%swcfit evaluate: %s (%.10g Hz, %.6g s, %s)\n", k ? "\n" : "",
-                    r->file, r->rate_hz, e[0].duration_s, r->units);
+            fprintf(o.fp, "%swcfit evaluate: %s (%.10g Hz, %.6g s, m/s^2%s%s)\n",
+                    k ? "\n" : "", r->file, r->rate_hz, e[0].duration_s,
+                    r->scale[ch[k][0]] != 1 ? " converted from " : "",
+                    r->scale[ch[k][0]] != 1 ? r->given_units[ch[k][0]] : "");
             fprintf(o.fp, "%-12s %-5s %10s %10s %7s %10s %10s %10s %8s %8s\n", "channel",
                     "w", "a_w", "peak", "crest", "MTVV", "MTVV_exp", "VDV", "MTVV/aw",
                     "VDV/awT4");
         }
         for (size_t i = 0; i < nit; i++)
-            print_values(&out, r->file, &it[i], &e[i], dev[i], dev_hz[i]);
+            print_values(&out, r->file, &it[i], &e[i], off[i], dev[i], dev_hz[i]);
         for (size_t i = 0; i < nit; i++)
             advice(&out, it[i].label, &e[i]);
+        for (size_t i = 0; out.table && i < nit; i++)
+            if (fabs(off[i]) > 1e-3 * e[i].rms)
+                fprintf(o.fp, "  %s: offset %.5g m/s^2 (the mean: gravity or a sensor's bias) "
+                        "removed before weighting\n", it[i].label, off[i]);
         for (size_t i = 0; out.table && i < nit; i++)
             if (it[i].w && dev[i] > 0.02)
                 fprintf(o.fp, "  %s: the digital %s is %.2g %% off ISO 2631-1 Annex A at %.3g "
                         "Hz at this rate (record faster for less)\n", it[i].label,
                         it[i].w->name, 100 * dev[i], dev_hz[i]);
-        if (strcmp(r->units, "m/s^2") != 0 && strcmp(r->units, "m/s2") != 0)
-            fprintf(stderr, "wcfit: warning: %s is in %s, not m/s^2: the values are in its "
-                    "units, and the standard's limits and reactions assume m/s^2\n", r->file,
-                    r->units);
         if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */
             double av = 0, vdv4 = 0, awx = NAN, awy = NAN, awz = NAN;
             for (size_t i = 0; i < nit; i++) {

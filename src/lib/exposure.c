@@ -49,9 +49,14 @@ void wc_wfilter_run(const wc_wfilter_t *f, const double *x, size_t n, double *y)
     if (y != x)
         for (size_t i = 0; i < n; i++)
             y[i] = x[i];
+    if (n == 0)
+        return;
     for (size_t k = 0; k < f->n; k++) { /* transposed direct form II */
         const wc_biquad_t *s = &f->s[k];
-        double z1 = 0, z2 = 0;
+        /* the steady state of a constant input u = y[0]: out = g u with g
+           the section's DC gain, z1 = out - b0 u, z2 = b2 u - a2 out */
+        double u = y[0], g = (s->b[0] + s->b[1] + s->b[2]) / (1 + s->a[1] + s->a[2]);
+        double z1 = g * u - s->b[0] * u, z2 = s->b[2] * u - s->a[2] * g * u;
         for (size_t i = 0; i < n; i++) {
             double in = y[i], out = s->b[0] * in + z1;
             z1 = s->b[1] * in - s->a[1] * out + z2;
@@ -59,6 +64,18 @@ void wc_wfilter_run(const wc_wfilter_t *f, const double *x, size_t n, double *y)
             y[i] = out;
         }
     }
+}
+
+double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw)
+{
+    double m = 0;
+    for (size_t i = 0; i < n; i++) /* pairwise would be no better here: */
+        m += x[i];                 /* the mean's error is far below a_w's */
+    m = n ? m / (double) n : 0;
+    for (size_t i = 0; i < n; i++)
+        aw[i] = x[i] - m;
+    wc_wfilter_run(f, aw, n, aw);
+    return m;
 }
 
 double wc_wfilter_error(const wc_wfilter_t *f, double hz)
@@ -111,8 +128,8 @@ void wc_exposure_compute(const double *aw, size_t n, double fs, double tau, wc_e
     size_t L = (size_t) floor(tau * fs + 0.5);
     if (L < 1)
         L = 1;
-    if (L >= n) {
-        out->mtvv = out->rms;
+    if (L > n) { /* no whole window: undefined */
+        out->mtvv = NAN;
     } else {
         double win = 0, best = 0;
         for (size_t i = 0; i < n; i++) {
@@ -130,7 +147,7 @@ void wc_exposure_compute(const double *aw, size_t n, double fs, double tau, wc_e
         m = m * decay + aw[i] * aw[i] * (1 - decay);
         mbest = m > mbest ? m : mbest;
     }
-    out->mtvv_exp = sqrt(mbest);
+    out->mtvv_exp = L > n ? NAN : sqrt(mbest);
     out->mtvv_ratio = out->rms > 0 ? out->mtvv / out->rms : NAN;
     out->vdv_ratio = out->rms > 0 ? out->vdv / (out->rms * pow(out->duration_s, 0.25)) : NAN;
 }

@@ -13,8 +13,13 @@
 #include <pthread.h>
 #include <sndfile.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "file.h"
 #include "model.h"
+#include "recording_internal.h"
 #include "sha256.h"
 
 void wc_recording_free(wc_recording_t *r)
@@ -28,6 +33,11 @@ void wc_recording_free(wc_recording_t *r)
     free(r->units);
     free(r->source);
     free(r->clipped);
+    for (size_t c = 0; r->given_units && c < r->nch; c++)
+        free(r->given_units[c]);
+    free(r->given_units);
+    free(r->quantity);
+    free(r->scale);
     free(r->file);
     free(r);
 }
@@ -40,9 +50,43 @@ size_t wc_recording_channel(const wc_recording_t *r, const char *name)
     return WC_REC_NONE;
 }
 
-static int is_sep(char ch)
+const char *wc_recording_units(const wc_recording_t *r, size_t c)
 {
-    return ch == ',' || ch == ';' || ch == '\t';
+    return r->quantity && r->quantity[c] == WC_REC_DISPLACEMENT ? "m" : "m/s^2";
+}
+
+const char *wci_rec_common_units(const wc_recording_t *r)
+{
+    for (size_t c = 1; c < r->nch; c++)
+        if (strcmp(wc_recording_units(r, c), wc_recording_units(r, 0)) != 0)
+            return "mixed";
+    return wc_recording_units(r, 0);
+}
+
+int wc_recording_check_live(const wc_recording_t *r, size_t c)
+{
+    const double *x = r->x + c * r->n;
+    for (size_t i = 1; i < r->n; i++)
+        if (x[i] != x[0])
+            return WC_OK;
+    return wc_error(WC_EINPUT, "%s: channel %s is constant (%.6g %s in all %zu samples): a "
+                    "dead or unconnected sensor, whose spectra and weighted values mean "
+                    "nothing", r->file, r->name[c], x[0], wc_recording_units(r, c), r->n);
+}
+
+const char *wc_recording_channel_list(const wc_recording_t *r, char *buf, size_t size)
+{
+    size_t k = 0;
+    buf[0] = '\0';
+    for (size_t c = 0; c < r->nch && k + 8 < size; c++) {
+        int w = snprintf(buf + k, size - k, "%s%s", c ? ", " : "", r->name[c]);
+        if (w < 0 || (size_t) w >= size - k) {
+            snprintf(buf + (size > 4 ? size - 4 : 0), size > 4 ? 4 : size, "...");
+            return buf;
+        }
+        k += (size_t) w;
+    }
+    return buf;
 }
 
 /* A copy of s[0..len) without surrounding blanks (NULL: no memory). */
@@ -62,100 +106,28 @@ static char *trimmed(const char *s, size_t len)
     return t;
 }
 
-/* s (NUL-terminated) as a double, as strtod gives it (*end past what was
-   read): decimal numbers of up to 19 digits whose value is m 10^e with m <
-   2^53 and |e| <= 22 by Clinger's fast path (m and 10^|e| are exact
-   doubles, so one product or quotient is correctly rounded: W. D. Clinger,
-   "How to read floating point numbers accurately", PLDI 1990); the rest by
-   strtod. */
-static double read_double(const char *s, char **end)
+int wci_rec_units_agree(const char *a, const wc_pos_t *apos, const char *b, const wc_pos_t *bpos)
 {
-    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    const char *p = s;
-    int neg = 0, nd = 0, frac = 0, any = 0;
-    unsigned long long m = 0;
-    if (*p == '-' || *p == '+')
-        neg = *p++ == '-';
-    for (; *p >= '0' && *p <= '9'; p++, any = 1)
-        if (m || *p != '0') {
-            if (++nd > 19)
-                goto slow;
-            m = m * 10 + (unsigned) (*p - '0');
-        }
-    if (*p == '.')
-        for (p++; *p >= '0' && *p <= '9'; p++, any = 1) {
-            frac++;
-            if (m || *p != '0') {
-                if (++nd > 19)
-                    goto slow;
-                m = m * 10 + (unsigned) (*p - '0');
-            }
-        }
-    if (!any)
-        goto slow;
-    int e = 0;
-    if (*p == 'e' || *p == 'E') {
-        const char *q = p + 1;
-        int eneg = 0, ed = 0;
-        if (*q == '-' || *q == '+')
-            eneg = *q++ == '-';
-        for (; *q >= '0' && *q <= '9'; q++)
-            if (++ed > 4)
-                goto slow;
-            else
-                e = e * 10 + (*q - '0');
-        if (!ed)
-            goto slow;
-        e = eneg ? -e : e;
-        p = q;
+    wc_rec_quantity_t qa, qb;
+    double sa, sb;
+    const char *si;
+    (void) apos;
+    if (wc_units_lookup(b, &qb, &sb, &si)) {
+        char msg[400];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error_at(WC_EINPUT, bpos, "%s", msg);
     }
-    e -= frac;
-    if (m > (1ULL << 53) || e > 22 || e < -22)
-        goto slow;
-    double v = e >= 0 ? (double) m * p10[e] : (double) m / p10[-e];
-    *end = (char *) p;
-    return neg ? -v : v;
-slow:
-    return strtod(s, end);
+    if (!a[0])
+        return WC_OK;
+    if (wc_units_lookup(a, &qa, &sa, &si) == WC_OK && (qa != qb || sa != sb))
+        return wc_error_at(WC_EINPUT, bpos, "units '%.32s' disagree with the units given, "
+                           "'%.32s'", b, a);
+    return WC_OK;
 }
 
-typedef struct {
-    const char *name;
-    const char *text;
-    size_t len, pos;
-    unsigned long line;
-} cursor_t;
-
-/* The next line (without its '\n' and a '\r' before it) into *s, *ll;
-   0 at the end. */
-static int next_line(cursor_t *c, const char **s, size_t *ll)
-{
-    if (c->pos >= c->len)
-        return 0;
-    const char *p = c->text + c->pos, *nl = memchr(p, '\n', c->len - c->pos);
-    size_t n = nl ? (size_t) (nl - p) : c->len - c->pos;
-    c->pos += n + 1;
-    c->line++;
-    if (n && p[n - 1] == '\r')
-        n--;
-    *s = p;
-    *ll = n;
-    return 1;
-}
-
-static int blank(const char *s, size_t ll)
-{
-    for (size_t i = 0; i < ll; i++)
-        if (!isspace((unsigned char) s[i]))
-            return 0;
-    return 1;
-}
-
-/* "# key: value" into the recording's metadata. */
-static int meta(const cursor_t *c, const char *s, size_t ll, wc_recording_t *r, double *rate,
-                wc_pos_t *rate_pos)
+int wci_rec_meta(const char *name, unsigned long line, const char *s, size_t ll, double *rate,
+                wc_pos_t *rate_pos, char *units, size_t size, wc_pos_t *units_pos,
+                char **source)
 {
     size_t i = 1;
     while (i < ll && isspace((unsigned char) s[i]))
@@ -165,7 +137,7 @@ static int meta(const cursor_t *c, const char *s, size_t ll, wc_recording_t *r, 
         return WC_OK; /* a plain comment */
     size_t kl = (size_t) (colon - key), vo = (size_t) (colon + 1 - s);
     char *v = trimmed(colon + 1, ll - vo);
-    wc_pos_t p = {c->name, c->line, (unsigned long) vo + 2};
+    wc_pos_t p = {name, line, (unsigned long) vo + 2};
     int status = WC_OK;
     if (!v)
         return wc_error(WC_EFAIL, "out of memory");
@@ -175,20 +147,32 @@ static int meta(const cursor_t *c, const char *s, size_t ll, wc_recording_t *r, 
                                  "'%.64s'", v);
         *rate_pos = p;
     } else if (kl == 5 && strncmp(key, "units", 5) == 0) {
-        free(r->units);
-        r->units = v;
-        v = NULL;
+        if (!(status = wci_rec_units_agree(units, units_pos, v, &p))) {
+            snprintf(units, size, "%s", v);
+            *units_pos = p;
+        }
     } else if (kl == 6 && strncmp(key, "source", 6) == 0) {
-        free(r->source);
-        r->source = v;
+        free(*source);
+        *source = v;
         v = NULL;
     }
     free(v);
     return status;
 }
 
-/* Clipping: runs of equal samples at a channel's extreme, into r->clipped. */
-static void count_clipping(wc_recording_t *r)
+const char *wci_rec_binary_kind(const char *text, size_t len)
+{
+    if (len >= 10 && memcmp(text, "MATLAB 5.0", 10) == 0)
+        return "a MATLAB .mat file: not read (save the channels as CSV, e.g. writetable, or "
+               "as a WAV or FLAC file)";
+    if (len >= 8 && memcmp(text, "\x89HDF\r\n\x1a\n", 8) == 0)
+        return "an HDF5 file (or a MATLAB v7.3 .mat): not read (save the channels as CSV, or "
+               "as a WAV or FLAC file)";
+    return "binary data (NUL bytes): neither a CSV recording nor a sound file libsndfile "
+           "reads (WAV, FLAC, AIFF, Ogg, CAF)";
+}
+
+void wci_rec_count_clipping(wc_recording_t *r)
 {
     size_t n = r->n;
     for (size_t ch = 0; ch < r->nch; ch++) {
@@ -211,226 +195,31 @@ static void count_clipping(wc_recording_t *r)
     }
 }
 
-int wc_recording_parse(const char *name, const char *text, size_t len, unsigned flags,
-                       wc_recording_t **out)
+/* Every channel of r in units u (NULL: m/s^2), converted to SI: the
+   per-channel arrays.  Returns WC_OK, WC_EINPUT (units not known) or
+   WC_EFAIL. */
+static int all_units(wc_recording_t *r, const char *u)
 {
-    wc_recording_t *r = calloc(1, sizeof *r);
-    cursor_t c = {name, text, len, 0, 0};
-    const char *s;
-    size_t ll, ncol = 0, tcol = (size_t) -1;
-    double rate = 0;
-    wc_pos_t rate_pos = {name, 0, 0};
-    double *t = NULL;
-    unsigned long *tline = NULL;
-    int status = WC_OK;
-    *out = NULL;
-    if (!r || !(r->file = strdup(name)) || !(r->units = strdup("m/s^2")))
-        goto nomem;
-    if (flags & WC_REC_SHA256)
-        wc_sha256_buffer(text, len, r->sha256);
-    if (memchr(text, '\0', len)) {
-        wc_pos_t p = {name, 0, 0};
-        status = wc_error_at(WC_EINPUT, &p, "binary data (NUL byte): not a CSV recording "
-                             "(WAV and FLAC are not read yet)");
-        goto fail;
+    wc_rec_quantity_t q;
+    double sc;
+    const char *si;
+    int status = wc_units_lookup(u ? u : "m/s^2", &q, &sc, &si);
+    if (status)
+        return status;
+    if (!(r->given_units = calloc(r->nch, sizeof *r->given_units)) ||
+        !(r->quantity = calloc(r->nch, sizeof *r->quantity)) ||
+        !(r->scale = calloc(r->nch, sizeof *r->scale)) || !(r->units = strdup(si)))
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t c = 0; c < r->nch; c++) {
+        if (!(r->given_units[c] = strdup(u ? u : "m/s^2")))
+            return wc_error(WC_EFAIL, "out of memory");
+        r->quantity[c] = q;
+        r->scale[c] = sc;
     }
-    /* comments, then the header */
-    int have_header = 0;
-    while (!have_header && next_line(&c, &s, &ll)) {
-        if (blank(s, ll))
-            continue;
-        if (s[0] == '#') {
-            if ((status = meta(&c, s, ll, r, &rate, &rate_pos)))
-                goto fail;
-            continue;
-        }
-        /* the header: names, one per column */
-        char *names[WC_REC_MAX_CHANNELS + 1];
-        size_t nn = 0, start = 0;
-        for (size_t i = 0; i <= ll; i++) {
-            if (i < ll && !is_sep(s[i]))
-                continue;
-            wc_pos_t p = {name, c.line, (unsigned long) start + 1};
-            if (nn == WC_REC_MAX_CHANNELS + 1) {
-                status = wc_error_at(WC_EINPUT, &p, "more than %d channels",
-                                     WC_REC_MAX_CHANNELS);
-                break;
-            }
-            char *nm = trimmed(s + start, i - start);
-            if (!nm) {
-                status = wc_error(WC_EFAIL, "out of memory");
-                break;
-            }
-            names[nn++] = nm;
-            if (!nm[0] || isdigit((unsigned char) nm[0]) || nm[0] == '-' || nm[0] == '.' ||
-                nm[0] == '+') {
-                status = wc_error_at(WC_EINPUT, &p, "expected a header naming the columns "
-                                     "(time_s and the channels), got '%.32s'", nm);
-                break;
-            }
-            for (size_t k = 0; k + 1 < nn; k++)
-                if (strcmp(names[k], nm) == 0) {
-                    status = wc_error_at(WC_EINPUT, &p, "column '%.64s' is named twice", nm);
-                    break;
-                }
-            if (status)
-                break;
-            start = i + 1;
-        }
-        if (!status) {
-            ncol = nn;
-            for (size_t k = 0; k < nn; k++)
-                if (strcmp(names[k], "time_s") == 0)
-                    tcol = k;
-            r->nch = nn - (tcol != (size_t) -1);
-            if (r->nch == 0) {
-                wc_pos_t p = {name, c.line, 1};
-                status = wc_error_at(WC_EINPUT, &p, "no channel columns (only time_s)");
-            } else if (!(r->name = calloc(r->nch, sizeof *r->name))) {
-                status = wc_error(WC_EFAIL, "out of memory");
-            }
-        }
-        for (size_t k = 0, ch = 0; k < nn; k++) {
-            if (!status && k != tcol)
-                r->name[ch++] = names[k];
-            else
-                free(names[k]);
-        }
-        if (status)
-            goto fail;
-        have_header = 1;
-    }
-    if (!have_header) {
-        wc_pos_t p = {name, 0, 0};
-        status = wc_error_at(WC_EINPUT, &p, "no header line (time_s and the channels)");
-        goto fail;
-    }
-    if (tcol == (size_t) -1 && !(rate > 0)) {
-        wc_pos_t p = {name, 0, 0};
-        status = wc_error_at(WC_EINPUT, &p, "no time_s column and no '# sample_rate_hz:' "
-                             "line: the sample rate is unknown");
-        goto fail;
-    }
-    /* the rows: at most as many as lines left */
-    size_t cap = 1;
-    for (size_t i = c.pos; i < len; i++)
-        cap += text[i] == '\n';
-    r->x = wc_malloc_n(r->nch, cap, sizeof *r->x);
-    r->clipped = calloc(r->nch, sizeof *r->clipped);
-    if (tcol != (size_t) -1) {
-        t = wc_malloc_n(cap, 1, sizeof *t);
-        tline = wc_malloc_n(cap, 1, sizeof *tline);
-    }
-    if (!r->x || !r->clipped || (tcol != (size_t) -1 && (!t || !tline)))
-        goto nomem;
-    size_t n = 0;
-    while (next_line(&c, &s, &ll)) {
-        if (blank(s, ll) || s[0] == '#')
-            continue;
-        size_t k = 0, i = 0;
-        for (;;) {
-            const char *f = s + i;
-            char buf[64], *end;
-            size_t fl = 0;
-            while (i + fl < ll && !is_sep(s[i + fl]))
-                fl++;
-            wc_pos_t p = {name, c.line, (unsigned long) i + 1};
-            if (k == ncol) {
-                status = wc_error_at(WC_EINPUT, &p, "more fields than the %zu columns of the "
-                                     "header", ncol);
-                goto fail;
-            }
-            size_t a = 0, b = fl;
-            while (a < b && isspace((unsigned char) f[a]))
-                a++;
-            while (b > a && isspace((unsigned char) f[b - 1]))
-                b--;
-            if (b - a == 0 || b - a >= sizeof buf) {
-                status = wc_error_at(WC_EINPUT, &p, b == a ? "field %zu is empty"
-                                                           : "field %zu is too long", k + 1);
-                goto fail;
-            }
-            memcpy(buf, f + a, b - a);
-            buf[b - a] = '\0';
-            errno = 0;
-            double v = read_double(buf, &end);
-            if (end == buf || *end) {
-                status = wc_error_at(WC_EINPUT, &p, "'%.32s' is not a number", buf);
-                goto fail;
-            }
-            if (!isfinite(v)) {
-                status = wc_error_at(WC_EINPUT, &p, "'%.32s': a recording's samples must be "
-                                     "finite (a dropout?)", buf);
-                goto fail;
-            }
-            if (k == tcol) {
-                t[n] = v;
-                tline[n] = c.line;
-            } else {
-                size_t ch = k - (tcol != (size_t) -1 && k > tcol);
-                r->x[ch * cap + n] = v;
-            }
-            k++;
-            i += fl;
-            if (i >= ll)
-                break;
-            i++; /* the separator */
-        }
-        if (k < ncol) {
-            wc_pos_t p = {name, c.line, (unsigned long) ll + 1};
-            status = wc_error_at(WC_EINPUT, &p, "%zu fields where the header has %zu", k, ncol);
-            goto fail;
-        }
-        n++;
-    }
-    if (n < WC_REC_MIN_SAMPLES) {
-        wc_pos_t p = {name, 0, 0};
-        status = wc_error_at(WC_EINPUT, &p, "%zu samples: a recording needs at least %d", n,
-                             WC_REC_MIN_SAMPLES);
-        goto fail;
-    }
-    /* channel-major with stride n */
-    for (size_t ch = 1; ch < r->nch; ch++)
-        memmove(r->x + ch * n, r->x + ch * cap, n * sizeof *r->x);
-    r->n = n;
-    if (t) { /* uniform times */
-        double dt = (t[n - 1] - t[0]) / (double) (n - 1);
-        if (!(dt > 0)) {
-            wc_pos_t p = {name, tline[n - 1], 1};
-            status = wc_error_at(WC_EINPUT, &p, "time_s must increase");
-            goto fail;
-        }
-        for (size_t i = 0; i < n; i++) {
-            double e = t[i] - (t[0] + (double) i * dt);
-            if (!(fabs(e) <= WC_REC_JITTER * dt)) {
-                wc_pos_t p = {name, tline[i], (unsigned long) 1};
-                status = wc_error_at(WC_EINPUT, &p, "time %.10g s is %.3g s off the uniform "
-                                     "grid of %.10g Hz (tolerance %g of the interval): "
-                                     "resample the recording first", t[i], e, 1 / dt,
-                                     WC_REC_JITTER);
-                goto fail;
-            }
-        }
-        if (rate > 0 && !(fabs(rate * dt - 1) <= WC_REC_JITTER)) {
-            status = wc_error_at(WC_EINPUT, &rate_pos, "sample_rate_hz %.10g disagrees with "
-                                 "the time_s column's %.10g Hz", rate, 1 / dt);
-            goto fail;
-        }
-        rate = rate > 0 ? rate : 1 / dt;
-    }
-    r->rate_hz = rate;
-    count_clipping(r);
-    free(t);
-    free(tline);
-    *out = r;
+    if (sc != 1 && r->x)
+        for (size_t i = 0; i < r->nch * r->n; i++)
+            r->x[i] *= sc;
     return WC_OK;
-nomem:
-    status = wc_error(WC_EFAIL, "out of memory");
-fail:
-    free(t);
-    free(tline);
-    wc_recording_free(r);
-    return status;
 }
 
 int wc_recording_new(const char *name, double rate_hz, const char *units, size_t nch,
@@ -464,11 +253,10 @@ int wc_recording_new(const char *name, double rate_hz, const char *units, size_t
     r->nch = nch;
     r->rate_hz = rate_hz;
     r->file = strdup(nm);
-    r->units = strdup(units ? units : "m/s^2");
     r->name = calloc(nch, sizeof *r->name);
     r->x = wc_malloc_n(nch, n, sizeof *r->x);
     r->clipped = calloc(nch, sizeof *r->clipped);
-    int ok = r->file && r->units && r->name && r->x && r->clipped;
+    int ok = r->file && r->name && r->x && r->clipped;
     for (size_t c = 0; ok && c < nch; c++)
         ok = (r->name[c] = strdup(names[c])) != NULL;
     if (!ok) {
@@ -476,19 +264,27 @@ int wc_recording_new(const char *name, double rate_hz, const char *units, size_t
         return wc_error(WC_EFAIL, "out of memory");
     }
     memcpy(r->x, x, nch * n * sizeof *x);
-    count_clipping(r);
+    int status = all_units(r, units);
+    if (status) {
+        char msg[400];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        wc_recording_free(r);
+        return wc_error(status, "%s: %s", nm, msg);
+    }
+    wci_rec_count_clipping(r);
     *out = r;
     return WC_OK;
 }
 
-int wc_recording_load(const char *path, unsigned flags, wc_recording_t **out)
+int wc_recording_load(const char *path, const wc_rec_opts_t *opts, unsigned flags,
+                      wc_recording_t **out)
 {
     char *buf = NULL;
     size_t len = 0;
     *out = NULL;
     int status = wc_file_read(path, (size_t) WC_REC_MAX_BYTES, &buf, &len);
     if (!status)
-        status = wc_recording_parse(path, buf, len, flags, out);
+        status = wc_recording_parse(path, buf, len, opts, flags, out);
     free(buf);
     return status;
 }
@@ -498,11 +294,17 @@ int wc_recording_load(const char *path, unsigned flags, wc_recording_t **out)
 static int sound_magic(const char *path)
 {
     unsigned char b[4] = {0};
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
+    /* O_NONBLOCK: a FIFO must not hang the open (wc_file_read refuses it) */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+    struct stat st;
+    if (fd < 0)
         return 0;
-    size_t got = fread(b, 1, 4, fp);
-    fclose(fp);
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return 0;
+    }
+    ssize_t got = read(fd, b, 4);
+    close(fd);
     static const char *const magic[] = {"RIFF", "RF64", "fLaC", "FORM", "OggS", "caff",
                                         ".snd", "riff", NULL};
     for (size_t i = 0; got == 4 && magic[i]; i++)
@@ -588,7 +390,7 @@ static void sfl_load(void)
     }
 }
 
-static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags,
+static int load_sound(const char *path, const wc_rec_opts_t *o, unsigned flags,
                       wc_recording_t **out)
 {
     pthread_once(&sfl_once, sfl_load);
@@ -624,6 +426,11 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
                              "are floating point, read as written");
         goto fail;
     }
+    if (o && (o->rate_hz > 0 || o->have_skip)) {
+        status = wc_error_at(WC_EINPUT, &p, "a sound file says its rate and has no lines: a "
+                             "rate and lines to skip are for CSV recordings");
+        goto fail;
+    }
     if (nch < 1 || nch > WC_REC_MAX_CHANNELS) {
         status = wc_error_at(WC_EINPUT, &p, "%zu channels (at most %d)", nch,
                              WC_REC_MAX_CHANNELS);
@@ -640,8 +447,7 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
         goto fail;
     }
     if (!(r->file = strdup(path)) || !(r->name = calloc(nch, sizeof *r->name)) ||
-        !(r->clipped = calloc(nch, sizeof *r->clipped)) ||
-        !(r->units = strdup(o && o->units ? o->units : "m/s^2")))
+        !(r->clipped = calloc(nch, sizeof *r->clipped)))
         goto nomem;
     r->nch = nch;
     for (size_t c = 0; c < nch; c++) {
@@ -678,9 +484,15 @@ static int load_sound(const char *path, const wc_sound_opts_t *o, unsigned flags
         status = wc_error_at(WC_EINPUT, &p, "no sample rate");
         goto fail;
     }
+    if ((status = all_units(r, o ? o->units : NULL))) {
+        char msg[400];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        status = wc_error_at(status, &p, "%s", msg);
+        goto fail;
+    }
     if (flags & WC_REC_SHA256)
         wc_sha256_buffer(bytes, blen, r->sha256);
-    count_clipping(r);
+    wci_rec_count_clipping(r);
     free(buf);
     sfl.close(sf);
     free(bytes);
@@ -696,17 +508,11 @@ fail:
     return status;
 }
 
-int wc_recording_open(const char *path, const wc_sound_opts_t *opts, unsigned flags,
+int wc_recording_open(const char *path, const wc_rec_opts_t *opts, unsigned flags,
                       wc_recording_t **out)
 {
     *out = NULL;
     if (sound_magic(path))
         return load_sound(path, opts, flags, out);
-    if (opts && (opts->nnames || (opts->full_scale > 0 && opts->full_scale != 1))) {
-        wc_pos_t p = {path, 0, 0};
-        return wc_error_at(WC_EINPUT, &p, "not a sound file: channel names and a full scale "
-                           "are for sound files (a CSV recording names its channels in its "
-                           "header and holds its values)");
-    }
-    return wc_recording_load(path, flags, out);
+    return wc_recording_load(path, opts, flags, out);
 }

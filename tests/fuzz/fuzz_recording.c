@@ -9,7 +9,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     wc_recording_t *r = NULL;
-    if (wc_recording_parse("fuzz.csv", (const char *) data, size, WC_REC_SHA256, &r) == 0)
+    if (wc_recording_parse("fuzz.csv", (const char *) data, size, NULL, WC_REC_SHA256, &r) == 0)
         wc_recording_free(r);
     return 0;
 }

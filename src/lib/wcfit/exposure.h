@@ -43,8 +43,16 @@ typedef struct {
  * WC_EINPUT (fs / 2 at or below w's f2: the rate cannot carry its band). */
 int wc_wfilter_init(wc_wfilter_t *f, const wc_weighting_t *w, double fs);
 
-/* y[n] = x[n] weighted, from rest (y may be x). */
+/* y[n] = x[n] weighted (y may be x), from the steady state of a constant
+ * x[0]: a constant offset in x, which every weighting's band limit stops,
+ * leaves y as it is instead of ringing through it as a step would. */
 void wc_wfilter_run(const wc_wfilter_t *f, const double *x, size_t n, double *y);
+
+/* aw[n] = x[n] less its mean, weighted (wc_wfilter_run; aw may be x):
+ * the weighted values of a recording do not depend on a constant offset
+ * (a DC-coupled accelerometer's 1 g, a sensor's bias), with a weighting or
+ * without one.  Returns the mean removed, in x's units. */
+double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw);
 
 /* |H_digital(f)| / |W(f)| - 1 at f Hz (< fs / 2). */
 double wc_wfilter_error(const wc_wfilter_t *f, double hz);
@@ -67,9 +75,10 @@ typedef struct {
 
 /* The values of the weighted acceleration aw[n] at fs Hz (n >= 1).  The
  * running r.m.s. of ISO 2631-1 eqs. 7 (linear: the mean square over the
- * last tau seconds, from the first full window; MTVV from the whole record
- * when it is shorter than tau) and 8 (exponential, exact for a signal
- * constant between samples). */
+ * last tau seconds, from the first full window) and 8 (exponential, exact
+ * for a signal constant between samples); a record shorter than tau has no
+ * running r.m.s.: mtvv, mtvv_exp and mtvv_ratio are then NaN (undefined,
+ * for the caller to say so). */
 void wc_exposure_compute(const double *aw, size_t n, double fs, double tau,
                          wc_exposure_t *out);
 
