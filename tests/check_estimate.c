@@ -102,7 +102,12 @@ START_TEST(test_closed_forms)
         {"in", "double", NULL, 0, 1000, 0, 0, 0, "resolution: a segment of 0.001 s"},
         {"in", "double", NULL, 1, 0, 200, 0, 0, "fmin 200 Hz is above"},
         {"in", "double", NULL, 1, 0, 20, 10, 0, "fmin 20 Hz must be below fmax 10 Hz"},
-        {"in", "late", NULL, 1, 0, 0, 0, 1, "late over in: no bin"},
+        {"in", "late", NULL, 1, 0, 0, 0, 0.99999999, "late over in: no bin"},
+        {"in", "double", NULL, -4, 0, 0, 0, 0, "segment: a length of time > 0 s, got -4"},
+        {"in", "double", NULL, NAN, 0, 0, 0, 0, "segment: a length of time > 0 s, got nan"},
+        {"in", "double", NULL, 0, -1, 0, 0, 0, "resolution: a bin width > 0 Hz, got -1"},
+        {"in", "double", NULL, 1, 0, 0, 0, -1, "min_coherence -1: expected 0 <= min_coherence < 1"},
+        {"in", "double", NULL, 1, 0, 0, 0, 1, "min_coherence 1: expected"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         wc_estimate_opts_default(&o);

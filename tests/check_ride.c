@@ -134,7 +134,7 @@ START_TEST(test_seat_closed_form)
                               "links: [{name: cushion, between: [seat, ground], k: 100, c: 4}]\n"
                               "observables: {seat_ground: {num: seat}}\n");
     wc_system_t *sys = tu_system(md);
-    wc_spectrum_t s = {0, NULL, NULL, 0, 0};
+    wc_spectrum_t s = {0, NULL, NULL, 0, 0, NULL, NULL};
     size_t n = 200001;
     s.n = n;
     s.f = malloc(n * sizeof *s.f);
@@ -216,7 +216,7 @@ START_TEST(test_ride_quadrature)
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         ck_assert_int_eq(wc_model_set(md, "cushion.c", cases[c].c), WC_OK);
         wc_system_t *sys = tu_system(md);
-        wc_spectrum_t road = {0, NULL, NULL, 0, 0}, ref = {0, NULL, NULL, 0, 0};
+        wc_spectrum_t road = {0, NULL, NULL, 0, 0, NULL, NULL}, ref = {0, NULL, NULL, 0, 0, NULL, NULL};
         double gd;
         wc_road_class('C', &gd);
         ck_assert_int_eq(wc_spectrum_road(&road, gd, cases[c].speed, 0.5, 80, 4000), WC_OK);
@@ -256,7 +256,7 @@ START_TEST(test_ride_workspace)
     wc_model_t *md = tu_model_file("params/foam.yaml");
     const wc_weighting_t *wk = wc_weighting_lookup("Wk");
     size_t seat = wc_model_find_mass(md, "seat"), frame = wc_model_find_mass(md, "frame");
-    wc_spectrum_t road = {0, NULL, NULL, 0, 0};
+    wc_spectrum_t road = {0, NULL, NULL, 0, 0, NULL, NULL};
     double gd;
     wc_road_class('D', &gd);
     ck_assert_int_eq(wc_spectrum_road(&road, gd, 1.5, 0.5, 80, 100), WC_OK);
@@ -303,7 +303,7 @@ START_TEST(test_ride_lowrank)
     wc_model_t *md = tu_model_file("params/foam.yaml");
     const wc_weighting_t *wk = wc_weighting_lookup("Wk");
     size_t seat = wc_model_find_mass(md, "seat"), frame = wc_model_find_mass(md, "frame");
-    wc_spectrum_t road = {0, NULL, NULL, 0, 0};
+    wc_spectrum_t road = {0, NULL, NULL, 0, 0, NULL, NULL};
     double gd;
     wc_road_class('C', &gd);
     ck_assert_int_eq(wc_spectrum_road(&road, gd, 1, 0.5, 80, 100), WC_OK);

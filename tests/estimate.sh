@@ -33,7 +33,10 @@ grep -q "^# source: wcfit estimate of $tmp/run1.csv (sha256:[0-9a-f]\{64\}), $tm
 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/est_seat.csv" --format csv --max-iter 20 >"$tmp/out" 2>"$tmp/err"
 st=$?
 [ "$st" -ne 2 ] && grep -q '^kind,curve' "$tmp/out" && grep -q '^measured_numbers,' "$tmp/out" && ok || bad "fit reads the estimate: exit $st, $(head -n 3 "$tmp/err")"
-expect "seat reads the PSD" 0 "$WCFIT" seat "$top_srcdir/params/foam.yaml" --psd "$tmp/psd.csv" --fmin 0.5 --fmax 40
+expect "seat reads the PSD where it was measured" 0 "$WCFIT" seat "$top_srcdir/params/foam.yaml" --drive frame --psd "$tmp/psd.csv" --fmin 0.5 --fmax 40
+grep -q '^# channel: frame$' "$tmp/psd.csv" && grep -q '^# units: (m/s^2)^2/Hz$' "$tmp/psd.csv" && ok || bad "the PSD says where and in what: $(head -n 5 "$tmp/psd.csv")"
+expect "a frame PSD at the ground" 2 "$WCFIT" seat "$top_srcdir/params/foam.yaml" --psd "$tmp/psd.csv" --fmin 0.5 --fmax 40
+grep -q "the PSD was measured on channel frame, not at the ground below the tyres: drive the mass it stands for .* (--drive MASS)" "$tmp/err" && ok || bad "frame PSD at the ground: $(cat "$tmp/err")"
 # --min-coherence drops and counts
 expect "min coherence" 0 "$WCFIT" estimate $runs --input frame --response back --segment 4 --min-coherence 0.9 -o "$tmp/mc.csv"
 grep -q '^# dropped: [0-9]* of [0-9]* bins' "$tmp/mc.csv" && awk -F, '!/^#/ && NR > 1 && $1 + 0 > 0 && $6 <= 0.9 { b++ } END { exit b > 0 }' "$tmp/mc.csv" &&
@@ -53,9 +56,9 @@ for c in "nan.csv:10:6: 'nan': a recording's samples must be finite" \
 done
 r="$tmp/bad.csv"
 printf 'time_s,frame,seat\n' >"$r"
-i=0; while [ $i -lt 40 ]; do printf '%s,%s,2\n' "$(awk -v i=$i 'BEGIN { print i / 100 }')" $((i % 3)) >>"$r"; i=$((i + 1)); done
+i=0; while [ $i -lt 40 ]; do printf '%s,%s,%s\n' "$(awk -v i=$i 'BEGIN { print i / 100 }')" $((i % 3)) $((i % 4)) >>"$r"; i=$((i + 1)); done
 printf '# sample_rate_hz: 200\nframe,seat\n' >"$tmp/rate200.csv"
-i=0; while [ $i -lt 40 ]; do printf '%s,2\n' $i >>"$tmp/rate200.csv"; i=$((i + 1)); done
+i=0; while [ $i -lt 40 ]; do printf '%s,%s\n' $i $((i % 5)) >>"$tmp/rate200.csv"; i=$((i + 1)); done
 expect "rates differ" 2 "$WCFIT" estimate "$r" "$tmp/rate200.csv" --input frame --response seat --segment 0.1
 grep -q "is sampled at 200 Hz and $r at 100 Hz" "$tmp/err" && ok || bad "rates: $(cat "$tmp/err")"
 expect "no such channel" 2 "$WCFIT" estimate "$r" --input frame --response sat --segment 0.1

@@ -46,6 +46,7 @@ static int option_named(int status)
         {"estimator:", "--estimator:"}, {"segment:", "--segment:"},
         {"resolution:", "--resolution:"}, {"overlap ", "--overlap "},
         {"fmin ", "--fmin "},           {"input channel ", "--input "},
+        {"min_coherence ", "--min-coherence "},
         {"response channel ", "--response "}};
     const char *msg = wc_error_message();
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++) {
@@ -59,9 +60,9 @@ static int option_named(int status)
     return status;
 }
 
-static int load_runs(est_t *E, const wc_cli_t *cli)
+/* The options that name the channels and runs. */
+static int parse_channels(est_t *E, const wc_cli_t *cli)
 {
-    int status;
     if (cli->npos < 1)
         return wc_error(WC_EINPUT, "estimate: expected one or more RECORDING files");
     if (cli->npos > MAX_RUNS)
@@ -84,6 +85,13 @@ static int load_runs(est_t *E, const wc_cli_t *cli)
                         "data file each (--format json or table with one --response)");
     if (E->nresp == 0)
         return wc_error(WC_EINPUT, "--response: name a channel");
+    return WC_OK;
+}
+
+/* The recordings and the estimate. */
+static int load_runs(est_t *E, const wc_cli_t *cli)
+{
+    int status;
     for (size_t k = 0; k < cli->npos; k++) {
         if ((status = wc_cli_recording(cli, cli->pos[k], WC_REC_SHA256, &E->rec[k])))
             return status;
@@ -119,19 +127,21 @@ static int load_runs(est_t *E, const wc_cli_t *cli)
 }
 
 /* The output file name for response j: the -o name, with {} replaced by
-   the channel when there are several responses. */
+   the channel (needed when there are several responses). */
 static int out_name(const est_t *E, const wc_cli_t *cli, size_t j, char *buf, size_t size)
 {
-    if (E->nresp == 1) {
+    const char *brace = cli->output ? strstr(cli->output, "{}") : NULL;
+    if (!brace && E->nresp == 1) {
         snprintf(buf, size, "%s", cli->output ? cli->output : "-");
         return WC_OK;
     }
-    const char *brace = cli->output ? strstr(cli->output, "{}") : NULL;
     if (!brace)
         return wc_error(WC_EINPUT, "several --response channels write one data file each: "
                         "give -o with {} for the channel's name (e.g. -o est_{}.csv)");
-    snprintf(buf, size, "%.*s%s%s", (int) (brace - cli->output), cli->output, E->resp[j],
-             brace + 2);
+    int w = snprintf(buf, size, "%.*s%s%s", (int) (brace - cli->output), cli->output,
+                     E->resp[j], brace + 2);
+    if (w < 0 || (size_t) w >= size)
+        return wc_error(WC_EINPUT, "-o: the name is too long");
     return WC_OK;
 }
 
@@ -145,24 +155,32 @@ static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
     fprintf(fp, "; input %s, response %s, %s; %.10g Hz; segments of %zu samples (%.6g s, "
             "%.6g Hz bins), overlap %zu samples (%.3g), window %s, detrend %s, estimator %s; "
             "%zu segments (%.4g equivalent independent averages)\n",
-            cli->input, E->resp[j], E->rec[0]->units, I->fs, I->nperseg,
+            cli->input, E->resp[j],
+            wc_recording_units(E->rec[0], wc_recording_channel(E->rec[0], cli->input)), I->fs,
+            I->nperseg,
             (double) I->nperseg / I->fs, I->df, I->noverlap,
             (double) I->noverlap / (double) I->nperseg, I->win->name, I->det->name,
             I->est->name, I->segments, I->averages);
 }
 
-static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j)
+/* The few-averages warning of response j, or "" (into buf). */
+static const char *few_averages(const est_t *E, char *buf, size_t size)
+{
+    double nd = E->I->averages;
+    buf[0] = '\0';
+    if (nd < FEW_AVERAGES)
+        snprintf(buf, size, "%.3g equivalent averages (fewer than %d): the sd are large and "
+                 "themselves uncertain, so intervals and a chi-square from them are "
+                 "unreliable (shorter segments or more runs give more)", nd, FEW_AVERAGES);
+    return buf;
+}
+
+static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *fp)
 {
     const wc_estimate_info_t *I = E->I;
-    char path[1200], obs[256];
-    wc_output_t o = WC_OUTPUT_INIT;
-    int status = out_name(E, cli, j, path, sizeof path);
-    if (!status)
-        status = wc_output_open(&o, strcmp(path, "-") == 0 ? NULL : path);
-    if (status)
-        goto done;
+    char obs[256], warnbuf[400];
+    int status = WC_OK;
     snprintf(obs, sizeof obs, "%s_transmissibility", E->resp[j]);
-    FILE *fp = o.fp;
     double nd = I->averages, df = I->df;
     double fmin = cli->have_fmin ? cli->fmin : df, fmax = cli->have_fmax ? cli->fmax : I->fs / 2;
     size_t inrange, low, floored, rows = wc_estimate_rows(E->e, j);
@@ -187,6 +205,8 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j)
                 "%g (or none)\n", low, inrange, fmin, fmax, cli->min_coherence);
     if (floored)
         fprintf(fp, "# floored: %zu bins' sd at 4 eps |H| (coherence 1 to rounding)\n", floored);
+    if (*few_averages(E, warnbuf, sizeof warnbuf))
+        fprintf(fp, "# warning: %s\n", warnbuf);
     fprintf(fp, "freq_hz,transmissibility,sd,phase_deg,phase_sd_deg,coherence\n");
     const double *c[WC_EST_NCOLS];
     for (int k = 0; k < WC_EST_NCOLS; k++)
@@ -195,65 +215,73 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j)
         fprintf(fp, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", c[WC_EST_FREQ][r], c[WC_EST_MAG][r],
                 c[WC_EST_SD][r], c[WC_EST_PHASE][r], c[WC_EST_PHASE_SD][r],
                 c[WC_EST_COHERENCE][r]);
-    if (nd < FEW_AVERAGES)
-        fprintf(stderr, "wcfit: warning: %s over %s: %.3g equivalent averages: the random "
-                "errors are large and themselves uncertain (shorter segments or more runs "
-                "give more)\n", E->resp[j], cli->input, nd);
-done:
-    return wc_output_end(&o, status, status == WC_OK);
+    if (*warnbuf)
+        fprintf(stderr, "wcfit: warning: %s over %s: %s\n", E->resp[j], cli->input, warnbuf);
+    if (ferror(fp))
+        status = wc_error(WC_EFAIL, "write error");
+    return status;
 }
 
-/* Writes the input's PSD into o (opened before the estimates, so that no
-   estimate may name the same file) and closes it. */
-static int write_psd(const est_t *E, const wc_cli_t *cli, wc_output_t *o_)
+/* Writes the input's PSD into fp: what it is, where it was measured. */
+static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
 {
     const wc_estimate_info_t *I = E->I;
-    const char *u = E->rec[0]->units, *quantity;
-    if (strcmp(u, "m/s^2") == 0 || strcmp(u, "m/s2") == 0)
-        quantity = "acceleration";
-    else if (strcmp(u, "m") == 0)
-        quantity = "displacement";
-    else
-        return wc_error(WC_EINPUT, "--psd: the recordings' units '%.32s' are neither m/s^2 "
-                        "nor m: a PSD for wcfit seat is of one of those", u);
-    wc_output_t o = *o_;
-    int status = WC_OK;
+    const wc_recording_t *r = E->rec[0];
+    int status = WC_OK, disp = r->quantity[wc_recording_channel(r, cli->input)] ==
+                                   WC_REC_DISPLACEMENT;
+    const char *u = disp ? "m" : "m/s^2", *quantity = disp ? "displacement" : "acceleration";
     double fmin = cli->have_fmin ? cli->fmin : I->df, fmax = cli->have_fmax ? cli->fmax : I->fs / 2;
-    fprintf(o.fp, "# wcfit estimate: the one-sided PSD of %s ((%s)^2/Hz)\n# quantity: %s\n",
-            cli->input, u, quantity);
-    fprintf(o.fp, "# source: Welch, %zu segments of %zu samples at %.10g Hz, window %s, "
+    fprintf(fp, "# wcfit estimate: the one-sided PSD of %s ((%s)^2/Hz)\n# quantity: %s\n"
+            "# units: (%s)^2/Hz\n", cli->input, u, quantity, u);
+    fprintf(fp, "# channel: %s\n# (measured on that channel, not at the ground: wcfit seat "
+            "--drive MASS --psd applies it at the mass it stands for)\n", cli->input);
+    fprintf(fp, "# source: Welch, %zu segments of %zu samples at %.10g Hz, window %s, "
             "detrend %s, of", I->segments, I->nperseg, I->fs, I->win->name, I->det->name);
     for (size_t k = 0; k < E->nrun; k++)
-        fprintf(o.fp, "%s %s (sha256:%s)", k ? "," : "", E->rec[k]->file, E->rec[k]->sha256);
-    fprintf(o.fp, "\nfreq_hz,psd\n");
+        fprintf(fp, "%s %s (sha256:%s)", k ? "," : "", E->rec[k]->file, E->rec[k]->sha256);
+    fprintf(fp, "\nfreq_hz,psd\n");
     const double *f, *psd;
     size_t rows = wc_estimate_psd(E->e, &f, &psd);
     for (size_t k = 0; k < rows; k++)
-        fprintf(o.fp, "%.12g,%.12g\n", f[k], psd[k]);
-    if (rows < 2)
+        fprintf(fp, "%.12g,%.12g\n", f[k], psd[k]);
+    if (!status && rows < 2)
         status = wc_error(WC_EINPUT, "--psd: %zu bins in %.6g..%.6g Hz: a PSD needs 2", rows,
                           fmin, fmax);
-    status = wc_output_end(&o, status, status == WC_OK);
-    *o_ = o;
+    if (!status && ferror(fp))
+        status = wc_error(WC_EFAIL, "write error");
     return status;
 }
 
 int wc_cmd_estimate(wc_cli_t *cli)
 {
     est_t E;
-    wc_output_t po = WC_OUTPUT_INIT;
+    wc_output_t o[MAX_RESPONSES], po = WC_OUTPUT_INIT;
     memset(&E, 0, sizeof E);
+    for (size_t j = 0; j < MAX_RESPONSES; j++)
+        o[j] = (wc_output_t) WC_OUTPUT_INIT;
     int status;
+    char path[1200];
     if (cli->have_fmin && cli->have_fmax && !(cli->fmax > cli->fmin))
         return wc_error(WC_EINPUT, "--fmin %g must be below --fmax %g", cli->fmin, cli->fmax);
-    if ((status = load_runs(&E, cli)) || (cli->psd && (status = wc_output_open(&po, cli->psd))))
+    if ((status = parse_channels(&E, cli)))
         goto done;
+    /* every output opened (a bad directory found) before the work, and
+       every one written or none */
     for (size_t j = 0; j < E.nresp && !status; j++)
-        status = write_estimate(&E, cli, j);
+        if (!(status = out_name(&E, cli, j, path, sizeof path)))
+            status = wc_output_open(&o[j], strcmp(path, "-") == 0 ? NULL : path);
     if (!status && cli->psd)
-        status = write_psd(&E, cli, &po);
+        status = wc_output_open(&po, cli->psd);
+    if (!status)
+        status = load_runs(&E, cli);
+    for (size_t j = 0; j < E.nresp && !status; j++)
+        status = write_estimate(&E, cli, j, o[j].fp);
+    if (!status && cli->psd)
+        status = write_psd(&E, cli, po.fp);
 done:
-    status = wc_output_end(&po, status, 0); /* still open only if not written */
+    for (size_t j = 0; j < E.nresp; j++)
+        status = wc_output_end(&o[j], status, status == WC_OK);
+    status = wc_output_end(&po, status, status == WC_OK);
     est_clear(&E);
     return status;
 }

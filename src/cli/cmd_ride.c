@@ -107,14 +107,20 @@ int wc_cli_ride_input(const wc_cli_t *cli, const wc_model_t *m, const char *cmd,
                         cli->observable);
     wc_ride_request_t req = {cli->road, cli->speed, cli->psd, cli->weighting, cli->observable,
                              cli->wheelbase, cli->duration, fmin, fmax, npts};
-    return wc_ride_input_init(in, m, &req);
+    int status = wc_ride_input_init(in, m, &req);
+    char msg[1024];
+    snprintf(msg, sizeof msg, "%s", wc_error_message());
+    if (status == WC_EINPUT && (strstr(msg, "drive the mass it stands for") ||
+                                strstr(msg, "but the model is driven")))
+        return wc_error(status, "--psd %s (--drive MASS)", msg);
+    return status;
 }
 
 int wc_cmd_seat(wc_cli_t *cli)
 {
     wc_model_t *model = NULL;
     wc_system_t *sys = NULL;
-    wc_ride_input_t in = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    wc_ride_input_t in = {{0, NULL, NULL, 0, 0, NULL, NULL}, NULL, 0, 0, 0, 0, 0};
     wc_ride_t ride;
     wc_output_t o = WC_OUTPUT_INIT;
     int have_ride = 0;

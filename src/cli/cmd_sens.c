@@ -69,7 +69,7 @@ static int run_study(const wc_cli_t *cli, study_t *S, size_t *qs, size_t *nq)
     wc_sweep_axis_t axes[WC_SWEEP_MAX_AXES];
     wc_sweep_t *sw = NULL;
     wc_grid_t grid = {0, NULL};
-    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0, NULL, NULL}, NULL, 0, 0, 0, 0, 0};
     size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
     int status;
     if (cli->npos != 1)

@@ -230,7 +230,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
     double *out = NULL;
     char *identity = NULL, ride_id[8192] = "", *line = NULL;
     size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
-    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0, NULL, NULL}, NULL, 0, 0, 0, 0, 0};
     double *rout = NULL;
     wc_output_t o = WC_OUTPUT_INIT;
     int failed = 0;

@@ -215,7 +215,7 @@ int wc_calc_sweep_run(wc_calc_sweep_t *s, size_t threads)
     wc_sweep_t *sw = NULL;
     wc_grid_t grid = {0, NULL};
     double *out = NULL, *rout = NULL;
-    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0}, NULL, 0, 0, 0, 0, 0};
+    wc_ride_input_t rin = {{0, NULL, NULL, 0, 0, NULL, NULL}, NULL, 0, 0, 0, 0, 0};
     size_t naxes = 0, done = 0, nr = s->ride ? 1 + s->model->n_mass : 0;
     int status = WC_OK;
     if (s->ran)

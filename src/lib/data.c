@@ -9,14 +9,15 @@
 
 #include "file.h"
 #include "grid.h"
+#include "recording.h"
 #include "table.h"
 
-static const char *const data_keys[] = {"observable", "source", "kind", "set", NULL};
-static const char *const psd_keys[] = {"source", "quantity", NULL};
+static const char *const data_keys[] = {"observable", "source", "kind", "set", "warning", NULL};
+static const char *const psd_keys[] = {"source", "quantity", "units", "channel", "at", NULL};
 static const char *const quantity_key[] = {"quantity", NULL};
 static const char *const data_only_keys[] = {"observable", "kind", NULL};
-enum { K_OBSERVABLE, K_SOURCE, K_KIND, K_SET }; /* data_keys */
-enum { P_SOURCE, P_QUANTITY };            /* psd_keys */
+enum { K_OBSERVABLE, K_SOURCE, K_KIND, K_SET, K_WARNING }; /* data_keys */
+enum { P_SOURCE, P_QUANTITY, P_UNITS, P_CHANNEL, P_AT };   /* psd_keys */
 
 /* WebPlotDigitizer's export with column headers names them x and y; the
    common spellings of the frequency and the magnitude are accepted too */
@@ -73,21 +74,55 @@ static int from_table(wc_table_t *t, wc_data_format_t fmt, wc_data_t *d)
     d->line = t->line;
     t->line = NULL;
     if (fmt == WC_DATA_PSD) {
-        const char *q = t->meta[P_QUANTITY];
+        const char *q = t->meta[P_QUANTITY], *u = t->meta[P_UNITS];
         take(t, P_SOURCE, &d->source);
-        if (!q) {
+        take(t, P_CHANNEL, &d->channel);
+        take(t, P_AT, &d->at);
+        int uq = -1;
+        double scale = 1;
+        if (u) { /* "(U)^2/Hz" or "U^2/Hz", U a unit of recording.h's */
+            char unit[64];
+            size_t n = strlen(u);
+            const char *end = n > 5 ? u + n - 5 : NULL;
+            wc_rec_quantity_t rq;
+            const char *si;
+            if (!end || strcmp(end, "^2/Hz") != 0 || n - 5 >= sizeof unit)
+                return wc_error_at(WC_EINPUT, &t->meta_pos[P_UNITS], "units '%.64s': expected "
+                                   "U^2/Hz, e.g. (m/s^2)^2/Hz, g^2/Hz or m^2/Hz", u);
+            memcpy(unit, u, n - 5);
+            unit[n - 5] = '\0';
+            size_t ul = strlen(unit);
+            if (ul >= 2 && unit[0] == '(' && unit[ul - 1] == ')') {
+                memmove(unit, unit + 1, ul - 2);
+                unit[ul - 2] = '\0';
+            }
+            if (wc_units_lookup(unit, &rq, &scale, &si)) {
+                char msg[400];
+                snprintf(msg, sizeof msg, "%s", wc_error_message());
+                return wc_error_at(WC_EINPUT, &t->meta_pos[P_UNITS], "%s", msg);
+            }
+            uq = rq == WC_REC_DISPLACEMENT;
+        }
+        if (!q && uq < 0) {
             wc_pos_t p = {d->file, 0, 0};
             return wc_error_at(WC_EINPUT, &p,
                                "a PSD file must say what it is: '# quantity: "
                                "acceleration' ((m/s^2)^2/Hz) or '# quantity: "
-                               "displacement' (m^2/Hz)");
+                               "displacement' (m^2/Hz), or its units ('# units: g^2/Hz')");
         }
-        if (strcmp(q, "displacement") == 0)
+        if (q && strcmp(q, "displacement") == 0)
             d->displacement = 1;
-        else if (strcmp(q, "acceleration") != 0)
+        else if (q && strcmp(q, "acceleration") != 0)
             return wc_error_at(WC_EINPUT, &t->meta_pos[P_QUANTITY],
                                "unknown quantity '%.64s' (expected acceleration or "
                                "displacement)", q);
+        if (uq >= 0 && q && uq != d->displacement)
+            return wc_error_at(WC_EINPUT, &t->meta_pos[P_UNITS], "units '%.64s' are not of "
+                               "the quantity %s", u, q);
+        if (uq >= 0)
+            d->displacement = uq;
+        for (size_t i = 0; i < d->n; i++) /* to SI */
+            d->value[i] *= scale * scale;
         return WC_OK;
     }
     const char *kind = t->meta[K_KIND];
@@ -101,6 +136,7 @@ static int from_table(wc_table_t *t, wc_data_format_t fmt, wc_data_t *d)
     d->observable_pos.file = d->file;
     take(t, K_SOURCE, &d->source);
     take(t, K_SET, &d->context);
+    take(t, K_WARNING, &d->warning);
     d->context_pos = t->meta_pos[K_SET];
     d->context_pos.file = d->file;
     return WC_OK;
@@ -238,6 +274,9 @@ void wc_data_free(wc_data_t *data)
     free(data->observable);
     free(data->source);
     free(data->context);
+    free(data->channel);
+    free(data->at);
+    free(data->warning);
     free(data->file);
     free(data);
 }

@@ -74,6 +74,11 @@ int wc_model_drive(const wc_model_t *src, size_t d, wc_model_t **out)
     }
     if ((status = wc_model_copy(src, &c)))
         goto cleanup;
+    free(c->driven);
+    if (!(c->driven = strdup(src->mass[d].name))) {
+        status = wc_error(WC_EFAIL, "out of memory");
+        goto cleanup;
+    }
     /* compact in place: masses, links (own, then the branches' two), obs */
     wc_mass_t *mass = c->mass;
     size_t k = 0;

@@ -28,7 +28,24 @@ struct wc_estimate {
 void wc_estimate_opts_default(wc_estimate_opts_t *o)
 {
     memset(o, 0, sizeof *o);
-    o->overlap = -1;
+    o->overlap = 0.5;
+}
+
+/* The numeric options: each a default (0) or a value in range, never a
+   negative or a NaN taken as the default. */
+static int check_opts(const wc_estimate_opts_t *o)
+{
+    if (!(o->segment_s >= 0) || !isfinite(o->segment_s))
+        return wc_error(WC_EINPUT, "segment: a length of time > 0 s, got %g", o->segment_s);
+    if (!(o->resolution_hz >= 0) || !isfinite(o->resolution_hz))
+        return wc_error(WC_EINPUT, "resolution: a bin width > 0 Hz, got %g", o->resolution_hz);
+    if (!(o->overlap >= 0 && o->overlap < 1))
+        return wc_error(WC_EINPUT, "overlap %g: expected a fraction of a segment, 0 <= overlap "
+                        "< 1", o->overlap);
+    if (!(o->min_coherence >= 0 && o->min_coherence < 1))
+        return wc_error(WC_EINPUT, "min_coherence %g: expected 0 <= min_coherence < 1",
+                        o->min_coherence);
+    return WC_OK;
 }
 
 void wc_estimate_free(wc_estimate_t *e)
@@ -124,14 +141,29 @@ static int check_runs(const wc_recording_t *const *runs, size_t nrun, const char
             return wc_error(WC_EINPUT, "%s is sampled at %.10g Hz and %s at %.10g Hz: the runs "
                             "of one estimate share a rate (resample first)", r->file,
                             r->rate_hz, r0->file, r0->rate_hz);
-        if (strcmp(r->units, r0->units) != 0)
-            return wc_error(WC_EINPUT, "%s is in %s and %s in %s: the runs share their units",
-                            r->file, r->units, r0->file, r0->units);
+        for (size_t i = 0; i < k; i++) /* the same samples, from a file or arrays */
+            if (runs[i]->n == r->n && runs[i]->nch == r->nch &&
+                memcmp(runs[i]->x, r->x, r->n * r->nch * sizeof *r->x) == 0)
+                return wc_error(WC_EINPUT, "%s holds the same samples as %s: one run given "
+                                "twice would count twice", r->file, runs[i]->file);
         if ((status = channel(r, input, "input", &chan[k][0])))
             return status;
         for (size_t j = 0; j < nresp; j++)
             if ((status = channel(r, resp[j], "response", &chan[k][j + 1])))
                 return status;
+        /* each channel alive, and every one of the same quantity in every
+           run: a transmissibility is of an acceleration over an
+           acceleration, or a displacement over a displacement */
+        for (size_t j = 0; j <= nresp; j++) {
+            size_t c = chan[k][j], c0 = chan[0][0];
+            if ((status = wc_recording_check_live(r, c)))
+                return status;
+            if (r->quantity && runs[0]->quantity && r->quantity[c] != runs[0]->quantity[c0])
+                return wc_error(WC_EINPUT, "%s: channel %s is in %s and %s's input %s in %s: "
+                                "the channels of an estimate measure one quantity", r->file,
+                                r->name[c], wc_recording_units(r, c), r0->file, input,
+                                wc_recording_units(r0, c0));
+        }
     }
     return WC_OK;
 }
@@ -157,12 +189,8 @@ static int segments(wc_estimate_info_t *I, const wc_recording_t *const *runs, si
                         "must be at least 4 and at most the shortest run's %zu (%.6g s)",
                         what, len, ns, fs, nmin, (double) nmin / fs);
     }
-    if (!(o->overlap < 1))
-        return wc_error(WC_EINPUT, "overlap %g: expected a fraction of a segment below 1",
-                        o->overlap);
     I->nperseg = (size_t) ns;
-    double ov = o->overlap >= 0 ? o->overlap : 0.5;
-    I->noverlap = (size_t) floor(ov * (double) I->nperseg + 0.5);
+    I->noverlap = (size_t) floor(o->overlap * (double) I->nperseg + 0.5);
     if (I->noverlap >= I->nperseg)
         I->noverlap = I->nperseg - 1;
     return WC_OK;
@@ -247,6 +275,8 @@ int wc_estimate_make(const wc_recording_t *const *runs, size_t nrun, const char 
     if (!status && (!(opts->fmin >= 0) || !(opts->fmax >= 0)))
         status = wc_error(WC_EINPUT, "fmin and fmax must be 0 (the defaults) or positive");
     if (!status)
+        status = check_opts(opts);
+    if (!status)
         status = choose(I, opts);
     if (!status)
         status = check_runs(runs, nrun, input, resp, nresp, chan);
@@ -269,6 +299,15 @@ int wc_estimate_make(const wc_recording_t *const *runs, size_t nrun, const char 
     }
     I->segments = wc_welch_segments(w);
     I->averages = wc_welch_equivalent(w);
+    if (I->segments < 2) {
+        /* one segment's coherence is 1 whatever the data, and its errors
+           are then zero: an estimate with no measure of its own noise */
+        status = wc_error(WC_EINPUT, "segment: %zu segment of %zu samples in all the runs: "
+                          "an estimate averages at least 2 (one segment's coherence is 1 by "
+                          "construction and its random errors unknown): a shorter segment or "
+                          "more runs give more", I->segments, I->nperseg);
+        goto done;
+    }
     I->df = I->fs / (double) I->nperseg;
     I->step = opts->all_bins ? 1 : I->win->spacing;
     double fmin = opts->fmin > 0 ? opts->fmin : I->df, fmax = opts->fmax > 0 ? opts->fmax

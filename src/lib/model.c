@@ -78,6 +78,7 @@ void wc_model_free(wc_model_t *model)
     free(model->link);
     free(model->obs);
     free(model->files);
+    free(model->driven);
     free(model);
 }
 
@@ -588,6 +589,10 @@ int wc_model_copy(const wc_model_t *model, wc_model_t **out)
     if (!c)
         return wc_error(WC_EFAIL, "out of memory");
     c->y0 = model->y0;
+    if (model->driven && !(c->driven = strdup(model->driven))) {
+        free(c);
+        return wc_error(WC_EFAIL, "out of memory");
+    }
     c->files = calloc(model->n_files ? model->n_files : 1, sizeof *c->files);
     c->mass = calloc(model->n_mass ? model->n_mass : 1, sizeof *c->mass);
     c->link = calloc(model->n_link_all ? model->n_link_all : 1, sizeof *c->link);

@@ -17,6 +17,8 @@ struct wc_model {
     double y0;              /* ground displacement amplitude, m (default 1) */
     char **files;           /* every file read, owned; wc_pos_t.file points here */
     size_t n_files;
+    char *driven;           /* the mass whose motion is prescribed (wc_model_drive),
+                               owned; NULL: the ground's */
 };
 
 /* *m replaced by the model with mass's motion prescribed (wc_model_drive;

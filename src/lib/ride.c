@@ -127,7 +127,10 @@ void wc_spectrum_clear(wc_spectrum_t *s)
         return;
     free(s->f);
     free(s->psd);
+    free(s->channel);
+    free(s->at);
     s->f = s->psd = NULL;
+    s->channel = s->at = NULL;
     s->n = 0;
     s->road_gd = s->road_speed = 0;
 }
@@ -210,6 +213,7 @@ cleanup:
 int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
                      double fmax, size_t n)
 {
+    s->channel = s->at = NULL;
     if (!(speed > 0))
         return wc_error(WC_EINPUT, "the speed must be > 0 m/s, got %s", WC_G(speed));
     int status = log_grid(s, fmin, fmax, n);
@@ -263,6 +267,9 @@ int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
         double w = 2 * M_PI * f;
         s->psd[i] = displacement ? v * w * w * w * w : v;
     }
+    s->channel = d->channel;
+    s->at = d->at;
+    d->channel = d->at = NULL;
     wc_data_free(d);
     return WC_OK;
 }

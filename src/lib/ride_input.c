@@ -79,6 +79,18 @@ int wc_ride_input_init(wc_ride_input_t *in, const wc_model_t *model,
     in->duration = duration;
     status = req->road ? wc_spectrum_road(&in->spec, gd, req->speed, fmin, fmax, npts)
                        : wc_spectrum_load(&in->spec, req->psd, fmin, fmax, npts);
+    /* a PSD measured on the chair is applied where it was measured: at the
+       driven mass, not at the ground below the tyres */
+    const wc_spectrum_t *sp = &in->spec;
+    if (!status && sp->at && (!model->driven || strcmp(sp->at, model->driven) != 0))
+        status = wc_error(WC_EINPUT, "%s: the PSD stands for the motion of %s ('# at: %s'), "
+                          "but the model is driven %s%s: drive %s", req->psd, sp->at, sp->at,
+                          model->driven ? "at " : "at the ground",
+                          model->driven ? model->driven : "", sp->at);
+    else if (!status && sp->channel && !sp->at && !model->driven)
+        status = wc_error(WC_EINPUT, "%s: the PSD was measured on channel %s, not at the "
+                          "ground below the tyres: drive the mass it stands for (e.g. the "
+                          "frame) for it to be applied there", req->psd, sp->channel);
     if (status)
         wc_ride_input_clear(in);
     return status;

@@ -56,7 +56,12 @@ typedef struct {
                                the measurement was made with, or NULL */
     wc_pos_t context_pos;   /* where it was given */
     char *source;           /* "# source:" value, or NULL */
-    int displacement;       /* PSD: 1 for '# quantity: displacement' */
+    int displacement;       /* PSD: 1 for '# quantity: displacement' (or its
+                               units: m^2/Hz, ...; the values are in SI) */
+    char *channel;          /* PSD: "# channel:", the recording's channel it was
+                               measured on, or NULL (the ground's, as a road's) */
+    char *at;               /* PSD: "# at:", the model mass it stands for, or NULL */
+    char *warning;          /* "# warning:" (e.g. an estimate's), or NULL */
     char *file;             /* file name, owned; positions point here */
 } wc_data_t;
 

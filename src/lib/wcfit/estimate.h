@@ -24,14 +24,15 @@ extern "C" {
 #define WC_ESTIMATE_RESOLUTION 0.25 /* Hz: the default bin width */
 
 /* How the spectra are taken: zeroes and NULLs mean the defaults
- * (wc_estimate_opts_default). */
+ * (wc_estimate_opts_default); a negative or NaN value is refused, never
+ * taken for the default. */
 typedef struct {
     const char *window;    /* spectral.h's name; NULL: hann */
     const char *detrend;   /* NULL: mean */
     const char *estimator; /* NULL: h1 */
     double segment_s;      /* s: segment length; or */
     double resolution_hz;  /* Hz: 1 / the segment length (neither: 0.25 Hz) */
-    double overlap;        /* of a segment, 0 <= overlap < 1; below 0: 0.5 */
+    double overlap;        /* of a segment, 0 <= overlap < 1 (default 0.5) */
     double fmin, fmax;     /* Hz: the bins kept (0: from the first bin; to the
                               Nyquist frequency) */
     double min_coherence;  /* bins with a coherence at or below it are dropped */
@@ -47,9 +48,12 @@ typedef struct wc_estimate wc_estimate_t;
 
 /* The estimate of each response channel resp[j] (j < nresp) over channel
  * input of runs[nrun] (borrowed for the call: the runs must share their
- * rate and units, and none may repeat another's sha256 when they have
- * one).  Returns WC_OK, WC_EINPUT (a missing channel, a bad option or
- * segment, runs that differ, a response with no bin above min_coherence;
+ * rate, their channels one quantity (all accelerations or all
+ * displacements), none may repeat another's sha256 when they have one or
+ * its samples, no channel used may be constant, and the segments of all
+ * the runs must be at least 2).  Returns WC_OK, WC_EINPUT (a missing or
+ * constant channel, a bad option or segment, runs that differ, fewer than
+ * 2 segments, a response with no bin above min_coherence;
  * a message about an option starts with its name: "window: ...",
  * "segment: ...", "fmin 200 Hz ...", "response channel sat: ...") or
  * WC_EFAIL; on failure *out is NULL. */

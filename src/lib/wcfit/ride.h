@@ -98,6 +98,8 @@ typedef struct {
     double *psd; /* (m/s^2)^2/Hz */
     double road_gd, road_speed; /* m^3, m/s: an ISO 8608 road's Gd(n0) and
                                    speed (0: a table, integrated over f) */
+    char *channel;  /* a measured PSD's channel ("# channel:"), owned, or NULL */
+    char *at;       /* the model mass it stands for ("# at:"), owned, or NULL */
 } wc_spectrum_t;
 
 /* Ground acceleration PSD of an ISO 8608 road at speed V, (2 pi f)^4 Gd(f),
@@ -108,9 +110,11 @@ int wc_spectrum_road(wc_spectrum_t *s, double gd_n0, double speed, double fmin,
                      double fmax, size_t n);
 
 /* Reads a measured input PSD: CSV freq_hz,psd with '# quantity:
- * acceleration' ((m/s^2)^2/Hz, the default) or 'displacement' (m^2/Hz),
- * and resamples it (log-log linear) onto n log-spaced points of its range
- * within [fmin, fmax]. Returns WC_OK or WC_EINPUT ("FILE:LINE: ..."). */
+ * acceleration' ((m/s^2)^2/Hz, the default) or 'displacement' (m^2/Hz)
+ * or its '# units:' (g^2/Hz, ...: converted to SI), and where it was
+ * measured ('# channel:', '# at:'), and resamples it (log-log linear) onto
+ * n log-spaced points of its range within [fmin, fmax]. Returns WC_OK or
+ * WC_EINPUT ("FILE:LINE: ..."). */
 int wc_spectrum_load(wc_spectrum_t *s, const char *path, double fmin,
                      double fmax, size_t n);
 

@@ -865,7 +865,7 @@ def estimate(runs, input, response, window=None, detrend=None, estimator=None, s
     resp = [response] if isinstance(response, str) else list(response)
     enc = lambda t: None if t is None else str(t).encode()
     opts = _EstimateOpts(enc(window), enc(detrend), enc(estimator), float(segment or 0),
-                         float(resolution or 0), -1.0 if overlap is None else float(overlap),
+                         float(resolution or 0), 0.5 if overlap is None else float(overlap),
                          float(fmin or 0), float(fmax or 0), float(min_coherence),
                          int(bool(all_bins)))
     hs, e = [], _vp()
