@@ -40,8 +40,18 @@ static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
 {
     int status = cli->observable ? wc_series_named(model, cli->observable, NULL, series)
                                  : wc_series_of_data(model, data, series);
+    if (status && cli->observable)
+        return wc_error_prefix(status, "--observable");
+    if (status == WC_EINPUT && data->observable) {
+        /* the data's name (an estimate's is its channel's) is not the
+           model's: say how to say which of the model's it is */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        return wc_error(status, "%s: --observable NAME fits the data as the model's NAME",
+                        msg);
+    }
     if (status)
-        return cli->observable ? wc_error_prefix(status, "--observable") : status;
+        return status;
     *name = wc_series_name(model, *series);
     return WC_OK;
 }

@@ -88,7 +88,7 @@ int wc_cmd_respond(wc_cli_t *cli)
     wc_system_t *sys = NULL;
     wc_recording_t *rec = NULL;
     wc_output_t o = WC_OUTPUT_INIT;
-    double *y = NULL;
+    double *y = NULL, *xin = NULL;
     char path[4096];
     const char *ch = NULL;
     out_t out;
@@ -113,6 +113,7 @@ int wc_cmd_respond(wc_cli_t *cli)
     }
     if ((status = wc_model_drive(model, at, &driven)) ||
         (status = pick(cli, model, driven, at, &out)) ||
+        (status = wc_output_open(&o, cli->output)) || /* a bad -o found before the work */
         (status = wc_cli_recording(cli, path, WC_REC_SHA256, &rec)))
         goto cleanup;
     size_t c = ch ? wc_recording_channel(rec, ch) : rec->nch == 1 ? 0 : WC_REC_NONE;
@@ -133,7 +134,24 @@ int wc_cmd_respond(wc_cli_t *cli)
         status = wc_error(WC_EFAIL, "out of memory for %zu x %zu samples", out.nsel, rec->n);
         goto cleanup;
     }
-    const double *x = rec->x + c * rec->n;
+    if ((status = wc_recording_check_live(rec, c)))
+        goto cleanup;
+    /* the input less its mean: a constant (gravity in a DC-coupled
+       accelerometer, a profile's height) is no motion; every mass moves with
+       it (H(0) = 1), so removing it changes only the outputs' constants */
+    double mean = 0, ms = 0, *x = wc_malloc_n(rec->n, 1, sizeof *x);
+    if (!x) {
+        status = wc_error(WC_EFAIL, "out of memory for %zu samples", rec->n);
+        goto cleanup;
+    }
+    for (size_t i = 0; i < rec->n; i++)
+        mean += rec->x[c * rec->n + i];
+    mean /= (double) rec->n;
+    for (size_t i = 0; i < rec->n; i++) {
+        x[i] = rec->x[c * rec->n + i] - mean;
+        ms += x[i] * x[i] / (double) rec->n;
+    }
+    xin = x;
     wc_progress_start(cli, "respond: frequencies", 0);
     status = wc_respond(driven, sys, x, rec->n, rec->rate_hz,
                         cli->periodic ? WC_RESPOND_PERIODIC : 0, out.sel, out.nsel, y,
@@ -147,12 +165,14 @@ int wc_cmd_respond(wc_cli_t *cli)
         }
         goto cleanup;
     }
-    if ((status = wc_output_open(&o, cli->output)))
-        goto cleanup;
     fprintf(o.fp, "# source: wcfit respond %s --at %s --input %s%s (sha256:%s)\n",
             cli->pos[0], at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name, cli->input,
             cli->periodic ? " --periodic" : "", rec->sha256);
-    fprintf(o.fp, "# units: %s\n# sample_rate_hz: %.17g\ntime_s", rec->units, rec->rate_hz);
+    const char *units = wc_recording_units(rec, c);
+    if (fabs(mean) > 1e-6 * sqrt(ms)) /* not a rounding's */
+        fprintf(o.fp, "# offset: the input's mean, %.12g %s, removed (gravity or a sensor's "
+                "bias, not motion)\n", mean, units);
+    fprintf(o.fp, "# units: %s\n# sample_rate_hz: %.17g\ntime_s", units, rec->rate_hz);
     for (size_t j = 0; j < out.nsel; j++)
         fprintf(o.fp, ",%s", out.name[j]);
     fprintf(o.fp, ",%s\n", at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name);
@@ -167,6 +187,7 @@ int wc_cmd_respond(wc_cli_t *cli)
 cleanup:
     status = wc_output_end(&o, status, status == WC_OK);
     free(y);
+    free(xin);
     wc_recording_free(rec);
     wc_system_free(sys);
     wc_model_free(driven);

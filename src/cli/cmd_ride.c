@@ -354,7 +354,7 @@ int wc_cmd_road(wc_cli_t *cli)
         fprintf(o.fp, "# units: m/s^2\n# sample_rate_hz: %.17g\ntime_s,acceleration_ms2\n",
                 1 / dt);
     else
-        fputs("time_s,displacement_m\n", o.fp);
+        fprintf(o.fp, "# units: m\n# sample_rate_hz: %.17g\ntime_s,displacement_m\n", 1 / dt);
     for (size_t i = 0; i < n; i++)
         fprintf(o.fp, "%.12g,%.12g\n", (double) i * dt, y[i]);
     if (ferror(o.fp))

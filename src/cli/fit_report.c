@@ -45,6 +45,12 @@ static void collect_warnings(wc_fit_report_t *R)
 {
     const wc_fit_result_t *res = R->res;
     R->nwarning = 0;
+    /* what the data files say of themselves (an estimate's few averages) */
+    for (size_t k = 0; k < (R->nsets ? R->nsets : 1); k++) {
+        const wc_data_t *d = R->nsets ? R->sets[k] : R->data;
+        if (d && d->warning)
+            warn(R, "%s: %s", d->file, d->warning);
+    }
     if (R->determined < 0)
         warn(R, "underdetermined: %zu free parameters for %zu measured numbers: "
                 "the values are one solution of many, not a fit",

@@ -346,11 +346,12 @@ int wci_rec_check_times(const char *name, const double *t, const unsigned long *
         wc_pos_t p = {name, tline[n - 1], 1};
         return wc_error_at(WC_EINPUT, &p, "the time column must increase");
     }
-    /* the column against its own uniform grid; where it misses it by no
-       more than half its last printed digit (a time printed with tdec
-       decimals), against the grid of the rate given */
+    /* the column against its own uniform grid (from its end points); where
+       it misses it by no more than its rounding could (a time printed with
+       tdec decimals is within q, half its last digit, of the truth, and so
+       are the end points: 2 q), against the grid of the rate given */
     double q = tdec >= 0 ? 0.5 * pow(10, -tdec) * tscale : 0;
-    double qtol = q * (1 + 1e-9) + 4e-16 * fabs(t[n - 1]);
+    double qtol = 2 * q * (1 + 1e-9) + 4e-16 * fabs(t[n - 1]);
     double given = *rate > 0 ? 1 / *rate : 0, tol = WC_REC_JITTER * dt, e_at = 0;
     size_t at = grid_miss(t, n, dt, &e_at);
     if (!(fabs(e_at) <= tol)) {
