@@ -39,9 +39,18 @@ same_rows "$tmp/psd_clean.csv" "$tmp/psd_daq.csv" 1e-9 && ok || bad "the DAQ fil
 # fit: the same values, and the model's own cushion within its intervals
 for f in clean daq; do
     expect "fit $f" 0 "$WCFIT" fit "$foam" "$tmp/est_$f.csv" --format csv
-    grep '^param,' "$tmp/out" >"$tmp/fit_$f.csv"
+    grep -E '^(cushion\.[kc]|epsilon|chi2|lack_of_fit),' "$tmp/out" >"$tmp/fit_$f.csv"
 done
-same_rows "$tmp/fit_clean.csv" "$tmp/fit_daq.csv" 1e-6 && ok || bad "fits differ: $(cat "$tmp/fit_clean.csv" "$tmp/fit_daq.csv")"
+[ "$(wc -l <"$tmp/fit_clean.csv")" -eq 5 ] && same_rows "$tmp/fit_clean.csv" "$tmp/fit_daq.csv" 1e-6 && ok || bad "fits differ: $(cat "$tmp/fit_clean.csv" "$tmp/fit_daq.csv")"
+# the model that made the data describes them: no lack of fit, and the
+# paper's cushion (k 183200, c 1689) within 3 standard errors
+[ "$(value "$tmp/fit_clean.csv" lack_of_fit)" = 0 ] && ok || bad "the right model flagged: $(cat "$tmp/fit_clean.csv")"
+awk -F, '$1 == "cushion.k" { k = $2; ks = $3 } $1 == "cushion.c" { c = $2; cs = $3 }
+    END { d = k - 183200; e = c - 1689; exit !(ks > 0 && cs > 0 && d * d <= 9 * ks * ks && e * e <= 9 * cs * cs) }' "$tmp/fit_clean.csv" && ok || bad "k, c not recovered: $(cat "$tmp/fit_clean.csv")"
+# the estimate's whole band, to the Nyquist frequency: said
+expect "estimate to Nyquist" 0 "$WCFIT" estimate "$tmp/clean.csv" --input frame --response seat --segment 4 -o "$tmp/est_all.csv"
+expect "fit to Nyquist" 0 "$WCFIT" fit "$foam" "$tmp/est_all.csv"
+grep -q "^warning: .*est_all.csv reaches 249.8 Hz, 4.0 times the model's highest natural frequency (61.78 Hz)" "$tmp/out" && ok || bad "no warning of the band: $(grep -E 'warning|verdict' "$tmp/out")"
 # evaluate: every value equal but the offset the DAQ file's 1 g is
 for f in clean daq; do
     expect "evaluate $f" 0 "$WCFIT" evaluate "$tmp/$f.csv" --seat "$([ $f = clean ] && echo seat || echo Seat)" --floor "$([ $f = clean ] && echo frame || echo Frame)" --format csv

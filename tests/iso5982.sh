@@ -74,7 +74,10 @@ k=$(value "$tmp/fit" pelvis_seat.k) c=$(value "$tmp/fit" pelvis_seat.c)
 close "$k" 378597.1 1e-5 && close "$c" 1704.058 1e-5 && ok || bad "fitted k7, c7: $k $c"
 close "$(value "$tmp/fit" epsilon_before)" 0.1565692 1e-5 && close "$(value "$tmp/fit" epsilon)" 0.9092391 1e-5 &&
     ok || bad "epsilon: $(grep epsilon "$tmp/fit")"
-grep -q '^verdict,fitted' "$tmp/fit" && ok || bad "verdict: $(grep verdict "$tmp/fit")"
+# ... and says it cannot reach the standard's shape: its residuals run in
+# 4 runs of signs where 21 are expected (the peak 1.24 against 1.50)
+grep -q '^verdict,"not a fit: the model cannot describe these data (the residuals change sign in 4 runs where 21.0 are expected' "$tmp/fit" &&
+    [ "$(value "$tmp/fit" lack_of_fit)" = 1 ] && ok || bad "verdict: $(grep verdict "$tmp/fit")"
 # the phase too: a file of freq_hz,transmissibility,phase_deg (no sd columns)
 expect "fit of the phase" 0 "$WCFIT" fit "$shaker" "$data" --param pelvis_seat.k --param pelvis_seat.c --fit phase --format csv
 grep -q '^fit,phase' "$tmp/out" && close "$(value "$tmp/out" pelvis_seat.k)" 410749 1e-4 && ok ||

@@ -7,6 +7,8 @@
 #include <string.h>
 
 #include "cli.h"
+#include "modes.h"
+#include "assemble.h"
 #include "spec.h"
 #include "commands.h"
 #include "data.h"
@@ -32,6 +34,23 @@ static int load_data(const wc_cli_t *cli, const char *path, wc_data_t **out)
         return wc_error(status, "--%s", msg);
     }
     return status;
+}
+
+/* The model's highest undamped natural frequency, Hz (0 if it cannot be
+   had: the warning it serves is then not given). */
+static double top_mode(const wc_model_t *m)
+{
+    wc_system_t *sys = NULL;
+    wc_modes_t *md = NULL;
+    double top = 0;
+    if (!wc_system_alloc(m, &sys) && !wc_modes_alloc(sys->n, &md) &&
+        !wc_modes_undamped(md, sys))
+        for (size_t i = 0; i < md->nm; i++)
+            top = fmax(top, gsl_vector_get(md->freq_hz, i));
+    wc_error_clear();
+    wc_modes_free(md);
+    wc_system_free(sys);
+    return top;
 }
 
 static int pick_series(const wc_cli_t *cli, const wc_model_t *model,
@@ -422,6 +441,7 @@ int wc_cmd_fit(wc_cli_t *cli)
         goto cleanup;
     wc_fit_report_t R;
     memset(&R, 0, sizeof R);
+    R.top_mode_hz = top_mode(fm);
     R.ci = ci;
     R.cli = cli;
     R.data = data;

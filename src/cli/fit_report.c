@@ -77,6 +77,19 @@ static void collect_warnings(wc_fit_report_t *R)
     }
     if (!res->converged)
         warn(R, "the fit did not converge (%s)", res->stop);
+    /* a band far above the model's modes: there a lumped model is its
+       roll-off alone, and a recording's estimate mostly noise */
+    for (size_t k = 0; R->top_mode_hz > 0 && k < (R->nsets ? R->nsets : 1); k++) {
+        const wc_data_t *d = R->nsets ? R->sets[k] : R->data;
+        double fmax = 0;
+        for (size_t i = 0; d->kind != WC_DATA_PEAK && i < d->n; i++)
+            fmax = d->freq_hz[i] > fmax ? d->freq_hz[i] : fmax;
+        if (fmax > WC_FIT_BAND_BEYOND * R->top_mode_hz)
+            warn(R, "%s reaches %.4g Hz, %.1f times the model's highest natural frequency "
+                    "(%.4g Hz): above it the model's transmissibility is only its roll-off, "
+                    "and a recording's estimate mostly noise; fit the band of the modes "
+                    "(--fmax)", d->file, fmax, fmax / R->top_mode_hz, R->top_mode_hz);
+    }
     /* a residual bootstrap stands the residuals for the noise: with a few
        degrees of freedom they are too few to (the fit absorbed most of it) */
     if (R->ci && R->cli->ci->kind == WC_CI_BOOTSTRAP && R->nmeasured > res->np &&
@@ -100,6 +113,11 @@ static const char *verdict(const wc_fit_report_t *R, char *buf, size_t size)
     if (R->data->kind != WC_DATA_PEAK) {
         if (!res->converged)
             snprintf(buf, size, "the fit did not converge (%s)", res->stop);
+        else if (res->lack.flagged)
+            snprintf(buf, size, "not a fit: the model cannot describe these data (%s); try "
+                     "more parameters (--param), another model or a narrower band (--fmin, "
+                     "--fmax); epsilon %.1f %% (before %.1f %%)", res->lack.reason,
+                     100 * res->gof_after.epsilon, 100 * res->gof_before.epsilon);
         else
             snprintf(buf, size, "fitted; epsilon %.1f %% (before %.1f %%)",
                      100 * res->gof_after.epsilon,
@@ -126,7 +144,7 @@ static void report_table(FILE *fp, const wc_fit_report_t *R)
 {
     const wc_fit_result_t *res = R->res;
     const wc_data_t *d = R->data;
-    char vb[512];
+    char vb[1024];
     fprintf(fp, "wcfit fit: %s against %s", R->cli->pos[0], d->file);
     for (size_t k = 1; k < R->nsets; k++)
         fprintf(fp, "%s%s", k + 1 == R->nsets ? " and " : ", ", R->sets[k]->file);
@@ -278,6 +296,16 @@ static void report_table(FILE *fp, const wc_fit_report_t *R)
     fprintf(fp, "\niterations %zu, function evaluations %zu, Jacobian "
                 "evaluations %zu; stopped: %s\n",
             res->iterations, res->nfev, res->njev, res->stop);
+    if (d->kind != WC_DATA_PEAK) {
+        const wc_gof_lack_t *L = &res->lack;
+        char pc[48] = "no sd", pr[48] = "too few points";
+        if (!isnan(L->p_chi2))
+            snprintf(pc, sizeof pc, "p %.3g", L->p_chi2);
+        if (!isnan(L->p_runs))
+            snprintf(pr, sizeof pr, "p %.3g (%zu runs)", L->p_runs, L->runs);
+        fprintf(fp, "lack of fit: %s (chi-square test %s; runs test %s; alarm below p %g)\n",
+                L->flagged ? "yes" : "no", pc, pr, WC_GOF_LACK_P);
+    }
     for (size_t i = 0; i < R->nwarning; i++)
         fprintf(fp, "warning: %s\n", R->warning[i]);
     fprintf(fp, "verdict: %s\n", verdict(R, vb, sizeof vb));
@@ -336,7 +364,7 @@ static void report_csv(FILE *fp, const wc_fit_report_t *R)
     const wc_fit_result_t *res = R->res;
     const wc_data_t *d = R->data;
     wc_csv_t w;
-    char name[400], vb[512];
+    char name[400], vb[1024];
     static const char *const hdr[] = {"quantity", "value", "stderr"};
     wc_csv_begin(&w, fp, WC_FORMAT_CSV, 3, hdr);
     csv_text(&w, "model", R->cli->pos[0]);
@@ -439,6 +467,12 @@ static void report_csv(FILE *fp, const wc_fit_report_t *R)
     csv_row(&w, "jacobian_evaluations", (double) res->njev, NAN);
     csv_row(&w, "converged", res->converged, NAN);
     csv_text(&w, "stopped", res->stop);
+    if (d->kind != WC_DATA_PEAK) {
+        csv_row(&w, "lack_of_fit", res->lack.flagged, NAN);
+        csv_row(&w, "lack_of_fit_p_chi2", res->lack.p_chi2, NAN);
+        csv_row(&w, "lack_of_fit_p_runs", res->lack.p_runs, NAN);
+        csv_text(&w, "lack_of_fit_reason", res->lack.reason);
+    }
     for (size_t i = 0; i < R->nwarning; i++)
         csv_text(&w, "warning", R->warning[i]);
     csv_text(&w, "verdict", verdict(R, vb, sizeof vb));
@@ -479,7 +513,7 @@ static void json_gof(FILE *fp, const wc_gof_t *g)
 static void report_json(FILE *fp, const wc_fit_report_t *R)
 {
     const wc_fit_result_t *res = R->res;
-    char vb[512];
+    char vb[1024];
     fprintf(fp, "{\n  \"model\": ");
     wc_json_string(fp, R->cli->pos[0]);
     fprintf(fp, ",\n  \"data\": ");
@@ -620,6 +654,16 @@ static void report_json(FILE *fp, const wc_fit_report_t *R)
     wc_json_string(fp, res->stop);
     fprintf(fp, ",\n  \"measured_numbers\": %zu, \"free_parameters\": %zu,\n",
             R->nmeasured, res->np);
+    if (R->data->kind != WC_DATA_PEAK) {
+        fprintf(fp, "  \"lack_of_fit\": {\"flagged\": %s, \"p_chi2\": ",
+                res->lack.flagged ? "true" : "false");
+        json_num(fp, res->lack.p_chi2);
+        fprintf(fp, ", \"p_runs\": ");
+        json_num(fp, res->lack.p_runs);
+        fprintf(fp, ", \"reason\": ");
+        wc_json_string(fp, res->lack.reason);
+        fprintf(fp, "},\n");
+    }
     fprintf(fp, "  \"warnings\": [");
     for (size_t i = 0; i < R->nwarning; i++) {
         fprintf(fp, "%s", i ? ", " : "");

@@ -14,6 +14,8 @@
 
 #define WC_FIT_REPORT_MAX_WARNINGS 64
 
+#define WC_FIT_BAND_BEYOND 3.0 /* data above this times the top mode: warned */
+
 typedef struct {
     const wc_cli_t *cli;
     const wc_data_t *data;
@@ -29,6 +31,8 @@ typedef struct {
     const char *const *set_names; /* nsets: the series each measures */
     size_t nmeasured;            /* independent measured numbers */
     int determined;              /* -1 under-, 0 exactly, 1 over-determined */
+    double top_mode_hz;          /* the fitted model's highest undamped natural
+                                    frequency, Hz (0: not known) */
     char warning[WC_FIT_REPORT_MAX_WARNINGS][320]; /* what every format reports */
     size_t nwarning;
 } wc_fit_report_t;

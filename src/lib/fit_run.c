@@ -372,16 +372,44 @@ int wc_fit_run(wc_fit_t *fit, wc_fit_result_t *res)
             double c = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
             res->chi2 = c * c;
         }
+        if (!fit->npart &&
+            (status = wc_gof_lack_of_fit(fit->data->freq_hz, fit->data->value, res->after,
+                                         fit->data->sd, fit->data->n, np, &res->gof_after,
+                                         &res->lack)))
+            goto cleanup;
         if (fit->npart) { /* each data set's own, before and after */
             res->nsets = fit->npart;
             res->set_before = calloc(fit->npart, sizeof *res->set_before);
             res->set_after = calloc(fit->npart, sizeof *res->set_after);
             if (!res->set_before || !res->set_after)
                 goto nomem;
+            memset(&res->lack, 0, sizeof res->lack);
+            res->lack.r2 = res->gof_after.r2;
+            res->lack.p_chi2 = res->lack.p_runs = res->lack.runs_expected = NAN;
+            size_t len = 0;
             for (size_t k = 0, off = 0; k < fit->npart; off += fit->part[k++]->data->n) {
                 const wc_data_t *d = fit->part[k]->data;
+                wc_gof_lack_t lk;
                 wc_gof_compute(d->value, res->before + off, d->sd, d->n, np, &res->set_before[k]);
                 wc_gof_compute(d->value, res->after + off, d->sd, d->n, np, &res->set_after[k]);
+                if ((status = wc_gof_lack_of_fit(d->freq_hz, d->value, res->after + off, d->sd,
+                                                 d->n, np, &res->set_after[k], &lk)))
+                    goto cleanup;
+                /* the smallest p-values of the sets, and every set's reasons */
+                if (!isnan(lk.p_chi2) && (isnan(res->lack.p_chi2) || lk.p_chi2 < res->lack.p_chi2))
+                    res->lack.p_chi2 = lk.p_chi2;
+                if (!isnan(lk.p_runs) && (isnan(res->lack.p_runs) || lk.p_runs < res->lack.p_runs)) {
+                    res->lack.p_runs = lk.p_runs;
+                    res->lack.runs = lk.runs;
+                    res->lack.runs_expected = lk.runs_expected;
+                }
+                if (lk.flagged) {
+                    res->lack.flagged = 1;
+                    int wr = snprintf(res->lack.reason + len, sizeof res->lack.reason - len,
+                                      "%s%s: %s", len ? "; " : "", d->file, lk.reason);
+                    len += wr > 0 && (size_t) wr < sizeof res->lack.reason - len
+                               ? (size_t) wr : sizeof res->lack.reason - len - 1;
+                }
             }
         }
         if ((status = covariance(fit, res, res->chi2)))

@@ -124,6 +124,9 @@ typedef struct {
                                phase's: gof_after.chi2 is |T|'s alone) */
     size_t nres;             /* their number (n, or 2n for both) */
     wc_gof_t gof_before, gof_after;
+    wc_gof_lack_t lack;      /* lack of fit after the fit (gof.h; a joint fit:
+                               flagged when any data set is, the reasons
+                               named by set) */
     /* peak data: model peak of the series within fmin..fmax */
     double peak_f_before, peak_before, peak_f_after, peak_after;
     int peak_matched;        /* after: both within 0.5 % of the data */
