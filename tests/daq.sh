@@ -35,6 +35,8 @@ EOF
 expect "estimate clean" 0 "$WCFIT" estimate "$tmp/clean.csv" --input frame --response seat --segment 4 --fmax 30 -o "$tmp/est_clean.csv" --psd "$tmp/psd_clean.csv"
 expect "estimate daq" 0 "$WCFIT" estimate "$tmp/daq.csv" --input Frame --response Seat --segment 4 --fmax 30 --observable seat_transmissibility -o "$tmp/est_daq.csv" --psd "$tmp/psd_daq.csv"
 same_rows "$tmp/est_clean.csv" "$tmp/est_daq.csv" 1e-9 && ok || bad "the DAQ file's estimate differs from the clean one's"
+expect "estimate, --detrend none" 0 "$WCFIT" estimate "$tmp/daq.csv" --input Frame --response Seat --segment 4 --fmax 30 --detrend none -o "$tmp/est_none.csv"
+grep -q "^# warning: .*daq.csv: channel Frame has a mean of 9.80.* m/s^2 (an offset), which --detrend none leaves in" "$tmp/est_none.csv" && ok || bad "--detrend none: the offset not warned of"
 same_rows "$tmp/psd_clean.csv" "$tmp/psd_daq.csv" 1e-9 && ok || bad "the DAQ file's PSD differs from the clean one's"
 # fit: the same values, and the model's own cushion within its intervals
 for f in clean daq; do

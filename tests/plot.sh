@@ -184,4 +184,10 @@ grep -q 'contour.dat" using 1:2:3 with lines' "$tmp/rs/sweep.gp" && [ "$(wc -l <
     svg_has "$tmp/rs/sweep.svg" "$(head -n 1 "$tmp/rs/labels.dat" | cut -d, -f4)" &&
     ok || bad "ride map: contour lines $(tr '\n' ' ' <"$tmp/rs/labels.dat")"
 expect "estimate of another file" 2 sh "$plot" estimate "$tmp/trade.csv" "$model" "$tmp/es2"
+# an estimate whose observable is its channel's, not the model's: the
+# figure draws the series --observable names
+sed 's/^# observable: .*/# observable: seat_z_transmissibility/' "$tmp/est.csv" >"$tmp/est_z.csv"
+sh "$plot" estimate "$tmp/est_z.csv" "$model" "$tmp/esz" --observable seat_transmissibility >/dev/null 2>"$tmp/err" &&
+    png "$tmp/esz/estimate.png" && svg_has "$tmp/esz/estimate.svg" "estimate of seat_transmissibility" && ok ||
+    bad "estimate with --observable: $(cat "$tmp/err")"
 finish

@@ -163,22 +163,44 @@ static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
             I->est->name, I->segments, I->averages);
 }
 
-/* The few-averages warning of response j, or "" (into buf). */
-static const char *few_averages(const est_t *E, char *buf, size_t size)
+/* What the estimate's files warn of (one '# warning:' line), or "" (into
+   buf): few averages; an offset that --detrend none leaves in. */
+static const char *few_averages(const est_t *E, const wc_cli_t *cli, char *buf, size_t size)
 {
     double nd = E->I->averages;
+    size_t len = 0;
     buf[0] = '\0';
     if (nd < FEW_AVERAGES)
-        snprintf(buf, size, "%.3g equivalent averages (fewer than %d): the sd are large and "
-                 "themselves uncertain, so intervals and a chi-square from them are "
-                 "unreliable (shorter segments or more runs give more)", nd, FEW_AVERAGES);
+        len += (size_t) snprintf(buf, size, "%.3g equivalent averages (fewer than %d): the sd "
+                                 "are large and themselves uncertain, so intervals and a "
+                                 "chi-square from them are unreliable (shorter segments or "
+                                 "more runs give more)", nd, FEW_AVERAGES);
+    if (strcmp(E->I->det->name, "none") != 0)
+        return buf;
+    for (size_t k = 0; k < E->nrun && len < size; k++) /* the input's and responses' */
+        for (size_t j = 0; j <= E->nresp && len < size; j++) {
+            const wc_recording_t *r = E->rec[k];
+            size_t c = wc_recording_channel(r, j ? E->resp[j - 1] : cli->input);
+            double m = 0, v = 0;
+            for (size_t i = 0; i < r->n; i++)
+                m += r->x[c * r->n + i] / (double) r->n;
+            for (size_t i = 0; i < r->n; i++)
+                v += (r->x[c * r->n + i] - m) * (r->x[c * r->n + i] - m) / (double) r->n;
+            if (fabs(m) > 0.1 * sqrt(v)) {
+                snprintf(buf + len, size - len, "%s%s: channel %s has a mean of %.4g %s (an "
+                         "offset), which --detrend none leaves in: it leaks into the lowest "
+                         "bins (the default, --detrend mean, removes it)", len ? "; " : "",
+                         r->file, r->name[c], m, wc_recording_units(r, c));
+                return buf;
+            }
+        }
     return buf;
 }
 
 static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *fp)
 {
     const wc_estimate_info_t *I = E->I;
-    char obs[256], warnbuf[400];
+    char obs[256], warnbuf[800];
     int status = WC_OK;
     snprintf(obs, sizeof obs, "%s_transmissibility", E->resp[j]);
     double nd = I->averages, df = I->df;
@@ -205,7 +227,7 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *f
                 "%g (or none)\n", low, inrange, fmin, fmax, cli->min_coherence);
     if (floored)
         fprintf(fp, "# floored: %zu bins' sd at 4 eps |H| (coherence 1 to rounding)\n", floored);
-    if (*few_averages(E, warnbuf, sizeof warnbuf))
+    if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
         fprintf(fp, "# warning: %s\n", warnbuf);
     fprintf(fp, "freq_hz,transmissibility,sd,phase_deg,phase_sd_deg,coherence\n");
     const double *c[WC_EST_NCOLS];
@@ -233,6 +255,9 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
     double fmin = cli->have_fmin ? cli->fmin : I->df, fmax = cli->have_fmax ? cli->fmax : I->fs / 2;
     fprintf(fp, "# wcfit estimate: the one-sided PSD of %s ((%s)^2/Hz)\n# quantity: %s\n"
             "# units: (%s)^2/Hz\n", cli->input, u, quantity, u);
+    char warnbuf[800];
+    if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
+        fprintf(fp, "# warning: %s\n", warnbuf);
     fprintf(fp, "# channel: %s\n# (measured on that channel, not at the ground: wcfit seat "
             "--drive MASS --psd applies it at the mass it stands for)\n", cli->input);
     fprintf(fp, "# source: Welch, %zu segments of %zu samples at %.10g Hz, window %s, "
