@@ -114,6 +114,16 @@ cp "$tmp/shard1.csv" "$tmp/sp/shard-1-of-3.csv"
 # shellcheck disable=SC2086
 expect "sweep-parallel, foreign shard" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
 grep -q "shard-1-of-3.csv is another sweep than this one" "$tmp/err" && ok || bad "foreign shard message: $(cat "$tmp/err")"
+# with no identity file, nothing unproven is removed: another sweep's
+# merged file and its shards of another -n stay, and the run is refused
+mkdir "$tmp/other"
+cp "$tmp/shard1.csv" "$tmp/other/shard-0-of-5.csv"
+cp "$tmp/all.csv" "$tmp/other/sweep.csv"
+expect "no identity, another's merged file" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/other" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+grep -q "has no identity file of this sweep and its sweep.csv is another sweep's" "$tmp/err" && cmp -s "$tmp/other/sweep.csv" "$tmp/all.csv" && ok || bad "another's sweep.csv: $(cat "$tmp/err")"
+rm "$tmp/other/sweep.csv"
+expect "no identity, another's shard" 2 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/other" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
+grep -q "shard-0-of-5.csv is not this sweep's: it is not removed" "$tmp/err" && cmp -s "$tmp/other/shard-0-of-5.csv" "$tmp/shard1.csv" && ok || bad "another's shard: $(cat "$tmp/err")"
 # a truncated shard is redone
 rm "$tmp/sp/shard-1-of-3.csv"
 expect "sweep-parallel after removal" 0 env WCFIT="$WCFIT" bash "$sp" -j 2 -n 3 "$tmp/sp" "$model" --vary cushion.k=1e4:1e6:5:log --vary cushion.c=1e2:1e4:11:log
