@@ -136,4 +136,8 @@ grep -q "undamped.yaml has no mass or observable 'seat_transmissibility'" "$tmp/
 printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], k: 100, c: 1}]\n' >"$tmp/foam"
 (cd "$tmp" && WCFIT_DATADIR="$top_srcdir" "$WCFIT" peaks foam --format csv) >"$tmp/out" 2>"$tmp/err" &&
     grep -q '^a,' "$tmp/out" && ok || bad "a file of that name where it is run comes first: $(cat "$tmp/err")"
+# a file-size limit: exit 1 with the reason, no temporary file left
+mkdir "$tmp/fsz"
+(ulimit -f 8 && exec "$WCFIT" sweep "$top_srcdir/params/foam.yaml" --vary cushion.k=1e4:1e6:100:log --vary cushion.c=1e2:1e4:100:log -o "$tmp/fsz/big.csv") >"$tmp/out" 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q 'big.csv: write failed: File too large' "$tmp/err" && [ -z "$(ls "$tmp/fsz")" ] && ok || bad "file-size limit: $(cat "$tmp/err"; ls "$tmp/fsz")"
 finish

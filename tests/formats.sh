@@ -94,8 +94,16 @@ expect "a failing command" 2 "$WCFIT" frf "$M" --points 5 --set nosuch.k=1 --for
 [ ! -e "$tmp/none.json" ] && ok || bad "a failed json run wrote its output"
 cp "$top_srcdir/tests/models/occupant_rigid_seat.yaml" "$tmp/copy.yaml"
 expect "the model as the output" 2 "$WCFIT" frf "$tmp/copy.yaml" --points 3 --format json -o "$tmp/copy.yaml"
-cmp -s "$tmp/copy.yaml" "$top_srcdir/tests/models/occupant_rigid_seat.yaml" && grep -q "output would overwrite the input" "$tmp/err" &&
+cmp -s "$tmp/copy.yaml" "$top_srcdir/tests/models/occupant_rigid_seat.yaml" && grep -q "copy.yaml: is also the output .*copy.yaml" "$tmp/err" &&
     ok || bad "the model as a json output: $(cat "$tmp/err")"
+# a converted output's directory is found before the work
+expect "a converted output in no directory" 2 "$WCFIT" sweep "$top_srcdir/params/foam.yaml" --vary cushion.k=1e4:1e6:400:log --vary cushion.c=1e2:1e4:400:log --format json -o "$tmp/no/such/s.json"
+grep -q "no/such/s.json: cannot create output" "$tmp/err" && ok || bad "converted -o: $(cat "$tmp/err")"
+# a design that misses its constraints (exit 1) keeps its closest point in
+# JSON as in CSV
+expect "design json, unmet" 1 "$WCFIT" design "$top_srcdir/params/foam.yaml" --param cushion.k=5e4:5e5:log --param cushion.c=100:5000:log --minimize seat_transmissibility_peak --constraint "cushion_deflection_mm<=1" --starts 1 --format json -o "$tmp/d.json"
+[ -s "$tmp/d.json" ] && "$py" -c "import json; [json.loads(l) for l in open('$tmp/d.json') if l.strip()]" && ok || bad "design json unmet: $(head -c 200 "$tmp/d.json"; cat "$tmp/err")"
+grep -q "no parameters within the bounds meet the constraints" "$tmp/err" && grep -q '"cushion.k"' "$tmp/d.json" && ok || bad "design json unmet: $(cat "$tmp/err")"
 # what stays CSV
 expect "sweep --resume json" 2 "$WCFIT" sweep "$M" --vary cushion.k=1e4:1e5:3 --resume -o "$tmp/r.json" --format json
 grep -q "shards, resumable sweeps and identities are CSV" "$tmp/err" && ok || bad "sweep --resume json: $(cat "$tmp/err")"

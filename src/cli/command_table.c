@@ -429,47 +429,50 @@ const wc_command_t *wc_command_lookup(const char *name)
     return NULL;
 }
 
-/* Runs cmd with its standard output captured into a temporary file
- * (-o FILE: none, the command writes to the capture), then writes what it
- * wrote, converted into cli->out_format, to -o FILE atomically or to the
- * standard output.  A failed command writes nothing. */
+/* Runs cmd writing its CSV to a temporary file, then writes what it wrote,
+ * converted into cli->out_format, to -o FILE atomically or to the standard
+ * output.  -o FILE is opened first (a bad directory is found before the
+ * work); the command's own decision whether to keep its output stands (a
+ * design that misses its constraints keeps its closest point, exit 1; a
+ * failed sweep its finished rows), so every format carries what CSV
+ * would. */
 static int run_converted(const wc_command_t *cmd, wc_cli_t *cli)
 {
-    const char *path = cli->output;
-    FILE *cap = tmpfile();
-    int saved = -1, status;
-    char *text = NULL;
-    if (!cap || fflush(stdout) != 0 || (saved = dup(STDOUT_FILENO)) < 0 ||
-        dup2(fileno(cap), STDOUT_FILENO) < 0) {
-        if (saved >= 0)
-            close(saved);
-        if (cap)
-            fclose(cap);
-        return wc_error(WC_EFAIL, "--format %s: cannot capture the output: %s",
-                        cli->out_format == WC_FORMAT_JSON ? "json" : "table", strerror(errno));
+    const char *path = cli->output, *dir = getenv("TMPDIR");
+    char cap[4096];
+    wc_output_t o = WC_OUTPUT_INIT;
+    int status = wc_output_open(&o, path), fd = -1;
+    if (status)
+        return status;
+    int w = snprintf(cap, sizeof cap, "%s/wcfit-convert-XXXXXX.csv", dir && *dir ? dir : "/tmp");
+    if (w < 0 || (size_t) w >= sizeof cap || (fd = mkstemps(cap, 4)) < 0) {
+        status = wc_error(WC_EFAIL, "--format %s: cannot make a temporary file: %s",
+                          cli->out_format == WC_FORMAT_JSON ? "json" : "table",
+                          strerror(errno));
+        return wc_output_end(&o, status, 0);
     }
-    cli->output = NULL;
+    close(fd);
+    unlink(cap); /* the command creates it, or does not */
+    cli->output = cap;
     status = cmd->run(cli);
     cli->output = path;
-    fflush(stdout);
-    dup2(saved, STDOUT_FILENO);
-    close(saved);
-    long len = status ? 0 : (fseek(cap, 0, SEEK_END), ftell(cap));
-    if (!status && (len < 0 || !(text = malloc((size_t) len + 1))))
-        status = wc_error(WC_EFAIL, "out of memory");
-    if (!status) {
-        rewind(cap);
-        if (fread(text, 1, (size_t) len, cap) != (size_t) len)
-            status = wc_error(WC_EFAIL, "--format: cannot read the output back");
-        text[len] = '\0';
+    char *text = NULL;
+    size_t len = 0;
+    int kept = access(cap, F_OK) == 0, st = WC_OK;
+    if (kept) {
+        char msg[2048]; /* the command's message, if it failed */
+        snprintf(msg, sizeof msg, "%s", wc_error_message());
+        st = wc_file_read_previous(cap, (size_t) 1 << 40, &text, &len);
+        unlink(cap);
+        if (!st)
+            st = wc_convert_csv(text, o.fp, cli->out_format);
+        if (!st && status)
+            wc_error(status, "%s", msg);
     }
-    fclose(cap);
-    wc_output_t o = WC_OUTPUT_INIT;
-    if (!status && !(status = wc_output_open(&o, path)))
-        status = wc_convert_csv(text, o.fp, cli->out_format);
-    status = wc_output_end(&o, status, 1);
     free(text);
-    return status;
+    if (!status)
+        status = st;
+    return wc_output_end(&o, status, kept && st == WC_OK);
 }
 
 int wc_command_run(const wc_command_t *cmd, int argc, char **argv)

@@ -33,6 +33,10 @@ int main(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
         sigaction(sigs[i], &sa, NULL);
+    /* a file-size limit (ulimit -f) fails the write (EFBIG) instead of
+       killing the process mid-file: the output's error path reports it and
+       removes its temporary file */
+    signal(SIGXFSZ, SIG_IGN);
     wc_init();
     if (argc < 2) {
         fputs(wc_usage_main, stderr);
