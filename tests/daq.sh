@@ -134,4 +134,25 @@ expect "{} with one response" 0 "$WCFIT" estimate "$tmp/clean.csv" --input frame
 rm -f "$tmp/e_seat.csv"
 expect "all or none" 2 "$WCFIT" estimate "$tmp/clean.csv" --input frame --response seat --segment 4 -o "$tmp/e_{}.csv" --psd "$tmp/no/such/dir/psd.csv"
 [ ! -e "$tmp/e_seat.csv" ] && ok || bad "an estimate was written though the PSD was refused"
+# names with a comma, a quote, a newline, and not UTF-8: CSV quoted (RFC
+# 4180), comments on one line, JSON valid
+odd=$(printf 'a,b "c"\nd\351.csv')
+cp "$tmp/clean.csv" "$tmp/$odd"
+expect "odd name: evaluate csv" 0 "$WCFIT" evaluate "$tmp/$odd" --channel seat --format csv
+"$py" -c "
+import csv, sys
+rows = list(csv.reader(open('$tmp/out', encoding='latin-1', newline='')))
+sys.exit(not (len(rows) > 2 and all(len(r) == 4 for r in rows) and rows[1][0].endswith('a,b \"c\"\nd\xe9.csv')))
+" && ok || bad "odd name in evaluate's CSV: $(head -c 300 "$tmp/out")"
+expect "odd name: evaluate json" 0 "$WCFIT" evaluate "$tmp/$odd" --channel seat --format json
+"$py" -c "
+import json, sys
+for l in open('$tmp/out', 'rb'):
+    if l.strip():
+        json.loads(l.decode('utf-8'))
+" && ok || bad "odd name in evaluate's JSON: $(head -c 300 "$tmp/out")"
+expect "odd name: estimate" 0 "$WCFIT" estimate "$tmp/$odd" --input frame --response seat --segment 4 --fmax 30 -o "$tmp/odd_est.csv"
+[ "$(grep -c '^# source: ' "$tmp/odd_est.csv")" = 1 ] && grep -q 'a,b "c"\\x0Ad' "$tmp/odd_est.csv" && ok || bad "odd name in the estimate's comment: $(grep source "$tmp/odd_est.csv")"
+expect "odd name: fit reads it" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/odd_est.csv" --format json
+"$py" -c "import json; json.loads(open('$tmp/out', 'rb').read().decode('utf-8'))" && ok || bad "fit json with an odd source"
 finish

@@ -324,8 +324,9 @@ cleanup:
 static void write_curve(const wc_cli_t *cli, const setup_t *S, const curve_t *cv,
                         wc_output_t *o)
 {
-    fprintf(o->fp, "# wcfit design trade-off: %s, minimize %s against %s\n", cli->pos[0],
-            cli->minimize, cv->qn);
+    fprintf(o->fp, "# wcfit design trade-off: ");
+    wc_comment_text(o->fp, cli->pos[0]);
+    fprintf(o->fp, ", minimize %s against %s\n", cli->minimize, cv->qn);
     if (cv->flat)
         fprintf(o->fp, "# the optimum already has the least deflection the bounds allow\n");
     fprintf(o->fp, "# bounds:");

@@ -150,8 +150,11 @@ static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
 {
     const wc_estimate_info_t *I = E->I;
     fprintf(fp, "# source: wcfit estimate of");
-    for (size_t k = 0; k < E->nrun; k++)
-        fprintf(fp, "%s %s (sha256:%s)", k ? "," : "", E->rec[k]->file, E->rec[k]->sha256);
+    for (size_t k = 0; k < E->nrun; k++) {
+        fprintf(fp, "%s ", k ? "," : "");
+        wc_comment_text(fp, E->rec[k]->file);
+        fprintf(fp, " (sha256:%s)", E->rec[k]->sha256);
+    }
     fprintf(fp, "; input %s, response %s, %s; %.10g Hz; segments of %zu samples (%.6g s, "
             "%.6g Hz bins), overlap %zu samples (%.3g), window %s, detrend %s, estimator %s; "
             "%zu segments (%.4g equivalent independent averages)\n",
@@ -207,7 +210,11 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *f
     double fmin = cli->have_fmin ? cli->fmin : df, fmax = cli->have_fmax ? cli->fmax : I->fs / 2;
     size_t inrange, low, floored, rows = wc_estimate_rows(E->e, j);
     wc_estimate_counts(E->e, j, &inrange, &low, &floored);
-    fprintf(fp, "# wcfit estimate: %s over %s, %s\n", E->resp[j], cli->input, I->est->description);
+    fprintf(fp, "# wcfit estimate: ");
+    wc_comment_text(fp, E->resp[j]);
+    fprintf(fp, " over ");
+    wc_comment_text(fp, cli->input);
+    fprintf(fp, ", %s\n", I->est->description);
     fprintf(fp, "# observable: %s\n", cli->observable ? cli->observable : obs);
     source_line(fp, E, cli, j);
     fprintf(fp, "# sd: the random error of |H| (Bendat & Piersol, Table 9.6: sqrt(1 - "
@@ -253,17 +260,23 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
                                    WC_REC_DISPLACEMENT;
     const char *u = disp ? "m" : "m/s^2", *quantity = disp ? "displacement" : "acceleration";
     double fmin = cli->have_fmin ? cli->fmin : I->df, fmax = cli->have_fmax ? cli->fmax : I->fs / 2;
-    fprintf(fp, "# wcfit estimate: the one-sided PSD of %s ((%s)^2/Hz)\n# quantity: %s\n"
-            "# units: (%s)^2/Hz\n", cli->input, u, quantity, u);
+    fprintf(fp, "# wcfit estimate: the one-sided PSD of ");
+    wc_comment_text(fp, cli->input);
+    fprintf(fp, " ((%s)^2/Hz)\n# quantity: %s\n# units: (%s)^2/Hz\n", u, quantity, u);
     char warnbuf[800];
     if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
         fprintf(fp, "# warning: %s\n", warnbuf);
-    fprintf(fp, "# channel: %s\n# (measured on that channel, not at the ground: wcfit seat "
-            "--drive MASS --psd applies it at the mass it stands for)\n", cli->input);
+    fprintf(fp, "# channel: ");
+    wc_comment_text(fp, cli->input);
+    fprintf(fp, "\n# (measured on that channel, not at the ground; wcfit seat "
+            "--drive MASS --psd applies it at the mass it stands for)\n");
     fprintf(fp, "# source: Welch, %zu segments of %zu samples at %.10g Hz, window %s, "
             "detrend %s, of", I->segments, I->nperseg, I->fs, I->win->name, I->det->name);
-    for (size_t k = 0; k < E->nrun; k++)
-        fprintf(fp, "%s %s (sha256:%s)", k ? "," : "", E->rec[k]->file, E->rec[k]->sha256);
+    for (size_t k = 0; k < E->nrun; k++) {
+        fprintf(fp, "%s ", k ? "," : "");
+        wc_comment_text(fp, E->rec[k]->file);
+        fprintf(fp, " (sha256:%s)", E->rec[k]->sha256);
+    }
     fprintf(fp, "\nfreq_hz,psd\n");
     const double *f, *psd;
     size_t rows = wc_estimate_psd(E->e, &f, &psd);

@@ -37,8 +37,12 @@ static void row(const out_t *o, const char *run, const char *what, const char *q
 {
     if (o->table)
         return;
-    if (isfinite(v)) /* an undefined value (MTVV of a short record) is left out */
-        fprintf(o->fp, "%s,%s,%s,%.12g\n", run, what, q, v);
+    if (!isfinite(v)) /* an undefined value (MTVV of a short record) is left out */
+        return;
+    wc_csv_field(o->fp, run); /* a file or channel name may hold a comma */
+    fputc(',', o->fp);
+    wc_csv_field(o->fp, what);
+    fprintf(o->fp, ",%s,%.12g\n", q, v);
 }
 
 /* The ISO 2631-1 band the weighting's deviation is reported over. */

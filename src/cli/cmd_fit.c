@@ -150,7 +150,11 @@ static int write_band(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *d
         goto done;
     }
     FILE *fp = out->fp;
-    fprintf(fp, "# wcfit fit band: %s against %s, %s\n", cli->pos[0], data->file, series_name);
+    fprintf(fp, "# wcfit fit band: ");
+    wc_comment_text(fp, cli->pos[0]);
+    fprintf(fp, " against ");
+    wc_comment_text(fp, data->file);
+    fprintf(fp, ", %s\n", series_name);
     if (samples)
         fprintf(fp, "# confidence bands (the fitted curve's): percentiles of %zu bootstrap "
                 "replicates (seed %lu)\n", cli->boot, cli->seed);
@@ -252,7 +256,11 @@ static int write_map(const wc_cli_t *cli, wc_model_t *model, const wc_data_t *da
     FILE *fp = out->fp;
     double best = res->chi2; /* curve data: every residual fitted */
     size_t nres = res->nres;
-    fprintf(fp, "# wcfit fit chi2 map: %s against %s\n", cli->pos[0], data->file);
+    fprintf(fp, "# wcfit fit chi2 map: ");
+    wc_comment_text(fp, cli->pos[0]);
+    fprintf(fp, " against ");
+    wc_comment_text(fp, data->file);
+    fputc('\n', fp);
     fprintf(fp, "# %s x %s on %zu x %zu points; the other %zu parameters re-fitted at each\n",
             res->param[a].path, res->param[b].path, n, n, np - 2);
     /* every parameter is (fit.h), bounded or not: for log axes */

@@ -165,9 +165,11 @@ int wc_cmd_respond(wc_cli_t *cli)
         }
         goto cleanup;
     }
-    fprintf(o.fp, "# source: wcfit respond %s --at %s --input %s%s (sha256:%s)\n",
-            cli->pos[0], at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name, cli->input,
-            cli->periodic ? " --periodic" : "", rec->sha256);
+    fprintf(o.fp, "# source: wcfit respond ");
+    wc_comment_text(o.fp, cli->pos[0]);
+    fprintf(o.fp, " --at %s --input ", at == WC_GROUND ? "ground" : wc_model_mass(model, at)->name);
+    wc_comment_text(o.fp, cli->input);
+    fprintf(o.fp, "%s (sha256:%s)\n", cli->periodic ? " --periodic" : "", rec->sha256);
     const char *units = wc_recording_units(rec, c);
     if (fabs(mean) > 1e-6 * sqrt(ms)) /* not a rounding's */
         fprintf(o.fp, "# offset: the input's mean, %.12g %s, removed (gravity or a sensor's "

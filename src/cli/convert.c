@@ -83,19 +83,56 @@ static int json_number(const char *s)
     return *s == '\0';
 }
 
+/* The length of the well-formed UTF-8 sequence at s (RFC 3629: no
+   overlong forms, no surrogates, at most U+10FFFF), or 0. */
+static size_t utf8_len(const unsigned char *s)
+{
+    if (s[0] < 0x80)
+        return 1;
+    size_t n = s[0] >= 0xC2 && s[0] <= 0xDF ? 2 : s[0] >= 0xE0 && s[0] <= 0xEF ? 3
+               : s[0] >= 0xF0 && s[0] <= 0xF4 ? 4 : 0;
+    for (size_t i = 1; i < n; i++)
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+    if ((n == 3 && s[0] == 0xE0 && s[1] < 0xA0) || (n == 3 && s[0] == 0xED && s[1] >= 0xA0) ||
+        (n == 4 && s[0] == 0xF0 && s[1] < 0x90) || (n == 4 && s[0] == 0xF4 && s[1] >= 0x90))
+        return 0;
+    return n;
+}
+
 void wc_json_string(FILE *fp, const char *s)
 {
     fputc('"', fp);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char) *s;
+    for (const unsigned char *p = (const unsigned char *) s; p && *p;) {
+        unsigned char c = *p;
+        size_t n = utf8_len(p);
         if (c == '"' || c == '\\')
             fprintf(fp, "\\%c", c);
-        else if (c < 0x20)
+        else if (c < 0x20 || c == 0x7F)
             fprintf(fp, "\\u%04x", c);
+        else if (n == 0) /* not UTF-8 (a Latin-1 file name): the replacement character */
+            fputs("\\ufffd", fp);
         else
-            fputc(c, fp);
+            fwrite(p, 1, n, fp);
+        p += n ? n : 1;
     }
     fputc('"', fp);
+}
+
+/* The end of the record that starts at line: its '\n' outside double
+   quotes (a CSV cell may hold one), or NULL at the end of the text. */
+static char *record_end(char *line)
+{
+    if (line[0] == '#')
+        return strchr(line, '\n');
+    int quoted = 0;
+    for (char *p = line; *p; p++) {
+        if (*p == '"')
+            quoted = !quoted;
+        else if (*p == '\n' && !quoted)
+            return p;
+    }
+    return NULL;
 }
 
 /* A cell: a finite number as a number, an empty one null, else a string
@@ -241,7 +278,7 @@ int wc_convert_csv(char *text, FILE *out, wc_format_t to)
     memset(&b, 0, sizeof b);
     char *line = text;
     for (int done = 0; !done && !status;) {
-        char *nl = strchr(line, '\n');
+        char *nl = record_end(line);
         done = !nl;
         if (nl)
             *nl = '\0';

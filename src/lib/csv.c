@@ -32,21 +32,35 @@ static void sep(wc_csv_t *w)
         fputs(w->format == WC_FORMAT_CSV ? "," : "  ", w->fp);
 }
 
+void wc_csv_field(FILE *fp, const char *text)
+{
+    if (strpbrk(text, ",\"\n\r")) {
+        fputc('"', fp);
+        for (const char *p = text; *p; p++) {
+            if (*p == '"')
+                fputc('"', fp);
+            fputc(*p, fp);
+        }
+        fputc('"', fp);
+    } else {
+        fputs(text, fp);
+    }
+}
+
+void wc_comment_text(FILE *fp, const char *s)
+{
+    for (const unsigned char *p = (const unsigned char *) s; *p; p++)
+        if (*p < 0x20 || *p == 0x7F)
+            fprintf(fp, "\\x%02X", *p);
+        else
+            fputc(*p, fp);
+}
+
 static void cell(wc_csv_t *w, const char *text, int right)
 {
     sep(w);
     if (w->format == WC_FORMAT_CSV) {
-        if (strpbrk(text, ",\"\n\r")) {
-            fputc('"', w->fp);
-            for (const char *p = text; *p; p++) {
-                if (*p == '"')
-                    fputc('"', w->fp);
-                fputc(*p, w->fp);
-            }
-            fputc('"', w->fp);
-        } else {
-            fputs(text, w->fp);
-        }
+        wc_csv_field(w->fp, text);
     } else {
         fprintf(w->fp, right ? "%*s" : "%-*s", col_width(w), text);
     }

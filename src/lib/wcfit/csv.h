@@ -70,6 +70,14 @@ void wc_csv_end_row(wc_csv_t *w);
  * numbers it prints (an intended infinity is written with wc_csv_str). */
 int wc_csv_status(const wc_csv_t *w);
 
+/* s as one CSV field (RFC 4180: in double quotes, a quote doubled, when it
+ * holds a comma, quote, CR or LF), to fp. */
+void wc_csv_field(FILE *fp, const char *s);
+
+/* s in a '#' comment line: a CR, LF or other control character written as
+ * \xHH, so that the comment stays one line (a file name may hold them). */
+void wc_comment_text(FILE *fp, const char *s);
+
 #ifdef __cplusplus
 }
 #endif
