@@ -196,4 +196,22 @@ try
 catch err
   fprintf (fid, "%s\n", err.message);
 end_try_catch
+## round 4: an axis without its count, options of the wrong type or
+## without what they qualify, counts that are no counts: refused, never a
+## crash or an option silently dropped
+bad = {{@wcfit_sweep, model, {"cushion.k", 1e4, 1e5}}, ...
+       {@wcfit_fit, model, noisy, "bounds", [1e3 1e7; 10 1e5]}, ...
+       {@wcfit_fit, model, noisy, "params", 3}, ...
+       {@wcfit_fit, model, noisy, "series", 3}, ...
+       {@wcfit_fit, model, noisy, "ci", 1}, ...
+       {@wcfit_fit, model, noisy, "ci", "bootstrap", "boot", -5}, ...
+       {@wcfit_fit, model, noisy, "ci", "bootstrap", "seed", NaN}};
+for i = 1:numel (bad)
+  try
+    feval (bad{i}{:});
+    fprintf (fid, "round4 %d: no error\n", i);
+  catch err
+    fprintf (fid, "round4 %d: %s\n", i, err.message);
+  end_try_catch
+end
 fclose (fid);

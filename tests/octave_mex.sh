@@ -146,4 +146,10 @@ grep -q "cushion.k" "$tmp/errors.txt" && ok || bad "bad value: $(cat "$tmp/error
 grep -q "no series 'no_such_series'" "$tmp/errors.txt" && ok || bad "bad series: $(cat "$tmp/errors.txt")"
 grep -q "unknown option 'speeed' (series, fmin, .*, duration, set)" "$tmp/errors.txt" && ok || bad "an unknown option: $(cat "$tmp/errors.txt")"
 grep -q "wcfit_estimate options come in pairs: NAME, VALUE" "$tmp/errors.txt" && ok || bad "an odd option list: $(cat "$tmp/errors.txt")"
+for c in '1: .*an axis is a row {PATH, LO, HI, N\[, "log"\]}: 3 columns' '2: .*bounds are for params' \
+    '3: .*params must be a cell of parameter paths' '4: .*series must be a name' \
+    '5: .*ci must be covariance, profile or bootstrap' '6: .*boot must be a whole number from 1 to 10000000, got -5' \
+    '7: .*seed must be a whole number from 1 to 4294967295, got nan'; do
+    grep -q "^round4 $c" "$tmp/errors.txt" && ok || bad "round 4, case ${c%%:*}: $(grep "^round4 ${c%%:*}:" "$tmp/errors.txt")"
+done
 finish

@@ -104,9 +104,12 @@ int wc_calc_fit_intervals(wc_calc_fit_t *f, const char *method, size_t nboot,
     if (!(f->ci = wc_ci_method_lookup(method)))
         return wc_error(WC_EINPUT, "unknown intervals '%s' (expected covariance, profile or "
                         "bootstrap)", method);
+    if (nboot > WC_CI_BOOT_MAX)
+        return wc_error(WC_EINPUT, "a bootstrap takes at most %d replicates, got %zu",
+                        WC_CI_BOOT_MAX, nboot);
     f->nboot = nboot ? nboot : 1000;
     f->seed = seed;
-    return WC_OK;
+    return wc_seed_check(seed);
 }
 
 int wc_calc_fit_run(wc_calc_fit_t *f, size_t threads)

@@ -3,6 +3,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -146,6 +147,16 @@ int wc_seed_check(unsigned long seed)
         return WC_OK;
     return wc_error(WC_EINPUT, "a seed must be an integer from 1 to %lu (the generator takes 32 "
                     "bits, and 0 is its default seed 4357), got %lu", WC_SEED_MAX, seed);
+}
+
+int wc_count_check(double v, double lo, double hi, const char *what, size_t *out)
+{
+    *out = 0;
+    if (!(v >= lo && v <= hi && v == floor(v)))
+        return wc_error(WC_EINPUT, "%s must be a whole number from %.0f to %.0f, got %.6g", what,
+                        lo, hi, v);
+    *out = (size_t) v;
+    return WC_OK;
 }
 
 void wc_did_you_mean(const char *word, const char *const *cand, size_t n, char *out,

@@ -49,14 +49,14 @@ static void fail(const char *what)
 /* A string argument into a new buffer (mxFree it). */
 static char *str_arg(const mxArray *a, const char *what)
 {
-    if (!mxIsChar(a))
+    if (!a || !mxIsChar(a))
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: %s must be a string", what);
     return mxArrayToString(a);
 }
 
 static double num_arg(const mxArray *a, const char *what)
 {
-    if (!mxIsDouble(a) || mxIsComplex(a) || mxGetNumberOfElements(a) != 1)
+    if (!a || !mxIsDouble(a) || mxIsComplex(a) || mxGetNumberOfElements(a) != 1)
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: %s must be a real number", what);
     return mxGetScalar(a);
 }
@@ -153,7 +153,9 @@ static void frf(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         mexErrMsgIdAndTxt("wcfit:input", "wcfit: %s", msg);
     }
     mxFree(name);
-    plhs[0] = mxCreateDoubleMatrix(n, 1, mxCOMPLEX);
+    /* T of the frequencies' shape (a matrix of them gives a matrix) */
+    plhs[0] = mxCreateNumericArray(mxGetNumberOfDimensions(prhs[2]), mxGetDimensions(prhs[2]),
+                                   mxDOUBLE_CLASS, mxCOMPLEX);
     if (wc_calc_frf(m, s, NULL, mxGetPr(prhs[2]), n, mxGetPr(plhs[0]), mxGetPi(plhs[0]))) {
         wc_model_free(m);
         fail("frf");
@@ -245,6 +247,10 @@ static int range_row(const mxArray *ax, size_t a, int with_n, char **path, doubl
                      double *hi, size_t *n, int *logscale)
 {
     size_t na = mxGetM(ax), nc = mxGetN(ax), c = 1;
+    *path = NULL;
+    if (nc < (with_n ? 4u : 3u))
+        return wc_error(WC_EINPUT, "an axis is a row {PATH, LO, HI%s[, \"log\"]}: %zu columns",
+                        with_n ? ", N" : "", nc);
     *path = str_arg(mxGetCell(ax, a), "an axis's path");
     *lo = num_arg(mxGetCell(ax, c++ * na + a), "an axis's lo");
     *hi = num_arg(mxGetCell(ax, c++ * na + a), "an axis's hi");
@@ -262,6 +268,15 @@ static int range_row(const mxArray *ax, size_t a, int with_n, char **path, doubl
         mxFree(scale);
     }
     return WC_OK;
+}
+
+/* A whole-number option (a seed, replicates, ...): wc_count_check's, so
+   that -5 or NaN is refused as such, with the command line's message. */
+static int count_opt(const mxArray *o, const char *what, double lo, double hi, size_t *out)
+{
+    if (!o || !mxIsDouble(o) || mxIsComplex(o) || mxGetNumberOfElements(o) != 1)
+        return wc_error(WC_EINPUT, "%s must be a real number", what);
+    return wc_count_check(mxGetScalar(o), lo, hi, what, out);
 }
 
 /* A string option's value (mxFree it), or NULL where absent. */
@@ -448,6 +463,15 @@ static void fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
                                          "[freq_hz, T] or [freq_hz, T, sd]");
     }
     size_t s = WC_NONE;
+    /* options of the wrong type are refused, never ignored */
+    if (!status && (o = opt_field(opts, "series")) && !mxIsChar(o))
+        status = wc_error(WC_EINPUT, "series must be a name (a string)");
+    if (!status && (o = opt_field(opts, "params")) && !mxIsCell(o))
+        status = wc_error(WC_EINPUT, "params must be a cell of parameter paths");
+    if (!status && opt_field(opts, "bounds") && !opt_field(opts, "params"))
+        status = wc_error(WC_EINPUT, "bounds are for params: give \"params\", {PATH, ...} too");
+    if (!status && (o = opt_field(opts, "ci")) && !mxIsChar(o))
+        status = wc_error(WC_EINPUT, "ci must be covariance, profile or bootstrap (a string)");
     if (!status && (o = opt_field(opts, "series")) && mxIsChar(o)) {
         char *name = mxArrayToString(o);
         status = wc_series_named(m, name, NULL, &s);
@@ -472,8 +496,13 @@ static void fit(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (!status && (o = opt_field(opts, "ci")) && mxIsChar(o)) {
         char *ci = mxArrayToString(o);
         const mxArray *nb = opt_field(opts, "boot"), *sd = opt_field(opts, "seed");
-        status = wc_calc_fit_intervals(f, ci, nb ? (size_t) mxGetScalar(nb) : 0,
-                                       sd ? (unsigned long) mxGetScalar(sd) : 1);
+        size_t boot = 0, seed = 1;
+        if (nb)
+            status = count_opt(nb, "boot", 1, WC_CI_BOOT_MAX, &boot);
+        if (!status && sd)
+            status = count_opt(sd, "seed", 1, (double) WC_SEED_MAX, &seed);
+        if (!status)
+            status = wc_calc_fit_intervals(f, ci, boot, (unsigned long) seed);
         mxFree(ci);
     }
     if (!status)
@@ -508,8 +537,12 @@ static void sweep(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         else {
             char *name = str_arg(mxGetCell(o, 0), "the design's name");
             const mxArray *sd = opt_field(opts, "seed");
-            status = wc_calc_sweep_sample(sw, name, (size_t) num_arg(mxGetCell(o, 1), "N"),
-                                          sd ? (unsigned long) num_arg(sd, "seed") : 1);
+            size_t npts = 0, seed = 1;
+            status = count_opt(mxGetCell(o, 1), "the design's N", 1, 1e12, &npts);
+            if (!status && sd)
+                status = count_opt(sd, "seed", 1, (double) WC_SEED_MAX, &seed);
+            if (!status)
+                status = wc_calc_sweep_sample(sw, name, npts, (unsigned long) seed);
             sampled = strcmp(name, "grid") != 0;
             mxFree(name);
         }
@@ -558,8 +591,12 @@ static void sensitivity(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs
     char *method = str_opt(opts, "method");
     const mxArray *ns = opt_field(opts, "samples"), *sd = opt_field(opts, "seed");
     wc_calc_sens_t *h = NULL;
-    int status = wc_calc_sens_alloc(m, method, ns ? (size_t) num_arg(ns, "samples") : 0,
-                                    sd ? (unsigned long) num_arg(sd, "seed") : 1, &h);
+    size_t nsamp = 0, seed = 1;
+    int status = ns ? count_opt(ns, "samples", 1, 1e12, &nsamp) : WC_OK;
+    if (!status && sd)
+        status = count_opt(sd, "seed", 1, (double) WC_SEED_MAX, &seed);
+    if (!status)
+        status = wc_calc_sens_alloc(m, method, nsamp, (unsigned long) seed, &h);
     int sobol = !method || !strcmp(method, "sobol");
     if (method)
         mxFree(method);
@@ -573,8 +610,10 @@ static void sensitivity(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs
             status = wc_calc_sweep_axis(sw, path, lo, hi, 1, lg);
         mxFree(path);
     }
-    if (!status && (o = opt_field(opts, "boot")))
-        status = wc_calc_sens_boot(h, (size_t) num_arg(o, "boot"));
+    size_t boot = 0;
+    if (!status && (o = opt_field(opts, "boot")) &&
+        !(status = count_opt(o, "boot", 1, WC_CI_BOOT_MAX, &boot)))
+        status = wc_calc_sens_boot(h, boot);
     if (!status)
         status = sweep_opts(sw, m, opts);
     if (!status)
@@ -662,8 +701,13 @@ static void design(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         char *method = str_opt(opts, "method");
         wc_calc_design_grid(h, a ? mxGetScalar(a) : 0.5, b ? mxGetScalar(b) : 15,
                             c ? mxGetScalar(c) : 0.05);
-        status = wc_calc_design_search(h, method, st ? (size_t) num_arg(st, "starts") : 0,
-                                       sd ? (unsigned long) num_arg(sd, "seed") : 1);
+        size_t starts = 0, seed = 1;
+        if (st)
+            status = count_opt(st, "starts", 1, 1e6, &starts);
+        if (!status && sd)
+            status = count_opt(sd, "seed", 1, (double) WC_SEED_MAX, &seed);
+        if (!status)
+            status = wc_calc_design_search(h, method, starts, (unsigned long) seed);
         if (method)
             mxFree(method);
     }

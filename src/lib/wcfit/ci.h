@@ -36,6 +36,7 @@ extern "C" {
 
 #define WC_CI_NLEVELS 3 /* 1, 2, 3 sigma */
 #define WC_CI_BOOT_MIN_DOF 10 /* fewer degrees of freedom: a bootstrap is unreliable */
+#define WC_CI_BOOT_MAX 10000000 /* replicates at most */
 
 typedef enum { WC_CI_COVARIANCE, WC_CI_PROFILE, WC_CI_BOOTSTRAP } wc_ci_kind_t;
 

@@ -88,6 +88,12 @@ int wc_size_mul(size_t a, size_t b, size_t *out);
 /* WC_OK when seed is 1 .. WC_SEED_MAX, else WC_EINPUT saying so. */
 int wc_seed_check(unsigned long seed);
 
+/* A count (a seed, replicates, points) that a binding has as a double: v
+ * must be a whole number from lo to hi; into *out.  Returns WC_OK or
+ * WC_EINPUT ("WHAT must be a whole number from LO to HI, got V"), so that
+ * -1 or NaN is refused as such, not wrapped into a huge size. */
+int wc_count_check(double v, double lo, double hi, const char *what, size_t *out);
+
 /* "; did you mean A, B or C?" into out (len bytes): the (at most three)
  * of cand[n] nearest to word, nearest first, within max(2, a third of its
  * length) edits (Damerau's distance: insertions, deletions, substitutions,

@@ -484,6 +484,41 @@ def test_estimate_psd_and_errors(tmp_path):
                        "frame", "seat")
 
 
+def test_round4_options_checked_as_the_command_line_checks_them(tmp_path):
+    """Options a binding once took for its defaults, runs given twice,
+    counts that are no counts, 2-D arrays: each refused or kept as it is."""
+    paths, dicts = _runs(tmp_path, 1)
+    for kw, says in [({"segment": -4}, "segment: a length of time > 0 s, got -4"),
+                     ({"segment": float("nan")}, "segment: a length of time > 0 s, got nan"),
+                     ({"resolution": -1}, "resolution: a bin width > 0 Hz, got -1"),
+                     ({"overlap": -0.5}, "overlap -0.5: expected a fraction"),
+                     ({"min_coherence": -1}, "min_coherence -1: expected 0 <= min_coherence")]:
+        with pytest.raises(wcfit.WcfitError, match=says.replace("(", "\\(")):
+            wcfit.estimate(paths, "frame", "seat", **kw)
+    with pytest.raises(wcfit.WcfitError, match="holds the same samples as"):
+        wcfit.estimate([dicts[0], dicts[0]], "frame", "seat")
+    d = dict(dicts[0])
+    d["channels"] = dict(d["channels"], seat=np.full(4000, 0.5))
+    with pytest.raises(wcfit.WcfitError, match="channel seat is constant"):
+        wcfit.estimate([d], "frame", "seat")
+    d = dict(dicts[0], units="g")
+    e_g = wcfit.estimate([d], "frame", "seat", resolution=1)
+    e_ms2 = wcfit.estimate([dicts[0]], "frame", "seat", resolution=1)
+    assert np.allclose(e_g.psd["psd"], e_ms2.psd["psd"] * 9.80665 ** 2, rtol=1e-12)
+    m = wcfit.Model(MODEL)
+    f = np.array([[1.0, 2.0], [3.0, 4.0]])
+    t = m.frf(f, "seat_transmissibility")
+    assert t.shape == (2, 2) and t[1, 0] == m.frf([3.0], "seat_transmissibility")[0]
+    with pytest.raises(wcfit.WcfitError, match="one-dimensional"):
+        m.fit((f, f))
+    freq = np.linspace(1, 10, 30)
+    data = (freq, np.abs(m.frf(freq, "seat_transmissibility")) * 1.01)
+    with pytest.raises(wcfit.WcfitError, match="boot must be a whole number from 1 to 10000000, got -1"):
+        m.fit(data, ci="bootstrap", boot=-1)
+    with pytest.raises(wcfit.WcfitError, match="seed must be a whole number from 1 to 4294967295, got nan"):
+        m.fit(data, ci="bootstrap", seed=float("nan"))
+
+
 # ---- driven masses ----------------------------------------------------------
 
 def test_drive_equals_the_command_line():

@@ -81,6 +81,7 @@ for name, res, args in [
     ("wc_calc_fit_free", None, [_vp]),
     ("wc_calc_fit_add", ctypes.c_int, [_vp, ctypes.c_char_p, _d, _d]),
     ("wc_calc_fit_intervals", ctypes.c_int, [_vp, ctypes.c_char_p, _sz, ctypes.c_ulong]),
+    ("wc_count_check", ctypes.c_int, [_d, _d, _d, ctypes.c_char_p, ctypes.POINTER(_sz)]),
     ("wc_calc_fit_run", ctypes.c_int, [_vp, _sz]),
     ("wc_calc_fit_np", _sz, [_vp]),
     ("wc_calc_fit_path", ctypes.c_char_p, [_vp, _sz]),
@@ -149,6 +150,18 @@ def _check(status):
 
 def _ptr(a):
     return a.ctypes.data_as(_dp)
+
+
+def _count(v, what, lo, hi):
+    """v as a count from lo to hi, checked by the library as the command line
+    checks it (-1 or nan refused as such, not wrapped into a huge size)."""
+    out = _sz(0)
+    try:
+        fv = float(v)
+    except (TypeError, ValueError):
+        raise WcfitError(WC_EINPUT, "%s must be a whole number, got %r" % (what, v)) from None
+    _check(_lib.wc_count_check(fv, float(lo), float(hi), what.encode(), ctypes.byref(out)))
+    return out.value
 
 
 class Model:
@@ -247,7 +260,7 @@ class Model:
         re, im = np.empty(f.size), np.empty(f.size)
         _check(_lib.wc_calc_frf(self._h, self._series_index(series), method.encode(),
                                 _ptr(f), f.size, _ptr(re), _ptr(im)))
-        return re + 1j * im
+        return (re + 1j * im).reshape(f.shape)  # the frequencies' shape
 
     def apparent_mass(self, freq_hz, method="direct"):
         """The apparent mass at the input (the driven mass of a driven
@@ -257,7 +270,7 @@ class Model:
         re, im = np.empty(f.size), np.empty(f.size)
         _check(_lib.wc_calc_apparent_mass(self._h, method.encode(), _ptr(f), f.size, _ptr(re),
                                           _ptr(im)))
-        return re + 1j * im
+        return (re + 1j * im).reshape(f.shape)
 
     def impedance(self, freq_hz, method="direct"):
         """The driving-point impedance at the input, N s/m, complex: force
@@ -445,7 +458,11 @@ def _data_handle(data):
     if isinstance(data, (str, bytes, os.PathLike)):
         _check(_lib.wc_data_load(os.fsencode(data), ctypes.byref(h)))
         return h
-    cols = [np.ascontiguousarray(np.asarray(c, dtype=float).ravel()) for c in data]
+    cols = [np.asarray(c, dtype=float) for c in data]
+    if any(c.ndim != 1 for c in cols):
+        raise WcfitError(WC_EINPUT, "data: freq_hz, T and sd are one-dimensional arrays, got "
+                         "shapes %s" % ", ".join(str(c.shape) for c in cols))
+    cols = [np.ascontiguousarray(c) for c in cols]
     if len(cols) not in (2, 3) or any(c.size != cols[0].size for c in cols):
         raise WcfitError(WC_EINPUT, "data: expected a file or (freq_hz, T[, sd]) arrays of "
                          "one length")
@@ -480,7 +497,9 @@ def _fit(self, data, params=None, bounds=None, series=None, ci=None, boot=1000, 
             if p not in (params or []):
                 raise WcfitError(WC_EINPUT, "bound for %s, which is not a fitted parameter "
                                  "(add it to params)" % p)
-        _check(_lib.wc_calc_fit_intervals(h, ci.encode() if ci else None, boot, seed))
+        _check(_lib.wc_calc_fit_intervals(h, ci.encode() if ci else None,
+                                          _count(boot, "boot", 1, 10000000),
+                                          _count(seed, "seed", 1, 4294967295)))
         _check(_lib.wc_calc_fit_run(h, threads))
         name = _lib.wc_series_name(self._h, _lib.wc_calc_fit_series(h)).decode()
         n = _lib.wc_calc_fit_measured(h, None, None, 0)
@@ -836,8 +855,15 @@ def _recording(run):
         if not names:
             raise WcfitError(WC_EINPUT, "a recording given as a dict has 'rate_hz' and "
                              "'channels' {name: samples}")
-        x = np.ascontiguousarray(np.vstack([np.asarray(run["channels"][n], dtype=float).ravel()
-                                            for n in names]))
+        chans = [np.asarray(run["channels"][n], dtype=float) for n in names]
+        for n, c in zip(names, chans):
+            if c.ndim != 1:
+                raise WcfitError(WC_EINPUT, "channel %s: a channel's samples are a "
+                                 "one-dimensional array, got shape %s" % (n, c.shape))
+        if len({c.size for c in chans}) > 1:
+            raise WcfitError(WC_EINPUT, "the channels have different lengths: %s" % ", ".join(
+                "%s %d" % (n, c.size) for n, c in zip(names, chans)))
+        x = np.ascontiguousarray(np.vstack(chans))
         arr = (ctypes.c_char_p * len(names))(*[str(n).encode() for n in names])
         units = run.get("units")
         _check(_lib.wc_recording_new(str(run.get("name", "<arrays>")).encode(),
