@@ -49,7 +49,7 @@ pkgconfig_DATA = wcfit.pc
 # libtool wrapper, for valgrind, Slurm and copying)
 WC_LIBS = src/lib/libwcfit.la
 bin_PROGRAMS = src/wcfit
-src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli_inputs.c src/cli/cli.h \
+src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli_take.c src/cli/cli_internal.h src/cli/cli_inputs.c src/cli/cli.h \
 	src/cli/commands.c src/cli/command_table.c src/cli/commands.h src/cli/cmd_fit.c src/cli/fit_report.c src/cli/fit_report.h src/cli/cmd_sweep.c \
 	src/cli/cmd_ride.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/convert.c src/cli/convert.h src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
 # (with GSL's static archives where configure found them: see configure.ac)

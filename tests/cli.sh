@@ -140,4 +140,17 @@ printf 'masses: [{name: a, m: 1}]\nlinks: [{name: g, between: [a, ground], k: 10
 mkdir "$tmp/fsz"
 (ulimit -f 8 && exec "$WCFIT" sweep "$top_srcdir/params/foam.yaml" --vary cushion.k=1e4:1e6:100:log --vary cushion.c=1e2:1e4:100:log -o "$tmp/fsz/big.csv") >"$tmp/out" 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q 'big.csv: write failed: File too large' "$tmp/err" && [ -z "$(ls "$tmp/fsz")" ] && ok || bad "file-size limit: $(cat "$tmp/err"; ls "$tmp/fsz")"
+# one rule: an option of one value given twice is refused in every
+# command (the last silently won); the lists (--set, --param, --vary, ...)
+# repeat
+for c in "evaluate x.csv --seat seat --seat floor --floor frame:--seat" "estimate x.csv --input a --response b --response c:--response" \
+    "estimate x.csv --input a --input b --response c:--input" "respond $top_srcdir/params/foam.yaml --at frame --at seat --input x.csv:--at" \
+    "fit $top_srcdir/params/foam.yaml x.csv -o a -o b:-o" "frf $top_srcdir/params/foam.yaml --fmax 10 --fmax 20:--fmax" \
+    "seat $top_srcdir/params/foam.yaml --road C --road D --speed 1:--road" "sweep $top_srcdir/params/foam.yaml --vary cushion.k=1:2:2 --format csv --format json:--format"; do
+    args=${c%:*} flag=${c##*:}
+    # shellcheck disable=SC2086
+    expect "$flag twice" 2 "$WCFIT" $args
+    grep -q "^wcfit: $flag is given twice ('[^']*', then '[^']*'): it takes one value" "$tmp/err" && ok || bad "$flag twice: $(cat "$tmp/err")"
+done
+expect "lists repeat" 0 "$WCFIT" peaks "$top_srcdir/params/foam.yaml" --set cushion.k=1e5 --set cushion.c=900
 finish

@@ -10,117 +10,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_internal.h"
 #include "csv.h"
 #include "error.h"
 
-enum {
-    O_SET = 256,
-    O_FORMAT,
-    O_FMIN,
-    O_FMAX,
-    O_DF,
-    O_POINTS,
-    O_LOG,
-    O_THIRD,
-    O_METHOD,
-    O_DAMPED,
-    O_PARAM,
-    O_BOUND,
-    O_OBSERVABLE,
-    O_WRITE_MODEL,
-    O_NO_SCREEN,
-    O_ABSOLUTE_SIGMA,
-    O_COLUMNS,
-    O_FIT_WHAT,
-    O_MAX_ITER,
-    O_VARY,
-    O_LHS,
-    O_RANDOM,
-    O_SEED,
-    O_THREADS,
-    O_SHARD,
-    O_QUIET,
-    O_MAX_POINTS,
-    O_RESUME,
-    O_FRESH,
-    O_IDENTITY,
-    O_FREQ,
-    O_ROAD,
-    O_SPEED,
-    O_PSD,
-    O_WHEELBASE,
-    O_DURATION,
-    O_WEIGHTING,
-    O_INPUT,
-    O_DT,
-    O_SUMMARY,
-    O_RESPONSE,
-    O_SEGMENT,
-    O_RESOLUTION,
-    O_OVERLAP,
-    O_WINDOW,
-    O_DETREND,
-    O_ESTIMATOR,
-    O_MIN_COHERENCE,
-    O_CHANNEL,
-    O_AXIS,
-    O_PURPOSE,
-    O_DAILY_HOURS,
-    O_SEAT_CH,
-    O_FLOOR_CH,
-    O_AT,
-    O_DRIVE,
-    O_APPARENT,
-    O_PROGRESS,
-    O_CHANNELS,
-    O_FULL_SCALE,
-    O_UNITS,
-    O_RATE,
-    O_SKIP,
-    O_ALL_BINS,
-    O_ACCELERATION,
-    O_PERIODIC,
-    O_PEAK,
-    O_CI,
-    O_BOOT,
-    O_BAND,
-    O_CHI2_MAP,
-    O_SOBOL,
-    O_MORRIS,
-    O_SAMPLES,
-    O_SELECT,
-    O_FRF_OUT,
-    O_QUANTITY,
-    O_FROM,
-    O_MAP_POINTS,
-    O_MINIMIZE,
-    O_CONSTRAINT,
-    O_STARTS,
-    O_TRADEOFF,
-    O_TRADEOFF_POINTS,
-    O_HELP
-};
-
-/* What a group's function sees besides the option. */
-typedef struct {
-    unsigned accept;
-    wc_cli_method_t method;
-} ctx_t;
-
-/* Takes option c (as typed: name) with its argument (NULL for a flag)
- * into cli.  Returns WC_OK or WC_EINPUT. */
-typedef int (*take_fn)(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
-                       const char *arg);
 
 static int take_common(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_range(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_method(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_fit(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_sweep(wc_cli_t *, const ctx_t *, int, const char *, const char *);
-static int take_ride(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_sens(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 static int take_design(wc_cli_t *, const ctx_t *, int, const char *, const char *);
-static int take_estimate(wc_cli_t *, const ctx_t *, int, const char *, const char *);
 
 /* group 0: every command; the method option: where ctx->method says */
 #define ANY 0u
@@ -189,50 +90,64 @@ static const struct {
     {{"resume", no_argument, NULL, O_RESUME}, WC_OPT_SWEEP, take_sweep},
     {{"fresh", no_argument, NULL, O_FRESH}, WC_OPT_SWEEP, take_sweep},
     {{"identity", no_argument, NULL, O_IDENTITY}, WC_OPT_SWEEP, take_sweep},
-    {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE, take_ride},
-    {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE | WC_OPT_ROAD, take_ride},
-    {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE | WC_OPT_ROAD | WC_OPT_RESPOND, take_ride},
-    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE | WC_OPT_ESTIMATE, take_ride},
-    {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE, take_ride},
-    {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE | WC_OPT_ROAD, take_ride},
+    {{"freq", required_argument, NULL, O_FREQ}, WC_OPT_RIDE, wc_cli_take_ride},
+    {{"road", required_argument, NULL, O_ROAD}, WC_OPT_RIDE | WC_OPT_ROAD, wc_cli_take_ride},
+    {{"speed", required_argument, NULL, O_SPEED}, WC_OPT_RIDE | WC_OPT_ROAD | WC_OPT_RESPOND, wc_cli_take_ride},
+    {{"psd", required_argument, NULL, O_PSD}, WC_OPT_RIDE | WC_OPT_ESTIMATE, wc_cli_take_ride},
+    {{"wheelbase", required_argument, NULL, O_WHEELBASE}, WC_OPT_RIDE, wc_cli_take_ride},
+    {{"duration", required_argument, NULL, O_DURATION}, WC_OPT_RIDE | WC_OPT_ROAD, wc_cli_take_ride},
     {{"weighting", required_argument, NULL, O_WEIGHTING}, WC_OPT_RIDE | WC_OPT_EVALUATE,
-     take_ride},
-    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE | WC_OPT_RESPOND | WC_OPT_ESTIMATE, take_ride},
-    {{"response", required_argument, NULL, O_RESPONSE}, WC_OPT_ESTIMATE, take_estimate},
-    {{"segment", required_argument, NULL, O_SEGMENT}, WC_OPT_ESTIMATE, take_estimate},
-    {{"resolution", required_argument, NULL, O_RESOLUTION}, WC_OPT_ESTIMATE, take_estimate},
-    {{"overlap", required_argument, NULL, O_OVERLAP}, WC_OPT_ESTIMATE, take_estimate},
-    {{"window", required_argument, NULL, O_WINDOW}, WC_OPT_ESTIMATE, take_estimate},
-    {{"detrend", required_argument, NULL, O_DETREND}, WC_OPT_ESTIMATE, take_estimate},
-    {{"estimator", required_argument, NULL, O_ESTIMATOR}, WC_OPT_ESTIMATE, take_estimate},
+     wc_cli_take_ride},
+    {{"input", required_argument, NULL, O_INPUT}, WC_OPT_RIDE | WC_OPT_RESPOND | WC_OPT_ESTIMATE, wc_cli_take_ride},
+    {{"response", required_argument, NULL, O_RESPONSE}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"segment", required_argument, NULL, O_SEGMENT}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"resolution", required_argument, NULL, O_RESOLUTION}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"overlap", required_argument, NULL, O_OVERLAP}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"window", required_argument, NULL, O_WINDOW}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"detrend", required_argument, NULL, O_DETREND}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
+    {{"estimator", required_argument, NULL, O_ESTIMATOR}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
     {{"min-coherence", required_argument, NULL, O_MIN_COHERENCE}, WC_OPT_ESTIMATE,
-     take_estimate},
-    {{"channel", required_argument, NULL, O_CHANNEL}, WC_OPT_EVALUATE, take_estimate},
-    {{"axis", required_argument, NULL, O_AXIS}, WC_OPT_EVALUATE, take_estimate},
-    {{"purpose", required_argument, NULL, O_PURPOSE}, WC_OPT_EVALUATE, take_estimate},
-    {{"daily-hours", required_argument, NULL, O_DAILY_HOURS}, WC_OPT_EVALUATE, take_estimate},
-    {{"seat", required_argument, NULL, O_SEAT_CH}, WC_OPT_EVALUATE, take_estimate},
-    {{"floor", required_argument, NULL, O_FLOOR_CH}, WC_OPT_EVALUATE, take_estimate},
-    {{"at", required_argument, NULL, O_AT}, WC_OPT_RESPOND, take_estimate},
-    {{"all-bins", no_argument, NULL, O_ALL_BINS}, WC_OPT_ESTIMATE, take_estimate},
+     wc_cli_take_estimate},
+    {{"channel", required_argument, NULL, O_CHANNEL}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"axis", required_argument, NULL, O_AXIS}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"purpose", required_argument, NULL, O_PURPOSE}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"daily-hours", required_argument, NULL, O_DAILY_HOURS}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"seat", required_argument, NULL, O_SEAT_CH}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"floor", required_argument, NULL, O_FLOOR_CH}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"at", required_argument, NULL, O_AT}, WC_OPT_RESPOND, wc_cli_take_estimate},
+    {{"all-bins", no_argument, NULL, O_ALL_BINS}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
     {{"channels", required_argument, NULL, O_CHANNELS},
-     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},
     {{"full-scale", required_argument, NULL, O_FULL_SCALE},
-     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},
     {{"units", required_argument, NULL, O_UNITS},
-     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},
     {{"rate", required_argument, NULL, O_RATE},
-     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},
     {{"skip", required_argument, NULL, O_SKIP},
-     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, take_estimate},
-    {{"acceleration", no_argument, NULL, O_ACCELERATION}, WC_OPT_ROAD, take_estimate},
-    {{"periodic", no_argument, NULL, O_PERIODIC}, WC_OPT_RESPOND, take_estimate},
-    {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE | WC_OPT_ROAD, take_ride},
-    {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, take_ride},
+     WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},
+    {{"acceleration", no_argument, NULL, O_ACCELERATION}, WC_OPT_ROAD, wc_cli_take_estimate},
+    {{"periodic", no_argument, NULL, O_PERIODIC}, WC_OPT_RESPOND, wc_cli_take_estimate},
+    {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE | WC_OPT_ROAD, wc_cli_take_ride},
+    {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, wc_cli_take_ride},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
 
-static int number_arg(const char *opt, const char *arg, double *v)
+/* The options that may be given again and again: lists. */
+static int repeatable(int c)
+{
+    return c == O_SET || c == O_PARAM || c == O_BOUND || c == O_VARY || c == O_AXIS ||
+           c == O_CONSTRAINT || c == O_QUANTITY;
+}
+
+/* "--NAME" into buf. */
+static const char *opt_name(const char *name, char buf[64])
+{
+    snprintf(buf, 64, "--%.56s", name);
+    return buf;
+}
+
+int wc_cli_number_arg(const char *opt, const char *arg, double *v)
 {
     if (wc_parse_double(arg, v))
         return wc_error(WC_EINPUT, "%s: '%.64s' is not a finite number", opt,
@@ -241,7 +156,7 @@ static int number_arg(const char *opt, const char *arg, double *v)
 }
 
 /* An integer option's value, at least min (0 or 1). */
-static int count_arg(const char *opt, const char *arg, long long min, size_t *v)
+int wc_cli_count_arg(const char *opt, const char *arg, long long min, size_t *v)
 {
     char *end;
     errno = 0;
@@ -258,9 +173,9 @@ static int count_arg(const char *opt, const char *arg, long long min, size_t *v)
 }
 
 /* A length of time or distance or a speed: > 0 (a wheelbase may be 0). */
-static int positive_arg(const char *opt, const char *arg, int zero_ok, double *v)
+int wc_cli_positive_arg(const char *opt, const char *arg, int zero_ok, double *v)
 {
-    int status = number_arg(opt, arg, v);
+    int status = wc_cli_number_arg(opt, arg, v);
     if (!status && !(*v > 0) && !(zero_ok && *v == 0))
         status = wc_error(WC_EINPUT, "%s must be > 0, got %s", opt, WC_G(*v));
     return status;
@@ -308,16 +223,16 @@ static int take_range(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     switch (c) {
     case O_FMIN:
         cli->have_fmin = 1;
-        return number_arg(name, arg, &cli->fmin);
+        return wc_cli_number_arg(name, arg, &cli->fmin);
     case O_FMAX:
         cli->have_fmax = 1;
-        return number_arg(name, arg, &cli->fmax);
+        return wc_cli_number_arg(name, arg, &cli->fmax);
     case O_DF:
         cli->have_df = 1;
-        return number_arg(name, arg, &cli->df);
+        return wc_cli_number_arg(name, arg, &cli->df);
     case O_POINTS:
         cli->have_points = 1;
-        return count_arg(name, arg, 1, &cli->points);
+        return wc_cli_count_arg(name, arg, 1, &cli->points);
     case O_LOG:
         cli->logspace = 1;
         return WC_OK;
@@ -378,7 +293,7 @@ static int take_design(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         cli->constraints[cli->nconstraints++] = (char *) arg;
         return WC_OK;
     case O_STARTS:
-        return count_arg(name, arg, 1, &cli->starts);
+        return wc_cli_count_arg(name, arg, 1, &cli->starts);
     case O_TRADEOFF:
         if (cli->tradeoff)
             return wc_error(WC_EINPUT, "--tradeoff is given twice (one trade-off curve a "
@@ -386,7 +301,7 @@ static int take_design(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         cli->tradeoff = arg;
         return WC_OK;
     case O_TRADEOFF_POINTS:
-        return count_arg(name, arg, 2, &cli->tradeoff_points);
+        return wc_cli_count_arg(name, arg, 2, &cli->tradeoff_points);
     }
     return wc_error(WC_EINPUT, "%s: not a design option", name);
 }
@@ -423,7 +338,7 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
                             name, arg);
         return WC_OK;
     case O_MAX_ITER:
-        return count_arg(name, arg, 1, &cli->max_iter);
+        return wc_cli_count_arg(name, arg, 1, &cli->max_iter);
     case O_CI:
         if ((cli->ci = wc_ci_method_lookup(arg)))
             return WC_OK;
@@ -431,7 +346,7 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
                         "profile or bootstrap)", arg);
     case O_BOOT:
         cli->boot_given = 1;
-        return count_arg(name, arg, 1, &cli->boot);
+        return wc_cli_count_arg(name, arg, 1, &cli->boot);
     case O_BAND:
         cli->band = arg;
         return WC_OK;
@@ -440,12 +355,12 @@ static int take_fit(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return WC_OK;
     case O_MAP_POINTS:
         cli->map_points_given = 1;
-        if (count_arg(name, arg, 2, &cli->map_points) || cli->map_points > 1000)
+        if (wc_cli_count_arg(name, arg, 2, &cli->map_points) || cli->map_points > 1000)
             return wc_error(WC_EINPUT, "--map-points: '%.64s' is not an integer from 2 to "
                             "1000", arg);
         return WC_OK;
     default: /* O_THREADS */
-        return count_arg(name, arg, 1, &cli->threads);
+        return wc_cli_count_arg(name, arg, 1, &cli->threads);
     }
 }
 
@@ -466,18 +381,18 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
         return wc_error(WC_EINPUT, "--peak: unknown peak '%.64s' (expected refined or "
                         "grid)", arg);
     case O_LHS:
-        return count_arg(name, arg, 1, &cli->lhs);
+        return wc_cli_count_arg(name, arg, 1, &cli->lhs);
     case O_RANDOM:
-        return count_arg(name, arg, 1, &cli->random);
+        return wc_cli_count_arg(name, arg, 1, &cli->random);
     case O_SOBOL:
-        return count_arg(name, arg, 1, &cli->sobol);
+        return wc_cli_count_arg(name, arg, 1, &cli->sobol);
     case O_MORRIS:
-        return count_arg(name, arg, 1, &cli->morris);
+        return wc_cli_count_arg(name, arg, 1, &cli->morris);
     case O_MAX_POINTS:
-        return count_arg(name, arg, 1, &cli->max_points);
+        return wc_cli_count_arg(name, arg, 1, &cli->max_points);
     case O_SEED: {
         size_t v;
-        int status = count_arg(name, arg, 1, &v);
+        int status = wc_cli_count_arg(name, arg, 1, &v);
         if (!status && v > WC_SEED_MAX)
             status = WC_EINPUT;
         if (status)
@@ -520,155 +435,13 @@ static int take_sweep(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     }
 }
 
-static int take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
-                         const char *arg)
-{
-    (void) ctx;
-    int status = WC_OK;
-    switch (c) {
-    case O_RESPONSE:
-        cli->response = arg;
-        break;
-    case O_SEGMENT:
-        status = positive_arg(name, arg, 0, &cli->segment);
-        break;
-    case O_RESOLUTION:
-        status = positive_arg(name, arg, 0, &cli->resolution);
-        break;
-    case O_OVERLAP:
-        status = number_arg(name, arg, &cli->overlap);
-        if (!status && !(cli->overlap >= 0 && cli->overlap < 1))
-            status = wc_error(WC_EINPUT, "%s must be within [0, 1), got %s", name,
-                              WC_G(cli->overlap));
-        cli->have_overlap = 1;
-        break;
-    case O_WINDOW:
-        cli->window = arg;
-        break;
-    case O_DETREND:
-        cli->detrend = arg;
-        break;
-    case O_ESTIMATOR:
-        cli->estimator = arg;
-        break;
-    case O_CHANNEL:
-        cli->channel = arg;
-        break;
-    case O_AXIS: {
-        char **a = realloc(cli->axes, (cli->naxes + 1) * sizeof *a);
-        if (!a)
-            return wc_error(WC_EFAIL, "out of memory");
-        cli->axes = a;
-        cli->axes[cli->naxes++] = (char *) arg;
-        break;
-    }
-    case O_PURPOSE:
-        if (strcmp(arg, "health") != 0 && strcmp(arg, "comfort") != 0)
-            return wc_error(WC_EINPUT, "%s: unknown purpose '%.64s' (expected health or "
-                            "comfort)", name, arg);
-        cli->purpose = arg;
-        break;
-    case O_DAILY_HOURS:
-        status = positive_arg(name, arg, 0, &cli->daily_hours);
-        if (!status && cli->daily_hours > 24)
-            status = wc_error(WC_EINPUT, "%s: a day has 24 hours, got %s", name,
-                              WC_G(cli->daily_hours));
-        break;
-    case O_SEAT_CH:
-        cli->seat_ch = arg;
-        break;
-    case O_FLOOR_CH:
-        cli->floor_ch = arg;
-        break;
-    case O_AT:
-        cli->at = arg;
-        break;
-    case O_ACCELERATION:
-        cli->acceleration = 1;
-        break;
-    case O_PERIODIC:
-        cli->periodic = 1;
-        break;
-    case O_ALL_BINS:
-        cli->all_bins = 1;
-        break;
-    case O_CHANNELS:
-        cli->channels = arg;
-        break;
-    case O_FULL_SCALE:
-        status = positive_arg(name, arg, 0, &cli->full_scale);
-        break;
-    case O_UNITS: {
-        wc_rec_quantity_t q;
-        double sc;
-        const char *si;
-        if ((status = wc_units_lookup(arg, &q, &sc, &si)))
-            status = wc_error_prefix(status, name);
-        cli->units = arg;
-        break;
-    }
-    case O_RATE:
-        status = positive_arg(name, arg, 0, &cli->rate);
-        if (!status && cli->rate > 1e9)
-            status = wc_error(WC_EINPUT, "%s: %s Hz is beyond 1e9 Hz", name, WC_G(cli->rate));
-        break;
-    case O_SKIP:
-        status = count_arg(name, arg, 0, &cli->skip);
-        cli->have_skip = 1;
-        break;
-    default: /* O_MIN_COHERENCE */
-        status = number_arg(name, arg, &cli->min_coherence);
-        if (!status && !(cli->min_coherence >= 0 && cli->min_coherence < 1))
-            status = wc_error(WC_EINPUT, "%s must be within [0, 1), got %s", name,
-                              WC_G(cli->min_coherence));
-    }
-    return status;
-}
-
-static int take_ride(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
-                     const char *arg)
-{
-    (void) ctx;
-    switch (c) {
-    case O_FREQ:
-        cli->freq_list = arg;
-        return WC_OK;
-    case O_ROAD:
-        cli->road = arg[0];
-        if (strlen(arg) != 1 || !strchr("ABCDEFGHabcdefgh", arg[0]))
-            return wc_error(WC_EINPUT, "--road: expected an ISO 8608 class A to H, got "
-                            "'%.64s'", arg);
-        return WC_OK;
-    case O_SPEED:
-        return positive_arg(name, arg, 0, &cli->speed);
-    case O_WHEELBASE:
-        return positive_arg(name, arg, 1, &cli->wheelbase);
-    case O_DURATION:
-        return positive_arg(name, arg, 0, &cli->duration);
-    case O_DT:
-        return positive_arg(name, arg, 0, &cli->dt);
-    case O_PSD:
-        cli->psd = arg;
-        return WC_OK;
-    case O_WEIGHTING:
-        cli->weighting = arg;
-        return WC_OK;
-    case O_INPUT:
-        cli->input = arg;
-        return WC_OK;
-    default: /* O_SUMMARY */
-        cli->summary = 1;
-        return WC_OK;
-    }
-}
-
 static int take_sens(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
                      const char *arg)
 {
     (void) ctx;
     switch (c) {
     case O_SAMPLES:
-        return count_arg(name, arg, 1, &cli->samples);
+        return wc_cli_count_arg(name, arg, 1, &cli->samples);
     case O_QUANTITY:
         cli->quantity[cli->nquantity++] = (char *) arg;
         return WC_OK;
@@ -720,6 +493,8 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
         !cli->constraints)
         return wc_error(WC_EFAIL, "out of memory");
     opterr = 0;
+    const char *first[N_OPTIONS + 1] = {NULL}; /* each option's value, once given */
+    char nbuf[64];
     optind = 0; /* glibc: full re-initialisation */
     const char *shortopts = (accept & WC_OPT_OUTPUT) ? "+:o:" : "+:";
     /* '+' stops at the first positional; we loop to allow options after. */
@@ -733,6 +508,20 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
             continue;
         }
         const char *opt = argv[optind - 1];
+        /* one rule for every option that takes one value: given twice is
+           refused (the last would silently win); the lists repeat */
+        if ((c == 'o' || (li >= 0 && longopts[li].has_arg == required_argument &&
+                          !repeatable(c))) && c != ':' && c != '?') {
+            size_t k = c == 'o' ? nl : (size_t) li;
+            if (first[k]) {
+                status = wc_error(WC_EINPUT, "%s is given twice ('%.64s', then '%.64s'): it "
+                                  "takes one value", c == 'o' ? "-o" : opt_name(longopts[li].name,
+                                                                                 nbuf),
+                                  first[k], optarg);
+                break;
+            }
+            first[k] = optarg;
+        }
         if (c == 'o') {
             status = take_common(cli, &ctx, c, "-o", optarg);
         } else if (c == ':') {
