@@ -17,7 +17,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
-	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
+	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age (doc/library.md: a release that only adds
 # functions increments current and age, one that changes or removes any
 # increments current and sets age to 0, one that changes none sets

@@ -49,9 +49,25 @@ START_TEST(test_respond_cosine)
         double want = GSL_REAL(h) * cos(th) - GSL_IMAG(h) * sin(th);
         ck_assert_msg(fabs(y[i] - want) < 1e-12, "sample %zu: %.15g, want %.15g", i, y[i], want);
     }
-    /* a length with a factor 7 is not one period wc_respond takes */
-    ck_assert_int_eq(wc_respond(m, sys, x, 1001, fs, WC_RESPOND_PERIODIC, &mass, 1, y, NULL),
-                     WC_EINPUT);
+    /* any length is one period: 1009 (a prime: Bluestein's algorithm) and
+       1001 = 7 11 13 (GSL's mixed radix) give the exact steady state too */
+    static const size_t lens[] = {1009, 1001};
+    for (size_t li = 0; li < 2; li++) {
+        size_t np = lens[li];
+        double fp = 7 * fs / (double) np;
+        for (size_t i = 0; i < np; i++)
+            x[i] = cos(2 * M_PI * fp * (double) i / fs);
+        ck_assert_int_eq(wc_respond(m, sys, x, np, fs, WC_RESPOND_PERIODIC, &mass, 1, y, NULL),
+                         WC_OK);
+        ck_assert_int_eq(wc_frf_eval(frf, fp, Y), WC_OK);
+        gsl_complex hp = gsl_vector_complex_get(Y, 0);
+        for (size_t i = 0; i < np; i++) {
+            double th = 2 * M_PI * fp * (double) i / fs;
+            double want = GSL_REAL(hp) * cos(th) - GSL_IMAG(hp) * sin(th);
+            ck_assert_msg(fabs(y[i] - want) < 1e-11, "n %zu, sample %zu: %.15g, want %.15g", np,
+                          i, y[i], want);
+        }
+    }
     mass = 3;
     ck_assert_int_eq(wc_respond(m, sys, x, n, fs, 0, &mass, 1, y, NULL), WC_EINPUT);
     x[5] = NAN;

@@ -130,11 +130,64 @@ START_TEST(test_equivalent_averages)
 }
 END_TEST
 
+
+/* The transforms under Welch's spectra against the DFT's definition, for
+   lengths GSL's mixed radix takes (1000, 1001 = 7 11 13) and ones with a
+   large prime factor, which Bluestein's algorithm takes (1009, 4093, 2 x
+   509, 17): one boxcar segment of two channels x, y, whose auto spectrum is
+   |X_k|^2 and cross spectrum conj(X_k) Y_k, times 2/n (1/n at 0 and n/2). */
+START_TEST(test_fft_any_length)
+{
+    static const size_t lens[] = {1000, 1001, 1009, 4093, 1018, 17};
+    const wc_window_t *box = wc_window_lookup("boxcar");
+    const wc_detrend_t *none = wc_detrend_lookup("none");
+    for (size_t li = 0; li < sizeof lens / sizeof lens[0]; li++) {
+        size_t n = lens[li], nb = n / 2 + 1;
+        double *x = malloc(2 * n * sizeof *x), *pxx = malloc(nb * sizeof *pxx),
+               *pxy = malloc(2 * nb * sizeof *pxy);
+        unsigned long long s = 99 + n;
+        for (size_t i = 0; i < 2 * n; i++) {
+            s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+            x[i] = (double) (s >> 11) / 9007199254740992.0 - 0.5;
+        }
+        const double *ch[2] = {x, x + n};
+        wc_welch_t *w = NULL;
+        ck_assert_int_eq(wc_welch_alloc(2, n, 0, box, none, &w), WC_OK);
+        ck_assert_uint_eq(wc_welch_add(w, ch, n), 1);
+        ck_assert_int_eq(wc_welch_spectra(w, 1, 0, pxx, NULL), WC_OK);
+        ck_assert_int_eq(wc_welch_spectra(w, 1, 1, NULL, pxy), WC_OK);
+        double worst = 0;
+        for (size_t k = 0; k < nb; k += (k < 20 ? 1 : 37)) {
+            long double xr = 0, xi = 0, yr = 0, yi = 0;
+            for (size_t j = 0; j < n; j++) {
+                long double th = -2 * 3.14159265358979323846264338327950288L *
+                                 (long double) ((unsigned long long) j * k % n) / (long double) n;
+                xr += x[j] * cosl(th);
+                xi += x[j] * sinl(th);
+                yr += x[n + j] * cosl(th);
+                yi += x[n + j] * sinl(th);
+            }
+            double d = (k == 0 || 2 * k == n ? 1.0 : 2.0) / (double) n;
+            double a = d * (double) (xr * xr + xi * xi), cr = d * (double) (xr * yr + xi * yi),
+                   ci = d * (double) (xr * yi - xi * yr);
+            worst = fmax(worst, fabs(pxx[k] - a) + fabs(pxy[2 * k] - cr) +
+                                    fabs(pxy[2 * k + 1] - ci));
+        }
+        ck_assert_msg(worst < 1e-12, "n %zu: off the DFT by %g", n, worst);
+        wc_welch_free(w);
+        free(x);
+        free(pxx);
+        free(pxy);
+    }
+}
+END_TEST
+
 Suite *spectral_suite(void)
 {
     Suite *s = suite_create("spectral");
     TCase *tc0 = tcase_create("core");
     tcase_add_test(tc0, test_windows);
+    tcase_add_test(tc0, test_fft_any_length);
     tcase_add_test(tc0, test_sinusoid_power);
     tcase_add_test(tc0, test_exact_response);
     tcase_add_test(tc0, test_equivalent_averages);

@@ -5,7 +5,8 @@
 # another order), for each window, detrend and estimator and two overlaps:
 # the bins, |H|, phase, coherence, the random errors (Bendat & Piersol with
 # Welch's equivalent averages) and the input's PSD against csd, welch and
-# coherence pooled over the runs, to 1e-8; then the data file through
+# coherence pooled over the runs, to 1e-8 (prime segments, 1009 and 2003
+# samples, by Bluestein's algorithm, too); then the data file through
 # wcfit fit and the PSD through wcfit seat, and bad recordings (exit 2).
 # Skipped (77) without python3-scipy, unless WCFIT_REQUIRE_SCIPY=1.
 set -u
@@ -15,7 +16,7 @@ need python3-scipy "${WCFIT_REQUIRE_SCIPY:-0}" "$py" -c 'import scipy'
 ref="$top_srcdir/tests/estimate_ref.py"
 "$py" "$ref" make "$tmp" 2>"$tmp/err" || bad "estimate_ref.py make: $(cat "$tmp/err")"
 runs="$tmp/run1.csv $tmp/run2.csv"
-for combo in "1000 500 hann mean h1" "1000 250 hamming linear h2" "512 0 boxcar none hv" \
+for combo in "1009 500 hann mean h1" "2003 1001 hamming linear h2" "1000 500 hann mean h1" "1000 250 hamming linear h2" "512 0 boxcar none hv" \
     "1250 625 flattop mean h1" "1000 900 hann linear hv"; do
     set -- $combo
     seg=$(awk -v n="$1" 'BEGIN { printf "%.10g", n / 250 }') ov=$(awk -v a="$2" -v n="$1" 'BEGIN { printf "%.10g", a / n }')

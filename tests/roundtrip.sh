@@ -98,8 +98,11 @@ refuse "respond the driven mass" "--select: 'frame' is the driven mass" "$WCFIT"
 refuse "respond no channel" "$tmp/sim.csv: no channel 'floor'" "$WCFIT" respond "$model" --input "$tmp/sim.csv:floor"
 refuse "respond which channel" "$tmp/sim.csv: 3 channels: say which" "$WCFIT" respond "$model" --input "$tmp/sim.csv"
 awk 'NR <= 4 || NR % 3 == 0' "$tmp/road.csv" | sed 's/^# sample_rate_hz: 1000$/# sample_rate_hz: 333.333333333333/' | awk 'NR < 200004' >"$tmp/odd.csv"
-refuse "respond periodic odd length" "--periodic: $tmp/odd.csv: a periodic input needs a length with no prime factor above 5" \
-    "$WCFIT" respond "$model" --input "$tmp/odd.csv:acceleration_ms2" --periodic
+# any length is one period now (its transform O(n log n): Bluestein's
+# algorithm where the length has a large prime factor)
+n_odd=$(grep -vc '^[#t]' "$tmp/odd.csv")
+expect "respond periodic odd length" 0 "$WCFIT" respond "$model" --input "$tmp/odd.csv:acceleration_ms2" --periodic --select seat -o "$tmp/odd_out.csv"
+[ "$(grep -vc '^[#t]' "$tmp/odd_out.csv")" = "$n_odd" ] && ok || bad "respond periodic odd length: $n_odd rows in, $(grep -vc '^[#t]' "$tmp/odd_out.csv") out"
 refuse "road without class" "road: expected --road A..H --speed V --duration T" "$WCFIT" road --speed 1 --duration 10
 refuse "road above Nyquist" "a road profile needs .* below the Nyquist frequency 50 Hz" "$WCFIT" road --road C --speed 1 --duration 10 --dt 0.01
 finish

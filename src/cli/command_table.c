@@ -358,11 +358,12 @@ static const char usage_respond[] =
     "occupant and cushion above a measured frame.  Masses tied to the ground\n"
     "other than through MASS (the wheels below a frame) are left out: the\n"
     "recording does not determine them.  The model is linear: an acceleration\n"
-    "in gives the masses' accelerations out, in the recording's units.  In the\n"
+    "in gives the masses' accelerations out (a displacement, displacements), in\n"
+    "SI; the input's mean (gravity, a sensor's bias) is removed and said.  In the\n"
     "frequency domain (FFT, the model's FRF at every bin, inverse FFT), exact\n"
-    "for a band-limited recording; zero-padded to twice its length (from rest),\n"
-    "or with --periodic taken as one period (its steady state; the length must\n"
-    "have no prime factor above 5, as wcfit road's have).\n";
+    "for a band-limited recording; padded to twice its length by a smooth return\n"
+    "from its last sample to its first, or with --periodic taken as one period\n"
+    "(its steady state; any length).\n";
 
 static const char usage_road[] =
     "Usage: wcfit road --road A..H --speed V --duration T [--dt DT] [--fmin F]\n"

@@ -1,6 +1,7 @@
 /* respond.c: response to a sampled input through the transmissibility
- * (see respond.h).  One real FFT of the input (GSL mixed radix, Singleton's
- * algorithm for factors 2, 3, 5), the model's FRF at each bin k/(N/fs)
+ * (see respond.h).  One real FFT of the input (fft.c: GSL's mixed radix,
+ * or Bluestein's algorithm for a length with a large prime factor), the
+ * model's FRF at each bin k/(N/fs)
  * (wc_frf_direct: one sparse factorisation per bin), one inverse FFT per
  * mass written.  At DC every mass moves with the ground (H = 1: a model
  * with a stiffness path to ground for every mass is statically rigid). */
@@ -8,13 +9,12 @@
 
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_fft_halfcomplex.h>
-#include <gsl/gsl_fft_real.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
+#include "fft_internal.h"
 #include "file.h"
 #include "frf.h"
 #include "ride.h"
@@ -35,21 +35,19 @@ int wc_respond(const wc_model_t *model, const wc_system_t *sys, const double *x,
         if (!isfinite(x[i]))
             return wc_error(WC_EINPUT, "sample %zu of the input is not finite", i + 1);
     int periodic = (flags & WC_RESPOND_PERIODIC) != 0;
-    if (periodic && wc_fft_length(n) != n)
-        return wc_error(WC_EINPUT, "a periodic input needs a length with no prime factor "
-                        "above 5 (the next is %zu samples), got %zu", wc_fft_length(n), n);
+    /* a periodic input is transformed at its own length, whatever it is */
     size_t N = periodic ? n : wc_fft_length(2 * n);
-    double *X = wc_calloc_n(N, 1, sizeof *X), *Z = wc_malloc_n(N, nout, sizeof *Z);
-    gsl_fft_real_wavetable *rw = gsl_fft_real_wavetable_alloc(N);
-    gsl_fft_halfcomplex_wavetable *hw = gsl_fft_halfcomplex_wavetable_alloc(N);
-    gsl_fft_real_workspace *ws = gsl_fft_real_workspace_alloc(N);
+    double *X = wc_calloc_n(N, 1, sizeof *X), *Z = wc_malloc_n(N, nout, sizeof *Z), *work = NULL;
+    wci_rfft_t *fft = NULL;
     gsl_vector_complex *Y = gsl_vector_complex_alloc(sys->n);
     wc_frf_t *frf = NULL;
-    int status = WC_OK, gs;
-    if (!X || !Z || !rw || !hw || !ws || !Y) {
+    int status = wci_rfft_alloc(N, &fft);
+    if (!status && wci_rfft_work(fft) && !(work = wc_malloc_n(wci_rfft_work(fft), 1, sizeof *work)))
         status = wc_error(WC_EFAIL, "out of memory for a %zu-point transform", N);
+    if (!status && (!X || !Z || !Y))
+        status = wc_error(WC_EFAIL, "out of memory for a %zu-point transform", N);
+    if (status)
         goto cleanup;
-    }
     if ((status = wc_frf_alloc(wc_frf_direct, sys, &frf)))
         goto cleanup;
     memcpy(X, x, n * sizeof *x);
@@ -61,10 +59,8 @@ int wc_respond(const wc_model_t *model, const wc_system_t *sys, const double *x,
         double s = (double) (k + 1) / (double) (N - n + 1);
         X[n + k] = x[n - 1] + (x[0] - x[n - 1]) * 0.5 * (1 - cos(M_PI * s));
     }
-    if ((gs = gsl_fft_real_transform(X, 1, N, rw, ws))) {
-        status = wc_error(WC_EFAIL, "FFT failed: %s", gsl_strerror(gs));
+    if ((status = wci_rfft_forward(fft, X, work)))
         goto cleanup;
-    }
     /* halfcomplex: X[0] DC, X[2k-1] + i X[2k] bin k, X[N-1] bin N/2 (N even) */
     for (size_t j = 0; j < nout; j++)
         Z[j * N] = X[0];
@@ -87,18 +83,15 @@ int wc_respond(const wc_model_t *model, const wc_system_t *sys, const double *x,
         }
     }
     for (size_t j = 0; j < nout; j++) {
-        if ((gs = gsl_fft_halfcomplex_inverse(Z + j * N, 1, N, hw, ws))) {
-            status = wc_error(WC_EFAIL, "inverse FFT failed: %s", gsl_strerror(gs));
+        if ((status = wci_rfft_inverse(fft, Z + j * N, work)))
             goto cleanup;
-        }
         memcpy(y + j * n, Z + j * N, n * sizeof *y);
     }
 cleanup:
     wc_frf_free(frf);
     gsl_vector_complex_free(Y);
-    gsl_fft_real_workspace_free(ws);
-    gsl_fft_halfcomplex_wavetable_free(hw);
-    gsl_fft_real_wavetable_free(rw);
+    wci_rfft_free(fft);
+    free(work);
     free(X);
     free(Z);
     return status;

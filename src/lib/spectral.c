@@ -3,12 +3,12 @@
  * GSL manual, "Fast Fourier Transforms", halfcomplex storage). */
 #include "spectral.h"
 
-#include <gsl/gsl_fft_real.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
+#include "fft_internal.h"
 
 const wc_window_t wc_windows[] = {
     {"hann", WC_WINDOW_HANN, "Hann, periodic", 2, 0.444},
@@ -90,8 +90,8 @@ struct wc_welch {
     double *cross;     /* nch x 2 nbins: sums of conj(X0) Xc */
     size_t nseg;
     double neq;
-    gsl_fft_real_wavetable *wt;
-    gsl_fft_real_workspace *ws;
+    wci_rfft_t *fft;   /* any length in O(n log n) */
+    double *work;      /* its work, or NULL */
 };
 
 void wc_welch_free(wc_welch_t *w)
@@ -103,10 +103,8 @@ void wc_welch_free(wc_welch_t *w)
     free(w->seg);
     free(w->auto_);
     free(w->cross);
-    if (w->wt)
-        gsl_fft_real_wavetable_free(w->wt);
-    if (w->ws)
-        gsl_fft_real_workspace_free(w->ws);
+    wci_rfft_free(w->fft);
+    free(w->work);
     free(w);
 }
 
@@ -132,9 +130,11 @@ int wc_welch_alloc(size_t nch, size_t nperseg, size_t noverlap, const wc_window_
     w->seg = wc_malloc_n(nch, nperseg, sizeof *w->seg);
     w->auto_ = wc_calloc_n(nch, w->nbins, sizeof *w->auto_);
     w->cross = wc_calloc_n(nch, 2 * w->nbins, sizeof *w->cross);
-    w->wt = gsl_fft_real_wavetable_alloc(nperseg);
-    w->ws = gsl_fft_real_workspace_alloc(nperseg);
-    if (!w->win || !w->rho2 || !w->seg || !w->auto_ || !w->cross || !w->wt || !w->ws) {
+    int fs = wci_rfft_alloc(nperseg, &w->fft);
+    if (!fs && wci_rfft_work(w->fft))
+        w->work = wc_malloc_n(wci_rfft_work(w->fft), 1, sizeof *w->work);
+    if (!w->win || !w->rho2 || !w->seg || !w->auto_ || !w->cross || fs ||
+        (wci_rfft_work(w->fft) && !w->work)) {
         wc_welch_free(w);
         return wc_error(WC_EFAIL, "out of memory");
     }
@@ -177,7 +177,7 @@ static int transform(wc_welch_t *w, double *s)
     }
     for (size_t i = 0; i < n; i++)
         s[i] *= w->win[i];
-    return gsl_fft_real_transform(s, 1, n, w->wt, w->ws);
+    return wci_rfft_forward(w->fft, s, w->work);
 }
 
 /* Bin k of a halfcomplex transform s of n points. */

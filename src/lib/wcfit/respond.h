@@ -31,8 +31,8 @@ extern "C" {
 
 /* y[j * n + i], i < n, the response of mass masses[j] (j < nout) of sys
  * (built from model) to x[0 .. n-1] sampled at rate_hz at the ground (the
- * rear links as well: no delay).  A periodic x needs a length n that
- * wc_fft_length(n) returns (2^a 3^b 5^c).  progress, if not NULL, is called
+ * rear links as well: no delay).  A periodic x may have any length (its
+ * transform is O(n log n) for any n).  progress, if not NULL, is called
  * now and then with the frequency bins done of all.  Returns WC_OK,
  * WC_EINPUT (bad sizes, a non-finite sample) or WC_EFAIL (no memory, a
  * singular frequency); y is then unspecified. */
