@@ -326,4 +326,25 @@ expect "--columns, one name" 2 "$WCFIT" fit "$model" "$tmp/wide.csv" --columns "
 grep -q "^wcfit: --columns: name the header's frequency and transmissibility columns" "$tmp/err" && ok || bad "--columns message: $(cat "$tmp/err")"
 expect "--columns, a name not in the header" 2 "$WCFIT" fit "$model" "$tmp/wide.csv" --columns "f,|T|"
 grep -q "wide.csv:1:1: the header has no column 'f' (the frequency column asked for)" "$tmp/err" && ok || bad "--columns, missing: $(cat "$tmp/err")"
+# a fit that ends on its bound (exp(log(hi)) rounds past hi) starts its
+# intervals, band and chi2 map there: none refuses it as "outside its bounds"
+printf 'freq_hz,transmissibility\n' >"$tmp/flat.csv"
+for f in 1 2 3 4 5 6 7 8 9 10 11 12; do echo "$f,1.0" >>"$tmp/flat.csv"; done
+for hi in 2.3e6 7e6 4.1e6 1.9e6; do
+    for o in "--ci bootstrap" "--ci profile" "--band $tmp/b.csv" "--chi2-map cushion.k,cushion.c=$tmp/m.csv --map-points 5"; do
+        # shellcheck disable=SC2086
+        expect "on its bound $hi, $o" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/flat.csv" --bound cushion.k=1e3:$hi $o
+    done
+done
+# --fit phase --absolute-sigma takes the phase's sd: data with
+# phase_sd_deg and no sd are fitted, data without it refused
+"$WCFIT" road --road C --speed 1 --duration 60 --dt 0.002 --acceleration -o "$tmp/road.csv" &&
+    "$WCFIT" respond "$top_srcdir/params/foam.yaml" --input "$tmp/road.csv:acceleration_ms2" --periodic --select frame,seat -o "$tmp/ride.csv" &&
+    "$WCFIT" estimate "$tmp/ride.csv" --input frame --response seat --segment 4 --fmax 20 -o "$tmp/e.csv" || bad "the estimate for the phase fit"
+grep -v '^#' "$tmp/e.csv" | cut -d, -f1,2,4,5 | sed '1i # observable: seat_transmissibility' >"$tmp/phsd.csv"
+expect "phase, absolute sigma, phase_sd only" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/phsd.csv" --fit phase --absolute-sigma
+grep -q 'standard errors from the sd as given (absolute sigma)' "$tmp/out" && ok || bad "phase absolute sigma: $(head -5 "$tmp/out")"
+grep -v '^#' "$tmp/e.csv" | cut -d, -f1,2,4 >"$tmp/ph.csv"
+expect "phase, absolute sigma, no phase_sd" 2 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/ph.csv" --fit phase --absolute-sigma
+grep -q "absolute sigma takes the data's phase_sd_deg as the measurement's: the data have none" "$tmp/err" && ok || bad "no phase sd: $(cat "$tmp/err")"
 finish

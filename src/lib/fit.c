@@ -202,7 +202,10 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
     wc_pos_t dpos = {data->file, 0, 0};
     int status = WC_OK;
     *out = NULL;
-    if (opt->absolute_sigma && (!data->sd || data->kind == WC_DATA_PEAK))
+    /* absolute sigma needs the sd of what is fitted: |T|'s, or for a phase
+       fit alone its phase_sd_deg (checked below) */
+    int phase_only = opt->what && opt->what->kind == WC_FIT_PHASE;
+    if (opt->absolute_sigma && (data->kind == WC_DATA_PEAK || (!data->sd && !phase_only)))
         return wc_error_at(WC_EINPUT, &dpos, "absolute sigma takes the data's sd as the "
                            "measurement's: the data have %s", data->kind == WC_DATA_PEAK
                                ? "a peak (two numbers) and no sd" : "no sd column");

@@ -26,6 +26,9 @@ void wci_fit_to_external(const wc_fit_t *fit, const double *u, double *p,
         if (q->bounded) {
             double a = log(q->lo), b = log(q->hi);
             p[j] = exp(a + (b - a) * (1 + sin(u[j])) / 2);
+            /* exp(log(hi)) may round past hi: a value on its bound is on it,
+               so that a fit ending there starts an interval or band there */
+            p[j] = GSL_MAX(q->lo, GSL_MIN(q->hi, p[j]));
             if (dpdu)
                 dpdu[j] = p[j] * (b - a) * cos(u[j]) / 2;
         } else {
