@@ -224,4 +224,10 @@ awk -F, '$1 == 1 { a = $6; b = $7 } END {
     e = sqrt((a - x) ^ 2 + (b - y) ^ 2) / sqrt(x * x + y * y); exit !(b > 33 && e < 1e-10) }' "$tmp/out" &&
     ok || bad "damped pair at k1/c1 = 1e7: $(sed -n 2p "$tmp/out")"
 
+# a huge number in an option is printed as a number, not 300 digits
+printf 'time_s,frame,seat\n' >"$tmp/r.csv"
+i=0; while [ $i -lt 40 ]; do echo "$i,$((i % 3)),$((i % 5))" >>"$tmp/r.csv"; i=$((i + 1)); done
+check "--segment 1e300" "wcfit: --segment: a segment of 1e+300 s is 1e+300 samples at 1 Hz" "$WCFIT" estimate "$tmp/r.csv" --input frame --response seat --segment 1e300
+check "--duration 1e300" "wcfit: road: --duration / --dt gives 4e+303 samples (16 to 1e8)" "$WCFIT" road --road C --speed 1 --duration 1e300
+for f in "$tmp/err"; do [ "$(wc -c <"$f")" -lt 200 ] && ok || bad "a long message: $(wc -c <"$f") bytes"; done
 finish

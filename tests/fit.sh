@@ -347,4 +347,14 @@ grep -q 'standard errors from the sd as given (absolute sigma)' "$tmp/out" && ok
 grep -v '^#' "$tmp/e.csv" | cut -d, -f1,2,4 >"$tmp/ph.csv"
 expect "phase, absolute sigma, no phase_sd" 2 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/ph.csv" --fit phase --absolute-sigma
 grep -q "absolute sigma takes the data's phase_sd_deg as the measurement's: the data have none" "$tmp/err" && ok || bad "no phase sd: $(cat "$tmp/err")"
+# R's write.csv quotes the header (and may quote numbers); a spreadsheet
+# may end every line with a separator: both read as the plain file
+printf '"freq_hz","transmissibility"\n"1",1.0\n2,1.05\n3,1.1\n4,1.2\n5,1.1\n' >"$tmp/rq.csv"
+printf 'freq_hz,transmissibility,\n1,1.0,\n2,1.05,\n3,1.1,\n4,1.2,\n5,1.1,\n' >"$tmp/tc.csv"
+printf 'freq_hz,transmissibility\n1,1.0\n2,1.05\n3,1.1\n4,1.2\n5,1.1\n' >"$tmp/plain.csv"
+for f in plain rq tc; do
+    expect "data file $f" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/$f.csv" --format csv
+    grep -E '^cushion\.[kc],' "$tmp/out" >"$tmp/fit_$f"
+done
+cmp -s "$tmp/fit_plain" "$tmp/fit_rq" && cmp -s "$tmp/fit_plain" "$tmp/fit_tc" && [ -s "$tmp/fit_plain" ] && ok || bad "quoted or trailing-comma data fit otherwise"
 finish

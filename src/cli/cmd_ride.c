@@ -331,7 +331,7 @@ int wc_cmd_road(wc_cli_t *cli)
     double nd = ceil(cli->duration / dt - 1e-9);
     size_t n = nd >= 16 && nd <= 1e8 ? wc_fft_length((size_t) nd) : 0; /* periodic */
     if (n < 16 || n > 100000000) {
-        status = wc_error(WC_EINPUT, "road: --duration / --dt gives %.0f samples (16 to 1e8)",
+        status = wc_error(WC_EINPUT, "road: --duration / --dt gives %.6g samples (16 to 1e8)",
                           nd);
         goto cleanup;
     }

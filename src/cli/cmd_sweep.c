@@ -291,7 +291,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
         want *= (double) axes[a].n;
     size_t limit = cli->max_points ? cli->max_points : WC_SWEEP_DEFAULT_POINTS;
     if (want > (double) limit) {
-        status = wc_error(WC_EINPUT, "sweep of %.0f points is over the limit of "
+        status = wc_error(WC_EINPUT, "sweep of %.6g points is over the limit of "
                           "%zu (raise it with --max-points, up to %lu)",
                           want, limit, WC_SWEEP_MAX_POINTS);
         goto cleanup;

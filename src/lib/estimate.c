@@ -185,7 +185,7 @@ static int segments(wc_estimate_info_t *I, const wc_recording_t *const *runs, si
         const char *what = o->segment_s > 0       ? "segment"
                            : o->resolution_hz > 0 ? "resolution"
                                                   : "the default resolution";
-        return wc_error(WC_EINPUT, "%s: a segment of %.6g s is %.0f samples at %.10g Hz: it "
+        return wc_error(WC_EINPUT, "%s: a segment of %.6g s is %.6g samples at %.10g Hz: it "
                         "must be at least 4 and at most the shortest run's %zu (%.6g s)",
                         what, len, ns, fs, nmin, (double) nmin / fs);
     }

@@ -197,7 +197,7 @@ static int make_points(wc_sweep_t *sw, wc_sample_t sample, size_t nsamples,
         for (size_t a = 0; a < na; a++)
             total *= (double) sw->axis[a].n;
         if (total > (double) WC_SWEEP_MAX_POINTS)
-            return wc_error(WC_EINPUT, "sweep of %.0f points (limit %lu)", total,
+            return wc_error(WC_EINPUT, "sweep of %.6g points (limit %lu)", total,
                             WC_SWEEP_MAX_POINTS);
         sw->npoints = (size_t) total;
     } else if (sample == WC_SAMPLE_SOBOL || sample == WC_SAMPLE_MORRIS) {

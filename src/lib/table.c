@@ -92,17 +92,47 @@ static int comment(parser_t *P, char *text)
     return WC_OK;
 }
 
-/* Splits line into at most WC_TABLE_MAX_FIELDS fields at ',' ';' or tab;
- * col[] gets 1-based columns.  Returns the number of fields
- * (WC_TABLE_MAX_FIELDS + 1: too many). */
-static int split(char *line, char **field, size_t *col)
+/* Splits line into at most WC_TABLE_MAX_FIELDS fields at ',' ';' or tab
+ * outside double quotes (a quoted field, as R's write.csv writes headers,
+ * is unquoted in place: "" is a quote); col[] gets 1-based columns.  Returns
+ * the number of fields (WC_TABLE_MAX_FIELDS + 1: too many); *trail is 1
+ * when the line ends with a separator (its last field empty). */
+static int split(char *line, char **field, size_t *col, int *trail)
 {
     int n = 0;
     char *p = line;
+    *trail = 0;
     for (;;) {
         if (n == WC_TABLE_MAX_FIELDS)
             return n + 1;
         char *start = p;
+        while (*p == ' ')
+            p++;
+        if (*p == '"') { /* quoted: copied over itself without its quotes */
+            char *out = p, *q = p + 1;
+            for (; *q && !(*q == '"' && q[1] != '"'); q++) {
+                if (*q == '"')
+                    q++;
+                *out++ = *q;
+            }
+            if (*q == '"')
+                q++;
+            char *rest = out;
+            while (*q && *q != ',' && *q != ';' && *q != '\t')
+                *rest++ = *q++; /* anything after the closing quote, kept */
+            p = q;
+            char end = *p;
+            *rest = '\0';
+            field[n] = trim(start);
+            col[n] = (size_t) (start - line) + 1;
+            n++;
+            if (!end)
+                return n;
+            p++;
+            if (!*p)
+                *trail = 1;
+            continue;
+        }
         while (*p && *p != ',' && *p != ';' && *p != '\t')
             p++;
         char end = *p;
@@ -113,6 +143,8 @@ static int split(char *line, char **field, size_t *col)
         if (!end)
             return n;
         p++;
+        if (!*p)
+            *trail = 1;
     }
 }
 
@@ -302,8 +334,11 @@ int wc_table_parse(const char *name, const char *text, size_t len,
 static int title(parser_t *P, char **field, size_t *col, int nf, int *status)
 {
     int empty = 0, named = 0;
-    for (int i = 0; i < nf && i < WC_TABLE_MAX_FIELDS; i++)
+    for (int i = 0; i < nf && i < WC_TABLE_MAX_FIELDS; i++) {
         field[i][0] ? named++ : empty++;
+        if ((i % 2 == 0) != (field[i][0] != '\0'))
+            return 0; /* a title is "name,,name,": a header ending in ',' is not one */
+    }
     if (!empty || !isalpha((unsigned char) field[0][0]))
         return 0;
     if (named > 1)
@@ -358,7 +393,8 @@ int wc_table_parse_named(const char *name, const char *text, size_t len,
         P.mixed = strchr(s, ',') && (strchr(s, ';') || strchr(s, '\t'));
         char *field[WC_TABLE_MAX_FIELDS];
         size_t col[WC_TABLE_MAX_FIELDS];
-        int nf = split(s, field, col);
+        int trail;
+        int nf = split(s, field, col, &trail);
         for (int i = 0; i < nf && i < WC_TABLE_MAX_FIELDS; i++)
             col[i] += (size_t) (s - buf);
         double dummy;
@@ -367,6 +403,8 @@ int wc_table_parse_named(const char *name, const char *text, size_t len,
         if (words && !titled && (titled = 1, title(&P, field, col, nf, &status)))
             continue;
         titled = 1;
+        if (trail && nf > 1 && nf <= WC_TABLE_MAX_FIELDS)
+            nf--; /* a separator ending every line (some spreadsheets write one) */
         P.mixed = P.mixed && !words; /* a header's names may hold commas' neighbours */
         if (words)
             status = header(&P, field, col, nf);
