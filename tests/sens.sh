@@ -135,4 +135,8 @@ expect "biased interval" 0 "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e
 awk -F, '$1 == "seat_transmissibility_peak" && $2 == "cushion.c" && ($3 < $4 || $3 > $5 || $6 < $7 || $6 > $8) { n++ } END { exit n != 1 }' "$tmp/out" &&
     grep -q '^wcfit: warning: seat_transmissibility_peak, cushion.c: a bootstrap interval does not contain its estimate' "$tmp/err" &&
     ok || bad "biased interval not said: $(cat "$tmp/err")"
+# a Sobol study with 400 or more resamplings says it is one (a dangling
+# else printed a Morris header under it)
+expect "Sobol, --boot 400" 0 "$WCFIT" sensitivity "$model" --vary cushion.k=1e4:1e6 --vary cushion.c=100:1000 --samples 16 --boot 400
+grep -q '^wcfit sensitivity: Sobol indices' "$tmp/out" && ! grep -q 'Morris' "$tmp/out" && ok || bad "Sobol header: $(head -n 3 "$tmp/out")"
 finish

@@ -382,20 +382,18 @@ int wc_cmd_sensitivity(wc_cli_t *cli)
     FILE *fp = o.fp;
     int table = cli->format == WC_FORMAT_TABLE;
     size_t nboot = cli->boot_given ? cli->boot : 1000;
-    if (table) {
-        if (S.kind == WC_SENS_SOBOL)
-            fprintf(fp, "wcfit sensitivity: Sobol indices, Saltelli design of %zu base samples "
-                    "(%zu runs, seed %lu); first order by Saltelli 2010, total by Jansen; 95 %% "
-                    "intervals from %zu bootstrap resamplings\n", S.n, S.runs, S.seed, nboot);
+    if (table && S.kind == WC_SENS_SOBOL) {
+        fprintf(fp, "wcfit sensitivity: Sobol indices, Saltelli design of %zu base samples "
+                "(%zu runs, seed %lu); first order by Saltelli 2010, total by Jansen; 95 %% "
+                "intervals from %zu bootstrap resamplings\n", S.n, S.runs, S.seed, nboot);
         /* a 95 % percentile has 2.5 % of the resamplings beyond it */
-        if (S.kind == WC_SENS_SOBOL && nboot < 400)
+        if (nboot < 400)
             fprintf(fp, "(the interval bounds rest on the %.0f most extreme resamplings on "
                     "each side; --boot 400 or more puts 10 beyond them)\n",
                     ceil(0.025 * (double) nboot));
-        else
-            fprintf(fp, "wcfit sensitivity: Morris screening, %zu trajectories (%zu runs, seed "
-                    "%lu); elementary effects per unit of each axis' range\n", S.n, S.runs,
-                    S.seed);
+    } else if (table) {
+        fprintf(fp, "wcfit sensitivity: Morris screening, %zu trajectories (%zu runs, seed "
+                "%lu); elementary effects per unit of each axis' range\n", S.n, S.runs, S.seed);
     }
     wc_csv_t w;
     static const char *const sh[] = {"quantity", "parameter", "S1", "S1_lo", "S1_hi",
