@@ -44,4 +44,16 @@ grep -q "^wcfit: $tmp/slow.csv, channel z: Wk: a rate of 150 Hz cannot carry its
 expect "purpose without axes" 2 "$WCFIT" evaluate "$tmp/r1.csv" --channel z --purpose comfort
 expect "bad axis" 2 "$WCFIT" evaluate "$tmp/r1.csv" --axis w=z
 grep -q '^wcfit: --axis w=z: expected x=CH, y=CH or z=CH' "$tmp/err" && ok || bad "axis: $(cat "$tmp/err")"
+# a_w's error from the digital filter where the signal has its energy: for
+# a sinusoid it is the filter's own error at its frequency, |H|/|W| - 1,
+# with |W| from Annex A (wcfit weighting) and |H| the digital a_w over the
+# unweighted one (a 2 s fade-in keeps the start-up transient out of both)
+awk 'BEGIN { print "# sample_rate_hz: 250"; print "seat"; for (i = 0; i < 60000; i++) { t = i / 250; printf "%.17g\n", (t < 2 ? t / 2 : 1) * sin(2 * 3.141592653589793 * 60 * t) } }' >"$tmp/s60.csv"
+expect "evaluate a 60 Hz sine at 250 Hz" 0 "$WCFIT" evaluate "$tmp/s60.csv" --channel seat --format csv
+awd=$(awk -F, '$3 == "aw_ms2" { print $4 }' "$tmp/out") awe=$(awk -F, '$3 == "aw_weighting_error" { print $4 }' "$tmp/out")
+"$WCFIT" evaluate "$tmp/s60.csv" --channel seat --weighting none --format csv >"$tmp/none"
+aw0=$(awk -F, '$3 == "aw_ms2" { print $4 }' "$tmp/none")
+w60=$("$WCFIT" weighting Wk --freq 60 --format csv | awk -F, 'NR == 2 { print $2 }')
+want=$(awk -v a="$awd" -v b="$aw0" -v w="$w60" 'BEGIN { printf "%.12g", a / b / w - 1 }')
+near "$awe" "$want" 2e-4 && awk -v e="$awe" 'BEGIN { exit !(e > 0.01 || e < -0.01) }' && grep -q "the digital Wk makes a_w .* off ISO 2631-1 Annex A's for this signal" "$tmp/err" && ok || bad "a_w's error: $awe, want $want ($(cat "$tmp/err"))"
 finish

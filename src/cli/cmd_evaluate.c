@@ -20,6 +20,7 @@
 #define MAX_RUNS 256
 #define MAX_CH 16
 #define TAU 1.0 /* s: ISO 2631-1's running r.m.s. */
+#define WC_AW_ERROR_WARN 0.01 /* a_w's error from the digital filter: warned above */
 
 typedef struct {
     const char *label;             /* channel, or "x" etc. for an axis */
@@ -57,7 +58,8 @@ static void band(const wc_weighting_t *w, double fs, double *lo, double *hi)
 /* Weights channel c of r (its offset, the mean, removed into *offset)
    into a new array and computes its values. */
 static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
-                    wc_exposure_t *e, double *offset, double *dev, double *dev_hz)
+                    wc_exposure_t *e, double *offset, double *dev, double *dev_hz,
+                    double *aw_err, int *offset_sig)
 {
     wc_wfilter_t f;
     int status = wc_wfilter_init(&f, w, r->rate_hz);
@@ -70,15 +72,22 @@ static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
     if (!aw)
         return wc_error(WC_EFAIL, "out of memory");
     *offset = wc_exposure_weigh(&f, r->x + c * r->n, r->n, aw);
+    double var = 0; /* of the samples about their mean: the offset's scale */
+    for (size_t i = 0; i < r->n; i++)
+        var += gsl_pow_2(r->x[c * r->n + i] - *offset) / (double) r->n;
+    *offset_sig = fabs(*offset) > 0.01 * sqrt(var);
     wc_exposure_compute(aw, r->n, r->rate_hz, TAU, e);
     band(w, r->rate_hz, &lo, &hi);
     *dev = hi > lo ? wc_wfilter_deviation(&f, lo, hi, dev_hz) : 0;
+    /* a_w's own error, where this signal has its energy */
+    *aw_err = wc_wfilter_aw_error(&f, r->x + c * r->n, r->n);
     free(aw);
     return WC_OK;
 }
 
 static void print_values(const out_t *o, const char *run, const item_t *it,
-                         const wc_exposure_t *e, double offset, double dev, double dev_hz)
+                         const wc_exposure_t *e, double offset, double dev, double dev_hz,
+                         double aw_err)
 {
     if (o->table) {
         if (isnan(e->mtvv))
@@ -98,7 +107,7 @@ static void print_values(const out_t *o, const char *run, const item_t *it,
              {"crest", e->crest}, {"mtvv_ms2", e->mtvv}, {"mtvv_exp_ms2", e->mtvv_exp},
              {"vdv_ms175", e->vdv}, {"mtvv_ratio", e->mtvv_ratio},
              {"vdv_ratio", e->vdv_ratio}, {"offset_ms2", offset}, {"weighting_deviation", dev},
-             {"weighting_deviation_at_hz", dev_hz}};
+             {"weighting_deviation_at_hz", dev_hz}, {"aw_weighting_error", aw_err}};
     for (size_t i = 0; i < sizeof q / sizeof q[0]; i++)
         row(o, run, it->label, q[i].q, q[i].v);
 }
@@ -230,9 +239,11 @@ int wc_cmd_evaluate(wc_cli_t *cli)
     for (size_t k = 0; k < nrun && !status; k++) {
         const wc_recording_t *r = rec[k];
         wc_exposure_t e[MAX_CH];
-        double dev[MAX_CH], dev_hz[MAX_CH], off[MAX_CH];
+        double dev[MAX_CH], dev_hz[MAX_CH], off[MAX_CH], awe[MAX_CH];
+        int offsig[MAX_CH];
         for (size_t i = 0; i < nit && !status; i++)
-            status = evaluate(r, ch[k][i], it[i].w, &e[i], &off[i], &dev[i], &dev_hz[i]);
+            status = evaluate(r, ch[k][i], it[i].w, &e[i], &off[i], &dev[i], &dev_hz[i],
+                              &awe[i], &offsig[i]);
         if (status)
             break;
         if (out.table) {
@@ -245,18 +256,20 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                     "VDV/awT4");
         }
         for (size_t i = 0; i < nit; i++)
-            print_values(&out, r->file, &it[i], &e[i], off[i], dev[i], dev_hz[i]);
+            print_values(&out, r->file, &it[i], &e[i], off[i], dev[i], dev_hz[i], awe[i]);
         for (size_t i = 0; i < nit; i++)
             advice(&out, it[i].label, &e[i]);
         for (size_t i = 0; out.table && i < nit; i++)
-            if (fabs(off[i]) > 1e-3 * e[i].rms)
+            if (offsig[i]) /* not a mean of noise */
                 fprintf(o.fp, "  %s: offset %.5g m/s^2 (the mean: gravity or a sensor's bias) "
                         "removed before weighting\n", it[i].label, off[i]);
-        for (size_t i = 0; out.table && i < nit; i++)
-            if (it[i].w && dev[i] > 0.02)
-                fprintf(o.fp, "  %s: the digital %s is %.2g %% off ISO 2631-1 Annex A at %.3g "
-                        "Hz at this rate (record faster for less)\n", it[i].label,
-                        it[i].w->name, 100 * dev[i], dev_hz[i]);
+        for (size_t i = 0; i < nit; i++) /* a_w's error where the signal has its energy */
+            if (it[i].w && (fabs(awe[i]) > WC_AW_ERROR_WARN || (isnan(awe[i]) && dev[i] > 0.02)))
+                fprintf(out.table ? o.fp : stderr, "%s%s: the digital %s makes a_w %.2g %% off "
+                        "ISO 2631-1 Annex A's for this signal at this rate (the filter is "
+                        "%.2g %% off at %.3g Hz; record faster for less)\n",
+                        out.table ? "  " : "wcfit: warning: ", it[i].label, it[i].w->name,
+                        100 * (isnan(awe[i]) ? dev[i] : awe[i]), 100 * dev[i], dev_hz[i]);
         if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */
             double av = 0, vdv4 = 0, awx = NAN, awy = NAN, awz = NAN;
             for (size_t i = 0; i < nit; i++) {

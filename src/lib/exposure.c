@@ -6,6 +6,8 @@
 #include <stdlib.h>
 
 #include "error.h"
+#include "file.h"
+#include "spectral.h"
 
 /* One analog section (b0 s^2 + b1 s + b2) / (s^2 + a1 s + a2) into the
    digital one by the bilinear transform s = k (z - 1) / (z + 1), k =
@@ -94,6 +96,36 @@ double wc_wfilter_error(const wc_wfilter_t *f, double hz)
         h = gsl_complex_mul(h, gsl_complex_div(num, den));
     }
     return gsl_complex_abs(h) / wc_weighting_eval(f->w, hz) - 1;
+}
+
+double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n)
+{
+    if (!f->w || n < 64)
+        return NAN;
+    size_t seg = 64;
+    while (2 * seg <= n && 2 * seg <= 8 * f->fs)
+        seg *= 2;
+    wc_welch_t *w = NULL;
+    double *p = NULL, num = 0, den = 0;
+    if (wc_welch_alloc(1, seg, seg / 2, wc_window_lookup("hann"), wc_detrend_lookup("mean"),
+                       &w) || !(p = wc_malloc_n(seg / 2 + 1, 1, sizeof *p))) {
+        wc_welch_free(w);
+        wc_error_clear();
+        return NAN;
+    }
+    const double *ch[1] = {x};
+    wc_welch_add(w, ch, n);
+    int st = wc_welch_spectra(w, f->fs, 0, p, NULL);
+    for (size_t k = 1; !st && 2 * k < seg; k++) {
+        double hz = (double) k * f->fs / (double) seg, W = wc_weighting_eval(f->w, hz);
+        double e = 1 + wc_wfilter_error(f, hz);
+        den += p[k] * W * W;
+        num += p[k] * W * W * e * e;
+    }
+    wc_welch_free(w);
+    free(p);
+    wc_error_clear();
+    return !st && den > 0 ? sqrt(num / den) - 1 : NAN;
 }
 
 double wc_wfilter_deviation(const wc_wfilter_t *f, double fmin, double fmax, double *at_hz)

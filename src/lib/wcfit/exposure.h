@@ -61,6 +61,14 @@ double wc_wfilter_error(const wc_wfilter_t *f, double hz);
  * points), and where, into *at_hz. */
 double wc_wfilter_deviation(const wc_wfilter_t *f, double fmin, double fmax, double *at_hz);
 
+/* The relative error of the weighted r.m.s. of x[n] that the digital
+ * filter makes against Annex A's weighting, where x has its energy:
+ *   sqrt(sum_k P_k |H(f_k)|^2 / sum_k P_k |W(f_k)|^2) - 1
+ * over the bins of x's Welch PSD P (Hann, segments of up to 8 s, a power
+ * of 2 samples, half overlapping, each less its mean) below fs / 2.  NaN
+ * with no weighting, a record of fewer than 64 samples, or no memory. */
+double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n);
+
 typedef struct {
     double duration_s;  /* T = n / fs */
     double rms;         /* a_w, weighted r.m.s., m/s^2 */
