@@ -137,7 +137,9 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
     char b1[32];
     int sqp = S->method->search == wc_design_methods[0].search;
     if (cli->format == WC_FORMAT_CSV) {
-        fprintf(fp, "quantity,value\nmodel,%s\nobjective,%s\n", cli->pos[0], cli->minimize);
+        fprintf(fp, "quantity,value\nmodel,");
+        wc_csv_field(fp, cli->pos[0]); /* a file name may hold a comma */
+        fprintf(fp, "\nobjective,%s\n", cli->minimize);
         for (size_t j = 0; j < S->np; j++)
             fprintf(fp, "%s,%.12g\n%s.start,%.12g\n%s.lower,%.12g\n%s.upper,%.12g\n",
                     S->par[j].path, r->p[j], S->par[j].path, start[j], S->par[j].path,
