@@ -155,4 +155,15 @@ expect "odd name: estimate" 0 "$WCFIT" estimate "$tmp/$odd" --input frame --resp
 [ "$(grep -c '^# source: ' "$tmp/odd_est.csv")" = 1 ] && grep -q 'a,b "c"\\x0Ad' "$tmp/odd_est.csv" && ok || bad "odd name in the estimate's comment: $(grep source "$tmp/odd_est.csv")"
 expect "odd name: fit reads it" 0 "$WCFIT" fit "$top_srcdir/params/foam.yaml" "$tmp/odd_est.csv" --format json
 "$py" -c "import json; json.loads(open('$tmp/out', 'rb').read().decode('utf-8'))" && ok || bad "fit json with an odd source"
+# a PSD that says the mass it stands for (--at): applied there, refused
+# elsewhere
+expect "estimate --psd --at frame" 0 "$WCFIT" estimate "$tmp/clean.csv" --input frame --response seat --segment 4 --fmax 30 --psd "$tmp/psd_at.csv" --at frame -o "$tmp/e_at.csv"
+grep -q '^# at: frame$' "$tmp/psd_at.csv" && ok || bad "no '# at:' line: $(head -n 6 "$tmp/psd_at.csv")"
+expect "seat at the mass" 0 "$WCFIT" seat "$foam" --drive frame --psd "$tmp/psd_at.csv" --fmin 0.5 --fmax 30
+expect "seat at the ground" 2 "$WCFIT" seat "$foam" --psd "$tmp/psd_at.csv" --fmin 0.5 --fmax 30
+grep -q "the PSD stands for the motion of frame ('# at: frame'), but the model is driven at the ground: drive frame for it to be applied there (--drive MASS)" "$tmp/err" && ok || bad "at the ground: $(cat "$tmp/err")"
+sed 's/^# at: frame$/# at: pelvis/' "$tmp/psd_at.csv" >"$tmp/psd_pelvis.csv"
+expect "seat at another mass" 2 "$WCFIT" seat "$foam" --drive frame --psd "$tmp/psd_pelvis.csv" --fmin 0.5 --fmax 30
+grep -q "the PSD stands for the motion of pelvis ('# at: pelvis'), but the model is driven at frame: drive pelvis" "$tmp/err" && ok || bad "at another mass: $(cat "$tmp/err")"
+expect "--at without --psd" 2 "$WCFIT" estimate "$tmp/clean.csv" --input frame --response seat --at frame
 finish

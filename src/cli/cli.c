@@ -114,7 +114,7 @@ static const struct {
     {{"daily-hours", required_argument, NULL, O_DAILY_HOURS}, WC_OPT_EVALUATE, wc_cli_take_estimate},
     {{"seat", required_argument, NULL, O_SEAT_CH}, WC_OPT_EVALUATE, wc_cli_take_estimate},
     {{"floor", required_argument, NULL, O_FLOOR_CH}, WC_OPT_EVALUATE, wc_cli_take_estimate},
-    {{"at", required_argument, NULL, O_AT}, WC_OPT_RESPOND, wc_cli_take_estimate},
+    {{"at", required_argument, NULL, O_AT}, WC_OPT_RESPOND | WC_OPT_ESTIMATE, wc_cli_take_estimate},
     {{"all-bins", no_argument, NULL, O_ALL_BINS}, WC_OPT_ESTIMATE, wc_cli_take_estimate},
     {{"channels", required_argument, NULL, O_CHANNELS},
      WC_OPT_ESTIMATE | WC_OPT_EVALUATE | WC_OPT_RESPOND, wc_cli_take_estimate},

@@ -266,6 +266,11 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
     char warnbuf[800];
     if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
         fprintf(fp, "# warning: %s\n", warnbuf);
+    if (cli->at) { /* the model mass the channel stands for */
+        fprintf(fp, "# at: ");
+        wc_comment_text(fp, cli->at);
+        fputc('\n', fp);
+    }
     fprintf(fp, "# channel: ");
     wc_comment_text(fp, cli->input);
     fprintf(fp, "\n# (measured on that channel, not at the ground; wcfit seat "
@@ -301,6 +306,9 @@ int wc_cmd_estimate(wc_cli_t *cli)
     char path[1200];
     if (cli->have_fmin && cli->have_fmax && !(cli->fmax > cli->fmin))
         return wc_error(WC_EINPUT, "--fmin %g must be below --fmax %g", cli->fmin, cli->fmax);
+    if (cli->at && !cli->psd)
+        return wc_error(WC_EINPUT, "--at MASS says which model mass the --psd stands for: "
+                        "give --psd FILE too");
     if ((status = parse_channels(&E, cli)))
         goto done;
     /* every output opened (a bad directory found) before the work, and

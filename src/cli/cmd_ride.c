@@ -111,7 +111,7 @@ int wc_cli_ride_input(const wc_cli_t *cli, const wc_model_t *m, const char *cmd,
     char msg[1024];
     snprintf(msg, sizeof msg, "%s", wc_error_message());
     if (status == WC_EINPUT && (strstr(msg, "drive the mass it stands for") ||
-                                strstr(msg, "but the model is driven")))
+                                strstr(msg, "for it to be applied there")))
         return wc_error(status, "--psd %s (--drive MASS)", msg);
     return status;
 }

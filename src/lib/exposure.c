@@ -98,6 +98,8 @@ double wc_wfilter_error(const wc_wfilter_t *f, double hz)
     return gsl_complex_abs(h) / wc_weighting_eval(f->w, hz) - 1;
 }
 
+#define WFILTER_PSD_SEGMENTS 256
+
 double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n)
 {
     if (!f->w || n < 64)
@@ -107,14 +109,20 @@ double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n)
         seg *= 2;
     wc_welch_t *w = NULL;
     double *p = NULL, num = 0, den = 0;
-    if (wc_welch_alloc(1, seg, seg / 2, wc_window_lookup("hann"), wc_detrend_lookup("mean"),
-                       &w) || !(p = wc_malloc_n(seg / 2 + 1, 1, sizeof *p))) {
+    if (wc_welch_alloc(1, seg, 0, wc_window_lookup("hann"), wc_detrend_lookup("mean"), &w) ||
+        !(p = wc_malloc_n(seg / 2 + 1, 1, sizeof *p))) {
         wc_welch_free(w);
         wc_error_clear();
         return NAN;
     }
-    const double *ch[1] = {x};
-    wc_welch_add(w, ch, n);
+    /* at most WFILTER_PSD_SEGMENTS segments, spread evenly over the record:
+       a ratio of two integrals over the PSD needs no more averages, and an
+       hour at 1 kHz costs 0.03 s instead of 0.3 s a channel */
+    size_t nseg = n / seg, use = nseg < WFILTER_PSD_SEGMENTS ? nseg : WFILTER_PSD_SEGMENTS;
+    for (size_t s = 0; s < use; s++) {
+        const double *ch[1] = {x + (s * nseg / use) * seg};
+        wc_welch_add(w, ch, seg);
+    }
     int st = wc_welch_spectra(w, f->fs, 0, p, NULL);
     for (size_t k = 1; !st && 2 * k < seg; k++) {
         double hz = (double) k * f->fs / (double) seg, W = wc_weighting_eval(f->w, hz);

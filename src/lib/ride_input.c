@@ -84,8 +84,8 @@ int wc_ride_input_init(wc_ride_input_t *in, const wc_model_t *model,
     const wc_spectrum_t *sp = &in->spec;
     if (!status && sp->at && (!model->driven || strcmp(sp->at, model->driven) != 0))
         status = wc_error(WC_EINPUT, "%s: the PSD stands for the motion of %s ('# at: %s'), "
-                          "but the model is driven %s%s: drive %s", req->psd, sp->at, sp->at,
-                          model->driven ? "at " : "at the ground",
+                          "but the model is driven %s%s: drive %s for it to be applied there",
+                          req->psd, sp->at, sp->at, model->driven ? "at " : "at the ground",
                           model->driven ? model->driven : "", sp->at);
     else if (!status && sp->channel && !sp->at && !model->driven)
         status = wc_error(WC_EINPUT, "%s: the PSD was measured on channel %s, not at the "

@@ -65,7 +65,8 @@ double wc_wfilter_deviation(const wc_wfilter_t *f, double fmin, double fmax, dou
  * filter makes against Annex A's weighting, where x has its energy:
  *   sqrt(sum_k P_k |H(f_k)|^2 / sum_k P_k |W(f_k)|^2) - 1
  * over the bins of x's Welch PSD P (Hann, segments of up to 8 s, a power
- * of 2 samples, half overlapping, each less its mean) below fs / 2.  NaN
+ * of 2 samples, each less its mean; at most 256 of them, spread evenly over
+ * the record) below fs / 2.  NaN
  * with no weighting, a record of fewer than 64 samples, or no memory. */
 double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n);
 
