@@ -119,7 +119,9 @@ START_TEST(test_offset_invariant)
         wc_wfilter_t f;
         if (wc_wfilter_init(&f, w, fs) != WC_OK)
             continue;
-        double m0 = wc_exposure_weigh(&f, x, n, a), m1 = wc_exposure_weigh(&f, y, n, b);
+        double s0, s1;
+        double m0 = wc_exposure_weigh(&f, x, n, a, &s0), m1 = wc_exposure_weigh(&f, y, n, b, &s1);
+        ck_assert_double_eq_tol(s1, s0, 1e-12);
         ck_assert_double_eq_tol(m1 - m0, 9.80665, 1e-12);
         wc_exposure_t e0, e1;
         wc_exposure_compute(a, n, fs, 1, &e0);

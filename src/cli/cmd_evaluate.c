@@ -71,11 +71,9 @@ static int evaluate(const wc_recording_t *r, size_t c, const wc_weighting_t *w,
     double *aw = wc_malloc_n(r->n, 1, sizeof *aw), lo, hi;
     if (!aw)
         return wc_error(WC_EFAIL, "out of memory");
-    *offset = wc_exposure_weigh(&f, r->x + c * r->n, r->n, aw);
-    double var = 0; /* of the samples about their mean: the offset's scale */
-    for (size_t i = 0; i < r->n; i++)
-        var += gsl_pow_2(r->x[c * r->n + i] - *offset) / (double) r->n;
-    *offset_sig = fabs(*offset) > 0.01 * sqrt(var);
+    double sd;
+    *offset = wc_exposure_weigh(&f, r->x + c * r->n, r->n, aw, &sd);
+    *offset_sig = fabs(*offset) > 0.01 * sd; /* more than noise's mean */
     wc_exposure_compute(aw, r->n, r->rate_hz, TAU, e);
     band(w, r->rate_hz, &lo, &hi);
     *dev = hi > lo ? wc_wfilter_deviation(&f, lo, hi, dev_hz) : 0;

@@ -68,14 +68,19 @@ void wc_wfilter_run(const wc_wfilter_t *f, const double *x, size_t n, double *y)
     }
 }
 
-double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw)
+double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw,
+                         double *sd)
 {
-    double m = 0;
+    double m = 0, ss = 0;
     for (size_t i = 0; i < n; i++) /* pairwise would be no better here: */
         m += x[i];                 /* the mean's error is far below a_w's */
     m = n ? m / (double) n : 0;
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         aw[i] = x[i] - m;
+        ss += aw[i] * aw[i];
+    }
+    if (sd)
+        *sd = n ? sqrt(ss / (double) n) : 0;
     wc_wfilter_run(f, aw, n, aw);
     return m;
 }
@@ -98,7 +103,7 @@ double wc_wfilter_error(const wc_wfilter_t *f, double hz)
     return gsl_complex_abs(h) / wc_weighting_eval(f->w, hz) - 1;
 }
 
-#define WFILTER_PSD_SEGMENTS 256
+#define WFILTER_PSD_SEGMENTS 64
 
 double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n)
 {
@@ -117,7 +122,7 @@ double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n)
     }
     /* at most WFILTER_PSD_SEGMENTS segments, spread evenly over the record:
        a ratio of two integrals over the PSD needs no more averages, and an
-       hour at 1 kHz costs 0.03 s instead of 0.3 s a channel */
+       hour at 1 kHz costs 0.01 s instead of 0.3 s a channel */
     size_t nseg = n / seg, use = nseg < WFILTER_PSD_SEGMENTS ? nseg : WFILTER_PSD_SEGMENTS;
     for (size_t s = 0; s < use; s++) {
         const double *ch[1] = {x + (s * nseg / use) * seg};

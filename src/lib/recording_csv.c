@@ -235,7 +235,10 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
             size_t fl = 0;
             while (i + fl < ll && !wci_is_sep(s[i + fl]))
                 fl++;
-            if (fl && memchr(f, '"', fl))
+            size_t lead = 0; /* a quoted field may hold a separator */
+            while (lead < fl && (f[lead] == ' ' || f[lead] == '\t'))
+                lead++;
+            if (lead < fl && f[lead] == '"')
                 fl = wci_field_len(f, ll - i);
             wc_pos_t p = {name, c.line, (unsigned long) i + 1};
             if (k == ncol) {
@@ -245,7 +248,23 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
                                      "header", ncol);
                 goto fail;
             }
-            if (!wci_field_text(f, fl, buf, sizeof buf)) {
+            int fits;
+            if (lead < fl && f[lead] == '"') {
+                fits = wci_field_text(f, fl, buf, sizeof buf); /* quoted */
+            } else { /* the row loop's own: trimmed and copied */
+                size_t a = 0, b = fl;
+                while (a < b && (f[a] == ' ' || f[a] == '\t'))
+                    a++;
+                while (b > a && (f[b - 1] == ' ' || f[b - 1] == '\t' || f[b - 1] == '\r'))
+                    b--;
+                if (b > a && f[a] == '"') {
+                    fits = wci_field_text(f, fl, buf, sizeof buf);
+                } else if ((fits = b - a < sizeof buf)) {
+                    memcpy(buf, f + a, b - a);
+                    buf[b - a] = '\0';
+                }
+            }
+            if (!fits) {
                 status = wc_error_at(WC_EINPUT, &p, "field %zu is too long", k + 1);
                 goto fail;
             }

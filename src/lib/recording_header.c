@@ -13,36 +13,9 @@
 #include "recording.h"
 #include "recording_internal.h"
 
-int wci_is_sep(char ch)
-{
-    return ch == ',' || ch == ';' || ch == '\t';
-}
 
 
-/* The next line (without its '\n' and a '\r' before it) into *s, *ll;
-   0 at the end. */
-int wci_next_line(cursor_t *c, const char **s, size_t *ll)
-{
-    if (c->pos >= c->len)
-        return 0;
-    const char *p = c->text + c->pos, *nl = memchr(p, '\n', c->len - c->pos);
-    size_t n = nl ? (size_t) (nl - p) : c->len - c->pos;
-    c->pos += n + 1;
-    c->line++;
-    if (n && p[n - 1] == '\r')
-        n--;
-    *s = p;
-    *ll = n;
-    return 1;
-}
 
-int wci_blank(const char *s, size_t ll)
-{
-    for (size_t i = 0; i < ll; i++)
-        if (!isspace((unsigned char) s[i]))
-            return 0;
-    return 1;
-}
 
 /* The length of the field at s[0..ll): up to the next separator outside
    double quotes. */

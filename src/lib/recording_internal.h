@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "error.h"
 #include "recording.h"
@@ -96,10 +97,35 @@ slow:
 }
 
 
-int wci_is_sep(char ch);
-/* The next line (without its '\n' and a '\r' before it); 0 at the end. */
-int wci_next_line(cursor_t *c, const char **s, size_t *ll);
-int wci_blank(const char *s, size_t ll);
+/* The hot helpers of the row loop, inline: a separator; the next line
+   (without its '\n' and a '\r' before it; 0 at the end); a blank line. */
+static inline int wci_is_sep(char ch)
+{
+    return ch == ',' || ch == ';' || ch == '\t';
+}
+
+static inline int wci_next_line(cursor_t *c, const char **s, size_t *ll)
+{
+    if (c->pos >= c->len)
+        return 0;
+    const char *p = c->text + c->pos, *nl = memchr(p, '\n', c->len - c->pos);
+    size_t n = nl ? (size_t) (nl - p) : c->len - c->pos;
+    c->pos += n + 1;
+    c->line++;
+    if (n && p[n - 1] == '\r')
+        n--;
+    *s = p;
+    *ll = n;
+    return 1;
+}
+
+static inline int wci_blank(const char *s, size_t ll)
+{
+    for (size_t i = 0; i < ll; i++)
+        if (s[i] != ' ' && s[i] != '\t' && s[i] != '\r' && s[i] != '\v' && s[i] != '\f')
+            return 0;
+    return 1;
+}
 /* The length of the field at s[0..ll): to the next separator outside quotes. */
 size_t wci_field_len(const char *s, size_t ll);
 /* A field's text, unquoted and trimmed, into buf[size]; 0 if it does not fit. */

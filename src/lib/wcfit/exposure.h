@@ -51,8 +51,10 @@ void wc_wfilter_run(const wc_wfilter_t *f, const double *x, size_t n, double *y)
 /* aw[n] = x[n] less its mean, weighted (wc_wfilter_run; aw may be x):
  * the weighted values of a recording do not depend on a constant offset
  * (a DC-coupled accelerometer's 1 g, a sensor's bias), with a weighting or
- * without one.  Returns the mean removed, in x's units. */
-double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw);
+ * without one.  Returns the mean removed, in x's units; *sd (unless NULL)
+ * the samples' standard deviation about it (the offset's scale). */
+double wc_exposure_weigh(const wc_wfilter_t *f, const double *x, size_t n, double *aw,
+                         double *sd);
 
 /* |H_digital(f)| / |W(f)| - 1 at f Hz (< fs / 2). */
 double wc_wfilter_error(const wc_wfilter_t *f, double hz);
@@ -65,7 +67,7 @@ double wc_wfilter_deviation(const wc_wfilter_t *f, double fmin, double fmax, dou
  * filter makes against Annex A's weighting, where x has its energy:
  *   sqrt(sum_k P_k |H(f_k)|^2 / sum_k P_k |W(f_k)|^2) - 1
  * over the bins of x's Welch PSD P (Hann, segments of up to 8 s, a power
- * of 2 samples, each less its mean; at most 256 of them, spread evenly over
+ * of 2 samples, each less its mean; at most 64 of them, spread evenly over
  * the record) below fs / 2.  NaN
  * with no weighting, a record of fewer than 64 samples, or no memory. */
 double wc_wfilter_aw_error(const wc_wfilter_t *f, const double *x, size_t n);
