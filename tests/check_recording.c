@@ -196,6 +196,10 @@ START_TEST(test_daq)
     snprintf(text, sizeof text, "# units: m/s2\ntime_s,frame,seat\n%s", body);
     ck_assert_int_eq(parse_o(text, &o, &r), WC_OK);
     wc_recording_free(r);
+    snprintf(text, sizeof text, "time_s,frame,seat (g)\n%s", body);
+    ck_assert_int_eq(parse_o(text, &o, &r), WC_EINPUT);
+    ck_assert_msg(strstr(wc_error_message(), "r.csv:1:14: channel seat is in g, but the units "
+                         "given are m/s^2"), "%s", wc_error_message());
     /* no time column: the rate given, or a preamble's */
     wc_rec_opts_t ro = {NULL, 0, 0, NULL, 250, 0, 0};
     snprintf(text, sizeof text, "frame,seat\n%s", rows(20, 0, ","));

@@ -40,8 +40,9 @@ static int channel_units(wc_recording_t *r, size_t ch, const char *hu, const wc_
             return wc_error_at(WC_EINPUT, fpos, "%s", msg);
         }
         if (fq != q || fsc != sc)
-            return wc_error_at(WC_EINPUT, hpos, "channel %.64s is in %.32s, but the file's "
-                               "units are %.32s", r->name[ch], hu, fu);
+            return wc_error_at(WC_EINPUT, hpos, "channel %.64s is in %.32s, but %s are %.32s",
+                               r->name[ch], hu, fpos->line ? "the file's units" : "the units given",
+                               fu);
     }
     r->quantity[ch] = q;
     r->scale[ch] = sc;
