@@ -149,7 +149,8 @@ grep -q "wcfit_estimate options come in pairs: NAME, VALUE" "$tmp/errors.txt" &&
 for c in '1: .*an axis is a row {PATH, LO, HI, N\[, "log"\]}: 3 columns' '2: .*bounds are for params' \
     '3: .*params must be a cell of parameter paths' '4: .*series must be a name' \
     '5: .*ci must be covariance, profile or bootstrap' '6: .*boot must be a whole number from 1 to 10000000, got -5' \
-    '7: .*seed must be a whole number from 1 to 4294967295, got nan'; do
+    '7: .*seed must be a whole number from 1 to 4294967295, got nan' \
+    "8: .*channel frame: a channel's samples are a vector, got a 8 x 8 matrix"; do
     grep -q "^round4 $c" "$tmp/errors.txt" && ok || bad "round 4, case ${c%%:*}: $(grep "^round4 ${c%%:*}:" "$tmp/errors.txt")"
 done
 finish

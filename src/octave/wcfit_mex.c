@@ -785,6 +785,9 @@ static int run_of(const mxArray *runs, size_t k, wc_recording_t **out)
         names[c] = mxGetFieldNameByNumber(ch, (int) c);
         if (!v || !mxIsDouble(v) || mxIsComplex(v))
             return wc_error(WC_EINPUT, "channel %s: samples must be real numbers", names[c]);
+        if (mxGetNumberOfDimensions(v) > 2 || (mxGetM(v) > 1 && mxGetN(v) > 1))
+            return wc_error(WC_EINPUT, "channel %s: a channel's samples are a vector, got a "
+                            "%zu x %zu matrix", names[c], (size_t) mxGetM(v), (size_t) mxGetN(v));
         if (c == 0)
             n = mxGetNumberOfElements(v);
         else if (mxGetNumberOfElements(v) != n)
