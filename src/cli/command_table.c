@@ -296,6 +296,17 @@ static const char usage_design[] =
     "static deflection, from the optimum's down to the least the bounds allow\n"
     "(CSV; --tradeoff-points N, default 8; scripts/plot tradeoff draws it).\n";
 
+/* How estimate, evaluate and respond read a recording (their --help). */
+#define READING_HELP \
+    "A recording's header may name the time column time_s, time, t, 'Time (s)',\n" \
+    "'time [ms]', ... and a channel's units ('Seat Z (m/s^2)', 'seat [g]'; or a\n" \
+    "row of units under it); a preamble before it is skipped (--skip N: the\n" \
+    "header is after N lines), a byte-order mark and quotes are read; every\n" \
+    "channel is converted to SI (g, mg, mm/s^2, ft/s^2, in/s^2; mm, in, ...;\n" \
+    "--units U for a file that gives none, default m/s^2; unknown units are\n" \
+    "refused); --rate HZ for a file with no time column (or one printed with\n" \
+    "too few decimals).  A constant channel is refused.\n"
+
 static const char usage_estimate[] =
     "Usage: wcfit estimate RECORDING... --input CH --response CH[,CH...]\n"
     "                      [--segment S | --resolution HZ] [--overlap F]\n"
@@ -330,14 +341,7 @@ static const char usage_estimate[] =
     "of in the file ('# warning:', which fit repeats).  --psd FILE writes the\n"
     "input's PSD as wcfit seat --drive MASS --psd reads it, with its channel,\n"
     "units and quantity, and with --at MASS the model mass it stands for.\n"
-    "A recording's header may name the time column time_s, time, t, 'Time (s)',\n"
-    "'time [ms]', ... and a channel's units ('Seat Z (m/s^2)', 'seat [g]'; or a\n"
-    "row of units under it); a preamble before it is skipped (--skip N: the\n"
-    "header is after N lines), a byte-order mark and quotes are read; every\n"
-    "channel is converted to SI (g, mg, mm/s^2, ft/s^2, in/s^2; mm, in, ...;\n"
-    "--units U for a file that gives none, default m/s^2; unknown units are\n"
-    "refused); --rate HZ for a file with no time column (or one printed with\n"
-    "too few decimals).  A constant channel is refused.\n";
+    READING_HELP;
 
 static const char usage_evaluate[] =
     "Usage: wcfit evaluate RECORDING... (--channel CH[,CH...] | --axis x|y|z=CH...\n"
@@ -362,14 +366,7 @@ static const char usage_evaluate[] =
     "per run and its mean, sd and range over the runs.  A rate whose Nyquist\n"
     "frequency is not above the weighting's band limit is refused; a record\n"
     "shorter than 1 s has no MTVV (said).\n"
-    "A recording's header may name the time column time_s, time, t, 'Time (s)',\n"
-    "'time [ms]', ... and a channel's units ('Seat Z (m/s^2)', 'seat [g]'; or a\n"
-    "row of units under it); a preamble before it is skipped (--skip N: the\n"
-    "header is after N lines), a byte-order mark and quotes are read; every\n"
-    "channel is converted to SI (g, mg, mm/s^2, ft/s^2, in/s^2; mm, in, ...;\n"
-    "--units U for a file that gives none, default m/s^2; unknown units are\n"
-    "refused); --rate HZ for a file with no time column (or one printed with\n"
-    "too few decimals).  A constant channel is refused.\n";
+    READING_HELP;
 
 static const char usage_respond[] =
     "Usage: wcfit respond MODEL --input RECORDING:CHANNEL [--at ground|MASS]\n"
@@ -388,7 +385,8 @@ static const char usage_respond[] =
     "frequency domain (FFT, the model's FRF at every bin, inverse FFT), exact\n"
     "for a band-limited recording; padded to twice its length by a smooth return\n"
     "from its last sample to its first, or with --periodic taken as one period\n"
-    "(its steady state; any length).\n";
+    "(its steady state; any length).\n"
+    READING_HELP;
 
 static const char usage_road[] =
     "Usage: wcfit road --road A..H --speed V --duration T [--dt DT] [--fmin F]\n"
