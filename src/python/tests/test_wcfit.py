@@ -505,6 +505,17 @@ def test_round4_options_checked_as_the_command_line_checks_them(tmp_path):
     e_g = wcfit.estimate([d], "frame", "seat", resolution=1)
     e_ms2 = wcfit.estimate([dicts[0]], "frame", "seat", resolution=1)
     assert np.allclose(e_g.psd["psd"], e_ms2.psd["psd"] * 9.80665 ** 2, rtol=1e-12)
+    # a file with no units line read in g with --units' units= (and its rate)
+    p = tmp_path / "g.csv"
+    fr, se = dicts[0]["channels"]["frame"], dicts[0]["channels"]["seat"]
+    with open(p, "w") as fp:
+        fp.write("frame,seat\n")
+        for a, b in zip(fr, se):
+            fp.write("%.17g,%.17g\n" % (a, b))
+    e_file = wcfit.estimate(str(p), "frame", "seat", resolution=1, units="g", rate=200)
+    assert np.allclose(e_file.psd["psd"], e_g.psd["psd"], rtol=1e-12)
+    with pytest.raises(wcfit.WcfitError, match="unknown units 'V'"):
+        wcfit.estimate(str(p), "frame", "seat", units="V", rate=200)
     m = wcfit.Model(MODEL)
     f = np.array([[1.0, 2.0], [3.0, 4.0]])
     t = m.frf(f, "seat_transmissibility")

@@ -846,8 +846,16 @@ class Estimate:
             ", ".join(self.responses), self.segments, self.averages, self.df)
 
 
-def _recording(run):
-    """A recording handle from a path or a dict {"rate_hz", "channels":
+class _RecOpts(ctypes.Structure):
+    """wc_rec_opts_t: how a recording file is read."""
+    _fields_ = [("names", ctypes.POINTER(ctypes.c_char_p)), ("nnames", _sz),
+                ("full_scale", _d), ("units", ctypes.c_char_p), ("rate_hz", _d),
+                ("skip", _sz), ("have_skip", ctypes.c_int)]
+
+
+def _recording(run, units=None, rate=None, skip=None):
+    """A recording handle from a path (read with units, rate, skip as
+    wcfit's --units, --rate, --skip) or a dict {"rate_hz", "channels":
     {name: samples}, "units"}."""
     h = _vp()
     if isinstance(run, dict):
@@ -871,13 +879,16 @@ def _recording(run):
                                      None if units is None else str(units).encode(), len(names),
                                      arr, x.shape[1], _ptr(x), ctypes.byref(h)))
     else:
-        _check(_lib.wc_recording_open(os.fsencode(run), None, 1, ctypes.byref(h)))
+        o = _RecOpts(None, 0, 0.0, None if units is None else str(units).encode(),
+                     0.0 if rate is None else float(rate),
+                     0 if skip is None else _count(skip, "skip", 0, 1e9), int(skip is not None))
+        _check(_lib.wc_recording_open(os.fsencode(run), ctypes.byref(o), 1, ctypes.byref(h)))
     return h
 
 
 def estimate(runs, input, response, window=None, detrend=None, estimator=None, segment=None,
              resolution=None, overlap=None, fmin=None, fmax=None, min_coherence=0.0,
-             all_bins=False):
+             all_bins=False, units=None, rate=None, skip=None):
     """Transmissibility of each response channel over the input channel
     from one or more runs, as wcfit estimate computes it: runs a list of
     recordings, each a file (CSV or a sound file) or a dict {"rate_hz": fs,
@@ -885,7 +896,9 @@ def estimate(runs, input, response, window=None, detrend=None, estimator=None, s
     or a list; window ("hann", "hamming", "boxcar", "flattop"), detrend
     ("none", "mean", "linear"), estimator ("h1", "h2", "hv"), segment (s)
     or resolution (Hz; default 0.25 Hz), overlap (default 0.5), fmin, fmax
-    (Hz), min_coherence, all_bins as its options.  Returns an Estimate."""
+    (Hz), min_coherence, all_bins as its options; units, rate (Hz) and skip
+    (lines before the header) read files as --units, --rate and --skip do.
+    Returns an Estimate."""
     if isinstance(runs, (str, bytes, os.PathLike, dict)):
         runs = [runs]
     resp = [response] if isinstance(response, str) else list(response)
@@ -897,7 +910,7 @@ def estimate(runs, input, response, window=None, detrend=None, estimator=None, s
     hs, e = [], _vp()
     try:
         for r in runs:
-            hs.append(_recording(r))
+            hs.append(_recording(r, units, rate, skip))
         arr = (_vp * len(hs))(*hs)
         names = (ctypes.c_char_p * len(resp))(*[str(n).encode() for n in resp])
         _check(_lib.wc_estimate_make(arr, len(hs), str(input).encode(), names, len(resp),
