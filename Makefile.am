@@ -17,7 +17,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
-	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
+	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/shock.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age (doc/library.md: a release that only adds
 # functions increments current and age, one that changes or removes any
 # increments current and sets age to 0, one that changes none sets
@@ -40,7 +40,7 @@ wcfitinclude_HEADERS = \
 	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
 	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h \
-	src/lib/wcfit/genmodel.h src/lib/wcfit/recording.h src/lib/wcfit/spectral.h src/lib/wcfit/exposure.h src/lib/wcfit/drive.h src/lib/wcfit/respond.h
+	src/lib/wcfit/genmodel.h src/lib/wcfit/recording.h src/lib/wcfit/spectral.h src/lib/wcfit/exposure.h src/lib/wcfit/shock.h src/lib/wcfit/drive.h src/lib/wcfit/respond.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = wcfit.pc
 
@@ -76,7 +76,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_frf.c tests/check_peaks.c tests/check_zeros.c tests/check_grid.c \
 	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_ci.c tests/check_sens.c tests/check_design.c tests/check_sweep.c \
 	tests/check_ride.c tests/check_transient.c \
-	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_estimate.c tests/check_spectral.c tests/check_exposure.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
+	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_estimate.c tests/check_spectral.c tests/check_exposure.c tests/check_shock.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
 	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)
 tests_check_wcfit_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/lib -DTOP_SRCDIR='"$(abs_top_srcdir)"'
@@ -86,14 +86,14 @@ tests_check_wcfit_LDFLAGS = -static
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh tests/lmfit.sh tests/sens.sh \
 	tests/design.sh tests/ratio.sh tests/exports.sh tests/estimate.sh tests/evaluate.sh tests/roundtrip.sh tests/progress.sh \
-	tests/house.sh tests/python.sh tests/octave_mex.sh tests/drive.sh tests/iso5982.sh tests/models.sh tests/formats.sh tests/daq.sh tests/lackfit.sh
+	tests/house.sh tests/python.sh tests/octave_mex.sh tests/drive.sh tests/iso5982.sh tests/models.sh tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
-	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m tests/drive.sh tests/iso5982.sh tests/models.sh  tests/formats.sh tests/daq.sh tests/lackfit.sh \
+	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m tests/drive.sh tests/iso5982.sh tests/models.sh  tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh tests/shock_ref.py \
 	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m src/octave/wcfit_sweep.m src/octave/wcfit_sensitivity.m src/octave/wcfit_design.m src/octave/wcfit_estimate.m src/octave/private/wcfit_pairs.m \
 	src/python/pyproject.toml src/python/README.md src/python/wcfit/__init__.py src/python/tests/test_wcfit.py \
 	tests/bad tests/models \

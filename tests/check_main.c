@@ -32,6 +32,7 @@ int main(void)
     srunner_add_suite(sr, estimate_suite());
     srunner_add_suite(sr, spectral_suite());
     srunner_add_suite(sr, exposure_suite());
+    srunner_add_suite(sr, shock_suite());
     srunner_add_suite(sr, drive_suite());
     srunner_add_suite(sr, respond_suite());
     srunner_add_suite(sr, calc_suite());

@@ -28,6 +28,7 @@ Suite *recording_suite(void);
 Suite *estimate_suite(void);
 Suite *spectral_suite(void);
 Suite *exposure_suite(void);
+Suite *shock_suite(void);
 Suite *drive_suite(void);
 Suite *respond_suite(void);
 Suite *calc_suite(void);

@@ -156,6 +156,11 @@ typedef struct {
     size_t naxes;
     const char *purpose;     /* --purpose health|comfort (NULL: health) */
     double daily_hours;      /* --daily-hours H (0: not given) */
+    int shocks;              /* --shocks: ISO 2631-5's dose too */
+    const char *sex;         /* --sex male|female (ISO 2631-5 Annex C), or NULL */
+    double start_age;        /* --start-age YEARS (0: not given) */
+    size_t years;            /* --years N (0: not given) */
+    double days_per_year;    /* --days-per-year N (0: not given) */
     const char *seat_ch, *floor_ch; /* --seat CH --floor CH */
     const char *at;          /* --at ground|MASS (respond; NULL: ground) */
     const char *drive;       /* --drive MASS: that mass's motion prescribed (NULL: none) */

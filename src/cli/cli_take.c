@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "cli_internal.h"
+#include "csv.h"
 #include "error.h"
 #include "recording.h"
 
@@ -55,6 +56,31 @@ int wc_cli_take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *nam
             return wc_error(WC_EINPUT, "%s: unknown purpose '%.64s' (expected health or "
                             "comfort)", name, arg);
         cli->purpose = arg;
+        break;
+    case O_SHOCKS:
+        cli->shocks = 1;
+        break;
+    case O_SEX:
+        if (strcmp(arg, "male") && strcmp(arg, "female"))
+            status = wc_error(WC_EINPUT, "%s: expected male or female, got '%.32s'", name, arg);
+        cli->sex = arg;
+        break;
+    case O_START_AGE:
+        status = wc_cli_positive_arg(name, arg, 0, &cli->start_age);
+        if (!status && cli->start_age > 100)
+            status = wc_error(WC_EINPUT, "%s: %s years is beyond Annex C's ages", name,
+                              WC_G(cli->start_age));
+        break;
+    case O_YEARS:
+        status = wc_cli_count_arg(name, arg, 1, &cli->years);
+        if (!status && cli->years > 80)
+            status = wc_error(WC_EINPUT, "%s: at most 80 years, got %zu", name, cli->years);
+        break;
+    case O_DAYS_PER_YEAR:
+        status = wc_cli_positive_arg(name, arg, 0, &cli->days_per_year);
+        if (!status && cli->days_per_year > 366)
+            status = wc_error(WC_EINPUT, "%s: a year has 366 days at most, got %s", name,
+                              WC_G(cli->days_per_year));
         break;
     case O_DAILY_HOURS:
         status = wc_cli_positive_arg(name, arg, 0, &cli->daily_hours);

@@ -16,6 +16,7 @@
 #include "file.h"
 #include "recording.h"
 #include "ride.h"
+#include "shock.h"
 
 #define MAX_RUNS 256
 #define MAX_CH 16
@@ -128,6 +129,118 @@ static void advice(const out_t *o, const char *label, const wc_exposure_t *e)
                 "(ISO 2631-1 sec. 6.2.1)\n", label, e->crest);
 }
 
+static void row_text(const out_t *o, const char *run, const char *what, const char *q,
+                     const char *v)
+{
+    if (o->table)
+        return;
+    wc_csv_field(o->fp, run);
+    fputc(',', o->fp);
+    wc_csv_field(o->fp, what);
+    fprintf(o->fp, ",%s,", q);
+    wc_csv_field(o->fp, v);
+    fputc('\n', o->fp);
+}
+
+/* ISO 2631-1:1997 Annex B's health guidance caution zone (informative)
+   for a daily exposure: by the r.m.s. method a8 (a_w sqrt(T / 8 h), the
+   largest of the axes with their factors) against 0.45 .. 0.90 m/s^2, by
+   the VDV method the daily VDV (the measured one scaled by (t_d/t_m)^1/4,
+   the largest of the axes with their factors) against 8.5 .. 17 m/s^1.75;
+   never the EU directive's action and limit values, which it prints
+   apart. */
+#define B_RMS_LO 0.45
+#define B_RMS_HI 0.90
+#define B_VDV_LO 8.5
+#define B_VDV_HI 17.0
+static const char *zone(double v, double lo, double hi)
+{
+    return v < lo ? "below" : v <= hi ? "in" : "above";
+}
+
+static void caution_zone(const out_t *o, const char *run, const char *label, double a8,
+                         double vdv, double tm_s, double hours)
+{
+    double dvdv = vdv * pow(3600 * hours / tm_s, 0.25);
+    row(o, run, label, "daily_vdv_ms175", dvdv);
+    row_text(o, run, label, "caution_zone_rms", zone(a8, B_RMS_LO, B_RMS_HI));
+    row_text(o, run, label, "caution_zone_vdv", zone(dvdv, B_VDV_LO, B_VDV_HI));
+    if (o->table)
+        fprintf(o->fp, "%s: ISO 2631-1 Annex B health guidance caution zone (informative, for "
+                "%.3g h a day): r.m.s. method %.4g m/s^2 against %g..%g: %s the zone; VDV "
+                "method, daily VDV %.4g m/s^1.75 against %g..%g: %s the zone\n", label, hours,
+                a8, B_RMS_LO, B_RMS_HI, zone(a8, B_RMS_LO, B_RMS_HI), dvdv, B_VDV_LO, B_VDV_HI,
+                zone(dvdv, B_VDV_LO, B_VDV_HI));
+}
+
+/* ISO 2631-5:2018 for channel c of r (--shocks): the spinal response's dose
+   Dz, the daily dose Dzd (the record a day's exposure unless --daily-hours
+   says how long), and with --sex Annex C's Sd, with --start-age, --years
+   and --days-per-year its R and risk. */
+static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, size_t c,
+                  const char *label)
+{
+    double *az = wc_malloc_n(r->n, 1, sizeof *az), top, peak = 0, m = 0;
+    size_t np;
+    if (!az)
+        return wc_error(WC_EFAIL, "out of memory");
+    int status = wc_shock_response(r->x + c * r->n, r->n, r->rate_hz, az);
+    if (status) {
+        free(az);
+        return status;
+    }
+    double dz = wc_shock_dose(az, r->n, &np, &top);
+    free(az);
+    const double *x = r->x + c * r->n;
+    for (size_t i = 0; i < r->n; i++)
+        m += x[i] / (double) r->n;
+    for (size_t i = 0; i < r->n; i++)
+        peak = fmax(peak, fabs(x[i] - m));
+    double tm = (double) r->n / r->rate_hz, td = cli->daily_hours > 0 ? 3600 * cli->daily_hours : tm;
+    double dzd = dz * pow(td / tm, 1.0 / 6);
+    row(o, r->file, label, "dz_ms2", dz);
+    row(o, r->file, label, "shock_peaks", (double) np);
+    row(o, r->file, label, "shock_response_peak_ms2", top);
+    row(o, r->file, label, "dzd_ms2", dzd);
+    if (o->table)
+        fprintf(o->fp, "%s: ISO 2631-5 dose Dz %.4g m/s^2 over %zu response peaks (largest "
+                "%.4g m/s^2); daily Dzd %.4g m/s^2 for %.4g h a day\n", label, dz, np, top,
+                dzd, td / 3600);
+    if (peak > WC_SHOCK_SCOPE)
+        fprintf(o->table ? o->fp : stderr, "%s%s: a peak of %.4g m/s^2 is beyond ISO 2631-5's "
+                "scope (%g m/s^2, 14 g): its dose is an extrapolation\n",
+                o->table ? "  " : "wcfit: warning: ", label, peak, WC_SHOCK_SCOPE);
+    if (!cli->sex)
+        return WC_OK;
+    const wc_shock_annex_t *a =
+        wc_shock_annex(strcmp(cli->sex, "female") == 0 ? WC_SHOCK_FEMALE : WC_SHOCK_MALE);
+    double sd = a->mz * dzd;
+    row(o, r->file, label, "sd_mpa", sd);
+    if (o->table)
+        fprintf(o->fp, "%s: Annex C (%s): daily compressive stress Sd %.4g MPa", label, cli->sex,
+                sd);
+    if (cli->years) {
+        double R = wc_shock_r(a, sd, cli->days_per_year, cli->start_age, cli->years);
+        if (isnan(R)) {
+            if (o->table)
+                fputc('\n', o->fp);
+            return wc_error(WC_EINPUT, "--start-age %s --years %zu: Annex C's strength "
+                            "model does not reach those ages", WC_G(cli->start_age), cli->years);
+        }
+        double P = wc_shock_risk(a, R);
+        row(o, r->file, label, "r_factor", R);
+        row(o, r->file, label, "risk", P);
+        if (o->table)
+            fprintf(o->fp, "; R %.4g, probability of an adverse health effect %.3g (%zu years "
+                    "from age %g, %g days a year; strength data of able-bodied and cadaveric "
+                    "spines: a wheelchair user's may be weaker)", R, P, cli->years,
+                    cli->start_age, cli->days_per_year);
+    }
+    if (o->table)
+        fputc('\n', o->fp);
+    return WC_OK;
+}
+
 /* Items of --channel, --axis or --seat/--floor. */
 static int items(const wc_cli_t *cli, item_t *it, size_t *n, char *buf, size_t bufsize,
                  int *mode)
@@ -204,6 +317,16 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                         "not of SEAT");
     if (cli->purpose && mode != 1)
         return wc_error(WC_EINPUT, "--purpose sets the axes' multiplying factors: give --axis");
+    if (cli->shocks && mode == 2)
+        return wc_error(WC_EINPUT, "--shocks: ISO 2631-5's dose is of a seat's vertical "
+                        "acceleration: give --channel CH or --axis z=CH, not SEAT");
+    if (!cli->shocks && (cli->sex || cli->years || cli->start_age > 0 || cli->days_per_year > 0))
+        return wc_error(WC_EINPUT, "--sex, --start-age, --years and --days-per-year are for "
+                        "ISO 2631-5's Annex C: give --shocks");
+    if ((cli->years || cli->start_age > 0 || cli->days_per_year > 0) &&
+        !(cli->sex && cli->years && cli->start_age > 0 && cli->days_per_year > 0))
+        return wc_error(WC_EINPUT, "Annex C's risk needs all of --sex, --start-age, --years "
+                        "and --days-per-year");
     for (; nrun < cli->npos; nrun++)
         if ((status = wc_cli_recording(cli, cli->pos[nrun], 0, &rec[nrun])))
             goto done;
@@ -268,6 +391,11 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                         "%.2g %% off at %.3g Hz; record faster for less)\n",
                         out.table ? "  " : "wcfit: warning: ", it[i].label, it[i].w->name,
                         100 * (isnan(awe[i]) ? dev[i] : awe[i]), 100 * dev[i], dev_hz[i]);
+        for (size_t i = 0; cli->shocks && i < nit && !status; i++)
+            if (mode == 0 || it[i].label[0] == 'z')
+                status = shocks(cli, &out, r, ch[k][i], it[i].label);
+        if (status)
+            break;
         if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */
             double av = 0, vdv4 = 0, awx = NAN, awy = NAN, awz = NAN;
             for (size_t i = 0; i < nit; i++) {
@@ -295,6 +423,10 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                             "and %s the limit value %g m/s^2\n", cli->daily_hours, a8,
                             a8 > WC_EU_ACTION ? "above" : "below", WC_EU_ACTION,
                             a8 > WC_EU_LIMIT ? "above" : "below", WC_EU_LIMIT);
+                double kv = 0; /* the largest axis's VDV with its factor */
+                for (size_t i = 0; i < nit; i++)
+                    kv = fmax(kv, it[i].k * e[i].vdv);
+                caution_zone(&out, r->file, "daily", a8, kv, e[0].duration_s, cli->daily_hours);
             }
         } else if (mode == 0 && cli->daily_hours > 0) {
             for (size_t i = 0; i < nit; i++) { /* a single channel is the z axis */
@@ -305,6 +437,8 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                             "the action value %g, %s the limit value %g m/s^2\n", it[i].label,
                             cli->daily_hours, a8, a8 > WC_EU_ACTION ? "above" : "below",
                             WC_EU_ACTION, a8 > WC_EU_LIMIT ? "above" : "below", WC_EU_LIMIT);
+                caution_zone(&out, r->file, it[i].label, a8, e[i].vdv, e[i].duration_s,
+                             cli->daily_hours);
             }
         } else if (mode == 0) {
             for (size_t i = 0; out.table && i < nit; i++)

@@ -52,6 +52,7 @@
 #include "spectral.h"
 #include "estimate.h"
 #include "exposure.h"
+#include "shock.h"
 #include "drive.h"
 #include "respond.h"
 #include "calc.h"
