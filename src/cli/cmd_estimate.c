@@ -28,6 +28,7 @@ typedef struct {
     size_t nresp;
     wc_estimate_t *e;
     const wc_estimate_info_t *I;
+    char warning[800];     /* what every file warns of ('# warning:'), or "" */
 } est_t;
 
 static void est_clear(est_t *E)
@@ -145,16 +146,22 @@ static int out_name(const est_t *E, const wc_cli_t *cli, size_t j, char *buf, si
     return WC_OK;
 }
 
-/* "# source:" text: the runs, channels and method. */
-static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
+/* The runs as a comment names them: " FILE (sha256:...), FILE (...)". */
+static void runs_text(FILE *fp, const est_t *E)
 {
-    const wc_estimate_info_t *I = E->I;
-    fprintf(fp, "# source: wcfit estimate of");
     for (size_t k = 0; k < E->nrun; k++) {
         fprintf(fp, "%s ", k ? "," : "");
         wc_comment_text(fp, E->rec[k]->file);
         fprintf(fp, " (sha256:%s)", E->rec[k]->sha256);
     }
+}
+
+/* "# source:" text: the runs, channels and method. */
+static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
+{
+    const wc_estimate_info_t *I = E->I;
+    fprintf(fp, "# source: wcfit estimate of");
+    runs_text(fp, E);
     fprintf(fp, "; input %s, response %s, %s; %.10g Hz; segments of %zu samples (%.6g s, "
             "%.6g Hz bins), overlap %zu samples (%.3g), window %s, detrend %s, estimator %s; "
             "%zu segments (%.4g equivalent independent averages)\n",
@@ -166,12 +173,13 @@ static void source_line(FILE *fp, const est_t *E, const wc_cli_t *cli, size_t j)
             I->est->name, I->segments, I->averages);
 }
 
-/* What the estimate's files warn of (one '# warning:' line), or "" (into
-   buf): few averages; an offset that --detrend none leaves in. */
-static const char *few_averages(const est_t *E, const wc_cli_t *cli, char *buf, size_t size)
+/* What the estimate's files warn of (one '# warning:' line), or "", into
+   E->warning, once: few averages; an offset that --detrend none leaves in. */
+static void warnings_of(est_t *E, const wc_cli_t *cli)
 {
     double nd = E->I->averages;
-    size_t len = 0;
+    char *buf = E->warning;
+    size_t len = 0, size = sizeof E->warning;
     buf[0] = '\0';
     if (nd < FEW_AVERAGES)
         len += (size_t) snprintf(buf, size, "%.3g equivalent averages (fewer than %d): the sd "
@@ -179,7 +187,7 @@ static const char *few_averages(const est_t *E, const wc_cli_t *cli, char *buf, 
                                  "chi-square from them are unreliable (shorter segments or "
                                  "more runs give more)", nd, FEW_AVERAGES);
     if (strcmp(E->I->det->name, "none") != 0)
-        return buf;
+        return;
     for (size_t k = 0; k < E->nrun && len < size; k++) /* the input's and responses' */
         for (size_t j = 0; j <= E->nresp && len < size; j++) {
             const wc_recording_t *r = E->rec[k];
@@ -194,16 +202,15 @@ static const char *few_averages(const est_t *E, const wc_cli_t *cli, char *buf, 
                          "offset), which --detrend none leaves in: it leaks into the lowest "
                          "bins (the default, --detrend mean, removes it)", len ? "; " : "",
                          r->file, r->name[c], m, wc_recording_units(r, c));
-                return buf;
+                return;
             }
         }
-    return buf;
 }
 
 static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *fp)
 {
     const wc_estimate_info_t *I = E->I;
-    char obs[256], warnbuf[800];
+    char obs[256];
     int status = WC_OK;
     snprintf(obs, sizeof obs, "%s_transmissibility", E->resp[j]);
     double nd = I->averages, df = I->df;
@@ -234,8 +241,8 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *f
                 "%g (or none)\n", low, inrange, fmin, fmax, cli->min_coherence);
     if (floored)
         fprintf(fp, "# floored: %zu bins' sd at 4 eps |H| (coherence 1 to rounding)\n", floored);
-    if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
-        fprintf(fp, "# warning: %s\n", warnbuf);
+    if (E->warning[0])
+        fprintf(fp, "# warning: %s\n", E->warning);
     fprintf(fp, "freq_hz,transmissibility,sd,phase_deg,phase_sd_deg,coherence\n");
     const double *c[WC_EST_NCOLS];
     for (int k = 0; k < WC_EST_NCOLS; k++)
@@ -244,8 +251,9 @@ static int write_estimate(const est_t *E, const wc_cli_t *cli, size_t j, FILE *f
         fprintf(fp, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", c[WC_EST_FREQ][r], c[WC_EST_MAG][r],
                 c[WC_EST_SD][r], c[WC_EST_PHASE][r], c[WC_EST_PHASE_SD][r],
                 c[WC_EST_COHERENCE][r]);
-    if (*warnbuf)
-        fprintf(stderr, "wcfit: warning: %s over %s: %s\n", E->resp[j], cli->input, warnbuf);
+    if (E->warning[0])
+        fprintf(stderr, "wcfit: warning: %s over %s: %s\n", E->resp[j], cli->input,
+                E->warning);
     if (ferror(fp))
         status = wc_error(WC_EFAIL, "write error");
     return status;
@@ -263,9 +271,8 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
     fprintf(fp, "# wcfit estimate: the one-sided PSD of ");
     wc_comment_text(fp, cli->input);
     fprintf(fp, " ((%s)^2/Hz)\n# quantity: %s\n# units: (%s)^2/Hz\n", u, quantity, u);
-    char warnbuf[800];
-    if (*few_averages(E, cli, warnbuf, sizeof warnbuf))
-        fprintf(fp, "# warning: %s\n", warnbuf);
+    if (E->warning[0])
+        fprintf(fp, "# warning: %s\n", E->warning);
     if (cli->at) { /* the model mass the channel stands for */
         fprintf(fp, "# at: ");
         wc_comment_text(fp, cli->at);
@@ -277,11 +284,7 @@ static int write_psd(const est_t *E, const wc_cli_t *cli, FILE *fp)
             "--drive MASS --psd applies it at the mass it stands for)\n");
     fprintf(fp, "# source: Welch, %zu segments of %zu samples at %.10g Hz, window %s, "
             "detrend %s, of", I->segments, I->nperseg, I->fs, I->win->name, I->det->name);
-    for (size_t k = 0; k < E->nrun; k++) {
-        fprintf(fp, "%s ", k ? "," : "");
-        wc_comment_text(fp, E->rec[k]->file);
-        fprintf(fp, " (sha256:%s)", E->rec[k]->sha256);
-    }
+    runs_text(fp, E);
     fprintf(fp, "\nfreq_hz,psd\n");
     const double *f, *psd;
     size_t rows = wc_estimate_psd(E->e, &f, &psd);
@@ -318,8 +321,8 @@ int wc_cmd_estimate(wc_cli_t *cli)
             status = wc_output_open(&o[j], strcmp(path, "-") == 0 ? NULL : path);
     if (!status && cli->psd)
         status = wc_output_open(&po, cli->psd);
-    if (!status)
-        status = load_runs(&E, cli);
+    if (!status && !(status = load_runs(&E, cli)))
+        warnings_of(&E, cli);
     for (size_t j = 0; j < E.nresp && !status; j++)
         status = write_estimate(&E, cli, j, o[j].fp);
     if (!status && cli->psd)

@@ -35,16 +35,28 @@ typedef struct {
     int table;
 } out_t;
 
-static void row(const out_t *o, const char *run, const char *what, const char *q, double v)
+/* A CSV row run,what,q,v (nothing for a table); a file or channel name
+   may hold a comma. */
+static void row_text(const out_t *o, const char *run, const char *what, const char *q,
+                     const char *v)
 {
     if (o->table)
         return;
-    if (!isfinite(v)) /* an undefined value (MTVV of a short record) is left out */
-        return;
-    wc_csv_field(o->fp, run); /* a file or channel name may hold a comma */
+    wc_csv_field(o->fp, run);
     fputc(',', o->fp);
     wc_csv_field(o->fp, what);
-    fprintf(o->fp, ",%s,%.12g\n", q, v);
+    fprintf(o->fp, ",%s,", q);
+    wc_csv_field(o->fp, v);
+    fputc('\n', o->fp);
+}
+
+static void row(const out_t *o, const char *run, const char *what, const char *q, double v)
+{
+    char buf[32];
+    if (!isfinite(v)) /* an undefined value (MTVV of a short record) is left out */
+        return;
+    snprintf(buf, sizeof buf, "%.12g", v);
+    row_text(o, run, what, q, buf);
 }
 
 /* The ISO 2631-1 band the weighting's deviation is reported over. */
@@ -129,19 +141,6 @@ static void advice(const out_t *o, const char *label, const wc_exposure_t *e)
                 "(ISO 2631-1 sec. 6.2.1)\n", label, e->crest);
 }
 
-static void row_text(const out_t *o, const char *run, const char *what, const char *q,
-                     const char *v)
-{
-    if (o->table)
-        return;
-    wc_csv_field(o->fp, run);
-    fputc(',', o->fp);
-    wc_csv_field(o->fp, what);
-    fprintf(o->fp, ",%s,", q);
-    wc_csv_field(o->fp, v);
-    fputc('\n', o->fp);
-}
-
 /* ISO 2631-1:1997 Annex B's health guidance caution zone (informative)
    for a daily exposure: by the r.m.s. method a8 (a_w sqrt(T / 8 h), the
    largest of the axes with their factors) against 0.45 .. 0.90 m/s^2, by
@@ -173,14 +172,21 @@ static void caution_zone(const out_t *o, const char *run, const char *label, dou
                 zone(dvdv, B_VDV_LO, B_VDV_HI));
 }
 
-/* ISO 2631-5:2018 for channel c of r (--shocks): the spinal response's dose
-   Dz, the daily dose Dzd (the record a day's exposure unless --daily-hours
-   says how long), and with --sex Annex C's Sd, with --start-age, --years
-   and --days-per-year its R and risk. */
-static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, size_t c,
-                  const char *label)
+/* Annex C's constants for --sex. */
+static const wc_shock_annex_t *annex_of(const wc_cli_t *cli)
 {
-    double *az = wc_malloc_n(r->n, 1, sizeof *az), top, peak = 0, m = 0;
+    return wc_shock_annex(strcmp(cli->sex, "female") == 0 ? WC_SHOCK_FEMALE : WC_SHOCK_MALE);
+}
+
+/* ISO 2631-5:2018 for channel c of r (--shocks), whose mean is m: the
+   spinal response's dose Dz, the daily dose Dzd (the record a day's
+   exposure unless --daily-hours says how long), and with --sex Annex C's
+   Sd, with --start-age, --years and --days-per-year (ages checked before
+   the work) its R and risk. */
+static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, size_t c,
+                  const char *label, double m)
+{
+    double *az = wc_malloc_n(r->n, 1, sizeof *az), top, peak = 0;
     size_t np;
     if (!az)
         return wc_error(WC_EFAIL, "out of memory");
@@ -192,8 +198,6 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
     double dz = wc_shock_dose(az, r->n, &np, &top);
     free(az);
     const double *x = r->x + c * r->n;
-    for (size_t i = 0; i < r->n; i++)
-        m += x[i] / (double) r->n;
     for (size_t i = 0; i < r->n; i++)
         peak = fmax(peak, fabs(x[i] - m));
     double tm = (double) r->n / r->rate_hz, td = cli->daily_hours > 0 ? 3600 * cli->daily_hours : tm;
@@ -212,8 +216,7 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
                 o->table ? "  " : "wcfit: warning: ", label, peak, WC_SHOCK_SCOPE);
     if (!cli->sex)
         return WC_OK;
-    const wc_shock_annex_t *a =
-        wc_shock_annex(strcmp(cli->sex, "female") == 0 ? WC_SHOCK_FEMALE : WC_SHOCK_MALE);
+    const wc_shock_annex_t *a = annex_of(cli);
     double sd = a->mz * dzd;
     row(o, r->file, label, "sd_mpa", sd);
     if (o->table)
@@ -221,12 +224,6 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
                 sd);
     if (cli->years) {
         double R = wc_shock_r(a, sd, cli->days_per_year, cli->start_age, cli->years);
-        if (isnan(R)) {
-            if (o->table)
-                fputc('\n', o->fp);
-            return wc_error(WC_EINPUT, "--start-age %s --years %zu: Annex C's strength "
-                            "model does not reach those ages", WC_G(cli->start_age), cli->years);
-        }
         double P = wc_shock_risk(a, R);
         row(o, r->file, label, "r_factor", R);
         row(o, r->file, label, "risk", P);
@@ -327,6 +324,10 @@ int wc_cmd_evaluate(wc_cli_t *cli)
         !(cli->sex && cli->years && cli->start_age > 0 && cli->days_per_year > 0))
         return wc_error(WC_EINPUT, "Annex C's risk needs all of --sex, --start-age, --years "
                         "and --days-per-year");
+    if (cli->years && isnan(wc_shock_r(annex_of(cli), 1, cli->days_per_year, cli->start_age,
+                                       cli->years)))
+        return wc_error(WC_EINPUT, "--start-age %s --years %zu: Annex C's strength model does "
+                        "not reach those ages", WC_G(cli->start_age), cli->years);
     for (; nrun < cli->npos; nrun++)
         if ((status = wc_cli_recording(cli, cli->pos[nrun], 0, &rec[nrun])))
             goto done;
@@ -393,7 +394,7 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                         100 * (isnan(awe[i]) ? dev[i] : awe[i]), 100 * dev[i], dev_hz[i]);
         for (size_t i = 0; cli->shocks && i < nit && !status; i++)
             if (mode == 0 || it[i].label[0] == 'z')
-                status = shocks(cli, &out, r, ch[k][i], it[i].label);
+                status = shocks(cli, &out, r, ch[k][i], it[i].label, off[i]);
         if (status)
             break;
         if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */

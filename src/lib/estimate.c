@@ -103,12 +103,8 @@ static int channel(const wc_recording_t *r, const char *name, const char *what, 
     if (*out != WC_REC_NONE)
         return WC_OK;
     char list[600];
-    size_t len = 0;
-    for (size_t c = 0; c < r->nch && len < sizeof list; c++)
-        len += (size_t) snprintf(list + len, sizeof list - len, "%s%s", c ? ", " : "",
-                                 r->name[c]);
     return wc_error(WC_EINPUT, "%s channel %.64s: %s has no such channel (it has: %s)", what,
-                    name, r->file, list);
+                    name, r->file, wc_recording_channel_list(r, list, sizeof list));
 }
 
 /* The runs against each other and their channels into chan[k][0 ..

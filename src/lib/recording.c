@@ -106,20 +106,17 @@ static char *trimmed(const char *s, size_t len)
     return t;
 }
 
-int wci_rec_units_agree(const char *a, const wc_pos_t *apos, const char *b, const wc_pos_t *bpos)
+int wci_rec_units_agree(const char *a, const char *b, const wc_pos_t *bpos)
 {
-    wc_rec_quantity_t qa, qb;
-    double sa, sb;
+    wc_rec_quantity_t qb;
+    double sb;
     const char *si;
-    (void) apos;
     if (wc_units_lookup(b, &qb, &sb, &si)) {
         char msg[400];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         return wc_error_at(WC_EINPUT, bpos, "%s", msg);
     }
-    if (!a[0])
-        return WC_OK;
-    if (wc_units_lookup(a, &qa, &sa, &si) == WC_OK && (qa != qb || sa != sb))
+    if (a[0] && !wci_units_same(a, b)) /* a is known: it was checked as it came */
         return wc_error_at(WC_EINPUT, bpos, "units '%.32s' disagree with the units given, "
                            "'%.32s'", b, a);
     return WC_OK;
@@ -147,7 +144,7 @@ int wci_rec_meta(const char *name, unsigned long line, const char *s, size_t ll,
                                  "'%.64s'", v);
         *rate_pos = p;
     } else if (kl == 5 && strncmp(key, "units", 5) == 0) {
-        if (!(status = wci_rec_units_agree(units, units_pos, v, &p))) {
+        if (!(status = wci_rec_units_agree(units, v, &p))) {
             snprintf(units, size, "%s", v);
             *units_pos = p;
         }

@@ -5,7 +5,6 @@
 #include "recording.h"
 
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,26 +23,19 @@
 static int channel_units(wc_recording_t *r, size_t ch, const char *hu, const wc_pos_t *hpos,
                          const char *fu, const wc_pos_t *fpos)
 {
-    wc_rec_quantity_t q, fq;
-    double sc, fsc;
-    const char *si, *fsi;
+    wc_rec_quantity_t q;
+    double sc;
+    const char *si;
     const char *u = hu ? hu : fu[0] ? fu : "m/s^2";
     if (wc_units_lookup(u, &q, &sc, &si)) {
         char msg[400];
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         return wc_error_at(WC_EINPUT, hu ? hpos : fpos, "channel %.64s: %s", r->name[ch], msg);
     }
-    if (hu && fu[0]) {
-        if (wc_units_lookup(fu, &fq, &fsc, &fsi)) {
-            char msg[400];
-            snprintf(msg, sizeof msg, "%s", wc_error_message());
-            return wc_error_at(WC_EINPUT, fpos, "%s", msg);
-        }
-        if (fq != q || fsc != sc)
-            return wc_error_at(WC_EINPUT, hpos, "channel %.64s is in %.32s, but %s are %.32s",
-                               r->name[ch], hu, fpos->line ? "the file's units" : "the units given",
-                               fu);
-    }
+    if (hu && fu[0] && !wci_units_same(hu, fu)) /* fu was checked as it came */
+        return wc_error_at(WC_EINPUT, hpos, "channel %.64s is in %.32s, but %s are %.32s",
+                           r->name[ch], hu, fpos->line ? "the file's units" : "the units given",
+                           fu);
     r->quantity[ch] = q;
     r->scale[ch] = sc;
     return (r->given_units[ch] = strdup(u)) ? WC_OK : wc_error(WC_EFAIL, "out of memory");
@@ -115,37 +107,24 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
     r->preamble = h.preamble;
     /* the header: names, one per column, with their units */
     size_t nn = wci_split(h.s, h.ll, txt, col, MAX_COLS);
-    char *hunits[MAX_COLS] = {NULL};
-    char uubuf[MAX_COLS][FIELD_TEXT];
+    char *hunits[MAX_COLS] = {NULL}; /* point into the fields w[0], w[1] */
     if (nn > MAX_COLS) {
         wc_pos_t p = {name, h.line, col[MAX_COLS]};
         status = wc_error_at(WC_EINPUT, &p, "more than %d channels", WC_REC_MAX_CHANNELS);
         goto fail;
     }
     if (h.us) { /* a units row */
-        char (*ut)[FIELD_TEXT] = w[1].txt;
-        size_t un = wci_split(h.us, h.ul, ut, w[1].col, MAX_COLS);
-        for (size_t k = 0; k < nn && k < un; k++) {
-            char *p = ut[k];
-            size_t n = strlen(p);
-            if (n >= 2 && (p[0] == '(' || p[0] == '[')) {
-                p[n - 1] = '\0';
-                p++;
-            }
-            snprintf(uubuf[k], FIELD_TEXT, "%s", p);
-            if (uubuf[k][0] && strcmp(uubuf[k], "-") != 0)
-                hunits[k] = uubuf[k];
-        }
+        size_t un = wci_split(h.us, h.ul, w[1].txt, w[1].col, MAX_COLS);
+        for (size_t k = 0; k < nn && k < un; k++)
+            hunits[k] = wci_unit_cell(w[1].txt[k]);
     }
     ncol = nn;
     double tsc = 1;
     for (size_t k = 0; k < nn; k++) {
         wc_pos_t p = {name, h.line, col[k]};
         char *u = wci_cut_units(txt[k]);
-        if (u && !hunits[k]) {
-            snprintf(uubuf[k], FIELD_TEXT, "%s", u);
-            hunits[k] = uubuf[k];
-        }
+        if (u && !hunits[k])
+            hunits[k] = u;
         const char *nm = txt[k];
         if (!nm[0] || wci_is_number(nm) || nm[0] == '-' || nm[0] == '.' || nm[0] == '+' ||
             isdigit((unsigned char) nm[0])) {
@@ -236,10 +215,11 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
             size_t fl = 0;
             while (i + fl < ll && !wci_is_sep(s[i + fl]))
                 fl++;
-            size_t lead = 0; /* a quoted field may hold a separator */
-            while (lead < fl && (f[lead] == ' ' || f[lead] == '\t'))
-                lead++;
-            if (lead < fl && f[lead] == '"')
+            size_t a = 0; /* a quoted field may hold a separator */
+            while (a < fl && (f[a] == ' ' || f[a] == '\t'))
+                a++;
+            int quoted = a < fl && f[a] == '"';
+            if (quoted)
                 fl = wci_field_len(f, ll - i);
             wc_pos_t p = {name, c.line, (unsigned long) i + 1};
             if (k == ncol) {
@@ -250,17 +230,13 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
                 goto fail;
             }
             int fits;
-            if (lead < fl && f[lead] == '"') {
-                fits = wci_field_text(f, fl, buf, sizeof buf); /* quoted */
+            if (quoted) {
+                fits = wci_field_text(f, fl, buf, sizeof buf);
             } else { /* the row loop's own: trimmed and copied */
-                size_t a = 0, b = fl;
-                while (a < b && (f[a] == ' ' || f[a] == '\t'))
-                    a++;
+                size_t b = fl;
                 while (b > a && (f[b - 1] == ' ' || f[b - 1] == '\t' || f[b - 1] == '\r'))
                     b--;
-                if (b > a && f[a] == '"') {
-                    fits = wci_field_text(f, fl, buf, sizeof buf);
-                } else if ((fits = b - a < sizeof buf)) {
+                if ((fits = b - a < sizeof buf)) {
                     memcpy(buf, f + a, b - a);
                     buf[b - a] = '\0';
                 }
@@ -273,7 +249,6 @@ int wc_recording_parse(const char *name, const char *text, size_t len,
                 status = wc_error_at(WC_EINPUT, &p, "field %zu is empty", k + 1);
                 goto fail;
             }
-            errno = 0;
             double v = wci_read_double(buf, &end);
             if (end == buf || *end) {
                 status = wc_error_at(WC_EINPUT, &p, "'%.32s' is not a number", buf);

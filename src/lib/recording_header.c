@@ -13,10 +13,6 @@
 #include "recording.h"
 #include "recording_internal.h"
 
-
-
-
-
 /* The length of the field at s[0..ll): up to the next separator outside
    double quotes. */
 size_t wci_field_len(const char *s, size_t ll)
@@ -102,7 +98,7 @@ int wci_is_number(const char *t)
 }
 
 /* A line of numbers only (a row of samples). */
-static int wci_numeric_line(const char *s, size_t ll, char (*txt)[FIELD_TEXT], unsigned long *col,
+static int numeric_line(const char *s, size_t ll, char (*txt)[FIELD_TEXT], unsigned long *col,
                         size_t *nf)
 {
     *nf = wci_split(s, ll, txt, col, WCI_MAX_COLS);
@@ -163,6 +159,17 @@ int wci_time_name(const char *name, const char *units, double *scale)
     return 1;
 }
 
+char *wci_unit_cell(char *cell)
+{
+    size_t n = strlen(cell);
+    if (n >= 2 && ((cell[0] == '(' && cell[n - 1] == ')') ||
+                   (cell[0] == '[' && cell[n - 1] == ']'))) {
+        cell[n - 1] = '\0';
+        cell++;
+    }
+    return cell[0] && strcmp(cell, "-") != 0 ? cell : NULL;
+}
+
 /* A row of units under the header: every field a unit or empty. */
 static int units_row(char (*txt)[FIELD_TEXT], size_t nf)
 {
@@ -173,13 +180,8 @@ static int units_row(char (*txt)[FIELD_TEXT], size_t nf)
         double sc;
         const char *si;
         snprintf(u, sizeof u, "%s", txt[k]);
-        size_t n = strlen(u);
-        char *p = u;
-        if (n >= 2 && ((u[0] == '(' && u[n - 1] == ')') || (u[0] == '[' && u[n - 1] == ']'))) {
-            u[n - 1] = '\0';
-            p = u + 1;
-        }
-        if (!p[0] || strcmp(p, "-") == 0)
+        const char *p = wci_unit_cell(u);
+        if (!p)
             continue;
         if (wci_time_scale(p) || wc_units_lookup(p, &q, &sc, &si) == WC_OK)
             any = 1;
@@ -237,10 +239,6 @@ static int preamble_meta(const char *s, size_t ll, double *rate, char *units, si
     return 0;
 }
 
-/* ---- the parser ------------------------------------------------------- */
-
-
-
 /* A header's fields: none is empty or a number. */
 static int header_like(fields_t *w, const char *s, size_t ll)
 {
@@ -285,7 +283,7 @@ static int read_preamble(const cursor_t *c, size_t first_pos, unsigned long firs
             *rate = prate;
             *rate_pos = pp;
         } else if (m == 2) {
-            int st = wci_rec_units_agree(file_units, fu_pos, pu, &pp);
+            int st = wci_rec_units_agree(file_units, pu, &pp);
             if (st)
                 return st;
             snprintf(file_units, fu_size, "%s", pu);
@@ -306,8 +304,8 @@ int wci_rec_find_header(cursor_t *c, fields_t *w, const wc_rec_opts_t *o, wc_rec
     struct {
         const char *s;
         size_t ll;
+        unsigned long line;
     } seen[2] = {{0}}; /* the last two lines that were neither comments nor rows */
-    unsigned long seen_line[2] = {0};
     size_t nseen = 0, first_pos, skip = o && o->have_skip ? o->skip : 0;
     unsigned long first_line;
     int status;
@@ -342,7 +340,7 @@ int wci_rec_find_header(cursor_t *c, fields_t *w, const wc_rec_opts_t *o, wc_rec
             cursor_t peek = *c;
             const char *s2;
             size_t l2;
-            if (next_significant(&peek, &s2, &l2) && !wci_numeric_line(s2, l2, w->txt, w->col, &nf) &&
+            if (next_significant(&peek, &s2, &l2) && !numeric_line(s2, l2, w->txt, w->col, &nf) &&
                 nf == hn && units_row(w->txt, nf)) {
                 h->us = s2;
                 h->ul = l2;
@@ -350,7 +348,7 @@ int wci_rec_find_header(cursor_t *c, fields_t *w, const wc_rec_opts_t *o, wc_rec
             }
             return WC_OK;
         }
-        if (wci_numeric_line(s, ll, w->txt, w->col, &nf)) {
+        if (numeric_line(s, ll, w->txt, w->col, &nf)) {
             if (nseen == 0)
                 break;
             size_t hi = nseen - 1;
@@ -363,7 +361,7 @@ int wci_rec_find_header(cursor_t *c, fields_t *w, const wc_rec_opts_t *o, wc_rec
             }
             if (!header_like(w, seen[hi].s, seen[hi].ll))
                 break; /* a bad row, not a header: the plain rule says what is wrong */
-            h->line = seen_line[hi];
+            h->line = seen[hi].line;
             h->s = seen[hi].s;
             h->ll = seen[hi].ll;
             c->pos = pos0; /* the rows start at this line */
@@ -373,19 +371,17 @@ int wci_rec_find_header(cursor_t *c, fields_t *w, const wc_rec_opts_t *o, wc_rec
         }
         if (nseen == 2) {
             seen[0] = seen[1];
-            seen_line[0] = seen_line[1];
             nseen = 1;
         }
         seen[nseen].s = s;
         seen[nseen].ll = ll;
-        seen_line[nseen++] = c->line;
+        seen[nseen++].line = c->line;
     }
     /* no row of numbers after a header: the first line that is neither
        blank nor a comment is the header (its rows' errors then say what is
        wrong) */
     c->pos = first_pos;
     c->line = first_line;
-    h->preamble = skip;
     if (next_significant(c, &s, &ll)) {
         h->line = c->line;
         h->s = s;

@@ -136,6 +136,9 @@ size_t wci_split(const char *s, size_t ll, char (*txt)[FIELD_TEXT], unsigned lon
 int wci_is_number(const char *t);
 /* A header field's name and units: "Seat Z (m/s^2)": the units (NULL: none). */
 char *wci_cut_units(char *name);
+/* A units row's cell: "(g)", "[m/s^2]" or "g" as the units (its brackets
+   cut, in place), or NULL for an empty cell or "-". */
+char *wci_unit_cell(char *cell);
 /* Whether a column's name and units say it is the time; its factor to s. */
 int wci_time_name(const char *name, const char *units, double *scale);
 /* s, ms, us: the factor to seconds; 0 if not one. */
@@ -154,10 +157,12 @@ int wci_rec_meta(const char *name, unsigned long line, const char *s, size_t ll,
                 wc_pos_t *rate_pos, char *units, size_t size, wc_pos_t *units_pos,
                 char **source);
 
-/* Refuses units b (said at bpos) that mean other than a (said at apos;
-   "" none). */
-int wci_rec_units_agree(const char *a, const wc_pos_t *apos, const char *b,
-                       const wc_pos_t *bpos);
+/* Refuses units b (said at bpos) that are not known or mean other than a
+   ("" none). */
+int wci_rec_units_agree(const char *a, const char *b, const wc_pos_t *bpos);
+
+/* Whether units a and b are both known and one quantity and scale. */
+int wci_units_same(const char *a, const char *b);
 
 /* What a file with NUL bytes in it is, as a message. */
 const char *wci_rec_binary_kind(const char *text, size_t len);

@@ -72,6 +72,16 @@ int wc_units_lookup(const char *u, wc_rec_quantity_t *q, double *scale, const ch
                     "mm/s^2, cm/s^2, ft/s^2, in/s^2; displacement in m, mm, cm, um, in, ft)", u);
 }
 
+int wci_units_same(const char *a, const char *b)
+{
+    wc_rec_quantity_t qa, qb;
+    double sa, sb;
+    const char *si;
+    int ok = wc_units_lookup(a, &qa, &sa, &si) == WC_OK && wc_units_lookup(b, &qb, &sb, &si) == WC_OK;
+    wc_error_clear();
+    return ok && qa == qb && sa == sb;
+}
+
 /* Time units: s, ms, us into the factor to seconds; 0 if not one. */
 double wci_time_scale(const char *u)
 {
