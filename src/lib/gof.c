@@ -77,7 +77,7 @@ int wc_gof_lack_of_fit(const double *f, const double *tm, const double *tc, cons
     if (sd && n > np)
         out->p_chi2 = gsl_cdf_chisq_Q(g->chi2, (double) (n - np));
     /* runs of the residuals' signs in frequency order */
-    point_t *pt = malloc((n ? n : 1) * sizeof *pt);
+    point_t *pt = wc_malloc_n(n ? n : 1, 1, sizeof *pt);
     if (!pt)
         return wc_error(WC_EFAIL, "out of memory");
     for (size_t i = 0; i < n; i++)

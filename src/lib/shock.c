@@ -7,6 +7,7 @@
 #include "shock.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -65,11 +66,14 @@ int wc_shock_response(const double *x, size_t n, double fs, double *az)
 {
     if (n < 2 || !(fs > 0) || !isfinite(fs))
         return wc_error(WC_EINPUT, "a spinal response needs 2 samples or more at a rate > 0");
+    if (n > SIZE_MAX / 4)
+        return wc_error(WC_EFAIL, "a record of %zu samples is too long to transform", n);
     size_t N = wc_fft_length(2 * n);
-    double *X = calloc(N, sizeof *X), *work = NULL, m = 0;
+    double *X = wc_calloc_n(N, 1, sizeof *X), *work = NULL, m = 0;
     wci_rfft_t *p = NULL;
     int status = X ? wci_rfft_alloc(N, &p) : wc_error(WC_EFAIL, "out of memory");
-    if (!status && wci_rfft_work(p) && !(work = malloc(wci_rfft_work(p) * sizeof *work)))
+    if (!status && wci_rfft_work(p) &&
+        !(work = wc_malloc_n(wci_rfft_work(p), 1, sizeof *work)))
         status = wc_error(WC_EFAIL, "out of memory");
     if (status)
         goto done;
