@@ -305,7 +305,10 @@ static const char usage_design[] =
     "channel is converted to SI (g, mg, mm/s^2, ft/s^2, in/s^2; mm, in, ...;\n" \
     "--units U for a file that gives none, default m/s^2; unknown units are\n" \
     "refused); --rate HZ for a file with no time column (or one printed with\n" \
-    "too few decimals).  A constant channel is refused.\n"
+    "too few decimals).  A constant channel is refused.  Sound files (WAV, RF64,\n" \
+    "FLAC, AIFF, Ogg, CAF) are recordings too: --channels NAME,... names their\n" \
+    "channels (default 1, 2, ...), and integer samples are fractions of full\n" \
+    "scale times --full-scale V (default 1).\n"
 
 static const char usage_estimate[] =
     "Usage: wcfit estimate RECORDING... --input CH --response CH[,CH...]\n"
@@ -314,8 +317,8 @@ static const char usage_estimate[] =
     "                      [--detrend none|mean|linear] [--estimator h1|h2|hv]\n"
     "                      [--fmin F] [--fmax F] [--min-coherence G]\n"
     "                      [--observable NAME] [--psd FILE [--at MASS]] [--all-bins]\n"
-    "                      [--units U] [--rate HZ] [--skip N] [--format csv|table|json]\n"
-    "                      [-o FILE]\n"
+    "                      [--units U] [--rate HZ] [--skip N] [--channels NAME,...]\n"
+    "                      [--full-scale V] [--format csv|table|json] [-o FILE]\n"
     "The transmissibility from --input to each --response channel of the\n"
     "recordings (CSV: a header naming time_s and the channels, or a '#\n"
     "sample_rate_hz:' line; '# units:', default m/s^2; several files are\n"
@@ -349,6 +352,7 @@ static const char usage_evaluate[] =
     "                      [--purpose health|comfort] [--daily-hours H]\n"
     "                      [--shocks [--sex male|female [--start-age B --years N\n"
     "                      --days-per-year D]]] [--units U] [--rate HZ] [--skip N]\n"
+    "                      [--channels NAME,...] [--full-scale V]\n"
     "                      [--format table|csv|json] [-o FILE]\n"
     "ISO 2631-1 values of recorded accelerations, each run on its own, less the\n"
     "channel's mean (gravity, a sensor's bias; said): the weighted r.m.s. a_w\n"
@@ -381,7 +385,8 @@ static const char usage_evaluate[] =
 static const char usage_respond[] =
     "Usage: wcfit respond MODEL --input RECORDING:CHANNEL [--at ground|MASS]\n"
     "                     [--select MASS,...] [--periodic] [--set P=V]... [-o FILE]\n"
-    "                     [--units U] [--rate HZ] [--skip N] [--progress|--quiet]\n"
+    "                     [--units U] [--rate HZ] [--skip N] [--channels NAME,...]\n"
+    "                     [--full-scale V] [--format csv|table|json] [--progress|--quiet]\n"
     "The model driven by a recorded signal, written as a recording that\n"
     "estimate and evaluate read: time_s, one column per mass, then the input\n"
     "(named ground or MASS).  --at ground (the default) drives the links to\n"
