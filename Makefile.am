@@ -15,7 +15,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
-	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c \
+	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c src/lib/transient_build.c src/lib/transient_internal.h src/lib/contact.c src/lib/surface.c src/lib/model_contact.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/shock.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age (doc/library.md: a release that only adds
@@ -39,7 +39,7 @@ wcfitinclude_HEADERS = \
 	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/zeros.h src/lib/wcfit/csv.h \
 	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
-	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h \
+	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h src/lib/wcfit/surface.h \
 	src/lib/wcfit/genmodel.h src/lib/wcfit/recording.h src/lib/wcfit/spectral.h src/lib/wcfit/exposure.h src/lib/wcfit/shock.h src/lib/wcfit/drive.h src/lib/wcfit/respond.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = wcfit.pc
@@ -75,7 +75,7 @@ tests_check_wcfit_SOURCES = \
 	tests/check_model.c tests/check_assemble.c tests/check_modes.c \
 	tests/check_frf.c tests/check_peaks.c tests/check_zeros.c tests/check_grid.c \
 	tests/check_table.c tests/check_data.c tests/check_gof.c tests/check_fit.c tests/check_ci.c tests/check_sens.c tests/check_design.c tests/check_sweep.c \
-	tests/check_ride.c tests/check_transient.c \
+	tests/check_ride.c tests/check_transient.c tests/check_contact.c \
 	tests/check_paper.c tests/check_sha256.c tests/check_sweepfile.c tests/check_csv.c tests/check_recording.c tests/check_estimate.c tests/check_spectral.c tests/check_exposure.c tests/check_shock.c tests/check_drive.c tests/check_respond.c tests/check_calc.c \
 	src/cli/spec.c src/cli/spec.h
 tests_check_wcfit_CFLAGS = $(AM_CFLAGS) $(CHECK_CFLAGS)

@@ -23,6 +23,7 @@ int main(void)
     srunner_add_suite(sr, sweep_suite());
     srunner_add_suite(sr, ride_suite());
     srunner_add_suite(sr, transient_suite());
+    srunner_add_suite(sr, contact_suite());
     srunner_add_suite(sr, paper_suite());
     srunner_add_suite(sr, sha256_suite());
     srunner_add_suite(sr, sweepfile_suite());

@@ -42,7 +42,7 @@ grep -q 'respond: frequencies: *[0-9]* % ([0-9]* of [0-9]*)' "$tmp/t6" && ok || 
 grep -q 'respond:' "$tmp/resp.csv" && bad "progress in respond's recording" || ok
 # interrupted: where it was, and no output
 "$WCFIT" road --road C --speed 1 --duration 600 --dt 0.001 -o "$tmp/long.csv" || bad "long road"
-timeout -s INT 1 "$WCFIT" transient "$model" --input "file:$tmp/long.csv" --duration 600 --dt 0.001 -o "$tmp/cut.csv" 2>"$tmp/err"
+timeout -s INT 2 "$WCFIT" transient "$model" --input "file:$tmp/long.csv" --duration 600 --dt 0.001 -o "$tmp/cut.csv" 2>"$tmp/err"
 st=$?
 [ "$st" -ne 0 ] && ok || bad "transient was not interrupted (exit 0): make the run longer"
 grep -q '^wcfit: interrupted: transient: *[0-9]* % ([0-9]* of 600001)' "$tmp/err" && ok || bad "where it was: $(cat "$tmp/err")"

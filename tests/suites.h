@@ -19,6 +19,7 @@ Suite *sens_suite(void);
 Suite *sweep_suite(void);
 Suite *ride_suite(void);
 Suite *transient_suite(void);
+Suite *contact_suite(void);
 Suite *paper_suite(void);
 Suite *sha256_suite(void);
 Suite *sweepfile_suite(void);

@@ -11,7 +11,8 @@
  *                B may be "ground"; name and between required, k and c
  *                default to 0 but one of them must be given; input (links
  *                to ground only, default front) marks the rear wheels, whose
- *                input can be delayed by wheelbase / speed
+ *                input can be delayed by wheelbase / speed; contact, stop
+ *                and radius: see model_contact.c
  *   observables: {NAME: {num: A, den: B}} ratio Y_A / Y_B, den defaults to
  *                ground
  *   description: free text
@@ -170,7 +171,8 @@ static int load_masses(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
 {
     static const char *const keys[] = {"name", "between", "k", "c", "input",
-                                       "group", "model", "k1", "c1", "alpha", NULL};
+                                       "group", "model", "k1", "c1", "alpha",
+                                       "contact", "stop", "radius", NULL};
     /* each link model's parameters (wc_link_models): those it needs, those
        it takes (k and c of a kelvin link: at least one, the other 0) */
     const char *const *pnames = wc_link_params;
@@ -310,18 +312,8 @@ static int load_links(loader_t *L, const doc_t *d, const yaml_node_t *seq)
                 (status = wc_model_check_domain(WC_PARAM_C, &cp, "c", l->c)))
                 return status;
         }
-        yaml_node_t *in = wci_yaml_get(d, node, "input");
-        if (in) {
-            wc_pos_t ip = wci_yaml_pos(d, in);
-            if ((status = wci_yaml_expect(d, in, YAML_SCALAR_NODE, "input")))
-                return status;
-            if (strcmp(wci_yaml_scalar(in), "rear") == 0)
-                l->rear = 1;
-            else if (strcmp(wci_yaml_scalar(in), "front") != 0)
-                return wc_error_at(WC_EINPUT, &ip,
-                                   "input must be front or rear, got '%.64s'",
-                                   wci_yaml_scalar(in));
-        }
+        if ((status = wci_model_load_contact(d, node, l)))
+            return status;
     }
     return WC_OK;
 }
@@ -687,6 +679,10 @@ static int resolve(loader_t *L)
         if (M->link[j].rear && ends[1] != WC_GROUND)
             return wc_error_at(WC_EINPUT, &M->link[j].pos,
                                "link '%s': input: rear is for links to ground",
+                               M->link[j].name);
+        if (M->link[j].radius > 0 && ends[1] != WC_GROUND)
+            return wc_error_at(WC_EINPUT, &M->link[j].pos,
+                               "link '%s': radius is for a wheel's link to ground",
                                M->link[j].name);
         M->link[j].a = ends[0];
         M->link[j].b = ends[1];

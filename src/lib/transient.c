@@ -1,4 +1,5 @@
-/* transient.c: exact-discretisation time response (see transient.h). */
+/* transient.c: exact-discretisation time response of the linear model (see
+ * transient.h; its system: transient_build.c). */
 #include "transient.h"
 
 #include <gsl/gsl_blas.h>
@@ -15,6 +16,7 @@
 #include "file.h"
 #include "table.h"
 #include "model_internal.h"
+#include "transient_internal.h"
 
 #define MAX_STEPS 50000000UL /* internal steps at most */
 
@@ -188,28 +190,6 @@ size_t wc_transient_points(double duration, double dt)
     return (size_t) floor(duration / dt + 1e-9) + 1;
 }
 
-/* eE = exp([A h, B h, 0; 0, 0, I; 0, 0, 0]) for the augmented first-order
- * hold matrix: Phi, G1 and G2 of a step of length h.  A is N x N, B N x m. */
-static int discretise(const gsl_matrix *A, const gsl_matrix *B, double h,
-                      gsl_matrix *Ea, gsl_matrix *eE)
-{
-    size_t N = A->size1, m = B->size2;
-    gsl_matrix_set_zero(Ea);
-    for (size_t i = 0; i < N; i++) {
-        for (size_t j = 0; j < N; j++)
-            gsl_matrix_set(Ea, i, j, gsl_matrix_get(A, i, j) * h);
-        for (size_t tr = 0; tr < m; tr++)
-            gsl_matrix_set(Ea, i, N + tr, gsl_matrix_get(B, i, tr) * h);
-    }
-    for (size_t tr = 0; tr < m; tr++)
-        gsl_matrix_set(Ea, N + tr, N + m + tr, 1.0);
-    int status = gsl_linalg_exponential_ss(Ea, eE, GSL_PREC_DOUBLE);
-    if (status)
-        return wc_error(WC_EFAIL, "matrix exponential failed: %s",
-                        gsl_strerror(status));
-    return WC_OK;
-}
-
 /* s <- Phi s + G1 u + G2 du for the step whose exponential is eE. */
 static int advance(const gsl_matrix *eE, size_t N, size_t m, gsl_vector *s,
                    gsl_vector *s2, double *u, double *du)
@@ -248,55 +228,14 @@ static void piece(const wc_input_t *in, double delay, double t0, double t1,
     du[1] = wc_input_value(in, t1 - delay) - u[1];
 }
 
-/* The static equilibrium under constant inputs u (per track): K0 y =
- * kgt u (the branches' dampers carry no static force), y' = 0, so q =
- * -M^-1 cg u and each branch's spring is unstretched (r = y_a - y_b, or
- * y_a - u to ground).  The state s = [y; q; r]. */
-static int settle(const wc_model_t *model, const wc_system_t *sys, const double *kgt,
-                  const double *kbr, const double *Minv_cg, const double *u, gsl_vector *s)
-{
-    size_t n = sys->nm;
-    gsl_matrix *K0 = gsl_matrix_alloc(n, n);
-    gsl_permutation *p = gsl_permutation_alloc(n);
-    gsl_vector *rhs = gsl_vector_alloc(n);
-    int sign, status = WC_OK;
-    if (!K0 || !p || !rhs) {
-        status = wc_error(WC_EFAIL, "out of memory");
-        goto cleanup;
-    }
-    for (size_t i = 0; i < n; i++) {
-        for (size_t j = 0; j < n; j++)
-            gsl_matrix_set(K0, i, j, gsl_matrix_get(sys->K, i, j) - (i == j ? kbr[i] : 0));
-        gsl_vector_set(rhs, i, kgt[i] * u[0] + kgt[n + i] * u[1]);
-    }
-    gsl_vector_view y = gsl_vector_subvector(s, 0, n);
-    int gs;
-    if ((gs = gsl_linalg_LU_decomp(K0, p, &sign)) || (gs = gsl_linalg_LU_solve(K0, p, rhs, &y.vector))) {
-        status = wc_error(WC_EFAIL, "static equilibrium failed: %s", gsl_strerror(gs));
-        goto cleanup;
-    }
-    for (size_t i = 0; i < n; i++)
-        gsl_vector_set(s, n + i, -(Minv_cg[i] * u[0] + Minv_cg[n + i] * u[1]));
-    for (size_t j = 0, t = 0; j < model->n_link; j++) {
-        const wc_link_t *l = &model->link[j];
-        if (l->branch == WC_NONE)
-            continue;
-        double yb = l->b != WC_GROUND ? gsl_vector_get(s, l->b) : u[l->rear ? 1 : 0];
-        gsl_vector_set(s, 2 * n + t++, gsl_vector_get(s, l->a) - yb);
-    }
-cleanup:
-    gsl_matrix_free(K0);
-    gsl_permutation_free(p);
-    gsl_vector_free(rhs);
-    return status;
-}
-
 int wc_transient_stream(const wc_model_t *model, const wc_system_t *sys,
                         const wc_input_t *in, double delay, double duration, double dt,
                         unsigned flags, wc_transient_emit_fn emit, void *ctx)
 {
-    /* the masses n, then one first-order state per Maxwell branch */
-    size_t n = sys->nm, nz = sys->n - sys->nm, N = 2 * n + nz, m = 2, E = N + 2 * m;
+    /* the masses n, then one first-order state per Maxwell branch; two
+       tracks (front, rear) and the constant input */
+    size_t n = sys->nm, nz = sys->n - sys->nm, N = 2 * n + nz, m = 2, mb = m + 1;
+    size_t E = N + 2 * mb;
     size_t nt = wc_transient_points(duration, dt);
     double hmax = dt;
     if (sys->npot)
@@ -323,123 +262,53 @@ int wc_transient_stream(const wc_model_t *model, const wc_system_t *sys,
                         "a longer time step or a shorter duration",
                         nt, nsub, MAX_STEPS);
     double h = dt / (double) nsub;
+    wci_tr_sys_t ts;
+    int status = wci_tr_sys_alloc(n, nz, m, &ts);
+    if (status)
+        return status;
     gsl_matrix *Ea = gsl_matrix_calloc(E, E), *eE = gsl_matrix_alloc(E, E);
     gsl_matrix *eE1 = gsl_matrix_alloc(E, E), *eE2 = gsl_matrix_alloc(E, E);
-    gsl_matrix *A = gsl_matrix_calloc(N, N), *B = gsl_matrix_calloc(N, m);
-    gsl_matrix *R = gsl_matrix_calloc(n, N + m); /* y'' = R [y; q; u] + ... */
     gsl_vector *s = gsl_vector_calloc(N), *s2 = gsl_vector_alloc(N);
-    double *Minv_cg = wc_calloc_n(2, n, sizeof *Minv_cg); /* per track */
-    double *work = wc_calloc_n(6, n, sizeof *work);
+    size_t *input_of = wc_calloc_n(model->n_link_all + 1, 1, sizeof *input_of);
     double *disp = wc_calloc_n(2, n, sizeof *disp), *acc = disp + n; /* one time's */
-    int status = WC_OK;
-    if (!Ea || !eE || !eE1 || !eE2 || !A || !B || !R || !s || !s2 || !Minv_cg || !work ||
-        !disp) {
+    if (!Ea || !eE || !eE1 || !eE2 || !s || !s2 || !input_of || !disp) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
-    /* per-track ground stiffness and damping (2n each), and what the
-       branches add to the masses' diagonal of K and C (n each) */
-    double *kgt = work, *cgt = work + 2 * n, *kbr = work + 4 * n, *cbr = work + 5 * n;
-    for (size_t j = 0; j < model->n_link; j++) {
-        const wc_link_t *l = &model->link[j];
-        if (l->b != WC_GROUND)
-            continue;
-        kgt[(l->rear ? n : 0) + l->a] += l->k;
-        cgt[(l->rear ? n : 0) + l->a] += l->c;
-    }
-    for (size_t tr = 0; tr < 2; tr++)
-        for (size_t i = 0; i < n; i++)
-            Minv_cg[tr * n + i] = cgt[tr * n + i] / gsl_matrix_get(sys->M, i, i);
-    /* K0, C0: the masses' block without the branches (their spring k1 on
-       its first end, their damper c1 on its second); each branch's force
-       F = k1 (y_a - y_node) enters through its state r = y_node - y_b
-       (or - u, b ground): r' = (k1 / c1) (y_a - r - y_b) */
-#define K0(i, j) (gsl_matrix_get(sys->K, i, j) - ((i) == (j) ? kbr[i] : 0))
-#define C0(i, j) (gsl_matrix_get(sys->C, i, j) - ((i) == (j) ? cbr[i] : 0))
-    for (size_t j = 0; j < model->n_link; j++) {
-        const wc_link_t *l = &model->link[j];
-        if (l->branch == WC_NONE)
-            continue;
-        kbr[l->a] += model->link[l->branch].k;
-        if (l->b != WC_GROUND)
-            cbr[l->b] += model->link[l->branch + 1].c;
-    }
-    /* A and B */
-    for (size_t i = 0; i < n; i++) {
-        double mi = gsl_matrix_get(sys->M, i, i);
-        gsl_matrix_set(A, i, n + i, 1.0); /* y' = q + ... */
-        for (size_t j = 0; j < n; j++) {
-            gsl_matrix_set(A, n + i, j, -K0(i, j) / mi);
-            gsl_matrix_set(A, n + i, n + j, -C0(i, j) / mi);
-        }
-        for (size_t tr = 0; tr < m; tr++) {
-            double cm = 0; /* (C0 M^-1 cg)_i */
-            for (size_t j = 0; j < n; j++)
-                cm += C0(i, j) * Minv_cg[tr * n + j];
-            gsl_matrix_set(B, i, tr, Minv_cg[tr * n + i]);
-            gsl_matrix_set(B, n + i, tr, (kgt[tr * n + i] - cm) / mi);
-        }
-    }
-#undef K0
-#undef C0
-    for (size_t j = 0, t = 0; j < model->n_link; j++) {
-        const wc_link_t *l = &model->link[j];
-        if (l->branch == WC_NONE)
-            continue;
-        double k1 = model->link[l->branch].k, c1 = model->link[l->branch + 1].c;
-        size_t a = l->a, r = 2 * n + t++, tr = l->rear ? 1 : 0;
-        double ma = gsl_matrix_get(sys->M, a, a);
-        /* F = k1 (y_a - r - y_b): on a as -F, on b as +F */
-        *gsl_matrix_ptr(A, n + a, a) -= k1 / ma;
-        *gsl_matrix_ptr(A, n + a, r) += k1 / ma;
-        gsl_matrix_set(A, r, a, k1 / c1);
-        gsl_matrix_set(A, r, r, -k1 / c1);
-        if (l->b != WC_GROUND) {
-            size_t b = l->b;
-            double mb = gsl_matrix_get(sys->M, b, b);
-            *gsl_matrix_ptr(A, n + a, b) += k1 / ma;
-            *gsl_matrix_ptr(A, n + b, a) += k1 / mb;
-            *gsl_matrix_ptr(A, n + b, r) -= k1 / mb;
-            *gsl_matrix_ptr(A, n + b, b) -= k1 / mb;
-            gsl_matrix_set(A, r, b, -k1 / c1);
-        } else {
-            *gsl_matrix_ptr(B, n + a, tr) += k1 / ma;
-            gsl_matrix_set(B, r, tr, -k1 / c1);
-        }
-    }
-    /* the accelerations y'' = R [s; u] (+ M^-1 cg u'): the rows of q' */
-    for (size_t i = 0; i < n; i++) {
-        for (size_t j = 0; j < N; j++)
-            gsl_matrix_set(R, i, j, gsl_matrix_get(A, n + i, j));
-        for (size_t tr = 0; tr < m; tr++)
-            gsl_matrix_set(R, i, N + tr, gsl_matrix_get(B, n + i, tr));
-    }
-    if ((status = discretise(A, B, h, Ea, eE)))
+    for (size_t j = 0; j < model->n_link_all; j++)
+        input_of[j] = model->link[j].rear ? 1 : 0;
+    wci_tr_cfg_t cfg = {m, input_of, NULL, 0, NULL, NULL};
+    if ((status = wci_tr_build(model, sys, &cfg, &ts)))
+        goto cleanup;
+    const gsl_matrix *A = ts.A, *B = ts.B;
+    if ((status = wci_tr_discretise(A, B, h, Ea, eE)))
         goto cleanup;
     /* a delayed step jumps at t = delay: the internal step holding it is
        split there, so the rear jump is applied as the front one is (a
        velocity jump through the ground dampers), not as a ramp */
     double jump = in->kind == WC_INPUT_STEP && delay > 0 ? delay : -1;
     double tol = 1e-9 * h;
-    double u[2], du[2], un[2];
+    double u[3], du[3], un[3];
+    u[2] = 1;
+    du[2] = un[2] = 0;
     if (flags & WC_TRANSIENT_SETTLED) {
         u[0] = wc_input_value(in, 0);
         u[1] = wc_input_value(in, -delay);
-        if ((status = settle(model, sys, kgt, kbr, Minv_cg, u, s)))
+        if ((status = wci_tr_settle(model, &cfg, &ts, u, s)))
             goto cleanup;
     }
     for (size_t k = 0;; k++) {
         double t = (double) k * dt;
-        /* output at t */
+        /* output at t: y'' = (rows n.. of A) s + (of B) u + M^-1 cg u' */
         piece(in, delay, t, t, tol, u, du); /* values (a step's right limit) */
         du[0] = wc_input_slope(in, t);
         du[1] = wc_input_slope(in, t - delay);
         for (size_t i = 0; i < n; i++) {
             double a = 0;
             for (size_t j = 0; j < N; j++)
-                a += gsl_matrix_get(R, i, j) * gsl_vector_get(s, j);
+                a += gsl_matrix_get(A, n + i, j) * gsl_vector_get(s, j);
             for (size_t tr = 0; tr < m; tr++)
-                a += gsl_matrix_get(R, i, N + tr) * u[tr] + Minv_cg[tr * n + i] * du[tr];
+                a += gsl_matrix_get(B, n + i, tr) * u[tr] + ts.Minv_cg[tr * n + i] * du[tr];
             disp[i] = gsl_vector_get(s, i);
             acc[i] = a;
         }
@@ -451,19 +320,19 @@ int wc_transient_stream(const wc_model_t *model, const wc_system_t *sys,
             double t0 = t + (double) sub * h, t1 = t0 + h;
             if (jump > t0 + tol && jump < t1 - tol) {
                 double h1 = jump - t0;
-                if ((status = discretise(A, B, h1, Ea, eE1)) ||
-                    (status = discretise(A, B, h - h1, Ea, eE2)))
+                if ((status = wci_tr_discretise(A, B, h1, Ea, eE1)) ||
+                    (status = wci_tr_discretise(A, B, h - h1, Ea, eE2)))
                     goto cleanup;
                 piece(in, delay, t0, jump, tol, u, un);
-                if ((status = advance(eE1, N, m, s, s2, u, un)))
+                if ((status = advance(eE1, N, mb, s, s2, u, un)))
                     goto cleanup;
                 piece(in, delay, jump, t1, tol, u, un);
-                if ((status = advance(eE2, N, m, s, s2, u, un)))
+                if ((status = advance(eE2, N, mb, s, s2, u, un)))
                     goto cleanup;
                 continue;
             }
             piece(in, delay, t0, t1, tol, u, un);
-            if ((status = advance(eE, N, m, s, s2, u, un)))
+            if ((status = advance(eE, N, mb, s, s2, u, un)))
                 goto cleanup;
         }
     }
@@ -472,13 +341,10 @@ cleanup:
     gsl_matrix_free(eE);
     gsl_matrix_free(eE1);
     gsl_matrix_free(eE2);
-    gsl_matrix_free(A);
-    gsl_matrix_free(B);
-    gsl_matrix_free(R);
     gsl_vector_free(s);
     gsl_vector_free(s2);
-    free(Minv_cg);
-    free(work);
+    wci_tr_sys_free(&ts);
+    free(input_of);
     free(disp);
     return status;
 }

@@ -1,5 +1,6 @@
 /* yaml_internal.h: the model loader's reading of libyaml document nodes
- * (yaml_nodes.c; internal: only model_load.c sees libyaml types). */
+ * (yaml_nodes.c; internal: only model_load.c and model_contact.c see
+ * libyaml types). */
 #ifndef WC_YAML_INTERNAL_H
 #define WC_YAML_INTERNAL_H
 
@@ -47,5 +48,9 @@ yaml_node_t *wci_yaml_get(const wci_yaml_doc_t *d, const yaml_node_t *map,
  * byte offset counted into a line and a column of characters). */
 wc_pos_t wci_yaml_parser_pos(const yaml_parser_t *parser, const char *file,
                              const char *text, size_t len);
+
+/* A link's keys input, contact, stop and radius (model_contact.c) into l, whose
+ * model and k are read already.  WC_OK or WC_EINPUT. */
+int wci_model_load_contact(const wci_yaml_doc_t *d, const yaml_node_t *node, wc_link_t *l);
 
 #endif

@@ -113,6 +113,16 @@ typedef struct {
                       (the damper follows it); else WC_NONE */
     size_t parent; /* internal link: index of the link it belongs to; the
                       model's own links: WC_NONE */
+    /* contact (time responses only; the frequency-domain commands
+       linearise about full contact with every stop open): */
+    int unilateral; /* "contact: unilateral" (kelvin, k > 0): the link
+                       pushes, never pulls (a tyre on the road) */
+    double stop_gap; /* m: "stop: {gap, k, c}": beyond this compression
+                        from the static state a second spring acts ... */
+    double stop_k, stop_c; /* ... of stop_k N/m (> 0 when there is a stop)
+                              and stop_c N s/m; stop_k 0: no stop */
+    double radius;  /* m: "radius:" of the wheel on a link to ground (0: a
+                       point follower) */
 } wc_link_t;
 
 typedef struct {

@@ -20,6 +20,7 @@
 
 #include "assemble.h"
 #include "model.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -87,6 +88,85 @@ int wc_transient_stream(const wc_model_t *model, const wc_system_t *sys,
 
 /* Number of output times for duration and dt (0 if they are invalid). */
 size_t wc_transient_points(double duration, double dt);
+
+/* Contact that can be lost (contact.c).  Gravity acts on every mass (the
+ * degrees of freedom are vertical, up positive); displacements are from
+ * the static equilibrium under gravity with every contact closed and
+ * every stop open.  A unilateral link j (l->unilateral) carries its static
+ * load P_j and pushes with F = max(0, P_j + k delta + c delta') while its
+ * wheel touches (delta: its compression beyond the static one), 0 once it
+ * has left; it touches again when P_j + k delta (its spring) and F are
+ * both > 0.  A stop adds F = stop_k (delta - stop_gap) + stop_c delta'
+ * while that is > 0 and delta > stop_gap.  Between contact changes the
+ * model is linear and is stepped exactly (first-order hold); each change
+ * is located by the Illinois method on the exact response to 1e-12 s. */
+#define WC_GRAVITY 9.80665 /* m/s^2, standard gravity */
+
+typedef enum {
+    WC_CONTACT_LIFT,  /* a unilateral link leaves (its force reaches 0) */
+    WC_CONTACT_TOUCH, /* ... and touches again */
+    WC_STOP_CLOSE,    /* a stop comes into action (a cushion bottoms out) */
+    WC_STOP_OPEN      /* ... and leaves it */
+} wc_contact_kind_t;
+
+typedef struct {
+    double t;               /* s */
+    size_t link;            /* the model's link (wc_model_link) */
+    wc_contact_kind_t kind;
+} wc_contact_event_t;
+
+/* One output time: t = k dt. */
+typedef struct {
+    size_t k;
+    double t;               /* s */
+    const double *disp;     /* n masses: m, from the static equilibrium */
+    const double *vel;      /* n: m/s */
+    const double *acc;      /* n: m/s^2 */
+    const double *force;    /* per model link: its compressive force, N,
+                               with its static load (and its stop's force) */
+} wc_contact_sample_t;
+
+/* What drives a run: a ground displacement in time (input, rear links
+ * delayed by delay s; a step or bump from rest, a profile settled at its
+ * first height), or a surface driven over at speed (the front wheels at
+ * x = start + speed t, the rear ones (input: rear) wheelbase behind,
+ * every wheel following its envelope for its link's radius; settled at
+ * t = 0). */
+typedef struct {
+    const wc_input_t *input;
+    double delay;                /* s >= 0 */
+    const wc_surface_t *surface;
+    double speed;                /* m/s > 0 */
+    double wheelbase;            /* m >= 0 */
+    double start;                /* m */
+    double duration, dt;         /* s: outputs at 0, dt, ... (see
+                                    wc_transient_points) */
+    double gravity;              /* m/s^2 (> 0) */
+} wc_contact_run_t;
+
+typedef int (*wc_contact_sample_fn)(void *ctx, const wc_contact_sample_t *sample);
+typedef int (*wc_contact_event_fn)(void *ctx, const wc_contact_event_t *event);
+
+/* Runs model (sys from wc_system_alloc) as run says, handing each output
+ * time to sample and each contact change to event (NULL: not wanted);
+ * a status other than WC_OK from either stops the run and is returned.
+ * A model without unilateral links or stops gives the linear response.
+ * Returns WC_OK, WC_EINPUT (bad run, a fractional link, a unilateral
+ * link that carries no load under gravity, a driven model) or WC_EFAIL
+ * (numerical failure). */
+int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
+                         const wc_contact_run_t *run, wc_contact_sample_fn sample,
+                         wc_contact_event_fn event, void *ctx);
+
+/* The compressive force of each model link (force[j], N; j below
+ * wc_model_n_links) in the static equilibrium under gravity (m/s^2) with
+ * every contact closed.  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+int wc_transient_static_loads(const wc_model_t *model, const wc_system_t *sys,
+                              double gravity, double *force);
+
+/* 1 if model has a unilateral link or a stop (its frequency-domain
+ * results linearise about full contact), else 0. */
+int wc_model_has_contact(const wc_model_t *model);
 
 #ifdef __cplusplus
 }
