@@ -15,7 +15,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
 	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
-	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c src/lib/transient_build.c src/lib/transient_internal.h src/lib/contact.c src/lib/surface.c src/lib/model_contact.c \
+	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c src/lib/transient_build.c src/lib/transient_internal.h src/lib/contact.c src/lib/surface.c src/lib/model_contact.c src/lib/passage.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/shock.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c
 # libtool's current:revision:age (doc/library.md: a release that only adds
@@ -39,7 +39,7 @@ wcfitinclude_HEADERS = \
 	src/lib/wcfit/grid.h src/lib/wcfit/peaks.h src/lib/wcfit/zeros.h src/lib/wcfit/csv.h \
 	src/lib/wcfit/file.h src/lib/wcfit/table.h src/lib/wcfit/data.h src/lib/wcfit/gof.h \
 	src/lib/wcfit/fit.h src/lib/wcfit/sweep.h src/lib/wcfit/sweepfile.h \
-	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h src/lib/wcfit/surface.h \
+	src/lib/wcfit/sha256.h src/lib/wcfit/ride.h src/lib/wcfit/transient.h src/lib/wcfit/surface.h src/lib/wcfit/passage.h \
 	src/lib/wcfit/genmodel.h src/lib/wcfit/recording.h src/lib/wcfit/spectral.h src/lib/wcfit/exposure.h src/lib/wcfit/shock.h src/lib/wcfit/drive.h src/lib/wcfit/respond.h
 pkgconfigdir = $(libdir)/pkgconfig
 pkgconfig_DATA = wcfit.pc
@@ -51,7 +51,7 @@ WC_LIBS = src/lib/libwcfit.la
 bin_PROGRAMS = src/wcfit
 src_wcfit_SOURCES = src/cli/main.c src/cli/cli.c src/cli/cli_take.c src/cli/cli_internal.h src/cli/cli_inputs.c src/cli/cli.h \
 	src/cli/commands.c src/cli/command_table.c src/cli/commands.h src/cli/cmd_fit.c src/cli/fit_report.c src/cli/fit_report.h src/cli/cmd_sweep.c \
-	src/cli/cmd_ride.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/convert.c src/cli/convert.h src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
+	src/cli/cmd_ride.c src/cli/cmd_transient.c src/cli/cmd_sens.c src/cli/cmd_compare.c src/cli/cmd_design.c src/cli/cmd_estimate.c src/cli/cmd_evaluate.c src/cli/cmd_respond.c src/cli/convert.c src/cli/convert.h src/cli/progress.c src/cli/progress.h src/cli/spec.c src/cli/spec.h
 # (with GSL's static archives where configure found them: see configure.ac)
 if WC_STATIC_GSL
 src_wcfit_LDADD = src/lib/.libs/libwcfit.a $(WC_GSL_STATIC_LIBS) $(YAML_LIBS) $(LIBS)
@@ -86,14 +86,14 @@ tests_check_wcfit_LDFLAGS = -static
 TESTS = tests/check_wcfit tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/octave.sh tests/reference.sh tests/lmfit.sh tests/sens.sh \
 	tests/design.sh tests/ratio.sh tests/exports.sh tests/estimate.sh tests/evaluate.sh tests/roundtrip.sh tests/progress.sh \
-	tests/house.sh tests/python.sh tests/octave_mex.sh tests/drive.sh tests/iso5982.sh tests/models.sh tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh
+	tests/house.sh tests/python.sh tests/octave_mex.sh tests/drive.sh tests/iso5982.sh tests/models.sh tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh tests/surfaces.sh
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; top_builddir='$(abs_top_builddir)'; \
 	WCFIT='$(abs_top_builddir)/src/wcfit'; \
 	export top_srcdir top_builddir WCFIT;
 EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/sweep.sh tests/trust.sh \
 	tests/ride.sh tests/plot.sh tests/slurm.sh tests/installcheck.sh tests/octave.sh \
-	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m tests/drive.sh tests/iso5982.sh tests/models.sh  tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh tests/shock_ref.py \
+	tests/reference.sh doc/reference.md tests/lmfit.sh tests/lmfit_ci.py tests/sens.sh tests/design.sh tests/ratio.sh tests/ratio_peaks.py tests/exports.sh tests/estimate.sh tests/estimate_ref.py tests/evaluate.sh tests/roundtrip.sh tests/progress.sh tests/house.sh tests/python.sh tests/octave_mex.sh tests/octave_mex.m tests/drive.sh tests/iso5982.sh tests/models.sh  tests/formats.sh tests/daq.sh tests/lackfit.sh tests/shocks.sh tests/shock_ref.py tests/surfaces.sh \
 	src/octave/wcfit_mex.c src/octave/wcfit_peaks.m src/octave/wcfit_frf.m src/octave/wcfit_modes.m src/octave/wcfit_fit.m src/octave/wcfit_sweep.m src/octave/wcfit_sensitivity.m src/octave/wcfit_design.m src/octave/wcfit_estimate.m src/octave/private/wcfit_pairs.m \
 	src/python/pyproject.toml src/python/README.md src/python/wcfit/__init__.py src/python/tests/test_wcfit.py \
 	tests/bad tests/models \

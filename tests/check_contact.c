@@ -419,11 +419,11 @@ START_TEST(test_refusals)
     ck_assert_int_eq(wc_surface_alloc(x, h, 3, &s), WC_EINPUT);
     double x3[] = {0, 0, 0}, h3[] = {0, 0.01, 0.02};
     ck_assert_int_eq(wc_surface_alloc(x3, h3, 3, &s), WC_EINPUT);
-    /* slats: 16 ft, a gap every pitch */
+    /* slats: 16 ft, a gap every 8 in */
     ck_assert_int_eq(wc_surface_parse("slats:0.0508:0.2032", &s), WC_OK);
     const double *px, *ph;
     size_t np = wc_surface_points(s, &px, &ph);
-    ck_assert_uint_eq(np, 2 + 4 * 24);
+    ck_assert_uint_eq(np, 1 + 4 * 24); /* the 24th gap ends the runway */
     ck_assert_double_eq_tol(wc_surface_height(s, 0.2032 - 0.01), -WC_SLATS_DEPTH, 1e-15);
     ck_assert_double_eq(wc_surface_height(s, 0.1), 0);
     wc_surface_free(s);

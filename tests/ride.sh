@@ -64,8 +64,29 @@ head -n 1 "$tmp/out" | grep -q '^time_s,head_disp_m,head_acc_ms2,back_disp_m' &&
 [ "$(wc -l <"$tmp/out")" -eq 2002 ] && ok || bad "transient rows: $(wc -l <"$tmp/out")"
 tail -n 1 "$tmp/out" | awk -F, '{ for (i = 2; i <= NF; i += 2) if ($i < -0.0500001 || $i > -0.0499999) exit 1 }' && ok || bad "did not settle at -0.05"
 expect "transient bump summary" 0 "$WCFIT" transient "$model" --input halfsine:0.02:0.1 --duration 3 --summary --wheelbase 0.5 --speed 1.5
-head -n 1 "$tmp/out" | grep -q '^mass,peak_acc_ms2,at_s,peak_disp_m,disp_at_s$' && ok || bad "summary header"
-[ "$(wc -l <"$tmp/out")" -eq 12 ] && ok || bad "summary rows"
+cp "$tmp/out" "$tmp/summary.csv"
+head -n 1 "$tmp/summary.csv" | grep -q '^quantity,value$' && ok || bad "summary header"
+# the seat's 5 values, the run's 4 (no forces in a linear run, no contact:
+# no airborne_s) and every mass's 7 (MTVV: 3 s is long enough), less the 5 of
+# the mass called seat that are the seat's
+[ "$(wc -l <"$tmp/summary.csv")" -eq $((1 + 5 + 4 + 11 * 7 - 5)) ] && ok || bad "summary rows: $(wc -l <"$tmp/summary.csv")"
+[ "$(cut -d, -f1 "$tmp/summary.csv" | sort | uniq -d)" = "" ] && ok || bad "a value named twice"
+expect "transient bump rows" 0 "$WCFIT" transient "$model" --input halfsine:0.02:0.1 --duration 3 --wheelbase 0.5 --speed 1.5
+# the peaks are the rows' largest |acceleration| and |displacement|, at their times
+for m in head pelvis seat frame; do
+    col=$(head -n 1 "$tmp/out" | tr , '\n' | grep -n "^${m}_acc_ms2$" | cut -d: -f1)
+    peak=$(awk -F, -v c="$col" 'NR > 1 { a = $c < 0 ? -$c : $c; if (a > p) { p = a; t = $1 } } END { printf "%.12g %.12g", p, t }' "$tmp/out")
+    close "$(value "$tmp/summary.csv" ${m}_peak_acc_ms2)" "${peak% *}" 1e-9 && ok || bad "$m peak: $(value "$tmp/summary.csv" ${m}_peak_acc_ms2) vs rows ${peak% *}"
+    close "$(value "$tmp/summary.csv" ${m}_peak_acc_at_s)" "${peak#* }" 1e-12 && ok || bad "$m peak time"
+done
+# the weighted values are evaluate's of the same rows (Wk, no offset in a response from rest)
+cut -d, -f1,"$(head -n 1 "$tmp/out" | tr , '\n' | grep -n '^seat_acc_ms2$' | cut -d: -f1)" "$tmp/out" >"$tmp/seat_rec.csv"
+expect "evaluate the seat's rows" 0 "$WCFIT" evaluate "$tmp/seat_rec.csv" --channel seat_acc_ms2 --format csv --shocks
+for q in wrms_ms2:aw_ms2 vdv_ms175:vdv_ms175 mtvv_ms2:mtvv_ms2 dz_ms2:dz_ms2; do
+    ours=$(value "$tmp/summary.csv" "seat_${q%%:*}")
+    theirs=$(grep ",${q#*:}," "$tmp/out" | head -n 1 | awk -F, '{ print $NF }')
+    close "$ours" "$theirs" 1e-6 && ok || bad "seat ${q%%:*}: $ours, evaluate $theirs"
+done
 printf 'time_s,displacement_m\n0,0\n0.05,0.01\n0.1,0\n' >"$tmp/profile.csv"
 expect "transient file" 0 "$WCFIT" transient "$model" --input "file:$tmp/profile.csv" --duration 1
 expect "transient wheelbase without speed" 2 "$WCFIT" transient "$model" --input step:0.01 --duration 1 --wheelbase 0.5

@@ -136,6 +136,9 @@ static const struct {
     {{"periodic", no_argument, NULL, O_PERIODIC}, WC_OPT_RESPOND, wc_cli_take_estimate},
     {{"dt", required_argument, NULL, O_DT}, WC_OPT_RIDE | WC_OPT_ROAD, wc_cli_take_ride},
     {{"summary", no_argument, NULL, O_SUMMARY}, WC_OPT_RIDE, wc_cli_take_ride},
+    {{"surface", required_argument, NULL, O_SURFACE}, WC_OPT_SURFACE, wc_cli_take_ride},
+    {{"start", required_argument, NULL, O_START}, WC_OPT_SURFACE, wc_cli_take_ride},
+    {{"events", required_argument, NULL, O_EVENTS}, WC_OPT_SURFACE, wc_cli_take_ride},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
 
@@ -472,6 +475,7 @@ int wc_cli_parse(wc_cli_t *cli, int argc, char **argv, unsigned accept,
     size_t nl = 0;
     int c, status = WC_OK;
     memset(cli, 0, sizeof *cli);
+    cli->accept = accept;
     cli->format = default_format;
     cli->fmin = 0.5;
     cli->fmax = 15.0;

@@ -51,7 +51,8 @@ enum {
     WC_OPT_ROAD = 1 << 17,    /* --road --speed --duration --dt --seed (road) */
     WC_OPT_PROGRESS = 1 << 18, /* --progress --quiet (long commands) */
     WC_OPT_DRIVE = 1 << 19,    /* --drive MASS (the commands of a model's responses) */
-    WC_OPT_FORCE = 1 << 20     /* --apparent-mass (frf) */
+    WC_OPT_FORCE = 1 << 20,    /* --apparent-mass (frf) */
+    WC_OPT_SURFACE = 1 << 21   /* --surface --start --events (transient) */
 };
 
 /* What --method selects, per command (accepted only where not NONE). */
@@ -121,6 +122,7 @@ typedef struct {
     int peak_grid;       /* --peak grid (sweep): the raw grid maximum */
     int peak_given;
     int quiet;           /* --quiet: no progress on stderr */
+    unsigned accept;     /* the option groups the command accepts */
     int progress;        /* --progress: progress on stderr even when it is no terminal */
     size_t max_points;   /* --max-points N (0: default) */
     int resume;          /* --resume: keep a complete shard of this sweep */
@@ -136,6 +138,10 @@ typedef struct {
     const char *input;   /* --input SPEC */
     double dt;           /* --dt s (0: default) */
     int summary;         /* --summary */
+    const char *surface; /* --surface SPEC */
+    double start;        /* --start m, valid when have_start */
+    int have_start;
+    const char *events;  /* --events FILE */
     const char *minimize;    /* --minimize OBJECTIVE (design) */
     char **constraints;  /* --constraint EXPR (borrowed) */
     size_t nconstraints;

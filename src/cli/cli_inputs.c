@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "drive.h"
+#include "transient.h"
 #include "error.h"
 
 int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
@@ -101,6 +102,10 @@ int wc_cli_model(const wc_cli_t *cli, wc_model_t **out)
         snprintf(msg, sizeof msg, "%s", wc_error_message());
         return wc_error(status, "--set %s", msg);
     }
+    if (wc_model_has_contact(*out) && !(cli->accept & WC_OPT_SURFACE) && !cli->quiet)
+        fprintf(stderr, "wcfit: note: %s has unilateral links or stops: this command "
+                "linearises it about full contact with every stop open (transient "
+                "follows them)\n", cli->pos[0]);
     return wc_cli_drive(cli, cli->pos[0], out);
 }
 

@@ -170,6 +170,15 @@ int wc_cli_take_ride(wc_cli_t *cli, const ctx_t *ctx, int c, const char *name,
     case O_INPUT:
         cli->input = arg;
         return WC_OK;
+    case O_SURFACE:
+        cli->surface = arg;
+        return WC_OK;
+    case O_START:
+        cli->have_start = 1;
+        return wc_cli_number_arg(name, arg, &cli->start);
+    case O_EVENTS:
+        cli->events = arg;
+        return WC_OK;
     default: /* O_SUMMARY */
         cli->summary = 1;
         return WC_OK;

@@ -1,5 +1,6 @@
-/* cmd_ride.c: "wcfit weighting", "wcfit seat", "wcfit transient": what a
- * rider feels, from ISO 2631-1 weightings and the model's response. */
+/* cmd_ride.c: "wcfit weighting", "wcfit seat", "wcfit road": what a rider
+ * feels, from ISO 2631-1 weightings and the model's response (transient:
+ * cmd_transient.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -194,123 +195,6 @@ cleanup:
     if (have_ride)
         wc_ride_clear(&ride);
     wc_ride_input_clear(&in);
-    wc_system_free(sys);
-    wc_model_free(model);
-    return status;
-}
-
-/* What wcfit transient keeps of each output time: the row, or (--summary)
- * each mass's largest |acceleration| and |displacement| so far. */
-typedef struct {
-    FILE *fp;
-    const wc_model_t *model;
-    double dt;
-    int summary;
-    double *peak; /* 4 n: acc, its time, disp, its time */
-} tr_out_t;
-
-static int tr_emit(void *vctx, size_t k, const double *disp, const double *acc)
-{
-    tr_out_t *o = vctx;
-    size_t n = wc_model_n_masses(o->model);
-    double t = (double) k * o->dt;
-    wc_progress_set(k + 1, 0);
-    for (size_t i = 0; i < n; i++) /* every number is checked before it is kept */
-        if (!isfinite(disp[i]) || !isfinite(acc[i]))
-            return wc_error(WC_EFAIL, "non-finite result: %s_%s at t = %g s (overflow: are "
-                            "the inputs within reason?)", wc_model_mass(o->model, i)->name,
-                            isfinite(disp[i]) ? "acc_ms2" : "disp_m", t);
-    if (o->summary) {
-        for (size_t i = 0; i < n; i++) {
-            double *p = o->peak + 4 * i;
-            if (k == 0 || fabs(acc[i]) > fabs(p[0]))
-                p[0] = acc[i], p[1] = t;
-            if (k == 0 || fabs(disp[i]) > fabs(p[2]))
-                p[2] = disp[i], p[3] = t;
-        }
-        return WC_OK;
-    }
-    fprintf(o->fp, "%.12g", t);
-    for (size_t i = 0; i < n; i++)
-        fprintf(o->fp, ",%.12g,%.12g", disp[i], acc[i]);
-    fputc('\n', o->fp);
-    return ferror(o->fp) ? wc_error(WC_EFAIL, "write error") : WC_OK;
-}
-
-int wc_cmd_transient(wc_cli_t *cli)
-{
-    wc_model_t *model = NULL;
-    wc_system_t *sys = NULL;
-    wc_input_t in;
-    wc_output_t o = WC_OUTPUT_INIT;
-    tr_out_t out = {NULL, NULL, 0, 0, NULL};
-    int have_in = 0;
-    memset(&in, 0, sizeof in);
-    int status = WC_OK;
-    if (cli->npos != 1 || !cli->input || !(cli->duration > 0)) {
-        status = wc_error(WC_EINPUT, "transient: expected MODEL --input SPEC "
-                          "--duration T (see wcfit transient --help)");
-        goto cleanup;
-    }
-    if ((status = wc_cli_input(cli->input, &in)))
-        goto cleanup;
-    have_in = 1;
-    if ((status = wc_cli_model(cli, &model)) ||
-        (status = wc_system_alloc(model, &sys)))
-        goto cleanup;
-    double dt = cli->dt > 0 ? cli->dt : 1e-3;
-    size_t nt = wc_transient_points(cli->duration, dt), n = wc_model_n_masses(model);
-    if (nt == 0) {
-        status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "
-                          "too many (over 1e8) time steps");
-        goto cleanup;
-    }
-    out.peak = wc_calloc_n(4, n, sizeof *out.peak);
-    if (!out.peak) {
-        status = wc_error(WC_EFAIL, "out of memory");
-        goto cleanup;
-    }
-    out.model = model;
-    out.dt = dt;
-    out.summary = cli->summary;
-    double delay = cli->wheelbase > 0 ? cli->wheelbase / cli->speed : 0;
-    if ((status = wc_output_open(&o, cli->output)))
-        goto cleanup;
-    out.fp = o.fp;
-    if (!cli->summary) {
-        fputs("time_s", o.fp);
-        for (size_t i = 0; i < n; i++)
-            fprintf(o.fp, ",%s_disp_m,%s_acc_ms2", wc_model_mass(model, i)->name,
-                    wc_model_mass(model, i)->name);
-        fputc('\n', o.fp);
-    }
-    /* a profile starts settled at its first height: a chair standing on the
-       road, not dropped onto it at t = 0 */
-    unsigned flags = in.kind == WC_INPUT_FILE ? WC_TRANSIENT_SETTLED : 0;
-    wc_progress_start(cli, "transient", nt);
-    status = wc_transient_stream(model, sys, &in, delay, cli->duration, dt, flags, tr_emit,
-                                 &out);
-    wc_progress_stop();
-    if (status)
-        goto cleanup;
-    if (cli->summary) {
-        static const char *const hdr[] = {"mass", "peak_acc_ms2", "at_s",
-                                          "peak_disp_m", "disp_at_s"};
-        wc_csv_t t;
-        wc_csv_begin(&t, o.fp, cli->format, 5, hdr);
-        for (size_t i = 0; i < n; i++) {
-            wc_csv_str(&t, wc_model_mass(model, i)->name);
-            for (int q = 0; q < 4; q++)
-                wc_csv_num(&t, out.peak[4 * i + (size_t) q]);
-            wc_csv_end_row(&t);
-        }
-        status = wc_csv_status(&t);
-    }
-cleanup:
-    status = wc_output_end(&o, status, status == WC_OK);
-    free(out.peak);
-    if (have_in)
-        wc_input_clear(&in);
     wc_system_free(sys);
     wc_model_free(model);
     return status;

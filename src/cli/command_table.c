@@ -439,7 +439,7 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, WC_FMT_CSV | WC_FMT_TABLE, wc_cmd_weighting},
     {"seat", usage_seat, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_POINTS | WC_OPT_RIDE,
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, WC_FMT_CSV | WC_FMT_TABLE, wc_cmd_seat},
-    {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE | WC_OPT_PROGRESS, WC_CLI_METHOD_NONE,
+    {"transient", usage_transient, MODEL_OPTS | WC_OPT_RIDE | WC_OPT_SURFACE | WC_OPT_PROGRESS, WC_CLI_METHOD_NONE,
      WC_FORMAT_CSV, WC_FMT_CSV, wc_cmd_transient},
     {"compare", usage_compare, WC_OPT_SET | WC_OPT_DRIVE | WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RANGE |
                                    WC_OPT_POINTS | WC_OPT_COMPARE,

@@ -698,11 +698,13 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             if (++k == nt)
                 break;
         }
+        /* a step between grid points is the step (its difference of two
+           multiples of h is h to the rounding of t) */
         double tau = t1 - t;
-        if (fabs(tau - c.hc) < 1e-12 * c.hc)
-            step_with(&c, st->ec, s, u, v, tau, s1);
-        else if (fabs(tau - c.hf) < 1e-12 * c.hf)
-            step_with(&c, st->ef, s, u, v, tau, s1);
+        if (fabs(tau - c.hc) < 1e-9 * c.hc)
+            step_with(&c, st->ec, s, u, v, tau = c.hc, s1);
+        else if (fabs(tau - c.hf) < 1e-9 * c.hf)
+            step_with(&c, st->ef, s, u, v, tau = c.hf, s1);
         else if ((status = state_at(&c, st, s, u, v, tau, s1)))
             goto cleanup;
         for (size_t tr = 0; tr < mb; tr++)

@@ -235,7 +235,9 @@ int wc_surface_parse(const char *spec, wc_surface_t **out)
             put(&vs, 0, 0);
             for (size_t i = 1; gap > 0 && (double) i * pitch <= length + 1e-12; i++)
                 rect(&vs, (double) i * pitch - gap, (double) i * pitch, -depth);
-            put(&vs, length, 0);
+            /* the runway's end, unless a gap ends it */
+            if (!(gap > 0 && fabs(floor(length / pitch + 1e-12) * pitch - length) < 1e-12))
+                put(&vs, length, 0);
             break;
         }
         default: { /* drum */

@@ -47,6 +47,8 @@
 #include "sha256.h"
 #include "ride.h"
 #include "transient.h"
+#include "surface.h"
+#include "passage.h"
 #include "genmodel.h"
 #include "recording.h"
 #include "spectral.h"
