@@ -316,7 +316,10 @@ START_TEST(test_linear_recovered)
     lin_t lin = {n, calloc(nt * n, sizeof(double)), calloc(nt * n, sizeof(double))};
     rec_t r;
     /* a 2 mm bump of 0.1 s sampled at 2 kHz (followed exactly by both:
-       linear between samples), the rear 0.4 s later */
+       linear between samples), the rear 0.4 s later.  On the bump every
+       output time is a corner, where the slope (and so the dampers' force)
+       jumps and the two may take either side: accelerations are compared
+       off it */
     wc_input_t bump;
     double prof[400];
     for (size_t i = 0; i < 400; i++) {
@@ -336,6 +339,9 @@ START_TEST(test_linear_recovered)
         ck_assert_msg(fabs(r.y[i] - lin.y[i]) < 1e-9 * 0.002 /* of the bump */, "bump y[%zu]: %.15g vs linear %.15g", i,
                       r.y[i], lin.y[i]);
         /* y'' = K y / m cancels terms of ~100 m/s^2: 1e-10 of them */
+        double t = (double) (i / n) * dt;
+        if ((t > 0.049 && t < 0.151) || (t > 0.449 && t < 0.551))
+            continue;
         ck_assert_msg(fabs(r.a[i] - lin.a[i]) < 1e-8, "bump a[%zu]: %.15g vs linear %.15g", i,
                       r.a[i], lin.a[i]);
     }

@@ -90,6 +90,18 @@ static double track_value(const ctx_t *c, size_t tr, double t)
     return wc_input_value(r->input, t - (l->rear ? r->delay : 0));
 }
 
+/* Track tr's slope at t (its right derivative). */
+static double track_slope(const ctx_t *c, size_t tr, double t)
+{
+    const wc_contact_run_t *r = c->run;
+    const wc_link_t *l = &c->model->link[c->track_link[tr]];
+    if (r->surface)
+        return r->speed *
+               wc_surface_wheel_slope(r->surface, l->radius,
+                                      r->start + r->speed * t - (l->rear ? r->wheelbase : 0));
+    return wc_input_slope(r->input, t - (l->rear ? r->delay : 0));
+}
+
 /* 1 if track tr's input is piecewise linear between its corners (the
  * left limit at a step's end then follows from the middle). */
 static int track_linear(const ctx_t *c, size_t tr)
@@ -173,21 +185,45 @@ static int track_fine(const ctx_t *c, size_t tr, double t)
     return t + c->hc > d && t < d + r->input->duration;
 }
 
-/* The inputs over [t0, t1]: u0 at t0 (right limit), slope v; u = [u; 1]. */
-static void inputs(const ctx_t *c, double t0, double t1, double *u0, double *v)
+/* The inputs over a step (second-order hold): u(x) = u + v x + w x^2 / 2
+ * for x = 0 .. tau from its start (mb each: the tracks, then the constant
+ * force's 1). */
+typedef struct {
+    double *u, *v, *w;
+} hold_t;
+
+/* The hold over [t0, t1]: the value and slope at t0 (right limits), and
+ * the curvature that meets the value at t1 (its left limit).  A piecewise-
+ * linear track, split at its corners, has none: its line is read in the
+ * middle of the step, where no rounding of t0 onto a corner (or a face)
+ * can put it on the piece before. */
+static void inputs(const ctx_t *c, double t0, double t1, const hold_t *in)
 {
     double tau = t1 - t0;
     for (size_t tr = 0; tr < c->m; tr++) {
-        double a = track_value(c, tr, t0), b;
-        if (track_linear(c, tr))
-            b = 2 * track_value(c, tr, t0 + tau / 2) - a;
-        else
-            b = track_value(c, tr, t1);
-        u0[tr] = a;
-        v[tr] = (b - a) / tau;
+        if (track_linear(c, tr)) {
+            double d = track_slope(c, tr, t0 + tau / 2);
+            in->u[tr] = track_value(c, tr, t0 + tau / 2) - d * tau / 2;
+            in->v[tr] = d;
+            in->w[tr] = 0;
+            continue;
+        }
+        double a = track_value(c, tr, t0), d = track_slope(c, tr, t0);
+        in->u[tr] = a;
+        in->v[tr] = d;
+        in->w[tr] = 2 * (track_value(c, tr, t1) - a - d * tau) / (tau * tau);
     }
-    u0[c->m] = 1;
-    v[c->m] = 0;
+    in->u[c->m] = 1;
+    in->v[c->m] = in->w[c->m] = 0;
+}
+
+/* The inputs' values ut and slopes vt a time x into the hold. */
+static void hold_at(const ctx_t *c, const hold_t *in, double x, double *ut, double *vt)
+{
+    for (size_t tr = 0; tr < c->mb; tr++) {
+        ut[tr] = in->u[tr] + x * (in->v[tr] + x * in->w[tr] / 2);
+        vt[tr] = in->v[tr] + x * in->w[tr];
+    }
 }
 
 /* ---- contact states ---- */
@@ -263,29 +299,32 @@ static int get_state(ctx_t *c, uint64_t mask, state_t **out)
     return WC_OK;
 }
 
-/* s1 = Phi s + G1 u + G2 (v tau) for the exponential eE of a step tau. */
-static void step_with(const ctx_t *c, const gsl_matrix *eE, const double *s, const double *u,
-                      const double *v, double tau, double *s1)
+/* s1 = Phi s + G1 u + G2 (v tau) + G3 (w tau^2) for the exponential eE
+ * of a step tau (second-order hold). */
+static void step_with(const ctx_t *c, const gsl_matrix *eE, const double *s, const hold_t *in,
+                      double tau, double *s1)
 {
     size_t N = c->N, mb = c->mb;
+    double t2 = tau * tau;
     for (size_t i = 0; i < N; i++) {
         const double *row = gsl_matrix_const_ptr(eE, i, 0);
         double a = 0;
         for (size_t j = 0; j < N; j++)
             a += row[j] * s[j];
         for (size_t j = 0; j < mb; j++)
-            a += row[N + j] * u[j] + row[N + mb + j] * v[j] * tau;
+            a += row[N + j] * in->u[j] + row[N + mb + j] * in->v[j] * tau +
+                 row[N + 2 * mb + j] * in->w[j] * t2;
         s1[i] = a;
     }
 }
 
 /* The state a time tau into a step from s in state st. */
-static int state_at(ctx_t *c, const state_t *st, const double *s, const double *u,
-                    const double *v, double tau, double *out)
+static int state_at(ctx_t *c, const state_t *st, const double *s, const hold_t *in,
+                    double tau, double *out)
 {
     int status = wci_tr_discretise(st->A, st->B, tau, c->Ea, c->eT);
     if (!status)
-        step_with(c, c->eT, s, u, v, tau, out);
+        step_with(c, c->eT, s, in, tau, out);
     return status;
 }
 
@@ -385,7 +424,7 @@ static int ctx_init(ctx_t *c, const wc_model_t *model, const wc_system_t *sys,
     for (size_t j = 0; j < model->n_link; j++)
         c->m += model->link[j].b == WC_GROUND;
     c->mb = c->m + 1;
-    c->E = c->N + 2 * c->mb;
+    c->E = c->N + 3 * c->mb; /* second-order hold */
     c->input_of = wc_calloc_n(model->n_link_all + 1, 1, sizeof *c->input_of);
     c->track_link = wc_calloc_n(c->m + 1, 1, sizeof *c->track_link);
     c->load = wc_calloc_n(2 * model->n_link + 2, 1, sizeof *c->load);
@@ -490,16 +529,6 @@ static void link_forces(const ctx_t *c, uint64_t mask, const double *s, const do
     }
 }
 
-/* Track tr's slope at t for the outputs: an input in time's own, else
- * the step's (v). */
-static double slope(const ctx_t *c, size_t tr, double t, const double *v)
-{
-    const wc_contact_run_t *r = c->run;
-    if (r->surface)
-        return v[tr];
-    return wc_input_slope(r->input, t - (c->model->link[c->track_link[tr]].rear ? r->delay : 0));
-}
-
 /* The outputs at t in state st, handed to sample. */
 static int emit_sample(const ctx_t *c, const state_t *st, size_t k, double t, const double *s,
                        const double *u, const double *v, double *buf,
@@ -517,7 +546,7 @@ static int emit_sample(const ctx_t *c, const state_t *st, size_t k, double t, co
         for (size_t tr = 0; tr < c->mb; tr++)
             a += rb[tr] * u[tr];
         for (size_t tr = 0; tr < c->m; tr++)
-            a += st->Minv_cg[tr * n + i] * slope(c, tr, t, v);
+            a += st->Minv_cg[tr * n + i] * v[tr];
         acc[i] = a;
     }
     link_forces(c, st->mask, s, vel, u, v, force);
@@ -530,15 +559,14 @@ static int emit_sample(const ctx_t *c, const state_t *st, size_t k, double t, co
  * the function on the far side, to ROOT_TOL (Illinois); the state there
  * into out. */
 static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const double *s1,
-                  const double *u, const double *v, double tau, double *vel, double *ut,
+                  const hold_t *in, double tau, double *vel, double *ut, double *vt,
                   double *sm, double *out, double *theta)
 {
     int on = is_on(st->mask, e), side_lo = 0;
     double lo = 0, hi = tau;
-    double flo = switching(c, st, e, s, u, v, vel);
-    for (size_t tr = 0; tr < c->mb; tr++)
-        ut[tr] = u[tr] + v[tr] * tau;
-    double fhi = switching(c, st, e, s1, ut, v, vel);
+    double flo = switching(c, st, e, s, in->u, in->v, vel);
+    hold_at(c, in, tau, ut, vt);
+    double fhi = switching(c, st, e, s1, ut, vt, vel);
     memcpy(out, s1, c->N * sizeof *out);
     if ((flo > 0) != on) { /* already at its start (an input's jump) */
         memcpy(out, s, c->N * sizeof *out);
@@ -547,17 +575,14 @@ static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const 
     }
     for (int it = 0; it < 200 && hi - lo > ROOT_TOL; it++) {
         double th = (lo * fhi - hi * flo) / (fhi - flo);
-        if (!(th > lo && th < hi))
-            th = (lo + hi) / 2;
         /* keep the secant off the ends: bisect when it crawls */
-        if (it % 8 == 7)
+        if (!(th > lo && th < hi) || it % 8 == 7)
             th = (lo + hi) / 2;
-        int status = state_at(c, st, s, u, v, th, sm);
+        int status = state_at(c, st, s, in, th, sm);
         if (status)
             return status;
-        for (size_t tr = 0; tr < c->mb; tr++)
-            ut[tr] = u[tr] + v[tr] * th;
-        double f = switching(c, st, e, sm, ut, v, vel);
+        hold_at(c, in, th, ut, vt);
+        double f = switching(c, st, e, sm, ut, vt, vel);
         if ((f > 0) == on) { /* still on this side */
             lo = th;
             flo = f;
@@ -625,16 +650,17 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
     if ((status = ctx_init(&c, model, sys, run)))
         goto cleanup;
     size_t N = c.N, n = c.n, mb = c.mb, nt = wc_transient_points(run->duration, run->dt);
-    /* s, s1, sr, sl, sm; u, v, ut, ulast; vel; out (vel, acc, force); just */
-    size_t nbuf = 5 * N + 4 * mb + n + 3 * n + model->n_link + c.ne + 4;
+    /* s, s1, sr, sl, sm; u, v, w, ut, vt, ulast; vel; out (vel, acc, force); just */
+    size_t nbuf = 5 * N + 6 * mb + n + 3 * n + model->n_link + c.ne + 4;
     buf = wc_calloc_n(nbuf, 1, sizeof *buf);
     if (!buf) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
     }
     double *s = buf, *s1 = s + N, *sr = s1 + N, *sl = sr + N, *sm = sl + N;
-    double *u = sm + N, *v = u + mb, *ut = v + mb, *ulast = ut + mb;
-    double *vel = ulast + mb, *out = vel + n, *just = out + 3 * n + model->n_link;
+    double *u = sm + N, *v = u + mb, *w = v + mb, *ut = w + mb, *vt = ut + mb;
+    double *ulast = vt + mb, *vel = ulast + mb, *out = vel + n, *just = out + 3 * n + model->n_link;
+    hold_t in = {u, v, w};
     uint64_t mask = 0;
     for (size_t e = 0; e < c.ne; e++)
         if (!c.el[e].stop)
@@ -643,7 +669,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
     if ((status = get_state(&c, mask, &st)))
         goto cleanup;
     if (run->surface || run->input->kind == WC_INPUT_FILE) {
-        inputs(&c, 0, c.hf, u, v);
+        inputs(&c, 0, c.hf, &in);
         wci_tr_cfg_t cfg = {c.m, c.input_of, NULL, 0, NULL, NULL};
         gsl_vector_view sv = gsl_vector_view_array(s, N);
         if ((status = wci_tr_build(model, sys, &cfg, &c.ts)) ||
@@ -679,7 +705,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
         }
         if (t1 - t < tol) /* a corner within rounding of the grid */
             t1 = t + h;
-        inputs(&c, t, t1, u, v);
+        inputs(&c, t, t1, &in);
         /* a change at the step's start (an input's jump, a start out of
            contact): the velocities of the inputs just before it */
         uint64_t now = 0;
@@ -702,22 +728,21 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
            multiples of h is h to the rounding of t) */
         double tau = t1 - t;
         if (fabs(tau - c.hc) < 1e-9 * c.hc)
-            step_with(&c, st->ec, s, u, v, tau = c.hc, s1);
+            step_with(&c, st->ec, s, &in, tau = c.hc, s1);
         else if (fabs(tau - c.hf) < 1e-9 * c.hf)
-            step_with(&c, st->ef, s, u, v, tau = c.hf, s1);
-        else if ((status = state_at(&c, st, s, u, v, tau, s1)))
+            step_with(&c, st->ef, s, &in, tau = c.hf, s1);
+        else if ((status = state_at(&c, st, s, &in, tau, s1)))
             goto cleanup;
-        for (size_t tr = 0; tr < mb; tr++)
-            ut[tr] = u[tr] + v[tr] * tau;
+        hold_at(&c, &in, tau, ut, vt);
         /* the earliest change of contact in the step */
         double first = INFINITY;
         uint64_t flip = 0;
         for (size_t e = 0; e < c.ne; e++) {
             int on = is_on(st->mask, e);
-            if ((switching(&c, st, e, s1, ut, v, vel) > 0) == on)
+            if ((switching(&c, st, e, s1, ut, vt, vel) > 0) == on)
                 continue;
             double th;
-            if ((status = locate(&c, st, e, s, s1, u, v, tau, vel, ut, sm, sl, &th)))
+            if ((status = locate(&c, st, e, s, s1, &in, tau, vel, ut, vt, sm, sl, &th)))
                 goto cleanup;
             if (th == 0 && just[e] == t)
                 continue; /* grazing: it stays as it was just put */
@@ -728,8 +753,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             } else if (th <= first + ROOT_TOL) {
                 flip |= (uint64_t) 1 << e;
             }
-            for (size_t tr = 0; tr < mb; tr++) /* locate used ut */
-                ut[tr] = u[tr] + v[tr] * tau;
+            hold_at(&c, &in, tau, ut, vt); /* locate used them */
         }
         if (!flip) {
             memcpy(s, s1, N * sizeof *s);
@@ -738,8 +762,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             continue;
         }
         /* into the new state at t + first: y, y' and r carry over */
-        for (size_t tr = 0; tr < mb; tr++)
-            ut[tr] = u[tr] + v[tr] * first;
+        hold_at(&c, &in, first, ut, vt);
         velocities(&c, st, sr, ut, vel);
         memcpy(s, sr, N * sizeof *s);
         memcpy(ulast, ut, mb * sizeof *ulast);

@@ -292,43 +292,70 @@ double wc_surface_height(const wc_surface_t *s, double x)
 }
 
 /* The largest h(u) + sqrt(R^2 - (x - u)^2) over u in [u0, u1] (within
- * [x - R, x + R]) on the line through (u0, h0) of slope sl. */
-static double piece_top(double x, double r, double u0, double u1, double h0, double sl)
+ * [x - R, x + R]) on the line through (u0, h0) of slope sl, and its
+ * derivative in x into *d (the line's slope where the circle touches it
+ * inside, the circle's about an end). */
+static double piece_top(double x, double r, double u0, double u1, double h0, double sl,
+                        double *dv)
 {
     double us = x + sl * r / sqrt(1 + sl * sl);
     double u = us < u0 ? u0 : us > u1 ? u1 : us;
-    double d = x - u, q = r * r - d * d;
-    return h0 + sl * (u - u0) + sqrt(q > 0 ? q : 0);
+    double d = x - u, q = r * r - d * d, sq = sqrt(q > 0 ? q : 0);
+    *dv = u == us ? sl : sq > 1e-9 * r ? -d / sq : d > 0 ? -1e9 : 1e9;
+    return h0 + sl * (u - u0) + sq;
 }
 
-double wc_surface_wheel(const wc_surface_t *s, double r, double x)
+/* The envelope less r at x, and its right derivative into *dv. */
+static double wheel(const wc_surface_t *s, double r, double x, double *dv)
 {
-    if (!(r > 0))
-        return wc_surface_height(s, x);
-    double lo = x - r, hi = x + r, best = -INFINITY;
+    double lo = x - r, hi = x + r, best = -INFINITY, v, d;
     size_t i = upto(s, lo);
-    /* the level before the first vertex */
-    if (i == (size_t) -1) {
-        best = piece_top(x, r, lo, s->x[0] < hi ? s->x[0] : hi, s->h[0], 0);
+    *dv = 0;
+    if (i == (size_t) -1) { /* the level before the first vertex */
+        best = piece_top(x, r, lo, s->x[0] < hi ? s->x[0] : hi, s->h[0], 0, dv);
         i = 0;
     }
     for (; i < s->n && s->x[i] <= hi; i++) {
         double u0 = s->x[i] > lo ? s->x[i] : lo;
-        double v;
         if (i + 1 < s->n) {
             double dx = s->x[i + 1] - s->x[i];
             if (!(dx > 0))
                 continue; /* a face: its top is the next piece's start */
             double sl = (s->h[i + 1] - s->h[i]) / dx;
             double u1 = s->x[i + 1] < hi ? s->x[i + 1] : hi;
-            v = piece_top(x, r, u0, u1, s->h[i] + sl * (u0 - s->x[i]), sl);
+            v = piece_top(x, r, u0, u1, s->h[i] + sl * (u0 - s->x[i]), sl, &d);
         } else {
-            v = piece_top(x, r, u0, hi, s->h[i], 0); /* the level after */
+            v = piece_top(x, r, u0, hi, s->h[i], 0, &d); /* the level after */
         }
-        if (v > best)
-            best = v;
+        /* where two pieces hold the rim, the one it rolls onto */
+        if (v > best + 1e-15 * r || (v >= best - 1e-15 * r && d > *dv)) {
+            if (v > best)
+                best = v;
+            *dv = d;
+        }
     }
     return best - r;
+}
+
+double wc_surface_wheel(const wc_surface_t *s, double r, double x)
+{
+    double d;
+    return r > 0 ? wheel(s, r, x, &d) : wc_surface_height(s, x);
+}
+
+double wc_surface_wheel_slope(const wc_surface_t *s, double r, double x)
+{
+    double d;
+    if (r > 0) {
+        wheel(s, r, x, &d);
+        return d;
+    }
+    size_t i = upto(s, x);
+    while (i != (size_t) -1 && i + 1 < s->n && !(s->x[i + 1] > s->x[i]))
+        i++; /* past a face at x */
+    if (i == (size_t) -1 || i + 1 >= s->n)
+        return 0;
+    return (s->h[i + 1] - s->h[i]) / (s->x[i + 1] - s->x[i]);
 }
 
 void wc_surface_extent(const wc_surface_t *s, double *x0, double *x1)

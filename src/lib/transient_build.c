@@ -212,8 +212,10 @@ int wci_tr_discretise(const gsl_matrix *A, const gsl_matrix *B, double h, gsl_ma
         for (size_t tr = 0; tr < m; tr++)
             gsl_matrix_set(Ea, i, N + tr, gsl_matrix_get(B, i, tr) * h);
     }
-    for (size_t tr = 0; tr < m; tr++)
-        gsl_matrix_set(Ea, N + tr, N + m + tr, 1.0);
+    size_t levels = (Ea->size1 - N) / m; /* u, its change, (its second change) */
+    for (size_t k = 0; k + 1 < levels; k++)
+        for (size_t tr = 0; tr < m; tr++)
+            gsl_matrix_set(Ea, N + k * m + tr, N + (k + 1) * m + tr, 1.0);
     int status = gsl_linalg_exponential_ss(Ea, eE, GSL_PREC_DOUBLE);
     if (status)
         return wc_error(WC_EFAIL, "matrix exponential failed: %s", gsl_strerror(status));

@@ -69,8 +69,11 @@ int wci_tr_static_loads(const wc_model_t *model, const wc_system_t *sys,
 
 /* eE = exp(Ea) of Ea = [A h, B h, 0; 0, 0, I; 0, 0, 0] (N + 2 mb square,
  * mb = B's columns): Phi, G1 and G2 of a step of length h, s(h) = Phi s +
- * G1 u + G2 du for inputs linear from u to u + du (first-order hold).
- * Returns WC_OK or WC_EFAIL. */
+ * G1 u + G2 du for inputs linear from u to u + du (first-order hold); or,
+ * for Ea of N + 3 mb, [A h, B h, 0, 0; 0, 0, I, 0; 0, 0, 0, I; 0, 0, 0, 0]:
+ * s(h) = Phi s + G1 u + G2 d1 + G3 d2 for inputs u + d1 x + d2 x^2 / 2
+ * over x = 0 .. 1 of the step (second-order hold).  Returns WC_OK or
+ * WC_EFAIL. */
 int wci_tr_discretise(const gsl_matrix *A, const gsl_matrix *B, double h, gsl_matrix *Ea,
                       gsl_matrix *eE);
 
