@@ -13,7 +13,7 @@
  * and velocities are continuous across it.  Steps end at every output
  * time and at every corner of a point follower's input, so a
  * piecewise-linear input is followed exactly; a wheel with a radius
- * follows its envelope, sampled every WHEEL_TRAVEL m of travel near a
+ * follows its envelope, sampled every WCI_WHEEL_TRAVEL m of travel near a
  * feature. */
 #include "transient.h"
 
@@ -28,203 +28,11 @@
 #include "error.h"
 #include "model_internal.h"
 #include "surface.h"
-#include "transient_internal.h"
+#include "contact_internal.h"
 
-#define MAX_ELEMS 62      /* unilateral links and stops at most */
-#define CACHE 32          /* contact states kept discretised */
-#define WHEEL_TRAVEL 1e-4 /* m: a wheel's envelope is sampled this often */
 #define MAX_EVENTS 10000000UL
 #define MAX_STEPS 100000000UL
 #define ROOT_TOL 1e-12 /* s */
-
-typedef struct {   /* a unilateral link or a stop */
-    size_t link;   /* model link */
-    size_t a, b;   /* b: mass or WC_GROUND */
-    size_t input;  /* b ground: the link's input */
-    double k, c;   /* N/m, N s/m */
-    double sigma;  /* +1: pushes a away from b as a force up on a */
-    double off;    /* N: its force at delta = 0 (P, or -k gap) */
-    int stop;
-} elem_t;
-
-typedef struct {
-    uint64_t mask;    /* elements in action */
-    int used;
-    gsl_matrix *A, *B; /* N x N, N x (m + 1) */
-    double *Minv_cg;   /* m x n */
-    gsl_matrix *ec, *ef; /* exp for the coarse and the fine step */
-} state_t;
-
-typedef struct {
-    const wc_model_t *model;
-    const wc_system_t *sys;
-    const wc_contact_run_t *run;
-    size_t n, nz, N, m, mb, E, ne;
-    elem_t el[MAX_ELEMS];
-    size_t *input_of;   /* per link (n_link_all) */
-    size_t *track_link; /* per input: its link */
-    double *load, *sigma; /* per model link: static load P (N), orientation */
-    /* building */
-    wci_tr_sys_t ts;
-    unsigned char *off;
-    wci_tr_extra_t extra[MAX_ELEMS];
-    double *f0;
-    state_t cache[CACHE];
-    size_t next_slot;
-    gsl_matrix *Ea, *eT; /* a step of any length */
-    double hc, hf;       /* s: coarse and fine steps */
-} ctx_t;
-
-static int is_on(uint64_t mask, size_t e) { return (int) ((mask >> e) & 1u); }
-
-/* ---- inputs ---- */
-
-/* Track tr's input at t (right-continuous). */
-static double track_value(const ctx_t *c, size_t tr, double t)
-{
-    const wc_contact_run_t *r = c->run;
-    const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface)
-        return wc_surface_wheel(r->surface, l->radius,
-                                r->start + r->speed * t - (l->rear ? r->wheelbase : 0));
-    return wc_input_value(r->input, t - (l->rear ? r->delay : 0));
-}
-
-/* Track tr's slope at t (its right derivative). */
-static double track_slope(const ctx_t *c, size_t tr, double t)
-{
-    const wc_contact_run_t *r = c->run;
-    const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface)
-        return r->speed *
-               wc_surface_wheel_slope(r->surface, l->radius,
-                                      r->start + r->speed * t - (l->rear ? r->wheelbase : 0));
-    return wc_input_slope(r->input, t - (l->rear ? r->delay : 0));
-}
-
-/* 1 if track tr's input is piecewise linear between its corners (the
- * left limit at a step's end then follows from the middle). */
-static int track_linear(const ctx_t *c, size_t tr)
-{
-    const wc_contact_run_t *r = c->run;
-    if (r->surface)
-        return !(c->model->link[c->track_link[tr]].radius > 0);
-    return r->input->kind != WC_INPUT_HALFSINE;
-}
-
-/* The first corner of track tr after t (+ tol), or INFINITY. */
-static double track_corner(const ctx_t *c, size_t tr, double t, double tol)
-{
-    const wc_contact_run_t *r = c->run;
-    const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface) {
-        if (l->radius > 0)
-            return INFINITY;
-        const double *x, *h;
-        size_t n = wc_surface_points(r->surface, &x, &h);
-        double shift = r->start - (l->rear ? r->wheelbase : 0);
-        double xt = shift + r->speed * (t + tol);
-        size_t lo = 0, hi = n; /* the first x[i] > xt */
-        while (lo < hi) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (x[mid] <= xt)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
-        return lo < n ? (x[lo] - shift) / r->speed : INFINITY;
-    }
-    const wc_input_t *in = r->input;
-    double d = l->rear ? r->delay : 0, best = INFINITY;
-    if (in->kind == WC_INPUT_STEP)
-        return t + tol < d ? d : INFINITY;
-    if (in->kind == WC_INPUT_HALFSINE) {
-        if (t + tol < d)
-            return d;
-        return t + tol < d + in->duration ? d + in->duration : INFINITY;
-    }
-    size_t lo = 0, hi = in->n;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (in->t[mid] + d <= t + tol)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    if (lo < in->n)
-        best = in->t[lo] + d;
-    return best;
-}
-
-/* 1 if track tr needs the fine step over [t, t + hc]: a wheel with a
- * radius near a feature, a half-sine under way. */
-static int track_fine(const ctx_t *c, size_t tr, double t)
-{
-    const wc_contact_run_t *r = c->run;
-    const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface) {
-        if (!(l->radius > 0))
-            return 0;
-        const double *x, *h;
-        size_t n = wc_surface_points(r->surface, &x, &h);
-        double xa = r->start + r->speed * t - (l->rear ? r->wheelbase : 0) - l->radius;
-        double xb = xa + 2 * l->radius + r->speed * c->hc;
-        size_t lo = 0, hi = n; /* the first x[i] >= xa */
-        while (lo < hi) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (x[mid] < xa)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
-        return lo < n && x[lo] <= xb;
-    }
-    if (r->input->kind != WC_INPUT_HALFSINE)
-        return 0;
-    double d = l->rear ? r->delay : 0;
-    return t + c->hc > d && t < d + r->input->duration;
-}
-
-/* The inputs over a step (second-order hold): u(x) = u + v x + w x^2 / 2
- * for x = 0 .. tau from its start (mb each: the tracks, then the constant
- * force's 1). */
-typedef struct {
-    double *u, *v, *w;
-} hold_t;
-
-/* The hold over [t0, t1]: the value and slope at t0 (right limits), and
- * the curvature that meets the value at t1 (its left limit).  A piecewise-
- * linear track, split at its corners, has none: its line is read in the
- * middle of the step, where no rounding of t0 onto a corner (or a face)
- * can put it on the piece before. */
-static void inputs(const ctx_t *c, double t0, double t1, const hold_t *in)
-{
-    double tau = t1 - t0;
-    for (size_t tr = 0; tr < c->m; tr++) {
-        if (track_linear(c, tr)) {
-            double d = track_slope(c, tr, t0 + tau / 2);
-            in->u[tr] = track_value(c, tr, t0 + tau / 2) - d * tau / 2;
-            in->v[tr] = d;
-            in->w[tr] = 0;
-            continue;
-        }
-        double a = track_value(c, tr, t0), d = track_slope(c, tr, t0);
-        in->u[tr] = a;
-        in->v[tr] = d;
-        in->w[tr] = 2 * (track_value(c, tr, t1) - a - d * tau) / (tau * tau);
-    }
-    in->u[c->m] = 1;
-    in->v[c->m] = in->w[c->m] = 0;
-}
-
-/* The inputs' values ut and slopes vt a time x into the hold. */
-static void hold_at(const ctx_t *c, const hold_t *in, double x, double *ut, double *vt)
-{
-    for (size_t tr = 0; tr < c->mb; tr++) {
-        ut[tr] = in->u[tr] + x * (in->v[tr] + x * in->w[tr] / 2);
-        vt[tr] = in->v[tr] + x * in->w[tr];
-    }
-}
 
 /* ---- contact states ---- */
 
@@ -241,13 +49,13 @@ static void state_free(state_t *st)
 /* The system of contact state mask, discretised (cached). */
 static int get_state(ctx_t *c, uint64_t mask, state_t **out)
 {
-    for (size_t i = 0; i < CACHE; i++)
+    for (size_t i = 0; i < WCI_CACHE; i++)
         if (c->cache[i].used && c->cache[i].mask == mask) {
             *out = &c->cache[i];
             return WC_OK;
         }
     state_t *st = &c->cache[c->next_slot];
-    c->next_slot = (c->next_slot + 1) % CACHE;
+    c->next_slot = (c->next_slot + 1) % WCI_CACHE;
     if (!st->used) {
         st->A = gsl_matrix_alloc(c->N, c->N);
         st->B = gsl_matrix_alloc(c->N, c->mb);
@@ -265,7 +73,7 @@ static int get_state(ctx_t *c, uint64_t mask, state_t **out)
     memset(c->f0, 0, c->n * sizeof *c->f0);
     for (size_t e = 0; e < c->ne; e++) {
         const elem_t *x = &c->el[e];
-        int on = is_on(mask, e);
+        int on = wci_is_on(mask, e);
         if (!x->stop && !on) { /* an open contact: no force at all */
             c->off[x->link] = 1;
             c->f0[x->a] -= x->sigma * x->off;
@@ -368,7 +176,7 @@ static double switching(const ctx_t *c, const state_t *st, size_t e, const doubl
 
 static void ctx_free(ctx_t *c)
 {
-    for (size_t i = 0; i < CACHE; i++)
+    for (size_t i = 0; i < WCI_CACHE; i++)
         state_free(&c->cache[i]);
     wci_tr_sys_free(&c->ts);
     gsl_matrix_free(c->Ea);
@@ -464,9 +272,9 @@ static int ctx_init(ctx_t *c, const wc_model_t *model, const wc_system_t *sys,
         for (int stop = 0; stop < 2; stop++) {
             if (stop ? !(l->stop_k > 0) : !l->unilateral)
                 continue;
-            if (c->ne == MAX_ELEMS)
+            if (c->ne == WCI_MAX_ELEMS)
                 return wc_error(WC_EINPUT, "more than %d unilateral links and stops",
-                                MAX_ELEMS);
+                                WCI_MAX_ELEMS);
             if (!(c->load[j] > 1e-9 * r->gravity * gsl_matrix_get(sys->M, l->a, l->a)))
                 return wc_error(WC_EINPUT, "link '%s' carries no load under gravity: a %s "
                                 "must be pressed by the weight above it", l->name,
@@ -484,13 +292,13 @@ static int ctx_init(ctx_t *c, const wc_model_t *model, const wc_system_t *sys,
         }
     }
     /* steps: the coarse one a 16th of the shortest period at most; the
-       fine one WHEEL_TRAVEL of travel, or a half-sine's 400th */
+       fine one WCI_WHEEL_TRAVEL of travel, or a half-sine's 400th */
     double hc = r->dt, tp = 2 * M_PI / sqrt(wmax2 > 0 ? wmax2 : 1);
     size_t nsub = (size_t) ceil(r->dt / fmin(hc, tp / 16) - 1e-9);
     c->hc = r->dt / (double) (nsub ? nsub : 1);
     double hf = c->hc;
     if (r->surface)
-        hf = WHEEL_TRAVEL / r->speed;
+        hf = WCI_WHEEL_TRAVEL / r->speed;
     else if (r->input->kind == WC_INPUT_HALFSINE)
         hf = r->input->duration / 400;
     size_t rf = (size_t) ceil(c->hc / hf - 1e-9);
@@ -522,9 +330,9 @@ static void link_forces(const ctx_t *c, uint64_t mask, const double *s, const do
         const elem_t *x = &c->el[e];
         double G, F;
         elem_forces(c, e, s, vel, u, v, &G, &F);
-        if (!x->stop && !is_on(mask, e))
+        if (!x->stop && !wci_is_on(mask, e))
             force[x->link] = 0;
-        else if (x->stop && is_on(mask, e))
+        else if (x->stop && wci_is_on(mask, e))
             force[x->link] += F;
     }
 }
@@ -562,10 +370,10 @@ static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const 
                   const hold_t *in, double tau, double *vel, double *ut, double *vt,
                   double *sm, double *out, double *theta)
 {
-    int on = is_on(st->mask, e), side_lo = 0;
+    int on = wci_is_on(st->mask, e), side_lo = 0;
     double lo = 0, hi = tau;
     double flo = switching(c, st, e, s, in->u, in->v, vel);
-    hold_at(c, in, tau, ut, vt);
+    wci_hold_at(c, in, tau, ut, vt);
     double fhi = switching(c, st, e, s1, ut, vt, vel);
     memcpy(out, s1, c->N * sizeof *out);
     if ((flo > 0) != on) { /* already at its start (an input's jump) */
@@ -581,7 +389,7 @@ static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const 
         int status = state_at(c, st, s, in, th, sm);
         if (status)
             return status;
-        hold_at(c, in, th, ut, vt);
+        wci_hold_at(c, in, th, ut, vt);
         double f = switching(c, st, e, sm, ut, vt, vel);
         if ((f > 0) == on) { /* still on this side */
             lo = th;
@@ -628,7 +436,7 @@ static int switch_state(ctx_t *c, state_t **st, uint64_t mask, double *s, const 
                             "contact chatters (a stiffer damper or a longer time step)",
                             MAX_EVENTS, t);
         const elem_t *x = &c->el[e];
-        int on = is_on(mask, e);
+        int on = wci_is_on(mask, e);
         wc_contact_event_t ev = {t, x->link,
                                  x->stop ? (on ? WC_STOP_CLOSE : WC_STOP_OPEN)
                                          : (on ? WC_CONTACT_TOUCH : WC_CONTACT_LIFT)};
@@ -669,7 +477,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
     if ((status = get_state(&c, mask, &st)))
         goto cleanup;
     if (run->surface || run->input->kind == WC_INPUT_FILE) {
-        inputs(&c, 0, c.hf, &in);
+        wci_inputs(&c, 0, c.hf, &in);
         wci_tr_cfg_t cfg = {c.m, c.input_of, NULL, 0, NULL, NULL};
         gsl_vector_view sv = gsl_vector_view_array(s, N);
         if ((status = wci_tr_build(model, sys, &cfg, &c.ts)) ||
@@ -692,25 +500,25 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             t = tout;
         int fine = 0;
         for (size_t tr = 0; tr < c.m && !fine; tr++)
-            fine = track_fine(&c, tr, t);
+            fine = wci_track_fine(&c, tr, t);
         double h = fine ? c.hf : c.hc;
         double t1 = (floor(t / h + 1e-6) + 1) * h;
         double tnext = (double) (k + (at_out ? 1 : 0)) * run->dt;
         if (t1 > tnext)
             t1 = tnext;
         for (size_t tr = 0; tr < c.m; tr++) {
-            double tc = track_corner(&c, tr, t, tol);
+            double tc = wci_track_corner(&c, tr, t, tol);
             if (tc < t1)
                 t1 = tc;
         }
         if (t1 - t < tol) /* a corner within rounding of the grid */
             t1 = t + h;
-        inputs(&c, t, t1, &in);
+        wci_inputs(&c, t, t1, &in);
         /* a change at the step's start (an input's jump, a start out of
            contact): the velocities of the inputs just before it */
         uint64_t now = 0;
         for (size_t e = 0; e < c.ne; e++)
-            if ((switching(&c, st, e, s, u, v, vel) > 0) != is_on(st->mask, e) && just[e] != t)
+            if ((switching(&c, st, e, s, u, v, vel) > 0) != wci_is_on(st->mask, e) && just[e] != t)
                 now |= (uint64_t) 1 << e;
         if (now) {
             velocities(&c, st, s, ulast, vel);
@@ -733,12 +541,12 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             step_with(&c, st->ef, s, &in, tau = c.hf, s1);
         else if ((status = state_at(&c, st, s, &in, tau, s1)))
             goto cleanup;
-        hold_at(&c, &in, tau, ut, vt);
+        wci_hold_at(&c, &in, tau, ut, vt);
         /* the earliest change of contact in the step */
         double first = INFINITY;
         uint64_t flip = 0;
         for (size_t e = 0; e < c.ne; e++) {
-            int on = is_on(st->mask, e);
+            int on = wci_is_on(st->mask, e);
             if ((switching(&c, st, e, s1, ut, vt, vel) > 0) == on)
                 continue;
             double th;
@@ -753,7 +561,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             } else if (th <= first + ROOT_TOL) {
                 flip |= (uint64_t) 1 << e;
             }
-            hold_at(&c, &in, tau, ut, vt); /* locate used them */
+            wci_hold_at(&c, &in, tau, ut, vt); /* locate used them */
         }
         if (!flip) {
             memcpy(s, s1, N * sizeof *s);
@@ -762,7 +570,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
             continue;
         }
         /* into the new state at t + first: y, y' and r carry over */
-        hold_at(&c, &in, first, ut, vt);
+        wci_hold_at(&c, &in, first, ut, vt);
         velocities(&c, st, sr, ut, vel);
         memcpy(s, sr, N * sizeof *s);
         memcpy(ulast, ut, mb * sizeof *ulast);
