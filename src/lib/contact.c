@@ -4,17 +4,18 @@
  * In each contact state the model is linear: transient_build.c makes its
  * system with the open contacts' links left out (their static load taken
  * off as a constant force) and the closed stops' springs put in, and it is
- * stepped exactly for inputs linear over each step (the exponential of the
- * augmented matrix; Franklin, Powell & Workman, Digital Control of Dynamic
- * Systems, 3rd ed., sec. 6.3).  A change of state is found where its
- * switching function changes sign over a step, then located on the exact
- * response inside the step by the Illinois method (Dowell & Jarratt, BIT
- * 11, 1971), and the run goes on from there in the new state: positions
- * and velocities are continuous across it.  Steps end at every output
- * time and at every corner of a point follower's input, so a
- * piecewise-linear input is followed exactly; a wheel with a radius
- * follows its envelope, sampled every WCI_WHEEL_TRAVEL m of travel near a
- * feature. */
+ * stepped exactly for inputs polynomial over each step (the exponential of
+ * the augmented matrix; Franklin, Powell & Workman, Digital Control of
+ * Dynamic Systems, 3rd ed., sec. 6.3).  A change of state is found where
+ * its switching function changes sign over a step, then located on the
+ * exact response inside the step by the Illinois method (Dowell &
+ * Jarratt, BIT 11, 1971), and the run goes on from there in the new state:
+ * positions and velocities are continuous across it.  Each step holds its
+ * inputs to second order (value, slope, and the curvature that meets the
+ * next value; contact_input.c); steps end at every output time and at
+ * every corner of a piecewise-linear input, which is so followed exactly,
+ * and are WCI_WHEEL_TRAVEL of travel long where a wheel with a radius is
+ * near a feature. */
 #include "transient.h"
 
 #include <gsl/gsl_blas.h>
