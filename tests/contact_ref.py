@@ -7,7 +7,10 @@ a wheel of radius R off a kerb of height H < 0 at x = 0:
     centre - R = sqrt(R^2 - x^2) - R  for 0 < x < sqrt(R^2 - (R + H)^2),
                  H after, 0 before.
 Usage: contact_ref.py run MODEL H V L START T DT OUT_ROWS OUT_EVENTS
-       contact_ref.py time MODEL H V L START T DT   (prints the solve's seconds)
+       contact_ref.py time MODEL H V L START T DT [METHOD RTOL ATOL]
+           (prints the solve's seconds and the number of events; default
+           Radau, 1e-8, 1e-11: the peer of scripts/bench, within about 1e-8
+           m of the run mode's 1e-11)
 """
 import math
 import os
@@ -93,7 +96,7 @@ def wheel(H, R, x):
     return H, 0.0
 
 
-def run(md, H, V, L, start, T, dt):
+def run(md, H, V, L, start, T, dt, rtol=1e-11, atol=1e-14, method="Radau"):
     n = md.n
     ground = [j for j, l in enumerate(md.links) if l["b"] is None]
 
@@ -162,8 +165,8 @@ def run(md, H, V, L, start, T, dt):
             ev.direction = -1 if active[j] else 1
             return ev
         evs = [mk(j) for j in uni]
-        sol = solve_ivp(rhs, (t, tend), z, method="Radau", events=evs, args=(active,),
-                        rtol=1e-11, atol=1e-14, dense_output=True)
+        sol = solve_ivp(rhs, (t, tend), z, method=method, events=evs, args=(active,),
+                        rtol=rtol, atol=atol, dense_output=True)
         tstop = sol.t[-1]
         while out_i < len(times) and times[out_i] <= tstop + 1e-12:
             zz = sol.sol(min(times[out_i], tstop))
@@ -187,8 +190,13 @@ def main():
     mode, path = sys.argv[1], sys.argv[2]
     H, V, L, start, T, dt = map(float, sys.argv[3:9])
     md = Model(path)
+    opts = {}
+    if mode == "time":
+        a = sys.argv[9:12]
+        opts = dict(method=a[0] if a else "Radau", rtol=float(a[1]) if len(a) > 1 else 1e-8,
+                    atol=float(a[2]) if len(a) > 2 else 1e-11)
     t0 = time.perf_counter()
-    rows, events = run(md, H, V, L, start, T, dt)
+    rows, events = run(md, H, V, L, start, T, dt, **opts)
     t1 = time.perf_counter()
     if mode == "time":
         print("%.4f %d" % (t1 - t0, len(events)))

@@ -21,6 +21,8 @@
 #include "peaks.h"
 #include "spec.h"
 #include "sweep.h"
+#include "surface.h"
+#include "transient.h"
 
 static double now(void)
 {
@@ -278,8 +280,58 @@ static int dump_matrices(const wc_model_t *model, const wc_system_t *sys)
     return WC_OK;
 }
 
+/* --contact MODEL SURFACE SPEED WHEELBASE DURATION: the median over 21 runs
+ * of wc_transient_contact (outputs every 1 ms, none kept) and the number
+ * of contact changes: the computation of a transient --surface. */
+static int count_event(void *ctx, const wc_contact_event_t *e)
+{
+    (void) e;
+    ++*(size_t *) ctx;
+    return WC_OK;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *) a, y = *(const double *) b;
+    return (x > y) - (x < y);
+}
+
+static int bench_contact(char **argv)
+{
+    wc_model_t *m = NULL;
+    wc_system_t *sy = NULL;
+    wc_surface_t *s = NULL;
+    int st = wc_model_load(argv[0], &m);
+    if (!st)
+        st = wc_system_alloc(m, &sy);
+    if (!st)
+        st = wc_surface_parse(argv[1], &s);
+    double t[21];
+    size_t nev = 0;
+    wc_contact_run_t run = {NULL, 0, s, atof(argv[2]), atof(argv[3]), -0.4048, atof(argv[4]),
+                            1e-3, WC_GRAVITY};
+    for (int r = 0; !st && r < 21; r++) {
+        nev = 0;
+        double t0 = now();
+        st = wc_transient_contact(m, sy, &run, NULL, count_event, &nev);
+        t[r] = now() - t0;
+    }
+    if (st)
+        fprintf(stderr, "wcfit-bench: %s\n", wc_error_message());
+    else {
+        qsort(t, 21, sizeof *t, cmp_double);
+        printf("%.6f %zu\n", t[10], nev);
+    }
+    wc_surface_free(s);
+    wc_system_free(sy);
+    wc_model_free(m);
+    return st;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 6 && strcmp(argv[1], "--contact") == 0)
+        return bench_contact(argv + 2);
     if (argc > 2 && strcmp(argv[1], "--nonsymmv") == 0) { /* the reference of --damped */
         wc_model_t *m = NULL;
         wc_system_t *sy = NULL;

@@ -44,7 +44,16 @@ static void state_free(state_t *st)
     gsl_matrix_free(st->ec);
     gsl_matrix_free(st->ef);
     free(st->Minv_cg);
+    free(st->tc);
     memset(st, 0, sizeof *st);
+}
+
+/* The first N rows of a step's exponential eE, transposed, into T. */
+static void transpose(const ctx_t *c, const gsl_matrix *eE, double *T)
+{
+    for (size_t i = 0; i < c->N; i++)
+        for (size_t j = 0; j < c->E; j++)
+            T[j * c->N + i] = gsl_matrix_get(eE, i, j);
 }
 
 /* The system of contact state mask, discretised (cached). */
@@ -63,7 +72,9 @@ static int get_state(ctx_t *c, uint64_t mask, state_t **out)
         st->ec = gsl_matrix_alloc(c->E, c->E);
         st->ef = gsl_matrix_alloc(c->E, c->E);
         st->Minv_cg = wc_calloc_n(c->m + 1, c->n, sizeof *st->Minv_cg);
-        if (!st->A || !st->B || !st->ec || !st->ef || !st->Minv_cg) {
+        st->tc = wc_calloc_n(2 * c->E, c->N, sizeof *st->tc);
+        st->tf = st->tc ? st->tc + c->E * c->N : NULL;
+        if (!st->A || !st->B || !st->ec || !st->ef || !st->Minv_cg || !st->tc) {
             state_free(st);
             return wc_error(WC_EFAIL, "out of memory");
         }
@@ -102,28 +113,35 @@ static int get_state(ctx_t *c, uint64_t mask, state_t **out)
     if ((status = wci_tr_discretise(st->A, st->B, c->hc, c->Ea, st->ec)) ||
         (status = wci_tr_discretise(st->A, st->B, c->hf, c->Ea, st->ef)))
         return status;
+    transpose(c, st->ec, st->tc);
+    transpose(c, st->ef, st->tf);
     st->mask = mask;
     st->used = 1;
     *out = st;
     return WC_OK;
 }
 
-/* s1 = Phi s + G1 u + G2 (v tau) + G3 (w tau^2) for the exponential eE
- * of a step tau (second-order hold). */
-static void step_with(const ctx_t *c, const gsl_matrix *eE, const double *s, const hold_t *in,
+/* s1 = Phi s + G1 u + G2 (v tau) + G3 (w tau^2) for the exponential of a
+ * step tau, its first N rows transposed in T (second-order hold). */
+static void step_with(const ctx_t *c, const double *T, const double *s, const hold_t *in,
                       double tau, double *s1)
 {
-    size_t N = c->N, mb = c->mb;
-    double t2 = tau * tau;
-    for (size_t i = 0; i < N; i++) {
-        const double *row = gsl_matrix_const_ptr(eE, i, 0);
-        double a = 0;
-        for (size_t j = 0; j < N; j++)
-            a += row[j] * s[j];
-        for (size_t j = 0; j < mb; j++)
-            a += row[N + j] * in->u[j] + row[N + mb + j] * in->v[j] * tau +
-                 row[N + 2 * mb + j] * in->w[j] * t2;
-        s1[i] = a;
+    size_t N = c->N, mb = c->mb, E = c->E;
+    double *z = c->z, t2 = tau * tau; /* [s; u; v tau; w tau^2] */
+    memcpy(z, s, N * sizeof *z);
+    for (size_t j = 0; j < mb; j++) {
+        z[N + j] = in->u[j];
+        z[N + mb + j] = in->v[j] * tau;
+        z[N + 2 * mb + j] = in->w[j] * t2;
+    }
+    double *restrict out = s1;
+    memset(out, 0, N * sizeof *out);
+    for (size_t j = 0; j < E; j++) {
+        const double *restrict col = T + j * N;
+        double zj = z[j];
+        if (zj != 0)
+            for (size_t i = 0; i < N; i++)
+                out[i] += col[i] * zj;
     }
 }
 
@@ -132,21 +150,29 @@ static int state_at(ctx_t *c, const state_t *st, const double *s, const hold_t *
                     double tau, double *out)
 {
     int status = wci_tr_discretise(st->A, st->B, tau, c->Ea, c->eT);
-    if (!status)
-        step_with(c, c->eT, s, in, tau, out);
+    if (!status) {
+        transpose(c, c->eT, c->tT);
+        step_with(c, c->tT, s, in, tau, out);
+    }
     return status;
 }
 
-/* Velocities y' = q + M^-1 cg u of state s in st. */
+/* Mass i's velocity y' = q + M^-1 cg u in state s of st. */
+static double velocity(const ctx_t *c, const state_t *st, const double *s, const double *u,
+                       size_t i)
+{
+    double q = s[c->n + i];
+    for (size_t tr = 0; tr < c->m; tr++)
+        q += st->Minv_cg[tr * c->n + i] * u[tr];
+    return q;
+}
+
+/* Every mass's velocity into vel. */
 static void velocities(const ctx_t *c, const state_t *st, const double *s, const double *u,
                        double *vel)
 {
-    for (size_t i = 0; i < c->n; i++) {
-        double q = s[c->n + i];
-        for (size_t tr = 0; tr < c->m; tr++)
-            q += st->Minv_cg[tr * c->n + i] * u[tr];
-        vel[i] = q;
-    }
+    for (size_t i = 0; i < c->n; i++)
+        vel[i] = velocity(c, st, s, u, i);
 }
 
 /* Element e's spring force G = off + k delta and its force F (with its
@@ -165,12 +191,15 @@ static void elem_forces(const ctx_t *c, size_t e, const double *y, const double 
 /* Element e's switching function min(G, F): > 0 where it is to be in
  * action (touching and pushing), in state st. */
 static double switching(const ctx_t *c, const state_t *st, size_t e, const double *s,
-                        const double *u, const double *v, double *vel)
+                        const double *u, const double *v)
 {
-    double G, F;
-    velocities(c, st, s, u, vel);
-    elem_forces(c, e, s, vel, u, v, &G, &F);
-    return fmin(G, F);
+    const elem_t *x = &c->el[e];
+    double yb = x->b == WC_GROUND ? u[x->input] : s[x->b];
+    double vb = x->b == WC_GROUND ? v[x->input] : velocity(c, st, s, u, x->b);
+    double delta = -x->sigma * (s[x->a] - yb);
+    double rate = -x->sigma * (velocity(c, st, s, u, x->a) - vb);
+    double G = x->off + x->k * delta;
+    return fmin(G, G + x->c * rate);
 }
 
 /* ---- the run ---- */
@@ -187,6 +216,7 @@ static void ctx_free(ctx_t *c)
     free(c->load);
     free(c->off);
     free(c->f0);
+    free(c->z);
 }
 
 static int check_run(const wc_model_t *model, const wc_system_t *sys,
@@ -240,8 +270,11 @@ static int ctx_init(ctx_t *c, const wc_model_t *model, const wc_system_t *sys,
     c->off = wc_calloc_n(model->n_link_all + 1, 1, 1);
     c->f0 = wc_calloc_n(c->n, 1, sizeof *c->f0);
     c->Ea = gsl_matrix_calloc(c->E, c->E);
+    c->z = wc_calloc_n(c->E, c->N + 1, sizeof *c->z);
+    c->tT = c->z ? c->z + c->E : NULL;
     c->eT = gsl_matrix_alloc(c->E, c->E);
-    if (!c->input_of || !c->track_link || !c->load || !c->off || !c->f0 || !c->Ea || !c->eT)
+    if (!c->input_of || !c->track_link || !c->load || !c->off || !c->f0 || !c->Ea || !c->eT ||
+        !c->z)
         return wc_error(WC_EFAIL, "out of memory");
     c->sigma = c->load + model->n_link + 1;
     int status = wci_tr_sys_alloc(c->n, c->nz, c->m, &c->ts);
@@ -292,10 +325,11 @@ static int ctx_init(ctx_t *c, const wc_model_t *model, const wc_system_t *sys,
             x->stop = stop;
         }
     }
-    /* steps: the coarse one a 16th of the shortest period at most; the
+    /* steps: the coarse one an 8th of the shortest period at most (a contact
+       lasts half a period or more: four steps); the
        fine one WCI_WHEEL_TRAVEL of travel, or a half-sine's 400th */
     double hc = r->dt, tp = 2 * M_PI / sqrt(wmax2 > 0 ? wmax2 : 1);
-    size_t nsub = (size_t) ceil(r->dt / fmin(hc, tp / 16) - 1e-9);
+    size_t nsub = (size_t) ceil(r->dt / fmin(hc, tp / 8) - 1e-9);
     c->hc = r->dt / (double) (nsub ? nsub : 1);
     double hf = c->hc;
     if (r->surface)
@@ -368,14 +402,14 @@ static int emit_sample(const ctx_t *c, const state_t *st, size_t k, double t, co
  * the function on the far side, to ROOT_TOL (Illinois); the state there
  * into out. */
 static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const double *s1,
-                  const hold_t *in, double tau, double *vel, double *ut, double *vt,
+                  const hold_t *in, double tau, double *ut, double *vt,
                   double *sm, double *out, double *theta)
 {
     int on = wci_is_on(st->mask, e), side_lo = 0;
     double lo = 0, hi = tau;
-    double flo = switching(c, st, e, s, in->u, in->v, vel);
+    double flo = switching(c, st, e, s, in->u, in->v);
     wci_hold_at(c, in, tau, ut, vt);
-    double fhi = switching(c, st, e, s1, ut, vt, vel);
+    double fhi = switching(c, st, e, s1, ut, vt);
     memcpy(out, s1, c->N * sizeof *out);
     if ((flo > 0) != on) { /* already at its start (an input's jump) */
         memcpy(out, s, c->N * sizeof *out);
@@ -391,7 +425,7 @@ static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const 
         if (status)
             return status;
         wci_hold_at(c, in, th, ut, vt);
-        double f = switching(c, st, e, sm, ut, vt, vel);
+        double f = switching(c, st, e, sm, ut, vt);
         if ((f > 0) == on) { /* still on this side */
             lo = th;
             flo = f;
@@ -519,7 +553,7 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
            contact): the velocities of the inputs just before it */
         uint64_t now = 0;
         for (size_t e = 0; e < c.ne; e++)
-            if ((switching(&c, st, e, s, u, v, vel) > 0) != wci_is_on(st->mask, e) && just[e] != t)
+            if ((switching(&c, st, e, s, u, v) > 0) != wci_is_on(st->mask, e) && just[e] != t)
                 now |= (uint64_t) 1 << e;
         if (now) {
             velocities(&c, st, s, ulast, vel);
@@ -537,9 +571,9 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
            multiples of h is h to the rounding of t) */
         double tau = t1 - t;
         if (fabs(tau - c.hc) < 1e-9 * c.hc)
-            step_with(&c, st->ec, s, &in, tau = c.hc, s1);
+            step_with(&c, st->tc, s, &in, tau = c.hc, s1);
         else if (fabs(tau - c.hf) < 1e-9 * c.hf)
-            step_with(&c, st->ef, s, &in, tau = c.hf, s1);
+            step_with(&c, st->tf, s, &in, tau = c.hf, s1);
         else if ((status = state_at(&c, st, s, &in, tau, s1)))
             goto cleanup;
         wci_hold_at(&c, &in, tau, ut, vt);
@@ -548,10 +582,10 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
         uint64_t flip = 0;
         for (size_t e = 0; e < c.ne; e++) {
             int on = wci_is_on(st->mask, e);
-            if ((switching(&c, st, e, s1, ut, vt, vel) > 0) == on)
+            if ((switching(&c, st, e, s1, ut, vt) > 0) == on)
                 continue;
             double th;
-            if ((status = locate(&c, st, e, s, s1, &in, tau, vel, ut, vt, sm, sl, &th)))
+            if ((status = locate(&c, st, e, s, s1, &in, tau, ut, vt, sm, sl, &th)))
                 goto cleanup;
             if (th == 0 && just[e] == t)
                 continue; /* grazing: it stays as it was just put */

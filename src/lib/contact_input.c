@@ -102,7 +102,17 @@ int wci_track_fine(const ctx_t *c, size_t tr, double t)
             else
                 hi = mid;
         }
-        return lo < n && x[lo] <= xb;
+        if (!(lo < n && x[lo] <= xb))
+            return 0;
+        /* near a feature, but rolling on a line (a level approach, the level
+           after): the coarse step follows it exactly.  A feature under a
+           rim of radius R is at least sqrt(8 R h) wide for a height h, far
+           wider than a step unless h is below a micrometre */
+        double a = track_value(c, tr, t), b = track_value(c, tr, t + c->hc);
+        double m = track_value(c, tr, t + c->hc / 2);
+        double da = track_slope(c, tr, t), db = track_slope(c, tr, t + c->hc);
+        return !(da == db && fabs(a + da * c->hc - b) <= 1e-15 * (1 + fabs(b)) &&
+                 fabs(a + da * c->hc / 2 - m) <= 1e-15 * (1 + fabs(m)));
     }
     if (r->input->kind != WC_INPUT_HALFSINE)
         return 0;

@@ -29,6 +29,8 @@ typedef struct {
     gsl_matrix *A, *B; /* N x N, N x (m + 1) */
     double *Minv_cg;   /* m x n */
     gsl_matrix *ec, *ef; /* exp for the coarse and the fine step */
+    double *tc, *tf;     /* their first N rows transposed (E x N): a step
+                            is then N-long axpys, which vectorise */
 } state_t;
 
 typedef struct {
@@ -49,6 +51,8 @@ typedef struct {
     size_t next_slot;
     gsl_matrix *Ea, *eT; /* a step of any length */
     double hc, hf;       /* s: coarse and fine steps */
+    double *z;           /* E: a step's augmented state */
+    double *tT;          /* E x N: eT's rows transposed (in z's block) */
 } ctx_t;
 
 static inline int wci_is_on(uint64_t mask, size_t e) { return (int) ((mask >> e) & 1u); }
