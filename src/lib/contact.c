@@ -110,11 +110,10 @@ static int get_state(ctx_t *c, uint64_t mask, state_t **out)
         (status = gsl_matrix_memcpy(st->B, c->ts.B)))
         return status > 0 && status != WC_EFAIL ? wc_error(WC_EFAIL, "copy failed") : status;
     memcpy(st->Minv_cg, c->ts.Minv_cg, c->m * c->n * sizeof *st->Minv_cg);
-    if ((status = wci_tr_discretise(st->A, st->B, c->hc, c->Ea, st->ec)) ||
-        (status = wci_tr_discretise(st->A, st->B, c->hf, c->Ea, st->ef)))
+    if ((status = wci_tr_discretise(st->A, st->B, c->hc, c->Ea, st->ec)))
         return status;
     transpose(c, st->ec, st->tc);
-    transpose(c, st->ef, st->tf);
+    st->have_fine = 0; /* made when first needed */
     st->mask = mask;
     st->used = 1;
     *out = st;
@@ -200,6 +199,41 @@ static double switching(const ctx_t *c, const state_t *st, size_t e, const doubl
     double rate = -x->sigma * (velocity(c, st, s, u, x->a) - vb);
     double G = x->off + x->k * delta;
     return fmin(G, G + x->c * rate);
+}
+
+/* Mass i's acceleration in state s of st for inputs u, slopes v. */
+static double accel(const ctx_t *c, const state_t *st, const double *s, const double *u,
+                    const double *v, size_t i)
+{
+    size_t n = c->n;
+    const double *ra = gsl_matrix_const_ptr(st->A, n + i, 0);
+    const double *rb = gsl_matrix_const_ptr(st->B, n + i, 0);
+    double a = 0;
+    for (size_t j = 0; j < c->N; j++)
+        a += ra[j] * s[j];
+    for (size_t tr = 0; tr < c->mb; tr++)
+        a += rb[tr] * u[tr];
+    for (size_t tr = 0; tr < c->m; tr++)
+        a += st->Minv_cg[tr * n + i] * v[tr];
+    return a;
+}
+
+/* The switching function and its rate of change in time (of the branch
+ * of min(G, F) that holds), inputs u with slopes v and curvatures w. */
+static double switching_d(const ctx_t *c, const state_t *st, size_t e, const double *s,
+                          const double *u, const double *v, const double *w, double *dg)
+{
+    const elem_t *x = &c->el[e];
+    int gr = x->b == WC_GROUND;
+    double yb = gr ? u[x->input] : s[x->b];
+    double vb = gr ? v[x->input] : velocity(c, st, s, u, x->b);
+    double ab = gr ? w[x->input] : accel(c, st, s, u, v, x->b);
+    double delta = -x->sigma * (s[x->a] - yb);
+    double rate = -x->sigma * (velocity(c, st, s, u, x->a) - vb);
+    double rate2 = -x->sigma * (accel(c, st, s, u, v, x->a) - ab);
+    double G = x->off + x->k * delta, F = G + x->c * rate;
+    *dg = G <= F ? x->k * rate : x->k * rate + x->c * rate2;
+    return fmin(G, F);
 }
 
 /* ---- the run ---- */
@@ -399,34 +433,56 @@ static int emit_sample(const ctx_t *c, const state_t *st, size_t k, double t, co
 
 /* Locates element e's change inside a step of tau from s (inputs u,
  * slopes v) in state st, whose end s1 has it: the first time theta with
- * the function on the far side, to ROOT_TOL (Illinois); the state there
- * into out. */
+ * the function on the far side, to ROOT_TOL, into *theta and the state
+ * there into out.  The root of the cubic through the function's values
+ * and rates at the ends is a first guess, a Newton step on the exact
+ * response at it a second; the Illinois method on the exact response
+ * finishes what those leave. */
 static int locate(ctx_t *c, const state_t *st, size_t e, const double *s, const double *s1,
                   const hold_t *in, double tau, double *ut, double *vt,
                   double *sm, double *out, double *theta)
 {
-    int on = wci_is_on(st->mask, e), side_lo = 0;
-    double lo = 0, hi = tau;
-    double flo = switching(c, st, e, s, in->u, in->v);
+    int on = wci_is_on(st->mask, e), side_lo = 0, status;
+    double lo = 0, hi = tau, d0, d1, dm;
+    double flo = switching_d(c, st, e, s, in->u, in->v, in->w, &d0);
     wci_hold_at(c, in, tau, ut, vt);
-    double fhi = switching(c, st, e, s1, ut, vt);
+    double fhi = switching_d(c, st, e, s1, ut, vt, in->w, &d1);
     memcpy(out, s1, c->N * sizeof *out);
     if ((flo > 0) != on) { /* already at its start (an input's jump) */
         memcpy(out, s, c->N * sizeof *out);
         *theta = 0;
         return WC_OK;
     }
+    /* the cubic Hermite through (0, flo, d0) and (tau, fhi, d1): its sign
+       change, by bisection */
+    double a = 0, b = 1, pa = flo;
+    for (int it = 0; it < 60; it++) {
+        double x = (a + b) / 2, h00 = (1 + 2 * x) * (1 - x) * (1 - x), h10 = x * (1 - x) * (1 - x);
+        double h01 = x * x * (3 - 2 * x), h11 = x * x * (x - 1);
+        double p = h00 * flo + h10 * tau * d0 + h01 * fhi + h11 * tau * d1;
+        if ((p > 0) == (pa > 0))
+            a = x, pa = p;
+        else
+            b = x;
+    }
+    /* then Newton from it, then a point just past the root it gives (so
+       that the bracket closes), then the Illinois method */
+    double next = tau * (a + b) / 2;
     for (int it = 0; it < 200 && hi - lo > ROOT_TOL; it++) {
-        double th = (lo * fhi - hi * flo) / (fhi - flo);
+        double th = it < 3 ? next : (lo * fhi - hi * flo) / (fhi - flo);
         /* keep the secant off the ends: bisect when it crawls */
-        if (!(th > lo && th < hi) || it % 8 == 7)
+        if (!(th > lo && th < hi) || (it >= 3 && it % 8 == 7))
             th = (lo + hi) / 2;
-        int status = state_at(c, st, s, in, th, sm);
-        if (status)
+        if ((status = state_at(c, st, s, in, th, sm)))
             return status;
         wci_hold_at(c, in, th, ut, vt);
-        double f = switching(c, st, e, sm, ut, vt);
-        if ((f > 0) == on) { /* still on this side */
+        double f = switching_d(c, st, e, sm, ut, vt, in->w, &dm);
+        int near = (f > 0) == on; /* still on this side */
+        if (it == 0)
+            next = dm != 0 ? th - f / dm : (lo + hi) / 2;
+        else if (it == 1)
+            next = th + (near ? 1 : -1) * ROOT_TOL / 4;
+        if (near) {
             lo = th;
             flo = f;
             if (side_lo == 1)
@@ -570,12 +626,19 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
         /* a step between grid points is the step (its difference of two
            multiples of h is h to the rounding of t) */
         double tau = t1 - t;
-        if (fabs(tau - c.hc) < 1e-9 * c.hc)
+        if (fabs(tau - c.hc) < 1e-9 * c.hc) {
             step_with(&c, st->tc, s, &in, tau = c.hc, s1);
-        else if (fabs(tau - c.hf) < 1e-9 * c.hf)
+        } else if (fabs(tau - c.hf) < 1e-9 * c.hf) {
+            if (!st->have_fine) { /* made when first needed */
+                if ((status = wci_tr_discretise(st->A, st->B, c.hf, c.Ea, st->ef)))
+                    goto cleanup;
+                transpose(&c, st->ef, st->tf);
+                st->have_fine = 1;
+            }
             step_with(&c, st->tf, s, &in, tau = c.hf, s1);
-        else if ((status = state_at(&c, st, s, &in, tau, s1)))
+        } else if ((status = state_at(&c, st, s, &in, tau, s1))) {
             goto cleanup;
+        }
         wci_hold_at(&c, &in, tau, ut, vt);
         /* the earliest change of contact in the step */
         double first = INFINITY;

@@ -31,6 +31,7 @@ typedef struct {
     gsl_matrix *ec, *ef; /* exp for the coarse and the fine step */
     double *tc, *tf;     /* their first N rows transposed (E x N): a step
                             is then N-long axpys, which vectorise */
+    int have_fine;       /* ef, tf are made (when first needed) */
 } state_t;
 
 typedef struct {
