@@ -14,7 +14,7 @@ src_lib_libwcfit_la_SOURCES = \
 	src/lib/impedance.c src/lib/impedance_internal.h src/lib/frf.c src/lib/calc.c src/lib/calc_fit.c src/lib/calc_sweep.c src/lib/calc_sens.c src/lib/calc_design.c src/lib/estimate.c src/lib/grid.c src/lib/peaks.c src/lib/peaks_seeds.c src/lib/peaks_solve.c src/lib/peaks_internal.h src/lib/zeros.c src/lib/csv.c src/lib/file.c \
 	src/lib/table.c src/lib/data.c src/lib/gof.c src/lib/fit.c src/lib/fit_run.c \
 	src/lib/fit_residuals.c src/lib/fit_screen.c src/lib/fit_internal.h \
-	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_internal.h src/lib/simd_internal.h \
+	src/lib/sweep.c src/lib/sweep_lowrank.c src/lib/sweep_run.c src/lib/sweep_ride.c src/lib/sweep_surface.c src/lib/sweep_internal.h src/lib/simd_internal.h \
 	src/lib/sweepfile.c src/lib/sha256.c src/lib/ride.c src/lib/ride_input.c src/lib/transient.c src/lib/transient_build.c src/lib/transient_internal.h src/lib/contact.c src/lib/contact_input.c src/lib/contact_internal.h src/lib/surface.c src/lib/model_contact.c src/lib/passage.c \
 	src/lib/genmodel.c src/lib/series.c src/lib/ci.c src/lib/sens.c src/lib/design.c src/lib/design_search.c src/lib/design_internal.h src/lib/sqp.c src/lib/sqp_internal.h \
 	src/lib/recording.c src/lib/recording_csv.c src/lib/recording_header.c src/lib/units.c src/lib/recording_internal.h src/lib/fft.c src/lib/fft_internal.h src/lib/shock.c src/lib/spectral.c src/lib/exposure.c src/lib/drive.c src/lib/respond.c

@@ -50,6 +50,31 @@ cp "$tmp/out" "$tmp/p1"
 expect "peaks of foam" 0 "$WCFIT" peaks "$top_srcdir/params/foam.yaml"
 cmp -s "$tmp/p1" "$tmp/out" && ok || bad "the contact model's peaks differ from foam's"
 
+# sweep --surface: each point's columns are transient --summary's with its values
+A="--vary cushion.k=5e4:4e5:3:log --vary cushion.c=500:3000:2 --surface kerb:-0.05 --speed 1 --wheelbase 0.4"
+expect "sweep over a kerb" 0 "$WCFIT" sweep "$model" $A --threads 2
+cp "$tmp/out" "$tmp/sweep.csv"
+grep -q '^# surface: kerb:-0.05 speed 1 wheelbase 0.4 .*; columns: seat_peak_acc_ms2 seat_wrms_ms2 seat_vdv_ms175 seat_dz_ms2 seat_force_peak_n lift_offs stop_closes airborne_s head_peak_acc_ms2' "$tmp/sweep.csv" && ok || bad "surface identity: $(grep '^# surface' "$tmp/sweep.csv" | cut -c1-200)"
+for p in 0 4; do
+    row=$(grep -v '^#' "$tmp/sweep.csv" | awk -F, -v p="$p" '$1 == p')
+    k=$(echo "$row" | cut -d, -f2) c=$(echo "$row" | cut -d, -f3)
+    expect "transient at point $p" 0 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --summary --set cushion.k="$k" --set cushion.c="$c"
+    for q in seat_dz_ms2 seat_wrms_ms2 seat_force_peak_n head_peak_acc_ms2 lift_offs; do
+        i=$(hdr "$tmp/sweep.csv" | tr , '\n' | grep -n "^$q\$" | cut -d: -f1)
+        close "$(echo "$row" | cut -d, -f"$i")" "$(value "$tmp/out" $q)" 1e-12 && ok || bad "point $p $q: sweep $(echo "$row" | cut -d, -f"$i"), transient $(value "$tmp/out" $q)"
+    done
+done
+expect "shard 0" 0 "$WCFIT" sweep "$model" $A --shard 0/2 -o "$tmp/s0.csv"
+expect "shard 1" 0 "$WCFIT" sweep "$model" $A --shard 1/2 -o "$tmp/s1.csv"
+expect "merge" 0 "$WCFIT" merge "$tmp/s0.csv" "$tmp/s1.csv"
+[ "$(grep -v '^#' "$tmp/out")" = "$(grep -v '^#' "$tmp/sweep.csv")" ] && ok || bad "merged shards differ from the whole sweep"
+expect "another surface's shard" 0 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3:log --vary cushion.c=500:3000:2 --surface kerb:-0.06 --speed 1 --wheelbase 0.4 --shard 1/2 -o "$tmp/s1b.csv"
+expect "merge refuses it" 2 "$WCFIT" merge "$tmp/s0.csv" "$tmp/s1b.csv"
+grep -q "is another sweep than .*# surface: kerb:-0.06" "$tmp/err" && ok || bad "$(cat "$tmp/err")"
+expect "sweep --surface without speed" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --surface kerb:-0.05 --wheelbase 0.4
+expect "sweep --events" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --events "$tmp/e.csv"
+expect "sweep --dt without surface" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --dt 0.001
+
 # refusals, and nothing written
 rm -f "$tmp/none.csv" "$tmp/ev2.csv"
 expect "no speed" 2 "$WCFIT" transient "$model" --surface kerb:-0.05 -o "$tmp/none.csv"

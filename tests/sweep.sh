@@ -284,7 +284,7 @@ expect "plain merged with ride" 2 "$WCFIT" merge "$tmp/ride0.csv" "$tmp/shard1.c
     bad "ride lhs"
 expect "sensitivity --from a ride sweep" 2 "$WCFIT" sensitivity --from "$tmp/ride_lhs.csv" --quantity seat_wrms_ms2
 expect "ride options without a ride" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --weighting Wd
-grep -q 'are for ride columns' "$tmp/err" && ok || bad "weighting alone: $(cat "$tmp/err")"
+grep -q 'are for ride or surface columns' "$tmp/err" && ok || bad "weighting alone: $(cat "$tmp/err")"
 expect "transient options in a sweep" 2 "$WCFIT" sweep "$model" --vary cushion.k=1:2:2 --road C --speed 1 --input step:0.01
 grep -q 'not sweep options' "$tmp/err" && ok || bad "--input in a sweep: $(cat "$tmp/err")"
 

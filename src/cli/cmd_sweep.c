@@ -19,6 +19,8 @@
 #include "sweep.h"
 #include "progress.h"
 #include "sweepfile.h"
+#include "surface.h"
+#include "table.h"
 
 /* Series: --observable NAME (an observable or a mass), else every
  * observable of the model. */
@@ -74,7 +76,8 @@ static wc_sample_t sweep_design(const wc_cli_t *cli, size_t *n, const char **nam
 static int sweep_identity(const wc_cli_t *cli, wc_model_t *model,
                           const wc_sweep_axis_t *axes, size_t naxes,
                           const size_t *series, size_t ns,
-                          unsigned long long points, const char *ride, char **out)
+                          unsigned long long points, const char *ride, const char *surface,
+                          char **out)
 {
     char *mtext = NULL, *id = NULL, hex[65];
     size_t mlen = 0, ilen = 0;
@@ -130,6 +133,8 @@ static int sweep_identity(const wc_cli_t *cli, wc_model_t *model,
             cli->peak_grid ? "grid" : "refined");
     if (ride) /* the ride columns' input: only sweeps that have them say so */
         fprintf(fp, "# ride: %s\n", ride);
+    if (surface)
+        fprintf(fp, "# surface: %s\n", surface);
     fprintf(fp, "# points: %llu\n", points);
     if (fclose(fp) != 0 && !status)
         status = wc_error(WC_EFAIL, "out of memory");
@@ -172,6 +177,97 @@ static int ride_text(const wc_cli_t *cli, const wc_model_t *m, const wc_ride_inp
         len += snprintf(buf + len, n - (size_t) len, " %s_wrms_ms2", wc_model_mass(m, i)->name);
     if (!(len > 0 && (size_t) len < n))
         return wc_error(WC_EINPUT, "sweep: the ride columns' names are too long");
+    return WC_OK;
+}
+
+/* The surface columns (--surface): what to run and which passage values,
+ * and their identity text into buf. */
+typedef struct {
+    wc_surface_t *surface;
+    wc_sweep_surface_t in;
+    const char *names[16 + WC_MODEL_MAX_MASSES];
+    char *store;           /* the per-mass names */
+} surf_cols_t;
+
+static void surf_cols_clear(surf_cols_t *sc)
+{
+    wc_surface_free(sc->surface);
+    free(sc->store);
+    memset(sc, 0, sizeof *sc);
+}
+
+static int surf_cols(const wc_cli_t *cli, const wc_model_t *m, surf_cols_t *sc, char *buf,
+                     size_t n)
+{
+    int status;
+    memset(sc, 0, sizeof *sc);
+    if (!(cli->speed > 0))
+        return wc_error(WC_EINPUT, "sweep: --surface needs --speed V (m/s)");
+    if (wc_model_n_observables(m) == 0)
+        return wc_error(WC_EINPUT, "sweep: --surface reports the seat: the first observable's "
+                        "numerator, and %s has no observable", cli->pos[0]);
+    int rear = 0, ground = 0, seat_link = 0;
+    const wc_observable_t *ob = wc_model_observable(m, 0);
+    for (size_t j = 0; j < wc_model_n_links(m); j++) {
+        const wc_link_t *l = wc_model_link(m, j);
+        rear |= l->rear;
+        ground |= l->unilateral && l->b == WC_GROUND;
+        seat_link |= ob->den != WC_GROUND && ((l->a == ob->num && l->b == ob->den) ||
+                                              (l->b == ob->num && l->a == ob->den));
+    }
+    if (rear && !(cli->wheelbase > 0))
+        return wc_error(WC_EINPUT, "sweep: %s has rear wheels (input: rear): give "
+                        "--wheelbase L, their distance behind the front ones (m)", cli->pos[0]);
+    if ((status = wc_surface_parse(cli->surface, &sc->surface)))
+        return wc_error_prefix(status, "--surface");
+    const wc_weighting_t *w;
+    if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+        return status;
+    sc->in = (wc_sweep_surface_t){sc->surface, cli->speed, cli->wheelbase,
+                                  cli->have_start ? cli->start : NAN,
+                                  cli->duration, cli->dt > 0 ? cli->dt : 1e-3, w, sc->names, 0};
+    static const char *const seat[] = {"seat_peak_acc_ms2", "seat_wrms_ms2", "seat_vdv_ms175",
+                                       "seat_dz_ms2"};
+    size_t k = 0, nm = wc_model_n_masses(m);
+    for (size_t q = 0; q < 4; q++)
+        sc->names[k++] = seat[q];
+    if (seat_link)
+        sc->names[k++] = "seat_force_peak_n";
+    sc->names[k++] = "lift_offs";
+    sc->names[k++] = "stop_closes";
+    if (ground)
+        sc->names[k++] = "airborne_s";
+    if (!(sc->store = malloc(nm * 96)))
+        return wc_error(WC_EFAIL, "out of memory");
+    for (size_t i = 0; i < nm; i++) { /* a mass called seat: the seat's already */
+        snprintf(sc->store + 96 * i, 96, "%.64s_peak_acc_ms2", wc_model_mass(m, i)->name);
+        if (strcmp(sc->store + 96 * i, seat[0]) != 0)
+            sc->names[k++] = sc->store + 96 * i;
+    }
+    sc->in.nnames = k;
+    /* the identity: the surface (a profile by its bytes' sha256) and the run */
+    char what[200], b1[32], b2[32], b3[32], b4[32], b5[32];
+    if (strncmp(cli->surface, "file:", 5) == 0) {
+        char *bytes = NULL, hex[65];
+        size_t len = 0;
+        if ((status = wc_file_read(cli->surface + 5, WC_TABLE_MAX_BYTES, &bytes, &len)))
+            return status;
+        wc_sha256_buffer(bytes, len, hex);
+        free(bytes);
+        snprintf(what, sizeof what, "file sha256:%s", hex);
+    } else {
+        snprintf(what, sizeof what, "%.150s", cli->surface);
+    }
+    int len = snprintf(buf, n, "%s speed %s wheelbase %s start %s duration %s dt %s "
+                       "weighting %s; columns:", what, wc_shortest(b1, cli->speed),
+                       wc_shortest(b2, cli->wheelbase),
+                       cli->have_start ? wc_shortest(b3, cli->start) : "default",
+                       cli->duration > 0 ? wc_shortest(b4, cli->duration) : "default",
+                       wc_shortest(b5, sc->in.dt), w ? w->name : "none");
+    for (size_t q = 0; q < k && len > 0 && (size_t) len < n; q++)
+        len += snprintf(buf + len, n - (size_t) len, " %s", sc->names[q]);
+    if (!(len > 0 && (size_t) len < n))
+        return wc_error(WC_EINPUT, "sweep: the surface columns' names are too long");
     return WC_OK;
 }
 
@@ -231,7 +327,10 @@ int wc_cmd_sweep(wc_cli_t *cli)
     char *identity = NULL, ride_id[8192] = "", *line = NULL;
     size_t series[WC_SWEEP_MAX_SERIES], ns = 0, naxes = 0;
     wc_ride_input_t rin = {{0, NULL, NULL, 0, 0, NULL, NULL}, NULL, 0, 0, 0, 0, 0};
-    double *rout = NULL;
+    double *rout = NULL, *sout = NULL;
+    surf_cols_t sc;
+    char *surf_id = NULL;
+    memset(&sc, 0, sizeof sc);
     wc_output_t o = WC_OUTPUT_INIT;
     int failed = 0;
     int status = WC_OK;
@@ -258,17 +357,27 @@ int wc_cmd_sweep(wc_cli_t *cli)
         goto cleanup;
     /* ride columns: seat_percent and every mass's weighted r.m.s. on
        ISO 2631-1's band (--fmin/--fmax set the peaks' grid) */
-    int ride = cli->road || cli->psd;
-    if (cli->freq_list || cli->input || cli->dt > 0 || cli->summary) {
-        status = wc_error(WC_EINPUT, "sweep: --freq, --input, --dt and --summary are not "
-                          "sweep options (ride columns take --road or --psd, --weighting, "
-                          "--wheelbase, --duration)");
+    int ride = cli->road || cli->psd, surf = cli->surface != NULL;
+    if (cli->freq_list || cli->input || (cli->dt > 0 && !surf) || cli->summary || cli->events) {
+        status = wc_error(WC_EINPUT, "sweep: --freq, --input, --summary and --events are not "
+                          "sweep options, nor --dt without --surface (ride columns take "
+                          "--road or --psd, --weighting, --wheelbase, --duration)");
         goto cleanup;
     }
-    if (!ride && (cli->weighting || cli->wheelbase > 0 || cli->duration > 0 || cli->speed > 0)) {
-        status = wc_error(WC_EINPUT, "sweep: --weighting, --wheelbase, --duration and --speed "
-                          "are for ride columns: give --road A..H --speed V or --psd FILE");
+    if (!ride && !surf && (cli->weighting || cli->wheelbase > 0 || cli->duration > 0 ||
+                           cli->speed > 0 || cli->have_start)) {
+        status = wc_error(WC_EINPUT, "sweep: --weighting, --wheelbase, --duration, --start and "
+                          "--speed are for ride or surface columns: give --road A..H --speed "
+                          "V, --psd FILE or --surface SPEC --speed V");
         goto cleanup;
+    }
+    if (surf) {
+        if (!(surf_id = malloc(8192))) {
+            status = wc_error(WC_EFAIL, "out of memory");
+            goto cleanup;
+        }
+        if ((status = surf_cols(cli, model, &sc, surf_id, 8192)))
+            goto cleanup;
     }
     if (ride && ((status = wc_cli_ride_input(cli, model, "sweep", 0.5, 80, 4000, &rin)) ||
                  (status = ride_text(cli, model, &rin, ride_id, sizeof ride_id))))
@@ -297,7 +406,7 @@ int wc_cmd_sweep(wc_cli_t *cli)
         goto cleanup;
     }
     if ((status = sweep_identity(cli, model, axes, naxes, series, ns,
-                                 (unsigned long long) want, ride ? ride_id : NULL, &identity)))
+                                 (unsigned long long) want, ride ? ride_id : NULL, surf_id, &identity)))
         goto cleanup;
     if (cli->identity) { /* what --resume and merge compare, nothing run */
         fputs(identity, stdout);
@@ -369,6 +478,27 @@ int wc_cmd_sweep(wc_cli_t *cli)
             goto cleanup;
         }
     }
+    size_t nsc = sc.in.nnames;
+    if (surf && mine > 0) { /* the surface columns of the points computed */
+        if (!(sout = wc_malloc_n(mine, nsc, sizeof *sout))) {
+            status = wc_error(WC_EFAIL, "out of memory for %zu points", mine);
+            goto cleanup;
+        }
+        wc_progress_start(cli, "sweep: surface columns", mine);
+        int st = wc_sweep_surface(sw, &sc.in, cli->shard_i, cli->shard_n, mine, cli->threads,
+                                  wc_progress_drawing() ? wc_progress_set : NULL, sout, nsc);
+        wc_progress_stop();
+        if (st) {
+            status = st;
+            goto cleanup;
+        }
+    }
+    for (size_t k = 0; k < mine * nsc; k++)
+        if (!isfinite(sout[k])) {
+            status = wc_error(WC_EFAIL, "sweep point %zu: %s is not defined",
+                              cli->shard_i + (k / nsc) * cli->shard_n, sc.names[k % nsc]);
+            goto cleanup;
+        }
     for (size_t k = 0; k < mine * nv; k++) /* every number, before printing */
         if (!isfinite(out[k])) {
             status = wc_error(WC_EFAIL, "sweep point %zu: a non-finite result",
@@ -400,9 +530,11 @@ int wc_cmd_sweep(wc_cli_t *cli)
         for (size_t i = 0; i < wc_model_n_masses(model); i++)
             fprintf(o.fp, ",%s_wrms_ms2", wc_model_mass(model, i)->name);
     }
+    for (size_t q = 0; q < nsc; q++)
+        fprintf(o.fp, ",%s", sc.names[q]);
     fputc('\n', o.fp);
     /* each row built in line and written at once */
-    line = malloc(33 * (2 + cli->nvary + nv + nr));
+    line = malloc(33 * (2 + cli->nvary + nv + nr + nsc));
     if (!line) {
         status = wc_error(WC_EFAIL, "out of memory");
         goto cleanup;
@@ -416,6 +548,8 @@ int wc_cmd_sweep(wc_cli_t *cli)
             e = put_cell(e, out[k * nv + v]);
         for (size_t v = 0; v < nr; v++)
             e = put_cell(e, rout[k * nr + v]);
+        for (size_t v = 0; v < nsc; v++)
+            e = put_cell(e, sout[k * nsc + v]);
         *e++ = '\n';
         fwrite(line, 1, (size_t) (e - line), o.fp);
     }
@@ -426,6 +560,9 @@ cleanup:
         free(axes[a].path);
     free(out);
     free(rout);
+    free(sout);
+    free(surf_id);
+    surf_cols_clear(&sc);
     free(line);
     free(identity);
     wc_ride_input_clear(&rin);

@@ -78,21 +78,6 @@ static int tr_event(void *vctx, const wc_contact_event_t *e)
     return WC_OK;
 }
 
-/* Where a run over surface starts and how long it lasts unless given: the
- * front wheels 0.1 m before the first feature (less the largest wheel's
- * radius), until the rear ones are past the last one and 2 s more. */
-static void surface_run(const wc_cli_t *cli, const wc_model_t *model,
-                        const wc_surface_t *surf, double *start, double *duration)
-{
-    double x0, x1, rmax = 0;
-    wc_surface_extent(surf, &x0, &x1);
-    for (size_t j = 0; j < wc_model_n_links(model); j++)
-        rmax = fmax(rmax, wc_model_link(model, j)->radius);
-    *start = cli->have_start ? cli->start : x0 - rmax - 0.1;
-    *duration = cli->duration > 0 ? cli->duration
-                                  : (x1 + rmax + cli->wheelbase - *start) / cli->speed + 2;
-}
-
 static int print_summary(const wc_cli_t *cli, FILE *fp, const wc_passage_t *p)
 {
     static const char *const hdr[] = {"quantity", "value"};
@@ -162,8 +147,12 @@ int wc_cmd_transient(wc_cli_t *cli)
         goto cleanup;
     }
     double dt = cli->dt > 0 ? cli->dt : 1e-3, start = 0, duration = cli->duration;
-    if (surf)
-        surface_run(cli, model, surf, &start, &duration);
+    if (surf) { /* unless given, wc_contact_span's */
+        double s0, d0;
+        wc_contact_span(model, surf, cli->speed, cli->wheelbase, &s0, &d0);
+        start = cli->have_start ? cli->start : s0;
+        duration = cli->duration > 0 ? cli->duration : d0 + (s0 - start) / cli->speed;
+    }
     size_t nt = wc_transient_points(duration, dt);
     if (nt == 0) {
         status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "

@@ -432,7 +432,7 @@ const wc_command_t wc_commands[] = {
     {"peaks", usage_peaks, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SELECT, WC_CLI_METHOD_FRF,
      WC_FORMAT_TABLE, WC_FMT_CSV | WC_FMT_TABLE,
      wc_cmd_peaks},
-    {"sweep", usage_sweep, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SWEEP | WC_OPT_PROGRESS | WC_OPT_RIDE, WC_CLI_METHOD_SWEEP,
+    {"sweep", usage_sweep, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SWEEP | WC_OPT_PROGRESS | WC_OPT_RIDE | WC_OPT_SURFACE, WC_CLI_METHOD_SWEEP,
      WC_FORMAT_CSV, WC_FMT_CSV, wc_cmd_sweep},
     {"merge", usage_merge, WC_OPT_OUTPUT | WC_OPT_FORMAT, WC_CLI_METHOD_NONE, WC_FORMAT_CSV, WC_FMT_CSV, wc_cmd_merge},
     {"weighting", usage_weighting, WC_OPT_FORMAT | WC_OPT_OUTPUT | WC_OPT_RIDE,

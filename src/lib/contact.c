@@ -699,6 +699,17 @@ int wc_transient_static_loads(const wc_model_t *model, const wc_system_t *sys,
     return status;
 }
 
+void wc_contact_span(const wc_model_t *model, const wc_surface_t *s, double speed,
+                     double wheelbase, double *start, double *duration)
+{
+    double x0, x1, rmax = 0;
+    wc_surface_extent(s, &x0, &x1);
+    for (size_t j = 0; j < model->n_link; j++)
+        rmax = fmax(rmax, model->link[j].radius);
+    *start = x0 - rmax - 0.1;
+    *duration = (x1 + rmax + wheelbase - *start) / speed + 2;
+}
+
 int wc_model_has_contact(const wc_model_t *model)
 {
     for (size_t j = 0; j < model->n_link; j++)

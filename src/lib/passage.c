@@ -62,7 +62,7 @@ int wc_passage_init(wc_passage_t *p, const wc_model_t *model, size_t nt, double 
     p->force_max_t = p->force_max + nl;
     p->force_min = p->force_max_t + nl;
     p->rise = p->force_min + nl;
-    p->seat = p->frame = WC_NONE;
+    p->seat = p->frame = p->only = WC_NONE;
     if (wc_model_n_observables(model)) {
         p->seat = wc_model_observable(model, 0)->num;
         p->frame = wc_model_observable(model, 0)->den;
@@ -157,6 +157,11 @@ void wc_passage_event(wc_passage_t *p, const wc_contact_event_t *e)
     }
 }
 
+void wc_passage_only(wc_passage_t *p, size_t mass)
+{
+    p->only = mass;
+}
+
 /* The time the series f (stride nl) crosses level going up, scanning
  * back from index top: the last crossing before it (interpolated), or NaN. */
 static double rise_at(const double *f, size_t nl, size_t top, double level, double dt)
@@ -183,6 +188,9 @@ int wc_passage_finish(wc_passage_t *p)
     wc_wfilter_init(&f, p->w, fs); /* checked in wc_passage_init */
     int status = WC_OK;
     for (size_t i = 0; i < n; i++) {
+        p->wrms[i] = p->vdv[i] = p->mtvv[i] = p->dz[i] = NAN;
+        if (p->only != WC_NONE && i != p->only)
+            continue;
         for (size_t k = 0; k < nt; k++)
             x[k] = p->acc[k * n + i];
         wc_exposure_t ex;

@@ -91,4 +91,21 @@ static inline int wci_sweep_uses_lowrank(const wc_sweep_t *sw, wc_sweep_method_t
            (method == WC_SWEEP_LOWRANK && sw->fast_ok);
 }
 
+/* Per-point work for wci_sweep_each: init(ctx, model, &tls) once per
+ * thread on its copy of the model (tls: that thread's workspace, freed by
+ * fini even after a failed init), point(ctx, tls, model, r) for run r with
+ * the point's axis values set in model. */
+typedef struct {
+    int (*init)(void *ctx, wc_model_t *model, void **tls);
+    int (*point)(void *ctx, void *tls, wc_model_t *model, size_t r);
+    void (*fini)(void *tls);
+} wci_sweep_ops_t;
+
+/* Runs ops on the points first, first + stride, ... (nruns of them) on
+ * threads (0: one per core), progress(r, 0) as run r is taken.  Returns
+ * WC_OK or the first failure with its message. */
+int wci_sweep_each(const wc_sweep_t *sw, size_t first, size_t stride, size_t nruns,
+                   size_t threads, void (*progress)(size_t done, size_t total),
+                   const wci_sweep_ops_t *ops, void *ctx);
+
 #endif

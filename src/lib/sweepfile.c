@@ -80,18 +80,22 @@ static char *expected_header(const char *identity)
         t += l;
     }
     fputs(",f1_hz", fp);
-    /* ride columns: the "# ride: ...; columns: A B ..." line names them */
-    const char *ri = strstr(identity, "\n# ride:"), *nl = ri ? strchr(ri + 1, '\n') : NULL;
-    const char *co = ri ? strstr(ri, "; columns: ") : NULL;
-    if (co && (!nl || co < nl))
-        for (const char *t = co + 11; *t && *t != '\n';) {
-            while (*t == ' ')
-                t++;
-            size_t l = strcspn(t, " \n");
-            if (l)
-                fprintf(fp, ",%.*s", (int) l, t);
-            t += l;
-        }
+    /* ride, then surface columns: the "# ride: ...; columns: A B ..." and
+       "# surface: ...; columns: ..." lines name them */
+    static const char *const kinds[] = {"\n# ride:", "\n# surface:"};
+    for (int q = 0; q < 2; q++) {
+        const char *ri = strstr(identity, kinds[q]), *nl = ri ? strchr(ri + 1, '\n') : NULL;
+        const char *co = ri ? strstr(ri, "; columns: ") : NULL;
+        if (co && (!nl || co < nl))
+            for (const char *t = co + 11; *t && *t != '\n';) {
+                while (*t == ' ')
+                    t++;
+                size_t l = strcspn(t, " \n");
+                if (l)
+                    fprintf(fp, ",%.*s", (int) l, t);
+                t += l;
+            }
+    }
     if (fclose(fp) != 0)
         return NULL;
     return out;

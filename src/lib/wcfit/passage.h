@@ -46,6 +46,7 @@ typedef struct {
     size_t nground, nopen;   /* unilateral links to ground, open ones */
     unsigned char *open;     /* per link */
     double open_since;       /* s: since when all are open (-1: not) */
+    size_t only;             /* the mass weighted and dosed (WC_NONE: all) */
     int finished;
 } wc_passage_t;
 
@@ -65,6 +66,11 @@ int wc_passage_add(wc_passage_t *p, size_t k, const double *disp, const double *
 
 /* A contact change (in time order). */
 void wc_passage_event(wc_passage_t *p, const wc_contact_event_t *e);
+
+/* Weighs and doses only mass (WC_NONE: every mass, as initialised): the
+ * others' wrms, vdv, mtvv and dz stay undefined (a sweep's seat columns,
+ * without a transform per mass).  Before wc_passage_finish. */
+void wc_passage_only(wc_passage_t *p, size_t mass);
 
 /* After the last time: the weighted values, the doses and the rise times.
  * Returns WC_OK or WC_EFAIL. */

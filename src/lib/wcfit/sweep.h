@@ -27,6 +27,7 @@
 #include "grid.h"
 #include "model.h"
 #include "ride.h"
+#include "surface.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -141,6 +142,30 @@ int wc_sweep_ride(const wc_sweep_t *sweep, const wc_ride_input_t *in, size_t fir
                   size_t stride, size_t nruns, size_t threads,
                   void (*progress)(size_t done, size_t total), double *out,
                   size_t row_stride);
+
+/* A surface for a sweep's surface columns: the model over it at speed
+ * (m/s), the rear wheels wheelbase (m) behind, from start (m; NaN: the
+ * default of wc_contact_span) for duration (s; 0: its default), outputs
+ * every dt (s), weighted by weighting (NULL: none); the passage values
+ * called names[0 .. nnames - 1] (passage.h; the seat's weighted values
+ * and dose are its only ones). */
+typedef struct {
+    const wc_surface_t *surface;
+    double speed, wheelbase, start, duration, dt;
+    const wc_weighting_t *weighting;
+    const char *const *names;
+    size_t nnames;
+} wc_sweep_surface_t;
+
+/* The surface values of nruns points of sweep, first, first + stride,
+ * ...: row r of out (row_stride >= in->nnames doubles apart) gets them in
+ * the order of in->names (NaN: not defined at that point), each thread
+ * running its own copy of the model.  progress as for wc_sweep_ride.
+ * Returns WC_OK, or the first failure with its message. */
+int wc_sweep_surface(const wc_sweep_t *sweep, const wc_sweep_surface_t *in, size_t first,
+                     size_t stride, size_t nruns, size_t threads,
+                     void (*progress)(size_t done, size_t total), double *out,
+                     size_t row_stride);
 
 /* Computes the points p with p % shard_n == shard_i, in order, into
  * out[k * nvalues ...] for the k-th of them, on threads threads (0: one per

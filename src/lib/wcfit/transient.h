@@ -158,6 +158,14 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
                          const wc_contact_run_t *run, wc_contact_sample_fn sample,
                          wc_contact_event_fn event, void *ctx);
 
+/* Where a run of model over surface s at speed (m/s) starts and how long
+ * it lasts unless a caller says: the front wheels 0.1 m before the first
+ * feature less the largest wheel's radius (*start, m), until the rear ones
+ * (wheelbase m behind) are past the last feature, and 2 s more to settle
+ * (*duration, s). */
+void wc_contact_span(const wc_model_t *model, const wc_surface_t *s, double speed,
+                     double wheelbase, double *start, double *duration);
+
 /* The compressive force of each model link (force[j], N; j below
  * wc_model_n_links) in the static equilibrium under gravity (m/s^2) with
  * every contact closed.  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
