@@ -369,7 +369,7 @@ START_TEST(test_linear_recovered)
     fprintf(stderr, "contact: contact kept = linear to %.2g m\n", worst);
     /* the static loads: every tyre carries its share of 78.6 kg */
     double load[6];
-    ck_assert_int_eq(wc_transient_static_loads(md, sys, G, load), WC_OK);
+    ck_assert_int_eq(wc_transient_static_loads(md, sys, G, load, NULL), WC_OK);
     ck_assert_msg(fabs(load[4] + load[5] - 79.6 * G) < 1e-9, "tyres carry %.12g N", load[4] +
                   load[5]);
     ck_assert_msg(fabs(load[0] - 60 * G) < 1e-9 && fabs(load[1] - 62 * G) < 1e-9,

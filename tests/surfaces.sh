@@ -75,6 +75,23 @@ expect "sweep --surface without speed" 2 "$WCFIT" sweep "$model" --vary cushion.
 expect "sweep --events" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --events "$tmp/e.csv"
 expect "sweep --dt without surface" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --dt 0.001
 
+# a stop: it closes on the kerb, its force is in the cushion's
+bm="$top_srcdir/tests/models/bottoming.yaml"
+expect "bottoming cushion" 0 "$WCFIT" transient "$bm" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --summary --events "$tmp/evb.csv"
+awk -v v="$(value "$tmp/out" stop_closes)" 'BEGIN { exit !(v >= 1) }' && ok || bad "the stop never closed"
+grep -q '^[0-9.e-]*,cushion,stop-closes$' "$tmp/evb.csv" && grep -q '^[0-9.e-]*,cushion,stop-opens$' "$tmp/evb.csv" && ok || bad "stop events: $(cat "$tmp/evb.csv")"
+awk -v v="$(value "$tmp/out" cushion_compression_peak_mm)" 'BEGIN { exit !(v > 0.5) }' && ok || bad "compression $(value "$tmp/out" cushion_compression_peak_mm) mm with the stop closed"
+# design: the dose of a kerb descent without bottoming, within a static deflection
+expect "design over a kerb" 0 "$WCFIT" design "$bm" --param cushion.k=2e4:4e5:log --param cushion.c=200:4000:log --minimize seat_dz_ms2 --constraint "cushion_compression_peak_mm<=0.5" --constraint "cushion_deflection_mm<=10" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1.5 --starts 1 --format csv
+cp "$tmp/out" "$tmp/design.csv"
+[ "$(value "$tmp/design.csv" feasible)" = 1 ] && [ "$(value "$tmp/design.csv" method)" = simplex ] && ok || bad "design: $(cat "$tmp/design.csv")"
+k=$(value "$tmp/design.csv" cushion.k) c=$(value "$tmp/design.csv" cushion.c)
+expect "transient at the optimum" 0 "$WCFIT" transient "$bm" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1.5 --summary --set cushion.k="$k" --set cushion.c="$c"
+close "$(value "$tmp/design.csv" objective_value)" "$(value "$tmp/out" seat_dz_ms2)" 1e-9 && ok || bad "design's dose $(value "$tmp/design.csv" objective_value), transient's $(value "$tmp/out" seat_dz_ms2)"
+close "$(value "$tmp/design.csv" constraint:cushion_compression_peak_mm)" "$(value "$tmp/out" cushion_compression_peak_mm)" 1e-9 && ok || bad "design's compression"
+expect "surface quantity without a surface" 2 "$WCFIT" design "$bm" --param cushion.k=2e4:4e5 --minimize seat_dz_ms2
+grep -q 'need a surface' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
+
 # refusals, and nothing written
 rm -f "$tmp/none.csv" "$tmp/ev2.csv"
 expect "no speed" 2 "$WCFIT" transient "$model" --surface kerb:-0.05 -o "$tmp/none.csv"

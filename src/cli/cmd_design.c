@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "csv.h"
 #include "design.h"
+#include "surface.h"
 #include "progress.h"
 #include "error.h"
 #include "file.h"
@@ -31,6 +32,8 @@ typedef struct {
     size_t ncons;
     wc_grid_t grid;
     wc_ride_input_t rin;
+    wc_surface_t *surface;   /* --surface, or NULL */
+    wc_sweep_surface_t sin;  /* its run */
     wc_design_options_t opt;
     int ride;
     const wc_design_method_t *method; /* the search's */
@@ -45,6 +48,7 @@ static void setup_clear(setup_t *S)
         free(S->par[j].path);
     wc_grid_clear(&S->grid);
     wc_ride_input_clear(&S->rin);
+    wc_surface_free(S->surface);
     wc_model_free(S->model);
 }
 
@@ -71,9 +75,10 @@ static int setup(const wc_cli_t *cli, setup_t *S)
                         WC_DESIGN_MAX_PARAMS);
     if (cli->nconstraints > WC_DESIGN_MAX_CONSTRAINTS)
         return wc_error(WC_EINPUT, "design: at most %d --constraint", WC_DESIGN_MAX_CONSTRAINTS);
-    if (cli->input || cli->dt > 0 || cli->summary || cli->freq_list)
-        return wc_error(WC_EINPUT, "design: --input, --dt, --summary and --freq are not design "
-                        "options (see wcfit design --help)");
+    if (cli->input || (cli->dt > 0 && !cli->surface) || cli->summary || cli->freq_list ||
+        cli->events)
+        return wc_error(WC_EINPUT, "design: --input, --summary, --freq and --events are not "
+                        "design options, nor --dt without --surface (see wcfit design --help)");
     if ((status = wc_cli_model(cli, &S->model)))
         return status;
     for (; S->np < cli->nparams; S->np++)
@@ -86,14 +91,36 @@ static int setup(const wc_cli_t *cli, setup_t *S)
                                                  &S->cons[S->ncons])))
             return wc_error_prefix(status, "--constraint");
     wc_design_options_default(&S->opt);
-    for (size_t t = 0; t < S->nterms; t++)
-        S->ride |= wc_quantity_is_ride(&S->terms[t].q);
-    for (size_t k = 0; k < S->ncons; k++)
-        S->ride |= wc_quantity_is_ride(&S->cons[k].q);
+    /* over a surface without a road, a mass's wrms and VDV are the run's */
+    int over = cli->surface && !(cli->road || cli->psd);
+    for (size_t t = 0; t < S->nterms + S->ncons; t++) {
+        const wc_quantity_t *q = t < S->nterms ? &S->terms[t].q : &S->cons[t - S->nterms].q;
+        S->ride |= wc_quantity_is_ride(q) && !(over && q->kind != WC_QTY_SEAT);
+    }
+    if (cli->surface) {
+        if (!(cli->speed > 0))
+            return wc_error(WC_EINPUT, "design: --surface needs --speed V (m/s)");
+        int rear = 0;
+        for (size_t j = 0; j < wc_model_n_links(S->model); j++)
+            rear |= wc_model_link(S->model, j)->rear;
+        if (rear && !(cli->wheelbase > 0))
+            return wc_error(WC_EINPUT, "design: %s has rear wheels (input: rear): give "
+                            "--wheelbase L, their distance behind the front ones (m)",
+                            cli->pos[0]);
+        if ((status = wc_surface_parse(cli->surface, &S->surface)))
+            return wc_error_prefix(status, "--surface");
+        const wc_weighting_t *w;
+        if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+            return status;
+        S->sin = (wc_sweep_surface_t){S->surface, cli->speed, cli->wheelbase,
+                                      cli->have_start ? cli->start : NAN, cli->duration,
+                                      cli->dt > 0 ? cli->dt : 1e-3, w, NULL, 0};
+        S->opt.surface = &S->sin;
+    }
     if ((status = wc_cli_grid(cli, &S->grid, 0.05)))
         return status;
     S->opt.grid = &S->grid;
-    if (!(S->ride || cli->road || cli->psd) &&
+    if (!(S->ride || cli->road || cli->psd || cli->surface) &&
         (cli->observable || cli->weighting || cli->wheelbase > 0 || cli->duration > 0))
         return wc_error(WC_EINPUT, "--observable, --weighting, --wheelbase and --duration "
                         "choose how ride quantities are computed; this design has none "
@@ -168,6 +195,8 @@ static void write_report(FILE *fp, const wc_cli_t *cli, const setup_t *S,
             fprintf(fp, " (input PSD %s", cli->psd);
         fprintf(fp, ", %s)", S->opt.weighting ? S->opt.weighting->name : "unweighted");
     }
+    if (S->opt.surface)
+        fprintf(fp, " (over %s at %s m/s)", cli->surface, wc_shortest(b1, cli->speed));
     fprintf(fp, "\nsearch:  %s%s\n", S->method->description,
             !sqp ? "" : S->closed_form ? ", derivatives in closed form"
                                         : ", derivatives by differences");

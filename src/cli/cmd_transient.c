@@ -163,18 +163,18 @@ int wc_cmd_transient(wc_cli_t *cli)
     out.dt = dt;
     out.forces = contact;
     if (contact) {
-        loads = wc_calloc_n(nl + 1, 1, sizeof *loads);
+        loads = wc_calloc_n(2 * nl + 2, 1, sizeof *loads); /* and the orientations */
         if (!loads) {
             status = wc_error(WC_EFAIL, "out of memory");
             goto cleanup;
         }
-        if ((status = wc_transient_static_loads(model, sys, WC_GRAVITY, loads)))
+        if ((status = wc_transient_static_loads(model, sys, WC_GRAVITY, loads, loads + nl + 1)))
             goto cleanup;
     }
     if (cli->summary) {
         const wc_weighting_t *w;
         if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)) ||
-            (status = wc_passage_init(&pass, model, nt, dt, w, loads)))
+            (status = wc_passage_init(&pass, model, nt, dt, w, loads, loads ? loads + nl + 1 : NULL)))
             goto cleanup;
         have_pass = 1;
         out.pass = &pass;

@@ -446,7 +446,7 @@ const wc_command_t wc_commands[] = {
      WC_CLI_METHOD_FRF, WC_FORMAT_TABLE, WC_FMT_CSV | WC_FMT_TABLE, wc_cmd_compare},
     {"sensitivity", usage_sensitivity, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_SENS | WC_OPT_RIDE | WC_OPT_PROGRESS,
      WC_CLI_METHOD_SENS, WC_FORMAT_TABLE, WC_FMT_CSV | WC_FMT_TABLE, wc_cmd_sensitivity},
-    {"design", usage_design, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_RIDE | WC_OPT_DESIGN | WC_OPT_PROGRESS,
+    {"design", usage_design, MODEL_OPTS | WC_OPT_RANGE | WC_OPT_RIDE | WC_OPT_SURFACE | WC_OPT_DESIGN | WC_OPT_PROGRESS,
      WC_CLI_METHOD_DESIGN, WC_FORMAT_TABLE, WC_FMT_CSV | WC_FMT_TABLE, wc_cmd_design},
     {"estimate", usage_estimate, WC_OPT_OUTPUT | WC_OPT_FORMAT | WC_OPT_RANGE | WC_OPT_ESTIMATE,
      WC_CLI_METHOD_NONE, WC_FORMAT_CSV, WC_FMT_CSV, wc_cmd_estimate},

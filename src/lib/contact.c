@@ -684,7 +684,7 @@ cleanup:
 }
 
 int wc_transient_static_loads(const wc_model_t *model, const wc_system_t *sys,
-                              double gravity, double *force)
+                              double gravity, double *force, double *sigma)
 {
     wc_input_t in;
     wc_input_step(0, &in);
@@ -693,8 +693,11 @@ int wc_transient_static_loads(const wc_model_t *model, const wc_system_t *sys,
     if (status)
         return status;
     ctx_t c;
-    if (!(status = ctx_init(&c, model, sys, &r)))
+    if (!(status = ctx_init(&c, model, sys, &r))) {
         memcpy(force, c.load, model->n_link * sizeof *force);
+        if (sigma)
+            memcpy(sigma, c.sigma, model->n_link * sizeof *sigma);
+    }
     ctx_free(&c);
     return status;
 }

@@ -58,6 +58,30 @@ static size_t find_link_n(const wc_model_t *m, const char *name, size_t len)
     return WC_NONE;
 }
 
+/* 1 if name is one of a passage's values (passage.h) for model. */
+static int surface_name(const wc_model_t *model, const char *name)
+{
+    static const char *const run[] = {"lift_offs", "touch_downs", "stop_closes", "airborne_s",
+                                      "seat_peak_acc_ms2", "seat_wrms_ms2", "seat_vdv_ms175",
+                                      "seat_mtvv_ms2", "seat_dz_ms2", "seat_force_peak_n",
+                                      "seat_force_static_n", "seat_force_rise_s"};
+    static const char *const mass[] = {"_peak_acc_ms2", "_peak_acc_at_s", "_peak_disp_m",
+                                       "_mtvv_ms2", "_dz_ms2"};
+    static const char *const link[] = {"_force_peak_n", "_force_peak_at_s", "_force_min_n",
+                                       "_force_static_n", "_rise_s", "_compression_peak_mm"};
+    size_t stem;
+    for (size_t k = 0; k < sizeof run / sizeof *run; k++)
+        if (strcmp(name, run[k]) == 0)
+            return 1;
+    for (size_t k = 0; k < sizeof mass / sizeof *mass; k++)
+        if (ends_with(name, mass[k], &stem) && find_mass_n(model, name, stem) != WC_NONE)
+            return 1;
+    for (size_t k = 0; k < sizeof link / sizeof *link; k++)
+        if (ends_with(name, link[k], &stem) && find_link_n(model, name, stem) != WC_NONE)
+            return 1;
+    return 0;
+}
+
 int wc_quantity_parse(const wc_model_t *model, const char *name, wc_quantity_t *q)
 {
     size_t stem;
@@ -96,6 +120,11 @@ int wc_quantity_parse(const wc_model_t *model, const char *name, wc_quantity_t *
         size_t i = forms[f].what == 0   ? find_series_n(model, name, stem)
                    : forms[f].what == 1 ? find_mass_n(model, name, stem)
                                         : find_link_n(model, name, stem);
+        if (i == WC_NONE && surface_name(model, name)) { /* seat_wrms_ms2: the seat's */
+            q->kind = WC_QTY_SURFACE;
+            q->index = 0;
+            return WC_OK;
+        }
         if (i == WC_NONE)
             return wc_error(WC_EINPUT, "quantity '%s': the model has no %s '%.*s'", name,
                             forms[f].what == 0   ? "mass or observable"
@@ -106,9 +135,16 @@ int wc_quantity_parse(const wc_model_t *model, const char *name, wc_quantity_t *
         q->index = i;
         return WC_OK;
     }
+    if (surface_name(model, name)) {
+        q->kind = WC_QTY_SURFACE;
+        q->index = 0;
+        return WC_OK;
+    }
     return wc_error(WC_EINPUT, "unknown quantity '%s' (expected SERIES_peak, SERIES_freq_hz, "
-                    "fN_hz, MASS_wrms_ms2, MASS_vdv_ms175, seat_percent or "
-                    "LINK_deflection_mm)", name);
+                    "fN_hz, MASS_wrms_ms2, MASS_vdv_ms175, seat_percent, "
+                    "LINK_deflection_mm, or over a surface seat_dz_ms2, MASS_peak_acc_ms2, "
+                    "MASS_dz_ms2, LINK_force_peak_n, LINK_compression_peak_mm, stop_closes, "
+                    "...)", name);
 }
 
 int wc_quantity_is_ride(const wc_quantity_t *q)
@@ -228,6 +264,8 @@ void wc_design_free(wc_design_t *d)
     gsl_matrix_free(d->Kf);
     gsl_vector_free(d->y);
     gsl_vector_free(d->ke);
+    wc_passage_clear(&d->pass);
+    free(d->loads);
     free(d->dws);
     free(d->pk);
     free(d->x);
@@ -249,9 +287,19 @@ static void need(wc_design_t *d, const wc_quantity_t *q)
     case WC_QTY_DEFLECTION:
         d->need_static = 1;
         break;
+    case WC_QTY_SURFACE:
+        d->need_surface = 1;
+        break;
     default:
         d->need_ride = 1;
     }
+}
+
+/* With a surface and no ride input, a mass's wrms and VDV are the run's. */
+static void to_surface(const wc_design_options_t *opt, wc_quantity_t *q)
+{
+    if (opt->surface && !opt->spec && (q->kind == WC_QTY_WRMS || q->kind == WC_QTY_VDV))
+        q->kind = WC_QTY_SURFACE;
 }
 
 int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size_t np,
@@ -320,10 +368,19 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     }
     if ((status = wc_sweep_axes_check(d->model, params, np)))
         goto fail;
-    for (size_t t = 0; t < nterms; t++)
-        need(d, &terms[t].q);
-    for (size_t k = 0; k < ncons; k++)
-        need(d, &cons[k].q);
+    for (size_t t = 0; t < nterms; t++) {
+        to_surface(opt, &d->terms[t].q);
+        need(d, &d->terms[t].q);
+    }
+    for (size_t k = 0; k < ncons; k++) {
+        to_surface(opt, &d->cons[k].q);
+        need(d, &d->cons[k].q);
+    }
+    if (d->need_surface && !opt->surface) {
+        status = wc_error(WC_EINPUT, "surface quantities (seat_dz_ms2, MASS_peak_acc_ms2, "
+                          "LINK_force_peak_n, ...) need a surface to drive over, at a speed");
+        goto fail;
+    }
     if (d->need_ride && !opt->spec) {
         status = wc_error(WC_EINPUT, "ride quantities (wrms, VDV, SEAT) need a ride input: "
                           "a road's class and speed, or a measured PSD");
@@ -352,10 +409,13 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     if (d->need_static && (!(d->Kf = gsl_matrix_alloc(n, n)) || !(d->y = gsl_vector_alloc(n)) ||
                            !(d->ke = gsl_vector_alloc(n))))
         goto nomem;
+    if (d->need_surface && !(d->loads = wc_calloc_n(2 * d->model->n_link + 2, 1,
+                                                    sizeof *d->loads)))
+        goto nomem;
     /* closed-form derivatives: every parameter a k or c (not coupled to
        another path) of one kelvin link, every quantity a ride one by the
        rank-one path or a static deflection */
-    d->analytic = link != WC_NONE && !d->need_peaks && !d->need_modes;
+    d->analytic = link != WC_NONE && !d->need_peaks && !d->need_modes && !d->need_surface;
     for (size_t j = 0; j < np && d->analytic; j++) {
         int coupled = 0;
         d->dscale[j] = wc_model_param_scale(d->model, &d->ref[j], &coupled);
@@ -364,7 +424,10 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     d->link = link;
     if (d->analytic && !(d->dws = wc_malloc_n(n, 2, sizeof *d->dws)))
         goto nomem;
-    int smooth = !d->need_peaks;
+    /* a peak (several resonances trading places) and a run with contact
+       (lift-offs and stops that come and go) are not smooth in the
+       parameters */
+    int smooth = !d->need_peaks && !d->need_surface;
     d->method = opt->method ? opt->method : &wc_design_methods[smooth ? 0 : 1];
     if (!(d->nm = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, np)))
         goto nomem;
@@ -430,6 +493,10 @@ static double quantity(const wc_design_t *d, const wc_quantity_t *q, const wc_ri
         double yb = l->b == WC_GROUND ? 0 : gsl_vector_get(d->y, l->b);
         return 1e3 * fabs(ya - yb);
     }
+    case WC_QTY_SURFACE: {
+        double v;
+        return wc_passage_lookup(&d->pass, q->name, &v) ? v : GSL_NAN;
+    }
     }
     return GSL_NAN;
 }
@@ -477,6 +544,56 @@ static double quantity_deriv(const wc_design_t *d, const wc_quantity_t *q, const
     }
 }
 
+static int pass_sample(void *vctx, const wc_contact_sample_t *s)
+{
+    return wc_passage_add(vctx, s->k, s->disp, s->acc, s->force);
+}
+
+static int pass_event(void *vctx, const wc_contact_event_t *e)
+{
+    wc_passage_event(vctx, e);
+    return WC_OK;
+}
+
+/* The run over the options' surface at the current values, into d->pass
+ * (weighted values and doses only for the seat unless a quantity wants
+ * another mass's). */
+static int surface_run(wc_design_t *d)
+{
+    const wc_sweep_surface_t *in = d->opt.surface;
+    wc_model_t *m = d->model;
+    size_t nl = m->n_link;
+    double start = in->start, duration = in->duration, s0, d0;
+    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &s0, &d0);
+    if (!isfinite(start))
+        start = s0;
+    if (!(duration > 0))
+        duration = d0 + (s0 - start) / in->speed;
+    size_t nt = wc_transient_points(duration, in->dt);
+    wc_passage_clear(&d->pass);
+    int status = wc_transient_static_loads(m, d->sys, WC_GRAVITY, d->loads, d->loads + nl + 1);
+    if (!status)
+        status = wc_passage_init(&d->pass, m, nt, in->dt, in->weighting, d->loads,
+                                 d->loads + nl + 1);
+    if (status)
+        return status;
+    int others = 0; /* a weighted value or a dose of another mass than the seat */
+    for (size_t t = 0; t < d->nterms + d->ncons; t++) {
+        const char *nm = t < d->nterms ? d->terms[t].q.name : d->cons[t - d->nterms].q.name;
+        others |= strncmp(nm, "seat_", 5) != 0 &&
+                  (strstr(nm, "_wrms_ms2") || strstr(nm, "_vdv_ms175") ||
+                   strstr(nm, "_mtvv_ms2") || strstr(nm, "_dz_ms2"));
+    }
+    if (!others && m->n_obs)
+        wc_passage_only(&d->pass, m->obs[0].num);
+    wc_contact_run_t run = {NULL, 0, in->surface, in->speed, in->wheelbase, start, duration,
+                            in->dt, WC_GRAVITY};
+    status = wc_transient_contact(m, d->sys, &run, pass_sample, pass_event, &d->pass);
+    if (!status)
+        status = wc_passage_finish(&d->pass);
+    return status;
+}
+
 int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv, double *gobj,
                        double *gcv)
 {
@@ -504,6 +621,8 @@ int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv,
             goto done;
         }
     }
+    if (d->need_surface && (status = surface_run(d)))
+        goto done;
     if (d->need_ride) {
         const wc_design_options_t *o = &d->opt;
         int used = 0;

@@ -12,6 +12,7 @@
 #include "design.h"
 #include "frf.h"
 #include "modes.h"
+#include "passage.h"
 #include "peaks.h"
 
 struct wc_design {
@@ -24,7 +25,9 @@ struct wc_design {
     wc_design_term_t terms[WC_DESIGN_MAX_TERMS];
     wc_design_constraint_t cons[WC_DESIGN_MAX_CONSTRAINTS];
     wc_design_options_t opt;
-    int need_peaks, need_modes, need_ride, need_static;
+    int need_peaks, need_modes, need_ride, need_static, need_surface;
+    wc_passage_t pass;    /* the last run over the surface */
+    double *loads;        /* 2 (links + 1): static loads, orientations */
     wc_system_t *sys;
     wc_frf_t *frf;
     wc_peak_t *pk;        /* wc_series_count entries */

@@ -26,7 +26,7 @@ void wc_passage_clear(wc_passage_t *p)
 }
 
 int wc_passage_init(wc_passage_t *p, const wc_model_t *model, size_t nt, double dt,
-                    const wc_weighting_t *w, const double *static_force)
+                    const wc_weighting_t *w, const double *static_force, const double *sigma)
 {
     memset(p, 0, sizeof *p);
     p->model = model;
@@ -45,7 +45,7 @@ int wc_passage_init(wc_passage_t *p, const wc_model_t *model, size_t nt, double 
     p->acc = wc_malloc_n(nt, n, sizeof *p->acc);
     p->peak_acc = wc_calloc_n(8, n, sizeof *p->peak_acc);
     p->force = wc_malloc_n(nt, nl, sizeof *p->force);
-    p->force_static = wc_calloc_n(5, nl, sizeof *p->force_static);
+    p->force_static = wc_calloc_n(7, nl, sizeof *p->force_static);
     p->open = wc_calloc_n(p->nl + 1, 1, 1);
     if (!p->acc || !p->peak_acc || !p->force || !p->force_static || !p->open) {
         wc_passage_clear(p);
@@ -62,6 +62,11 @@ int wc_passage_init(wc_passage_t *p, const wc_model_t *model, size_t nt, double 
     p->force_max_t = p->force_max + nl;
     p->force_min = p->force_max_t + nl;
     p->rise = p->force_min + nl;
+    p->squeeze = p->rise + nl;
+    if (sigma) {
+        p->sigma = p->squeeze + nl;
+        memcpy(p->sigma, sigma, p->nl * sizeof *sigma);
+    }
     p->seat = p->frame = p->only = WC_NONE;
     if (wc_model_n_observables(model)) {
         p->seat = wc_model_observable(model, 0)->num;
@@ -120,6 +125,14 @@ int wc_passage_add(wc_passage_t *p, size_t k, const double *disp, const double *
             if (k == 0 || f < p->force_min[j])
                 p->force_min[j] = f;
         }
+    }
+    for (size_t j = 0; p->sigma && j < p->nl; j++) {
+        const wc_link_t *l = wc_model_link(p->model, j);
+        if (l->b == WC_GROUND)
+            continue;
+        double q = -p->sigma[j] * (disp[l->a] - disp[l->b]);
+        if (k == 0 || q > p->squeeze[j])
+            p->squeeze[j] = q;
     }
     p->k++;
     return WC_OK;
@@ -239,7 +252,8 @@ static int entry(const wc_passage_t *p, size_t i, char *buf, size_t bn, double *
     static const char *const mass_names[] = {"peak_acc_ms2", "peak_acc_at_s", "peak_disp_m",
                                              "wrms_ms2", "vdv_ms175", "mtvv_ms2", "dz_ms2"};
     static const char *const link_names[] = {"force_peak_n", "force_peak_at_s",
-                                             "force_min_n", "force_static_n", "rise_s"};
+                                             "force_min_n", "force_static_n", "rise_s",
+                                             "compression_peak_mm"};
     size_t n = p->n, nl = p->nl;
     if (i < 8) {
         size_t s = p->seat;
@@ -274,12 +288,14 @@ static int entry(const wc_passage_t *p, size_t i, char *buf, size_t bn, double *
         return 1;
     }
     i -= 7 * n;
-    if (i < 5 * nl) {
-        size_t j = i / 5, q = i % 5;
-        double vals[5] = {p->force_max[j], p->force_max_t[j], p->force_min[j],
-                          p->force_static[j], p->rise[j]};
+    if (i < 6 * nl) {
+        size_t j = i / 6, q = i % 6;
+        int between = wc_model_link(p->model, j)->b != WC_GROUND;
+        double vals[6] = {p->force_max[j], p->force_max_t[j], p->force_min[j],
+                          p->force_static[j], p->rise[j],
+                          p->sigma && between && p->k ? 1e3 * p->squeeze[j] : NAN};
         snprintf(buf, bn, "%s_%s", wc_model_link(p->model, j)->name, link_names[q]);
-        *v = p->have_force || q == 3 ? vals[q] : NAN;
+        *v = p->have_force || q >= 3 ? vals[q] : NAN;
         return 1;
     }
     return 0;

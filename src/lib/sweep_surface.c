@@ -40,7 +40,7 @@ static int surf_init(void *vctx, wc_model_t *m, void **out)
     if (!t)
         return wc_error(WC_EFAIL, "out of memory");
     *out = t;
-    t->loads = wc_calloc_n(m->n_link + 1, 1, sizeof *t->loads);
+    t->loads = wc_calloc_n(2 * m->n_link + 2, 1, sizeof *t->loads); /* and orientations */
     if (!t->loads)
         return wc_error(WC_EFAIL, "out of memory");
     return wc_system_alloc(m, &t->sys);
@@ -70,9 +70,10 @@ static int surf_point(void *vctx, void *vt, wc_model_t *m, size_t r)
     if (!(duration > 0))
         duration = d0 + (s0 - start) / in->speed;
     size_t nt = wc_transient_points(duration, in->dt);
-    int status = wc_transient_static_loads(m, t->sys, WC_GRAVITY, t->loads);
+    double *sigma = t->loads + m->n_link + 1;
+    int status = wc_transient_static_loads(m, t->sys, WC_GRAVITY, t->loads, sigma);
     if (!status)
-        status = wc_passage_init(&t->pass, m, nt, in->dt, in->weighting, t->loads);
+        status = wc_passage_init(&t->pass, m, nt, in->dt, in->weighting, t->loads, sigma);
     if (status)
         return status;
     if (wc_model_n_observables(m))

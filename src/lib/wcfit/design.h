@@ -13,6 +13,10 @@
  *   LINK_deflection_mm            static deflection |y_a - y_b| of a link
  *                                 under the model's own weight (every mass
  *                                 m g, g = 9.80665 m/s^2; K y = -M g 1)
+ *   the values of a run over a surface (passage.h: seat_dz_ms2,
+ *   MASS_peak_acc_ms2, LINK_force_peak_n, LINK_compression_peak_mm,
+ *   stop_closes, ...; with a surface and no ride input, MASS_wrms_ms2 and
+ *   MASS_vdv_ms175 are the run's too)
  * The objective is a weighted sum of quantities ("W*Q+W*Q..."); a
  * constraint bounds one ("Q<=X", "Q>=X").
  *
@@ -65,7 +69,9 @@ typedef enum {
     WC_QTY_WRMS,       /* index: mass */
     WC_QTY_VDV,        /* index: mass */
     WC_QTY_SEAT,       /* seat over frame of the ride options */
-    WC_QTY_DEFLECTION  /* index: link */
+    WC_QTY_DEFLECTION, /* index: link */
+    WC_QTY_SURFACE     /* a passage value over the options' surface, by
+                          name (passage.h) */
 } wc_quantity_kind_t;
 
 typedef struct {
@@ -145,9 +151,12 @@ typedef struct {
     const wc_design_method_t *method; /* NULL: sqp, or simplex where a peak
                                     quantity is used (the largest of several
                                     resonances: not smooth where two trade
-                                    places) */
+                                    places) or a surface one (contacts and
+                                    stops that come and go) */
     int adaptive;                /* 1: stop after the first WC_DESIGN_AGREE
                                     starts when they all reach one optimum */
+    const wc_sweep_surface_t *surface; /* the run of the surface quantities
+                                    (borrowed; its names unread), or NULL */
 } wc_design_options_t;
 
 /* Defaults: no ride input, 8 starts (adaptive), seed 1, 4000 evaluations

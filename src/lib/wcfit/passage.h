@@ -9,7 +9,10 @@
  * Fed one output time after another (wc_passage_add; from
  * wc_transient_contact's samples, or wc_transient_stream's without
  * forces), then finished.  Values are named for sweeps, designs and
- * tables: "seat_dz_ms2", "head_peak_acc_ms2", "cushion_force_peak_n", ...
+ * tables: "seat_dz_ms2", "head_peak_acc_ms2", "cushion_force_peak_n",
+ * "cushion_compression_peak_mm" (the largest compression beyond the
+ * static one of a link between masses: against a stop's gap, bottoming
+ * out), ...
  *
  * Threads: a passage is one thread's. */
 #ifndef WC_PASSAGE_H
@@ -38,6 +41,9 @@ typedef struct {
     /* per link */
     double *force;           /* nt x nl, N (kept for the rise times) */
     double *force_static, *force_max, *force_max_t, *force_min, *rise; /* N, N, s, N, s */
+    double *sigma;           /* per link: orientation (NULL: not known) */
+    double *squeeze;         /* per link between masses: the largest
+                                compression beyond the static one, m */
     size_t lifts, touches, stop_closes;
     double airborne_s;       /* s with every unilateral link to ground open */
     size_t seat, frame;      /* the first observable's masses (frame may be
@@ -52,11 +58,12 @@ typedef struct {
 
 /* A passage of nt outputs every dt s of model (borrowed), weighted by w
  * (NULL: unweighted).  static_force: each model link's static compressive force
- * (wc_transient_static_loads), or NULL.  Returns WC_OK, WC_EINPUT (w
+ * (wc_transient_static_loads), or NULL; sigma: their orientations (from
+ * the same), or NULL: then no compressions.  Returns WC_OK, WC_EINPUT (w
  * cannot be applied at 1 / dt Hz: the message says the longest dt) or
  * WC_EFAIL; on failure nothing is left to free. */
 int wc_passage_init(wc_passage_t *p, const wc_model_t *model, size_t nt, double dt,
-                    const wc_weighting_t *w, const double *static_force);
+                    const wc_weighting_t *w, const double *static_force, const double *sigma);
 
 /* Output time k (0, 1, ... in order): displacements and accelerations of
  * the n masses and the forces of the links (NULL: not known).  Returns

@@ -168,9 +168,12 @@ void wc_contact_span(const wc_model_t *model, const wc_surface_t *s, double spee
 
 /* The compressive force of each model link (force[j], N; j below
  * wc_model_n_links) in the static equilibrium under gravity (m/s^2) with
- * every contact closed.  Returns WC_OK, WC_EINPUT or WC_EFAIL. */
+ * every contact closed, and (sigma not NULL) its orientation sigma[j]: +1
+ * where it pushes its first end up (that end is above the other; its
+ * compression beyond the static one is -sigma (y_a - y_b)), else -1.
+ * Returns WC_OK, WC_EINPUT or WC_EFAIL. */
 int wc_transient_static_loads(const wc_model_t *model, const wc_system_t *sys,
-                              double gravity, double *force);
+                              double gravity, double *force, double *sigma);
 
 /* 1 if model has a unilateral link or a stop (its frequency-domain
  * results linearise about full contact), else 0. */
