@@ -6,6 +6,7 @@
  * 90 % risk from alpha and beta. */
 #include <check.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "error.h"
@@ -117,6 +118,79 @@ START_TEST(test_annex_c)
 }
 END_TEST
 
+/* Annex D, Table D.1: the 12-tap recursive filter at 256 Hz that realises
+ * Formula (1) (its coefficients as jmrplens/phonometry's reference data
+ * transcribe them): its magnitude within Clause 5.2's tolerance of
+ * Formula (1)'s, 0.04 up to 40 Hz and 0.08 up to 80 Hz. */
+START_TEST(test_annex_d)
+{
+    static const double b[12] = {-0.000005710, 0.000020010, 0.001373900, 0.014541920,
+                                 0.025152310, -0.014242050, -0.044262840, -0.008888510,
+                                 0.017715720, 0.010216420, 0.002030740, 0.000055980};
+    static const double a[12] = {1.000000000, -3.323217600, 4.256126150, -1.980417270,
+                                 -1.488735470, 3.329511290, -2.949072140, 1.653403410,
+                                 -0.635677800, 0.167519420, -0.028076980, 0.002348730};
+    double worst40 = 0, worst80 = 0;
+    for (double f = 0.5; f <= 80 + 1e-9; f += 0.25) {
+        double w = 2 * M_PI * f / 256, nr = 0, ni = 0, dr = 0, di = 0;
+        for (int k = 0; k < 12; k++) {
+            nr += b[k] * cos(k * w), ni -= b[k] * sin(k * w);
+            dr += a[k] * cos(k * w), di -= a[k] * sin(k * w);
+        }
+        double hd = sqrt((nr * nr + ni * ni) / (dr * dr + di * di)), re, im;
+        wc_shock_transfer(f, &re, &im);
+        double d = fabs(hd - hypot(re, im));
+        if (f <= 40)
+            worst40 = fmax(worst40, d);
+        worst80 = fmax(worst80, d);
+    }
+    fprintf(stderr, "shock: Formula (1) vs Annex D's filter: %.3g to 40 Hz, %.3g to 80 Hz\n",
+            worst40, worst80);
+    ck_assert_msg(worst40 <= 0.04 && worst80 <= 0.08, "Annex D: %g (to 40 Hz), %g (to 80 Hz)",
+                  worst40, worst80);
+}
+END_TEST
+
+/* Annex C's worked example: five response peaks of 40 m/s^2 a day, a male
+ * exposed from 20 for 20 years at 120 days a year: Dzd 55.97 m/s^2, R 1.22,
+ * P 0.37 as printed; its NOTE 5, the same for a female: Sd 1.40 MPa, and R
+ * 0.962 (printed 0.97, a last digit off; jmrplens/phonometry's reference
+ * data note it). */
+START_TEST(test_annex_c_example)
+{
+    double az[10] = {40, -1, 40, -1, 40, -1, 40, -1, 40, -1};
+    size_t np;
+    double dz = wc_shock_dose(az, 10, &np, NULL);
+    ck_assert_uint_eq(np, 5);
+    ck_assert_msg(fabs(dz - 55.97) < 0.005, "Dzd %.6g, printed 55.97", dz);
+    const wc_shock_annex_t *m = wc_shock_annex(WC_SHOCK_MALE), *f = wc_shock_annex(WC_SHOCK_FEMALE);
+    double r = wc_shock_r(m, m->mz * dz, 120, 20, 20);
+    ck_assert_msg(fabs(r - 1.22) < 0.005, "R %.6g, printed 1.22", r);
+    ck_assert_msg(fabs(wc_shock_risk(m, r) - 0.37) < 0.005, "P %.6g, printed 0.37",
+                  wc_shock_risk(m, r));
+    ck_assert_msg(fabs(f->mz * dz - 1.40) < 0.005, "Sd %.6g, printed 1.40", f->mz * dz);
+    double rf = wc_shock_r(f, f->mz * dz, 120, 20, 20);
+    ck_assert_msg(fabs(rf - 0.962) < 0.0005, "R %.6g, recomputed 0.962 (printed 0.97)", rf);
+}
+END_TEST
+
+/* Formula (5): one condition is Formula (4); several add as sixth powers
+ * weighted by their daily times over their measured ones. */
+START_TEST(test_daily)
+{
+    double dz1 = 12, tm1 = 60, td1 = 7200;
+    ck_assert_double_eq_tol(wc_shock_daily(&dz1, &tm1, &td1, 1), 12 * pow(120, 1.0 / 6), 1e-12);
+    double dz[3] = {12, 30, 0}, tm[3] = {60, 10, 5}, td[3] = {7200, 1800, 3600};
+    double want = pow(pow(12, 6) * 120 + pow(30, 6) * 180, 1.0 / 6);
+    ck_assert_double_eq_tol(wc_shock_daily(dz, tm, td, 3), want, 1e-12 * want);
+    double big[2] = {1e60, 1e60}, t1[2] = {1, 1};
+    ck_assert_double_eq_tol(wc_shock_daily(big, t1, t1, 2), 1e60 * pow(2, 1.0 / 6), 1e48);
+    td[1] = 0;
+    ck_assert(isnan(wc_shock_daily(dz, tm, td, 3)));
+    ck_assert(isnan(wc_shock_daily(dz, tm, td, 0)));
+}
+END_TEST
+
 Suite *shock_suite(void)
 {
     Suite *s = suite_create("shock");
@@ -125,6 +199,9 @@ Suite *shock_suite(void)
     tcase_add_test(tc0, test_response);
     tcase_add_test(tc0, test_dose);
     tcase_add_test(tc0, test_annex_c);
+    tcase_add_test(tc0, test_annex_d);
+    tcase_add_test(tc0, test_annex_c_example);
+    tcase_add_test(tc0, test_daily);
     suite_add_tcase(s, tc0);
     return s;
 }

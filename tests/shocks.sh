@@ -52,6 +52,23 @@ awk -v vdv="$vdv" -v dv="$dv" 'BEGIN { e = vdv * (28800 / 120) ^ 0.25; exit !((d
     close "$aw" 0.6 0.01 && ok || bad "caution zone: a_w $aw, daily VDV $dv, $(grep caution "$tmp/out")"
 expect "caution zone, table" 0 "$WCFIT" evaluate "$tmp/s4.csv" --channel seat --daily-hours 8
 grep -q "ISO 2631-1 Annex B health guidance caution zone (informative, for 8 h a day): r.m.s. method .* against 0.45..0.9: in the zone" "$tmp/out" && ok || bad "zone table: $(cat "$tmp/out")"
+# Formula (5): two conditions (the bumps, and the big one), 2 h and 0.5 h a
+# day: Dzd = (Dz1^6 td1/tm1 + Dz2^6 td2/tm2)^(1/6) of the runs' own doses
+expect "two conditions" 0 "$WCFIT" evaluate "$tmp/bumps.csv" "$tmp/big.csv" --channel seat --shocks --condition-hours 2,0.5 --sex male --format csv
+d1=$(awk -F, -v f="$tmp/bumps.csv" '$1 == f && $3 == "dz_ms2" { print $4 }' "$tmp/out")
+d2=$(awk -F, -v f="$tmp/big.csv" '$1 == f && $3 == "dz_ms2" { print $4 }' "$tmp/out")
+t1=$(awk -F, -v f="$tmp/bumps.csv" '$1 == f && $3 == "duration_s" { print $4 }' "$tmp/out")
+t2=$(awk -F, -v f="$tmp/big.csv" '$1 == f && $3 == "duration_s" { print $4 }' "$tmp/out")
+all=$(awk -F, '$1 == "all" && $3 == "dzd_ms2" { print $4 }' "$tmp/out")
+sd=$(awk -F, '$1 == "all" && $3 == "sd_mpa" { print $4 }' "$tmp/out")
+awk -v a="$d1" -v b="$d2" -v s="$t1" -v t="$t2" -v all="$all" -v sd="$sd" 'BEGIN {
+    e = (a ^ 6 * 7200 / s + b ^ 6 * 1800 / t) ^ (1 / 6)
+    exit !((all - e) ^ 2 < (1e-9 * e) ^ 2 && (sd - 0.029 * all) ^ 2 < (1e-9 * sd) ^ 2) }' && ok || bad "Formula (5): $all from $d1 ($t1 s), $d2 ($t2 s); Sd $sd"
+expect "conditions, one short" 2 "$WCFIT" evaluate "$tmp/bumps.csv" "$tmp/big.csv" --channel seat --shocks --condition-hours 2
+grep -q -- "--condition-hours: 1 times for 2 recordings" "$tmp/err" && ok || bad "$(cat "$tmp/err")"
+expect "conditions over a day" 2 "$WCFIT" evaluate "$tmp/bumps.csv" "$tmp/big.csv" --channel seat --shocks --condition-hours 20,5
+expect "conditions without shocks" 2 "$WCFIT" evaluate "$tmp/bumps.csv" --channel seat --condition-hours 2
+expect "conditions and daily hours" 2 "$WCFIT" evaluate "$tmp/bumps.csv" --channel seat --shocks --condition-hours 2 --daily-hours 2
 # refusals
 expect "Annex C without --shocks" 2 "$WCFIT" evaluate "$tmp/bumps.csv" --channel seat --sex male
 grep -q "are for ISO 2631-5's Annex C: give --shocks" "$tmp/err" && ok || bad "$(cat "$tmp/err")"

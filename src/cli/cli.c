@@ -116,6 +116,8 @@ static const struct {
     {{"sex", required_argument, NULL, O_SEX}, WC_OPT_EVALUATE, wc_cli_take_estimate},
     {{"start-age", required_argument, NULL, O_START_AGE}, WC_OPT_EVALUATE, wc_cli_take_estimate},
     {{"years", required_argument, NULL, O_YEARS}, WC_OPT_EVALUATE, wc_cli_take_estimate},
+    {{"condition-hours", required_argument, NULL, O_CONDITION_HOURS}, WC_OPT_EVALUATE,
+     wc_cli_take_estimate},
     {{"days-per-year", required_argument, NULL, O_DAYS_PER_YEAR}, WC_OPT_EVALUATE,
      wc_cli_take_estimate},
     {{"seat", required_argument, NULL, O_SEAT_CH}, WC_OPT_EVALUATE, wc_cli_take_estimate},

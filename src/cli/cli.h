@@ -162,6 +162,7 @@ typedef struct {
     size_t naxes;
     const char *purpose;     /* --purpose health|comfort (NULL: health) */
     double daily_hours;      /* --daily-hours H (0: not given) */
+    const char *condition_hours; /* --condition-hours H1,H2,... (evaluate --shocks) */
     int shocks;              /* --shocks: ISO 2631-5's dose too */
     const char *sex;         /* --sex male|female (ISO 2631-5 Annex C), or NULL */
     double start_age;        /* --start-age YEARS (0: not given) */

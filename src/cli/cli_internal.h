@@ -66,6 +66,7 @@ enum {
     O_START_AGE,
     O_YEARS,
     O_DAYS_PER_YEAR,
+    O_CONDITION_HOURS,
     O_SEAT_CH,
     O_FLOOR_CH,
     O_AT,

@@ -82,6 +82,9 @@ int wc_cli_take_estimate(wc_cli_t *cli, const ctx_t *ctx, int c, const char *nam
             status = wc_error(WC_EINPUT, "%s: a year has 366 days at most, got %s", name,
                               WC_G(cli->days_per_year));
         break;
+    case O_CONDITION_HOURS:
+        cli->condition_hours = arg;
+        break;
     case O_DAILY_HOURS:
         status = wc_cli_positive_arg(name, arg, 0, &cli->daily_hours);
         if (!status && cli->daily_hours > 24)

@@ -183,8 +183,11 @@ static const wc_shock_annex_t *annex_of(const wc_cli_t *cli)
    exposure unless --daily-hours says how long), and with --sex Annex C's
    Sd, with --start-age, --years and --days-per-year (ages checked before
    the work) its R and risk. */
+static void annex_c(const wc_cli_t *cli, const out_t *o, const char *run, const char *label,
+                    double dzd);
+
 static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, size_t c,
-                  const char *label, double m)
+                  const char *label, double m, double td_given, double *dz_out)
 {
     double *az = wc_malloc_n(r->n, 1, sizeof *az), top, peak = 0;
     size_t np;
@@ -200,8 +203,9 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
     const double *x = r->x + c * r->n;
     for (size_t i = 0; i < r->n; i++)
         peak = fmax(peak, fabs(x[i] - m));
-    double tm = (double) r->n / r->rate_hz, td = cli->daily_hours > 0 ? 3600 * cli->daily_hours : tm;
+    double tm = (double) r->n / r->rate_hz, td = td_given > 0 ? td_given : tm;
     double dzd = dz * pow(td / tm, 1.0 / 6);
+    *dz_out = dz;
     row(o, r->file, label, "dz_ms2", dz);
     row(o, r->file, label, "shock_peaks", (double) np);
     row(o, r->file, label, "shock_response_peak_ms2", top);
@@ -214,19 +218,27 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
         fprintf(o->table ? o->fp : stderr, "%s%s: a peak of %.4g m/s^2 is beyond ISO 2631-5's "
                 "scope (%g m/s^2, 14 g): its dose is an extrapolation\n",
                 o->table ? "  " : "wcfit: warning: ", label, peak, WC_SHOCK_SCOPE);
+    annex_c(cli, o, r->file, label, dzd);
+    return WC_OK;
+}
+
+/* Annex C of a daily dose dzd: Sd, and with --years R and the risk. */
+static void annex_c(const wc_cli_t *cli, const out_t *o, const char *run, const char *label,
+                    double dzd)
+{
     if (!cli->sex)
-        return WC_OK;
+        return;
     const wc_shock_annex_t *a = annex_of(cli);
     double sd = a->mz * dzd;
-    row(o, r->file, label, "sd_mpa", sd);
+    row(o, run, label, "sd_mpa", sd);
     if (o->table)
         fprintf(o->fp, "%s: Annex C (%s): daily compressive stress Sd %.4g MPa", label, cli->sex,
                 sd);
     if (cli->years) {
         double R = wc_shock_r(a, sd, cli->days_per_year, cli->start_age, cli->years);
         double P = wc_shock_risk(a, R);
-        row(o, r->file, label, "r_factor", R);
-        row(o, r->file, label, "risk", P);
+        row(o, run, label, "r_factor", R);
+        row(o, run, label, "risk", P);
         if (o->table)
             fprintf(o->fp, "; R %.4g, probability of an adverse health effect %.3g (%zu years "
                     "from age %g, %g days a year; strength data of able-bodied and cadaveric "
@@ -235,6 +247,31 @@ static int shocks(const wc_cli_t *cli, const out_t *o, const wc_recording_t *r, 
     }
     if (o->table)
         fputc('\n', o->fp);
+}
+
+/* --condition-hours H1,H2,...: one per recording, into td (s); their sum at
+ * most a day. */
+static int condition_hours(const wc_cli_t *cli, size_t nrun, double *td)
+{
+    const char *p = cli->condition_hours;
+    double sum = 0;
+    for (size_t k = 0; k < nrun; k++) {
+        char *end;
+        double h = strtod(p, &end);
+        if (end == p || !(h > 0) || !isfinite(h) || (*end && *end != ','))
+            return wc_error(WC_EINPUT, "--condition-hours: expected a time > 0 h for each of "
+                            "the %zu recordings, got '%.64s'", nrun, cli->condition_hours);
+        td[k] = 3600 * h;
+        sum += h;
+        p = *end ? end + 1 : end;
+        if (!*end && k + 1 < nrun)
+            return wc_error(WC_EINPUT, "--condition-hours: %zu times for %zu recordings (one "
+                            "each)", k + 1, nrun);
+    }
+    if (*p)
+        return wc_error(WC_EINPUT, "--condition-hours: more times than the %zu recordings", nrun);
+    if (sum > 24)
+        return wc_error(WC_EINPUT, "--condition-hours: %g h is more than a day", sum);
     return WC_OK;
 }
 
@@ -328,6 +365,16 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                                        cli->years)))
         return wc_error(WC_EINPUT, "--start-age %s --years %zu: Annex C's strength model does "
                         "not reach those ages", WC_G(cli->start_age), cli->years);
+    if (cli->condition_hours && !cli->shocks)
+        return wc_error(WC_EINPUT, "--condition-hours is ISO 2631-5's daily dose of several "
+                        "conditions: give --shocks");
+    if (cli->condition_hours && cli->daily_hours > 0)
+        return wc_error(WC_EINPUT, "--condition-hours (a time per recording) or --daily-hours "
+                        "(one for all), not both");
+    static double tdc[MAX_RUNS], tms[MAX_RUNS], dzs[MAX_RUNS][MAX_CH];
+    if (cli->condition_hours && cli->npos <= MAX_RUNS &&
+        (status = condition_hours(cli, cli->npos, tdc)))
+        return status;
     for (; nrun < cli->npos; nrun++)
         if ((status = wc_cli_recording(cli, cli->pos[nrun], 0, &rec[nrun])))
             goto done;
@@ -394,7 +441,10 @@ int wc_cmd_evaluate(wc_cli_t *cli)
                         100 * (isnan(awe[i]) ? dev[i] : awe[i]), 100 * dev[i], dev_hz[i]);
         for (size_t i = 0; cli->shocks && i < nit && !status; i++)
             if (mode == 0 || it[i].label[0] == 'z')
-                status = shocks(cli, &out, r, ch[k][i], it[i].label, off[i]);
+                status = shocks(cli, &out, r, ch[k][i], it[i].label, off[i],
+                                cli->condition_hours ? tdc[k] : 3600 * cli->daily_hours,
+                                &dzs[k][i]);
+        tms[k] = (double) r->n / r->rate_hz;
         if (status)
             break;
         if (mode == 1) { /* the vector sum, ISO 2631-1 eq. 11 */
@@ -476,6 +526,19 @@ int wc_cmd_evaluate(wc_cli_t *cli)
         if (out.table)
             fprintf(o.fp, "\nSEAT over %zu runs: mean %.4g %%, sd %.3g %%, %.4g to %.4g %%\n",
                     nrun, m, s, lo, hi);
+    }
+    for (size_t i = 0; !status && cli->condition_hours && i < nit; i++) { /* Formula (5) */
+        if (!(mode == 0 || it[i].label[0] == 'z'))
+            continue;
+        double dz[MAX_RUNS];
+        for (size_t k = 0; k < nrun; k++)
+            dz[k] = dzs[k][i];
+        double dzd = wc_shock_daily(dz, tms, tdc, nrun);
+        row(&out, "all", it[i].label, "dzd_ms2", dzd);
+        if (out.table)
+            fprintf(o.fp, "\n%s: ISO 2631-5 daily dose of the %zu conditions (Formula 5, %s h a "
+                    "day): Dzd %.4g m/s^2\n", it[i].label, nrun, cli->condition_hours, dzd);
+        annex_c(cli, &out, "all", it[i].label, dzd);
     }
 done:
     status = wc_output_end(&o, status, status == WC_OK);

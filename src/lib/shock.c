@@ -184,3 +184,20 @@ double wc_shock_risk(const wc_shock_annex_t *a, double r)
 {
     return 1 - exp(-pow(r / a->alpha, a->beta));
 }
+
+double wc_shock_daily(const double *dz, const double *tm, const double *td, size_t n)
+{
+    double s = 0, top = 0;
+    if (n == 0)
+        return NAN;
+    for (size_t j = 0; j < n; j++) {
+        if (!(tm[j] > 0) || !(td[j] > 0) || !(dz[j] >= 0))
+            return NAN;
+        top = fmax(top, dz[j]);
+    }
+    if (top == 0)
+        return 0;
+    for (size_t j = 0; j < n; j++) /* scaled by the largest: no overflow of the sixth power */
+        s += pow(dz[j] / top, 6) * td[j] / tm[j];
+    return top * pow(s, 1.0 / 6);
+}

@@ -45,6 +45,11 @@ int wc_shock_response(const double *x, size_t n, double fs, double *az);
 #define WC_SHOCK_COUNTED 0.01
 double wc_shock_dose(const double *az, size_t n, size_t *npeaks, double *top);
 
+/* Formula (5): the daily dose of n conditions, Dzd = (sum_j Dz_j^6 td_j /
+ * tm_j)^(1/6), of condition j's dose dz[j] (m/s^2) measured over tm[j] s
+ * and lasting td[j] s a day.  NaN for n = 0 or a time not > 0. */
+double wc_shock_daily(const double *dz, const double *tm, const double *td, size_t n);
+
 /* Annex C for a sex: its m_z (MPa per m/s^2), S_age (MPa a year) and the
  * Weibull alpha, beta of C.5. */
 typedef enum { WC_SHOCK_MALE, WC_SHOCK_FEMALE } wc_shock_sex_t;
