@@ -32,6 +32,13 @@ grep -q '^A(8) for 4 h a day: .* above the action value 0.5 and below the limit 
 expect "seat" 0 "$WCFIT" evaluate "$tmp/r1.csv" "$tmp/r2.csv" --seat z --floor floor --format csv
 close "$(awk -F, '$1 == "all" && $3 == "seat_percent_mean" { print $4 }' "$tmp/out")" 200 1e-9 && ok || bad "SEAT: $(grep seat_percent "$tmp/out")"
 awk -F, '$3 == "seat_percent" { n++; if ($4 < 199.999999 || $4 > 200.000001) b++ } END { exit n != 2 || b }' "$tmp/out" && ok || bad "SEAT per run"
+grep -q '^all,seat,seat_runs_agree,yes$' "$tmp/out" && grep -q 'ISO 10326-1 asks for at least 3 runs' "$tmp/err" && ok || bad "two runs: $(grep agree "$tmp/out"), $(cat "$tmp/err")"
+# ISO 10326-1: each run's SEAT within 5 % of the mean; a third run at 220 %
+# (seat 2.2) puts the first two 3.3 % and this one 6.5 % off the mean 206.7 %
+awk 'NR <= 2 { print; next } { split($0, f, ","); printf "%.12g,%s,%s\n", 1.1 * f[1], f[2], f[3] }' "$tmp/r1.csv" >"$tmp/r3.csv"
+expect "seat, three runs" 0 "$WCFIT" evaluate "$tmp/r1.csv" "$tmp/r2.csv" "$tmp/r3.csv" --seat z --floor floor --format csv
+close "$(awk -F, '$1 == "all" && $3 == "seat_percent_deviation" { print $4 }' "$tmp/out")" "$(awk 'BEGIN { printf "%.12g", 100 * (220 / (620 / 3) - 1) }')" 1e-6 &&
+    grep -q '^all,seat,seat_runs_agree,no$' "$tmp/out" && grep -q "differ by more than ISO 10326-1's 5 %" "$tmp/err" && ok || bad "three runs: $(grep 'all,seat' "$tmp/out"), $(cat "$tmp/err")"
 # refusals
 expect "no mode" 2 "$WCFIT" evaluate "$tmp/r1.csv"
 grep -q '^wcfit: evaluate: give one of --channel' "$tmp/err" && ok || bad "no mode: $(cat "$tmp/err")"

@@ -523,9 +523,19 @@ int wc_cmd_evaluate(wc_cli_t *cli)
         row(&out, "all", "seat", "seat_percent_sd", s);
         row(&out, "all", "seat", "seat_percent_min", lo);
         row(&out, "all", "seat", "seat_percent_max", hi);
+        /* ISO 10326-1: each run's SEAT within 5 % of the runs' mean */
+        double dev = fmax(hi / m - 1, 1 - lo / m);
+        row(&out, "all", "seat", "seat_percent_deviation", 100 * dev);
+        row_text(&out, "all", "seat", "seat_runs_agree", dev <= 0.05 ? "yes" : "no");
         if (out.table)
-            fprintf(o.fp, "\nSEAT over %zu runs: mean %.4g %%, sd %.3g %%, %.4g to %.4g %%\n",
-                    nrun, m, s, lo, hi);
+            fprintf(o.fp, "\nSEAT over %zu runs: mean %.4g %%, sd %.3g %%, %.4g to %.4g %%; "
+                    "each run within %.3g %% of the mean (ISO 10326-1 asks for 5 %%%s)\n",
+                    nrun, m, s, lo, hi, 100 * dev, nrun < 3 ? ", over at least 3 runs" : "");
+        if (dev > 0.05 || nrun < 3)
+            fprintf(out.table ? o.fp : stderr, "%s%s\n", out.table ? "  " : "wcfit: warning: ",
+                    dev > 0.05 ? "the runs' SEAT differ by more than ISO 10326-1's 5 % of their "
+                                 "mean: repeat them, or find why they differ"
+                               : "ISO 10326-1 asks for at least 3 runs");
     }
     for (size_t i = 0; !status && cli->condition_hours && i < nit; i++) { /* Formula (5) */
         if (!(mode == 0 || it[i].label[0] == 'z'))
