@@ -92,6 +92,12 @@ close "$(value "$tmp/design.csv" constraint:cushion_compression_peak_mm)" "$(val
 expect "surface quantity without a surface" 2 "$WCFIT" design "$bm" --param cushion.k=2e4:4e5 --minimize seat_dz_ms2
 grep -q 'need a surface' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
 
+# a start past every feature: 2 s of level road, no response
+expect "start past the surface" 0 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --start 50 --summary
+[ "$(value "$tmp/out" duration_s)" = 2 ] && [ "$(value "$tmp/out" seat_peak_acc_ms2)" = 0 ] && ok || bad "past the surface: $(head -4 "$tmp/out")"
+expect "a step too long for Wk" 2 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --dt 0.1 --summary
+grep -q 'too long for weighting Wk' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
+
 # refusals, and nothing written
 rm -f "$tmp/none.csv" "$tmp/ev2.csv"
 expect "no speed" 2 "$WCFIT" transient "$model" --surface kerb:-0.05 -o "$tmp/none.csv"

@@ -148,10 +148,8 @@ int wc_cmd_transient(wc_cli_t *cli)
     }
     double dt = cli->dt > 0 ? cli->dt : 1e-3, start = 0, duration = cli->duration;
     if (surf) { /* unless given, wc_contact_span's */
-        double s0, d0;
-        wc_contact_span(model, surf, cli->speed, cli->wheelbase, &s0, &d0);
-        start = cli->have_start ? cli->start : s0;
-        duration = cli->duration > 0 ? cli->duration : d0 + (s0 - start) / cli->speed;
+        start = cli->have_start ? cli->start : NAN;
+        wc_contact_span(model, surf, cli->speed, cli->wheelbase, &start, &duration);
     }
     size_t nt = wc_transient_points(duration, dt);
     if (nt == 0) {

@@ -709,8 +709,10 @@ void wc_contact_span(const wc_model_t *model, const wc_surface_t *s, double spee
     wc_surface_extent(s, &x0, &x1);
     for (size_t j = 0; j < model->n_link; j++)
         rmax = fmax(rmax, model->link[j].radius);
-    *start = x0 - rmax - 0.1;
-    *duration = (x1 + rmax + wheelbase - *start) / speed + 2;
+    if (!isfinite(*start))
+        *start = x0 - rmax - 0.1;
+    if (!(*duration > 0))
+        *duration = fmax((x1 + rmax + wheelbase - *start) / speed, 0) + 2;
 }
 
 int wc_model_has_contact(const wc_model_t *model)

@@ -563,12 +563,8 @@ static int surface_run(wc_design_t *d)
     const wc_sweep_surface_t *in = d->opt.surface;
     wc_model_t *m = d->model;
     size_t nl = m->n_link;
-    double start = in->start, duration = in->duration, s0, d0;
-    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &s0, &d0);
-    if (!isfinite(start))
-        start = s0;
-    if (!(duration > 0))
-        duration = d0 + (s0 - start) / in->speed;
+    double start = in->start, duration = in->duration;
+    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &start, &duration);
     size_t nt = wc_transient_points(duration, in->dt);
     wc_passage_clear(&d->pass);
     int status = wc_transient_static_loads(m, d->sys, WC_GRAVITY, d->loads, d->loads + nl + 1);

@@ -63,12 +63,8 @@ static int surf_point(void *vctx, void *vt, wc_model_t *m, size_t r)
     const wc_sweep_surface_t *in = S->in;
     surf_tls_t *t = vt;
     wc_system_fill(t->sys, m);
-    double start = in->start, duration = in->duration, s0, d0;
-    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &s0, &d0);
-    if (!isfinite(start))
-        start = s0;
-    if (!(duration > 0))
-        duration = d0 + (s0 - start) / in->speed;
+    double start = in->start, duration = in->duration;
+    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &start, &duration);
     size_t nt = wc_transient_points(duration, in->dt);
     double *sigma = t->loads + m->n_link + 1;
     int status = wc_transient_static_loads(m, t->sys, WC_GRAVITY, t->loads, sigma);

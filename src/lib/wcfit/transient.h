@@ -159,10 +159,11 @@ int wc_transient_contact(const wc_model_t *model, const wc_system_t *sys,
                          wc_contact_event_fn event, void *ctx);
 
 /* Where a run of model over surface s at speed (m/s) starts and how long
- * it lasts unless a caller says: the front wheels 0.1 m before the first
- * feature less the largest wheel's radius (*start, m), until the rear ones
- * (wheelbase m behind) are past the last feature, and 2 s more to settle
- * (*duration, s). */
+ * it lasts: *start (m) as given, or, NaN on entry, the front wheels 0.1 m
+ * before the first feature less the largest wheel's radius; *duration (s)
+ * as given, or, 0 on entry, until the rear ones (wheelbase m behind) are
+ * past the last feature, and 2 s more to settle (2 s at least: a start
+ * past every feature has 2 s of level road). */
 void wc_contact_span(const wc_model_t *model, const wc_surface_t *s, double speed,
                      double wheelbase, double *start, double *duration);
 
