@@ -94,7 +94,8 @@ grep -q 'need a surface' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
 
 # a start past every feature: 2 s of level road, no response
 expect "start past the surface" 0 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --start 50 --summary
-[ "$(value "$tmp/out" duration_s)" = 2 ] && [ "$(value "$tmp/out" seat_peak_acc_ms2)" = 0 ] && ok || bad "past the surface: $(head -4 "$tmp/out")"
+# (settled on the kerb's lower level to the rounding of the static solve)
+[ "$(value "$tmp/out" duration_s)" = 2 ] && awk -v a="$(value "$tmp/out" seat_peak_acc_ms2)" 'BEGIN { exit !(a < 1e-6) }' && ok || bad "past the surface: $(head -4 "$tmp/out")"
 expect "a step too long for Wk" 2 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --dt 0.1 --summary
 grep -q 'too long for weighting Wk' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
 
