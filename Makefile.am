@@ -104,7 +104,8 @@ EXTRA_DIST = tests/lib.sh tests/cli.sh tests/bad_input.sh tests/fit.sh tests/swe
 # wcfit finds one by name (wcfit peaks foam; src/cli/cli_inputs.c)
 nobase_dist_pkgdata_DATA = params/foam.yaml params/foam_zener.yaml params/foam_maxwell.yaml \
 	params/foam_fractional.yaml params/occupant/patil.yaml params/wheelchair/manual.yaml \
-	params/occupant/patil_rigid_seat.yaml params/occupant/dri.yaml
+	params/occupant/patil_rigid_seat.yaml params/occupant/dri.yaml \
+	params/foam_contact.yaml params/wheelchair/manual_contact.yaml
 
 DISTCHECK_CONFIGURE_FLAGS = --enable-werror
 
