@@ -13,6 +13,8 @@
 #include "grid.h"
 #include "model.h"
 #include "recording.h"
+#include "surface.h"
+#include "sweep.h"
 
 /* Option groups a command accepts (bit mask for wc_cli_parse). */
 enum {
@@ -219,6 +221,15 @@ int wc_cli_recording(const wc_cli_t *cli, const char *path, unsigned flags,
 /* Prefixes the current message with the range options given ("--fmin 5
  * --fmax 1: ..."), if any; returns status. */
 int wc_cli_range_prefix(const wc_cli_t *cli, int status);
+
+/* A run over --surface (transient, sweep, design: cmd names the command):
+ * --speed required, --wheelbase where model has rear wheels; the surface
+ * into *surf (the caller frees it) and the run into *run (start NaN and
+ * duration 0 unless given: wc_contact_span's; dt default 0.001 s; the
+ * --weighting, default Wk; no names).  Returns WC_OK, WC_EINPUT or
+ * WC_EFAIL; *surf is NULL on failure. */
+int wc_cli_surface(const wc_cli_t *cli, const wc_model_t *model, const char *cmd,
+                   wc_surface_t **surf, wc_sweep_surface_t *run);
 
 /* Builds the frequency grid the options ask for (default step default_df);
  * an input error names the options. */

@@ -4,11 +4,14 @@
  * --log, --third-octave), and the flags a range error names. */
 #include "cli.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "drive.h"
+#include "surface.h"
+#include "sweep.h"
 #include "transient.h"
 #include "error.h"
 
@@ -140,3 +143,28 @@ int wc_cli_grid(const wc_cli_t *cli, wc_grid_t *grid, double default_df)
                               cli->have_df ? cli->df : default_df);
     return status == WC_EINPUT ? wc_cli_range_prefix(cli, status) : status;
 }
+
+int wc_cli_surface(const wc_cli_t *cli, const wc_model_t *model, const char *cmd,
+                   wc_surface_t **surf, wc_sweep_surface_t *run)
+{
+    int status, rear = 0;
+    *surf = NULL;
+    if (!(cli->speed > 0))
+        return wc_error(WC_EINPUT, "%s: --surface needs --speed V (m/s)", cmd);
+    for (size_t j = 0; j < wc_model_n_links(model); j++)
+        rear |= wc_model_link(model, j)->rear;
+    if (rear && !(cli->wheelbase > 0))
+        return wc_error(WC_EINPUT, "%s: %s has rear wheels (input: rear): give --wheelbase L, "
+                        "their distance behind the front ones (m)", cmd, cli->pos[0]);
+    const wc_weighting_t *w;
+    if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+        return status;
+    if ((status = wc_surface_parse(cli->surface, surf)))
+        return wc_error_prefix(status, "--surface");
+    *run = (wc_sweep_surface_t){*surf, cli->speed, cli->wheelbase,
+                                cli->have_start ? cli->start : NAN,
+                                cli->duration > 0 ? cli->duration : 0,
+                                cli->dt > 0 ? cli->dt : 1e-3, w, NULL, 0};
+    return WC_OK;
+}
+

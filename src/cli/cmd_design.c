@@ -98,23 +98,8 @@ static int setup(const wc_cli_t *cli, setup_t *S)
         S->ride |= wc_quantity_is_ride(q) && !(over && q->kind != WC_QTY_SEAT);
     }
     if (cli->surface) {
-        if (!(cli->speed > 0))
-            return wc_error(WC_EINPUT, "design: --surface needs --speed V (m/s)");
-        int rear = 0;
-        for (size_t j = 0; j < wc_model_n_links(S->model); j++)
-            rear |= wc_model_link(S->model, j)->rear;
-        if (rear && !(cli->wheelbase > 0))
-            return wc_error(WC_EINPUT, "design: %s has rear wheels (input: rear): give "
-                            "--wheelbase L, their distance behind the front ones (m)",
-                            cli->pos[0]);
-        if ((status = wc_surface_parse(cli->surface, &S->surface)))
-            return wc_error_prefix(status, "--surface");
-        const wc_weighting_t *w;
-        if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+        if ((status = wc_cli_surface(cli, S->model, "design", &S->surface, &S->sin)))
             return status;
-        S->sin = (wc_sweep_surface_t){S->surface, cli->speed, cli->wheelbase,
-                                      cli->have_start ? cli->start : NAN, cli->duration,
-                                      cli->dt > 0 ? cli->dt : 1e-3, w, NULL, 0};
         S->opt.surface = &S->sin;
     }
     if ((status = wc_cli_grid(cli, &S->grid, 0.05)))

@@ -201,31 +201,21 @@ static int surf_cols(const wc_cli_t *cli, const wc_model_t *m, surf_cols_t *sc, 
 {
     int status;
     memset(sc, 0, sizeof *sc);
-    if (!(cli->speed > 0))
-        return wc_error(WC_EINPUT, "sweep: --surface needs --speed V (m/s)");
     if (wc_model_n_observables(m) == 0)
         return wc_error(WC_EINPUT, "sweep: --surface reports the seat: the first observable's "
                         "numerator, and %s has no observable", cli->pos[0]);
-    int rear = 0, ground = 0, seat_link = 0;
+    int ground = 0, seat_link = 0;
     const wc_observable_t *ob = wc_model_observable(m, 0);
     for (size_t j = 0; j < wc_model_n_links(m); j++) {
         const wc_link_t *l = wc_model_link(m, j);
-        rear |= l->rear;
         ground |= l->unilateral && l->b == WC_GROUND;
         seat_link |= ob->den != WC_GROUND && ((l->a == ob->num && l->b == ob->den) ||
                                               (l->b == ob->num && l->a == ob->den));
     }
-    if (rear && !(cli->wheelbase > 0))
-        return wc_error(WC_EINPUT, "sweep: %s has rear wheels (input: rear): give "
-                        "--wheelbase L, their distance behind the front ones (m)", cli->pos[0]);
-    if ((status = wc_surface_parse(cli->surface, &sc->surface)))
-        return wc_error_prefix(status, "--surface");
-    const wc_weighting_t *w;
-    if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+    if ((status = wc_cli_surface(cli, m, "sweep", &sc->surface, &sc->in)))
         return status;
-    sc->in = (wc_sweep_surface_t){sc->surface, cli->speed, cli->wheelbase,
-                                  cli->have_start ? cli->start : NAN,
-                                  cli->duration, cli->dt > 0 ? cli->dt : 1e-3, w, sc->names, 0};
+    sc->in.names = sc->names;
+    const wc_weighting_t *w = sc->in.weighting;
     static const char *const seat[] = {"seat_peak_acc_ms2", "seat_wrms_ms2", "seat_vdv_ms175",
                                        "seat_dz_ms2"};
     size_t k = 0, nm = wc_model_n_masses(m);

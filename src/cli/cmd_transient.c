@@ -112,10 +112,6 @@ int wc_cmd_transient(wc_cli_t *cli)
                           "MODEL --surface SPEC --speed V (see wcfit transient --help)");
         goto cleanup;
     }
-    if (cli->surface && !(cli->speed > 0)) {
-        status = wc_error(WC_EINPUT, "transient: --surface needs --speed V (m/s)");
-        goto cleanup;
-    }
     if (cli->input && cli->have_start) {
         status = wc_error(WC_EINPUT, "transient: --start is for --surface");
         goto cleanup;
@@ -124,11 +120,11 @@ int wc_cmd_transient(wc_cli_t *cli)
         if ((status = wc_cli_input(cli->input, &in)))
             goto cleanup;
         have_in = 1;
-    } else if ((status = wc_surface_parse(cli->surface, &surf))) {
-        status = wc_error_prefix(status, "--surface");
-        goto cleanup;
     }
     if ((status = wc_cli_model(cli, &model)) || (status = wc_system_alloc(model, &sys)))
+        goto cleanup;
+    wc_sweep_surface_t sr = {NULL, 0, 0, NAN, 0, 0, NULL, NULL, 0}; /* --surface's */
+    if (cli->surface && (status = wc_cli_surface(cli, model, "transient", &surf, &sr)))
         goto cleanup;
     size_t n = wc_model_n_masses(model), nl = wc_model_n_links(model);
     int contact = surf || wc_model_has_contact(model);
@@ -137,20 +133,9 @@ int wc_cmd_transient(wc_cli_t *cli)
                           "unilateral links or stops: %s has none", cli->pos[0]);
         goto cleanup;
     }
-    int rear = 0;
-    for (size_t j = 0; j < nl; j++)
-        rear |= wc_model_link(model, j)->rear;
-    if (surf && rear && !(cli->wheelbase > 0)) {
-        status = wc_error(WC_EINPUT, "transient: %s has rear wheels (input: rear): give "
-                          "--wheelbase L, their distance behind the front ones (m)",
-                          cli->pos[0]);
-        goto cleanup;
-    }
-    double dt = cli->dt > 0 ? cli->dt : 1e-3, start = 0, duration = cli->duration;
-    if (surf) { /* unless given, wc_contact_span's */
-        start = cli->have_start ? cli->start : NAN;
+    double dt = cli->dt > 0 ? cli->dt : 1e-3, start = sr.start, duration = cli->duration;
+    if (surf) /* unless given, wc_contact_span's */
         wc_contact_span(model, surf, cli->speed, cli->wheelbase, &start, &duration);
-    }
     size_t nt = wc_transient_points(duration, dt);
     if (nt == 0) {
         status = wc_error(WC_EINPUT, "transient: --duration / --dt gives no or "
@@ -170,9 +155,10 @@ int wc_cmd_transient(wc_cli_t *cli)
             goto cleanup;
     }
     if (cli->summary) {
-        const wc_weighting_t *w;
-        if ((status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)) ||
-            (status = wc_passage_init(&pass, model, nt, dt, w, loads, loads ? loads + nl + 1 : NULL)))
+        const wc_weighting_t *w = sr.weighting;
+        if (!surf && (status = wc_weighting_pick(cli->weighting ? cli->weighting : "Wk", &w)))
+            goto cleanup;
+        if ((status = wc_passage_init(&pass, model, nt, dt, w, loads, loads ? loads + nl + 1 : NULL)))
             goto cleanup;
         have_pass = 1;
         out.pass = &pass;
