@@ -436,6 +436,43 @@ START_TEST(test_refusals)
 }
 END_TEST
 
+/* A model's contact keys are written with it (the writer makes a sweep's
+ * identity and fit --write-model's file): read back, the same run. */
+START_TEST(test_written)
+{
+    wc_model_t *md = tu_model("masses: [{name: body, m: 60}, {name: wheel, m: 5}]\n"
+                              "links:\n"
+                              "  - {name: seat, between: [body, wheel], k: 3e4, c: 50,"
+                              " stop: {gap: 0.01, k: 5e5, c: 20}}\n"
+                              "  - {name: tyre, between: [wheel, ground], k: 2e5, c: 100,"
+                              " contact: unilateral, radius: 0.05}\n");
+    char *text = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&text, &len);
+    ck_assert_int_eq(wc_model_write(md, fp, NULL), WC_OK);
+    fclose(fp);
+    ck_assert_msg(strstr(text, "stop: {gap: 0.01, k: 5e+05, c: 20}") &&
+                  strstr(text, "contact: unilateral, radius: 0.05"), "written: %s", text);
+    wc_model_t *back = NULL;
+    ck_assert_int_eq(wc_model_load_string("written.yaml", text, len, &back), WC_OK);
+    wc_input_t in;
+    ck_assert_int_eq(wc_input_step(-0.03, &in), WC_OK);
+    rec_t a, b;
+    ck_assert_int_eq(run_input(md, &in, 0.5, 1e-3, &a), WC_OK);
+    ck_assert_int_eq(run_input(back, &in, 0.5, 1e-3, &b), WC_OK);
+    ck_assert_uint_gt(a.nev, 2);
+    ck_assert_uint_eq(a.nev, b.nev);
+    for (size_t i = 0; i < a.cap * a.n; i++)
+        ck_assert_double_eq(a.y[i], b.y[i]);
+    rec_free(&a);
+    rec_free(&b);
+    wc_input_clear(&in);
+    free(text);
+    wc_model_free(back);
+    wc_model_free(md);
+}
+END_TEST
+
 Suite *contact_suite(void)
 {
     Suite *s = suite_create("contact");
@@ -447,6 +484,7 @@ Suite *contact_suite(void)
     tcase_add_test(tc, test_energy);
     tcase_add_test(tc, test_linear_recovered);
     tcase_add_test(tc, test_refusals);
+    tcase_add_test(tc, test_written);
     suite_add_tcase(s, tc);
     return s;
 }

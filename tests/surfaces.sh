@@ -71,6 +71,12 @@ expect "merge" 0 "$WCFIT" merge "$tmp/s0.csv" "$tmp/s1.csv"
 expect "another surface's shard" 0 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3:log --vary cushion.c=500:3000:2 --surface kerb:-0.06 --speed 1 --wheelbase 0.4 --shard 1/2 -o "$tmp/s1b.csv"
 expect "merge refuses it" 2 "$WCFIT" merge "$tmp/s0.csv" "$tmp/s1b.csv"
 grep -q "is another sweep than .*# surface: kerb:-0.06" "$tmp/err" && ok || bad "$(cat "$tmp/err")"
+# the identity holds the contact keys: foam_contact is not foam
+expect "identity of foam_contact" 0 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --identity
+grep '^# model:' "$tmp/out" >"$tmp/id1"
+expect "identity of foam" 0 "$WCFIT" sweep "$top_srcdir/params/foam.yaml" --vary cushion.k=5e4:4e5:3 --identity
+grep '^# model:' "$tmp/out" >"$tmp/id2"
+cmp -s "$tmp/id1" "$tmp/id2" && bad "foam_contact's identity is foam's" || ok
 expect "sweep --surface without speed" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --surface kerb:-0.05 --wheelbase 0.4
 expect "sweep --events" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --events "$tmp/e.csv"
 expect "sweep --dt without surface" 2 "$WCFIT" sweep "$model" --vary cushion.k=5e4:4e5:3 --dt 0.001

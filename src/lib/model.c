@@ -555,7 +555,13 @@ int wc_model_write(const wc_model_t *model, FILE *fp, const char *comment)
             fprintf(fp, ", k1: %s, c1: %s", wc_shortest(b1, model->link[l->branch].k),
                     wc_shortest(b2, model->link[l->branch + 1].c));
         }
-        fprintf(fp, "%s", l->rear ? ", input: rear" : "");
+        fprintf(fp, "%s%s", l->rear ? ", input: rear" : "",
+                l->unilateral ? ", contact: unilateral" : "");
+        if (l->stop_k > 0)
+            fprintf(fp, ", stop: {gap: %s, k: %s, c: %s}", wc_shortest(b1, l->stop_gap),
+                    wc_shortest(b2, l->stop_k), wc_shortest(b3, l->stop_c));
+        if (l->radius > 0)
+            fprintf(fp, ", radius: %s", wc_shortest(b1, l->radius));
         if (l->group >= 0)
             fprintf(fp, ", group: %s", model->groups[l->group].name);
         fprintf(fp, "}\n");
