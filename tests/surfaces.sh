@@ -87,6 +87,18 @@ expect "bottoming cushion" 0 "$WCFIT" transient "$bm" --surface kerb:-0.05 --spe
 awk -v v="$(value "$tmp/out" stop_closes)" 'BEGIN { exit !(v >= 1) }' && ok || bad "the stop never closed"
 grep -q '^[0-9.e-]*,cushion,stop-closes$' "$tmp/evb.csv" && grep -q '^[0-9.e-]*,cushion,stop-opens$' "$tmp/evb.csv" && ok || bad "stop events: $(cat "$tmp/evb.csv")"
 awk -v v="$(value "$tmp/out" cushion_compression_peak_mm)" 'BEGIN { exit !(v > 0.5) }' && ok || bad "compression $(value "$tmp/out" cushion_compression_peak_mm) mm with the stop closed"
+# the stop and the wheels as paths: --set, a sweep of the gap, refusals
+expect "a wider gap" 0 "$WCFIT" transient "$bm" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1.2 --summary --set cushion.stop_gap=0.01
+[ "$(value "$tmp/out" stop_closes)" = 0 ] && ok || bad "a 1 cm gap still closed"
+expect "sweep of the gap" 0 "$WCFIT" sweep "$bm" --vary cushion.stop_gap=0.0002:0.002:3 --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1.2
+i=$(hdr "$tmp/out" | tr , '\n' | grep -n '^stop_closes$' | cut -d: -f1)
+grep -v '^#' "$tmp/out" | awk -F, -v i="$i" 'NR > 1 { if (NR > 2 && $i > last) exit 1; last = $i } END { exit !(last == 0) }' && ok || bad "stop closures over the gap: $(grep -v '^#' "$tmp/out" | cut -d, -f2,"$i")"
+expect "a point-follower caster" 0 "$WCFIT" transient "$model" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1 --summary --set front_tire_ground.radius=0
+for bad in cushion.stop_gap=-1 pelvis_seat.stop_k=1e6 cushion.radius=0.1 front_tire_ground.radius=2; do
+    expect "--set $bad" 2 "$WCFIT" transient "$bm" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --summary --set "$bad"
+done
+expect "fit of a stop" 2 "$WCFIT" fit "$bm" "$top_srcdir/data/garcia_mendez.csv" --param cushion.stop_gap
+grep -q 'does not change a frequency response' "$tmp/err" && ok || bad "$(cat "$tmp/err")"
 # design: the dose of a kerb descent without bottoming, within a static deflection
 expect "design over a kerb" 0 "$WCFIT" design "$bm" --param cushion.k=2e4:4e5:log --param cushion.c=200:4000:log --minimize seat_dz_ms2 --constraint "cushion_compression_peak_mm<=0.5" --constraint "cushion_deflection_mm<=10" --surface kerb:-0.05 --speed 1 --wheelbase 0.4 --duration 1.5 --starts 1 --format csv
 cp "$tmp/out" "$tmp/design.csv"

@@ -240,6 +240,12 @@ int wc_fit_alloc(wc_model_t *model, const wc_data_t *data, size_t series,
             }
         if (!(q->path = strdup(path)))
             goto nomem;
+        if (q->ref.kind == WC_PARAM_CONTACT) {
+            status = wc_error(WC_EINPUT, "%s does not change a frequency response (which "
+                              "linearises about full contact, every stop open): it cannot "
+                              "be fitted to one", q->path);
+            goto fail;
+        }
         if (q->ref.kind == WC_PARAM_SCALE_TISSUE) {
             status = wc_error(WC_EINPUT, "%s is a switch (0 or 1), not a "
                               "parameter to fit", q->path);

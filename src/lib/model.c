@@ -205,6 +205,27 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
                     ref->value = &model->mass[i].m_path;
                     return WC_OK;
                 }
+        static const char *const contact[] = {"stop_gap", "stop_k", "stop_c", "radius"};
+        for (int f = 0; f < 4; f++) {
+            if (strcmp(field, contact[f]) != 0)
+                continue;
+            for (size_t i = 0; i < model->n_link; i++) {
+                wc_link_t *l = &model->link[i];
+                if (!(strlen(l->name) == nl && strncmp(l->name, path, nl) == 0))
+                    continue;
+                if (f < 3 && !(l->stop_k > 0))
+                    return wc_error(WC_EINPUT, "'%.80s': link %s has no stop (a stop: {gap, "
+                                    "k, c} in its model file gives it one)", path, l->name);
+                if (f == 3 && l->b != WC_GROUND)
+                    return wc_error(WC_EINPUT, "'%.80s': a radius is a wheel's, on a link to "
+                                    "ground, and %s is not one", path, l->name);
+                double *v[4] = {&l->stop_gap, &l->stop_k, &l->stop_c, &l->radius};
+                ref->kind = WC_PARAM_CONTACT;
+                ref->index = i;
+                ref->value = v[f];
+                return WC_OK;
+            }
+        }
         int q = 0; /* which link parameter the field names */
         while (q < WC_LINK_NPARAMS && strcmp(field, wc_link_params[q]) != 0)
             q++;
@@ -241,7 +262,8 @@ int wc_model_param_ref(wc_model_t *model, const char *path,
     nearest_paths(model, path, near, sizeof near);
     return wc_error(WC_EINPUT,
                     "unknown path '%.80s'%s (expected MASS.m, LINK.k, LINK.c, "
-                    "LINK.k1, LINK.c1, LINK.alpha, ground.amplitude, GROUP.body_mass "
+                    "LINK.k1, LINK.c1, LINK.alpha, LINK.stop_gap, LINK.stop_k, "
+                    "LINK.stop_c, LINK.radius, ground.amplitude, GROUP.body_mass "
                     "or GROUP.scale_tissue)",
                     path, near);
 }
@@ -367,6 +389,20 @@ int wc_model_check_value(const wc_model_t *model, const wc_param_ref_t *ref,
         return wc_error(WC_EINPUT, "%s must be 0 or 1, got %s", path, WC_G(value));
     if (ref->kind == WC_PARAM_ALPHA && !(value > 0 && value <= 1))
         return wc_error(WC_EINPUT, "%s must be within (0, 1], got %s", path, WC_G(value));
+    if (ref->kind == WC_PARAM_CONTACT) {
+        const wc_link_t *l = &model->link[ref->index];
+        if (ref->value == &l->stop_gap && !(value >= 0 && value <= 10))
+            return wc_error(WC_EINPUT, "%s must be within 0..10 m, got %s", path, WC_G(value));
+        if (ref->value == &l->stop_k && !(value > 0 && value <= WC_MODEL_MAX_KC))
+            return wc_error(WC_EINPUT, "%s must be within 0..%g N/m (> 0), got %s", path,
+                            WC_MODEL_MAX_KC, WC_G(value));
+        if (ref->value == &l->stop_c && !(value >= 0 && value <= WC_MODEL_MAX_KC))
+            return wc_error(WC_EINPUT, "%s must be within 0..%g N s/m, got %s", path,
+                            WC_MODEL_MAX_KC, WC_G(value));
+        if (ref->value == &l->radius && !(value >= 0 && value <= 1))
+            return wc_error(WC_EINPUT, "%s must be within 0..1 m (0: a point follower), got "
+                            "%s", path, WC_G(value));
+    }
     return WC_OK;
 }
 

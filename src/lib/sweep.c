@@ -333,6 +333,8 @@ static int make_elements(wc_sweep_t *sw)
         switch (r->kind) {
         case WC_PARAM_AMPLITUDE:
             break; /* Y/y0 does not depend on it */
+        case WC_PARAM_CONTACT:
+            break; /* nor on a stop or a wheel's radius (linearised about full contact) */
         case WC_PARAM_K:
         case WC_PARAM_C:
         case WC_PARAM_ALPHA: /* a springpot's change is rank one too */

@@ -8,7 +8,8 @@
  * second time is an error naming both places, an include cycle an error
  * naming the chain; includes nest at most WC_MODEL_MAX_INCLUDE deep.  Every
  * numeric value has a path ("NAME.m", "NAME.k", "NAME.c",
- * "ground.amplitude") that wc_model_set() overrides.
+ * "ground.amplitude"; a stop's LINK.stop_gap, LINK.stop_k, LINK.stop_c and a
+ * wheel's LINK.radius) that wc_model_set() overrides.
  *
  * Threads: loading reads only its files and makes a new model.  A
  * model is read by every computation and changed only by the setters
@@ -200,7 +201,10 @@ typedef enum {
     WC_PARAM_AMPLITUDE, /* y0 */
     WC_PARAM_BODY_MASS, /* groups[index].body_mass */
     WC_PARAM_SCALE_TISSUE, /* groups[index].scale_tissue */
-    WC_PARAM_ALPHA      /* link[index].alpha (a fractional link's order) */
+    WC_PARAM_ALPHA,     /* link[index].alpha (a fractional link's order) */
+    WC_PARAM_CONTACT    /* link[index]'s stop_gap, stop_k, stop_c or radius
+                           (LINK.stop_gap, ...): time responses only, the
+                           frequency response does not depend on them */
 } wc_param_kind_t;
 
 typedef struct {
