@@ -7,27 +7,23 @@
 #include "model_internal.h"
 #include "surface.h"
 
-/* Track tr's input at t (right-continuous). */
-static double track_value(const ctx_t *c, size_t tr, double t)
+/* Track tr's input at t (right-continuous) and, slope not NULL, its slope
+ * there (its right derivative), of one evaluation of a wheel's path. */
+static double track_at(const ctx_t *c, size_t tr, double t, double *slope)
 {
     const wc_contact_run_t *r = c->run;
     const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface)
-        return wc_surface_wheel(r->surface, l->radius,
-                                r->start + r->speed * t - (l->rear ? r->wheelbase : 0));
-    return wc_input_value(r->input, t - (l->rear ? r->delay : 0));
-}
-
-/* Track tr's slope at t (its right derivative). */
-static double track_slope(const ctx_t *c, size_t tr, double t)
-{
-    const wc_contact_run_t *r = c->run;
-    const wc_link_t *l = &c->model->link[c->track_link[tr]];
-    if (r->surface)
-        return r->speed *
-               wc_surface_wheel_slope(r->surface, l->radius,
-                                      r->start + r->speed * t - (l->rear ? r->wheelbase : 0));
-    return wc_input_slope(r->input, t - (l->rear ? r->delay : 0));
+    if (r->surface) {
+        double x = r->start + r->speed * t - (l->rear ? r->wheelbase : 0), v;
+        if (!slope)
+            return wc_surface_wheel(r->surface, l->radius, x);
+        *slope = r->speed * wc_surface_wheel_slope(r->surface, l->radius, x, &v);
+        return v;
+    }
+    double tt = t - (l->rear ? r->delay : 0);
+    if (slope)
+        *slope = wc_input_slope(r->input, tt);
+    return wc_input_value(r->input, tt);
 }
 
 /* 1 if track tr's input is piecewise linear between its corners (the
@@ -40,6 +36,22 @@ static int track_linear(const ctx_t *c, size_t tr)
     return r->input->kind != WC_INPUT_HALFSINE;
 }
 
+/* The first i with x[i] + shift > v (or_equal: >= v) of ascending x[n],
+ * or n: by bisection. */
+static size_t first_above(const double *x, size_t n, double shift, double v, int or_equal)
+{
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        double xm = x[mid] + shift;
+        if (or_equal ? xm < v : xm <= v)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 double wci_track_corner(const ctx_t *c, size_t tr, double t, double tol)
 {
     const wc_contact_run_t *r = c->run;
@@ -50,19 +62,11 @@ double wci_track_corner(const ctx_t *c, size_t tr, double t, double tol)
         const double *x, *h;
         size_t n = wc_surface_points(r->surface, &x, &h);
         double shift = r->start - (l->rear ? r->wheelbase : 0);
-        double xt = shift + r->speed * (t + tol);
-        size_t lo = 0, hi = n; /* the first x[i] > xt */
-        while (lo < hi) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (x[mid] <= xt)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
-        return lo < n ? (x[lo] - shift) / r->speed : INFINITY;
+        size_t i = first_above(x, n, 0, shift + r->speed * (t + tol), 0);
+        return i < n ? (x[i] - shift) / r->speed : INFINITY;
     }
     const wc_input_t *in = r->input;
-    double d = l->rear ? r->delay : 0, best = INFINITY;
+    double d = l->rear ? r->delay : 0;
     if (in->kind == WC_INPUT_STEP)
         return t + tol < d ? d : INFINITY;
     if (in->kind == WC_INPUT_HALFSINE) {
@@ -70,17 +74,8 @@ double wci_track_corner(const ctx_t *c, size_t tr, double t, double tol)
             return d;
         return t + tol < d + in->duration ? d + in->duration : INFINITY;
     }
-    size_t lo = 0, hi = in->n;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (in->t[mid] + d <= t + tol)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    if (lo < in->n)
-        best = in->t[lo] + d;
-    return best;
+    size_t i = first_above(in->t, in->n, d, t + tol, 0);
+    return i < in->n ? in->t[i] + d : INFINITY;
 }
 
 int wci_track_fine(const ctx_t *c, size_t tr, double t)
@@ -94,23 +89,15 @@ int wci_track_fine(const ctx_t *c, size_t tr, double t)
         size_t n = wc_surface_points(r->surface, &x, &h);
         double xa = r->start + r->speed * t - (l->rear ? r->wheelbase : 0) - l->radius;
         double xb = xa + 2 * l->radius + r->speed * c->hc;
-        size_t lo = 0, hi = n; /* the first x[i] >= xa */
-        while (lo < hi) {
-            size_t mid = lo + (hi - lo) / 2;
-            if (x[mid] < xa)
-                lo = mid + 1;
-            else
-                hi = mid;
-        }
-        if (!(lo < n && x[lo] <= xb))
+        size_t i = first_above(x, n, 0, xa, 1);
+        if (!(i < n && x[i] <= xb))
             return 0;
         /* near a feature, but rolling on a line (a level approach, the level
            after): the coarse step follows it exactly.  A feature under a
            rim of radius R is at least sqrt(8 R h) wide for a height h, far
            wider than a step unless h is below a micrometre */
-        double a = track_value(c, tr, t), b = track_value(c, tr, t + c->hc);
-        double m = track_value(c, tr, t + c->hc / 2);
-        double da = track_slope(c, tr, t), db = track_slope(c, tr, t + c->hc);
+        double da, db, a = track_at(c, tr, t, &da), b = track_at(c, tr, t + c->hc, &db);
+        double m = track_at(c, tr, t + c->hc / 2, NULL);
         return !(da == db && fabs(a + da * c->hc - b) <= 1e-15 * (1 + fabs(b)) &&
                  fabs(a + da * c->hc / 2 - m) <= 1e-15 * (1 + fabs(m)));
     }
@@ -131,16 +118,16 @@ void wci_inputs(const ctx_t *c, double t0, double t1, const hold_t *in)
     double tau = t1 - t0;
     for (size_t tr = 0; tr < c->m; tr++) {
         if (track_linear(c, tr)) {
-            double d = track_slope(c, tr, t0 + tau / 2);
-            in->u[tr] = track_value(c, tr, t0 + tau / 2) - d * tau / 2;
+            double d, mid = track_at(c, tr, t0 + tau / 2, &d);
+            in->u[tr] = mid - d * tau / 2;
             in->v[tr] = d;
             in->w[tr] = 0;
             continue;
         }
-        double a = track_value(c, tr, t0), d = track_slope(c, tr, t0);
+        double d, a = track_at(c, tr, t0, &d);
         in->u[tr] = a;
         in->v[tr] = d;
-        in->w[tr] = 2 * (track_value(c, tr, t1) - a - d * tau) / (tau * tau);
+        in->w[tr] = 2 * (track_at(c, tr, t1, NULL) - a - d * tau) / (tau * tau);
     }
     in->u[c->m] = 1;
     in->v[c->m] = in->w[c->m] = 0;

@@ -302,6 +302,20 @@ static void to_surface(const wc_design_options_t *opt, wc_quantity_t *q)
         q->kind = WC_QTY_SURFACE;
 }
 
+/* The mass whose weighted values and dose the surface runs need: the
+ * seat's, unless a quantity wants another mass's (WC_NONE: every mass). */
+static size_t surface_mass(const wc_design_t *d)
+{
+    int others = 0;
+    for (size_t t = 0; t < d->nterms + d->ncons; t++) {
+        const char *nm = t < d->nterms ? d->terms[t].q.name : d->cons[t - d->nterms].q.name;
+        others |= strncmp(nm, "seat_", 5) != 0 &&
+                  (strstr(nm, "_wrms_ms2") || strstr(nm, "_vdv_ms175") ||
+                   strstr(nm, "_mtvv_ms2") || strstr(nm, "_dz_ms2"));
+    }
+    return !others && d->model->n_obs ? d->model->obs[0].num : WC_NONE;
+}
+
 int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size_t np,
                     const wc_design_term_t *terms, size_t nterms,
                     const wc_design_constraint_t *cons, size_t ncons,
@@ -412,6 +426,7 @@ int wc_design_alloc(const wc_model_t *model, const wc_sweep_axis_t *params, size
     if (d->need_surface && !(d->loads = wc_calloc_n(2 * d->model->n_link + 2, 1,
                                                     sizeof *d->loads)))
         goto nomem;
+    d->surface_mass = surface_mass(d);
     /* closed-form derivatives: every parameter a k or c (not coupled to
        another path) of one kelvin link, every quantity a ride one by the
        rank-one path or a static deflection */
@@ -544,50 +559,12 @@ static double quantity_deriv(const wc_design_t *d, const wc_quantity_t *q, const
     }
 }
 
-static int pass_sample(void *vctx, const wc_contact_sample_t *s)
-{
-    return wc_passage_add(vctx, s->k, s->disp, s->acc, s->force);
-}
-
-static int pass_event(void *vctx, const wc_contact_event_t *e)
-{
-    wc_passage_event(vctx, e);
-    return WC_OK;
-}
-
-/* The run over the options' surface at the current values, into d->pass
- * (weighted values and doses only for the seat unless a quantity wants
- * another mass's). */
+/* The run over the options' surface at the current values, into d->pass. */
 static int surface_run(wc_design_t *d)
 {
-    const wc_sweep_surface_t *in = d->opt.surface;
-    wc_model_t *m = d->model;
-    size_t nl = m->n_link;
-    double start = in->start, duration = in->duration;
-    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &start, &duration);
-    size_t nt = wc_transient_points(duration, in->dt);
     wc_passage_clear(&d->pass);
-    int status = wc_transient_static_loads(m, d->sys, WC_GRAVITY, d->loads, d->loads + nl + 1);
-    if (!status)
-        status = wc_passage_init(&d->pass, m, nt, in->dt, in->weighting, d->loads,
-                                 d->loads + nl + 1);
-    if (status)
-        return status;
-    int others = 0; /* a weighted value or a dose of another mass than the seat */
-    for (size_t t = 0; t < d->nterms + d->ncons; t++) {
-        const char *nm = t < d->nterms ? d->terms[t].q.name : d->cons[t - d->nterms].q.name;
-        others |= strncmp(nm, "seat_", 5) != 0 &&
-                  (strstr(nm, "_wrms_ms2") || strstr(nm, "_vdv_ms175") ||
-                   strstr(nm, "_mtvv_ms2") || strstr(nm, "_dz_ms2"));
-    }
-    if (!others && m->n_obs)
-        wc_passage_only(&d->pass, m->obs[0].num);
-    wc_contact_run_t run = {NULL, 0, in->surface, in->speed, in->wheelbase, start, duration,
-                            in->dt, WC_GRAVITY};
-    status = wc_transient_contact(m, d->sys, &run, pass_sample, pass_event, &d->pass);
-    if (!status)
-        status = wc_passage_finish(&d->pass);
-    return status;
+    return wc_sweep_surface_run(d->model, d->sys, d->opt.surface, d->surface_mass, d->loads,
+                                &d->pass);
 }
 
 int wci_design_eval_at(wc_design_t *d, const double *p, double *obj, double *cv, double *gobj,

@@ -28,6 +28,7 @@ struct wc_design {
     int need_peaks, need_modes, need_ride, need_static, need_surface;
     wc_passage_t pass;    /* the last run over the surface */
     double *loads;        /* 2 (links + 1): static loads, orientations */
+    size_t surface_mass;  /* the one the runs weigh and dose (WC_NONE: all) */
     wc_system_t *sys;
     wc_frf_t *frf;
     wc_peak_t *pk;        /* wc_series_count entries */

@@ -328,10 +328,13 @@ int wc_passage_value(const wc_passage_t *p, size_t i, char *buf, size_t n, doubl
 
 int wc_passage_lookup(const wc_passage_t *p, const char *name, double *value)
 {
+    /* the first defined entry of that name: the seat's come first, so a
+       mass's value under a seat name is one only where the seat's is not
+       defined, as wc_passage_value leaves it */
     char buf[160];
     double v;
-    for (size_t i = 0; wc_passage_value(p, i, buf, sizeof buf, &v); i++)
-        if (strcmp(buf, name) == 0) {
+    for (size_t e = 0; entry(p, e, buf, sizeof buf, &v); e++)
+        if (isfinite(v) && strcmp(buf, name) == 0) {
             *value = v;
             return 1;
         }

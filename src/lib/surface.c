@@ -343,13 +343,17 @@ double wc_surface_wheel(const wc_surface_t *s, double r, double x)
     return r > 0 ? wheel(s, r, x, &d) : wc_surface_height(s, x);
 }
 
-double wc_surface_wheel_slope(const wc_surface_t *s, double r, double x)
+double wc_surface_wheel_slope(const wc_surface_t *s, double r, double x, double *height)
 {
     double d;
     if (r > 0) {
-        wheel(s, r, x, &d);
+        double v = wheel(s, r, x, &d);
+        if (height)
+            *height = v;
         return d;
     }
+    if (height)
+        *height = wc_surface_height(s, x);
     size_t i = upto(s, x);
     while (i != (size_t) -1 && i + 1 < s->n && !(s->x[i + 1] > s->x[i]))
         i++; /* past a face at x */

@@ -57,28 +57,34 @@ static int event(void *vctx, const wc_contact_event_t *e)
     return WC_OK;
 }
 
+int wc_sweep_surface_run(const wc_model_t *model, const wc_system_t *sys,
+                         const wc_sweep_surface_t *in, size_t only, double *loads,
+                         wc_passage_t *p)
+{
+    double start = in->start, duration = in->duration;
+    wc_contact_span(model, in->surface, in->speed, in->wheelbase, &start, &duration);
+    size_t nt = wc_transient_points(duration, in->dt);
+    double *sigma = loads + model->n_link + 1;
+    int status = wc_transient_static_loads(model, sys, WC_GRAVITY, loads, sigma);
+    if (!status)
+        status = wc_passage_init(p, model, nt, in->dt, in->weighting, loads, sigma);
+    if (status)
+        return status;
+    wc_passage_only(p, only);
+    wc_contact_run_t run = {NULL, 0, in->surface, in->speed, in->wheelbase, start, duration,
+                            in->dt, WC_GRAVITY};
+    status = wc_transient_contact(model, sys, &run, sample, event, p);
+    return status ? status : wc_passage_finish(p);
+}
+
 static int surf_point(void *vctx, void *vt, wc_model_t *m, size_t r)
 {
     const surf_job_t *S = vctx;
     const wc_sweep_surface_t *in = S->in;
     surf_tls_t *t = vt;
     wc_system_fill(t->sys, m);
-    double start = in->start, duration = in->duration;
-    wc_contact_span(m, in->surface, in->speed, in->wheelbase, &start, &duration);
-    size_t nt = wc_transient_points(duration, in->dt);
-    double *sigma = t->loads + m->n_link + 1;
-    int status = wc_transient_static_loads(m, t->sys, WC_GRAVITY, t->loads, sigma);
-    if (!status)
-        status = wc_passage_init(&t->pass, m, nt, in->dt, in->weighting, t->loads, sigma);
-    if (status)
-        return status;
-    if (wc_model_n_observables(m))
-        wc_passage_only(&t->pass, wc_model_observable(m, 0)->num);
-    wc_contact_run_t run = {NULL, 0, in->surface, in->speed, in->wheelbase, start, duration,
-                            in->dt, WC_GRAVITY};
-    status = wc_transient_contact(m, t->sys, &run, sample, event, &t->pass);
-    if (!status)
-        status = wc_passage_finish(&t->pass);
+    size_t seat = m->n_obs ? m->obs[0].num : WC_NONE; /* the columns' weighted mass */
+    int status = wc_sweep_surface_run(m, t->sys, in, seat, t->loads, &t->pass);
     double *row = S->out + r * S->row_stride;
     for (size_t q = 0; !status && q < in->nnames; q++)
         if (!wc_passage_lookup(&t->pass, in->names[q], &row[q]))

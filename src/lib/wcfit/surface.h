@@ -72,8 +72,9 @@ double wc_surface_height(const wc_surface_t *s, double x);
 double wc_surface_wheel(const wc_surface_t *s, double r, double x);
 
 /* That path's slope d/dx at x (its right derivative where it has a
- * corner; a face, vertical, is left to its value's jump). */
-double wc_surface_wheel_slope(const wc_surface_t *s, double r, double x);
+ * corner; a face, vertical, is left to its value's jump), and (height not
+ * NULL) its value, wc_surface_wheel's, from the same evaluation. */
+double wc_surface_wheel_slope(const wc_surface_t *s, double r, double x, double *height);
 
 /* The first and last vertex's x, m: the surface is level outside. */
 void wc_surface_extent(const wc_surface_t *s, double *x0, double *x1);

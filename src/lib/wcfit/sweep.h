@@ -27,6 +27,7 @@
 #include "grid.h"
 #include "model.h"
 #include "ride.h"
+#include "passage.h"
 #include "surface.h"
 
 #ifdef __cplusplus
@@ -156,6 +157,16 @@ typedef struct {
     const char *const *names;
     size_t nnames;
 } wc_sweep_surface_t;
+
+/* One run of model (sys filled from it) over in's surface into *p (made
+ * here: the caller clears it, after a failure too), its weighted values and
+ * doses for mass only (WC_NONE: every mass); loads: 2 (links + 1) doubles
+ * of scratch for the static loads and orientations.  The run of a sweep's
+ * point and of a design's evaluation.  Returns WC_OK, WC_EINPUT or
+ * WC_EFAIL. */
+int wc_sweep_surface_run(const wc_model_t *model, const wc_system_t *sys,
+                         const wc_sweep_surface_t *in, size_t only, double *loads,
+                         wc_passage_t *p);
 
 /* The surface values of nruns points of sweep, first, first + stride,
  * ...: row r of out (row_stride >= in->nnames doubles apart) gets them in
